@@ -1,0 +1,21 @@
+//! `vecsra-core`: the agent's core.
+//!
+//! Owns knowledge-base loading, fact emission (typed, safely quoted), program slicing, the
+//! `Reasoner` trait and its backends (the engine as a child process over pipes, an in-process
+//! backend for benches), the decision loop, the memory of past events and the decision record.
+//! It talks to the world only through an `Environment` trait over plain data types, which
+//! `vecsra-sim` implements.
+//!
+//! Must not: depend on `vecsra-sim` (the dependency goes the other way) or know JSON wire
+//! formats beyond the engine protocol it speaks.
+
+/// The query the agent asks each control cycle, as in the VECSR-A paper.
+pub const DECISION_PREDICATE: &str = "choose_action";
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn smoke_decision_predicate() {
+        assert_eq!(super::DECISION_PREDICATE, "choose_action");
+    }
+}

@@ -1,0 +1,18 @@
+//! `vecsra-scasp`: an s(CASP)-compatible goal-directed answer set programming engine.
+//!
+//! Owns the s(CASP) language: reader, compiler (dual rules, NMR check), solver, justification
+//! trees, printers, the JSON-lines server and the library API. The binary `vecsra-scasp`
+//! offers the s(CASP) command line. The design is `shared/docs/scasp-engine.md`.
+//!
+//! Must not: know anything about drones, the simulator or the agent.
+
+/// The version of s(CASP) whose behaviour this engine reproduces.
+pub const REFERENCE_VERSION: &str = "1.1.4";
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn smoke_reference_version_is_set() {
+        assert_eq!(super::REFERENCE_VERSION, "1.1.4");
+    }
+}
