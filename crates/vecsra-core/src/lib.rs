@@ -9,6 +9,8 @@
 //! Must not: depend on `vecsra-sim` (the dependency goes the other way) or know JSON wire
 //! formats beyond the engine protocol it speaks.
 
+pub mod env;
+
 /// The query the agent asks each control cycle, as in the VECSR-A paper.
 pub const DECISION_PREDICATE: &str = "choose_action";
 
