@@ -2,9 +2,14 @@
 //!
 //! Owns the s(CASP) language: reader, compiler (dual rules, NMR check), solver, justification
 //! trees, printers, the JSON-lines server and the library API. The binary `vecsra-scasp`
-//! offers the s(CASP) command line. The design is `shared/docs/scasp-engine.md`.
+//! offers the s(CASP) command line. The design is `shared/docs/scasp-engine.md`; modules are
+//! named after its pipeline stages (§6.1): syntax → compile → solve → justify → output.
 //!
 //! Must not: know anything about drones, the simulator or the agent.
+
+pub mod compile;
+pub mod symbols;
+pub mod syntax;
 
 /// The version of s(CASP) whose behaviour this engine reproduces.
 pub const REFERENCE_VERSION: &str = "1.1.4";

@@ -1,0 +1,468 @@
+//! The compiled program: clause templates, predicates, indexes (scasp-engine.md §6.3, §2.8).
+//!
+//! This is the interface between the compiler (`compile::*`) and the solver (`solve::*`).
+//! Everything here is computed once per program and is immutable afterwards
+//! (`CompiledProgram: Send + Sync`); a query is compiled to a [`QueryTpl`] against it.
+//!
+//! Conventions:
+//! - Every predicate *polarity* is its own [`Pred`]: the positive predicate `p/n` (its
+//!   clauses prove `p(..)`) and its dual `not p/n` (its clauses prove `not p(..)`) are two
+//!   entries with the same [`Pred::fun`] and opposite [`Pred::polarity`], linked by
+//!   [`Pred::complement`].
+//! - Generated predicates carry the oracle's printed names (`o_p_1`, `o_p_1_vh3`, `o_chk_1`,
+//!   `o__chk_1_1`, `o_nmr_check`, `'-p'` for classical negation), so printing needs no
+//!   name mangling (§2.1).
+//! - Clause templates use clause-local variable slots `0..nvars`; calling a clause copies
+//!   it into the heap with `nvars` fresh variables.
+
+use crate::symbols::{FunId, Interner, Sym};
+use crate::syntax::ast::{Number, SrcPos, Term};
+use rustc_hash::FxHashMap;
+use std::sync::Arc;
+
+/// Dense index of a [`Pred`] in [`CompiledProgram::preds`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct PredId(pub u32);
+
+/// Dense index of a [`Clause`] in [`CompiledProgram::clauses`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct ClauseId(pub u32);
+
+/// A clause-local variable slot, `0..Clause::nvars` (or `0..QueryTpl::nvars`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct VarSlot(pub u32);
+
+/// A term template: a term whose variables are clause-local slots.
+#[derive(Clone, Debug, PartialEq)]
+pub enum TermTpl {
+    /// Variable slot (fresh per clause call).
+    Var(VarSlot),
+    /// An atom (including `[]`).
+    Atom(Sym),
+    /// A number literal: `Int(i64)`, big integer, rational or float (canonical, see
+    /// [`Number`]).
+    Num(Number),
+    /// A string constant `"..."`.
+    Str(Arc<str>),
+    /// A compound; `FunId`'s arity equals `args.len()` (≥ 1). Lists use [`FunId::CONS`].
+    Compound(FunId, Vec<TermTpl>),
+}
+
+impl TermTpl {
+    /// True when the template contains no variable slot.
+    pub fn is_ground(&self) -> bool {
+        match self {
+            TermTpl::Var(_) => false,
+            TermTpl::Compound(_, a) => a.iter().all(TermTpl::is_ground),
+            _ => true,
+        }
+    }
+}
+
+/// The builtins of §1.6 (and the always-failing comparisons the oracle does not define).
+///
+/// Each builtin takes its arguments from [`GoalTpl::Builtin`]'s argument list, in source
+/// order (`X = Y` has args `[X, Y]`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum BuiltinId {
+    /// `true`: succeeds.
+    True,
+    /// `fail` / `false`: fails. (`fail/0` also draws the "does not exist" warning at load.)
+    Fail,
+    /// `not true`: fails (§3.2 item 3).
+    NotTrue,
+    /// `X = Y`: unification respecting disequality constraints (§3.4).
+    Unify,
+    /// `X \= Y`: constructive disunification (§3.4).
+    NotUnify,
+    /// `X is E`: arithmetic evaluation; an evaluation error fails.
+    Is,
+    /// `not (X is E)`: `X` differs from the value of `E` (§3.2 item 2).
+    NotIs,
+    /// `X < Y` (numeric).
+    Lt,
+    /// `X > Y`.
+    Gt,
+    /// `X =< Y`.
+    Le,
+    /// `X >= Y`.
+    Ge,
+    /// `X #= Y` (CLP(Q), §3.9).
+    ClpEq,
+    /// `X #<> Y`.
+    ClpNe,
+    /// `X #< Y`.
+    ClpLt,
+    /// `X #> Y`.
+    ClpGt,
+    /// `X #=< Y`.
+    ClpLe,
+    /// `X #>= Y`.
+    ClpGe,
+    /// `inf(E, I)`: **quirk**: always fails in 1.1.4.
+    Inf,
+    /// `sup(E, S)`: **quirk**: always fails in 1.1.4.
+    Sup,
+    /// `=:=`: **quirk**: not a builtin in 1.1.4, every call fails, no warning.
+    ArithEq,
+    /// `=\=`: **quirk**: always fails.
+    ArithNe,
+    /// `@<`: **quirk**: always fails.
+    TermLt,
+    /// `@>`: **quirk**: always fails.
+    TermGt,
+    /// `@=<`: **quirk**: always fails.
+    TermLe,
+    /// `@>=`: **quirk**: always fails.
+    TermGe,
+    /// `call(G)`: solve the runtime goal `G` (its predicate looked up with
+    /// [`CompiledProgram::lookup_pred`]).
+    Call,
+    /// `not call(G)`: solve `not G`.
+    NotCall,
+}
+
+impl BuiltinId {
+    /// The name the builtin is written with (`not` forms print as `not(Name ...)`).
+    pub fn name(self) -> &'static str {
+        use BuiltinId::*;
+        match self {
+            True | NotTrue => "true",
+            Fail => "fail",
+            Unify => "=",
+            NotUnify => "\\=",
+            Is | NotIs => "is",
+            Lt => "<",
+            Gt => ">",
+            Le => "=<",
+            Ge => ">=",
+            ClpEq => "#=",
+            ClpNe => "#<>",
+            ClpLt => "#<",
+            ClpGt => "#>",
+            ClpLe => "#=<",
+            ClpGe => "#>=",
+            Inf => "inf",
+            Sup => "sup",
+            ArithEq => "=:=",
+            ArithNe => "=\\=",
+            TermLt => "@<",
+            TermGt => "@>",
+            TermLe => "@=<",
+            TermGe => "@>=",
+            Call | NotCall => "call",
+        }
+    }
+    /// True for the forms written under `not` (`not (X is E)`, `not true`, `not call(G)`).
+    pub fn is_negated(self) -> bool {
+        matches!(self, BuiltinId::NotIs | BuiltinId::NotTrue | BuiltinId::NotCall)
+    }
+}
+
+/// A body goal template.
+#[derive(Clone, Debug, PartialEq)]
+pub enum GoalTpl {
+    /// A positive call of predicate `PredId` (polarity [`Polarity::Pos`]). Undefined
+    /// predicates have a `Pred` with no clauses, so the call fails.
+    Call(PredId, Vec<TermTpl>),
+    /// `not A`: the `PredId` is that of `A`'s **dual** (polarity [`Polarity::Neg`]);
+    /// the arguments are `A`'s arguments.
+    Not(PredId, Vec<TermTpl>),
+    /// A builtin (§1.6, §3.7) with its arguments.
+    Builtin(BuiltinId, Vec<TermTpl>),
+    /// `forall(X1, forall(X2, ... G))`, flattened: `vars` lists `X1..Xn` **outermost
+    /// first** (the design's innermost-first list `[Xn..X1]` is `vars` reversed); the body
+    /// is the innermost goal (in generated code always a [`GoalTpl::Not`]).
+    Forall(Vec<VarSlot>, Box<GoalTpl>),
+    /// `findall(Template, Goal, List)` (§3.8).
+    Findall(TermTpl, Box<GoalTpl>, TermTpl),
+    /// A conjunction `(G1, G2, ...)`, only inside `findall`/`forall` goals written by users.
+    Conj(Vec<GoalTpl>),
+}
+
+/// Which way a [`Pred`]'s clauses prove its atom.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Polarity {
+    /// The clauses prove `p(..)`.
+    Pos,
+    /// The clauses prove `not p(..)` (a dual).
+    Neg,
+}
+
+/// What produced a predicate (§2.1). Indices `i` count from 1, as printed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum PredKind {
+    /// A user predicate (positive; includes classically negated `'-p'` and the positive
+    /// rules that abducibles generate for `p`).
+    User,
+    /// The dual `not p` of predicate `of` (the positive `Pred`).
+    Dual(PredId),
+    /// `o_p_i`: the dual of clause `i` of `of` (a `Pred` of polarity `Neg` whose positive
+    /// twin has no clauses).
+    DualClause(PredId, u32),
+    /// `o_p_i_vhk`: the forall helper of clause `i` of `of`.
+    DualBodyVars(PredId, u32),
+    /// `o_chk_i`: NMR sub-check `i` (its dual; the positive has no clauses).
+    Chk(u32),
+    /// `o__chk_i_1` (and its `_vhk` helper): the dual of check `i`'s single clause.
+    ChkClause(u32),
+    /// `o_nmr_check`.
+    NmrCheck,
+    /// The abducible helpers `o_p`, `abducible/1`, `o_abducible/1` (§2.6).
+    Abducible,
+}
+
+/// First-argument index of a predicate's clauses (§6.5 item 1).
+///
+/// `lookup(key)` gives, in clause order, the clauses whose first head argument has that
+/// key **or is a variable**. Calls whose first argument is unbound use
+/// [`Pred::clauses`]. The index is empty (`enabled == false`) for arity 0 and when no
+/// clause has an indexable first argument; then callers use `Pred::clauses` too.
+#[derive(Clone, Debug, Default)]
+pub struct FirstArgIndex {
+    /// True when the index may be used.
+    pub enabled: bool,
+    /// Key → clauses with that key or a variable first argument, in clause order.
+    pub by_key: FxHashMap<IndexKey, Vec<ClauseId>>,
+    /// Clauses whose first head argument is a variable, in clause order (the answer for a
+    /// key absent from `by_key`).
+    pub var_clauses: Vec<ClauseId>,
+}
+
+impl FirstArgIndex {
+    /// Clauses that may match a call whose first argument has key `k`.
+    pub fn lookup(&self, k: &IndexKey) -> &[ClauseId] {
+        self.by_key.get(k).map(|v| &v[..]).unwrap_or(&self.var_clauses)
+    }
+}
+
+/// The index key of a bound first argument.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum IndexKey {
+    /// An atom.
+    Atom(Sym),
+    /// A small integer.
+    Int(i64),
+    /// A compound's functor (lists: [`FunId::CONS`]).
+    Fun(FunId),
+    /// Any other constant (float, big number, string): compared by value.
+    Other(Number),
+    /// A string constant.
+    Str(Arc<str>),
+}
+
+impl IndexKey {
+    /// The key of a template argument (`None` for a variable).
+    pub fn of_tpl(t: &TermTpl) -> Option<IndexKey> {
+        Some(match t {
+            TermTpl::Var(_) => return None,
+            TermTpl::Atom(s) => IndexKey::Atom(*s),
+            TermTpl::Num(Number::Int(i)) => IndexKey::Int(*i),
+            TermTpl::Num(n) => IndexKey::Other(n.clone()),
+            TermTpl::Str(s) => IndexKey::Str(s.clone()),
+            TermTpl::Compound(f, _) => IndexKey::Fun(*f),
+        })
+    }
+}
+
+/// A predicate polarity with its clauses.
+#[derive(Clone, Debug)]
+pub struct Pred {
+    /// The functor of the underlying atom as named in the program (`p/2`, `'-p'/2`,
+    /// `o_p_1/2`, `o_chk_1/0`, ...). The dual of `p/2` has the same `fun` as `p/2`.
+    pub fun: FunId,
+    /// `Pos` for `p`, `Neg` for `not p`.
+    pub polarity: Polarity,
+    /// What produced it.
+    pub kind: PredKind,
+    /// Clauses in solving order.
+    pub clauses: Vec<ClauseId>,
+    /// First-argument index over `clauses`.
+    pub index: FirstArgIndex,
+    /// True when the **positive** predicate of `fun` has at least one clause (the §2.8
+    /// "user predicate" flag). Same value on both polarities. A `not A` goal is collected
+    /// into the model only when this holds (§3.10).
+    pub is_user: bool,
+    /// The name printed for the atom (equal to `fun`'s name: generated predicates are
+    /// named as the oracle prints them).
+    pub printed_name: Sym,
+    /// Declared dynamic at load (§6.6): a user predicate even when it has no clauses.
+    pub dynamic: bool,
+    /// The other polarity of the same functor, when it exists in `preds`.
+    pub complement: Option<PredId>,
+    /// True when the printed name starts with `o_` (auxiliary; hidden from models and
+    /// default trees, §2.1).
+    pub auxiliary: bool,
+}
+
+/// Where a clause came from.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Origin {
+    /// Source position of the user clause it came from (the clause itself for user rules,
+    /// the original clause for its duals). `None` for clauses of undefined predicates and
+    /// other purely generated code.
+    pub pos: Option<SrcPos>,
+    /// True for generated clauses (duals, checks, abducible helpers, implied denials).
+    pub generated: bool,
+}
+
+/// A clause template.
+#[derive(Clone, Debug)]
+pub struct Clause {
+    /// The predicate it belongs to.
+    pub pred: PredId,
+    /// Head arguments (as written for user clauses; normalized variables for duals).
+    pub head: Vec<TermTpl>,
+    /// Body goals in order (empty for facts).
+    pub body: Vec<GoalTpl>,
+    /// Number of variable slots (head and body).
+    pub nvars: u32,
+    /// Source names of the slots when known (user clauses), for `--long` trees.
+    pub var_names: Vec<Option<Sym>>,
+    /// Where it came from.
+    pub origin: Origin,
+}
+
+/// One `#show` entry: `p/n` or `not p/n` (§1.4, §3.10 step 5).
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct ShowItem {
+    /// The predicate's functor (`'-p'/n` for `#show -p/n`).
+    pub fun: FunId,
+    /// True for `not p/n`.
+    pub negated: bool,
+}
+
+/// The accumulated `#show` directives, in order.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ShowSet {
+    /// The entries, in directive order (duplicates kept once).
+    pub items: Vec<ShowItem>,
+}
+
+/// A piece of a `#pred` text (§4.4).
+#[derive(Clone, Debug, PartialEq)]
+pub enum TextPart {
+    /// Literal text.
+    Lit(String),
+    /// `@(V)` / `{{V}}` (`ty == None`) or `@(V:type)`; `var` indexes
+    /// [`Template::var_names`].
+    Var {
+        /// Index into [`Template::var_names`] (the pattern's [`crate::syntax::ast::VarId`]).
+        var: u32,
+        /// The type name of `@(V:type)`.
+        ty: Option<String>,
+    },
+}
+
+/// A `#pred Pattern :: 'Text'` template for `--human` output (§4.4).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Template {
+    /// The atom pattern as written (`p(X)`, `not p(X)`, `-p(X)`); variables are
+    /// `VarId`s named by `var_names`.
+    pub pattern: Term,
+    /// Source names of the pattern's variables, indexed by `VarId`.
+    pub var_names: Vec<Arc<str>>,
+    /// The text, split into literal and variable parts.
+    pub parts: Vec<TextPart>,
+    /// The raw text as written.
+    pub text: String,
+    /// Where the directive was.
+    pub pos: SrcPos,
+}
+
+/// The query (§2.7): its goals, with `o_nmr_check` appended unless disabled.
+#[derive(Clone, Debug)]
+pub struct QueryTpl {
+    /// The goals in order; the last one is `Call(nmr_check)` when `with_nmr`.
+    pub goals: Vec<GoalTpl>,
+    /// Number of variable slots.
+    pub nvars: u32,
+    /// Source names of the slots (`None` for `_`).
+    pub var_names: Vec<Option<Arc<str>>>,
+    /// The query literals as written (without `o_nmr_check`; `-p(X)` as the atom
+    /// `'-p'(X)`), for printing `% Query`. Variables are `VarId(slot)`.
+    pub literals: Vec<Term>,
+    /// True when the NMR check goal was appended.
+    pub with_nmr: bool,
+    /// True for a file query (`?- Q.`): bindings print sorted by name; false for
+    /// `--query` (source order).
+    pub sort_bindings: bool,
+    /// Where the query was written (`None` for `--query`).
+    pub pos: Option<SrcPos>,
+}
+
+/// A compiled program (§6.3). Immutable and `Send + Sync`.
+#[derive(Clone, Debug)]
+pub struct CompiledProgram {
+    /// All names and functors of the program.
+    pub symbols: Interner,
+    /// Predicates (both polarities), by [`PredId`].
+    pub preds: Vec<Pred>,
+    /// Clauses, by [`ClauseId`].
+    pub clauses: Vec<Clause>,
+    /// `(functor, polarity) → PredId`, for `call/1`, queries and the server.
+    pub pred_by_fun: FxHashMap<(FunId, Polarity), PredId>,
+    /// The positive `o_nmr_check` predicate.
+    pub nmr_check: PredId,
+    /// `#show` directives, if any.
+    pub show: Option<ShowSet>,
+    /// `#pred` templates in directive order.
+    pub templates: Vec<Template>,
+    /// The program's query (the last `?-`), if any.
+    pub query: Option<QueryTpl>,
+    /// Predicates declared dynamic at load, in declaration order (positive `PredId`s).
+    pub dynamic: Vec<PredId>,
+    /// The generated program in generation order, exactly as `--dump-rules` prints it
+    /// (user rules, duals, checks, `o_nmr_check`).
+    pub listing: Vec<ClauseId>,
+}
+
+impl CompiledProgram {
+    /// The predicate `id`.
+    pub fn pred(&self, id: PredId) -> &Pred {
+        &self.preds[id.0 as usize]
+    }
+    /// The clause `id`.
+    pub fn clause(&self, id: ClauseId) -> &Clause {
+        &self.clauses[id.0 as usize]
+    }
+    /// The predicate of `fun` with `polarity`, if the program has one.
+    pub fn lookup_pred(&self, fun: FunId, polarity: Polarity) -> Option<PredId> {
+        self.pred_by_fun.get(&(fun, polarity)).copied()
+    }
+    /// The predicate named `name/arity` with `polarity`, if any.
+    pub fn lookup_pred_named(&self, name: &str, arity: u32, polarity: Polarity) -> Option<PredId> {
+        let s = self.symbols.lookup(name)?;
+        let f = self.symbols.lookup_functor(s, arity)?;
+        self.lookup_pred(f, polarity)
+    }
+    /// The name of predicate `id`'s atom.
+    pub fn pred_name(&self, id: PredId) -> &str {
+        self.symbols.fun_name(self.pred(id).fun)
+    }
+    /// The arity of predicate `id`.
+    pub fn pred_arity(&self, id: PredId) -> u32 {
+        self.symbols.fun_arity(self.pred(id).fun)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn assert_send_sync<T: Send + Sync>() {}
+
+    #[test]
+    fn compiled_program_is_send_sync() {
+        assert_send_sync::<CompiledProgram>();
+    }
+
+    #[test]
+    fn index_lookup_falls_back_to_var_clauses() {
+        let mut ix = FirstArgIndex { enabled: true, ..Default::default() };
+        ix.var_clauses = vec![ClauseId(2)];
+        ix.by_key.insert(IndexKey::Atom(Sym(20)), vec![ClauseId(0), ClauseId(2)]);
+        assert_eq!(ix.lookup(&IndexKey::Atom(Sym(20))), &[ClauseId(0), ClauseId(2)]);
+        assert_eq!(ix.lookup(&IndexKey::Int(3)), &[ClauseId(2)]);
+    }
+}

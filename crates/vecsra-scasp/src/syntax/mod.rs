@@ -1,0 +1,3 @@
+//! The reader: lexer, operator-precedence parser and owned terms (scasp-engine.md §1.1, §1.2).
+
+pub mod ast;
