@@ -870,7 +870,7 @@ fn shift(a: &Number, b: &Number, left: bool) -> Result<Number, ArithError> {
         Ok(big(x << (s as usize)))
     } else {
         // Arithmetic shift: rounds toward negative infinity, like SWI.
-        if s >= x.bits() + 1 {
+        if s > x.bits() {
             return Ok(Number::Int(if x.is_negative() { -1 } else { 0 }));
         }
         Ok(big(x >> (s as usize)))
@@ -1225,7 +1225,7 @@ mod tests {
         assert_eq!(ev("log", &[i(2), i(8)]), "3.0");
         assert_eq!(ev("log2", &[i(8)]), "3.0");
         let huge = eval_functor("^", &[i(10), i(400)]).unwrap();
-        assert!(ev("float", &[huge.clone()]).contains("float_overflow"));
+        assert!(ev("float", std::slice::from_ref(&huge)).contains("float_overflow"));
         assert!(ev("log", &[huge]).starts_with("921.03403719761"));
         // Infinite inputs are allowed through.
         assert_eq!(ev("+", &[f(f64::INFINITY), i(1)]), "1.0Inf");
@@ -1317,7 +1317,7 @@ mod tests {
             Some(Ordering::Greater)
         );
         assert_eq!(
-            compare(&i(i64::MAX), &f(9.223372036854775807e18)),
+            compare(&i(i64::MAX), &f(9.223_372_036_854_776e18)),
             Some(Ordering::Less)
         );
         assert_eq!(compare(&f(f64::NAN), &i(1)), None);
@@ -1344,7 +1344,7 @@ mod tests {
             standard_order(&f(f64::NAN), &f(f64::NEG_INFINITY)),
             Ordering::Less
         );
-        let mut v = vec![i(3), f(1.0), r(1, 2), i(1), f(0.5), i(-2)];
+        let mut v = [i(3), f(1.0), r(1, 2), i(1), f(0.5), i(-2)];
         v.sort_by(standard_order);
         let s: Vec<String> = v.iter().map(format_number).collect();
         assert_eq!(s, ["-2", "0.5", "1/2", "1.0", "1", "3"]);
