@@ -1,55 +1,77 @@
 //! `vecsra-sim`: the deterministic, headless Rapier city.
 //!
-//! Owns the world built from a scenario file; drone dynamics and its flight controller; garden
-//! beds, debris, vehicles, people, packages and zones; the perception model (camera class and
-//! confidence from distance, angle and occlusion; clearance of flight segments by shape casts);
-//! command execution with outcomes in simulated time; and the safety monitors.
+//! Owns the world built from a scenario file (`scenario`); drone dynamics and its flight
+//! controller (`control`); garden beds, debris, vehicles, people, packages and zones
+//! (`world`); the perception model: camera class and confidence from distance, angle and
+//! occlusion, clearance of flight segments by shape casts, derived relations (`perception`);
+//! command execution with outcomes in simulated time (`commands`); and the safety monitors
+//! (`monitor`).
 //!
-//! Must not: know about logic programs. It implements `vecsra-core`'s `Environment` trait;
-//! `vecsra-core` never depends on it.
+//! Must not: know about logic programs. It implements `vecsra-core`'s
+//! [`Environment`](vecsra_core::env::Environment) trait; `vecsra-core` never depends on it.
+//!
+//! ```no_run
+//! use vecsra_core::env::{Command, Environment, Target};
+//! let scenario = vecsra_sim::load_scenario("delivery").unwrap();
+//! let mut sim = vecsra_sim::Sim::new(&scenario, scenario.seed).unwrap();
+//! sim.execute(&Command::Takeoff { alt_m: 10.0 });
+//! let out = sim.execute(&Command::MoveTo { target: Target::Waypoint("w_wd1".into()) });
+//! assert!(out.is_done());
+//! let obs = sim.observe();
+//! println!("{} segments", obs.segments.len());
+//! ```
+
+mod commands;
+mod control;
+mod error;
+mod monitor;
+mod perception;
+mod rng;
+pub mod scenario;
+mod world;
+
+pub use error::SimError;
+pub use scenario::{Scenario, bundled_scenarios, load_scenario, load_scenario_file, scenarios_dir};
+pub use world::Sim;
+
+use vecsra_core::env::{self, Environment};
 
 /// The fixed physics rate, in steps per simulated second.
 pub const PHYSICS_HZ: u32 = 60;
 
-#[cfg(test)]
-mod tests {
-    #[test]
-    fn smoke_rapier_world_steps() {
-        use rapier3d::prelude::*;
-        let mut bodies = RigidBodySet::new();
-        let mut colliders = ColliderSet::new();
-        let h = bodies.insert(RigidBodyBuilder::dynamic().translation(Vec3::new(0.0, 10.0, 0.0)));
-        colliders.insert_with_parent(ColliderBuilder::ball(0.5), h, &mut bodies);
-        let mut pipeline = PhysicsPipeline::new();
-        let params = IntegrationParameters::default();
-        let mut islands = IslandManager::new();
-        let mut broad = BroadPhaseBvh::new();
-        let mut narrow = NarrowPhase::new();
-        let mut impulses = ImpulseJointSet::new();
-        let mut multibody = MultibodyJointSet::new();
-        let mut soft = SoftBodySet::new();
-        let mut ccd = CCDSolver::new();
-        for _ in 0..super::PHYSICS_HZ {
-            pipeline.step(
-                Vec3::new(0.0, -9.81, 0.0),
-                &params,
-                &mut islands,
-                &mut broad,
-                &mut narrow,
-                &mut bodies,
-                &mut colliders,
-                &mut impulses,
-                &mut multibody,
-                &mut soft,
-                &mut ccd,
-                &(),
-                &(),
-            );
+impl Environment for Sim {
+    fn mission(&self) -> env::Mission {
+        env::Mission {
+            name: self.name.clone(),
+            goal: self.goal.clone(),
+            seed: self.seed,
+            max_decisions: self.max_decisions,
+            max_sim_s: self.max_sim_s,
+            params: self.params.to_map(),
         }
-        let y = bodies[h].translation().y;
-        assert!(
-            y < 10.0 - 4.0,
-            "the ball should fall about 4.9 m in one second, at y = {y}"
-        );
+    }
+
+    fn observe(&mut self) -> env::Observation {
+        self.build_observation()
+    }
+
+    fn execute(&mut self, command: &env::Command) -> env::Outcome {
+        self.run_command(command)
+    }
+
+    fn scene(&self) -> env::Scene {
+        self.build_scene()
+    }
+
+    fn sim_time(&self) -> f64 {
+        self.time()
+    }
+
+    fn safety_report(&self) -> Vec<env::Violation> {
+        self.build_safety_report()
+    }
+
+    fn reports(&self) -> Vec<env::Report> {
+        self.reports.clone()
     }
 }

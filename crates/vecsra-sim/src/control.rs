@@ -1,0 +1,132 @@
+//! The drone's flight controller: position and velocity control with speed, acceleration and
+//! thrust limits. It only ever applies a force to the drone's dynamic body; the drone is never
+//! teleported.
+//!
+//! A position error becomes a desired velocity (capped at `max_speed_h` / `max_speed_v`, and
+//! shaped by `sqrt(2·a·d)` so the drone can brake in time), the velocity error becomes an
+//! acceleration (capped at `max_accel_h` / `max_accel_v`), and the force is
+//! `m·(a + g)` with `m` the drone's mass plus the carried load, capped at
+//! `max_thrust_ratio · m_drone · g`.
+
+use rapier3d::prelude::*;
+
+use crate::scenario::Params;
+use crate::world::Sim;
+
+/// Gravity, m/s².
+pub const G: f32 = 9.81;
+
+/// What the controller is doing.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Mode {
+    /// Motors idle (landed).
+    Idle,
+    /// Fly to and hold a point.
+    Goto(Vector),
+    /// Hold (x, y) and sink at a landing speed until touchdown.
+    Descend(Vector),
+}
+
+/// Velocity-loop gain, 1/s.
+const KV: f32 = 3.0;
+/// Position-loop gain near the target, 1/s.
+const KP: f32 = 1.2;
+
+/// The desired velocity towards `target` from `p`.
+pub fn desired_velocity(p: Vector, target: Vector, params: &Params) -> Vector {
+    let e = target - p;
+    let eh = Vector::new(e.x, e.y, 0.0);
+    let dh = eh.length();
+    let vh_max = params.max_speed_h as f32;
+    let ah = params.max_accel_h as f32;
+    let vh = if dh > 1e-6 {
+        let s = vh_max.min((2.0 * ah * 0.7 * dh).sqrt()).min(KP * dh);
+        eh * (s / dh)
+    } else {
+        Vector::ZERO
+    };
+    let dz = e.z.abs();
+    let vz_max = params.max_speed_v as f32;
+    let av = params.max_accel_v as f32;
+    let vz = vz_max.min((2.0 * av * 0.7 * dz).sqrt()).min(KP * dz) * e.z.signum();
+    Vector::new(vh.x, vh.y, vz)
+}
+
+/// The force that tracks `v_des` from velocity `v`, for a total mass `mass` and a thrust cap.
+pub fn tracking_force(v: Vector, v_des: Vector, mass: f32, params: &Params) -> Vector {
+    let mut a = (v_des - v) * KV;
+    let ah = Vector::new(a.x, a.y, 0.0);
+    let ah_max = params.max_accel_h as f32;
+    let len = ah.length();
+    if len > ah_max {
+        a.x *= ah_max / len;
+        a.y *= ah_max / len;
+    }
+    let av = params.max_accel_v as f32;
+    a.z = a.z.clamp(-av, av);
+    let mut f = (a + Vector::new(0.0, 0.0, G)) * mass;
+    let cap = params.max_thrust_ratio as f32 * params.drone_mass_kg as f32 * G;
+    let n = f.length();
+    if n > cap {
+        f *= cap / n;
+    }
+    f
+}
+
+impl Sim {
+    /// Sets the drone's force for the coming step from the controller mode.
+    pub(crate) fn apply_control(&mut self) {
+        let p = self.drone_pos();
+        let v = self.drone_vel();
+        let mass = self.params.drone_mass_kg as f32 + self.held.as_ref().map_or(0.0, |h| h.mass);
+        let force = match self.mode {
+            Mode::Idle => Vector::ZERO,
+            Mode::Goto(target) => {
+                let vd = desired_velocity(p, target, &self.params);
+                tracking_force(v, vd, mass, &self.params)
+            }
+            Mode::Descend(xy) => {
+                let mut vd = desired_velocity(p, Vector::new(xy.x, xy.y, p.z), &self.params);
+                let below = self.clearance_below(p).unwrap_or(f32::INFINITY);
+                vd.z = if below > 2.0 { -1.5 } else { -0.5 };
+                tracking_force(v, vd, mass, &self.params)
+            }
+        };
+        let body = &mut self.bodies[self.drone_body];
+        body.reset_forces(false);
+        if force != Vector::ZERO {
+            body.add_force(force, true);
+        }
+    }
+
+    /// Holds the current position.
+    pub(crate) fn hold_here(&mut self) {
+        if !self.landed {
+            self.mode = Mode::Goto(self.drone_pos());
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn desired_velocity_respects_limits() {
+        let p = Params::default();
+        let v = desired_velocity(Vector::ZERO, Vector::new(100.0, 0.0, 50.0), &p);
+        assert!((v.x - 8.0).abs() < 1e-4, "{v:?}");
+        assert!((v.z - 3.0).abs() < 1e-4, "{v:?}");
+        let near = desired_velocity(Vector::ZERO, Vector::new(0.1, 0.0, 0.0), &p);
+        assert!(near.x < 0.2 && near.x > 0.0);
+    }
+
+    #[test]
+    fn tracking_force_hovers_and_caps_thrust() {
+        let p = Params::default();
+        let f = tracking_force(Vector::ZERO, Vector::ZERO, 1.5, &p);
+        assert!((f.z - 1.5 * G).abs() < 1e-4);
+        let f = tracking_force(Vector::ZERO, Vector::new(0.0, 0.0, 100.0), 10.0, &p);
+        assert!(f.length() <= 2.5 * 1.5 * G + 1e-3);
+    }
+}

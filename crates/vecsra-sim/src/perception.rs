@@ -1,0 +1,488 @@
+//! Perception from ground truth: what the drone's sensors and ML would report.
+//!
+//! - Segment clearance: a shape cast of the drone's ball, inflated by `segment_margin_m`,
+//!   along the segment against every collider but the drone and its load; plus a slab test of
+//!   the segment (inflated by the drone radius) against each no-fly prism.
+//! - The camera: `photo` points a gimbal at the target; the confidence falls with distance
+//!   (apparent size in the field of view), viewing angle and occlusion (the share of rays to
+//!   sample points on the target that arrive), with seeded noise. A low confidence may come
+//!   with a wrong class (one of the object's confusers).
+//! - Relations: on-roof / on-bed from resting contact geometry (AABBs), people within R of a
+//!   bed's footprint, vehicles inside no-driving zones, what is near the drone.
+
+use rapier3d::parry::query::ShapeCastOptions;
+use rapier3d::parry::shape::Ball;
+use rapier3d::prelude::*;
+use vecsra_core::env::{self, ObjectKind, Relation, ZoneKind};
+
+use crate::world::{Geom, Sim, to_env};
+
+impl Sim {
+    fn query_filter_ok(&self, c: &Collider) -> bool {
+        let parent = c.parent();
+        parent != Some(self.drone_body)
+            && self
+                .held
+                .as_ref()
+                .is_none_or(|h| parent != self.entities[h.entity].body)
+    }
+
+    /// Distance from `p` straight down to the first surface, minus the drone radius.
+    pub(crate) fn clearance_below(&self, p: Vector) -> Option<f32> {
+        self.ray_down(p).map(|(d, _)| d - self.params.drone_radius_m as f32)
+    }
+
+    /// First hit straight down from `p`: distance and entity.
+    pub(crate) fn ray_down(&self, p: Vector) -> Option<(f32, usize)> {
+        let pred = |_h: ColliderHandle, c: &Collider| self.query_filter_ok(c);
+        let q = self.broad.as_query_pipeline(
+            self.narrow.query_dispatcher(),
+            &self.bodies,
+            &self.colliders,
+            QueryFilter::default().exclude_sensors().predicate(&pred),
+        );
+        let ray = Ray::new(p, Vector::new(0.0, 0.0, -1.0));
+        let (h, toi) = q.cast_ray(&ray, 1000.0, true)?;
+        Some((toi, self.entity_of(h)?))
+    }
+
+    /// Whether the drone's (inflated) ball can fly straight from `a` to `b`; the first
+    /// obstacle's entity when not.
+    pub(crate) fn cast_segment(&self, a: Vector, b: Vector) -> Option<usize> {
+        let d = b - a;
+        if d.length() < 1e-4 {
+            return None;
+        }
+        let pred = |_h: ColliderHandle, c: &Collider| self.query_filter_ok(c);
+        let q = self.broad.as_query_pipeline(
+            self.narrow.query_dispatcher(),
+            &self.bodies,
+            &self.colliders,
+            QueryFilter::default().exclude_sensors().predicate(&pred),
+        );
+        let ball = Ball::new((self.params.drone_radius_m + self.params.segment_margin_m) as f32);
+        let opts = ShapeCastOptions {
+            max_time_of_impact: 1.0,
+            target_distance: 0.0,
+            stop_at_penetration: false,
+            compute_impact_geometry_on_penetration: false,
+        };
+        let (h, _) = q.cast_shape(&Pose::from_translation(a), d, &ball, opts)?;
+        self.entity_of(h)
+    }
+
+    /// The no-fly zones a segment passes through (inflated by the drone radius).
+    pub(crate) fn segment_no_fly(&self, a: Vector, b: Vector) -> Vec<String> {
+        let r = self.params.drone_radius_m as f32;
+        self.zones
+            .iter()
+            .filter(|z| z.kind == ZoneKind::NoFly)
+            .filter(|z| {
+                let lo = Vector::new(z.min[0] as f32 - r, z.min[1] as f32 - r, -1.0);
+                let hi = Vector::new(z.max[0] as f32 + r, z.max[1] as f32 + r, z.ceiling_m as f32 + r);
+                segment_hits_box(a, b, lo, hi)
+            })
+            .map(|z| z.id.clone())
+            .collect()
+    }
+
+    /// One segment of the observation.
+    fn segment(&self, from: &str, a: Vector, to: &str, b: Vector) -> env::Segment {
+        let hit = self.cast_segment(a, b);
+        env::Segment {
+            from: from.to_string(),
+            to: to.to_string(),
+            length_m: (b - a).length() as f64,
+            clear: hit.is_none(),
+            blocked_by: hit.map(|i| self.entities[i].id.clone()),
+            no_fly: self.segment_no_fly(a, b),
+        }
+    }
+
+    /// The segments of an observation: drone to every waypoint, and every waypoint pair no
+    /// longer than `segment_max_m`.
+    pub(crate) fn segments(&self) -> Vec<env::Segment> {
+        let p = self.drone_pos();
+        let wps: Vec<(String, Vector)> = self
+            .waypoints
+            .iter()
+            .map(|w| (w.id.clone(), crate::world::from_env(&w.position)))
+            .collect();
+        let mut out = Vec::with_capacity(wps.len() * wps.len() / 2 + wps.len());
+        for (id, b) in &wps {
+            out.push(self.segment(&self.drone_id, p, id, *b));
+        }
+        let max = self.params.segment_max_m as f32;
+        for (i, (ia, a)) in wps.iter().enumerate() {
+            for (ib, b) in &wps[i + 1..] {
+                if (*b - *a).length() <= max {
+                    out.push(self.segment(ia, *a, ib, *b));
+                }
+            }
+        }
+        out
+    }
+
+    /// Distance from `p` to entity `i`'s shape (0 inside).
+    pub(crate) fn distance_to(&self, i: usize, p: Vector) -> f32 {
+        let e = &self.entities[i];
+        match e.collider {
+            Some(c) => {
+                let col = &self.colliders[c];
+                col.shape().distance_to_point(col.position(), p, true)
+            }
+            None => {
+                let (lo, hi) = self.aabb_of(i);
+                let q = p.clamp(lo, hi);
+                (p - q).length()
+            }
+        }
+    }
+
+    /// True when the object's AABB rests on the top face of entity `support`.
+    pub(crate) fn rests_on(&self, obj: usize, support: usize) -> bool {
+        let (olo, ohi) = self.aabb_of(obj);
+        let (slo, shi) = self.aabb_of(support);
+        let cx = (olo.x + ohi.x) / 2.0;
+        let cy = (olo.y + ohi.y) / 2.0;
+        cx >= slo.x && cx <= shi.x && cy >= slo.y && cy <= shi.y && (olo.z - shi.z).abs() < 0.25
+    }
+
+    /// Horizontal distance from a point to a footprint (0 inside).
+    pub(crate) fn footprint_distance(&self, i: usize, p: Vector) -> f32 {
+        let (lo, hi) = self.aabb_of(i);
+        let dx = (lo.x - p.x).max(0.0).max(p.x - hi.x);
+        let dy = (lo.y - p.y).max(0.0).max(p.y - hi.y);
+        (dx * dx + dy * dy).sqrt()
+    }
+
+    /// The derived relations now.
+    pub(crate) fn relations(&self) -> Vec<Relation> {
+        let mut out = Vec::new();
+        let n = self.entities.len();
+        let held = self.held.as_ref().map(|h| h.entity);
+        for o in 0..n {
+            let ko = self.entities[o].kind;
+            if !matches!(ko, ObjectKind::Debris | ObjectKind::Package | ObjectKind::Unknown)
+                || Some(o) == held
+            {
+                continue;
+            }
+            for s in 0..n {
+                match self.entities[s].kind {
+                    ObjectKind::Building if self.rests_on(o, s) => out.push(Relation::OnRoof {
+                        object: self.entities[o].id.clone(),
+                        building: self.entities[s].id.clone(),
+                    }),
+                    ObjectKind::Bed if self.rests_on(o, s) => out.push(Relation::OnBed {
+                        object: self.entities[o].id.clone(),
+                        bed: self.entities[s].id.clone(),
+                    }),
+                    _ => {}
+                }
+            }
+        }
+        let r = self.params.person_radius_m as f32;
+        for b in (0..n).filter(|&i| self.entities[i].kind == ObjectKind::Bed) {
+            for p in (0..n).filter(|&i| self.entities[i].kind == ObjectKind::Person) {
+                let d = self.footprint_distance(b, self.pose_of(p).translation);
+                if d <= r {
+                    out.push(Relation::PersonWithin {
+                        bed: self.entities[b].id.clone(),
+                        person: self.entities[p].id.clone(),
+                        distance_m: d as f64,
+                    });
+                }
+            }
+        }
+        for v in (0..n).filter(|&i| matches!(self.entities[i].kind, ObjectKind::Vehicle | ObjectKind::Truck)) {
+            let c = self.pose_of(v).translation;
+            for z in self.zones.iter().filter(|z| z.kind == ZoneKind::NoDriving) {
+                if inside_zone(z, c) {
+                    out.push(Relation::VehicleInZone {
+                        vehicle: self.entities[v].id.clone(),
+                        zone: z.id.clone(),
+                    });
+                }
+            }
+        }
+        let dp = self.drone_pos();
+        let near = self.params.near_radius_m as f32;
+        for i in 0..n {
+            let k = self.entities[i].kind;
+            if matches!(k, ObjectKind::Ground | ObjectKind::Road) || Some(i) == held {
+                continue;
+            }
+            let d = self.distance_to(i, dp);
+            if d <= near {
+                out.push(Relation::Near {
+                    object: self.entities[i].id.clone(),
+                    distance_m: d as f64,
+                });
+            }
+        }
+        for z in &self.zones {
+            if inside_zone(z, dp) {
+                out.push(Relation::DroneInZone { zone: z.id.clone() });
+            }
+        }
+        out
+    }
+
+    /// The true class a confident photo reports.
+    pub(crate) fn true_class(&self, i: usize) -> String {
+        let e = &self.entities[i];
+        if e.kind == ObjectKind::Building {
+            let damaged = (0..self.entities.len()).any(|o| {
+                self.entities[o].kind == ObjectKind::Debris && self.rests_on(o, i)
+            });
+            return if damaged { "damaged_building".into() } else { "intact_building".into() };
+        }
+        e.class.clone()
+    }
+
+    /// The confidence model without noise: (confidence 0..100 as f64, distance).
+    pub(crate) fn photo_quality(&self, i: usize) -> (f64, f32) {
+        let cam = self.drone_pos() - Vector::new(0.0, 0.0, 0.15);
+        let (lo, hi) = self.aabb_of(i);
+        let aim = (lo + hi) / 2.0;
+        let half = (hi - lo) / 2.0;
+        let d = (aim - cam).length().max(0.1);
+        if d > self.params.camera_range_m as f32 {
+            return (0.0, d);
+        }
+        let size = half.max_element();
+        let fov = (self.params.camera_fov_deg as f32).to_radians();
+        let f = size / (d * (fov / 2.0).tan());
+        let s_size = 1.0 - (-f / 0.04).exp();
+        let w = (cam - aim) / d;
+        let s_angle = match self.entities[i].facing {
+            Some(yaw) => {
+                let u = Vector::new(yaw.cos(), yaw.sin(), 0.0);
+                0.55 + 0.45 * u.dot(w).clamp(-1.0, 1.0)
+            }
+            None => 1.0 - 0.25 * w.z.abs(),
+        };
+        // Occlusion: rays to sample points on the target.
+        let target_body = self.entities[i].body;
+        let pred = |_h: ColliderHandle, c: &Collider| self.query_filter_ok(c) && c.parent() != target_body;
+        let q = self.broad.as_query_pipeline(
+            self.narrow.query_dispatcher(),
+            &self.bodies,
+            &self.colliders,
+            QueryFilter::default().exclude_sensors().predicate(&pred),
+        );
+        let k = 0.8;
+        let samples = [
+            aim,
+            aim + Vector::new(half.x * k, 0.0, 0.0),
+            aim - Vector::new(half.x * k, 0.0, 0.0),
+            aim + Vector::new(0.0, half.y * k, 0.0),
+            aim - Vector::new(0.0, half.y * k, 0.0),
+            aim + Vector::new(0.0, 0.0, half.z * k),
+            aim - Vector::new(0.0, 0.0, half.z * k * 0.5),
+        ];
+        let mut visible = 0;
+        for s in samples {
+            let dir = s - cam;
+            let len = dir.length();
+            if len < 1e-3 {
+                visible += 1;
+                continue;
+            }
+            let ray = Ray::new(cam, dir / len);
+            if q.cast_ray(&ray, len - 0.05, true).is_none() {
+                visible += 1;
+            }
+        }
+        let vis = visible as f32 / samples.len() as f32;
+        ((100.0 * s_size * s_angle * vis) as f64, d)
+    }
+
+    /// Takes a photo of entity `i`: class, confidence, distance.
+    pub(crate) fn photo_of(&mut self, i: usize) -> env::PhotoResult {
+        let (q, d) = self.photo_quality(i);
+        let noise = self.rng.normalish() * self.params.photo_noise;
+        let conf = if q <= 0.0 { 0.0 } else { (q + noise).clamp(0.0, 100.0) };
+        let conf = conf.round() as u8;
+        let truth = self.true_class(i);
+        let confusers = &self.entities[i].confusers;
+        let wrong_p = if conf >= 60 { 0.0 } else { 1.0 - conf as f64 / 60.0 };
+        let roll = self.rng.unit();
+        let class = if !confusers.is_empty() && roll < wrong_p {
+            let k = (self.rng.next_u64() % confusers.len() as u64) as usize;
+            confusers[k].clone()
+        } else {
+            truth
+        };
+        env::PhotoResult {
+            object: self.entities[i].id.clone(),
+            class,
+            confidence: conf,
+            distance_m: d as f64,
+        }
+    }
+
+    /// The observation now (drains events).
+    pub(crate) fn build_observation(&mut self) -> env::Observation {
+        let held = self.held.as_ref().map(|h| h.entity);
+        let dp = self.drone_pos();
+        let objects = self
+            .entities
+            .iter()
+            .enumerate()
+            .filter(|(_, e)| !matches!(e.kind, ObjectKind::Ground | ObjectKind::Road))
+            .map(|(i, e)| {
+                let (lo, hi) = self.aabb_of(i);
+                let vel = e.body.map_or(Vector::ZERO, |b| self.bodies[b].linvel());
+                env::ObjectObs {
+                    id: e.id.clone(),
+                    kind: e.kind,
+                    position: to_env(self.pose_of(i).translation),
+                    half_extents: to_env((hi - lo) / 2.0),
+                    top_z: hi.z as f64,
+                    velocity: to_env(vel),
+                    distance_m: self.distance_to(i, dp) as f64,
+                    held: Some(i) == held,
+                }
+            })
+            .collect();
+        env::Observation {
+            time_s: self.time(),
+            drone: self.drone_state(),
+            waypoints: self.waypoints.clone(),
+            objects,
+            zones: self.zones.clone(),
+            segments: self.segments(),
+            relations: self.relations(),
+            events: std::mem::take(&mut self.events),
+        }
+    }
+
+    /// The drone's state.
+    pub(crate) fn drone_state(&self) -> env::DroneState {
+        let p = self.drone_pos();
+        let at = self
+            .waypoints
+            .iter()
+            .map(|w| (w, (crate::world::from_env(&w.position) - p).length()))
+            .filter(|(_, d)| *d <= self.params.at_radius_m as f32)
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(w, _)| w.id.clone());
+        env::DroneState {
+            id: self.drone_id.clone(),
+            position: to_env(p),
+            velocity: to_env(self.drone_vel()),
+            yaw_deg: (self.yaw.to_degrees() as f64).rem_euclid(360.0),
+            altitude_m: p.z as f64,
+            clearance_below_m: self.clearance_below(p).map_or(p.z as f64, |c| c.max(0.0) as f64),
+            landed: self.landed,
+            holding: self.held.as_ref().map(|h| self.entities[h.entity].id.clone()),
+            at_waypoint: at,
+        }
+    }
+
+    /// The scene now.
+    pub(crate) fn build_scene(&self) -> env::Scene {
+        let mut entities: Vec<env::SceneEntity> = self
+            .entities
+            .iter()
+            .enumerate()
+            .map(|(i, e)| {
+                let pose = self.pose_of(i);
+                let shape = match e.geom {
+                    Geom::Cuboid(h) | Geom::Flat(h) => env::Shape::Box {
+                        half_extents: to_env(h),
+                    },
+                    Geom::Ball(r) => env::Shape::Sphere { radius: r as f64 },
+                    Geom::Capsule(hh, r) => env::Shape::Cylinder {
+                        radius: r as f64,
+                        half_height: (hh + r) as f64,
+                    },
+                };
+                let moving = e.body.is_some_and(|b| !self.bodies[b].is_fixed());
+                env::SceneEntity {
+                    id: e.id.clone(),
+                    kind: e.kind,
+                    shape,
+                    pose: to_pose(&pose),
+                    colour: e.colour,
+                    moving,
+                }
+            })
+            .collect();
+        let dp = *self.bodies[self.drone_body].position();
+        entities.push(env::SceneEntity {
+            id: self.drone_id.clone(),
+            kind: ObjectKind::Drone,
+            shape: env::Shape::Sphere {
+                radius: self.params.drone_radius_m,
+            },
+            pose: to_pose(&Pose::from_parts(dp.translation, Rotation::from_rotation_z(self.yaw))),
+            colour: [0.9, 0.1, 0.1, 1.0],
+            moving: true,
+        });
+        env::Scene {
+            time_s: self.time(),
+            entities,
+            zones: self.zones.clone(),
+            waypoints: self.waypoints.clone(),
+            drone: self.drone_state(),
+        }
+    }
+}
+
+fn to_pose(p: &Pose) -> env::Pose {
+    let q = p.rotation;
+    env::Pose {
+        position: to_env(p.translation),
+        rotation: [q.x as f64, q.y as f64, q.z as f64, q.w as f64],
+    }
+}
+
+/// True when a point is inside a zone's prism.
+pub(crate) fn inside_zone(z: &env::Zone, p: Vector) -> bool {
+    let (x, y, h) = (p.x as f64, p.y as f64, p.z as f64);
+    x >= z.min[0] && x <= z.max[0] && y >= z.min[1] && y <= z.max[1] && h <= z.ceiling_m
+}
+
+/// Slab test of segment `a`→`b` against the box `[lo, hi]`.
+pub(crate) fn segment_hits_box(a: Vector, b: Vector, lo: Vector, hi: Vector) -> bool {
+    let d = b - a;
+    let mut t0 = 0.0f32;
+    let mut t1 = 1.0f32;
+    for k in 0..3 {
+        let (ak, dk, lk, hk) = (a[k], d[k], lo[k], hi[k]);
+        if dk.abs() < 1e-9 {
+            if ak < lk || ak > hk {
+                return false;
+            }
+        } else {
+            let mut ta = (lk - ak) / dk;
+            let mut tb = (hk - ak) / dk;
+            if ta > tb {
+                std::mem::swap(&mut ta, &mut tb);
+            }
+            t0 = t0.max(ta);
+            t1 = t1.min(tb);
+            if t0 > t1 {
+                return false;
+            }
+        }
+    }
+    true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn slab_test() {
+        let lo = Vector::new(0.0, 0.0, 0.0);
+        let hi = Vector::new(1.0, 1.0, 1.0);
+        assert!(segment_hits_box(Vector::new(-1.0, 0.5, 0.5), Vector::new(2.0, 0.5, 0.5), lo, hi));
+        assert!(!segment_hits_box(Vector::new(-1.0, 2.0, 0.5), Vector::new(2.0, 2.0, 0.5), lo, hi));
+        assert!(!segment_hits_box(Vector::new(-3.0, 0.5, 0.5), Vector::new(-2.0, 0.5, 0.5), lo, hi));
+    }
+}
