@@ -12,6 +12,11 @@ use num_traits::{One, ToPrimitive, Zero};
 use std::fmt;
 use std::sync::Arc;
 
+/// The internal name of the quoted atom `'[]'`, which SWI-Prolog 7+ keeps distinct from the
+/// empty list `[]`. The name includes the quotes; no other atom can have it, because the
+/// loader strips quotes that start and end an atom's text (terms README).
+pub const QUOTED_NIL: &str = "'[]'";
+
 /// A variable of an owned term, numbered within its clause (reader) or answer (output).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct VarId(pub u32);

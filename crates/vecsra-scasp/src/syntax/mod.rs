@@ -1,3 +1,9 @@
 //! The reader: lexer, operator-precedence parser and owned terms (scasp-engine.md §1.1, §1.2).
 
 pub mod ast;
+pub mod lexer;
+pub mod ops;
+pub mod parser;
+
+pub use ast::{Number, ReadClause, SrcPos, Term, VarId};
+pub use parser::{read_clauses, read_term};
