@@ -1,3 +1,842 @@
 //! The compiler: normalization, duals, odd loops, NMR check, code generation (scasp-engine.md §2).
+//!
+//! [`compile`] turns a [`Program`] into a [`CompiledProgram`]:
+//! 1. the predicate list in the oracle's order (query predicates, then each rule's head and
+//!    body predicates, first occurrence wins), which fixes the order of the duals;
+//! 2. classical-negation denials `:- -p(X), p(X)` for every `-p` whose `p` also occurs;
+//! 3. the OLON analysis ([`olon`]) and the NMR check ([`nmr`]);
+//! 4. the duals of every predicate ([`dual`]);
+//! 5. lowering of all clauses (user rules, duals, checks, `o_nmr_check`) into templates
+//!    ([`code`]) with first-argument indexes, plus the query.
+//!
+//! [`dump_rules`] prints the generated program exactly like the `.rules` files of the
+//! conformance suite (`--dump-rules`).
 
 pub mod code;
+pub mod dual;
+pub mod nmr;
+pub mod normalize;
+pub mod olon;
+
+use crate::error::{DiagKind, Diagnostic};
+use crate::output::write::{WriteOpts, letter_name, swi_ops, write_term};
+use crate::program::{Program, Query};
+use crate::symbols::{FunId, Interner, Sym};
+use crate::syntax::ast::{Number, SrcPos, Term, VarId};
+use code::*;
+use dual::{DualOpts, SrcClause, pred_duals};
+use rustc_hash::FxHashMap;
+use std::sync::Arc;
+
+/// A generated (or user) clause before lowering: names and owned terms.
+#[derive(Clone, Debug)]
+pub struct GenClause {
+    /// Predicate name as printed (`p`, `o_p_1`, `'-p'` as `-p`).
+    pub name: String,
+    /// Positive clause or dual clause.
+    pub polarity: Polarity,
+    /// Head arguments.
+    pub head: Vec<Term>,
+    /// Body literals (`not(A)` for negation, `forall(V, G)`, builtins).
+    pub body: Vec<Term>,
+    /// Variables are below this number.
+    pub nvars: u32,
+    /// Where the source clause is.
+    pub pos: Option<SrcPos>,
+    /// Source variable names when known.
+    pub var_names: Vec<Arc<str>>,
+    /// True when produced by the compiler (duals, checks).
+    pub generated: bool,
+}
+
+impl GenClause {
+    /// A generated clause.
+    pub fn new(name: &str, polarity: Polarity, head: Vec<Term>, body: Vec<Term>, nvars: u32, pos: Option<SrcPos>) -> Self {
+        GenClause { name: name.to_string(), polarity, head, body, nvars, pos, var_names: Vec::new(), generated: true }
+    }
+    /// The clause as a term `Head-[Body]`, the `.rules` listing form (duals as `not(H)`).
+    pub fn listing_term(&self) -> Term {
+        let atom = Term::compound(&self.name, self.head.clone());
+        let head = match self.polarity {
+            Polarity::Pos => atom,
+            Polarity::Neg => Term::compound("not", vec![atom]),
+        };
+        Term::compound("-", vec![head, Term::list(self.body.clone(), Term::atom("[]"))])
+    }
+}
+
+/// Options of the compiler.
+#[derive(Clone, Debug, Default)]
+pub struct CompileOptions {
+    /// `--plaindual` (§2.3).
+    pub plain_dual: bool,
+    /// `--no-nmr`: do not append `o_nmr_check` to the query.
+    pub no_nmr: bool,
+    /// Predicates declared dynamic (§6.6), `name/arity`.
+    pub dynamic: Vec<(String, u32)>,
+    /// A query that replaces the program's (`--query`); bindings keep source order.
+    pub query: Option<Query>,
+}
+
+/// What compiling produced.
+#[derive(Clone, Debug)]
+pub struct CompileOutput {
+    /// The program (usable when `diagnostics` has no error).
+    pub program: CompiledProgram,
+    /// Warnings (undefined predicates) and errors (query existence errors).
+    pub diagnostics: Vec<Diagnostic>,
+    /// Every generated clause in listing order, for [`dump_rules`].
+    pub listing: Vec<GenClause>,
+    /// The query literals of the listing (`query([...])`), if any.
+    pub query_listing: Option<(Vec<Term>, Vec<Arc<str>>)>,
+}
+
+/// How a body literal is treated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Class {
+    /// A builtin goal.
+    Builtin(BuiltinId),
+    /// `forall/2`.
+    Forall,
+    /// `findall/3`.
+    Findall,
+    /// A predicate call.
+    Pred,
+}
+
+fn classify(t: &Term) -> Class {
+    use BuiltinId::*;
+    let name = t.name().unwrap_or("");
+    let b = match (name, t.arity()) {
+        ("true", 0) => True,
+        ("false", 0) => Fail,
+        ("=", 2) => Unify,
+        ("\\=", 2) => NotUnify,
+        ("is", 2) => Is,
+        ("<", 2) => Lt,
+        (">", 2) => Gt,
+        ("=<", 2) => Le,
+        (">=", 2) => Ge,
+        ("#=", 2) => ClpEq,
+        ("#<>", 2) => ClpNe,
+        ("#<", 2) => ClpLt,
+        ("#>", 2) => ClpGt,
+        ("#=<", 2) => ClpLe,
+        ("#>=", 2) => ClpGe,
+        ("inf", 2) => Inf,
+        ("sup", 2) => Sup,
+        ("=:=", 2) => ArithEq,
+        ("=\\=", 2) => ArithNe,
+        ("@<", 2) => TermLt,
+        ("@>", 2) => TermGt,
+        ("@=<", 2) => TermLe,
+        ("@>=", 2) => TermGe,
+        ("call", 1) => Call,
+        ("findall", 3) => return Class::Findall,
+        ("forall", 2) => return Class::Forall,
+        _ => return Class::Pred,
+    };
+    Class::Builtin(b)
+}
+
+/// True for literals that name a predicate in the oracle's predicate list (user atoms,
+/// plus `call/1`, `findall/3`, `inf/2`, `sup/2`, whose duals are skipped).
+fn in_pred_list(t: &Term) -> bool {
+    match classify(t) {
+        Class::Pred | Class::Findall => true,
+        Class::Builtin(BuiltinId::Call | BuiltinId::Inf | BuiltinId::Sup) => true,
+        _ => false,
+    }
+}
+
+fn no_dual(name: &str, arity: usize) -> bool {
+    matches!((name, arity), ("call", 1) | ("findall", 3) | ("inf", 2) | ("sup", 2))
+}
+
+fn goal_atom(t: &Term) -> &Term {
+    match t {
+        Term::Compound(n, a) if &**n == "not" && a.len() == 1 => &a[0],
+        t => t,
+    }
+}
+
+type Key = (String, usize);
+
+fn key_of(t: &Term) -> Key {
+    (t.name().unwrap_or("").to_string(), t.arity())
+}
+
+fn max_var(terms: &[Term]) -> u32 {
+    let mut m = 0;
+    for t in terms {
+        t.for_each_var(&mut |v| m = m.max(v.0 + 1));
+    }
+    m
+}
+
+/// The predicate indicator as SWI prints it in messages: `p/1`, `(==)/2`, `'-p'/1`.
+pub fn pred_indicator(name: &str, arity: usize) -> String {
+    let t = Term::compound("/", vec![Term::atom(name), Term::int(arity as i64)]);
+    crate::output::write::term_to_string(&t, &|v| format!("_{}", v.0))
+}
+
+/// Compiles `prog` (§2). Never fails as a whole: problems are diagnostics.
+pub fn compile(prog: &Program, opts: &CompileOptions) -> CompileOutput {
+    let mut diags = Vec::new();
+    let dopts = DualOpts { plain: opts.plain_dual };
+    let query = opts.query.as_ref().or(prog.query.as_ref());
+
+    // 1. predicate list
+    let mut preds: Vec<Key> = Vec::new();
+    let push = |k: Key, preds: &mut Vec<Key>| {
+        if !preds.contains(&k) {
+            preds.push(k)
+        }
+    };
+    if let Some(q) = query {
+        for g in &q.goals {
+            let a = goal_atom(g);
+            if in_pred_list(a) {
+                push(key_of(a), &mut preds);
+            }
+        }
+    }
+    for r in &prog.rules {
+        if let Some(h) = &r.head {
+            push(key_of(h), &mut preds);
+        }
+        for g in &r.body {
+            let a = goal_atom(g);
+            if in_pred_list(a) {
+                push(key_of(a), &mut preds);
+            }
+        }
+    }
+    for (n, a) in &opts.dynamic {
+        push((n.clone(), *a as usize), &mut preds);
+    }
+
+    // 2. rules (user, then classical-negation denials)
+    struct R {
+        head: Option<Term>,
+        body: Vec<Term>,
+        nvars: u32,
+        var_names: Vec<Arc<str>>,
+        pos: Option<SrcPos>,
+        generated: bool,
+    }
+    let mut rules: Vec<R> = prog
+        .rules
+        .iter()
+        .map(|r| {
+            let mut all: Vec<Term> = r.body.clone();
+            if let Some(h) = &r.head {
+                all.push(h.clone());
+            }
+            R {
+                head: r.head.clone(),
+                body: r.body.clone(),
+                nvars: (r.var_names.len() as u32).max(max_var(&all)),
+                var_names: r.var_names.clone(),
+                pos: Some(r.pos.clone()),
+                generated: r.generated,
+            }
+        })
+        .collect();
+    let n_user = rules.len();
+    for (name, ar) in preds.clone() {
+        if let Some(pos_name) = name.strip_prefix('-') {
+            if preds.contains(&(pos_name.to_string(), ar)) {
+                let vs: Vec<Term> = (0..ar as u32).map(|i| Term::Var(VarId(i))).collect();
+                rules.push(R {
+                    head: None,
+                    body: vec![Term::compound(&name, vs.clone()), Term::compound(pos_name, vs)],
+                    nvars: ar as u32,
+                    var_names: (0..ar).map(|i| Arc::from(letter_name(i as u64).as_str())).collect(),
+                    pos: None,
+                    generated: true,
+                });
+            }
+        }
+    }
+
+    // 3. OLON rules and checks
+    let deps: Vec<olon::RuleDeps> =
+        rules.iter().map(|r| olon::rule_deps(r.head.as_ref(), &r.body, |t| classify(t) == Class::Pred)).collect();
+    let olon_ids = olon::olon_rules(&deps);
+    let mut checks: Vec<nmr::CheckRule> = Vec::new();
+    let to_check = |i: usize, r: &R| nmr::CheckRule {
+        head: r.head.clone(),
+        body: r.body.clone(),
+        nvars: r.nvars,
+        var_names: r.var_names.clone(),
+        number: i,
+        pos: r.pos.clone(),
+    };
+    for (i, r) in rules.iter().enumerate() {
+        if r.head.is_none() {
+            checks.push(to_check(i, r));
+        }
+    }
+    let mut olon_checks: Vec<nmr::CheckRule> =
+        olon_ids.iter().filter(|&&i| rules[i].head.is_some()).map(|&i| to_check(i, &rules[i])).collect();
+    nmr::sort_olon(&mut olon_checks);
+    checks.extend(olon_checks);
+    let (check_clauses, nmr_goals, nmr_nv) = nmr::build_checks(&checks, dopts);
+
+    // 4. listing: user rules, duals, checks, o_false, o_nmr_check, global_constraints
+    let mut listing: Vec<GenClause> = Vec::new();
+    for r in rules.iter().take(n_user) {
+        if let Some(h) = &r.head {
+            listing.push(GenClause {
+                name: h.name().unwrap_or("").to_string(),
+                polarity: Polarity::Pos,
+                head: h.args().to_vec(),
+                body: r.body.clone(),
+                nvars: r.nvars,
+                pos: r.pos.clone(),
+                var_names: r.var_names.clone(),
+                generated: r.generated,
+            });
+        }
+    }
+    let mut by_pred: FxHashMap<Key, Vec<SrcClause>> = FxHashMap::default();
+    for r in rules.iter().take(n_user) {
+        if let Some(h) = &r.head {
+            by_pred.entry(key_of(h)).or_default().push(SrcClause {
+                head: h.args().to_vec(),
+                body: r.body.clone(),
+                nvars: r.nvars,
+                pos: r.pos.clone(),
+            });
+        }
+    }
+    let dynamic: Vec<Key> = opts.dynamic.iter().map(|(n, a)| (n.clone(), *a as usize)).collect();
+    for k in &preds {
+        if no_dual(&k.0, k.1) {
+            continue;
+        }
+        let cl = by_pred.get(k).map(|v| &v[..]).unwrap_or(&[]);
+        if cl.is_empty() && !dynamic.contains(k) && k.0 != "fail" || cl.is_empty() && k.0 == "fail" {
+            diags.push(Diagnostic::warning(
+                DiagKind::UndefinedPredicate { pred: pred_indicator(&k.0, k.1) },
+                None,
+                undefined_message(&k.0, k.1),
+            ));
+        }
+        listing.extend(pred_duals(&k.0, k.1 as u32, cl, dopts));
+    }
+    for k in &preds {
+        if k.0 == "call" && k.1 == 1 && !by_pred.contains_key(k) {
+            diags.push(Diagnostic::warning(
+                DiagKind::UndefinedPredicate { pred: "call/1".into() },
+                None,
+                undefined_message("call", 1),
+            ));
+        }
+    }
+    listing.extend(check_clauses);
+    listing.push(GenClause::new("o_false", Polarity::Neg, vec![], vec![], 0, None));
+    listing.push(GenClause::new("o_nmr_check", Polarity::Pos, vec![], nmr_goals, nmr_nv, None));
+    listing.push(GenClause::new("global_constraints", Polarity::Pos, vec![], vec![Term::atom("o_nmr_check")], 0, None));
+
+    // 5. lowering
+    let mut low = Lower::new(&preds, &dynamic);
+    let mut listing_ids = Vec::new();
+    for gc in &listing {
+        listing_ids.push(low.clause(gc));
+    }
+    low.finish_preds();
+    let nmr_check = low.pred(("o_nmr_check".into(), 0), Polarity::Pos);
+    let mut program = CompiledProgram {
+        symbols: Interner::new(),
+        preds: Vec::new(),
+        clauses: Vec::new(),
+        pred_by_fun: FxHashMap::default(),
+        nmr_check,
+        show: None,
+        templates: Vec::new(),
+        query: None,
+        dynamic: Vec::new(),
+        listing: listing_ids,
+    };
+    // show, templates, dynamic
+    if !prog.show.is_empty() {
+        let items = prog
+            .show
+            .iter()
+            .map(|s| ShowItem { fun: low.syms.functor_named(&s.name, s.arity), negated: s.negated })
+            .collect();
+        program.show = Some(ShowSet { items });
+    }
+    for p in &prog.preds {
+        program.templates.push(Template {
+            pattern: p.pattern.clone(),
+            var_names: p.var_names.clone(),
+            parts: template_parts(&p.text, &p.var_names),
+            text: p.text.clone(),
+            pos: p.pos.clone(),
+        });
+    }
+    for k in &dynamic {
+        program.dynamic.push(low.pred(k.clone(), Polarity::Pos));
+    }
+    let mut query_listing = None;
+    if let Some(q) = query {
+        let sort = opts.query.is_none();
+        match low.query(q, !opts.no_nmr, sort) {
+            Ok(qt) => program.query = Some(qt),
+            Err(d) => diags.push(d),
+        }
+        query_listing = Some((q.goals.clone(), q.var_names.clone()));
+    }
+    let (syms, preds_v, clauses, by_fun) = low.into_parts();
+    program.symbols = syms;
+    program.preds = preds_v;
+    program.clauses = clauses;
+    program.pred_by_fun = by_fun;
+    CompileOutput { program, diagnostics: diags, listing, query_listing }
+}
+
+/// ``scasp_predicate `p/1' does not exist`` (with a hint for `!` and `\+`).
+pub fn undefined_message(name: &str, arity: usize) -> String {
+    let pi = pred_indicator(name, arity);
+    let hint = match (name, arity) {
+        ("!", 0) => " (hint: s(CASP) has no cut)",
+        ("\\+", 1) => " (hint: use not/1 for negation in s(CASP))",
+        _ => "",
+    };
+    format!("scasp_predicate `{pi}' does not exist{hint}")
+}
+
+/// Splits a `#pred` text into literal and variable parts: `@(V)`, `@(V:type)`, `{{V}}`.
+pub fn template_parts(text: &str, names: &[Arc<str>]) -> Vec<TextPart> {
+    let find = |n: &str| names.iter().position(|x| &**x == n).map(|i| i as u32);
+    let mut parts = Vec::new();
+    let mut lit = String::new();
+    let mut rest = text;
+    while !rest.is_empty() {
+        if let Some(r) = rest.strip_prefix("@(") {
+            if let Some(end) = r.find(')') {
+                let inner = &r[..end];
+                let (v, ty) = match inner.split_once(':') {
+                    Some((v, t)) => (v.trim(), Some(t.trim().to_string())),
+                    None => (inner.trim(), None),
+                };
+                if let Some(idx) = find(v) {
+                    if !lit.is_empty() {
+                        parts.push(TextPart::Lit(std::mem::take(&mut lit)));
+                    }
+                    parts.push(TextPart::Var { var: idx, ty });
+                    rest = &r[end + 1..];
+                    continue;
+                }
+            }
+        }
+        if let Some(r) = rest.strip_prefix("{{") {
+            if let Some(end) = r.find("}}") {
+                let v = r[..end].trim();
+                if let Some(idx) = find(v) {
+                    if !lit.is_empty() {
+                        parts.push(TextPart::Lit(std::mem::take(&mut lit)));
+                    }
+                    parts.push(TextPart::Var { var: idx, ty: None });
+                    rest = &r[end + 2..];
+                    continue;
+                }
+            }
+        }
+        let c = rest.chars().next().unwrap_or(' ');
+        lit.push(c);
+        rest = &rest[c.len_utf8()..];
+    }
+    if !lit.is_empty() {
+        parts.push(TextPart::Lit(lit));
+    }
+    parts
+}
+
+/// Builds preds and clause templates.
+struct Lower {
+    syms: Interner,
+    preds: Vec<Pred>,
+    clauses: Vec<Clause>,
+    by_fun: FxHashMap<(FunId, Polarity), PredId>,
+    user_keys: Vec<Key>,
+    dynamic: Vec<Key>,
+}
+
+impl Lower {
+    fn new(pred_list: &[Key], dynamic: &[Key]) -> Self {
+        let mut l = Lower {
+            syms: Interner::new(),
+            preds: Vec::new(),
+            clauses: Vec::new(),
+            by_fun: FxHashMap::default(),
+            user_keys: pred_list.to_vec(),
+            dynamic: dynamic.to_vec(),
+        };
+        // positive and dual preds of the user predicate list first, in order
+        for k in pred_list {
+            l.pred(k.clone(), Polarity::Pos);
+            l.pred(k.clone(), Polarity::Neg);
+        }
+        l
+    }
+
+    fn pred(&mut self, k: Key, pol: Polarity) -> PredId {
+        let f = self.syms.functor_named(&k.0, k.1 as u32);
+        self.pred_fun(f, pol)
+    }
+
+    fn pred_fun(&mut self, f: FunId, pol: Polarity) -> PredId {
+        if let Some(&id) = self.by_fun.get(&(f, pol)) {
+            return id;
+        }
+        let id = PredId(self.preds.len() as u32);
+        let sym = self.syms.fun(f).sym;
+        let name = self.syms.name(sym).to_string();
+        let kind = pred_kind(&name);
+        let key = (name.clone(), self.syms.fun_arity(f) as usize);
+        self.preds.push(Pred {
+            fun: f,
+            polarity: pol,
+            kind,
+            clauses: Vec::new(),
+            index: FirstArgIndex::default(),
+            is_user: false,
+            printed_name: sym,
+            dynamic: self.dynamic.contains(&key),
+            complement: None,
+            auxiliary: name.starts_with("o_"),
+        });
+        self.by_fun.insert((f, pol), id);
+        let other = match pol {
+            Polarity::Pos => Polarity::Neg,
+            Polarity::Neg => Polarity::Pos,
+        };
+        if let Some(&o) = self.by_fun.get(&(f, other)) {
+            self.preds[id.0 as usize].complement = Some(o);
+            self.preds[o.0 as usize].complement = Some(id);
+        }
+        let _ = &self.user_keys;
+        id
+    }
+
+    fn clause(&mut self, gc: &GenClause) -> ClauseId {
+        let pid = self.pred((gc.name.clone(), gc.head.len()), gc.polarity);
+        let mut slots: FxHashMap<VarId, VarSlot> = FxHashMap::default();
+        let head: Vec<TermTpl> = gc.head.iter().map(|t| self.tpl(t, &mut slots)).collect();
+        let body: Vec<GoalTpl> = gc.body.iter().map(|g| self.goal(g, &mut slots)).collect();
+        let mut var_names = vec![None; slots.len()];
+        for (v, s) in &slots {
+            if let Some(n) = gc.var_names.get(v.0 as usize) {
+                if &**n != "_" {
+                    var_names[s.0 as usize] = Some(self.syms.intern(n));
+                }
+            }
+        }
+        let id = ClauseId(self.clauses.len() as u32);
+        self.clauses.push(Clause {
+            pred: pid,
+            head,
+            body,
+            nvars: slots.len() as u32,
+            var_names,
+            origin: Origin { pos: gc.pos.clone(), generated: gc.generated },
+        });
+        self.preds[pid.0 as usize].clauses.push(id);
+        id
+    }
+
+    fn tpl(&mut self, t: &Term, slots: &mut FxHashMap<VarId, VarSlot>) -> TermTpl {
+        match t {
+            Term::Var(v) => {
+                let n = slots.len() as u32;
+                TermTpl::Var(*slots.entry(*v).or_insert(VarSlot(n)))
+            }
+            Term::Atom(a) => TermTpl::Atom(self.syms.intern(a)),
+            Term::Num(n) => TermTpl::Num(n.clone()),
+            Term::Str(s) => TermTpl::Str(s.clone()),
+            Term::Compound(n, args) => {
+                let f = self.syms.functor_named(n, args.len() as u32);
+                TermTpl::Compound(f, args.iter().map(|a| self.tpl(a, slots)).collect())
+            }
+        }
+    }
+
+    fn args(&mut self, t: &Term, slots: &mut FxHashMap<VarId, VarSlot>) -> Vec<TermTpl> {
+        t.args().iter().map(|a| self.tpl(a, slots)).collect()
+    }
+
+    fn goal(&mut self, g: &Term, slots: &mut FxHashMap<VarId, VarSlot>) -> GoalTpl {
+        if let Term::Compound(n, a) = g {
+            if &**n == "not" && a.len() == 1 {
+                let inner = &a[0];
+                return match classify(inner) {
+                    Class::Builtin(BuiltinId::Is) => GoalTpl::Builtin(BuiltinId::NotIs, self.args(inner, slots)),
+                    Class::Builtin(BuiltinId::True) => GoalTpl::Builtin(BuiltinId::NotTrue, vec![]),
+                    Class::Builtin(BuiltinId::Fail) => GoalTpl::Builtin(BuiltinId::True, vec![]),
+                    Class::Builtin(BuiltinId::Call) => GoalTpl::Builtin(BuiltinId::NotCall, self.args(inner, slots)),
+                    // inf/2 and sup/2 always fail in 1.1.4, so their negation holds.
+                    Class::Builtin(BuiltinId::Inf | BuiltinId::Sup) => GoalTpl::Builtin(BuiltinId::True, vec![]),
+                    // `not findall(..)` always fails (§3.2); so does a negated forall.
+                    Class::Findall | Class::Forall => GoalTpl::Builtin(BuiltinId::Fail, vec![]),
+                    Class::Builtin(b) => {
+                        // negated comparisons are rejected by the loader; generated code
+                        // never contains them. Keep a failing goal rather than panic.
+                        let _ = b;
+                        GoalTpl::Builtin(BuiltinId::Fail, vec![])
+                    }
+                    Class::Pred => {
+                        let pid = self.pred(key_of(inner), Polarity::Neg);
+                        GoalTpl::Not(pid, self.args(inner, slots))
+                    }
+                };
+            }
+        }
+        match classify(g) {
+            Class::Builtin(b) => GoalTpl::Builtin(b, self.args(g, slots)),
+            Class::Forall => {
+                let mut vars = Vec::new();
+                let mut cur = g;
+                loop {
+                    match cur {
+                        Term::Compound(n, a) if &**n == "forall" && a.len() == 2 => match &a[0] {
+                            Term::Var(v) => {
+                                let n = slots.len() as u32;
+                                vars.push(*slots.entry(*v).or_insert(VarSlot(n)));
+                                cur = &a[1];
+                            }
+                            _ => break,
+                        },
+                        _ => break,
+                    }
+                }
+                let body = self.goal_conj(cur, slots);
+                GoalTpl::Forall(vars, Box::new(body))
+            }
+            Class::Findall => {
+                let a = g.args();
+                let t = self.tpl(&a[0], slots);
+                let body = self.goal_conj(&a[1], slots);
+                let l = self.tpl(&a[2], slots);
+                GoalTpl::Findall(t, Box::new(body), l)
+            }
+            Class::Pred => {
+                let pid = self.pred(key_of(g), Polarity::Pos);
+                GoalTpl::Call(pid, self.args(g, slots))
+            }
+        }
+    }
+
+    fn goal_conj(&mut self, g: &Term, slots: &mut FxHashMap<VarId, VarSlot>) -> GoalTpl {
+        let mut gs = Vec::new();
+        crate::program::flatten_conj(g, &mut gs);
+        if gs.len() == 1 {
+            let g0 = crate::program::body_literal(&gs[0], &dummy_pos()).unwrap_or_else(|_| gs[0].clone());
+            return self.goal(&g0, slots);
+        }
+        let v = gs
+            .iter()
+            .map(|x| {
+                let x = crate::program::body_literal(x, &dummy_pos()).unwrap_or_else(|_| x.clone());
+                self.goal(&x, slots)
+            })
+            .collect();
+        GoalTpl::Conj(v)
+    }
+
+    fn finish_preds(&mut self) {
+        // is_user flags and indexes
+        let n = self.preds.len();
+        for i in 0..n {
+            let p = &self.preds[i];
+            let pos_has = match p.polarity {
+                Polarity::Pos => !p.clauses.is_empty(),
+                Polarity::Neg => p.complement.is_some_and(|c| !self.preds[c.0 as usize].clauses.is_empty()),
+            };
+            let is_user = pos_has || p.dynamic;
+            let index = build_index(&self.clauses, &p.clauses, self.syms.fun_arity(p.fun));
+            let p = &mut self.preds[i];
+            p.is_user = is_user;
+            p.index = index;
+        }
+    }
+
+    fn query(&mut self, q: &Query, with_nmr: bool, sort: bool) -> Result<QueryTpl, Diagnostic> {
+        let mut slots: FxHashMap<VarId, VarSlot> = FxHashMap::default();
+        // slots follow the query's VarIds so that `literals` can use VarId(slot)
+        for i in 0..q.var_names.len() {
+            slots.insert(VarId(i as u32), VarSlot(i as u32));
+        }
+        let mut goals = Vec::new();
+        for g in &q.goals {
+            let a = goal_atom(g);
+            let negated = !std::ptr::eq(a, g);
+            if let Class::Pred = classify(a) {
+                let f = self.syms.functor_named(a.name().unwrap_or(""), a.arity() as u32);
+                let defined = self.by_fun.get(&(f, Polarity::Pos)).is_some_and(|&p| {
+                    let p = &self.preds[p.0 as usize];
+                    p.is_user || p.dynamic
+                });
+                if !defined {
+                    let pi = pred_indicator(a.name().unwrap_or(""), a.arity());
+                    return Err(Diagnostic::error(
+                        DiagKind::ExistenceError { pred: pi.clone() },
+                        Some(q.pos.clone()),
+                        format!("scasp_predicate `{pi}' does not exist"),
+                    ));
+                }
+            } else if negated && matches!(classify(a), Class::Builtin(BuiltinId::Inf | BuiltinId::Sup | BuiltinId::Call)) {
+                let pi = pred_indicator(a.name().unwrap_or(""), a.arity());
+                return Err(Diagnostic::error(
+                    DiagKind::ExistenceError { pred: format!("not {pi}") },
+                    Some(q.pos.clone()),
+                    format!("scasp_predicate `not {pi}' does not exist"),
+                ));
+            }
+            goals.push(self.goal(g, &mut slots));
+        }
+        if with_nmr {
+            let p = self.pred(("o_nmr_check".into(), 0), Polarity::Pos);
+            goals.push(GoalTpl::Call(p, vec![]));
+        }
+        let mut var_names = vec![None; slots.len()];
+        for (v, s) in &slots {
+            if let Some(n) = q.var_names.get(v.0 as usize) {
+                if &**n != "_" {
+                    var_names[s.0 as usize] = Some(n.clone());
+                }
+            }
+        }
+        Ok(QueryTpl {
+            goals,
+            nvars: slots.len() as u32,
+            var_names,
+            literals: q.goals.clone(),
+            with_nmr,
+            sort_bindings: sort,
+            pos: Some(q.pos.clone()),
+        })
+    }
+
+    fn into_parts(self) -> (Interner, Vec<Pred>, Vec<Clause>, FxHashMap<(FunId, Polarity), PredId>) {
+        (self.syms, self.preds, self.clauses, self.by_fun)
+    }
+}
+
+fn dummy_pos() -> SrcPos {
+    SrcPos { file: Arc::from(""), line: 0, col: 0, offset: 0 }
+}
+
+fn pred_kind(name: &str) -> PredKind {
+    if name == "o_nmr_check" {
+        PredKind::NmrCheck
+    } else if name.starts_with("o_chk_") {
+        PredKind::Chk(name[6..].parse().unwrap_or(0))
+    } else if name.starts_with("o__chk_") {
+        PredKind::ChkClause(name[7..].split('_').next().and_then(|s| s.parse().ok()).unwrap_or(0))
+    } else if name == "abducible" || name == "o_abducible" {
+        PredKind::Abducible
+    } else {
+        PredKind::User
+    }
+}
+
+fn build_index(clauses: &[Clause], ids: &[ClauseId], arity: u32) -> FirstArgIndex {
+    let mut ix = FirstArgIndex::default();
+    if arity == 0 || ids.len() < 2 {
+        return ix;
+    }
+    let keys: Vec<Option<IndexKey>> = ids.iter().map(|c| IndexKey::of_tpl(&clauses[c.0 as usize].head[0])).collect();
+    if keys.iter().all(Option::is_none) {
+        return ix;
+    }
+    ix.enabled = true;
+    let mut distinct: Vec<IndexKey> = Vec::new();
+    for k in keys.iter().flatten() {
+        if !distinct.contains(k) {
+            distinct.push(k.clone());
+        }
+    }
+    for k in distinct {
+        let list = ids.iter().zip(&keys).filter(|(_, kk)| kk.as_ref().is_none_or(|x| *x == k)).map(|(c, _)| *c).collect();
+        ix.by_key.insert(k, list);
+    }
+    ix.var_clauses = ids.iter().zip(&keys).filter(|(_, k)| k.is_none()).map(|(c, _)| *c).collect();
+    ix
+}
+
+/// Compiles a query against an already compiled program (server and library use). New
+/// atoms are interned into a clone of the program's interner, returned when the query
+/// needed any (`None` means the program's interner suffices).
+pub fn compile_query(
+    prog: &CompiledProgram,
+    q: &Query,
+    with_nmr: bool,
+    sort_bindings: bool,
+) -> Result<(QueryTpl, Option<Interner>), Diagnostic> {
+    let mut low = Lower {
+        syms: prog.symbols.clone(),
+        preds: prog.preds.clone(),
+        clauses: Vec::new(),
+        by_fun: prog.pred_by_fun.clone(),
+        user_keys: Vec::new(),
+        dynamic: Vec::new(),
+    };
+    let n_syms = low.syms.len();
+    let n_funs = low.syms.functor_count();
+    let n_preds = low.preds.len();
+    let qt = low.query(q, with_nmr, sort_bindings)?;
+    if low.preds.len() != n_preds {
+        // the query called an undefined predicate inside a builtin (call/findall);
+        // such calls fail, which the solver sees as an unknown PredId: reject instead.
+        return Err(Diagnostic::error(
+            DiagKind::ExistenceError { pred: "?".into() },
+            Some(q.pos.clone()),
+            "the query calls a predicate the program does not define".to_string(),
+        ));
+    }
+    let ext = if low.syms.len() != n_syms || low.syms.functor_count() != n_funs { Some(low.syms) } else { None };
+    Ok((qt, ext))
+}
+
+/// The `--dump-rules` text: one clause per line as `Head-[Body]` (SWI default operators,
+/// `not(..)` canonical, variables `A`, `B`, ... by first occurrence), then `query([...])`
+/// with query variables as `$'X'`.
+pub fn dump_rules(out: &CompileOutput) -> String {
+    let mut s = String::new();
+    for gc in &out.listing {
+        let t = gc.listing_term();
+        s.push_str(&write_numbered(&t));
+        s.push('\n');
+    }
+    if let Some((goals, names)) = &out.query_listing {
+        let lits: Vec<Term> = goals
+            .iter()
+            .map(|g| {
+                g.map_vars(&mut |v| {
+                    let n = names.get(v.0 as usize).map(|x| x.to_string()).unwrap_or_else(|| "_".into());
+                    Term::compound("$", vec![Term::atom(&n)])
+                })
+            })
+            .collect();
+        let t = Term::compound("query", vec![Term::list(lits, Term::atom("[]"))]);
+        s.push_str(&write_numbered(&t));
+        s.push('\n');
+    }
+    s
+}
+
+fn write_numbered(t: &Term) -> String {
+    let vs = t.vars();
+    let names: FxHashMap<VarId, String> = vs.iter().enumerate().map(|(i, v)| (*v, letter_name(i as u64))).collect();
+    let var = move |v: VarId| names.get(&v).cloned().unwrap_or_else(|| "_".into());
+    let o = WriteOpts { ops: swi_ops(), quoted: true, numbervars: true, space_args: false, var: &var };
+    write_term(t, 1200, &o)
+}
+
+/// Keeps `Number` and `Sym` in the public surface of this module's docs.
+#[doc(hidden)]
+pub fn _types(_: Number, _: Sym) {}

@@ -1,0 +1,350 @@
+//! The `scasp` command line (scasp-engine.md §5, §5.5): option parsing and the front end.
+//!
+//! Options follow s(CASP) 1.1.4 (`-s0`, `-n5`, `--tree`, `--json=-`, ...) plus the
+//! engine's own (`--dump-rules`, `--prelude`, `--max-steps`, `--timeout`). The parser is
+//! hand-written because the oracle's syntax (`-s0`, `--json[=FILE]`) does not fit a
+//! derive-based parser. [`load`] reads the input files (and the prelude), compiles them and
+//! collects diagnostics in the oracle's order and shape.
+
+use crate::compile::{CompileOptions, CompileOutput, compile};
+use crate::error::{DiagKind, Diagnostic};
+use crate::program::{Program, parse_program, parse_query};
+
+/// Which justification tree filter.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum TreeMode {
+    /// Default filter (`--mid`, `--short`).
+    #[default]
+    Mid,
+    /// `--pos`.
+    Pos,
+    /// `--long`.
+    Long,
+}
+
+/// `--unknown`: what to do with calls of undefined predicates.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Unknown {
+    /// Warn at load (default).
+    #[default]
+    Warning,
+    /// Silently fail.
+    Fail,
+    /// Abort with an error.
+    Error,
+}
+
+/// `--forall`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum ForallAlgo {
+    /// The default (unsound for several variables, §3.6.4).
+    #[default]
+    All,
+    /// The sound `prev` algorithm.
+    Prev,
+}
+
+/// Parsed command line.
+#[derive(Clone, Debug)]
+pub struct CliOptions {
+    /// Input files.
+    pub files: Vec<String>,
+    /// Answers to compute: `Some(0)` = all, `None` = one then ask (interactive default).
+    pub answers: Option<u64>,
+    /// `--tree`.
+    pub tree: bool,
+    /// Tree filter.
+    pub tree_mode: TreeMode,
+    /// `--human`.
+    pub human: bool,
+    /// `--json[=FILE]`: `Some("-")` for stdout.
+    pub json: Option<String>,
+    /// `--width=N` (80 by default; 0 = one line).
+    pub width: usize,
+    /// `--query=Q`.
+    pub query: Option<String>,
+    /// `--dump-rules[=FILE]`: `Some("-")` prints the compiled rules on stdout and exits.
+    pub dump_rules: Option<String>,
+    /// `--unknown=...`.
+    pub unknown: Unknown,
+    /// `--forall=...`.
+    pub forall: ForallAlgo,
+    /// `--prelude=lists`.
+    pub prelude: Vec<String>,
+    /// `--max-steps=N`.
+    pub max_steps: Option<u64>,
+    /// `--timeout=SECONDS` (fractions allowed).
+    pub timeout: Option<f64>,
+    /// `--plaindual`.
+    pub plain_dual: bool,
+    /// `--no-nmr`.
+    pub no_nmr: bool,
+    /// `--assume`.
+    pub assume: bool,
+    /// `--server`: run the JSON-lines protocol instead.
+    pub server: bool,
+    /// `--version`.
+    pub version: bool,
+    /// `-h`/`--help`.
+    pub help: bool,
+    /// `--warning`: extra warnings from the solver.
+    pub warnings: bool,
+}
+
+impl Default for CliOptions {
+    fn default() -> Self {
+        CliOptions {
+            files: Vec::new(),
+            answers: None,
+            tree: false,
+            tree_mode: TreeMode::Mid,
+            human: false,
+            json: None,
+            width: 80,
+            query: None,
+            dump_rules: None,
+            unknown: Unknown::Warning,
+            forall: ForallAlgo::All,
+            prelude: Vec::new(),
+            max_steps: None,
+            timeout: None,
+            plain_dual: false,
+            no_nmr: false,
+            assume: false,
+            server: false,
+            version: false,
+            help: false,
+            warnings: false,
+        }
+    }
+}
+
+/// The usage text for `-h`.
+pub const USAGE: &str = "\
+Usage: vecsra-scasp [options] file ...
+  -sN, -nN            compute N answers (0 = all)
+  --tree, -t          print the justification tree (--pos, --long, --mid, --short filters)
+  --human             print query, tree and model in English (uses #pred)
+  --json[=FILE]       print answers as JSON (- = stdout)
+  --width=N           line width for models (default 80, minimum 8)
+  --query=Q           solve Q instead of the program's ?- query
+  --dump-rules        print the compiled program (user rules, duals, NMR check) and exit
+  --unknown=MODE      undefined predicates: warning (default), fail, error
+  --forall=ALGO       forall algorithm: all (default) or prev
+  --prelude=lists     add member/2, append/3 and length/2
+  --max-steps=N       stop a query after N goal expansions
+  --timeout=SECONDS   stop a query after SECONDS
+  --plaindual         duals without the positive prefix
+  --no-nmr            do not run the NMR check
+  --server            speak the JSON-lines protocol on stdin/stdout
+  --version           print the version
+";
+
+/// An option error: the oracle's `ERROR: Unknown option: --bogus (-h for help)` or a bad value.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct OptError(pub String);
+
+fn num<T: std::str::FromStr>(opt: &str, v: &str) -> Result<T, OptError> {
+    v.parse().map_err(|_| OptError(format!("ERROR: Invalid value for option {opt}: {v} (-h for help)")))
+}
+
+/// Parses the arguments (without the program name).
+pub fn parse_args(args: &[String]) -> Result<CliOptions, OptError> {
+    let mut o = CliOptions::default();
+    let mut it = args.iter().peekable();
+    while let Some(a) = it.next() {
+        let a = a.as_str();
+        let (key, val) = match a.split_once('=') {
+            Some((k, v)) if k.starts_with("--") => (k, Some(v)),
+            _ => (a, None),
+        };
+        let mut need = |name: &str| -> Result<String, OptError> {
+            match val {
+                Some(v) => Ok(v.to_string()),
+                None => it.next().cloned().ok_or_else(|| OptError(format!("ERROR: Option {name} needs a value (-h for help)"))),
+            }
+        };
+        match key {
+            "-t" | "--tree" => o.tree = true,
+            "--pos" => o.tree_mode = TreeMode::Pos,
+            "--long" => o.tree_mode = TreeMode::Long,
+            "--mid" | "--short" => o.tree_mode = TreeMode::Mid,
+            "--human" => o.human = true,
+            "--json" => o.json = Some(val.unwrap_or("-").to_string()),
+            "--width" => {
+                let w: usize = num("--width", &need("--width")?)?;
+                // 0 means "one line" (JSON); 1..7 crash the oracle, so they are rejected
+                if (1..8).contains(&w) {
+                    return Err(OptError(format!("ERROR: --width must be 0 or at least 8 (got {w})")));
+                }
+                o.width = w;
+            }
+            "--query" => o.query = Some(need("--query")?),
+            "--dump-rules" => o.dump_rules = Some(val.unwrap_or("-").to_string()),
+            "--unknown" => {
+                o.unknown = match need("--unknown")?.as_str() {
+                    "warning" => Unknown::Warning,
+                    "fail" => Unknown::Fail,
+                    "error" => Unknown::Error,
+                    v => return Err(OptError(format!("ERROR: Invalid value for option --unknown: {v} (-h for help)"))),
+                }
+            }
+            "--forall" => {
+                o.forall = match need("--forall")?.as_str() {
+                    "all" => ForallAlgo::All,
+                    "prev" => ForallAlgo::Prev,
+                    v => return Err(OptError(format!("ERROR: Invalid value for option --forall: {v} (-h for help)"))),
+                }
+            }
+            "--prelude" => {
+                let v = need("--prelude")?;
+                for p in v.split(',') {
+                    if p != "lists" {
+                        return Err(OptError(format!("ERROR: Unknown prelude: {p} (known: lists)")));
+                    }
+                    o.prelude.push(p.to_string());
+                }
+            }
+            "--max-steps" => o.max_steps = Some(num("--max-steps", &need("--max-steps")?)?),
+            "--timeout" => {
+                let t: f64 = num("--timeout", &need("--timeout")?)?;
+                if !(t > 0.0 && t.is_finite()) {
+                    return Err(OptError(format!("ERROR: Invalid value for option --timeout: {t}")));
+                }
+                o.timeout = Some(t);
+            }
+            "--plaindual" => o.plain_dual = true,
+            "--no-nmr" | "--nonmr" => o.no_nmr = true,
+            "--assume" => o.assume = true,
+            "--server" => o.server = true,
+            "--version" => o.version = true,
+            "-h" | "--help" | "-?" => o.help = true,
+            "--warning" | "-w" => o.warnings = true,
+            "--no-unicode" | "--unicode" | "--color" | "--no-color" => {}
+            _ if key.len() > 2 && (key.starts_with("-s") || key.starts_with("-n")) && !key.starts_with("--") => {
+                o.answers = Some(num(key, &key[2..]).map_err(|_| OptError(format!("ERROR: Unknown option: {a} (-h for help)")))?);
+            }
+            "-s" | "-n" => {
+                let v = it.next().ok_or_else(|| OptError(format!("ERROR: Option {key} needs a value (-h for help)")))?;
+                o.answers = Some(num(key, v)?);
+            }
+            _ if key.starts_with('-') && key.len() > 1 => {
+                return Err(OptError(format!("ERROR: Unknown option: {a} (-h for help)")));
+            }
+            _ => o.files.push(a.to_string()),
+        }
+    }
+    Ok(o)
+}
+
+/// The s(CASP) text of `--prelude lists`.
+pub const PRELUDE_LISTS: &str = "\
+member(X, [X|_]).
+member(X, [_|T]) :- member(X, T).
+append([], L, L).
+append([H|T], L, [H|R]) :- append(T, L, R).
+length([], 0).
+length([_|T], N) :- length(T, M), N is M + 1.
+";
+
+/// The result of loading: compiled output plus diagnostics in print order.
+pub struct Loaded {
+    /// The compiler's output (also when there were errors).
+    pub output: CompileOutput,
+    /// All diagnostics: read errors first, then compile warnings and errors.
+    pub diagnostics: Vec<Diagnostic>,
+    /// True when an error means the program must not be solved (exit status 1).
+    pub failed: bool,
+}
+
+/// Reads, checks and compiles the input of `opts`.
+pub fn load(opts: &CliOptions) -> Result<Loaded, String> {
+    let mut prog = Program::default();
+    let mut diags = Vec::new();
+    for f in &opts.files {
+        let text = std::fs::read_to_string(f).map_err(|_| format!("ERROR: s(CASP): Input file {f} does not exist"))?;
+        let (p, d) = parse_program(f, &text);
+        diags.extend(d);
+        merge(&mut prog, p);
+    }
+    for p in &opts.prelude {
+        if p == "lists" {
+            let (pp, d) = parse_program("prelude(lists)", PRELUDE_LISTS);
+            diags.extend(d);
+            merge(&mut prog, pp);
+        }
+    }
+    let mut copts = CompileOptions { plain_dual: opts.plain_dual, no_nmr: opts.no_nmr, ..Default::default() };
+    if let Some(q) = &opts.query {
+        match parse_query("--query", q) {
+            Ok(q) => copts.query = Some(q),
+            Err(d) => diags.push(d),
+        }
+    }
+    let output = compile(&prog, &copts);
+    let mut failed = diags.iter().any(Diagnostic::is_error);
+    for d in &output.diagnostics {
+        if let DiagKind::UndefinedPredicate { .. } = d.kind {
+            match opts.unknown {
+                Unknown::Warning => diags.push(d.clone()),
+                Unknown::Fail => {}
+                Unknown::Error => {
+                    let mut e = d.clone();
+                    e.severity = crate::error::Severity::Error;
+                    diags.push(e);
+                    failed = true;
+                }
+            }
+        } else {
+            failed |= d.is_error();
+            diags.push(d.clone());
+        }
+    }
+    Ok(Loaded { output, diagnostics: diags, failed })
+}
+
+fn merge(into: &mut Program, p: Program) {
+    if into.file.is_empty() {
+        into.file = p.file.clone();
+    }
+    into.rules.extend(p.rules);
+    if p.query.is_some() {
+        into.query = p.query;
+    }
+    for s in p.show {
+        if !into.show.contains(&s) {
+            into.show.push(s);
+        }
+    }
+    into.preds.extend(p.preds);
+    into.abducibles.extend(p.abducibles);
+    into.dynamic.extend(p.dynamic);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn args(s: &str) -> Vec<String> {
+        s.split_whitespace().map(String::from).collect()
+    }
+
+    #[test]
+    fn oracle_options() {
+        let o = parse_args(&args("-s0 --tree --json=- --width=3 f.pl")).unwrap_err();
+        assert!(o.0.contains("--width"));
+        assert_eq!(parse_args(&args("--width=0 f.pl")).unwrap().width, 0);
+        let o = parse_args(&args("-s3 --tree --pos --json=- f.pl")).unwrap();
+        assert_eq!(o.answers, Some(3));
+        assert!(o.tree);
+        assert_eq!(o.tree_mode, TreeMode::Pos);
+        assert_eq!(o.json.as_deref(), Some("-"));
+        assert_eq!(o.files, ["f.pl"]);
+        let o = parse_args(&args("--forall=prev --unknown=fail --query=p(X) --dump-rules a.pl")).unwrap();
+        assert_eq!(o.forall, ForallAlgo::Prev);
+        assert_eq!(o.unknown, Unknown::Fail);
+        assert_eq!(o.query.as_deref(), Some("p(X)"));
+        assert_eq!(o.dump_rules.as_deref(), Some("-"));
+        assert_eq!(parse_args(&args("--bogus")).unwrap_err().0, "ERROR: Unknown option: --bogus (-h for help)");
+    }
+}

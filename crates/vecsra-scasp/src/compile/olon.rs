@@ -1,0 +1,163 @@
+//! Odd loops over negation: the oracle's call-graph search, reproduced (scasp-engine.md §2.4).
+//!
+//! Rules are numbered in program order (denials get numbers but no arcs). Arcs
+//! `(head, goal, negated, rule)` are sorted by internal names (`p_1` for `p/1`, `c_p_1`
+//! for `-p/1`) and merged; a depth-first search from each node in turn, with a visited set
+//! of `(node, parity)` shared across roots, records cycles with an odd number of negated
+//! arcs. The rules on those cycles are the OLON rules. Like the oracle's, this search can
+//! miss cycles (the design keeps that, §8.3).
+
+use crate::syntax::ast::Term;
+use std::collections::BTreeMap;
+
+/// The internal name the oracle sorts by: `name_arity`, with `-p` as `c_p`.
+pub fn internal_name(name: &str, arity: usize) -> String {
+    match name.strip_prefix('-') {
+        Some(rest) => format!("c_{rest}_{arity}"),
+        None => format!("{name}_{arity}"),
+    }
+}
+
+/// One rule as the analysis sees it: its head predicate (None for a denial) and the
+/// predicates of its body literals with a negation flag.
+#[derive(Clone, Debug)]
+pub struct RuleDeps {
+    /// Internal head name, `None` for denials.
+    pub head: Option<String>,
+    /// `(internal goal name, negated)` for each body literal that is a predicate call.
+    pub goals: Vec<(String, bool)>,
+}
+
+#[derive(Clone, Debug)]
+struct Arc {
+    from: String,
+    to: String,
+    neg: bool,
+    rules: Vec<usize>,
+}
+
+fn parity(n: u8, neg: bool) -> u8 {
+    match (n, neg) {
+        (2, true) => 1,
+        (n, false) => n,
+        (n, true) => n + 1,
+    }
+}
+
+/// The indices (into `rules`, from 0) of the OLON rules, ascending.
+pub fn olon_rules(rules: &[RuleDeps]) -> Vec<usize> {
+    // arcs keyed by (head, goal, neg) → rule numbers, sorted
+    let mut merged: BTreeMap<(String, String, bool), Vec<usize>> = BTreeMap::new();
+    for (i, r) in rules.iter().enumerate() {
+        let Some(h) = &r.head else { continue };
+        for (g, neg) in &r.goals {
+            merged.entry((h.clone(), g.clone(), *neg)).or_default().push(i);
+        }
+    }
+    let arcs: Vec<Arc> =
+        merged.into_iter().map(|((from, to, neg), rules)| Arc { from, to, neg, rules }).collect();
+    let mut nodes: Vec<&str> = Vec::new();
+    for a in &arcs {
+        if nodes.last() != Some(&a.from.as_str()) && !nodes.contains(&a.from.as_str()) {
+            nodes.push(&a.from);
+        }
+    }
+    let out_arcs = |n: &str| -> Vec<usize> { (0..arcs.len()).filter(|&i| arcs[i].from == n).collect() };
+    let mut visited: Vec<(String, u8)> = Vec::new();
+    let mut olon_cycles: Vec<Vec<usize>> = Vec::new();
+
+    // explicit stack DFS reproducing dfs3: (arcs to try, next index, path length, parity)
+    struct Frame {
+        arcs: Vec<usize>,
+        next: usize,
+        parity: u8,
+    }
+    for root in &nodes {
+        visited.push((root.to_string(), 0));
+        let mut path: Vec<usize> = Vec::new();
+        let mut stack = vec![Frame { arcs: out_arcs(root), next: 0, parity: 0 }];
+        while let Some(top) = stack.last_mut() {
+            if top.next >= top.arcs.len() {
+                stack.pop();
+                path.pop();
+                continue;
+            }
+            let ai = top.arcs[top.next];
+            top.next += 1;
+            let n = top.parity;
+            let a = &arcs[ai];
+            if a.from == a.to {
+                if a.neg {
+                    olon_cycles.push(vec![ai]);
+                }
+                continue;
+            }
+            if path.iter().any(|&p| arcs[p].from == a.to) {
+                // cycle: arcs from the most recent back to the one leaving `a.to`
+                let mut cyc = vec![ai];
+                let mut negs = a.neg as u32;
+                for &p in path.iter().rev() {
+                    cyc.push(p);
+                    negs += arcs[p].neg as u32;
+                    if arcs[p].from == a.to {
+                        break;
+                    }
+                }
+                if negs % 2 == 1 {
+                    olon_cycles.push(cyc);
+                }
+                continue;
+            }
+            let n3 = parity(n, a.neg);
+            if visited.iter().any(|(v, p)| *v == a.to && *p == n3) {
+                continue;
+            }
+            visited.push((a.to.clone(), n3));
+            path.push(ai);
+            let next_arcs = out_arcs(&a.to);
+            stack.push(Frame { arcs: next_arcs, next: 0, parity: n3 });
+        }
+    }
+    let mut ids: Vec<usize> = olon_cycles.iter().flatten().flat_map(|&a| arcs[a].rules.iter().copied()).collect();
+    ids.sort_unstable();
+    ids.dedup();
+    ids
+}
+
+/// The dependencies of a rule (head and body literals as terms).
+pub fn rule_deps(head: Option<&Term>, body: &[Term], is_pred_goal: impl Fn(&Term) -> bool) -> RuleDeps {
+    let head = head.map(|h| internal_name(h.name().unwrap_or(""), h.arity()));
+    let mut goals = Vec::new();
+    for g in body {
+        let (neg, a) = match g {
+            Term::Compound(n, a) if &**n == "not" && a.len() == 1 => (true, &a[0]),
+            t => (false, t),
+        };
+        if is_pred_goal(a) {
+            goals.push((internal_name(a.name().unwrap_or(""), a.arity()), neg));
+        }
+    }
+    RuleDeps { head, goals }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn r(h: &str, gs: &[(&str, bool)]) -> RuleDeps {
+        RuleDeps { head: Some(h.into()), goals: gs.iter().map(|(g, n)| (g.to_string(), *n)).collect() }
+    }
+
+    #[test]
+    fn odd_and_even_loops() {
+        // p :- not q. q :- not p. r :- not r, p.
+        let rules = vec![r("p_0", &[("q_0", true)]), r("q_0", &[("p_0", true)]), r("r_0", &[("r_0", true), ("p_0", false)])];
+        assert_eq!(olon_rules(&rules), vec![2]);
+        // p :- not p. p :- q. q :- not r. r :- not q.
+        let rules = vec![r("p_0", &[("p_0", true)]), r("p_0", &[("q_0", false)]), r("q_0", &[("r_0", true)]), r("r_0", &[("q_0", true)])];
+        assert_eq!(olon_rules(&rules), vec![0]);
+        // a :- not b. b :- not c. c :- not a.
+        let rules = vec![r("a_0", &[("b_0", true)]), r("b_0", &[("c_0", true)]), r("c_0", &[("a_0", true)])];
+        assert_eq!(olon_rules(&rules), vec![0, 1, 2]);
+    }
+}
