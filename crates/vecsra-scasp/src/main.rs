@@ -7,7 +7,11 @@
 use std::io::Write;
 use std::process::ExitCode;
 use vecsra_scasp::cli::{self, CliOptions};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
 use vecsra_scasp::compile::dump_rules;
+use vecsra_scasp::output::{self, RunOptions, TreeMode};
+use vecsra_scasp::solve::{ForallAlgo, Limits};
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -66,10 +70,40 @@ fn run(args: &[String]) -> anyhow::Result<ExitCode> {
     if loaded.failed {
         return Ok(ExitCode::from(1));
     }
-    if loaded.output.program.query.is_none() {
+    let Some(query) = loaded.output.program.query.clone() else {
         eprintln!("ERROR: s(CASP): the program does not contain ?- Query.");
         return Ok(ExitCode::from(1));
+    };
+    let prog = Arc::new(loaded.output.program);
+    let ro = run_options(&opts);
+    let stdout = std::io::stdout();
+    let mut out = std::io::BufWriter::new(stdout.lock());
+    let mut err = stderr.lock();
+    let code = output::run_query(prog, Arc::new(query), &ro, &mut out, &mut err)?;
+    out.flush()?;
+    Ok(ExitCode::from(code.clamp(0, 255) as u8))
+}
+
+/// The solver/printer options of the command line.
+fn run_options(o: &CliOptions) -> RunOptions {
+    let mut limits = Limits::default();
+    limits.max_steps = o.max_steps;
+    limits.deadline = o.timeout.map(|t| Instant::now() + Duration::from_secs_f64(t));
+    RunOptions {
+        // without -sN the oracle shows one answer and asks for more on stdin
+        max_answers: o.answers.unwrap_or(1) as usize,
+        tree: o.tree.then_some(match o.tree_mode {
+            cli::TreeMode::Mid => TreeMode::Mid,
+            cli::TreeMode::Pos => TreeMode::Pos,
+            cli::TreeMode::Long => TreeMode::Long,
+        }),
+        json: o.json.is_some(),
+        human: o.human,
+        width: o.width,
+        forall: match o.forall {
+            cli::ForallAlgo::All => ForallAlgo::All,
+            cli::ForallAlgo::Prev => ForallAlgo::Prev,
+        },
+        limits,
     }
-    eprintln!("ERROR: vecsra-scasp: solving is not wired into this binary yet (the compiled program is fine; use --dump-rules)");
-    Ok(ExitCode::from(1))
 }

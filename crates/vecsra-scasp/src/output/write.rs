@@ -282,7 +282,10 @@ impl Writer<'_, '_> {
                     self.emit(&s);
                     return;
                 }
-                Term::Atom(a) => {
+                Term::Atom(a)
+                    if a.chars().next().is_some_and(crate::syntax::lexer::is_var_start)
+                        && a.chars().all(is_alnum) =>
+                {
                     let s = a.to_string();
                     self.emit(&s);
                     return;

@@ -291,12 +291,12 @@ impl<'a> Parser<'a> {
                 }
                 let mut items = Vec::new();
                 loop {
-                    let (a, _) = self.parse(999, true)?;
+                    let (a, _) = self.parse(1200, true)?;
                     items.push(a);
                     match self.next().map(|t| &t.tok) {
                         Some(Tok::Comma) => continue,
                         Some(Tok::Bar) => {
-                            let (tail, _) = self.parse(999, true)?;
+                            let (tail, _) = self.parse(1200, true)?;
                             match self.next().map(|t| &t.tok) {
                                 Some(Tok::CloseList) => return Ok((Term::list(items, tail), 0)),
                                 _ => {
