@@ -348,8 +348,7 @@ fn json_eq(a: &serde_json::Value, b: &serde_json::Value) -> bool {
         }
         (V::Object(x), V::Object(y)) => {
             x.len() == y.len()
-                && x
-                    .iter()
+                && x.iter()
                     .all(|(k, v)| y.get(k).is_some_and(|w| json_eq(v, w)))
         }
         _ => a == b,
@@ -544,15 +543,18 @@ fn main() {
         .filter(|k| !names.contains(*k))
         .cloned()
         .collect();
-    trials.push(Trial::test("known_failures_list_names_real_trials", move || {
-        if stale.is_empty() || bless {
-            Ok(())
-        } else {
-            Err(Failed::from(format!(
-                "known_failures.txt names trials that do not exist: {stale:?}"
-            )))
-        }
-    }));
+    trials.push(Trial::test(
+        "known_failures_list_names_real_trials",
+        move || {
+            if stale.is_empty() || bless {
+                Ok(())
+            } else {
+                Err(Failed::from(format!(
+                    "known_failures.txt names trials that do not exist: {stale:?}"
+                )))
+            }
+        },
+    ));
     trials.push(Trial::test("runner::normalization_matches_run_sh", || {
         self_check().map_err(Failed::from)
     }));
@@ -564,10 +566,7 @@ fn main() {
         } else {
             let failing = failing.lock().expect("failing list");
             write_known(&failing);
-            eprintln!(
-                "wrote known_failures.txt: {} failing trials",
-                failing.len()
-            );
+            eprintln!("wrote known_failures.txt: {} failing trials", failing.len());
         }
     }
     conclusion.exit();

@@ -41,17 +41,134 @@ fn exercise(src: &str) {
 
 /// Tokens that the reader must handle, good and bad.
 const VOCAB: &[&str] = &[
-    "p", "q", "r", "foo", "not", "-", "+", "*", "/", "//", "**", "^", "mod", "rem", "is", "=",
-    "\\=", "==", "\\==", "=..", "@<", "<", ">", "=<", ">=", "=:=", "=\\=", "#=", "#<>", "#<",
-    "#>", "#=<", "#>=", ".=.", ".<>.", ":-", "?-", "-->", "#", "show", "pred", "abducible",
-    "include", "table", "compute", "::", ",", ";", "|", "||", "->", "*->", "\\+", "!", "(",
-    ")", "[", "]", "{", "}", "[]", "{}", ".", ". ", ".\n", "X", "Y", "_", "_G1", "Foo",
-    "0", "1", "-1", "42", "123456789012345678901234567890", "0'a", "0' ", "0'\\n", "0''",
-    "0x1F", "0o17", "0b101", "0b", "0x", "1_000", "1_", "1.5", "1.0e10", "1e", "1.0e+",
-    "1.0Inf", "1.5NaN", "-0.0", "1r3", "2r0", "'a b'", "'don''t'", "'\\n'", "'\\x41\\'",
-    "'\\u00e9'", "'\\z'", "'", "\"str\"", "\"", "\"a\\\"b\"", "`bq`", "%comment\n", "/*",
-    "*/", "/* c */", "@(X)", "{{X}}", "'text @(X:type)'", "\u{e9}", "\u{65e5}", "\u{1f600}",
-    "\u{0}", "\t", "\r\n", "\\", "$", "&", "~", "`", "findall", "forall", "call", "write",
+    "p",
+    "q",
+    "r",
+    "foo",
+    "not",
+    "-",
+    "+",
+    "*",
+    "/",
+    "//",
+    "**",
+    "^",
+    "mod",
+    "rem",
+    "is",
+    "=",
+    "\\=",
+    "==",
+    "\\==",
+    "=..",
+    "@<",
+    "<",
+    ">",
+    "=<",
+    ">=",
+    "=:=",
+    "=\\=",
+    "#=",
+    "#<>",
+    "#<",
+    "#>",
+    "#=<",
+    "#>=",
+    ".=.",
+    ".<>.",
+    ":-",
+    "?-",
+    "-->",
+    "#",
+    "show",
+    "pred",
+    "abducible",
+    "include",
+    "table",
+    "compute",
+    "::",
+    ",",
+    ";",
+    "|",
+    "||",
+    "->",
+    "*->",
+    "\\+",
+    "!",
+    "(",
+    ")",
+    "[",
+    "]",
+    "{",
+    "}",
+    "[]",
+    "{}",
+    ".",
+    ". ",
+    ".\n",
+    "X",
+    "Y",
+    "_",
+    "_G1",
+    "Foo",
+    "0",
+    "1",
+    "-1",
+    "42",
+    "123456789012345678901234567890",
+    "0'a",
+    "0' ",
+    "0'\\n",
+    "0''",
+    "0x1F",
+    "0o17",
+    "0b101",
+    "0b",
+    "0x",
+    "1_000",
+    "1_",
+    "1.5",
+    "1.0e10",
+    "1e",
+    "1.0e+",
+    "1.0Inf",
+    "1.5NaN",
+    "-0.0",
+    "1r3",
+    "2r0",
+    "'a b'",
+    "'don''t'",
+    "'\\n'",
+    "'\\x41\\'",
+    "'\\u00e9'",
+    "'\\z'",
+    "'",
+    "\"str\"",
+    "\"",
+    "\"a\\\"b\"",
+    "`bq`",
+    "%comment\n",
+    "/*",
+    "*/",
+    "/* c */",
+    "@(X)",
+    "{{X}}",
+    "'text @(X:type)'",
+    "\u{e9}",
+    "\u{65e5}",
+    "\u{1f600}",
+    "\u{0}",
+    "\t",
+    "\r\n",
+    "\\",
+    "$",
+    "&",
+    "~",
+    "`",
+    "findall",
+    "forall",
+    "call",
+    "write",
 ];
 
 fn token_stream() -> impl Strategy<Value = String> {
@@ -363,23 +480,46 @@ fn binary_survives_tricky_inputs() {
     let deep = 100_000;
     let mut inputs: Vec<String> = TRICKY.iter().map(|s| format!("{s}\n?- p.\n")).collect();
     inputs.extend(TRICKY.iter().map(|s| s.to_string()));
-    inputs.push(format!("p({}a{}).\n?- p(X).\n", "f(".repeat(deep), ")".repeat(deep)));
-    inputs.push(format!("p({}a{}).\n?- p(X).\n", "(".repeat(deep), ")".repeat(deep)));
-    inputs.push(format!("p({}a{}).\n?- p(X).\n", "[".repeat(deep), "]".repeat(deep)));
+    inputs.push(format!(
+        "p({}a{}).\n?- p(X).\n",
+        "f(".repeat(deep),
+        ")".repeat(deep)
+    ));
+    inputs.push(format!(
+        "p({}a{}).\n?- p(X).\n",
+        "(".repeat(deep),
+        ")".repeat(deep)
+    ));
+    inputs.push(format!(
+        "p({}a{}).\n?- p(X).\n",
+        "[".repeat(deep),
+        "]".repeat(deep)
+    ));
     inputs.push(format!("p({}1).\n?- p(X).\n", "- ".repeat(deep)));
-    inputs.push(format!("p(X) :- X = {}.\n?- p(X).\n", vec!["1"; deep].join("+")));
-    inputs.push(format!("p :- {}.\nq.\n?- p.\n", vec!["q"; 20_000].join(", ")));
+    inputs.push(format!(
+        "p(X) :- X = {}.\n?- p(X).\n",
+        vec!["1"; deep].join("+")
+    ));
+    inputs.push(format!(
+        "p :- {}.\nq.\n?- p.\n",
+        vec!["q"; 20_000].join(", ")
+    ));
     let mut problems = Vec::new();
     for (k, src) in inputs.iter().enumerate() {
         let file = dir.join(format!("in{k}.pl"));
         let mut f = std::fs::File::create(&file).expect("create input");
         f.write_all(src.as_bytes()).expect("write input");
         let name = file.file_name().unwrap().to_string_lossy().into_owned();
-        for args in [vec!["--dump-rules", name.as_str()], vec!["-s1", name.as_str()]] {
+        for args in [
+            vec!["--dump-rules", name.as_str()],
+            vec!["-s1", name.as_str()],
+        ] {
             let shown: String = src.chars().take(60).collect();
             match run_bin(&dir, &args, Duration::from_secs(10)) {
                 Err(e) => problems.push(format!("{args:?} on {shown:?}: {e}")),
-                Ok((None, _)) => problems.push(format!("{args:?} on {shown:?}: killed by a signal")),
+                Ok((None, _)) => {
+                    problems.push(format!("{args:?} on {shown:?}: killed by a signal"))
+                }
                 Ok((Some(101), err)) => {
                     problems.push(format!("{args:?} on {shown:?}: panicked: {}", err.trim()))
                 }

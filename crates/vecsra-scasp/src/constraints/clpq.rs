@@ -344,6 +344,23 @@ impl Projection {
         }
     }
 
+    /// True when every value allowed by `self` is allowed by `other` (interval inclusion:
+    /// `self` entails `other`). Used for the subsumption test of the coinductive checks,
+    /// where the oracle asks whether one variable's projected store entails another's.
+    pub fn is_subset_of(&self, other: &Projection) -> bool {
+        let lower_ok = match (&other.lower, &self.lower) {
+            (None, _) => true,
+            (Some(_), None) => false,
+            (Some((ol, os)), Some((sl, ss))) => sl > ol || (sl == ol && (*ss || !*os)),
+        };
+        let upper_ok = match (&other.upper, &self.upper) {
+            (None, _) => true,
+            (Some(_), None) => false,
+            (Some((ou, os)), Some((su, ss))) => su < ou || (su == ou && (*ss || !*os)),
+        };
+        lower_ok && upper_ok
+    }
+
     /// The constraints to print, in the oracle's order (descending standard order of the
     /// constraint terms: the lower bound, then the upper bound). Empty when unconstrained.
     /// A fixed variable gives `[#= v]` (the solver binds such variables instead).
@@ -584,6 +601,12 @@ impl ClpStore {
         let comp = self.component_of(&[x].into_iter().collect());
         let rows = self.rows_over(&comp);
         project_rows(&rows, x)
+    }
+
+    /// True when the projection of `a` entails the projection of `b` (every value `a` may
+    /// take, `b` may take too): the oracle's `entails/2` on two variables.
+    pub fn var_entails(&self, a: ClpVar, b: ClpVar) -> Result<bool, ClpError> {
+        Ok(self.projection(a)?.is_subset_of(&self.projection(b)?))
     }
 
     /// A printer for one term (see the module doc's printing quirk).
@@ -1178,6 +1201,21 @@ mod tests {
         assert!(!s.entails(&v(X), CmpOp::Eq, &c(50)).unwrap());
         // The store itself is untouched.
         assert_eq!(shown(&s, X, "X").as_deref(), Some("{X#>=30,X#=<100}"));
+    }
+
+    #[test]
+    fn projection_inclusion() {
+        let mut s = ClpStore::new();
+        post(&mut s, &v(X), CmpOp::Gt, &c(3)).unwrap();
+        post(&mut s, &v(X), CmpOp::Le, &c(10)).unwrap();
+        post(&mut s, &v(Y), CmpOp::Gt, &c(3)).unwrap();
+        post(&mut s, &v(Z), CmpOp::Ge, &c(3)).unwrap();
+        assert!(s.var_entails(X, Y).unwrap());
+        assert!(!s.var_entails(Y, X).unwrap());
+        assert!(s.var_entails(Y, Z).unwrap());
+        assert!(!s.var_entails(Z, Y).unwrap());
+        assert!(s.var_entails(X, W).unwrap());
+        assert!(!s.var_entails(W, X).unwrap());
     }
 
     #[test]
