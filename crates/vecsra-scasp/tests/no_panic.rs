@@ -467,8 +467,7 @@ fn run_bin(dir: &Path, args: &[&str], limit: Duration) -> Result<(Option<i32>, S
     Ok((status.code(), stderr))
 }
 
-#[test]
-fn binary_survives_tricky_inputs() {
+fn scratch_dir() -> std::path::PathBuf {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("no_panic");
     std::fs::create_dir_all(&dir).expect("scratch dir");
     // The self-include case needs the file to exist.
@@ -477,36 +476,15 @@ fn binary_survives_tricky_inputs() {
         "#include 'no_panic_self_include.pl'.\np.\n?- p.\n",
     )
     .expect("write include");
-    let deep = 100_000;
-    let mut inputs: Vec<String> = TRICKY.iter().map(|s| format!("{s}\n?- p.\n")).collect();
-    inputs.extend(TRICKY.iter().map(|s| s.to_string()));
-    inputs.push(format!(
-        "p({}a{}).\n?- p(X).\n",
-        "f(".repeat(deep),
-        ")".repeat(deep)
-    ));
-    inputs.push(format!(
-        "p({}a{}).\n?- p(X).\n",
-        "(".repeat(deep),
-        ")".repeat(deep)
-    ));
-    inputs.push(format!(
-        "p({}a{}).\n?- p(X).\n",
-        "[".repeat(deep),
-        "]".repeat(deep)
-    ));
-    inputs.push(format!("p({}1).\n?- p(X).\n", "- ".repeat(deep)));
-    inputs.push(format!(
-        "p(X) :- X = {}.\n?- p(X).\n",
-        vec!["1"; deep].join("+")
-    ));
-    inputs.push(format!(
-        "p :- {}.\nq.\n?- p.\n",
-        vec!["q"; 20_000].join(", ")
-    ));
+    dir
+}
+
+/// Runs the binary (`--dump-rules`, then `-s1`) on each input; returns the problems seen.
+fn check_binary(tag: &str, inputs: &[String]) -> Vec<String> {
+    let dir = scratch_dir();
     let mut problems = Vec::new();
     for (k, src) in inputs.iter().enumerate() {
-        let file = dir.join(format!("in{k}.pl"));
+        let file = dir.join(format!("{tag}{k}.pl"));
         let mut f = std::fs::File::create(&file).expect("create input");
         f.write_all(src.as_bytes()).expect("write input");
         let name = file.file_name().unwrap().to_string_lossy().into_owned();
@@ -530,6 +508,37 @@ fn binary_survives_tricky_inputs() {
             }
         }
     }
+    problems
+}
+
+#[test]
+fn binary_survives_tricky_inputs() {
+    let mut inputs: Vec<String> = TRICKY.iter().map(|s| format!("{s}\n?- p.\n")).collect();
+    inputs.extend(TRICKY.iter().map(|s| s.to_string()));
+    let problems = check_binary("tricky", &inputs);
+    assert!(
+        problems.is_empty(),
+        "{} problem(s):\n{}",
+        problems.len(),
+        problems.join("\n")
+    );
+}
+
+/// Nesting far deeper than any real program: the reader, compiler, solver and printer must
+/// not overflow the stack (a recursive implementation needs a depth limit with a clear
+/// error, or explicit stacks).
+#[test]
+fn binary_survives_deep_nesting() {
+    let deep = 100_000;
+    let inputs = vec![
+        format!("p({}a{}).\n?- p(X).\n", "f(".repeat(deep), ")".repeat(deep)),
+        format!("p({}a{}).\n?- p(X).\n", "(".repeat(deep), ")".repeat(deep)),
+        format!("p({}a{}).\n?- p(X).\n", "[".repeat(deep), "]".repeat(deep)),
+        format!("p({}1).\n?- p(X).\n", "- ".repeat(deep)),
+        format!("p(X) :- X = {}.\n?- p(X).\n", vec!["1"; deep].join("+")),
+        format!("p :- {}.\nq.\n?- p.\n", vec!["q"; 20_000].join(", ")),
+    ];
+    let problems = check_binary("deep", &inputs);
     assert!(
         problems.is_empty(),
         "{} problem(s):\n{}",
