@@ -3,6 +3,8 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
+use vecsra_scasp::compile::{CompileOptions, compile, dump_rules};
+use vecsra_scasp::program::{NoFiles, parse_program_with, parse_query};
 use vecsra_scasp::syntax::lexer::Lexer;
 use vecsra_scasp::syntax::{read_clauses, read_term};
 
@@ -17,4 +19,8 @@ fuzz_target!(|data: &[u8]| {
     }
     let _ = read_clauses("fuzz.pl", &src);
     let _ = read_term("fuzz.pl", &src);
+    let _ = parse_query("fuzz", &src);
+    let (prog, _diags) = parse_program_with("fuzz.pl", &src, &NoFiles);
+    let out = compile(&prog, &CompileOptions::default());
+    let _ = dump_rules(&out);
 });

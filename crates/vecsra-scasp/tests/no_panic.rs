@@ -4,7 +4,9 @@
 //! Three layers:
 //! - proptest over random token streams (a vocabulary of Prolog and s(CASP) tokens glued with
 //!   random layout), over random byte strings, and over random edits of real conformance
-//!   programs, fed to the lexer and to `syntax::read_clauses` / `read_term`;
+//!   programs, fed to the lexer, `syntax::read_clauses` / `read_term`, `program::parse_query`,
+//!   the program builder (`program::parse_program_with`, includes disabled) and the compiler
+//!   (`compile::compile`, `compile::dump_rules`);
 //! - a fixed list of tricky inputs through the same library entry points;
 //! - the same tricky inputs (plus very deep nesting, which could overflow a recursive
 //!   parser's stack) through the `vecsra-scasp` binary, both `--dump-rules` and a normal run:
@@ -19,6 +21,8 @@ use std::io::Write;
 use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
+use vecsra_scasp::compile::{CompileOptions, compile, dump_rules};
+use vecsra_scasp::program::{NoFiles, parse_program_with, parse_query};
 use vecsra_scasp::syntax::lexer::Lexer;
 use vecsra_scasp::syntax::{read_clauses, read_term};
 
@@ -37,6 +41,11 @@ fn exercise(src: &str) {
     // clause or an error. (A weak check, but it catches a reader that silently drops text.)
     let _ = (clauses.len(), errors.len());
     let _ = read_term("fuzz.pl", src);
+    let _ = parse_query("fuzz", src);
+    // The compiler runs on whatever the program builder kept, errors or not.
+    let (prog, _diags) = parse_program_with("fuzz.pl", src, &NoFiles);
+    let out = compile(&prog, &CompileOptions::default());
+    let _ = dump_rules(&out);
 }
 
 /// Tokens that the reader must handle, good and bad.
