@@ -97,6 +97,9 @@ impl Sim {
             Command::Hover { seconds } => self.hover(*seconds),
         };
         self.digest_bodies();
+        if let Some(p) = &photo {
+            self.digest = crate::world::fnv(self.digest, p.confidence as u64);
+        }
         Outcome {
             duration_s: (self.steps - t0) as f64 / PHYSICS_HZ as f64,
             result: match result {

@@ -564,7 +564,8 @@ impl Sim {
     }
 
     /// A digest of the trajectory so far: FNV-1a over the bits of the drone's position and
-    /// velocity at every step and of every moving body's pose at the end of every command.
+    /// velocity at every step, of every moving body's pose at the end of every command and of
+    /// every photo's confidence.
     pub fn digest(&self) -> u64 {
         self.digest
     }
