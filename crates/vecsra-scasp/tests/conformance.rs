@@ -367,8 +367,67 @@ fn same_output(expected: &str, actual: &str) -> bool {
     false
 }
 
+/// The path and values of the first structural difference between two JSON values.
+fn json_diff(a: &serde_json::Value, b: &serde_json::Value, path: &str) -> Option<String> {
+    use serde_json::Value as V;
+    let short = |v: &V| -> String {
+        let t = v.to_string();
+        if t.chars().count() > 80 {
+            format!("{}...", t.chars().take(80).collect::<String>())
+        } else {
+            t
+        }
+    };
+    match (a, b) {
+        (V::Array(x), V::Array(y)) => {
+            for (i, (p, q)) in x.iter().zip(y).enumerate() {
+                if let Some(d) = json_diff(p, q, &format!("{path}[{i}]")) {
+                    return Some(d);
+                }
+            }
+            (x.len() != y.len())
+                .then(|| format!("{path}: expected {} elements, got {}", x.len(), y.len()))
+        }
+        (V::Object(x), V::Object(y)) => {
+            for (k, v) in x {
+                match y.get(k) {
+                    None => return Some(format!("{path}.{k}: missing")),
+                    Some(w) => {
+                        if let Some(d) = json_diff(v, w, &format!("{path}.{k}")) {
+                            return Some(d);
+                        }
+                    }
+                }
+            }
+            y.keys()
+                .find(|k| !x.contains_key(*k))
+                .map(|k| format!("{path}.{k}: not expected"))
+        }
+        _ => (!json_eq(a, b)).then(|| format!("{path}: expected {}, got {}", short(a), short(b))),
+    }
+}
+
 /// A short description of the first difference, for messages and generated reasons.
 fn first_difference(expected: &str, actual: &str) -> String {
+    if expected.starts_with('{') || expected.starts_with('[') {
+        match (split_json(expected), split_json(actual)) {
+            (Some(e), Some(a)) => {
+                if let Some(d) = json_diff(&e.0, &a.0, "json") {
+                    return d;
+                }
+                if e.1 != a.1 {
+                    return format!(
+                        "stderr: expected {:?}, got {:?}",
+                        e.1.lines().next().unwrap_or(""),
+                        a.1.lines().next().unwrap_or("")
+                    );
+                }
+                return format!("exit: expected {}, got {}", e.2, a.2);
+            }
+            (Some(_), None) => return "output is not JSON followed by %%%% exit".to_string(),
+            _ => {}
+        }
+    }
     let (el, al): (Vec<&str>, Vec<&str>) = (expected.lines().collect(), actual.lines().collect());
     for i in 0..el.len().max(al.len()) {
         let e = el.get(i).copied();
