@@ -9,7 +9,23 @@
 //! Must not: depend on `vecsra-sim` (the dependency goes the other way) or know JSON wire
 //! formats beyond the engine protocol it speaks.
 
+//!
+//! Entry points: [`kb::KnowledgeBase::load_dir`], [`agent::Agent::new`] with a
+//! [`reasoner::Reasoner`] (usually [`reasoner::pipe::PipeReasoner`]), then
+//! [`agent::Agent::run`] over an [`env::Environment`]; every decision arrives as a
+//! [`record::DecisionRecord`] and the mission ends with a [`record::MissionReport`].
+
+pub mod agent;
 pub mod env;
+pub mod error;
+pub mod facts;
+pub mod kb;
+pub mod memory;
+pub mod reasoner;
+pub mod record;
+pub mod slice;
+
+pub use error::CoreError;
 
 /// The query the agent asks each control cycle, as in the VECSR-A paper.
 pub const DECISION_PREDICATE: &str = "choose_action";

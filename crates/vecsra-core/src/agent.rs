@@ -1,0 +1,570 @@
+//! The decision loop (architecture.md, "A decision, step by step"): observe → emit → slice →
+//! reason → act → record, within the mission's limits.
+//!
+//! [`Agent::new`] loads the knowledge base into a [`Reasoner`] once: the rule slice as program
+//! `slice` and the whole knowledge base as program `full` (only `full` with slicing off), each
+//! with its dynamic predicates. [`Agent::run`] then flies the mission. Each decision:
+//!
+//! 1. observes the world and emits the facts and the `choose_action(A, State, Goal)` query
+//!    ([`crate::facts`]);
+//! 2. tries the query on the sliced facts (radius around the drone), widens the radius when
+//!    no action is found, and finally asks the full program with every fact
+//!    ([`crate::slice::SliceLevel::ladder`]);
+//! 3. turns the answer into a command ([`crate::memory::parse_action`]) and executes it, or
+//!    stops on `done`;
+//! 4. records the outcome in memory and emits a [`DecisionRecord`].
+//!
+//! When no action is legal the drone holds a safe state (hovers when airborne, stays put when
+//! landed) and the mission ends with "no legal plan", justified by the engine's proof of
+//! `not choose_action(A, State, Goal)`. When the engine dies or hangs the drone holds a safe
+//! state, the engine is restarted once for that failure, and the mission goes on; a failed
+//! restart ends the mission.
+
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use crate::env::{Command, Environment, Mission, Observation};
+use crate::error::CoreError;
+use crate::facts::{FactSet, dynamic_predicates, emit_facts, query_text};
+use crate::kb::KnowledgeBase;
+use crate::memory::{Action, Memory, action_term, parse_action};
+use crate::reasoner::{ProgramSpec, QueryOptions, QueryStatus, Reasoner, ms, tree_lines, tree_node};
+use crate::record::{
+    AnswerRecord, AttemptRecord, DecisionOutcome, DecisionRecord, EndReason, FactsRecord,
+    MissionReport, Percentiles, SliceRecord, StageTimings,
+};
+use crate::slice::{FactSlicer, PredKey, RuleSlice, SliceLevel};
+
+/// Engine program holding the rule slice.
+pub const SLICE_PROGRAM: &str = "slice";
+/// Engine program holding the whole knowledge base.
+pub const FULL_PROGRAM: &str = "full";
+
+/// How the agent runs.
+#[derive(Clone, Debug)]
+pub struct AgentConfig {
+    /// Slice rules and facts (`--no-slice` turns it off).
+    pub slicing: bool,
+    /// First radius of the fact slice, metres (mission parameter `slice_radius_m` wins).
+    pub slice_radius_m: f64,
+    /// Engine time limit per query.
+    pub query_timeout: Duration,
+    /// Ask for `--human` justifications too.
+    pub human: bool,
+    /// Write each attempt's exact program and query here (`--dump-programs`).
+    pub dump_dir: Option<PathBuf>,
+    /// Stop after this decision (used by `explain`).
+    pub stop_after: Option<u32>,
+    /// Fault injection for tests: kill the engine just before this decision's query.
+    pub kill_engine_before: Option<u32>,
+    /// Seconds of a safe-state hover.
+    pub safe_hover_s: f64,
+    /// Engine restarts allowed per mission (one per failure).
+    pub max_restarts: u32,
+}
+
+impl Default for AgentConfig {
+    fn default() -> Self {
+        AgentConfig {
+            slicing: true,
+            slice_radius_m: 40.0,
+            query_timeout: Duration::from_secs(5),
+            human: false,
+            dump_dir: None,
+            stop_after: None,
+            kill_engine_before: None,
+            safe_hover_s: 2.0,
+            max_restarts: 3,
+        }
+    }
+}
+
+/// The agent: a knowledge base loaded into a reasoner.
+pub struct Agent<'r> {
+    reasoner: &'r mut dyn Reasoner,
+    slice: Arc<RuleSlice>,
+    full: Arc<RuleSlice>,
+    slice_dynamic: Vec<String>,
+    full_dynamic: Vec<String>,
+    config: AgentConfig,
+    /// Warnings the engine reported at load.
+    pub load_warnings: Vec<String>,
+}
+
+/// The query predicate, `choose_action/3`.
+pub fn query_pred() -> PredKey {
+    PredKey {
+        name: crate::DECISION_PREDICATE.into(),
+        arity: 3,
+    }
+}
+
+impl<'r> Agent<'r> {
+    /// Computes the slices (cached per knowledge base) and loads the programs.
+    ///
+    /// # Errors
+    /// Engine failures and load errors.
+    pub fn new(
+        reasoner: &'r mut dyn Reasoner,
+        kb: &KnowledgeBase,
+        config: AgentConfig,
+    ) -> Result<Agent<'r>, CoreError> {
+        let dynamic: Vec<String> = dynamic_predicates().iter().map(|s| s.to_string()).collect();
+        let slice = RuleSlice::cached(kb, &query_pred());
+        let full = Arc::new(RuleSlice::full(kb, &query_pred()));
+        let slice_dynamic = slice.dynamic_in_slice(&dynamic);
+        let mut load_warnings = Vec::new();
+        if config.slicing {
+            let info = reasoner.load(&ProgramSpec {
+                name: SLICE_PROGRAM.into(),
+                text: slice.text.clone(),
+                dynamic: slice_dynamic.clone(),
+            })?;
+            load_warnings.extend(info.warnings);
+        }
+        let info = reasoner.load(&ProgramSpec {
+            name: FULL_PROGRAM.into(),
+            text: full.text.clone(),
+            dynamic: dynamic.clone(),
+        })?;
+        load_warnings.extend(info.warnings);
+        load_warnings.sort();
+        load_warnings.dedup();
+        Ok(Agent {
+            reasoner,
+            slice,
+            full,
+            slice_dynamic,
+            full_dynamic: dynamic,
+            config,
+            load_warnings,
+        })
+    }
+
+    /// The rule slice in use.
+    pub fn rule_slice(&self) -> &RuleSlice {
+        &self.slice
+    }
+
+    /// Flies the mission in `env`, calling `on_decision` after every decision.
+    ///
+    /// # Errors
+    /// Errors that are not engine failures (those are handled by restarting): a bad action
+    /// term, an unwritable dump directory, a knowledge base the engine rejects.
+    pub fn run(
+        &mut self,
+        env: &mut dyn Environment,
+        on_decision: &mut dyn FnMut(&DecisionRecord),
+    ) -> Result<MissionReport, CoreError> {
+        let mission = env.mission();
+        let mut memory = Memory::new();
+        let mut prev_facts: Option<String> = None;
+        let mut actions = Vec::new();
+        let mut reasoning = Vec::new();
+        let mut restarts = 0u32;
+        let mut widened = 0u32;
+        let mut decisions = 0u32;
+        let radius = mission
+            .params
+            .get("slice_radius_m")
+            .copied()
+            .unwrap_or(self.config.slice_radius_m);
+        let end = loop {
+            if decisions >= mission.max_decisions {
+                break EndReason::DecisionLimit;
+            }
+            if env.sim_time() >= mission.max_sim_s {
+                break EndReason::TimeLimit;
+            }
+            if self.config.stop_after.is_some_and(|k| decisions >= k) {
+                break EndReason::Stopped;
+            }
+            decisions += 1;
+            let step = decisions;
+            let mut timings = StageTimings::default();
+
+            let t = Instant::now();
+            let obs = env.observe();
+            timings.observe_ms = ms(t.elapsed());
+
+            let t = Instant::now();
+            let facts = emit_facts(&obs, &memory, &mission);
+            let query = query_text(&obs, &mission);
+            let facts_text = facts.to_program_text();
+            timings.emit_ms = ms(t.elapsed());
+            let facts_record = FactsRecord::new(&facts_text, prev_facts.as_deref());
+            prev_facts = Some(facts_text);
+
+            if self.config.kill_engine_before == Some(step) {
+                self.reasoner.kill_engine();
+            }
+
+            let attempt = self.attempts(step, &obs, &mission, &facts, &query, radius, &mut timings);
+            let mut record = DecisionRecord {
+                step,
+                sim_time_s: obs.time_s,
+                sim_time_after_s: obs.time_s,
+                query: query.clone(),
+                facts: facts_record,
+                slice: SliceRecord {
+                    enabled: self.config.slicing,
+                    rules: [self.slice.keep.len(), self.slice.total_clauses],
+                    facts_total: facts.len(),
+                    attempts: Vec::new(),
+                },
+                answer: None,
+                justification: None,
+                human: None,
+                reason: String::new(),
+                timings,
+                outcome: DecisionOutcome::Done,
+            };
+            let found = match attempt {
+                Err(e) if e.is_engine_failure() => {
+                    let held = self.hold_safe_state(env, &obs);
+                    if let Some(c) = &held {
+                        actions.push(action_term(c));
+                    }
+                    restarts += 1;
+                    let restart = if restarts > self.config.max_restarts {
+                        Err(e.to_string())
+                    } else {
+                        self.reasoner.restart().map_err(|r| r.to_string())
+                    };
+                    record.reason = format!("engine failure: {e}");
+                    record.outcome = DecisionOutcome::EngineFailure {
+                        error: e.to_string(),
+                        held,
+                        restarted: restart.is_ok(),
+                    };
+                    record.sim_time_after_s = env.sim_time();
+                    on_decision(&record);
+                    reasoning.push(record.timings.reason_ms);
+                    match restart {
+                        Ok(()) => continue,
+                        Err(error) => break EndReason::EngineFailed { error },
+                    }
+                }
+                Err(e) => return Err(e),
+                Ok(a) => a,
+            };
+            record.timings = found.timings;
+            record.slice.attempts = found.attempts;
+            reasoning.push(record.timings.reason_ms);
+            if record.slice.attempts.len() > 1 && found.answer.is_some() {
+                widened += 1;
+            }
+
+            let Some(answer) = found.answer else {
+                // No legal action: hold a safe state and say why.
+                let held = self.hold_safe_state(env, &obs);
+                if let Some(c) = &held {
+                    actions.push(action_term(c));
+                }
+                let justification = self.why_not(&query);
+                record.reason = "no legal action".into();
+                record.outcome = DecisionOutcome::NoLegalPlan { held };
+                record.sim_time_after_s = env.sim_time();
+                on_decision(&record);
+                break EndReason::NoLegalPlan { justification };
+            };
+            let action_text = answer.bindings.get("A").cloned().unwrap_or_default();
+            record.reason = one_line_reason(answer.tree.as_ref(), answer.human.as_deref());
+            record.justification = answer.tree.clone();
+            record.human = answer.human.clone();
+            record.answer = Some(AnswerRecord {
+                action: action_text.clone(),
+                bindings: answer.bindings.clone(),
+                steps: answer.steps,
+            });
+            let action = parse_action(&action_text).map_err(|e| CoreError::BadAction {
+                action: action_text.clone(),
+                message: e.to_string(),
+            })?;
+            match action {
+                Action::Done => {
+                    record.outcome = DecisionOutcome::Done;
+                    record.sim_time_after_s = env.sim_time();
+                    on_decision(&record);
+                    break EndReason::Complete;
+                }
+                Action::Command(cmd) => {
+                    let t = Instant::now();
+                    let outcome = env.execute(&cmd);
+                    record.timings.act_ms = ms(t.elapsed());
+                    memory.record(&obs, &cmd, &outcome);
+                    actions.push(action_text);
+                    record.outcome = DecisionOutcome::Acted {
+                        command: cmd,
+                        outcome,
+                    };
+                    record.sim_time_after_s = env.sim_time();
+                    on_decision(&record);
+                }
+            }
+        };
+        let violations = env.safety_report();
+        Ok(MissionReport {
+            scenario: mission.name.clone(),
+            seed: mission.seed,
+            goal: mission.goal.clone(),
+            success: end == EndReason::Complete && violations.is_empty(),
+            end,
+            actions,
+            decisions,
+            sim_time_s: env.sim_time(),
+            reasoning_ms: Percentiles::of(&reasoning),
+            violations,
+            reports: env.reports(),
+            engine_restarts: restarts,
+            widened,
+        })
+    }
+
+    /// Hover when airborne; stay put when landed. Returns the command executed.
+    fn hold_safe_state(&mut self, env: &mut dyn Environment, obs: &Observation) -> Option<Command> {
+        if obs.drone.landed {
+            return None;
+        }
+        let cmd = Command::Hover {
+            seconds: self.config.safe_hover_s,
+        };
+        env.execute(&cmd);
+        Some(cmd)
+    }
+
+    /// The justification of `not choose_action(..)` on the full program and facts.
+    fn why_not(&mut self, query: &str) -> Vec<String> {
+        let opts = QueryOptions {
+            timeout: self.config.query_timeout,
+            human: self.config.human,
+        };
+        match self
+            .reasoner
+            .query(FULL_PROGRAM, &format!("not {query}"), &opts)
+        {
+            Ok(r) => match r.answer {
+                Some(a) => match (a.human, a.tree) {
+                    (Some(h), _) => h.lines().map(str::to_string).collect(),
+                    (None, Some(t)) => tree_lines(&t),
+                    (None, None) => vec![format!("not {query} holds")],
+                },
+                None => vec![format!(
+                    "no action and no proof of `not {query}` ({:?})",
+                    r.status
+                )],
+            },
+            Err(e) => vec![format!("no justification: {e}")],
+        }
+    }
+
+    /// Runs the slicing ladder for one decision.
+    #[allow(clippy::too_many_arguments)]
+    fn attempts(
+        &mut self,
+        step: u32,
+        obs: &Observation,
+        mission: &Mission,
+        facts: &FactSet,
+        query: &str,
+        radius: f64,
+        timings: &mut StageTimings,
+    ) -> Result<Found, CoreError> {
+        let levels = if self.config.slicing {
+            SliceLevel::ladder(radius)
+        } else {
+            vec![SliceLevel::Full]
+        };
+        let opts = QueryOptions {
+            timeout: self.config.query_timeout,
+            human: self.config.human,
+        };
+        let t = Instant::now();
+        let slicer = self.config.slicing.then(|| FactSlicer::new(obs, &mission.goal));
+        timings.slice_ms += ms(t.elapsed());
+        let mut attempts = Vec::new();
+        let mut last_set: Option<usize> = None;
+        for (i, level) in levels.iter().enumerate() {
+            let t = Instant::now();
+            let (program, preds, set) = match (level, &slicer) {
+                (SliceLevel::Radius { .. }, Some(slicer)) => {
+                    let rel = slicer.relevant(*level);
+                    let slice = &self.slice;
+                    let set = facts
+                        .filtered(|pred, f| slice.is_protected(pred) || slicer.keeps(&rel, &f.ids));
+                    (SLICE_PROGRAM, &self.slice_dynamic, set)
+                }
+                _ => (FULL_PROGRAM, &self.full_dynamic, facts.clone()),
+            };
+            // A widened attempt that sees exactly the facts of the previous one is skipped.
+            if matches!(level, SliceLevel::Radius { .. }) && last_set == Some(set.len()) {
+                timings.slice_ms += ms(t.elapsed());
+                continue;
+            }
+            last_set = Some(set.len());
+            let payload: Vec<(String, String)> = preds
+                .iter()
+                .map(|p| (p.clone(), set.predicate_text(p)))
+                .collect();
+            timings.slice_ms += ms(t.elapsed());
+            if let Some(dir) = &self.config.dump_dir {
+                let text = if program == SLICE_PROGRAM {
+                    &self.slice.text
+                } else {
+                    &self.full.text
+                };
+                dump_program(dir, step, i, mission, *level, program, text, &payload, query)?;
+            }
+            let d = self.reasoner.decide(program, &payload, query, &opts)?;
+            timings.reason_ms += d.timings.facts_ms + d.timings.query_ms;
+            timings.engine_ms += d.timings.engine_ms;
+            let found = d
+                .result
+                .answer
+                .as_ref()
+                .is_some_and(|a| a.bindings.contains_key("A"));
+            attempts.push(AttemptRecord {
+                level: *level,
+                program: program.into(),
+                facts: set.len(),
+                preds_sent: d.timings.preds_sent,
+                status: d.result.status,
+                found,
+                facts_ms: d.timings.facts_ms,
+                query_ms: d.timings.query_ms,
+                engine_ms: d.timings.engine_ms,
+            });
+            if found {
+                return Ok(Found {
+                    answer: d.result.answer,
+                    attempts,
+                    timings: *timings,
+                });
+            }
+            if d.result.status == QueryStatus::Complete || d.result.status == QueryStatus::Timeout
+            {
+                continue;
+            }
+        }
+        Ok(Found {
+            answer: None,
+            attempts,
+            timings: *timings,
+        })
+    }
+}
+
+struct Found {
+    answer: Option<crate::reasoner::Answer>,
+    attempts: Vec<AttemptRecord>,
+    timings: StageTimings,
+}
+
+/// A one-line reason from a justification: the human text's first line under the chosen
+/// action when there is one, else the literals that justified `choose_action` in the tree.
+pub fn one_line_reason(tree: Option<&serde_json::Value>, human: Option<&str>) -> String {
+    if let Some(h) = human {
+        let lines: Vec<&str> = h.lines().map(str::trim).filter(|l| !l.is_empty()).collect();
+        if let Some(l) = lines.iter().find(|l| !l.starts_with("I would like")) {
+            return shorten(l, 140);
+        }
+    }
+    let Some(tree) = tree else {
+        return String::from("(no justification)");
+    };
+    // Find the choose_action node and describe its children (one level under suggest).
+    fn find<'a>(v: &'a serde_json::Value) -> Option<&'a serde_json::Value> {
+        let (text, kids) = tree_node(v);
+        if text.starts_with("choose_action(") {
+            return Some(v);
+        }
+        kids.iter().find_map(find)
+    }
+    let Some(node) = find(tree) else {
+        return String::from("(no choose_action node in the justification)");
+    };
+    let (_, kids) = tree_node(node);
+    let mut parts = Vec::new();
+    for k in kids {
+        let (text, grand) = tree_node(k);
+        if text.starts_with("suggest(") && !grand.is_empty() {
+            let (g, _) = tree_node(&grand[0]);
+            parts.push(format!("suggested via {g}"));
+        } else if text.starts_with("legal_action(") {
+            parts.push("legal".to_string());
+        } else {
+            parts.push(text);
+        }
+    }
+    shorten(&parts.join(", "), 140)
+}
+
+fn shorten(s: &str, n: usize) -> String {
+    if s.chars().count() <= n {
+        s.to_string()
+    } else {
+        let mut t: String = s.chars().take(n - 1).collect();
+        t.push('…');
+        t
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn dump_program(
+    dir: &std::path::Path,
+    step: u32,
+    attempt: usize,
+    mission: &Mission,
+    level: SliceLevel,
+    program: &str,
+    rules: &str,
+    facts: &[(String, String)],
+    query: &str,
+) -> Result<(), CoreError> {
+    let name = if attempt == 0 {
+        format!("decision_{step:04}.pl")
+    } else {
+        format!("decision_{step:04}_attempt{}.pl", attempt + 1)
+    };
+    let path = dir.join(name);
+    let mut out = String::new();
+    out.push_str(&format!(
+        "% vecsra decision {step}, attempt {}: scenario {}, seed {}, program `{program}`, \
+         slice {level:?}\n% Replay with the reference s(CASP): scasp {}\n\n",
+        attempt + 1,
+        mission.name,
+        mission.seed,
+        path.file_name().map(|f| f.to_string_lossy()).unwrap_or_default(),
+    ));
+    out.push_str(rules);
+    out.push_str("\n% ---- facts ----\n");
+    for (_, t) in facts {
+        out.push_str(t);
+    }
+    out.push_str(&format!("\n?- {query}.\n"));
+    std::fs::create_dir_all(dir)
+        .and_then(|_| std::fs::write(&path, out))
+        .map_err(|source| CoreError::Write { path, source })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reason_from_compact_tree() {
+        let t: serde_json::Value = serde_json::from_str(
+            r#"["query","",[["choose_action(move_to(w1),drone,deliver(p,t))","",[
+                 ["suggest(move_to(w1),drone,deliver(p,t))","",[["retrieve(p)","",[]]]],
+                 ["legal_action(move_to(w1),drone)","",[]]]],
+               ["o_nmr_check","",[]]]]"#,
+        )
+        .unwrap();
+        assert_eq!(
+            one_line_reason(Some(&t), None),
+            "suggested via retrieve(p), legal"
+        );
+        assert_eq!(one_line_reason(None, None), "(no justification)");
+    }
+}

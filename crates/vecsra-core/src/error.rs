@@ -1,0 +1,127 @@
+//! The one error type of `vecsra-core` (style.md habit 6).
+//!
+//! User-input variants carry the file, line and column at fault; engine variants carry what a
+//! user needs to diagnose a dead or misbehaving engine (its exit status and the tail of its
+//! stderr). Timeouts of a single query are not errors: they are an answer status
+//! ([`crate::reasoner::QueryStatus::Timeout`]). A query that does not come back at all within
+//! the client's grace period is an error ([`CoreError::EngineTimeout`]), because the child
+//! must then be restarted.
+
+use std::path::PathBuf;
+
+/// Everything that can go wrong in the agent core.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum CoreError {
+    /// A knowledge-base file or directory could not be read.
+    #[error("{}: cannot read the knowledge base: {source}", path.display())]
+    KbIo {
+        /// The file or directory.
+        path: PathBuf,
+        /// The cause.
+        #[source]
+        source: std::io::Error,
+    },
+    /// A knowledge-base file has a syntax error.
+    #[error("{file}:{line}:{column}: syntax error: {message}")]
+    KbSyntax {
+        /// The file as given.
+        file: String,
+        /// 1-based line.
+        line: u32,
+        /// 1-based column (characters).
+        column: u32,
+        /// The reader's message.
+        message: String,
+        /// How many further syntax errors the knowledge base has.
+        more: usize,
+    },
+    /// The knowledge base is readable but unusable (no `.pl` file, no `choose_action/3`).
+    #[error("knowledge base {}: {message}", dir.display())]
+    KbInvalid {
+        /// The knowledge-base directory.
+        dir: PathBuf,
+        /// What is wrong and what to do.
+        message: String,
+    },
+    /// The engine program could not be started.
+    #[error("cannot start the engine `{program}`: {source}")]
+    EngineSpawn {
+        /// The program path.
+        program: String,
+        /// The cause.
+        #[source]
+        source: std::io::Error,
+    },
+    /// The engine process died (pipe closed, or it exited).
+    #[error("the engine died ({status}) during `{during}`; its stderr ended with: {stderr_tail}")]
+    EngineDied {
+        /// The exit status as text (`exit status: 3`, `signal: 9`, `unknown`).
+        status: String,
+        /// The request that was in flight (`load`, `facts`, `query`).
+        during: String,
+        /// The last lines the engine wrote on stderr (may be empty).
+        stderr_tail: String,
+    },
+    /// The engine did not answer a request within the client's deadline.
+    #[error("the engine did not answer `{during}` within {ms} ms")]
+    EngineTimeout {
+        /// The request in flight.
+        during: String,
+        /// The deadline, milliseconds.
+        ms: u64,
+    },
+    /// The engine answered with something that is not the protocol.
+    #[error("engine protocol error during `{during}`: {message}")]
+    Protocol {
+        /// The request in flight.
+        during: String,
+        /// What was wrong.
+        message: String,
+    },
+    /// The engine answered a request with an error.
+    #[error("the engine rejected `{during}`: {kind}: {message}")]
+    EngineRequest {
+        /// The request.
+        during: String,
+        /// The engine's error kind (e.g. `existence_error`, `syntax_error`).
+        kind: String,
+        /// The engine's message.
+        message: String,
+    },
+    /// An in-process engine call failed.
+    #[error("engine: {message}")]
+    InProcess {
+        /// The engine's error, rendered.
+        message: String,
+    },
+    /// The chosen action could not be turned into a command.
+    #[error("the knowledge base chose `{action}`, which is not a known action: {message}")]
+    BadAction {
+        /// The action term as text.
+        action: String,
+        /// Why it is not a command.
+        message: String,
+    },
+    /// A file the agent writes (dumped programs, records) could not be written.
+    #[error("{}: cannot write: {source}", path.display())]
+    Write {
+        /// The file.
+        path: PathBuf,
+        /// The cause.
+        #[source]
+        source: std::io::Error,
+    },
+}
+
+impl CoreError {
+    /// True when the error means the engine process is gone or hung and must be restarted.
+    pub fn is_engine_failure(&self) -> bool {
+        matches!(
+            self,
+            CoreError::EngineDied { .. }
+                | CoreError::EngineTimeout { .. }
+                | CoreError::Protocol { .. }
+        )
+    }
+}

@@ -1,0 +1,341 @@
+//! The reasoner: the agent's view of an s(CASP) engine (architecture.md, step 4;
+//! scasp-engine.md §5.6 and §6.6).
+//!
+//! A [`Reasoner`] loads a program once with its dynamic predicates, then, every control cycle,
+//! replaces the facts of those predicates and asks one query with a timeout. Two backends:
+//!
+//! - [`pipe::PipeReasoner`] (the default): an engine child process speaking the JSON-lines
+//!   protocol of scasp-engine.md §5.6 over its stdin/stdout, driven by tokio. The bundled
+//!   engine is started as `vecsra-cli engine --server` (the running binary re-executed) or as
+//!   any `vecsra-scasp --server` binary.
+//! - [`inproc::InProcReasoner`]: the engine library in the same process (benches).
+//!
+//! Both only send the facts of predicates whose text changed since the previous cycle.
+
+// pub mod inproc; (lands with the engine library API)
+pub mod pipe;
+
+use std::collections::BTreeMap;
+use std::time::{Duration, Instant};
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::CoreError;
+
+/// A program to load: its name, text and dynamic predicates (`name/arity`).
+#[derive(Clone, Debug)]
+pub struct ProgramSpec {
+    /// The name later requests use (e.g. `slice`, `full`).
+    pub name: String,
+    /// The program text (rules; the facts come per cycle).
+    pub text: String,
+    /// Predicates whose facts change every cycle, e.g. `at/2`.
+    pub dynamic: Vec<String>,
+}
+
+/// What a load reported.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct LoadInfo {
+    /// Warnings as text (`undefined_predicate member/2`, ...).
+    pub warnings: Vec<String>,
+    /// Compile time reported by the engine, milliseconds.
+    pub compile_ms: f64,
+}
+
+/// Options of one query.
+#[derive(Clone, Debug)]
+pub struct QueryOptions {
+    /// Engine-side time limit; the answer status is `timeout` when it is hit.
+    pub timeout: Duration,
+    /// Ask for the `--human` rendering of the justification too.
+    pub human: bool,
+}
+
+impl Default for QueryOptions {
+    fn default() -> Self {
+        QueryOptions {
+            timeout: Duration::from_millis(2000),
+            human: false,
+        }
+    }
+}
+
+/// How a query ended (scasp-engine.md §5.6).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum QueryStatus {
+    /// The search finished (or found the answer asked for).
+    Complete,
+    /// The engine's time limit was hit.
+    Timeout,
+    /// A step or memory limit was hit.
+    Limit,
+    /// The query was cancelled.
+    Cancelled,
+}
+
+/// One answer of a query.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct Answer {
+    /// Each query variable's binding as printed text, e.g. `A` → `move_to(w1)`.
+    pub bindings: BTreeMap<String, String>,
+    /// The justification tree as the engine sent it (compact form: `[text, marks,
+    /// children]`, see [`tree_lines`]).
+    pub tree: Option<serde_json::Value>,
+    /// The `--human` justification text, when asked for.
+    pub human: Option<String>,
+    /// Solver steps, when reported.
+    pub steps: Option<u64>,
+}
+
+/// The result of one query.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct QueryResult {
+    /// How the search ended.
+    pub status: QueryStatus,
+    /// The first answer, if any.
+    pub answer: Option<Answer>,
+    /// Time the engine reports for the query, milliseconds.
+    pub engine_ms: f64,
+}
+
+/// Wall-clock timings of one reasoning cycle, milliseconds.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ReasonTimings {
+    /// Sending the facts (and waiting for the acknowledgement).
+    pub facts_ms: f64,
+    /// Sending the query and receiving the answer.
+    pub query_ms: f64,
+    /// What the engine itself reports for the query.
+    pub engine_ms: f64,
+    /// How many fact predicates were sent (the changed ones).
+    pub preds_sent: usize,
+}
+
+/// One reasoning cycle: the result and its timings.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Decided {
+    /// The query's result.
+    pub result: QueryResult,
+    /// Timings.
+    pub timings: ReasonTimings,
+}
+
+/// An s(CASP) engine as the agent uses it.
+pub trait Reasoner {
+    /// A short name of the backend, e.g. `pipe:/path/to/vecsra-cli` or `inproc`.
+    fn backend(&self) -> String;
+
+    /// Loads (or replaces) a program. Programs stay loaded across [`Reasoner::restart`].
+    ///
+    /// # Errors
+    /// Engine failures and load errors.
+    fn load(&mut self, program: &ProgramSpec) -> Result<LoadInfo, CoreError>;
+
+    /// Replaces the facts of the given dynamic predicates of `program`: each entry is an
+    /// indicator and the facts' text (clauses ending in `.`, one per line; empty for none).
+    /// Returns how many predicates were actually sent (unchanged ones are skipped).
+    ///
+    /// # Errors
+    /// Engine failures.
+    fn replace_facts(
+        &mut self,
+        program: &str,
+        facts: &[(String, String)],
+    ) -> Result<usize, CoreError>;
+
+    /// Asks `query` (one or more literals, no `?-`), first answer only.
+    ///
+    /// # Errors
+    /// Engine failures and query errors (a timeout is a [`QueryStatus`], not an error).
+    fn query(
+        &mut self,
+        program: &str,
+        query: &str,
+        opts: &QueryOptions,
+    ) -> Result<QueryResult, CoreError>;
+
+    /// Replaces the facts, then asks the query, with timings.
+    ///
+    /// # Errors
+    /// As [`Reasoner::replace_facts`] and [`Reasoner::query`].
+    fn decide(
+        &mut self,
+        program: &str,
+        facts: &[(String, String)],
+        query: &str,
+        opts: &QueryOptions,
+    ) -> Result<Decided, CoreError> {
+        let t0 = Instant::now();
+        let preds_sent = self.replace_facts(program, facts)?;
+        let t1 = Instant::now();
+        let result = self.query(program, query, opts)?;
+        let t2 = Instant::now();
+        Ok(Decided {
+            timings: ReasonTimings {
+                facts_ms: ms(t1 - t0),
+                query_ms: ms(t2 - t1),
+                engine_ms: result.engine_ms,
+                preds_sent,
+            },
+            result,
+        })
+    }
+
+    /// Restarts the engine and reloads every program (facts are resent on the next cycle).
+    ///
+    /// # Errors
+    /// When the engine cannot be started or a program no longer loads.
+    fn restart(&mut self) -> Result<(), CoreError>;
+
+    /// Kills the engine abruptly, as a crash would (used by the fault-injection test of the
+    /// restart logic). Returns false when the backend has no process to kill.
+    fn kill_engine(&mut self) -> bool {
+        false
+    }
+}
+
+/// A duration in milliseconds.
+pub fn ms(d: Duration) -> f64 {
+    d.as_secs_f64() * 1000.0
+}
+
+/// The lines of a justification tree, indented three spaces per level, from either the
+/// compact form (`[text, marks, children]`) or the full JSON form (`{"node":..,
+/// "children":[..]}`).
+pub fn tree_lines(tree: &serde_json::Value) -> Vec<String> {
+    let mut out = Vec::new();
+    walk_tree(tree, 0, &mut out);
+    out
+}
+
+fn walk_tree(v: &serde_json::Value, depth: usize, out: &mut Vec<String>) {
+    let (text, children) = tree_node(v);
+    out.push(format!("{}{}", "   ".repeat(depth), text));
+    for c in children {
+        walk_tree(c, depth + 1, out);
+    }
+}
+
+/// The text and children of one tree node (either form).
+pub fn tree_node(v: &serde_json::Value) -> (String, &[serde_json::Value]) {
+    use serde_json::Value;
+    match v {
+        Value::Array(a) if a.len() == 3 => {
+            let text = a[0].as_str().unwrap_or("?").to_string();
+            let marks = a[1].as_str().unwrap_or("");
+            let text = match marks {
+                "c" => format!("chs({text})"),
+                "p" => format!("proved({text})"),
+                "a" => format!("assume({text})"),
+                _ => text,
+            };
+            let kids = a[2].as_array().map(|v| v.as_slice()).unwrap_or(&[]);
+            (text, kids)
+        }
+        Value::Object(m) => {
+            let text = m
+                .get("node")
+                .map(json_node_text)
+                .unwrap_or_else(|| "?".into());
+            let kids = m
+                .get("children")
+                .and_then(|c| c.as_array())
+                .map(|v| v.as_slice())
+                .unwrap_or(&[]);
+            (text, kids)
+        }
+        other => (other.to_string(), &[]),
+    }
+}
+
+fn json_node_text(n: &serde_json::Value) -> String {
+    let value = n.get("value").map(json_term_text).unwrap_or_default();
+    let body = match n.get("truth") {
+        Some(serde_json::Value::Bool(false)) => format!("not {value}"),
+        Some(serde_json::Value::String(s)) if s == "likely" => format!("not -{value}"),
+        Some(serde_json::Value::String(s)) if s == "unlikely" => format!("-{value}"),
+        _ => value,
+    };
+    let mark = |k: &str| n.get(k).and_then(|b| b.as_bool()).unwrap_or(false);
+    if mark("chs") {
+        format!("chs({body})")
+    } else if mark("proved") {
+        format!("proved({body})")
+    } else if mark("assume") {
+        format!("assume({body})")
+    } else {
+        body
+    }
+}
+
+/// The text of a protocol-JSON term (scasp-engine.md §4.5 encodings).
+pub fn json_term_text(t: &serde_json::Value) -> String {
+    use serde_json::Value;
+    match t {
+        Value::Array(items) => format!(
+            "[{}]",
+            items.iter().map(json_term_text).collect::<Vec<_>>().join(",")
+        ),
+        Value::Object(m) => match m.get("type").and_then(|x| x.as_str()) {
+            Some("atom") => m
+                .get("value")
+                .and_then(|v| v.as_str())
+                .map(vecsra_scasp::output::write::atom_text)
+                .unwrap_or_default(),
+            Some("int") | Some("number") => match m.get("value") {
+                Some(Value::String(s)) => s.clone(),
+                Some(v) => v.to_string(),
+                None => String::new(),
+            },
+            Some("rational") => {
+                let n = m.get("numerator").map(|v| v.to_string()).unwrap_or_default();
+                let d = m.get("denominator").map(|v| v.to_string()).unwrap_or_default();
+                if d == "1" { n } else { format!("{n}/{d}") }
+            }
+            Some("var") => m
+                .get("name")
+                .and_then(|v| v.as_str())
+                .unwrap_or("_")
+                .to_string(),
+            Some("string") => format!("{:?}", m.get("value").and_then(|v| v.as_str()).unwrap_or("")),
+            Some("compound") => {
+                let f = m.get("functor").and_then(|v| v.as_str()).unwrap_or("?");
+                let args = m
+                    .get("args")
+                    .and_then(|a| a.as_array())
+                    .map(|a| a.iter().map(json_term_text).collect::<Vec<_>>().join(","))
+                    .unwrap_or_default();
+                format!("{}({args})", vecsra_scasp::output::write::atom_text(f))
+            }
+            _ => t.to_string(),
+        },
+        other => other.to_string(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn compact_tree_prints_indented() {
+        let v: serde_json::Value =
+            serde_json::from_str(r#"["query","",[["p","",[["not q","",[["p","c",[]]]]]]]]"#)
+                .unwrap();
+        assert_eq!(
+            tree_lines(&v),
+            vec!["query", "   p", "      not q", "         chs(p)"]
+        );
+    }
+
+    #[test]
+    fn json_tree_prints_indented() {
+        let v: serde_json::Value = serde_json::from_str(
+            r#"{"node":{"truth":true,"value":{"type":"compound","functor":"move_to","args":[{"type":"atom","value":"w1"}]}},
+                "children":[{"node":{"truth":false,"value":{"type":"atom","value":"blocked"}},"children":[]}]}"#,
+        )
+        .unwrap();
+        assert_eq!(tree_lines(&v), vec!["move_to(w1)", "   not blocked"]);
+    }
+}

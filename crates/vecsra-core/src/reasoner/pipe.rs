@@ -1,0 +1,580 @@
+//! The default reasoner backend: an engine child process over pipes, speaking the JSON-lines
+//! protocol of scasp-engine.md §5.6 (requests on its stdin, responses on its stdout, one
+//! object per line).
+//!
+//! The child is treated as a fallible resource (style.md habit 8): it is spawned with
+//! `kill_on_drop`, its stdin is written from a task of its own (so a full stdout pipe can
+//! never deadlock against a blocked write), its stderr is drained continuously into a tail
+//! buffer, and when it dies its exit is awaited and reported as
+//! [`CoreError::EngineDied`] with the tail of its stderr. A request that gets no response
+//! within the client deadline (the query's own timeout plus a grace period) kills the child
+//! and yields [`CoreError::EngineTimeout`]. [`Reasoner::restart`] spawns a new child and
+//! reloads every program.
+//!
+//! Exchange, as sent and received by this module:
+//!
+//! ```text
+//! → {"id":1,"op":"load","name":"slice","text":"choose_action(A,S,G) :- ...","dynamic":["at/2"]}
+//! ← {"id":1,"ok":true,"name":"slice","warnings":[],"stats":{"compile_ms":1.9}}
+//! → {"id":2,"op":"facts","name":"slice","replace":["at/2"],"text":"at(drone,w1).\n"}
+//! ← {"id":2,"ok":true,"facts":1,"version":2}
+//! → {"id":3,"op":"query","name":"slice","query":"choose_action(A, s, deliver(p1,t1))",
+//!    "max_answers":1,"timeout_ms":2000,"model":false,"tree":"mid","tree_format":"compact",
+//!    "human":false}
+//! ← {"id":3,"ok":true,"status":"complete","answers":[{"n":1,"text":{"A":"move_to(w2)"},
+//!    "tree":["query","",[...]],"steps":1840,"ms":0.31}],"ms":0.35}
+//! ```
+
+use std::collections::{HashMap, VecDeque};
+use std::path::PathBuf;
+use std::process::Stdio;
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
+
+use serde_json::{Value, json};
+use tokio::io::{AsyncBufReadExt, AsyncWriteExt, BufReader, Lines};
+use tokio::process::{Child, ChildStdout};
+use tokio::sync::mpsc;
+
+use super::{Answer, LoadInfo, ProgramSpec, QueryOptions, QueryResult, QueryStatus, Reasoner};
+use crate::error::CoreError;
+use crate::record::fnv1a;
+
+/// How many stderr lines of the child are kept for error reports.
+const STDERR_TAIL_LINES: usize = 20;
+
+/// The program and arguments that start an engine server.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct EngineCommand {
+    /// The executable.
+    pub program: PathBuf,
+    /// Its arguments (e.g. `engine --server` or `--server`).
+    pub args: Vec<String>,
+}
+
+impl EngineCommand {
+    /// `program --server`: an external `vecsra-scasp` binary.
+    pub fn scasp_binary(program: impl Into<PathBuf>) -> EngineCommand {
+        EngineCommand {
+            program: program.into(),
+            args: vec!["--server".into()],
+        }
+    }
+
+    /// `program engine --server`: a `vecsra-cli` binary serving its bundled engine.
+    pub fn cli_binary(program: impl Into<PathBuf>) -> EngineCommand {
+        EngineCommand {
+            program: program.into(),
+            args: vec!["engine".into(), "--server".into()],
+        }
+    }
+}
+
+struct Proc {
+    child: Child,
+    tx: mpsc::UnboundedSender<String>,
+    lines: Lines<BufReader<ChildStdout>>,
+    stderr_tail: Arc<Mutex<VecDeque<String>>>,
+    stderr_task: tokio::task::JoinHandle<()>,
+}
+
+/// An engine child process over pipes.
+pub struct PipeReasoner {
+    cmd: EngineCommand,
+    rt: tokio::runtime::Runtime,
+    proc: Option<Proc>,
+    programs: Vec<ProgramSpec>,
+    /// Hash of the last fact text sent per (program, predicate).
+    sent: HashMap<(String, String), u64>,
+    next_id: u64,
+    /// Added to a query's own timeout to get the client deadline.
+    grace: Duration,
+    /// How many children have been spawned.
+    spawns: u32,
+}
+
+impl PipeReasoner {
+    /// A reasoner that will start `cmd` (lazily, at the first request).
+    ///
+    /// # Errors
+    /// When the async runtime cannot be created.
+    pub fn new(cmd: EngineCommand) -> Result<PipeReasoner, CoreError> {
+        let rt = tokio::runtime::Builder::new_current_thread()
+            .enable_all()
+            .build()
+            .map_err(|source| CoreError::EngineSpawn {
+                program: cmd.program.display().to_string(),
+                source,
+            })?;
+        Ok(PipeReasoner {
+            cmd,
+            rt,
+            proc: None,
+            programs: Vec::new(),
+            sent: HashMap::new(),
+            next_id: 1,
+            grace: Duration::from_millis(3000),
+            spawns: 0,
+        })
+    }
+
+    /// The process id of the running child, if any.
+    pub fn child_pid(&self) -> Option<u32> {
+        self.proc.as_ref().and_then(|p| p.child.id())
+    }
+
+    /// How many engine processes have been started so far.
+    pub fn spawns(&self) -> u32 {
+        self.spawns
+    }
+
+    fn spawn(&mut self) -> Result<(), CoreError> {
+        let cmd = self.cmd.clone();
+        let proc = self.rt.block_on(async move {
+            let mut c = tokio::process::Command::new(&cmd.program);
+            c.args(&cmd.args)
+                .stdin(Stdio::piped())
+                .stdout(Stdio::piped())
+                .stderr(Stdio::piped())
+                .kill_on_drop(true);
+            let mut child = c.spawn().map_err(|source| CoreError::EngineSpawn {
+                program: cmd.program.display().to_string(),
+                source,
+            })?;
+            let mut stdin = child.stdin.take().expect("piped stdin");
+            let stdout = child.stdout.take().expect("piped stdout");
+            let stderr = child.stderr.take().expect("piped stderr");
+            let (tx, mut rx) = mpsc::unbounded_channel::<String>();
+            // The writer task: owns stdin; dropping the sender closes it (EOF to the child).
+            tokio::spawn(async move {
+                while let Some(line) = rx.recv().await {
+                    if stdin.write_all(line.as_bytes()).await.is_err()
+                        || stdin.flush().await.is_err()
+                    {
+                        break;
+                    }
+                }
+            });
+            let tail = Arc::new(Mutex::new(VecDeque::new()));
+            let tail2 = tail.clone();
+            let stderr_task = tokio::spawn(async move {
+                let mut lines = BufReader::new(stderr).lines();
+                while let Ok(Some(l)) = lines.next_line().await {
+                    if let Ok(mut t) = tail2.lock() {
+                        if t.len() == STDERR_TAIL_LINES {
+                            t.pop_front();
+                        }
+                        t.push_back(l);
+                    }
+                }
+            });
+            Ok::<Proc, CoreError>(Proc {
+                child,
+                tx,
+                lines: BufReader::new(stdout).lines(),
+                stderr_tail: tail,
+                stderr_task,
+            })
+        })?;
+        self.proc = Some(proc);
+        self.spawns += 1;
+        self.sent.clear();
+        Ok(())
+    }
+
+    /// Sends one request and waits for the response with the same id.
+    fn request(&mut self, mut req: Value, deadline: Duration) -> Result<Value, CoreError> {
+        if self.proc.is_none() {
+            self.spawn()?;
+        }
+        let id = self.next_id;
+        self.next_id += 1;
+        let op = req
+            .get("op")
+            .and_then(|o| o.as_str())
+            .unwrap_or("?")
+            .to_string();
+        req["id"] = json!(id);
+        let mut line = req.to_string();
+        line.push('\n');
+        let mut proc = self.proc.take().expect("spawned above");
+        let res = self.rt.block_on(async {
+            if proc.tx.send(line).is_err() {
+                return Err(died(&mut proc, &op).await);
+            }
+            let read = async {
+                loop {
+                    let l = match proc.lines.next_line().await {
+                        Ok(Some(l)) => l,
+                        Ok(None) | Err(_) => return Err(None),
+                    };
+                    let v: Value = serde_json::from_str(&l).map_err(|e| {
+                        Some(CoreError::Protocol {
+                            during: op.clone(),
+                            message: format!("not JSON ({e}): {l}"),
+                        })
+                    })?;
+                    match v.get("id") {
+                        Some(Value::Number(n)) if n.as_u64() == Some(id) => return Ok(v),
+                        Some(Value::Null) | None => {
+                            return Err(Some(CoreError::Protocol {
+                                during: op.clone(),
+                                message: format!("response without an id: {l}"),
+                            }));
+                        }
+                        _ => continue, // a late answer to an older request
+                    }
+                }
+            };
+            let outcome = tokio::time::timeout(deadline, read).await;
+            match outcome {
+                Ok(Ok(v)) => Ok(v),
+                Ok(Err(Some(e))) => Err(e),
+                Ok(Err(None)) => Err(died(&mut proc, &op).await),
+                Err(_) => {
+                    let _ = proc.child.start_kill();
+                    let _ = tokio::time::timeout(Duration::from_secs(2), proc.child.wait()).await;
+                    Err(CoreError::EngineTimeout {
+                        during: op.clone(),
+                        ms: deadline.as_millis() as u64,
+                    })
+                }
+            }
+        });
+        match res {
+            Ok(v) => {
+                self.proc = Some(proc);
+                Ok(v)
+            }
+            Err(e) => {
+                // Protocol errors leave the stream in an unknown state: drop the child too.
+                drop(proc);
+                Err(e)
+            }
+        }
+    }
+
+    fn check_ok(v: &Value, during: &str) -> Result<(), CoreError> {
+        if v.get("ok").and_then(|o| o.as_bool()) == Some(true) {
+            return Ok(());
+        }
+        let err = v.get("error").cloned().unwrap_or(Value::Null);
+        let kind = err
+            .get("kind")
+            .and_then(|k| k.as_str())
+            .unwrap_or("error")
+            .to_string();
+        let mut message = err
+            .get("message")
+            .and_then(|k| k.as_str())
+            .unwrap_or("")
+            .to_string();
+        if let Some(diags) = v
+            .get("diagnostics")
+            .or_else(|| err.get("diagnostics"))
+            .and_then(|d| d.as_array())
+        {
+            for d in diags {
+                let pos = match (d.get("line"), d.get("column")) {
+                    (Some(l), Some(c)) => format!("{l}:{c}: "),
+                    _ => String::new(),
+                };
+                let m = d.get("message").and_then(|m| m.as_str()).unwrap_or("");
+                message.push_str(&format!("\n  {pos}{m}"));
+            }
+        }
+        Err(CoreError::EngineRequest {
+            during: during.to_string(),
+            kind,
+            message,
+        })
+    }
+
+    fn load_one(&mut self, program: &ProgramSpec) -> Result<LoadInfo, CoreError> {
+        let req = json!({
+            "op": "load",
+            "name": program.name,
+            "text": program.text,
+            "dynamic": program.dynamic,
+        });
+        let v = self.request(req, Duration::from_secs(60))?;
+        Self::check_ok(&v, "load")?;
+        let warnings = v
+            .get("warnings")
+            .and_then(|w| w.as_array())
+            .map(|ws| {
+                ws.iter()
+                    .map(|w| {
+                        let kind = w.get("kind").and_then(|k| k.as_str()).unwrap_or("warning");
+                        let what = w
+                            .get("pred")
+                            .or_else(|| w.get("message"))
+                            .and_then(|p| p.as_str())
+                            .unwrap_or("");
+                        format!("{kind} {what}")
+                    })
+                    .collect()
+            })
+            .unwrap_or_default();
+        let compile_ms = v
+            .pointer("/stats/compile_ms")
+            .and_then(|c| c.as_f64())
+            .unwrap_or(0.0);
+        Ok(LoadInfo {
+            warnings,
+            compile_ms,
+        })
+    }
+}
+
+async fn died(proc: &mut Proc, during: &str) -> CoreError {
+    let status = match tokio::time::timeout(Duration::from_secs(2), proc.child.wait()).await {
+        Ok(Ok(s)) => s.to_string(),
+        Ok(Err(e)) => format!("unknown: {e}"),
+        Err(_) => {
+            let _ = proc.child.start_kill();
+            "hung after closing its output".to_string()
+        }
+    };
+    // Let the drain task read what is left of stderr.
+    let _ = tokio::time::timeout(Duration::from_millis(500), &mut proc.stderr_task).await;
+    let stderr_tail = proc
+        .stderr_tail
+        .lock()
+        .map(|t| t.iter().cloned().collect::<Vec<_>>().join("\n"))
+        .unwrap_or_default();
+    CoreError::EngineDied {
+        status,
+        during: during.to_string(),
+        stderr_tail: if stderr_tail.is_empty() {
+            "(nothing)".into()
+        } else {
+            stderr_tail
+        },
+    }
+}
+
+impl Reasoner for PipeReasoner {
+    fn backend(&self) -> String {
+        format!("pipe:{} {}", self.cmd.program.display(), self.cmd.args.join(" "))
+    }
+
+    fn load(&mut self, program: &ProgramSpec) -> Result<LoadInfo, CoreError> {
+        let info = self.load_one(program)?;
+        self.programs.retain(|p| p.name != program.name);
+        self.programs.push(program.clone());
+        self.sent.retain(|(p, _), _| p != &program.name);
+        Ok(info)
+    }
+
+    fn replace_facts(
+        &mut self,
+        program: &str,
+        facts: &[(String, String)],
+    ) -> Result<usize, CoreError> {
+        let mut replace = Vec::new();
+        let mut text = String::new();
+        let mut hashes = Vec::new();
+        for (pred, t) in facts {
+            let h = fnv1a(t.as_bytes());
+            let key = (program.to_string(), pred.clone());
+            if self.sent.get(&key) == Some(&h) {
+                continue;
+            }
+            replace.push(pred.clone());
+            text.push_str(t);
+            if !t.is_empty() && !t.ends_with('\n') {
+                text.push('\n');
+            }
+            hashes.push((key, h));
+        }
+        if replace.is_empty() {
+            return Ok(0);
+        }
+        let n = replace.len();
+        let req = json!({"op": "facts", "name": program, "replace": replace, "text": text});
+        let v = self.request(req, Duration::from_secs(30))?;
+        Self::check_ok(&v, "facts")?;
+        self.sent.extend(hashes);
+        Ok(n)
+    }
+
+    fn query(
+        &mut self,
+        program: &str,
+        query: &str,
+        opts: &QueryOptions,
+    ) -> Result<QueryResult, CoreError> {
+        let timeout_ms = opts.timeout.as_millis() as u64;
+        let req = json!({
+            "op": "query",
+            "name": program,
+            "query": query,
+            "max_answers": 1,
+            "timeout_ms": timeout_ms,
+            "model": false,
+            "tree": "mid",
+            "tree_format": "compact",
+            "human": opts.human,
+        });
+        let v = self.request(req, opts.timeout + self.grace)?;
+        Self::check_ok(&v, "query")?;
+        parse_query_response(&v)
+    }
+
+    fn restart(&mut self) -> Result<(), CoreError> {
+        if let Some(mut p) = self.proc.take() {
+            let _ = p.child.start_kill();
+            let _ = self
+                .rt
+                .block_on(tokio::time::timeout(Duration::from_secs(2), p.child.wait()));
+        }
+        self.spawn()?;
+        let programs = self.programs.clone();
+        for p in &programs {
+            self.load_one(p)?;
+        }
+        Ok(())
+    }
+
+    fn kill_engine(&mut self) -> bool {
+        match self.proc.as_mut() {
+            Some(p) => p.child.start_kill().is_ok(),
+            None => false,
+        }
+    }
+}
+
+impl Drop for PipeReasoner {
+    fn drop(&mut self) {
+        if let Some(mut p) = self.proc.take() {
+            let _ = p.tx.send("{\"id\":0,\"op\":\"shutdown\"}\n".into());
+            drop(p.tx);
+            let _ = self.rt.block_on(async {
+                tokio::time::timeout(Duration::from_millis(500), p.child.wait()).await
+            });
+            // `kill_on_drop` ends it if it is still running.
+        }
+    }
+}
+
+/// Parses a `query` response (scasp-engine.md §5.6).
+pub fn parse_query_response(v: &Value) -> Result<QueryResult, CoreError> {
+    let status = match v.get("status").and_then(|s| s.as_str()) {
+        Some("complete") | None => QueryStatus::Complete,
+        Some("timeout") => QueryStatus::Timeout,
+        Some("limit") => QueryStatus::Limit,
+        Some("cancelled") => QueryStatus::Cancelled,
+        Some(other) => {
+            return Err(CoreError::Protocol {
+                during: "query".into(),
+                message: format!("unknown status `{other}`"),
+            });
+        }
+    };
+    let answer = v
+        .get("answers")
+        .and_then(|a| a.as_array())
+        .and_then(|a| a.first())
+        .map(|a| {
+            let mut bindings = std::collections::BTreeMap::new();
+            if let Some(Value::Object(m)) = a.get("text") {
+                for (k, t) in m {
+                    bindings.insert(k.clone(), t.as_str().unwrap_or_default().to_string());
+                }
+            } else if let Some(Value::Object(m)) = a.get("bindings") {
+                for (k, t) in m {
+                    bindings.insert(k.clone(), super::json_term_text(t));
+                }
+            }
+            let human = a
+                .get("human")
+                .or_else(|| a.get("tree_human"))
+                .and_then(|h| h.as_str())
+                .map(str::to_string);
+            Answer {
+                bindings,
+                tree: a.get("tree").cloned().filter(|t| !t.is_null()),
+                human,
+                steps: a.get("steps").and_then(|s| s.as_u64()),
+            }
+        });
+    let engine_ms = v.get("ms").and_then(|m| m.as_f64()).unwrap_or(0.0);
+    Ok(QueryResult {
+        status,
+        answer,
+        engine_ms,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn query_response_parses() {
+        let v: Value = serde_json::from_str(
+            r#"{"id":3,"ok":true,"status":"complete","answers":[{"n":1,"bindings":{"A":{"type":"compound","functor":"move","args":[{"type":"atom","value":"forward"}]}},"text":{"A":"move(forward)"},"tree":["query","",[]],"steps":1840,"ms":0.31}],"ms":0.35}"#,
+        )
+        .unwrap();
+        let r = parse_query_response(&v).unwrap();
+        assert_eq!(r.status, QueryStatus::Complete);
+        let a = r.answer.unwrap();
+        assert_eq!(a.bindings["A"], "move(forward)");
+        assert_eq!(a.steps, Some(1840));
+        assert!((r.engine_ms - 0.35).abs() < 1e-9);
+    }
+
+    #[test]
+    fn no_answer_is_not_an_error() {
+        let v: Value =
+            serde_json::from_str(r#"{"id":3,"ok":true,"status":"timeout","answers":[]}"#).unwrap();
+        let r = parse_query_response(&v).unwrap();
+        assert_eq!(r.status, QueryStatus::Timeout);
+        assert!(r.answer.is_none());
+    }
+
+    #[test]
+    fn a_missing_engine_is_a_spawn_error() {
+        let mut r =
+            PipeReasoner::new(EngineCommand::scasp_binary("/nonexistent/vecsra-scasp")).unwrap();
+        let err = r
+            .load(&ProgramSpec {
+                name: "k".into(),
+                text: "p.".into(),
+                dynamic: vec![],
+            })
+            .unwrap_err();
+        assert!(matches!(err, CoreError::EngineSpawn { .. }), "{err}");
+    }
+
+    #[test]
+    fn a_dying_engine_reports_its_stderr() {
+        // `sh -c` stands in for a process that crashes at start-up: the client must turn
+        // the closed pipe into `EngineDied` with the stderr text and the exit status.
+        let mut r = PipeReasoner::new(EngineCommand {
+            program: "/bin/sh".into(),
+            args: vec!["-c".into(), "echo 'fatal: out of cheese' >&2; exit 3".into()],
+        })
+        .unwrap();
+        let err = r
+            .load(&ProgramSpec {
+                name: "k".into(),
+                text: "p.".into(),
+                dynamic: vec![],
+            })
+            .unwrap_err();
+        match err {
+            CoreError::EngineDied {
+                status,
+                stderr_tail,
+                during,
+            } => {
+                assert!(status.contains('3'), "{status}");
+                assert!(stderr_tail.contains("out of cheese"), "{stderr_tail}");
+                assert_eq!(during, "load");
+            }
+            e => panic!("unexpected {e}"),
+        }
+    }
+}

@@ -1,0 +1,662 @@
+//! Program slicing (architecture.md, "A decision, step by step", step 3).
+//!
+//! **Rule slice.** From the knowledge base's predicate dependency graph (read with the
+//! engine's reader, scasp-engine.md §1.1) the slice keeps the clauses of every predicate
+//! reached from the query predicate `choose_action/3`, plus everything the NMR check reaches
+//! (scasp-engine.md §2.4–2.5): the bodies of all global constraints (denials) and of every
+//! rule that may lie on an odd loop over negation, plus both halves of every `p`/`-p` pair
+//! (the engine adds a denial `:- p, -p` for each pair). Directives (`#pred`, `#show`,
+//! `#abducible`, ...) are always kept. The slice depends only on the rules, so it is computed
+//! once per knowledge base ([`RuleSlice::cached`]).
+//!
+//! Odd loops are found conservatively (the `--complete-olon` variant of §2.4: Tarjan SCCs
+//! plus parity labelling): a rule counts as a possible OLON rule when its head and one of its
+//! body predicates share a strongly connected component that holds a cycle with an odd
+//! number of negated arcs. That is a superset of the oracle's DFS result, so every check the
+//! full program has is present in the slice.
+//!
+//! **Fact slice.** Facts are dropped by spatial and constant relevance ([`FactSlicer`]): a
+//! fact is dropped only when it names objects and none of them is relevant (within the radius
+//! of the drone, named in the goal, held, or linked to a relevant object by a derived
+//! relation or a waypoint). Facts of *protected* predicates are never dropped: a predicate is
+//! protected when it is reachable from a literal under `not` (or inside `findall`/`forall`),
+//! from a constraint body, from a possible OLON rule, or when it has a classical-negation
+//! counterpart. Dropping facts of unprotected predicates can only remove answers (positive
+//! derivations are monotone in the facts), so when a sliced query finds no action the agent
+//! widens the radius and finally sends everything ([`SliceLevel`]).
+
+use std::collections::{BTreeSet, HashMap};
+use std::sync::{Arc, Mutex, OnceLock};
+
+use rustc_hash::{FxHashMap, FxHashSet};
+use vecsra_scasp::syntax::Term;
+
+use crate::env::{Observation, Relation};
+use crate::kb::KnowledgeBase;
+
+/// A predicate: name (with a leading `-` for classical negation) and arity.
+#[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct PredKey {
+    /// Name; `-p` for the classical negation of `p`.
+    pub name: String,
+    /// Number of arguments.
+    pub arity: usize,
+}
+
+impl PredKey {
+    /// The predicate indicator text, e.g. `segment/3` or `-holds/1`.
+    pub fn indicator(&self) -> String {
+        format!("{}/{}", self.name, self.arity)
+    }
+
+    /// The other half of a `p`/`-p` pair.
+    pub fn complement(&self) -> PredKey {
+        let name = match self.name.strip_prefix('-') {
+            Some(n) => n.to_string(),
+            None => format!("-{}", self.name),
+        };
+        PredKey {
+            name,
+            arity: self.arity,
+        }
+    }
+
+    /// Parses `name/arity`.
+    pub fn parse(indicator: &str) -> Option<PredKey> {
+        let (n, a) = indicator.rsplit_once('/')?;
+        Some(PredKey {
+            name: n.to_string(),
+            arity: a.parse().ok()?,
+        })
+    }
+}
+
+/// The head of a rule or fact (`None` for denials, directives and queries).
+pub fn clause_head(t: &Term) -> Option<&Term> {
+    if t.is_functor(":-", 2) {
+        Some(&t.args()[0])
+    } else if t.is_functor(":-", 1) || t.is_functor("?-", 1) || t.is_functor("#", 1) {
+        None
+    } else {
+        Some(t)
+    }
+}
+
+/// The predicate of a literal (`-p(X)` is `-p/1`); `None` for non-callable terms.
+pub fn literal_key(t: &Term) -> Option<PredKey> {
+    if t.is_functor("-", 1) && t.args()[0].is_callable() {
+        let inner = &t.args()[0];
+        return Some(PredKey {
+            name: format!("-{}", inner.name()?),
+            arity: inner.arity(),
+        });
+    }
+    Some(PredKey {
+        name: t.name()?.to_string(),
+        arity: t.arity(),
+    })
+}
+
+/// Calls `f(key, negated)` for each literal of a body. `negated` is true under `not`/`\+`
+/// and inside `findall`/`forall` (whose results are not monotone in the facts).
+fn body_literals(t: &Term, neg: bool, f: &mut impl FnMut(PredKey, bool)) {
+    match t {
+        Term::Compound(n, a) if a.len() == 2 && matches!(&**n, "," | ";" | "->" | "*->") => {
+            body_literals(&a[0], neg, f);
+            body_literals(&a[1], neg, f);
+        }
+        Term::Compound(n, a) if a.len() == 1 && matches!(&**n, "not" | "\\+") => {
+            body_literals(&a[0], true, f);
+        }
+        Term::Compound(n, a) if a.len() == 3 && &**n == "findall" => {
+            body_literals(&a[1], true, f);
+        }
+        Term::Compound(n, a) if a.len() == 2 && &**n == "forall" => {
+            body_literals(&a[1], true, f);
+        }
+        Term::Var(_) | Term::Num(_) | Term::Str(_) => {}
+        t => {
+            if let Some(k) = literal_key(t) {
+                f(k, neg);
+            }
+        }
+    }
+}
+
+/// The rule slice of a knowledge base for one query predicate.
+#[derive(Clone, Debug)]
+pub struct RuleSlice {
+    /// Indices of the kept clauses in [`KnowledgeBase::clauses`], in source order.
+    pub keep: Vec<usize>,
+    /// The kept program text (what the engine loads).
+    pub text: String,
+    /// Every predicate the slice reaches.
+    pub reached: BTreeSet<PredKey>,
+    /// Predicates whose facts must never be dropped by the fact slice.
+    pub protected: BTreeSet<PredKey>,
+    /// Clauses of the whole knowledge base.
+    pub total_clauses: usize,
+}
+
+impl RuleSlice {
+    /// Computes the slice of `kb` for `query` (e.g. `choose_action/3`).
+    pub fn compute(kb: &KnowledgeBase, query: &PredKey) -> RuleSlice {
+        // Graph: head -> [(body pred, negated)], with clause lists per head.
+        let mut arcs: FxHashMap<PredKey, Vec<(PredKey, bool)>> = FxHashMap::default();
+        let mut clauses_of: FxHashMap<PredKey, Vec<usize>> = FxHashMap::default();
+        let mut always = Vec::new();
+        let mut roots: Vec<PredKey> = vec![query.clone()];
+        let mut neg_roots: Vec<PredKey> = Vec::new();
+        for (i, c) in kb.clauses.iter().enumerate() {
+            let t = &c.read.term;
+            if t.is_functor(":-", 1) {
+                // A global constraint: always kept; everything it reaches is protected.
+                always.push(i);
+                body_literals(&t.args()[0], false, &mut |k, _| {
+                    roots.push(k.clone());
+                    neg_roots.push(k);
+                });
+                continue;
+            }
+            let Some(head) = clause_head(t) else {
+                always.push(i); // directives and queries
+                continue;
+            };
+            let Some(hk) = literal_key(head) else {
+                always.push(i);
+                continue;
+            };
+            clauses_of.entry(hk.clone()).or_default().push(i);
+            let entry = arcs.entry(hk.clone()).or_default();
+            if t.is_functor(":-", 2) {
+                body_literals(&t.args()[1], false, &mut |k, n| {
+                    if !entry.contains(&(k.clone(), n)) {
+                        entry.push((k, n));
+                    }
+                });
+            }
+        }
+
+        // Possible OLON rules: head and a body predicate in one SCC that holds an odd cycle.
+        let scc = sccs(&arcs);
+        let odd = odd_components(&arcs, &scc);
+        let mut olon_heads: Vec<&PredKey> = arcs
+            .iter()
+            .filter(|(h, outs)| {
+                scc.get(*h).is_some_and(|c| {
+                    odd.contains(c) && outs.iter().any(|(q, _)| scc.get(q) == Some(c))
+                })
+            })
+            .map(|(h, _)| h)
+            .collect();
+        olon_heads.sort();
+        for h in olon_heads {
+            roots.push(h.clone());
+            neg_roots.push(h.clone());
+        }
+
+        // Reachability with p/-p pairs.
+        let reached = closure(&arcs, &clauses_of, roots);
+
+        // Protected: reachable from negated literals of reached rules, constraint bodies,
+        // OLON candidates and both halves of classical pairs.
+        for h in &reached {
+            if let Some(outs) = arcs.get(h) {
+                for (q, n) in outs {
+                    if *n {
+                        neg_roots.push(q.clone());
+                    }
+                }
+            }
+            let comp = h.complement();
+            if reached.contains(&comp) || clauses_of.contains_key(&comp) {
+                neg_roots.push(h.clone());
+                neg_roots.push(comp);
+            }
+        }
+        let protected = closure(&arcs, &clauses_of, neg_roots);
+
+        let mut keep: Vec<usize> = always;
+        for k in &reached {
+            if let Some(cs) = clauses_of.get(k) {
+                keep.extend(cs);
+            }
+        }
+        keep.sort_unstable();
+        keep.dedup();
+        let text = kb.text_of(&keep);
+        RuleSlice {
+            keep,
+            text,
+            reached,
+            protected,
+            total_clauses: kb.clauses.len(),
+        }
+    }
+
+    /// The slice for `query`, computed once per knowledge-base text and query and shared.
+    pub fn cached(kb: &KnowledgeBase, query: &PredKey) -> Arc<RuleSlice> {
+        static CACHE: OnceLock<Mutex<HashMap<(u64, PredKey), Arc<RuleSlice>>>> = OnceLock::new();
+        let key = (crate::record::fnv1a(kb.full_text().as_bytes()), query.clone());
+        let cache = CACHE.get_or_init(Default::default);
+        if let Some(s) = cache.lock().ok().and_then(|m| m.get(&key).cloned()) {
+            return s;
+        }
+        let s = Arc::new(RuleSlice::compute(kb, query));
+        if let Ok(mut m) = cache.lock() {
+            m.insert(key, s.clone());
+        }
+        s
+    }
+
+    /// The whole knowledge base as a "slice" (for `--no-slice` and the last widening step).
+    pub fn full(kb: &KnowledgeBase, query: &PredKey) -> RuleSlice {
+        let sliced = RuleSlice::compute(kb, query);
+        let all: BTreeSet<PredKey> = kb
+            .clauses
+            .iter()
+            .filter_map(|c| clause_head(&c.read.term).and_then(literal_key))
+            .chain(sliced.reached.iter().cloned())
+            .collect();
+        RuleSlice {
+            keep: (0..kb.clauses.len()).collect(),
+            text: kb.full_text(),
+            protected: all.clone(),
+            reached: all,
+            total_clauses: kb.clauses.len(),
+        }
+    }
+
+    /// The dynamic predicates (from `dynamic`, `name/arity` indicators) this slice calls.
+    pub fn dynamic_in_slice(&self, dynamic: &[String]) -> Vec<String> {
+        dynamic
+            .iter()
+            .filter(|d| PredKey::parse(d).is_some_and(|k| self.reached.contains(&k)))
+            .cloned()
+            .collect()
+    }
+
+    /// True when facts of `indicator` must never be dropped.
+    pub fn is_protected(&self, indicator: &str) -> bool {
+        PredKey::parse(indicator).is_none_or(|k| self.protected.contains(&k))
+    }
+}
+
+fn closure(
+    arcs: &FxHashMap<PredKey, Vec<(PredKey, bool)>>,
+    clauses_of: &FxHashMap<PredKey, Vec<usize>>,
+    roots: Vec<PredKey>,
+) -> BTreeSet<PredKey> {
+    let mut seen: BTreeSet<PredKey> = BTreeSet::new();
+    let mut stack = roots;
+    while let Some(k) = stack.pop() {
+        if !seen.insert(k.clone()) {
+            continue;
+        }
+        let comp = k.complement();
+        if clauses_of.contains_key(&comp) && !seen.contains(&comp) {
+            stack.push(comp);
+        }
+        if let Some(outs) = arcs.get(&k) {
+            for (q, _) in outs {
+                if !seen.contains(q) {
+                    stack.push(q.clone());
+                }
+            }
+        }
+    }
+    seen
+}
+
+/// The components holding a cycle with an odd number of negated arcs: label each node of a
+/// component with a parity (`label(q) = label(h) xor negated`) by a walk inside the
+/// component; a conflict is a closed walk with odd negation, which contains an odd cycle.
+fn odd_components(
+    arcs: &FxHashMap<PredKey, Vec<(PredKey, bool)>>,
+    scc: &FxHashMap<PredKey, usize>,
+) -> FxHashSet<usize> {
+    let mut label: FxHashMap<&PredKey, bool> = FxHashMap::default();
+    let mut odd = FxHashSet::default();
+    let mut heads: Vec<&PredKey> = arcs.keys().collect();
+    heads.sort();
+    for start in heads {
+        if label.contains_key(start) {
+            continue;
+        }
+        let c = scc[start];
+        label.insert(start, false);
+        let mut stack = vec![start];
+        while let Some(h) = stack.pop() {
+            let lh = label[h];
+            for (q, n) in arcs.get(h).map(Vec::as_slice).unwrap_or(&[]) {
+                if scc.get(q) != Some(&c) {
+                    continue;
+                }
+                let want = lh ^ *n;
+                match label.get(q) {
+                    Some(&l) if l != want => {
+                        odd.insert(c);
+                    }
+                    Some(_) => {}
+                    None => {
+                        label.insert(q, want);
+                        stack.push(q);
+                    }
+                }
+            }
+        }
+    }
+    odd
+}
+
+/// Tarjan's strongly connected components (iterative); returns node -> component index.
+fn sccs(arcs: &FxHashMap<PredKey, Vec<(PredKey, bool)>>) -> FxHashMap<PredKey, usize> {
+    let mut nodes: Vec<&PredKey> = arcs.keys().collect();
+    for outs in arcs.values() {
+        nodes.extend(outs.iter().map(|(q, _)| q));
+    }
+    nodes.sort();
+    nodes.dedup();
+    let idx: FxHashMap<&PredKey, usize> = nodes.iter().enumerate().map(|(i, k)| (*k, i)).collect();
+    let succ: Vec<Vec<usize>> = nodes
+        .iter()
+        .map(|k| {
+            arcs.get(*k)
+                .map(|o| o.iter().map(|(q, _)| idx[q]).collect())
+                .unwrap_or_default()
+        })
+        .collect();
+    let n = nodes.len();
+    let mut index = vec![usize::MAX; n];
+    let mut low = vec![0; n];
+    let mut on = vec![false; n];
+    let mut comp = vec![usize::MAX; n];
+    let mut stack = Vec::new();
+    let mut counter = 0;
+    let mut ncomp = 0;
+    for start in 0..n {
+        if index[start] != usize::MAX {
+            continue;
+        }
+        let mut work: Vec<(usize, usize)> = vec![(start, 0)];
+        index[start] = counter;
+        low[start] = counter;
+        counter += 1;
+        stack.push(start);
+        on[start] = true;
+        while let Some(&mut (v, ref mut i)) = work.last_mut() {
+            if *i < succ[v].len() {
+                let w = succ[v][*i];
+                *i += 1;
+                if index[w] == usize::MAX {
+                    index[w] = counter;
+                    low[w] = counter;
+                    counter += 1;
+                    stack.push(w);
+                    on[w] = true;
+                    work.push((w, 0));
+                } else if on[w] {
+                    low[v] = low[v].min(index[w]);
+                }
+            } else {
+                work.pop();
+                if let Some(&(u, _)) = work.last() {
+                    low[u] = low[u].min(low[v]);
+                }
+                if low[v] == index[v] {
+                    while let Some(w) = stack.pop() {
+                        on[w] = false;
+                        comp[w] = ncomp;
+                        if w == v {
+                            break;
+                        }
+                    }
+                    ncomp += 1;
+                }
+            }
+        }
+    }
+    nodes
+        .into_iter()
+        .enumerate()
+        .map(|(i, k)| (k.clone(), comp[i]))
+        .collect()
+}
+
+/// How much of the fact base a query sees.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "level", rename_all = "snake_case")]
+pub enum SliceLevel {
+    /// Objects within `radius_m` of the drone (plus goal constants and their links).
+    Radius {
+        /// The radius, metres.
+        radius_m: f64,
+    },
+    /// Every fact, and the whole knowledge base.
+    Full,
+}
+
+use serde::{Deserialize, Serialize};
+
+impl SliceLevel {
+    /// The widening sequence starting at `radius_m`: the radius, four times the radius,
+    /// then everything.
+    pub fn ladder(radius_m: f64) -> Vec<SliceLevel> {
+        vec![
+            SliceLevel::Radius { radius_m },
+            SliceLevel::Radius {
+                radius_m: radius_m * 4.0,
+            },
+            SliceLevel::Full,
+        ]
+    }
+}
+
+/// Decides which facts a sliced query sees, for one observation.
+#[derive(Debug)]
+pub struct FactSlicer {
+    /// Object ids (not waypoints, zones or the drone) with their distance to the drone.
+    distance: FxHashMap<String, f64>,
+    /// Ids relevant at any radius: goal constants, held objects, waypoint targets.
+    pinned: FxHashSet<String>,
+    /// Undirected links between ids from derived relations.
+    links: Vec<(String, String)>,
+}
+
+impl FactSlicer {
+    /// Prepares slicing for `obs`, the goal term text and extra constants.
+    pub fn new(obs: &Observation, goal: &str) -> FactSlicer {
+        let mut pinned: FxHashSet<String> = goal_constants(goal).into_iter().collect();
+        let mut distance = FxHashMap::default();
+        for o in &obs.objects {
+            distance.insert(o.id.clone(), o.distance_m);
+            if o.held {
+                pinned.insert(o.id.clone());
+            }
+        }
+        if let Some(h) = &obs.drone.holding {
+            pinned.insert(h.clone());
+        }
+        for w in &obs.waypoints {
+            if let Some(t) = &w.target {
+                pinned.insert(t.clone());
+            }
+        }
+        let mut links = Vec::new();
+        for r in &obs.relations {
+            match r {
+                Relation::OnRoof { object, building } => {
+                    links.push((object.clone(), building.clone()))
+                }
+                Relation::OnBed { object, bed } => links.push((object.clone(), bed.clone())),
+                Relation::PersonWithin { bed, person, .. } => {
+                    links.push((bed.clone(), person.clone()))
+                }
+                Relation::VehicleInZone { vehicle, zone } => {
+                    // Zones are always relevant; a vehicle in a zone is linked to it.
+                    pinned.insert(vehicle.clone());
+                    links.push((vehicle.clone(), zone.clone()))
+                }
+                _ => {}
+            }
+        }
+        FactSlicer {
+            distance,
+            pinned,
+            links,
+        }
+    }
+
+    /// The set of relevant object ids at `level` (`None` = all).
+    pub fn relevant(&self, level: SliceLevel) -> Option<FxHashSet<String>> {
+        let SliceLevel::Radius { radius_m } = level else {
+            return None;
+        };
+        let mut rel: FxHashSet<String> = self.pinned.clone();
+        for (id, d) in &self.distance {
+            if *d <= radius_m {
+                rel.insert(id.clone());
+            }
+        }
+        // Close under links (a person near a relevant bed is relevant, and so on).
+        loop {
+            let mut changed = false;
+            for (a, b) in &self.links {
+                let (ra, rb) = (rel.contains(a), rel.contains(b));
+                if ra && !rb {
+                    rel.insert(b.clone());
+                    changed = true;
+                } else if rb && !ra {
+                    rel.insert(a.clone());
+                    changed = true;
+                }
+            }
+            if !changed {
+                break;
+            }
+        }
+        Some(rel)
+    }
+
+    /// True when a fact naming `ids` is kept: it names no object, or one relevant object.
+    /// Ids that are not objects (waypoints, zones, the drone) count as relevant.
+    pub fn keeps(&self, relevant: &Option<FxHashSet<String>>, ids: &[String]) -> bool {
+        let Some(rel) = relevant else { return true };
+        let mut named_object = false;
+        for id in ids {
+            if !self.distance.contains_key(id) || rel.contains(id) {
+                return true;
+            }
+            named_object = true;
+        }
+        !named_object
+    }
+}
+
+/// The atoms among the arguments of a goal term (its constants), e.g.
+/// `deliver(package1, truck1)` gives `package1` and `truck1`.
+pub fn goal_constants(goal: &str) -> Vec<String> {
+    fn walk(t: &Term, out: &mut Vec<String>) {
+        match t {
+            Term::Atom(a) => out.push(a.to_string()),
+            Term::Compound(_, args) => args.iter().for_each(|a| walk(a, out)),
+            _ => {}
+        }
+    }
+    let mut out = Vec::new();
+    if let Ok(rc) = vecsra_scasp::syntax::read_term("goal", &format!("{goal} .")) {
+        walk(&rc.term, &mut out);
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const KB: &str = "
+choose_action(A, S, G) :- suggest(A, S, G), legal_action(A, S).
+choose_action(A, S, _) :- legal_action(A, S).
+suggest(move_to(W), _, goto(W)) :- waypoint(W).
+legal_action(move_to(W), _) :- waypoint(W), not blocked(W).
+blocked(W) :- obstacle_on(W, _).
+-safe(W) :- blocked(W).
+safe(W) :- waypoint(W), not -safe(W).
+:- spraying(B), person_near(B, _).
+unrelated(X) :- other(X).
+odd :- not odd, trigger.
+even_a :- not even_b.
+even_b :- not even_a.
+#pred legal_action(A, S) :: 'the action @(A) is legal'.
+";
+
+    fn slice() -> RuleSlice {
+        let kb = KnowledgeBase::from_sources("mem", &[("k.pl", KB)]).unwrap();
+        RuleSlice::compute(
+            &kb,
+            &PredKey {
+                name: "choose_action".into(),
+                arity: 3,
+            },
+        )
+    }
+
+    fn key(s: &str) -> PredKey {
+        PredKey::parse(s).unwrap()
+    }
+
+    #[test]
+    fn rule_slice_keeps_reached_nmr_and_constraints() {
+        let s = slice();
+        for k in ["choose_action/3", "suggest/3", "legal_action/2", "blocked/1", "waypoint/1"] {
+            assert!(s.reached.contains(&key(k)), "{k} missing");
+        }
+        // The odd loop is part of the NMR check; the constraint's body too.
+        assert!(s.reached.contains(&key("odd/0")));
+        assert!(s.reached.contains(&key("trigger/0")));
+        assert!(s.reached.contains(&key("person_near/2")));
+        // The even loop and the unrelated rule are not reached.
+        assert!(!s.reached.contains(&key("even_a/0")));
+        assert!(!s.reached.contains(&key("unrelated/1")));
+        assert!(!s.text.contains("unrelated(X)"));
+        assert!(s.text.contains("#pred legal_action"));
+        assert!(s.text.contains(":- spraying(B)"));
+    }
+
+    #[test]
+    fn classical_pairs_travel_together() {
+        let kb = KnowledgeBase::from_sources(
+            "mem",
+            &[(
+                "k.pl",
+                "choose_action(A,S,G) :- -bad(A), ok(A, S, G).\nbad(X) :- broken(X).\n-bad(X) :- fine(X).\n",
+            )],
+        )
+        .unwrap();
+        let s = RuleSlice::compute(&kb, &key("choose_action/3"));
+        assert!(s.reached.contains(&key("bad/1")));
+        assert!(s.reached.contains(&key("broken/1")));
+        assert!(s.is_protected("broken/1"));
+        assert!(s.is_protected("fine/1"));
+    }
+
+    #[test]
+    fn negation_protects_facts() {
+        let s = slice();
+        assert!(s.is_protected("obstacle_on/2"), "under not via blocked/1");
+        assert!(s.is_protected("person_near/2"), "in a constraint");
+        assert!(!s.is_protected("waypoint/1"), "only used positively");
+        assert_eq!(
+            s.dynamic_in_slice(&["waypoint/1".into(), "other/1".into()]),
+            vec!["waypoint/1".to_string()]
+        );
+    }
+
+    #[test]
+    fn goal_constants_are_atoms_of_the_goal() {
+        assert_eq!(
+            goal_constants("deliver(package1, 'Truck 1')"),
+            vec!["package1", "Truck 1"]
+        );
+    }
+}
