@@ -555,3 +555,32 @@ fn binary_survives_deep_nesting() {
         problems.join("\n")
     );
 }
+
+/// A program that runs away in the reference system (issue 3: one of the ten random
+/// candidates that ran past 60 s) must be stopped by `--max-steps` and by `--timeout`, with
+/// a message on stderr, well within the test's own limit.
+#[test]
+fn binary_stops_runaway_programs() {
+    let dir = scratch_dir();
+    let file = dir.join("runaway.pl");
+    std::fs::write(
+        &file,
+        "r(X,X) :- q(b), r(c,Z), q(X).\np.\nq(b).\n?- r(c,X), p.\n",
+    )
+    .expect("write runaway program");
+    let mut problems = Vec::new();
+    for flag in ["--max-steps=100000", "--timeout=1"] {
+        let args = ["-s0", flag, "runaway.pl"];
+        match run_bin(&dir, &args, Duration::from_secs(15)) {
+            Err(e) => problems.push(format!("{args:?}: {e}")),
+            Ok((code, err)) => {
+                if code.is_none() || code == Some(101) {
+                    problems.push(format!("{args:?}: crashed ({code:?}): {}", err.trim()));
+                } else if err.trim().is_empty() {
+                    problems.push(format!("{args:?}: stopped without a message on stderr"));
+                }
+            }
+        }
+    }
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
