@@ -22,7 +22,9 @@
 //!
 //! The store is append-only between marks: [`ClpStore::mark`] returns a [`ClpMark`] and
 //! [`ClpStore::undo_to`] truncates back to it (constraints and fixed values), so the solver
-//! stores a mark in each choice point (or records one trail entry per successful `post`).
+//! stores a mark in each choice point. [`TrailedClp`] wraps the store for a solver that
+//! records only trail lengths: each post is stamped with the trail length and undone when the
+//! trail is cut back below it.
 //!
 //! # Printing
 //!
@@ -674,6 +676,78 @@ impl ClpStore {
     }
 }
 
+/// A [`ClpStore`] whose posts are undone by trail length, for a solver that keeps one trail
+/// and stores only its length in a choice point.
+///
+/// Protocol: call [`TrailedClp::post`] with the trail length *before* the solver pushes the
+/// trail entry that records this post (push exactly one entry per successful post, so the
+/// trail grows with every post); on backtracking to a choice point whose trail length is `T`,
+/// call [`TrailedClp::undo_to_trail`] with `T`: every post stamped `>= T` is undone.
+#[derive(Clone, Debug, Default)]
+pub struct TrailedClp {
+    store: ClpStore,
+    stamps: Vec<(u32, ClpMark)>,
+}
+
+impl TrailedClp {
+    /// An empty store.
+    pub fn new() -> TrailedClp {
+        TrailedClp::default()
+    }
+
+    /// The store (for projection, entailment, fixed values).
+    pub fn store(&self) -> &ClpStore {
+        &self.store
+    }
+
+    /// [`ClpStore::post`], stamped with the current trail length.
+    pub fn post(
+        &mut self,
+        trail_len: u32,
+        lhs: &LinExpr,
+        op: CmpOp,
+        rhs: &LinExpr,
+    ) -> Result<Option<Posted>, ClpError> {
+        let mark = self.store.mark();
+        let r = self.store.post(lhs, op, rhs)?;
+        if r.is_some() && self.store.mark() != mark {
+            self.stamps.push((trail_len, mark));
+        }
+        Ok(r)
+    }
+
+    /// [`ClpStore::bind`], stamped with the current trail length.
+    pub fn bind(
+        &mut self,
+        trail_len: u32,
+        x: ClpVar,
+        value: &Number,
+    ) -> Result<Option<Posted>, ClpError> {
+        self.post(
+            trail_len,
+            &LinExpr::var(x),
+            CmpOp::Eq,
+            &LinExpr::number(value)?,
+        )
+    }
+
+    /// Undoes every post stamped with a trail length `>= trail_len`.
+    pub fn undo_to_trail(&mut self, trail_len: u32) {
+        while let Some((t, m)) = self.stamps.last().copied() {
+            if t < trail_len {
+                break;
+            }
+            self.store.undo_to(m);
+            self.stamps.pop();
+        }
+    }
+
+    /// True when nothing is posted.
+    pub fn is_empty(&self) -> bool {
+        self.store.is_empty()
+    }
+}
+
 /// Projects the store onto the variables of one printed term, in order, reproducing the
 /// oracle's habit of cutting a group's links once one of its variables has been printed
 /// (module doc). Create one per printed term.
@@ -1216,6 +1290,28 @@ mod tests {
         assert!(!s.var_entails(Z, Y).unwrap());
         assert!(s.var_entails(X, W).unwrap());
         assert!(!s.var_entails(W, X).unwrap());
+    }
+
+    #[test]
+    fn trailed_undo_follows_trail_lengths() {
+        let mut t = TrailedClp::new();
+        // trail length 0: post, solver pushes one entry (trail 1)
+        t.post(0, &v(X), CmpOp::Gt, &c(0)).unwrap().unwrap();
+        // choice point records trail length 1
+        t.post(1, &v(X), CmpOp::Lt, &c(5)).unwrap().unwrap();
+        t.post(2, &v(X), CmpOp::Ge, &c(5)).unwrap(); // fails: nothing stamped
+        assert_eq!(
+            t.store().projection(X).unwrap().render("X").as_deref(),
+            Some("{X#>0,X#<5}")
+        );
+        t.undo_to_trail(1);
+        assert_eq!(
+            t.store().projection(X).unwrap().render("X").as_deref(),
+            Some("{X#>0}")
+        );
+        t.undo_to_trail(0);
+        assert!(t.is_empty());
+        assert!(t.bind(0, Y, &Number::Int(3)).unwrap().is_some());
     }
 
     #[test]
