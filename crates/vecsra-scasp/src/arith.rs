@@ -1366,4 +1366,144 @@ mod tests {
         assert_eq!(ev("numerator", &[r(3, 4)]), "3");
         assert_eq!(ev("denominator", &[i(5)]), "1");
     }
+
+    mod props {
+        use super::super::*;
+        use proptest::prelude::*;
+
+        fn number() -> impl Strategy<Value = Number> {
+            prop_oneof![
+                any::<i64>().prop_map(Number::Int),
+                (-5i64..5).prop_map(Number::Int),
+                prop::sample::select(vec![i64::MAX, i64::MIN, 0, 1, -1]).prop_map(Number::Int),
+                (any::<i64>(), 1u32..4).prop_map(|(v, k)| {
+                    Number::big(num_traits::pow::Pow::pow(&BigInt::from(v), k))
+                }),
+                (any::<i32>(), 1i32..1000).prop_map(|(n, d)| {
+                    Number::rational(BigRational::new(BigInt::from(n), BigInt::from(d)))
+                }),
+                any::<f64>().prop_map(Number::Float),
+                prop::sample::select(vec![
+                    f64::INFINITY,
+                    f64::NEG_INFINITY,
+                    f64::NAN,
+                    -0.0,
+                    0.0,
+                    1.5,
+                    1e308
+                ])
+                .prop_map(Number::Float),
+            ]
+        }
+
+        const FUNS: &[(&str, usize)] = &[
+            ("+", 2),
+            ("-", 2),
+            ("*", 2),
+            ("/", 2),
+            ("//", 2),
+            ("mod", 2),
+            ("rem", 2),
+            ("div", 2),
+            ("min", 2),
+            ("max", 2),
+            ("gcd", 2),
+            ("**", 2),
+            ("^", 2),
+            (">>", 2),
+            ("<<", 2),
+            ("/\\", 2),
+            ("\\/", 2),
+            ("xor", 2),
+            ("rdiv", 2),
+            ("atan2", 2),
+            ("atan", 2),
+            ("copysign", 2),
+            ("log", 2),
+            ("plus", 2),
+            ("-", 1),
+            ("+", 1),
+            ("abs", 1),
+            ("sign", 1),
+            ("\\", 1),
+            ("sqrt", 1),
+            ("sin", 1),
+            ("exp", 1),
+            ("log", 1),
+            ("log2", 1),
+            ("float", 1),
+            ("integer", 1),
+            ("truncate", 1),
+            ("round", 1),
+            ("ceiling", 1),
+            ("floor", 1),
+            ("msb", 1),
+            ("lsb", 1),
+            ("popcount", 1),
+            ("succ", 1),
+            ("rational", 1),
+            ("rationalize", 1),
+            ("numerator", 1),
+            ("denominator", 1),
+            ("float_integer_part", 1),
+            ("float_fractional_part", 1),
+            ("cot", 1),
+            ("acot", 1),
+            ("pi", 0),
+            ("nan", 0),
+        ];
+
+        fn canonical(n: &Number) -> bool {
+            match n {
+                Number::Big(b) => b.to_i64().is_none(),
+                Number::Rat(r) => !r.denom().is_one() && r.denom().is_positive(),
+                _ => true,
+            }
+        }
+
+        proptest! {
+            #[test]
+            fn evaluation_never_panics_and_stays_canonical(
+                f in prop::sample::select(FUNS),
+                a in number(),
+                b in number(),
+            ) {
+                let args: Vec<Number> = [a, b].into_iter().take(f.1).collect();
+                prop_assert!(is_evaluable(f.0, f.1));
+                if let Ok(r) = eval_functor(f.0, &args) {
+                    prop_assert!(canonical(&r), "{}({:?}) = {:?}", f.0, args, r);
+                    let _ = format_number(&r);
+                }
+                let _ = eval_functor_with(ArithFlags::SWI_DEFAULT, f.0, &args);
+            }
+
+            #[test]
+            fn exact_addition_inverts(a in number(), b in number()) {
+                if !matches!(a, Number::Float(_)) && !matches!(b, Number::Float(_)) {
+                    let s = eval_functor("+", &[a.clone(), b.clone()]).unwrap();
+                    let back = eval_functor("-", &[s, b]).unwrap();
+                    prop_assert_eq!(back, a);
+                }
+            }
+
+            #[test]
+            fn standard_order_is_a_total_order(a in number(), b in number(), c in number()) {
+                let ab = standard_order(&a, &b);
+                prop_assert_eq!(ab, standard_order(&b, &a).reverse());
+                if ab != Ordering::Greater && standard_order(&b, &c) != Ordering::Greater {
+                    prop_assert!(standard_order(&a, &c) != Ordering::Greater);
+                }
+            }
+
+            #[test]
+            fn floats_print_and_read_back(x in any::<f64>()) {
+                let s = format_float(x);
+                if x.is_finite() {
+                    prop_assert!(s.contains('.'), "{}", s);
+                    let back: f64 = s.replace("e+", "e").parse().unwrap();
+                    prop_assert_eq!(back.to_bits(), x.to_bits(), "{}", s);
+                }
+            }
+        }
+    }
 }
