@@ -198,3 +198,16 @@ fn spray_from_too_high_is_out_of_reach() {
     route(&mut s, &["w_n", "w_garden"]);
     assert!(matches!(fails(&mut s, Command::Spray { bed: "bed1".into() }), FailReason::OutOfReach { .. }));
 }
+
+#[test]
+fn print_photo_figures() {
+    // Not an assertion: prints the confidences quoted in scenarios/README.md.
+    let mut s = sim("inspection");
+    ok(&mut s, takeoff());
+    route(&mut s, &["w_e", "obj1_far"]);
+    let far = ok(&mut s, Command::Photo { object: "obj1".into() }).photo.unwrap();
+    ok(&mut s, to("obj1_near"));
+    let near = ok(&mut s, Command::Photo { object: "obj1".into() }).photo.unwrap();
+    println!("far {far:?}\nnear {near:?}");
+    assert!(far.confidence < near.confidence);
+}
