@@ -1,0 +1,397 @@
+//! Justifications and answers (scasp-engine.md §4.1, §3.10): after the machine found an
+//! answer, the event log becomes the unfiltered justification tree, the partial model is
+//! derived from it, and everything is copied out of the heap into owned terms
+//! ([`OwnedAnswer`]) that outlive the machine. Filtering for printing is in
+//! `output::tree` (§4.2).
+
+use crate::compile::code::{BuiltinId, CompiledProgram, Polarity, PredId, PredKind};
+use crate::solve::machine::{Event, LeafKind, Machine};
+use crate::syntax::ast::{SrcPos, Term, VarId};
+use crate::term::{Addr, Cell};
+use std::cmp::Ordering;
+use std::sync::Arc;
+
+/// What a tree node stands for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum NodeKind {
+    /// The root `query`.
+    Query,
+    /// A user goal expanded by a clause.
+    Goal,
+    /// `chs(G)`.
+    Chs,
+    /// `proved(G)`.
+    Proved,
+    /// `assume(G)` (with `--assume`).
+    Assume,
+    /// The negation of an undefined predicate (a leaf).
+    Undefined,
+    /// A builtin.
+    Builtin(BuiltinId),
+    /// A forall.
+    Forall,
+    /// A findall.
+    Findall,
+}
+
+/// A node of the justification tree.
+#[derive(Clone, Debug)]
+pub struct Node {
+    /// Kind.
+    pub kind: NodeKind,
+    /// For goals and markers: true for `not A`.
+    pub neg: bool,
+    /// The atom (raw predicate name, e.g. `'-p'(a)`), or the builtin / forall term.
+    pub term: Term,
+    /// The predicate (goals and markers).
+    pub pred: Option<PredId>,
+    /// Source of the user clause that expanded it.
+    pub origin: Option<SrcPos>,
+    /// True when the predicate is auxiliary (`o_...`).
+    pub aux: bool,
+    /// True when the goal is a global constraint (`not o_chk_i`) or `o_nmr_check`.
+    pub global: bool,
+    /// True for `o_nmr_check`.
+    pub nmr: bool,
+    /// Children in order.
+    pub children: Vec<Node>,
+}
+
+/// A literal of the partial model.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Literal {
+    /// `not`.
+    pub neg: bool,
+    /// Classical negation (`-p`).
+    pub classical: bool,
+    /// The underlying atom (for `-p(a)`: `p(a)`).
+    pub atom: Term,
+}
+
+/// Constraints of one answer variable.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct VarInfo {
+    /// The query variable name, when it is one.
+    pub query_name: Option<String>,
+    /// Exclusion set (ground terms, standard order).
+    pub excl: Vec<Term>,
+    /// CLP(Q) constraints as `(operator, other side)` pairs on this variable, in print
+    /// order (`X #> 3` is `("#>", 3)`).
+    pub clp: Vec<(String, Term)>,
+}
+
+/// An answer copied out of the heap: terms share one variable numbering (`VarId` indexes
+/// [`OwnedAnswer::vars`]).
+#[derive(Clone, Debug)]
+pub struct OwnedAnswer {
+    /// Query variables that are bound or constrained, in print order (sorted by name for a
+    /// file query, source order for `--query`).
+    pub bindings: Vec<(String, Term)>,
+    /// The partial model, canonical (§3.10).
+    pub model: Vec<Literal>,
+    /// The unfiltered justification tree (root `query`).
+    pub tree: Node,
+    /// The variables.
+    pub vars: Vec<VarInfo>,
+}
+
+impl Literal {
+    /// The literal as a term the oracle would write: `not(A)`, `-(A)`, `not(-(A))`.
+    pub fn to_term(&self) -> Term {
+        let mut t = self.atom.clone();
+        if self.classical {
+            t = Term::Compound(Arc::from("-"), vec![t]);
+        }
+        if self.neg {
+            t = Term::Compound(Arc::from("not"), vec![t]);
+        }
+        t
+    }
+}
+
+/// Standard order of owned terms; variables compare by `var_key`.
+pub fn compare_terms(a: &Term, b: &Term, var_key: &dyn Fn(VarId) -> u32) -> Ordering {
+    fn rank(t: &Term) -> u8 {
+        match t {
+            Term::Var(_) => 0,
+            Term::Num(_) => 1,
+            Term::Atom(_) => 3,
+            Term::Str(_) => 4,
+            Term::Compound(..) => 5,
+        }
+    }
+    let (ra, rb) = (rank(a), rank(b));
+    if ra != rb {
+        return ra.cmp(&rb);
+    }
+    match (a, b) {
+        (Term::Var(x), Term::Var(y)) => var_key(*x).cmp(&var_key(*y)),
+        (Term::Num(x), Term::Num(y)) => crate::arith::standard_order(x, y),
+        (Term::Atom(x), Term::Atom(y)) => x.cmp(y),
+        (Term::Str(x), Term::Str(y)) => x.cmp(y),
+        (Term::Compound(f, xs), Term::Compound(g, ys)) => xs
+            .len()
+            .cmp(&ys.len())
+            .then_with(|| f.cmp(g))
+            .then_with(|| {
+                for (x, y) in xs.iter().zip(ys) {
+                    let o = compare_terms(x, y, var_key);
+                    if o != Ordering::Equal {
+                        return o;
+                    }
+                }
+                Ordering::Equal
+            }),
+        _ => Ordering::Equal,
+    }
+}
+
+/// Strips the classical-negation prefix of a predicate name: `'-p'` → `p`.
+pub fn classical_name(name: &str) -> Option<&str> {
+    if name.len() > 1 && name.starts_with('-') { Some(&name[1..]) } else { None }
+}
+
+struct Builder<'a> {
+    m: &'a Machine,
+    prog: &'a CompiledProgram,
+    vars: Vec<Addr>,
+}
+
+impl Builder<'_> {
+    fn term(&mut self, a: Addr) -> Term {
+        self.m.heap.to_term(&self.prog.symbols, a, &mut self.vars)
+    }
+
+    fn goal_node(&mut self, kind: NodeKind, pid: PredId, atom: Addr) -> Node {
+        let pred = self.prog.pred(pid);
+        let neg = pred.polarity == Polarity::Neg;
+        let term = self.term(atom);
+        let chk = matches!(pred.kind, PredKind::Chk(_));
+        let nmr = matches!(pred.kind, PredKind::NmrCheck) || pid == self.prog.nmr_check;
+        Node {
+            kind,
+            neg,
+            term,
+            pred: Some(pid),
+            origin: None,
+            aux: pred.auxiliary,
+            global: (chk && neg) || nmr,
+            nmr,
+            children: Vec::new(),
+        }
+    }
+
+    fn plain(kind: NodeKind, term: Term) -> Node {
+        Node {
+            kind,
+            neg: false,
+            term,
+            pred: None,
+            origin: None,
+            aux: false,
+            global: false,
+            nmr: false,
+            children: Vec::new(),
+        }
+    }
+
+    fn builtin_term(&mut self, b: BuiltinId, args: &[Addr]) -> Term {
+        let args: Vec<Term> = args.iter().map(|&a| self.term(a)).collect();
+        let t = Term::compound(b.name(), args);
+        if b.is_negated() { Term::Compound(Arc::from("not"), vec![t]) } else { t }
+    }
+
+    fn tree(&mut self) -> Node {
+        let mut stack: Vec<Node> = vec![Self::plain(NodeKind::Query, Term::atom("query"))];
+        for ev in &self.m.events {
+            match *ev {
+                Event::Enter { pid, atom, clause } => {
+                    let mut n = self.goal_node(NodeKind::Goal, pid, atom);
+                    let c = self.prog.clause(clause);
+                    if !c.origin.generated {
+                        n.origin = c.origin.pos.clone();
+                    }
+                    stack.push(n);
+                }
+                Event::Exit => {
+                    if stack.len() > 1 {
+                        let n = stack.pop().expect("node");
+                        stack.last_mut().expect("parent").children.push(n);
+                    }
+                }
+                Event::Leaf { kind, pid, atom } => {
+                    let k = match kind {
+                        LeafKind::Chs => NodeKind::Chs,
+                        LeafKind::Proved => NodeKind::Proved,
+                        LeafKind::Undefined => NodeKind::Undefined,
+                    };
+                    let n = self.goal_node(k, pid, atom);
+                    stack.last_mut().expect("parent").children.push(n);
+                }
+                Event::Builtin { b, args, n } => {
+                    let t = self.builtin_term(b, &args[..n as usize]);
+                    stack.last_mut().expect("parent").children.push(Self::plain(NodeKind::Builtin(b), t));
+                }
+                Event::ForallEnter { ctx } => {
+                    let t = self.forall_term(ctx);
+                    stack.push(Self::plain(NodeKind::Forall, t));
+                }
+                Event::FindallEnter { .. } => {
+                    stack.push(Self::plain(NodeKind::Findall, Term::atom("findall")));
+                }
+            }
+        }
+        while stack.len() > 1 {
+            let n = stack.pop().expect("node");
+            stack.last_mut().expect("parent").children.push(n);
+        }
+        stack.pop().expect("root")
+    }
+
+    fn forall_term(&mut self, ctx: u32) -> Term {
+        let c = &self.m.fctx_ref()[ctx as usize];
+        let vars: Vec<Term> = c.vars_outer.iter().map(|s| self.m.heap.to_term(&self.prog.symbols, c.env + s, &mut self.vars)).collect();
+        let mut t = Term::atom("goal");
+        for v in vars.into_iter().rev() {
+            t = Term::Compound(Arc::from("forall"), vec![v, t]);
+        }
+        t
+    }
+}
+
+/// Builds the owned answer of the machine's current state (call right after
+/// [`Machine::next_answer`] returned `Answer`).
+pub fn build_answer(m: &Machine) -> OwnedAnswer {
+    let prog: &CompiledProgram = &m.prog;
+    let mut b = Builder { m, prog, vars: Vec::new() };
+    let q = m.query.clone();
+    // bindings
+    let mut bindings = Vec::new();
+    let mut qnames: Vec<(Addr, String)> = Vec::new();
+    for (i, name) in q.var_names.iter().enumerate() {
+        let Some(name) = name else { continue };
+        let a = m.query_env + i as u32;
+        let d = m.heap.deref(a);
+        let unbound = matches!(m.heap.cell(d), Cell::Ref(_));
+        if unbound && !qnames.iter().any(|(x, _)| *x == d) {
+            qnames.push((d, name.to_string()));
+        }
+        if unbound && !m.heap.has_attr(d) {
+            continue;
+        }
+        if unbound && m.heap.excl(d).is_empty() && m.heap.clp_id(d).is_none() {
+            continue;
+        }
+        let t = b.term(a);
+        bindings.push((name.to_string(), t));
+    }
+    if q.sort_bindings {
+        bindings.sort_by(|x, y| x.0.cmp(&y.0));
+    }
+    // tree and model
+    let tree = b.tree();
+    let mut lits: Vec<(Literal, Term)> = Vec::new();
+    collect_model(prog, &tree, &mut lits);
+    let vars_addr = b.vars.clone();
+    let key = |v: VarId| vars_addr.get(v.0 as usize).copied().unwrap_or(u32::MAX);
+    // dedup identical
+    let mut uniq: Vec<(Literal, Term)> = Vec::new();
+    for l in lits {
+        if !uniq.iter().any(|u| u.1 == l.1) {
+            uniq.push(l);
+        }
+    }
+    uniq.sort_by(|x, y| compare_terms(&x.1, &y.1, &key));
+    // #show
+    if let Some(show) = &prog.show {
+        uniq.retain(|(l, _)| {
+            let name = match l.atom.name() {
+                Some(n) => n.to_string(),
+                None => return false,
+            };
+            let name = if l.classical { format!("-{name}") } else { name };
+            show.items.iter().any(|it| {
+                let f = prog.symbols.fun(it.fun);
+                it.negated == l.neg && prog.symbols.name(f.sym) == name && f.arity as usize == l.atom.arity()
+            })
+        });
+    }
+    let flag = |l: &Literal| match (l.neg, l.classical) {
+        (false, false) => 0,
+        (true, false) => 1,
+        (false, true) => 2,
+        (true, true) => 3,
+    };
+    uniq.sort_by(|x, y| compare_terms(&x.0.atom, &y.0.atom, &key).then_with(|| flag(&x.0).cmp(&flag(&y.0))));
+    let mut model: Vec<Literal> = Vec::new();
+    let mut i = 0;
+    while i < uniq.len() {
+        let l = &uniq[i].0;
+        if i + 1 < uniq.len() {
+            let n = &uniq[i + 1].0;
+            if n.atom == l.atom {
+                let drop = (l.neg && !l.classical && !n.neg && n.classical)
+                    || (!l.neg && !l.classical && n.neg && n.classical);
+                if drop && l.neg {
+                    i += 1;
+                    continue;
+                }
+                if drop {
+                    model.push(l.clone());
+                    i += 2;
+                    continue;
+                }
+            }
+        }
+        model.push(l.clone());
+        i += 1;
+    }
+    // variables
+    let vars_addr = b.vars.clone();
+    let mut vars = Vec::with_capacity(vars_addr.len());
+    let mut k = 0;
+    while k < b.vars.len() {
+        let a = b.vars[k];
+        let excl: Vec<Addr> = m.heap.excl(a).to_vec();
+        let excl_t: Vec<Term> = excl.iter().map(|&e| b.term(e)).collect();
+        let qn = qnames.iter().find(|(x, _)| *x == a).map(|(_, n)| n.clone());
+        vars.push(VarInfo { query_name: qn, excl: excl_t, clp: m.clp_constraints_of(a, &mut b.vars, &prog.symbols, &m.heap) });
+        k += 1;
+    }
+    let _ = vars_addr;
+    OwnedAnswer { bindings, model, tree, vars }
+}
+
+fn collect_model(prog: &CompiledProgram, n: &Node, out: &mut Vec<(Literal, Term)>) {
+    if n.kind == NodeKind::Goal {
+        if let Some(pid) = n.pred {
+            let pred = prog.pred(pid);
+            let name = prog.symbols.fun_name(pred.fun);
+            let keep = !(n.neg && !pred.is_user)
+                && !n.nmr
+                && !name.starts_with("o_")
+                && !name.ends_with('$')
+                && name != "abducible";
+            if keep {
+                let (classical, atom) = match classical_name(name) {
+                    Some(base) => (true, rename(&n.term, base)),
+                    None => (false, n.term.clone()),
+                };
+                let raw = if n.neg { Term::Compound(Arc::from("not"), vec![n.term.clone()]) } else { n.term.clone() };
+                out.push((Literal { neg: n.neg, classical, atom }, raw));
+            }
+        }
+    }
+    for c in &n.children {
+        collect_model(prog, c, out);
+    }
+}
+
+/// `t` with its principal functor renamed to `name`.
+pub fn rename(t: &Term, name: &str) -> Term {
+    match t {
+        Term::Atom(_) => Term::atom(name),
+        Term::Compound(_, a) => Term::Compound(Arc::from(name), a.clone()),
+        other => other.clone(),
+    }
+}

@@ -1,0 +1,134 @@
+//! Printing (scasp-engine.md §4.3–4.5, §5.1–5.4).
+//!
+//! [`run_query`] is what the command line calls after loading: it solves the query and
+//! prints the answers in the selected format (plain text, `--tree`, `--json`, `--human`).
+
+pub mod human;
+pub mod json;
+pub mod model;
+pub mod tree;
+pub mod write;
+
+use crate::compile::code::{CompiledProgram, QueryTpl};
+use crate::justify::build_answer;
+use crate::solve::{ForallAlgo, Limits, Machine, MachineOptions, Stop};
+use crate::syntax::ast::VarId;
+use std::io::Write;
+use std::sync::Arc;
+use std::time::Instant;
+pub use tree::TreeMode;
+
+/// Output options of the command line.
+#[derive(Clone, Debug)]
+pub struct RunOptions {
+    /// `-sN`: stop after N answers (0 = all).
+    pub max_answers: usize,
+    /// `--tree` (with its mode) or none.
+    pub tree: Option<TreeMode>,
+    /// `--json=-`.
+    pub json: bool,
+    /// `--human`.
+    pub human: bool,
+    /// `--width` (80 when not given).
+    pub width: usize,
+    /// `--forall`.
+    pub forall: ForallAlgo,
+    /// Limits (`--max-steps`, `--timeout`).
+    pub limits: Limits,
+}
+
+impl Default for RunOptions {
+    fn default() -> Self {
+        RunOptions {
+            max_answers: 0,
+            tree: None,
+            json: false,
+            human: false,
+            width: 80,
+            forall: ForallAlgo::All,
+            limits: Limits::default(),
+        }
+    }
+}
+
+fn query_var_name(q: &QueryTpl, v: VarId) -> Option<String> {
+    q.var_names.get(v.0 as usize).and_then(|n| n.as_ref()).map(|s| s.to_string())
+}
+
+/// Solves `query` and prints its answers to `out` (diagnostics to `err`). Returns the exit
+/// status (0 after solving, whether or not there are answers).
+pub fn run_query(
+    prog: Arc<CompiledProgram>,
+    query: Arc<QueryTpl>,
+    o: &RunOptions,
+    out: &mut dyn Write,
+    err: &mut dyn Write,
+) -> std::io::Result<i32> {
+    let start = Instant::now();
+    let mut m = Machine::new(
+        prog.clone(),
+        query.clone(),
+        MachineOptions { forall: o.forall, limits: o.limits.clone() },
+    );
+    let qnames = |v: VarId| query_var_name(&query, v);
+    if !o.json {
+        let var = |v: VarId| qnames(v).unwrap_or_else(|| "_".into());
+        if o.human {
+            writeln!(out, "{}", human::query_text(&prog, &query))?;
+        } else {
+            writeln!(out, "% Query")?;
+            writeln!(out, "{}", write::format_query(&query.literals, &var))?;
+        }
+    }
+    let mut n = 0usize;
+    let mut json_answers = Vec::new();
+    let mut stop;
+    loop {
+        let t0 = Instant::now();
+        stop = m.next_answer();
+        if stop != Stop::Answer {
+            break;
+        }
+        n += 1;
+        let a = build_answer(&m);
+        let secs = t0.elapsed().as_secs_f64();
+        if o.json {
+            json_answers.push(json::answer_json(n, &a, o.tree.is_some(), o.tree.unwrap_or_default()));
+        } else {
+            let with_tree = o.tree.is_some();
+            let names = model::Names::new(&a, with_tree, false);
+            writeln!(out, "{}", model::answer_header(n, secs))?;
+            if o.human {
+                write!(out, "{}", human::answer_text(&prog, &a, &names, o.tree))?;
+            } else {
+                if let Some(mode) = o.tree {
+                    writeln!(out, "% Justification")?;
+                    writeln!(out, "{}", tree::tree_text(&a.tree, &names, mode))?;
+                }
+                writeln!(out, "% Model")?;
+                let items: Vec<String> = a.model.iter().map(|l| model::literal_text(l, &names)).collect();
+                writeln!(out, "{}", model::model_table(&items, o.width))?;
+                writeln!(out, "{}", model::bindings_text(&a, &names))?;
+            }
+            writeln!(out)?;
+        }
+        if o.max_answers != 0 && n >= o.max_answers {
+            stop = Stop::Exhausted;
+            break;
+        }
+    }
+    if o.json {
+        let doc = json::document(&query.literals, &qnames, &json_answers);
+        writeln!(out, "{}", json::to_text(&doc, o.width))?;
+    }
+    match stop {
+        Stop::Limit => writeln!(err, "Warning: s(CASP): step or memory limit reached after {n} answer(s)")?,
+        Stop::Timeout => writeln!(err, "Warning: s(CASP): time limit reached after {n} answer(s)")?,
+        Stop::Cancelled => writeln!(err, "Warning: s(CASP): cancelled after {n} answer(s)")?,
+        _ => {}
+    }
+    if n == 0 && !o.json {
+        writeln!(err, "Warning: s(CASP): No models ({:.3} seconds)", start.elapsed().as_secs_f64())?;
+    }
+    Ok(0)
+}

@@ -1,0 +1,249 @@
+//! Text of answers (scasp-engine.md §5.1, §5.3, §5.4): variable names, constrained
+//! variables inlined as `X | {X ∉ [a,b]}`, model literals, the column-major model table,
+//! bindings and the answer header.
+
+use crate::justify::{Literal, Node, OwnedAnswer};
+use crate::output::write::{arg_to_string, name_vars, term_to_string};
+use crate::syntax::ast::{Term, VarId};
+use rustc_hash::FxHashMap;
+use std::sync::Arc;
+
+/// Variable names of one answer.
+pub struct Names {
+    names: FxHashMap<VarId, String>,
+    vars: Vec<crate::justify::VarInfo>,
+}
+
+fn tree_terms<'a>(n: &'a Node, out: &mut Vec<&'a Term>) {
+    out.push(&n.term);
+    for c in &n.children {
+        tree_terms(c, out);
+    }
+}
+
+impl Names {
+    /// Names for printing `a` (§5.4): query variables keep their names; the others are `_`
+    /// when they occur once in (bindings, model[, tree]) and `A`, `B`, ... otherwise.
+    /// With `named_constrained`, constrained singletons get a name too (JSON).
+    pub fn new(a: &OwnedAnswer, with_tree: bool, named_constrained: bool) -> Names {
+        let model_terms: Vec<Term> = a.model.iter().map(|l| l.atom.clone()).collect();
+        let mut terms: Vec<&Term> = a.bindings.iter().map(|(_, t)| t).collect();
+        terms.extend(model_terms.iter());
+        if with_tree {
+            tree_terms(&a.tree, &mut terms);
+        }
+        let mut fixed = FxHashMap::default();
+        for (i, v) in a.vars.iter().enumerate() {
+            if let Some(n) = &v.query_name {
+                fixed.insert(VarId(i as u32), n.clone());
+            }
+        }
+        let mut names = name_vars(&terms, &fixed, true);
+        if named_constrained {
+            // re-run so that constrained singletons get letters in first-occurrence order
+            let mut order: Vec<VarId> = Vec::new();
+            let mut count: FxHashMap<VarId, u32> = FxHashMap::default();
+            for t in &terms {
+                t.for_each_var(&mut |v| {
+                    let c = count.entry(v).or_insert(0);
+                    if *c == 0 {
+                        order.push(v);
+                    }
+                    *c += 1;
+                });
+            }
+            let taken: std::collections::HashSet<String> = fixed.values().cloned().collect();
+            let mut out = fixed.clone();
+            let mut next = 0u64;
+            for v in order {
+                if out.contains_key(&v) {
+                    continue;
+                }
+                let constrained = a.vars.get(v.0 as usize).map(|x| !x.excl.is_empty() || !x.clp.is_empty()).unwrap_or(false);
+                if count[&v] == 1 && !constrained {
+                    out.insert(v, "_".into());
+                    continue;
+                }
+                loop {
+                    let n = crate::output::write::letter_name(next);
+                    next += 1;
+                    if !taken.contains(&n) {
+                        out.insert(v, n);
+                        break;
+                    }
+                }
+            }
+            names = out;
+        }
+        Names { names, vars: a.vars.clone() }
+    }
+
+    /// No names at all (every variable prints `_`).
+    pub fn empty() -> Names {
+        Names { names: FxHashMap::default(), vars: Vec::new() }
+    }
+
+    /// The plain name of `v` (`_` for anonymous ones).
+    pub fn name(&self, v: VarId) -> String {
+        self.names.get(&v).cloned().unwrap_or_else(|| "_".into())
+    }
+
+    /// True when `v` has a real name (not `_`).
+    pub fn is_named(&self, v: VarId) -> bool {
+        self.names.get(&v).map(|n| n != "_").unwrap_or(false)
+    }
+
+    /// The constraint info of `v`.
+    pub fn info(&self, v: VarId) -> Option<&crate::justify::VarInfo> {
+        self.vars.get(v.0 as usize)
+    }
+
+    /// The text of `v` with its constraints inlined (`X | {X ∉ [a]}`).
+    pub fn inline(&self, v: VarId) -> String {
+        let n = self.name(v);
+        match self.vars.get(v.0 as usize) {
+            Some(info) if !info.excl.is_empty() => {
+                let plain = |w: VarId| self.name(w);
+                let items: Vec<String> = info.excl.iter().map(|t| arg_to_string(t, &plain)).collect();
+                format!("{n} | {{{n} ∉ [{}]}}", items.join(","))
+            }
+            Some(info) if !info.clp.is_empty() => {
+                let plain = |w: VarId| self.name(w);
+                let items: Vec<String> = info
+                    .clp
+                    .iter()
+                    .map(|(op, t)| {
+                        let c = Term::Compound(Arc::from(op.as_str()), vec![Term::Var(v), t.clone()]);
+                        term_to_string(&c, &plain)
+                    })
+                    .collect();
+                format!("{n} | {{{}}}", items.join(","))
+            }
+            _ => n,
+        }
+    }
+
+    /// A term with constrained variables inlined.
+    pub fn term(&self, t: &Term) -> String {
+        let f = |v: VarId| self.inline(v);
+        term_to_string(t, &f)
+    }
+
+    /// A term as an argument (priority 999), constraints inlined.
+    pub fn arg(&self, t: &Term) -> String {
+        let f = |v: VarId| self.inline(v);
+        arg_to_string(t, &f)
+    }
+}
+
+/// Text of a model literal: `p(a)`, `not p(a)`, `¬ p(a)`, `not ¬ p(a)`.
+pub fn literal_text(l: &Literal, names: &Names) -> String {
+    let mut s = String::new();
+    if l.neg {
+        s.push_str("not ");
+    }
+    if l.classical {
+        s.push_str("¬ ");
+    }
+    s.push_str(&names.term(&l.atom));
+    s
+}
+
+/// The model table (§5.3) for literal texts `items` at width `w`.
+pub fn model_table(items: &[String], w: usize) -> String {
+    let l = items.len();
+    if l == 0 {
+        return "{ \n}".into();
+    }
+    let m = items.iter().map(|s| s.chars().count()).max().unwrap_or(0);
+    let cols0 = std::cmp::max(1, w / (m + 3));
+    let rows = l.div_ceil(cols0);
+    let cols = l.div_ceil(rows);
+    let colw = std::cmp::min(m + 3, w / cols);
+    let mut out = String::from("{ ");
+    for r in 0..rows {
+        if r > 0 {
+            out.push_str("\n  ");
+        }
+        let mut c = 0;
+        while r + c * rows < l {
+            let i = r + c * rows;
+            let last_in_row = r + (c + 1) * rows >= l;
+            let very_last = r == rows - 1 && last_in_row;
+            let text = &items[i];
+            if very_last {
+                out.push_str(text);
+            } else if last_in_row {
+                out.push_str(text);
+                out.push(',');
+            } else {
+                out.push_str(text);
+                out.push(',');
+                let len = text.chars().count() + 1;
+                for _ in len..colw {
+                    out.push(' ');
+                }
+            }
+            c += 1;
+        }
+    }
+    out.push_str("\n}");
+    out
+}
+
+/// `% Bindings` block (or `% No bindings` / `true`), without the final empty line.
+pub fn bindings_text(a: &OwnedAnswer, names: &Names) -> String {
+    if a.bindings.is_empty() {
+        return "% No bindings\ntrue".into();
+    }
+    let lines: Vec<String> = a.bindings.iter().map(|(n, t)| format!("{n} = {}", names.term(t))).collect();
+    format!("% Bindings\n{}", lines.join(",\n"))
+}
+
+/// The three header lines of answer `n` (time in seconds).
+pub fn answer_header(n: usize, secs: f64) -> String {
+    let rule = format!("% {}", "―".repeat(70));
+    let title = format!(" Answer {} ({:.3} sec) ", thousands(n), secs);
+    let len = title.chars().count();
+    let total = 71usize.saturating_sub(len);
+    let left = total / 2;
+    let right = total - left;
+    format!("{rule}\n%{}{}{}\n{rule}", " ".repeat(left), title, " ".repeat(right))
+}
+
+/// `1234567` → `1,234,567`.
+pub fn thousands(n: usize) -> String {
+    let s = n.to_string();
+    let mut out = String::new();
+    for (i, ch) in s.chars().enumerate() {
+        if i > 0 && (s.len() - i) % 3 == 0 {
+            out.push(',');
+        }
+        out.push(ch);
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn table_layout_matches_oracle_shape() {
+        let items: Vec<String> = ["p(X | {X ∉ [1,2]})", "not q(X | {X ∉ [1,2]})", "not r(X | {X ∉ [1,2]},_)"]
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
+        let t = model_table(&items, 80);
+        assert_eq!(t, "{ p(X | {X ∉ [1,2]}),        not r(X | {X ∉ [1,2]},_),\n  not q(X | {X ∉ [1,2]})\n}");
+    }
+
+    #[test]
+    fn header_is_centred() {
+        let h = answer_header(1, 0.0);
+        let l: Vec<&str> = h.lines().collect();
+        assert_eq!(l[1].chars().count(), 72);
+        assert!(l[1].starts_with("%                         Answer 1"));
+        assert_eq!(thousands(1234567), "1,234,567");
+    }
+}

@@ -1,0 +1,243 @@
+//! The coinductive checks (scasp-engine.md §3.3): every user goal is compared with its
+//! ancestors and with the proved log before it is expanded. Also the procedure `differ`
+//! (the oracle's `loop_term/2`) that propagates disequalities between a goal and the
+//! complementary goals around it.
+
+use super::machine::{Machine, NONE, PK};
+use crate::compile::code::PredId;
+use crate::term::{Addr, Cell};
+
+/// Outcome of the checks.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Verdict {
+    /// Ground and already proved: leaf `proved(G)`.
+    Proved,
+    /// Coinductive success: leaf `chs(G)`.
+    CoSuccess,
+    /// Coinductive failure (contradiction or positive loop).
+    Fail,
+    /// Expand the goal by its clauses.
+    Continue,
+}
+
+impl Machine {
+    /// Relatives of functor `fun` in the proved log, newest first (the oracle prepends to
+    /// its assoc lists).
+    fn relatives(&self, fun: crate::symbols::FunId) -> Vec<u32> {
+        match self.proved_by_fun.get(&fun) {
+            Some(v) => v.iter().rev().copied().collect(),
+            None => Vec::new(),
+        }
+    }
+
+    /// Ancestors, nearest first.
+    fn ancestor_ids(&self) -> Vec<u32> {
+        let mut out = Vec::new();
+        let mut a = self.cur_anc;
+        while a != NONE {
+            out.push(a);
+            a = self.ancs[a as usize].parent;
+        }
+        out
+    }
+
+    /// Runs the checks of §3.3 for goal `atom` (negated when `neg`) of predicate `pid`.
+    pub(crate) fn chs_check(&mut self, pid: PredId, atom: Addr, neg: bool) -> Verdict {
+        let prog = self.prog.clone();
+        let syms = &prog.symbols;
+        let fun = prog.pred(pid).fun;
+        let ground = self.heap.is_ground(syms, atom);
+        let rels = self.relatives(fun);
+        // 1. already proved
+        if ground {
+            for &r in &rels {
+                let e = self.proved[r as usize];
+                if e.kind == PK::Plain && e.neg == neg && self.heap.identical(syms, atom, e.atom) {
+                    return Verdict::Proved;
+                }
+            }
+        }
+        let ancs = self.ancestor_ids();
+        // 2. coinductive success
+        let mut n: u32 = if neg { 1 } else { 0 };
+        for &ai in &ancs {
+            let p = self.ancs[ai as usize];
+            if p.fun == fun {
+                if neg && p.neg {
+                    if self.heap.variant(syms, atom, p.atom) {
+                        if self.unify(atom, p.atom) {
+                            return Verdict::CoSuccess;
+                        }
+                        return Verdict::Fail;
+                    }
+                } else if !neg && !p.neg && self.heap.identical(syms, atom, p.atom) {
+                    if n > 0 && n % 2 == 0 {
+                        return Verdict::CoSuccess;
+                    }
+                    break;
+                }
+            }
+            if p.neg {
+                n += 1;
+            }
+        }
+        // 3. coinductive failure by contradiction
+        for &r in &rels {
+            let e = self.proved[r as usize];
+            if e.kind == PK::Plain
+                && e.neg != neg
+                && (self.heap.identical(syms, atom, e.atom) || self.heap.variant(syms, atom, e.atom))
+            {
+                return Verdict::Fail;
+            }
+        }
+        for &ai in &ancs {
+            let p = self.ancs[ai as usize];
+            if p.fun == fun
+                && p.neg != neg
+                && (self.heap.identical(syms, atom, p.atom) || self.heap.variant(syms, atom, p.atom))
+            {
+                return Verdict::Fail;
+            }
+        }
+        // 4. positive loop
+        if !neg {
+            for &ai in &ancs {
+                let p = self.ancs[ai as usize];
+                if p.neg {
+                    break;
+                }
+                if p.fun == fun && self.heap.variant(syms, atom, p.atom) {
+                    return Verdict::Fail;
+                }
+                if p.fun == fun && self.clp_subsumed(atom, p.atom) {
+                    return Verdict::Fail;
+                }
+            }
+        }
+        // 5. propagate constraints
+        if ground {
+            for &r in &rels {
+                let e = self.proved[r as usize];
+                if e.kind == PK::Plain && e.neg != neg && !self.differ(atom, e.atom) {
+                    return Verdict::Fail;
+                }
+            }
+            for &ai in &ancs {
+                let p = self.ancs[ai as usize];
+                if p.fun == fun && p.neg != neg && !self.differ(atom, p.atom) {
+                    return Verdict::Fail;
+                }
+            }
+        } else {
+            for &r in &rels {
+                let e = self.proved[r as usize];
+                let matches = if neg {
+                    !e.neg && (e.kind == PK::Plain || e.kind == PK::Chs)
+                } else {
+                    e.neg && e.kind == PK::Chs
+                };
+                if matches && self.heap.unifiable(syms, atom, e.atom) {
+                    self.differ_or_undo(atom, e.atom);
+                }
+            }
+            if neg {
+                for &ai in &ancs {
+                    let p = self.ancs[ai as usize];
+                    if p.fun == fun && !p.neg && self.heap.unifiable(syms, atom, p.atom) {
+                        self.differ_or_undo(atom, p.atom);
+                    }
+                }
+            }
+        }
+        Verdict::Continue
+    }
+
+    fn differ_or_undo(&mut self, a: Addr, b: Addr) {
+        let mark = self.heap.trail.len() as u32;
+        if !self.differ(a, b) {
+            self.heap.undo_trail(mark);
+            self.clp.undo_to(mark);
+        }
+    }
+
+    /// `differ(A, B)` (§3.3; the oracle's `loop_term/2`): make the atoms different at the
+    /// first argument position where that is possible, unifying the positions before it.
+    /// On failure the caller undoes.
+    pub(crate) fn differ(&mut self, a: Addr, b: Addr) -> bool {
+        let prog = self.prog.clone();
+        let syms = &prog.symbols;
+        let (a, b) = (self.heap.deref(a), self.heap.deref(b));
+        let n = match self.heap.cell(a) {
+            Cell::Fun(f) => syms.fun_arity(f),
+            _ => 0,
+        };
+        for i in 0..n {
+            let x = a + 1 + i;
+            let y = b + 1 + i;
+            if self.make_different(x, y) {
+                return true;
+            }
+            if !self.unify(x, y) {
+                return false;
+            }
+        }
+        false
+    }
+
+    /// The oracle's `loop_var_disequality/2` (committed to its first solution).
+    fn make_different(&mut self, x: Addr, y: Addr) -> bool {
+        let prog = self.prog.clone();
+        let syms = &prog.symbols;
+        let (xd, yd) = (self.heap.deref(x), self.heap.deref(y));
+        let xv = matches!(self.heap.cell(xd), Cell::Ref(_));
+        let yv = matches!(self.heap.cell(yd), Cell::Ref(_));
+        if xv && yv {
+            let lx = self.heap.excl(xd).to_vec();
+            let ly = self.heap.excl(yd).to_vec();
+            if lx.is_empty() && !ly.is_empty() {
+                let mark = self.heap.trail.len() as u32;
+                for v in ly {
+                    if self.unify(xd, v) {
+                        return true;
+                    }
+                    self.heap.undo_trail(mark);
+                }
+            } else if ly.is_empty() && !lx.is_empty() {
+                let mark = self.heap.trail.len() as u32;
+                for v in lx {
+                    if self.unify(yd, v) {
+                        return true;
+                    }
+                    self.heap.undo_trail(mark);
+                }
+            }
+        }
+        let mark = self.heap.trail.len() as u32;
+        if self.disunify_first(x, y) {
+            return true;
+        }
+        self.heap.undo_trail(mark);
+        let _ = syms;
+        false
+    }
+
+    /// `a \= b`, first successful alternative (CLP(Q) aware).
+    pub(crate) fn disunify_first(&mut self, a: Addr, b: Addr) -> bool {
+        let prog = self.prog.clone();
+        match self.heap.mgu(&prog.symbols, a, b) {
+            None => true,
+            Some(alts) => {
+                for (v, val) in alts {
+                    let mark = self.heap.trail.len() as u32;
+                    if self.apply_ne(v, val, false) {
+                        return true;
+                    }
+                    self.heap.undo_trail(mark);
+                    self.clp.undo_to(mark);
+                }
+                false
+            }
+        }
+    }
+}

@@ -1,0 +1,308 @@
+//! `forall` (scasp-engine.md §3.6): the oracle's default algorithm `all` (cover the domain
+//! of the forall variables piece by piece, then re-try the free variables on the duals of
+//! what the first run needed) and the sound per-variable algorithm `prev`.
+//!
+//! Both run as frames on the goal list: `ForallTry` covers one store of a to-do list,
+//! `ForallAfter` splits what a proof needed into the duals, `ForallDone` commits (cut) and
+//! leaves the re-try alternative; `PrevStart`/`PrevCheck`/`PrevValue` implement `prev`.
+//!
+//! Details copied from the oracle (`solve_other_forall/12`, `solve_var_forall_/11`):
+//! - the re-try alternative commits to the first dual store whose forall succeeds, so a
+//!   forall has at most two solutions;
+//! - `append_set` drops an entry constraint when a constraint of the new store has the same
+//!   operator and value, *whatever variable it is on* (constraint terms are compared by
+//!   unification with the variables free) — part of the unsoundness of §3.6.4;
+//! - a variable bound to a non-ground term contributes nothing to a dump.
+
+use super::machine::{Alt, Cons, Event, FK, ForallAlgo, ForallCtx, GRef, Machine, Snap, Store};
+use crate::compile::code::{GoalTpl, TermTpl, VarSlot};
+use crate::term::{Addr, Cell};
+use std::sync::Arc;
+
+impl Machine {
+    fn collect_tpl_vars(&self, t: &TermTpl, env: Addr, skip: &[u32], out: &mut Vec<Addr>) {
+        match t {
+            TermTpl::Var(s) => {
+                if !skip.contains(&s.0) {
+                    self.heap.term_vars(self.syms(), env + s.0, out);
+                }
+            }
+            TermTpl::Compound(_, args) => {
+                for a in args {
+                    self.collect_tpl_vars(a, env, skip, out);
+                }
+            }
+            _ => {}
+        }
+    }
+
+    fn collect_goal_vars(&self, g: &GoalTpl, env: Addr, skip: &[u32], out: &mut Vec<Addr>) {
+        match g {
+            GoalTpl::Call(_, args) | GoalTpl::Not(_, args) | GoalTpl::Builtin(_, args) => {
+                for a in args {
+                    self.collect_tpl_vars(a, env, skip, out);
+                }
+            }
+            GoalTpl::Forall(vs, b) => {
+                let mut sk = skip.to_vec();
+                sk.extend(vs.iter().map(|v| v.0));
+                self.collect_goal_vars(b, env, &sk, out);
+            }
+            GoalTpl::Findall(t, b, l) => {
+                self.collect_tpl_vars(t, env, skip, out);
+                self.collect_goal_vars(b, env, skip, out);
+                self.collect_tpl_vars(l, env, skip, out);
+            }
+            GoalTpl::Conj(gs) => {
+                for x in gs {
+                    self.collect_goal_vars(x, env, skip, out);
+                }
+            }
+        }
+    }
+
+    /// Starts a forall goal.
+    pub(crate) fn forall_start(&mut self, vars: &[VarSlot], body: GRef, env: Addr, nvars: u32, next: u32) -> bool {
+        let vars_outer: Vec<u32> = vars.iter().map(|v| v.0).collect();
+        let vars_inner: Vec<u32> = vars_outer.iter().rev().copied().collect();
+        let mut free = Vec::new();
+        self.collect_goal_vars(body.get(), env, &vars_outer, &mut free);
+        let free_ground = free.is_empty();
+        let ctx = self.fctx.len() as u32;
+        self.events.push(Event::ForallEnter { ctx });
+        let exit = self.push_frame(FK::ForallExit, next);
+        self.fctx.push(ForallCtx {
+            body,
+            env,
+            nvars,
+            vars: vars_inner,
+            vars_outer,
+            free,
+            free_ground,
+            snap: self.snap(),
+            cont: exit,
+        });
+        let s = self.snap();
+        self.fctx[ctx as usize].snap = s;
+        match self.opts.forall {
+            ForallAlgo::Prev => {
+                self.cur = self.push_frame(FK::PrevStart { ctx, k: 0, env }, exit);
+            }
+            ForallAlgo::All => {
+                let barrier = self.choices.len() as u32;
+                let done = self.push_frame(FK::ForallDone { ctx, barrier, retry: false }, exit);
+                let empty: Store = Arc::from(Vec::new());
+                let todo: Arc<[Store]> = Arc::from(vec![empty.clone()]);
+                self.cur = self.push_frame(FK::ForallTry { ctx, entry: empty, todo, idx: 0 }, done);
+            }
+        }
+        true
+    }
+
+    /// A copy of the forall's environment in which the slots `fresh` are new variables and
+    /// every other slot refers to the original.
+    fn copy_env(&mut self, env: Addr, nvars: u32, fresh: &[u32]) -> Addr {
+        let base = self.heap.cells.len() as Addr;
+        for s in 0..nvars {
+            if fresh.contains(&s) {
+                self.heap.new_var();
+            } else {
+                self.heap.push(Cell::Ref(env + s));
+            }
+        }
+        base
+    }
+
+    fn apply_store(&mut self, vars: &[Addr], st: &[Cons]) -> bool {
+        for c in st {
+            let v = vars[c.var as usize];
+            let ok = if c.eq { self.unify(v, c.val) } else { self.disunify_first(v, c.val) };
+            if !ok {
+                return false;
+            }
+        }
+        true
+    }
+
+    pub(crate) fn forall_try(&mut self, ctx: u32, entry: Store, todo: Arc<[Store]>, idx: u32, next: u32) -> bool {
+        if idx as usize >= todo.len() {
+            return true;
+        }
+        let c = self.fctx[ctx as usize].clone();
+        let st = todo[idx as usize].clone();
+        let env1 = self.copy_env(c.env, c.nvars, &c.vars);
+        let vaddrs: Vec<Addr> = c.vars.iter().map(|s| env1 + s).collect();
+        if !self.apply_store(&vaddrs, &entry) {
+            return false;
+        }
+        let mark = self.heap.trail.len() as u32;
+        if !self.apply_store(&vaddrs, &st) {
+            self.heap.undo_trail(mark);
+            self.clp.undo_to(mark);
+            self.cur = self.push_frame(FK::ForallTry { ctx, entry, todo, idx: idx + 1 }, next);
+            return true;
+        }
+        let sib = self.push_frame(FK::ForallTry { ctx, entry: entry.clone(), todo, idx: idx + 1 }, next);
+        let after = self.push_frame(FK::ForallAfter { ctx, env: env1, entry, st }, sib);
+        self.cur = self.push_frame(FK::Goal { g: c.body, env: env1, nvars: c.nvars }, after);
+        true
+    }
+
+    /// What a proof needed of variables `vars`: `V = v` for ground ones, `V ≠ s` for each
+    /// excluded value (§3.6.1 dump).
+    fn dump(&mut self, vars: &[Addr], freeze: bool) -> Vec<Cons> {
+        let prog = self.prog.clone();
+        let syms = &prog.symbols;
+        let mut out = Vec::new();
+        for (i, &v) in vars.iter().enumerate() {
+            let d = self.heap.deref(v);
+            if self.heap.is_ground(syms, d) {
+                let val = if freeze { self.heap.copy_term(syms, d, &mut None) } else { d };
+                out.push(Cons { var: i as u32, eq: true, val });
+            } else if matches!(self.heap.cell(d), Cell::Ref(_)) {
+                let ex = self.heap.excl(d).to_vec();
+                for e in ex {
+                    let val = if freeze { self.heap.copy_term(syms, e, &mut None) } else { e };
+                    out.push(Cons { var: i as u32, eq: false, val });
+                }
+            }
+        }
+        out
+    }
+
+    fn make_duals(t: &[Cons]) -> Vec<Store> {
+        let mut out = Vec::with_capacity(t.len());
+        for i in 0..t.len() {
+            let mut s = t.to_vec();
+            s[i].eq = !s[i].eq;
+            out.push(Arc::from(s));
+        }
+        out
+    }
+
+    fn append_set(&self, entry: &[Cons], st: &[Cons]) -> Store {
+        let syms = self.syms();
+        let mut out: Vec<Cons> = Vec::with_capacity(entry.len() + st.len());
+        for e in entry {
+            let dup = st.iter().any(|s| s.eq == e.eq && self.heap.identical(syms, s.val, e.val));
+            if !dup {
+                out.push(e.clone());
+            }
+        }
+        out.extend(st.iter().cloned());
+        Arc::from(out)
+    }
+
+    pub(crate) fn forall_after(&mut self, ctx: u32, env1: Addr, entry: Store, st: Store, next: u32) -> bool {
+        let c = self.fctx[ctx as usize].clone();
+        let vaddrs: Vec<Addr> = c.vars.iter().map(|s| env1 + s).collect();
+        let t = self.dump(&vaddrs, false);
+        let duals: Arc<[Store]> = Arc::from(Self::make_duals(&t));
+        let new_entry = self.append_set(&entry, &st);
+        let empty: Store = Arc::from(Vec::new());
+        let _ = empty;
+        self.cur = self.push_frame(FK::ForallTry { ctx, entry: new_entry, todo: duals, idx: 0 }, next);
+        true
+    }
+
+    pub(crate) fn forall_done(&mut self, ctx: u32, barrier: u32, retry: bool, next: u32) -> bool {
+        self.cut_to(barrier);
+        let c = self.fctx[ctx as usize].clone();
+        if !retry && !c.free_ground {
+            let a = self.dump(&c.free, true);
+            if !a.is_empty() {
+                let duals: Arc<[Store]> = Arc::from(Self::make_duals(&a));
+                let snap = self.retry_snap(&c.snap);
+                self.push_choice_snap(Alt::ForallRetry { ctx, duals, pos: 0 }, c.cont, snap);
+            }
+        }
+        let _ = next;
+        true
+    }
+
+    /// The entry snapshot of a forall, keeping heap cells and number tables (frozen values
+    /// live there) and the frames.
+    fn retry_snap(&self, s: &Snap) -> Snap {
+        let mut s = *s;
+        let now = self.snap();
+        s.heap.cells = now.heap.cells;
+        s.heap.nums = now.heap.nums;
+        s.heap.strs = now.heap.strs;
+        s.frames = now.frames;
+        s
+    }
+
+    pub(crate) fn forall_retry(&mut self, ctx: u32, duals: Arc<[Store]>, pos: u32, snap: Snap) -> bool {
+        if pos as usize >= duals.len() {
+            return false;
+        }
+        let cut_at = self.choices.len() as u32;
+        let c = self.fctx[ctx as usize].clone();
+        if (pos as usize) + 1 < duals.len() {
+            self.push_choice_snap(Alt::ForallRetry { ctx, duals: duals.clone(), pos: pos + 1 }, c.cont, snap);
+        }
+        let d = duals[pos as usize].clone();
+        if !self.apply_store(&c.free, &d) {
+            return false;
+        }
+        let done = self.push_frame(FK::ForallDone { ctx, barrier: cut_at, retry: true }, c.cont);
+        let empty: Store = Arc::from(Vec::new());
+        let todo: Arc<[Store]> = Arc::from(vec![empty.clone()]);
+        self.cur = self.push_frame(FK::ForallTry { ctx, entry: empty, todo, idx: 0 }, done);
+        true
+    }
+
+    // ------------------------------------------------------------------ prev
+
+    pub(crate) fn prev_start(&mut self, ctx: u32, k: u32, env: Addr, next: u32) -> bool {
+        let c = self.fctx[ctx as usize].clone();
+        let slot = c.vars_outer[k as usize];
+        let mut next = next;
+        if k > 0 {
+            self.events.push(Event::ForallEnter { ctx });
+            next = self.push_frame(FK::ForallExit, next);
+        }
+        let env1 = self.copy_env(env, c.nvars, &[slot]);
+        let barrier = self.choices.len() as u32;
+        let check = self.push_frame(FK::PrevCheck { ctx, k, env, copy: env1 + slot, barrier }, next);
+        self.cur = self.prev_inner(ctx, &c, k, env1, check);
+        true
+    }
+
+    fn prev_inner(&mut self, ctx: u32, c: &ForallCtx, k: u32, env1: Addr, next: u32) -> u32 {
+        if (k as usize) + 1 < c.vars_outer.len() {
+            self.push_frame(FK::PrevStart { ctx, k: k + 1, env: env1 }, next)
+        } else {
+            self.push_frame(FK::Goal { g: c.body, env: env1, nvars: c.nvars }, next)
+        }
+    }
+
+    pub(crate) fn prev_check(&mut self, ctx: u32, k: u32, env: Addr, copy: Addr, barrier: u32, next: u32) -> bool {
+        let d = self.heap.deref(copy);
+        if !matches!(self.heap.cell(d), Cell::Ref(_)) {
+            return false;
+        }
+        let ex = self.heap.excl(d).to_vec();
+        if ex.is_empty() {
+            return true;
+        }
+        self.cut_to(barrier);
+        let mut n = next;
+        for v in ex.into_iter().rev() {
+            n = self.push_frame(FK::PrevValue { ctx, k, env, val: v }, n);
+        }
+        self.cur = n;
+        true
+    }
+
+    pub(crate) fn prev_value(&mut self, ctx: u32, k: u32, env: Addr, val: Addr, next: u32) -> bool {
+        let c = self.fctx[ctx as usize].clone();
+        let slot = c.vars_outer[k as usize];
+        let env2 = self.copy_env(env, c.nvars, &[slot]);
+        if !self.unify(env2 + slot, val) {
+            return false;
+        }
+        self.cur = self.prev_inner(ctx, &c, k, env2, next);
+        true
+    }
+}

@@ -1,0 +1,791 @@
+//! The solver machine (scasp-engine.md §6.4, §3.2, §3.11, §3.12): an explicit goal stack
+//! (a persistent list of frames in an arena), choice points, the trail (in [`Heap`]), the
+//! ancestor chain, the proved log and the justification event log. No Rust recursion is
+//! used for solving: every goal is a frame, every alternative a choice point.
+//!
+//! The coinductive checks live in `solve::chs`, `forall` in `solve::forall`, `findall` in
+//! `solve::findall`, builtins in `solve::builtins`.
+
+use crate::compile::code::{
+    BuiltinId, ClauseId, CompiledProgram, GoalTpl, IndexKey, Polarity, PredId, QueryTpl, TermTpl,
+};
+use crate::symbols::{FunId, Interner};
+use crate::syntax::ast::Number;
+use crate::term::{Addr, Cell, Heap, HeapMark};
+use rustc_hash::FxHashMap;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering as AtomicOrdering};
+use std::time::Instant;
+
+/// End of the goal list / no ancestor.
+pub const NONE: u32 = u32::MAX;
+
+/// A pointer to a goal template inside the program (or query) the machine holds by `Arc`.
+/// Valid as long as the machine lives: programs and queries are immutable.
+#[derive(Clone, Copy, Debug)]
+pub struct GRef(*const GoalTpl);
+
+// SAFETY: a GRef points into an `Arc<CompiledProgram>` / `Arc<QueryTpl>` that the machine
+// keeps alive and never mutates; reading it from another thread is as safe as reading the
+// Arc's contents.
+unsafe impl Send for GRef {}
+unsafe impl Sync for GRef {}
+
+impl GRef {
+    fn new(g: &GoalTpl) -> GRef {
+        GRef(g as *const GoalTpl)
+    }
+    /// The template.
+    #[inline]
+    pub fn get<'a>(self) -> &'a GoalTpl {
+        // SAFETY: see the type's comment; the referent outlives every use inside the
+        // machine because the machine owns an Arc of its container.
+        unsafe { &*self.0 }
+    }
+}
+
+/// A raw slice of clause ids inside the program.
+#[derive(Clone, Copy, Debug)]
+pub struct ClauseList(*const ClauseId, u32);
+// SAFETY: as for GRef.
+unsafe impl Send for ClauseList {}
+unsafe impl Sync for ClauseList {}
+
+impl ClauseList {
+    fn new(s: &[ClauseId]) -> ClauseList {
+        ClauseList(s.as_ptr(), s.len() as u32)
+    }
+    #[inline]
+    fn get<'a>(self) -> &'a [ClauseId] {
+        // SAFETY: points into the immutable program held by the machine.
+        unsafe { std::slice::from_raw_parts(self.0, self.1 as usize) }
+    }
+}
+
+/// One atomic constraint of a forall store (§3.6.1): on forall variable `var` (an index
+/// into the forall's innermost-first variable list).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Cons {
+    /// Index of the variable in the forall's variable list (innermost first), or in the
+    /// free-variable list for re-try stores.
+    pub var: u32,
+    /// `true` for `X = v`, `false` for `X ≠ v`.
+    pub eq: bool,
+    /// A ground value (a frozen heap copy).
+    pub val: Addr,
+}
+
+/// A store: a list of constraints.
+pub type Store = Arc<[Cons]>;
+
+/// Frame kinds of the goal list.
+#[derive(Clone, Debug)]
+pub enum FK {
+    /// A goal template instantiated in environment `env` (of `nvars` slots).
+    Goal { g: GRef, env: Addr, nvars: u32 },
+    /// A user goal built at run time (`call/1`).
+    Heap { pid: PredId, atom: Addr },
+    /// End of the body of the goal on ancestor `anc`.
+    Exit { anc: u32 },
+    /// forall `all`: cover store `idx` of `todo` (§3.6.2).
+    ForallTry { ctx: u32, entry: Store, todo: Arc<[Store]>, idx: u32 },
+    /// forall `all`: after one proof, split what it needed.
+    ForallAfter { ctx: u32, env: Addr, entry: Store, st: Store },
+    /// forall `all`: the cover succeeded.
+    ForallDone { ctx: u32, barrier: u32, retry: bool },
+    /// Close a forall node in the event log.
+    ForallExit,
+    /// forall `prev` (§3.6.3), level `k`.
+    PrevStart { ctx: u32, k: u32, env: Addr },
+    /// forall `prev`: inspect the variable after a proof.
+    PrevCheck { ctx: u32, k: u32, env: Addr, copy: Addr, barrier: u32 },
+    /// forall `prev`: prove the body for one excluded value.
+    PrevValue { ctx: u32, k: u32, env: Addr, val: Addr },
+    /// findall: record one solution.
+    FindallCollect { fid: u32 },
+}
+
+/// A frame: a goal and the rest of the list.
+#[derive(Clone, Debug)]
+pub struct Frame {
+    /// What to do.
+    pub k: FK,
+    /// The rest.
+    pub next: u32,
+}
+
+/// Lengths of every undoable structure.
+#[derive(Clone, Copy, Debug)]
+pub struct Snap {
+    pub(crate) heap: HeapMark,
+    pub(crate) frames: u32,
+    pub(crate) ancs: u32,
+    pub(crate) cur_anc: u32,
+    pub(crate) proved: u32,
+    pub(crate) events: u32,
+    pub(crate) fctx: u32,
+    pub(crate) findalls: u32,
+}
+
+/// Alternatives of a choice point.
+#[derive(Clone, Debug)]
+pub enum Alt {
+    /// Next clause `pos` of `list` for goal `atom` of predicate `pid`.
+    Clauses { pid: PredId, atom: Addr, list: ClauseList, pos: u32 },
+    /// Next disunification branch.
+    Diseq { alts: Arc<[(Addr, Addr)]>, pos: u32 },
+    /// A cut barrier: fails through.
+    Barrier,
+    /// forall `all` re-try with dual store `pos` of `duals` on the free variables.
+    ForallRetry { ctx: u32, duals: Arc<[Store]>, pos: u32 },
+    /// findall: all solutions collected.
+    FindallEnd { fid: u32 },
+    /// CLP(Q) `#<>` second branch, or `\=` on a CLP variable.
+    ClpSecond { a: Addr, b: Addr, op: u8 },
+}
+
+/// A choice point.
+#[derive(Clone, Debug)]
+pub struct Choice {
+    alt: Alt,
+    goals: u32,
+    snap: Snap,
+}
+
+/// An ancestor (a user goal being expanded).
+#[derive(Clone, Copy, Debug)]
+pub struct Anc {
+    /// The atom.
+    pub atom: Addr,
+    /// Its functor.
+    pub fun: FunId,
+    /// True for `not A`.
+    pub neg: bool,
+    /// The predicate (polarity included).
+    pub pid: PredId,
+    /// Parent ancestor or [`NONE`].
+    pub parent: u32,
+}
+
+/// Kind of a proved-log entry.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PK {
+    /// Proved by its clauses.
+    Plain,
+    /// Coinductive success.
+    Chs,
+    /// Reused.
+    Proved,
+}
+
+/// A proved-log entry.
+#[derive(Clone, Copy, Debug)]
+pub struct ProvedEntry {
+    /// How it was proved.
+    pub kind: PK,
+    /// The atom.
+    pub atom: Addr,
+    /// Negated goal.
+    pub neg: bool,
+    /// Functor of the atom.
+    pub fun: FunId,
+}
+
+/// Leaf kinds of the event log.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LeafKind {
+    /// `chs(G)`.
+    Chs,
+    /// `proved(G)`.
+    Proved,
+    /// The negation of an undefined predicate (succeeds as a leaf).
+    Undefined,
+}
+
+/// Justification events (§4.1).
+#[derive(Clone, Copy, Debug)]
+pub enum Event {
+    /// A user goal is expanded with `clause`.
+    Enter { pid: PredId, atom: Addr, clause: ClauseId },
+    /// End of the last open node.
+    Exit,
+    /// A user-goal leaf.
+    Leaf { kind: LeafKind, pid: PredId, atom: Addr },
+    /// A builtin leaf with up to 3 argument terms.
+    Builtin { b: BuiltinId, args: [Addr; 3], n: u8 },
+    /// A forall node opens (`ctx` names the forall).
+    ForallEnter { ctx: u32 },
+    /// A findall node opens.
+    FindallEnter { fid: u32 },
+}
+
+/// Data of one forall being solved.
+#[derive(Clone, Debug)]
+pub struct ForallCtx {
+    /// The body template.
+    pub body: GRef,
+    /// The environment of the forall goal.
+    pub env: Addr,
+    /// Its size.
+    pub nvars: u32,
+    /// Forall variable slots, innermost first (`[Xn..X1]`).
+    pub vars: Vec<u32>,
+    /// Forall variable slots, outermost first (for `prev`).
+    pub vars_outer: Vec<u32>,
+    /// Free variables of the body (other than the forall variables), dereferenced.
+    pub free: Vec<Addr>,
+    /// True when `free` was ground at entry.
+    pub free_ground: bool,
+    /// State at entry (re-tries return to it).
+    pub snap: Snap,
+    /// Continuation of the forall goal.
+    pub cont: u32,
+}
+
+/// One findall in progress.
+#[derive(Clone, Debug)]
+pub struct FindallRec {
+    /// Template term instance.
+    pub tpl: Addr,
+    /// Result list argument.
+    pub list: Addr,
+    /// Collected solutions (owned copies).
+    pub results: Vec<crate::syntax::ast::Term>,
+}
+
+/// Which forall algorithm to run (§3.6).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum ForallAlgo {
+    /// The oracle's default (`all`, with the re-try of free variables).
+    #[default]
+    All,
+    /// The sound per-variable algorithm.
+    Prev,
+}
+
+/// Resource limits of one query (§3.12).
+#[derive(Clone, Debug, Default)]
+pub struct Limits {
+    /// Stop after this many goal dispatches (`None`: no limit).
+    pub max_steps: Option<u64>,
+    /// Stop at this instant.
+    pub deadline: Option<Instant>,
+    /// Stop when this flag becomes true.
+    pub cancel: Option<Arc<AtomicBool>>,
+    /// Maximum number of heap cells (memory cap).
+    pub max_cells: Option<usize>,
+}
+
+/// Why solving stopped.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stop {
+    /// An answer is ready.
+    Answer,
+    /// No more answers.
+    Exhausted,
+    /// The step budget or heap cap ran out.
+    Limit,
+    /// The deadline passed.
+    Timeout,
+    /// The cancel flag was set.
+    Cancelled,
+}
+
+/// Machine options.
+#[derive(Clone, Debug, Default)]
+pub struct MachineOptions {
+    /// forall algorithm.
+    pub forall: ForallAlgo,
+    /// Limits.
+    pub limits: Limits,
+}
+
+/// The solver machine for one query.
+pub struct Machine {
+    /// The program.
+    pub prog: Arc<CompiledProgram>,
+    /// The query being solved.
+    pub query: Arc<QueryTpl>,
+    /// Heap, trail, attributes.
+    pub heap: Heap,
+    pub(crate) frames: Vec<Frame>,
+    pub(crate) choices: Vec<Choice>,
+    /// Ancestors.
+    pub ancs: Vec<Anc>,
+    pub(crate) cur_anc: u32,
+    /// The proved log.
+    pub proved: Vec<ProvedEntry>,
+    pub(crate) proved_by_fun: FxHashMap<FunId, Vec<u32>>,
+    /// The justification log.
+    pub events: Vec<Event>,
+    pub(crate) fctx: Vec<ForallCtx>,
+    pub(crate) findalls: Vec<FindallRec>,
+    pub(crate) cur: u32,
+    /// Environment of the query variables.
+    pub query_env: Addr,
+    /// Options.
+    pub opts: MachineOptions,
+    /// Goal dispatches so far.
+    pub steps: u64,
+    started: bool,
+    /// CLP(Q) store hook (None until CLP(Q) is used).
+    pub clp: crate::constraints::ClpState,
+}
+
+impl Machine {
+    /// A machine ready to solve `query` against `prog`.
+    pub fn new(prog: Arc<CompiledProgram>, query: Arc<QueryTpl>, opts: MachineOptions) -> Machine {
+        let mut m = Machine {
+            prog,
+            query,
+            heap: Heap::new(),
+            frames: Vec::with_capacity(1024),
+            choices: Vec::with_capacity(256),
+            ancs: Vec::with_capacity(256),
+            cur_anc: NONE,
+            proved: Vec::with_capacity(256),
+            proved_by_fun: FxHashMap::default(),
+            events: Vec::with_capacity(1024),
+            fctx: Vec::new(),
+            findalls: Vec::new(),
+            cur: NONE,
+            query_env: 0,
+            opts,
+            steps: 0,
+            started: false,
+            clp: Default::default(),
+        };
+        let q = m.query.clone();
+        m.query_env = m.heap.cells.len() as Addr;
+        for _ in 0..q.nvars {
+            m.heap.new_var();
+        }
+        let mut next = NONE;
+        for g in q.goals.iter().rev() {
+            next = m.push_frame(FK::Goal { g: GRef::new(g), env: m.query_env, nvars: q.nvars }, next);
+        }
+        m.cur = next;
+        m
+    }
+
+    /// The foralls of the current derivation.
+    pub fn fctx_ref(&self) -> &[ForallCtx] {
+        &self.fctx
+    }
+
+    /// The interner.
+    #[inline]
+    pub fn syms(&self) -> &Interner {
+        &self.prog.symbols
+    }
+
+    pub(crate) fn push_frame(&mut self, k: FK, next: u32) -> u32 {
+        self.frames.push(Frame { k, next });
+        self.frames.len() as u32 - 1
+    }
+
+    pub(crate) fn snap(&self) -> Snap {
+        Snap {
+            heap: self.heap.mark(),
+            frames: self.frames.len() as u32,
+            ancs: self.ancs.len() as u32,
+            cur_anc: self.cur_anc,
+            proved: self.proved.len() as u32,
+            events: self.events.len() as u32,
+            fctx: self.fctx.len() as u32,
+            findalls: self.findalls.len() as u32,
+        }
+    }
+
+    pub(crate) fn restore(&mut self, s: &Snap) {
+        self.heap.undo_to(&s.heap);
+        self.clp.undo_to(s.heap.trail);
+        self.frames.truncate(s.frames as usize);
+        self.ancs.truncate(s.ancs as usize);
+        self.cur_anc = s.cur_anc;
+        while self.proved.len() > s.proved as usize {
+            let e = self.proved.pop().expect("proved entry");
+            if let Some(v) = self.proved_by_fun.get_mut(&e.fun) {
+                v.pop();
+            }
+        }
+        self.events.truncate(s.events as usize);
+        self.fctx.truncate(s.fctx as usize);
+        self.findalls.truncate(s.findalls as usize);
+    }
+
+    pub(crate) fn push_choice(&mut self, alt: Alt, goals: u32) {
+        let snap = self.snap();
+        self.choices.push(Choice { alt, goals, snap });
+    }
+
+    pub(crate) fn push_choice_snap(&mut self, alt: Alt, goals: u32, snap: Snap) {
+        self.choices.push(Choice { alt, goals, snap });
+    }
+
+    /// Removes every choice point above `to` (a cut).
+    pub(crate) fn cut_to(&mut self, to: u32) {
+        self.choices.truncate(to as usize);
+    }
+
+    pub(crate) fn add_proved(&mut self, kind: PK, atom: Addr, neg: bool, fun: FunId) {
+        let i = self.proved.len() as u32;
+        self.proved.push(ProvedEntry { kind, atom, neg, fun });
+        self.proved_by_fun.entry(fun).or_default().push(i);
+    }
+
+    // ------------------------------------------------------------------ driver
+
+    /// Runs until the next answer, exhaustion, or a limit.
+    pub fn next_answer(&mut self) -> Stop {
+        if self.started {
+            if !self.backtrack() {
+                return Stop::Exhausted;
+            }
+        }
+        self.started = true;
+        self.run()
+    }
+
+    fn run(&mut self) -> Stop {
+        loop {
+            if self.cur == NONE {
+                return Stop::Answer;
+            }
+            self.steps += 1;
+            if self.steps & 1023 == 0 {
+                if let Some(s) = self.check_limits() {
+                    return s;
+                }
+            } else if let Some(ms) = self.opts.limits.max_steps {
+                if self.steps > ms {
+                    return Stop::Limit;
+                }
+            }
+            let fr = self.frames[self.cur as usize].clone();
+            self.cur = fr.next;
+            if !self.step(fr.k, fr.next) && !self.backtrack() {
+                return Stop::Exhausted;
+            }
+        }
+    }
+
+    fn check_limits(&self) -> Option<Stop> {
+        let l = &self.opts.limits;
+        if let Some(ms) = l.max_steps {
+            if self.steps > ms {
+                return Some(Stop::Limit);
+            }
+        }
+        if let Some(c) = &l.cancel {
+            if c.load(AtomicOrdering::Relaxed) {
+                return Some(Stop::Cancelled);
+            }
+        }
+        if let Some(d) = l.deadline {
+            if Instant::now() >= d {
+                return Some(Stop::Timeout);
+            }
+        }
+        if let Some(mc) = l.max_cells {
+            if self.heap.cells.len() > mc {
+                return Some(Stop::Limit);
+            }
+        }
+        None
+    }
+
+    /// Backtracks to the newest choice point with an alternative that can start.
+    pub(crate) fn backtrack(&mut self) -> bool {
+        while let Some(ch) = self.choices.pop() {
+            self.restore(&ch.snap);
+            self.cur = ch.goals;
+            if self.resume(ch.alt, ch.snap) {
+                return true;
+            }
+        }
+        false
+    }
+
+    fn resume(&mut self, alt: Alt, snap: Snap) -> bool {
+        match alt {
+            Alt::Barrier => false,
+            Alt::Clauses { pid, atom, list, pos } => self.try_clauses(pid, atom, list, pos, self.cur),
+            Alt::Diseq { alts, pos } => self.diseq_from(alts, pos),
+            Alt::ForallRetry { ctx, duals, pos } => self.forall_retry(ctx, duals, pos, snap),
+            Alt::FindallEnd { fid } => self.findall_end(fid),
+            Alt::ClpSecond { a, b, op } => self.clp_second(a, b, op),
+        }
+    }
+
+    fn step(&mut self, k: FK, next: u32) -> bool {
+        match k {
+            FK::Goal { g, env, nvars } => self.dispatch(g, env, nvars, next),
+            FK::Heap { pid, atom } => self.call_user(pid, atom, next),
+            FK::Exit { anc } => {
+                let a = self.ancs[anc as usize];
+                self.events.push(Event::Exit);
+                self.add_proved(PK::Plain, a.atom, a.neg, a.fun);
+                self.cur_anc = a.parent;
+                true
+            }
+            FK::ForallTry { ctx, entry, todo, idx } => self.forall_try(ctx, entry, todo, idx, next),
+            FK::ForallAfter { ctx, env, entry, st } => self.forall_after(ctx, env, entry, st, next),
+            FK::ForallDone { ctx, barrier, retry } => self.forall_done(ctx, barrier, retry, next),
+            FK::ForallExit => {
+                self.events.push(Event::Exit);
+                true
+            }
+            FK::PrevStart { ctx, k, env } => self.prev_start(ctx, k, env, next),
+            FK::PrevCheck { ctx, k, env, copy, barrier } => self.prev_check(ctx, k, env, copy, barrier, next),
+            FK::PrevValue { ctx, k, env, val } => self.prev_value(ctx, k, env, val, next),
+            FK::FindallCollect { fid } => self.findall_collect(fid),
+        }
+    }
+
+    // ------------------------------------------------------------------ terms
+
+    /// Builds the cell for template `t` in environment `env`.
+    pub(crate) fn put_tpl(&mut self, t: &TermTpl, env: Addr) -> Cell {
+        match t {
+            TermTpl::Var(s) => self.heap.ref_cell(env + s.0),
+            TermTpl::Atom(s) => Cell::Atom(*s),
+            TermTpl::Num(n) => self.heap.num_cell(n),
+            TermTpl::Str(s) => self.heap.str_cell(s),
+            TermTpl::Compound(f, args) => {
+                let h = self.heap.push(Cell::Fun(*f));
+                for _ in 0..args.len() {
+                    self.heap.cells.push(Cell::Int(0));
+                }
+                for (i, a) in args.iter().enumerate() {
+                    let c = self.put_tpl(a, env);
+                    self.heap.cells[h as usize + 1 + i] = c;
+                }
+                Cell::Ptr(h)
+            }
+        }
+    }
+
+    /// Builds template `t` and returns an address for it.
+    pub(crate) fn build(&mut self, t: &TermTpl, env: Addr) -> Addr {
+        match t {
+            TermTpl::Var(s) => env + s.0,
+            _ => {
+                let c = self.put_tpl(t, env);
+                match c {
+                    Cell::Ptr(h) => h,
+                    c => self.heap.push(c),
+                }
+            }
+        }
+    }
+
+    /// Builds the atom of predicate `pid` with argument templates `args`.
+    fn build_atom(&mut self, pid: PredId, args: &[TermTpl], env: Addr) -> Addr {
+        let fun = self.prog.pred(pid).fun;
+        if args.is_empty() {
+            let sym = self.syms().fun(fun).sym;
+            return self.heap.push(Cell::Atom(sym));
+        }
+        let h = self.heap.push(Cell::Fun(fun));
+        for _ in 0..args.len() {
+            self.heap.cells.push(Cell::Int(0));
+        }
+        for (i, a) in args.iter().enumerate() {
+            let c = self.put_tpl(a, env);
+            self.heap.cells[h as usize + 1 + i] = c;
+        }
+        h
+    }
+
+    /// Unifies template `t` (environment `env`, whose unbound slots are fresh) with the
+    /// term at `a`.
+    fn unify_tpl(&mut self, t: &TermTpl, env: Addr, a: Addr) -> bool {
+        match t {
+            TermTpl::Var(s) => {
+                let v = env + s.0;
+                let vd = self.heap.deref(v);
+                if matches!(self.heap.cell(vd), Cell::Ref(_)) && !self.heap.has_attr(vd) {
+                    let ad = self.heap.deref(a);
+                    if ad != vd {
+                        self.heap.bind_raw(vd, ad);
+                    }
+                    true
+                } else {
+                    self.unify(v, a)
+                }
+            }
+            TermTpl::Compound(f, args) => {
+                let ad = self.heap.deref(a);
+                match self.heap.cell(ad) {
+                    Cell::Fun(g) => {
+                        if g != *f {
+                            return false;
+                        }
+                        for (i, x) in args.iter().enumerate() {
+                            if !self.unify_tpl(x, env, ad + 1 + i as u32) {
+                                return false;
+                            }
+                        }
+                        true
+                    }
+                    Cell::Ref(_) => {
+                        let b = self.build(t, env);
+                        self.unify(ad, b)
+                    }
+                    _ => false,
+                }
+            }
+            _ => {
+                let ad = self.heap.deref(a);
+                let c = self.heap.cell(ad);
+                match (t, c) {
+                    (TermTpl::Atom(s), Cell::Atom(q)) => *s == q,
+                    (TermTpl::Num(Number::Int(i)), Cell::Int(j)) => *i == j,
+                    (_, Cell::Ref(_)) => {
+                        if !self.heap.has_attr(ad) {
+                            let c = self.put_tpl(t, env);
+                            self.heap.cells[ad as usize] = c;
+                            self.heap.trail.push(crate::term::Undo::Bind(ad));
+                            true
+                        } else {
+                            let b = self.build(t, env);
+                            self.unify(ad, b)
+                        }
+                    }
+                    (TermTpl::Atom(_), _) | (TermTpl::Num(Number::Int(_)), _) => false,
+                    _ => {
+                        let b = self.build(t, env);
+                        self.unify(ad, b)
+                    }
+                }
+            }
+        }
+    }
+
+    /// Constructive unification with the CLP(Q) hook.
+    pub(crate) fn unify(&mut self, a: Addr, b: Addr) -> bool {
+        let prog = self.prog.clone();
+        if self.clp.is_empty() {
+            return self.heap.unify(&prog.symbols, a, b);
+        }
+        let clp = &mut self.clp;
+        self.heap.unify_with(&prog.symbols, a, b, &mut |h, v, t| clp.on_bind(h, &prog.symbols, v, t))
+    }
+
+    // ------------------------------------------------------------------ dispatch
+
+    fn dispatch(&mut self, g: GRef, env: Addr, nvars: u32, next: u32) -> bool {
+        match g.get() {
+            GoalTpl::Call(pid, args) => {
+                let atom = self.build_atom(*pid, args, env);
+                self.call_user(*pid, atom, next)
+            }
+            GoalTpl::Not(pid, args) => {
+                let atom = self.build_atom(*pid, args, env);
+                self.call_user(*pid, atom, next)
+            }
+            GoalTpl::Builtin(b, args) => self.builtin(*b, args, env, next),
+            GoalTpl::Forall(vars, body) => self.forall_start(vars, GRef::new(body), env, nvars, next),
+            GoalTpl::Findall(t, body, l) => self.findall_start(t, GRef::new(body), l, env, nvars, next),
+            GoalTpl::Conj(gs) => {
+                let mut n = next;
+                for x in gs.iter().rev() {
+                    n = self.push_frame(FK::Goal { g: GRef::new(x), env, nvars }, n);
+                }
+                self.cur = n;
+                true
+            }
+        }
+    }
+
+    /// Solves user goal `atom` of predicate `pid` (§3.2 item 6, 8).
+    pub(crate) fn call_user(&mut self, pid: PredId, atom: Addr, next: u32) -> bool {
+        let prog = self.prog.clone();
+        let pred = prog.pred(pid);
+        let neg = pred.polarity == Polarity::Neg;
+        if pred.clauses.is_empty() && !pred.dynamic {
+            if neg {
+                self.events.push(Event::Leaf { kind: LeafKind::Undefined, pid, atom });
+                return true;
+            }
+            return false;
+        }
+        match self.chs_check(pid, atom, neg) {
+            crate::solve::chs::Verdict::Proved => {
+                self.events.push(Event::Leaf { kind: LeafKind::Proved, pid, atom });
+                self.add_proved(PK::Proved, atom, neg, pred.fun);
+                true
+            }
+            crate::solve::chs::Verdict::CoSuccess => {
+                self.events.push(Event::Leaf { kind: LeafKind::Chs, pid, atom });
+                self.add_proved(PK::Chs, atom, neg, pred.fun);
+                true
+            }
+            crate::solve::chs::Verdict::Fail => false,
+            crate::solve::chs::Verdict::Continue => {
+                let anc = self.ancs.len() as u32;
+                self.ancs.push(Anc { atom, fun: pred.fun, neg, pid, parent: self.cur_anc });
+                self.cur_anc = anc;
+                let exit = self.push_frame(FK::Exit { anc }, next);
+                let list = self.clause_list(pid, atom);
+                self.try_clauses(pid, atom, list, 0, exit)
+            }
+        }
+    }
+
+    fn clause_list(&self, pid: PredId, atom: Addr) -> ClauseList {
+        let pred = self.prog.pred(pid);
+        if pred.index.enabled {
+            if let Some(f) = self.heap.functor_of(atom) {
+                let _ = f;
+                let a1 = self.heap.deref(atom + 1);
+                let key = match self.heap.cell(a1) {
+                    Cell::Atom(s) => Some(IndexKey::Atom(s)),
+                    Cell::Int(i) => Some(IndexKey::Int(i)),
+                    Cell::Fun(f) => Some(IndexKey::Fun(f)),
+                    Cell::Float(x) => Some(IndexKey::Other(Number::Float(x))),
+                    Cell::Num(i) => Some(IndexKey::Other(self.heap.nums[i as usize].clone())),
+                    Cell::Str(i) => Some(IndexKey::Str(self.heap.strs[i as usize].clone())),
+                    _ => None,
+                };
+                if let Some(k) = key {
+                    return ClauseList::new(pred.index.lookup(&k));
+                }
+            }
+        }
+        ClauseList::new(&pred.clauses)
+    }
+
+    /// Tries clauses `pos..` of `list` for `atom`; the body continues with `cont` (the
+    /// goal's `Exit` frame).
+    fn try_clauses(&mut self, pid: PredId, atom: Addr, list: ClauseList, pos: u32, cont: u32) -> bool {
+        let cl = list.get();
+        if pos as usize >= cl.len() {
+            return false;
+        }
+        if (pos as usize) + 1 < cl.len() {
+            self.push_choice(Alt::Clauses { pid, atom, list, pos: pos + 1 }, cont);
+        }
+        let prog = self.prog.clone();
+        let cid = cl[pos as usize];
+        let clause = prog.clause(cid);
+        self.events.push(Event::Enter { pid, atom, clause: cid });
+        let env = self.heap.cells.len() as Addr;
+        for _ in 0..clause.nvars {
+            self.heap.new_var();
+        }
+        let ad = self.heap.deref(atom);
+        for (i, h) in clause.head.iter().enumerate() {
+            if !self.unify_tpl(h, env, ad + 1 + i as u32) {
+                return false;
+            }
+        }
+        let mut n = cont;
+        for g in clause.body.iter().rev() {
+            n = self.push_frame(FK::Goal { g: GRef::new(g), env, nvars: clause.nvars }, n);
+        }
+        self.cur = n;
+        true
+    }
+}

@@ -1,0 +1,10 @@
+//! The solver (scasp-engine.md §3): the machine and its parts.
+
+pub mod builtins;
+pub mod chs;
+pub mod findall;
+pub mod forall;
+pub mod machine;
+pub mod clp;
+
+pub use machine::{ForallAlgo, Limits, Machine, MachineOptions, Stop};

@@ -1,0 +1,921 @@
+//! The runtime heap of terms (scasp-engine.md §6.2, §3.4, §3.10): cells, bindings, the trail,
+//! variable attributes (exclusion sets, CLP(Q) ids), unification, disunification, standard
+//! order, identity and variant checks, and conversion to the owned [`Term`] for printing.
+//!
+//! A term is addressed by the index of a cell ([`Addr`]). `Ref(a)` with `a` its own index is
+//! an unbound variable; `Ptr(h)` points to a compound header `Fun(f)` whose `arity` argument
+//! cells follow it. Everything that changes a cell or an attribute is recorded on the trail
+//! and undone by [`Heap::undo_to`].
+
+use crate::symbols::{FunId, Interner, Sym};
+use crate::syntax::ast::{Number, Term, VarId};
+use rustc_hash::FxHashMap;
+use std::cmp::Ordering;
+use std::sync::Arc;
+
+/// Index of a heap cell.
+pub type Addr = u32;
+
+/// One heap cell (16 bytes).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Cell {
+    /// A variable: unbound when it points to itself, else bound to the target.
+    Ref(Addr),
+    /// An atom.
+    Atom(Sym),
+    /// A small integer.
+    Int(i64),
+    /// A float.
+    Float(f64),
+    /// A big integer or rational, index into [`Heap::nums`].
+    Num(u32),
+    /// A string constant, index into [`Heap::strs`].
+    Str(u32),
+    /// A compound header; its arguments are the next `arity` cells.
+    Fun(FunId),
+    /// A pointer to a compound header.
+    Ptr(Addr),
+}
+
+/// An undo record.
+#[derive(Clone, Copy, Debug)]
+pub enum Undo {
+    /// The variable was bound: reset it to unbound.
+    Bind(Addr),
+    /// The attribute of the variable changed: restore the previous one (`NO_ATTR` = none).
+    Attr(Addr, u32),
+}
+
+/// "No attribute" marker in [`Undo::Attr`].
+pub const NO_ATTR: u32 = u32::MAX;
+
+/// The attributes of a variable: its exclusion set (ground terms in standard order) and its
+/// CLP(Q) variable id.
+#[derive(Clone, Debug, Default)]
+pub struct Attr {
+    /// Ground values the variable must not take, sorted in standard order.
+    pub excl: Vec<Addr>,
+    /// The CLP(Q) variable behind it, if any.
+    pub clp: Option<u32>,
+}
+
+/// Lengths to return to on backtracking.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct HeapMark {
+    /// Cells.
+    pub cells: u32,
+    /// Trail entries.
+    pub trail: u32,
+    /// Attribute arena.
+    pub attrs: u32,
+    /// Number side table.
+    pub nums: u32,
+    /// String side table.
+    pub strs: u32,
+}
+
+/// The heap, the trail and the attribute tables.
+#[derive(Debug, Default)]
+pub struct Heap {
+    /// The cells.
+    pub cells: Vec<Cell>,
+    /// Big integers and rationals (and any number that is not `Int`/`Float`).
+    pub nums: Vec<Number>,
+    /// String constants.
+    pub strs: Vec<Arc<str>>,
+    /// Undo records.
+    pub trail: Vec<Undo>,
+    attr_of: FxHashMap<Addr, u32>,
+    attrs: Vec<Attr>,
+    scratch: Vec<(Addr, Addr)>,
+}
+
+/// Borrowed view of a number cell.
+#[derive(Clone, Copy, Debug)]
+pub enum NumRef<'a> {
+    /// Small integer.
+    Int(i64),
+    /// Float.
+    Float(f64),
+    /// Other number.
+    Big(&'a Number),
+}
+
+impl NumRef<'_> {
+    /// The owned number.
+    pub fn to_number(self) -> Number {
+        match self {
+            NumRef::Int(i) => Number::Int(i),
+            NumRef::Float(f) => Number::Float(f),
+            NumRef::Big(n) => n.clone(),
+        }
+    }
+}
+
+/// Compares two numbers by value (standard order): equal values of different types order
+/// the float first.
+pub fn compare_numbers(a: &Number, b: &Number) -> Ordering {
+    let by_value = match (a, b) {
+        (Number::Int(x), Number::Int(y)) => x.cmp(y),
+        (Number::Float(x), Number::Float(y)) => x.partial_cmp(y).unwrap_or(Ordering::Equal),
+        _ => match (a.to_rational(), b.to_rational()) {
+            (Some(x), Some(y)) => x.cmp(&y),
+            _ => {
+                let (x, y) = (a.to_f64(), b.to_f64());
+                x.partial_cmp(&y).unwrap_or(Ordering::Equal)
+            }
+        },
+    };
+    if by_value != Ordering::Equal {
+        return by_value;
+    }
+    match (matches!(a, Number::Float(_)), matches!(b, Number::Float(_))) {
+        (true, false) => Ordering::Less,
+        (false, true) => Ordering::Greater,
+        _ => Ordering::Equal,
+    }
+}
+
+impl Heap {
+    /// An empty heap.
+    pub fn new() -> Heap {
+        Heap::default()
+    }
+
+    /// The current lengths (for a choice point).
+    pub fn mark(&self) -> HeapMark {
+        HeapMark {
+            cells: self.cells.len() as u32,
+            trail: self.trail.len() as u32,
+            attrs: self.attrs.len() as u32,
+            nums: self.nums.len() as u32,
+            strs: self.strs.len() as u32,
+        }
+    }
+
+    /// Undoes the trail down to `m.trail` (cells and side tables keep their length).
+    pub fn undo_trail(&mut self, trail_len: u32) {
+        while self.trail.len() > trail_len as usize {
+            match self.trail.pop().expect("trail entry") {
+                Undo::Bind(v) => self.cells[v as usize] = Cell::Ref(v),
+                Undo::Attr(v, old) => {
+                    if old == NO_ATTR {
+                        self.attr_of.remove(&v);
+                    } else {
+                        self.attr_of.insert(v, old);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Returns to mark `m`: undoes the trail and truncates every table.
+    pub fn undo_to(&mut self, m: &HeapMark) {
+        self.undo_trail(m.trail);
+        self.cells.truncate(m.cells as usize);
+        self.attrs.truncate(m.attrs as usize);
+        self.nums.truncate(m.nums as usize);
+        self.strs.truncate(m.strs as usize);
+    }
+
+    /// A fresh unbound variable.
+    pub fn new_var(&mut self) -> Addr {
+        let a = self.cells.len() as Addr;
+        self.cells.push(Cell::Ref(a));
+        a
+    }
+
+    /// Pushes a cell and returns its address.
+    pub fn push(&mut self, c: Cell) -> Addr {
+        let a = self.cells.len() as Addr;
+        self.cells.push(c);
+        a
+    }
+
+    /// A cell holding number `n`.
+    pub fn num_cell(&mut self, n: &Number) -> Cell {
+        match n {
+            Number::Int(i) => Cell::Int(*i),
+            Number::Float(f) => Cell::Float(*f),
+            other => {
+                self.nums.push(other.clone());
+                Cell::Num(self.nums.len() as u32 - 1)
+            }
+        }
+    }
+
+    /// Pushes number `n` and returns its address.
+    pub fn push_num(&mut self, n: &Number) -> Addr {
+        let c = self.num_cell(n);
+        self.push(c)
+    }
+
+    /// A cell holding the string `s`.
+    pub fn str_cell(&mut self, s: &Arc<str>) -> Cell {
+        self.strs.push(s.clone());
+        Cell::Str(self.strs.len() as u32 - 1)
+    }
+
+    /// Follows bindings: the address of an unbound variable, an atomic cell or a compound
+    /// header.
+    #[inline]
+    pub fn deref(&self, mut a: Addr) -> Addr {
+        loop {
+            match self.cells[a as usize] {
+                Cell::Ref(b) if b != a => a = b,
+                Cell::Ptr(h) => return h,
+                _ => return a,
+            }
+        }
+    }
+
+    /// The cell at `a` (after [`Heap::deref`]).
+    #[inline]
+    pub fn cell(&self, a: Addr) -> Cell {
+        self.cells[a as usize]
+    }
+
+    /// True when `a` (dereferenced) is an unbound variable.
+    #[inline]
+    pub fn is_var(&self, a: Addr) -> bool {
+        let a = self.deref(a);
+        matches!(self.cells[a as usize], Cell::Ref(_))
+    }
+
+    /// The functor of a compound (dereferenced address), if it is one.
+    #[inline]
+    pub fn functor_of(&self, a: Addr) -> Option<FunId> {
+        match self.cells[self.deref(a) as usize] {
+            Cell::Fun(f) => Some(f),
+            _ => None,
+        }
+    }
+
+    /// The address of argument `i` (from 0) of the compound at dereferenced address `h`.
+    #[inline]
+    pub fn arg(&self, h: Addr, i: u32) -> Addr {
+        h + 1 + i
+    }
+
+    /// The number at `a`, if it is one.
+    pub fn number(&self, a: Addr) -> Option<NumRef<'_>> {
+        match self.cells[self.deref(a) as usize] {
+            Cell::Int(i) => Some(NumRef::Int(i)),
+            Cell::Float(f) => Some(NumRef::Float(f)),
+            Cell::Num(i) => Some(NumRef::Big(&self.nums[i as usize])),
+            _ => None,
+        }
+    }
+
+    /// The cell to store in an argument slot to refer to the term at `a`.
+    #[inline]
+    pub fn ref_cell(&self, a: Addr) -> Cell {
+        let a = self.deref(a);
+        match self.cells[a as usize] {
+            Cell::Fun(_) => Cell::Ptr(a),
+            Cell::Ref(_) => Cell::Ref(a),
+            c => c,
+        }
+    }
+
+    /// Binds unbound variable `v` to the term at `t` (no constraint checks).
+    #[inline]
+    pub fn bind_raw(&mut self, v: Addr, t: Addr) {
+        let c = self.ref_cell(t);
+        self.cells[v as usize] = c;
+        self.trail.push(Undo::Bind(v));
+    }
+
+    /// Builds the compound `f(args..)` from argument cells; returns the header address.
+    pub fn push_compound(&mut self, f: FunId, args: &[Cell]) -> Addr {
+        let h = self.push(Cell::Fun(f));
+        for &c in args {
+            self.cells.push(c);
+        }
+        h
+    }
+
+    // ---------------------------------------------------------------- attributes
+
+    /// The attribute of variable `v` (dereferenced), if any.
+    pub fn attr(&self, v: Addr) -> Option<&Attr> {
+        self.attr_of.get(&v).map(|&i| &self.attrs[i as usize])
+    }
+
+    /// The exclusion set of `v` (empty when none).
+    pub fn excl(&self, v: Addr) -> &[Addr] {
+        match self.attr(v) {
+            Some(a) => &a.excl,
+            None => &[],
+        }
+    }
+
+    /// The CLP(Q) id of variable `v`, if any.
+    pub fn clp_id(&self, v: Addr) -> Option<u32> {
+        self.attr(v).and_then(|a| a.clp)
+    }
+
+    /// True when `v` has any attribute.
+    pub fn has_attr(&self, v: Addr) -> bool {
+        self.attr_of.contains_key(&v)
+    }
+
+    /// Replaces the attribute of `v` (trailed).
+    pub fn set_attr(&mut self, v: Addr, a: Attr) {
+        let old = self.attr_of.get(&v).copied().unwrap_or(NO_ATTR);
+        self.attrs.push(a);
+        let idx = self.attrs.len() as u32 - 1;
+        self.attr_of.insert(v, idx);
+        self.trail.push(Undo::Attr(v, old));
+    }
+
+    /// Removes the attribute of `v` (trailed).
+    pub fn clear_attr(&mut self, v: Addr) {
+        if let Some(old) = self.attr_of.remove(&v) {
+            self.trail.push(Undo::Attr(v, old));
+        }
+    }
+
+    /// Sets the CLP(Q) id of `v`.
+    pub fn set_clp(&mut self, v: Addr, id: u32) {
+        let mut a = self.attr(v).cloned().unwrap_or_default();
+        a.clp = Some(id);
+        self.set_attr(v, a);
+    }
+
+    /// Adds ground value `val` to the exclusion set of unbound `v` (kept sorted, no
+    /// duplicates; `ord_add_element`).
+    pub fn add_excl(&mut self, syms: &Interner, v: Addr, val: Addr) {
+        let mut a = self.attr(v).cloned().unwrap_or_default();
+        let val = self.deref(val);
+        match a.excl.binary_search_by(|&x| self.compare(syms, x, val)) {
+            Ok(_) => {
+                if self.attr(v).is_some() {
+                    return;
+                }
+            }
+            Err(pos) => a.excl.insert(pos, val),
+        }
+        self.set_attr(v, a);
+    }
+
+    // ---------------------------------------------------------------- unification
+
+    /// Constructive unification (§3.4): syntactic unification without occurs check; binding
+    /// a variable with an exclusion set checks the new value against every member, two
+    /// constrained variables merge their sets. `clp_bind` is consulted when a CLP(Q)
+    /// variable gets a value; it returns false to reject.
+    pub fn unify(&mut self, syms: &Interner, a: Addr, b: Addr) -> bool {
+        self.unify_with(syms, a, b, &mut |_, _, _| true)
+    }
+
+    /// [`Heap::unify`] with a hook for CLP(Q) variables: `clp(heap, var, value)` is called
+    /// (before binding) when a variable with a CLP id is bound to a non-variable, and after
+    /// binding two CLP variables with `value` the other variable.
+    pub fn unify_with(
+        &mut self,
+        syms: &Interner,
+        a: Addr,
+        b: Addr,
+        clp: &mut dyn FnMut(&mut Heap, Addr, Addr) -> bool,
+    ) -> bool {
+        let mut stack = std::mem::take(&mut self.scratch);
+        stack.clear();
+        stack.push((a, b));
+        let mut pending: Vec<(Vec<Addr>, Addr)> = Vec::new();
+        let mut ok = true;
+        while let Some((x, y)) = stack.pop() {
+            let x = self.deref(x);
+            let y = self.deref(y);
+            if x == y {
+                continue;
+            }
+            match (self.cells[x as usize], self.cells[y as usize]) {
+                (Cell::Ref(_), Cell::Ref(_)) => {
+                    // Bind the younger variable to the older one; the survivor gets the
+                    // union of both exclusion sets.
+                    let (old, young) = if x < y { (x, y) } else { (y, x) };
+                    let ya = self.attr(young).cloned();
+                    if let Some(ya) = ya {
+                        if ya.clp.is_some() && !clp(self, young, old) {
+                            ok = false;
+                            break;
+                        }
+                        if !ya.excl.is_empty() {
+                            for &e in &ya.excl {
+                                self.add_excl(syms, old, e);
+                            }
+                        }
+                        if ya.clp.is_some() && self.clp_id(old).is_none() {
+                            let id = ya.clp.expect("clp id");
+                            self.set_clp(old, id);
+                        }
+                    }
+                    self.bind_raw(young, old);
+                }
+                (Cell::Ref(_), _) => {
+                    if !self.bind_checked(x, y, &mut pending, clp) {
+                        ok = false;
+                        break;
+                    }
+                }
+                (_, Cell::Ref(_)) => {
+                    if !self.bind_checked(y, x, &mut pending, clp) {
+                        ok = false;
+                        break;
+                    }
+                }
+                (Cell::Atom(p), Cell::Atom(q)) => {
+                    if p != q {
+                        ok = false;
+                        break;
+                    }
+                }
+                (Cell::Int(p), Cell::Int(q)) => {
+                    if p != q {
+                        ok = false;
+                        break;
+                    }
+                }
+                (Cell::Float(p), Cell::Float(q)) => {
+                    if p.to_bits() != q.to_bits() {
+                        ok = false;
+                        break;
+                    }
+                }
+                (Cell::Num(p), Cell::Num(q)) => {
+                    if self.nums[p as usize] != self.nums[q as usize] {
+                        ok = false;
+                        break;
+                    }
+                }
+                (Cell::Str(p), Cell::Str(q)) => {
+                    if self.strs[p as usize] != self.strs[q as usize] {
+                        ok = false;
+                        break;
+                    }
+                }
+                (Cell::Fun(f), Cell::Fun(g)) => {
+                    if f != g {
+                        ok = false;
+                        break;
+                    }
+                    let n = syms.fun_arity(f);
+                    for i in (0..n).rev() {
+                        stack.push((x + 1 + i, y + 1 + i));
+                    }
+                }
+                _ => {
+                    ok = false;
+                    break;
+                }
+            }
+        }
+        stack.clear();
+        self.scratch = stack;
+        if !ok {
+            return false;
+        }
+        for (set, t) in pending {
+            for s in set {
+                if !self.disunify_first(syms, t, s) {
+                    return false;
+                }
+            }
+        }
+        true
+    }
+
+    fn bind_checked(
+        &mut self,
+        v: Addr,
+        t: Addr,
+        pending: &mut Vec<(Vec<Addr>, Addr)>,
+        clp: &mut dyn FnMut(&mut Heap, Addr, Addr) -> bool,
+    ) -> bool {
+        if let Some(a) = self.attr(v) {
+            let has_clp = a.clp.is_some();
+            if !a.excl.is_empty() {
+                pending.push((a.excl.clone(), t));
+            }
+            if has_clp && !clp(self, v, t) {
+                return false;
+            }
+        }
+        self.bind_raw(v, t);
+        true
+    }
+
+    /// The most general unifier of `a` and `b` as `(variable, value)` pairs in left-to-right
+    /// binding order, computed without leaving any binding (attributes are ignored, as
+    /// SWI's `unifiable/3`). `None` when they do not unify.
+    pub fn mgu(&mut self, syms: &Interner, a: Addr, b: Addr) -> Option<Vec<(Addr, Addr)>> {
+        let mark = self.trail.len() as u32;
+        let mut out = Vec::new();
+        let mut stack = vec![(a, b)];
+        let mut ok = true;
+        while let Some((x, y)) = stack.pop() {
+            let x = self.deref(x);
+            let y = self.deref(y);
+            if x == y {
+                continue;
+            }
+            match (self.cells[x as usize], self.cells[y as usize]) {
+                (Cell::Ref(_), _) => {
+                    out.push((x, y));
+                    self.bind_raw(x, y);
+                }
+                (_, Cell::Ref(_)) => {
+                    out.push((y, x));
+                    self.bind_raw(y, x);
+                }
+                (Cell::Fun(f), Cell::Fun(g)) => {
+                    if f != g {
+                        ok = false;
+                        break;
+                    }
+                    let n = syms.fun_arity(f);
+                    for i in (0..n).rev() {
+                        stack.push((x + 1 + i, y + 1 + i));
+                    }
+                }
+                _ => {
+                    if !self.atomic_eq(x, y) {
+                        ok = false;
+                        break;
+                    }
+                }
+            }
+        }
+        self.undo_trail(mark);
+        if ok { Some(out) } else { None }
+    }
+
+    fn atomic_eq(&self, x: Addr, y: Addr) -> bool {
+        match (self.cells[x as usize], self.cells[y as usize]) {
+            (Cell::Atom(p), Cell::Atom(q)) => p == q,
+            (Cell::Int(p), Cell::Int(q)) => p == q,
+            (Cell::Float(p), Cell::Float(q)) => p.to_bits() == q.to_bits(),
+            (Cell::Num(p), Cell::Num(q)) => self.nums[p as usize] == self.nums[q as usize],
+            (Cell::Str(p), Cell::Str(q)) => self.strs[p as usize] == self.strs[q as usize],
+            _ => false,
+        }
+    }
+
+    /// True when `a` and `b` unify (nothing is left bound).
+    pub fn unifiable(&mut self, syms: &Interner, a: Addr, b: Addr) -> bool {
+        self.mgu(syms, a, b).is_some()
+    }
+
+    /// Applies disunification alternative `(var, value)`: succeeds only when `value` is
+    /// ground (it joins `var`'s exclusion set). CLP(Q) variables are not handled here.
+    pub fn apply_diseq_alt(&mut self, syms: &Interner, var: Addr, value: Addr) -> bool {
+        let var = self.deref(var);
+        if !matches!(self.cells[var as usize], Cell::Ref(_)) {
+            return false;
+        }
+        if self.is_var(value) || !self.is_ground(syms, value) {
+            return false;
+        }
+        self.add_excl(syms, var, value);
+        true
+    }
+
+    /// `a \= b` taking the first alternative that succeeds (deterministic form used inside
+    /// unification hooks and `differ`).
+    pub fn disunify_first(&mut self, syms: &Interner, a: Addr, b: Addr) -> bool {
+        match self.mgu(syms, a, b) {
+            None => true,
+            Some(alts) => {
+                for (v, val) in alts {
+                    if self.apply_diseq_alt(syms, v, val) {
+                        return true;
+                    }
+                }
+                false
+            }
+        }
+    }
+
+    // ---------------------------------------------------------------- inspection
+
+    /// True when the term at `a` has no unbound variable.
+    pub fn is_ground(&self, syms: &Interner, a: Addr) -> bool {
+        let mut stack = vec![a];
+        while let Some(x) = stack.pop() {
+            let x = self.deref(x);
+            match self.cells[x as usize] {
+                Cell::Ref(_) => return false,
+                Cell::Fun(f) => {
+                    let n = syms.fun_arity(f);
+                    for i in 0..n {
+                        stack.push(x + 1 + i);
+                    }
+                }
+                _ => {}
+            }
+        }
+        true
+    }
+
+    /// The distinct unbound variables of the term at `a`, in order of first occurrence.
+    pub fn term_vars(&self, syms: &Interner, a: Addr, out: &mut Vec<Addr>) {
+        let mut stack = vec![a];
+        while let Some(x) = stack.pop() {
+            let x = self.deref(x);
+            match self.cells[x as usize] {
+                Cell::Ref(_) => {
+                    if !out.contains(&x) {
+                        out.push(x);
+                    }
+                }
+                Cell::Fun(f) => {
+                    let n = syms.fun_arity(f);
+                    for i in (0..n).rev() {
+                        stack.push(x + 1 + i);
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+
+    /// Structural identity (`==`).
+    pub fn identical(&self, syms: &Interner, a: Addr, b: Addr) -> bool {
+        self.compare(syms, a, b) == Ordering::Equal
+    }
+
+    /// Variant check (`=@=`): equal up to a consistent renaming of variables.
+    pub fn variant(&self, syms: &Interner, a: Addr, b: Addr) -> bool {
+        let mut m1: Vec<(Addr, Addr)> = Vec::new();
+        let mut stack = vec![(a, b)];
+        while let Some((x, y)) = stack.pop() {
+            let x = self.deref(x);
+            let y = self.deref(y);
+            match (self.cells[x as usize], self.cells[y as usize]) {
+                (Cell::Ref(_), Cell::Ref(_)) => {
+                    let l = m1.iter().find(|p| p.0 == x).map(|p| p.1);
+                    let r = m1.iter().find(|p| p.1 == y).map(|p| p.0);
+                    match (l, r) {
+                        (None, None) => m1.push((x, y)),
+                        (Some(yy), Some(xx)) if yy == y && xx == x => {}
+                        _ => return false,
+                    }
+                }
+                (Cell::Fun(f), Cell::Fun(g)) => {
+                    if f != g {
+                        return false;
+                    }
+                    for i in 0..syms.fun_arity(f) {
+                        stack.push((x + 1 + i, y + 1 + i));
+                    }
+                }
+                (Cell::Ref(_), _) | (_, Cell::Ref(_)) => return false,
+                _ => {
+                    if !self.atomic_eq(x, y) {
+                        return false;
+                    }
+                }
+            }
+        }
+        true
+    }
+
+    fn type_rank(&self, c: Cell) -> u8 {
+        match c {
+            Cell::Ref(_) => 0,
+            Cell::Int(_) | Cell::Float(_) | Cell::Num(_) => 1,
+            Cell::Atom(_) => 3,
+            Cell::Str(_) => 4,
+            Cell::Fun(_) | Cell::Ptr(_) => 5,
+        }
+    }
+
+    fn num_owned(&self, c: Cell) -> Number {
+        match c {
+            Cell::Int(i) => Number::Int(i),
+            Cell::Float(f) => Number::Float(f),
+            Cell::Num(i) => self.nums[i as usize].clone(),
+            _ => Number::Int(0),
+        }
+    }
+
+    /// Standard order of terms (§3.10): Var < Number < Atom < String < Compound; numbers by
+    /// value (float first when equal); atoms by code points; compounds by arity, name, then
+    /// arguments. Variables by address (creation order).
+    pub fn compare(&self, syms: &Interner, a: Addr, b: Addr) -> Ordering {
+        let mut stack = vec![(a, b)];
+        while let Some((x, y)) = stack.pop() {
+            let x = self.deref(x);
+            let y = self.deref(y);
+            if x == y {
+                continue;
+            }
+            let (cx, cy) = (self.cells[x as usize], self.cells[y as usize]);
+            let (rx, ry) = (self.type_rank(cx), self.type_rank(cy));
+            if rx != ry {
+                return rx.cmp(&ry);
+            }
+            let o = match (cx, cy) {
+                (Cell::Ref(_), Cell::Ref(_)) => x.cmp(&y),
+                (Cell::Int(p), Cell::Int(q)) => p.cmp(&q),
+                (Cell::Atom(p), Cell::Atom(q)) => {
+                    if p == q {
+                        Ordering::Equal
+                    } else {
+                        syms.name(p).cmp(syms.name(q))
+                    }
+                }
+                (Cell::Str(p), Cell::Str(q)) => self.strs[p as usize].cmp(&self.strs[q as usize]),
+                (Cell::Fun(f), Cell::Fun(g)) => {
+                    if f == g {
+                        let n = syms.fun_arity(f);
+                        for i in (0..n).rev() {
+                            stack.push((x + 1 + i, y + 1 + i));
+                        }
+                        Ordering::Equal
+                    } else {
+                        let (ff, gg) = (syms.fun(f), syms.fun(g));
+                        ff.arity
+                            .cmp(&gg.arity)
+                            .then_with(|| syms.name(ff.sym).cmp(syms.name(gg.sym)))
+                    }
+                }
+                _ => {
+                    let (p, q) = (self.num_owned(cx), self.num_owned(cy));
+                    compare_numbers(&p, &q)
+                }
+            };
+            if o != Ordering::Equal {
+                return o;
+            }
+        }
+        Ordering::Equal
+    }
+
+    /// Copies the term at `a` into fresh cells, fully dereferenced. Unbound variables are
+    /// shared (not renamed) unless `rename` maps them.
+    pub fn copy_term(&mut self, syms: &Interner, a: Addr, rename: &mut Option<FxHashMap<Addr, Addr>>) -> Addr {
+        let a = self.deref(a);
+        match self.cells[a as usize] {
+            Cell::Ref(_) => match rename {
+                Some(m) => {
+                    if let Some(&n) = m.get(&a) {
+                        n
+                    } else {
+                        let n = self.new_var();
+                        m.insert(a, n);
+                        n
+                    }
+                }
+                None => a,
+            },
+            Cell::Fun(f) => {
+                let n = syms.fun_arity(f);
+                let mut args = Vec::with_capacity(n as usize);
+                for i in 0..n {
+                    let sub = self.copy_term(syms, a + 1 + i, rename);
+                    args.push(self.ref_cell(sub));
+                }
+                self.push_compound(f, &args)
+            }
+            c => self.push(c),
+        }
+    }
+
+    /// Converts the term at `a` to an owned [`Term`]; variables are numbered in order of
+    /// first occurrence through `vars` (which collects their addresses).
+    pub fn to_term(&self, syms: &Interner, a: Addr, vars: &mut Vec<Addr>) -> Term {
+        let a = self.deref(a);
+        match self.cells[a as usize] {
+            Cell::Ref(_) => {
+                let id = match vars.iter().position(|&v| v == a) {
+                    Some(i) => i,
+                    None => {
+                        vars.push(a);
+                        vars.len() - 1
+                    }
+                };
+                Term::Var(VarId(id as u32))
+            }
+            Cell::Atom(s) => Term::Atom(syms.name_arc(s).clone()),
+            Cell::Int(i) => Term::Num(Number::Int(i)),
+            Cell::Float(f) => Term::Num(Number::Float(f)),
+            Cell::Num(i) => Term::Num(self.nums[i as usize].clone()),
+            Cell::Str(i) => Term::Str(self.strs[i as usize].clone()),
+            Cell::Fun(f) => {
+                let fu = syms.fun(f);
+                let args = (0..fu.arity).map(|i| self.to_term(syms, a + 1 + i, vars)).collect();
+                Term::Compound(syms.name_arc(fu.sym).clone(), args)
+            }
+            Cell::Ptr(h) => self.to_term(syms, h, vars),
+        }
+    }
+
+    /// Builds an owned term on the heap. Variables map through `vars` (created on first
+    /// use). Functors are looked up in `syms`; unknown functors yield `None`.
+    pub fn from_term(&mut self, syms: &Interner, t: &Term, vars: &mut FxHashMap<VarId, Addr>) -> Option<Addr> {
+        Some(match t {
+            Term::Var(v) => {
+                if let Some(&a) = vars.get(v) {
+                    a
+                } else {
+                    let a = self.new_var();
+                    vars.insert(*v, a);
+                    a
+                }
+            }
+            Term::Atom(s) => {
+                let sym = syms.lookup(s)?;
+                self.push(Cell::Atom(sym))
+            }
+            Term::Num(n) => self.push_num(n),
+            Term::Str(s) => {
+                let c = self.str_cell(s);
+                self.push(c)
+            }
+            Term::Compound(name, args) => {
+                let sym = syms.lookup(name)?;
+                let f = syms.lookup_functor(sym, args.len() as u32)?;
+                let mut cells = Vec::with_capacity(args.len());
+                for x in args {
+                    let a = self.from_term(syms, x, vars)?;
+                    cells.push(self.ref_cell(a));
+                }
+                self.push_compound(f, &cells)
+            }
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn setup() -> (Interner, Heap) {
+        let mut s = Interner::new();
+        s.functor_named("f", 2);
+        s.intern("a");
+        s.intern("b");
+        let h = Heap::new();
+        (s, h)
+    }
+
+    #[test]
+    fn unify_binds_and_undoes() {
+        let (s, mut h) = setup();
+        let f = s.lookup_functor(s.lookup("f").unwrap(), 2).unwrap();
+        let a = s.lookup("a").unwrap();
+        let x = h.new_var();
+        let t1 = h.push_compound(f, &[Cell::Ref(x), Cell::Atom(a)]);
+        let y = h.new_var();
+        let t2 = h.push_compound(f, &[Cell::Atom(a), Cell::Ref(y)]);
+        let m = h.mark();
+        assert!(h.unify(&s, t1, t2));
+        assert!(h.is_ground(&s, t1));
+        assert!(h.identical(&s, t1, t2));
+        h.undo_to(&m);
+        assert!(h.is_var(x) && h.is_var(y));
+    }
+
+    #[test]
+    fn exclusion_set_blocks_binding() {
+        let (s, mut h) = setup();
+        let a = h.push(Cell::Atom(s.lookup("a").unwrap()));
+        let b = h.push(Cell::Atom(s.lookup("b").unwrap()));
+        let x = h.new_var();
+        assert!(h.disunify_first(&s, x, a));
+        assert_eq!(h.excl(x).len(), 1);
+        let m = h.mark();
+        assert!(!h.unify(&s, x, a));
+        h.undo_to(&m);
+        assert!(h.unify(&s, x, b));
+    }
+
+    #[test]
+    fn mgu_lists_bindings_left_to_right() {
+        let (s, mut h) = setup();
+        let f = s.lookup_functor(s.lookup("f").unwrap(), 2).unwrap();
+        let x = h.new_var();
+        let y = h.new_var();
+        let t1 = h.push_compound(f, &[Cell::Ref(x), Cell::Ref(y)]);
+        let t2 = h.push_compound(f, &[Cell::Int(1), Cell::Int(2)]);
+        let m = h.mgu(&s, t1, t2).unwrap();
+        assert_eq!(m.len(), 2);
+        assert_eq!(m[0].0, x);
+        assert_eq!(m[1].0, y);
+        assert!(h.is_var(x));
+    }
+
+    #[test]
+    fn standard_order() {
+        let (s, mut h) = setup();
+        let v = h.new_var();
+        let one = h.push(Cell::Int(1));
+        let onef = h.push(Cell::Float(1.0));
+        let a = h.push(Cell::Atom(s.lookup("a").unwrap()));
+        assert_eq!(h.compare(&s, v, one), Ordering::Less);
+        assert_eq!(h.compare(&s, onef, one), Ordering::Less);
+        assert_eq!(h.compare(&s, one, a), Ordering::Less);
+    }
+}
