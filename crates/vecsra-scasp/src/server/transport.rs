@@ -251,7 +251,7 @@ mod tests {
             match req {
                 Request::Shutdown => Ok(shutdown_body()),
                 Request::Stats => panic!("boom"),
-                Request::Query(q) if q.query == "wait" => {
+                Request::Query(q) if q.query.as_deref() == Some("wait") => {
                     let t = Instant::now();
                     while !ctx.cancel.load(Ordering::SeqCst) && t.elapsed().as_secs() < 5 {
                         std::thread::sleep(std::time::Duration::from_millis(1));

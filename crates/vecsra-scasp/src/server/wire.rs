@@ -110,7 +110,10 @@ pub struct QueryReq {
     #[serde(default)]
     pub name: Option<String>,
     /// The query text: one or more literals, with or without `?-` and the final `.`.
-    pub query: String,
+    /// When absent, the program's own `?- Q.` is solved (bindings then print sorted by
+    /// name, as for a file query).
+    #[serde(default)]
+    pub query: Option<String>,
     /// Stop after this many answers; 0 = all. Default 1.
     #[serde(default = "one")]
     pub max_answers: u64,

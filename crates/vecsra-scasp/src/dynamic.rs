@@ -1,0 +1,525 @@
+//! A loaded rule base with changing facts (scasp-engine.md §6.6): the server's `load` and
+//! `facts` requests, behind versioned immutable snapshots.
+//!
+//! [`DynProgram`] keeps the program as read at `load`, split into its *rules* and the
+//! *fact tables* of the predicates declared dynamic (every body-less clause of a dynamic
+//! predicate in the load text is a table fact; its clauses with bodies stay rules). A
+//! `facts` change edits the tables and bumps [`DynProgram::version`]; the next query takes a
+//! [`Snapshot`] — an `Arc` of a [`CompiledProgram`] built for exactly one version — so a
+//! query always sees one consistent state, and a query running on another thread keeps the
+//! snapshot it started with. Rules are read once; fact texts are read on their own.
+//!
+//! A dynamic predicate's table facts follow its rules (§6.6), for positive calls and in
+//! its dual. Dynamic predicates are user predicates even when their table is empty.
+//!
+//! DIVERGENCE: §6.6 asks for fact tables whose duals are generated lazily, so that a
+//! `facts` change never recompiles the rules. The compiler has no fact-table form yet, so
+//! a snapshot is produced by compiling the stored rules together with the current tables
+//! (once per version, lazily at the first query after a change; the rules are not read
+//! again). The observable behaviour (answers, order, consistency) is the one §6.6
+//! specifies; only the cost of a fact change differs (see the server bench).
+
+use crate::compile::code::CompiledProgram;
+use crate::compile::{CompileOptions, compile};
+use crate::error::{DiagKind, Diagnostic, Severity};
+use crate::program::{NoFiles, Program, Query, Rule, SourceLoader, parse_program_with};
+use crate::syntax::ast::Term;
+use std::sync::Arc;
+use std::time::Instant;
+
+/// How undefined predicates are reported at load (the CLI's `--unknown`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum UnknownPolicy {
+    /// Report them as warnings (default).
+    #[default]
+    Warning,
+    /// Make them errors: the load fails.
+    Error,
+    /// Do not report them.
+    Silent,
+}
+
+/// Why a fact change was refused (nothing was changed).
+#[derive(Clone, Debug, PartialEq)]
+pub enum FactsError {
+    /// A predicate indicator that is not `name/arity`.
+    BadIndicator(String),
+    /// A predicate that was not declared dynamic at load (`name/arity`), with where its
+    /// fact is when it comes from a fact text.
+    NotDynamic {
+        /// The predicate indicator.
+        pred: String,
+        /// `file:line:col` of the offending fact, if any.
+        at: Option<String>,
+    },
+    /// The fact text has errors (syntax errors, rules, directives, queries).
+    Text(Vec<Diagnostic>),
+}
+
+impl std::fmt::Display for FactsError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            FactsError::BadIndicator(s) => write!(f, "`{s}' is not a predicate indicator name/arity"),
+            FactsError::NotDynamic { pred, at: Some(at) } => {
+                write!(f, "{at}: {pred} was not declared dynamic at load")
+            }
+            FactsError::NotDynamic { pred, at: None } => write!(f, "{pred} was not declared dynamic at load"),
+            FactsError::Text(d) => {
+                write!(f, "{}", d.iter().map(Diagnostic::render).collect::<Vec<_>>().join("\n"))
+            }
+        }
+    }
+}
+
+impl std::error::Error for FactsError {}
+
+/// A compiled state of a [`DynProgram`]: one fact version.
+#[derive(Debug)]
+pub struct Snapshot {
+    /// The fact version it was built for.
+    pub version: u64,
+    /// The compiled program.
+    pub program: Arc<CompiledProgram>,
+    /// Wall time of the compile, in milliseconds.
+    pub compile_ms: f64,
+}
+
+/// Counts of a compiled program (the `load` response's `stats`).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ProgramCounts {
+    /// User clauses (rules and table facts).
+    pub rules: usize,
+    /// Dual clauses (clauses of negative predicates).
+    pub duals: usize,
+    /// NMR sub-checks.
+    pub checks: usize,
+    /// Predicates (both polarities).
+    pub preds: usize,
+}
+
+/// Counts of `p`.
+pub fn counts(p: &CompiledProgram) -> ProgramCounts {
+    use crate::compile::code::{Polarity, PredKind};
+    let mut c = ProgramCounts { preds: p.preds.len(), ..Default::default() };
+    for pr in &p.preds {
+        match (pr.kind, pr.polarity) {
+            (PredKind::User, Polarity::Pos) => c.rules += pr.clauses.len(),
+            (PredKind::Chk(_), _) => {
+                if pr.polarity == Polarity::Neg {
+                    c.checks += 1;
+                }
+                c.duals += pr.clauses.len();
+            }
+            (_, Polarity::Neg) => c.duals += pr.clauses.len(),
+            _ => {}
+        }
+    }
+    c
+}
+
+/// A program loaded for serving: rules, dynamic fact tables, a version, and the compiled
+/// snapshot of the current version.
+#[derive(Debug)]
+pub struct DynProgram {
+    name: String,
+    /// Everything but the table facts; no query (queries are compiled on their own).
+    base: Program,
+    /// The program's own `?- Q.`, if any.
+    query: Option<Query>,
+    /// Declared dynamic predicates, in declaration order.
+    dynamic: Vec<(String, u32)>,
+    /// Table facts per dynamic predicate (same order as `dynamic`).
+    tables: Vec<Vec<Rule>>,
+    version: u64,
+    current: Option<Arc<Snapshot>>,
+}
+
+/// Parses `name/arity` (the name may be quoted: `'-p'/1`).
+pub fn parse_indicator(s: &str) -> Option<(String, u32)> {
+    let s = s.trim();
+    let (n, a) = s.rsplit_once('/')?;
+    let arity: u32 = a.trim().parse().ok()?;
+    let mut n = n.trim().to_string();
+    if n.len() >= 2 && n.starts_with('\'') && n.ends_with('\'') {
+        n = n[1..n.len() - 1].to_string();
+    }
+    if n.is_empty() {
+        return None;
+    }
+    // A classically negated predicate is written `-p/1` and stored as `'-p'`.
+    Some((n, arity))
+}
+
+/// Appends program `p` to `into` (several input files, as the CLI reads them).
+fn merge(into: &mut Program, p: Program) {
+    if into.file.is_empty() {
+        into.file = p.file.clone();
+    }
+    into.rules.extend(p.rules);
+    if p.query.is_some() {
+        into.query = p.query;
+    }
+    for s in p.show {
+        if !into.show.contains(&s) {
+            into.show.push(s);
+        }
+    }
+    into.preds.extend(p.preds);
+    into.abducibles.extend(p.abducibles);
+    into.dynamic.extend(p.dynamic);
+}
+
+fn indicator(k: &(String, u32)) -> String {
+    crate::compile::pred_indicator(&k.0, k.1 as usize)
+}
+
+fn key_of(t: &Term) -> (String, u32) {
+    (t.name().unwrap_or("").to_string(), t.arity() as u32)
+}
+
+impl DynProgram {
+    /// Reads `text` (named `name` in diagnostics) with `dynamic` predicates (plus any the
+    /// text declares) and compiles version 0. `loader` resolves `#include`s. On success
+    /// returns the program and its warnings; on failure every diagnostic (errors first as
+    /// they occur, warnings included).
+    pub fn load(
+        name: &str,
+        text: &str,
+        dynamic: &[String],
+        unknown: UnknownPolicy,
+        loader: &dyn SourceLoader,
+    ) -> Result<(DynProgram, Vec<Diagnostic>), Vec<Diagnostic>> {
+        DynProgram::load_sources(&[(name.to_string(), text.to_string())], dynamic, unknown, loader)
+    }
+
+    /// Like [`DynProgram::load`] for several sources `(name, text)` read in order and
+    /// merged as the CLI merges several input files (the program is named after the
+    /// first).
+    pub fn load_sources(
+        sources: &[(String, String)],
+        dynamic: &[String],
+        unknown: UnknownPolicy,
+        loader: &dyn SourceLoader,
+    ) -> Result<(DynProgram, Vec<Diagnostic>), Vec<Diagnostic>> {
+        let name = sources.first().map(|s| s.0.as_str()).unwrap_or("kb");
+        let mut dyn_keys: Vec<(String, u32)> = Vec::new();
+        let mut diags = Vec::new();
+        for d in dynamic {
+            match parse_indicator(d) {
+                Some(k) => {
+                    if !dyn_keys.contains(&k) {
+                        dyn_keys.push(k)
+                    }
+                }
+                None => diags.push(Diagnostic::error(
+                    DiagKind::InvalidDirective,
+                    None,
+                    format!("field `dynamic`: `{d}' is not a predicate indicator name/arity"),
+                )),
+            }
+        }
+        if !diags.is_empty() {
+            return Err(diags);
+        }
+        let mut prog = Program::default();
+        for (n, t) in sources {
+            let (p, read_diags) = parse_program_with(n, t, loader);
+            diags.extend(read_diags);
+            merge(&mut prog, p);
+        }
+        if diags.iter().any(Diagnostic::is_error) {
+            return Err(diags);
+        }
+        for k in std::mem::take(&mut prog.dynamic) {
+            if !dyn_keys.contains(&k) {
+                dyn_keys.push(k);
+            }
+        }
+        let mut tables = vec![Vec::new(); dyn_keys.len()];
+        let mut rules = Vec::with_capacity(prog.rules.len());
+        for r in std::mem::take(&mut prog.rules) {
+            let slot = match &r.head {
+                Some(h) if r.body.is_empty() && !r.generated => dyn_keys.iter().position(|k| *k == key_of(h)),
+                _ => None,
+            };
+            match slot {
+                Some(i) => tables[i].push(r),
+                None => rules.push(r),
+            }
+        }
+        prog.rules = rules;
+        prog.dynamic = dyn_keys.clone();
+        let query = prog.query.take();
+        let mut p = DynProgram { name: name.to_string(), base: prog, query, dynamic: dyn_keys, tables, version: 0, current: None };
+        let (_, cdiags) = p.compile_now();
+        let mut failed = false;
+        for d in cdiags {
+            match d.kind {
+                DiagKind::UndefinedPredicate { .. } => match unknown {
+                    UnknownPolicy::Warning => diags.push(d),
+                    UnknownPolicy::Silent => {}
+                    UnknownPolicy::Error => {
+                        failed = true;
+                        diags.push(Diagnostic { severity: Severity::Error, ..d });
+                    }
+                },
+                _ => {
+                    failed |= d.is_error();
+                    diags.push(d);
+                }
+            }
+        }
+        if failed {
+            return Err(diags);
+        }
+        Ok((p, diags))
+    }
+
+    /// Like [`DynProgram::load`] for a text without includes and default options.
+    pub fn load_str(name: &str, text: &str, dynamic: &[&str]) -> Result<DynProgram, Vec<Diagnostic>> {
+        let d: Vec<String> = dynamic.iter().map(|s| s.to_string()).collect();
+        DynProgram::load(name, text, &d, UnknownPolicy::Warning, &NoFiles).map(|(p, _)| p)
+    }
+
+    fn assemble(&self) -> Program {
+        let mut p = self.base.clone();
+        for t in &self.tables {
+            p.rules.extend(t.iter().cloned());
+        }
+        p
+    }
+
+    /// Compiles the current version and makes it current.
+    fn compile_now(&mut self) -> (Arc<Snapshot>, Vec<Diagnostic>) {
+        let t0 = Instant::now();
+        let prog = self.assemble();
+        let opts = CompileOptions { dynamic: self.dynamic.clone(), ..Default::default() };
+        let out = compile(&prog, &opts);
+        let snap = Arc::new(Snapshot {
+            version: self.version,
+            program: Arc::new(out.program),
+            compile_ms: t0.elapsed().as_secs_f64() * 1e3,
+        });
+        self.current = Some(snap.clone());
+        (snap, out.diagnostics)
+    }
+
+    /// The program's name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The current fact version (0 after load, +1 per accepted change).
+    pub fn version(&self) -> u64 {
+        self.version
+    }
+
+    /// The dynamic predicates, as `name/arity`.
+    pub fn dynamic(&self) -> Vec<String> {
+        self.dynamic.iter().map(indicator).collect()
+    }
+
+    /// The program's own query (`?- Q.` in the load text), if any.
+    pub fn own_query(&self) -> Option<&Query> {
+        self.query.as_ref()
+    }
+
+    /// Number of table facts, over all dynamic predicates.
+    pub fn fact_count(&self) -> usize {
+        self.tables.iter().map(Vec::len).sum()
+    }
+
+    /// The compiled program of the current version (compiled now if a change made the
+    /// previous one stale). The snapshot stays valid after later changes.
+    pub fn snapshot(&mut self) -> Arc<Snapshot> {
+        match &self.current {
+            Some(s) if s.version == self.version => s.clone(),
+            _ => self.compile_now().0,
+        }
+    }
+
+    fn slot(&self, k: &(String, u32), at: Option<String>) -> Result<usize, FactsError> {
+        self.dynamic
+            .iter()
+            .position(|d| d == k)
+            .ok_or_else(|| FactsError::NotDynamic { pred: indicator(k), at })
+    }
+
+    /// Reads a fact text: every clause must be a fact of a dynamic predicate.
+    fn read_facts(&self, what: &str, text: &str) -> Result<Vec<(usize, Rule)>, FactsError> {
+        let (p, diags) = parse_program_with(what, text, &NoFiles);
+        let mut errs: Vec<Diagnostic> = diags.into_iter().filter(Diagnostic::is_error).collect();
+        if let Some(q) = &p.query {
+            errs.push(Diagnostic::error(DiagKind::Unsupported, Some(q.pos.clone()), "a fact text cannot contain a query"));
+        }
+        if !p.show.is_empty() || !p.preds.is_empty() || !p.abducibles.is_empty() || !p.dynamic.is_empty() {
+            errs.push(Diagnostic::error(DiagKind::InvalidDirective, None, "a fact text cannot contain directives"));
+        }
+        let mut out = Vec::with_capacity(p.rules.len());
+        for r in p.rules {
+            match &r.head {
+                Some(h) if r.body.is_empty() => {
+                    let i = self.slot(&key_of(h), Some(r.pos.to_string()))?;
+                    out.push((i, r));
+                }
+                _ => errs.push(Diagnostic::error(
+                    DiagKind::Unsupported,
+                    Some(r.pos.clone()),
+                    "only facts can be changed: rules and denials are fixed at load",
+                )),
+            }
+        }
+        if !errs.is_empty() {
+            return Err(FactsError::Text(errs));
+        }
+        Ok(out)
+    }
+
+    /// Applies one change, atomically: the predicates of `replace` lose all their facts and
+    /// get those of `text`; then `add`'s facts are appended and `remove`'s facts (each
+    /// every identical fact, variables compared by position) are deleted. Facts in `text`
+    /// must belong to `replace` predicates. Bumps the version. Returns the number of facts
+    /// the changed predicates hold afterwards.
+    pub fn change_facts(
+        &mut self,
+        replace: &[String],
+        text: Option<&str>,
+        add: Option<&str>,
+        remove: Option<&str>,
+    ) -> Result<usize, FactsError> {
+        let mut repl = Vec::new();
+        for r in replace {
+            let k = parse_indicator(r).ok_or_else(|| FactsError::BadIndicator(r.clone()))?;
+            let i = self.slot(&k, None)?;
+            if !repl.contains(&i) {
+                repl.push(i);
+            }
+        }
+        let new = match text {
+            Some(t) => self.read_facts("facts", t)?,
+            None => Vec::new(),
+        };
+        for (i, r) in &new {
+            if !repl.contains(i) {
+                return Err(FactsError::NotDynamic {
+                    pred: format!("{} (not listed in `replace`)", indicator(&self.dynamic[*i])),
+                    at: Some(r.pos.to_string()),
+                });
+            }
+        }
+        let adds = match add {
+            Some(t) => self.read_facts("add", t)?,
+            None => Vec::new(),
+        };
+        let rems = match remove {
+            Some(t) => self.read_facts("remove", t)?,
+            None => Vec::new(),
+        };
+        // All checked: apply.
+        let mut touched = repl.clone();
+        for &i in &repl {
+            self.tables[i].clear();
+        }
+        for (i, r) in new.into_iter().chain(adds) {
+            self.tables[i].push(r);
+            if !touched.contains(&i) {
+                touched.push(i);
+            }
+        }
+        for (i, r) in rems {
+            let h = r.head.as_ref();
+            self.tables[i].retain(|f| f.head.as_ref() != h);
+            if !touched.contains(&i) {
+                touched.push(i);
+            }
+        }
+        self.version += 1;
+        Ok(touched.iter().map(|&i| self.tables[i].len()).sum())
+    }
+
+    /// Replaces all facts of `pred` (`name/arity`) by those of `text` (§6.7
+    /// `replace_facts`).
+    pub fn replace_facts(&mut self, pred: &str, text: &str) -> Result<usize, FactsError> {
+        self.change_facts(&[pred.to_string()], Some(text), None, None)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::compile::code::Polarity;
+
+    const KB: &str = "cur(a).\ncur(b).\nok(X) :- cur(X).\nok(z) :- true.\nq(X) :- not cur(X).\n";
+
+    fn clauses(p: &DynProgram, name: &str, arity: u32) -> usize {
+        let s = p.current.as_ref().unwrap();
+        let id = s.program.lookup_pred_named(name, arity, Polarity::Pos).unwrap();
+        s.program.pred(id).clauses.len()
+    }
+
+    #[test]
+    fn indicators() {
+        assert_eq!(parse_indicator("curr_x/1"), Some(("curr_x".into(), 1)));
+        assert_eq!(parse_indicator("'-p'/2"), Some(("-p".into(), 2)));
+        assert_eq!(parse_indicator("p"), None);
+        assert_eq!(parse_indicator("/1"), None);
+        assert_eq!(parse_indicator("p/x"), None);
+    }
+
+    #[test]
+    fn swaps_bump_versions_and_keep_old_snapshots() {
+        let mut p = DynProgram::load_str("kb", KB, &["cur/1"]).unwrap();
+        assert_eq!(p.fact_count(), 2);
+        let s0 = p.snapshot();
+        assert_eq!(s0.version, 0);
+        assert_eq!(clauses(&p, "cur", 1), 2);
+        assert_eq!(p.replace_facts("cur/1", "cur(c). cur(d). cur(e).").unwrap(), 3);
+        assert_eq!(p.version(), 1);
+        let s1 = p.snapshot();
+        assert_eq!(s1.version, 1);
+        assert_eq!(clauses(&p, "cur", 1), 3);
+        // the old snapshot is untouched
+        let id = s0.program.lookup_pred_named("cur", 1, Polarity::Pos).unwrap();
+        assert_eq!(s0.program.pred(id).clauses.len(), 2);
+        // rules of other predicates are kept
+        assert_eq!(clauses(&p, "ok", 1), 2);
+        // empty table: still a user predicate
+        assert_eq!(p.replace_facts("cur/1", "").unwrap(), 0);
+        p.snapshot();
+        assert_eq!(clauses(&p, "cur", 1), 0);
+        let id = p.snapshot().program.lookup_pred_named("cur", 1, Polarity::Pos).unwrap();
+        assert!(p.snapshot().program.pred(id).dynamic);
+    }
+
+    #[test]
+    fn add_remove_and_errors_are_atomic() {
+        let mut p = DynProgram::load_str("kb", KB, &["cur/1"]).unwrap();
+        assert_eq!(p.change_facts(&[], None, Some("cur(c)."), Some("cur(a).")).unwrap(), 2);
+        assert_eq!(p.version(), 1);
+        let before = p.fact_count();
+        let e = p.change_facts(&[], None, Some("ok(q)."), None).unwrap_err();
+        assert!(matches!(e, FactsError::NotDynamic { .. }), "{e:?}");
+        let e = p.change_facts(&[], None, Some("cur(X) :- ok(X)."), None).unwrap_err();
+        assert!(matches!(e, FactsError::Text(_)));
+        let e = p.change_facts(&["cur/1".into()], Some("cur(a"), None, None).unwrap_err();
+        assert!(matches!(e, FactsError::Text(ref d) if d[0].kind == DiagKind::Syntax), "{e:?}");
+        let e = p.change_facts(&["ok/1".into()], Some(""), None, None).unwrap_err();
+        assert!(e.to_string().contains("ok/1"), "{e}");
+        let e = p.change_facts(&["cur/1".into()], Some("cur(a). "), Some("cur(b)."), Some("nope(1).")).unwrap_err();
+        assert!(matches!(e, FactsError::NotDynamic { .. }));
+        assert_eq!(p.fact_count(), before);
+        assert_eq!(p.version(), 1);
+    }
+
+    #[test]
+    fn load_reports_diagnostics() {
+        let e = DynProgram::load_str("kb", "p :- q.\np(", &[]).unwrap_err();
+        assert!(e.iter().any(|d| d.kind == DiagKind::Syntax && d.pos.is_some()));
+        let (_, w) = DynProgram::load("kb", "p :- q.", &[], UnknownPolicy::Warning, &NoFiles).unwrap();
+        assert!(w.iter().any(|d| matches!(d.kind, DiagKind::UndefinedPredicate { .. })), "{w:?}");
+        assert!(DynProgram::load("kb", "p :- q.", &[], UnknownPolicy::Error, &NoFiles).is_err());
+        // a dynamic predicate is defined even without facts
+        let (_, w) = DynProgram::load("kb", "p :- q.", &["q/0".into()], UnknownPolicy::Warning, &NoFiles).unwrap();
+        assert!(w.is_empty(), "{w:?}");
+    }
+}

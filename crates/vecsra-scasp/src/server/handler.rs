@@ -1,0 +1,506 @@
+//! The engine behind the protocol (scasp-engine.md §5.6, §6.6): programs by name, `load`,
+//! `facts`, `query` with limits, `stats`, `shutdown`.
+//!
+//! Each program is a [`DynProgram`]; a query takes its current [`Snapshot`] and compiles
+//! the query text against it (cached per text, `nmr` flag and fact version), runs a
+//! [`Machine`] with the request's limits plus the request's cancel flag, and encodes each
+//! answer: `bindings` in the protocol's typed JSON, `text` as the CLI prints bindings,
+//! `model`/`tree`/`constraints` as the CLI's `--json` writes them (`output::json`) with
+//! integers re-encoded as `{"type":"int",...}` (§4.5 last paragraph).
+
+use super::transport::{Ctx, Service, shutdown_body};
+use super::wire::{
+    AnswerOut, Body, DiagOut, ErrorBody, FactsReq, FactsResp, LoadReq, LoadResp, LoadStats, OrderedMap,
+    ProgramStats, QueryReq, QueryResp, Request, StatsResp, Status, TreeOpt, term_json,
+};
+use crate::compile::code::{CompiledProgram, QueryTpl};
+use crate::compile::compile_query;
+use crate::dynamic::{DynProgram, FactsError, Snapshot, UnknownPolicy, counts};
+use crate::error::{DiagKind, Diagnostic, Severity};
+use crate::justify::{Node, NodeKind, OwnedAnswer, build_answer};
+use crate::output::model::Names;
+use crate::output::tree::TreeMode;
+use crate::output::{human, json, model, tree, write};
+use crate::program::{FsLoader, parse_query};
+use crate::solve::{ForallAlgo, Limits, Machine, MachineOptions, Stop};
+use crate::syntax::ast::VarId;
+use rustc_hash::FxHashMap;
+use serde_json::{Map, Value, json};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+/// Default heap cap of a query, in cells (16 bytes each): 16 Mi cells = 256 MiB.
+pub const DEFAULT_MAX_CELLS: usize = 16 << 20;
+/// Name used when a request has no `name`.
+pub const DEFAULT_PROGRAM: &str = "kb";
+const QUERY_CACHE: usize = 256;
+
+struct CachedQuery {
+    version: u64,
+    prog: Arc<CompiledProgram>,
+    query: Arc<QueryTpl>,
+}
+
+struct Entry {
+    prog: DynProgram,
+    forall: ForallAlgo,
+    stats: LoadStats,
+    queries: u64,
+    cache: FxHashMap<(Option<String>, bool), CachedQuery>,
+}
+
+/// The protocol's request handler over the engine.
+#[derive(Default)]
+pub struct EngineService {
+    programs: Vec<(String, Entry)>,
+    queries: u64,
+}
+
+/// A diagnostic in protocol form.
+pub fn diag_out(d: &Diagnostic) -> DiagOut {
+    let (kind, pred) = match &d.kind {
+        DiagKind::Syntax => ("syntax_error", None),
+        DiagKind::InvalidDirective => ("invalid_directive", None),
+        DiagKind::UndefinedPredicate { pred } => ("undefined_predicate", Some(pred.clone())),
+        DiagKind::Unsupported => ("unsupported", None),
+        DiagKind::ExistenceError { pred } => ("existence_error", Some(pred.clone())),
+        DiagKind::NoQuery => ("no_query", None),
+        DiagKind::Io => ("io_error", None),
+    };
+    DiagOut {
+        kind: kind.to_string(),
+        severity: if d.severity == Severity::Error { "error" } else { "warning" },
+        pred,
+        file: d.pos.as_ref().map(|p| p.file.to_string()),
+        line: d.pos.as_ref().map(|p| p.line),
+        column: d.pos.as_ref().map(|p| p.col),
+        message: d.message.clone(),
+    }
+}
+
+/// The error answering a failed load or fact text: kind of the first error, message of
+/// all errors as the CLI prints them, every diagnostic.
+fn diags_error(diags: &[Diagnostic], default_kind: &str) -> ErrorBody {
+    let first = diags.iter().find(|d| d.is_error()).or(diags.first());
+    let kind = first.map(|d| diag_out(d).kind).unwrap_or_else(|| default_kind.to_string());
+    let message = diags.iter().filter(|d| d.is_error()).map(|d| d.to_string()).collect::<Vec<_>>().join("\n");
+    ErrorBody {
+        kind,
+        pred: first.and_then(|d| diag_out(d).pred),
+        message,
+        diagnostics: diags.iter().map(diag_out).collect(),
+    }
+}
+
+fn forall_of(s: Option<&str>, field: &str) -> Result<Option<ForallAlgo>, ErrorBody> {
+    match s {
+        None => Ok(None),
+        Some("all") => Ok(Some(ForallAlgo::All)),
+        Some("prev") => Ok(Some(ForallAlgo::Prev)),
+        Some(o) => Err(ErrorBody::new("bad_request", format!("field `{field}`: expected \"all\" or \"prev\", got {o:?}"))),
+    }
+}
+
+/// Rewrites the `--json` integer encoding (`rational` with denominator 1) into the
+/// protocol's `{"type":"int","value":n}`.
+pub fn ints_to_protocol(v: &mut Value) {
+    match v {
+        Value::Array(a) => a.iter_mut().for_each(ints_to_protocol),
+        Value::Object(m) => {
+            let is_int = m.get("type").and_then(Value::as_str) == Some("rational")
+                && m.get("denominator").and_then(Value::as_i64) == Some(1);
+            if is_int {
+                let n = m.remove("numerator").unwrap_or(Value::Null);
+                m.clear();
+                m.insert("type".into(), json!("int"));
+                m.insert("value".into(), n);
+            } else {
+                m.values_mut().for_each(ints_to_protocol);
+            }
+        }
+        _ => {}
+    }
+}
+
+fn tree_mode(t: TreeOpt) -> Option<TreeMode> {
+    match t {
+        TreeOpt::Off => None,
+        TreeOpt::Mid => Some(TreeMode::Mid),
+        TreeOpt::Pos => Some(TreeMode::Pos),
+        TreeOpt::Long => Some(TreeMode::Long),
+    }
+}
+
+/// A tree node in the compact form `[text, marks, children]` (§4.5).
+fn compact_node(n: &Node, names: &Names, mode: TreeMode) -> Value {
+    let text = match n.kind {
+        NodeKind::Chs | NodeKind::Proved | NodeKind::Assume => tree::node_literal(n, names, mode),
+        _ => tree::node_text(n, names, mode),
+    };
+    let marks = match n.kind {
+        NodeKind::Chs => "c",
+        NodeKind::Proved => "p",
+        NodeKind::Assume => "a",
+        _ => "",
+    };
+    let children: Vec<Value> = n.children.iter().map(|c| compact_node(c, names, mode)).collect();
+    json!([text, marks, children])
+}
+
+impl EngineService {
+    /// An empty server state.
+    pub fn new() -> EngineService {
+        EngineService::default()
+    }
+
+    fn entry(&mut self, name: &Option<String>) -> Result<&mut Entry, ErrorBody> {
+        let name = name.as_deref().unwrap_or(DEFAULT_PROGRAM);
+        self.programs
+            .iter_mut()
+            .find(|(n, _)| n == name)
+            .map(|(_, e)| e)
+            .ok_or_else(|| ErrorBody::new("no_program", format!("no program named `{name}' is loaded")))
+    }
+
+    fn load(&mut self, r: LoadReq) -> Result<Body, ErrorBody> {
+        let name = r.name.clone().unwrap_or_else(|| DEFAULT_PROGRAM.to_string());
+        let unknown = match r.options.unknown.as_deref() {
+            None | Some("warning") => UnknownPolicy::Warning,
+            Some("error") => UnknownPolicy::Error,
+            Some("silent") | Some("fail") => UnknownPolicy::Silent,
+            Some(o) => {
+                return Err(ErrorBody::new(
+                    "bad_request",
+                    format!("field `options.unknown`: expected \"warning\", \"error\" or \"silent\", got {o:?}"),
+                ));
+            }
+        };
+        let forall = forall_of(r.options.forall.as_deref(), "options.forall")?.unwrap_or_default();
+        let sources: Vec<(String, String)> = match (r.text, r.files) {
+            (Some(t), None) => vec![(name.clone(), t)],
+            (None, Some(files)) if !files.is_empty() => {
+                let mut v = Vec::new();
+                for f in files {
+                    match std::fs::read_to_string(&f) {
+                        Ok(t) => v.push((f, t)),
+                        Err(e) => {
+                            return Err(ErrorBody {
+                                kind: "io_error".into(),
+                                message: format!("ERROR: s(CASP): Input file {f} does not exist ({e})"),
+                                ..Default::default()
+                            });
+                        }
+                    }
+                }
+                v
+            }
+            (Some(_), Some(_)) => {
+                return Err(ErrorBody::new("bad_request", "fields `text` and `files`: give exactly one"));
+            }
+            _ => return Err(ErrorBody::new("bad_request", "field `text` or `files`: missing")),
+        };
+        let t0 = Instant::now();
+        let (prog, warnings) =
+            DynProgram::load_sources(&sources, &r.dynamic, unknown, &FsLoader).map_err(|d| diags_error(&d, "load_error"))?;
+        let mut prog = prog;
+        let snap = prog.snapshot();
+        let c = counts(&snap.program);
+        let stats = LoadStats {
+            rules: c.rules,
+            duals: c.duals,
+            checks: c.checks,
+            preds: c.preds,
+            compile_ms: t0.elapsed().as_secs_f64() * 1e3,
+        };
+        let resp = LoadResp {
+            name: name.clone(),
+            warnings: warnings.iter().map(diag_out).collect(),
+            stats: stats.clone(),
+            dynamic: prog.dynamic(),
+            version: prog.version(),
+        };
+        let entry = Entry { prog, forall, stats, queries: 0, cache: FxHashMap::default() };
+        match self.programs.iter_mut().find(|(n, _)| *n == name) {
+            Some(slot) => slot.1 = entry,
+            None => self.programs.push((name, entry)),
+        }
+        Ok(Body::Load(resp))
+    }
+
+    fn facts(&mut self, r: FactsReq) -> Result<Body, ErrorBody> {
+        let e = self.entry(&r.name)?;
+        if r.replace.is_empty() && r.add.is_none() && r.remove.is_none() {
+            if r.text.is_some() {
+                return Err(ErrorBody::new("bad_request", "field `replace`: missing (`text` replaces the facts of the predicates it lists)"));
+            }
+            return Err(ErrorBody::new("bad_request", "fields `replace`, `add`, `remove`: give at least one"));
+        }
+        let n = e
+            .prog
+            .change_facts(&r.replace, r.text.as_deref(), r.add.as_deref(), r.remove.as_deref())
+            .map_err(|err| match err {
+                FactsError::BadIndicator(s) => {
+                    ErrorBody::new("bad_request", format!("field `replace`: `{s}' is not a predicate indicator name/arity"))
+                }
+                FactsError::NotDynamic { ref pred, .. } => {
+                    ErrorBody { kind: "not_dynamic".into(), pred: Some(pred.clone()), message: err.to_string(), ..Default::default() }
+                }
+                FactsError::Text(d) => diags_error(&d, "facts_error"),
+            })?;
+        Ok(Body::Facts(FactsResp { facts: n, version: e.prog.version() }))
+    }
+
+    fn query(&mut self, q: QueryReq, ctx: &Ctx<'_>) -> Result<Body, ErrorBody> {
+        let start = Instant::now();
+        let deadline = q.timeout_ms.map(|ms| start + Duration::from_millis(ms));
+        let forall_req = forall_of(q.forall.as_deref(), "forall")?;
+        let text_format = match q.format.as_deref() {
+            None | Some("json") => false,
+            Some("text") => true,
+            Some(o) => return Err(ErrorBody::new("bad_request", format!("field `format`: expected \"json\" or \"text\", got {o:?}"))),
+        };
+        let compact = match q.tree_format.as_deref() {
+            None | Some("json") => false,
+            Some("compact") => true,
+            Some(o) => {
+                return Err(ErrorBody::new("bad_request", format!("field `tree_format`: expected \"json\" or \"compact\", got {o:?}")));
+            }
+        };
+        let e = self.entry(&q.name)?;
+        let snap = e.prog.snapshot();
+        let (prog, qt) = compiled_query(e, &snap, q.query.as_deref(), q.nmr)?;
+        e.queries += 1;
+        let forall = forall_req.unwrap_or(e.forall);
+        self.queries += 1;
+        let limits = Limits {
+            max_steps: q.max_steps,
+            deadline,
+            cancel: Some(ctx.cancel.clone()),
+            max_cells: Some(DEFAULT_MAX_CELLS),
+        };
+        let mode = tree_mode(q.tree);
+        let mut answers = Vec::new();
+        let mut text = text_format.then(|| {
+            let var = |v: VarId| query_var_name(&qt, v).unwrap_or_else(|| "_".into());
+            if q.human {
+                format!("{}\n", human::query_text(&prog, &qt))
+            } else {
+                format!("% Query\n{}\n", write::format_query(&qt.literals, &var))
+            }
+        });
+        let status;
+        let mut steps_total = 0;
+        if ctx.cancel.load(std::sync::atomic::Ordering::SeqCst) {
+            status = Status::Cancelled;
+        } else {
+            let mut m = Machine::new(prog.clone(), qt.clone(), MachineOptions { forall, limits });
+            let mut last_steps = 0;
+            let mut t_prev = Instant::now();
+            loop {
+                let stop = m.next_answer();
+                steps_total = m.steps;
+                match stop {
+                    Stop::Answer => {}
+                    Stop::Exhausted => {
+                        status = Status::Complete;
+                        break;
+                    }
+                    Stop::Limit => {
+                        status = Status::Limit;
+                        break;
+                    }
+                    Stop::Timeout => {
+                        status = Status::Timeout;
+                        break;
+                    }
+                    Stop::Cancelled => {
+                        status = Status::Cancelled;
+                        break;
+                    }
+                }
+                let a = build_answer(&m);
+                let n = answers.len() as u64 + 1;
+                let now = Instant::now();
+                let ms = (now - t_prev).as_secs_f64() * 1e3;
+                t_prev = now;
+                let out = encode_answer(&prog, &a, n, &q, mode, compact, m.steps - last_steps, ms);
+                last_steps = m.steps;
+                if let Some(t) = text.as_mut() {
+                    cli_answer_text(t, &prog, &a, n, ms / 1e3, mode, q.human);
+                }
+                answers.push(out);
+                if q.max_answers != 0 && n >= q.max_answers {
+                    status = Status::Complete;
+                    break;
+                }
+            }
+        }
+        Ok(Body::Query(QueryResp {
+            status,
+            answers,
+            version: snap.version,
+            steps: steps_total,
+            ms: start.elapsed().as_secs_f64() * 1e3,
+            text,
+        }))
+    }
+
+    fn stats(&self, ctx: &Ctx<'_>) -> Body {
+        let (rss, hwm) = proc_status_kb();
+        Body::Stats(StatsResp {
+            programs: self
+                .programs
+                .iter()
+                .map(|(n, e)| ProgramStats {
+                    name: n.clone(),
+                    version: e.prog.version(),
+                    facts: e.prog.fact_count(),
+                    stats: e.stats.clone(),
+                    queries: e.queries,
+                })
+                .collect(),
+            requests: ctx.requests,
+            queries: self.queries,
+            uptime_ms: ctx.started.elapsed().as_secs_f64() * 1e3,
+            rss_kb: rss,
+            peak_rss_kb: hwm,
+        })
+    }
+}
+
+fn query_var_name(q: &QueryTpl, v: VarId) -> Option<String> {
+    q.var_names.get(v.0 as usize).and_then(|n| n.as_ref()).map(|s| s.to_string())
+}
+
+/// The compiled query of `text` (the program's own query when `None`) on `snap`.
+fn compiled_query(
+    e: &mut Entry,
+    snap: &Arc<Snapshot>,
+    text: Option<&str>,
+    nmr: bool,
+) -> Result<(Arc<CompiledProgram>, Arc<QueryTpl>), ErrorBody> {
+    let key = (text.map(str::to_string), nmr);
+    if let Some(c) = e.cache.get(&key) {
+        if c.version == snap.version {
+            return Ok((c.prog.clone(), c.query.clone()));
+        }
+    }
+    let (query, sort) = match text {
+        Some(t) => (parse_query("query", t).map_err(|d| diags_error(&[d], "syntax_error"))?, false),
+        None => match e.prog.own_query() {
+            Some(q) => (q.clone(), true),
+            None => {
+                return Err(ErrorBody::new(
+                    "no_query",
+                    "field `query`: missing, and the program does not contain ?- Query.",
+                ));
+            }
+        },
+    };
+    let (qt, ext) = compile_query(&snap.program, &query, nmr, sort).map_err(|d| diags_error(&[d], "query_error"))?;
+    let prog = match ext {
+        None => snap.program.clone(),
+        Some(symbols) => Arc::new(CompiledProgram { symbols, ..(*snap.program).clone() }),
+    };
+    let query = Arc::new(qt);
+    if e.cache.len() >= QUERY_CACHE {
+        e.cache.clear();
+    }
+    e.cache.insert(key, CachedQuery { version: snap.version, prog: prog.clone(), query: query.clone() });
+    Ok((prog, query))
+}
+
+#[allow(clippy::too_many_arguments)]
+fn encode_answer(
+    prog: &CompiledProgram,
+    a: &OwnedAnswer,
+    n: u64,
+    q: &QueryReq,
+    mode: Option<TreeMode>,
+    compact: bool,
+    steps: u64,
+    ms: f64,
+) -> AnswerOut {
+    let with_tree = mode.is_some();
+    // The CLI's `--json` object, for model, tree and constraints.
+    let mut j = json::answer_json(n as usize, a, with_tree, mode.unwrap_or_default());
+    ints_to_protocol(&mut j);
+    let mut obj = match j {
+        Value::Object(m) => m,
+        _ => Map::new(),
+    };
+    let jnames = Names::new(a, with_tree, true);
+    let var_name = |v: VarId| jnames.is_named(v).then(|| jnames.name(v));
+    let tnames = Names::new(a, with_tree, false);
+    let bindings = OrderedMap(a.bindings.iter().map(|(k, t)| (k.clone(), term_json(t, &var_name))).collect());
+    let text = OrderedMap(a.bindings.iter().map(|(k, t)| (k.clone(), tnames.term(t))).collect());
+    let constraints = match obj.remove("constraints") {
+        Some(Value::Object(c)) => OrderedMap(c.into_iter().collect()),
+        _ => OrderedMap::default(),
+    };
+    let model = if q.model { obj.remove("model") } else { None };
+    let tree = match mode {
+        None => None,
+        Some(m) if compact => tree::filter(&a.tree, m).first().map(|r| compact_node(r, &tnames, m)),
+        Some(_) => obj.remove("tree"),
+    };
+    let human = q.human.then(|| human::answer_text(prog, a, &tnames, mode));
+    AnswerOut { n, bindings, text, constraints, model, tree, human, steps, ms }
+}
+
+/// Appends answer `n` as the CLI prints it (§5.1).
+fn cli_answer_text(
+    out: &mut String,
+    prog: &CompiledProgram,
+    a: &OwnedAnswer,
+    n: u64,
+    secs: f64,
+    mode: Option<TreeMode>,
+    human_text: bool,
+) {
+    let names = Names::new(a, mode.is_some(), false);
+    out.push_str(&model::answer_header(n as usize, secs));
+    out.push('\n');
+    if human_text {
+        out.push_str(&human::answer_text(prog, a, &names, mode));
+    } else {
+        if let Some(m) = mode {
+            out.push_str("% Justification\n");
+            out.push_str(&tree::tree_text(&a.tree, &names, m));
+            out.push('\n');
+        }
+        out.push_str("% Model\n");
+        let items: Vec<String> = a.model.iter().map(|l| model::literal_text(l, &names)).collect();
+        out.push_str(&model::model_table(&items, 80));
+        out.push('\n');
+        out.push_str(&model::bindings_text(a, &names));
+        out.push('\n');
+    }
+    out.push('\n');
+}
+
+/// `(VmRSS, VmHWM)` of this process in KiB, from `/proc/self/status` (Linux only).
+pub fn proc_status_kb() -> (Option<u64>, Option<u64>) {
+    let Ok(s) = std::fs::read_to_string("/proc/self/status") else { return (None, None) };
+    let field = |name: &str| {
+        s.lines()
+            .find(|l| l.starts_with(name))
+            .and_then(|l| l[name.len()..].trim().trim_end_matches("kB").trim().parse().ok())
+    };
+    (field("VmRSS:"), field("VmHWM:"))
+}
+
+impl Service for EngineService {
+    fn handle(&mut self, req: Request, ctx: &Ctx<'_>) -> Result<Body, ErrorBody> {
+        match req {
+            Request::Load(r) => self.load(r),
+            Request::Facts(r) => self.facts(r),
+            Request::Query(q) => self.query(*q, ctx),
+            Request::Stats => Ok(self.stats(ctx)),
+            Request::Shutdown => Ok(shutdown_body()),
+            // answered by the transport; kept total for direct callers
+            Request::Ping => Ok(Body::Ping(super::wire::PingResp { pong: true, busy: None })),
+            Request::Cancel(c) => Ok(Body::Cancel(super::wire::CancelResp { target: c.target, cancelled: false })),
+        }
+    }
+}
