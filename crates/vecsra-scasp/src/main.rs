@@ -13,9 +13,19 @@ use vecsra_scasp::compile::dump_rules;
 use vecsra_scasp::output::{self, RunOptions, TreeMode};
 use vecsra_scasp::solve::{ForallAlgo, Limits};
 
+/// Stack of the worker thread: reading, compiling and printing walk terms recursively, so
+/// deep (but bounded, see `syntax::parser::MAX_TERM_DEPTH`) input needs more than the
+/// default 8 MB. Only touched pages are committed.
+const STACK_BYTES: usize = 1 << 30;
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    match run(&args) {
+    let worker = std::thread::Builder::new().name("scasp".into()).stack_size(STACK_BYTES).spawn(move || run(&args));
+    let result = match worker {
+        Ok(h) => h.join().unwrap_or_else(|_| Err(anyhow::anyhow!("ERROR: vecsra-scasp: internal error (worker panicked)"))),
+        Err(e) => Err(anyhow::anyhow!("ERROR: vecsra-scasp: cannot start the worker thread: {e}")),
+    };
+    match result {
         Ok(code) => code,
         Err(e) => {
             eprintln!("{e:#}");
@@ -38,6 +48,11 @@ fn run(args: &[String]) -> anyhow::Result<ExitCode> {
     }
     if opts.version {
         println!("vecsra-scasp {} (s(CASP) {} compatible)", env!("CARGO_PKG_VERSION"), vecsra_scasp::REFERENCE_VERSION);
+        return Ok(ExitCode::SUCCESS);
+    }
+    if opts.server {
+        // JSON-lines protocol on stdin/stdout (scasp-engine.md §5.6; owned by the server module)
+        vecsra_scasp::server::serve_stdio()?;
         return Ok(ExitCode::SUCCESS);
     }
     if opts.files.is_empty() {

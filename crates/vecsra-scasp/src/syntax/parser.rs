@@ -68,16 +68,8 @@ pub fn read_clauses_with(file: &str, src: &str, ops: &OpTable) -> (Vec<ReadClaus
             ));
             break;
         }
-        let mut p = Parser { toks: &toks, i: 0, ops, file: &file, vars: Vec::new(), var_names: Vec::new(), depth: 0 };
-        match p.clause() {
-            Ok(term) => {
-                let t0 = &toks[0];
-                clauses.push(ReadClause {
-                    term,
-                    pos: SrcPos { file: file.clone(), line: t0.line, col: t0.col, offset: t0.offset as u32 },
-                    var_names: p.var_names,
-                });
-            }
+        match parse_tokens(&toks, ops, &file) {
+            Ok(c) => clauses.push(c),
             Err(e) => errors.push(e),
         }
         if at_eof {
@@ -85,6 +77,61 @@ pub fn read_clauses_with(file: &str, src: &str, ops: &OpTable) -> (Vec<ReadClaus
         }
     }
     (clauses, errors)
+}
+
+/// Nesting (brackets and prefix operators) up to which a clause is parsed on the caller's
+/// stack; deeper clauses are parsed on a helper thread with [`DEEP_STACK`] bytes of stack
+/// (the recursive parser needs about 12 KB per level in a debug build).
+const SHALLOW_NESTING: usize = 40;
+
+/// Stack of the helper thread for deeply nested clauses.
+const DEEP_STACK: usize = 64 << 20;
+
+fn nesting(toks: &[Token], ops: &OpTable) -> usize {
+    let (mut d, mut max, mut run) = (0usize, 0usize, 0usize);
+    for t in toks {
+        match &t.tok {
+            Tok::Open | Tok::OpenCT | Tok::OpenList | Tok::OpenCurly => {
+                d += 1;
+                run = 0;
+            }
+            Tok::Close | Tok::CloseList | Tok::CloseCurly => {
+                d = d.saturating_sub(1);
+                run = 0;
+            }
+            Tok::Name(n) if ops.prefix(n).is_some() => run += 1,
+            _ => run = 0,
+        }
+        max = max.max(d + run);
+    }
+    max
+}
+
+fn parse_tokens(toks: &[Token], ops: &OpTable, file: &Arc<str>) -> Result<ReadClause, Diagnostic> {
+    let run = || {
+        let mut p = Parser { toks, i: 0, ops, file, vars: Vec::new(), var_names: Vec::new(), depth: 0 };
+        let term = p.clause()?;
+        check_depth(&term, &toks[0], file)?;
+        let t0 = &toks[0];
+        Ok(ReadClause {
+            term,
+            pos: SrcPos { file: file.clone(), line: t0.line, col: t0.col, offset: t0.offset as u32 },
+            var_names: p.var_names,
+        })
+    };
+    if nesting(toks, ops) <= SHALLOW_NESTING {
+        return run();
+    }
+    std::thread::scope(|s| {
+        match std::thread::Builder::new().stack_size(DEEP_STACK).spawn_scoped(s, run) {
+            Ok(h) => h.join().unwrap_or_else(|_| {
+                let t0 = &toks[0];
+                let pos = SrcPos { file: file.clone(), line: t0.line, col: t0.col, offset: t0.offset as u32 };
+                Err(Diagnostic::syntax(pos, "Term too deeply nested"))
+            }),
+            Err(_) => run(),
+        }
+    })
 }
 
 /// Reads one term from `src` (which may or may not end with `.`), e.g. a `--query` text.
@@ -107,7 +154,38 @@ pub fn read_term(file: &str, src: &str) -> Result<ReadClause, Diagnostic> {
     Ok(cl.remove(0))
 }
 
-const MAX_DEPTH: u32 = 2000;
+/// Maximum nesting of the parser's recursion (brackets, compound arguments, prefix
+/// operators). Deeper input is a syntax error, so no input can overflow the stack of a
+/// thread with the default 2 MB, even in a debug build (about 4 KB per level there).
+/// Chains of one operator (`a, b, c`) and lists are read in loops and do not count.
+pub const MAX_DEPTH: u32 = 300;
+
+/// Maximum depth of a term read (lists and left-nested operators `1+1+...` included):
+/// later stages walk terms recursively.
+pub const MAX_TERM_DEPTH: usize = 6_000;
+
+/// Maximum length of an operator chain (`a,b,c,...`, `1+1+...`) and of a list.
+pub const MAX_CHAIN: usize = 1_000;
+
+/// Maximum number of list elements.
+pub const MAX_LIST: usize = 5_000;
+
+/// Rejects terms deeper than [`MAX_TERM_DEPTH`] (computed without recursion).
+fn check_depth(t: &Term, first: &Token, file: &Arc<str>) -> Result<(), Diagnostic> {
+    let mut stack: Vec<(&Term, usize)> = vec![(t, 1)];
+    while let Some((t, d)) = stack.pop() {
+        if d > MAX_TERM_DEPTH {
+            let pos = SrcPos { file: file.clone(), line: first.line, col: first.col, offset: first.offset as u32 };
+            return Err(Diagnostic::syntax(pos, format!("Term too deep (more than {MAX_TERM_DEPTH} levels)")));
+        }
+        if let Term::Compound(_, args) = t {
+            for a in args {
+                stack.push((a, d + 1));
+            }
+        }
+    }
+    Ok(())
+}
 
 struct Parser<'a> {
     toks: &'a [Token],
@@ -198,7 +276,12 @@ impl<'a> Parser<'a> {
 
     fn parse_inner(&mut self, max: u32, arg_mode: bool) -> PResult<(Term, u32)> {
         let (mut left, mut lp) = self.primary(max, arg_mode)?;
+        let mut chain = 0usize;
         loop {
+            chain += 1;
+            if chain > MAX_CHAIN {
+                return Err(self.err_here("Term too deep (operator chain too long)"));
+            }
             let Some(tok) = self.peek() else { break };
             let name: &str = match &tok.tok {
                 Tok::Name(n) => n,
@@ -216,9 +299,47 @@ impl<'a> Parser<'a> {
                         self.i = save;
                         break;
                     }
-                    let (right, _) = self.parse(def.right_max(), arg_mode)?;
                     let fname = name.to_string();
-                    left = Term::Compound(Arc::from(fname.as_str()), vec![left, right]);
+                    if def.ty == super::ops::OpType::Xfy {
+                        // a chain `a, b, c` of right-associative operators of one priority is
+                        // read in a loop (no recursion per element) and folded to the right
+                        let mut operands = vec![left];
+                        let mut names = vec![fname];
+                        loop {
+                            let (r, _) = self.parse(def.pri - 1, arg_mode)?;
+                            operands.push(r);
+                            if operands.len() > MAX_CHAIN {
+                                return Err(self.err_here("Term too deep (operator chain too long)"));
+                            }
+                            let next = match self.peek_tok() {
+                                Some(Tok::Name(n)) | Some(Tok::QName(n)) => Some(n.as_str()),
+                                Some(Tok::Comma) if !arg_mode => Some(","),
+                                Some(Tok::Bar) if !arg_mode => Some("|"),
+                                _ => None,
+                            };
+                            let Some(n2) = next else { break };
+                            match self.ops.infix(n2) {
+                                Some(d2) if d2.ty == super::ops::OpType::Xfy && d2.pri == def.pri => {
+                                    let save2 = self.i;
+                                    self.i += 1;
+                                    if Self::is_term_end(self.peek_tok()) {
+                                        self.i = save2;
+                                        break;
+                                    }
+                                    names.push(n2.to_string());
+                                }
+                                _ => break,
+                            }
+                        }
+                        let mut t = operands.pop().unwrap_or_else(|| Term::atom("[]"));
+                        while let (Some(l), Some(n)) = (operands.pop(), names.pop()) {
+                            t = Term::Compound(Arc::from(n.as_str()), vec![l, t]);
+                        }
+                        left = t;
+                    } else {
+                        let (right, _) = self.parse(def.right_max(), arg_mode)?;
+                        left = Term::Compound(Arc::from(fname.as_str()), vec![left, right]);
+                    }
                     lp = def.pri;
                     continue;
                 }
@@ -293,6 +414,9 @@ impl<'a> Parser<'a> {
                 loop {
                     let (a, _) = self.parse(1200, true)?;
                     items.push(a);
+                    if items.len() > MAX_LIST {
+                        return Err(self.err_here("List too long"));
+                    }
                     match self.next().map(|t| &t.tok) {
                         Some(Tok::Comma) => continue,
                         Some(Tok::Bar) => {
@@ -460,5 +584,52 @@ mod tests {
     fn variables_share_by_name() {
         let (c, _) = read_clauses("t", "p(X, _, X, _).");
         assert_eq!(c[0].var_names.len(), 3);
+    }
+}
+
+#[cfg(test)]
+mod depth_tests {
+    use super::*;
+
+    #[test]
+    fn deep_nesting_is_an_error_not_a_crash() {
+        for open in ["f(", "(", "[", "- "] {
+            let close = match open {
+                "f(" | "(" => ")",
+                "[" => "]",
+                _ => "",
+            };
+            let src = format!("p({}a{}).", open.repeat(100_000), close.repeat(100_000));
+            let (c, e) = read_clauses("deep.pl", &src);
+            assert!(c.is_empty() && e.len() == 1, "{open}");
+        }
+        let src = format!("p(X) :- X = {}.", vec!["1"; 60_000].join("+"));
+        let (c, e) = read_clauses("deep.pl", &src);
+        assert!(c.is_empty() && e.len() == 1);
+        let src = format!("p :- {}.", vec!["q"; 60_000].join(","));
+        let (c, e) = read_clauses("deep.pl", &src);
+        assert!(c.is_empty() && e.len() == 1);
+    }
+
+    #[test]
+    fn long_chains_and_lists_read_and_print_on_a_small_stack() {
+        let src = format!("p :- {}.", vec!["q(X)"; 1_000].join(", "));
+        let (c, e) = read_clauses("deep.pl", &src);
+        assert!(e.is_empty(), "{e:?}");
+        let s = crate::output::write::term_to_string(&c[0].term, &|_| "X".into());
+        assert_eq!(s.matches("q(X)").count(), 1_000);
+        let src = format!("p([{}]).", vec!["1"; 5_000].join(","));
+        let (c, e) = read_clauses("deep.pl", &src);
+        assert!(e.is_empty(), "{e:?}");
+        assert_eq!(crate::output::write::term_to_string(&c[0].term, &|_| "X".into()).len(), src.len() - 1);
+    }
+
+    #[test]
+    fn moderately_deep_terms_read_and_print_on_a_small_stack() {
+        let src = format!("p({}a{}).", "f(".repeat(290), ")".repeat(290));
+        let (c, e) = read_clauses("deep.pl", &src);
+        assert!(e.is_empty());
+        let s = crate::output::write::term_to_string(&c[0].term, &|_| "_".into());
+        assert_eq!(s.len(), src.len() - 1);
     }
 }
