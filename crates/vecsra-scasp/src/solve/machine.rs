@@ -705,10 +705,8 @@ impl Machine {
         let pred = prog.pred(pid);
         let neg = pred.polarity == Polarity::Neg;
         if pred.clauses.is_empty() && !pred.dynamic {
-            if neg {
-                self.events.push(Event::Leaf { kind: LeafKind::Undefined, pid, atom });
-                return true;
-            }
+            // An undefined predicate's negation is reached through its generated dual fact;
+            // a dual without clauses (the clause dual of a fact) fails.
             return false;
         }
         match self.chs_check(pid, atom, neg) {
