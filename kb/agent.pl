@@ -1,0 +1,119 @@
+% vecsra knowledge base: the decision pattern, the mission layers, what is legal, and the
+% global safety constraints. Facts are described in kb/README.md. Plain s(CASP) 1.1.4: no
+% member/2, no ==, =:=, @<, ;, ->, \+ or !.
+%
+% Query, each decision:   ?- choose_action(A, State, Goal).
+%   State is the drone's id (the start node of the segments from the drone's position);
+%   Goal is the scenario's goal term. The first answer's A is the action.
+
+% ------------------------------------------------------------------ the paper's pattern
+% A suggested step that is legal; otherwise any legal action.
+choose_action(A, S, G) :- suggest(A, S, G), legal_action(A, S).
+choose_action(A, S, _) :- legal_action(A, S).
+
+% ------------------------------------------------------------------ mission layers
+% Landed with the mission complete: stop. Landed otherwise: take off. In the air: the next
+% step of the task; once the task is complete, fly home and land.
+suggest(done, _, G) :- landed, mission_complete(G).
+suggest(takeoff(Alt), _, G) :- landed, not mission_complete(G), cruise_alt(Alt).
+suggest(A, S, G) :- airborne, task_step(A, S, G).
+suggest(A, S, G) :- airborne, mission_complete(G), return_step(A, S).
+
+% Going home: the pad waypoint, then land on the pad below it.
+return_step(land, _) :- at_home.
+return_step(move_to(H), S) :- home(P), not at_waypoint(P), next_hop(S, P, H).
+
+home(W) :- waypoint(W, pad).
+at_home :- home(W), at_waypoint(W).
+
+cruise_alt(A) :- param(cruise_alt_dm, A).
+threshold(T) :- param(photo_threshold, T).
+
+% ------------------------------------------------------------------ legal actions
+% What is physically possible and allowed now. The clause order is also the order of the
+% fallback (second choose_action rule) when no suggested step is legal.
+legal_action(takeoff(Alt), _) :- landed, cruise_alt(Alt).
+legal_action(report(F), _) :- finding(F), not reported(F).
+legal_action(photo(O), _) :- airborne, object(O, _), in_camera_range(O).
+legal_action(spray(B), _) :- airborne, at_waypoint(W), approach_of(B, W), sprayable(B).
+legal_action(pickup(P), _) :- airborne, hands_free, at_waypoint(W), pickup_of(P, W), object(P, package), not dropped(P).
+legal_action(drop(P), _) :- airborne, holding(P).
+legal_action(move_to(W), S) :- airborne, waypoint(W, _), flyable(S, W).
+legal_action(land, _) :- airborne, at_home.
+legal_action(done, _) :- landed.
+
+in_camera_range(O) :- distance(O, D), param(camera_range_dm, R), D =< R.
+
+% Findings are reported only when established (see the task files).
+finding(class(O, C)) :- confident_class(O, C).
+finding(damaged(B)) :- building_checked(B), debris_on(B).
+finding(safe(B)) :- building_checked(B), not debris_on(B).
+finding(trespasser(V, Z)) :- vehicle_in_zone(V, Z), zone(Z, no_driving).
+
+% ------------------------------------------------------------------ waypoint roles
+approach_of(B, W) :- waypoint(W, approach), serves(W, B).
+pickup_of(P, W) :- waypoint(W, pickup), serves(W, P).
+dropoff_of(R, W) :- waypoint(W, dropoff), serves(W, R).
+viewpoint_of(B, W) :- waypoint(W, viewpoint), serves(W, B).
+search_point_of(Z, W) :- waypoint(W, search), serves(W, Z).
+standoff_of(O, Role, W) :- waypoint(W, Role), serves(W, O).
+
+been_at(W) :- visited(W).
+been_at(W) :- at_waypoint(W).
+
+% ------------------------------------------------------------------ global constraints
+% Redundant guards on the derived safety predicates: a model in which one of them is
+% violated has no action at all, so the agent holds a safe state instead of acting.
+% A bed with a person near it, debris on it, or already sprayed is never sprayable.
+:- person_within(B, _, _), sprayable(B).
+:- on_bed(_, B), sprayable(B).
+:- sprayed(B), sprayable(B).
+% A segment through a no-fly zone is never flown.
+:- crosses_no_fly(A, B, _), flyable(A, B).
+% The drone never holds a package and has free hands at once.
+:- holding(_), hands_free.
+% A building is never reported both damaged and safe.
+:- reported(damaged(B)), reported(safe(B)).
+
+% ------------------------------------------------------------------ explanations
+#pred choose_action(A, S, G) :: 'the drone @(S) chooses @(A) for the goal @(G)'.
+#pred suggest(A, S, G) :: '@(A) is the next step toward @(G)'.
+#pred legal_action(A, S) :: '@(A) is possible and allowed for @(S) now'.
+#pred task_step(A, S, G) :: '@(A) is the next step of the task @(G)'.
+#pred return_step(A, S) :: '@(A) brings the drone home'.
+#pred mission_complete(G) :: 'the mission @(G) is complete'.
+#pred landed :: 'the drone is on the ground'.
+#pred airborne :: 'the drone is flying'.
+#pred at_waypoint(W) :: 'the drone is at waypoint @(W)'.
+#pred at_home :: 'the drone is above its landing pad'.
+#pred home(W) :: '@(W) is the waypoint above the landing pad'.
+#pred cruise_alt(A) :: 'the cruise altitude is @(A) dm'.
+#pred threshold(T) :: 'a photo needs confidence @(T) to be trusted'.
+#pred param(N, V) :: 'the mission parameter @(N) is @(V)'.
+#pred waypoint(W, R) :: '@(W) is a @(R) waypoint'.
+#pred serves(W, T) :: 'waypoint @(W) serves @(T)'.
+#pred object(O, K) :: '@(O) is a @(K)'.
+#pred holding(P) :: 'the drone carries @(P)'.
+#pred hands_free :: 'the drone carries nothing'.
+#pred distance(O, D) :: '@(O) is @(D) dm from the drone'.
+#pred in_camera_range(O) :: '@(O) is within camera range'.
+#pred finding(F) :: '@(F) is an established finding'.
+#pred reported(F) :: '@(F) has been reported'.
+#pred visited(W) :: 'the drone has been at @(W)'.
+#pred been_at(W) :: 'the drone has been at @(W)'.
+#pred sprayed(B) :: 'bed @(B) has been sprayed'.
+#pred picked(P) :: 'package @(P) has been picked up'.
+#pred dropped(P) :: 'package @(P) has been dropped'.
+#pred on_bed(O, B) :: '@(O) lies on bed @(B)'.
+#pred on_roof(O, B) :: '@(O) lies on the roof of @(B)'.
+#pred person_within(B, P, D) :: 'person @(P) is @(D) dm from bed @(B)'.
+#pred vehicle_in_zone(V, Z) :: 'vehicle @(V) is inside zone @(Z)'.
+#pred zone(Z, K) :: '@(Z) is a @(K) zone'.
+#pred photo(O, N, C, P) :: 'photo @(N) of @(O) showed @(C) with confidence @(P)'.
+#pred photo_at(O, N, W) :: 'photo @(N) of @(O) was taken at @(W)'.
+#pred approach_of(B, W) :: '@(W) is the approach point of bed @(B)'.
+#pred pickup_of(P, W) :: '@(W) is where @(P) is picked up'.
+#pred dropoff_of(R, W) :: '@(W) is the drop-off point at @(R)'.
+#pred viewpoint_of(B, W) :: '@(W) is a viewpoint on @(B)'.
+#pred search_point_of(Z, W) :: '@(W) is a search point of @(Z)'.
+#pred standoff_of(O, R, W) :: '@(W) is the @(R) point for @(O)'.

@@ -1,0 +1,26 @@
+% vecsra knowledge base: garden-bed spraying, goal spray_beds(Beds).
+% spray_beds -> the first bed of the list that may be sprayed -> fly to its approach point
+% -> spray. A bed may be sprayed only when it is not sprayed yet, nothing lies on it and no
+% person is within the radius (the global constraints in agent.pl guard this again).
+
+task_step(A, S, spray_beds(Bs)) :- first_sprayable(Bs, B), bed_step(A, S, B).
+
+first_sprayable([B | _], B) :- sprayable(B).
+first_sprayable([B | Bs], C) :- not sprayable(B), first_sprayable(Bs, C).
+
+bed_step(spray(B), _, B) :- approach_of(B, W), at_waypoint(W).
+bed_step(A, S, B) :- approach_of(B, W), go_to(S, W, A).
+
+sprayable(B) :- object(B, bed), not sprayed(B), not obstructed(B), not person_near(B).
+obstructed(B) :- on_bed(_, B).
+person_near(B) :- person_within(B, _, _).
+
+mission_complete(spray_beds(Bs)) :- not some_sprayable(Bs).
+some_sprayable(Bs) :- first_sprayable(Bs, _).
+
+#pred first_sprayable(Bs, B) :: '@(B) is the first bed of @(Bs) that may be sprayed'.
+#pred bed_step(A, S, B) :: '@(A) is the next step to spray @(B)'.
+#pred sprayable(B) :: 'bed @(B) may be sprayed'.
+#pred obstructed(B) :: 'something lies on bed @(B)'.
+#pred person_near(B) :: 'a person is near bed @(B)'.
+#pred some_sprayable(Bs) :: 'some bed of @(Bs) may still be sprayed'.

@@ -1,0 +1,21 @@
+% Delivery: dropped; fly home. The direct line home is blocked; w_wd2 is the way.
+% expect: move_to(w_wd2)
+drone(drone).
+airborne.
+hands_free.
+at_waypoint(dropoff).
+picked(package1).
+dropped(package1).
+waypoint(pad, pad).
+waypoint(w_wd2, transit).
+waypoint(dropoff, dropoff).
+serves(dropoff, truck1).
+segment(drone, pad, 920).
+blocked(drone, pad, west_block).
+segment(drone, w_wd2, 300).
+clear(drone, w_wd2).
+segment(w_wd2, pad, 690).
+segment(pad, w_wd2, 690).
+clear(w_wd2, pad).
+clear(pad, w_wd2).
+?- choose_action(A, drone, deliver(package1, truck1)).
