@@ -210,7 +210,7 @@ impl EngineService {
             duals: c.duals,
             checks: c.checks,
             preds: c.preds,
-            compile_ms: t0.elapsed().as_secs_f64() * 1e3,
+            compile_ms: dur_ms(t0.elapsed()),
         };
         let resp = LoadResp {
             name: name.clone(),
@@ -321,7 +321,7 @@ impl EngineService {
                 let a = build_answer(&m);
                 let n = answers.len() as u64 + 1;
                 let now = Instant::now();
-                let ms = (now - t_prev).as_secs_f64() * 1e3;
+                let ms = dur_ms(now - t_prev);
                 t_prev = now;
                 let out = encode_answer(&prog, &a, n, &q, mode, compact, m.steps - last_steps, ms);
                 last_steps = m.steps;
@@ -340,7 +340,7 @@ impl EngineService {
             answers,
             version: snap.version,
             steps: steps_total,
-            ms: start.elapsed().as_secs_f64() * 1e3,
+            ms: dur_ms(start.elapsed()),
             text,
         }))
     }
@@ -361,11 +361,16 @@ impl EngineService {
                 .collect(),
             requests: ctx.requests,
             queries: self.queries,
-            uptime_ms: ctx.started.elapsed().as_secs_f64() * 1e3,
+            uptime_ms: dur_ms(ctx.started.elapsed()),
             rss_kb: rss,
             peak_rss_kb: hwm,
         })
     }
+}
+
+/// A duration in milliseconds, rounded to the microsecond.
+fn dur_ms(d: Duration) -> f64 {
+    (d.as_secs_f64() * 1e6).round() / 1e3
 }
 
 fn query_var_name(q: &QueryTpl, v: VarId) -> Option<String> {
