@@ -279,9 +279,6 @@ pub fn build_answer(m: &Machine) -> OwnedAnswer {
         if unbound && !m.heap.has_attr(d) {
             continue;
         }
-        if unbound && m.heap.excl(d).is_empty() && m.heap.clp_id(d).is_none() {
-            continue;
-        }
         let t = b.term(a);
         bindings.push((name.to_string(), t));
     }

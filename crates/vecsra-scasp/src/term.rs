@@ -329,6 +329,14 @@ impl Heap {
         self.trail.push(Undo::Attr(v, old));
     }
 
+    /// Gives `v` an empty attribute when it has none (the oracle's `neg_var/2` side
+    /// effect: such a variable counts as constrained for bindings and variant checks).
+    pub fn mark_attr(&mut self, v: Addr) {
+        if !self.attr_of.contains_key(&v) {
+            self.set_attr(v, Attr::default());
+        }
+    }
+
     /// Removes the attribute of `v` (trailed).
     pub fn clear_attr(&mut self, v: Addr) {
         if let Some(old) = self.attr_of.remove(&v) {
@@ -654,6 +662,20 @@ impl Heap {
             let y = self.deref(y);
             match (self.cells[x as usize], self.cells[y as usize]) {
                 (Cell::Ref(_), Cell::Ref(_)) => {
+                    // SWI's =@= compares attributed variables by their attributes: an
+                    // attributed variable is no variant of a plain one.
+                    match (self.attr(x), self.attr(y)) {
+                        (None, None) => {}
+                        (Some(p), Some(q)) => {
+                            if p.clp.is_some() != q.clp.is_some()
+                                || p.excl.len() != q.excl.len()
+                                || p.excl.iter().zip(&q.excl).any(|(&u, &w)| !self.identical(syms, u, w))
+                            {
+                                return false;
+                            }
+                        }
+                        _ => return false,
+                    }
                     let l = m1.iter().find(|p| p.0 == x).map(|p| p.1);
                     let r = m1.iter().find(|p| p.1 == y).map(|p| p.0);
                     match (l, r) {

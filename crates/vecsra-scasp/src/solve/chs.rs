@@ -192,6 +192,12 @@ impl Machine {
         let (xd, yd) = (self.heap.deref(x), self.heap.deref(y));
         let xv = matches!(self.heap.cell(xd), Cell::Ref(_));
         let yv = matches!(self.heap.cell(yd), Cell::Ref(_));
+        if xv {
+            self.heap.mark_attr(xd);
+            if yv {
+                self.heap.mark_attr(yd);
+            }
+        }
         if xv && yv {
             let lx = self.heap.excl(xd).to_vec();
             let ly = self.heap.excl(yd).to_vec();

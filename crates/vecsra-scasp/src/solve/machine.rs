@@ -17,6 +17,11 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering as AtomicOrdering};
 use std::time::Instant;
 
+fn trace_on() -> bool {
+    static T: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *T.get_or_init(|| std::env::var_os("VECSRA_SCASP_TRACE").is_some())
+}
+
 /// End of the goal list / no ancestor.
 pub const NONE: u32 = u32::MAX;
 
@@ -709,7 +714,20 @@ impl Machine {
             // a dual without clauses (the clause dual of a fact) fails.
             return false;
         }
-        match self.chs_check(pid, atom, neg) {
+        let verdict = self.chs_check(pid, atom, neg);
+        if trace_on() {
+            let mut vs = Vec::new();
+            let t = self.heap.to_term(&prog.symbols, atom, &mut vs);
+            let txt = crate::output::write::term_to_string(&t, &|v| format!("_{}", vs[v.0 as usize]));
+            let mut depth = 0;
+            let mut a = self.cur_anc;
+            while a != NONE {
+                depth += 1;
+                a = self.ancs[a as usize].parent;
+            }
+            eprintln!("{}{}{} -> {:?}", " ".repeat(depth), if neg { "not " } else { "" }, txt, verdict);
+        }
+        match verdict {
             crate::solve::chs::Verdict::Proved => {
                 self.events.push(Event::Leaf { kind: LeafKind::Proved, pid, atom });
                 self.add_proved(PK::Proved, atom, neg, pred.fun);
