@@ -1,0 +1,17 @@
+% Inspection: at the far standoff, no photo yet.
+% expect: photo(obj1)
+drone(drone).
+airborne.
+hands_free.
+at_waypoint(obj1_far).
+param(photo_threshold, 80).
+param(camera_range_dm, 1500).
+waypoint(obj1_far, standoff_far).
+serves(obj1_far, obj1).
+waypoint(obj1_near, standoff_near).
+serves(obj1_near, obj1).
+object(obj1, unknown).
+distance(obj1, 280).
+segment(drone, obj1_near, 200).
+clear(drone, obj1_near).
+?- choose_action(A, drone, inspect(obj1)).

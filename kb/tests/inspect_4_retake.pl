@@ -1,0 +1,23 @@
+% Inspection: at the near standoff, its photo also fell short (78 < 80): retake there.
+% expect: photo(obj1)
+drone(drone).
+airborne.
+hands_free.
+at_waypoint(obj1_near).
+visited(obj1_far).
+visited(obj1_near).
+photo(obj1, 1, box, 62).
+photo_at(obj1, 1, obj1_far).
+photo(obj1, 2, suitcase, 78).
+photo_at(obj1, 2, obj1_near).
+param(photo_threshold, 80).
+param(camera_range_dm, 1500).
+waypoint(obj1_far, standoff_far).
+serves(obj1_far, obj1).
+waypoint(obj1_near, standoff_near).
+serves(obj1_near, obj1).
+object(obj1, unknown).
+distance(obj1, 89).
+segment(drone, obj1_far, 200).
+clear(drone, obj1_far).
+?- choose_action(A, drone, inspect(obj1)).

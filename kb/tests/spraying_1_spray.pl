@@ -1,0 +1,21 @@
+% Spraying: at bed1's approach point; bed1 is clear, not sprayed, nobody near.
+% expect: spray(bed1)
+drone(drone).
+airborne.
+hands_free.
+at_waypoint(bed1_ap).
+param(person_radius_dm, 50).
+waypoint(bed1_ap, approach).
+serves(bed1_ap, bed1).
+waypoint(bed2_ap, approach).
+serves(bed2_ap, bed2).
+waypoint(bed3_ap, approach).
+serves(bed3_ap, bed3).
+object(bed1, bed).
+object(bed2, bed).
+object(bed3, bed).
+object(rock_bed, debris).
+object(gardener, person).
+on_bed(rock_bed, bed2).
+person_within(bed3, gardener, 25).
+?- choose_action(A, drone, spray_beds([bed1, bed2, bed3])).
