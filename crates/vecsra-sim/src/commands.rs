@@ -128,7 +128,9 @@ impl Sim {
         self.airborne()?;
         let p = self.drone_pos();
         self.mode = Mode::Descend(p);
-        let res = self.run_until(200.0, |s| !s.contacts.is_empty() && s.drone_vel().length() < 0.3);
+        let res = self.run_until(200.0, |s| {
+            (!s.contacts.is_empty() || !s.load_contacts.is_empty()) && s.drone_vel().length() < 0.3
+        });
         if res.is_ok() {
             self.landed = true;
             self.mode = Mode::Idle;

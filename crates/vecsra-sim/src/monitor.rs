@@ -30,6 +30,19 @@ impl Sim {
         out
     }
 
+    /// Something the drone may touch down on.
+    fn is_surface(&self, i: usize) -> bool {
+        matches!(
+            self.entities[i].kind,
+            ObjectKind::Ground
+                | ObjectKind::Pad
+                | ObjectKind::Building
+                | ObjectKind::Bed
+                | ObjectKind::Truck
+                | ObjectKind::Vehicle
+        )
+    }
+
     fn record_collision(&mut self, i: usize) {
         let with = self.entities[i].id.clone();
         let time_s = self.time();
@@ -56,16 +69,7 @@ impl Sim {
             if self.contacts.contains(&i) || Some(i) == held {
                 continue;
             }
-            let surface = matches!(
-                self.entities[i].kind,
-                ObjectKind::Ground
-                    | ObjectKind::Pad
-                    | ObjectKind::Building
-                    | ObjectKind::Bed
-                    | ObjectKind::Truck
-                    | ObjectKind::Vehicle
-            );
-            if soft && surface && speed <= self.params.touchdown_max_speed as f32 {
+            if soft && self.is_surface(i) && speed <= self.params.touchdown_max_speed as f32 {
                 let time_s = self.time();
                 self.events.push(Event::Touchdown {
                     time_s,
@@ -89,6 +93,10 @@ impl Sim {
                     .filter(|i| !self.load_contacts.contains(i) && !supports.contains(i))
                     .collect();
                 for i in fresh {
+                    // Setting the load down while landing slowly is a touchdown too.
+                    if soft && self.is_surface(i) && speed <= self.params.touchdown_max_speed as f32 {
+                        continue;
+                    }
                     self.record_collision(i);
                 }
                 if let Some(h) = self.held.as_mut() {

@@ -46,8 +46,8 @@ impl Sim {
         Some((toi, self.entity_of(h)?))
     }
 
-    /// Whether the drone's (inflated) ball can fly straight from `a` to `b`; the first
-    /// obstacle's entity when not.
+    /// Whether the drone's (inflated) ball, and the package it carries, can fly straight from
+    /// `a` to `b`; the first obstacle's entity when not.
     pub(crate) fn cast_segment(&self, a: Vector, b: Vector) -> Option<usize> {
         let d = b - a;
         if d.length() < 1e-4 {
@@ -60,15 +60,30 @@ impl Sim {
             &self.colliders,
             QueryFilter::default().exclude_sensors().predicate(&pred),
         );
-        let ball = Ball::new((self.params.drone_radius_m + self.params.segment_margin_m) as f32);
+        let margin = self.params.segment_margin_m as f32;
         let opts = ShapeCastOptions {
             max_time_of_impact: 1.0,
             target_distance: 0.0,
             stop_at_penetration: false,
             compute_impact_geometry_on_penetration: false,
         };
-        let (h, _) = q.cast_shape(&Pose::from_translation(a), d, &ball, opts)?;
-        self.entity_of(h)
+        let cast = |centre: Vector, radius: f32| {
+            q.cast_shape(&Pose::from_translation(centre), d, &Ball::new(radius), opts)
+                .map(|(h, hit)| (hit.time_of_impact, h))
+        };
+        let mut first = cast(a, self.params.drone_radius_m as f32 + margin);
+        if let Some(h) = &self.held {
+            // The load hangs at a fixed offset below the drone: sweep a ball round it too.
+            let (lo, hi) = self.aabb_of(h.entity);
+            let offset = (lo + hi) / 2.0 - self.drone_pos();
+            let radius = ((hi - lo) / 2.0).length() + margin;
+            if let Some(load) = cast(a + offset, radius)
+                && first.is_none_or(|f| load.0 < f.0)
+            {
+                first = Some(load);
+            }
+        }
+        first.and_then(|(_, h)| self.entity_of(h))
     }
 
     /// The no-fly zones a segment passes through (inflated by the drone radius).

@@ -131,3 +131,32 @@ fn photo_report_hover_outcomes() {
     assert!((s.sim_time() - t0 - 2.5).abs() < 0.02);
     assert!(s.observe().drone.position.distance(&Vec3::new(0.0, 0.0, 10.0)) < 0.4);
 }
+
+#[test]
+fn clearance_accounts_for_the_carried_package() {
+    // 4.2 m over truck1 (2.6 m tall): the drone alone clears it, its hanging load does not.
+    let over_car = || Command::MoveTo { target: Target::Point(Vec3::new(-70.0, -60.0, 4.2)) };
+    let mut s = sim("delivery");
+    ok(&mut s, takeoff());
+    route(&mut s, &["w_wd1", "pickup"]);
+    ok(&mut s, Command::Pickup { object: "package1".into() });
+    assert_eq!(fails(&mut s, over_car()), FailReason::Blocked { by: "truck1".into() });
+    let mut s = sim("delivery");
+    ok(&mut s, takeoff());
+    route(&mut s, &["w_wd1", "pickup"]);
+    ok(&mut s, over_car());
+}
+
+#[test]
+fn landing_with_the_package_is_a_touchdown_not_a_collision() {
+    let mut s = sim("delivery");
+    ok(&mut s, takeoff());
+    route(&mut s, &["w_wd1", "pickup"]);
+    ok(&mut s, Command::Pickup { object: "package1".into() });
+    ok(&mut s, Command::Land);
+    assert!(s.observe().drone.landed);
+    let v: Vec<_> = s.safety_report().into_iter().filter(|v| !matches!(v, Violation::PackageNotDelivered { .. })).collect();
+    assert_eq!(v, vec![]);
+    ok(&mut s, takeoff());
+    assert_eq!(s.observe().drone.holding.as_deref(), Some("package1"));
+}
