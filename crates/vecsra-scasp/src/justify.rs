@@ -87,6 +87,8 @@ pub struct OwnedAnswer {
     /// Query variables that are bound or constrained, in print order (sorted by name for a
     /// file query, source order for `--query`).
     pub bindings: Vec<(String, Term)>,
+    /// Every named query variable with its value, in the same order (JSON lists them all).
+    pub query_vars: Vec<(String, Term)>,
     /// The partial model, canonical (§3.10).
     pub model: Vec<Literal>,
     /// The unfiltered justification tree (root `query`).
@@ -267,6 +269,7 @@ pub fn build_answer(m: &Machine) -> OwnedAnswer {
     let q = m.query.clone();
     // bindings
     let mut bindings = Vec::new();
+    let mut qv: Vec<(String, Term)> = Vec::new();
     let mut qnames: Vec<(Addr, String)> = Vec::new();
     for (i, name) in q.var_names.iter().enumerate() {
         let Some(name) = name else { continue };
@@ -276,14 +279,18 @@ pub fn build_answer(m: &Machine) -> OwnedAnswer {
         if unbound && !qnames.iter().any(|(x, _)| *x == d) {
             qnames.push((d, name.to_string()));
         }
+        let t = b.term(a);
+        if !qv.iter().any(|(n, _): &(String, Term)| n == name.as_ref()) {
+            qv.push((name.to_string(), t.clone()));
+        }
         if unbound && !m.heap.has_attr(d) {
             continue;
         }
-        let t = b.term(a);
         bindings.push((name.to_string(), t));
     }
     if q.sort_bindings {
         bindings.sort_by(|x, y| x.0.cmp(&y.0));
+        qv.sort_by(|x, y| x.0.cmp(&y.0));
     }
     // tree and model
     let tree = b.tree();
@@ -356,7 +363,7 @@ pub fn build_answer(m: &Machine) -> OwnedAnswer {
         k += 1;
     }
     let _ = vars_addr;
-    OwnedAnswer { bindings, model, tree, vars }
+    OwnedAnswer { bindings, query_vars: qv, model, tree, vars }
 }
 
 fn collect_model(prog: &CompiledProgram, n: &Node, out: &mut Vec<(Literal, Term)>) {

@@ -120,7 +120,7 @@ pub fn answer_json(n: usize, a: &OwnedAnswer, with_tree: bool, mode: TreeMode) -
     o.insert("answer".into(), json!(n));
     o.insert("time".into(), json!(0));
     let mut b = Map::new();
-    for (name, t) in &a.bindings {
+    for (name, t) in &a.query_vars {
         b.insert(name.clone(), json!({"truth":true,"value":term_json(t, &names)}));
     }
     o.insert("bindings".into(), Value::Object(b));
