@@ -210,7 +210,9 @@ impl Builder<'_> {
                 Event::Enter { pid, atom, clause } => {
                     let mut n = self.goal_node(NodeKind::Goal, pid, atom);
                     let c = self.prog.clause(clause);
-                    if !c.origin.generated {
+                    // positive clauses (user rules and the rules an abducible directive
+                    // generates) carry their source; duals do not
+                    if self.prog.pred(pid).polarity == Polarity::Pos {
                         n.origin = c.origin.pos.clone();
                     }
                     stack.push(n);

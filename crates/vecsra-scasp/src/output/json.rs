@@ -136,13 +136,8 @@ pub fn answer_json(n: usize, a: &OwnedAnswer, with_tree: bool, mode: TreeMode) -
     }
     let mut c = Map::new();
     let mut seen: Vec<VarId> = Vec::new();
-    let mut terms: Vec<&Term> = a.bindings.iter().map(|(_, t)| t).collect();
+    let mut terms: Vec<&Term> = a.query_vars.iter().map(|(_, t)| t).collect();
     terms.extend(a.model.iter().map(|l| &l.atom));
-    let mut tree_ts = Vec::new();
-    if with_tree {
-        collect_terms(&a.tree, &mut tree_ts);
-        terms.extend(tree_ts.iter().copied());
-    }
     for t in terms {
         t.for_each_var(&mut |v| {
             if !seen.contains(&v) {
@@ -169,12 +164,6 @@ pub fn answer_json(n: usize, a: &OwnedAnswer, with_tree: bool, mode: TreeMode) -
     Value::Object(o)
 }
 
-fn collect_terms<'a>(n: &'a Node, out: &mut Vec<&'a Term>) {
-    out.push(&n.term);
-    for c in &n.children {
-        collect_terms(c, out);
-    }
-}
 
 /// The whole output document.
 pub fn document(query: &[Term], query_names: &dyn Fn(VarId) -> Option<String>, answers: &[Value]) -> Value {
