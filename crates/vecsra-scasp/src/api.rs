@@ -1,0 +1,387 @@
+//! The library API (scasp-engine.md §6.7): [`Engine`] loads programs into immutable,
+//! shareable [`Program`]s (`Send + Sync`, behind `Arc`); a [`Session`] runs queries and
+//! yields [`Answer`]s that own their terms, with [`QueryLimits`] and a [`QueryStatus`] that
+//! says why the search stopped.
+//!
+//! ```
+//! use vecsra_scasp::api::{Engine, EngineOptions, QueryLimits};
+//! let prog = Engine::new(EngineOptions::default())
+//!     .load_str("kb", "p(a). p(b). q(X) :- p(X).", &[])
+//!     .unwrap();
+//! let mut answers = prog.session().query("q(X)", QueryLimits::default()).unwrap();
+//! let a = answers.next().unwrap().unwrap();
+//! assert_eq!(a.binding_text("X"), "a");
+//! ```
+//!
+//! Dynamic predicates (§6.6): predicates named at load may have their facts replaced with
+//! [`Program::replace_facts`]; this returns a new program version.
+//! DIVERGENCE: the new version is compiled again from the stored rule text plus the new facts
+//! (correct, but without the lazy per-fact duals of §6.6).
+
+use crate::compile::code::{CompiledProgram, QueryTpl};
+use crate::compile::{CompileOptions, compile, compile_query};
+use crate::error::Diagnostic;
+use crate::justify::{OwnedAnswer, build_answer};
+use crate::output::model::{Names, literal_text};
+use crate::output::tree::{TreeMode, tree_text};
+use crate::program::{parse_program, parse_query};
+use crate::solve::{ForallAlgo, Limits, Machine, MachineOptions, Stop};
+use crate::syntax::ast::Term;
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+use std::time::{Duration, Instant};
+
+/// Errors of the library API.
+#[derive(Debug, thiserror::Error)]
+pub enum ApiError {
+    /// The program or query has errors (syntax, invalid directive, existence error).
+    #[error("{}", .0.iter().map(|d| d.render()).collect::<Vec<_>>().join("\n"))]
+    Diagnostics(Vec<Diagnostic>),
+    /// `replace_facts` named a predicate not declared dynamic, or a clause that is not a
+    /// fact of it.
+    #[error("{0}")]
+    BadFacts(String),
+}
+
+/// Options of an [`Engine`].
+#[derive(Clone, Debug, Default)]
+pub struct EngineOptions {
+    /// The forall algorithm (`All` is the oracle's default; `Prev` is sound).
+    pub forall: ForallAlgo,
+    /// `--plaindual`.
+    pub plain_dual: bool,
+}
+
+/// Loads programs.
+#[derive(Clone, Debug, Default)]
+pub struct Engine {
+    opts: EngineOptions,
+}
+
+/// Per-query limits (§3.12). `None` fields mean no limit.
+#[derive(Clone, Debug, Default)]
+pub struct QueryLimits {
+    /// Stop after this many answers (`None` or `Some(0)`: all).
+    pub max_answers: Option<usize>,
+    /// Goal-expansion budget.
+    pub max_steps: Option<u64>,
+    /// Wall-clock budget.
+    pub timeout: Option<Duration>,
+    /// Heap cap in cells.
+    pub max_cells: Option<usize>,
+    /// Set to true from another thread to cancel.
+    pub cancel: Option<Arc<AtomicBool>>,
+    /// Append the NMR check (default true; `false` is `--no-nmr`).
+    pub no_nmr: bool,
+}
+
+/// Why a query stopped.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum QueryStatus {
+    /// Still running (more answers may come).
+    Running,
+    /// The search is exhausted or `max_answers` was reached.
+    Complete,
+    /// The step budget or heap cap ran out.
+    Limit,
+    /// The deadline passed.
+    Timeout,
+    /// Cancelled through the flag.
+    Cancelled,
+}
+
+/// A loaded program: immutable, `Send + Sync`, shared behind `Arc`.
+#[derive(Debug)]
+pub struct Program {
+    compiled: Arc<CompiledProgram>,
+    name: String,
+    rules: String,
+    dynamic: Vec<(String, u32)>,
+    facts: Vec<(String, String)>,
+    opts: EngineOptions,
+    /// Load warnings (undefined predicates ...).
+    pub warnings: Vec<Diagnostic>,
+}
+
+impl Engine {
+    /// An engine with options `opts`.
+    pub fn new(opts: EngineOptions) -> Engine {
+        Engine { opts }
+    }
+
+    /// Loads program text `src` named `name`; `dynamic` lists `name/arity` predicates whose
+    /// facts may be replaced later.
+    pub fn load_str(&self, name: &str, src: &str, dynamic: &[&str]) -> Result<Arc<Program>, ApiError> {
+        let mut dyns = Vec::new();
+        for d in dynamic {
+            let (n, a) = d
+                .rsplit_once('/')
+                .and_then(|(n, a)| a.parse::<u32>().ok().map(|a| (n.to_string(), a)))
+                .ok_or_else(|| ApiError::BadFacts(format!("bad predicate indicator `{d}`")))?;
+            dyns.push((n, a));
+        }
+        build(name, src, dyns, Vec::new(), self.opts.clone())
+    }
+}
+
+fn build(
+    name: &str,
+    rules: &str,
+    dynamic: Vec<(String, u32)>,
+    facts: Vec<(String, String)>,
+    opts: EngineOptions,
+) -> Result<Arc<Program>, ApiError> {
+    let mut text = rules.to_string();
+    for (_, f) in &facts {
+        text.push('\n');
+        text.push_str(f);
+    }
+    let (p, diags) = parse_program(name, &text);
+    if diags.iter().any(|d| d.is_error()) {
+        return Err(ApiError::Diagnostics(diags));
+    }
+    let co = CompileOptions { plain_dual: opts.plain_dual, no_nmr: false, dynamic: dynamic.clone(), query: None };
+    let out = compile(&p, &co);
+    let mut warnings = diags;
+    let errors: Vec<Diagnostic> = out.diagnostics.iter().filter(|d| d.is_error()).cloned().collect();
+    if !errors.is_empty() {
+        return Err(ApiError::Diagnostics(errors));
+    }
+    warnings.extend(out.diagnostics.iter().cloned());
+    Ok(Arc::new(Program {
+        compiled: Arc::new(out.program),
+        name: name.to_string(),
+        rules: rules.to_string(),
+        dynamic,
+        facts,
+        opts,
+        warnings,
+    }))
+}
+
+impl Program {
+    /// The compiled program.
+    pub fn compiled(&self) -> &Arc<CompiledProgram> {
+        &self.compiled
+    }
+
+    /// A new version of the program whose facts of dynamic predicate `pred` (`name/arity`)
+    /// are the facts in `text`.
+    pub fn replace_facts(&self, pred: &str, text: &str) -> Result<Arc<Program>, ApiError> {
+        let (n, a) = pred
+            .rsplit_once('/')
+            .and_then(|(n, a)| a.parse::<u32>().ok().map(|a| (n.to_string(), a)))
+            .ok_or_else(|| ApiError::BadFacts(format!("bad predicate indicator `{pred}`")))?;
+        if !self.dynamic.contains(&(n.clone(), a)) {
+            return Err(ApiError::BadFacts(format!("`{pred}` is not dynamic")));
+        }
+        let (p, diags) = parse_program(&self.name, text);
+        if diags.iter().any(|d| d.is_error()) {
+            return Err(ApiError::Diagnostics(diags));
+        }
+        for r in &p.rules {
+            let ok = r.body.is_empty()
+                && r.head.as_ref().map(|h| h.name() == Some(n.as_str()) && h.arity() == a as usize).unwrap_or(false);
+            if !ok {
+                return Err(ApiError::BadFacts(format!("`{pred}`: only facts of this predicate may be given")));
+            }
+        }
+        let mut facts: Vec<(String, String)> = self.facts.iter().filter(|(k, _)| k != pred).cloned().collect();
+        facts.push((pred.to_string(), text.to_string()));
+        build(&self.name, &self.rules, self.dynamic.clone(), facts, self.opts.clone())
+    }
+
+    /// A session for queries.
+    pub fn session(self: &Arc<Self>) -> Session {
+        Session { prog: self.clone() }
+    }
+}
+
+/// Runs queries against a program (one thread at a time; make one per thread).
+#[derive(Debug, Clone)]
+pub struct Session {
+    prog: Arc<Program>,
+}
+
+impl Session {
+    /// Starts query `text` (one or more literals, without `?-` and final period).
+    pub fn query(&self, text: &str, limits: QueryLimits) -> Result<Answers, ApiError> {
+        let q = parse_query("query", text).map_err(|d| ApiError::Diagnostics(vec![d]))?;
+        let (qt, ext) =
+            compile_query(&self.prog.compiled, &q, !limits.no_nmr, false).map_err(|d| ApiError::Diagnostics(vec![d]))?;
+        let prog = match ext {
+            None => self.prog.compiled.clone(),
+            Some(syms) => {
+                let mut p = (*self.prog.compiled).clone();
+                p.symbols = syms;
+                Arc::new(p)
+            }
+        };
+        Ok(Answers::new(prog, Arc::new(qt), self.prog.opts.forall, limits))
+    }
+
+    /// Runs the program's own query (`?- Q.`), if it has one.
+    pub fn program_query(&self, limits: QueryLimits) -> Option<Answers> {
+        let q = self.prog.compiled.query.clone()?;
+        Some(Answers::new(self.prog.compiled.clone(), Arc::new(q), self.prog.opts.forall, limits))
+    }
+}
+
+/// The answers of one query, in SLD order (an iterator).
+pub struct Answers {
+    machine: Machine,
+    max: Option<usize>,
+    n: usize,
+    status: QueryStatus,
+}
+
+impl Answers {
+    fn new(prog: Arc<CompiledProgram>, q: Arc<QueryTpl>, forall: ForallAlgo, l: QueryLimits) -> Answers {
+        let limits = Limits {
+            max_steps: l.max_steps,
+            deadline: l.timeout.map(|t| Instant::now() + t),
+            cancel: l.cancel.clone(),
+            max_cells: l.max_cells,
+        };
+        Answers {
+            machine: Machine::new(prog, q, MachineOptions { forall, limits }),
+            max: l.max_answers.filter(|&m| m > 0),
+            n: 0,
+            status: QueryStatus::Running,
+        }
+    }
+
+    /// Why the search stopped (`Running` while answers may still come).
+    pub fn status(&self) -> QueryStatus {
+        self.status
+    }
+
+    /// Goal dispatches so far.
+    pub fn steps(&self) -> u64 {
+        self.machine.steps
+    }
+}
+
+impl Iterator for Answers {
+    type Item = Result<Answer, QueryStatus>;
+
+    /// The next answer; after the last one, `None` (see [`Answers::status`]).
+    fn next(&mut self) -> Option<Self::Item> {
+        if self.status != QueryStatus::Running {
+            return None;
+        }
+        if let Some(m) = self.max {
+            if self.n >= m {
+                self.status = QueryStatus::Complete;
+                return None;
+            }
+        }
+        match self.machine.next_answer() {
+            Stop::Answer => {
+                self.n += 1;
+                Some(Ok(Answer { n: self.n, data: build_answer(&self.machine) }))
+            }
+            Stop::Exhausted => {
+                self.status = QueryStatus::Complete;
+                None
+            }
+            Stop::Limit => {
+                self.status = QueryStatus::Limit;
+                Some(Err(QueryStatus::Limit))
+            }
+            Stop::Timeout => {
+                self.status = QueryStatus::Timeout;
+                Some(Err(QueryStatus::Timeout))
+            }
+            Stop::Cancelled => {
+                self.status = QueryStatus::Cancelled;
+                Some(Err(QueryStatus::Cancelled))
+            }
+        }
+    }
+}
+
+/// One answer, with owned terms (it outlives the session).
+#[derive(Clone, Debug)]
+pub struct Answer {
+    /// Answer number, from 1.
+    pub n: usize,
+    /// Bindings, model, tree and variable constraints.
+    pub data: OwnedAnswer,
+}
+
+impl Answer {
+    /// The value of query variable `name` (unbound variables are returned as variables).
+    pub fn binding(&self, name: &str) -> Option<&Term> {
+        self.data.query_vars.iter().find(|(n, _)| n == name).map(|(_, t)| t)
+    }
+
+    /// The value of `name` as the CLI prints it (`move(forward)`, `X | {X ∉ [a]}`); empty
+    /// when there is no such variable.
+    pub fn binding_text(&self, name: &str) -> String {
+        let names = Names::new(&self.data, false, false);
+        self.binding(name).map(|t| names.term(t)).unwrap_or_default()
+    }
+
+    /// The model literals as the CLI prints them.
+    pub fn model_text(&self) -> Vec<String> {
+        let names = Names::new(&self.data, false, false);
+        self.data.model.iter().map(|l| literal_text(l, &names)).collect()
+    }
+
+    /// The justification tree as the CLI prints it with `--tree` (`mode` as `--pos`, ...).
+    pub fn tree_text(&self, mode: TreeMode) -> String {
+        let names = Names::new(&self.data, true, false);
+        tree_text(&self.data.tree, &names, mode)
+    }
+
+    /// The answer as the oracle's `--json` answer object.
+    pub fn to_json(&self, with_tree: bool) -> serde_json::Value {
+        crate::output::json::answer_json(self.n, &self.data, with_tree, TreeMode::Mid)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn assert_send_sync<T: Send + Sync>() {}
+
+    #[test]
+    fn program_is_send_sync() {
+        assert_send_sync::<Program>();
+    }
+
+    #[test]
+    fn answers_in_sld_order_with_constraints() {
+        let prog = Engine::default().load_str("t", "p(a). p(b). q(X) :- not p(X).", &[]).unwrap();
+        let s = prog.session();
+        let xs: Vec<String> =
+            s.query("p(X)", QueryLimits::default()).unwrap().map(|a| a.unwrap().binding_text("X")).collect();
+        assert_eq!(xs, vec!["a", "b"]);
+        let a = s.query("q(X)", QueryLimits::default()).unwrap().next().unwrap().unwrap();
+        assert_eq!(a.binding_text("X"), "X | {X ∉ [a,b]}");
+    }
+
+    #[test]
+    fn limits_stop_runaway_queries() {
+        let prog = Engine::default().load_str("t", "nat(0). nat(s(X)) :- nat(X).", &[]).unwrap();
+        let mut it = prog
+            .session()
+            .query("nat(X), X = foo", QueryLimits { max_steps: Some(10_000), ..Default::default() })
+            .unwrap();
+        assert_eq!(it.next().map(|r| r.err()), Some(Some(QueryStatus::Limit)));
+        assert_eq!(it.status(), QueryStatus::Limit);
+    }
+
+    #[test]
+    fn replace_facts_gives_a_new_version() {
+        let prog = Engine::default().load_str("t", "ok(X) :- at(X), X > 3.", &["at/1"]).unwrap();
+        let none = prog.session().query("ok(X)", QueryLimits::default()).unwrap().count();
+        assert_eq!(none, 0);
+        let p2 = prog.replace_facts("at/1", "at(5). at(2).").unwrap();
+        let xs: Vec<String> =
+            p2.session().query("ok(X)", QueryLimits::default()).unwrap().map(|a| a.unwrap().binding_text("X")).collect();
+        assert_eq!(xs, vec!["5"]);
+    }
+}
