@@ -7,9 +7,21 @@
 //!
 //! Must not: know anything about drones, the simulator or the agent.
 
+pub mod api;
+pub mod arith;
+pub mod cli;
 pub mod compile;
+pub mod dynamic;
+pub mod error;
+pub mod justify;
+pub mod output;
+pub mod program;
+pub mod server;
+pub mod constraints;
+pub mod solve;
 pub mod symbols;
 pub mod syntax;
+pub mod term;
 
 /// The version of s(CASP) whose behaviour this engine reproduces.
 pub const REFERENCE_VERSION: &str = "1.1.4";
