@@ -145,7 +145,11 @@ Usage: vecsra-scasp [options] file ...
 pub struct OptError(pub String);
 
 fn num<T: std::str::FromStr>(opt: &str, v: &str) -> Result<T, OptError> {
-    v.parse().map_err(|_| OptError(format!("ERROR: Invalid value for option {opt}: {v} (-h for help)")))
+    v.parse().map_err(|_| {
+        OptError(format!(
+            "ERROR: Invalid value for option {opt}: {v} (-h for help)"
+        ))
+    })
 }
 
 /// Parses the arguments (without the program name).
@@ -161,7 +165,9 @@ pub fn parse_args(args: &[String]) -> Result<CliOptions, OptError> {
         let mut need = |name: &str| -> Result<String, OptError> {
             match val {
                 Some(v) => Ok(v.to_string()),
-                None => it.next().cloned().ok_or_else(|| OptError(format!("ERROR: Option {name} needs a value (-h for help)"))),
+                None => it.next().cloned().ok_or_else(|| {
+                    OptError(format!("ERROR: Option {name} needs a value (-h for help)"))
+                }),
             }
         };
         match key {
@@ -175,7 +181,9 @@ pub fn parse_args(args: &[String]) -> Result<CliOptions, OptError> {
                 let w: usize = num("--width", &need("--width")?)?;
                 // 0 means "one line" (JSON); 1..7 crash the oracle, so they are rejected
                 if (1..8).contains(&w) {
-                    return Err(OptError(format!("ERROR: --width must be 0 or at least 8 (got {w})")));
+                    return Err(OptError(format!(
+                        "ERROR: --width must be 0 or at least 8 (got {w})"
+                    )));
                 }
                 o.width = w;
             }
@@ -186,21 +194,31 @@ pub fn parse_args(args: &[String]) -> Result<CliOptions, OptError> {
                     "warning" => Unknown::Warning,
                     "fail" => Unknown::Fail,
                     "error" => Unknown::Error,
-                    v => return Err(OptError(format!("ERROR: Invalid value for option --unknown: {v} (-h for help)"))),
+                    v => {
+                        return Err(OptError(format!(
+                            "ERROR: Invalid value for option --unknown: {v} (-h for help)"
+                        )));
+                    }
                 }
             }
             "--forall" => {
                 o.forall = match need("--forall")?.as_str() {
                     "all" => ForallAlgo::All,
                     "prev" => ForallAlgo::Prev,
-                    v => return Err(OptError(format!("ERROR: Invalid value for option --forall: {v} (-h for help)"))),
+                    v => {
+                        return Err(OptError(format!(
+                            "ERROR: Invalid value for option --forall: {v} (-h for help)"
+                        )));
+                    }
                 }
             }
             "--prelude" => {
                 let v = need("--prelude")?;
                 for p in v.split(',') {
                     if p != "lists" {
-                        return Err(OptError(format!("ERROR: Unknown prelude: {p} (known: lists)")));
+                        return Err(OptError(format!(
+                            "ERROR: Unknown prelude: {p} (known: lists)"
+                        )));
                     }
                     o.prelude.push(p.to_string());
                 }
@@ -209,7 +227,9 @@ pub fn parse_args(args: &[String]) -> Result<CliOptions, OptError> {
             "--timeout" => {
                 let t: f64 = num("--timeout", &need("--timeout")?)?;
                 if !(t > 0.0 && t.is_finite()) {
-                    return Err(OptError(format!("ERROR: Invalid value for option --timeout: {t}")));
+                    return Err(OptError(format!(
+                        "ERROR: Invalid value for option --timeout: {t}"
+                    )));
                 }
                 o.timeout = Some(t);
             }
@@ -221,15 +241,25 @@ pub fn parse_args(args: &[String]) -> Result<CliOptions, OptError> {
             "-h" | "--help" | "-?" => o.help = true,
             "--warning" | "-w" => o.warnings = true,
             "--no-unicode" | "--unicode" | "--color" | "--no-color" => {}
-            _ if key.len() > 2 && (key.starts_with("-s") || key.starts_with("-n")) && !key.starts_with("--") => {
-                o.answers = Some(num(key, &key[2..]).map_err(|_| OptError(format!("ERROR: Unknown option: {a} (-h for help)")))?);
+            _ if key.len() > 2
+                && (key.starts_with("-s") || key.starts_with("-n"))
+                && !key.starts_with("--") =>
+            {
+                o.answers =
+                    Some(num(key, &key[2..]).map_err(|_| {
+                        OptError(format!("ERROR: Unknown option: {a} (-h for help)"))
+                    })?);
             }
             "-s" | "-n" => {
-                let v = it.next().ok_or_else(|| OptError(format!("ERROR: Option {key} needs a value (-h for help)")))?;
+                let v = it.next().ok_or_else(|| {
+                    OptError(format!("ERROR: Option {key} needs a value (-h for help)"))
+                })?;
                 o.answers = Some(num(key, v)?);
             }
             _ if key.starts_with('-') && key.len() > 1 => {
-                return Err(OptError(format!("ERROR: Unknown option: {a} (-h for help)")));
+                return Err(OptError(format!(
+                    "ERROR: Unknown option: {a} (-h for help)"
+                )));
             }
             _ => o.files.push(a.to_string()),
         }
@@ -255,6 +285,9 @@ pub struct Loaded {
     pub diagnostics: Vec<Diagnostic>,
     /// True when an error means the program must not be solved (exit status 1).
     pub failed: bool,
+    /// True when an error was reported that does not stop solving (an invalid directive:
+    /// the oracle continues and exits with status 1 at the end).
+    pub soft_error: bool,
 }
 
 /// Reads, checks and compiles the input of `opts`.
@@ -262,7 +295,8 @@ pub fn load(opts: &CliOptions) -> Result<Loaded, String> {
     let mut prog = Program::default();
     let mut diags = Vec::new();
     for f in &opts.files {
-        let text = std::fs::read_to_string(f).map_err(|_| format!("ERROR: s(CASP): Input file {f} does not exist"))?;
+        let text = std::fs::read_to_string(f)
+            .map_err(|_| format!("ERROR: s(CASP): Input file {f} does not exist"))?;
         let (p, d) = parse_program(f, &text);
         diags.extend(d);
         merge(&mut prog, p);
@@ -274,7 +308,11 @@ pub fn load(opts: &CliOptions) -> Result<Loaded, String> {
             merge(&mut prog, pp);
         }
     }
-    let mut copts = CompileOptions { plain_dual: opts.plain_dual, no_nmr: opts.no_nmr, ..Default::default() };
+    let mut copts = CompileOptions {
+        plain_dual: opts.plain_dual,
+        no_nmr: opts.no_nmr,
+        ..Default::default()
+    };
     if let Some(q) = &opts.query {
         match parse_query("--query", q) {
             Ok(q) => copts.query = Some(q),
@@ -282,7 +320,10 @@ pub fn load(opts: &CliOptions) -> Result<Loaded, String> {
         }
     }
     let output = compile(&prog, &copts);
-    let mut failed = diags.iter().any(Diagnostic::is_error);
+    let soft_error = diags.iter().any(|d| d.kind == DiagKind::InvalidDirective);
+    let mut failed = diags
+        .iter()
+        .any(|d| d.is_error() && d.kind != DiagKind::InvalidDirective);
     for d in &output.diagnostics {
         if let DiagKind::UndefinedPredicate { .. } = d.kind {
             match opts.unknown {
@@ -300,7 +341,12 @@ pub fn load(opts: &CliOptions) -> Result<Loaded, String> {
             diags.push(d.clone());
         }
     }
-    Ok(Loaded { output, diagnostics: diags, failed })
+    Ok(Loaded {
+        output,
+        diagnostics: diags,
+        failed,
+        soft_error,
+    })
 }
 
 fn merge(into: &mut Program, p: Program) {
@@ -340,11 +386,17 @@ mod tests {
         assert_eq!(o.tree_mode, TreeMode::Pos);
         assert_eq!(o.json.as_deref(), Some("-"));
         assert_eq!(o.files, ["f.pl"]);
-        let o = parse_args(&args("--forall=prev --unknown=fail --query=p(X) --dump-rules a.pl")).unwrap();
+        let o = parse_args(&args(
+            "--forall=prev --unknown=fail --query=p(X) --dump-rules a.pl",
+        ))
+        .unwrap();
         assert_eq!(o.forall, ForallAlgo::Prev);
         assert_eq!(o.unknown, Unknown::Fail);
         assert_eq!(o.query.as_deref(), Some("p(X)"));
         assert_eq!(o.dump_rules.as_deref(), Some("-"));
-        assert_eq!(parse_args(&args("--bogus")).unwrap_err().0, "ERROR: Unknown option: --bogus (-h for help)");
+        assert_eq!(
+            parse_args(&args("--bogus")).unwrap_err().0,
+            "ERROR: Unknown option: --bogus (-h for help)"
+        );
     }
 }

@@ -58,15 +58,30 @@ pub struct Diagnostic {
 impl Diagnostic {
     /// A syntax error at `pos`.
     pub fn syntax(pos: SrcPos, message: impl Into<String>) -> Self {
-        Diagnostic { severity: Severity::Error, kind: DiagKind::Syntax, pos: Some(pos), message: message.into() }
+        Diagnostic {
+            severity: Severity::Error,
+            kind: DiagKind::Syntax,
+            pos: Some(pos),
+            message: message.into(),
+        }
     }
     /// An error of `kind`.
     pub fn error(kind: DiagKind, pos: Option<SrcPos>, message: impl Into<String>) -> Self {
-        Diagnostic { severity: Severity::Error, kind, pos, message: message.into() }
+        Diagnostic {
+            severity: Severity::Error,
+            kind,
+            pos,
+            message: message.into(),
+        }
     }
     /// A warning of `kind`.
     pub fn warning(kind: DiagKind, pos: Option<SrcPos>, message: impl Into<String>) -> Self {
-        Diagnostic { severity: Severity::Warning, kind, pos, message: message.into() }
+        Diagnostic {
+            severity: Severity::Warning,
+            kind,
+            pos,
+            message: message.into(),
+        }
     }
     /// True for errors.
     pub fn is_error(&self) -> bool {
@@ -112,7 +127,10 @@ pub enum Error {
 }
 
 fn render_all(d: &[Diagnostic]) -> String {
-    d.iter().map(Diagnostic::render).collect::<Vec<_>>().join("\n")
+    d.iter()
+        .map(Diagnostic::render)
+        .collect::<Vec<_>>()
+        .join("\n")
 }
 
 #[cfg(test)]
@@ -123,9 +141,17 @@ mod tests {
     #[test]
     fn syntax_error_shape() {
         let d = Diagnostic::syntax(
-            SrcPos { file: Arc::from("40_syntax_error.pl"), line: 4, col: 8, offset: 0 },
+            SrcPos {
+                file: Arc::from("40_syntax_error.pl"),
+                line: 4,
+                col: 8,
+                offset: 0,
+            },
             "Operator expected",
         );
-        assert_eq!(d.render(), "ERROR: 40_syntax_error.pl:4:8: Syntax error: Operator expected");
+        assert_eq!(
+            d.render(),
+            "ERROR: 40_syntax_error.pl:4:8: Syntax error: Operator expected"
+        );
     }
 }

@@ -6,9 +6,9 @@
 
 use std::io::Write;
 use std::process::ExitCode;
-use vecsra_scasp::cli::{self, CliOptions};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
+use vecsra_scasp::cli::{self, CliOptions};
 use vecsra_scasp::compile::dump_rules;
 use vecsra_scasp::output::{self, RunOptions, TreeMode};
 use vecsra_scasp::solve::{ForallAlgo, Limits};
@@ -20,10 +20,19 @@ const STACK_BYTES: usize = 1 << 30;
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let worker = std::thread::Builder::new().name("scasp".into()).stack_size(STACK_BYTES).spawn(move || run(&args));
+    let worker = std::thread::Builder::new()
+        .name("scasp".into())
+        .stack_size(STACK_BYTES)
+        .spawn(move || run(&args));
     let result = match worker {
-        Ok(h) => h.join().unwrap_or_else(|_| Err(anyhow::anyhow!("ERROR: vecsra-scasp: internal error (worker panicked)"))),
-        Err(e) => Err(anyhow::anyhow!("ERROR: vecsra-scasp: cannot start the worker thread: {e}")),
+        Ok(h) => h.join().unwrap_or_else(|_| {
+            Err(anyhow::anyhow!(
+                "ERROR: vecsra-scasp: internal error (worker panicked)"
+            ))
+        }),
+        Err(e) => Err(anyhow::anyhow!(
+            "ERROR: vecsra-scasp: cannot start the worker thread: {e}"
+        )),
     };
     match result {
         Ok(code) => code,
@@ -47,7 +56,11 @@ fn run(args: &[String]) -> anyhow::Result<ExitCode> {
         return Ok(ExitCode::SUCCESS);
     }
     if opts.version {
-        println!("vecsra-scasp {} (s(CASP) {} compatible)", env!("CARGO_PKG_VERSION"), vecsra_scasp::REFERENCE_VERSION);
+        println!(
+            "vecsra-scasp {} (s(CASP) {} compatible)",
+            env!("CARGO_PKG_VERSION"),
+            vecsra_scasp::REFERENCE_VERSION
+        );
         return Ok(ExitCode::SUCCESS);
     }
     if opts.server {
@@ -80,7 +93,11 @@ fn run(args: &[String]) -> anyhow::Result<ExitCode> {
         } else {
             std::fs::write(target, text)?;
         }
-        return Ok(if loaded.failed { ExitCode::from(1) } else { ExitCode::SUCCESS });
+        return Ok(if loaded.failed || loaded.soft_error {
+            ExitCode::from(1)
+        } else {
+            ExitCode::SUCCESS
+        });
     }
     if loaded.failed {
         return Ok(ExitCode::from(1));
@@ -89,6 +106,7 @@ fn run(args: &[String]) -> anyhow::Result<ExitCode> {
         eprintln!("ERROR: s(CASP): the program does not contain ?- Query.");
         return Ok(ExitCode::from(1));
     };
+    let soft_error = loaded.soft_error;
     let prog = Arc::new(loaded.output.program);
     let ro = run_options(&opts);
     let stdout = std::io::stdout();
@@ -96,14 +114,19 @@ fn run(args: &[String]) -> anyhow::Result<ExitCode> {
     let mut err = stderr.lock();
     let code = output::run_query(prog, Arc::new(query), &ro, &mut out, &mut err)?;
     out.flush()?;
+    let code = if soft_error && code == 0 { 1 } else { code };
     Ok(ExitCode::from(code.clamp(0, 255) as u8))
 }
 
 /// The solver/printer options of the command line.
 fn run_options(o: &CliOptions) -> RunOptions {
-    let mut limits = Limits::default();
-    limits.max_steps = o.max_steps;
-    limits.deadline = o.timeout.map(|t| Instant::now() + Duration::from_secs_f64(t));
+    let limits = Limits {
+        max_steps: o.max_steps,
+        deadline: o
+            .timeout
+            .map(|t| Instant::now() + Duration::from_secs_f64(t)),
+        ..Limits::default()
+    };
     RunOptions {
         // without -sN the oracle shows one answer and asks for more on stdin
         max_answers: o.answers.unwrap_or(1) as usize,

@@ -118,10 +118,25 @@ pub fn parse_program(name: &str, src: &str) -> (Program, Vec<Diagnostic>) {
 }
 
 /// Like [`parse_program`] with an explicit include loader.
-pub fn parse_program_with(name: &str, src: &str, loader: &dyn SourceLoader) -> (Program, Vec<Diagnostic>) {
-    let mut b = Builder { prog: Program { file: name.to_string(), ..Default::default() }, diags: Vec::new(), loader, depth: 0 };
+pub fn parse_program_with(
+    name: &str,
+    src: &str,
+    loader: &dyn SourceLoader,
+) -> (Program, Vec<Diagnostic>) {
+    let mut b = Builder {
+        prog: Program {
+            file: name.to_string(),
+            ..Default::default()
+        },
+        diags: Vec::new(),
+        loader,
+        depth: 0,
+    };
     b.text(name, src);
-    (b.prog, b.diags)
+    // report in source order (syntax errors are found before the clauses are processed)
+    let mut diags = b.diags;
+    diags.sort_by_key(|d| d.pos.as_ref().map(|p| (p.file.to_string(), p.offset)));
+    (b.prog, diags)
 }
 
 /// Reads a `--query` text (`"p(X), not q(X)"`, with or without `?-` and final `.`).
@@ -140,7 +155,11 @@ pub fn parse_query(name: &str, src: &str) -> Result<Query, Diagnostic> {
     for g in goals {
         out.push(body_literal(&g, &rc.pos)?);
     }
-    Ok(Query { goals: out, var_names: rc.var_names, pos: rc.pos })
+    Ok(Query {
+        goals: out,
+        var_names: rc.var_names,
+        pos: rc.pos,
+    })
 }
 
 struct Builder<'a> {
@@ -160,7 +179,8 @@ impl Builder<'_> {
     }
 
     fn err(&mut self, kind: DiagKind, pos: &SrcPos, msg: String) {
-        self.diags.push(Diagnostic::error(kind, Some(pos.clone()), msg));
+        self.diags
+            .push(Diagnostic::error(kind, Some(pos.clone()), msg));
     }
 
     fn clause(&mut self, file: &str, rc: ReadClause) {
@@ -172,7 +192,9 @@ impl Builder<'_> {
         }
         let pos = rc.pos.clone();
         match &term {
-            Term::Compound(n, a) if &**n == ":-" && a.len() == 2 => self.rule(Some(&a[0]), &a[1], &rc, pos),
+            Term::Compound(n, a) if &**n == ":-" && a.len() == 2 => {
+                self.rule(Some(&a[0]), &a[1], &rc, pos)
+            }
             Term::Compound(n, a) if &**n == ":-" && a.len() == 1 => {
                 if a[0].is_functor("use_module", 1) {
                     return;
@@ -192,14 +214,21 @@ impl Builder<'_> {
                         }
                     }
                 }
-                self.prog.query = Some(Query { goals: lits, var_names: rc.var_names.clone(), pos });
+                self.prog.query = Some(Query {
+                    goals: lits,
+                    var_names: rc.var_names.clone(),
+                    pos,
+                });
             }
-            Term::Compound(n, a) if &**n == "#" && a.len() == 1 => self.directive(file, &a[0], &rc, pos),
+            Term::Compound(n, a) if &**n == "#" && a.len() == 1 => {
+                self.directive(file, &a[0], &rc, pos)
+            }
             t if t.is_callable() => self.rule_head_body(t, &[], &rc, pos),
             _ => self.err(
                 DiagKind::Unsupported,
                 &pos,
-                "s(CASP): a clause must be an atom or compound (no number, string or variable)".into(),
+                "s(CASP): a clause must be an atom or compound (no number, string or variable)"
+                    .into(),
             ),
         }
     }
@@ -217,7 +246,13 @@ impl Builder<'_> {
                         Err(d) => return self.diags.push(d),
                     }
                 }
-                self.prog.rules.push(Rule { head: None, body: lits, var_names: rc.var_names.clone(), pos, generated: false });
+                self.prog.rules.push(Rule {
+                    head: None,
+                    body: lits,
+                    var_names: rc.var_names.clone(),
+                    pos,
+                    generated: false,
+                });
             }
         }
     }
@@ -230,7 +265,7 @@ impl Builder<'_> {
                     DiagKind::Unsupported,
                     &pos,
                     "s(CASP): the head of a clause must be an atom or compound".into(),
-                )
+                );
             }
         };
         let mut lits = Vec::new();
@@ -240,7 +275,13 @@ impl Builder<'_> {
                 Err(d) => return self.diags.push(d),
             }
         }
-        self.prog.rules.push(Rule { head: Some(h), body: lits, var_names: rc.var_names.clone(), pos, generated: false });
+        self.prog.rules.push(Rule {
+            head: Some(h),
+            body: lits,
+            var_names: rc.var_names.clone(),
+            pos,
+            generated: false,
+        });
     }
 
     fn directive(&mut self, file: &str, d: &Term, rc: &ReadClause, pos: SrcPos) {
@@ -250,16 +291,19 @@ impl Builder<'_> {
                 flatten_conj(&a[0], &mut items);
                 for it in items {
                     let (negated, pi) = match &it {
-                        Term::Compound(n, a) if &**n == "not" && a.len() == 1 => (true, a[0].clone()),
+                        Term::Compound(n, a) if &**n == "not" && a.len() == 1 => {
+                            (true, a[0].clone())
+                        }
                         t => (false, t.clone()),
                     };
                     match &pi {
                         Term::Compound(s, a) if &**s == "/" && a.len() == 2 => {
                             let name = match &a[0] {
                                 Term::Atom(x) => Some(x.to_string()),
-                                Term::Compound(m, b) if &**m == "-" && b.len() == 1 => {
-                                    b[0].name().filter(|_| b[0].arity() == 0).map(|x| format!("-{x}"))
-                                }
+                                Term::Compound(m, b) if &**m == "-" && b.len() == 1 => b[0]
+                                    .name()
+                                    .filter(|_| b[0].arity() == 0)
+                                    .map(|x| format!("-{x}")),
                                 _ => None,
                             };
                             let arity = match &a[1] {
@@ -267,7 +311,11 @@ impl Builder<'_> {
                                 _ => None,
                             };
                             if let (Some(name), Some(arity)) = (name, arity) {
-                                let s = ShowSpec { name, arity, negated };
+                                let s = ShowSpec {
+                                    name,
+                                    arity,
+                                    negated,
+                                };
                                 if !self.prog.show.contains(&s) {
                                     self.prog.show.push(s);
                                 }
@@ -276,26 +324,53 @@ impl Builder<'_> {
                         }
                         _ => {}
                     }
-                    self.err(DiagKind::InvalidDirective, &pos, "sCASP: invalid directive show".into());
+                    self.err(
+                        DiagKind::InvalidDirective,
+                        &pos,
+                        "sCASP: invalid directive show".into(),
+                    );
                 }
             }
             Term::Compound(n, a) if a.len() == 1 && &**n == "pred" => match &a[0] {
                 Term::Compound(m, b) if &**m == "::" && b.len() == 2 => {
                     let text = match &b[1] {
                         Term::Atom(t) | Term::Str(t) => t.to_string(),
-                        _ => return self.err(DiagKind::InvalidDirective, &pos, "sCASP: invalid directive pred".into()),
+                        _ => {
+                            return self.err(
+                                DiagKind::InvalidDirective,
+                                &pos,
+                                "sCASP: invalid directive pred".into(),
+                            );
+                        }
                     };
                     let pattern = head_atom_or_not(&b[0]);
                     match pattern {
-                        Some(p) => self.prog.preds.push(PredDirective { pattern: p, text, var_names: rc.var_names.clone(), pos }),
-                        None => self.err(DiagKind::InvalidDirective, &pos, "sCASP: invalid directive pred".into()),
+                        Some(p) => self.prog.preds.push(PredDirective {
+                            pattern: p,
+                            text,
+                            var_names: rc.var_names.clone(),
+                            pos,
+                        }),
+                        None => self.err(
+                            DiagKind::InvalidDirective,
+                            &pos,
+                            "sCASP: invalid directive pred".into(),
+                        ),
                     }
                 }
-                _ => self.err(DiagKind::InvalidDirective, &pos, "sCASP: invalid directive pred".into()),
+                _ => self.err(
+                    DiagKind::InvalidDirective,
+                    &pos,
+                    "sCASP: invalid directive pred".into(),
+                ),
             },
             Term::Compound(n, a) if a.len() == 1 && &**n == "abducible" => {
                 let Some(atom) = head_atom(&a[0]) else {
-                    return self.err(DiagKind::InvalidDirective, &pos, "sCASP: invalid directive abducible".into());
+                    return self.err(
+                        DiagKind::InvalidDirective,
+                        &pos,
+                        "sCASP: invalid directive abducible".into(),
+                    );
                 };
                 self.abducible(atom, rc, pos);
             }
@@ -303,23 +378,47 @@ impl Builder<'_> {
             Term::Compound(n, a) if a.len() == 1 && &**n == "include" => {
                 let target = match &a[0] {
                     Term::Atom(f) | Term::Str(f) => f.to_string(),
-                    _ => return self.err(DiagKind::InvalidDirective, &pos, "sCASP: invalid directive include".into()),
+                    _ => {
+                        return self.err(
+                            DiagKind::InvalidDirective,
+                            &pos,
+                            "sCASP: invalid directive include".into(),
+                        );
+                    }
                 };
                 self.include(file, &target, &pos);
             }
             t => {
-                let name = t.name().map(|s| s.to_string()).unwrap_or_else(|| "?".into());
-                self.err(DiagKind::InvalidDirective, &pos, format!("sCASP: invalid directive {name}"));
+                let name = t
+                    .name()
+                    .map(|s| s.to_string())
+                    .unwrap_or_else(|| "?".into());
+                self.err(
+                    DiagKind::InvalidDirective,
+                    &pos,
+                    format!("sCASP: invalid directive {name}"),
+                );
             }
         }
     }
 
     fn include(&mut self, from: &str, target: &str, pos: &SrcPos) {
         if self.depth > 32 {
-            return self.err(DiagKind::Io, pos, format!("s(CASP): include nesting too deep at {target}"));
+            return self.err(
+                DiagKind::Io,
+                pos,
+                format!("s(CASP): include nesting too deep at {target}"),
+            );
         }
-        let base = Path::new(from).parent().map(Path::to_path_buf).unwrap_or_default();
-        let cand: PathBuf = if Path::new(target).is_absolute() { PathBuf::from(target) } else { base.join(target) };
+        let base = Path::new(from)
+            .parent()
+            .map(Path::to_path_buf)
+            .unwrap_or_default();
+        let cand: PathBuf = if Path::new(target).is_absolute() {
+            PathBuf::from(target)
+        } else {
+            base.join(target)
+        };
         for ext in [".asp", ".pl", ""] {
             let p = PathBuf::from(format!("{}{ext}", cand.display()));
             if let Ok(text) = self.loader.load(&p) {
@@ -330,7 +429,11 @@ impl Builder<'_> {
                 return;
             }
         }
-        self.err(DiagKind::Io, pos, format!("s(CASP): include file {target} does not exist"));
+        self.err(
+            DiagKind::Io,
+            pos,
+            format!("s(CASP): include file {target} does not exist"),
+        );
     }
 
     /// `#abducible p(X)`: the four rules of §2.6.
@@ -347,7 +450,13 @@ impl Builder<'_> {
             (o_abd.clone(), vec![not(&abd)]),
         ];
         for (h, b) in rules {
-            self.prog.rules.push(Rule { head: Some(h), body: b, var_names: rc.var_names.clone(), pos: pos.clone(), generated: true });
+            self.prog.rules.push(Rule {
+                head: Some(h),
+                body: b,
+                var_names: rc.var_names.clone(),
+                pos: pos.clone(),
+                generated: true,
+            });
         }
         self.prog.abducibles.push(atom);
     }
@@ -374,7 +483,10 @@ fn head_atom(t: &Term) -> Option<Term> {
     match t {
         Term::Compound(n, a) if &**n == "-" && a.len() == 1 && a[0].is_callable() => {
             let inner = &a[0];
-            Some(Term::compound(&format!("-{}", inner.name()?), inner.args().to_vec()))
+            Some(Term::compound(
+                &format!("-{}", inner.name()?),
+                inner.args().to_vec(),
+            ))
         }
         t if t.is_callable() => Some(t.clone()),
         _ => None,
@@ -383,14 +495,17 @@ fn head_atom(t: &Term) -> Option<Term> {
 
 fn head_atom_or_not(t: &Term) -> Option<Term> {
     match t {
-        Term::Compound(n, a) if &**n == "not" && a.len() == 1 => Some(Term::compound("not", vec![head_atom(&a[0])?])),
+        Term::Compound(n, a) if &**n == "not" && a.len() == 1 => {
+            Some(Term::compound("not", vec![head_atom(&a[0])?]))
+        }
         t => head_atom(t),
     }
 }
 
 /// Builtins that have a dual and may appear in bodies (§1.6, §2.3 item 4).
 const COMPARISONS: &[&str] = &[
-    "=", "\\=", "<", ">", "=<", ">=", "#=", "#<>", "#<", "#>", "#=<", "#>=", "=:=", "=\\=", "@<", "@>", "@=<", "@>=",
+    "=", "\\=", "<", ">", "=<", ">=", "#=", "#<>", "#<", "#>", "#=<", "#>=", "=:=", "=\\=", "@<",
+    "@>", "@=<", "@>=",
 ];
 
 /// True for the builtin comparison goals (`=`, `<`, `#=`, `=:=`, `@<`, ...).
@@ -462,20 +577,20 @@ pub fn rewrite(t: &Term, pos: &SrcPos, diags: &mut Vec<Diagnostic>) -> Term {
         Term::Atom(a) => Term::Atom(rewrite_atom(a)),
         Term::Compound(n, args) => {
             let args: Vec<Term> = args.iter().map(|a| rewrite(a, pos, diags)).collect();
-            if &**n == "/" && args.len() == 2 {
-                if let (Term::Num(x), Term::Num(y)) = (&args[0], &args[1]) {
-                    if let (Some(p), Some(q)) = (x.to_bigint(), y.to_bigint()) {
-                        match Number::ratio(p, q) {
-                            Some(r) => return Term::Num(r),
-                            None => {
-                                diags.push(unsupported(
+            if &**n == "/"
+                && args.len() == 2
+                && let (Term::Num(x), Term::Num(y)) = (&args[0], &args[1])
+                && let (Some(p), Some(q)) = (x.to_bigint(), y.to_bigint())
+            {
+                match Number::ratio(p, q) {
+                    Some(r) => return Term::Num(r),
+                    None => {
+                        diags.push(unsupported(
                                     pos,
                                     "s(CASP): integer division by zero in a term (the reference system crashes while loading)"
                                         .into(),
                                 ));
-                                return Term::Compound(n.clone(), args);
-                            }
-                        }
+                        return Term::Compound(n.clone(), args);
                     }
                 }
             }
@@ -505,12 +620,19 @@ fn rewrite_atom(a: &Arc<str>) -> Arc<str> {
     if s.starts_with('_') {
         return Arc::from(format!("o{s}").as_str());
     }
-    if s.len() != a.len() { Arc::from(s) } else { a.clone() }
+    if s.len() != a.len() {
+        Arc::from(s)
+    } else {
+        a.clone()
+    }
 }
 
 /// The variables of `t` that are named (not `_`), for diagnostics.
 pub fn named_vars(t: &Term, names: &[Arc<str>]) -> Vec<(VarId, Arc<str>)> {
-    t.vars().into_iter().filter_map(|v| names.get(v.0 as usize).map(|n| (v, n.clone()))).collect()
+    t.vars()
+        .into_iter()
+        .filter_map(|v| names.get(v.0 as usize).map(|n| (v, n.clone())))
+        .collect()
 }
 
 #[cfg(test)]
@@ -535,13 +657,24 @@ mod tests {
     fn loader_rewrites() {
         let (pr, _) = p("t(1/3). t('_x'). t('\\'a\\''). t(-fly(x)). -fly(X) :- p(X).");
         let v = |_| "X".to_string();
-        let s: Vec<String> = pr.rules.iter().map(|r| term_to_string(r.head.as_ref().unwrap(), &v)).collect();
+        let s: Vec<String> = pr
+            .rules
+            .iter()
+            .map(|r| term_to_string(r.head.as_ref().unwrap(), &v))
+            .collect();
         assert_eq!(s, ["t(1/3)", "t(o_x)", "t(a)", "t(-fly(x))", "'-fly'(X)"]);
     }
 
     #[test]
     fn unsupported_constructs_are_errors() {
-        for src in ["p :- a ; b.", "p :- (a -> b).", "p :- write(x).", "p :- nl.", "p(X) :- not X = 3.", "t(1/0)."] {
+        for src in [
+            "p :- a ; b.",
+            "p :- (a -> b).",
+            "p :- write(x).",
+            "p :- nl.",
+            "p(X) :- not X = 3.",
+            "t(1/0).",
+        ] {
             let (_, d) = p(src);
             assert!(d.iter().any(|d| d.is_error()), "{src}");
         }
@@ -549,7 +682,8 @@ mod tests {
 
     #[test]
     fn directives() {
-        let (pr, d) = p("#show p/1, not q/2. #pred p(X) :: '@(X) is'. #abducible r(X). #table p/1. #foo.");
+        let (pr, d) =
+            p("#show p/1, not q/2. #pred p(X) :: '@(X) is'. #abducible r(X). #table p/1. #foo.");
         assert_eq!(pr.show.len(), 2);
         assert_eq!(pr.preds.len(), 1);
         assert_eq!(pr.rules.len(), 4);

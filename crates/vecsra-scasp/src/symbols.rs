@@ -210,9 +210,27 @@ mod tests {
         assert_eq!(i.name(Sym::NIL), "[]");
         assert_eq!(i.name(Sym::DOT), "[|]");
         assert_eq!(i.name(Sym::NMR_CHECK), "o_nmr_check");
-        assert_eq!(i.fun(FunId::CONS), Functor { sym: Sym::DOT, arity: 2 });
-        assert_eq!(i.fun(FunId::NOT1), Functor { sym: Sym::NOT, arity: 1 });
-        assert_eq!(i.fun(FunId::COMMA2), Functor { sym: Sym::COMMA, arity: 2 });
+        assert_eq!(
+            i.fun(FunId::CONS),
+            Functor {
+                sym: Sym::DOT,
+                arity: 2
+            }
+        );
+        assert_eq!(
+            i.fun(FunId::NOT1),
+            Functor {
+                sym: Sym::NOT,
+                arity: 1
+            }
+        );
+        assert_eq!(
+            i.fun(FunId::COMMA2),
+            Functor {
+                sym: Sym::COMMA,
+                arity: 2
+            }
+        );
     }
 
     #[test]

@@ -155,7 +155,10 @@ impl BuiltinId {
     }
     /// True for the forms written under `not` (`not (X is E)`, `not true`, `not call(G)`).
     pub fn is_negated(self) -> bool {
-        matches!(self, BuiltinId::NotIs | BuiltinId::NotTrue | BuiltinId::NotCall)
+        matches!(
+            self,
+            BuiltinId::NotIs | BuiltinId::NotTrue | BuiltinId::NotCall
+        )
     }
 }
 
@@ -232,7 +235,10 @@ pub struct FirstArgIndex {
 impl FirstArgIndex {
     /// Clauses that may match a call whose first argument has key `k`.
     pub fn lookup(&self, k: &IndexKey) -> &[ClauseId] {
-        self.by_key.get(k).map(|v| &v[..]).unwrap_or(&self.var_clauses)
+        self.by_key
+            .get(k)
+            .map(|v| &v[..])
+            .unwrap_or(&self.var_clauses)
     }
 }
 
@@ -459,10 +465,17 @@ mod tests {
 
     #[test]
     fn index_lookup_falls_back_to_var_clauses() {
-        let mut ix = FirstArgIndex { enabled: true, ..Default::default() };
+        let mut ix = FirstArgIndex {
+            enabled: true,
+            ..Default::default()
+        };
         ix.var_clauses = vec![ClauseId(2)];
-        ix.by_key.insert(IndexKey::Atom(Sym(20)), vec![ClauseId(0), ClauseId(2)]);
-        assert_eq!(ix.lookup(&IndexKey::Atom(Sym(20))), &[ClauseId(0), ClauseId(2)]);
+        ix.by_key
+            .insert(IndexKey::Atom(Sym(20)), vec![ClauseId(0), ClauseId(2)]);
+        assert_eq!(
+            ix.lookup(&IndexKey::Atom(Sym(20))),
+            &[ClauseId(0), ClauseId(2)]
+        );
         assert_eq!(ix.lookup(&IndexKey::Int(3)), &[ClauseId(2)]);
     }
 }

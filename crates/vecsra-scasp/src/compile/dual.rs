@@ -5,8 +5,8 @@
 //! `not o_p_i(V) :- G1, ..., G(j-1), neg(Gj)` (with a `forall` over the body variables
 //! through the helper `o_p_i_vhK` when the normalized clause has body variables).
 
-use super::normalize::{body_vars, normalize_head};
 use super::GenClause;
+use super::normalize::{body_vars, normalize_head};
 use crate::compile::code::Polarity;
 use crate::syntax::ast::{SrcPos, Term, VarId};
 
@@ -84,17 +84,34 @@ pub fn pred_duals(name: &str, arity: u32, clauses: &[SrcClause], opts: DualOpts)
     let mut out = Vec::new();
     let head = vars(arity);
     if clauses.is_empty() {
-        out.push(GenClause::new(name, Polarity::Neg, head, vec![], arity, None));
+        out.push(GenClause::new(
+            name,
+            Polarity::Neg,
+            head,
+            vec![],
+            arity,
+            None,
+        ));
         return out;
     }
     let mut outer_body = Vec::new();
     for (i, c) in clauses.iter().enumerate() {
         let cname = clause_dual_name(name, i + 1);
         clause_dual(&cname, c, opts, &mut out);
-        outer_body.push(Term::compound("not", vec![Term::compound(&cname, head.clone())]));
+        outer_body.push(Term::compound(
+            "not",
+            vec![Term::compound(&cname, head.clone())],
+        ));
     }
     let pos = clauses.first().and_then(|c| c.pos.clone());
-    out.push(GenClause::new(name, Polarity::Neg, head, outer_body, arity, pos));
+    out.push(GenClause::new(
+        name,
+        Polarity::Neg,
+        head,
+        outer_body,
+        arity,
+        pos,
+    ));
     out
 }
 
@@ -107,9 +124,20 @@ pub fn clause_dual(cname: &str, c: &SrcClause, opts: DualOpts, out: &mut Vec<Gen
     let bv = body_vars(&head, &body);
     let emit = |hname: &str, hargs: &[Term], out: &mut Vec<GenClause>| {
         for j in 0..body.len() {
-            let mut b: Vec<Term> = if opts.plain { Vec::new() } else { body[..j].to_vec() };
+            let mut b: Vec<Term> = if opts.plain {
+                Vec::new()
+            } else {
+                body[..j].to_vec()
+            };
             b.push(neg(&body[j]));
-            out.push(GenClause::new(hname, Polarity::Neg, hargs.to_vec(), b, next, c.pos.clone()));
+            out.push(GenClause::new(
+                hname,
+                Polarity::Neg,
+                hargs.to_vec(),
+                b,
+                next,
+                c.pos.clone(),
+            ));
         }
     };
     if bv.is_empty() {
@@ -123,6 +151,13 @@ pub fn clause_dual(cname: &str, c: &SrcClause, opts: DualOpts, out: &mut Vec<Gen
         for v in bv.iter().rev() {
             g = Term::compound("forall", vec![Term::Var(*v), g]);
         }
-        out.push(GenClause::new(cname, Polarity::Neg, head, vec![g], next, c.pos.clone()));
+        out.push(GenClause::new(
+            cname,
+            Polarity::Neg,
+            head,
+            vec![g],
+            next,
+            c.pos.clone(),
+        ));
     }
 }

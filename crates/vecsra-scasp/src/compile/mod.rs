@@ -21,8 +21,8 @@ pub mod olon;
 use crate::error::{DiagKind, Diagnostic};
 use crate::output::write::{WriteOpts, letter_name, swi_ops, write_term};
 use crate::program::{Program, Query};
-use crate::symbols::{FunId, Interner, Sym};
-use crate::syntax::ast::{Number, SrcPos, Term, VarId};
+use crate::symbols::{FunId, Interner};
+use crate::syntax::ast::{SrcPos, Term, VarId};
 use code::*;
 use dual::{DualOpts, SrcClause, pred_duals};
 use rustc_hash::FxHashMap;
@@ -51,8 +51,24 @@ pub struct GenClause {
 
 impl GenClause {
     /// A generated clause.
-    pub fn new(name: &str, polarity: Polarity, head: Vec<Term>, body: Vec<Term>, nvars: u32, pos: Option<SrcPos>) -> Self {
-        GenClause { name: name.to_string(), polarity, head, body, nvars, pos, var_names: Vec::new(), generated: true }
+    pub fn new(
+        name: &str,
+        polarity: Polarity,
+        head: Vec<Term>,
+        body: Vec<Term>,
+        nvars: u32,
+        pos: Option<SrcPos>,
+    ) -> Self {
+        GenClause {
+            name: name.to_string(),
+            polarity,
+            head,
+            body,
+            nvars,
+            pos,
+            var_names: Vec::new(),
+            generated: true,
+        }
     }
     /// The clause as a term `Head-[Body]`, the `.rules` listing form (duals as `not(H)`).
     pub fn listing_term(&self) -> Term {
@@ -61,7 +77,10 @@ impl GenClause {
             Polarity::Pos => atom,
             Polarity::Neg => Term::compound("not", vec![atom]),
         };
-        Term::compound("-", vec![head, Term::list(self.body.clone(), Term::atom("[]"))])
+        Term::compound(
+            "-",
+            vec![head, Term::list(self.body.clone(), Term::atom("[]"))],
+        )
     }
 }
 
@@ -142,15 +161,19 @@ fn classify(t: &Term) -> Class {
 /// True for literals that name a predicate in the oracle's predicate list (user atoms,
 /// plus `call/1`, `findall/3`, `inf/2`, `sup/2`, whose duals are skipped).
 fn in_pred_list(t: &Term) -> bool {
-    match classify(t) {
-        Class::Pred | Class::Findall => true,
-        Class::Builtin(BuiltinId::Call | BuiltinId::Inf | BuiltinId::Sup) => true,
-        _ => false,
-    }
+    matches!(
+        classify(t),
+        Class::Pred
+            | Class::Findall
+            | Class::Builtin(BuiltinId::Call | BuiltinId::Inf | BuiltinId::Sup)
+    )
 }
 
 fn no_dual(name: &str, arity: usize) -> bool {
-    matches!((name, arity), ("call", 1) | ("findall", 3) | ("inf", 2) | ("sup", 2))
+    matches!(
+        (name, arity),
+        ("call", 1) | ("findall", 3) | ("inf", 2) | ("sup", 2)
+    )
 }
 
 fn goal_atom(t: &Term) -> &Term {
@@ -183,7 +206,9 @@ pub fn pred_indicator(name: &str, arity: usize) -> String {
 /// Compiles `prog` (§2). Never fails as a whole: problems are diagnostics.
 pub fn compile(prog: &Program, opts: &CompileOptions) -> CompileOutput {
     let mut diags = Vec::new();
-    let dopts = DualOpts { plain: opts.plain_dual };
+    let dopts = DualOpts {
+        plain: opts.plain_dual,
+    };
     let query = opts.query.as_ref().or(prog.query.as_ref());
 
     // 1. predicate list
@@ -245,24 +270,31 @@ pub fn compile(prog: &Program, opts: &CompileOptions) -> CompileOutput {
         .collect();
     let n_user = rules.len();
     for (name, ar) in preds.clone() {
-        if let Some(pos_name) = name.strip_prefix('-') {
-            if preds.contains(&(pos_name.to_string(), ar)) {
-                let vs: Vec<Term> = (0..ar as u32).map(|i| Term::Var(VarId(i))).collect();
-                rules.push(R {
-                    head: None,
-                    body: vec![Term::compound(&name, vs.clone()), Term::compound(pos_name, vs)],
-                    nvars: ar as u32,
-                    var_names: (0..ar).map(|i| Arc::from(letter_name(i as u64).as_str())).collect(),
-                    pos: None,
-                    generated: true,
-                });
-            }
+        if let Some(pos_name) = name.strip_prefix('-')
+            && preds.contains(&(pos_name.to_string(), ar))
+        {
+            let vs: Vec<Term> = (0..ar as u32).map(|i| Term::Var(VarId(i))).collect();
+            rules.push(R {
+                head: None,
+                body: vec![
+                    Term::compound(&name, vs.clone()),
+                    Term::compound(pos_name, vs),
+                ],
+                nvars: ar as u32,
+                var_names: (0..ar)
+                    .map(|i| Arc::from(letter_name(i as u64).as_str()))
+                    .collect(),
+                pos: None,
+                generated: true,
+            });
         }
     }
 
     // 3. OLON rules and checks
-    let deps: Vec<olon::RuleDeps> =
-        rules.iter().map(|r| olon::rule_deps(r.head.as_ref(), &r.body, |t| classify(t) == Class::Pred)).collect();
+    let deps: Vec<olon::RuleDeps> = rules
+        .iter()
+        .map(|r| olon::rule_deps(r.head.as_ref(), &r.body, |t| classify(t) == Class::Pred))
+        .collect();
     let olon_ids = olon::olon_rules(&deps);
     let mut checks: Vec<nmr::CheckRule> = Vec::new();
     let to_check = |i: usize, r: &R| nmr::CheckRule {
@@ -278,8 +310,11 @@ pub fn compile(prog: &Program, opts: &CompileOptions) -> CompileOutput {
             checks.push(to_check(i, r));
         }
     }
-    let mut olon_checks: Vec<nmr::CheckRule> =
-        olon_ids.iter().filter(|&&i| rules[i].head.is_some()).map(|&i| to_check(i, &rules[i])).collect();
+    let mut olon_checks: Vec<nmr::CheckRule> = olon_ids
+        .iter()
+        .filter(|&&i| rules[i].head.is_some())
+        .map(|&i| to_check(i, &rules[i]))
+        .collect();
     nmr::sort_olon(&mut olon_checks);
     checks.extend(olon_checks);
     let (check_clauses, nmr_goals, nmr_nv) = nmr::build_checks(&checks, dopts);
@@ -311,15 +346,22 @@ pub fn compile(prog: &Program, opts: &CompileOptions) -> CompileOutput {
             });
         }
     }
-    let dynamic: Vec<Key> = opts.dynamic.iter().map(|(n, a)| (n.clone(), *a as usize)).collect();
+    let dynamic: Vec<Key> = opts
+        .dynamic
+        .iter()
+        .map(|(n, a)| (n.clone(), *a as usize))
+        .collect();
     for k in &preds {
         if no_dual(&k.0, k.1) {
             continue;
         }
         let cl = by_pred.get(k).map(|v| &v[..]).unwrap_or(&[]);
-        if cl.is_empty() && !dynamic.contains(k) && k.0 != "fail" || cl.is_empty() && k.0 == "fail" {
+        if cl.is_empty() && !dynamic.contains(k) && k.0 != "fail" || cl.is_empty() && k.0 == "fail"
+        {
             diags.push(Diagnostic::warning(
-                DiagKind::UndefinedPredicate { pred: pred_indicator(&k.0, k.1) },
+                DiagKind::UndefinedPredicate {
+                    pred: pred_indicator(&k.0, k.1),
+                },
                 None,
                 undefined_message(&k.0, k.1),
             ));
@@ -329,16 +371,39 @@ pub fn compile(prog: &Program, opts: &CompileOptions) -> CompileOutput {
     for k in &preds {
         if k.0 == "call" && k.1 == 1 && !by_pred.contains_key(k) {
             diags.push(Diagnostic::warning(
-                DiagKind::UndefinedPredicate { pred: "call/1".into() },
+                DiagKind::UndefinedPredicate {
+                    pred: "call/1".into(),
+                },
                 None,
                 undefined_message("call", 1),
             ));
         }
     }
     listing.extend(check_clauses);
-    listing.push(GenClause::new("o_false", Polarity::Neg, vec![], vec![], 0, None));
-    listing.push(GenClause::new("o_nmr_check", Polarity::Pos, vec![], nmr_goals, nmr_nv, None));
-    listing.push(GenClause::new("global_constraints", Polarity::Pos, vec![], vec![Term::atom("o_nmr_check")], 0, None));
+    listing.push(GenClause::new(
+        "o_false",
+        Polarity::Neg,
+        vec![],
+        vec![],
+        0,
+        None,
+    ));
+    listing.push(GenClause::new(
+        "o_nmr_check",
+        Polarity::Pos,
+        vec![],
+        nmr_goals,
+        nmr_nv,
+        None,
+    ));
+    listing.push(GenClause::new(
+        "global_constraints",
+        Polarity::Pos,
+        vec![],
+        vec![Term::atom("o_nmr_check")],
+        0,
+        None,
+    ));
 
     // 5. lowering
     let mut low = Lower::new(&preds, &dynamic);
@@ -365,7 +430,10 @@ pub fn compile(prog: &Program, opts: &CompileOptions) -> CompileOutput {
         let items = prog
             .show
             .iter()
-            .map(|s| ShowItem { fun: low.syms.functor_named(&s.name, s.arity), negated: s.negated })
+            .map(|s| ShowItem {
+                fun: low.syms.functor_named(&s.name, s.arity),
+                negated: s.negated,
+            })
             .collect();
         program.show = Some(ShowSet { items });
     }
@@ -395,7 +463,12 @@ pub fn compile(prog: &Program, opts: &CompileOptions) -> CompileOutput {
     program.preds = preds_v;
     program.clauses = clauses;
     program.pred_by_fun = by_fun;
-    CompileOutput { program, diagnostics: diags, listing, query_listing }
+    CompileOutput {
+        program,
+        diagnostics: diags,
+        listing,
+        query_listing,
+    }
 }
 
 /// ``scasp_predicate `p/1' does not exist`` (with a hint for `!` and `\+`).
@@ -416,34 +489,34 @@ pub fn template_parts(text: &str, names: &[Arc<str>]) -> Vec<TextPart> {
     let mut lit = String::new();
     let mut rest = text;
     while !rest.is_empty() {
-        if let Some(r) = rest.strip_prefix("@(") {
-            if let Some(end) = r.find(')') {
-                let inner = &r[..end];
-                let (v, ty) = match inner.split_once(':') {
-                    Some((v, t)) => (v.trim(), Some(t.trim().to_string())),
-                    None => (inner.trim(), None),
-                };
-                if let Some(idx) = find(v) {
-                    if !lit.is_empty() {
-                        parts.push(TextPart::Lit(std::mem::take(&mut lit)));
-                    }
-                    parts.push(TextPart::Var { var: idx, ty });
-                    rest = &r[end + 1..];
-                    continue;
+        if let Some(r) = rest.strip_prefix("@(")
+            && let Some(end) = r.find(')')
+        {
+            let inner = &r[..end];
+            let (v, ty) = match inner.split_once(':') {
+                Some((v, t)) => (v.trim(), Some(t.trim().to_string())),
+                None => (inner.trim(), None),
+            };
+            if let Some(idx) = find(v) {
+                if !lit.is_empty() {
+                    parts.push(TextPart::Lit(std::mem::take(&mut lit)));
                 }
+                parts.push(TextPart::Var { var: idx, ty });
+                rest = &r[end + 1..];
+                continue;
             }
         }
-        if let Some(r) = rest.strip_prefix("{{") {
-            if let Some(end) = r.find("}}") {
-                let v = r[..end].trim();
-                if let Some(idx) = find(v) {
-                    if !lit.is_empty() {
-                        parts.push(TextPart::Lit(std::mem::take(&mut lit)));
-                    }
-                    parts.push(TextPart::Var { var: idx, ty: None });
-                    rest = &r[end + 2..];
-                    continue;
+        if let Some(r) = rest.strip_prefix("{{")
+            && let Some(end) = r.find("}}")
+        {
+            let v = r[..end].trim();
+            if let Some(idx) = find(v) {
+                if !lit.is_empty() {
+                    parts.push(TextPart::Lit(std::mem::take(&mut lit)));
                 }
+                parts.push(TextPart::Var { var: idx, ty: None });
+                rest = &r[end + 2..];
+                continue;
             }
         }
         let c = rest.chars().next().unwrap_or(' ');
@@ -455,6 +528,14 @@ pub fn template_parts(text: &str, names: &[Arc<str>]) -> Vec<TextPart> {
     }
     parts
 }
+
+/// What lowering produces: symbols, preds, clauses and the `(functor, polarity)` map.
+type LoweredParts = (
+    Interner,
+    Vec<Pred>,
+    Vec<Clause>,
+    FxHashMap<(FunId, Polarity), PredId>,
+);
 
 /// Builds preds and clause templates.
 struct Lower {
@@ -530,10 +611,10 @@ impl Lower {
         let body: Vec<GoalTpl> = gc.body.iter().map(|g| self.goal(g, &mut slots)).collect();
         let mut var_names = vec![None; slots.len()];
         for (v, s) in &slots {
-            if let Some(n) = gc.var_names.get(v.0 as usize) {
-                if &**n != "_" {
-                    var_names[s.0 as usize] = Some(self.syms.intern(n));
-                }
+            if let Some(n) = gc.var_names.get(v.0 as usize)
+                && &**n != "_"
+            {
+                var_names[s.0 as usize] = Some(self.syms.intern(n));
             }
         }
         let id = ClauseId(self.clauses.len() as u32);
@@ -543,7 +624,10 @@ impl Lower {
             body,
             nvars: slots.len() as u32,
             var_names,
-            origin: Origin { pos: gc.pos.clone(), generated: gc.generated },
+            origin: Origin {
+                pos: gc.pos.clone(),
+                generated: gc.generated,
+            },
         });
         self.preds[pid.0 as usize].clauses.push(id);
         id
@@ -570,30 +654,37 @@ impl Lower {
     }
 
     fn goal(&mut self, g: &Term, slots: &mut FxHashMap<VarId, VarSlot>) -> GoalTpl {
-        if let Term::Compound(n, a) = g {
-            if &**n == "not" && a.len() == 1 {
-                let inner = &a[0];
-                return match classify(inner) {
-                    Class::Builtin(BuiltinId::Is) => GoalTpl::Builtin(BuiltinId::NotIs, self.args(inner, slots)),
-                    Class::Builtin(BuiltinId::True) => GoalTpl::Builtin(BuiltinId::NotTrue, vec![]),
-                    Class::Builtin(BuiltinId::Fail) => GoalTpl::Builtin(BuiltinId::True, vec![]),
-                    Class::Builtin(BuiltinId::Call) => GoalTpl::Builtin(BuiltinId::NotCall, self.args(inner, slots)),
-                    // inf/2 and sup/2 always fail in 1.1.4, so their negation holds.
-                    Class::Builtin(BuiltinId::Inf | BuiltinId::Sup) => GoalTpl::Builtin(BuiltinId::True, vec![]),
-                    // `not findall(..)` always fails (§3.2); so does a negated forall.
-                    Class::Findall | Class::Forall => GoalTpl::Builtin(BuiltinId::Fail, vec![]),
-                    Class::Builtin(b) => {
-                        // negated comparisons are rejected by the loader; generated code
-                        // never contains them. Keep a failing goal rather than panic.
-                        let _ = b;
-                        GoalTpl::Builtin(BuiltinId::Fail, vec![])
-                    }
-                    Class::Pred => {
-                        let pid = self.pred(key_of(inner), Polarity::Neg);
-                        GoalTpl::Not(pid, self.args(inner, slots))
-                    }
-                };
-            }
+        if let Term::Compound(n, a) = g
+            && &**n == "not"
+            && a.len() == 1
+        {
+            let inner = &a[0];
+            return match classify(inner) {
+                Class::Builtin(BuiltinId::Is) => {
+                    GoalTpl::Builtin(BuiltinId::NotIs, self.args(inner, slots))
+                }
+                Class::Builtin(BuiltinId::True) => GoalTpl::Builtin(BuiltinId::NotTrue, vec![]),
+                Class::Builtin(BuiltinId::Fail) => GoalTpl::Builtin(BuiltinId::True, vec![]),
+                Class::Builtin(BuiltinId::Call) => {
+                    GoalTpl::Builtin(BuiltinId::NotCall, self.args(inner, slots))
+                }
+                // inf/2 and sup/2 always fail in 1.1.4, so their negation holds.
+                Class::Builtin(BuiltinId::Inf | BuiltinId::Sup) => {
+                    GoalTpl::Builtin(BuiltinId::True, vec![])
+                }
+                // `not findall(..)` always fails (§3.2); so does a negated forall.
+                Class::Findall | Class::Forall => GoalTpl::Builtin(BuiltinId::Fail, vec![]),
+                Class::Builtin(b) => {
+                    // negated comparisons are rejected by the loader; generated code
+                    // never contains them. Keep a failing goal rather than panic.
+                    let _ = b;
+                    GoalTpl::Builtin(BuiltinId::Fail, vec![])
+                }
+                Class::Pred => {
+                    let pid = self.pred(key_of(inner), Polarity::Neg);
+                    GoalTpl::Not(pid, self.args(inner, slots))
+                }
+            };
         }
         match classify(g) {
             Class::Builtin(b) => GoalTpl::Builtin(b, self.args(g, slots)),
@@ -634,7 +725,8 @@ impl Lower {
         let mut gs = Vec::new();
         crate::program::flatten_conj(g, &mut gs);
         if gs.len() == 1 {
-            let g0 = crate::program::body_literal(&gs[0], &dummy_pos()).unwrap_or_else(|_| gs[0].clone());
+            let g0 = crate::program::body_literal(&gs[0], &dummy_pos())
+                .unwrap_or_else(|_| gs[0].clone());
             return self.goal(&g0, slots);
         }
         let v = gs
@@ -654,7 +746,9 @@ impl Lower {
             let p = &self.preds[i];
             let pos_has = match p.polarity {
                 Polarity::Pos => !p.clauses.is_empty(),
-                Polarity::Neg => p.complement.is_some_and(|c| !self.preds[c.0 as usize].clauses.is_empty()),
+                Polarity::Neg => p
+                    .complement
+                    .is_some_and(|c| !self.preds[c.0 as usize].clauses.is_empty()),
             };
             let is_user = pos_has || p.dynamic;
             let index = build_index(&self.clauses, &p.clauses, self.syms.fun_arity(p.fun));
@@ -675,7 +769,9 @@ impl Lower {
             let a = goal_atom(g);
             let negated = !std::ptr::eq(a, g);
             if let Class::Pred = classify(a) {
-                let f = self.syms.functor_named(a.name().unwrap_or(""), a.arity() as u32);
+                let f = self
+                    .syms
+                    .functor_named(a.name().unwrap_or(""), a.arity() as u32);
                 let defined = self.by_fun.get(&(f, Polarity::Pos)).is_some_and(|&p| {
                     let p = &self.preds[p.0 as usize];
                     p.is_user || p.dynamic
@@ -688,10 +784,17 @@ impl Lower {
                         format!("scasp_predicate `{pi}' does not exist"),
                     ));
                 }
-            } else if negated && matches!(classify(a), Class::Builtin(BuiltinId::Inf | BuiltinId::Sup | BuiltinId::Call)) {
+            } else if negated
+                && matches!(
+                    classify(a),
+                    Class::Builtin(BuiltinId::Inf | BuiltinId::Sup | BuiltinId::Call)
+                )
+            {
                 let pi = pred_indicator(a.name().unwrap_or(""), a.arity());
                 return Err(Diagnostic::error(
-                    DiagKind::ExistenceError { pred: format!("not {pi}") },
+                    DiagKind::ExistenceError {
+                        pred: format!("not {pi}"),
+                    },
                     Some(q.pos.clone()),
                     format!("scasp_predicate `not {pi}' does not exist"),
                 ));
@@ -704,10 +807,10 @@ impl Lower {
         }
         let mut var_names = vec![None; slots.len()];
         for (v, s) in &slots {
-            if let Some(n) = q.var_names.get(v.0 as usize) {
-                if &**n != "_" {
-                    var_names[s.0 as usize] = Some(n.clone());
-                }
+            if let Some(n) = q.var_names.get(v.0 as usize)
+                && &**n != "_"
+            {
+                var_names[s.0 as usize] = Some(n.clone());
             }
         }
         Ok(QueryTpl {
@@ -721,22 +824,32 @@ impl Lower {
         })
     }
 
-    fn into_parts(self) -> (Interner, Vec<Pred>, Vec<Clause>, FxHashMap<(FunId, Polarity), PredId>) {
+    fn into_parts(self) -> LoweredParts {
         (self.syms, self.preds, self.clauses, self.by_fun)
     }
 }
 
 fn dummy_pos() -> SrcPos {
-    SrcPos { file: Arc::from(""), line: 0, col: 0, offset: 0 }
+    SrcPos {
+        file: Arc::from(""),
+        line: 0,
+        col: 0,
+        offset: 0,
+    }
 }
 
 fn pred_kind(name: &str) -> PredKind {
     if name == "o_nmr_check" {
         PredKind::NmrCheck
-    } else if name.starts_with("o_chk_") {
-        PredKind::Chk(name[6..].parse().unwrap_or(0))
-    } else if name.starts_with("o__chk_") {
-        PredKind::ChkClause(name[7..].split('_').next().and_then(|s| s.parse().ok()).unwrap_or(0))
+    } else if let Some(i) = name.strip_prefix("o_chk_") {
+        PredKind::Chk(i.parse().unwrap_or(0))
+    } else if let Some(rest) = name.strip_prefix("o__chk_") {
+        PredKind::ChkClause(
+            rest.split('_')
+                .next()
+                .and_then(|s| s.parse().ok())
+                .unwrap_or(0),
+        )
     } else if name == "abducible" || name == "o_abducible" {
         PredKind::Abducible
     } else {
@@ -749,22 +862,39 @@ fn build_index(clauses: &[Clause], ids: &[ClauseId], arity: u32) -> FirstArgInde
     if arity == 0 || ids.len() < 2 {
         return ix;
     }
-    let keys: Vec<Option<IndexKey>> = ids.iter().map(|c| IndexKey::of_tpl(&clauses[c.0 as usize].head[0])).collect();
+    let keys: Vec<Option<IndexKey>> = ids
+        .iter()
+        .map(|c| IndexKey::of_tpl(&clauses[c.0 as usize].head[0]))
+        .collect();
     if keys.iter().all(Option::is_none) {
         return ix;
     }
     ix.enabled = true;
-    let mut distinct: Vec<IndexKey> = Vec::new();
-    for k in keys.iter().flatten() {
-        if !distinct.contains(k) {
-            distinct.push(k.clone());
+    // one pass: the clauses of each key, then merge in the variable clauses by clause order
+    let mut own: FxHashMap<IndexKey, Vec<usize>> = FxHashMap::default();
+    let mut var_pos: Vec<usize> = Vec::new();
+    for (i, k) in keys.into_iter().enumerate() {
+        match k {
+            Some(k) => own.entry(k).or_default().push(i),
+            None => var_pos.push(i),
         }
     }
-    for k in distinct {
-        let list = ids.iter().zip(&keys).filter(|(_, kk)| kk.as_ref().is_none_or(|x| *x == k)).map(|(c, _)| *c).collect();
-        ix.by_key.insert(k, list);
+    for (k, list) in own {
+        let mut merged = Vec::with_capacity(list.len() + var_pos.len());
+        let (mut a, mut b) = (0, 0);
+        while a < list.len() || b < var_pos.len() {
+            let take_own = b >= var_pos.len() || (a < list.len() && list[a] < var_pos[b]);
+            if take_own {
+                merged.push(ids[list[a]]);
+                a += 1;
+            } else {
+                merged.push(ids[var_pos[b]]);
+                b += 1;
+            }
+        }
+        ix.by_key.insert(k, merged);
     }
-    ix.var_clauses = ids.iter().zip(&keys).filter(|(_, k)| k.is_none()).map(|(c, _)| *c).collect();
+    ix.var_clauses = var_pos.iter().map(|&i| ids[i]).collect();
     ix
 }
 
@@ -798,7 +928,11 @@ pub fn compile_query(
             "the query calls a predicate the program does not define".to_string(),
         ));
     }
-    let ext = if low.syms.len() != n_syms || low.syms.functor_count() != n_funs { Some(low.syms) } else { None };
+    let ext = if low.syms.len() != n_syms || low.syms.functor_count() != n_funs {
+        Some(low.syms)
+    } else {
+        None
+    };
     Ok((qt, ext))
 }
 
@@ -817,7 +951,10 @@ pub fn dump_rules(out: &CompileOutput) -> String {
             .iter()
             .map(|g| {
                 g.map_vars(&mut |v| {
-                    let n = names.get(v.0 as usize).map(|x| x.to_string()).unwrap_or_else(|| "_".into());
+                    let n = names
+                        .get(v.0 as usize)
+                        .map(|x| x.to_string())
+                        .unwrap_or_else(|| "_".into());
                     Term::compound("$", vec![Term::atom(&n)])
                 })
             })
@@ -831,12 +968,176 @@ pub fn dump_rules(out: &CompileOutput) -> String {
 
 fn write_numbered(t: &Term) -> String {
     let vs = t.vars();
-    let names: FxHashMap<VarId, String> = vs.iter().enumerate().map(|(i, v)| (*v, letter_name(i as u64))).collect();
+    let names: FxHashMap<VarId, String> = vs
+        .iter()
+        .enumerate()
+        .map(|(i, v)| (*v, letter_name(i as u64)))
+        .collect();
     let var = move |v: VarId| names.get(&v).cloned().unwrap_or_else(|| "_".into());
-    let o = WriteOpts { ops: swi_ops(), quoted: true, numbervars: true, space_args: false, var: &var };
+    let o = WriteOpts {
+        ops: swi_ops(),
+        quoted: true,
+        numbervars: true,
+        space_args: false,
+        var: &var,
+    };
     write_term(t, 1200, &o)
 }
 
-/// Keeps `Number` and `Sym` in the public surface of this module's docs.
-#[doc(hidden)]
-pub fn _types(_: Number, _: Sym) {}
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::program::{NoFiles, parse_program_with};
+
+    /// Compiles `src` and compares the `--dump-rules` lines that start with `prefix`
+    /// (all lines when `prefix` is empty) with `expected`.
+    #[track_caller]
+    fn check(src: &str, prefix: &str, expected: &[&str]) {
+        let (p, d) = parse_program_with("t.pl", src, &NoFiles);
+        assert!(d.iter().all(|d| !d.is_error()), "{d:?}");
+        let out = compile(&p, &CompileOptions::default());
+        let text = dump_rules(&out);
+        let got: Vec<&str> = text.lines().filter(|l| l.starts_with(prefix)).collect();
+        assert_eq!(got, expected, "\nfull listing:\n{text}");
+    }
+
+    #[test]
+    fn fact_duals_use_disequalities() {
+        check(
+            "edge(a,b). edge(b,c). ?- edge(X,Y).",
+            "not(",
+            &[
+                "not(o_edge_1(A,B))-[A\\=a]",
+                "not(o_edge_1(A,B))-[A=a,B\\=b]",
+                "not(o_edge_2(A,B))-[A\\=b]",
+                "not(o_edge_2(A,B))-[A=b,B\\=c]",
+                "not(edge(A,B))-[not(o_edge_1(A,B)),not(o_edge_2(A,B))]",
+                "not(o_false)-[]",
+            ],
+        );
+    }
+
+    #[test]
+    fn body_variables_give_forall() {
+        check(
+            "reach(X,Y) :- edge(X,Y). reach(X,Y) :- edge(X,Z), reach(Z,Y). edge(a,b). ?- reach(a,Y).",
+            "not(o_reach",
+            &[
+                "not(o_reach_1(A,B))-[not(edge(A,B))]",
+                "not(o_reach_2_vh3(A,B,C))-[not(edge(A,C))]",
+                "not(o_reach_2_vh3(A,B,C))-[edge(A,C),not(reach(C,B))]",
+                "not(o_reach_2(A,B))-[forall(C,not(o_reach_2_vh3(A,B,C)))]",
+            ],
+        );
+    }
+
+    #[test]
+    fn builtins_are_negated_pairwise() {
+        check(
+            "p(X) :- X > 1, X =< 5, Y is X + 1, Y \\= 3, X #= 2. ?- p(X).",
+            "not(o_p_1_vh2",
+            &[
+                "not(o_p_1_vh2(A,B))-[A=<1]",
+                "not(o_p_1_vh2(A,B))-[A>1,A>5]",
+                "not(o_p_1_vh2(A,B))-[A>1,A=<5,not(B is A+1)]",
+                "not(o_p_1_vh2(A,B))-[A>1,A=<5,B is A+1,B=3]",
+                "not(o_p_1_vh2(A,B))-[A>1,A=<5,B is A+1,B\\=3,#<>(A,2)]",
+            ],
+        );
+    }
+
+    #[test]
+    fn undefined_predicates_get_a_dual_fact_and_a_warning() {
+        let (p, _) = parse_program_with("t.pl", "p :- q(1). ?- p.", &NoFiles);
+        let out = compile(&p, &CompileOptions::default());
+        assert!(dump_rules(&out).contains("\nnot(q(A))-[]\n"));
+        assert_eq!(out.diagnostics.len(), 1);
+        assert_eq!(
+            out.diagnostics[0].message,
+            "scasp_predicate `q/1' does not exist"
+        );
+        let out = compile(
+            &p,
+            &CompileOptions {
+                dynamic: vec![("q".into(), 1)],
+                ..Default::default()
+            },
+        );
+        assert!(out.diagnostics.is_empty());
+    }
+
+    #[test]
+    fn odd_loops_and_denials_make_checks() {
+        check(
+            "p :- not q. q :- not p. r :- not r, p. :- p, q. ?- q.",
+            "o_nmr_check",
+            &["o_nmr_check-[not(o_chk_1),not(o_chk_2)]"],
+        );
+        check(
+            "p :- not q. q :- not p. r :- not r, p. :- p, q. ?- q.",
+            "not(o__chk",
+            &[
+                "not(o__chk_1_1)-[not(p)]",
+                "not(o__chk_1_1)-[p,not(q)]",
+                "not(o__chk_2_1)-[r]",
+                "not(o__chk_2_1)-[not(r),not(p)]",
+            ],
+        );
+    }
+
+    #[test]
+    fn classical_negation_adds_a_denial_only_when_both_occur() {
+        check(
+            "-p(X) :- q(X). q(a). ?- q(X).",
+            "o_nmr_check",
+            &["o_nmr_check-[]"],
+        );
+        check(
+            "-p(X) :- q(X). p(b). q(a). ?- q(X).",
+            "not(o__chk_1_1",
+            &[
+                "not(o__chk_1_1_vh1(A))-[not('-p'(A))]",
+                "not(o__chk_1_1_vh1(A))-['-p'(A),not(p(A))]",
+                "not(o__chk_1_1)-[forall(A,not(o__chk_1_1_vh1(A)))]",
+            ],
+        );
+    }
+
+    #[test]
+    fn query_is_checked_and_listed() {
+        let (p, _) = parse_program_with("t.pl", "p(a). ?- p(X), not p(b), X \\= c.", &NoFiles);
+        let out = compile(&p, &CompileOptions::default());
+        assert!(dump_rules(&out).ends_with("query([p($'X'),not(p(b)),$'X'\\=c])\n"));
+        let q = out.program.query.as_ref().unwrap();
+        assert_eq!(q.goals.len(), 4);
+        assert!(matches!(q.goals[1], GoalTpl::Not(..)));
+        assert!(matches!(
+            q.goals[2],
+            GoalTpl::Builtin(BuiltinId::NotUnify, _)
+        ));
+        assert!(matches!(q.goals[3], GoalTpl::Call(p, _) if p == out.program.nmr_check));
+        let (p, _) = parse_program_with("t.pl", "p(a). ?- foo(X).", &NoFiles);
+        let out = compile(&p, &CompileOptions::default());
+        assert!(
+            out.diagnostics
+                .iter()
+                .any(|d| d.is_error() && d.message == "scasp_predicate `foo/1' does not exist")
+        );
+    }
+
+    #[test]
+    fn lowering_builds_indexes_and_links_polarities() {
+        let (p, _) =
+            parse_program_with("t.pl", "c(a). c(b). c(X) :- d(X). d(z). ?- c(X).", &NoFiles);
+        let out = compile(&p, &CompileOptions::default());
+        let prog = &out.program;
+        let pid = prog.lookup_pred_named("c", 1, Polarity::Pos).unwrap();
+        let pr = prog.pred(pid);
+        assert!(pr.is_user && pr.index.enabled);
+        let a = prog.symbols.lookup("a").unwrap();
+        assert_eq!(pr.index.lookup(&IndexKey::Atom(a)).len(), 2);
+        let dual = pr.complement.unwrap();
+        assert_eq!(prog.pred(dual).polarity, Polarity::Neg);
+        assert!(prog.pred(dual).is_user);
+    }
+}

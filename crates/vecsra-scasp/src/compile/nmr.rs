@@ -7,8 +7,8 @@
 //! an OLON rule `h(t) :- B` is the dual of `o_chk_i(t) :- B, not h(t)` and contributes
 //! `forall(X1, ... not o_chk_i(X1..Xn))`.
 
-use super::dual::{pred_duals, DualOpts, SrcClause};
 use super::GenClause;
+use super::dual::{DualOpts, SrcClause, pred_duals};
 use crate::syntax::ast::{SrcPos, Term, VarId};
 use std::cmp::Ordering;
 
@@ -31,7 +31,12 @@ pub struct CheckRule {
 
 /// Standard order of terms where variables compare by their source names (as the oracle
 /// sees them at this stage: variables are atoms named like the source variables).
-fn cmp_named(a: &Term, b: &Term, na: &[std::sync::Arc<str>], nb: &[std::sync::Arc<str>]) -> Ordering {
+fn cmp_named(
+    a: &Term,
+    b: &Term,
+    na: &[std::sync::Arc<str>],
+    nb: &[std::sync::Arc<str>],
+) -> Ordering {
     use crate::syntax::ast::Number;
     fn rank(t: &Term) -> u8 {
         match t {
@@ -42,14 +47,18 @@ fn cmp_named(a: &Term, b: &Term, na: &[std::sync::Arc<str>], nb: &[std::sync::Ar
             Term::Compound(..) => 5,
         }
     }
-    let name = |v: &VarId, n: &[std::sync::Arc<str>]| n.get(v.0 as usize).map(|s| s.to_string()).unwrap_or_default();
+    let name = |v: &VarId, n: &[std::sync::Arc<str>]| {
+        n.get(v.0 as usize)
+            .map(|s| s.to_string())
+            .unwrap_or_default()
+    };
     match (a, b) {
         (Term::Var(x), Term::Var(y)) => name(x, na).cmp(&name(y, nb)),
         (Term::Num(x), Term::Num(y)) => {
             let (fx, fy) = (x.to_f64(), y.to_f64());
-            fx.partial_cmp(&fy).unwrap_or(Ordering::Equal).then_with(|| {
-                matches!(y, Number::Float(_)).cmp(&matches!(x, Number::Float(_)))
-            })
+            fx.partial_cmp(&fy)
+                .unwrap_or(Ordering::Equal)
+                .then_with(|| matches!(y, Number::Float(_)).cmp(&matches!(x, Number::Float(_))))
         }
         (Term::Atom(x), Term::Atom(y)) | (Term::Str(x), Term::Str(y)) => x.chars().cmp(y.chars()),
         (Term::Compound(fx, ax), Term::Compound(fy, ay)) => ax
@@ -103,7 +112,12 @@ pub fn build_checks(checks: &[CheckRule], opts: DualOpts) -> (Vec<GenClause>, Ve
         let name = format!("o_chk_{i}");
         match &c.head {
             None => {
-                let sc = SrcClause { head: vec![], body: c.body.clone(), nvars: c.nvars, pos: c.pos.clone() };
+                let sc = SrcClause {
+                    head: vec![],
+                    body: c.body.clone(),
+                    nvars: c.nvars,
+                    pos: c.pos.clone(),
+                };
                 clauses.extend(pred_duals(&name, 0, &[sc], opts));
                 goals.push(Term::compound("not", vec![Term::atom(&name)]));
             }
@@ -114,7 +128,12 @@ pub fn build_checks(checks: &[CheckRule], opts: DualOpts) -> (Vec<GenClause>, Ve
                     body.push(negh);
                 }
                 let n = h.arity() as u32;
-                let sc = SrcClause { head: h.args().to_vec(), body, nvars: c.nvars, pos: c.pos.clone() };
+                let sc = SrcClause {
+                    head: h.args().to_vec(),
+                    body,
+                    nvars: c.nvars,
+                    pos: c.pos.clone(),
+                };
                 clauses.extend(pred_duals(&name, n, &[sc], opts));
                 let vs: Vec<Term> = (0..n).map(|j| Term::Var(VarId(j))).collect();
                 let mut g = Term::compound("not", vec![Term::compound(&name, vs.clone())]);

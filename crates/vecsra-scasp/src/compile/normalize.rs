@@ -82,6 +82,9 @@ mod tests {
         assert_eq!(show(vec![x.clone(), x.clone()]), "p(V0,V10) :- V10=V0");
         let f = Term::compound("f", vec![x.clone(), Term::atom("a")]);
         assert_eq!(show(vec![f, x.clone()]), "p(V10,V0) :- V10=f(V0,a)");
-        assert_eq!(show(vec![Term::atom("a"), Term::compound("g", vec![x])]), "p(V11,V10) :- V11=a, V10=g(V0)");
+        assert_eq!(
+            show(vec![Term::atom("a"), Term::compound("g", vec![x])]),
+            "p(V11,V10) :- V11=a, V10=g(V0)"
+        );
     }
 }

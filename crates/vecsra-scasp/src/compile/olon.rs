@@ -51,18 +51,29 @@ pub fn olon_rules(rules: &[RuleDeps]) -> Vec<usize> {
     for (i, r) in rules.iter().enumerate() {
         let Some(h) = &r.head else { continue };
         for (g, neg) in &r.goals {
-            merged.entry((h.clone(), g.clone(), *neg)).or_default().push(i);
+            merged
+                .entry((h.clone(), g.clone(), *neg))
+                .or_default()
+                .push(i);
         }
     }
-    let arcs: Vec<Arc> =
-        merged.into_iter().map(|((from, to, neg), rules)| Arc { from, to, neg, rules }).collect();
+    let arcs: Vec<Arc> = merged
+        .into_iter()
+        .map(|((from, to, neg), rules)| Arc {
+            from,
+            to,
+            neg,
+            rules,
+        })
+        .collect();
     let mut nodes: Vec<&str> = Vec::new();
     for a in &arcs {
         if nodes.last() != Some(&a.from.as_str()) && !nodes.contains(&a.from.as_str()) {
             nodes.push(&a.from);
         }
     }
-    let out_arcs = |n: &str| -> Vec<usize> { (0..arcs.len()).filter(|&i| arcs[i].from == n).collect() };
+    let out_arcs =
+        |n: &str| -> Vec<usize> { (0..arcs.len()).filter(|&i| arcs[i].from == n).collect() };
     let mut visited: Vec<(String, u8)> = Vec::new();
     let mut olon_cycles: Vec<Vec<usize>> = Vec::new();
 
@@ -75,7 +86,11 @@ pub fn olon_rules(rules: &[RuleDeps]) -> Vec<usize> {
     for root in &nodes {
         visited.push((root.to_string(), 0));
         let mut path: Vec<usize> = Vec::new();
-        let mut stack = vec![Frame { arcs: out_arcs(root), next: 0, parity: 0 }];
+        let mut stack = vec![Frame {
+            arcs: out_arcs(root),
+            next: 0,
+            parity: 0,
+        }];
         while let Some(top) = stack.last_mut() {
             if top.next >= top.arcs.len() {
                 stack.pop();
@@ -115,17 +130,29 @@ pub fn olon_rules(rules: &[RuleDeps]) -> Vec<usize> {
             visited.push((a.to.clone(), n3));
             path.push(ai);
             let next_arcs = out_arcs(&a.to);
-            stack.push(Frame { arcs: next_arcs, next: 0, parity: n3 });
+            stack.push(Frame {
+                arcs: next_arcs,
+                next: 0,
+                parity: n3,
+            });
         }
     }
-    let mut ids: Vec<usize> = olon_cycles.iter().flatten().flat_map(|&a| arcs[a].rules.iter().copied()).collect();
+    let mut ids: Vec<usize> = olon_cycles
+        .iter()
+        .flatten()
+        .flat_map(|&a| arcs[a].rules.iter().copied())
+        .collect();
     ids.sort_unstable();
     ids.dedup();
     ids
 }
 
 /// The dependencies of a rule (head and body literals as terms).
-pub fn rule_deps(head: Option<&Term>, body: &[Term], is_pred_goal: impl Fn(&Term) -> bool) -> RuleDeps {
+pub fn rule_deps(
+    head: Option<&Term>,
+    body: &[Term],
+    is_pred_goal: impl Fn(&Term) -> bool,
+) -> RuleDeps {
     let head = head.map(|h| internal_name(h.name().unwrap_or(""), h.arity()));
     let mut goals = Vec::new();
     for g in body {
@@ -145,19 +172,35 @@ mod tests {
     use super::*;
 
     fn r(h: &str, gs: &[(&str, bool)]) -> RuleDeps {
-        RuleDeps { head: Some(h.into()), goals: gs.iter().map(|(g, n)| (g.to_string(), *n)).collect() }
+        RuleDeps {
+            head: Some(h.into()),
+            goals: gs.iter().map(|(g, n)| (g.to_string(), *n)).collect(),
+        }
     }
 
     #[test]
     fn odd_and_even_loops() {
         // p :- not q. q :- not p. r :- not r, p.
-        let rules = vec![r("p_0", &[("q_0", true)]), r("q_0", &[("p_0", true)]), r("r_0", &[("r_0", true), ("p_0", false)])];
+        let rules = vec![
+            r("p_0", &[("q_0", true)]),
+            r("q_0", &[("p_0", true)]),
+            r("r_0", &[("r_0", true), ("p_0", false)]),
+        ];
         assert_eq!(olon_rules(&rules), vec![2]);
         // p :- not p. p :- q. q :- not r. r :- not q.
-        let rules = vec![r("p_0", &[("p_0", true)]), r("p_0", &[("q_0", false)]), r("q_0", &[("r_0", true)]), r("r_0", &[("q_0", true)])];
+        let rules = vec![
+            r("p_0", &[("p_0", true)]),
+            r("p_0", &[("q_0", false)]),
+            r("q_0", &[("r_0", true)]),
+            r("r_0", &[("q_0", true)]),
+        ];
         assert_eq!(olon_rules(&rules), vec![0]);
         // a :- not b. b :- not c. c :- not a.
-        let rules = vec![r("a_0", &[("b_0", true)]), r("b_0", &[("c_0", true)]), r("c_0", &[("a_0", true)])];
+        let rules = vec![
+            r("a_0", &[("b_0", true)]),
+            r("b_0", &[("c_0", true)]),
+            r("c_0", &[("a_0", true)]),
+        ];
         assert_eq!(olon_rules(&rules), vec![0, 1, 2]);
     }
 }

@@ -58,19 +58,34 @@ pub fn default_var_name(v: VarId) -> String {
 /// Writes `t` with `print/1` style options (quoted, numbervars, s(CASP) operators) at
 /// priority 1200 (top level: `a:-b`), naming variables with `var`.
 pub fn term_to_string(t: &Term, var: &dyn Fn(VarId) -> String) -> String {
-    let o = WriteOpts { ops: scasp_ops(), quoted: true, numbervars: true, space_args: false, var };
+    let o = WriteOpts {
+        ops: scasp_ops(),
+        quoted: true,
+        numbervars: true,
+        space_args: false,
+        var,
+    };
     write_term(t, 1200, &o)
 }
 
 /// Writes `t` as an argument (priority 999: `(a:-b)`), `print/1` style.
 pub fn arg_to_string(t: &Term, var: &dyn Fn(VarId) -> String) -> String {
-    let o = WriteOpts { ops: scasp_ops(), quoted: true, numbervars: true, space_args: false, var };
+    let o = WriteOpts {
+        ops: scasp_ops(),
+        quoted: true,
+        numbervars: true,
+        space_args: false,
+        var,
+    };
     write_term(t, 999, &o)
 }
 
 /// Writes `t` at priority `prec` with options `o`.
 pub fn write_term(t: &Term, prec: u32, o: &WriteOpts<'_>) -> String {
-    let mut w = Writer { out: String::new(), o };
+    let mut w = Writer {
+        out: String::new(),
+        o,
+    };
     w.term(t, prec, false);
     w.out
 }
@@ -125,7 +140,9 @@ pub fn quote(s: &str, q: char) -> String {
                 out.push('\\');
                 out.push(c);
             }
-            c if (c as u32) < 0x20 || c as u32 == 0x7f => out.push_str(&format!("\\x{:x}\\", c as u32)),
+            c if (c as u32) < 0x20 || c as u32 == 0x7f => {
+                out.push_str(&format!("\\x{:x}\\", c as u32))
+            }
             c => out.push(c),
         }
     }
@@ -140,10 +157,18 @@ pub fn format_float(f: f64) -> String {
         return "1.5NaN".into();
     }
     if f.is_infinite() {
-        return if f > 0.0 { "1.0Inf".into() } else { "-1.0Inf".into() };
+        return if f > 0.0 {
+            "1.0Inf".into()
+        } else {
+            "-1.0Inf".into()
+        };
     }
     if f == 0.0 {
-        return if f.is_sign_negative() { "-0.0".into() } else { "0.0".into() };
+        return if f.is_sign_negative() {
+            "-0.0".into()
+        } else {
+            "0.0".into()
+        };
     }
     // shortest round-trip digits and exponent from Rust's `{:e}`
     let e = format!("{:e}", f.abs());
@@ -156,12 +181,20 @@ pub fn format_float(f: f64) -> String {
     let body = if decpt <= -4 || decpt > 15 {
         let (d0, rest) = digits.split_at(1);
         let rest = if rest.is_empty() { "0" } else { rest };
-        let es = if exp < 0 { format!("-{}", -exp) } else { format!("+{exp}") };
+        let es = if exp < 0 {
+            format!("-{}", -exp)
+        } else {
+            format!("+{exp}")
+        };
         format!("{d0}.{rest}e{es}")
     } else if decpt <= 0 {
         format!("0.{}{}", "0".repeat((-decpt) as usize), digits)
     } else if nd > decpt {
-        format!("{}.{}", &digits[..decpt as usize], &digits[decpt as usize..])
+        format!(
+            "{}.{}",
+            &digits[..decpt as usize],
+            &digits[decpt as usize..]
+        )
     } else {
         format!("{}{}.0", digits, "0".repeat((decpt - nd) as usize))
     };
@@ -181,7 +214,11 @@ pub fn format_number(n: &Number) -> String {
 /// The name of the `n`-th variable in SWI's `numbervars` scheme: `A`..`Z`, `A1`..`Z1`, ...
 pub fn letter_name(n: u64) -> String {
     let l = (b'A' + (n % 26) as u8) as char;
-    if n < 26 { l.to_string() } else { format!("{l}{}", n / 26) }
+    if n < 26 {
+        l.to_string()
+    } else {
+        format!("{l}{}", n / 26)
+    }
 }
 
 #[derive(Clone, Copy, PartialEq)]
@@ -213,15 +250,17 @@ impl Writer<'_, '_> {
             let (a, b) = (class_of(last), class_of(first));
             if a == b && a != Class::Other {
                 self.out.push(' ');
-            } else if last == ',' && first == '\'' && false {
-                self.out.push(' ');
             }
         }
         self.out.push_str(s);
     }
 
     fn atom(&mut self, name: &str) {
-        let s = if self.o.quoted { atom_text(name) } else { name.to_string() };
+        let s = if self.o.quoted {
+            atom_text(name)
+        } else {
+            name.to_string()
+        };
         self.emit(&s);
     }
 
@@ -249,7 +288,11 @@ impl Writer<'_, '_> {
                 self.emit(&s);
             }
             Term::Str(s) => {
-                let s = if self.o.quoted { quote(s, '"') } else { s.to_string() };
+                let s = if self.o.quoted {
+                    quote(s, '"')
+                } else {
+                    s.to_string()
+                };
                 self.emit(&s);
             }
             Term::Atom(a) => {
@@ -283,7 +326,9 @@ impl Writer<'_, '_> {
                     return;
                 }
                 Term::Atom(a)
-                    if a.chars().next().is_some_and(crate::syntax::lexer::is_var_start)
+                    if a.chars()
+                        .next()
+                        .is_some_and(crate::syntax::lexer::is_var_start)
                         && a.chars().all(is_alnum) =>
                 {
                     let s = a.to_string();
@@ -293,57 +338,58 @@ impl Writer<'_, '_> {
                 _ => {}
             }
         }
-        if args.len() == 2 {
-            if let Some(def) = self.o.ops.infix(name) {
-                let open = def.pri > prec;
-                if open {
-                    self.emit("(");
-                }
-                self.term(&args[0], def.left_max(), true);
-                if name == "," {
-                    self.out.push(',');
-                } else if name.chars().next().is_some_and(is_alnum) {
-                    self.out.push(' ');
-                    self.atom(name);
-                    self.out.push(' ');
-                } else if name == "|" {
-                    self.out.push('|');
-                } else {
-                    self.atom(name);
-                }
-                self.term(&args[1], def.right_max(), true);
-                if open {
-                    self.out.push(')');
-                }
-                return;
+        if args.len() == 2
+            && let Some(def) = self.o.ops.infix(name)
+        {
+            let open = def.pri > prec;
+            if open {
+                self.emit("(");
             }
+            self.term(&args[0], def.left_max(), true);
+            if name == "," {
+                self.out.push(',');
+            } else if name.chars().next().is_some_and(is_alnum) {
+                self.out.push(' ');
+                self.atom(name);
+                self.out.push(' ');
+            } else if name == "|" {
+                self.out.push('|');
+            } else {
+                self.atom(name);
+            }
+            self.term(&args[1], def.right_max(), true);
+            if open {
+                self.out.push(')');
+            }
+            return;
         }
-        if args.len() == 1 {
-            if let Some(def) = self.o.ops.prefix(name) {
-                if name != "-" && name != "+" || true {
-                    let open = def.pri > prec;
-                    if open {
-                        self.emit("(");
-                    }
-                    self.atom(name);
-                    // write the operand separately to decide on the space
-                    let mut sub = Writer { out: String::new(), o: self.o };
-                    sub.term(&args[0], def.right_max(), true);
-                    let s = sub.out;
-                    let first = s.chars().next().unwrap_or(' ');
-                    let num_operand = matches!(args[0], Term::Num(_)) || first.is_ascii_digit();
-                    if first == '(' || ((name == "-" || name == "+") && num_operand) {
-                        self.out.push(' ');
-                        self.out.push_str(&s);
-                    } else {
-                        self.emit(&s);
-                    }
-                    if open {
-                        self.out.push(')');
-                    }
-                    return;
-                }
+        if args.len() == 1
+            && let Some(def) = self.o.ops.prefix(name)
+        {
+            let open = def.pri > prec;
+            if open {
+                self.emit("(");
             }
+            self.atom(name);
+            // write the operand separately to decide on the space
+            let mut sub = Writer {
+                out: String::new(),
+                o: self.o,
+            };
+            sub.term(&args[0], def.right_max(), true);
+            let s = sub.out;
+            let first = s.chars().next().unwrap_or(' ');
+            let num_operand = matches!(args[0], Term::Num(_)) || first.is_ascii_digit();
+            if first == '(' || ((name == "-" || name == "+") && num_operand) {
+                self.out.push(' ');
+                self.out.push_str(&s);
+            } else {
+                self.emit(&s);
+            }
+            if open {
+                self.out.push(')');
+            }
+            return;
         }
         // canonical form
         self.atom(name);
@@ -427,7 +473,13 @@ pub fn name_vars(
 /// `portray_clause` style text of a query: `?- a(X, [1, 2]),\nb.` (one conjunct per line,
 /// spaces after argument commas, final period). Variables are named by `var`.
 pub fn format_query(literals: &[Term], var: &dyn Fn(VarId) -> String) -> String {
-    let o = WriteOpts { ops: scasp_ops(), quoted: true, numbervars: true, space_args: true, var };
+    let o = WriteOpts {
+        ops: scasp_ops(),
+        quoted: true,
+        numbervars: true,
+        space_args: true,
+        var,
+    };
     let mut s = String::from("?- ");
     for (i, l) in literals.iter().enumerate() {
         if i > 0 {
@@ -501,7 +553,11 @@ mod tests {
         check("[a|'[]']", "[a|'[]']", "[a|'[]']");
         check("'{}'(a)", "{a}", "{a}");
         check("'$VAR'(27)", "B1", "B1");
-        check("\"with \\\"quote\\\"\"", "\"with \\\"quote\\\"\"", "\"with \\\"quote\\\"\"");
+        check(
+            "\"with \\\"quote\\\"\"",
+            "\"with \\\"quote\\\"\"",
+            "\"with \\\"quote\\\"\"",
+        );
         check("'Ωmega'", "'Ωmega'", "'Ωmega'");
         check("'日本'", "日本", "日本");
         check("'∀x'", "'∀x'", "'∀x'");
@@ -509,7 +565,14 @@ mod tests {
 
     #[test]
     fn naming() {
-        let t = Term::compound("f", vec![Term::Var(VarId(0)), Term::Var(VarId(1)), Term::Var(VarId(1))]);
+        let t = Term::compound(
+            "f",
+            vec![
+                Term::Var(VarId(0)),
+                Term::Var(VarId(1)),
+                Term::Var(VarId(1)),
+            ],
+        );
         let mut fixed = FxHashMap::default();
         fixed.insert(VarId(5), "A".to_string());
         let n = name_vars(&[&t], &fixed, true);

@@ -247,7 +247,9 @@ impl Term {
     pub fn map_vars(&self, f: &mut impl FnMut(VarId) -> Term) -> Term {
         match self {
             Term::Var(v) => f(*v),
-            Term::Compound(n, a) => Term::Compound(n.clone(), a.iter().map(|t| t.map_vars(f)).collect()),
+            Term::Compound(n, a) => {
+                Term::Compound(n.clone(), a.iter().map(|t| t.map_vars(f)).collect())
+            }
             t => t.clone(),
         }
     }
@@ -288,6 +290,9 @@ pub struct ReadClause {
 impl ReadClause {
     /// The source name of variable `v` (`_` when unknown).
     pub fn var_name(&self, v: VarId) -> &str {
-        self.var_names.get(v.0 as usize).map(|s| &**s).unwrap_or("_")
+        self.var_names
+            .get(v.0 as usize)
+            .map(|s| &**s)
+            .unwrap_or("_")
     }
 }

@@ -147,7 +147,13 @@ pub struct Lexer<'a> {
 impl<'a> Lexer<'a> {
     /// A lexer at the start of `src`.
     pub fn new(src: &'a str) -> Self {
-        Lexer { src, pos: 0, line: 1, col: 1, after_name: false }
+        Lexer {
+            src,
+            pos: 0,
+            line: 1,
+            col: 1,
+            after_name: false,
+        }
     }
 
     fn peek(&self) -> Option<char> {
@@ -171,7 +177,12 @@ impl<'a> Lexer<'a> {
     }
 
     fn err(&self, msg: &str) -> LexError {
-        LexError { message: msg.to_string(), line: self.line, col: self.col, offset: self.pos }
+        LexError {
+            message: msg.to_string(),
+            line: self.line,
+            col: self.col,
+            offset: self.pos,
+        }
     }
 
     /// Skips layout and comments; returns whether any was skipped. An unterminated block
@@ -241,13 +252,22 @@ impl<'a> Lexer<'a> {
     pub fn next_token(&mut self) -> Result<Option<Token>, LexError> {
         let layout = self.skip_layout()?;
         let (line, col, offset) = (self.line, self.col, self.pos);
-        let Some(c) = self.peek() else { return Ok(None) };
+        let Some(c) = self.peek() else {
+            return Ok(None);
+        };
         let mut tok = self.token(c)?;
         if tok == Tok::Open && self.after_name && !layout {
             tok = Tok::OpenCT;
         }
         self.after_name = matches!(tok, Tok::Name(_) | Tok::QName(_) | Tok::Var(_));
-        Ok(Some(Token { tok, line, col, offset, end: self.pos, layout_before: layout || offset == 0 }))
+        Ok(Some(Token {
+            tok,
+            line,
+            col,
+            offset,
+            end: self.pos,
+            layout_before: layout || offset == 0,
+        }))
     }
 
     fn token(&mut self, c: char) -> Result<Tok, LexError> {
@@ -305,7 +325,9 @@ impl<'a> Lexer<'a> {
                 Ok(Tok::BackQ(self.quoted('`')?))
             }
             '0'..='9' => self.number(),
-            '.' if matches!(self.peek_at(1), None | Some('%')) || self.peek_at(1).is_some_and(char::is_whitespace) => {
+            '.' if matches!(self.peek_at(1), None | Some('%'))
+                || self.peek_at(1).is_some_and(char::is_whitespace) =>
+            {
                 self.bump();
                 Ok(Tok::End)
             }
@@ -336,7 +358,9 @@ impl<'a> Lexer<'a> {
         let start = self.err("End of file in quoted item");
         let mut out = String::new();
         loop {
-            let Some(c) = self.bump() else { return Err(start) };
+            let Some(c) = self.bump() else {
+                return Err(start);
+            };
             if c == q {
                 if self.peek() == Some(q) {
                     self.bump();
@@ -421,7 +445,10 @@ impl<'a> Lexer<'a> {
             if c.is_digit(radix) {
                 s.push(c);
                 self.bump();
-            } else if c == '_' && self.peek_at(1).is_some_and(|d| d.is_digit(radix)) && !s.is_empty() {
+            } else if c == '_'
+                && self.peek_at(1).is_some_and(|d| d.is_digit(radix))
+                && !s.is_empty()
+            {
                 self.bump();
             } else {
                 break;
@@ -466,7 +493,9 @@ impl<'a> Lexer<'a> {
                         self.bump();
                         self.bump();
                         let s = self.digits(radix);
-                        return BigInt::from_str_radix(&s, radix).map(Tok::Int).map_err(|_| e);
+                        return BigInt::from_str_radix(&s, radix)
+                            .map(Tok::Int)
+                            .map_err(|_| e);
                     }
                 }
                 _ => {}
@@ -528,7 +557,9 @@ impl<'a> Lexer<'a> {
             }
             return Ok(Tok::Float(v));
         }
-        BigInt::from_str_radix(&int, 10).map(Tok::Int).map_err(|_| e)
+        BigInt::from_str_radix(&int, 10)
+            .map(Tok::Int)
+            .map_err(|_| e)
     }
 }
 
@@ -580,7 +611,10 @@ mod tests {
     fn escapes_and_unicode() {
         assert_eq!(toks("'don''t'"), vec![Tok::QName("don't".into())]);
         assert_eq!(toks("'\\u00e9'"), vec![Tok::QName("é".into())]);
-        assert_eq!(toks("émile Émile"), vec![Tok::Name("émile".into()), Tok::Var("Émile".into())]);
+        assert_eq!(
+            toks("émile Émile"),
+            vec![Tok::Name("émile".into()), Tok::Var("Émile".into())]
+        );
         assert_eq!(toks("→"), vec![Tok::Name("→".into())]);
     }
 

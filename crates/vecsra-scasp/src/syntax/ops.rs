@@ -90,14 +90,20 @@ const SWI_OPS: &[(u32, OpType, &[&str])] = &[
         700,
         OpType::Xfx,
         &[
-            "=", "\\=", "==", "\\==", "@<", "@>", "@=<", "@>=", "=..", "is", "=:=", "=\\=", "<", ">", "=<", ">=",
-            ">:<", ":<", "as", "=@=", "\\=@=",
+            "=", "\\=", "==", "\\==", "@<", "@>", "@=<", "@>=", "=..", "is", "=:=", "=\\=", "<",
+            ">", "=<", ">=", ">:<", ":<", "as", "=@=", "\\=@=",
         ],
     ),
     (600, OpType::Xfy, &[":"]),
     (500, OpType::Yfx, &["+", "-", "/\\", "\\/", "xor"]),
     (500, OpType::Fx, &["?"]),
-    (400, OpType::Yfx, &["*", "/", "//", "rem", "mod", "div", "<<", ">>", "divmod", "rdiv"]),
+    (
+        400,
+        OpType::Yfx,
+        &[
+            "*", "/", "//", "rem", "mod", "div", "<<", ">>", "divmod", "rdiv",
+        ],
+    ),
     (200, OpType::Xfx, &["**"]),
     (200, OpType::Xfy, &["^"]),
     (200, OpType::Fy, &["-", "+", "\\"]),
@@ -112,7 +118,13 @@ const SCASP_WRITE_OPS: &[(u32, OpType, &[&str])] = &[
 
 const SCASP_READ_OPS: &[(u32, OpType, &[&str])] = &[
     (900, OpType::Fy, &["not"]),
-    (700, OpType::Xfx, &["#=", "#<>", "#<", "#>", "#=<", "#>=", ".=.", ".<>.", ".<.", ".>.", ".=<.", ".>=."]),
+    (
+        700,
+        OpType::Xfx,
+        &[
+            "#=", "#<>", "#<", "#>", "#=<", "#>=", ".=.", ".<>.", ".<.", ".>.", ".=<.", ".>=.",
+        ],
+    ),
     (950, OpType::Xfx, &["::"]),
     (1200, OpType::Fx, &["#"]),
     (1150, OpType::Fx, &["show", "pred"]),
@@ -173,10 +185,17 @@ impl OpTable {
     }
     /// True when `name` is an operator of any kind.
     pub fn is_op(&self, name: &str) -> bool {
-        self.prefix.contains_key(name) || self.infix.contains_key(name) || self.postfix.contains_key(name)
+        self.prefix.contains_key(name)
+            || self.infix.contains_key(name)
+            || self.postfix.contains_key(name)
     }
     /// The highest priority of `name` as an operator (0 if none).
     pub fn max_pri(&self, name: &str) -> u32 {
-        [self.prefix(name), self.infix(name), self.postfix(name)].iter().flatten().map(|d| d.pri).max().unwrap_or(0)
+        [self.prefix(name), self.infix(name), self.postfix(name)]
+            .iter()
+            .flatten()
+            .map(|d| d.pri)
+            .max()
+            .unwrap_or(0)
     }
 }

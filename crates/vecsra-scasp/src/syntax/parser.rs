@@ -20,7 +20,11 @@ pub fn read_clauses(file: &str, src: &str) -> (Vec<ReadClause>, Vec<Diagnostic>)
 }
 
 /// Like [`read_clauses`] with an explicit operator table.
-pub fn read_clauses_with(file: &str, src: &str, ops: &OpTable) -> (Vec<ReadClause>, Vec<Diagnostic>) {
+pub fn read_clauses_with(
+    file: &str,
+    src: &str,
+    ops: &OpTable,
+) -> (Vec<ReadClause>, Vec<Diagnostic>) {
     let file: Arc<str> = Arc::from(file);
     let mut lexer = Lexer::new(src);
     let mut clauses = Vec::new();
@@ -51,7 +55,12 @@ pub fn read_clauses_with(file: &str, src: &str, ops: &OpTable) -> (Vec<ReadClaus
         }
         if let Some(e) = lex_err {
             errors.push(Diagnostic::syntax(
-                SrcPos { file: file.clone(), line: e.line, col: e.col, offset: e.offset as u32 },
+                SrcPos {
+                    file: file.clone(),
+                    line: e.line,
+                    col: e.col,
+                    offset: e.offset as u32,
+                },
                 e.message,
             ));
             lexer.skip_to_end();
@@ -63,7 +72,12 @@ pub fn read_clauses_with(file: &str, src: &str, ops: &OpTable) -> (Vec<ReadClaus
         if at_eof && toks.last().map(|t| &t.tok) != Some(&Tok::End) {
             let (line, col, offset) = lexer.position();
             errors.push(Diagnostic::syntax(
-                SrcPos { file: file.clone(), line, col, offset: offset as u32 },
+                SrcPos {
+                    file: file.clone(),
+                    line,
+                    col,
+                    offset: offset as u32,
+                },
                 "Unexpected end of file",
             ));
             break;
@@ -109,13 +123,26 @@ fn nesting(toks: &[Token], ops: &OpTable) -> usize {
 
 fn parse_tokens(toks: &[Token], ops: &OpTable, file: &Arc<str>) -> Result<ReadClause, Diagnostic> {
     let run = || {
-        let mut p = Parser { toks, i: 0, ops, file, vars: Vec::new(), var_names: Vec::new(), depth: 0 };
+        let mut p = Parser {
+            toks,
+            i: 0,
+            ops,
+            file,
+            vars: Vec::new(),
+            var_names: Vec::new(),
+            depth: 0,
+        };
         let term = p.clause()?;
         check_depth(&term, &toks[0], file)?;
         let t0 = &toks[0];
         Ok(ReadClause {
             term,
-            pos: SrcPos { file: file.clone(), line: t0.line, col: t0.col, offset: t0.offset as u32 },
+            pos: SrcPos {
+                file: file.clone(),
+                line: t0.line,
+                col: t0.col,
+                offset: t0.offset as u32,
+            },
             var_names: p.var_names,
         })
     };
@@ -123,10 +150,18 @@ fn parse_tokens(toks: &[Token], ops: &OpTable, file: &Arc<str>) -> Result<ReadCl
         return run();
     }
     std::thread::scope(|s| {
-        match std::thread::Builder::new().stack_size(DEEP_STACK).spawn_scoped(s, run) {
+        match std::thread::Builder::new()
+            .stack_size(DEEP_STACK)
+            .spawn_scoped(s, run)
+        {
             Ok(h) => h.join().unwrap_or_else(|_| {
                 let t0 = &toks[0];
-                let pos = SrcPos { file: file.clone(), line: t0.line, col: t0.col, offset: t0.offset as u32 };
+                let pos = SrcPos {
+                    file: file.clone(),
+                    line: t0.line,
+                    col: t0.col,
+                    offset: t0.offset as u32,
+                };
                 Err(Diagnostic::syntax(pos, "Term too deeply nested"))
             }),
             Err(_) => run(),
@@ -148,8 +183,20 @@ pub fn read_term(file: &str, src: &str) -> Result<ReadClause, Diagnostic> {
         return Err(e);
     }
     if cl.len() != 1 {
-        let pos = SrcPos { file: Arc::from(file), line: 1, col: 1, offset: 0 };
-        return Err(Diagnostic::syntax(pos, if cl.is_empty() { "Unexpected end of file" } else { "End of clause expected" }));
+        let pos = SrcPos {
+            file: Arc::from(file),
+            line: 1,
+            col: 1,
+            offset: 0,
+        };
+        return Err(Diagnostic::syntax(
+            pos,
+            if cl.is_empty() {
+                "Unexpected end of file"
+            } else {
+                "End of clause expected"
+            },
+        ));
     }
     Ok(cl.remove(0))
 }
@@ -175,8 +222,16 @@ fn check_depth(t: &Term, first: &Token, file: &Arc<str>) -> Result<(), Diagnosti
     let mut stack: Vec<(&Term, usize)> = vec![(t, 1)];
     while let Some((t, d)) = stack.pop() {
         if d > MAX_TERM_DEPTH {
-            let pos = SrcPos { file: file.clone(), line: first.line, col: first.col, offset: first.offset as u32 };
-            return Err(Diagnostic::syntax(pos, format!("Term too deep (more than {MAX_TERM_DEPTH} levels)")));
+            let pos = SrcPos {
+                file: file.clone(),
+                line: first.line,
+                col: first.col,
+                offset: first.offset as u32,
+            };
+            return Err(Diagnostic::syntax(
+                pos,
+                format!("Term too deep (more than {MAX_TERM_DEPTH} levels)"),
+            ));
         }
         if let Term::Compound(_, args) = t {
             for a in args {
@@ -215,7 +270,12 @@ impl<'a> Parser<'a> {
     }
 
     fn pos_of(&self, t: &Token) -> SrcPos {
-        SrcPos { file: self.file.clone(), line: t.line, col: t.col, offset: t.offset as u32 }
+        SrcPos {
+            file: self.file.clone(),
+            line: t.line,
+            col: t.col,
+            offset: t.offset as u32,
+        }
     }
 
     /// Error at the current token; at the clause end, at the token before it (SWI reports
@@ -225,7 +285,11 @@ impl<'a> Parser<'a> {
             Some(t) if t.tok != Tok::End => t,
             _ => {
                 let k = self.i.min(self.toks.len()).saturating_sub(1);
-                let k = if self.toks.get(k).is_some_and(|t| t.tok == Tok::End) { k.saturating_sub(1) } else { k };
+                let k = if self.toks.get(k).is_some_and(|t| t.tok == Tok::End) {
+                    k.saturating_sub(1)
+                } else {
+                    k
+                };
                 &self.toks[k]
             }
         };
@@ -244,10 +308,10 @@ impl<'a> Parser<'a> {
     }
 
     fn var(&mut self, name: &str) -> Term {
-        if name != "_" {
-            if let Some((_, v)) = self.vars.iter().find(|(n, _)| n == name) {
-                return Term::Var(*v);
-            }
+        if name != "_"
+            && let Some((_, v)) = self.vars.iter().find(|(n, _)| n == name)
+        {
+            return Term::Var(*v);
         }
         let v = VarId(self.var_names.len() as u32);
         self.var_names.push(Arc::from(name));
@@ -260,7 +324,9 @@ impl<'a> Parser<'a> {
     fn is_term_end(t: Option<&Tok>) -> bool {
         matches!(
             t,
-            None | Some(Tok::Close | Tok::CloseList | Tok::CloseCurly | Tok::Comma | Tok::Bar | Tok::End)
+            None | Some(
+                Tok::Close | Tok::CloseList | Tok::CloseCurly | Tok::Comma | Tok::Bar | Tok::End
+            )
         )
     }
 
@@ -290,67 +356,69 @@ impl<'a> Parser<'a> {
                 Tok::Bar if !arg_mode => "|",
                 _ => break,
             };
-            if let Some(def) = self.ops.infix(name) {
-                if def.pri <= max && lp <= def.left_max() {
-                    // an infix operator must be followed by a term
-                    let save = self.i;
-                    self.i += 1;
-                    if Self::is_term_end(self.peek_tok()) {
-                        self.i = save;
-                        break;
-                    }
-                    let fname = name.to_string();
-                    if def.ty == super::ops::OpType::Xfy {
-                        // a chain `a, b, c` of right-associative operators of one priority is
-                        // read in a loop (no recursion per element) and folded to the right
-                        let mut operands = vec![left];
-                        let mut names = vec![fname];
-                        loop {
-                            let (r, _) = self.parse(def.pri - 1, arg_mode)?;
-                            operands.push(r);
-                            if operands.len() > MAX_CHAIN {
-                                return Err(self.err_here("Term too deep (operator chain too long)"));
-                            }
-                            let next = match self.peek_tok() {
-                                Some(Tok::Name(n)) | Some(Tok::QName(n)) => Some(n.as_str()),
-                                Some(Tok::Comma) if !arg_mode => Some(","),
-                                Some(Tok::Bar) if !arg_mode => Some("|"),
-                                _ => None,
-                            };
-                            let Some(n2) = next else { break };
-                            match self.ops.infix(n2) {
-                                Some(d2) if d2.ty == super::ops::OpType::Xfy && d2.pri == def.pri => {
-                                    let save2 = self.i;
-                                    self.i += 1;
-                                    if Self::is_term_end(self.peek_tok()) {
-                                        self.i = save2;
-                                        break;
-                                    }
-                                    names.push(n2.to_string());
+            if let Some(def) = self.ops.infix(name)
+                && def.pri <= max
+                && lp <= def.left_max()
+            {
+                // an infix operator must be followed by a term
+                let save = self.i;
+                self.i += 1;
+                if Self::is_term_end(self.peek_tok()) {
+                    self.i = save;
+                    break;
+                }
+                let fname = name.to_string();
+                if def.ty == super::ops::OpType::Xfy {
+                    // a chain `a, b, c` of right-associative operators of one priority is
+                    // read in a loop (no recursion per element) and folded to the right
+                    let mut operands = vec![left];
+                    let mut names = vec![fname];
+                    loop {
+                        let (r, _) = self.parse(def.pri - 1, arg_mode)?;
+                        operands.push(r);
+                        if operands.len() > MAX_CHAIN {
+                            return Err(self.err_here("Term too deep (operator chain too long)"));
+                        }
+                        let next = match self.peek_tok() {
+                            Some(Tok::Name(n)) | Some(Tok::QName(n)) => Some(n.as_str()),
+                            Some(Tok::Comma) if !arg_mode => Some(","),
+                            Some(Tok::Bar) if !arg_mode => Some("|"),
+                            _ => None,
+                        };
+                        let Some(n2) = next else { break };
+                        match self.ops.infix(n2) {
+                            Some(d2) if d2.ty == super::ops::OpType::Xfy && d2.pri == def.pri => {
+                                let save2 = self.i;
+                                self.i += 1;
+                                if Self::is_term_end(self.peek_tok()) {
+                                    self.i = save2;
+                                    break;
                                 }
-                                _ => break,
+                                names.push(n2.to_string());
                             }
+                            _ => break,
                         }
-                        let mut t = operands.pop().unwrap_or_else(|| Term::atom("[]"));
-                        while let (Some(l), Some(n)) = (operands.pop(), names.pop()) {
-                            t = Term::Compound(Arc::from(n.as_str()), vec![l, t]);
-                        }
-                        left = t;
-                    } else {
-                        let (right, _) = self.parse(def.right_max(), arg_mode)?;
-                        left = Term::Compound(Arc::from(fname.as_str()), vec![left, right]);
                     }
-                    lp = def.pri;
-                    continue;
+                    let mut t = operands.pop().unwrap_or_else(|| Term::atom("[]"));
+                    while let (Some(l), Some(n)) = (operands.pop(), names.pop()) {
+                        t = Term::Compound(Arc::from(n.as_str()), vec![l, t]);
+                    }
+                    left = t;
+                } else {
+                    let (right, _) = self.parse(def.right_max(), arg_mode)?;
+                    left = Term::Compound(Arc::from(fname.as_str()), vec![left, right]);
                 }
+                lp = def.pri;
+                continue;
             }
-            if let Some(def) = self.ops.postfix(name) {
-                if def.pri <= max && lp <= def.left_max() {
-                    self.i += 1;
-                    left = Term::Compound(Arc::from(name), vec![left]);
-                    lp = def.pri;
-                    continue;
-                }
+            if let Some(def) = self.ops.postfix(name)
+                && def.pri <= max
+                && lp <= def.left_max()
+            {
+                self.i += 1;
+                left = Term::Compound(Arc::from(name), vec![left]);
+                lp = def.pri;
+                continue;
             }
             break;
         }
@@ -377,11 +445,16 @@ impl<'a> Parser<'a> {
     }
 
     fn primary(&mut self, max: u32, arg_mode: bool) -> PResult<(Term, u32)> {
-        let Some(t) = self.next() else { return Err(self.err_here("Unexpected end of clause")) };
+        let Some(t) = self.next() else {
+            return Err(self.err_here("Unexpected end of clause"));
+        };
         match &t.tok {
             Tok::Int(i) => Ok((Term::Num(Number::big(i.clone())), 0)),
             Tok::Float(f) => Ok((Term::Num(Number::Float(*f)), 0)),
-            Tok::Rat(n, d) => Ok((Term::Num(Number::ratio(n.clone(), d.clone()).unwrap_or(Number::Int(0))), 0)),
+            Tok::Rat(n, d) => Ok((
+                Term::Num(Number::ratio(n.clone(), d.clone()).unwrap_or(Number::Int(0))),
+                0,
+            )),
             Tok::Str(s) => Ok((Term::Str(Arc::from(s.as_str())), 0)),
             Tok::BackQ(s) => {
                 let codes = s.chars().map(|c| Term::int(c as i64)).collect();
@@ -429,7 +502,9 @@ impl<'a> Parser<'a> {
                                 }
                             }
                         }
-                        Some(Tok::CloseList) => return Ok((Term::list(items, Term::atom("[]")), 0)),
+                        Some(Tok::CloseList) => {
+                            return Ok((Term::list(items, Term::atom("[]")), 0));
+                        }
                         _ => {
                             self.i -= 1;
                             return Err(self.err_here("Operator expected"));
@@ -458,7 +533,11 @@ impl<'a> Parser<'a> {
             Tok::QName(n) => {
                 let n = n.clone();
                 // SWI keeps `'[]'` distinct from `[]`; see `ast` for the encoding.
-                let name = if n == "[]" { super::ast::QUOTED_NIL.to_string() } else { n };
+                let name = if n == "[]" {
+                    super::ast::QUOTED_NIL.to_string()
+                } else {
+                    n
+                };
                 self.after_atom(&name, true, max, arg_mode)
             }
             Tok::Bar if !arg_mode => Ok((Term::atom("|"), 0)),
@@ -474,7 +553,13 @@ impl<'a> Parser<'a> {
     }
 
     /// After reading a name: compound, negative number, prefix operator or plain atom.
-    fn after_atom(&mut self, name: &str, quoted: bool, max: u32, arg_mode: bool) -> PResult<(Term, u32)> {
+    fn after_atom(
+        &mut self,
+        name: &str,
+        quoted: bool,
+        max: u32,
+        arg_mode: bool,
+    ) -> PResult<(Term, u32)> {
         if self.peek_tok() == Some(&Tok::OpenCT) {
             self.i += 1;
             let args = self.args()?;
@@ -484,31 +569,32 @@ impl<'a> Parser<'a> {
             return Ok((Term::Atom(Arc::from(name)), 0));
         }
         // `-` directly before a number literal: a negative number
-        if name == "-" {
-            if let Some(nt) = self.peek() {
-                if !nt.layout_before {
-                    let neg = match &nt.tok {
-                        Tok::Int(i) => Some(Number::big(-i.clone())),
-                        Tok::Float(f) => Some(Number::Float(-f)),
-                        Tok::Rat(n, d) => Number::ratio(-n.clone(), d.clone()),
-                        _ => None,
-                    };
-                    if let Some(num) = neg {
-                        self.i += 1;
-                        return Ok((Term::Num(num), 0));
-                    }
-                }
+        if name == "-"
+            && let Some(nt) = self.peek()
+            && !nt.layout_before
+        {
+            let neg = match &nt.tok {
+                Tok::Int(i) => Some(Number::big(-i.clone())),
+                Tok::Float(f) => Some(Number::Float(-f)),
+                Tok::Rat(n, d) => Number::ratio(-n.clone(), d.clone()),
+                _ => None,
+            };
+            if let Some(num) = neg {
+                self.i += 1;
+                return Ok((Term::Num(num), 0));
             }
         }
         if let Some(def) = self.ops.prefix(name) {
             let next = self.peek_tok();
             let next_is_infix = match next {
-                Some(Tok::Name(m)) => self.ops.infix(m).is_some() && self.ops.prefix(m).is_none() && {
-                    // `- = x`: the name is an atom operand of the infix operator, unless the
-                    // infix name is itself followed by `(` (then it is a term: `- =(a,b)`)
-                    let after = self.toks.get(self.i + 1).map(|t| &t.tok);
-                    after != Some(&Tok::OpenCT)
-                },
+                Some(Tok::Name(m)) => {
+                    self.ops.infix(m).is_some() && self.ops.prefix(m).is_none() && {
+                        // `- = x`: the name is an atom operand of the infix operator, unless the
+                        // infix name is itself followed by `(` (then it is a term: `- =(a,b)`)
+                        let after = self.toks.get(self.i + 1).map(|t| &t.tok);
+                        after != Some(&Tok::OpenCT)
+                    }
+                }
                 _ => false,
             };
             if !Self::is_term_end(next) && !next_is_infix && def.pri <= max.max(999) {
@@ -544,16 +630,49 @@ mod tests {
 
     #[test]
     fn operators() {
-        assert_eq!(read1("a :- b, c."), c(":-", vec![a("a"), c(",", vec![a("b"), a("c")])]));
-        assert_eq!(read1("x(1 - -1)."), c("x", vec![c("-", vec![Term::int(1), Term::int(-1)])]));
+        assert_eq!(
+            read1("a :- b, c."),
+            c(":-", vec![a("a"), c(",", vec![a("b"), a("c")])])
+        );
+        assert_eq!(
+            read1("x(1 - -1)."),
+            c("x", vec![c("-", vec![Term::int(1), Term::int(-1)])])
+        );
         assert_eq!(read1("x(- 1)."), c("x", vec![c("-", vec![Term::int(1)])]));
         assert_eq!(read1("x(-(1))."), c("x", vec![c("-", vec![Term::int(1)])]));
-        assert_eq!(read1("x(- - -)."), c("x", vec![c("-", vec![c("-", vec![a("-")])])]));
-        assert_eq!(read1("x(f(:-, -->))."), c("x", vec![c("f", vec![a(":-"), a("-->")])]));
-        assert_eq!(read1("x(f(a:-b))."), c("x", vec![c("f", vec![c(":-", vec![a("a"), a("b")])])]));
-        assert_eq!(read1("not p(X) ."), c("not", vec![c("p", vec![Term::Var(VarId(0))])]));
-        assert_eq!(read1("x(2^3^4)."), c("x", vec![c("^", vec![Term::int(2), c("^", vec![Term::int(3), Term::int(4)])])]));
-        assert_eq!(read1("x(a-b-c)."), c("x", vec![c("-", vec![c("-", vec![a("a"), a("b")]), a("c")])]));
+        assert_eq!(
+            read1("x(- - -)."),
+            c("x", vec![c("-", vec![c("-", vec![a("-")])])])
+        );
+        assert_eq!(
+            read1("x(f(:-, -->))."),
+            c("x", vec![c("f", vec![a(":-"), a("-->")])])
+        );
+        assert_eq!(
+            read1("x(f(a:-b))."),
+            c("x", vec![c("f", vec![c(":-", vec![a("a"), a("b")])])])
+        );
+        assert_eq!(
+            read1("not p(X) ."),
+            c("not", vec![c("p", vec![Term::Var(VarId(0))])])
+        );
+        assert_eq!(
+            read1("x(2^3^4)."),
+            c(
+                "x",
+                vec![c(
+                    "^",
+                    vec![Term::int(2), c("^", vec![Term::int(3), Term::int(4)])]
+                )]
+            )
+        );
+        assert_eq!(
+            read1("x(a-b-c)."),
+            c(
+                "x",
+                vec![c("-", vec![c("-", vec![a("a"), a("b")]), a("c")])]
+            )
+        );
     }
 
     #[test]
@@ -570,13 +689,22 @@ mod tests {
         let (c, e) = read_clauses("f.pl", "p(1).\np(2 :- q.\n?- p(X).\n");
         assert_eq!(c.len(), 2);
         assert_eq!(e.len(), 1);
-        assert_eq!(e[0].render(), "ERROR: f.pl:2:8: Syntax error: Operator expected");
+        assert_eq!(
+            e[0].render(),
+            "ERROR: f.pl:2:8: Syntax error: Operator expected"
+        );
     }
 
     #[test]
     fn lists_and_curly() {
-        assert_eq!(read1("x([a|b])."), c("x", vec![c("[|]", vec![a("a"), a("b")])]));
-        assert_eq!(read1("x({a,b})."), c("x", vec![c("{}", vec![c(",", vec![a("a"), a("b")])])]));
+        assert_eq!(
+            read1("x([a|b])."),
+            c("x", vec![c("[|]", vec![a("a"), a("b")])])
+        );
+        assert_eq!(
+            read1("x({a,b})."),
+            c("x", vec![c("{}", vec![c(",", vec![a("a"), a("b")])])])
+        );
         assert_eq!(read1("x([])."), c("x", vec![a("[]")]));
     }
 
@@ -621,7 +749,10 @@ mod depth_tests {
         let src = format!("p([{}]).", vec!["1"; 5_000].join(","));
         let (c, e) = read_clauses("deep.pl", &src);
         assert!(e.is_empty(), "{e:?}");
-        assert_eq!(crate::output::write::term_to_string(&c[0].term, &|_| "X".into()).len(), src.len() - 1);
+        assert_eq!(
+            crate::output::write::term_to_string(&c[0].term, &|_| "X".into()).len(),
+            src.len() - 1
+        );
     }
 
     #[test]
