@@ -44,6 +44,8 @@ pub enum Undo {
     Bind(Addr),
     /// The attribute of the variable changed: restore the previous one (`NO_ATTR` = none).
     Attr(Addr, u32),
+    /// A CLP(Q) post (undone by the store itself, keyed by trail length).
+    Clp,
 }
 
 /// "No attribute" marker in [`Undo::Attr`].
@@ -158,6 +160,7 @@ impl Heap {
         while self.trail.len() > trail_len as usize {
             match self.trail.pop().expect("trail entry") {
                 Undo::Bind(v) => self.cells[v as usize] = Cell::Ref(v),
+                Undo::Clp => {}
                 Undo::Attr(v, old) => {
                     if old == NO_ATTR {
                         self.attr_of.remove(&v);

@@ -9,11 +9,13 @@ pub mod clpq;
 pub mod diseq;
 
 use crate::symbols::Interner;
-use crate::term::{Addr, Heap};
+use crate::term::{Addr, Cell, Heap, Undo};
 
 /// The solver's CLP(Q) state (empty until a CLP(Q) constraint is posted).
 #[derive(Debug, Default)]
 pub struct ClpState {
+    /// The store, stamped with trail lengths.
+    pub tc: clpq::TrailedClp,
     used: bool,
 }
 
@@ -25,12 +27,53 @@ impl ClpState {
 
     /// Undoes every post made when the trail was at least `trail_len` long.
     pub fn undo_to(&mut self, trail_len: u32) {
-        let _ = trail_len;
+        if self.used {
+            self.tc.undo_to_trail(trail_len);
+        }
     }
 
-    /// Called when CLP(Q) variable `v` is bound to term `t`: false rejects the binding.
+    /// Posts `lhs op rhs`; on success records one trail entry and binds the variables the
+    /// store now fixes. False when the store would become unsatisfiable.
+    pub fn post(&mut self, heap: &mut Heap, lhs: &clpq::LinExpr, op: clpq::CmpOp, rhs: &clpq::LinExpr) -> bool {
+        self.used = true;
+        let tl = heap.trail.len() as u32;
+        match self.tc.post(tl, lhs, op, rhs) {
+            Ok(Some(posted)) => {
+                heap.trail.push(Undo::Clp);
+                for (x, v) in posted.fixed {
+                    let xd = heap.deref(x);
+                    if matches!(heap.cell(xd), Cell::Ref(_)) {
+                        let n = crate::syntax::ast::Number::rational(v);
+                        let c = heap.num_cell(&n);
+                        heap.cells[xd as usize] = c;
+                        heap.trail.push(Undo::Bind(xd));
+                    }
+                }
+                true
+            }
+            _ => false,
+        }
+    }
+
+    /// Called when CLP(Q) variable `v` is about to be bound to term `t`: false rejects the
+    /// binding (a non-number, or a value the constraints exclude).
     pub fn on_bind(&mut self, heap: &mut Heap, syms: &Interner, v: Addr, t: Addr) -> bool {
-        let _ = (heap, syms, v, t);
-        true
+        let _ = syms;
+        let Some(id) = heap.clp_id(v) else { return true };
+        let td = heap.deref(t);
+        match heap.cell(td) {
+            Cell::Ref(_) => match heap.clp_id(td) {
+                Some(id2) if id2 != id => self.post(heap, &clpq::LinExpr::var(id), clpq::CmpOp::Eq, &clpq::LinExpr::var(id2)),
+                _ => true,
+            },
+            Cell::Int(_) | Cell::Float(_) | Cell::Num(_) => {
+                let n = heap.number(td).map(|n| n.to_number());
+                match n.and_then(|n| clpq::LinExpr::number(&n).ok()) {
+                    Some(e) => self.post(heap, &clpq::LinExpr::var(id), clpq::CmpOp::Eq, &e),
+                    None => false,
+                }
+            }
+            _ => false,
+        }
     }
 }

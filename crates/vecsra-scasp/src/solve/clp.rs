@@ -1,51 +1,146 @@
 //! CLP(Q) goals in the solver (scasp-engine.md §3.9): posting `#=`-family constraints,
-//! `#<>` as a choice, disequality on CLP(Q) variables, and the subsumption test of the
+//! `#<>` as a choice (`#<` first, then `#>`), disequality on CLP(Q) variables (`#>` first,
+//! then `#<`), projection of the constraints for printing, and the subsumption test of the
 //! positive-loop check.
 
-use super::machine::Machine;
+use super::machine::{Alt, Machine};
 use crate::compile::code::BuiltinId;
-use crate::term::Addr;
+use crate::constraints::clpq::{ClpStore, CmpOp, LinExpr};
+use crate::symbols::Interner;
+use crate::syntax::ast::{Number, Term};
+use crate::term::{Addr, Cell, Heap};
 
 impl Machine {
+    /// The linear expression of the term at `a`; unbound variables become CLP(Q) variables.
+    fn linexpr(&mut self, a: Addr) -> Option<LinExpr> {
+        let d = self.heap.deref(a);
+        match self.heap.cell(d) {
+            Cell::Ref(_) => {
+                let id = match self.heap.clp_id(d) {
+                    Some(id) => id,
+                    None => {
+                        self.heap.set_clp(d, d);
+                        d
+                    }
+                };
+                Some(LinExpr::var(id))
+            }
+            Cell::Int(_) | Cell::Float(_) | Cell::Num(_) => {
+                let n = self.heap.number(d)?.to_number();
+                LinExpr::number(&n).ok()
+            }
+            Cell::Fun(f) => {
+                let fu = self.syms().fun(f);
+                let name = self.syms().name(fu.sym).to_string();
+                match (name.as_str(), fu.arity) {
+                    ("-", 1) => Some(self.linexpr(d + 1)?.neg()),
+                    ("+", 1) => self.linexpr(d + 1),
+                    ("+", 2) => Some(self.linexpr(d + 1)?.add(&self.linexpr(d + 2)?)),
+                    ("-", 2) => Some(self.linexpr(d + 1)?.sub(&self.linexpr(d + 2)?)),
+                    ("*", 2) => self.linexpr(d + 1)?.mul(&self.linexpr(d + 2)?).ok(),
+                    ("/", 2) => self.linexpr(d + 1)?.div(&self.linexpr(d + 2)?).ok(),
+                    _ => None,
+                }
+            }
+            _ => None,
+        }
+    }
+
+    fn post(&mut self, x: Addr, op: CmpOp, y: Addr) -> bool {
+        let (Some(l), Some(r)) = (self.linexpr(x), self.linexpr(y)) else { return false };
+        self.clp.post(&mut self.heap, &l, op, &r)
+    }
+
     /// Posts a CLP(Q) constraint.
     pub(crate) fn clp_constraint(&mut self, b: BuiltinId, x: Addr, y: Addr) -> bool {
-        let _ = (b, x, y);
-        false
+        let op = match b {
+            BuiltinId::ClpEq => CmpOp::Eq,
+            BuiltinId::ClpLt => CmpOp::Lt,
+            BuiltinId::ClpGt => CmpOp::Gt,
+            BuiltinId::ClpLe => CmpOp::Le,
+            BuiltinId::ClpGe => CmpOp::Ge,
+            BuiltinId::ClpNe => {
+                let (Some(l), Some(r)) = (self.linexpr(x), self.linexpr(y)) else { return false };
+                if self.clp.tc.store().ne_fails_quirk(&l, &r) {
+                    return false;
+                }
+                self.push_choice(Alt::ClpSecond { a: x, b: y, op: 1 }, self.cur);
+                return self.clp.post(&mut self.heap, &l, CmpOp::Lt, &r);
+            }
+            _ => return false,
+        };
+        self.post(x, op, y)
     }
 
-    /// `var ≠ val` on a CLP(Q) variable: `#<`, then (a choice) `#>`.
+    /// `var ≠ val` on a CLP(Q) variable: `#>`, then (a choice when `choice`) `#<`.
     pub(crate) fn clp_ne(&mut self, var: Addr, val: Addr, choice: bool) -> bool {
-        let _ = (var, val, choice);
-        false
+        if choice {
+            self.push_choice(Alt::ClpSecond { a: var, b: val, op: 2 }, self.cur);
+            return self.post(var, CmpOp::Gt, val);
+        }
+        let mark = self.heap.trail.len() as u32;
+        if self.post(var, CmpOp::Gt, val) {
+            return true;
+        }
+        self.heap.undo_trail(mark);
+        self.clp.undo_to(mark);
+        self.post(var, CmpOp::Lt, val)
     }
 
-    /// Second branch of a CLP(Q) choice.
+    /// Second branch of a CLP(Q) choice: `op` 1 is `#>` (of `#<>`), 2 is `#<` (of `≠`).
     pub(crate) fn clp_second(&mut self, a: Addr, b: Addr, op: u8) -> bool {
-        let _ = (a, b, op);
-        false
+        let op = if op == 1 { CmpOp::Gt } else { CmpOp::Lt };
+        self.post(a, op, b)
     }
 
-    /// True when `g`'s CLP(Q) constraints entail those of ancestor `p` and they unify.
+    /// True when `g` unifies with ancestor `p` and `g`'s CLP(Q) constraints entail `p`'s
+    /// (argument by argument, for CLP(Q) variables).
     pub(crate) fn clp_subsumed(&mut self, g: Addr, p: Addr) -> bool {
         if self.clp.is_empty() {
             return false;
         }
-        let _ = (g, p);
-        false
+        let prog = self.prog.clone();
+        let syms = &prog.symbols;
+        let (g, p) = (self.heap.deref(g), self.heap.deref(p));
+        let n = match self.heap.cell(g) {
+            Cell::Fun(f) => syms.fun_arity(f),
+            _ => return false,
+        };
+        let mut any = false;
+        for i in 0..n {
+            let (x, y) = (self.heap.deref(g + 1 + i), self.heap.deref(p + 1 + i));
+            match (self.heap.clp_id(x), self.heap.clp_id(y)) {
+                (Some(a), Some(b)) if self.heap.is_var(x) && self.heap.is_var(y) => {
+                    match self.clp.tc.store().var_entails(a, b) {
+                        Ok(true) => any = true,
+                        _ => return false,
+                    }
+                }
+                _ => {
+                    if !self.heap.identical(syms, x, y) {
+                        return false;
+                    }
+                }
+            }
+        }
+        any
     }
 }
 
 impl Machine {
-    /// The CLP(Q) constraints of variable `v` as `(operator, other side)` pairs, projected
-    /// onto `v` alone, in print order (empty for variables without CLP(Q) constraints).
-    pub fn clp_constraints_of(
-        &self,
-        v: Addr,
-        vars: &mut Vec<Addr>,
-        syms: &crate::symbols::Interner,
-        heap: &crate::term::Heap,
-    ) -> Vec<(String, crate::syntax::ast::Term)> {
-        let _ = (v, vars, syms, heap);
-        Vec::new()
+    /// The CLP(Q) constraints of variable `v` as `(operator, bound)` pairs, projected onto
+    /// `v` alone, in print order (empty for variables without CLP(Q) constraints).
+    pub fn clp_constraints_of(&self, v: Addr, vars: &mut Vec<Addr>, syms: &Interner, heap: &Heap) -> Vec<(String, Term)> {
+        let _ = (vars, syms);
+        let Some(id) = heap.clp_id(v) else { return Vec::new() };
+        if self.clp.is_empty() {
+            return Vec::new();
+        }
+        let store: &ClpStore = self.clp.tc.store();
+        let mut pr = store.projector();
+        match pr.project(id) {
+            Ok(bs) => bs.into_iter().map(|b| (b.op.name().to_string(), Term::Num(Number::rational(b.value)))).collect(),
+            Err(_) => Vec::new(),
+        }
     }
 }
