@@ -46,6 +46,23 @@ impl Machine {
         }
     }
 
+    /// Posts `x op y` for heap terms (forall stores).
+    pub(crate) fn clp_post_addr(&mut self, x: Addr, op: CmpOp, y: Addr) -> bool {
+        self.post(x, op, y)
+    }
+
+    /// The projection of CLP(Q) variable `v` as `(op, bound)` pairs (dump of §3.6.1).
+    pub(crate) fn clp_bounds(&self, v: Addr) -> Vec<(CmpOp, Number)> {
+        let Some(id) = self.heap.clp_id(v) else { return Vec::new() };
+        if self.clp.is_empty() {
+            return Vec::new();
+        }
+        match self.clp.tc.store().projection(id) {
+            Ok(p) => p.constraints().into_iter().map(|b| (b.op, Number::rational(b.value))).collect(),
+            Err(_) => Vec::new(),
+        }
+    }
+
     fn post(&mut self, x: Addr, op: CmpOp, y: Addr) -> bool {
         let (Some(l), Some(r)) = (self.linexpr(x), self.linexpr(y)) else { return false };
         self.clp.post(&mut self.heap, &l, op, &r)

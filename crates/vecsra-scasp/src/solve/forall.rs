@@ -116,7 +116,11 @@ impl Machine {
     fn apply_store(&mut self, vars: &[Addr], st: &[Cons]) -> bool {
         for c in st {
             let v = vars[c.var as usize];
-            let ok = if c.eq { self.unify(v, c.val) } else { self.disunify_first(v, c.val) };
+            let ok = match c.clp {
+                Some(op) => self.clp_post_addr(v, op, c.val),
+                None if c.eq => self.unify(v, c.val),
+                None => self.disunify_first(v, c.val),
+            };
             if !ok {
                 return false;
             }
@@ -158,12 +162,16 @@ impl Machine {
             let d = self.heap.deref(v);
             if self.heap.is_ground(syms, d) {
                 let val = if freeze { self.heap.copy_term(syms, d, &mut None) } else { d };
-                out.push(Cons { var: i as u32, eq: true, val });
+                out.push(Cons { var: i as u32, eq: true, val, clp: None });
             } else if matches!(self.heap.cell(d), Cell::Ref(_)) {
                 let ex = self.heap.excl(d).to_vec();
                 for e in ex {
                     let val = if freeze { self.heap.copy_term(syms, e, &mut None) } else { e };
-                    out.push(Cons { var: i as u32, eq: false, val });
+                    out.push(Cons { var: i as u32, eq: false, val, clp: None });
+                }
+                for (op, n) in self.clp_bounds(d) {
+                    let val = self.heap.push_num(&n);
+                    out.push(Cons { var: i as u32, eq: false, val, clp: Some(op) });
                 }
             }
         }
@@ -173,9 +181,20 @@ impl Machine {
     fn make_duals(t: &[Cons]) -> Vec<Store> {
         let mut out = Vec::with_capacity(t.len());
         for i in 0..t.len() {
-            let mut s = t.to_vec();
-            s[i].eq = !s[i].eq;
-            out.push(Arc::from(s));
+            match t[i].clp {
+                Some(op) => {
+                    for d in op.duals() {
+                        let mut s = t.to_vec();
+                        s[i].clp = Some(*d);
+                        out.push(Arc::from(s));
+                    }
+                }
+                None => {
+                    let mut s = t.to_vec();
+                    s[i].eq = !s[i].eq;
+                    out.push(Arc::from(s));
+                }
+            }
         }
         out
     }
@@ -184,7 +203,7 @@ impl Machine {
         let syms = self.syms();
         let mut out: Vec<Cons> = Vec::with_capacity(entry.len() + st.len());
         for e in entry {
-            let dup = st.iter().any(|s| s.eq == e.eq && self.heap.identical(syms, s.val, e.val));
+            let dup = st.iter().any(|s| s.eq == e.eq && s.clp == e.clp && self.heap.identical(syms, s.val, e.val));
             if !dup {
                 out.push(e.clone());
             }

@@ -74,8 +74,10 @@ pub struct Cons {
     /// Index of the variable in the forall's variable list (innermost first), or in the
     /// free-variable list for re-try stores.
     pub var: u32,
-    /// `true` for `X = v`, `false` for `X ≠ v`.
+    /// `true` for `X = v`, `false` for `X ≠ v` (ignored when `clp` is set).
     pub eq: bool,
+    /// A CLP(Q) comparison `X op v` instead.
+    pub clp: Option<crate::constraints::clpq::CmpOp>,
     /// A ground value (a frozen heap copy).
     pub val: Addr,
 }
