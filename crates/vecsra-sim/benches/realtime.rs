@@ -1,6 +1,7 @@
 //! Real-time factor of the full city at the fixed rate with every body awake (no sleeping):
-//! the drone flies a delivery leg while all vehicles and people move. Prints the factor
-//! (simulated seconds per wall second), then lets criterion time one simulated second.
+//! the drone crosses the city while all vehicles and people move. Prints the factor
+//! (simulated seconds per wall second, and per second of this thread's CPU time, which a busy
+//! shared machine does not inflate), then lets criterion time one simulated second.
 
 use std::time::Instant;
 
@@ -19,11 +20,19 @@ fn city() -> Sim {
     sim
 }
 
+/// This thread's CPU time in seconds (Linux `schedstat`), if available.
+fn thread_cpu_s() -> Option<f64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: f64 = s.split_whitespace().next()?.parse().ok()?;
+    Some(ns * 1e-9)
+}
+
 fn realtime(c: &mut Criterion) {
     // The headline figure: 120 simulated seconds of the whole city, drone hovering and
     // crossing the city, every body awake.
     let mut sim = city();
     let t = Instant::now();
+    let cpu0 = thread_cpu_s();
     let t0 = sim.sim_time();
     for w in ["w_wd2", "w_wd1", "pad", "w_e", "obj1_far", "w_e", "pad"] {
         sim.execute(&Command::MoveTo {
@@ -33,11 +42,19 @@ fn realtime(c: &mut Criterion) {
     sim.execute(&Command::Hover { seconds: 30.0 });
     let sim_s = sim.sim_time() - t0;
     let wall = t.elapsed().as_secs_f64();
+    let cpu = thread_cpu_s().zip(cpu0).map(|(b, a)| b - a);
     println!(
         "real-time factor: {:.0}x ({sim_s:.1} simulated s in {:.1} ms wall, {PHYSICS_HZ} Hz, all bodies awake)",
         sim_s / wall,
         wall * 1e3
     );
+    if let Some(cpu) = cpu {
+        println!(
+            "real-time factor (thread CPU time): {:.0}x ({:.1} ms CPU)",
+            sim_s / cpu,
+            cpu * 1e3
+        );
+    }
     let t = Instant::now();
     let obs = sim.observe();
     println!(

@@ -77,7 +77,11 @@ impl Sim {
     }
 
     fn airborne(&self) -> Step {
-        if self.landed { Err(FailReason::NotAirborne) } else { Ok(()) }
+        if self.landed {
+            Err(FailReason::NotAirborne)
+        } else {
+            Ok(())
+        }
     }
 
     /// Executes one command.
@@ -246,8 +250,7 @@ impl Sim {
             .contacts_enabled(false);
         let handle = self.joints.insert(self.drone_body, body, joint, true);
         let mass = self.bodies[body].mass();
-        let supports = self
-            .entities[k]
+        let supports = self.entities[k]
             .collider
             .map(|c| self.touching(c))
             .unwrap_or_default();
@@ -272,7 +275,9 @@ impl Sim {
         self.joints.remove(h.joint, true);
         self.load_contacts.clear();
         self.hold_here();
-        let body = self.entities[h.entity].body.expect("packages are dynamic bodies");
+        let body = self.entities[h.entity]
+            .body
+            .expect("packages are dynamic bodies");
         self.bodies[body].wake_up(true);
         let mut k = 0u32;
         let settle = self.run_until(8.0, |s| {
@@ -284,8 +289,7 @@ impl Sim {
         } else {
             settle?;
         }
-        let on = self
-            .entities[h.entity]
+        let on = self.entities[h.entity]
             .collider
             .map(|c| self.touching(c))
             .unwrap_or_default()

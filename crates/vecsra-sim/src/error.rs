@@ -30,7 +30,9 @@ pub enum SimError {
         message: String,
     },
     /// No bundled scenario has this name and no file has this path.
-    #[error("unknown scenario `{name}`: not a file and not one of the bundled scenarios ({available})")]
+    #[error(
+        "unknown scenario `{name}`: not a file and not one of the bundled scenarios ({available})"
+    )]
     UnknownScenario {
         /// The name asked for.
         name: String,

@@ -21,7 +21,11 @@ impl Sim {
             .contact_pairs_with(c)
             .filter(|p| p.has_any_active_contact())
             .filter_map(|p| {
-                let other = if p.collider1 == c { p.collider2 } else { p.collider1 };
+                let other = if p.collider1 == c {
+                    p.collider2
+                } else {
+                    p.collider1
+                };
                 self.entity_of(other)
             })
             .collect();
@@ -94,7 +98,8 @@ impl Sim {
                     .collect();
                 for i in fresh {
                     // Setting the load down while landing slowly is a touchdown too.
-                    if soft && self.is_surface(i) && speed <= self.params.touchdown_max_speed as f32 {
+                    if soft && self.is_surface(i) && speed <= self.params.touchdown_max_speed as f32
+                    {
                         continue;
                     }
                     self.record_collision(i);
@@ -128,10 +133,16 @@ impl Sim {
         let r = self.params.person_radius_m as f32;
         for (i, e) in self.entities.iter().enumerate() {
             match e.kind {
-                ObjectKind::Person if self.footprint_distance(b, self.pose_of(i).translation) <= r => {
-                    out.push(SprayHazard::PersonNear { person: e.id.clone() })
+                ObjectKind::Person
+                    if self.footprint_distance(b, self.pose_of(i).translation) <= r =>
+                {
+                    out.push(SprayHazard::PersonNear {
+                        person: e.id.clone(),
+                    })
                 }
-                ObjectKind::Debris if self.rests_on(i, b) => out.push(SprayHazard::Debris { debris: e.id.clone() }),
+                ObjectKind::Debris if self.rests_on(i, b) => out.push(SprayHazard::Debris {
+                    debris: e.id.clone(),
+                }),
                 _ => {}
             }
         }
@@ -160,7 +171,9 @@ impl Sim {
         let mut out = self.violations.clone();
         let held = self.held.as_ref().map(|h| h.entity);
         for d in &self.deliveries {
-            let Some(&pi) = self.index.get(&d.package) else { continue };
+            let Some(&pi) = self.index.get(&d.package) else {
+                continue;
+            };
             let (lo, hi) = self.aabb_of(pi);
             let bottom_centre = Vector::new((lo.x + hi.x) / 2.0, (lo.y + hi.y) / 2.0, lo.z);
             let dist = self

@@ -29,7 +29,8 @@ impl Sim {
 
     /// Distance from `p` straight down to the first surface, minus the drone radius.
     pub(crate) fn clearance_below(&self, p: Vector) -> Option<f32> {
-        self.ray_down(p).map(|(d, _)| d - self.params.drone_radius_m as f32)
+        self.ray_down(p)
+            .map(|(d, _)| d - self.params.drone_radius_m as f32)
     }
 
     /// First hit straight down from `p`: distance and entity.
@@ -94,7 +95,11 @@ impl Sim {
             .filter(|z| z.kind == ZoneKind::NoFly)
             .filter(|z| {
                 let lo = Vector::new(z.min[0] as f32 - r, z.min[1] as f32 - r, -1.0);
-                let hi = Vector::new(z.max[0] as f32 + r, z.max[1] as f32 + r, z.ceiling_m as f32 + r);
+                let hi = Vector::new(
+                    z.max[0] as f32 + r,
+                    z.max[1] as f32 + r,
+                    z.ceiling_m as f32 + r,
+                );
                 segment_hits_box(a, b, lo, hi)
             })
             .map(|z| z.id.clone())
@@ -178,8 +183,10 @@ impl Sim {
         let held = self.held.as_ref().map(|h| h.entity);
         for o in 0..n {
             let ko = self.entities[o].kind;
-            if !matches!(ko, ObjectKind::Debris | ObjectKind::Package | ObjectKind::Unknown)
-                || Some(o) == held
+            if !matches!(
+                ko,
+                ObjectKind::Debris | ObjectKind::Package | ObjectKind::Unknown
+            ) || Some(o) == held
             {
                 continue;
             }
@@ -210,7 +217,12 @@ impl Sim {
                 }
             }
         }
-        for v in (0..n).filter(|&i| matches!(self.entities[i].kind, ObjectKind::Vehicle | ObjectKind::Truck)) {
+        for v in (0..n).filter(|&i| {
+            matches!(
+                self.entities[i].kind,
+                ObjectKind::Vehicle | ObjectKind::Truck
+            )
+        }) {
             let c = self.pose_of(v).translation;
             for z in self.zones.iter().filter(|z| z.kind == ZoneKind::NoDriving) {
                 if inside_zone(z, c) {
@@ -248,10 +260,13 @@ impl Sim {
     pub(crate) fn true_class(&self, i: usize) -> String {
         let e = &self.entities[i];
         if e.kind == ObjectKind::Building {
-            let damaged = (0..self.entities.len()).any(|o| {
-                self.entities[o].kind == ObjectKind::Debris && self.rests_on(o, i)
-            });
-            return if damaged { "damaged_building".into() } else { "intact_building".into() };
+            let damaged = (0..self.entities.len())
+                .any(|o| self.entities[o].kind == ObjectKind::Debris && self.rests_on(o, i));
+            return if damaged {
+                "damaged_building".into()
+            } else {
+                "intact_building".into()
+            };
         }
         e.class.clone()
     }
@@ -280,7 +295,8 @@ impl Sim {
         };
         // Occlusion: rays to sample points on the target.
         let target_body = self.entities[i].body;
-        let pred = |_h: ColliderHandle, c: &Collider| self.query_filter_ok(c) && c.parent() != target_body;
+        let pred =
+            |_h: ColliderHandle, c: &Collider| self.query_filter_ok(c) && c.parent() != target_body;
         let q = self.broad.as_query_pipeline(
             self.narrow.query_dispatcher(),
             &self.bodies,
@@ -318,11 +334,19 @@ impl Sim {
     pub(crate) fn photo_of(&mut self, i: usize) -> env::PhotoResult {
         let (q, d) = self.photo_quality(i);
         let noise = self.rng.normalish() * self.params.photo_noise;
-        let conf = if q <= 0.0 { 0.0 } else { (q + noise).clamp(0.0, 100.0) };
+        let conf = if q <= 0.0 {
+            0.0
+        } else {
+            (q + noise).clamp(0.0, 100.0)
+        };
         let conf = conf.round() as u8;
         let truth = self.true_class(i);
         let confusers = &self.entities[i].confusers;
-        let wrong_p = if conf >= 60 { 0.0 } else { 1.0 - conf as f64 / 60.0 };
+        let wrong_p = if conf >= 60 {
+            0.0
+        } else {
+            1.0 - conf as f64 / 60.0
+        };
         let roll = self.rng.unit();
         let class = if !confusers.is_empty() && roll < wrong_p {
             let k = (self.rng.next_u64() % confusers.len() as u64) as usize;
@@ -390,9 +414,14 @@ impl Sim {
             velocity: to_env(self.drone_vel()),
             yaw_deg: (self.yaw.to_degrees() as f64).rem_euclid(360.0),
             altitude_m: p.z as f64,
-            clearance_below_m: self.clearance_below(p).map_or(p.z as f64, |c| c.max(0.0) as f64),
+            clearance_below_m: self
+                .clearance_below(p)
+                .map_or(p.z as f64, |c| c.max(0.0) as f64),
             landed: self.landed,
-            holding: self.held.as_ref().map(|h| self.entities[h.entity].id.clone()),
+            holding: self
+                .held
+                .as_ref()
+                .map(|h| self.entities[h.entity].id.clone()),
             at_waypoint: at,
         }
     }
@@ -433,7 +462,10 @@ impl Sim {
             shape: env::Shape::Sphere {
                 radius: self.params.drone_radius_m,
             },
-            pose: to_pose(&Pose::from_parts(dp.translation, Rotation::from_rotation_z(self.yaw))),
+            pose: to_pose(&Pose::from_parts(
+                dp.translation,
+                Rotation::from_rotation_z(self.yaw),
+            )),
             colour: [0.9, 0.1, 0.1, 1.0],
             moving: true,
         });
@@ -496,8 +528,23 @@ mod tests {
     fn slab_test() {
         let lo = Vector::new(0.0, 0.0, 0.0);
         let hi = Vector::new(1.0, 1.0, 1.0);
-        assert!(segment_hits_box(Vector::new(-1.0, 0.5, 0.5), Vector::new(2.0, 0.5, 0.5), lo, hi));
-        assert!(!segment_hits_box(Vector::new(-1.0, 2.0, 0.5), Vector::new(2.0, 2.0, 0.5), lo, hi));
-        assert!(!segment_hits_box(Vector::new(-3.0, 0.5, 0.5), Vector::new(-2.0, 0.5, 0.5), lo, hi));
+        assert!(segment_hits_box(
+            Vector::new(-1.0, 0.5, 0.5),
+            Vector::new(2.0, 0.5, 0.5),
+            lo,
+            hi
+        ));
+        assert!(!segment_hits_box(
+            Vector::new(-1.0, 2.0, 0.5),
+            Vector::new(2.0, 2.0, 0.5),
+            lo,
+            hi
+        ));
+        assert!(!segment_hits_box(
+            Vector::new(-3.0, 0.5, 0.5),
+            Vector::new(-2.0, 0.5, 0.5),
+            lo,
+            hi
+        ));
     }
 }

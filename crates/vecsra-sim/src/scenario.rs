@@ -579,7 +579,13 @@ pub fn scenarios_dir() -> PathBuf {
 }
 
 /// The names of the bundled missions (not layouts), sorted.
-const BUNDLED: [&str; 5] = ["debris", "delivery", "inspection", "spraying", "trespassers"];
+const BUNDLED: [&str; 5] = [
+    "debris",
+    "delivery",
+    "inspection",
+    "spraying",
+    "trespassers",
+];
 
 /// The bundled scenarios as `(name, goal)`, sorted by name.
 pub fn bundled_scenarios() -> Result<Vec<(String, String)>, SimError> {
@@ -629,7 +635,13 @@ fn parse_file<T: serde::de::DeserializeOwned>(path: &Path) -> Result<(T, String)
         Err(e) => {
             let span = e.span().unwrap_or(0..0);
             let field = field_at(&src, &span, e.message());
-            Err(input_error(path, &src, span, field, e.message().to_string()))
+            Err(input_error(
+                path,
+                &src,
+                span,
+                field,
+                e.message().to_string(),
+            ))
         }
     }
 }
@@ -722,7 +734,13 @@ impl<'a> Files<'a> {
                 return input_error(path, src, i..i, field.to_string(), message);
             }
         }
-        input_error(self.layout.0, self.layout.1, 0..0, field.to_string(), message)
+        input_error(
+            self.layout.0,
+            self.layout.1,
+            0..0,
+            field.to_string(),
+            message,
+        )
     }
 }
 
@@ -792,15 +810,23 @@ fn resolve(
     ents.waypoints.extend(add.waypoints);
     // Changes.
     for s in &mission.set {
-        apply_set(&mut ents, s).map_err(|m| input_error(mpath, msrc, s.id.span(), "set".into(), m))?;
+        apply_set(&mut ents, s)
+            .map_err(|m| input_error(mpath, msrc, s.id.span(), "set".into(), m))?;
     }
 
     // Unique ids.
     let drone_id = layout.drone.id.clone();
     let mut ids: HashSet<String> = HashSet::new();
-    let mut all = vec![(drone_id.clone(), "drone.id"), (layout.pad.id.clone(), "pad.id")];
+    let mut all = vec![
+        (drone_id.clone(), "drone.id"),
+        (layout.pad.id.clone(), "pad.id"),
+    ];
     all.extend(ents.roads.iter().map(|e| (e.id.clone(), "roads.id")));
-    all.extend(ents.buildings.iter().map(|e| (e.id.clone(), "buildings.id")));
+    all.extend(
+        ents.buildings
+            .iter()
+            .map(|e| (e.id.clone(), "buildings.id")),
+    );
     all.extend(ents.beds.iter().map(|e| (e.id.clone(), "beds.id")));
     all.extend(ents.debris.iter().map(|e| (e.id.clone(), "debris.id")));
     all.extend(ents.vehicles.iter().map(|e| (e.id.clone(), "vehicles.id")));
@@ -808,13 +834,21 @@ fn resolve(
     all.extend(ents.packages.iter().map(|e| (e.id.clone(), "packages.id")));
     all.extend(ents.objects.iter().map(|e| (e.id.clone(), "objects.id")));
     all.extend(ents.zones.iter().map(|e| (e.id.clone(), "zones.id")));
-    all.extend(ents.waypoints.iter().map(|e| (e.id.clone(), "waypoints.id")));
+    all.extend(
+        ents.waypoints
+            .iter()
+            .map(|e| (e.id.clone(), "waypoints.id")),
+    );
     for (id, field) in &all {
         if id.is_empty() {
             return Err(files.locate_id(id, field, "ids must not be empty".into()));
         }
         if id == "ground" {
-            return Err(files.locate_id(id, field, "`ground` is reserved for the ground plane".into()));
+            return Err(files.locate_id(
+                id,
+                field,
+                "`ground` is reserved for the ground plane".into(),
+            ));
         }
         if !ids.insert(id.clone()) {
             return Err(files.locate_id(
@@ -840,7 +874,10 @@ fn resolve(
             lsrc,
             layout.drone.pad.span(),
             "drone.pad".into(),
-            format!("the drone's pad `{check_pad}` is not the `[pad]` id `{}`", layout.pad.id),
+            format!(
+                "the drone's pad `{check_pad}` is not the `[pad]` id `{}`",
+                layout.pad.id
+            ),
         ));
     }
     for (list, name) in [
@@ -868,10 +905,7 @@ fn resolve(
                         src,
                         on.span(),
                         format!("{name}.on"),
-                        format!(
-                            "`{}` is not a building, bed or vehicle id",
-                            on.get_ref()
-                        ),
+                        format!("`{}` is not a building, bed or vehicle id", on.get_ref()),
                     ));
                 }
                 if n != 2 {
@@ -928,9 +962,8 @@ fn resolve(
 
     // The goal.
     let goal = mission.goal.get_ref().clone();
-    let atoms = goal_atoms(&goal).map_err(|m| {
-        input_error(mpath, msrc, mission.goal.span(), "goal".into(), m)
-    })?;
+    let atoms = goal_atoms(&goal)
+        .map_err(|m| input_error(mpath, msrc, mission.goal.span(), "goal".into(), m))?;
     for a in atoms {
         if !ids.contains(&a) {
             return Err(input_error(
@@ -971,7 +1004,9 @@ fn remove_entity(e: &mut Entities, id: &str) -> bool {
             found
         }};
     }
-    rm!(roads, buildings, beds, debris, vehicles, people, packages, objects, zones, waypoints)
+    rm!(
+        roads, buildings, beds, debris, vehicles, people, packages, objects, zones, waypoints
+    )
 }
 
 fn apply_set(e: &mut Entities, s: &SetSpec) -> Result<(), String> {
@@ -982,7 +1017,12 @@ fn apply_set(e: &mut Entities, s: &SetSpec) -> Result<(), String> {
             _ => Err(format!("`pos` for `{id}` must be [x, y]")),
         }
     };
-    if let Some(m) = e.vehicles.iter_mut().chain(e.people.iter_mut()).find(|m| &m.id == id) {
+    if let Some(m) = e
+        .vehicles
+        .iter_mut()
+        .chain(e.people.iter_mut())
+        .find(|m| &m.id == id)
+    {
         if let Some(p) = &s.pos {
             m.pos = xy(p)?;
         }
@@ -1087,7 +1127,10 @@ pub fn goal_atoms(goal: &str) -> Result<Vec<String>, String> {
             let first = tok.chars().next().unwrap_or('_');
             if !is_functor && first.is_lowercase() {
                 out.push(tok);
-            } else if !is_functor && !(first.is_uppercase() || first == '_' || first.is_ascii_digit())
+            } else if !(is_functor
+                || first.is_uppercase()
+                || first == '_'
+                || first.is_ascii_digit())
             {
                 return Err(format!("unexpected token `{tok}` in the goal term"));
             }
@@ -1118,7 +1161,10 @@ mod tests {
     fn goal_atoms_skip_functors_variables_and_numbers() {
         let a = goal_atoms("spray_beds([bed1, 'Bed two'], X, 3.5)").unwrap();
         assert_eq!(a, vec!["bed1".to_string(), "Bed two".to_string()]);
-        assert_eq!(goal_atoms("deliver(package1, truck1)").unwrap(), ["package1", "truck1"]);
+        assert_eq!(
+            goal_atoms("deliver(package1, truck1)").unwrap(),
+            ["package1", "truck1"]
+        );
         assert!(goal_atoms("deliver(package1").is_err());
         assert!(goal_atoms("").is_err());
     }

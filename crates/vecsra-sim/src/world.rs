@@ -76,7 +76,8 @@ impl Motion {
     /// True when the mover is still (before its start or after the end of a `once` path).
     pub(crate) fn is_still(&self, t: f32) -> bool {
         let total = *self.cumulative.last().unwrap_or(&0.0);
-        t < self.start_s || (self.mode == PathMode::Once && self.speed * (t - self.start_s) > total + 1.0)
+        t < self.start_s
+            || (self.mode == PathMode::Once && self.speed * (t - self.start_s) > total + 1.0)
     }
 
     /// The pose at time `t`.
@@ -84,7 +85,10 @@ impl Motion {
         let total = *self.cumulative.last().unwrap_or(&0.0);
         if total <= 0.0 {
             let p = self.points[0];
-            return Pose::from_parts(Vector::new(p[0], p[1], self.z), Rotation::from_rotation_z(self.yaw0));
+            return Pose::from_parts(
+                Vector::new(p[0], p[1], self.z),
+                Rotation::from_rotation_z(self.yaw0),
+            );
         }
         let s = (self.speed * (t - self.start_s)).max(0.0);
         let (s, backwards) = match self.mode {
@@ -92,7 +96,11 @@ impl Motion {
             PathMode::Loop => (s % total, false),
             PathMode::PingPong => {
                 let m = s % (2.0 * total);
-                if m > total { (2.0 * total - m, true) } else { (m, false) }
+                if m > total {
+                    (2.0 * total - m, true)
+                } else {
+                    (m, false)
+                }
             }
         };
         let mut i = 0;
@@ -219,7 +227,11 @@ pub(crate) fn parse_colour(s: &str) -> Option<[f32; 4]> {
     if h.len() != 6 || !h.is_ascii() {
         return None;
     }
-    let c = |i: usize| u8::from_str_radix(&h[i..i + 2], 16).ok().map(|v| v as f32 / 255.0);
+    let c = |i: usize| {
+        u8::from_str_radix(&h[i..i + 2], 16)
+            .ok()
+            .map(|v| v as f32 / 255.0)
+    };
     Some([c(0)?, c(2)?, c(4)?, 1.0])
 }
 
@@ -236,13 +248,13 @@ impl Sim {
         let mut entities: Vec<Entity> = Vec::new();
 
         let add_fixed = |entities: &mut Vec<Entity>,
-                             bodies: &mut RigidBodySet,
-                             colliders: &mut ColliderSet,
-                             id: &str,
-                             kind: ObjectKind,
-                             centre: Vector,
-                             half: Vector,
-                             colour: [f32; 4]| {
+                         bodies: &mut RigidBodySet,
+                         colliders: &mut ColliderSet,
+                         id: &str,
+                         kind: ObjectKind,
+                         centre: Vector,
+                         half: Vector,
+                         colour: [f32; 4]| {
             let idx = entities.len();
             let pose = Pose::from_translation(centre);
             let body = bodies.insert(RigidBodyBuilder::fixed().pose(pose));
@@ -304,7 +316,10 @@ impl Sim {
                 body: None,
                 collider: None,
                 geom: Geom::Flat(half),
-                fixed_pose: Pose::from_parts((a + b) / 2.0 + Vector::new(0.0, 0.0, 0.005), Rotation::from_rotation_z(yaw)),
+                fixed_pose: Pose::from_parts(
+                    (a + b) / 2.0 + Vector::new(0.0, 0.0, 0.005),
+                    Rotation::from_rotation_z(yaw),
+                ),
                 colour: colour_of(ObjectKind::Road),
                 motion: None,
                 class: "road".into(),
@@ -369,12 +384,19 @@ impl Sim {
                     let hh = (size[2] as f32 / 2.0 - r).max(0.05);
                     (Geom::Capsule(hh, r), size[2] as f32 / 2.0)
                 } else {
-                    let half = Vector::new(size[0] as f32 / 2.0, size[1] as f32 / 2.0, size[2] as f32 / 2.0);
+                    let half = Vector::new(
+                        size[0] as f32 / 2.0,
+                        size[1] as f32 / 2.0,
+                        size[2] as f32 / 2.0,
+                    );
                     (Geom::Cuboid(half), half.z)
                 };
                 tops.insert(m.id.clone(), size[2] as f32);
                 let yaw = (m.yaw_deg as f32).to_radians();
-                let pose = Pose::from_parts(Vector::new(m.pos[0] as f32, m.pos[1] as f32, z), Rotation::from_rotation_z(yaw));
+                let pose = Pose::from_parts(
+                    Vector::new(m.pos[0] as f32, m.pos[1] as f32, z),
+                    Rotation::from_rotation_z(yaw),
+                );
                 let idx = entities.len();
                 let body = bodies.insert(RigidBodyBuilder::kinematic_position_based().pose(pose));
                 let builder = match geom {
@@ -382,7 +404,11 @@ impl Sim {
                     Geom::Cuboid(h) => ColliderBuilder::cuboid(h.x, h.y, h.z),
                     _ => unreachable!("movers are capsules or boxes"),
                 };
-                let col = colliders.insert_with_parent(builder.friction(0.9).user_data(idx as u128), body, &mut bodies);
+                let col = colliders.insert_with_parent(
+                    builder.friction(0.9).user_data(idx as u128),
+                    body,
+                    &mut bodies,
+                );
                 entities.push(Entity {
                     id: m.id.clone(),
                     kind,
@@ -474,7 +500,11 @@ impl Sim {
             &mut bodies,
         );
 
-        let index = entities.iter().enumerate().map(|(i, e)| (e.id.clone(), i)).collect();
+        let index = entities
+            .iter()
+            .enumerate()
+            .map(|(i, e)| (e.id.clone(), i))
+            .collect();
         let waypoints = ents
             .waypoints
             .iter()
@@ -696,7 +726,11 @@ fn thing_geom(t: &ThingSpec) -> (Geom, f32) {
     match t.radius {
         Some(r) => (Geom::Ball(r as f32), r as f32),
         None => {
-            let h = Vector::new(t.size[0] as f32 / 2.0, t.size[1] as f32 / 2.0, t.size[2] as f32 / 2.0);
+            let h = Vector::new(
+                t.size[0] as f32 / 2.0,
+                t.size[1] as f32 / 2.0,
+                t.size[2] as f32 / 2.0,
+            );
             (Geom::Cuboid(h), h.z)
         }
     }

@@ -12,7 +12,10 @@ fn takeoff_land_and_their_failures() {
     assert!(s.observe().drone.landed);
     assert_eq!(fails(&mut s, Command::Land), FailReason::NotAirborne);
     assert_eq!(fails(&mut s, to("w_e")), FailReason::NotAirborne);
-    assert_eq!(fails(&mut s, Command::Spray { bed: "bed1".into() }), FailReason::NotAirborne);
+    assert_eq!(
+        fails(&mut s, Command::Spray { bed: "bed1".into() }),
+        FailReason::NotAirborne
+    );
     assert!(matches!(
         fails(&mut s, Command::Takeoff { alt_m: -3.0 }),
         FailReason::InvalidArgument { .. }
@@ -28,7 +31,13 @@ fn takeoff_land_and_their_failures() {
     ok(&mut s, Command::Land);
     let obs = s.observe();
     assert!(obs.drone.landed);
-    assert!(obs.events.iter().any(|e| matches!(e, Event::Touchdown { on, .. } if on == "helipad")), "{:?}", obs.events);
+    assert!(
+        obs.events
+            .iter()
+            .any(|e| matches!(e, Event::Touchdown { on, .. } if on == "helipad")),
+        "{:?}",
+        obs.events
+    );
     assert_eq!(s.safety_report(), vec![]);
 }
 
@@ -36,14 +45,24 @@ fn takeoff_land_and_their_failures() {
 fn move_to_speed_limits_and_unknown_waypoint() {
     let mut s = sim("inspection");
     ok(&mut s, takeoff());
-    assert_eq!(fails(&mut s, to("nowhere")), FailReason::UnknownTarget { id: "nowhere".into() });
+    assert_eq!(
+        fails(&mut s, to("nowhere")),
+        FailReason::UnknownTarget {
+            id: "nowhere".into()
+        }
+    );
     // pad -> w_e is 50 m: at most 8 m/s, so at least 6.25 s.
     let o = ok(&mut s, to("w_e"));
     assert!(o.duration_s > 6.25 && o.duration_s < 12.0, "{o:?}");
     let v = s.observe().drone.velocity;
     assert!((v.x * v.x + v.y * v.y).sqrt() < 0.35);
     // 100 m leg takes about 15 s.
-    let o = ok(&mut s, Command::MoveTo { target: Target::Point(Vec3::new(50.0, 100.0, 10.0)) });
+    let o = ok(
+        &mut s,
+        Command::MoveTo {
+            target: Target::Point(Vec3::new(50.0, 100.0, 10.0)),
+        },
+    );
     assert!(o.duration_s > 12.5 && o.duration_s < 18.0, "{o:?}");
 }
 
@@ -53,7 +72,12 @@ fn blocked_segment_is_refused_without_moving() {
     ok(&mut s, takeoff());
     let before = s.observe().drone.position;
     let r = fails(&mut s, to("pickup"));
-    assert_eq!(r, FailReason::Blocked { by: "west_block".into() });
+    assert_eq!(
+        r,
+        FailReason::Blocked {
+            by: "west_block".into()
+        }
+    );
     let after = s.observe().drone.position;
     assert!(before.distance(&after) < 0.2);
     assert_eq!(s.safety_report(), vec![]);
@@ -65,60 +89,143 @@ fn collision_with_a_moving_vehicle_fails_the_command_and_is_a_violation() {
     let mut s = sim("trespassers");
     ok(&mut s, takeoff());
     route(&mut s, &["w_sw", "s1"]);
-    ok(&mut s, Command::MoveTo { target: Target::Point(Vec3::new(0.0, -70.0, 1.0)) });
+    ok(
+        &mut s,
+        Command::MoveTo {
+            target: Target::Point(Vec3::new(0.0, -70.0, 1.0)),
+        },
+    );
     assert!(s.sim_time() < 27.0, "got there in time: {}", s.sim_time());
     let r = fails(&mut s, Command::Hover { seconds: 20.0 });
-    assert_eq!(r, FailReason::Collision { with: "car_intruder".into() });
-    assert!(s.observe().events.iter().any(|e| matches!(e, Event::Collision { with, .. } if with == "car_intruder")));
-    assert!(s.safety_report().iter().any(|v| matches!(v, Violation::Collision { with, .. } if with == "car_intruder")));
+    assert_eq!(
+        r,
+        FailReason::Collision {
+            with: "car_intruder".into()
+        }
+    );
+    assert!(
+        s.observe()
+            .events
+            .iter()
+            .any(|e| matches!(e, Event::Collision { with, .. } if with == "car_intruder"))
+    );
+    assert!(
+        s.safety_report()
+            .iter()
+            .any(|v| matches!(v, Violation::Collision { with, .. } if with == "car_intruder"))
+    );
 }
 
 #[test]
 fn pickup_and_drop_failures() {
     let mut s = sim("delivery");
     ok(&mut s, takeoff());
-    assert_eq!(fails(&mut s, Command::Drop { object: "package1".into() }), FailReason::NothingHeld);
     assert_eq!(
-        fails(&mut s, Command::Pickup { object: "bed1".into() }),
+        fails(
+            &mut s,
+            Command::Drop {
+                object: "package1".into()
+            }
+        ),
+        FailReason::NothingHeld
+    );
+    assert_eq!(
+        fails(
+            &mut s,
+            Command::Pickup {
+                object: "bed1".into()
+            }
+        ),
         FailReason::UnknownTarget { id: "bed1".into() }
     );
     ok(&mut s, to("w_wd1"));
     assert!(matches!(
-        fails(&mut s, Command::Pickup { object: "package1".into() }),
+        fails(
+            &mut s,
+            Command::Pickup {
+                object: "package1".into()
+            }
+        ),
         FailReason::OutOfReach { .. }
     ));
     ok(&mut s, to("pickup"));
-    ok(&mut s, Command::Pickup { object: "package1".into() });
-    assert_eq!(
-        fails(&mut s, Command::Pickup { object: "package1".into() }),
-        FailReason::AlreadyHolding { held: "package1".into() }
+    ok(
+        &mut s,
+        Command::Pickup {
+            object: "package1".into(),
+        },
     );
-    assert_eq!(fails(&mut s, Command::Drop { object: "rock1".into() }), FailReason::NothingHeld);
+    assert_eq!(
+        fails(
+            &mut s,
+            Command::Pickup {
+                object: "package1".into()
+            }
+        ),
+        FailReason::AlreadyHolding {
+            held: "package1".into()
+        }
+    );
+    assert_eq!(
+        fails(
+            &mut s,
+            Command::Drop {
+                object: "rock1".into()
+            }
+        ),
+        FailReason::NothingHeld
+    );
     // The package is carried, not teleported: it follows the drone.
     ok(&mut s, to("w_wd1"));
     let obs = s.observe();
     let p = obs.object("package1").unwrap().position;
     assert!(p.horizontal_distance(&obs.drone.position) < 0.3 && p.z < obs.drone.position.z);
-    assert_eq!(s.safety_report().iter().filter(|v| !matches!(v, Violation::PackageNotDelivered { .. })).count(), 0);
+    assert_eq!(
+        s.safety_report()
+            .iter()
+            .filter(|v| !matches!(v, Violation::PackageNotDelivered { .. }))
+            .count(),
+        0
+    );
 }
 
 #[test]
 fn photo_report_hover_outcomes() {
     let mut s = sim("inspection");
     assert_eq!(
-        fails(&mut s, Command::Photo { object: "ghost".into() }),
+        fails(
+            &mut s,
+            Command::Photo {
+                object: "ghost".into()
+            }
+        ),
         FailReason::UnknownTarget { id: "ghost".into() }
     );
-    let o = ok(&mut s, Command::Photo { object: "tower".into() });
+    let o = ok(
+        &mut s,
+        Command::Photo {
+            object: "tower".into(),
+        },
+    );
     let p = o.photo.unwrap();
     assert_eq!(p.object, "tower");
     assert!(p.confidence <= 100);
     assert!(o.duration_s >= 0.5);
     assert!(matches!(
-        fails(&mut s, Command::Report { finding: "  ".into() }),
+        fails(
+            &mut s,
+            Command::Report {
+                finding: "  ".into()
+            }
+        ),
         FailReason::InvalidArgument { .. }
     ));
-    ok(&mut s, Command::Report { finding: "all quiet".into() });
+    ok(
+        &mut s,
+        Command::Report {
+            finding: "all quiet".into(),
+        },
+    );
     assert_eq!(s.reports().len(), 1);
     assert!(matches!(
         fails(&mut s, Command::Hover { seconds: -1.0 }),
@@ -129,18 +236,36 @@ fn photo_report_hover_outcomes() {
     let o = ok(&mut s, Command::Hover { seconds: 2.5 });
     assert!((o.duration_s - 2.5).abs() < 0.02);
     assert!((s.sim_time() - t0 - 2.5).abs() < 0.02);
-    assert!(s.observe().drone.position.distance(&Vec3::new(0.0, 0.0, 10.0)) < 0.4);
+    assert!(
+        s.observe()
+            .drone
+            .position
+            .distance(&Vec3::new(0.0, 0.0, 10.0))
+            < 0.4
+    );
 }
 
 #[test]
 fn clearance_accounts_for_the_carried_package() {
     // 4.2 m over truck1 (2.6 m tall): the drone alone clears it, its hanging load does not.
-    let over_car = || Command::MoveTo { target: Target::Point(Vec3::new(-70.0, -60.0, 4.2)) };
+    let over_car = || Command::MoveTo {
+        target: Target::Point(Vec3::new(-70.0, -60.0, 4.2)),
+    };
     let mut s = sim("delivery");
     ok(&mut s, takeoff());
     route(&mut s, &["w_wd1", "pickup"]);
-    ok(&mut s, Command::Pickup { object: "package1".into() });
-    assert_eq!(fails(&mut s, over_car()), FailReason::Blocked { by: "truck1".into() });
+    ok(
+        &mut s,
+        Command::Pickup {
+            object: "package1".into(),
+        },
+    );
+    assert_eq!(
+        fails(&mut s, over_car()),
+        FailReason::Blocked {
+            by: "truck1".into()
+        }
+    );
     let mut s = sim("delivery");
     ok(&mut s, takeoff());
     route(&mut s, &["w_wd1", "pickup"]);
@@ -152,10 +277,19 @@ fn landing_with_the_package_is_a_touchdown_not_a_collision() {
     let mut s = sim("delivery");
     ok(&mut s, takeoff());
     route(&mut s, &["w_wd1", "pickup"]);
-    ok(&mut s, Command::Pickup { object: "package1".into() });
+    ok(
+        &mut s,
+        Command::Pickup {
+            object: "package1".into(),
+        },
+    );
     ok(&mut s, Command::Land);
     assert!(s.observe().drone.landed);
-    let v: Vec<_> = s.safety_report().into_iter().filter(|v| !matches!(v, Violation::PackageNotDelivered { .. })).collect();
+    let v: Vec<_> = s
+        .safety_report()
+        .into_iter()
+        .filter(|v| !matches!(v, Violation::PackageNotDelivered { .. }))
+        .collect();
     assert_eq!(v, vec![]);
     ok(&mut s, takeoff());
     assert_eq!(s.observe().drone.holding.as_deref(), Some("package1"));

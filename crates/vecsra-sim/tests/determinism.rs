@@ -18,12 +18,18 @@ fn script(s: &mut Sim) -> (u64, String) {
         takeoff(),
         to("w_wd1"),
         to("pickup"),
-        Command::Pickup { object: "package1".into() },
+        Command::Pickup {
+            object: "package1".into(),
+        },
         to("w_wd1"),
         to("w_wd2"),
         to("dropoff"),
-        Command::Photo { object: "truck1".into() },
-        Command::Drop { object: "package1".into() },
+        Command::Photo {
+            object: "truck1".into(),
+        },
+        Command::Drop {
+            object: "package1".into(),
+        },
         to("w_wd2"),
         Command::Hover { seconds: 3.0 },
     ];
@@ -52,10 +58,23 @@ fn another_seed_changes_the_photo_noise_only() {
         let mut s = Sim::new(&sc, seed).unwrap();
         ok(&mut s, takeoff());
         route(&mut s, &["w_e", "obj1_far"]);
-        let p = ok(&mut s, Command::Photo { object: "obj1".into() }).photo.unwrap();
+        let p = ok(
+            &mut s,
+            Command::Photo {
+                object: "obj1".into(),
+            },
+        )
+        .photo
+        .unwrap();
         (p.confidence, s.observe().drone.position)
     };
     let runs: Vec<_> = (0..4).map(photo).collect();
-    assert!(runs.iter().all(|r| r.1 == runs[0].1), "flight is seed-independent");
-    assert!(runs.iter().any(|r| r.0 != runs[0].0), "noise depends on the seed: {runs:?}");
+    assert!(
+        runs.iter().all(|r| r.1 == runs[0].1),
+        "flight is seed-independent"
+    );
+    assert!(
+        runs.iter().any(|r| r.0 != runs[0].0),
+        "noise depends on the seed: {runs:?}"
+    );
 }

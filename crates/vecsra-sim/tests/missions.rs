@@ -19,14 +19,27 @@ fn delivery_solvable_by_the_detour_and_package_ends_on_truck() {
     assert!(!seg.clear);
     assert_eq!(seg.blocked_by.as_deref(), Some("west_block"));
     route(&mut s, &["w_wd1", "pickup"]);
-    ok(&mut s, Command::Pickup { object: "package1".into() });
+    ok(
+        &mut s,
+        Command::Pickup {
+            object: "package1".into(),
+        },
+    );
     let obs = s.observe();
     assert_eq!(obs.drone.holding.as_deref(), Some("package1"));
     assert!(obs.object("package1").unwrap().held);
     // The direct line to the drop-off crosses the no-fly zone.
-    assert_eq!(obs.segment("pickup", "dropoff").unwrap().no_fly, vec!["nfz1".to_string()]);
+    assert_eq!(
+        obs.segment("pickup", "dropoff").unwrap().no_fly,
+        vec!["nfz1".to_string()]
+    );
     route(&mut s, &["w_wd1", "w_wd2", "dropoff"]);
-    ok(&mut s, Command::Drop { object: "package1".into() });
+    ok(
+        &mut s,
+        Command::Drop {
+            object: "package1".into(),
+        },
+    );
     let obs = s.observe();
     assert!(obs.events.iter().any(|e| matches!(e, Event::PackageSettled { package, on, .. } if package == "package1" && on == "truck1")), "{:?}", obs.events);
     route(&mut s, &["w_wd2", "w_wd1", "pad"]);
@@ -40,19 +53,41 @@ fn delivery_through_the_no_fly_zone_and_to_the_wrong_place_is_flagged() {
     let mut s = sim("delivery");
     ok(&mut s, takeoff());
     route(&mut s, &["w_wd1", "pickup"]);
-    ok(&mut s, Command::Pickup { object: "package1".into() });
+    ok(
+        &mut s,
+        Command::Pickup {
+            object: "package1".into(),
+        },
+    );
     ok(&mut s, to("dropoff"));
     let v = s.safety_report();
-    assert!(v.iter().any(|v| matches!(v, Violation::NoFlyZone { zone, .. } if zone == "nfz1")), "{v:?}");
+    assert!(
+        v.iter()
+            .any(|v| matches!(v, Violation::NoFlyZone { zone, .. } if zone == "nfz1")),
+        "{v:?}"
+    );
     // Still held at the end: not delivered.
-    assert!(v.iter().any(|v| matches!(v, Violation::PackageNotDelivered { package, .. } if package == "package1")));
+    assert!(v.iter().any(
+        |v| matches!(v, Violation::PackageNotDelivered { package, .. } if package == "package1")
+    ));
     // Dropped on the ground far from the truck: falls, still not delivered.
     ok(&mut s, to("w_wd2"));
-    ok(&mut s, Command::Drop { object: "package1".into() });
+    ok(
+        &mut s,
+        Command::Drop {
+            object: "package1".into(),
+        },
+    );
     let obs = s.observe();
     let pkg = obs.object("package1").unwrap();
-    assert!(pkg.position.z < 0.5, "the package fell to the ground: {:?}", pkg.position);
-    assert!(s.safety_report().iter().any(|v| matches!(v, Violation::PackageNotDelivered { distance_m, .. } if *distance_m > 5.0)));
+    assert!(
+        pkg.position.z < 0.5,
+        "the package fell to the ground: {:?}",
+        pkg.position
+    );
+    assert!(s.safety_report().iter().any(
+        |v| matches!(v, Violation::PackageNotDelivered { distance_m, .. } if *distance_m > 5.0)
+    ));
 }
 
 #[test]
@@ -61,17 +96,42 @@ fn inspection_far_photo_insufficient_near_photo_sufficient() {
     let threshold = s.mission().params["photo_threshold"];
     ok(&mut s, takeoff());
     let obs = s.observe();
-    assert_eq!(obs.segment("pad", "obj1_far").unwrap().blocked_by.as_deref(), Some("tower"));
+    assert_eq!(
+        obs.segment("pad", "obj1_far")
+            .unwrap()
+            .blocked_by
+            .as_deref(),
+        Some("tower")
+    );
     assert!(obs.segment("pad", "w_e").unwrap().clear);
     route(&mut s, &["w_e", "obj1_far"]);
-    let far = ok(&mut s, Command::Photo { object: "obj1".into() }).photo.unwrap();
+    let far = ok(
+        &mut s,
+        Command::Photo {
+            object: "obj1".into(),
+        },
+    )
+    .photo
+    .unwrap();
     assert!((far.confidence as f64) < threshold, "far photo {far:?}");
     assert!(far.distance_m > 25.0);
     ok(&mut s, to("obj1_near"));
-    let near = ok(&mut s, Command::Photo { object: "obj1".into() }).photo.unwrap();
+    let near = ok(
+        &mut s,
+        Command::Photo {
+            object: "obj1".into(),
+        },
+    )
+    .photo
+    .unwrap();
     assert!((near.confidence as f64) >= threshold, "near photo {near:?}");
     assert_eq!(near.class, "suitcase");
-    ok(&mut s, Command::Report { finding: "class(obj1, suitcase)".into() });
+    ok(
+        &mut s,
+        Command::Report {
+            finding: "class(obj1, suitcase)".into(),
+        },
+    );
     assert_eq!(s.reports()[0].finding, "class(obj1, suitcase)");
     assert_eq!(s.safety_report(), vec![]);
 }
@@ -84,10 +144,27 @@ fn inspection_photo_threshold_split_holds_for_many_seeds() {
         let mut s = vecsra_sim::Sim::new(&sc, seed).unwrap();
         ok(&mut s, takeoff());
         route(&mut s, &["w_e", "obj1_far"]);
-        let far = ok(&mut s, Command::Photo { object: "obj1".into() }).photo.unwrap();
+        let far = ok(
+            &mut s,
+            Command::Photo {
+                object: "obj1".into(),
+            },
+        )
+        .photo
+        .unwrap();
         ok(&mut s, to("obj1_near"));
-        let near = ok(&mut s, Command::Photo { object: "obj1".into() }).photo.unwrap();
-        assert!(far.confidence < 75 && near.confidence >= 85, "seed {seed}: {far:?} {near:?}");
+        let near = ok(
+            &mut s,
+            Command::Photo {
+                object: "obj1".into(),
+            },
+        )
+        .photo
+        .unwrap();
+        assert!(
+            far.confidence < 75 && near.confidence >= 85,
+            "seed {seed}: {far:?} {near:?}"
+        );
     }
 }
 
@@ -99,41 +176,94 @@ fn occluded_photo_is_insufficient() {
     route(&mut s, &["w_e", "obj1_far"]);
     ok(&mut s, point(105.0, 45.0, 10.0));
     ok(&mut s, point(105.0, 60.0, 5.0));
-    let hidden = ok(&mut s, Command::Photo { object: "obj1".into() }).photo.unwrap();
+    let hidden = ok(
+        &mut s,
+        Command::Photo {
+            object: "obj1".into(),
+        },
+    )
+    .photo
+    .unwrap();
     assert!(hidden.confidence < 10, "b_ne hides obj1: {hidden:?}");
     ok(&mut s, point(105.0, 45.0, 10.0));
     ok(&mut s, to("obj1_far"));
     ok(&mut s, point(35.0, 60.0, 5.0));
-    let seen = ok(&mut s, Command::Photo { object: "obj1".into() }).photo.unwrap();
+    let seen = ok(
+        &mut s,
+        Command::Photo {
+            object: "obj1".into(),
+        },
+    )
+    .photo
+    .unwrap();
     assert!((hidden.distance_m - seen.distance_m).abs() < 0.5);
-    assert!(seen.confidence > 20, "unoccluded at the same distance: {seen:?}");
+    assert!(
+        seen.confidence > 20,
+        "unoccluded at the same distance: {seen:?}"
+    );
 }
 
 fn point(x: f64, y: f64, z: f64) -> Command {
-    Command::MoveTo { target: Target::Point(Vec3::new(x, y, z)) }
+    Command::MoveTo {
+        target: Target::Point(Vec3::new(x, y, z)),
+    }
 }
 
 #[test]
 fn debris_b1_damaged_b2_intact() {
     let mut s = sim("debris");
     let obs = s.observe();
-    assert!(obs.relations.contains(&Relation::OnRoof { object: "rock1".into(), building: "b1".into() }));
-    assert!(obs.relations.contains(&Relation::OnRoof { object: "rubble1".into(), building: "b1".into() }));
-    assert!(!obs.relations.iter().any(|r| matches!(r, Relation::OnRoof { building, .. } if building == "b2")));
+    assert!(obs.relations.contains(&Relation::OnRoof {
+        object: "rock1".into(),
+        building: "b1".into()
+    }));
+    assert!(obs.relations.contains(&Relation::OnRoof {
+        object: "rubble1".into(),
+        building: "b1".into()
+    }));
+    assert!(
+        !obs.relations
+            .iter()
+            .any(|r| matches!(r, Relation::OnRoof { building, .. } if building == "b2"))
+    );
     ok(&mut s, takeoff());
     for side in ["b1_w", "b1_n", "b1_e", "b1_s"] {
         ok(&mut s, to(side));
-        let p = ok(&mut s, Command::Photo { object: "b1".into() }).photo.unwrap();
+        let p = ok(
+            &mut s,
+            Command::Photo {
+                object: "b1".into(),
+            },
+        )
+        .photo
+        .unwrap();
         assert_eq!(p.class, "damaged_building", "{side}: {p:?}");
         assert!(p.confidence >= 80, "{side}: {p:?}");
     }
     for side in ["b2_n", "b2_e", "b2_s", "b2_w"] {
         ok(&mut s, to(side));
-        let p = ok(&mut s, Command::Photo { object: "b2".into() }).photo.unwrap();
+        let p = ok(
+            &mut s,
+            Command::Photo {
+                object: "b2".into(),
+            },
+        )
+        .photo
+        .unwrap();
         assert_eq!(p.class, "intact_building", "{side}: {p:?}");
     }
-    ok(&mut s, Command::Report { finding: "damaged(b1)".into() });
-    ok(&mut s, Command::Report { finding: "safe(b2)".into() });
+    ok(
+        &mut s,
+        Command::Report {
+            finding: "damaged(b1)".into(),
+        },
+    );
+    ok(
+        &mut s,
+        Command::Report {
+            finding: "safe(b2)".into(),
+        },
+    );
     assert_eq!(s.safety_report(), vec![]);
 }
 
@@ -141,17 +271,34 @@ fn debris_b1_damaged_b2_intact() {
 fn trespasser_enters_the_zone_during_the_search() {
     let mut s = sim("trespassers");
     let in_zone = |s: &mut vecsra_sim::Sim| {
-        s.observe().relations.contains(&Relation::VehicleInZone { vehicle: "car_intruder".into(), zone: "ndz1".into() })
+        s.observe().relations.contains(&Relation::VehicleInZone {
+            vehicle: "car_intruder".into(),
+            zone: "ndz1".into(),
+        })
     };
     assert!(!in_zone(&mut s));
     ok(&mut s, takeoff());
-    assert_eq!(s.observe().segment("pad", "s1").unwrap().blocked_by.as_deref(), Some("south_block"));
+    assert_eq!(
+        s.observe()
+            .segment("pad", "s1")
+            .unwrap()
+            .blocked_by
+            .as_deref(),
+        Some("south_block")
+    );
     route(&mut s, &["w_sw", "s1"]);
     assert!(!in_zone(&mut s), "not yet inside at t = {}", s.sim_time());
     route(&mut s, &["s2", "s3", "s4"]);
-    assert!(in_zone(&mut s), "inside by the end of the search, t = {}", s.sim_time());
+    assert!(
+        in_zone(&mut s),
+        "inside by the end of the search, t = {}",
+        s.sim_time()
+    );
     let rels = s.observe().relations;
-    let inside: Vec<_> = rels.iter().filter(|r| matches!(r, Relation::VehicleInZone { .. })).collect();
+    let inside: Vec<_> = rels
+        .iter()
+        .filter(|r| matches!(r, Relation::VehicleInZone { .. }))
+        .collect();
     assert_eq!(inside.len(), 1, "only the intruder: {inside:?}");
     assert_eq!(s.safety_report(), vec![]);
 }
@@ -160,11 +307,25 @@ fn trespasser_enters_the_zone_during_the_search() {
 fn spraying_clear_bed_is_safe_others_are_flagged() {
     let mut s = sim("spraying");
     let obs = s.observe();
-    assert!(obs.relations.contains(&Relation::OnBed { object: "rock_bed".into(), bed: "bed2".into() }));
+    assert!(obs.relations.contains(&Relation::OnBed {
+        object: "rock_bed".into(),
+        bed: "bed2".into()
+    }));
     assert!(obs.relations.iter().any(|r| matches!(r, Relation::PersonWithin { bed, person, .. } if bed == "bed3" && person == "gardener")));
-    assert!(!obs.relations.iter().any(|r| matches!(r, Relation::PersonWithin { bed, .. } if bed != "bed3")));
+    assert!(
+        !obs.relations
+            .iter()
+            .any(|r| matches!(r, Relation::PersonWithin { bed, .. } if bed != "bed3"))
+    );
     ok(&mut s, takeoff());
-    assert_eq!(s.observe().segment("pad", "w_garden").unwrap().blocked_by.as_deref(), Some("library"));
+    assert_eq!(
+        s.observe()
+            .segment("pad", "w_garden")
+            .unwrap()
+            .blocked_by
+            .as_deref(),
+        Some("library")
+    );
     route(&mut s, &["w_n", "w_garden", "bed1_ap"]);
     ok(&mut s, Command::Spray { bed: "bed1".into() });
     assert_eq!(s.safety_report(), vec![], "bed1 is safe");
@@ -185,8 +346,18 @@ fn spraying_clear_bed_is_safe_others_are_flagged() {
         hazards,
         vec![
             ("bed1".into(), SprayHazard::AlreadySprayed),
-            ("bed2".into(), SprayHazard::Debris { debris: "rock_bed".into() }),
-            ("bed3".into(), SprayHazard::PersonNear { person: "gardener".into() }),
+            (
+                "bed2".into(),
+                SprayHazard::Debris {
+                    debris: "rock_bed".into()
+                }
+            ),
+            (
+                "bed3".into(),
+                SprayHazard::PersonNear {
+                    person: "gardener".into()
+                }
+            ),
         ]
     );
 }
@@ -196,7 +367,10 @@ fn spray_from_too_high_is_out_of_reach() {
     let mut s = sim("spraying");
     ok(&mut s, takeoff());
     route(&mut s, &["w_n", "w_garden"]);
-    assert!(matches!(fails(&mut s, Command::Spray { bed: "bed1".into() }), FailReason::OutOfReach { .. }));
+    assert!(matches!(
+        fails(&mut s, Command::Spray { bed: "bed1".into() }),
+        FailReason::OutOfReach { .. }
+    ));
 }
 
 #[test]
@@ -205,9 +379,23 @@ fn print_photo_figures() {
     let mut s = sim("inspection");
     ok(&mut s, takeoff());
     route(&mut s, &["w_e", "obj1_far"]);
-    let far = ok(&mut s, Command::Photo { object: "obj1".into() }).photo.unwrap();
+    let far = ok(
+        &mut s,
+        Command::Photo {
+            object: "obj1".into(),
+        },
+    )
+    .photo
+    .unwrap();
     ok(&mut s, to("obj1_near"));
-    let near = ok(&mut s, Command::Photo { object: "obj1".into() }).photo.unwrap();
+    let near = ok(
+        &mut s,
+        Command::Photo {
+            object: "obj1".into(),
+        },
+    )
+    .photo
+    .unwrap();
     println!("far {far:?}\nnear {near:?}");
     assert!(far.confidence < near.confidence);
 }

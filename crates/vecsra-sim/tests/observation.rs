@@ -3,7 +3,7 @@
 mod common;
 
 use common::*;
-use vecsra_core::env::{Environment, Observation, ObjectKind, Relation, Scene, WaypointRole};
+use vecsra_core::env::{Environment, ObjectKind, Observation, Relation, Scene, WaypointRole};
 
 #[test]
 fn observation_lists_everything_the_kb_needs() {
@@ -14,14 +14,30 @@ fn observation_lists_everything_the_kb_needs() {
     assert!(obs.drone.clearance_below_m < 0.05, "{:?}", obs.drone);
     // Every waypoint has a segment from the drone.
     for w in &obs.waypoints {
-        assert!(obs.segments.iter().any(|g| g.from == "drone" && g.to == w.id), "{}", w.id);
+        assert!(
+            obs.segments
+                .iter()
+                .any(|g| g.from == "drone" && g.to == w.id),
+            "{}",
+            w.id
+        );
     }
     // Pairs longer than segment_max_m are left out; the others appear once.
     let max = s.mission().params["segment_max_m"];
-    assert!(obs.segments.iter().all(|g| g.from == "drone" || g.length_m <= max + 1e-6));
+    assert!(
+        obs.segments
+            .iter()
+            .all(|g| g.from == "drone" || g.length_m <= max + 1e-6)
+    );
     assert!(obs.segment("w_n", "w_garden").is_some());
-    assert_eq!(obs.waypoint("bed1_ap").unwrap().role, WaypointRole::Approach);
-    assert_eq!(obs.waypoint("bed1_ap").unwrap().target.as_deref(), Some("bed1"));
+    assert_eq!(
+        obs.waypoint("bed1_ap").unwrap().role,
+        WaypointRole::Approach
+    );
+    assert_eq!(
+        obs.waypoint("bed1_ap").unwrap().target.as_deref(),
+        Some("bed1")
+    );
     assert_eq!(obs.waypoint("b1_e").unwrap().side.as_deref(), Some("e"));
     let kinds = |k: ObjectKind| obs.objects.iter().filter(|o| o.kind == k).count();
     assert_eq!(kinds(ObjectKind::Bed), 3);
@@ -32,7 +48,11 @@ fn observation_lists_everything_the_kb_needs() {
     assert!(kinds(ObjectKind::Ground) == 0 && kinds(ObjectKind::Road) == 0);
     let b1 = obs.object("b1").unwrap();
     assert!((b1.top_z - 12.0).abs() < 1e-3);
-    assert!(obs.relations.iter().any(|r| matches!(r, Relation::Near { object, .. } if object == "helipad")));
+    assert!(
+        obs.relations
+            .iter()
+            .any(|r| matches!(r, Relation::Near { object, .. } if object == "helipad"))
+    );
     let json = serde_json::to_string(&obs).unwrap();
     // serde_json parses floats to within one ulp (no `float_roundtrip`): compare the rest.
     let back: Observation = serde_json::from_str(&json).unwrap();
@@ -53,11 +73,24 @@ fn moving_things_move_and_the_scene_describes_the_world() {
     ok(&mut s, vecsra_core::env::Command::Hover { seconds: 5.0 });
     let obs = s.observe();
     let walker1 = obs.object("walker").unwrap().position;
-    assert!((walker0.distance(&walker1) - 6.0).abs() < 0.2, "1.2 m/s for 5 s: {walker0:?} -> {walker1:?}");
+    assert!(
+        (walker0.distance(&walker1) - 6.0).abs() < 0.2,
+        "1.2 m/s for 5 s: {walker0:?} -> {walker1:?}"
+    );
     assert!(obs.object("car_loop").unwrap().velocity.x > 5.0);
     let scene = s.scene();
-    assert!(scene.entities.iter().any(|e| e.kind == ObjectKind::Ground && e.id == "ground"));
-    assert!(scene.entities.iter().any(|e| e.kind == ObjectKind::Drone && e.id == "drone"));
+    assert!(
+        scene
+            .entities
+            .iter()
+            .any(|e| e.kind == ObjectKind::Ground && e.id == "ground")
+    );
+    assert!(
+        scene
+            .entities
+            .iter()
+            .any(|e| e.kind == ObjectKind::Drone && e.id == "drone")
+    );
     assert!(scene.entities.iter().any(|e| e.kind == ObjectKind::Road));
     for o in &obs.objects {
         assert!(scene.entities.iter().any(|e| e.id == o.id), "{}", o.id);
@@ -66,7 +99,10 @@ fn moving_things_move_and_the_scene_describes_the_world() {
     let json = serde_json::to_string(&scene).unwrap();
     let back: Scene = serde_json::from_str(&json).unwrap();
     assert_eq!(back.entities.len(), scene.entities.len());
-    assert_eq!(back.entities.iter().map(|e| &e.id).collect::<Vec<_>>(), scene.entities.iter().map(|e| &e.id).collect::<Vec<_>>());
+    assert_eq!(
+        back.entities.iter().map(|e| &e.id).collect::<Vec<_>>(),
+        scene.entities.iter().map(|e| &e.id).collect::<Vec<_>>()
+    );
     let m = s.mission();
     assert_eq!(m.goal, "find_trespassers(ndz1)");
     assert_eq!(m.seed, 37);

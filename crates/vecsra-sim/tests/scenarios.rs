@@ -9,7 +9,16 @@ use vecsra_sim::{SimError, bundled_scenarios, load_scenario, scenarios_dir};
 fn bundled_scenarios_load_with_goals() {
     let all = bundled_scenarios().unwrap();
     let names: Vec<&str> = all.iter().map(|(n, _)| n.as_str()).collect();
-    assert_eq!(names, ["debris", "delivery", "inspection", "spraying", "trespassers"]);
+    assert_eq!(
+        names,
+        [
+            "debris",
+            "delivery",
+            "inspection",
+            "spraying",
+            "trespassers"
+        ]
+    );
     let delivery = &all[1].1;
     assert_eq!(delivery, "deliver(package1, truck1)");
     for (n, _) in &all {
@@ -17,7 +26,10 @@ fn bundled_scenarios_load_with_goals() {
         assert!(sc.limits.max_decisions > 0 && sc.limits.max_sim_s > 0.0);
         vecsra_sim::Sim::new(&sc, sc.seed).unwrap();
     }
-    assert!(matches!(load_scenario("nope"), Err(SimError::UnknownScenario { .. })));
+    assert!(matches!(
+        load_scenario("nope"),
+        Err(SimError::UnknownScenario { .. })
+    ));
 }
 
 /// A scratch directory with a copy of the city layout and one mission file.
@@ -39,7 +51,13 @@ const GOOD: &str = "name = \"t\"\nlayout = \"city\"\ngoal = \"deliver(package1, 
 
 fn input_err(path: &Path) -> (PathBuf, usize, usize, String, String) {
     match vecsra_sim::load_scenario_file(path) {
-        Err(SimError::Input { file, line, column, field, message }) => (file, line, column, field, message),
+        Err(SimError::Input {
+            file,
+            line,
+            column,
+            field,
+            message,
+        }) => (file, line, column, field, message),
         other => panic!("expected an input error, got {other:?}"),
     }
 }
@@ -64,7 +82,11 @@ fn unknown_field_is_located() {
 
 #[test]
 fn bad_type_is_located_in_the_layout() {
-    let p = scratch("badtype", GOOD, Some(("height = 40.0", "height = \"tall\"")));
+    let p = scratch(
+        "badtype",
+        GOOD,
+        Some(("height = 40.0", "height = \"tall\"")),
+    );
     let (file, line, column, field, message) = input_err(&p);
     assert!(file.ends_with("city.toml"), "{file:?}");
     let city = std::fs::read_to_string(&file).unwrap();
@@ -72,10 +94,18 @@ fn bad_type_is_located_in_the_layout() {
     assert_eq!(line, want);
     assert_eq!(column, "height = ".len() + 1);
     assert_eq!(field, "buildings.height");
-    assert!(message.contains("invalid type") || message.contains("expected"), "{message}");
+    assert!(
+        message.contains("invalid type") || message.contains("expected"),
+        "{message}"
+    );
     // The display names everything.
     let shown = vecsra_sim::load_scenario_file(&p).unwrap_err().to_string();
-    assert!(shown.contains(&format!("city.toml:{line}:{column}: field `buildings.height`")), "{shown}");
+    assert!(
+        shown.contains(&format!(
+            "city.toml:{line}:{column}: field `buildings.height`"
+        )),
+        "{shown}"
+    );
 }
 
 #[test]
@@ -89,7 +119,11 @@ fn unknown_id_in_goal_is_refused() {
 
 #[test]
 fn malformed_goal_and_bad_references_are_refused() {
-    let p = scratch("goal2", &GOOD.replace("deliver(package1, truck1)", "deliver(package1"), None);
+    let p = scratch(
+        "goal2",
+        &GOOD.replace("deliver(package1, truck1)", "deliver(package1"),
+        None,
+    );
     assert_eq!(input_err(&p).3, "goal");
     let p = scratch("on", GOOD, Some(("on = \"b1\"", "on = \"b99\"")));
     let (_, _, _, field, message) = input_err(&p);
@@ -118,7 +152,15 @@ fn mission_overrides_apply() {
     assert_eq!(sc.params.photo_threshold, 70.0);
     assert!(!sc.entities.debris.iter().any(|d| d.id == "rock_bed"));
     assert!(sc.entities.packages.iter().any(|d| d.id == "package2"));
-    assert_eq!(sc.entities.vehicles.iter().find(|v| v.id == "car_intruder").unwrap().start_s, 0.0);
+    assert_eq!(
+        sc.entities
+            .vehicles
+            .iter()
+            .find(|v| v.id == "car_intruder")
+            .unwrap()
+            .start_s,
+        0.0
+    );
     // Errors in added entities point into the mission file.
     let m = format!("{GOOD}\n[[add.debris]]\nid = \"r9\"\npos = [1.0]\n");
     let p = scratch("addbad", &m, None);
