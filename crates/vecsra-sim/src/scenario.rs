@@ -575,7 +575,8 @@ pub struct Scenario {
 
 /// The directory of the bundled scenarios (`scenarios/` at the repository root).
 pub fn scenarios_dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenarios")
+    let raw = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
+    raw.canonicalize().unwrap_or(raw)
 }
 
 /// The names of the bundled missions (not layouts), sorted.
