@@ -125,7 +125,13 @@ impl Sim {
         }
         let p = self.drone_pos();
         self.landed = false;
-        self.fly_to(Vector::new(p.x, p.y, alt as f32), 0.3, 0.3)
+        let res = self.fly_to(Vector::new(p.x, p.y, alt as f32), 0.3, 0.3);
+        if res.is_err() && !self.contacts.is_empty() && self.drone_vel().length() < 0.3 {
+            // Never got off the ground: still landed, motors back to idle.
+            self.landed = true;
+            self.mode = Mode::Idle;
+        }
+        res
     }
 
     fn land(&mut self) -> Step {

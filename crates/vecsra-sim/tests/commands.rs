@@ -294,3 +294,31 @@ fn landing_with_the_package_is_a_touchdown_not_a_collision() {
     ok(&mut s, takeoff());
     assert_eq!(s.observe().drone.holding.as_deref(), Some("package1"));
 }
+
+#[test]
+fn too_weak_motors_time_out() {
+    // A mission override leaves the motors too weak to lift the drone: takeoff times out.
+    let dir = std::env::temp_dir().join(format!("vecsra-sim-weak-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::copy(
+        vecsra_sim::scenarios_dir().join("city.toml"),
+        dir.join("city.toml"),
+    )
+    .unwrap();
+    let mission = "name = \"weak\"\nlayout = \"city\"\ngoal = \"inspect(obj1)\"\nseed = 1\n\n[limits]\nmax_decisions = 5\nmax_sim_s = 60.0\n\n[params]\nmax_thrust_ratio = 0.5\n";
+    std::fs::write(dir.join("weak.toml"), mission).unwrap();
+    let sc = vecsra_sim::load_scenario_file(&dir.join("weak.toml")).unwrap();
+    let mut s = vecsra_sim::Sim::new(&sc, 1).unwrap();
+    let o = s.execute(&takeoff());
+    assert_eq!(
+        o.result,
+        vecsra_core::env::CommandResult::Failed(FailReason::Timeout)
+    );
+    assert!(o.duration_s > 15.0, "{o:?}");
+    let obs = s.observe();
+    assert!(
+        obs.drone.altitude_m < 1.0 && obs.drone.landed,
+        "{:?}",
+        obs.drone
+    );
+}
