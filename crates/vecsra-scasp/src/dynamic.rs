@@ -59,13 +59,24 @@ pub enum FactsError {
 impl std::fmt::Display for FactsError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            FactsError::BadIndicator(s) => write!(f, "`{s}' is not a predicate indicator name/arity"),
+            FactsError::BadIndicator(s) => {
+                write!(f, "`{s}' is not a predicate indicator name/arity")
+            }
             FactsError::NotDynamic { pred, at: Some(at) } => {
                 write!(f, "{at}: {pred} was not declared dynamic at load")
             }
-            FactsError::NotDynamic { pred, at: None } => write!(f, "{pred} was not declared dynamic at load"),
+            FactsError::NotDynamic { pred, at: None } => {
+                write!(f, "{pred} was not declared dynamic at load")
+            }
             FactsError::Text(d) => {
-                write!(f, "{}", d.iter().map(Diagnostic::render).collect::<Vec<_>>().join("\n"))
+                write!(
+                    f,
+                    "{}",
+                    d.iter()
+                        .map(Diagnostic::render)
+                        .collect::<Vec<_>>()
+                        .join("\n")
+                )
             }
         }
     }
@@ -100,7 +111,10 @@ pub struct ProgramCounts {
 /// Counts of `p`.
 pub fn counts(p: &CompiledProgram) -> ProgramCounts {
     use crate::compile::code::{Polarity, PredKind};
-    let mut c = ProgramCounts { preds: p.preds.len(), ..Default::default() };
+    let mut c = ProgramCounts {
+        preds: p.preds.len(),
+        ..Default::default()
+    };
     for pr in &p.preds {
         match (pr.kind, pr.polarity) {
             (PredKind::User, Polarity::Pos) => c.rules += pr.clauses.len(),
@@ -189,7 +203,12 @@ impl DynProgram {
         unknown: UnknownPolicy,
         loader: &dyn SourceLoader,
     ) -> Result<(DynProgram, Vec<Diagnostic>), Vec<Diagnostic>> {
-        DynProgram::load_sources(&[(name.to_string(), text.to_string())], dynamic, unknown, loader)
+        DynProgram::load_sources(
+            &[(name.to_string(), text.to_string())],
+            dynamic,
+            unknown,
+            loader,
+        )
     }
 
     /// Like [`DynProgram::load`] for several sources `(name, text)` read in order and
@@ -239,7 +258,9 @@ impl DynProgram {
         let mut rules = Vec::with_capacity(prog.rules.len());
         for r in std::mem::take(&mut prog.rules) {
             let slot = match &r.head {
-                Some(h) if r.body.is_empty() && !r.generated => dyn_keys.iter().position(|k| *k == key_of(h)),
+                Some(h) if r.body.is_empty() && !r.generated => {
+                    dyn_keys.iter().position(|k| *k == key_of(h))
+                }
                 _ => None,
             };
             match slot {
@@ -250,7 +271,15 @@ impl DynProgram {
         prog.rules = rules;
         prog.dynamic = dyn_keys.clone();
         let query = prog.query.take();
-        let mut p = DynProgram { name: name.to_string(), base: prog, query, dynamic: dyn_keys, tables, version: 0, current: None };
+        let mut p = DynProgram {
+            name: name.to_string(),
+            base: prog,
+            query,
+            dynamic: dyn_keys,
+            tables,
+            version: 0,
+            current: None,
+        };
         let (_, cdiags) = p.compile_now();
         let mut failed = false;
         for d in cdiags {
@@ -260,7 +289,10 @@ impl DynProgram {
                     UnknownPolicy::Silent => {}
                     UnknownPolicy::Error => {
                         failed = true;
-                        diags.push(Diagnostic { severity: Severity::Error, ..d });
+                        diags.push(Diagnostic {
+                            severity: Severity::Error,
+                            ..d
+                        });
                     }
                 },
                 _ => {
@@ -276,7 +308,11 @@ impl DynProgram {
     }
 
     /// Like [`DynProgram::load`] for a text without includes and default options.
-    pub fn load_str(name: &str, text: &str, dynamic: &[&str]) -> Result<DynProgram, Vec<Diagnostic>> {
+    pub fn load_str(
+        name: &str,
+        text: &str,
+        dynamic: &[&str],
+    ) -> Result<DynProgram, Vec<Diagnostic>> {
         let d: Vec<String> = dynamic.iter().map(|s| s.to_string()).collect();
         DynProgram::load(name, text, &d, UnknownPolicy::Warning, &NoFiles).map(|(p, _)| p)
     }
@@ -293,7 +329,10 @@ impl DynProgram {
     fn compile_now(&mut self) -> (Arc<Snapshot>, Vec<Diagnostic>) {
         let t0 = Instant::now();
         let prog = self.assemble();
-        let opts = CompileOptions { dynamic: self.dynamic.clone(), ..Default::default() };
+        let opts = CompileOptions {
+            dynamic: self.dynamic.clone(),
+            ..Default::default()
+        };
         let out = compile(&prog, &opts);
         let snap = Arc::new(Snapshot {
             version: self.version,
@@ -342,7 +381,10 @@ impl DynProgram {
         self.dynamic
             .iter()
             .position(|d| d == k)
-            .ok_or_else(|| FactsError::NotDynamic { pred: indicator(k), at })
+            .ok_or_else(|| FactsError::NotDynamic {
+                pred: indicator(k),
+                at,
+            })
     }
 
     /// Reads a fact text: every clause must be a fact of a dynamic predicate.
@@ -350,10 +392,22 @@ impl DynProgram {
         let (p, diags) = parse_program_with(what, text, &NoFiles);
         let mut errs: Vec<Diagnostic> = diags.into_iter().filter(Diagnostic::is_error).collect();
         if let Some(q) = &p.query {
-            errs.push(Diagnostic::error(DiagKind::Unsupported, Some(q.pos.clone()), "a fact text cannot contain a query"));
+            errs.push(Diagnostic::error(
+                DiagKind::Unsupported,
+                Some(q.pos.clone()),
+                "a fact text cannot contain a query",
+            ));
         }
-        if !p.show.is_empty() || !p.preds.is_empty() || !p.abducibles.is_empty() || !p.dynamic.is_empty() {
-            errs.push(Diagnostic::error(DiagKind::InvalidDirective, None, "a fact text cannot contain directives"));
+        if !p.show.is_empty()
+            || !p.preds.is_empty()
+            || !p.abducibles.is_empty()
+            || !p.dynamic.is_empty()
+        {
+            errs.push(Diagnostic::error(
+                DiagKind::InvalidDirective,
+                None,
+                "a fact text cannot contain directives",
+            ));
         }
         let mut out = Vec::with_capacity(p.rules.len());
         for r in p.rules {
@@ -453,7 +507,10 @@ mod tests {
 
     fn clauses(p: &DynProgram, name: &str, arity: u32) -> usize {
         let s = p.current.as_ref().unwrap();
-        let id = s.program.lookup_pred_named(name, arity, Polarity::Pos).unwrap();
+        let id = s
+            .program
+            .lookup_pred_named(name, arity, Polarity::Pos)
+            .unwrap();
         s.program.pred(id).clauses.len()
     }
 
@@ -473,13 +530,19 @@ mod tests {
         let s0 = p.snapshot();
         assert_eq!(s0.version, 0);
         assert_eq!(clauses(&p, "cur", 1), 2);
-        assert_eq!(p.replace_facts("cur/1", "cur(c). cur(d). cur(e).").unwrap(), 3);
+        assert_eq!(
+            p.replace_facts("cur/1", "cur(c). cur(d). cur(e).").unwrap(),
+            3
+        );
         assert_eq!(p.version(), 1);
         let s1 = p.snapshot();
         assert_eq!(s1.version, 1);
         assert_eq!(clauses(&p, "cur", 1), 3);
         // the old snapshot is untouched
-        let id = s0.program.lookup_pred_named("cur", 1, Polarity::Pos).unwrap();
+        let id = s0
+            .program
+            .lookup_pred_named("cur", 1, Polarity::Pos)
+            .unwrap();
         assert_eq!(s0.program.pred(id).clauses.len(), 2);
         // rules of other predicates are kept
         assert_eq!(clauses(&p, "ok", 1), 2);
@@ -487,25 +550,49 @@ mod tests {
         assert_eq!(p.replace_facts("cur/1", "").unwrap(), 0);
         p.snapshot();
         assert_eq!(clauses(&p, "cur", 1), 0);
-        let id = p.snapshot().program.lookup_pred_named("cur", 1, Polarity::Pos).unwrap();
+        let id = p
+            .snapshot()
+            .program
+            .lookup_pred_named("cur", 1, Polarity::Pos)
+            .unwrap();
         assert!(p.snapshot().program.pred(id).dynamic);
     }
 
     #[test]
     fn add_remove_and_errors_are_atomic() {
         let mut p = DynProgram::load_str("kb", KB, &["cur/1"]).unwrap();
-        assert_eq!(p.change_facts(&[], None, Some("cur(c)."), Some("cur(a).")).unwrap(), 2);
+        assert_eq!(
+            p.change_facts(&[], None, Some("cur(c)."), Some("cur(a)."))
+                .unwrap(),
+            2
+        );
         assert_eq!(p.version(), 1);
         let before = p.fact_count();
         let e = p.change_facts(&[], None, Some("ok(q)."), None).unwrap_err();
         assert!(matches!(e, FactsError::NotDynamic { .. }), "{e:?}");
-        let e = p.change_facts(&[], None, Some("cur(X) :- ok(X)."), None).unwrap_err();
+        let e = p
+            .change_facts(&[], None, Some("cur(X) :- ok(X)."), None)
+            .unwrap_err();
         assert!(matches!(e, FactsError::Text(_)));
-        let e = p.change_facts(&["cur/1".into()], Some("cur(a"), None, None).unwrap_err();
-        assert!(matches!(e, FactsError::Text(ref d) if d[0].kind == DiagKind::Syntax), "{e:?}");
-        let e = p.change_facts(&["ok/1".into()], Some(""), None, None).unwrap_err();
+        let e = p
+            .change_facts(&["cur/1".into()], Some("cur(a"), None, None)
+            .unwrap_err();
+        assert!(
+            matches!(e, FactsError::Text(ref d) if d[0].kind == DiagKind::Syntax),
+            "{e:?}"
+        );
+        let e = p
+            .change_facts(&["ok/1".into()], Some(""), None, None)
+            .unwrap_err();
         assert!(e.to_string().contains("ok/1"), "{e}");
-        let e = p.change_facts(&["cur/1".into()], Some("cur(a). "), Some("cur(b)."), Some("nope(1).")).unwrap_err();
+        let e = p
+            .change_facts(
+                &["cur/1".into()],
+                Some("cur(a). "),
+                Some("cur(b)."),
+                Some("nope(1)."),
+            )
+            .unwrap_err();
         assert!(matches!(e, FactsError::NotDynamic { .. }));
         assert_eq!(p.fact_count(), before);
         assert_eq!(p.version(), 1);
@@ -514,12 +601,27 @@ mod tests {
     #[test]
     fn load_reports_diagnostics() {
         let e = DynProgram::load_str("kb", "p :- q.\np(", &[]).unwrap_err();
-        assert!(e.iter().any(|d| d.kind == DiagKind::Syntax && d.pos.is_some()));
-        let (_, w) = DynProgram::load("kb", "p :- q.", &[], UnknownPolicy::Warning, &NoFiles).unwrap();
-        assert!(w.iter().any(|d| matches!(d.kind, DiagKind::UndefinedPredicate { .. })), "{w:?}");
+        assert!(
+            e.iter()
+                .any(|d| d.kind == DiagKind::Syntax && d.pos.is_some())
+        );
+        let (_, w) =
+            DynProgram::load("kb", "p :- q.", &[], UnknownPolicy::Warning, &NoFiles).unwrap();
+        assert!(
+            w.iter()
+                .any(|d| matches!(d.kind, DiagKind::UndefinedPredicate { .. })),
+            "{w:?}"
+        );
         assert!(DynProgram::load("kb", "p :- q.", &[], UnknownPolicy::Error, &NoFiles).is_err());
         // a dynamic predicate is defined even without facts
-        let (_, w) = DynProgram::load("kb", "p :- q.", &["q/0".into()], UnknownPolicy::Warning, &NoFiles).unwrap();
+        let (_, w) = DynProgram::load(
+            "kb",
+            "p :- q.",
+            &["q/0".into()],
+            UnknownPolicy::Warning,
+            &NoFiles,
+        )
+        .unwrap();
         assert!(w.is_empty(), "{w:?}");
     }
 }

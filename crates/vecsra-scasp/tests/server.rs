@@ -43,7 +43,11 @@ impl Server {
                 }
             }
         });
-        Server { child, stdin, lines: rx }
+        Server {
+            child,
+            stdin,
+            lines: rx,
+        }
     }
 
     fn send_raw(&mut self, bytes: &[u8]) {
@@ -97,7 +101,10 @@ fn normalize(v: &mut Value) {
     match v {
         Value::Object(m) => {
             for (k, x) in m.iter_mut() {
-                if matches!(k.as_str(), "ms" | "compile_ms" | "uptime_ms" | "rss_kb" | "peak_rss_kb") {
+                if matches!(
+                    k.as_str(),
+                    "ms" | "compile_ms" | "uptime_ms" | "rss_kb" | "peak_rss_kb"
+                ) {
                     *x = json!(0);
                 } else {
                     normalize(x);
@@ -121,10 +128,16 @@ fn rustdoc_example_exchange_replays() {
             last.1 = Some(a.to_string());
         }
     }
-    assert!(steps.len() >= 15, "the example exchange has {} steps", steps.len());
+    assert!(
+        steps.len() >= 15,
+        "the example exchange has {} steps",
+        steps.len()
+    );
     let mut s = Server::start();
     for (req, resp) in &steps {
-        let resp = resp.as_ref().unwrap_or_else(|| panic!("no response documented for {req}"));
+        let resp = resp
+            .as_ref()
+            .unwrap_or_else(|| panic!("no response documented for {req}"));
         s.send_raw(format!("{req}\n").as_bytes());
         let mut got = s.recv();
         let mut want: Value = serde_json::from_str(resp).expect("documented response is JSON");
@@ -149,8 +162,13 @@ fn programs() -> Vec<PathBuf> {
     let mut out = Vec::new();
     for sub in ["", "clpq", "terms", "random"] {
         let d = root.join(sub);
-        let Ok(rd) = std::fs::read_dir(&d) else { continue };
-        let mut v: Vec<PathBuf> = rd.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.extension().is_some_and(|x| x == "pl")).collect();
+        let Ok(rd) = std::fs::read_dir(&d) else {
+            continue;
+        };
+        let mut v: Vec<PathBuf> = rd
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|x| x == "pl"))
+            .collect();
         v.sort();
         out.extend(v);
     }
@@ -165,8 +183,16 @@ struct Args {
 
 fn program_args(text: &str) -> Args {
     let line = text.lines().next().unwrap_or("");
-    let mut a = Args { answers: 1, forall: None, human: false };
-    for w in line.strip_prefix("%! args:").unwrap_or("").split_whitespace() {
+    let mut a = Args {
+        answers: 1,
+        forall: None,
+        human: false,
+    };
+    for w in line
+        .strip_prefix("%! args:")
+        .unwrap_or("")
+        .split_whitespace()
+    {
         if let Some(n) = w.strip_prefix("-s").or_else(|| w.strip_prefix("-n")) {
             a.answers = n.parse().unwrap_or(1);
         } else if let Some(f) = w.strip_prefix("--forall=") {
@@ -196,7 +222,9 @@ fn to_cli_ints(v: &Value) -> Value {
         Value::Object(m) if m.get("type") == Some(&json!("number")) && m["value"].is_string() => {
             json!({"type":"number","value":null})
         }
-        Value::Object(m) => Value::Object(m.iter().map(|(k, x)| (k.clone(), to_cli_ints(x))).collect()),
+        Value::Object(m) => {
+            Value::Object(m.iter().map(|(k, x)| (k.clone(), to_cli_ints(x))).collect())
+        }
         x => x.clone(),
     }
 }
@@ -206,7 +234,11 @@ const STEP_CAP: u64 = 200_000;
 #[test]
 fn every_conformance_program_matches_the_cli_json() {
     let progs = programs();
-    assert!(progs.len() >= 40, "conformance programs found: {}", progs.len());
+    assert!(
+        progs.len() >= 40,
+        "conformance programs found: {}",
+        progs.len()
+    );
     let mut s = Server::start();
     let mut compared = 0;
     let mut answers_compared = 0;
@@ -217,7 +249,11 @@ fn every_conformance_program_matches_the_cli_json() {
         let dir = p.parent().expect("dir");
         let file = p.file_name().expect("name").to_string_lossy().to_string();
         let mut cmd = Command::new(BIN);
-        cmd.current_dir(dir).arg(format!("-s{}", a.answers)).args(["--tree", "--json=-", "--width=0"]);
+        cmd.current_dir(dir).arg(format!("-s{}", a.answers)).args([
+            "--tree",
+            "--json=-",
+            "--width=0",
+        ]);
         cmd.arg(format!("--max-steps={STEP_CAP}"));
         if let Some(f) = &a.forall {
             cmd.arg(format!("--forall={f}"));
@@ -229,11 +265,17 @@ fn every_conformance_program_matches_the_cli_json() {
         // loaded as text named like the file, as the CLI (run in the file's folder) names it
         let id = format!("load{i}");
         let load = s.call(json!({"id":id,"op":"load","name":file,"text":text}));
-        let name = p.strip_prefix(conformance_dir()).unwrap_or(p).display().to_string();
+        let name = p
+            .strip_prefix(conformance_dir())
+            .unwrap_or(p)
+            .display()
+            .to_string();
         if load["ok"] != true {
             // the CLI must have refused it too
             if out.status.success() && cli.is_some() {
-                failures.push(format!("{name}: server load failed but the CLI answered: {load}"));
+                failures.push(format!(
+                    "{name}: server load failed but the CLI answered: {load}"
+                ));
             }
             continue;
         }
@@ -244,7 +286,10 @@ fn every_conformance_program_matches_the_cli_json() {
         let r = s.call(q);
         let Some(cli) = cli else {
             if r["ok"] == true && !r["answers"].as_array().is_some_and(|x| x.is_empty()) {
-                failures.push(format!("{name}: CLI printed no JSON (exit {}), server answered {r}", out.status));
+                failures.push(format!(
+                    "{name}: CLI printed no JSON (exit {}), server answered {r}",
+                    out.status
+                ));
             }
             continue;
         };
@@ -255,24 +300,41 @@ fn every_conformance_program_matches_the_cli_json() {
         let sa = r["answers"].as_array().cloned().unwrap_or_default();
         let ca = cli["answers"].as_array().cloned().unwrap_or_default();
         if sa.len() != ca.len() {
-            failures.push(format!("{name}: {} answers through the server, {} from the CLI", sa.len(), ca.len()));
+            failures.push(format!(
+                "{name}: {} answers through the server, {} from the CLI",
+                sa.len(),
+                ca.len()
+            ));
             continue;
         }
         for (k, (x, y)) in sa.iter().zip(&ca).enumerate() {
             let bindings: serde_json::Map<String, Value> = x["bindings"]
                 .as_object()
-                .map(|m| m.iter().map(|(n, t)| (n.clone(), json!({"truth":true,"value":to_cli_ints(t)}))).collect())
+                .map(|m| {
+                    m.iter()
+                        .map(|(n, t)| (n.clone(), json!({"truth":true,"value":to_cli_ints(t)})))
+                        .collect()
+                })
                 .unwrap_or_default();
             let parts = [
                 ("bindings", Value::Object(bindings), y["bindings"].clone()),
                 ("model", to_cli_ints(&x["model"]), y["model"].clone()),
                 ("tree", to_cli_ints(&x["tree"]), y["tree"].clone()),
-                ("constraints", to_cli_ints(&x["constraints"]), y["constraints"].clone()),
+                (
+                    "constraints",
+                    to_cli_ints(&x["constraints"]),
+                    y["constraints"].clone(),
+                ),
             ];
             for (what, got, want) in parts {
                 if got != want {
                     let short = |v: &Value| v.to_string().chars().take(400).collect::<String>();
-                    failures.push(format!("{name}: answer {}: {what} differs:\n  server {}\n  cli    {}", k + 1, short(&got), short(&want)));
+                    failures.push(format!(
+                        "{name}: answer {}: {what} differs:\n  server {}\n  cli    {}",
+                        k + 1,
+                        short(&got),
+                        short(&want)
+                    ));
                 }
             }
             answers_compared += 1;
@@ -281,7 +343,12 @@ fn every_conformance_program_matches_the_cli_json() {
     }
     s.shutdown();
     eprintln!("compared {compared} programs, {answers_compared} answers");
-    assert!(failures.is_empty(), "{} differences:\n{}", failures.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} differences:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
     assert!(compared >= 40, "only {compared} programs were compared");
 }
 
@@ -299,7 +366,12 @@ blocked(D) :- obstacle(D), D \\= none.
 
 fn answers_of(r: &Value, var: &str) -> Vec<String> {
     assert_eq!(r["ok"], true, "{r}");
-    r["answers"].as_array().expect("answers").iter().map(|a| a["text"][var].as_str().unwrap_or("?").to_string()).collect()
+    r["answers"]
+        .as_array()
+        .expect("answers")
+        .iter()
+        .map(|a| a["text"][var].as_str().unwrap_or("?").to_string())
+        .collect()
 }
 
 #[test]
@@ -312,7 +384,8 @@ fn fact_swaps_between_queries() {
     assert_eq!(answers_of(&s.call(q(2)), "A"), ["right"]);
     let mut version = 0;
     for (i, x) in (0..=4).enumerate() {
-        let r = s.call(json!({"id":100+i,"op":"facts","replace":["pos/1"],"text":format!("pos({x}).")}));
+        let r = s
+            .call(json!({"id":100+i,"op":"facts","replace":["pos/1"],"text":format!("pos({x}).")}));
         version += 1;
         assert_eq!(r["version"], version, "{r}");
         assert_eq!(r["facts"], 1);
@@ -340,7 +413,10 @@ fn fact_swaps_between_queries() {
     for (id, bad) in [
         (307, json!({"replace":["goal/1"],"text":"goal(1)."})),
         (308, json!({"replace":["pos/1"],"text":"pos(1"})),
-        (309, json!({"replace":["pos/1"],"text":"pos(X) :- goal(X)."})),
+        (
+            309,
+            json!({"replace":["pos/1"],"text":"pos(X) :- goal(X)."}),
+        ),
         (310, json!({"replace":["pos/1"],"text":"obstacle(left)."})),
         (311, json!({"replace":["pos"]})),
         (312, json!({"name":"nope","replace":["pos/1"],"text":""})),
@@ -350,7 +426,10 @@ fn fact_swaps_between_queries() {
         req["op"] = json!("facts");
         let r = s.call(req);
         assert_eq!(r["ok"], false, "{bad} was accepted: {r}");
-        assert!(r["error"]["kind"].is_string() && r["error"]["message"].is_string(), "{r}");
+        assert!(
+            r["error"]["kind"].is_string() && r["error"]["message"].is_string(),
+            "{r}"
+        );
     }
     let stats = s.call(json!({"id":313,"op":"stats"}));
     assert_eq!(stats["programs"][0]["version"], v_before);
@@ -369,7 +448,10 @@ const NAT: &str = "nat(0).\nnat(s(X)) :- nat(X).\n";
 #[test]
 fn timeouts_limits_and_cancel() {
     let mut s = Server::start();
-    assert_eq!(s.call(json!({"id":1,"op":"load","name":"nat","text":NAT}))["ok"], true);
+    assert_eq!(
+        s.call(json!({"id":1,"op":"load","name":"nat","text":NAT}))["ok"],
+        true
+    );
     // all answers of an infinite enumeration: stopped by the deadline, answers so far kept
     let t = Instant::now();
     let r = s.call(json!({"id":2,"op":"query","name":"nat","query":"nat(X)","max_answers":0,"timeout_ms":300,"model":false}));
@@ -383,7 +465,8 @@ fn timeouts_limits_and_cancel() {
     assert_eq!(r["status"], "timeout", "{r}");
     assert_eq!(r["answers"], json!([]));
     // step budget
-    let r = s.call(json!({"id":4,"op":"query","name":"nat","query":"nat(X), X = a","max_steps":10000}));
+    let r =
+        s.call(json!({"id":4,"op":"query","name":"nat","query":"nat(X), X = a","max_steps":10000}));
     assert_eq!(r["status"], "limit", "{r}");
     assert!(r["steps"].as_u64().unwrap() >= 10000);
     // max_answers reached is `complete`
@@ -410,7 +493,12 @@ fn timeouts_limits_and_cancel() {
     for _ in 0..3 {
         got.push(s.recv());
     }
-    let by_id = |id: &str| got.iter().find(|v| v["id"] == id).cloned().unwrap_or_else(|| panic!("no {id} in {got:?}"));
+    let by_id = |id: &str| {
+        got.iter()
+            .find(|v| v["id"] == id)
+            .cloned()
+            .unwrap_or_else(|| panic!("no {id} in {got:?}"))
+    };
     assert_eq!(by_id("c1")["cancelled"], true);
     assert_eq!(by_id("run")["status"], "cancelled");
     assert_eq!(by_id("queued")["status"], "cancelled");
@@ -464,7 +552,10 @@ fn bad_input_never_kills_the_process() {
     for c in cases {
         let r = s.call(c.clone());
         assert_eq!(r["ok"], false, "{c} → {r}");
-        assert!(r["error"]["kind"].is_string() && r["error"]["message"].is_string(), "{r}");
+        assert!(
+            r["error"]["kind"].is_string() && r["error"]["message"].is_string(),
+            "{r}"
+        );
     }
     let r = s.call(json!({"id":29,"op":"load","text":"#foo.\np."}));
     assert_eq!(r["error"]["kind"], "invalid_directive", "{r}");
@@ -475,7 +566,10 @@ fn bad_input_never_kills_the_process() {
     assert_eq!(d["line"], 1);
     assert!(d["column"].as_u64().unwrap() > 1);
     // existence error on a loaded program
-    assert_eq!(s.call(json!({"id":31,"op":"load","text":"p(a)."}))["ok"], true);
+    assert_eq!(
+        s.call(json!({"id":31,"op":"load","text":"p(a)."}))["ok"],
+        true
+    );
     let r = s.call(json!({"id":32,"op":"query","query":"foo(X)"}));
     assert_eq!(r["error"]["kind"], "existence_error");
     assert_eq!(r["error"]["pred"], "foo/1");
@@ -505,8 +599,14 @@ fn one_megabyte_program() {
     assert!(text.len() >= 1 << 20);
     let mut s = Server::start();
     let r = s.call(json!({"id":1,"op":"load","name":"big","text":text,"dynamic":["label/2"]}));
-    assert_eq!(r["ok"], true, "{}", r.to_string().chars().take(500).collect::<String>());
-    let r = s.call(json!({"id":2,"op":"query","name":"big","query":"heavy(node_91)","model":false}));
+    assert_eq!(
+        r["ok"],
+        true,
+        "{}",
+        r.to_string().chars().take(500).collect::<String>()
+    );
+    let r =
+        s.call(json!({"id":2,"op":"query","name":"big","query":"heavy(node_91)","model":false}));
     assert_eq!(r["answers"].as_array().unwrap().len(), 1, "{r}");
     let r = s.call(json!({"id":3,"op":"query","name":"big","query":"light(node_5)","model":false}));
     assert_eq!(r["answers"].as_array().unwrap().len(), 1, "{r}");
@@ -514,7 +614,9 @@ fn one_megabyte_program() {
     let r = s.call(json!({"id":4,"op":"query","name":"big","query":format!("edge(node_{last}, B, W)"),"model":false}));
     assert_eq!(r["answers"][0]["text"]["B"], format!("node_{n}"));
     // swap the big dynamic table for a small one and back
-    let r = s.call(json!({"id":5,"op":"facts","name":"big","replace":["label/2"],"text":"label(x, \"y\")."}));
+    let r = s.call(
+        json!({"id":5,"op":"facts","name":"big","replace":["label/2"],"text":"label(x, \"y\")."}),
+    );
     assert_eq!(r["facts"], 1);
     let r = s.call(json!({"id":6,"op":"query","name":"big","query":"label(x, L)"}));
     assert_eq!(r["answers"][0]["text"]["L"], "\"y\"");
@@ -525,7 +627,10 @@ fn one_megabyte_program() {
 fn ten_thousand_queries_in_a_row() {
     const N: usize = 10_000;
     let mut s = Server::start();
-    assert_eq!(s.call(json!({"id":0,"op":"load","text":KB,"dynamic":["pos/1","obstacle/1"]}))["ok"], true);
+    assert_eq!(
+        s.call(json!({"id":0,"op":"load","text":KB,"dynamic":["pos/1","obstacle/1"]}))["ok"],
+        true
+    );
     // pipelined: a writer thread sends everything while this thread reads
     let mut stdin = s.stdin.take().expect("stdin");
     let writer = std::thread::spawn(move || {
@@ -533,9 +638,14 @@ fn ten_thousand_queries_in_a_row() {
         for i in 1..=N {
             let x = i % 5;
             if i % 2 == 0 {
-                buf.push_str(&json!({"id":i,"op":"facts","replace":["pos/1"],"text":format!("pos({x}).")}).to_string());
+                buf.push_str(
+                    &json!({"id":i,"op":"facts","replace":["pos/1"],"text":format!("pos({x}).")})
+                        .to_string(),
+                );
             } else {
-                buf.push_str(&json!({"id":i,"op":"query","query":"step(A)","model":false}).to_string());
+                buf.push_str(
+                    &json!({"id":i,"op":"query","query":"step(A)","model":false}).to_string(),
+                );
             }
             buf.push('\n');
             if buf.len() > 1 << 16 {
@@ -561,7 +671,11 @@ fn ten_thousand_queries_in_a_row() {
                 3 => Some("stay"),
                 _ => None,
             };
-            assert_eq!(r["answers"][0]["text"]["A"].as_str(), want, "query {i} at pos({pos})");
+            assert_eq!(
+                r["answers"][0]["text"]["A"].as_str(),
+                want,
+                "query {i} at pos({pos})"
+            );
         }
     }
     let end = s.recv();

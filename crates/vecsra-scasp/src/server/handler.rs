@@ -10,8 +10,8 @@
 
 use super::transport::{Ctx, Service, shutdown_body};
 use super::wire::{
-    AnswerOut, Body, DiagOut, ErrorBody, FactsReq, FactsResp, LoadReq, LoadResp, LoadStats, OrderedMap,
-    ProgramStats, QueryReq, QueryResp, Request, StatsResp, Status, TreeOpt, term_json,
+    AnswerOut, Body, DiagOut, ErrorBody, FactsReq, FactsResp, LoadReq, LoadResp, LoadStats,
+    OrderedMap, ProgramStats, QueryReq, QueryResp, Request, StatsResp, Status, TreeOpt, term_json,
 };
 use crate::compile::code::{CompiledProgram, QueryTpl};
 use crate::compile::compile_query;
@@ -69,7 +69,11 @@ pub fn diag_out(d: &Diagnostic) -> DiagOut {
     };
     DiagOut {
         kind: kind.to_string(),
-        severity: if d.severity == Severity::Error { "error" } else { "warning" },
+        severity: if d.severity == Severity::Error {
+            "error"
+        } else {
+            "warning"
+        },
         pred,
         file: d.pos.as_ref().map(|p| p.file.to_string()),
         line: d.pos.as_ref().map(|p| p.line),
@@ -82,8 +86,15 @@ pub fn diag_out(d: &Diagnostic) -> DiagOut {
 /// all errors as the CLI prints them, every diagnostic.
 fn diags_error(diags: &[Diagnostic], default_kind: &str) -> ErrorBody {
     let first = diags.iter().find(|d| d.is_error()).or(diags.first());
-    let kind = first.map(|d| diag_out(d).kind).unwrap_or_else(|| default_kind.to_string());
-    let message = diags.iter().filter(|d| d.is_error()).map(|d| d.to_string()).collect::<Vec<_>>().join("\n");
+    let kind = first
+        .map(|d| diag_out(d).kind)
+        .unwrap_or_else(|| default_kind.to_string());
+    let message = diags
+        .iter()
+        .filter(|d| d.is_error())
+        .map(|d| d.to_string())
+        .collect::<Vec<_>>()
+        .join("\n");
     ErrorBody {
         kind,
         pred: first.and_then(|d| diag_out(d).pred),
@@ -97,7 +108,10 @@ fn forall_of(s: Option<&str>, field: &str) -> Result<Option<ForallAlgo>, ErrorBo
         None => Ok(None),
         Some("all") => Ok(Some(ForallAlgo::All)),
         Some("prev") => Ok(Some(ForallAlgo::Prev)),
-        Some(o) => Err(ErrorBody::new("bad_request", format!("field `{field}`: expected \"all\" or \"prev\", got {o:?}"))),
+        Some(o) => Err(ErrorBody::new(
+            "bad_request",
+            format!("field `{field}`: expected \"all\" or \"prev\", got {o:?}"),
+        )),
     }
 }
 
@@ -143,7 +157,11 @@ fn compact_node(n: &Node, names: &Names, mode: TreeMode) -> Value {
         NodeKind::Assume => "a",
         _ => "",
     };
-    let children: Vec<Value> = n.children.iter().map(|c| compact_node(c, names, mode)).collect();
+    let children: Vec<Value> = n
+        .children
+        .iter()
+        .map(|c| compact_node(c, names, mode))
+        .collect();
     json!([text, marks, children])
 }
 
@@ -159,11 +177,16 @@ impl EngineService {
             .iter_mut()
             .find(|(n, _)| n == name)
             .map(|(_, e)| e)
-            .ok_or_else(|| ErrorBody::new("no_program", format!("no program named `{name}' is loaded")))
+            .ok_or_else(|| {
+                ErrorBody::new("no_program", format!("no program named `{name}' is loaded"))
+            })
     }
 
     fn load(&mut self, r: LoadReq) -> Result<Body, ErrorBody> {
-        let name = r.name.clone().unwrap_or_else(|| DEFAULT_PROGRAM.to_string());
+        let name = r
+            .name
+            .clone()
+            .unwrap_or_else(|| DEFAULT_PROGRAM.to_string());
         let unknown = match r.options.unknown.as_deref() {
             None | Some("warning") => UnknownPolicy::Warning,
             Some("error") => UnknownPolicy::Error,
@@ -171,7 +194,9 @@ impl EngineService {
             Some(o) => {
                 return Err(ErrorBody::new(
                     "bad_request",
-                    format!("field `options.unknown`: expected \"warning\", \"error\" or \"silent\", got {o:?}"),
+                    format!(
+                        "field `options.unknown`: expected \"warning\", \"error\" or \"silent\", got {o:?}"
+                    ),
                 ));
             }
         };
@@ -186,7 +211,9 @@ impl EngineService {
                         Err(e) => {
                             return Err(ErrorBody {
                                 kind: "io_error".into(),
-                                message: format!("ERROR: s(CASP): Input file {f} does not exist ({e})"),
+                                message: format!(
+                                    "ERROR: s(CASP): Input file {f} does not exist ({e})"
+                                ),
                                 ..Default::default()
                             });
                         }
@@ -195,13 +222,21 @@ impl EngineService {
                 v
             }
             (Some(_), Some(_)) => {
-                return Err(ErrorBody::new("bad_request", "fields `text` and `files`: give exactly one"));
+                return Err(ErrorBody::new(
+                    "bad_request",
+                    "fields `text` and `files`: give exactly one",
+                ));
             }
-            _ => return Err(ErrorBody::new("bad_request", "field `text` or `files`: missing")),
+            _ => {
+                return Err(ErrorBody::new(
+                    "bad_request",
+                    "field `text` or `files`: missing",
+                ));
+            }
         };
         let t0 = Instant::now();
-        let (prog, warnings) =
-            DynProgram::load_sources(&sources, &r.dynamic, unknown, &FsLoader).map_err(|d| diags_error(&d, "load_error"))?;
+        let (prog, warnings) = DynProgram::load_sources(&sources, &r.dynamic, unknown, &FsLoader)
+            .map_err(|d| diags_error(&d, "load_error"))?;
         let mut prog = prog;
         let snap = prog.snapshot();
         let c = counts(&snap.program);
@@ -219,7 +254,13 @@ impl EngineService {
             dynamic: prog.dynamic(),
             version: prog.version(),
         };
-        let entry = Entry { prog, forall, stats, queries: 0, cache: FxHashMap::default() };
+        let entry = Entry {
+            prog,
+            forall,
+            stats,
+            queries: 0,
+            cache: FxHashMap::default(),
+        };
         match self.programs.iter_mut().find(|(n, _)| *n == name) {
             Some(slot) => slot.1 = entry,
             None => self.programs.push((name, entry)),
@@ -231,23 +272,41 @@ impl EngineService {
         let e = self.entry(&r.name)?;
         if r.replace.is_empty() && r.add.is_none() && r.remove.is_none() {
             if r.text.is_some() {
-                return Err(ErrorBody::new("bad_request", "field `replace`: missing (`text` replaces the facts of the predicates it lists)"));
+                return Err(ErrorBody::new(
+                    "bad_request",
+                    "field `replace`: missing (`text` replaces the facts of the predicates it lists)",
+                ));
             }
-            return Err(ErrorBody::new("bad_request", "fields `replace`, `add`, `remove`: give at least one"));
+            return Err(ErrorBody::new(
+                "bad_request",
+                "fields `replace`, `add`, `remove`: give at least one",
+            ));
         }
         let n = e
             .prog
-            .change_facts(&r.replace, r.text.as_deref(), r.add.as_deref(), r.remove.as_deref())
+            .change_facts(
+                &r.replace,
+                r.text.as_deref(),
+                r.add.as_deref(),
+                r.remove.as_deref(),
+            )
             .map_err(|err| match err {
-                FactsError::BadIndicator(s) => {
-                    ErrorBody::new("bad_request", format!("field `replace`: `{s}' is not a predicate indicator name/arity"))
-                }
-                FactsError::NotDynamic { ref pred, .. } => {
-                    ErrorBody { kind: "not_dynamic".into(), pred: Some(pred.clone()), message: err.to_string(), ..Default::default() }
-                }
+                FactsError::BadIndicator(s) => ErrorBody::new(
+                    "bad_request",
+                    format!("field `replace`: `{s}' is not a predicate indicator name/arity"),
+                ),
+                FactsError::NotDynamic { ref pred, .. } => ErrorBody {
+                    kind: "not_dynamic".into(),
+                    pred: Some(pred.clone()),
+                    message: err.to_string(),
+                    ..Default::default()
+                },
                 FactsError::Text(d) => diags_error(&d, "facts_error"),
             })?;
-        Ok(Body::Facts(FactsResp { facts: n, version: e.prog.version() }))
+        Ok(Body::Facts(FactsResp {
+            facts: n,
+            version: e.prog.version(),
+        }))
     }
 
     fn query(&mut self, q: QueryReq, ctx: &Ctx<'_>) -> Result<Body, ErrorBody> {
@@ -257,13 +316,21 @@ impl EngineService {
         let text_format = match q.format.as_deref() {
             None | Some("json") => false,
             Some("text") => true,
-            Some(o) => return Err(ErrorBody::new("bad_request", format!("field `format`: expected \"json\" or \"text\", got {o:?}"))),
+            Some(o) => {
+                return Err(ErrorBody::new(
+                    "bad_request",
+                    format!("field `format`: expected \"json\" or \"text\", got {o:?}"),
+                ));
+            }
         };
         let compact = match q.tree_format.as_deref() {
             None | Some("json") => false,
             Some("compact") => true,
             Some(o) => {
-                return Err(ErrorBody::new("bad_request", format!("field `tree_format`: expected \"json\" or \"compact\", got {o:?}")));
+                return Err(ErrorBody::new(
+                    "bad_request",
+                    format!("field `tree_format`: expected \"json\" or \"compact\", got {o:?}"),
+                ));
             }
         };
         let e = self.entry(&q.name)?;
@@ -374,7 +441,10 @@ fn dur_ms(d: Duration) -> f64 {
 }
 
 fn query_var_name(q: &QueryTpl, v: VarId) -> Option<String> {
-    q.var_names.get(v.0 as usize).and_then(|n| n.as_ref()).map(|s| s.to_string())
+    q.var_names
+        .get(v.0 as usize)
+        .and_then(|n| n.as_ref())
+        .map(|s| s.to_string())
 }
 
 /// The compiled query of `text` (the program's own query when `None`) on `snap`.
@@ -391,7 +461,10 @@ fn compiled_query(
         }
     }
     let (query, sort) = match text {
-        Some(t) => (parse_query("query", t).map_err(|d| diags_error(&[d], "syntax_error"))?, false),
+        Some(t) => (
+            parse_query("query", t).map_err(|d| diags_error(&[d], "syntax_error"))?,
+            false,
+        ),
         None => match e.prog.own_query() {
             Some(q) => (q.clone(), true),
             None => {
@@ -402,16 +475,27 @@ fn compiled_query(
             }
         },
     };
-    let (qt, ext) = compile_query(&snap.program, &query, nmr, sort).map_err(|d| diags_error(&[d], "query_error"))?;
+    let (qt, ext) = compile_query(&snap.program, &query, nmr, sort)
+        .map_err(|d| diags_error(&[d], "query_error"))?;
     let prog = match ext {
         None => snap.program.clone(),
-        Some(symbols) => Arc::new(CompiledProgram { symbols, ..(*snap.program).clone() }),
+        Some(symbols) => Arc::new(CompiledProgram {
+            symbols,
+            ..(*snap.program).clone()
+        }),
     };
     let query = Arc::new(qt);
     if e.cache.len() >= QUERY_CACHE {
         e.cache.clear();
     }
-    e.cache.insert(key, CachedQuery { version: snap.version, prog: prog.clone(), query: query.clone() });
+    e.cache.insert(
+        key,
+        CachedQuery {
+            version: snap.version,
+            prog: prog.clone(),
+            query: query.clone(),
+        },
+    );
     Ok((prog, query))
 }
 
@@ -437,8 +521,18 @@ fn encode_answer(
     let jnames = Names::new(a, with_tree, true);
     let var_name = |v: VarId| jnames.is_named(v).then(|| jnames.name(v));
     let tnames = Names::new(a, with_tree, false);
-    let bindings = OrderedMap(a.bindings.iter().map(|(k, t)| (k.clone(), term_json(t, &var_name))).collect());
-    let text = OrderedMap(a.bindings.iter().map(|(k, t)| (k.clone(), tnames.term(t))).collect());
+    let bindings = OrderedMap(
+        a.bindings
+            .iter()
+            .map(|(k, t)| (k.clone(), term_json(t, &var_name)))
+            .collect(),
+    );
+    let text = OrderedMap(
+        a.bindings
+            .iter()
+            .map(|(k, t)| (k.clone(), tnames.term(t)))
+            .collect(),
+    );
     let constraints = match obj.remove("constraints") {
         Some(Value::Object(c)) => OrderedMap(c.into_iter().collect()),
         _ => OrderedMap::default(),
@@ -446,11 +540,23 @@ fn encode_answer(
     let model = if q.model { obj.remove("model") } else { None };
     let tree = match mode {
         None => None,
-        Some(m) if compact => tree::filter(&a.tree, m).first().map(|r| compact_node(r, &tnames, m)),
+        Some(m) if compact => tree::filter(&a.tree, m)
+            .first()
+            .map(|r| compact_node(r, &tnames, m)),
         Some(_) => obj.remove("tree"),
     };
     let human = q.human.then(|| human::answer_text(prog, a, &tnames, mode));
-    AnswerOut { n, bindings, text, constraints, model, tree, human, steps, ms }
+    AnswerOut {
+        n,
+        bindings,
+        text,
+        constraints,
+        model,
+        tree,
+        human,
+        steps,
+        ms,
+    }
 }
 
 /// Appends answer `n` as the CLI prints it (§5.1).
@@ -475,7 +581,11 @@ fn cli_answer_text(
             out.push('\n');
         }
         out.push_str("% Model\n");
-        let items: Vec<String> = a.model.iter().map(|l| model::literal_text(l, &names)).collect();
+        let items: Vec<String> = a
+            .model
+            .iter()
+            .map(|l| model::literal_text(l, &names))
+            .collect();
         out.push_str(&model::model_table(&items, 80));
         out.push('\n');
         out.push_str(&model::bindings_text(a, &names));
@@ -486,11 +596,18 @@ fn cli_answer_text(
 
 /// `(VmRSS, VmHWM)` of this process in KiB, from `/proc/self/status` (Linux only).
 pub fn proc_status_kb() -> (Option<u64>, Option<u64>) {
-    let Ok(s) = std::fs::read_to_string("/proc/self/status") else { return (None, None) };
+    let Ok(s) = std::fs::read_to_string("/proc/self/status") else {
+        return (None, None);
+    };
     let field = |name: &str| {
-        s.lines()
-            .find(|l| l.starts_with(name))
-            .and_then(|l| l[name.len()..].trim().trim_end_matches("kB").trim().parse().ok())
+        s.lines().find(|l| l.starts_with(name)).and_then(|l| {
+            l[name.len()..]
+                .trim()
+                .trim_end_matches("kB")
+                .trim()
+                .parse()
+                .ok()
+        })
     };
     (field("VmRSS:"), field("VmHWM:"))
 }
@@ -504,8 +621,14 @@ impl Service for EngineService {
             Request::Stats => Ok(self.stats(ctx)),
             Request::Shutdown => Ok(shutdown_body()),
             // answered by the transport; kept total for direct callers
-            Request::Ping => Ok(Body::Ping(super::wire::PingResp { pong: true, busy: None })),
-            Request::Cancel(c) => Ok(Body::Cancel(super::wire::CancelResp { target: c.target, cancelled: false })),
+            Request::Ping => Ok(Body::Ping(super::wire::PingResp {
+                pong: true,
+                busy: None,
+            })),
+            Request::Cancel(c) => Ok(Body::Cancel(super::wire::CancelResp {
+                target: c.target,
+                cancelled: false,
+            })),
         }
     }
 }

@@ -75,7 +75,11 @@ impl<W: Write> Shared<W> {
 }
 
 enum Item {
-    Req { id: Value, req: Result<Request, ErrorBody>, flag: Arc<AtomicBool> },
+    Req {
+        id: Value,
+        req: Result<Request, ErrorBody>,
+        flag: Arc<AtomicBool>,
+    },
 }
 
 /// Reads one line into `buf` (without the newline). `Ok(None)` at end of input;
@@ -124,12 +128,18 @@ fn reader_loop<R: BufRead, W: Write>(mut input: R, sh: &Shared<W>, tx: mpsc::Sen
             }
             Ok(Some(false)) => Envelope {
                 id: Value::Null,
-                req: Err(ErrorBody::new("bad_request", format!("line longer than {MAX_LINE} bytes"))),
+                req: Err(ErrorBody::new(
+                    "bad_request",
+                    format!("line longer than {MAX_LINE} bytes"),
+                )),
             },
             Ok(Some(true)) => match std::str::from_utf8(&buf) {
                 Err(e) => Envelope {
                     id: Value::Null,
-                    req: Err(ErrorBody::new("bad_request", format!("line is not UTF-8: {e}"))),
+                    req: Err(ErrorBody::new(
+                        "bad_request",
+                        format!("line is not UTF-8: {e}"),
+                    )),
                 },
                 Ok(s) if s.trim().is_empty() => continue,
                 Ok(s) => parse_line(s),
@@ -139,7 +149,10 @@ fn reader_loop<R: BufRead, W: Write>(mut input: R, sh: &Shared<W>, tx: mpsc::Sen
         match env.req {
             Ok(Request::Ping) => {
                 let busy = lock(&sh.busy).clone();
-                sh.send(&Response::ok(env.id, Body::Ping(PingResp { pong: true, busy })));
+                sh.send(&Response::ok(
+                    env.id,
+                    Body::Ping(PingResp { pong: true, busy }),
+                ));
             }
             Ok(Request::Cancel(c)) => {
                 let mut found = false;
@@ -149,15 +162,32 @@ fn reader_loop<R: BufRead, W: Write>(mut input: R, sh: &Shared<W>, tx: mpsc::Sen
                         found = true;
                     }
                 }
-                sh.send(&Response::ok(env.id, Body::Cancel(CancelResp { target: c.target, cancelled: found })));
+                sh.send(&Response::ok(
+                    env.id,
+                    Body::Cancel(CancelResp {
+                        target: c.target,
+                        cancelled: found,
+                    }),
+                ));
             }
             req => {
                 let shutdown = matches!(req, Ok(Request::Shutdown));
                 let flag = Arc::new(AtomicBool::new(false));
                 if req.is_ok() {
-                    lock(&sh.inflight).entry(id_key(&env.id)).or_default().push(flag.clone());
+                    lock(&sh.inflight)
+                        .entry(id_key(&env.id))
+                        .or_default()
+                        .push(flag.clone());
                 }
-                if tx.send(Item::Req { id: env.id, req, flag }).is_err() || shutdown {
+                if tx
+                    .send(Item::Req {
+                        id: env.id,
+                        req,
+                        flag,
+                    })
+                    .is_err()
+                    || shutdown
+                {
                     return;
                 }
             }
@@ -220,7 +250,10 @@ where
                                 .map(|s| s.to_string())
                                 .or_else(|| p.downcast_ref::<String>().cloned())
                                 .unwrap_or_else(|| "unknown panic".into());
-                            Response::err(id.clone(), ErrorBody::new("internal", format!("internal error: {msg}")))
+                            Response::err(
+                                id.clone(),
+                                ErrorBody::new("internal", format!("internal error: {msg}")),
+                            )
                         }
                     }
                 }
@@ -266,12 +299,18 @@ mod tests {
     fn run(input: &str) -> Vec<Value> {
         let mut out = Vec::new();
         serve_with(&mut Mock, Cursor::new(input.as_bytes().to_vec()), &mut out).unwrap();
-        String::from_utf8(out).unwrap().lines().map(|l| serde_json::from_str(l).unwrap()).collect()
+        String::from_utf8(out)
+            .unwrap()
+            .lines()
+            .map(|l| serde_json::from_str(l).unwrap())
+            .collect()
     }
 
     #[test]
     fn malformed_lines_and_panics_are_answered() {
-        let r = run("garbage\n\n{\"id\":1,\"op\":\"stats\"}\n{\"id\":2,\"op\":\"nope\"}\n{\"id\":3,\"op\":\"shutdown\"}\n{\"id\":4,\"op\":\"stats\"}\n");
+        let r = run(
+            "garbage\n\n{\"id\":1,\"op\":\"stats\"}\n{\"id\":2,\"op\":\"nope\"}\n{\"id\":3,\"op\":\"shutdown\"}\n{\"id\":4,\"op\":\"stats\"}\n",
+        );
         let kinds: Vec<_> = r.iter().map(|v| v["error"]["kind"].clone()).collect();
         // ping/cancel are out of band; everything else is answered in order.
         assert_eq!(r.len(), 4, "{r:?}");
@@ -286,7 +325,9 @@ mod tests {
     fn cancel_reaches_a_running_request() {
         // The query blocks until its flag is set; the cancel line behind it is read by the
         // reader thread while the query runs.
-        let r = run("{\"id\":7,\"op\":\"query\",\"query\":\"wait\"}\n{\"id\":8,\"op\":\"cancel\",\"target\":7}\n");
+        let r = run(
+            "{\"id\":7,\"op\":\"query\",\"query\":\"wait\"}\n{\"id\":8,\"op\":\"cancel\",\"target\":7}\n",
+        );
         let cancel = r.iter().find(|v| v["id"] == 8).unwrap();
         assert_eq!(cancel["cancelled"], true);
         let q = r.iter().find(|v| v["id"] == 7).unwrap();

@@ -202,14 +202,20 @@ pub fn parse_line(line: &str) -> Envelope {
         Err(e) => {
             return Envelope {
                 id: Value::Null,
-                req: Err(ErrorBody::new("bad_request", format!("malformed JSON: {e}"))),
+                req: Err(ErrorBody::new(
+                    "bad_request",
+                    format!("malformed JSON: {e}"),
+                )),
             };
         }
     };
     let Value::Object(mut obj) = v else {
         return Envelope {
             id: Value::Null,
-            req: Err(ErrorBody::new("bad_request", "a request must be a JSON object")),
+            req: Err(ErrorBody::new(
+                "bad_request",
+                "a request must be a JSON object",
+            )),
         };
     };
     let id = obj.remove("id").unwrap_or(Value::Null);
@@ -220,21 +226,33 @@ pub fn parse_line(line: &str) -> Envelope {
         } else {
             format!("field `id`: expected a number or a string, got {id}")
         };
-        return Envelope { id: Value::Null, req: Err(ErrorBody::new("bad_request", msg)) };
+        return Envelope {
+            id: Value::Null,
+            req: Err(ErrorBody::new("bad_request", msg)),
+        };
     }
     let op = match obj.remove("op") {
         Some(Value::String(s)) => s,
         Some(other) => {
             return Envelope {
                 id,
-                req: Err(ErrorBody::new("bad_request", format!("field `op`: expected a string, got {other}"))),
+                req: Err(ErrorBody::new(
+                    "bad_request",
+                    format!("field `op`: expected a string, got {other}"),
+                )),
             };
         }
-        None => return Envelope { id, req: Err(ErrorBody::new("bad_request", "field `op`: missing")) },
+        None => {
+            return Envelope {
+                id,
+                req: Err(ErrorBody::new("bad_request", "field `op`: missing")),
+            };
+        }
     };
     let rest = Value::Object(obj);
     fn body<T: serde::de::DeserializeOwned>(op: &str, v: Value) -> Result<T, ErrorBody> {
-        serde_json::from_value(v).map_err(|e| ErrorBody::new("bad_request", format!("op `{op}`: {e}")))
+        serde_json::from_value(v)
+            .map_err(|e| ErrorBody::new("bad_request", format!("op `{op}`: {e}")))
     }
     let req = match op.as_str() {
         "load" => body::<LoadReq>(&op, rest).map(Request::Load),
@@ -246,7 +264,9 @@ pub fn parse_line(line: &str) -> Envelope {
         "shutdown" => body::<NoArgs>(&op, rest).map(|_| Request::Shutdown),
         _ => Err(ErrorBody::new(
             "unknown_op",
-            format!("unknown op `{op}` (expected load, facts, query, cancel, ping, stats or shutdown)"),
+            format!(
+                "unknown op `{op}` (expected load, facts, query, cancel, ping, stats or shutdown)"
+            ),
         )),
     };
     Envelope { id, req }
@@ -273,7 +293,11 @@ impl Response {
     }
     /// An error response.
     pub fn err(id: Value, e: ErrorBody) -> Response {
-        Response { id, ok: false, body: Body::Error(ErrorWrap { error: e }) }
+        Response {
+            id,
+            ok: false,
+            body: Body::Error(ErrorWrap { error: e }),
+        }
     }
     /// The response as one line of JSON, without the final newline.
     pub fn to_line(&self) -> String {
@@ -335,7 +359,11 @@ pub struct ErrorBody {
 impl ErrorBody {
     /// An error of `kind` with `message`.
     pub fn new(kind: &str, message: impl Into<String>) -> ErrorBody {
-        ErrorBody { kind: kind.to_string(), message: message.into(), ..Default::default() }
+        ErrorBody {
+            kind: kind.to_string(),
+            message: message.into(),
+            ..Default::default()
+        }
     }
 }
 
@@ -652,14 +680,23 @@ impl Serialize for JsonTerm<'_> {
                 if let Some(items) = proper_list_items(self.term) {
                     let mut q = s.serialize_seq(Some(items.len()))?;
                     for it in items {
-                        q.serialize_element(&JsonTerm { term: it, var_name: self.var_name })?;
+                        q.serialize_element(&JsonTerm {
+                            term: it,
+                            var_name: self.var_name,
+                        })?;
                     }
                     return q.end();
                 }
                 let mut m = s.serialize_map(Some(3))?;
                 m.serialize_entry("type", "compound")?;
                 m.serialize_entry("functor", &**f)?;
-                m.serialize_entry("args", &JsonArgs { args, var_name: self.var_name })?;
+                m.serialize_entry(
+                    "args",
+                    &JsonArgs {
+                        args,
+                        var_name: self.var_name,
+                    },
+                )?;
                 m.end()
             }
         }
@@ -675,14 +712,20 @@ impl Serialize for JsonArgs<'_> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         let mut q = s.serialize_seq(Some(self.args.len()))?;
         for a in self.args {
-            q.serialize_element(&JsonTerm { term: a, var_name: self.var_name })?;
+            q.serialize_element(&JsonTerm {
+                term: a,
+                var_name: self.var_name,
+            })?;
         }
         q.end()
     }
 }
 
 /// The typed JSON of `t` as a [`Value`].
-pub fn term_json(t: &Term, var_name: &dyn Fn(crate::syntax::ast::VarId) -> Option<String>) -> Value {
+pub fn term_json(
+    t: &Term,
+    var_name: &dyn Fn(crate::syntax::ast::VarId) -> Option<String>,
+) -> Value {
     serde_json::to_value(JsonTerm { term: t, var_name }).unwrap_or(Value::Null)
 }
 
@@ -693,24 +736,49 @@ mod tests {
     use num_bigint::BigInt;
 
     fn js(t: &Term) -> String {
-        let names = |v: VarId| if v.0 == 0 { Some("X".to_string()) } else { None };
-        serde_json::to_string(&JsonTerm { term: t, var_name: &names }).unwrap()
+        let names = |v: VarId| {
+            if v.0 == 0 {
+                Some("X".to_string())
+            } else {
+                None
+            }
+        };
+        serde_json::to_string(&JsonTerm {
+            term: t,
+            var_name: &names,
+        })
+        .unwrap()
     }
 
     #[test]
     fn terms_encode_as_typed_json() {
         assert_eq!(js(&Term::atom("a")), r#"{"type":"atom","value":"a"}"#);
         assert_eq!(js(&Term::int(3)), r#"{"type":"int","value":3}"#);
-        assert_eq!(js(&Term::int(1 << 60)), r#"{"type":"int","value":"1152921504606846976"}"#);
+        assert_eq!(
+            js(&Term::int(1 << 60)),
+            r#"{"type":"int","value":"1152921504606846976"}"#
+        );
         let big = Term::Num(Number::big(BigInt::from(10).pow(30)));
-        assert_eq!(js(&big), r#"{"type":"int","value":"1000000000000000000000000000000"}"#);
+        assert_eq!(
+            js(&big),
+            r#"{"type":"int","value":"1000000000000000000000000000000"}"#
+        );
         let r = Number::ratio(BigInt::from(3), BigInt::from(2)).unwrap();
-        assert_eq!(js(&Term::Num(r)), r#"{"type":"rational","numerator":3,"denominator":2}"#);
-        assert_eq!(js(&Term::Num(Number::Float(2.5))), r#"{"type":"number","value":2.5}"#);
+        assert_eq!(
+            js(&Term::Num(r)),
+            r#"{"type":"rational","numerator":3,"denominator":2}"#
+        );
+        assert_eq!(
+            js(&Term::Num(Number::Float(2.5))),
+            r#"{"type":"number","value":2.5}"#
+        );
         assert_eq!(js(&Term::Var(VarId(0))), r#"{"type":"var","name":"X"}"#);
         assert_eq!(js(&Term::Var(VarId(1))), r#"{"type":"var"}"#);
         let l = Term::list(vec![Term::int(1), Term::atom("b")], Term::atom("[]"));
-        assert_eq!(js(&l), r#"[{"type":"int","value":1},{"type":"atom","value":"b"}]"#);
+        assert_eq!(
+            js(&l),
+            r#"[{"type":"int","value":1},{"type":"atom","value":"b"}]"#
+        );
         assert_eq!(js(&Term::atom("[]")), "[]");
         let partial = Term::list(vec![Term::int(1)], Term::Var(VarId(0)));
         assert_eq!(
@@ -718,7 +786,10 @@ mod tests {
             r#"{"type":"compound","functor":"[|]","args":[{"type":"int","value":1},{"type":"var","name":"X"}]}"#
         );
         let f = Term::compound("move", vec![Term::atom("forward")]);
-        assert_eq!(js(&f), r#"{"type":"compound","functor":"move","args":[{"type":"atom","value":"forward"}]}"#);
+        assert_eq!(
+            js(&f),
+            r#"{"type":"compound","functor":"move","args":[{"type":"atom","value":"forward"}]}"#
+        );
     }
 
     #[test]
@@ -736,7 +807,9 @@ mod tests {
         assert_eq!(err.kind, "bad_request");
         assert!(err.message.contains("quer"), "{}", err.message);
         let e = parse_line(r#"{"id":"a","op":"query","query":"p","tree":"pos","max_answers":0}"#);
-        let Ok(Request::Query(q)) = e.req else { panic!("query") };
+        let Ok(Request::Query(q)) = e.req else {
+            panic!("query")
+        };
         assert_eq!(q.tree, TreeOpt::Pos);
         assert_eq!(q.max_answers, 0);
         assert!(q.model && q.nmr);
@@ -748,9 +821,18 @@ mod tests {
 
     #[test]
     fn responses_keep_key_order() {
-        let r = Response::ok(Value::from(2), Body::Facts(FactsResp { facts: 2, version: 7 }));
+        let r = Response::ok(
+            Value::from(2),
+            Body::Facts(FactsResp {
+                facts: 2,
+                version: 7,
+            }),
+        );
         assert_eq!(r.to_line(), r#"{"id":2,"ok":true,"facts":2,"version":7}"#);
         let r = Response::err(Value::Null, ErrorBody::new("bad_request", "x"));
-        assert_eq!(r.to_line(), r#"{"id":null,"ok":false,"error":{"kind":"bad_request","message":"x"}}"#);
+        assert_eq!(
+            r.to_line(),
+            r#"{"id":null,"ok":false,"error":{"kind":"bad_request","message":"x"}}"#
+        );
     }
 }
