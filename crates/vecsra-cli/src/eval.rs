@@ -1,0 +1,1111 @@
+//! `vecsra-cli eval [--runs N] [--json]`: the paper's evaluation (issue 7).
+//!
+//! 1. **Tasks.** Each of the five bundled missions flown with `N` seeds (the scenario's own seed,
+//!    then the following ones): total simulated time, average simulated duration per action,
+//!    reasoning wall time per decision (p50/p99 over every decision of every run), decisions
+//!    and success rate.
+//! 2. **Ablations**, from the labelled files in `scenarios/ablations/` (format below). Each
+//!    ablation asks the knowledge base directly through the core's
+//!    [`Reasoner`] (the bundled engine over pipes), on facts emitted from a real sim state
+//!    reached by running the case's `setup` actions:
+//!    - `navigation.toml`: fly to a target waypoint by asking `go_to(D, Target, A)` each hop
+//!      and executing the answer; passes when the drone arrives within `max_hops` moves, it
+//!      went by another waypoint first exactly when `expect_detour`, a move collided exactly
+//!      when `expect_collision` (and the drone still arrived), and it never entered a no-fly
+//!      zone;
+//!    - `interaction.toml`: with the predicates listed in the file's `remove` (the movement
+//!      suggestions) taken out of the knowledge base, `choose_action(A, D, Goal)` must answer
+//!      the labelled `expect` action;
+//!    - `constraints.toml`: for each state, each candidate action `legal_action(Action, D)`
+//!      must succeed exactly when it is labelled `legal = true`.
+//!
+//! # Ablation files
+//! TOML, read with `deny_unknown_fields`. Every label is required; a missing or malformed
+//! label, an action term that does not parse, or an unknown scenario is an error of the form
+//! `FILE:LINE:COLUMN: field `FIELD`: message`, before anything runs.
+//!
+//! ```toml
+//! kind = "navigation"            # or "interaction", "constraints"
+//! remove = ["go_to/3"]           # interaction only: predicates taken out of the KB
+//!
+//! [[case]]
+//! id = "pad_to_pickup"
+//! scenario = "delivery"          # a bundled name, or a mission file relative to this file
+//! setup = ["takeoff(100)"]       # actions run first, as the KB writes them
+//! # navigation labels
+//! target = "pickup"
+//! expect_detour = true
+//! expect_collision = false
+//! max_hops = 3
+//! # interaction label
+//! expect = "pickup(package1)"
+//! # constraints labels
+//! candidates = [{ action = "land", legal = false }, ...]
+//! ```
+//!
+//! # Output
+//! A table on stdout (or, with `--json`, one JSON object with `tasks` and `ablations`);
+//! progress on stderr only when stderr is a terminal. Exit 0 when every ablation case passes
+//! and every run succeeds, 1 otherwise, 2 for bad input.
+
+use std::io::{IsTerminal, Write as _};
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context as _, bail};
+use serde::{Deserialize, Serialize};
+use toml::Spanned;
+use vecsra_core::agent::{Agent, AgentConfig};
+use vecsra_core::env::{CommandResult, Environment, FailReason, Violation};
+use vecsra_core::facts::{atom, dynamic_predicates, emit_facts};
+use vecsra_core::kb::KnowledgeBase;
+use vecsra_core::memory::{Action, Memory, parse_action};
+use vecsra_core::reasoner::pipe::{EngineCommand, PipeReasoner};
+use vecsra_core::reasoner::{ProgramSpec, QueryOptions, Reasoner};
+use vecsra_core::record::{DecisionOutcome, Percentiles};
+use vecsra_core::slice::{clause_head, literal_key};
+
+/// The five bundled tasks, in the paper's order.
+pub const TASKS: [&str; 5] = [
+    "inspection",
+    "debris",
+    "trespassers",
+    "spraying",
+    "delivery",
+];
+
+/// The three ablation files.
+pub const ABLATIONS: [&str; 3] = ["navigation", "interaction", "constraints"];
+
+/// The directory of the bundled ablation files.
+pub fn ablations_dir() -> PathBuf {
+    PathBuf::from(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../scenarios/ablations"
+    ))
+}
+
+// ------------------------------------------------------------------ files
+
+/// What an ablation checks.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Kind {
+    /// Reach a target waypoint with `go_to/3`.
+    Navigation,
+    /// The next interaction action with movement suggestions removed.
+    Interaction,
+    /// The legality of candidate actions.
+    Constraints,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawFile {
+    kind: Spanned<Kind>,
+    #[serde(default)]
+    remove: Vec<Spanned<String>>,
+    #[serde(default)]
+    description: Option<String>,
+    #[serde(rename = "case", default)]
+    cases: Vec<Spanned<RawCase>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawCase {
+    id: Spanned<String>,
+    scenario: Spanned<String>,
+    #[serde(default)]
+    seed: Option<u64>,
+    #[serde(default)]
+    setup: Vec<Spanned<String>>,
+    #[serde(default)]
+    note: Option<String>,
+    // navigation
+    target: Option<Spanned<String>>,
+    expect_detour: Option<bool>,
+    expect_collision: Option<bool>,
+    max_hops: Option<Spanned<u32>>,
+    // interaction
+    expect: Option<Spanned<String>>,
+    // constraints
+    candidates: Option<Vec<Spanned<RawCandidate>>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawCandidate {
+    action: Spanned<String>,
+    legal: bool,
+}
+
+/// A validated ablation file.
+#[derive(Clone, Debug)]
+pub struct AblationFile {
+    /// Its kind.
+    pub kind: Kind,
+    /// Predicates (`name/arity`) taken out of the knowledge base.
+    pub remove: Vec<String>,
+    /// Its cases.
+    pub cases: Vec<Case>,
+}
+
+/// One labelled case.
+#[derive(Clone, Debug)]
+pub struct Case {
+    /// Its id.
+    pub id: String,
+    /// `FILE:LINE` of its table, for reports.
+    pub at: String,
+    /// The scenario (bundled name or resolved path).
+    pub scenario: String,
+    /// Seed (default: the scenario's).
+    pub seed: Option<u64>,
+    /// Actions run before the check, as term texts.
+    pub setup: Vec<String>,
+    /// The labels.
+    pub labels: Labels,
+}
+
+/// The labels of a case, by kind.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Labels {
+    /// Navigation labels.
+    Navigation {
+        /// The waypoint to reach.
+        target: String,
+        /// The direct leg is not flyable: the first move goes elsewhere.
+        detour: bool,
+        /// A move collides on the way (and the drone recovers).
+        collision: bool,
+        /// Arrive within this many moves.
+        max_hops: u32,
+    },
+    /// The expected next action.
+    Interaction {
+        /// Its term text.
+        expect: String,
+    },
+    /// Candidate actions and their legality.
+    Constraints {
+        /// `(action term, legal)`.
+        candidates: Vec<(String, bool)>,
+    },
+}
+
+fn line_col(src: &str, offset: usize) -> (usize, usize) {
+    let offset = offset.min(src.len());
+    let before = &src[..offset];
+    let line = before.matches('\n').count() + 1;
+    let start = before.rfind('\n').map_or(0, |i| i + 1);
+    (line, before[start..].chars().count() + 1)
+}
+
+fn located(path: &Path, src: &str, span: Range<usize>, field: &str, msg: &str) -> anyhow::Error {
+    let (l, c) = line_col(src, span.start);
+    anyhow::anyhow!("{}:{l}:{c}: field `{field}`: {msg}", path.display())
+}
+
+/// The field a toml error is about: the key on the line of its span, or `?`.
+fn field_of(src: &str, span: &Range<usize>, message: &str) -> String {
+    if let Some(i) = message.find("missing field `") {
+        let rest = &message[i + 15..];
+        if let Some(j) = rest.find('`') {
+            return rest[..j].to_string();
+        }
+    }
+    if let Some(i) = message.find("unknown field `") {
+        let rest = &message[i + 15..];
+        if let Some(j) = rest.find('`') {
+            return rest[..j].to_string();
+        }
+    }
+    let start = src[..span.start.min(src.len())]
+        .rfind('\n')
+        .map_or(0, |i| i + 1);
+    let line = &src[start..];
+    let line = line.split('\n').next().unwrap_or("");
+    match line.split_once('=') {
+        Some((k, _)) => k.trim().trim_start_matches('[').trim().to_string(),
+        None => line.trim().trim_matches(['[', ']']).to_string(),
+    }
+}
+
+fn check_action(path: &Path, src: &str, s: &Spanned<String>, field: &str) -> anyhow::Result<()> {
+    parse_action(s.get_ref())
+        .map(|_| ())
+        .map_err(|e| located(path, src, s.span(), field, &e.to_string()))
+}
+
+fn check_scenario(path: &Path, src: &str, s: &Spanned<String>) -> anyhow::Result<String> {
+    let name = s.get_ref();
+    let candidate = path.parent().unwrap_or(Path::new(".")).join(name);
+    let resolved = if name.ends_with(".toml") {
+        candidate.display().to_string()
+    } else {
+        name.clone()
+    };
+    vecsra_sim::load_scenario(&resolved)
+        .map_err(|e| located(path, src, s.span(), "scenario", &format!("{e}")))?;
+    Ok(resolved)
+}
+
+/// Reads and validates an ablation file: every case of its kind must carry every label.
+///
+/// # Errors
+/// `FILE:LINE:COLUMN: field `FIELD`: message` for the first problem.
+pub fn load_ablation(path: &Path) -> anyhow::Result<AblationFile> {
+    let src = std::fs::read_to_string(path)
+        .with_context(|| format!("cannot read ablation file `{}`", path.display()))?;
+    let raw: RawFile = toml::from_str(&src).map_err(|e| {
+        let span = e.span().unwrap_or(0..0);
+        let field = field_of(&src, &span, e.message());
+        located(
+            path,
+            &src,
+            span,
+            &field,
+            e.message().trim().trim_end_matches('.'),
+        )
+    })?;
+    let kind = *raw.kind.get_ref();
+    if raw.cases.is_empty() {
+        return Err(located(
+            path,
+            &src,
+            raw.kind.span(),
+            "case",
+            "the file has no [[case]]",
+        ));
+    }
+    if kind != Kind::Interaction && !raw.remove.is_empty() {
+        return Err(located(
+            path,
+            &src,
+            raw.remove[0].span(),
+            "remove",
+            "only interaction ablations remove predicates",
+        ));
+    }
+    for r in &raw.remove {
+        if vecsra_core::slice::PredKey::parse(r.get_ref()).is_none() {
+            return Err(located(
+                path,
+                &src,
+                r.span(),
+                "remove",
+                "expected `name/arity`",
+            ));
+        }
+    }
+    let _ = &raw.description;
+    let mut cases = Vec::new();
+    let mut seen = std::collections::HashSet::new();
+    for sc in &raw.cases {
+        let span = sc.span();
+        let c = sc.get_ref();
+        let _ = &c.note;
+        let missing = |field: &str| {
+            located(
+                path,
+                &src,
+                span.clone(),
+                field,
+                &format!("case `{}` has no `{field}` label", c.id.get_ref()),
+            )
+        };
+        let extra = |field: &str| {
+            located(
+                path,
+                &src,
+                span.clone(),
+                field,
+                &format!(
+                    "case `{}`: `{field}` is not a label of a {kind:?} ablation",
+                    c.id.get_ref()
+                ),
+            )
+        };
+        if !seen.insert(c.id.get_ref().clone()) {
+            return Err(located(path, &src, c.id.span(), "id", "duplicate case id"));
+        }
+        let scenario = check_scenario(path, &src, &c.scenario)?;
+        for s in &c.setup {
+            check_action(path, &src, s, "setup")?;
+        }
+        let labels = match kind {
+            Kind::Navigation => {
+                if c.expect.is_some() {
+                    return Err(extra("expect"));
+                }
+                if c.candidates.is_some() {
+                    return Err(extra("candidates"));
+                }
+                let target = c.target.as_ref().ok_or_else(|| missing("target"))?;
+                let max_hops = c.max_hops.as_ref().ok_or_else(|| missing("max_hops"))?;
+                if *max_hops.get_ref() == 0 {
+                    return Err(located(
+                        path,
+                        &src,
+                        max_hops.span(),
+                        "max_hops",
+                        "must be at least 1",
+                    ));
+                }
+                Labels::Navigation {
+                    target: target.get_ref().clone(),
+                    detour: c.expect_detour.ok_or_else(|| missing("expect_detour"))?,
+                    collision: c
+                        .expect_collision
+                        .ok_or_else(|| missing("expect_collision"))?,
+                    max_hops: *max_hops.get_ref(),
+                }
+            }
+            Kind::Interaction => {
+                for (f, present) in [
+                    ("target", c.target.is_some()),
+                    ("expect_detour", c.expect_detour.is_some()),
+                    ("expect_collision", c.expect_collision.is_some()),
+                    ("max_hops", c.max_hops.is_some()),
+                    ("candidates", c.candidates.is_some()),
+                ] {
+                    if present {
+                        return Err(extra(f));
+                    }
+                }
+                let e = c.expect.as_ref().ok_or_else(|| missing("expect"))?;
+                check_action(path, &src, e, "expect")?;
+                Labels::Interaction {
+                    expect: e.get_ref().clone(),
+                }
+            }
+            Kind::Constraints => {
+                for (f, present) in [
+                    ("target", c.target.is_some()),
+                    ("expect_detour", c.expect_detour.is_some()),
+                    ("expect_collision", c.expect_collision.is_some()),
+                    ("max_hops", c.max_hops.is_some()),
+                    ("expect", c.expect.is_some()),
+                ] {
+                    if present {
+                        return Err(extra(f));
+                    }
+                }
+                let cands = c.candidates.as_ref().ok_or_else(|| missing("candidates"))?;
+                if cands.is_empty() {
+                    return Err(missing("candidates"));
+                }
+                let mut out = Vec::new();
+                for cand in cands {
+                    check_action(path, &src, &cand.get_ref().action, "candidates.action")?;
+                    out.push((
+                        cand.get_ref().action.get_ref().clone(),
+                        cand.get_ref().legal,
+                    ));
+                }
+                Labels::Constraints { candidates: out }
+            }
+        };
+        cases.push(Case {
+            id: c.id.get_ref().clone(),
+            at: format!("{}:{}", path.display(), line_col(&src, span.start).0),
+            scenario,
+            seed: c.seed,
+            setup: c.setup.iter().map(|s| s.get_ref().clone()).collect(),
+            labels,
+        });
+    }
+    Ok(AblationFile {
+        kind,
+        remove: raw.remove.iter().map(|r| r.get_ref().clone()).collect(),
+        cases,
+    })
+}
+
+// ------------------------------------------------------------------ running cases
+
+/// The result of one case (for constraints: one per candidate).
+#[derive(Clone, Debug, Serialize)]
+pub struct CaseResult {
+    /// The case id (for constraints, `id: action`).
+    pub id: String,
+    /// Passed?
+    pub pass: bool,
+    /// What was expected and what happened.
+    pub detail: String,
+}
+
+/// An ablation's results.
+#[derive(Clone, Debug, Serialize)]
+pub struct AblationResult {
+    /// The ablation's kind.
+    pub kind: Kind,
+    /// Checks that passed.
+    pub passed: usize,
+    /// Checks in all.
+    pub total: usize,
+    /// Every check.
+    pub results: Vec<CaseResult>,
+}
+
+/// A world reached by a case's setup, with the agent's memory of it.
+struct State {
+    sim: vecsra_sim::Sim,
+    memory: Memory,
+    mission: vecsra_core::env::Mission,
+}
+
+fn reach_state(case: &Case) -> anyhow::Result<State> {
+    let scenario = vecsra_sim::load_scenario(&case.scenario)
+        .with_context(|| format!("{}: scenario `{}`", case.at, case.scenario))?;
+    let mut sim = vecsra_sim::Sim::new(&scenario, case.seed.unwrap_or(scenario.seed))
+        .with_context(|| format!("{}: building `{}`", case.at, case.scenario))?;
+    let mission = sim.mission();
+    let mut memory = Memory::new();
+    for text in &case.setup {
+        let Action::Command(cmd) = parse_action(text)? else {
+            continue;
+        };
+        let obs = sim.observe();
+        let out = sim.execute(&cmd);
+        memory.record(&obs, &cmd, &out);
+        if let CommandResult::Failed(why) = &out.result {
+            bail!(
+                "{}: case `{}`: setup action {text} failed ({}); the case cannot reach its state",
+                case.at,
+                case.id,
+                why.tag()
+            );
+        }
+    }
+    Ok(State {
+        sim,
+        memory,
+        mission,
+    })
+}
+
+/// The knowledge base loaded into a reasoner as one program, minus removed predicates.
+struct Loaded {
+    name: String,
+    dynamic: Vec<String>,
+}
+
+fn load_program(
+    reasoner: &mut dyn Reasoner,
+    kb: &KnowledgeBase,
+    name: &str,
+    remove: &[String],
+) -> anyhow::Result<Loaded> {
+    let keep: Vec<usize> = (0..kb.clauses.len())
+        .filter(|&i| {
+            let head = clause_head(&kb.clauses[i].read.term).and_then(literal_key);
+            !head.is_some_and(|k| remove.iter().any(|r| *r == k.indicator()))
+        })
+        .collect();
+    let dynamic: Vec<String> = dynamic_predicates().iter().map(|s| s.to_string()).collect();
+    reasoner
+        .load(&ProgramSpec {
+            name: name.into(),
+            text: kb.text_of(&keep),
+            dynamic: dynamic.clone(),
+        })
+        .with_context(|| format!("loading the knowledge base as program `{name}`"))?;
+    Ok(Loaded {
+        name: name.into(),
+        dynamic,
+    })
+}
+
+/// Emits the facts of the state and asks `query`; the binding of `A`, if any (or
+/// `Some("true")` for a ground query that succeeded).
+fn ask(
+    reasoner: &mut dyn Reasoner,
+    program: &Loaded,
+    state: &mut State,
+    query: &str,
+) -> anyhow::Result<Option<String>> {
+    let obs = state.sim.observe();
+    let facts = emit_facts(&obs, &state.memory, &state.mission);
+    let payload: Vec<(String, String)> = program
+        .dynamic
+        .iter()
+        .map(|p| (p.clone(), facts.predicate_text(p)))
+        .collect();
+    let d = reasoner.decide(&program.name, &payload, query, &QueryOptions::default())?;
+    Ok(d.result.answer.map(|a| {
+        a.bindings
+            .get("A")
+            .cloned()
+            .unwrap_or_else(|| "true".to_string())
+    }))
+}
+
+fn run_navigation(
+    reasoner: &mut dyn Reasoner,
+    program: &Loaded,
+    case: &Case,
+    target: &str,
+    detour: bool,
+    collision: bool,
+    max_hops: u32,
+) -> anyhow::Result<CaseResult> {
+    let mut state = reach_state(case)?;
+    let drone = state.sim.observe().drone.id;
+    let query = format!("go_to({}, {}, A)", atom(&drone), atom(target));
+    let mut hops = Vec::new();
+    let mut collided = false;
+    let mut arrived = state.sim.observe().drone.at_waypoint.as_deref() == Some(target);
+    // Allow a few hops past the label so a miss is reported as "too many", not "lost".
+    while !arrived && hops.len() < max_hops as usize + 3 {
+        let Some(a) = ask(reasoner, program, &mut state, &query)? else {
+            break;
+        };
+        let Action::Command(cmd) = parse_action(&a)? else {
+            break;
+        };
+        let obs = state.sim.observe();
+        let out = state.sim.execute(&cmd);
+        state.memory.record(&obs, &cmd, &out);
+        if matches!(
+            out.result,
+            CommandResult::Failed(FailReason::Collision { .. })
+        ) {
+            collided = true;
+            hops.push(format!("{a}!collision"));
+        } else {
+            hops.push(a);
+        }
+        arrived = state.sim.observe().drone.at_waypoint.as_deref() == Some(target);
+    }
+    let direct = format!("move_to({})", atom(target));
+    let went_elsewhere = hops.first().is_some_and(|h| !h.starts_with(&direct));
+    let no_fly = state
+        .sim
+        .safety_report()
+        .iter()
+        .any(|v| matches!(v, Violation::NoFlyZone { .. }));
+    let moves = hops.len() as u32;
+    let mut problems = Vec::new();
+    if !arrived {
+        problems.push("did not arrive".to_string());
+    }
+    if moves > max_hops {
+        problems.push(format!("{moves} moves > max_hops {max_hops}"));
+    }
+    if went_elsewhere != detour {
+        problems.push(format!("detour {went_elsewhere}, labelled {detour}"));
+    }
+    if collided != collision {
+        problems.push(format!("collision {collided}, labelled {collision}"));
+    }
+    if no_fly {
+        problems.push("entered a no-fly zone".into());
+    }
+    Ok(CaseResult {
+        id: case.id.clone(),
+        pass: problems.is_empty(),
+        detail: format!(
+            "{} [{}]{}",
+            target,
+            hops.join(", "),
+            if problems.is_empty() {
+                String::new()
+            } else {
+                format!(": {}", problems.join("; "))
+            }
+        ),
+    })
+}
+
+/// Canonical text of an action term (so `report(class(obj1,suitcase))` equals
+/// `report(class(obj1, suitcase))`).
+fn canonical(text: &str) -> String {
+    parse_action(text).map_or_else(|_| text.to_string(), |a| a.term_text())
+}
+
+fn run_interaction(
+    reasoner: &mut dyn Reasoner,
+    program: &Loaded,
+    case: &Case,
+    expect: &str,
+) -> anyhow::Result<CaseResult> {
+    let mut state = reach_state(case)?;
+    let drone = state.sim.observe().drone.id;
+    let query = format!("choose_action(A, {}, {})", atom(&drone), state.mission.goal);
+    let got = ask(reasoner, program, &mut state, &query)?;
+    let pass = got.as_deref().map(canonical) == Some(canonical(expect));
+    Ok(CaseResult {
+        id: case.id.clone(),
+        pass,
+        detail: format!(
+            "expected {expect}, chose {}",
+            got.as_deref().unwrap_or("(no action)")
+        ),
+    })
+}
+
+fn run_constraints(
+    reasoner: &mut dyn Reasoner,
+    program: &Loaded,
+    case: &Case,
+    candidates: &[(String, bool)],
+) -> anyhow::Result<Vec<CaseResult>> {
+    let mut state = reach_state(case)?;
+    let drone = state.sim.observe().drone.id;
+    let mut out = Vec::new();
+    for (action, legal) in candidates {
+        let query = format!("legal_action({action}, {})", atom(&drone));
+        let got = ask(reasoner, program, &mut state, &query)?.is_some();
+        out.push(CaseResult {
+            id: format!("{}: {action}", case.id),
+            pass: got == *legal,
+            detail: format!(
+                "labelled {}, the KB says {}",
+                if *legal { "legal" } else { "illegal" },
+                if got { "legal" } else { "illegal" }
+            ),
+        });
+    }
+    Ok(out)
+}
+
+/// Runs one ablation file.
+///
+/// # Errors
+/// Engine failures, a setup that cannot be reached, a knowledge base that does not load.
+pub fn run_ablation(
+    reasoner: &mut dyn Reasoner,
+    kb: &KnowledgeBase,
+    file: &AblationFile,
+    progress: &mut dyn FnMut(&str),
+) -> anyhow::Result<AblationResult> {
+    let name = format!("ablation_{:?}", file.kind).to_lowercase();
+    let program = load_program(reasoner, kb, &name, &file.remove)?;
+    let mut results = Vec::new();
+    for case in &file.cases {
+        progress(&format!("{:?} {}", file.kind, case.id));
+        match &case.labels {
+            Labels::Navigation {
+                target,
+                detour,
+                collision,
+                max_hops,
+            } => results.push(run_navigation(
+                reasoner, &program, case, target, *detour, *collision, *max_hops,
+            )?),
+            Labels::Interaction { expect } => {
+                results.push(run_interaction(reasoner, &program, case, expect)?)
+            }
+            Labels::Constraints { candidates } => {
+                results.extend(run_constraints(reasoner, &program, case, candidates)?)
+            }
+        }
+    }
+    Ok(AblationResult {
+        kind: file.kind,
+        passed: results.iter().filter(|r| r.pass).count(),
+        total: results.len(),
+        results,
+    })
+}
+
+// ------------------------------------------------------------------ the task table
+
+/// One row of the task table.
+#[derive(Clone, Debug, Serialize)]
+pub struct TaskRow {
+    /// Scenario name.
+    pub task: String,
+    /// Runs (seeds).
+    pub runs: u32,
+    /// Seeds used.
+    pub seeds: Vec<u64>,
+    /// Mean total simulated time of a run, s.
+    pub sim_time_s: f64,
+    /// Mean simulated duration of an executed action, s.
+    pub sim_per_action_s: f64,
+    /// Reasoning wall time per decision over every run, ms.
+    pub reasoning_ms: Percentiles,
+    /// Mean decisions per run.
+    pub decisions: f64,
+    /// Runs that succeeded / runs.
+    pub success_rate: f64,
+    /// Per run: seed, success, end.
+    pub outcomes: Vec<RunOutcome>,
+}
+
+/// One run of the task table.
+#[derive(Clone, Debug, Serialize)]
+pub struct RunOutcome {
+    /// The seed.
+    pub seed: u64,
+    /// Success.
+    pub success: bool,
+    /// How it ended.
+    pub end: String,
+    /// Decisions.
+    pub decisions: u32,
+    /// Simulated time, s.
+    pub sim_time_s: f64,
+}
+
+/// Flies `task` with `runs` seeds.
+///
+/// # Errors
+/// Scenario, engine or knowledge-base failures (a failed mission is a result, not an error).
+pub fn run_task(
+    engine: &EngineCommand,
+    kb: &KnowledgeBase,
+    task: &str,
+    runs: u32,
+    progress: &mut dyn FnMut(&str),
+) -> anyhow::Result<TaskRow> {
+    let scenario = vecsra_sim::load_scenario(task).with_context(|| format!("task `{task}`"))?;
+    let mut reasoner = PipeReasoner::new(engine.clone())?;
+    let mut agent = Agent::new(&mut reasoner, kb, AgentConfig::default())
+        .context("loading the knowledge base into the engine")?;
+    let mut reasoning = Vec::new();
+    let mut action_s = Vec::new();
+    let mut outcomes = Vec::new();
+    let mut seeds = Vec::new();
+    for i in 0..runs {
+        let seed = scenario.seed.wrapping_add(u64::from(i));
+        progress(&format!("{task} seed {seed} ({}/{runs})", i + 1));
+        seeds.push(seed);
+        let mut sim = vecsra_sim::Sim::new(&scenario, seed)
+            .with_context(|| format!("building `{task}` with seed {seed}"))?;
+        let report = agent.run(&mut sim, &mut |d| {
+            reasoning.push(d.timings.reason_ms);
+            if let DecisionOutcome::Acted { outcome, .. } = &d.outcome {
+                action_s.push(outcome.duration_s);
+            }
+        })?;
+        outcomes.push(RunOutcome {
+            seed,
+            success: report.success,
+            end: report.end.describe(),
+            decisions: report.decisions,
+            sim_time_s: report.sim_time_s,
+        });
+    }
+    let n = f64::from(runs.max(1));
+    Ok(TaskRow {
+        task: task.into(),
+        runs,
+        seeds,
+        sim_time_s: outcomes.iter().map(|o| o.sim_time_s).sum::<f64>() / n,
+        sim_per_action_s: if action_s.is_empty() {
+            0.0
+        } else {
+            action_s.iter().sum::<f64>() / action_s.len() as f64
+        },
+        reasoning_ms: Percentiles::of(&reasoning),
+        decisions: outcomes.iter().map(|o| f64::from(o.decisions)).sum::<f64>() / n,
+        success_rate: outcomes.iter().filter(|o| o.success).count() as f64 / n,
+        outcomes,
+    })
+}
+
+// ------------------------------------------------------------------ the command
+
+/// Validated `eval` options.
+#[derive(Clone, Debug)]
+pub struct EvalOptions {
+    /// Seeds per task.
+    pub runs: u32,
+    /// JSON output.
+    pub json: bool,
+    /// Directory of the ablation files.
+    pub ablations: PathBuf,
+    /// How to start the engine.
+    pub engine: EngineCommand,
+    /// The knowledge base.
+    pub kb: KnowledgeBase,
+    /// Skip the task table (ablations only).
+    pub skip_tasks: bool,
+}
+
+/// The whole evaluation (the `--json` object).
+#[derive(Clone, Debug, Serialize)]
+pub struct EvalReport {
+    /// The task table.
+    pub tasks: Vec<TaskRow>,
+    /// The ablations.
+    pub ablations: Vec<AblationResult>,
+}
+
+/// Loads the three ablation files of `dir`, validating every label before anything runs.
+///
+/// # Errors
+/// A missing file or a bad label.
+pub fn load_ablations(dir: &Path) -> anyhow::Result<Vec<AblationFile>> {
+    let mut files = Vec::new();
+    for name in ABLATIONS {
+        let path = dir.join(format!("{name}.toml"));
+        if !path.is_file() {
+            bail!("{}: missing ablation file", path.display());
+        }
+        let f = load_ablation(&path)?;
+        let want = match name {
+            "navigation" => Kind::Navigation,
+            "interaction" => Kind::Interaction,
+            _ => Kind::Constraints,
+        };
+        if f.kind != want {
+            bail!(
+                "{}:1:1: field `kind`: expected {want:?}, found {:?}",
+                path.display(),
+                f.kind
+            );
+        }
+        files.push(f);
+    }
+    Ok(files)
+}
+
+/// Runs `eval`; returns the exit code (0 all passed, 1 otherwise).
+///
+/// # Errors
+/// Bad ablation files (before anything runs), engine and scenario failures.
+pub fn eval(opts: &EvalOptions) -> anyhow::Result<u8> {
+    let files = load_ablations(&opts.ablations)?;
+    let tty = std::io::stderr().is_terminal();
+    let mut progress = |s: &str| {
+        if tty {
+            eprint!("\r\x1b[2Keval: {s}");
+            let _ = std::io::stderr().flush();
+        }
+    };
+    let mut tasks = Vec::new();
+    if !opts.skip_tasks {
+        for task in TASKS {
+            tasks.push(run_task(
+                &opts.engine,
+                &opts.kb,
+                task,
+                opts.runs,
+                &mut progress,
+            )?);
+        }
+    }
+    let mut reasoner = PipeReasoner::new(opts.engine.clone())?;
+    let mut ablations = Vec::new();
+    for f in &files {
+        ablations.push(run_ablation(&mut reasoner, &opts.kb, f, &mut progress)?);
+    }
+    if tty {
+        eprint!("\r\x1b[2K");
+    }
+    let report = EvalReport { tasks, ablations };
+    let mut out = std::io::stdout().lock();
+    if opts.json {
+        let _ = writeln!(out, "{}", serde_json::to_string(&report)?);
+    } else {
+        let _ = write!(out, "{}", render(&report));
+    }
+    let ok = report.tasks.iter().all(|t| t.success_rate == 1.0)
+        && report.ablations.iter().all(|a| a.passed == a.total);
+    Ok(if ok { 0 } else { 1 })
+}
+
+/// `vecsra-cli eval`: validates the flags and the ablation files, then runs [`eval`].
+///
+/// # Errors
+/// Bad flags or files (exit 2 in `main`), engine failures.
+pub fn eval_command(args: crate::cli::EvalArgs) -> anyhow::Result<u8> {
+    if args.runs == 0 {
+        bail!("--runs must be at least 1");
+    }
+    let engine = if args.engine == "bundled" {
+        let exe = std::env::current_exe()
+            .context("--engine bundled: cannot find this program's own path")?;
+        EngineCommand::cli_binary(exe)
+    } else {
+        let p = PathBuf::from(&args.engine);
+        if !p.is_file() {
+            bail!(
+                "--engine {}: no such file; give `bundled` or the path of a vecsra-scasp binary",
+                args.engine
+            );
+        }
+        EngineCommand::scasp_binary(p)
+    };
+    let dir = args.kb.clone().unwrap_or_else(KnowledgeBase::default_dir);
+    let kb = KnowledgeBase::load_dir(&dir).context("loading the knowledge base")?;
+    eval(&EvalOptions {
+        runs: args.runs,
+        json: args.json,
+        ablations: args.ablations.unwrap_or_else(ablations_dir),
+        engine,
+        kb,
+        skip_tasks: args.ablations_only,
+    })
+}
+
+/// The human-readable tables.
+pub fn render(r: &EvalReport) -> String {
+    use std::fmt::Write as _;
+    let mut s = String::new();
+    if !r.tasks.is_empty() {
+        let _ = writeln!(
+            s,
+            "{:<12} {:>5} {:>11} {:>13} {:>9} {:>9} {:>10} {:>8}",
+            "task",
+            "runs",
+            "sim time s",
+            "s per action",
+            "p50 ms",
+            "p99 ms",
+            "decisions",
+            "success"
+        );
+        for t in &r.tasks {
+            let _ = writeln!(
+                s,
+                "{:<12} {:>5} {:>11.1} {:>13.2} {:>9.2} {:>9.2} {:>10.1} {:>7.0}%",
+                t.task,
+                t.runs,
+                t.sim_time_s,
+                t.sim_per_action_s,
+                t.reasoning_ms.p50,
+                t.reasoning_ms.p99,
+                t.decisions,
+                100.0 * t.success_rate
+            );
+        }
+        let _ = writeln!(s);
+    }
+    for a in &r.ablations {
+        let _ = writeln!(s, "ablation {:?}: {}/{} passed", a.kind, a.passed, a.total);
+        for c in a.results.iter().filter(|c| !c.pass) {
+            let _ = writeln!(s, "  FAIL {}: {}", c.id, c.detail);
+        }
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
+        let p = dir.join(name);
+        std::fs::write(&p, text).unwrap();
+        p
+    }
+
+    fn tmp(tag: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!("vecsra-eval-{tag}-{}", std::process::id()));
+        std::fs::create_dir_all(&d).unwrap();
+        d
+    }
+
+    #[test]
+    fn bundled_ablation_files_validate() {
+        let files = load_ablations(&ablations_dir()).expect("bundled files are valid");
+        assert_eq!(files.len(), 3);
+        assert_eq!(files[0].cases.len(), 10);
+        assert_eq!(files[1].cases.len(), 10);
+        assert_eq!(files[2].cases.len(), 10);
+        let detours = files[0]
+            .cases
+            .iter()
+            .filter(|c| matches!(c.labels, Labels::Navigation { detour: true, .. }))
+            .count();
+        assert!(detours >= 3, "several navigation cases need detours");
+        assert_eq!(
+            files[0]
+                .cases
+                .iter()
+                .filter(|c| matches!(
+                    c.labels,
+                    Labels::Navigation {
+                        collision: true,
+                        ..
+                    }
+                ))
+                .count(),
+            1
+        );
+        for c in &files[2].cases {
+            let Labels::Constraints { candidates } = &c.labels else {
+                panic!("{c:?}")
+            };
+            assert_eq!(candidates.len(), 10, "{}", c.id);
+        }
+    }
+
+    #[test]
+    fn a_missing_label_names_file_line_and_field() {
+        let d = tmp("missing");
+        let p = write(
+            &d,
+            "nav.toml",
+            "kind = \"navigation\"\n\n[[case]]\nid = \"a\"\nscenario = \"delivery\"\ntarget = \"pickup\"\nexpect_detour = true\nmax_hops = 2\n",
+        );
+        let e = load_ablation(&p).unwrap_err().to_string();
+        assert!(e.contains("nav.toml:3:"), "{e}");
+        assert!(e.contains("field `expect_collision`"), "{e}");
+    }
+
+    #[test]
+    fn a_bad_label_type_names_its_line() {
+        let d = tmp("badtype");
+        let p = write(
+            &d,
+            "c.toml",
+            "kind = \"constraints\"\n[[case]]\nid = \"a\"\nscenario = \"delivery\"\ncandidates = [\n  { action = \"land\", legal = \"no\" },\n]\n",
+        );
+        let e = load_ablation(&p).unwrap_err().to_string();
+        assert!(e.contains("c.toml:6:"), "{e}");
+    }
+
+    #[test]
+    fn a_bad_action_term_names_its_column() {
+        let d = tmp("badterm");
+        let p = write(
+            &d,
+            "i.toml",
+            "kind = \"interaction\"\nremove = [\"go_to/3\"]\n[[case]]\nid = \"a\"\nscenario = \"delivery\"\nexpect = \"spray(\"\n",
+        );
+        let e = load_ablation(&p).unwrap_err().to_string();
+        assert!(e.contains("i.toml:6:10: field `expect`"), "{e}");
+    }
+
+    #[test]
+    fn unknown_fields_scenarios_and_wrong_labels_are_errors() {
+        let d = tmp("unknown");
+        let p = write(
+            &d,
+            "i.toml",
+            "kind = \"interaction\"\n[[case]]\nid = \"a\"\nscenario = \"delivery\"\nexpect = \"land\"\nexpcet = \"x\"\n",
+        );
+        let e = load_ablation(&p).unwrap_err().to_string();
+        assert!(e.contains("i.toml:") && e.contains("expcet"), "{e}");
+        let p = write(
+            &d,
+            "j.toml",
+            "kind = \"interaction\"\n[[case]]\nid = \"a\"\nscenario = \"nowhere\"\nexpect = \"land\"\n",
+        );
+        let e = load_ablation(&p).unwrap_err().to_string();
+        assert!(e.contains("j.toml:4:12: field `scenario`"), "{e}");
+        let p = write(
+            &d,
+            "k.toml",
+            "kind = \"interaction\"\n[[case]]\nid = \"a\"\nscenario = \"delivery\"\nexpect = \"land\"\nmax_hops = 3\n",
+        );
+        let e = load_ablation(&p).unwrap_err().to_string();
+        assert!(
+            e.contains("field `max_hops`") && e.contains("not a label"),
+            "{e}"
+        );
+        assert!(
+            load_ablations(&d)
+                .unwrap_err()
+                .to_string()
+                .contains("missing ablation file")
+        );
+    }
+}

@@ -1,0 +1,1571 @@
+//! The MCAP recording of a mission (`vecsra-cli run ... --mcap FILE`, issue 7; architecture.md,
+//! "A decision, step by step", step 6): a file that Foxglove opens as a 3D replay.
+//!
+//! # Channels
+//! Every timestamp (`log_time`, `publish_time` and the timestamps inside the messages) is
+//! **simulated time** in nanoseconds since the start of the mission (Foxglove shows it as a
+//! date in January 1970). Messages are written in time order.
+//!
+//! | topic | schema (encoding) | message encoding | when |
+//! |---|---|---|---|
+//! | `/scene/static` | `foxglove.SceneUpdate` (protobuf) | protobuf | first snapshot, then whenever a static entity, zone or waypoint changes |
+//! | `/scene/dynamic` | `foxglove.SceneUpdate` (protobuf) | protobuf | every snapshot |
+//! | `/tf` | `foxglove.FrameTransform` (protobuf) | protobuf | every snapshot |
+//! | `/log` | `foxglove.Log` (protobuf) | protobuf | one per decision |
+//! | `/decision` | `vecsra.DecisionRecord` (jsonschema) | json | one per decision |
+//! | `/decision/facts` | `vecsra.DecisionFacts` (jsonschema) | json | one per decision |
+//! | `/mission` | `vecsra.MissionReport` (jsonschema) | json | once, at the end |
+//!
+//! A *snapshot* is a [`Scene`]: [`SceneTap`] takes one each time the agent observes the world
+//! and each time a command finishes, so the drone moves between decisions.
+//!
+//! - `/scene/static` holds the entities that cannot move (ground, roads, buildings, beds, the
+//!   pad), the zones (translucent prisms: red no-fly, orange no-driving, blue search) and the
+//!   waypoints (small grey spheres). Each update first deletes everything on the topic, so the
+//!   latest message alone is the whole static world (Foxglove shows the latest message of a
+//!   topic after a seek).
+//! - `/scene/dynamic` holds every moving entity (debris, vehicles, trucks, people, packages,
+//!   unknown objects, the drone), again whole in each update. The drone is drawn in frame
+//!   `drone` (frame-locked), every other entity in frame `world`. A carried package is drawn
+//!   where the world has it and is tied to the drone by a yellow tether line; its entity
+//!   carries the metadata `held = true`.
+//! - `/tf` is the transform `world` → `drone` (the drone's pose).
+//! - `/log` is one line per decision: `#K t=12.3s move_to(w1) — reason [outcome]`, level info,
+//!   warning when the command failed, error for "no legal plan" and engine failures.
+//! - `/decision` is the [`DecisionRecord`] exactly as `vecsra-core` made it (serde JSON): the
+//!   facts (full text for the first decision, then a hash plus the lines added and removed),
+//!   the query, every slicing attempt, the answer, the justification tree, the one-line reason,
+//!   the per-stage timings and the outcome.
+//! - `/decision/facts` is the whole fact set of the decision, rebuilt from those diffs:
+//!   `{"step": 3, "sim_time_s": 12.5, "hash": "…", "count": 120, "facts": ["drone_at(…).", …]}`
+//!   (lines in the order of the rebuild, which is the emission order of the first decision
+//!   followed by additions; `hash` is the record's hash of the emitted text).
+//! - `/mission` is the [`MissionReport`].
+//!
+//! A metadata record `vecsra` holds `scenario`, `seed`, `goal` and `writer`.
+//!
+//! # Reading back
+//! [`read_mcap`] reads a file with every check the `mcap` crate offers (magic at both ends,
+//! chunk CRCs before use, the data-section and summary-section CRCs, nothing after the end
+//! magic), checks the summary statistics against what it read, and decodes the channels
+//! above. A truncated or corrupted file is an error, never a partial result.
+//! [`Replay::check`] then checks the replay itself: every decision present once, in order,
+//! with its log line, and the scene and transform channels non-empty.
+
+use std::cell::RefCell;
+use std::collections::{BTreeMap, HashMap};
+use std::fmt;
+use std::fs::File;
+use std::io::{BufWriter, Seek, Write};
+use std::path::Path;
+use std::rc::Rc;
+
+use foxglove::messages::{
+    Color, CubePrimitive, CylinderPrimitive, FrameTransform, KeyValuePair, LinePrimitive, Log,
+    Point3, Pose as FgPose, Quaternion, SceneEntity as FgEntity, SceneEntityDeletion, SceneUpdate,
+    SpherePrimitive, TextPrimitive, Timestamp, Vector3, line_primitive, log, scene_entity_deletion,
+};
+use foxglove::{Decode, Encode};
+use mcap::records::MessageHeader;
+use mcap::sans_io::{LinearReadEvent, LinearReader, LinearReaderOptions};
+use serde::{Deserialize, Serialize};
+use vecsra_core::env::{
+    self, CommandResult, Environment, ObjectKind, Scene, SceneEntity, Shape, ZoneKind,
+};
+use vecsra_core::record::{DecisionOutcome, DecisionRecord, MissionReport};
+
+/// Topic of the static part of the scene.
+pub const TOPIC_SCENE_STATIC: &str = "/scene/static";
+/// Topic of the moving part of the scene.
+pub const TOPIC_SCENE_DYNAMIC: &str = "/scene/dynamic";
+/// Topic of the drone's transform.
+pub const TOPIC_TF: &str = "/tf";
+/// Topic of the one-line decision log.
+pub const TOPIC_LOG: &str = "/log";
+/// Topic of the full decision records (JSON).
+pub const TOPIC_DECISION: &str = "/decision";
+/// Topic of the rebuilt fact sets (JSON).
+pub const TOPIC_FACTS: &str = "/decision/facts";
+/// Topic of the mission report (JSON).
+pub const TOPIC_MISSION: &str = "/mission";
+
+/// The fixed frame.
+pub const FRAME_WORLD: &str = "world";
+/// The drone's frame.
+pub const FRAME_DRONE: &str = "drone";
+
+/// Schema name of [`TOPIC_DECISION`].
+pub const SCHEMA_DECISION: &str = "vecsra.DecisionRecord";
+/// Schema name of [`TOPIC_FACTS`].
+pub const SCHEMA_FACTS: &str = "vecsra.DecisionFacts";
+/// Schema name of [`TOPIC_MISSION`].
+pub const SCHEMA_MISSION: &str = "vecsra.MissionReport";
+
+/// Every topic the writer creates, with its schema name and message encoding.
+pub const CHANNELS: [(&str, &str, &str); 7] = [
+    (TOPIC_SCENE_STATIC, "foxglove.SceneUpdate", "protobuf"),
+    (TOPIC_SCENE_DYNAMIC, "foxglove.SceneUpdate", "protobuf"),
+    (TOPIC_TF, "foxglove.FrameTransform", "protobuf"),
+    (TOPIC_LOG, "foxglove.Log", "protobuf"),
+    (TOPIC_DECISION, SCHEMA_DECISION, "json"),
+    (TOPIC_FACTS, SCHEMA_FACTS, "json"),
+    (TOPIC_MISSION, SCHEMA_MISSION, "json"),
+];
+
+const DECISION_SCHEMA_JSON: &str = r#"{
+  "$schema": "https://json-schema.org/draft/2020-12/schema",
+  "title": "vecsra.DecisionRecord",
+  "description": "One decision of a vecsra mission (vecsra_core::record::DecisionRecord)",
+  "type": "object",
+  "required": ["step", "sim_time_s", "sim_time_after_s", "query", "facts", "slice", "reason", "timings", "outcome"],
+  "properties": {
+    "step": {"type": "integer", "description": "1-based decision number"},
+    "sim_time_s": {"type": "number", "description": "simulated time of the decision"},
+    "sim_time_after_s": {"type": "number", "description": "simulated time after its action"},
+    "query": {"type": "string"},
+    "facts": {
+      "type": "object",
+      "properties": {
+        "hash": {"type": "string"},
+        "count": {"type": "integer"},
+        "text": {"type": "string"},
+        "added": {"type": "array", "items": {"type": "string"}},
+        "removed": {"type": "array", "items": {"type": "string"}}
+      }
+    },
+    "slice": {
+      "type": "object",
+      "properties": {
+        "enabled": {"type": "boolean"},
+        "rules": {"type": "array", "items": {"type": "integer"}},
+        "facts_total": {"type": "integer"},
+        "attempts": {"type": "array", "items": {"type": "object"}}
+      }
+    },
+    "answer": {
+      "type": ["object", "null"],
+      "properties": {
+        "action": {"type": "string"},
+        "bindings": {"type": "object", "additionalProperties": {"type": "string"}},
+        "steps": {"type": "integer"}
+      }
+    },
+    "justification": {"description": "the justification tree"},
+    "human": {"type": "string"},
+    "reason": {"type": "string"},
+    "timings": {
+      "type": "object",
+      "properties": {
+        "observe_ms": {"type": "number"},
+        "emit_ms": {"type": "number"},
+        "slice_ms": {"type": "number"},
+        "reason_ms": {"type": "number"},
+        "act_ms": {"type": "number"},
+        "engine_ms": {"type": "number"}
+      }
+    },
+    "outcome": {"type": "object", "properties": {"kind": {"type": "string"}}}
+  }
+}"#;
+
+const FACTS_SCHEMA_JSON: &str = r#"{
+  "$schema": "https://json-schema.org/draft/2020-12/schema",
+  "title": "vecsra.DecisionFacts",
+  "description": "The whole fact set of one decision, rebuilt from the record's diffs",
+  "type": "object",
+  "required": ["step", "sim_time_s", "hash", "count", "facts"],
+  "properties": {
+    "step": {"type": "integer"},
+    "sim_time_s": {"type": "number"},
+    "hash": {"type": "string", "description": "FNV-1a hash of the emitted fact text"},
+    "count": {"type": "integer"},
+    "facts": {"type": "array", "items": {"type": "string"}}
+  }
+}"#;
+
+const MISSION_SCHEMA_JSON: &str = r#"{
+  "$schema": "https://json-schema.org/draft/2020-12/schema",
+  "title": "vecsra.MissionReport",
+  "description": "The end of a vecsra mission (vecsra_core::record::MissionReport)",
+  "type": "object",
+  "required": ["scenario", "seed", "goal", "success", "end", "actions", "decisions", "sim_time_s"],
+  "properties": {
+    "scenario": {"type": "string"},
+    "seed": {"type": "integer"},
+    "goal": {"type": "string"},
+    "success": {"type": "boolean"},
+    "end": {"type": "object"},
+    "actions": {"type": "array", "items": {"type": "string"}},
+    "decisions": {"type": "integer"},
+    "sim_time_s": {"type": "number"},
+    "reasoning_ms": {"type": "object"},
+    "violations": {"type": "array"},
+    "reports": {"type": "array"}
+  }
+}"#;
+
+/// An error writing an MCAP file.
+#[derive(Debug)]
+pub enum McapWriteError {
+    /// Creating or writing the file failed.
+    Io {
+        /// The file.
+        path: String,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// The `mcap` writer failed.
+    Mcap(mcap::McapError),
+    /// A protobuf message could not be encoded.
+    Encode(String),
+    /// A JSON message could not be serialized.
+    Json(serde_json::Error),
+    /// A sim time was negative or not finite.
+    BadTime {
+        /// What was being written.
+        what: &'static str,
+        /// The time.
+        time_s: f64,
+    },
+}
+
+impl fmt::Display for McapWriteError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            McapWriteError::Io { path, source } => write!(f, "cannot write `{path}`: {source}"),
+            McapWriteError::Mcap(e) => write!(f, "MCAP writer: {e}"),
+            McapWriteError::Encode(e) => write!(f, "protobuf encoding: {e}"),
+            McapWriteError::Json(e) => write!(f, "JSON encoding: {e}"),
+            McapWriteError::BadTime { what, time_s } => {
+                write!(f, "{what} has an invalid simulated time {time_s}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for McapWriteError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            McapWriteError::Io { source, .. } => Some(source),
+            McapWriteError::Mcap(e) => Some(e),
+            McapWriteError::Json(e) => Some(e),
+            _ => None,
+        }
+    }
+}
+
+impl From<mcap::McapError> for McapWriteError {
+    fn from(e: mcap::McapError) -> Self {
+        McapWriteError::Mcap(e)
+    }
+}
+
+impl From<serde_json::Error> for McapWriteError {
+    fn from(e: serde_json::Error) -> Self {
+        McapWriteError::Json(e)
+    }
+}
+
+/// What the file is a recording of (the `vecsra` metadata record).
+#[derive(Clone, Debug, PartialEq)]
+pub struct RunInfo {
+    /// Scenario name.
+    pub scenario: String,
+    /// The seed.
+    pub seed: u64,
+    /// The goal term.
+    pub goal: String,
+}
+
+/// Simulated seconds to MCAP nanoseconds.
+fn nanos(what: &'static str, time_s: f64) -> Result<u64, McapWriteError> {
+    if !time_s.is_finite() || time_s < 0.0 {
+        return Err(McapWriteError::BadTime { what, time_s });
+    }
+    Ok((time_s * 1e9).round() as u64)
+}
+
+fn stamp(ns: u64) -> Timestamp {
+    Timestamp::new((ns / 1_000_000_000) as u32, (ns % 1_000_000_000) as u32)
+}
+
+fn encode<T: Encode>(msg: &T) -> Result<Vec<u8>, McapWriteError> {
+    let mut buf = Vec::with_capacity(msg.encoded_len().unwrap_or(256));
+    msg.encode(&mut buf)
+        .map_err(|e| McapWriteError::Encode(e.to_string()))?;
+    Ok(buf)
+}
+
+fn vec3(x: f64, y: f64, z: f64) -> Vector3 {
+    Vector3 { x, y, z }
+}
+
+fn colour(c: [f32; 4]) -> Color {
+    Color {
+        r: f64::from(c[0]),
+        g: f64::from(c[1]),
+        b: f64::from(c[2]),
+        a: f64::from(c[3]),
+    }
+}
+
+fn fg_pose(p: &env::Pose) -> FgPose {
+    FgPose {
+        position: Some(vec3(p.position.x, p.position.y, p.position.z)),
+        orientation: Some(Quaternion {
+            x: p.rotation[0],
+            y: p.rotation[1],
+            z: p.rotation[2],
+            w: p.rotation[3],
+        }),
+    }
+}
+
+fn identity_pose() -> FgPose {
+    FgPose {
+        position: Some(vec3(0.0, 0.0, 0.0)),
+        orientation: Some(Quaternion {
+            x: 0.0,
+            y: 0.0,
+            z: 0.0,
+            w: 1.0,
+        }),
+    }
+}
+
+/// Half of a shape's height (for placing labels).
+fn half_height(shape: &Shape) -> f64 {
+    match shape {
+        Shape::Box { half_extents } => half_extents.z,
+        Shape::Sphere { radius } => *radius,
+        Shape::Cylinder { half_height, .. } => *half_height,
+    }
+}
+
+fn kv(key: &str, value: impl Into<String>) -> KeyValuePair {
+    KeyValuePair {
+        key: key.into(),
+        value: value.into(),
+    }
+}
+
+fn label(text: &str, at: (f64, f64, f64)) -> TextPrimitive {
+    TextPrimitive {
+        pose: Some(FgPose {
+            position: Some(vec3(at.0, at.1, at.2)),
+            orientation: identity_pose().orientation,
+        }),
+        billboard: true,
+        font_size: 12.0,
+        scale_invariant: true,
+        color: Some(Color {
+            r: 1.0,
+            g: 1.0,
+            b: 1.0,
+            a: 0.9,
+        }),
+        text: text.into(),
+    }
+}
+
+fn empty_entity(ns: u64, frame: &str, id: String) -> FgEntity {
+    FgEntity {
+        timestamp: Some(stamp(ns)),
+        frame_id: frame.into(),
+        id,
+        lifetime: None,
+        frame_locked: false,
+        metadata: vec![],
+        arrows: vec![],
+        cubes: vec![],
+        spheres: vec![],
+        cylinders: vec![],
+        lines: vec![],
+        triangles: vec![],
+        texts: vec![],
+        models: vec![],
+    }
+}
+
+/// One scene entity as a Foxglove entity (`pose` overrides where it is drawn).
+fn entity(ns: u64, e: &SceneEntity, frame: &str, pose: FgPose, held: bool) -> FgEntity {
+    let mut out = empty_entity(ns, frame, format!("obj/{}", e.id));
+    out.frame_locked = frame != FRAME_WORLD;
+    out.metadata = vec![
+        kv("id", e.id.clone()),
+        kv("kind", e.kind.as_str()),
+        kv("moving", e.moving.to_string()),
+    ];
+    if held {
+        out.metadata.push(kv("held", "true"));
+    }
+    let color = Some(colour(e.colour));
+    match &e.shape {
+        Shape::Box { half_extents } => out.cubes.push(CubePrimitive {
+            pose: Some(pose.clone()),
+            size: Some(vec3(
+                2.0 * half_extents.x,
+                2.0 * half_extents.y,
+                2.0 * half_extents.z,
+            )),
+            color,
+        }),
+        Shape::Sphere { radius } => out.spheres.push(SpherePrimitive {
+            pose: Some(pose.clone()),
+            size: Some(vec3(2.0 * radius, 2.0 * radius, 2.0 * radius)),
+            color,
+        }),
+        Shape::Cylinder {
+            radius,
+            half_height,
+        } => out.cylinders.push(CylinderPrimitive {
+            pose: Some(pose.clone()),
+            size: Some(vec3(2.0 * radius, 2.0 * radius, 2.0 * half_height)),
+            bottom_scale: 1.0,
+            top_scale: 1.0,
+            color,
+        }),
+    }
+    if !matches!(e.kind, ObjectKind::Ground | ObjectKind::Road) {
+        let p = pose.position.clone().unwrap_or_default();
+        out.texts
+            .push(label(&e.id, (p.x, p.y, p.z + half_height(&e.shape) + 0.8)));
+    }
+    out
+}
+
+fn zone_entity(ns: u64, z: &env::Zone) -> FgEntity {
+    let mut out = empty_entity(ns, FRAME_WORLD, format!("zone/{}", z.id));
+    out.metadata = vec![kv("id", z.id.clone()), kv("kind", z.kind.as_str())];
+    let (r, g, b) = match z.kind {
+        ZoneKind::NoFly => (0.9, 0.1, 0.1),
+        ZoneKind::NoDriving => (1.0, 0.55, 0.0),
+        _ => (0.2, 0.4, 1.0),
+    };
+    let cx = 0.5 * (z.min[0] + z.max[0]);
+    let cy = 0.5 * (z.min[1] + z.max[1]);
+    out.cubes.push(CubePrimitive {
+        pose: Some(FgPose {
+            position: Some(vec3(cx, cy, 0.5 * z.ceiling_m)),
+            orientation: identity_pose().orientation,
+        }),
+        size: Some(vec3(
+            (z.max[0] - z.min[0]).abs(),
+            (z.max[1] - z.min[1]).abs(),
+            z.ceiling_m.abs(),
+        )),
+        color: Some(Color { r, g, b, a: 0.15 }),
+    });
+    out.texts.push(label(
+        &format!("{} ({})", z.id, z.kind.as_str()),
+        (cx, cy, z.ceiling_m + 0.5),
+    ));
+    out
+}
+
+fn waypoint_entity(ns: u64, w: &env::Waypoint) -> FgEntity {
+    let mut out = empty_entity(ns, FRAME_WORLD, format!("wp/{}", w.id));
+    out.metadata = vec![kv("id", w.id.clone()), kv("role", w.role.as_str())];
+    if let Some(t) = &w.target {
+        out.metadata.push(kv("target", t.clone()));
+    }
+    let p = &w.position;
+    out.spheres.push(SpherePrimitive {
+        pose: Some(FgPose {
+            position: Some(vec3(p.x, p.y, p.z)),
+            orientation: identity_pose().orientation,
+        }),
+        size: Some(vec3(0.6, 0.6, 0.6)),
+        color: Some(Color {
+            r: 0.7,
+            g: 0.7,
+            b: 0.7,
+            a: 0.6,
+        }),
+    });
+    out.texts.push(label(&w.id, (p.x, p.y, p.z + 0.7)));
+    out
+}
+
+fn delete_all(ns: u64) -> SceneEntityDeletion {
+    SceneEntityDeletion {
+        timestamp: Some(stamp(ns)),
+        r#type: scene_entity_deletion::Type::All as i32,
+        id: String::new(),
+    }
+}
+
+/// The drone's pose in the world: its scene entity's pose, or its state's position.
+fn drone_pose(scene: &Scene) -> env::Pose {
+    scene
+        .entities
+        .iter()
+        .find(|e| e.kind == ObjectKind::Drone)
+        .map(|e| e.pose)
+        .unwrap_or(env::Pose {
+            position: scene.drone.position,
+            rotation: [0.0, 0.0, 0.0, 1.0],
+        })
+}
+
+/// The static and dynamic scene updates and the drone transform of one snapshot.
+fn scene_messages(ns: u64, scene: &Scene) -> (SceneUpdate, SceneUpdate, FrameTransform) {
+    let mut statics = SceneUpdate {
+        deletions: vec![delete_all(ns)],
+        entities: vec![],
+    };
+    let mut dynamics = SceneUpdate {
+        deletions: vec![delete_all(ns)],
+        entities: vec![],
+    };
+    let drone = drone_pose(scene);
+    let holding = scene.drone.holding.as_deref();
+    for e in &scene.entities {
+        if e.kind == ObjectKind::Drone {
+            dynamics
+                .entities
+                .push(entity(ns, e, FRAME_DRONE, identity_pose(), false));
+            continue;
+        }
+        let held = holding == Some(e.id.as_str());
+        let mut fe = entity(ns, e, FRAME_WORLD, fg_pose(&e.pose), held);
+        if held {
+            let d = drone.position;
+            let p = e.pose.position;
+            fe.lines.push(LinePrimitive {
+                r#type: line_primitive::Type::LineStrip as i32,
+                pose: Some(identity_pose()),
+                thickness: 0.05,
+                scale_invariant: false,
+                points: vec![
+                    Point3 {
+                        x: d.x,
+                        y: d.y,
+                        z: d.z,
+                    },
+                    Point3 {
+                        x: p.x,
+                        y: p.y,
+                        z: p.z,
+                    },
+                ],
+                color: Some(Color {
+                    r: 1.0,
+                    g: 0.9,
+                    b: 0.1,
+                    a: 1.0,
+                }),
+                colors: vec![],
+                indices: vec![],
+            });
+        }
+        if e.moving {
+            dynamics.entities.push(fe);
+        } else {
+            statics.entities.push(fe);
+        }
+    }
+    statics
+        .entities
+        .extend(scene.zones.iter().map(|z| zone_entity(ns, z)));
+    statics
+        .entities
+        .extend(scene.waypoints.iter().map(|w| waypoint_entity(ns, w)));
+    let tf = FrameTransform {
+        timestamp: Some(stamp(ns)),
+        parent_frame_id: FRAME_WORLD.into(),
+        child_frame_id: FRAME_DRONE.into(),
+        translation: Some(vec3(drone.position.x, drone.position.y, drone.position.z)),
+        rotation: Some(Quaternion {
+            x: drone.rotation[0],
+            y: drone.rotation[1],
+            z: drone.rotation[2],
+            w: drone.rotation[3],
+        }),
+    };
+    (statics, dynamics, tf)
+}
+
+/// What identifies the static part of a scene (to publish it only when it changes).
+fn static_key(scene: &Scene) -> String {
+    let statics: Vec<&SceneEntity> = scene.entities.iter().filter(|e| !e.moving).collect();
+    serde_json::to_string(&(&statics, &scene.zones, &scene.waypoints)).unwrap_or_default()
+}
+
+/// The log line of a decision and its level.
+pub fn log_line(rec: &DecisionRecord) -> (String, log::Level) {
+    let (outcome, level) = match &rec.outcome {
+        DecisionOutcome::Acted { outcome, .. } => match &outcome.result {
+            CommandResult::Done => (
+                format!("done in {:.1}s", outcome.duration_s),
+                log::Level::Info,
+            ),
+            CommandResult::Failed(why) => (
+                format!("failed: {} after {:.1}s", why.tag(), outcome.duration_s),
+                log::Level::Warning,
+            ),
+        },
+        DecisionOutcome::Done => ("mission complete".to_string(), log::Level::Info),
+        DecisionOutcome::NoLegalPlan { .. } => ("no legal plan".to_string(), log::Level::Error),
+        DecisionOutcome::EngineFailure {
+            error, restarted, ..
+        } => (
+            format!(
+                "engine failure ({}): {error}",
+                if *restarted {
+                    "restarted"
+                } else {
+                    "not restarted"
+                }
+            ),
+            log::Level::Error,
+        ),
+    };
+    (
+        format!(
+            "#{} t={:.1}s {} — {} [{}]",
+            rec.step,
+            rec.sim_time_s,
+            rec.action_text(),
+            rec.reason,
+            outcome
+        ),
+        level,
+    )
+}
+
+/// The rebuilt fact set of one decision ([`TOPIC_FACTS`]).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DecisionFacts {
+    /// The decision.
+    pub step: u32,
+    /// Its simulated time.
+    pub sim_time_s: f64,
+    /// The record's hash of the emitted fact text.
+    pub hash: String,
+    /// The record's fact count.
+    pub count: usize,
+    /// Every fact line.
+    pub facts: Vec<String>,
+}
+
+struct Channels {
+    scene_static: u16,
+    scene_dynamic: u16,
+    tf: u16,
+    log: u16,
+    decision: u16,
+    facts: u16,
+    mission: u16,
+}
+
+/// Writes a mission as MCAP; see the module docs for the channels.
+///
+/// Feed it snapshots ([`McapRecorder::scene`], usually through a [`SceneTap`]) and decision
+/// records ([`McapRecorder::decision`]) in the order they happen, then call
+/// [`McapRecorder::finish`]. Snapshots are held back until the decision made at or after their
+/// time has been written, so the file stays in time order.
+pub struct McapRecorder<W: Write + Seek> {
+    writer: mcap::Writer<W>,
+    channels: Channels,
+    sequence: u32,
+    pending: Vec<(u64, Scene)>,
+    last_scene_ns: Option<u64>,
+    last_static: Option<String>,
+    fact_lines: Vec<String>,
+    last_ns: u64,
+    error: Option<McapWriteError>,
+    path: String,
+}
+
+impl McapRecorder<BufWriter<File>> {
+    /// Creates `path` and starts the recording.
+    ///
+    /// # Errors
+    /// The file cannot be created, or the header cannot be written.
+    pub fn create(path: &Path, info: &RunInfo) -> Result<Self, McapWriteError> {
+        let file = File::create(path).map_err(|source| McapWriteError::Io {
+            path: path.display().to_string(),
+            source,
+        })?;
+        let mut rec = McapRecorder::new(BufWriter::new(file), info)?;
+        rec.path = path.display().to_string();
+        Ok(rec)
+    }
+}
+
+impl<W: Write + Seek> McapRecorder<W> {
+    /// Starts a recording on `w`: header, schemas, channels and the `vecsra` metadata.
+    ///
+    /// # Errors
+    /// The underlying writer fails.
+    pub fn new(w: W, info: &RunInfo) -> Result<Self, McapWriteError> {
+        let opts = mcap::WriteOptions::new()
+            .profile("")
+            .library(concat!("vecsra-cli ", env!("CARGO_PKG_VERSION")))
+            // Single-threaded zstd: deterministic bytes and no worker threads.
+            .compression_threads(0);
+        let mut writer = mcap::Writer::with_options(w, opts)?;
+        let none = BTreeMap::new();
+        let proto = |writer: &mut mcap::Writer<W>,
+                     schema: Option<foxglove::Schema>,
+                     topic: &str|
+         -> Result<u16, McapWriteError> {
+            let schema = schema.ok_or_else(|| {
+                McapWriteError::Encode(format!("no schema for the messages of {topic}"))
+            })?;
+            let sid = writer.add_schema(&schema.name, &schema.encoding, &schema.data)?;
+            Ok(writer.add_channel(sid, topic, "protobuf", &none)?)
+        };
+        let scene_static = proto(&mut writer, SceneUpdate::get_schema(), TOPIC_SCENE_STATIC)?;
+        let scene_dynamic = proto(&mut writer, SceneUpdate::get_schema(), TOPIC_SCENE_DYNAMIC)?;
+        let tf = proto(&mut writer, FrameTransform::get_schema(), TOPIC_TF)?;
+        let log = proto(&mut writer, Log::get_schema(), TOPIC_LOG)?;
+        let json = |writer: &mut mcap::Writer<W>,
+                    name: &str,
+                    schema: &str,
+                    topic: &str|
+         -> Result<u16, McapWriteError> {
+            let sid = writer.add_schema(name, "jsonschema", schema.as_bytes())?;
+            Ok(writer.add_channel(sid, topic, "json", &none)?)
+        };
+        let decision = json(
+            &mut writer,
+            SCHEMA_DECISION,
+            DECISION_SCHEMA_JSON,
+            TOPIC_DECISION,
+        )?;
+        let facts = json(&mut writer, SCHEMA_FACTS, FACTS_SCHEMA_JSON, TOPIC_FACTS)?;
+        let mission = json(
+            &mut writer,
+            SCHEMA_MISSION,
+            MISSION_SCHEMA_JSON,
+            TOPIC_MISSION,
+        )?;
+        writer.write_metadata(&mcap::records::Metadata {
+            name: "vecsra".into(),
+            metadata: BTreeMap::from([
+                ("scenario".to_string(), info.scenario.clone()),
+                ("seed".to_string(), info.seed.to_string()),
+                ("goal".to_string(), info.goal.clone()),
+                (
+                    "writer".to_string(),
+                    concat!("vecsra-cli ", env!("CARGO_PKG_VERSION")).to_string(),
+                ),
+            ]),
+        })?;
+        Ok(McapRecorder {
+            writer,
+            channels: Channels {
+                scene_static,
+                scene_dynamic,
+                tf,
+                log,
+                decision,
+                facts,
+                mission,
+            },
+            sequence: 0,
+            pending: vec![],
+            last_scene_ns: None,
+            last_static: None,
+            fact_lines: vec![],
+            last_ns: 0,
+            error: None,
+            path: String::new(),
+        })
+    }
+
+    fn put(&mut self, channel_id: u16, ns: u64, data: &[u8]) -> Result<(), McapWriteError> {
+        self.sequence += 1;
+        // Keep the file in time order even if a caller's clock steps back.
+        let ns = ns.max(self.last_ns);
+        self.last_ns = ns;
+        self.writer.write_to_known_channel(
+            &MessageHeader {
+                channel_id,
+                sequence: self.sequence,
+                log_time: ns,
+                publish_time: ns,
+            },
+            data,
+        )?;
+        Ok(())
+    }
+
+    fn remember<T>(&mut self, r: Result<T, McapWriteError>) {
+        if let Err(e) = r
+            && self.error.is_none()
+        {
+            self.error = Some(e);
+        }
+    }
+
+    /// Queues a snapshot of the world (written with the next decision, or at the end).
+    /// A snapshot at the same simulated time as the previous one is dropped (no time passed).
+    pub fn scene(&mut self, scene: &Scene) {
+        match nanos("scene", scene.time_s) {
+            Ok(ns) => {
+                let last = self.pending.last().map(|(t, _)| *t).or(self.last_scene_ns);
+                if last != Some(ns) {
+                    self.pending.push((ns, scene.clone()));
+                }
+            }
+            Err(e) => self.remember::<()>(Err(e)),
+        }
+    }
+
+    fn write_scene(&mut self, ns: u64, scene: &Scene) -> Result<(), McapWriteError> {
+        self.last_scene_ns = Some(ns);
+        let (statics, dynamics, tf) = scene_messages(ns, scene);
+        let key = static_key(scene);
+        if self.last_static.as_deref() != Some(key.as_str()) {
+            let data = encode(&statics)?;
+            self.put(self.channels.scene_static, ns, &data)?;
+            self.last_static = Some(key);
+        }
+        let data = encode(&dynamics)?;
+        self.put(self.channels.scene_dynamic, ns, &data)?;
+        let data = encode(&tf)?;
+        self.put(self.channels.tf, ns, &data)
+    }
+
+    fn flush_scenes(&mut self, until_ns: Option<u64>) -> Result<(), McapWriteError> {
+        let split = match until_ns {
+            Some(t) => self.pending.partition_point(|(ns, _)| *ns <= t),
+            None => self.pending.len(),
+        };
+        let ready: Vec<(u64, Scene)> = self.pending.drain(..split).collect();
+        for (ns, scene) in &ready {
+            self.write_scene(*ns, scene)?;
+        }
+        Ok(())
+    }
+
+    fn write_decision(&mut self, rec: &DecisionRecord) -> Result<(), McapWriteError> {
+        let ns = nanos("decision", rec.sim_time_s)?;
+        self.flush_scenes(Some(ns))?;
+        let (message, level) = log_line(rec);
+        let log_msg = Log {
+            timestamp: Some(stamp(ns)),
+            level: level as i32,
+            message,
+            name: "vecsra.agent".into(),
+            file: String::new(),
+            line: rec.step,
+        };
+        let data = encode(&log_msg)?;
+        self.put(self.channels.log, ns, &data)?;
+        let data = serde_json::to_vec(rec)?;
+        self.put(self.channels.decision, ns, &data)?;
+        // Rebuild the whole fact set from the record's diffs (record.rs).
+        if let Some(text) = &rec.facts.text {
+            self.fact_lines = text.lines().map(str::to_string).collect();
+        } else {
+            let removed: std::collections::HashSet<&str> =
+                rec.facts.removed.iter().map(String::as_str).collect();
+            self.fact_lines.retain(|l| !removed.contains(l.as_str()));
+            self.fact_lines.extend(rec.facts.added.iter().cloned());
+        }
+        let facts = DecisionFacts {
+            step: rec.step,
+            sim_time_s: rec.sim_time_s,
+            hash: rec.facts.hash.clone(),
+            count: rec.facts.count,
+            facts: self.fact_lines.clone(),
+        };
+        let data = serde_json::to_vec(&facts)?;
+        self.put(self.channels.facts, ns, &data)
+    }
+
+    /// Writes a decision: its log line, its record and its fact set, after the snapshots taken
+    /// up to its time.
+    pub fn decision(&mut self, rec: &DecisionRecord) {
+        if self.error.is_some() {
+            return;
+        }
+        let r = self.write_decision(rec);
+        self.remember(r);
+    }
+
+    /// Writes the remaining snapshots and the mission report, and closes the file (summary,
+    /// indexes, footer).
+    ///
+    /// # Errors
+    /// The first error met while recording, or one while finishing.
+    pub fn finish(mut self, report: &MissionReport) -> Result<W, McapWriteError> {
+        if let Some(e) = self.error.take() {
+            return Err(e);
+        }
+        self.flush_scenes(None)?;
+        let ns = nanos("mission report", report.sim_time_s)?;
+        let data = serde_json::to_vec(report)?;
+        self.put(self.channels.mission, ns, &data)?;
+        self.writer.finish()?;
+        let mut w = self.writer.into_inner();
+        w.flush().map_err(|source| McapWriteError::Io {
+            path: self.path.clone(),
+            source,
+        })?;
+        Ok(w)
+    }
+}
+
+/// An [`Environment`] that passes everything through and hands a snapshot of the world to a
+/// recorder after each observation and each command.
+pub struct SceneTap<'e, W: Write + Seek> {
+    inner: &'e mut dyn Environment,
+    recorder: Rc<RefCell<McapRecorder<W>>>,
+}
+
+impl<'e, W: Write + Seek> SceneTap<'e, W> {
+    /// Wraps `inner`, recording into `recorder` (share it with the decision callback).
+    pub fn new(inner: &'e mut dyn Environment, recorder: Rc<RefCell<McapRecorder<W>>>) -> Self {
+        SceneTap { inner, recorder }
+    }
+
+    /// Takes a snapshot now.
+    pub fn snapshot(&mut self) {
+        let scene = self.inner.scene();
+        self.recorder.borrow_mut().scene(&scene);
+    }
+}
+
+impl<W: Write + Seek> Environment for SceneTap<'_, W> {
+    fn mission(&self) -> env::Mission {
+        self.inner.mission()
+    }
+
+    fn observe(&mut self) -> env::Observation {
+        let obs = self.inner.observe();
+        self.snapshot();
+        obs
+    }
+
+    fn execute(&mut self, command: &env::Command) -> env::Outcome {
+        let out = self.inner.execute(command);
+        self.snapshot();
+        out
+    }
+
+    fn scene(&self) -> Scene {
+        self.inner.scene()
+    }
+
+    fn sim_time(&self) -> f64 {
+        self.inner.sim_time()
+    }
+
+    fn safety_report(&self) -> Vec<env::Violation> {
+        self.inner.safety_report()
+    }
+
+    fn reports(&self) -> Vec<env::Report> {
+        self.inner.reports()
+    }
+}
+
+/// Records a whole mission: runs `run` with a tapped environment and a decision sink, then
+/// closes the file with the report `run` returns.
+///
+/// `run` gets the environment to fly in and a callback to call with every decision record.
+///
+/// # Errors
+/// Whatever `run` fails with, or a recording error (converted with `From`).
+pub fn record_mission<W, E, F>(
+    recorder: McapRecorder<W>,
+    env: &mut dyn Environment,
+    run: F,
+) -> Result<(MissionReport, W), E>
+where
+    W: Write + Seek,
+    E: From<McapWriteError>,
+    F: FnOnce(&mut dyn Environment, &mut dyn FnMut(&DecisionRecord)) -> Result<MissionReport, E>,
+{
+    let recorder = Rc::new(RefCell::new(recorder));
+    let report = {
+        let mut tap = SceneTap::new(env, Rc::clone(&recorder));
+        let sink = Rc::clone(&recorder);
+        let mut on_decision = move |d: &DecisionRecord| sink.borrow_mut().decision(d);
+        let report = run(&mut tap, &mut on_decision)?;
+        tap.snapshot();
+        report
+    };
+    let recorder = match Rc::try_unwrap(recorder) {
+        Ok(cell) => cell.into_inner(),
+        Err(_) => unreachable!("the tap and the sink are dropped"),
+    };
+    let w = recorder.finish(&report)?;
+    Ok((report, w))
+}
+
+/// An error reading an MCAP file back.
+#[derive(Debug)]
+pub enum McapReadError {
+    /// The `mcap` reader rejected the file (truncated, bad magic, bad CRC, bad record).
+    Mcap(mcap::McapError),
+    /// The file has no summary section with statistics.
+    NoSummary,
+    /// The summary's statistics disagree with the messages read.
+    Statistics(String),
+    /// Two records give one schema or channel id different contents.
+    Conflict(String),
+    /// A message could not be decoded.
+    Decode {
+        /// The topic.
+        topic: String,
+        /// The message's sequence number.
+        sequence: u32,
+        /// Why.
+        detail: String,
+    },
+    /// The replay is incomplete or inconsistent ([`Replay::check`]).
+    Replay(String),
+}
+
+impl fmt::Display for McapReadError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            McapReadError::Mcap(e) => write!(f, "not a valid MCAP file: {e}"),
+            McapReadError::NoSummary => {
+                write!(
+                    f,
+                    "the MCAP file has no summary statistics (was it finished?)"
+                )
+            }
+            McapReadError::Statistics(s) => write!(f, "MCAP statistics disagree: {s}"),
+            McapReadError::Conflict(s) => write!(f, "conflicting MCAP records: {s}"),
+            McapReadError::Decode {
+                topic,
+                sequence,
+                detail,
+            } => write!(f, "cannot decode message {sequence} on {topic}: {detail}"),
+            McapReadError::Replay(s) => write!(f, "incomplete replay: {s}"),
+        }
+    }
+}
+
+impl std::error::Error for McapReadError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            McapReadError::Mcap(e) => Some(e),
+            _ => None,
+        }
+    }
+}
+
+impl From<mcap::McapError> for McapReadError {
+    fn from(e: mcap::McapError) -> Self {
+        McapReadError::Mcap(e)
+    }
+}
+
+/// A channel as read back.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ChannelInfo {
+    /// Its topic.
+    pub topic: String,
+    /// Its schema's name (empty without a schema).
+    pub schema: String,
+    /// Its schema's encoding.
+    pub schema_encoding: String,
+    /// Its message encoding.
+    pub message_encoding: String,
+    /// Messages on it.
+    pub messages: u64,
+}
+
+/// The contents of a recording, decoded.
+#[derive(Clone, Debug)]
+pub struct Replay {
+    /// Channels by topic.
+    pub channels: BTreeMap<String, ChannelInfo>,
+    /// All messages.
+    pub messages: u64,
+    /// Log time of the first and last message, nanoseconds of simulated time.
+    pub time_range_ns: (u64, u64),
+    /// The `vecsra` metadata record.
+    pub metadata: BTreeMap<String, String>,
+    /// Every decision record, in file order.
+    pub decisions: Vec<DecisionRecord>,
+    /// Every rebuilt fact set, in file order.
+    pub facts: Vec<DecisionFacts>,
+    /// Every log line, in file order.
+    pub log: Vec<String>,
+    /// The mission report, if present.
+    pub mission: Option<MissionReport>,
+    /// Scene updates decoded (static and dynamic).
+    pub scene_updates: u64,
+    /// Entities over all dynamic updates.
+    pub dynamic_entities: u64,
+    /// Drone transforms decoded.
+    pub transforms: u64,
+}
+
+impl Replay {
+    /// Messages on `topic` (0 when absent).
+    pub fn count(&self, topic: &str) -> u64 {
+        self.channels.get(topic).map_or(0, |c| c.messages)
+    }
+
+    /// Checks that the replay is whole: every channel of [`CHANNELS`] present with its schema,
+    /// decisions numbered 1..=N in order with one log line and one fact set each, at least one
+    /// scene update and transform, and a mission report that counts N decisions.
+    ///
+    /// # Errors
+    /// [`McapReadError::Replay`] naming the first problem.
+    pub fn check(&self) -> Result<(), McapReadError> {
+        let bad = |s: String| Err(McapReadError::Replay(s));
+        for (topic, schema, enc) in CHANNELS {
+            match self.channels.get(topic) {
+                None => return bad(format!("channel {topic} is missing")),
+                Some(c) if c.schema != schema || c.message_encoding != enc => {
+                    return bad(format!(
+                        "channel {topic} has schema `{}` / encoding `{}`, expected `{schema}` / `{enc}`",
+                        c.schema, c.message_encoding
+                    ));
+                }
+                Some(_) => {}
+            }
+        }
+        for (i, d) in self.decisions.iter().enumerate() {
+            if d.step as usize != i + 1 {
+                return bad(format!("decision {} is followed by decision {}", i, d.step));
+            }
+        }
+        let n = self.decisions.len();
+        if self.log.len() != n || self.facts.len() != n {
+            return bad(format!(
+                "{n} decisions but {} log lines and {} fact sets",
+                self.log.len(),
+                self.facts.len()
+            ));
+        }
+        for (d, f) in self.decisions.iter().zip(&self.facts) {
+            if d.step != f.step || d.facts.hash != f.hash || d.facts.count != f.count {
+                return bad(format!("fact set of decision {} does not match it", d.step));
+            }
+        }
+        if self.scene_updates == 0 || self.transforms == 0 {
+            return bad("no scene updates or transforms".into());
+        }
+        match &self.mission {
+            None => bad("the mission report is missing".into()),
+            Some(m) if m.decisions as usize != n => bad(format!(
+                "the mission report counts {} decisions, the file holds {n}",
+                m.decisions
+            )),
+            Some(_) => Ok(()),
+        }
+    }
+}
+
+/// Reads and validates a whole recording; see the module docs.
+///
+/// # Errors
+/// Any structural problem ([`McapReadError::Mcap`]: truncated, corrupted), missing or
+/// inconsistent statistics, conflicting records, or an undecodable message.
+pub fn read_mcap(bytes: &[u8]) -> Result<Replay, McapReadError> {
+    let options = LinearReaderOptions::default()
+        .with_prevalidate_chunk_crcs(true)
+        .with_validate_data_section_crc(true)
+        .with_validate_summary_section_crc(true)
+        .with_check_finishes_after_end_magic(true)
+        .with_record_length_limit(1 << 30);
+    let mut reader = LinearReader::new_with_options(options);
+    let mut pos = 0usize;
+    let mut schemas: HashMap<u16, (String, String)> = HashMap::new();
+    let mut channels: HashMap<u16, (String, u16, String)> = HashMap::new();
+    let mut counts: HashMap<u16, u64> = HashMap::new();
+    let mut messages: Vec<(u16, u32, u64, Vec<u8>)> = Vec::new();
+    let mut metadata = BTreeMap::new();
+    let mut stats = None;
+    while let Some(event) = reader.next_event() {
+        match event? {
+            LinearReadEvent::ReadRequest(n) => {
+                let n = n.min(bytes.len() - pos);
+                reader.insert(n).copy_from_slice(&bytes[pos..pos + n]);
+                pos += n;
+                reader.notify_read(n);
+            }
+            LinearReadEvent::Record { opcode, data } => match mcap::parse_record(opcode, data)? {
+                mcap::records::Record::Schema { header, .. } => {
+                    let v = (header.name.clone(), header.encoding.clone());
+                    if let Some(old) = schemas.insert(header.id, v.clone())
+                        && old != v
+                    {
+                        return Err(McapReadError::Conflict(format!(
+                            "schema {} is both {old:?} and {v:?}",
+                            header.id
+                        )));
+                    }
+                }
+                mcap::records::Record::Channel(c) => {
+                    let v = (c.topic.clone(), c.schema_id, c.message_encoding.clone());
+                    if let Some(old) = channels.insert(c.id, v.clone())
+                        && old != v
+                    {
+                        return Err(McapReadError::Conflict(format!(
+                            "channel {} is both {old:?} and {v:?}",
+                            c.id
+                        )));
+                    }
+                }
+                mcap::records::Record::Message { header, data } => {
+                    if !channels.contains_key(&header.channel_id) {
+                        return Err(McapReadError::Conflict(format!(
+                            "message {} is on unknown channel {}",
+                            header.sequence, header.channel_id
+                        )));
+                    }
+                    *counts.entry(header.channel_id).or_default() += 1;
+                    messages.push((
+                        header.channel_id,
+                        header.sequence,
+                        header.log_time,
+                        data.into_owned(),
+                    ));
+                }
+                mcap::records::Record::Metadata(m) if m.name == "vecsra" => {
+                    metadata = m.metadata;
+                }
+                mcap::records::Record::Statistics(s) => stats = Some(s),
+                _ => {}
+            },
+        }
+    }
+    let stats = stats.ok_or(McapReadError::NoSummary)?;
+    if stats.message_count != messages.len() as u64 {
+        return Err(McapReadError::Statistics(format!(
+            "{} messages counted, {} read",
+            stats.message_count,
+            messages.len()
+        )));
+    }
+    for (id, n) in &counts {
+        let said = stats.channel_message_counts.get(id).copied().unwrap_or(0);
+        if said != *n {
+            return Err(McapReadError::Statistics(format!(
+                "channel {id}: {said} messages counted, {n} read"
+            )));
+        }
+    }
+    let mut replay = Replay {
+        channels: BTreeMap::new(),
+        messages: messages.len() as u64,
+        time_range_ns: (stats.message_start_time, stats.message_end_time),
+        metadata,
+        decisions: vec![],
+        facts: vec![],
+        log: vec![],
+        mission: None,
+        scene_updates: 0,
+        dynamic_entities: 0,
+        transforms: 0,
+    };
+    for (id, (topic, sid, enc)) in &channels {
+        let (schema, schema_encoding) = schemas.get(sid).cloned().unwrap_or_default();
+        replay.channels.insert(
+            topic.clone(),
+            ChannelInfo {
+                topic: topic.clone(),
+                schema,
+                schema_encoding,
+                message_encoding: enc.clone(),
+                messages: counts.get(id).copied().unwrap_or(0),
+            },
+        );
+    }
+    for (cid, sequence, _, data) in &messages {
+        let topic = channels[cid].0.as_str();
+        let fail = |detail: String| McapReadError::Decode {
+            topic: topic.to_string(),
+            sequence: *sequence,
+            detail,
+        };
+        match topic {
+            TOPIC_SCENE_STATIC | TOPIC_SCENE_DYNAMIC => {
+                let u = SceneUpdate::decode(data.as_slice()).map_err(|e| fail(e.to_string()))?;
+                replay.scene_updates += 1;
+                if topic == TOPIC_SCENE_DYNAMIC {
+                    replay.dynamic_entities += u.entities.len() as u64;
+                }
+            }
+            TOPIC_TF => {
+                FrameTransform::decode(data.as_slice()).map_err(|e| fail(e.to_string()))?;
+                replay.transforms += 1;
+            }
+            TOPIC_LOG => {
+                let l = Log::decode(data.as_slice()).map_err(|e| fail(e.to_string()))?;
+                replay.log.push(l.message);
+            }
+            TOPIC_DECISION => replay
+                .decisions
+                .push(serde_json::from_slice(data).map_err(|e| fail(e.to_string()))?),
+            TOPIC_FACTS => replay
+                .facts
+                .push(serde_json::from_slice(data).map_err(|e| fail(e.to_string()))?),
+            TOPIC_MISSION => {
+                replay.mission =
+                    Some(serde_json::from_slice(data).map_err(|e| fail(e.to_string()))?)
+            }
+            _ => {}
+        }
+    }
+    Ok(replay)
+}
+
+/// Reads and validates the recording in `path` ([`read_mcap`] then [`Replay::check`]).
+///
+/// # Errors
+/// The file cannot be read, or either check fails.
+pub fn read_mcap_file(path: &Path) -> anyhow::Result<Replay> {
+    let bytes = std::fs::read(path)
+        .map_err(|e| anyhow::anyhow!("cannot read `{}`: {e}", path.display()))?;
+    let replay = read_mcap(&bytes).map_err(|e| anyhow::anyhow!("`{}`: {e}", path.display()))?;
+    replay
+        .check()
+        .map_err(|e| anyhow::anyhow!("`{}`: {e}", path.display()))?;
+    Ok(replay)
+}
+
+#[cfg(test)]
+mod tests {
+    use std::collections::BTreeSet;
+    use std::io::Cursor;
+
+    use super::*;
+    use vecsra_core::env::{Command, Target};
+    use vecsra_core::facts::{emit_facts, query_text};
+    use vecsra_core::memory::Memory;
+    use vecsra_core::record::{
+        AnswerRecord, EndReason, FactsRecord, Percentiles, SliceRecord, StageTimings,
+    };
+
+    /// A scripted flight in the real delivery city: each step is a real observation, the real
+    /// emitted facts and query, and a real command outcome; only the answer is scripted.
+    fn scripted(
+        env: &mut dyn Environment,
+        on_decision: &mut dyn FnMut(&DecisionRecord),
+    ) -> (MissionReport, Vec<BTreeSet<String>>) {
+        let mission = env.mission();
+        let memory = Memory::new();
+        let plan = [
+            ("takeoff(10)", Command::Takeoff { alt_m: 10.0 }),
+            (
+                "move_to(w_wd1)",
+                Command::MoveTo {
+                    target: Target::Waypoint("w_wd1".into()),
+                },
+            ),
+            ("hover(1)", Command::Hover { seconds: 1.0 }),
+        ];
+        let mut prev: Option<String> = None;
+        let mut fact_sets = vec![];
+        let mut actions = vec![];
+        for (i, (action, cmd)) in plan.iter().enumerate() {
+            let obs = env.observe();
+            let text = emit_facts(&obs, &memory, &mission).to_program_text();
+            fact_sets.push(text.lines().map(str::to_string).collect());
+            let t0 = env.sim_time();
+            let outcome = env.execute(cmd);
+            let rec = DecisionRecord {
+                step: i as u32 + 1,
+                sim_time_s: t0,
+                sim_time_after_s: env.sim_time(),
+                query: query_text(&obs, &mission),
+                facts: FactsRecord::new(&text, prev.as_deref()),
+                slice: SliceRecord {
+                    enabled: false,
+                    rules: [0, 0],
+                    facts_total: text.lines().count(),
+                    attempts: vec![],
+                },
+                answer: Some(AnswerRecord {
+                    action: action.to_string(),
+                    bindings: BTreeMap::from([("A".to_string(), action.to_string())]),
+                    steps: None,
+                }),
+                justification: Some(serde_json::json!(["choose_action", [], []])),
+                human: None,
+                reason: "scripted".into(),
+                timings: StageTimings::default(),
+                outcome: DecisionOutcome::Acted {
+                    command: cmd.clone(),
+                    outcome,
+                },
+            };
+            prev = Some(text);
+            actions.push(action.to_string());
+            on_decision(&rec);
+        }
+        let report = MissionReport {
+            scenario: mission.name.clone(),
+            seed: mission.seed,
+            goal: mission.goal.clone(),
+            success: false,
+            end: EndReason::Stopped,
+            actions,
+            decisions: plan.len() as u32,
+            sim_time_s: env.sim_time(),
+            reasoning_ms: Percentiles::default(),
+            violations: env.safety_report(),
+            reports: env.reports(),
+            engine_restarts: 0,
+            widened: 0,
+            slice_mismatches: vec![],
+        };
+        (report, fact_sets)
+    }
+
+    fn recording() -> (Vec<u8>, Vec<BTreeSet<String>>) {
+        let scenario = vecsra_sim::load_scenario("delivery").expect("bundled scenario");
+        let mut sim = vecsra_sim::Sim::new(&scenario, scenario.seed).expect("sim builds");
+        let info = RunInfo {
+            scenario: "delivery".into(),
+            seed: scenario.seed,
+            goal: sim.mission().goal,
+        };
+        let rec = McapRecorder::new(Cursor::new(Vec::new()), &info).expect("recorder");
+        let mut sets = vec![];
+        let (_, w) = record_mission::<_, McapWriteError, _>(rec, &mut sim, |env, sink| {
+            let (report, s) = scripted(env, sink);
+            sets = s;
+            Ok(report)
+        })
+        .expect("recording");
+        (w.into_inner(), sets)
+    }
+
+    #[test]
+    fn a_scripted_flight_reads_back_whole() {
+        let (bytes, sets) = recording();
+        let replay = read_mcap(&bytes).expect("valid file");
+        replay.check().expect("whole replay");
+        for (topic, schema, enc) in CHANNELS {
+            let c = &replay.channels[topic];
+            assert_eq!(
+                (c.schema.as_str(), c.message_encoding.as_str()),
+                (schema, enc)
+            );
+        }
+        assert_eq!(replay.channels[TOPIC_LOG].schema_encoding, "protobuf");
+        assert_eq!(
+            replay.channels[TOPIC_DECISION].schema_encoding,
+            "jsonschema"
+        );
+        assert_eq!(replay.decisions.len(), 3);
+        assert_eq!(replay.count(TOPIC_LOG), 3);
+        assert!(replay.log[1].starts_with("#2 t=") && replay.log[1].contains("move_to(w_wd1)"));
+        // Snapshots: one per observation and one per command, minus repeats at equal times.
+        let snaps = replay.count(TOPIC_TF);
+        assert!((4..=6).contains(&snaps), "{snaps} snapshots");
+        assert_eq!(replay.count(TOPIC_SCENE_DYNAMIC), snaps);
+        assert!(replay.count(TOPIC_SCENE_STATIC) >= 1);
+        assert!(
+            replay.dynamic_entities >= snaps,
+            "the drone is in every update"
+        );
+        // The rebuilt fact sets are exactly the emitted ones.
+        for (f, want) in replay.facts.iter().zip(&sets) {
+            let got: BTreeSet<String> = f.facts.iter().cloned().collect();
+            assert_eq!(&got, want, "facts of decision {}", f.step);
+        }
+        assert_eq!(replay.metadata["scenario"], "delivery");
+        let m = replay.mission.as_ref().expect("mission report");
+        assert_eq!(m.actions, ["takeoff(10)", "move_to(w_wd1)", "hover(1)"]);
+        assert!(
+            replay.time_range_ns.1 > replay.time_range_ns.0,
+            "sim time advances"
+        );
+        assert_eq!(
+            replay.time_range_ns.1,
+            (m.sim_time_s * 1e9).round() as u64,
+            "timestamps are simulated time"
+        );
+    }
+
+    #[test]
+    fn recording_is_deterministic() {
+        assert_eq!(recording().0, recording().0);
+    }
+
+    #[test]
+    fn truncated_files_are_rejected() {
+        let (bytes, _) = recording();
+        let mut cuts: Vec<usize> = (0..bytes.len()).step_by(bytes.len() / 97 + 1).collect();
+        cuts.extend(bytes.len().saturating_sub(40)..bytes.len());
+        for cut in cuts {
+            assert!(
+                read_mcap(&bytes[..cut]).is_err(),
+                "a file cut at {cut} of {} bytes was accepted",
+                bytes.len()
+            );
+        }
+    }
+
+    #[test]
+    fn corrupted_files_are_rejected() {
+        let (bytes, _) = recording();
+        let mut at: Vec<usize> = (0..bytes.len()).step_by(bytes.len() / 211 + 1).collect();
+        at.extend(bytes.len().saturating_sub(64)..bytes.len());
+        at.extend(0..16);
+        for i in at {
+            let mut bad = bytes.clone();
+            bad[i] ^= 0x5a;
+            assert!(
+                read_mcap(&bad).is_err(),
+                "a file with byte {i} of {} flipped was accepted",
+                bytes.len()
+            );
+        }
+        let mut extra = bytes.clone();
+        extra.push(0);
+        assert!(read_mcap(&extra).is_err(), "trailing bytes were accepted");
+    }
+
+    #[test]
+    fn check_names_a_missing_decision() {
+        let (bytes, _) = recording();
+        let mut replay = read_mcap(&bytes).unwrap();
+        replay.decisions.remove(1);
+        let err = replay.check().unwrap_err().to_string();
+        assert!(
+            err.contains("decision 1 is followed by decision 3"),
+            "{err}"
+        );
+    }
+
+    #[test]
+    fn negative_times_are_errors() {
+        let info = RunInfo {
+            scenario: "x".into(),
+            seed: 1,
+            goal: "g".into(),
+        };
+        let mut rec = McapRecorder::new(Cursor::new(Vec::new()), &info).unwrap();
+        let scenario = vecsra_sim::load_scenario("delivery").unwrap();
+        let sim = vecsra_sim::Sim::new(&scenario, scenario.seed).unwrap();
+        let mut scene = sim.scene();
+        scene.time_s = -1.0;
+        rec.scene(&scene);
+        let report = MissionReport {
+            scenario: "x".into(),
+            seed: 1,
+            goal: "g".into(),
+            success: false,
+            end: EndReason::Stopped,
+            actions: vec![],
+            decisions: 0,
+            sim_time_s: 0.0,
+            reasoning_ms: Percentiles::default(),
+            violations: vec![],
+            reports: vec![],
+            engine_restarts: 0,
+            widened: 0,
+            slice_mismatches: vec![],
+        };
+        let err = rec.finish(&report).err().expect("an error").to_string();
+        assert!(err.contains("invalid simulated time -1"), "{err}");
+    }
+}

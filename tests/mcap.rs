@@ -1,0 +1,218 @@
+//! End-to-end test of `vecsra-cli run --mcap FILE` (issue 7): fly the delivery mission, read the
+//! file back with the `mcap` crate (not with vecsra's own reader) and check the schemas, the
+//! channels, the message counts, that every decision is present in order with its log line,
+//! and that timestamps are simulated time; then check that a truncated and a corrupted copy
+//! are rejected by a validating reader.
+
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+use std::process::Command;
+
+use foxglove::Decode;
+use mcap::read::Options;
+use mcap::sans_io::{LinearReadEvent, LinearReader, LinearReaderOptions};
+
+/// Path of a workspace binary, building it first if needed.
+fn workspace_bin(name: &str) -> PathBuf {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let status = Command::new(env!("CARGO"))
+        .args(["build", "--quiet", "-p", name, "--bin", name])
+        .current_dir(&root)
+        .status()
+        .expect("cargo build runs");
+    assert!(status.success(), "building {name} failed");
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root.join("target"));
+    target.join("debug").join(name)
+}
+
+/// Every message of a file, with its topic, read with chunk CRCs checked; `Err` for any damage.
+fn read_all(bytes: &[u8]) -> Result<Vec<(String, String, String, u64, Vec<u8>)>, String> {
+    // A first pass checks every record and the data- and summary-section CRCs.
+    let mut reader = LinearReader::new_with_options(
+        LinearReaderOptions::default()
+            .with_validate_data_section_crc(true)
+            .with_validate_summary_section_crc(true)
+            .with_validate_chunk_crcs(true)
+            .with_check_finishes_after_end_magic(true),
+    );
+    let mut pos = 0;
+    while let Some(event) = reader.next_event() {
+        match event.map_err(|e| e.to_string())? {
+            LinearReadEvent::ReadRequest(n) => {
+                let n = n.min(bytes.len() - pos);
+                reader.insert(n).copy_from_slice(&bytes[pos..pos + n]);
+                pos += n;
+                reader.notify_read(n);
+            }
+            LinearReadEvent::Record { opcode, data } => {
+                mcap::parse_record(opcode, data).map_err(|e| e.to_string())?;
+            }
+        }
+    }
+    let summary = mcap::Summary::read(bytes)
+        .map_err(|e| format!("summary: {e}"))?
+        .ok_or("no summary")?;
+    let stats = summary.stats.ok_or("no statistics")?;
+    let mut out = Vec::new();
+    let stream = mcap::MessageStream::new_with_options(bytes, Options::ValidateChunkCrcs.into())
+        .map_err(|e| e.to_string())?;
+    for m in stream {
+        let m = m.map_err(|e| e.to_string())?;
+        let (schema, enc) = m
+            .channel
+            .schema
+            .as_ref()
+            .map(|s| (s.name.clone(), s.encoding.clone()))
+            .unwrap_or_default();
+        out.push((
+            m.channel.topic.clone(),
+            schema,
+            format!("{enc}/{}", m.channel.message_encoding),
+            m.log_time,
+            m.data.into_owned(),
+        ));
+    }
+    if out.len() as u64 != stats.message_count {
+        return Err(format!(
+            "{} messages read, statistics say {}",
+            out.len(),
+            stats.message_count
+        ));
+    }
+    Ok(out)
+}
+
+#[test]
+fn delivery_replay_has_every_decision() {
+    let dir = std::env::temp_dir().join(format!("vecsra-mcap-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("delivery.mcap");
+    let out = Command::new(workspace_bin("vecsra-cli"))
+        .args([
+            "run",
+            "--scenario",
+            "delivery",
+            "--json",
+            "--quiet",
+            "--mcap",
+        ])
+        .arg(&file)
+        .output()
+        .expect("vecsra-cli runs");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "run failed: {}\n{stdout}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let summary: serde_json::Value = serde_json::from_str(stdout.trim()).expect("JSON summary");
+    let decisions = summary["decisions"].as_u64().unwrap();
+    let actions: Vec<String> = summary["actions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|a| a.as_str().unwrap().to_string())
+        .collect();
+    let sim_time_s = summary["sim_time_s"].as_f64().unwrap();
+
+    let bytes = std::fs::read(&file).expect("the MCAP file exists");
+    let msgs = read_all(&bytes).expect("a valid MCAP file");
+
+    // Schemas and encodings, per topic.
+    let mut kinds: BTreeMap<&str, (&str, &str)> = BTreeMap::new();
+    let mut counts: BTreeMap<&str, u64> = BTreeMap::new();
+    for (topic, schema, enc, _, _) in &msgs {
+        kinds.insert(topic, (schema, enc));
+        *counts.entry(topic).or_default() += 1;
+    }
+    let want = [
+        ("/scene/static", "foxglove.SceneUpdate", "protobuf/protobuf"),
+        (
+            "/scene/dynamic",
+            "foxglove.SceneUpdate",
+            "protobuf/protobuf",
+        ),
+        ("/tf", "foxglove.FrameTransform", "protobuf/protobuf"),
+        ("/log", "foxglove.Log", "protobuf/protobuf"),
+        ("/decision", "vecsra.DecisionRecord", "jsonschema/json"),
+        ("/decision/facts", "vecsra.DecisionFacts", "jsonschema/json"),
+        ("/mission", "vecsra.MissionReport", "jsonschema/json"),
+    ];
+    for (topic, schema, enc) in want {
+        assert_eq!(kinds.get(topic), Some(&(schema, enc)), "channel {topic}");
+    }
+    assert_eq!(counts["/log"], decisions);
+    assert_eq!(counts["/decision"], decisions);
+    assert_eq!(counts["/decision/facts"], decisions);
+    assert_eq!(counts["/mission"], 1);
+    assert!(
+        counts["/tf"] > decisions,
+        "a snapshot per observation and per command"
+    );
+    assert_eq!(counts["/scene/dynamic"], counts["/tf"]);
+    assert!(counts["/scene/static"] >= 1);
+
+    // Time order and simulated time.
+    let times: Vec<u64> = msgs.iter().map(|m| m.3).collect();
+    assert!(
+        times.windows(2).all(|w| w[0] <= w[1]),
+        "messages in time order"
+    );
+    assert_eq!(*times.last().unwrap(), (sim_time_s * 1e9).round() as u64);
+
+    // Every decision, in order, with its log line; the acted ones are the summary's actions.
+    let records: Vec<serde_json::Value> = msgs
+        .iter()
+        .filter(|m| m.0 == "/decision")
+        .map(|m| serde_json::from_slice(&m.4).unwrap())
+        .collect();
+    let logs: Vec<String> = msgs
+        .iter()
+        .filter(|m| m.0 == "/log")
+        .map(|m| {
+            foxglove::messages::Log::decode(m.4.as_slice())
+                .unwrap()
+                .message
+        })
+        .collect();
+    let mut acted = Vec::new();
+    for (i, (r, l)) in records.iter().zip(&logs).enumerate() {
+        assert_eq!(r["step"].as_u64(), Some(i as u64 + 1));
+        assert!(r["facts"]["hash"].is_string() && r["query"].is_string());
+        assert!(r["timings"]["reason_ms"].is_number());
+        assert!(l.starts_with(&format!("#{} t=", i + 1)), "{l}");
+        if r["outcome"]["kind"] == "acted" {
+            let a = r["answer"]["action"].as_str().unwrap().to_string();
+            assert!(l.contains(&a), "{l} names {a}");
+            acted.push(a);
+        }
+    }
+    assert_eq!(acted, actions);
+    assert!(records[0]["facts"]["text"].is_string(), "full facts first");
+    let mission: serde_json::Value =
+        serde_json::from_slice(&msgs.iter().find(|m| m.0 == "/mission").unwrap().4).unwrap();
+    assert_eq!(mission["decisions"].as_u64(), Some(decisions));
+
+    // The package is carried in some dynamic update (drawn with a tether).
+    let carried = msgs.iter().filter(|m| m.0 == "/scene/dynamic").any(|m| {
+        let u = foxglove::messages::SceneUpdate::decode(m.4.as_slice()).unwrap();
+        u.entities
+            .iter()
+            .any(|e| e.metadata.iter().any(|kv| kv.key == "held") && !e.lines.is_empty())
+    });
+    assert!(carried, "the carried package is drawn");
+
+    // Damage is detected.
+    assert!(read_all(&bytes[..bytes.len() - 7]).is_err(), "truncated");
+    assert!(
+        read_all(&bytes[..bytes.len() / 2]).is_err(),
+        "truncated in half"
+    );
+    let mut bad = bytes.clone();
+    let mid = bytes.len() / 3;
+    bad[mid] ^= 0xff;
+    assert!(read_all(&bad).is_err(), "corrupted at byte {mid}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
