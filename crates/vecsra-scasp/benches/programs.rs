@@ -28,7 +28,7 @@ use vecsra_scasp::solve::{Limits, Machine, MachineOptions, Stop};
 /// Step budget of the probe run (goal dispatches).
 const PROBE_STEPS: u64 = 200_000_000;
 /// Wall-clock limit of the probe run.
-const PROBE_TIME: Duration = Duration::from_secs(30);
+const PROBE_TIME: Duration = Duration::from_secs(10);
 
 /// (file, bench all answers too)
 const PROGRAMS: &[(&str, bool)] = &[
