@@ -417,8 +417,9 @@ impl Heap {
                                 self.add_excl(syms, old, e);
                             }
                         }
-                        if ya.clp.is_some() && self.clp_id(old).is_none() {
-                            let id = ya.clp.expect("clp id");
+                        if let Some(id) = ya.clp
+                            && self.clp_id(old).is_none()
+                        {
                             self.set_clp(old, id);
                         }
                     }
@@ -635,10 +636,8 @@ impl Heap {
         while let Some(x) = stack.pop() {
             let x = self.deref(x);
             match self.cells[x as usize] {
-                Cell::Ref(_) => {
-                    if !out.contains(&x) {
-                        out.push(x);
-                    }
+                Cell::Ref(_) if !out.contains(&x) => {
+                    out.push(x);
                 }
                 Cell::Fun(f) => {
                     let n = syms.fun_arity(f);
@@ -672,7 +671,10 @@ impl Heap {
                         (Some(p), Some(q)) => {
                             if p.clp.is_some() != q.clp.is_some()
                                 || p.excl.len() != q.excl.len()
-                                || p.excl.iter().zip(&q.excl).any(|(&u, &w)| !self.identical(syms, u, w))
+                                || p.excl
+                                    .iter()
+                                    .zip(&q.excl)
+                                    .any(|(&u, &w)| !self.identical(syms, u, w))
                             {
                                 return false;
                             }
@@ -780,7 +782,12 @@ impl Heap {
 
     /// Copies the term at `a` into fresh cells, fully dereferenced. Unbound variables are
     /// shared (not renamed) unless `rename` maps them.
-    pub fn copy_term(&mut self, syms: &Interner, a: Addr, rename: &mut Option<FxHashMap<Addr, Addr>>) -> Addr {
+    pub fn copy_term(
+        &mut self,
+        syms: &Interner,
+        a: Addr,
+        rename: &mut Option<FxHashMap<Addr, Addr>>,
+    ) -> Addr {
         let a = self.deref(a);
         match self.cells[a as usize] {
             Cell::Ref(_) => match rename {
@@ -830,7 +837,9 @@ impl Heap {
             Cell::Str(i) => Term::Str(self.strs[i as usize].clone()),
             Cell::Fun(f) => {
                 let fu = syms.fun(f);
-                let args = (0..fu.arity).map(|i| self.to_term(syms, a + 1 + i, vars)).collect();
+                let args = (0..fu.arity)
+                    .map(|i| self.to_term(syms, a + 1 + i, vars))
+                    .collect();
                 Term::Compound(syms.name_arc(fu.sym).clone(), args)
             }
             Cell::Ptr(h) => self.to_term(syms, h, vars),
@@ -839,7 +848,12 @@ impl Heap {
 
     /// Builds an owned term on the heap. Variables map through `vars` (created on first
     /// use). Functors are looked up in `syms`; unknown functors yield `None`.
-    pub fn from_term(&mut self, syms: &Interner, t: &Term, vars: &mut FxHashMap<VarId, Addr>) -> Option<Addr> {
+    pub fn from_term(
+        &mut self,
+        syms: &Interner,
+        t: &Term,
+        vars: &mut FxHashMap<VarId, Addr>,
+    ) -> Option<Addr> {
         Some(match t {
             Term::Var(v) => {
                 if let Some(&a) = vars.get(v) {
