@@ -138,6 +138,49 @@ pub fn compare_numbers(a: &Number, b: &Number) -> Ordering {
     }
 }
 
+/// A LIFO for term walks: the first `N` entries live inline (on the Rust stack), deeper
+/// terms spill to a `Vec`, so walking a small term allocates nothing (the coinductive
+/// checks compare and inspect atoms on every goal).
+struct SmallStack<T: Copy + Default, const N: usize> {
+    inline: [T; N],
+    len: usize,
+    spill: Vec<T>,
+}
+
+impl<T: Copy + Default, const N: usize> SmallStack<T, N> {
+    #[inline]
+    fn new(first: T) -> Self {
+        let mut s = SmallStack { inline: [T::default(); N], len: 0, spill: Vec::new() };
+        s.push(first);
+        s
+    }
+
+    #[inline]
+    fn push(&mut self, p: T) {
+        // spill is non-empty only while the inline part is full, so LIFO order holds
+        if self.len < N {
+            self.inline[self.len] = p;
+            self.len += 1;
+        } else {
+            self.spill.push(p);
+        }
+    }
+
+    #[inline]
+    fn pop(&mut self) -> Option<T> {
+        if let Some(p) = self.spill.pop() {
+            return Some(p);
+        }
+        if self.len == 0 {
+            return None;
+        }
+        self.len -= 1;
+        Some(self.inline[self.len])
+    }
+}
+
+type PairStack = SmallStack<(Addr, Addr), 32>;
+
 impl Heap {
     /// An empty heap.
     pub fn new() -> Heap {
@@ -613,7 +656,7 @@ impl Heap {
 
     /// True when the term at `a` has no unbound variable.
     pub fn is_ground(&self, syms: &Interner, a: Addr) -> bool {
-        let mut stack = vec![a];
+        let mut stack: SmallStack<Addr, 32> = SmallStack::new(a);
         while let Some(x) = stack.pop() {
             let x = self.deref(x);
             match self.cells[x as usize] {
@@ -652,13 +695,13 @@ impl Heap {
 
     /// Structural identity (`==`).
     pub fn identical(&self, syms: &Interner, a: Addr, b: Addr) -> bool {
-        self.compare(syms, a, b) == Ordering::Equal
+        self.compare_walk(syms, a, b, true) == Ordering::Equal
     }
 
     /// Variant check (`=@=`): equal up to a consistent renaming of variables.
     pub fn variant(&self, syms: &Interner, a: Addr, b: Addr) -> bool {
         let mut m1: Vec<(Addr, Addr)> = Vec::new();
-        let mut stack = vec![(a, b)];
+        let mut stack = PairStack::new((a, b));
         while let Some((x, y)) = stack.pop() {
             let x = self.deref(x);
             let y = self.deref(y);
@@ -731,7 +774,14 @@ impl Heap {
     /// value (float first when equal); atoms by code points; compounds by arity, name, then
     /// arguments. Variables by address (creation order).
     pub fn compare(&self, syms: &Interner, a: Addr, b: Addr) -> Ordering {
-        let mut stack = vec![(a, b)];
+        self.compare_walk(syms, a, b, false)
+    }
+
+    /// [`Heap::compare`]; with `eq_only`, any difference answers `Less` at once (no name
+    /// comparison), for [`Heap::identical`]. The work stack lives on the Rust stack for
+    /// small terms (no allocation per call: the coinductive checks compare on every goal).
+    fn compare_walk(&self, syms: &Interner, a: Addr, b: Addr, eq_only: bool) -> Ordering {
+        let mut stack = PairStack::new((a, b));
         while let Some((x, y)) = stack.pop() {
             let x = self.deref(x);
             let y = self.deref(y);
@@ -749,6 +799,8 @@ impl Heap {
                 (Cell::Atom(p), Cell::Atom(q)) => {
                     if p == q {
                         Ordering::Equal
+                    } else if eq_only {
+                        Ordering::Less
                     } else {
                         syms.name(p).cmp(syms.name(q))
                     }
@@ -761,6 +813,8 @@ impl Heap {
                             stack.push((x + 1 + i, y + 1 + i));
                         }
                         Ordering::Equal
+                    } else if eq_only {
+                        Ordering::Less
                     } else {
                         let (ff, gg) = (syms.fun(f), syms.fun(g));
                         ff.arity
