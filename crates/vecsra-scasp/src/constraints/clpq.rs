@@ -32,13 +32,18 @@
 //! projection of the store onto `X` alone (SWI `dump/3`), sorted in *descending* standard
 //! order: so a lower bound (`X#>3`, `X#>=3`) always comes before an upper bound (`X#<10`,
 //! `X#=<10`). Relations between several variables are never printed (`clpq/06`).
-//! **quirk**: s(CASP) 1.1.4 inlines the constraints of the attributed variables of a printed
-//! term one after the other and deletes each variable's attributes once printed, which cuts
-//! the links to the others; a later variable of the same connected group then shows nothing
-//! (`clpq/02`: `needed(D | {D#>=0,D#=<20},_)` although `E #=< 20` was posted on the second
-//! argument; `clpq/06`: `leg(X | {X#>=0},Y)`). [`Projector`] reproduces this: create one per
-//! printed term (a model literal, a tree node, the bindings) and ask it for the variables in
-//! the order of their first occurrence in that term.
+//! **quirk**: after each answer s(CASP) 1.1.4 runs `inline_constraints(t(Bindings, Model))`
+//! (`t(Bindings, Model, Stack)` with `--tree`; `main.pl`, `analyze_variables/3`): it visits the
+//! attributed variables of that one term in order of first occurrence (`term_attvars/2`:
+//! the query's bindings in query order first, then the model, then the justification),
+//! projects each onto itself and deletes its attributes before the next. Deleting cuts the
+//! links to the other variables of its group, so a later variable of the same connected group
+//! shows nothing: `clpq/02` prints `needed(D | {D#>=0,D#=<20},_)` although `E #=< 20` was
+//! posted on the second argument; `clpq/06` prints `leg(X | {X#>=0},Y)` and leaves `Y` out
+//! of the bindings. [`Projector`] reproduces this: create **one per answer** and ask it for
+//! the variables in that order (bindings, model, tree); a variable asked for again gets the
+//! same answer. The `--json` output does not inline constraints this way (it runs with
+//! `inline_constraints(false)`), so plain [`ClpStore::projection`] is the right call there.
 //!
 //! `inf/2` and `sup/2` always fail in the oracle (a module-visibility bug, `clpq/07`), so the
 //! store offers no bound queries beyond [`ClpStore::projection`].
@@ -748,9 +753,9 @@ impl TrailedClp {
     }
 }
 
-/// Projects the store onto the variables of one printed term, in order, reproducing the
-/// oracle's habit of cutting a group's links once one of its variables has been printed
-/// (module doc). Create one per printed term.
+/// Projects the store onto the variables of one answer, in order, reproducing the oracle's
+/// habit of cutting a group's links once one of its variables has been printed (module doc):
+/// create one per answer and visit the bindings (query order), then the model, then the tree.
 #[derive(Debug)]
 pub struct Projector<'a> {
     store: &'a ClpStore,
