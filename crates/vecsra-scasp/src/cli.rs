@@ -83,6 +83,18 @@ pub struct CliOptions {
     pub assume: bool,
     /// `--server`: run the JSON-lines protocol instead.
     pub server: bool,
+    /// `--listen ADDR:PORT`: serve the JSON-lines protocol over TCP (`server::tcp`).
+    pub listen: Option<String>,
+    /// `--token-file FILE`: the shared token TCP clients must present.
+    pub token_file: Option<String>,
+    /// `--max-line-bytes N` (TCP).
+    pub max_line_bytes: Option<usize>,
+    /// `--max-program-bytes N` (TCP).
+    pub max_program_bytes: Option<usize>,
+    /// `--idle-timeout-ms N` (TCP).
+    pub idle_timeout_ms: Option<u64>,
+    /// `--max-connections N` (TCP).
+    pub max_connections: Option<usize>,
     /// `--version`.
     pub version: bool,
     /// `-h`/`--help`.
@@ -112,6 +124,12 @@ impl Default for CliOptions {
             no_nmr: false,
             assume: false,
             server: false,
+            listen: None,
+            token_file: None,
+            max_line_bytes: None,
+            max_program_bytes: None,
+            idle_timeout_ms: None,
+            max_connections: None,
             version: false,
             help: false,
             warnings: false,
@@ -137,6 +155,12 @@ Usage: vecsra-scasp [options] file ...
   --plaindual         duals without the positive prefix
   --no-nmr            do not run the NMR check
   --server            speak the JSON-lines protocol on stdin/stdout
+  --listen ADDR:PORT  speak it over TCP (loopback only unless --token-file is given)
+  --token-file FILE   shared token each TCP connection presents in its first line
+  --max-line-bytes N  longest TCP request line (default 16 MiB)
+  --max-program-bytes N  largest load/facts text over TCP (default 8 MiB)
+  --idle-timeout-ms N close TCP connections silent for N ms (default 300000)
+  --max-connections N TCP connections served at once (default 32)
   --version           print the version
 ";
 
@@ -179,7 +203,7 @@ pub fn parse_args(args: &[String]) -> Result<CliOptions, OptError> {
             "--json" => o.json = Some(val.unwrap_or("-").to_string()),
             "--width" => {
                 let w: usize = num("--width", &need("--width")?)?;
-                // 0 means "one line" (JSON); 1..7 crash the oracle, so they are rejected
+                // 0 means "one line" (JSON). DIVERGENCE: 1..7 crash the oracle; rejected here
                 if (1..8).contains(&w) {
                     return Err(OptError(format!(
                         "ERROR: --width must be 0 or at least 8 (got {w})"
@@ -237,6 +261,21 @@ pub fn parse_args(args: &[String]) -> Result<CliOptions, OptError> {
             "--no-nmr" | "--nonmr" => o.no_nmr = true,
             "--assume" => o.assume = true,
             "--server" => o.server = true,
+            "--listen" => o.listen = Some(need("--listen")?),
+            "--token-file" => o.token_file = Some(need("--token-file")?),
+            "--max-line-bytes" => {
+                o.max_line_bytes = Some(num("--max-line-bytes", &need("--max-line-bytes")?)?)
+            }
+            "--max-program-bytes" => {
+                o.max_program_bytes =
+                    Some(num("--max-program-bytes", &need("--max-program-bytes")?)?)
+            }
+            "--idle-timeout-ms" => {
+                o.idle_timeout_ms = Some(num("--idle-timeout-ms", &need("--idle-timeout-ms")?)?)
+            }
+            "--max-connections" => {
+                o.max_connections = Some(num("--max-connections", &need("--max-connections")?)?)
+            }
             "--version" => o.version = true,
             "-h" | "--help" | "-?" => o.help = true,
             "--warning" | "-w" => o.warnings = true,

@@ -103,7 +103,7 @@ impl fmt::Display for Diagnostic {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match (&self.kind, &self.pos) {
             (DiagKind::Syntax, Some(p)) => write!(f, "{p}: Syntax error: {}", self.message),
-            (DiagKind::Unsupported, Some(p)) => write!(f, "{p}: {}", self.message),
+            (DiagKind::Unsupported | DiagKind::Io, Some(p)) => write!(f, "{p}: {}", self.message),
             _ => write!(f, "{}", self.message),
         }
     }

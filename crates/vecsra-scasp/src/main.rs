@@ -63,6 +63,10 @@ fn run(args: &[String]) -> anyhow::Result<ExitCode> {
         );
         return Ok(ExitCode::SUCCESS);
     }
+    if let Some(addr) = &opts.listen {
+        // The same protocol over TCP, one session per connection (issue 9; server::tcp).
+        return listen(addr, &opts);
+    }
     if opts.server {
         // JSON-lines protocol on stdin/stdout (scasp-engine.md §5.6; owned by the server module)
         vecsra_scasp::server::serve_stdio()?;
@@ -116,6 +120,38 @@ fn run(args: &[String]) -> anyhow::Result<ExitCode> {
     out.flush()?;
     let code = if soft_error && code == 0 { 1 } else { code };
     Ok(ExitCode::from(code.clamp(0, 255) as u8))
+}
+
+/// `--listen ADDR:PORT`: binds, prints `listening on ADDR` on stderr, serves forever.
+fn listen(addr: &str, o: &CliOptions) -> anyhow::Result<ExitCode> {
+    use vecsra_scasp::server::tcp::{TcpOptions, TcpServer, Token};
+    let mut t = TcpOptions::new(addr);
+    if let Some(f) = &o.token_file {
+        t.token = Some(Token::from_file(std::path::Path::new(f))?);
+    }
+    let positive = |name: &str, v: u64| {
+        if v == 0 {
+            Err(anyhow::anyhow!("ERROR: {name} must be at least 1"))
+        } else {
+            Ok(v)
+        }
+    };
+    if let Some(n) = o.max_line_bytes {
+        t.max_line_bytes = positive("--max-line-bytes", n as u64)? as usize;
+    }
+    if let Some(n) = o.max_program_bytes {
+        t.max_program_bytes = positive("--max-program-bytes", n as u64)? as usize;
+    }
+    if let Some(n) = o.idle_timeout_ms {
+        t.idle_timeout = Duration::from_millis(positive("--idle-timeout-ms", n)?);
+    }
+    if let Some(n) = o.max_connections {
+        t.max_connections = positive("--max-connections", n as u64)? as usize;
+    }
+    let server = TcpServer::bind(t).map_err(|e| anyhow::anyhow!("ERROR: {e}"))?;
+    eprintln!("vecsra-scasp: listening on {}", server.local_addr());
+    server.run()?;
+    Ok(ExitCode::SUCCESS)
 }
 
 /// The solver/printer options of the command line.

@@ -526,6 +526,9 @@ pub fn body_literal(t: &Term, pos: &SrcPos) -> Result<Term, Diagnostic> {
             Err(unsupported(pos, "s(CASP): a variable is not allowed as a body goal (use call/1)".into()))
         }
         _ if !t.is_callable() => Err(unsupported(pos, "s(CASP): a number or string is not a goal".into())),
+        // DIVERGENCE: the oracle reports `invalid_predicate` for `;` and then crashes with a
+        // stack overflow (also for `->`, `write/1`, `nl/0` and `not` over a comparison,
+        // §1.7); the engine rejects these constructs with a compile error instead.
         (";", 2) | ("|", 2) => Err(unsupported(
             pos,
             "s(CASP): disjunction (;) is not supported in rule bodies; write one rule per alternative".into(),
@@ -585,6 +588,8 @@ pub fn rewrite(t: &Term, pos: &SrcPos, diags: &mut Vec<Diagnostic>) -> Term {
                 match Number::ratio(p, q) {
                     Some(r) => return Term::Num(r),
                     None => {
+                        // DIVERGENCE: the oracle's loader dies with a zero-division error
+                        // and a backtrace; the engine reports the clause instead.
                         diags.push(unsupported(
                                     pos,
                                     "s(CASP): integer division by zero in a term (the reference system crashes while loading)"

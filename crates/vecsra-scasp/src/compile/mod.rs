@@ -472,6 +472,9 @@ pub fn compile(prog: &Program, opts: &CompileOptions) -> CompileOutput {
 }
 
 /// ``scasp_predicate `p/1' does not exist`` (with a hint for `!` and `\+`).
+///
+/// DIVERGENCE: for `!/0` and `(\+)/1` the warning ends with a hint (§1.3 asks for it); the
+/// oracle prints the bare warning.
 pub fn undefined_message(name: &str, arity: usize) -> String {
     let pi = pred_indicator(name, arity);
     let hint = match (name, arity) {
@@ -784,19 +787,16 @@ impl Lower {
                         format!("scasp_predicate `{pi}' does not exist"),
                     ));
                 }
-            } else if negated
-                && matches!(
-                    classify(a),
-                    Class::Builtin(BuiltinId::Inf | BuiltinId::Sup | BuiltinId::Call)
-                )
+            } else if matches!(classify(a), Class::Builtin(BuiltinId::Call))
+                || negated && matches!(classify(a), Class::Builtin(BuiltinId::Inf | BuiltinId::Sup))
             {
+                // `call/1` in a query and `not inf/sup(..)` are errors for the oracle (§1.6)
                 let pi = pred_indicator(a.name().unwrap_or(""), a.arity());
+                let pi = if negated { format!("not {pi}") } else { pi };
                 return Err(Diagnostic::error(
-                    DiagKind::ExistenceError {
-                        pred: format!("not {pi}"),
-                    },
+                    DiagKind::ExistenceError { pred: pi.clone() },
                     Some(q.pos.clone()),
-                    format!("scasp_predicate `not {pi}' does not exist"),
+                    format!("scasp_predicate `{pi}' does not exist"),
                 ));
             }
             goals.push(self.goal(g, &mut slots));

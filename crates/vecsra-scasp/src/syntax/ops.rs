@@ -116,6 +116,9 @@ const SCASP_WRITE_OPS: &[(u32, OpType, &[&str])] = &[
     (700, OpType::Xfx, &["#=", "#<>", "#<", "#>", "#=<", "#>="]),
 ];
 
+// DIVERGENCE: `.=.`, `.<>.`, ... (the Ciao spellings of the CLP(Q) comparisons) are a syntax
+// error for the oracle; the engine reads them as aliases of `#=`, `#<>`, ... (§1.2). Also,
+// `#compute 3 {q}.` is a syntax error here, where the oracle reports an invalid directive.
 const SCASP_READ_OPS: &[(u32, OpType, &[&str])] = &[
     (900, OpType::Fy, &["not"]),
     (

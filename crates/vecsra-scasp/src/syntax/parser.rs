@@ -201,6 +201,9 @@ pub fn read_term(file: &str, src: &str) -> Result<ReadClause, Diagnostic> {
     Ok(cl.remove(0))
 }
 
+// DIVERGENCE: the oracle is bounded only by the Prolog stacks; the engine rejects clauses
+// beyond the limits below with a syntax error so that no input can crash it.
+
 /// Maximum nesting of the parser's recursion (brackets, compound arguments, prefix
 /// operators). Deeper input is a syntax error, so no input can overflow the stack of a
 /// thread with the default 2 MB, even in a debug build (about 4 KB per level there).
