@@ -4,13 +4,14 @@
 //! the reference system's figures) plus the `uav_cycle` decision scaled up by
 //! `programs/scale/gen_uav_cycle.py` (`scale/uav_cycle_B_O.pl`, B beds and O objects).
 //!
-//! For each program the bench measures, as the reference README does, the first answer
-//! (`-s1`) and, where the README measured it, all answers (`-s0`): reading and compiling
-//! once, then solving the program's own query from a fresh machine per iteration. A
-//! separate `compile/` group measures reading + compiling. Before registering a bench, one
-//! probe run checks that the query finishes within a step budget and a time limit; a
-//! program that does not is skipped with a printed reason (and its answer count and steps
-//! are printed for those that do).
+//! Everything goes through the library API (`vecsra_scasp::api`, §6.7): `Engine::load_str`
+//! once per program, then per iteration a fresh `Session` runs the program's own query
+//! (`Session::program_query`) and collects owned answers. As the reference README does, the
+//! bench measures the first answer (`-s1`) and, where the README measured it, all answers
+//! (`-s0`); a separate `load/` group measures reading + compiling. Before registering a
+//! solve bench, one probe run checks that the query finishes within a step budget and a time
+//! limit; a program that does not is skipped with a printed reason. The probe also prints the
+//! answer count, the steps and the first answer's bindings.
 //!
 //! Run: `cargo bench -p vecsra-scasp --bench programs` (add a criterion filter such as
 //! `uav_cycle` to run one). Every bench uses `sample_size(10)` and a short measurement time.
@@ -20,10 +21,7 @@ use std::hint::black_box;
 use std::path::Path;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
-use vecsra_scasp::compile::code::{CompiledProgram, QueryTpl};
-use vecsra_scasp::compile::{CompileOptions, compile};
-use vecsra_scasp::program::parse_program;
-use vecsra_scasp::solve::{Limits, Machine, MachineOptions, Stop};
+use vecsra_scasp::api::{Engine, EngineOptions, Program, QueryLimits, QueryStatus};
 
 /// Step budget of the probe run (goal dispatches).
 const PROBE_STEPS: u64 = 200_000_000;
@@ -41,104 +39,97 @@ const PROGRAMS: &[(&str, bool)] = &[
     ("scale/uav_cycle_1000_10000.pl", false),
 ];
 
-struct Loaded {
-    prog: Arc<CompiledProgram>,
-    query: Arc<QueryTpl>,
-}
-
 fn dir() -> &'static Path {
     Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/benches/programs"))
 }
 
-fn load(file: &str) -> Result<Loaded, String> {
+fn read(file: &str) -> Result<(String, String), String> {
     let path = dir().join(file);
     let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let name = path.to_string_lossy().into_owned();
-    let (prog, diags) = parse_program(&name, &text);
-    if let Some(d) = diags.iter().find(|d| d.is_error()) {
-        return Err(format!("read error: {}", d.render()));
-    }
-    let out = compile(&prog, &CompileOptions::default());
-    if let Some(d) = out.diagnostics.iter().find(|d| d.is_error()) {
-        return Err(format!("compile error: {}", d.render()));
-    }
-    let query = out
-        .program
-        .query
-        .clone()
-        .ok_or_else(|| "the program has no query".to_string())?;
-    Ok(Loaded {
-        prog: Arc::new(out.program),
-        query: Arc::new(query),
-    })
+    Ok((path.to_string_lossy().into_owned(), text))
 }
 
-/// Solves the query; `max` answers (0 = all). Returns (answers, steps, how it stopped).
-fn solve(l: &Loaded, max: usize, limits: Limits) -> (usize, u64, Stop) {
-    let mut m = Machine::new(
-        Arc::clone(&l.prog),
-        Arc::clone(&l.query),
-        MachineOptions {
-            limits,
-            ..MachineOptions::default()
-        },
-    );
+fn load(name: &str, text: &str) -> Result<Arc<Program>, String> {
+    Engine::new(EngineOptions::default())
+        .load_str(name, text, &[])
+        .map_err(|e| format!("load error: {e}"))
+}
+
+/// Runs the program's query for `max` answers (0 = all). Returns (answers, steps, status,
+/// bindings of the first answer).
+fn solve(p: &Arc<Program>, max: usize, limits: QueryLimits) -> (usize, u64, QueryStatus, String) {
+    let limits = QueryLimits {
+        max_answers: Some(max),
+        ..limits
+    };
+    let Some(mut answers) = p.session().program_query(limits) else {
+        return (0, 0, QueryStatus::Complete, String::new());
+    };
     let mut n = 0;
-    loop {
-        match m.next_answer() {
-            Stop::Answer => {
-                n += 1;
-                if max != 0 && n >= max {
-                    return (n, m.steps, Stop::Answer);
+    let mut first = String::new();
+    for a in answers.by_ref() {
+        match a {
+            Ok(a) => {
+                if n == 0 {
+                    first = a
+                        .data
+                        .bindings
+                        .iter()
+                        .map(|(name, _)| format!("{name} = {}", a.binding_text(name)))
+                        .collect::<Vec<_>>()
+                        .join(", ");
                 }
+                n += 1;
             }
-            other => return (n, m.steps, other),
+            Err(_) => break,
         }
     }
+    (n, answers.steps(), answers.status(), first)
 }
 
-fn probe(l: &Loaded, max: usize) -> Result<(usize, u64, Duration), String> {
-    let limits = Limits {
+fn probe(p: &Arc<Program>, max: usize) -> Result<String, String> {
+    let limits = QueryLimits {
         max_steps: Some(PROBE_STEPS),
-        deadline: Some(Instant::now() + PROBE_TIME),
-        ..Limits::default()
+        timeout: Some(PROBE_TIME),
+        ..QueryLimits::default()
     };
     let t = Instant::now();
-    let (n, steps, stop) = solve(l, max, limits);
+    let (n, steps, status, first) = solve(p, max, limits);
     let took = t.elapsed();
-    match stop {
-        Stop::Answer | Stop::Exhausted => Ok((n, steps, took)),
-        Stop::Limit => Err(format!(
-            "exceeded the step budget ({PROBE_STEPS} steps) after {n} answers"
+    match status {
+        QueryStatus::Complete | QueryStatus::Running => Ok(format!(
+            "{n} answer(s), {steps} steps, {took:?}; first: {}",
+            if first.is_empty() {
+                "no bindings"
+            } else {
+                &first
+            }
         )),
-        Stop::Timeout => Err(format!(
-            "exceeded {PROBE_TIME:?} ({steps} steps, {n} answers)"
+        QueryStatus::Limit => Err(format!(
+            "exceeded the step budget ({PROBE_STEPS} steps) after {n} answer(s)"
         )),
-        Stop::Cancelled => Err("cancelled".to_string()),
+        QueryStatus::Timeout => Err(format!(
+            "exceeded {PROBE_TIME:?} ({steps} steps, {n} answer(s))"
+        )),
+        QueryStatus::Cancelled => Err("cancelled".to_string()),
     }
 }
 
 fn bench_programs(c: &mut Criterion) {
-    let mut compile_group = c.benchmark_group("compile");
-    compile_group
+    let mut load_group = c.benchmark_group("load");
+    load_group
         .sample_size(10)
         .warm_up_time(Duration::from_millis(300))
         .measurement_time(Duration::from_secs(2));
     for (file, _) in PROGRAMS {
-        let path = dir().join(file);
-        let Ok(text) = std::fs::read_to_string(&path) else {
-            println!("skipping compile/{file}: cannot read {}", path.display());
-            continue;
-        };
-        let name = path.to_string_lossy().into_owned();
-        compile_group.bench_function(*file, |b| {
-            b.iter(|| {
-                let (prog, _) = parse_program(&name, black_box(&text));
-                black_box(compile(&prog, &CompileOptions::default()))
-            })
-        });
+        match read(file) {
+            Err(e) => println!("skipping load/{file}: {e}"),
+            Ok((name, text)) => {
+                load_group.bench_function(*file, |b| b.iter(|| black_box(load(&name, &text))));
+            }
+        }
     }
-    compile_group.finish();
+    load_group.finish();
 
     let mut group = c.benchmark_group("solve");
     group
@@ -146,10 +137,10 @@ fn bench_programs(c: &mut Criterion) {
         .warm_up_time(Duration::from_millis(300))
         .measurement_time(Duration::from_secs(3));
     for (file, all) in PROGRAMS {
-        let loaded = match load(file) {
-            Ok(l) => l,
+        let prog = match read(file).and_then(|(name, text)| load(&name, &text)) {
+            Ok(p) => p,
             Err(e) => {
-                println!("skipping {file}: {e}");
+                println!("skipping solve/{file}: {e}");
                 continue;
             }
         };
@@ -159,12 +150,12 @@ fn bench_programs(c: &mut Criterion) {
             &[("first", 1)]
         };
         for (mode, max) in modes {
-            match probe(&loaded, *max) {
+            match probe(&prog, *max) {
                 Err(why) => println!("skipping solve/{file}/{mode}: {why}"),
-                Ok((n, steps, took)) => {
-                    println!("probe solve/{file}/{mode}: {n} answer(s), {steps} steps, {took:?}");
+                Ok(info) => {
+                    println!("probe solve/{file}/{mode}: {info}");
                     group.bench_function(format!("{file}/{mode}"), |b| {
-                        b.iter(|| black_box(solve(&loaded, *max, Limits::default())))
+                        b.iter(|| black_box(solve(&prog, *max, QueryLimits::default())))
                     });
                 }
             }
