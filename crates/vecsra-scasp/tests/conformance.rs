@@ -359,10 +359,10 @@ fn same_output(expected: &str, actual: &str) -> bool {
     if expected == actual {
         return true;
     }
-    if expected.starts_with('{') || expected.starts_with('[') {
-        if let (Some(a), Some(b)) = (split_json(expected), split_json(actual)) {
-            return json_eq(&a.0, &b.0) && a.1 == b.1 && a.2 == b.2;
-        }
+    if (expected.starts_with('{') || expected.starts_with('['))
+        && let (Some(a), Some(b)) = (split_json(expected), split_json(actual))
+    {
+        return json_eq(&a.0, &b.0) && a.1 == b.1 && a.2 == b.2;
     }
     false
 }
