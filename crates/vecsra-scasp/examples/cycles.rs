@@ -9,9 +9,11 @@
 //! the RSS after the first tenth (the warm-up: caches, allocator arenas).
 //!
 //! Run (release, the server binary must be built first):
-//! `cargo build --release -p vecsra-scasp && cargo run --release -p vecsra-scasp --example cycles [N] [path/to/vecsra-scasp]`.
-//! Without a path, the binary next to this example's folder is used
-//! (`target/release/vecsra-scasp`).
+//! `cargo build --release -p vecsra-scasp && cargo run --release -p vecsra-scasp --example cycles [N] [path/to/vecsra-scasp] [QUERY]`.
+//! Without a path (or with `-`), the binary next to this example's folder is used
+//! (`target/release/vecsra-scasp`). QUERY replaces `choose_action(A, s0, goal(spray_all))`
+//! (e.g. `legal_action(A, s0)` for a cheaper query when 100,000 full decisions would take
+//! too long on a loaded machine; the fact swap and recompile per cycle are the same).
 
 use serde_json::{Value, json};
 use std::io::{BufRead, BufReader, Write};
@@ -64,13 +66,21 @@ fn status_kb(pid: u32) -> (u64, u64) {
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let n: u64 = args.first().and_then(|a| a.parse().ok()).unwrap_or(100_000);
-    let bin = args.get(1).map(PathBuf::from).unwrap_or_else(|| {
-        let exe = std::env::current_exe().expect("current exe");
-        exe.parent()
-            .and_then(|p| p.parent())
-            .map(|p| p.join("vecsra-scasp"))
-            .expect("target dir")
-    });
+    let query = args
+        .get(2)
+        .cloned()
+        .unwrap_or_else(|| "choose_action(A, s0, goal(spray_all))".into());
+    let bin = args
+        .get(1)
+        .filter(|a| *a != "-")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| {
+            let exe = std::env::current_exe().expect("current exe");
+            exe.parent()
+                .and_then(|p| p.parent())
+                .map(|p| p.join("vecsra-scasp"))
+                .expect("target dir")
+        });
     let mut child = match Command::new(&bin)
         .arg("--server")
         .stdin(Stdio::piped())
@@ -102,7 +112,7 @@ fn main() -> ExitCode {
     let r = call(json!({"id":0,"op":"load","text":PROGRAM,"dynamic":DYNAMIC}));
     assert_eq!(r["ok"], true, "{r}");
     println!(
-        "server {} (pid {pid}), {n} cycles of facts + choose_action",
+        "server {} (pid {pid}), {n} cycles of facts + `{query}`",
         bin.display()
     );
     println!(
@@ -116,8 +126,7 @@ fn main() -> ExitCode {
     for i in 1..=n {
         let r = call(json!({"id":2*i,"op":"facts","replace":DYNAMIC,"text":state(i)}));
         assert_eq!(r["ok"], true, "{r}");
-        let r =
-            call(json!({"id":2*i+1,"op":"query","query":"choose_action(A, s0, goal(spray_all))"}));
+        let r = call(json!({"id":2*i+1,"op":"query","query":query}));
         assert_eq!(r["ok"], true, "{r}");
         let a = r["answers"][0]["text"]["A"]
             .as_str()
