@@ -1,37 +1,49 @@
 //! The `vecsra-cli` binary: the vecsra command line.
 //!
-//! Owns flags, progress output, summaries, the MCAP file and exit codes. Must not hold logic that
-//! a library user would also need: that lives in `vecsra-core` and `vecsra-sim`.
+//! Owns flags ([`cli`]), progress output, summaries and exit codes. Must not hold logic that a
+//! library user would also need: that lives in `vecsra-core` and `vecsra-sim`.
+//!
+//! # `run --json`
+//! One JSON object on stdout (the [`Summary`] wire type), for example:
+//!
+//! ```json
+//! {"scenario":"delivery","seed":7,"goal":"deliver(package1, truck1)","success":true,
+//!  "end":"complete","actions":["takeoff(100)","move_to(w_pickup)","..."],"decisions":9,
+//!  "sim_time_s":84.2,"reasoning_ms":{"p50":0.41,"p99":1.9,"mean":0.52,"max":1.9},
+//!  "violations":[],"reports":[],"engine_restarts":0,"widened":0,"slice_mismatches":[],
+//!  "no_plan_justification":null,"engine":"bundled","slicing":true}
+//! ```
 
+mod cli;
+mod engine;
+mod eval;
+mod mcap_out;
+
+use std::io::Write as _;
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand};
+use anyhow::Context as _;
+use clap::Parser;
+use serde::Serialize;
+use vecsra_core::agent::{Agent, AgentConfig};
+use vecsra_core::env::Violation;
+use vecsra_core::reasoner::pipe::PipeReasoner;
+use vecsra_core::reasoner::tree_lines;
+use vecsra_core::record::{DecisionRecord, EndReason, MissionReport, Percentiles};
 
-/// Explainable UAV autonomy with s(CASP): run missions in a simulated city.
-#[derive(Debug, Parser)]
-#[command(name = "vecsra-cli", version, about)]
-struct Cli {
-    #[command(subcommand)]
-    command: Command,
-}
+use crate::cli::{Cli, Command, ExplainArgs, MissionOptions, RunArgs};
 
-#[derive(Debug, Subcommand)]
-enum Command {
-    /// Fly a mission: every action is chosen by s(CASP) reasoning and explained
-    Run {
-        /// A bundled scenario name (e.g. `delivery`) or a path to a scenario TOML file
-        #[arg(long)]
-        scenario: String,
-    },
-}
-
-/// Exit code for bad input (flags, files).
+/// The mission succeeded, or the command did its job.
+const EXIT_OK: u8 = 0;
+/// The mission failed.
+const EXIT_FAILED: u8 = 1;
+/// Bad input (flags, files), or an error before the mission started.
 const EXIT_BAD_INPUT: u8 = 2;
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    match run(cli) {
-        Ok(code) => code,
+    match dispatch(cli) {
+        Ok(code) => ExitCode::from(code),
         Err(err) => {
             eprintln!("error: {err:#}");
             ExitCode::from(EXIT_BAD_INPUT)
@@ -39,22 +51,356 @@ fn main() -> ExitCode {
     }
 }
 
-fn run(cli: Cli) -> anyhow::Result<ExitCode> {
+fn dispatch(cli: Cli) -> anyhow::Result<u8> {
     match cli.command {
-        Command::Run { scenario } => anyhow::bail!(
-            "cannot run scenario `{scenario}`: missions are not available yet in this build \
-             (the agent, the simulator and the engine are still being built)"
-        ),
+        Command::Run(args) => run(args),
+        Command::Explain(args) => explain(args),
+        Command::Eval(args) => eval::eval_command(args),
+        Command::Scenarios => {
+            let list = vecsra_sim::bundled_scenarios().context("listing the bundled scenarios")?;
+            let width = list.iter().map(|(n, _)| n.len()).max().unwrap_or(0);
+            let mut out = std::io::stdout().lock();
+            for (name, goal) in list {
+                if writeln!(out, "{name:width$}  {goal}").is_err() {
+                    break; // broken pipe: stop quietly
+                }
+            }
+            Ok(EXIT_OK)
+        }
+        Command::Engine(args) => {
+            if !args.server {
+                anyhow::bail!("`engine` needs `--server` (the only mode it has)");
+            }
+            engine::serve()?;
+            Ok(EXIT_OK)
+        }
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::Cli;
-    use clap::CommandFactory;
+/// The `--json` summary (wire type, converted by hand from [`MissionReport`]).
+#[derive(Serialize)]
+struct Summary<'a> {
+    scenario: &'a str,
+    seed: u64,
+    goal: &'a str,
+    success: bool,
+    end: &'static str,
+    end_detail: String,
+    actions: &'a [String],
+    decisions: u32,
+    sim_time_s: f64,
+    reasoning_ms: Percentiles,
+    violations: &'a [Violation],
+    reports: Vec<ReportOut<'a>>,
+    engine_restarts: u32,
+    widened: u32,
+    slice_mismatches: Vec<MismatchOut>,
+    no_plan_justification: Option<&'a [String]>,
+    engine: &'a str,
+    slicing: bool,
+    trace: &'a [TraceOut],
+}
 
-    #[test]
-    fn clap_definition_is_consistent() {
-        Cli::command().debug_assert();
+/// One decision in the `--json` summary.
+#[derive(Serialize)]
+struct TraceOut {
+    step: u32,
+    sim_time_s: f64,
+    action: String,
+    /// `done`, `failed:<reason>`, `mission_complete`, `no_legal_plan` or `engine_failure`.
+    result: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    photo: Option<PhotoOut>,
+    reason: String,
+    reasoning_ms: f64,
+    attempts: usize,
+}
+
+#[derive(Serialize)]
+struct PhotoOut {
+    object: String,
+    class: String,
+    confidence: u8,
+}
+
+fn trace_of(r: &DecisionRecord) -> TraceOut {
+    use vecsra_core::env::CommandResult;
+    use vecsra_core::record::DecisionOutcome;
+    let (result, photo) = match &r.outcome {
+        DecisionOutcome::Acted { outcome, .. } => (
+            match &outcome.result {
+                CommandResult::Done => "done".to_string(),
+                CommandResult::Failed(f) => format!("failed:{}", f.tag()),
+            },
+            outcome.photo.as_ref().map(|p| PhotoOut {
+                object: p.object.clone(),
+                class: p.class.clone(),
+                confidence: p.confidence,
+            }),
+        ),
+        DecisionOutcome::Done => ("mission_complete".into(), None),
+        DecisionOutcome::NoLegalPlan { .. } => ("no_legal_plan".into(), None),
+        DecisionOutcome::EngineFailure { .. } => ("engine_failure".into(), None),
+    };
+    TraceOut {
+        step: r.step,
+        sim_time_s: r.sim_time_s,
+        action: r.action_text(),
+        result,
+        photo,
+        reason: r.reason.clone(),
+        reasoning_ms: r.timings.reason_ms,
+        attempts: r.slice.attempts.len(),
     }
+}
+
+#[derive(Serialize)]
+struct ReportOut<'a> {
+    time_s: f64,
+    finding: &'a str,
+}
+
+#[derive(Serialize)]
+struct MismatchOut {
+    step: u32,
+    sliced: String,
+    full: String,
+}
+
+fn end_tag(e: &EndReason) -> &'static str {
+    match e {
+        EndReason::Complete => "complete",
+        EndReason::NoLegalPlan { .. } => "no_legal_plan",
+        EndReason::DecisionLimit => "decision_limit",
+        EndReason::TimeLimit => "time_limit",
+        EndReason::EngineFailed { .. } => "engine_failed",
+        EndReason::Stopped => "stopped",
+    }
+}
+
+/// Flies one mission; `on_decision` sees every record.
+fn fly(
+    opts: &MissionOptions,
+    config: AgentConfig,
+    on_decision: &mut dyn FnMut(&DecisionRecord),
+    mcap: Option<mcap_out::McapRecorder<std::io::BufWriter<std::fs::File>>>,
+) -> anyhow::Result<(MissionReport, Vec<String>)> {
+    let mut sim = vecsra_sim::Sim::new(&opts.scenario, opts.seed)
+        .with_context(|| format!("building the world of `{}`", opts.scenario.name))?;
+    let mut reasoner = PipeReasoner::new(opts.engine.clone())?;
+    let mut agent =
+        Agent::new(&mut reasoner, &opts.kb, config).context("loading the knowledge base into the engine")?;
+    let warnings = agent.load_warnings.clone();
+    let report = match mcap {
+        None => agent.run(&mut sim, on_decision)?,
+        Some(recorder) => {
+            mcap_out::record_mission(recorder, &mut sim, |env, sink| {
+                Ok::<_, anyhow::Error>(agent.run(env, &mut |d| {
+                    sink(d);
+                    on_decision(d);
+                })?)
+            })
+            .context("--mcap")?
+            .0
+        }
+    };
+    Ok((report, warnings))
+}
+
+fn run(args: RunArgs) -> anyhow::Result<u8> {
+    let opts = args.mission.validate()?;
+    if let Some(dir) = &args.dump_programs {
+        std::fs::create_dir_all(dir)
+            .with_context(|| format!("--dump-programs {}: cannot create the directory", dir.display()))?;
+    }
+    let config = AgentConfig {
+        slicing: opts.slicing,
+        query_timeout: opts.timeout,
+        dump_dir: args.dump_programs.clone(),
+        kill_engine_before: args.kill_engine_at,
+        differential: args.check_slices,
+        ..AgentConfig::default()
+    };
+    let quiet = args.quiet;
+    let mut trace = Vec::new();
+    let mut on_decision = |r: &DecisionRecord| {
+        trace.push(trace_of(r));
+        if !quiet {
+            eprintln!(
+                "[{:7.1} s] #{:<3} {:<32} {}",
+                r.sim_time_s,
+                r.step,
+                r.action_text(),
+                r.reason
+            );
+        }
+    };
+    let mcap = match &args.mcap {
+        Some(path) => Some(
+            mcap_out::McapRecorder::create(
+                path,
+                &mcap_out::RunInfo {
+                    scenario: opts.scenario.name.clone(),
+                    seed: opts.seed,
+                    goal: opts.scenario.goal.clone(),
+                },
+            )
+            .with_context(|| format!("--mcap {}", path.display()))?,
+        ),
+        None => None,
+    };
+    let (report, _warnings) = match fly(&opts, config, &mut on_decision, mcap) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            return Ok(EXIT_FAILED);
+        }
+    };
+    print_summary(&report);
+    if let Some(path) = &args.mcap {
+        // Read the file back: --mcap promises a whole, valid replay.
+        let replay = mcap_out::read_mcap_file(path)?;
+        if !quiet {
+            eprintln!(
+                "  wrote {}: {} messages, {} decisions",
+                path.display(),
+                replay.messages,
+                replay.decisions.len()
+            );
+        }
+    }
+    if args.json {
+        let summary = Summary {
+            scenario: &report.scenario,
+            seed: report.seed,
+            goal: &report.goal,
+            success: report.success,
+            end: end_tag(&report.end),
+            end_detail: report.end.describe(),
+            actions: &report.actions,
+            decisions: report.decisions,
+            sim_time_s: report.sim_time_s,
+            reasoning_ms: report.reasoning_ms,
+            violations: &report.violations,
+            reports: report
+                .reports
+                .iter()
+                .map(|r| ReportOut {
+                    time_s: r.time_s,
+                    finding: &r.finding,
+                })
+                .collect(),
+            engine_restarts: report.engine_restarts,
+            widened: report.widened,
+            slice_mismatches: report
+                .slice_mismatches
+                .iter()
+                .map(|m| MismatchOut {
+                    step: m.step,
+                    sliced: m.sliced.clone(),
+                    full: m.full.clone(),
+                })
+                .collect(),
+            no_plan_justification: match &report.end {
+                EndReason::NoLegalPlan { justification } => Some(justification),
+                _ => None,
+            },
+            engine: &opts.engine_label,
+            slicing: opts.slicing,
+            trace: &trace,
+        };
+        let line = serde_json::to_string(&summary)?;
+        let _ = writeln!(std::io::stdout().lock(), "{line}");
+    }
+    Ok(if report.success { EXIT_OK } else { EXIT_FAILED })
+}
+
+fn print_summary(report: &MissionReport) {
+    eprintln!(
+        "{}: {} — sim time {:.1} s, {} decisions, reasoning p50 {:.2} ms, p99 {:.2} ms{}",
+        report.scenario,
+        if report.success { "success" } else { "FAILED" },
+        report.sim_time_s,
+        report.decisions,
+        report.reasoning_ms.p50,
+        report.reasoning_ms.p99,
+        if report.engine_restarts > 0 {
+            format!(", {} engine restart(s)", report.engine_restarts)
+        } else {
+            String::new()
+        }
+    );
+    eprintln!("  ended: {}", report.end.describe());
+    if let EndReason::NoLegalPlan { justification } = &report.end {
+        eprintln!("  why no action is legal:");
+        for l in justification {
+            eprintln!("    {l}");
+        }
+    }
+    for v in &report.violations {
+        eprintln!(
+            "  violation: {}",
+            serde_json::to_string(v).unwrap_or_else(|_| format!("{v:?}"))
+        );
+    }
+    for m in &report.slice_mismatches {
+        eprintln!(
+            "  slice mismatch at decision {}: sliced chose {}, full chose {}",
+            m.step, m.sliced, m.full
+        );
+    }
+}
+
+fn explain(args: ExplainArgs) -> anyhow::Result<u8> {
+    if args.step == 0 {
+        anyhow::bail!("--step must be at least 1 (decisions are numbered from 1)");
+    }
+    let opts = args.mission.validate()?;
+    let human = !args.tree;
+    let config = AgentConfig {
+        slicing: opts.slicing,
+        query_timeout: opts.timeout,
+        human,
+        stop_after: Some(args.step),
+        ..AgentConfig::default()
+    };
+    let mut wanted: Option<DecisionRecord> = None;
+    let step = args.step;
+    let (report, _) = fly(&opts, config, &mut |r| {
+        if r.step == step {
+            wanted = Some(r.clone());
+        }
+    }, None)?;
+    let Some(r) = wanted else {
+        anyhow::bail!(
+            "--step {step}: the mission made only {} decision(s) ({})",
+            report.decisions,
+            report.end.describe()
+        );
+    };
+    let mut out = std::io::stdout().lock();
+    let _ = writeln!(
+        out,
+        "Decision {} of {} (seed {}) at sim time {:.1} s: {}\nQuery: ?- {}.\n",
+        r.step,
+        report.scenario,
+        report.seed,
+        r.sim_time_s,
+        r.action_text(),
+        r.query
+    );
+    match (&r.human, &r.justification) {
+        (Some(h), _) if human => {
+            let _ = writeln!(out, "{h}");
+        }
+        (_, Some(t)) => {
+            for l in tree_lines(t) {
+                let _ = writeln!(out, "{l}");
+            }
+        }
+        _ => {
+            let _ = writeln!(out, "(no justification: {})", r.reason);
+        }
+    }
+    Ok(EXIT_OK)
 }

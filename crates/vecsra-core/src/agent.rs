@@ -32,7 +32,7 @@ use crate::memory::{Action, Memory, action_term, parse_action};
 use crate::reasoner::{ProgramSpec, QueryOptions, QueryStatus, Reasoner, ms, tree_lines, tree_node};
 use crate::record::{
     AnswerRecord, AttemptRecord, DecisionOutcome, DecisionRecord, EndReason, FactsRecord,
-    MissionReport, Percentiles, SliceRecord, StageTimings,
+    MissionReport, Percentiles, SliceMismatch, SliceRecord, StageTimings,
 };
 use crate::slice::{FactSlicer, PredKey, RuleSlice, SliceLevel};
 
@@ -62,6 +62,9 @@ pub struct AgentConfig {
     pub safe_hover_s: f64,
     /// Engine restarts allowed per mission (one per failure).
     pub max_restarts: u32,
+    /// Differential check: ask every sliced decision on the full program with every fact
+    /// too, and report each difference in the chosen action.
+    pub differential: bool,
 }
 
 impl Default for AgentConfig {
@@ -76,6 +79,7 @@ impl Default for AgentConfig {
             kill_engine_before: None,
             safe_hover_s: 2.0,
             max_restarts: 3,
+            differential: false,
         }
     }
 }
@@ -90,6 +94,7 @@ pub struct Agent<'r> {
     config: AgentConfig,
     /// Warnings the engine reported at load.
     pub load_warnings: Vec<String>,
+    mismatches: Vec<SliceMismatch>,
 }
 
 /// The query predicate, `choose_action/3`.
@@ -139,6 +144,7 @@ impl<'r> Agent<'r> {
             full_dynamic: dynamic,
             config,
             load_warnings,
+            mismatches: Vec::new(),
         })
     }
 
@@ -319,6 +325,7 @@ impl<'r> Agent<'r> {
             reports: env.reports(),
             engine_restarts: restarts,
             widened,
+            slice_mismatches: std::mem::take(&mut self.mismatches),
         })
     }
 
@@ -435,6 +442,24 @@ impl<'r> Agent<'r> {
                 query_ms: d.timings.query_ms,
                 engine_ms: d.timings.engine_ms,
             });
+            if found && self.config.differential && *level != SliceLevel::Full {
+                let payload: Vec<(String, String)> = self
+                    .full_dynamic
+                    .iter()
+                    .map(|p| (p.clone(), facts.predicate_text(p)))
+                    .collect();
+                let full = self.reasoner.decide(FULL_PROGRAM, &payload, query, &opts)?;
+                let a = |r: &crate::reasoner::QueryResult| {
+                    r.answer
+                        .as_ref()
+                        .and_then(|a| a.bindings.get("A").cloned())
+                        .unwrap_or_else(|| "(no action)".into())
+                };
+                let (sliced, full) = (a(&d.result), a(&full.result));
+                if sliced != full {
+                    self.mismatches.push(SliceMismatch { step, sliced, full });
+                }
+            }
             if found {
                 return Ok(Found {
                     answer: d.result.answer,

@@ -322,6 +322,20 @@ pub struct MissionReport {
     pub engine_restarts: u32,
     /// Decisions decided by a widened or full attempt.
     pub widened: u32,
+    /// Decisions where the sliced and the full program chose differently (only checked
+    /// with `AgentConfig::differential`).
+    pub slice_mismatches: Vec<SliceMismatch>,
+}
+
+/// A decision where the sliced program chose another action than the full program.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SliceMismatch {
+    /// The decision.
+    pub step: u32,
+    /// The sliced program's action.
+    pub sliced: String,
+    /// The full program's action.
+    pub full: String,
 }
 
 #[cfg(test)]

@@ -1,0 +1,231 @@
+//! The command-line definition (one clap table, style.md habit 16) and its validation into
+//! [`Options`] before any work starts.
+//!
+//! Exit codes: 0 the mission succeeded (or the command did its job), 1 the mission failed
+//! (not complete, a safety violation, no legal plan, the engine gave up), 2 bad input (flags,
+//! scenario or knowledge-base files) or another error before the mission started.
+
+use std::path::PathBuf;
+
+use anyhow::{Context, bail};
+use clap::{Args, Parser, Subcommand};
+use vecsra_core::kb::KnowledgeBase;
+use vecsra_core::reasoner::pipe::EngineCommand;
+
+/// Explainable UAV autonomy with s(CASP): run missions in a simulated city.
+#[derive(Debug, Parser)]
+#[command(name = "vecsra-cli", version, about)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Fly a mission: every action is chosen by s(CASP) reasoning and explained
+    Run(RunArgs),
+    /// Print the full justification of one decision of a mission
+    Explain(ExplainArgs),
+    /// Evaluate: the five tasks over N seeds and the three labelled ablations
+    Eval(EvalArgs),
+    /// List the bundled scenarios with their goals
+    Scenarios,
+    /// Serve the bundled s(CASP) engine (JSON lines on stdin/stdout)
+    Engine(EngineArgs),
+}
+
+/// Flags shared by `run` and `explain`.
+#[derive(Debug, Args)]
+pub struct MissionArgs {
+    /// A bundled scenario name (e.g. `delivery`) or a path to a scenario TOML file
+    #[arg(long)]
+    pub scenario: String,
+    /// World seed (default: the scenario's own)
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Send the whole knowledge base and every fact each decision
+    #[arg(long)]
+    pub no_slice: bool,
+    /// `bundled` (this binary's engine, re-executed as `vecsra-cli engine --server`) or the
+    /// path of a `vecsra-scasp` binary (started as `PATH --server`)
+    #[arg(long, default_value = "bundled", value_name = "bundled|PATH")]
+    pub engine: String,
+    /// Knowledge-base directory (default: the repository's `kb/`)
+    #[arg(long, value_name = "DIR")]
+    pub kb: Option<PathBuf>,
+    /// Engine time limit per query, milliseconds
+    #[arg(long, default_value_t = 5000, value_name = "MS")]
+    pub timeout_ms: u64,
+}
+
+/// `run` flags.
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    #[command(flatten)]
+    pub mission: MissionArgs,
+    /// Print the summary as one JSON object on stdout
+    #[arg(long)]
+    pub json: bool,
+    /// No per-decision lines on stderr
+    #[arg(long)]
+    pub quiet: bool,
+    /// Write each decision's exact program and query as a standalone `.pl` file in DIR,
+    /// replayable with the reference s(CASP)
+    #[arg(long, value_name = "DIR")]
+    pub dump_programs: Option<PathBuf>,
+    /// Also ask every sliced decision on the full program and fail on any difference
+    #[arg(long)]
+    pub check_slices: bool,
+    /// Write the mission as an MCAP file (Foxglove 3D replay, simulated time; see `mcap_out`)
+    #[arg(long, value_name = "FILE")]
+    pub mcap: Option<PathBuf>,
+    /// Test hook: kill the engine process just before decision K's query
+    #[arg(long, hide = true, value_name = "K")]
+    pub kill_engine_at: Option<u32>,
+}
+
+/// `explain` flags.
+#[derive(Debug, Args)]
+pub struct ExplainArgs {
+    #[command(flatten)]
+    pub mission: MissionArgs,
+    /// The decision to explain (1 is the first)
+    #[arg(long, value_name = "K")]
+    pub step: u32,
+    /// Print the justification as sentences (the default)
+    #[arg(long, conflicts_with = "tree")]
+    pub human: bool,
+    /// Print the plain justification tree instead of sentences
+    #[arg(long)]
+    pub tree: bool,
+}
+
+/// `eval` flags.
+#[derive(Debug, Args)]
+pub struct EvalArgs {
+    /// Seeds per task (the scenario's own seed, then the following ones)
+    #[arg(long, default_value_t = 3, value_name = "N")]
+    pub runs: u32,
+    /// Print the results as one JSON object on stdout
+    #[arg(long)]
+    pub json: bool,
+    /// Directory of the labelled ablation files (default: the repository's `scenarios/ablations/`)
+    #[arg(long, value_name = "DIR")]
+    pub ablations: Option<PathBuf>,
+    /// Run only the ablations, not the task table
+    #[arg(long)]
+    pub ablations_only: bool,
+    /// `bundled` (this binary's engine) or the path of a `vecsra-scasp` binary
+    #[arg(long, default_value = "bundled", value_name = "bundled|PATH")]
+    pub engine: String,
+    /// Knowledge-base directory (default: the repository's `kb/`)
+    #[arg(long, value_name = "DIR")]
+    pub kb: Option<PathBuf>,
+}
+
+/// `engine` flags.
+#[derive(Debug, Args)]
+pub struct EngineArgs {
+    /// Serve the JSON-lines protocol on stdin/stdout (scasp-engine.md §5.6)
+    #[arg(long)]
+    pub server: bool,
+}
+
+/// A validated mission setup.
+pub struct MissionOptions {
+    /// The loaded scenario.
+    pub scenario: vecsra_sim::Scenario,
+    /// The seed to use.
+    pub seed: u64,
+    /// Slicing on.
+    pub slicing: bool,
+    /// How to start the engine.
+    pub engine: EngineCommand,
+    /// `bundled` or the path, for display.
+    pub engine_label: String,
+    /// The knowledge base.
+    pub kb: KnowledgeBase,
+    /// Per-query engine time limit.
+    pub timeout: std::time::Duration,
+}
+
+impl MissionArgs {
+    /// Validates the flags and loads the scenario and the knowledge base.
+    ///
+    /// # Errors
+    /// Unknown scenario, malformed files, a missing engine binary, a bad timeout.
+    pub fn validate(&self) -> anyhow::Result<MissionOptions> {
+        let scenario = vecsra_sim::load_scenario(&self.scenario)
+            .with_context(|| format!("--scenario {}", self.scenario))?;
+        if self.timeout_ms == 0 {
+            bail!("--timeout-ms must be at least 1");
+        }
+        let engine = if self.engine == "bundled" {
+            let exe = std::env::current_exe()
+                .context("--engine bundled: cannot find this program's own path")?;
+            EngineCommand::cli_binary(exe)
+        } else {
+            let p = PathBuf::from(&self.engine);
+            if !p.is_file() {
+                bail!(
+                    "--engine {}: no such file; give `bundled` or the path of a vecsra-scasp binary",
+                    self.engine
+                );
+            }
+            EngineCommand::scasp_binary(p)
+        };
+        let dir = self.kb.clone().unwrap_or_else(KnowledgeBase::default_dir);
+        let kb = KnowledgeBase::load_dir(&dir).context("loading the knowledge base")?;
+        Ok(MissionOptions {
+            seed: self.seed.unwrap_or(scenario.seed),
+            scenario,
+            slicing: !self.no_slice,
+            engine,
+            engine_label: self.engine.clone(),
+            kb,
+            timeout: std::time::Duration::from_millis(self.timeout_ms),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Cli;
+    use clap::{CommandFactory, Parser};
+
+    #[test]
+    fn clap_definition_is_consistent() {
+        Cli::command().debug_assert();
+    }
+
+    #[test]
+    fn run_flags_parse() {
+        let cli = Cli::try_parse_from([
+            "vecsra-cli",
+            "run",
+            "--scenario",
+            "delivery",
+            "--seed",
+            "3",
+            "--no-slice",
+            "--json",
+            "--engine",
+            "bundled",
+        ])
+        .unwrap();
+        match cli.command {
+            super::Command::Run(r) => {
+                assert_eq!(r.mission.seed, Some(3));
+                assert!(r.mission.no_slice && r.json && !r.quiet);
+            }
+            c => panic!("{c:?}"),
+        }
+        assert!(Cli::try_parse_from(["vecsra-cli", "run", "--seed", "x", "--scenario", "a"]).is_err());
+        assert!(
+            Cli::try_parse_from(["vecsra-cli", "explain", "--scenario", "a", "--step", "1", "--human", "--tree"])
+                .is_err()
+        );
+    }
+}
