@@ -101,6 +101,8 @@ pub struct CliOptions {
     pub help: bool,
     /// `--warning`: extra warnings from the solver.
     pub warnings: bool,
+    /// `--stats`: print reading and compiling times and program sizes on stderr.
+    pub stats: bool,
 }
 
 impl Default for CliOptions {
@@ -133,6 +135,7 @@ impl Default for CliOptions {
             version: false,
             help: false,
             warnings: false,
+            stats: false,
         }
     }
 }
@@ -155,6 +158,7 @@ Usage: vecsra-scasp [options] file ...
   --plaindual         duals without the positive prefix
   --no-nmr            do not run the NMR check
   --server            speak the JSON-lines protocol on stdin/stdout
+  --stats             print reading/compiling times and program sizes on stderr
   --listen ADDR:PORT  speak it over TCP (loopback only unless --token-file is given)
   --token-file FILE   shared token each TCP connection presents in its first line
   --max-line-bytes N  longest TCP request line (default 16 MiB)
@@ -279,6 +283,7 @@ pub fn parse_args(args: &[String]) -> Result<CliOptions, OptError> {
             "--version" => o.version = true,
             "-h" | "--help" | "-?" => o.help = true,
             "--warning" | "-w" => o.warnings = true,
+            "--stats" => o.stats = true,
             "--no-unicode" | "--unicode" | "--color" | "--no-color" => {}
             _ if key.len() > 2
                 && (key.starts_with("-s") || key.starts_with("-n"))
@@ -324,6 +329,10 @@ pub struct Loaded {
     pub diagnostics: Vec<Diagnostic>,
     /// True when an error means the program must not be solved (exit status 1).
     pub failed: bool,
+    /// Milliseconds spent reading (files, prelude, query) and compiling.
+    pub read_ms: f64,
+    /// Milliseconds spent compiling.
+    pub compile_ms: f64,
     /// True when an error was reported that does not stop solving (an invalid directive:
     /// the oracle continues and exits with status 1 at the end).
     pub soft_error: bool,
@@ -331,6 +340,7 @@ pub struct Loaded {
 
 /// Reads, checks and compiles the input of `opts`.
 pub fn load(opts: &CliOptions) -> Result<Loaded, String> {
+    let t0 = std::time::Instant::now();
     let mut prog = Program::default();
     let mut diags = Vec::new();
     for f in &opts.files {
@@ -358,7 +368,9 @@ pub fn load(opts: &CliOptions) -> Result<Loaded, String> {
             Err(d) => diags.push(d),
         }
     }
+    let t1 = std::time::Instant::now();
     let output = compile(&prog, &copts);
+    let t2 = std::time::Instant::now();
     let soft_error = diags.iter().any(|d| d.kind == DiagKind::InvalidDirective);
     let mut failed = diags
         .iter()
@@ -385,6 +397,8 @@ pub fn load(opts: &CliOptions) -> Result<Loaded, String> {
         diagnostics: diags,
         failed,
         soft_error,
+        read_ms: (t1 - t0).as_secs_f64() * 1e3,
+        compile_ms: (t2 - t1).as_secs_f64() * 1e3,
     })
 }
 

@@ -90,6 +90,16 @@ fn run(args: &[String]) -> anyhow::Result<ExitCode> {
             writeln!(e, "{}", d.render())?;
         }
     }
+    if opts.stats {
+        let p = &loaded.output.program;
+        eprintln!(
+            "% stats: read {:.3} ms, compile {:.3} ms, {} predicates, {} clauses",
+            loaded.read_ms,
+            loaded.compile_ms,
+            p.preds.len(),
+            p.clauses.len()
+        );
+    }
     if let Some(target) = &opts.dump_rules {
         let text = dump_rules(&loaded.output);
         if target == "-" {
