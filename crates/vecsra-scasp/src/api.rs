@@ -111,7 +111,12 @@ impl Engine {
 
     /// Loads program text `src` named `name`; `dynamic` lists `name/arity` predicates whose
     /// facts may be replaced later.
-    pub fn load_str(&self, name: &str, src: &str, dynamic: &[&str]) -> Result<Arc<Program>, ApiError> {
+    pub fn load_str(
+        &self,
+        name: &str,
+        src: &str,
+        dynamic: &[&str],
+    ) -> Result<Arc<Program>, ApiError> {
         let mut dyns = Vec::new();
         for d in dynamic {
             let (n, a) = d
@@ -140,10 +145,20 @@ fn build(
     if diags.iter().any(|d| d.is_error()) {
         return Err(ApiError::Diagnostics(diags));
     }
-    let co = CompileOptions { plain_dual: opts.plain_dual, no_nmr: false, dynamic: dynamic.clone(), query: None };
+    let co = CompileOptions {
+        plain_dual: opts.plain_dual,
+        no_nmr: false,
+        dynamic: dynamic.clone(),
+        query: None,
+    };
     let out = compile(&p, &co);
     let mut warnings = diags;
-    let errors: Vec<Diagnostic> = out.diagnostics.iter().filter(|d| d.is_error()).cloned().collect();
+    let errors: Vec<Diagnostic> = out
+        .diagnostics
+        .iter()
+        .filter(|d| d.is_error())
+        .cloned()
+        .collect();
     if !errors.is_empty() {
         return Err(ApiError::Diagnostics(errors));
     }
@@ -181,14 +196,30 @@ impl Program {
         }
         for r in &p.rules {
             let ok = r.body.is_empty()
-                && r.head.as_ref().map(|h| h.name() == Some(n.as_str()) && h.arity() == a as usize).unwrap_or(false);
+                && r.head
+                    .as_ref()
+                    .map(|h| h.name() == Some(n.as_str()) && h.arity() == a as usize)
+                    .unwrap_or(false);
             if !ok {
-                return Err(ApiError::BadFacts(format!("`{pred}`: only facts of this predicate may be given")));
+                return Err(ApiError::BadFacts(format!(
+                    "`{pred}`: only facts of this predicate may be given"
+                )));
             }
         }
-        let mut facts: Vec<(String, String)> = self.facts.iter().filter(|(k, _)| k != pred).cloned().collect();
+        let mut facts: Vec<(String, String)> = self
+            .facts
+            .iter()
+            .filter(|(k, _)| k != pred)
+            .cloned()
+            .collect();
         facts.push((pred.to_string(), text.to_string()));
-        build(&self.name, &self.rules, self.dynamic.clone(), facts, self.opts.clone())
+        build(
+            &self.name,
+            &self.rules,
+            self.dynamic.clone(),
+            facts,
+            self.opts.clone(),
+        )
     }
 
     /// A session for queries.
@@ -207,8 +238,8 @@ impl Session {
     /// Starts query `text` (one or more literals, without `?-` and final period).
     pub fn query(&self, text: &str, limits: QueryLimits) -> Result<Answers, ApiError> {
         let q = parse_query("query", text).map_err(|d| ApiError::Diagnostics(vec![d]))?;
-        let (qt, ext) =
-            compile_query(&self.prog.compiled, &q, !limits.no_nmr, false).map_err(|d| ApiError::Diagnostics(vec![d]))?;
+        let (qt, ext) = compile_query(&self.prog.compiled, &q, !limits.no_nmr, false)
+            .map_err(|d| ApiError::Diagnostics(vec![d]))?;
         let prog = match ext {
             None => self.prog.compiled.clone(),
             Some(syms) => {
@@ -217,13 +248,23 @@ impl Session {
                 Arc::new(p)
             }
         };
-        Ok(Answers::new(prog, Arc::new(qt), self.prog.opts.forall, limits))
+        Ok(Answers::new(
+            prog,
+            Arc::new(qt),
+            self.prog.opts.forall,
+            limits,
+        ))
     }
 
     /// Runs the program's own query (`?- Q.`), if it has one.
     pub fn program_query(&self, limits: QueryLimits) -> Option<Answers> {
         let q = self.prog.compiled.query.clone()?;
-        Some(Answers::new(self.prog.compiled.clone(), Arc::new(q), self.prog.opts.forall, limits))
+        Some(Answers::new(
+            self.prog.compiled.clone(),
+            Arc::new(q),
+            self.prog.opts.forall,
+            limits,
+        ))
     }
 }
 
@@ -236,7 +277,12 @@ pub struct Answers {
 }
 
 impl Answers {
-    fn new(prog: Arc<CompiledProgram>, q: Arc<QueryTpl>, forall: ForallAlgo, l: QueryLimits) -> Answers {
+    fn new(
+        prog: Arc<CompiledProgram>,
+        q: Arc<QueryTpl>,
+        forall: ForallAlgo,
+        l: QueryLimits,
+    ) -> Answers {
         let limits = Limits {
             max_steps: l.max_steps,
             deadline: l.timeout.map(|t| Instant::now() + t),
@@ -270,16 +316,19 @@ impl Iterator for Answers {
         if self.status != QueryStatus::Running {
             return None;
         }
-        if let Some(m) = self.max {
-            if self.n >= m {
-                self.status = QueryStatus::Complete;
-                return None;
-            }
+        if let Some(m) = self.max
+            && self.n >= m
+        {
+            self.status = QueryStatus::Complete;
+            return None;
         }
         match self.machine.next_answer() {
             Stop::Answer => {
                 self.n += 1;
-                Some(Ok(Answer { n: self.n, data: build_answer(&self.machine) }))
+                Some(Ok(Answer {
+                    n: self.n,
+                    data: build_answer(&self.machine),
+                }))
             }
             Stop::Exhausted => {
                 self.status = QueryStatus::Complete;
@@ -313,20 +362,30 @@ pub struct Answer {
 impl Answer {
     /// The value of query variable `name` (unbound variables are returned as variables).
     pub fn binding(&self, name: &str) -> Option<&Term> {
-        self.data.query_vars.iter().find(|(n, _)| n == name).map(|(_, t)| t)
+        self.data
+            .query_vars
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, t)| t)
     }
 
     /// The value of `name` as the CLI prints it (`move(forward)`, `X | {X ∉ [a]}`); empty
     /// when there is no such variable.
     pub fn binding_text(&self, name: &str) -> String {
         let names = Names::new(&self.data, false, false);
-        self.binding(name).map(|t| names.term(t)).unwrap_or_default()
+        self.binding(name)
+            .map(|t| names.term(t))
+            .unwrap_or_default()
     }
 
     /// The model literals as the CLI prints them.
     pub fn model_text(&self) -> Vec<String> {
         let names = Names::new(&self.data, false, false);
-        self.data.model.iter().map(|l| literal_text(l, &names)).collect()
+        self.data
+            .model
+            .iter()
+            .map(|l| literal_text(l, &names))
+            .collect()
     }
 
     /// The justification tree as the CLI prints it with `--tree` (`mode` as `--pos`, ...).
@@ -354,21 +413,39 @@ mod tests {
 
     #[test]
     fn answers_in_sld_order_with_constraints() {
-        let prog = Engine::default().load_str("t", "p(a). p(b). q(X) :- not p(X).", &[]).unwrap();
+        let prog = Engine::default()
+            .load_str("t", "p(a). p(b). q(X) :- not p(X).", &[])
+            .unwrap();
         let s = prog.session();
-        let xs: Vec<String> =
-            s.query("p(X)", QueryLimits::default()).unwrap().map(|a| a.unwrap().binding_text("X")).collect();
+        let xs: Vec<String> = s
+            .query("p(X)", QueryLimits::default())
+            .unwrap()
+            .map(|a| a.unwrap().binding_text("X"))
+            .collect();
         assert_eq!(xs, vec!["a", "b"]);
-        let a = s.query("q(X)", QueryLimits::default()).unwrap().next().unwrap().unwrap();
+        let a = s
+            .query("q(X)", QueryLimits::default())
+            .unwrap()
+            .next()
+            .unwrap()
+            .unwrap();
         assert_eq!(a.binding_text("X"), "X | {X ∉ [a,b]}");
     }
 
     #[test]
     fn limits_stop_runaway_queries() {
-        let prog = Engine::default().load_str("t", "nat(0). nat(s(X)) :- nat(X).", &[]).unwrap();
+        let prog = Engine::default()
+            .load_str("t", "nat(0). nat(s(X)) :- nat(X).", &[])
+            .unwrap();
         let mut it = prog
             .session()
-            .query("nat(X), X = foo", QueryLimits { max_steps: Some(10_000), ..Default::default() })
+            .query(
+                "nat(X), X = foo",
+                QueryLimits {
+                    max_steps: Some(10_000),
+                    ..Default::default()
+                },
+            )
             .unwrap();
         assert_eq!(it.next().map(|r| r.err()), Some(Some(QueryStatus::Limit)));
         assert_eq!(it.status(), QueryStatus::Limit);
@@ -376,12 +453,22 @@ mod tests {
 
     #[test]
     fn replace_facts_gives_a_new_version() {
-        let prog = Engine::default().load_str("t", "ok(X) :- at(X), X > 3.", &["at/1"]).unwrap();
-        let none = prog.session().query("ok(X)", QueryLimits::default()).unwrap().count();
+        let prog = Engine::default()
+            .load_str("t", "ok(X) :- at(X), X > 3.", &["at/1"])
+            .unwrap();
+        let none = prog
+            .session()
+            .query("ok(X)", QueryLimits::default())
+            .unwrap()
+            .count();
         assert_eq!(none, 0);
         let p2 = prog.replace_facts("at/1", "at(5). at(2).").unwrap();
-        let xs: Vec<String> =
-            p2.session().query("ok(X)", QueryLimits::default()).unwrap().map(|a| a.unwrap().binding_text("X")).collect();
+        let xs: Vec<String> = p2
+            .session()
+            .query("ok(X)", QueryLimits::default())
+            .unwrap()
+            .map(|a| a.unwrap().binding_text("X"))
+            .collect();
         assert_eq!(xs, vec!["5"]);
     }
 }

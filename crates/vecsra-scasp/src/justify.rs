@@ -150,7 +150,11 @@ pub fn compare_terms(a: &Term, b: &Term, var_key: &dyn Fn(VarId) -> u32) -> Orde
 
 /// Strips the classical-negation prefix of a predicate name: `'-p'` → `p`.
 pub fn classical_name(name: &str) -> Option<&str> {
-    if name.len() > 1 && name.starts_with('-') { Some(&name[1..]) } else { None }
+    if name.len() > 1 && name.starts_with('-') {
+        Some(&name[1..])
+    } else {
+        None
+    }
 }
 
 struct Builder<'a> {
@@ -200,7 +204,11 @@ impl Builder<'_> {
     fn builtin_term(&mut self, b: BuiltinId, args: &[Addr]) -> Term {
         let args: Vec<Term> = args.iter().map(|&a| self.term(a)).collect();
         let t = Term::compound(b.name(), args);
-        if b.is_negated() { Term::Compound(Arc::from("not"), vec![t]) } else { t }
+        if b.is_negated() {
+            Term::Compound(Arc::from("not"), vec![t])
+        } else {
+            t
+        }
     }
 
     fn tree(&mut self) -> Node {
@@ -234,7 +242,11 @@ impl Builder<'_> {
                 }
                 Event::Builtin { b, args, n } => {
                     let t = self.builtin_term(b, &args[..n as usize]);
-                    stack.last_mut().expect("parent").children.push(Self::plain(NodeKind::Builtin(b), t));
+                    stack
+                        .last_mut()
+                        .expect("parent")
+                        .children
+                        .push(Self::plain(NodeKind::Builtin(b), t));
                 }
                 Event::ForallEnter { ctx } => {
                     let t = self.forall_term(ctx);
@@ -254,7 +266,15 @@ impl Builder<'_> {
 
     fn forall_term(&mut self, ctx: u32) -> Term {
         let c = &self.m.fctx_ref()[ctx as usize];
-        let vars: Vec<Term> = c.vars_outer.iter().map(|s| self.m.heap.to_term(&self.prog.symbols, c.env + s, &mut self.vars)).collect();
+        let vars: Vec<Term> = c
+            .vars_outer
+            .iter()
+            .map(|s| {
+                self.m
+                    .heap
+                    .to_term(&self.prog.symbols, c.env + s, &mut self.vars)
+            })
+            .collect();
         let mut t = Term::atom("goal");
         for v in vars.into_iter().rev() {
             t = Term::Compound(Arc::from("forall"), vec![v, t]);
@@ -267,7 +287,11 @@ impl Builder<'_> {
 /// [`Machine::next_answer`] returned `Answer`).
 pub fn build_answer(m: &Machine) -> OwnedAnswer {
     let prog: &CompiledProgram = &m.prog;
-    let mut b = Builder { m, prog, vars: Vec::new() };
+    let mut b = Builder {
+        m,
+        prog,
+        vars: Vec::new(),
+    };
     let q = m.query.clone();
     // bindings
     let mut bindings = Vec::new();
@@ -315,10 +339,16 @@ pub fn build_answer(m: &Machine) -> OwnedAnswer {
                 Some(n) => n.to_string(),
                 None => return false,
             };
-            let name = if l.classical { format!("-{name}") } else { name };
+            let name = if l.classical {
+                format!("-{name}")
+            } else {
+                name
+            };
             show.items.iter().any(|it| {
                 let f = prog.symbols.fun(it.fun);
-                it.negated == l.neg && prog.symbols.name(f.sym) == name && f.arity as usize == l.atom.arity()
+                it.negated == l.neg
+                    && prog.symbols.name(f.sym) == name
+                    && f.arity as usize == l.atom.arity()
             })
         });
     }
@@ -328,7 +358,9 @@ pub fn build_answer(m: &Machine) -> OwnedAnswer {
         (false, true) => 2,
         (true, true) => 3,
     };
-    uniq.sort_by(|x, y| compare_terms(&x.0.atom, &y.0.atom, &key).then_with(|| flag(&x.0).cmp(&flag(&y.0))));
+    uniq.sort_by(|x, y| {
+        compare_terms(&x.0.atom, &y.0.atom, &key).then_with(|| flag(&x.0).cmp(&flag(&y.0)))
+    });
     let mut model: Vec<Literal> = Vec::new();
     let mut i = 0;
     while i < uniq.len() {
@@ -336,8 +368,7 @@ pub fn build_answer(m: &Machine) -> OwnedAnswer {
         if i + 1 < uniq.len() {
             let n = &uniq[i + 1].0;
             if n.atom == l.atom {
-                let drop = (l.neg && !l.classical && !n.neg && n.classical)
-                    || (!l.neg && !l.classical && n.neg && n.classical);
+                let drop = !l.classical && n.classical && l.neg != n.neg;
                 if drop && l.neg {
                     i += 1;
                     continue;
@@ -361,31 +392,52 @@ pub fn build_answer(m: &Machine) -> OwnedAnswer {
         let excl: Vec<Addr> = m.heap.excl(a).to_vec();
         let excl_t: Vec<Term> = excl.iter().map(|&e| b.term(e)).collect();
         let qn = qnames.iter().find(|(x, _)| *x == a).map(|(_, n)| n.clone());
-        vars.push(VarInfo { query_name: qn, excl: excl_t, clp: m.clp_constraints_of(a, &mut b.vars, &prog.symbols, &m.heap) });
+        vars.push(VarInfo {
+            query_name: qn,
+            excl: excl_t,
+            clp: m.clp_constraints_of(a, &mut b.vars, &prog.symbols, &m.heap),
+        });
         k += 1;
     }
     let _ = vars_addr;
-    OwnedAnswer { bindings, query_vars: qv, model, tree, vars }
+    OwnedAnswer {
+        bindings,
+        query_vars: qv,
+        model,
+        tree,
+        vars,
+    }
 }
 
 fn collect_model(prog: &CompiledProgram, n: &Node, out: &mut Vec<(Literal, Term)>) {
-    if n.kind == NodeKind::Goal {
-        if let Some(pid) = n.pred {
-            let pred = prog.pred(pid);
-            let name = prog.symbols.fun_name(pred.fun);
-            let keep = !(n.neg && !pred.is_user)
-                && !n.nmr
-                && !name.starts_with("o_")
-                && !name.ends_with('$')
-                && name != "abducible";
-            if keep {
-                let (classical, atom) = match classical_name(name) {
-                    Some(base) => (true, rename(&n.term, base)),
-                    None => (false, n.term.clone()),
-                };
-                let raw = if n.neg { Term::Compound(Arc::from("not"), vec![n.term.clone()]) } else { n.term.clone() };
-                out.push((Literal { neg: n.neg, classical, atom }, raw));
-            }
+    if n.kind == NodeKind::Goal
+        && let Some(pid) = n.pred
+    {
+        let pred = prog.pred(pid);
+        let name = prog.symbols.fun_name(pred.fun);
+        let keep = (!n.neg || pred.is_user)
+            && !n.nmr
+            && !name.starts_with("o_")
+            && !name.ends_with('$')
+            && name != "abducible";
+        if keep {
+            let (classical, atom) = match classical_name(name) {
+                Some(base) => (true, rename(&n.term, base)),
+                None => (false, n.term.clone()),
+            };
+            let raw = if n.neg {
+                Term::Compound(Arc::from("not"), vec![n.term.clone()])
+            } else {
+                n.term.clone()
+            };
+            out.push((
+                Literal {
+                    neg: n.neg,
+                    classical,
+                    atom,
+                },
+                raw,
+            ));
         }
     }
     for c in &n.children {

@@ -34,7 +34,13 @@ impl ClpState {
 
     /// Posts `lhs op rhs`; on success records one trail entry and binds the variables the
     /// store now fixes. False when the store would become unsatisfiable.
-    pub fn post(&mut self, heap: &mut Heap, lhs: &clpq::LinExpr, op: clpq::CmpOp, rhs: &clpq::LinExpr) -> bool {
+    pub fn post(
+        &mut self,
+        heap: &mut Heap,
+        lhs: &clpq::LinExpr,
+        op: clpq::CmpOp,
+        rhs: &clpq::LinExpr,
+    ) -> bool {
         self.used = true;
         let tl = heap.trail.len() as u32;
         match self.tc.post(tl, lhs, op, rhs) {
@@ -59,11 +65,18 @@ impl ClpState {
     /// binding (a non-number, or a value the constraints exclude).
     pub fn on_bind(&mut self, heap: &mut Heap, syms: &Interner, v: Addr, t: Addr) -> bool {
         let _ = syms;
-        let Some(id) = heap.clp_id(v) else { return true };
+        let Some(id) = heap.clp_id(v) else {
+            return true;
+        };
         let td = heap.deref(t);
         match heap.cell(td) {
             Cell::Ref(_) => match heap.clp_id(td) {
-                Some(id2) if id2 != id => self.post(heap, &clpq::LinExpr::var(id), clpq::CmpOp::Eq, &clpq::LinExpr::var(id2)),
+                Some(id2) if id2 != id => self.post(
+                    heap,
+                    &clpq::LinExpr::var(id),
+                    clpq::CmpOp::Eq,
+                    &clpq::LinExpr::var(id2),
+                ),
                 _ => true,
             },
             Cell::Int(_) | Cell::Float(_) | Cell::Num(_) => {

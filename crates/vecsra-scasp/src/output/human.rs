@@ -54,7 +54,9 @@ fn fill(tpl: &Template, b: &FxHashMap<VarId, Term>, names: &Names) -> String {
             TextPart::Lit(l) => s.push_str(l),
             TextPart::Var { var, ty } => {
                 let v = b.get(&VarId(*var));
-                let txt = v.map(|t| value_text(t, names)).unwrap_or_else(|| "anything".into());
+                let txt = v
+                    .map(|t| value_text(t, names))
+                    .unwrap_or_else(|| "anything".into());
                 match ty {
                     Some(ty) if v.map(|t| matches!(t, Term::Var(_))).unwrap_or(true) => {
                         s.push_str(&format!("a {ty}"));
@@ -85,7 +87,14 @@ fn default_atom_text(atom: &Term, names: &Names) -> String {
 }
 
 /// Text of a literal (`neg`, classical, atom) with or without templates.
-fn literal_sentence(prog: &CompiledProgram, neg: bool, classical: bool, atom: &Term, names: &Names, use_tpl: bool) -> String {
+fn literal_sentence(
+    prog: &CompiledProgram,
+    neg: bool,
+    classical: bool,
+    atom: &Term,
+    names: &Names,
+    use_tpl: bool,
+) -> String {
     if use_tpl {
         let raw_classical = if classical {
             Some(Term::Compound("-".into(), vec![atom.clone()]))
@@ -122,10 +131,10 @@ fn node_sentence(prog: &CompiledProgram, n: &Node, names: &Names) -> String {
     if n.nmr {
         return "The global constraints hold".into();
     }
-    if let Some(pid) = n.pred {
-        if let PredKind::Chk(i) = prog.pred(pid).kind {
-            return format!("the global constraint number {i} holds");
-        }
+    if let Some(pid) = n.pred
+        && let PredKind::Chk(i) = prog.pred(pid).kind
+    {
+        return format!("the global constraint number {i} holds");
     }
     match n.kind {
         NodeKind::Builtin(b) => {
@@ -170,10 +179,10 @@ fn emit(prog: &CompiledProgram, n: &Node, depth: usize, names: &Names, lines: &m
     let k = n.children.len();
     for (i, c) in n.children.iter().enumerate() {
         emit(prog, c, depth + 1, names, lines);
-        if i + 1 < k {
-            if let Some(l) = lines.last_mut() {
-                l.push_str(", and");
-            }
+        if i + 1 < k
+            && let Some(l) = lines.last_mut()
+        {
+            l.push_str(", and");
         }
     }
 }
@@ -196,11 +205,19 @@ pub fn query_text(prog: &CompiledProgram, q: &QueryTpl) -> String {
             literal_sentence(prog, neg, classical, &atom, &names, true)
         })
         .collect();
-    format!("% Query\nI would like to know if\n   {}?", lits.join(", and\n   "))
+    format!(
+        "% Query\nI would like to know if\n   {}?",
+        lits.join(", and\n   ")
+    )
 }
 
 /// The justification, model and bindings of one answer in `--human` form.
-pub fn answer_text(prog: &CompiledProgram, a: &OwnedAnswer, names: &Names, tree: Option<TreeMode>) -> String {
+pub fn answer_text(
+    prog: &CompiledProgram,
+    a: &OwnedAnswer,
+    names: &Names,
+    tree: Option<TreeMode>,
+) -> String {
     let mut s = String::new();
     if let Some(mode) = tree {
         s.push_str("% Justification\n");

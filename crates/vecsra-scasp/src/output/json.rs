@@ -25,7 +25,9 @@ pub fn term_json(t: &Term, names: &Names) -> Value {
         Term::Num(n) => match n {
             Number::Int(i) => json!({"type":"rational","numerator":i,"denominator":1}),
             Number::Big(b) => json!({"type":"rational","numerator":int_value(b),"denominator":1}),
-            Number::Rat(r) => json!({"type":"rational","numerator":int_value(r.numer()),"denominator":int_value(r.denom())}),
+            Number::Rat(r) => {
+                json!({"type":"rational","numerator":int_value(r.numer()),"denominator":int_value(r.denom())})
+            }
             Number::Float(f) => json!({"type":"number","value":f}),
         },
         Term::Compound(f, args) => {
@@ -121,12 +123,20 @@ pub fn answer_json(n: usize, a: &OwnedAnswer, with_tree: bool, mode: TreeMode) -
     o.insert("time".into(), json!(0));
     let mut b = Map::new();
     for (name, t) in &a.query_vars {
-        b.insert(name.clone(), json!({"truth":true,"value":term_json(t, &names)}));
+        b.insert(
+            name.clone(),
+            json!({"truth":true,"value":term_json(t, &names)}),
+        );
     }
     o.insert("bindings".into(), Value::Object(b));
     o.insert(
         "model".into(),
-        Value::Array(a.model.iter().map(|l| Value::Object(literal_json(l, &names))).collect()),
+        Value::Array(
+            a.model
+                .iter()
+                .map(|l| Value::Object(literal_json(l, &names)))
+                .collect(),
+        ),
     );
     if with_tree {
         let roots = filter(&a.tree, mode);
@@ -164,9 +174,12 @@ pub fn answer_json(n: usize, a: &OwnedAnswer, with_tree: bool, mode: TreeMode) -
     Value::Object(o)
 }
 
-
 /// The whole output document.
-pub fn document(query: &[Term], query_names: &dyn Fn(VarId) -> Option<String>, answers: &[Value]) -> Value {
+pub fn document(
+    query: &[Term],
+    query_names: &dyn Fn(VarId) -> Option<String>,
+    answers: &[Value],
+) -> Value {
     let qn = |t: &Term| query_term_json(t, query_names);
     json!({"solver":"1.1.4","query":query.iter().map(qn).collect::<Vec<_>>(),"answers":answers})
 }
@@ -189,5 +202,9 @@ fn query_term_json(t: &Term, names: &dyn Fn(VarId) -> Option<String>) -> Value {
 
 /// Pretty JSON as the oracle prints it (`--width=0`: one line).
 pub fn to_text(v: &Value, width: usize) -> String {
-    if width == 0 { v.to_string() } else { serde_json::to_string_pretty(v).unwrap_or_default() }
+    if width == 0 {
+        v.to_string()
+    } else {
+        serde_json::to_string_pretty(v).unwrap_or_default()
+    }
 }

@@ -52,7 +52,10 @@ impl Default for RunOptions {
 }
 
 fn query_var_name(q: &QueryTpl, v: VarId) -> Option<String> {
-    q.var_names.get(v.0 as usize).and_then(|n| n.as_ref()).map(|s| s.to_string())
+    q.var_names
+        .get(v.0 as usize)
+        .and_then(|n| n.as_ref())
+        .map(|s| s.to_string())
 }
 
 /// Solves `query` and prints its answers to `out` (diagnostics to `err`). Returns the exit
@@ -68,7 +71,10 @@ pub fn run_query(
     let mut m = Machine::new(
         prog.clone(),
         query.clone(),
-        MachineOptions { forall: o.forall, limits: o.limits.clone() },
+        MachineOptions {
+            forall: o.forall,
+            limits: o.limits.clone(),
+        },
     );
     let qnames = |v: VarId| query_var_name(&query, v);
     if !o.json {
@@ -93,7 +99,12 @@ pub fn run_query(
         let a = build_answer(&m);
         let secs = t0.elapsed().as_secs_f64();
         if o.json {
-            json_answers.push(json::answer_json(n, &a, o.tree.is_some(), o.tree.unwrap_or_default()));
+            json_answers.push(json::answer_json(
+                n,
+                &a,
+                o.tree.is_some(),
+                o.tree.unwrap_or_default(),
+            ));
         } else {
             let with_tree = o.tree.is_some();
             let names = model::Names::new(&a, with_tree, false);
@@ -106,7 +117,11 @@ pub fn run_query(
                     writeln!(out, "{}", tree::tree_text(&a.tree, &names, mode))?;
                 }
                 writeln!(out, "% Model")?;
-                let items: Vec<String> = a.model.iter().map(|l| model::literal_text(l, &names)).collect();
+                let items: Vec<String> = a
+                    .model
+                    .iter()
+                    .map(|l| model::literal_text(l, &names))
+                    .collect();
                 writeln!(out, "{}", model::model_table(&items, o.width))?;
                 writeln!(out, "{}", model::bindings_text(&a, &names))?;
             }
@@ -122,13 +137,23 @@ pub fn run_query(
         writeln!(out, "{}", json::to_text(&doc, o.width))?;
     }
     match stop {
-        Stop::Limit => writeln!(err, "Warning: s(CASP): step or memory limit reached after {n} answer(s)")?,
-        Stop::Timeout => writeln!(err, "Warning: s(CASP): time limit reached after {n} answer(s)")?,
+        Stop::Limit => writeln!(
+            err,
+            "Warning: s(CASP): step or memory limit reached after {n} answer(s)"
+        )?,
+        Stop::Timeout => writeln!(
+            err,
+            "Warning: s(CASP): time limit reached after {n} answer(s)"
+        )?,
         Stop::Cancelled => writeln!(err, "Warning: s(CASP): cancelled after {n} answer(s)")?,
         _ => {}
     }
     if n == 0 && !o.json {
-        writeln!(err, "Warning: s(CASP): No models ({:.3} seconds)", start.elapsed().as_secs_f64())?;
+        writeln!(
+            err,
+            "Warning: s(CASP): No models ({:.3} seconds)",
+            start.elapsed().as_secs_f64()
+        )?;
     }
     Ok(0)
 }

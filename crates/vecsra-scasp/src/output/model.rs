@@ -59,7 +59,11 @@ impl Names {
                 if out.contains_key(&v) {
                     continue;
                 }
-                let constrained = a.vars.get(v.0 as usize).map(|x| !x.excl.is_empty() || !x.clp.is_empty()).unwrap_or(false);
+                let constrained = a
+                    .vars
+                    .get(v.0 as usize)
+                    .map(|x| !x.excl.is_empty() || !x.clp.is_empty())
+                    .unwrap_or(false);
                 if count[&v] == 1 && !constrained {
                     out.insert(v, "_".into());
                     continue;
@@ -75,12 +79,18 @@ impl Names {
             }
             names = out;
         }
-        Names { names, vars: a.vars.clone() }
+        Names {
+            names,
+            vars: a.vars.clone(),
+        }
     }
 
     /// No names at all (every variable prints `_`).
     pub fn empty() -> Names {
-        Names { names: FxHashMap::default(), vars: Vec::new() }
+        Names {
+            names: FxHashMap::default(),
+            vars: Vec::new(),
+        }
     }
 
     /// The plain name of `v` (`_` for anonymous ones).
@@ -104,7 +114,8 @@ impl Names {
         match self.vars.get(v.0 as usize) {
             Some(info) if !info.excl.is_empty() => {
                 let plain = |w: VarId| self.name(w);
-                let items: Vec<String> = info.excl.iter().map(|t| arg_to_string(t, &plain)).collect();
+                let items: Vec<String> =
+                    info.excl.iter().map(|t| arg_to_string(t, &plain)).collect();
                 format!("{n} | {{{n} ∉ [{}]}}", items.join(","))
             }
             Some(info) if !info.clp.is_empty() => {
@@ -113,7 +124,8 @@ impl Names {
                     .clp
                     .iter()
                     .map(|(op, t)| {
-                        let c = Term::Compound(Arc::from(op.as_str()), vec![Term::Var(v), t.clone()]);
+                        let c =
+                            Term::Compound(Arc::from(op.as_str()), vec![Term::Var(v), t.clone()]);
                         term_to_string(&c, &plain)
                     })
                     .collect();
@@ -196,7 +208,11 @@ pub fn bindings_text(a: &OwnedAnswer, names: &Names) -> String {
     if a.bindings.is_empty() {
         return "% No bindings\ntrue".into();
     }
-    let lines: Vec<String> = a.bindings.iter().map(|(n, t)| format!("{n} = {}", names.term(t))).collect();
+    let lines: Vec<String> = a
+        .bindings
+        .iter()
+        .map(|(n, t)| format!("{n} = {}", names.term(t)))
+        .collect();
     format!("% Bindings\n{}", lines.join(",\n"))
 }
 
@@ -208,7 +224,12 @@ pub fn answer_header(n: usize, secs: f64) -> String {
     let total = 71usize.saturating_sub(len);
     let left = total / 2;
     let right = total - left;
-    format!("{rule}\n%{}{}{}\n{rule}", " ".repeat(left), title, " ".repeat(right))
+    format!(
+        "{rule}\n%{}{}{}\n{rule}",
+        " ".repeat(left),
+        title,
+        " ".repeat(right)
+    )
 }
 
 /// `1234567` → `1,234,567`.
@@ -216,7 +237,7 @@ pub fn thousands(n: usize) -> String {
     let s = n.to_string();
     let mut out = String::new();
     for (i, ch) in s.chars().enumerate() {
-        if i > 0 && (s.len() - i) % 3 == 0 {
+        if i > 0 && (s.len() - i).is_multiple_of(3) {
             out.push(',');
         }
         out.push(ch);
@@ -230,12 +251,19 @@ mod tests {
 
     #[test]
     fn table_layout_matches_oracle_shape() {
-        let items: Vec<String> = ["p(X | {X ∉ [1,2]})", "not q(X | {X ∉ [1,2]})", "not r(X | {X ∉ [1,2]},_)"]
-            .iter()
-            .map(|s| s.to_string())
-            .collect();
+        let items: Vec<String> = [
+            "p(X | {X ∉ [1,2]})",
+            "not q(X | {X ∉ [1,2]})",
+            "not r(X | {X ∉ [1,2]},_)",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
         let t = model_table(&items, 80);
-        assert_eq!(t, "{ p(X | {X ∉ [1,2]}),        not r(X | {X ∉ [1,2]},_),\n  not q(X | {X ∉ [1,2]})\n}");
+        assert_eq!(
+            t,
+            "{ p(X | {X ∉ [1,2]}),        not r(X | {X ∉ [1,2]},_),\n  not q(X | {X ∉ [1,2]})\n}"
+        );
     }
 
     #[test]

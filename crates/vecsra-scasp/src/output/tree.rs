@@ -34,7 +34,12 @@ fn kept(n: &Node, mode: TreeMode) -> bool {
         }
         NodeKind::Builtin(b) => matches!(
             b,
-            BuiltinId::Is | BuiltinId::NotIs | BuiltinId::Lt | BuiltinId::Gt | BuiltinId::Le | BuiltinId::Ge
+            BuiltinId::Is
+                | BuiltinId::NotIs
+                | BuiltinId::Lt
+                | BuiltinId::Gt
+                | BuiltinId::Le
+                | BuiltinId::Ge
         ),
         NodeKind::Forall => false,
         NodeKind::Findall => true,
@@ -67,12 +72,11 @@ fn display_atom(n: &Node, mode: TreeMode) -> Term {
     if mode == TreeMode::Long {
         return n.term.clone();
     }
-    if let Some(name) = n.term.name() {
-        if let Some(base) = classical_name(name) {
-            if n.pred.is_some() {
-                return Term::Compound(Arc::from("-"), vec![rename(&n.term, base)]);
-            }
-        }
+    if let Some(name) = n.term.name()
+        && let Some(base) = classical_name(name)
+        && n.pred.is_some()
+    {
+        return Term::Compound(Arc::from("-"), vec![rename(&n.term, base)]);
     }
     n.term.clone()
 }
@@ -81,7 +85,9 @@ fn display_atom(n: &Node, mode: TreeMode) -> Term {
 pub fn node_literal(n: &Node, names: &Names, mode: TreeMode) -> String {
     let t = display_atom(n, mode);
     let body = match &t {
-        Term::Compound(f, a) if &**f == "-" && a.len() == 1 && n.pred.is_some() && mode != TreeMode::Long => {
+        Term::Compound(f, a)
+            if &**f == "-" && a.len() == 1 && n.pred.is_some() && mode != TreeMode::Long =>
+        {
             format!("¬ {}", names.term(&a[0]))
         }
         _ => names.term(&t),
@@ -125,10 +131,10 @@ fn emit(n: &Node, depth: usize, names: &Names, mode: TreeMode, lines: &mut Vec<S
     let k = n.children.len();
     for (i, c) in n.children.iter().enumerate() {
         emit(c, depth + 1, names, mode, lines);
-        if i + 1 < k {
-            if let Some(l) = lines.last_mut() {
-                l.push_str(" ∧");
-            }
+        if i + 1 < k
+            && let Some(l) = lines.last_mut()
+        {
+            l.push_str(" ∧");
         }
     }
 }

@@ -19,10 +19,16 @@ impl Machine {
             a[i] = self.build(&args[i], env);
         }
         match b {
-            Fail | NotTrue | Inf | Sup | ArithEq | ArithNe | TermLt | TermGt | TermLe | TermGe => false,
+            Fail | NotTrue | Inf | Sup | ArithEq | ArithNe | TermLt | TermGt | TermLe | TermGe => {
+                false
+            }
             Call | NotCall => self.call_runtime(a[0], b == NotCall, next),
             _ => {
-                self.events.push(Event::Builtin { b, args: a, n: n as u8 });
+                self.events.push(Event::Builtin {
+                    b,
+                    args: a,
+                    n: n as u8,
+                });
                 match b {
                     True => true,
                     Unify => self.unify(a[0], a[1]),
@@ -48,7 +54,9 @@ impl Machine {
                         };
                         arith::compare_op(b.name(), &x, &y).unwrap_or(false)
                     }
-                    ClpEq | ClpNe | ClpLt | ClpGt | ClpLe | ClpGe => self.clp_constraint(b, a[0], a[1]),
+                    ClpEq | ClpNe | ClpLt | ClpGt | ClpLe | ClpGe => {
+                        self.clp_constraint(b, a[0], a[1])
+                    }
                     _ => false,
                 }
             }
@@ -99,7 +107,13 @@ impl Machine {
             return false;
         }
         if (pos as usize) + 1 < alts.len() {
-            self.push_choice(Alt::Diseq { alts: alts.clone(), pos: pos + 1 }, self.cur);
+            self.push_choice(
+                Alt::Diseq {
+                    alts: alts.clone(),
+                    pos: pos + 1,
+                },
+                self.cur,
+            );
         }
         let (v, val) = alts[pos as usize];
         self.apply_ne(v, val, true)

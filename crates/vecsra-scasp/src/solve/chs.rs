@@ -71,7 +71,7 @@ impl Machine {
                         return Verdict::Fail;
                     }
                 } else if !neg && !p.neg && self.heap.identical(syms, atom, p.atom) {
-                    if n > 0 && n % 2 == 0 {
+                    if n > 0 && n.is_multiple_of(2) {
                         return Verdict::CoSuccess;
                     }
                     break;
@@ -86,7 +86,8 @@ impl Machine {
             let e = self.proved[r as usize];
             if e.kind == PK::Plain
                 && e.neg != neg
-                && (self.heap.identical(syms, atom, e.atom) || self.heap.variant(syms, atom, e.atom))
+                && (self.heap.identical(syms, atom, e.atom)
+                    || self.heap.variant(syms, atom, e.atom))
             {
                 return Verdict::Fail;
             }
@@ -95,7 +96,8 @@ impl Machine {
             let p = self.ancs[ai as usize];
             if p.fun == fun
                 && p.neg != neg
-                && (self.heap.identical(syms, atom, p.atom) || self.heap.variant(syms, atom, p.atom))
+                && (self.heap.identical(syms, atom, p.atom)
+                    || self.heap.variant(syms, atom, p.atom))
             {
                 return Verdict::Fail;
             }

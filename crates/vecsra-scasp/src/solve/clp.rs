@@ -53,18 +53,26 @@ impl Machine {
 
     /// The projection of CLP(Q) variable `v` as `(op, bound)` pairs (dump of §3.6.1).
     pub(crate) fn clp_bounds(&self, v: Addr) -> Vec<(CmpOp, Number)> {
-        let Some(id) = self.heap.clp_id(v) else { return Vec::new() };
+        let Some(id) = self.heap.clp_id(v) else {
+            return Vec::new();
+        };
         if self.clp.is_empty() {
             return Vec::new();
         }
         match self.clp.tc.store().projection(id) {
-            Ok(p) => p.constraints().into_iter().map(|b| (b.op, Number::rational(b.value))).collect(),
+            Ok(p) => p
+                .constraints()
+                .into_iter()
+                .map(|b| (b.op, Number::rational(b.value)))
+                .collect(),
             Err(_) => Vec::new(),
         }
     }
 
     fn post(&mut self, x: Addr, op: CmpOp, y: Addr) -> bool {
-        let (Some(l), Some(r)) = (self.linexpr(x), self.linexpr(y)) else { return false };
+        let (Some(l), Some(r)) = (self.linexpr(x), self.linexpr(y)) else {
+            return false;
+        };
         self.clp.post(&mut self.heap, &l, op, &r)
     }
 
@@ -77,7 +85,9 @@ impl Machine {
             BuiltinId::ClpLe => CmpOp::Le,
             BuiltinId::ClpGe => CmpOp::Ge,
             BuiltinId::ClpNe => {
-                let (Some(l), Some(r)) = (self.linexpr(x), self.linexpr(y)) else { return false };
+                let (Some(l), Some(r)) = (self.linexpr(x), self.linexpr(y)) else {
+                    return false;
+                };
                 if self.clp.tc.store().ne_fails_quirk(&l, &r) {
                     return false;
                 }
@@ -92,7 +102,14 @@ impl Machine {
     /// `var ≠ val` on a CLP(Q) variable: `#>`, then (a choice when `choice`) `#<`.
     pub(crate) fn clp_ne(&mut self, var: Addr, val: Addr, choice: bool) -> bool {
         if choice {
-            self.push_choice(Alt::ClpSecond { a: var, b: val, op: 2 }, self.cur);
+            self.push_choice(
+                Alt::ClpSecond {
+                    a: var,
+                    b: val,
+                    op: 2,
+                },
+                self.cur,
+            );
             return self.post(var, CmpOp::Gt, val);
         }
         let mark = self.heap.trail.len() as u32;
@@ -147,16 +164,32 @@ impl Machine {
 impl Machine {
     /// The CLP(Q) constraints of variable `v` as `(operator, bound)` pairs, projected onto
     /// `v` alone, in print order (empty for variables without CLP(Q) constraints).
-    pub fn clp_constraints_of(&self, v: Addr, vars: &mut Vec<Addr>, syms: &Interner, heap: &Heap) -> Vec<(String, Term)> {
+    pub fn clp_constraints_of(
+        &self,
+        v: Addr,
+        vars: &mut Vec<Addr>,
+        syms: &Interner,
+        heap: &Heap,
+    ) -> Vec<(String, Term)> {
         let _ = (vars, syms);
-        let Some(id) = heap.clp_id(v) else { return Vec::new() };
+        let Some(id) = heap.clp_id(v) else {
+            return Vec::new();
+        };
         if self.clp.is_empty() {
             return Vec::new();
         }
         let store: &ClpStore = self.clp.tc.store();
         let mut pr = store.projector();
         match pr.project(id) {
-            Ok(bs) => bs.into_iter().map(|b| (b.op.name().to_string(), Term::Num(Number::rational(b.value)))).collect(),
+            Ok(bs) => bs
+                .into_iter()
+                .map(|b| {
+                    (
+                        b.op.name().to_string(),
+                        Term::Num(Number::rational(b.value)),
+                    )
+                })
+                .collect(),
             Err(_) => Vec::new(),
         }
     }

@@ -13,14 +13,33 @@ use crate::term::{Addr, Cell};
 use rustc_hash::FxHashMap;
 
 impl Machine {
-    pub(crate) fn findall_start(&mut self, t: &TermTpl, body: GRef, l: &TermTpl, env: Addr, nvars: u32, next: u32) -> bool {
+    pub(crate) fn findall_start(
+        &mut self,
+        t: &TermTpl,
+        body: GRef,
+        l: &TermTpl,
+        env: Addr,
+        nvars: u32,
+        next: u32,
+    ) -> bool {
         let tpl = self.build(t, env);
         let list = self.build(l, env);
         let fid = self.findalls.len() as u32;
-        self.findalls.push(FindallRec { tpl, list, results: Vec::new() });
+        self.findalls.push(FindallRec {
+            tpl,
+            list,
+            results: Vec::new(),
+        });
         self.push_choice(Alt::FindallEnd { fid }, next);
         let collect = self.push_frame(FK::FindallCollect { fid }, NONE);
-        self.cur = self.push_frame(FK::Goal { g: body, env, nvars }, collect);
+        self.cur = self.push_frame(
+            FK::Goal {
+                g: body,
+                env,
+                nvars,
+            },
+            collect,
+        );
         true
     }
 

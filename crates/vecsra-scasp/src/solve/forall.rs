@@ -22,10 +22,8 @@ use std::sync::Arc;
 impl Machine {
     fn collect_tpl_vars(&self, t: &TermTpl, env: Addr, skip: &[u32], out: &mut Vec<Addr>) {
         match t {
-            TermTpl::Var(s) => {
-                if !skip.contains(&s.0) {
-                    self.heap.term_vars(self.syms(), env + s.0, out);
-                }
+            TermTpl::Var(s) if !skip.contains(&s.0) => {
+                self.heap.term_vars(self.syms(), env + s.0, out);
             }
             TermTpl::Compound(_, args) => {
                 for a in args {
@@ -62,7 +60,14 @@ impl Machine {
     }
 
     /// Starts a forall goal.
-    pub(crate) fn forall_start(&mut self, vars: &[VarSlot], body: GRef, env: Addr, nvars: u32, next: u32) -> bool {
+    pub(crate) fn forall_start(
+        &mut self,
+        vars: &[VarSlot],
+        body: GRef,
+        env: Addr,
+        nvars: u32,
+        next: u32,
+    ) -> bool {
         let vars_outer: Vec<u32> = vars.iter().map(|v| v.0).collect();
         let vars_inner: Vec<u32> = vars_outer.iter().rev().copied().collect();
         let mut free = Vec::new();
@@ -90,10 +95,25 @@ impl Machine {
             }
             ForallAlgo::All => {
                 let barrier = self.choices.len() as u32;
-                let done = self.push_frame(FK::ForallDone { ctx, barrier, retry: false }, exit);
+                let done = self.push_frame(
+                    FK::ForallDone {
+                        ctx,
+                        barrier,
+                        retry: false,
+                    },
+                    exit,
+                );
                 let empty: Store = Arc::from(Vec::new());
                 let todo: Arc<[Store]> = Arc::from(vec![empty.clone()]);
-                self.cur = self.push_frame(FK::ForallTry { ctx, entry: empty, todo, idx: 0 }, done);
+                self.cur = self.push_frame(
+                    FK::ForallTry {
+                        ctx,
+                        entry: empty,
+                        todo,
+                        idx: 0,
+                    },
+                    done,
+                );
             }
         }
         true
@@ -128,7 +148,14 @@ impl Machine {
         true
     }
 
-    pub(crate) fn forall_try(&mut self, ctx: u32, entry: Store, todo: Arc<[Store]>, idx: u32, next: u32) -> bool {
+    pub(crate) fn forall_try(
+        &mut self,
+        ctx: u32,
+        entry: Store,
+        todo: Arc<[Store]>,
+        idx: u32,
+        next: u32,
+    ) -> bool {
         if idx as usize >= todo.len() {
             return true;
         }
@@ -143,12 +170,43 @@ impl Machine {
         if !self.apply_store(&vaddrs, &st) {
             self.heap.undo_trail(mark);
             self.clp.undo_to(mark);
-            self.cur = self.push_frame(FK::ForallTry { ctx, entry, todo, idx: idx + 1 }, next);
+            self.cur = self.push_frame(
+                FK::ForallTry {
+                    ctx,
+                    entry,
+                    todo,
+                    idx: idx + 1,
+                },
+                next,
+            );
             return true;
         }
-        let sib = self.push_frame(FK::ForallTry { ctx, entry: entry.clone(), todo, idx: idx + 1 }, next);
-        let after = self.push_frame(FK::ForallAfter { ctx, env: env1, entry, st }, sib);
-        self.cur = self.push_frame(FK::Goal { g: c.body, env: env1, nvars: c.nvars }, after);
+        let sib = self.push_frame(
+            FK::ForallTry {
+                ctx,
+                entry: entry.clone(),
+                todo,
+                idx: idx + 1,
+            },
+            next,
+        );
+        let after = self.push_frame(
+            FK::ForallAfter {
+                ctx,
+                env: env1,
+                entry,
+                st,
+            },
+            sib,
+        );
+        self.cur = self.push_frame(
+            FK::Goal {
+                g: c.body,
+                env: env1,
+                nvars: c.nvars,
+            },
+            after,
+        );
         true
     }
 
@@ -161,17 +219,40 @@ impl Machine {
         for (i, &v) in vars.iter().enumerate() {
             let d = self.heap.deref(v);
             if self.heap.is_ground(syms, d) {
-                let val = if freeze { self.heap.copy_term(syms, d, &mut None) } else { d };
-                out.push(Cons { var: i as u32, eq: true, val, clp: None });
+                let val = if freeze {
+                    self.heap.copy_term(syms, d, &mut None)
+                } else {
+                    d
+                };
+                out.push(Cons {
+                    var: i as u32,
+                    eq: true,
+                    val,
+                    clp: None,
+                });
             } else if matches!(self.heap.cell(d), Cell::Ref(_)) {
                 let ex = self.heap.excl(d).to_vec();
                 for e in ex {
-                    let val = if freeze { self.heap.copy_term(syms, e, &mut None) } else { e };
-                    out.push(Cons { var: i as u32, eq: false, val, clp: None });
+                    let val = if freeze {
+                        self.heap.copy_term(syms, e, &mut None)
+                    } else {
+                        e
+                    };
+                    out.push(Cons {
+                        var: i as u32,
+                        eq: false,
+                        val,
+                        clp: None,
+                    });
                 }
                 for (op, n) in self.clp_bounds(d) {
                     let val = self.heap.push_num(&n);
-                    out.push(Cons { var: i as u32, eq: false, val, clp: Some(op) });
+                    out.push(Cons {
+                        var: i as u32,
+                        eq: false,
+                        val,
+                        clp: Some(op),
+                    });
                 }
             }
         }
@@ -203,7 +284,9 @@ impl Machine {
         let syms = self.syms();
         let mut out: Vec<Cons> = Vec::with_capacity(entry.len() + st.len());
         for e in entry {
-            let dup = st.iter().any(|s| s.eq == e.eq && s.clp == e.clp && self.heap.identical(syms, s.val, e.val));
+            let dup = st
+                .iter()
+                .any(|s| s.eq == e.eq && s.clp == e.clp && self.heap.identical(syms, s.val, e.val));
             if !dup {
                 out.push(e.clone());
             }
@@ -212,7 +295,14 @@ impl Machine {
         Arc::from(out)
     }
 
-    pub(crate) fn forall_after(&mut self, ctx: u32, env1: Addr, entry: Store, st: Store, next: u32) -> bool {
+    pub(crate) fn forall_after(
+        &mut self,
+        ctx: u32,
+        env1: Addr,
+        entry: Store,
+        st: Store,
+        next: u32,
+    ) -> bool {
         let c = self.fctx[ctx as usize].clone();
         let vaddrs: Vec<Addr> = c.vars.iter().map(|s| env1 + s).collect();
         let t = self.dump(&vaddrs, false);
@@ -220,7 +310,15 @@ impl Machine {
         let new_entry = self.append_set(&entry, &st);
         let empty: Store = Arc::from(Vec::new());
         let _ = empty;
-        self.cur = self.push_frame(FK::ForallTry { ctx, entry: new_entry, todo: duals, idx: 0 }, next);
+        self.cur = self.push_frame(
+            FK::ForallTry {
+                ctx,
+                entry: new_entry,
+                todo: duals,
+                idx: 0,
+            },
+            next,
+        );
         true
     }
 
@@ -251,23 +349,52 @@ impl Machine {
         s
     }
 
-    pub(crate) fn forall_retry(&mut self, ctx: u32, duals: Arc<[Store]>, pos: u32, snap: Snap) -> bool {
+    pub(crate) fn forall_retry(
+        &mut self,
+        ctx: u32,
+        duals: Arc<[Store]>,
+        pos: u32,
+        snap: Snap,
+    ) -> bool {
         if pos as usize >= duals.len() {
             return false;
         }
         let cut_at = self.choices.len() as u32;
         let c = self.fctx[ctx as usize].clone();
         if (pos as usize) + 1 < duals.len() {
-            self.push_choice_snap(Alt::ForallRetry { ctx, duals: duals.clone(), pos: pos + 1 }, c.cont, snap);
+            self.push_choice_snap(
+                Alt::ForallRetry {
+                    ctx,
+                    duals: duals.clone(),
+                    pos: pos + 1,
+                },
+                c.cont,
+                snap,
+            );
         }
         let d = duals[pos as usize].clone();
         if !self.apply_store(&c.free, &d) {
             return false;
         }
-        let done = self.push_frame(FK::ForallDone { ctx, barrier: cut_at, retry: true }, c.cont);
+        let done = self.push_frame(
+            FK::ForallDone {
+                ctx,
+                barrier: cut_at,
+                retry: true,
+            },
+            c.cont,
+        );
         let empty: Store = Arc::from(Vec::new());
         let todo: Arc<[Store]> = Arc::from(vec![empty.clone()]);
-        self.cur = self.push_frame(FK::ForallTry { ctx, entry: empty, todo, idx: 0 }, done);
+        self.cur = self.push_frame(
+            FK::ForallTry {
+                ctx,
+                entry: empty,
+                todo,
+                idx: 0,
+            },
+            done,
+        );
         true
     }
 
@@ -283,20 +410,51 @@ impl Machine {
         }
         let env1 = self.copy_env(env, c.nvars, &[slot]);
         let barrier = self.choices.len() as u32;
-        let check = self.push_frame(FK::PrevCheck { ctx, k, env, copy: env1 + slot, barrier }, next);
+        let check = self.push_frame(
+            FK::PrevCheck {
+                ctx,
+                k,
+                env,
+                copy: env1 + slot,
+                barrier,
+            },
+            next,
+        );
         self.cur = self.prev_inner(ctx, &c, k, env1, check);
         true
     }
 
     fn prev_inner(&mut self, ctx: u32, c: &ForallCtx, k: u32, env1: Addr, next: u32) -> u32 {
         if (k as usize) + 1 < c.vars_outer.len() {
-            self.push_frame(FK::PrevStart { ctx, k: k + 1, env: env1 }, next)
+            self.push_frame(
+                FK::PrevStart {
+                    ctx,
+                    k: k + 1,
+                    env: env1,
+                },
+                next,
+            )
         } else {
-            self.push_frame(FK::Goal { g: c.body, env: env1, nvars: c.nvars }, next)
+            self.push_frame(
+                FK::Goal {
+                    g: c.body,
+                    env: env1,
+                    nvars: c.nvars,
+                },
+                next,
+            )
         }
     }
 
-    pub(crate) fn prev_check(&mut self, ctx: u32, k: u32, env: Addr, copy: Addr, barrier: u32, next: u32) -> bool {
+    pub(crate) fn prev_check(
+        &mut self,
+        ctx: u32,
+        k: u32,
+        env: Addr,
+        copy: Addr,
+        barrier: u32,
+        next: u32,
+    ) -> bool {
         let d = self.heap.deref(copy);
         if !matches!(self.heap.cell(d), Cell::Ref(_)) {
             return false;
@@ -308,7 +466,15 @@ impl Machine {
         self.cut_to(barrier);
         let mut n = next;
         for v in ex.into_iter().rev() {
-            n = self.push_frame(FK::PrevValue { ctx, k, env, val: v }, n);
+            n = self.push_frame(
+                FK::PrevValue {
+                    ctx,
+                    k,
+                    env,
+                    val: v,
+                },
+                n,
+            );
         }
         self.cur = n;
         true

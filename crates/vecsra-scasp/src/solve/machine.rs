@@ -95,9 +95,19 @@ pub enum FK {
     /// End of the body of the goal on ancestor `anc`.
     Exit { anc: u32 },
     /// forall `all`: cover store `idx` of `todo` (§3.6.2).
-    ForallTry { ctx: u32, entry: Store, todo: Arc<[Store]>, idx: u32 },
+    ForallTry {
+        ctx: u32,
+        entry: Store,
+        todo: Arc<[Store]>,
+        idx: u32,
+    },
     /// forall `all`: after one proof, split what it needed.
-    ForallAfter { ctx: u32, env: Addr, entry: Store, st: Store },
+    ForallAfter {
+        ctx: u32,
+        env: Addr,
+        entry: Store,
+        st: Store,
+    },
     /// forall `all`: the cover succeeded.
     ForallDone { ctx: u32, barrier: u32, retry: bool },
     /// Close a forall node in the event log.
@@ -105,9 +115,20 @@ pub enum FK {
     /// forall `prev` (§3.6.3), level `k`.
     PrevStart { ctx: u32, k: u32, env: Addr },
     /// forall `prev`: inspect the variable after a proof.
-    PrevCheck { ctx: u32, k: u32, env: Addr, copy: Addr, barrier: u32 },
+    PrevCheck {
+        ctx: u32,
+        k: u32,
+        env: Addr,
+        copy: Addr,
+        barrier: u32,
+    },
     /// forall `prev`: prove the body for one excluded value.
-    PrevValue { ctx: u32, k: u32, env: Addr, val: Addr },
+    PrevValue {
+        ctx: u32,
+        k: u32,
+        env: Addr,
+        val: Addr,
+    },
     /// findall: record one solution.
     FindallCollect { fid: u32 },
 }
@@ -138,13 +159,22 @@ pub struct Snap {
 #[derive(Clone, Debug)]
 pub enum Alt {
     /// Next clause `pos` of `list` for goal `atom` of predicate `pid`.
-    Clauses { pid: PredId, atom: Addr, list: ClauseList, pos: u32 },
+    Clauses {
+        pid: PredId,
+        atom: Addr,
+        list: ClauseList,
+        pos: u32,
+    },
     /// Next disunification branch.
     Diseq { alts: Arc<[(Addr, Addr)]>, pos: u32 },
     /// A cut barrier: fails through.
     Barrier,
     /// forall `all` re-try with dual store `pos` of `duals` on the free variables.
-    ForallRetry { ctx: u32, duals: Arc<[Store]>, pos: u32 },
+    ForallRetry {
+        ctx: u32,
+        duals: Arc<[Store]>,
+        pos: u32,
+    },
     /// findall: all solutions collected.
     FindallEnd { fid: u32 },
     /// CLP(Q) `#<>` second branch, or `\=` on a CLP variable.
@@ -213,13 +243,25 @@ pub enum LeafKind {
 #[derive(Clone, Copy, Debug)]
 pub enum Event {
     /// A user goal is expanded with `clause`.
-    Enter { pid: PredId, atom: Addr, clause: ClauseId },
+    Enter {
+        pid: PredId,
+        atom: Addr,
+        clause: ClauseId,
+    },
     /// End of the last open node.
     Exit,
     /// A user-goal leaf.
-    Leaf { kind: LeafKind, pid: PredId, atom: Addr },
+    Leaf {
+        kind: LeafKind,
+        pid: PredId,
+        atom: Addr,
+    },
     /// A builtin leaf with up to 3 argument terms.
-    Builtin { b: BuiltinId, args: [Addr; 3], n: u8 },
+    Builtin {
+        b: BuiltinId,
+        args: [Addr; 3],
+        n: u8,
+    },
     /// A forall node opens (`ctx` names the forall).
     ForallEnter { ctx: u32 },
     /// A findall node opens.
@@ -369,7 +411,14 @@ impl Machine {
         }
         let mut next = NONE;
         for g in q.goals.iter().rev() {
-            next = m.push_frame(FK::Goal { g: GRef::new(g), env: m.query_env, nvars: q.nvars }, next);
+            next = m.push_frame(
+                FK::Goal {
+                    g: GRef::new(g),
+                    env: m.query_env,
+                    nvars: q.nvars,
+                },
+                next,
+            );
         }
         m.cur = next;
         m
@@ -437,7 +486,12 @@ impl Machine {
 
     pub(crate) fn add_proved(&mut self, kind: PK, atom: Addr, neg: bool, fun: FunId) {
         let i = self.proved.len() as u32;
-        self.proved.push(ProvedEntry { kind, atom, neg, fun });
+        self.proved.push(ProvedEntry {
+            kind,
+            atom,
+            neg,
+            fun,
+        });
         self.proved_by_fun.entry(fun).or_default().push(i);
     }
 
@@ -445,10 +499,8 @@ impl Machine {
 
     /// Runs until the next answer, exhaustion, or a limit.
     pub fn next_answer(&mut self) -> Stop {
-        if self.started {
-            if !self.backtrack() {
-                return Stop::Exhausted;
-            }
+        if self.started && !self.backtrack() {
+            return Stop::Exhausted;
         }
         self.started = true;
         self.run()
@@ -464,10 +516,10 @@ impl Machine {
                 if let Some(s) = self.check_limits() {
                     return s;
                 }
-            } else if let Some(ms) = self.opts.limits.max_steps {
-                if self.steps > ms {
-                    return Stop::Limit;
-                }
+            } else if let Some(ms) = self.opts.limits.max_steps
+                && self.steps > ms
+            {
+                return Stop::Limit;
             }
             let fr = self.frames[self.cur as usize].clone();
             self.cur = fr.next;
@@ -479,25 +531,25 @@ impl Machine {
 
     fn check_limits(&self) -> Option<Stop> {
         let l = &self.opts.limits;
-        if let Some(ms) = l.max_steps {
-            if self.steps > ms {
-                return Some(Stop::Limit);
-            }
+        if let Some(ms) = l.max_steps
+            && self.steps > ms
+        {
+            return Some(Stop::Limit);
         }
-        if let Some(c) = &l.cancel {
-            if c.load(AtomicOrdering::Relaxed) {
-                return Some(Stop::Cancelled);
-            }
+        if let Some(c) = &l.cancel
+            && c.load(AtomicOrdering::Relaxed)
+        {
+            return Some(Stop::Cancelled);
         }
-        if let Some(d) = l.deadline {
-            if Instant::now() >= d {
-                return Some(Stop::Timeout);
-            }
+        if let Some(d) = l.deadline
+            && Instant::now() >= d
+        {
+            return Some(Stop::Timeout);
         }
-        if let Some(mc) = l.max_cells {
-            if self.heap.cells.len() > mc {
-                return Some(Stop::Limit);
-            }
+        if let Some(mc) = l.max_cells
+            && self.heap.cells.len() > mc
+        {
+            return Some(Stop::Limit);
         }
         None
     }
@@ -517,7 +569,12 @@ impl Machine {
     fn resume(&mut self, alt: Alt, snap: Snap) -> bool {
         match alt {
             Alt::Barrier => false,
-            Alt::Clauses { pid, atom, list, pos } => self.try_clauses(pid, atom, list, pos, self.cur),
+            Alt::Clauses {
+                pid,
+                atom,
+                list,
+                pos,
+            } => self.try_clauses(pid, atom, list, pos, self.cur),
             Alt::Diseq { alts, pos } => self.diseq_from(alts, pos),
             Alt::ForallRetry { ctx, duals, pos } => self.forall_retry(ctx, duals, pos, snap),
             Alt::FindallEnd { fid } => self.findall_end(fid),
@@ -536,15 +593,35 @@ impl Machine {
                 self.cur_anc = a.parent;
                 true
             }
-            FK::ForallTry { ctx, entry, todo, idx } => self.forall_try(ctx, entry, todo, idx, next),
-            FK::ForallAfter { ctx, env, entry, st } => self.forall_after(ctx, env, entry, st, next),
-            FK::ForallDone { ctx, barrier, retry } => self.forall_done(ctx, barrier, retry, next),
+            FK::ForallTry {
+                ctx,
+                entry,
+                todo,
+                idx,
+            } => self.forall_try(ctx, entry, todo, idx, next),
+            FK::ForallAfter {
+                ctx,
+                env,
+                entry,
+                st,
+            } => self.forall_after(ctx, env, entry, st, next),
+            FK::ForallDone {
+                ctx,
+                barrier,
+                retry,
+            } => self.forall_done(ctx, barrier, retry, next),
             FK::ForallExit => {
                 self.events.push(Event::Exit);
                 true
             }
             FK::PrevStart { ctx, k, env } => self.prev_start(ctx, k, env, next),
-            FK::PrevCheck { ctx, k, env, copy, barrier } => self.prev_check(ctx, k, env, copy, barrier, next),
+            FK::PrevCheck {
+                ctx,
+                k,
+                env,
+                copy,
+                barrier,
+            } => self.prev_check(ctx, k, env, copy, barrier, next),
             FK::PrevValue { ctx, k, env, val } => self.prev_value(ctx, k, env, val, next),
             FK::FindallCollect { fid } => self.findall_collect(fid),
         }
@@ -649,16 +726,15 @@ impl Machine {
                 match (t, c) {
                     (TermTpl::Atom(s), Cell::Atom(q)) => *s == q,
                     (TermTpl::Num(Number::Int(i)), Cell::Int(j)) => *i == j,
+                    (_, Cell::Ref(_)) if !self.heap.has_attr(ad) => {
+                        let c = self.put_tpl(t, env);
+                        self.heap.cells[ad as usize] = c;
+                        self.heap.trail.push(crate::term::Undo::Bind(ad));
+                        true
+                    }
                     (_, Cell::Ref(_)) => {
-                        if !self.heap.has_attr(ad) {
-                            let c = self.put_tpl(t, env);
-                            self.heap.cells[ad as usize] = c;
-                            self.heap.trail.push(crate::term::Undo::Bind(ad));
-                            true
-                        } else {
-                            let b = self.build(t, env);
-                            self.unify(ad, b)
-                        }
+                        let b = self.build(t, env);
+                        self.unify(ad, b)
                     }
                     (TermTpl::Atom(_), _) | (TermTpl::Num(Number::Int(_)), _) => false,
                     _ => {
@@ -677,7 +753,9 @@ impl Machine {
             return self.heap.unify(&prog.symbols, a, b);
         }
         let clp = &mut self.clp;
-        self.heap.unify_with(&prog.symbols, a, b, &mut |h, v, t| clp.on_bind(h, &prog.symbols, v, t))
+        self.heap.unify_with(&prog.symbols, a, b, &mut |h, v, t| {
+            clp.on_bind(h, &prog.symbols, v, t)
+        })
     }
 
     // ------------------------------------------------------------------ dispatch
@@ -693,12 +771,23 @@ impl Machine {
                 self.call_user(*pid, atom, next)
             }
             GoalTpl::Builtin(b, args) => self.builtin(*b, args, env, next),
-            GoalTpl::Forall(vars, body) => self.forall_start(vars, GRef::new(body), env, nvars, next),
-            GoalTpl::Findall(t, body, l) => self.findall_start(t, GRef::new(body), l, env, nvars, next),
+            GoalTpl::Forall(vars, body) => {
+                self.forall_start(vars, GRef::new(body), env, nvars, next)
+            }
+            GoalTpl::Findall(t, body, l) => {
+                self.findall_start(t, GRef::new(body), l, env, nvars, next)
+            }
             GoalTpl::Conj(gs) => {
                 let mut n = next;
                 for x in gs.iter().rev() {
-                    n = self.push_frame(FK::Goal { g: GRef::new(x), env, nvars }, n);
+                    n = self.push_frame(
+                        FK::Goal {
+                            g: GRef::new(x),
+                            env,
+                            nvars,
+                        },
+                        n,
+                    );
                 }
                 self.cur = n;
                 true
@@ -720,30 +809,51 @@ impl Machine {
         if trace_on() {
             let mut vs = Vec::new();
             let t = self.heap.to_term(&prog.symbols, atom, &mut vs);
-            let txt = crate::output::write::term_to_string(&t, &|v| format!("_{}", vs[v.0 as usize]));
+            let txt =
+                crate::output::write::term_to_string(&t, &|v| format!("_{}", vs[v.0 as usize]));
             let mut depth = 0;
             let mut a = self.cur_anc;
             while a != NONE {
                 depth += 1;
                 a = self.ancs[a as usize].parent;
             }
-            eprintln!("{}{}{} -> {:?}", " ".repeat(depth), if neg { "not " } else { "" }, txt, verdict);
+            eprintln!(
+                "{}{}{} -> {:?}",
+                " ".repeat(depth),
+                if neg { "not " } else { "" },
+                txt,
+                verdict
+            );
         }
         match verdict {
             crate::solve::chs::Verdict::Proved => {
-                self.events.push(Event::Leaf { kind: LeafKind::Proved, pid, atom });
+                self.events.push(Event::Leaf {
+                    kind: LeafKind::Proved,
+                    pid,
+                    atom,
+                });
                 self.add_proved(PK::Proved, atom, neg, pred.fun);
                 true
             }
             crate::solve::chs::Verdict::CoSuccess => {
-                self.events.push(Event::Leaf { kind: LeafKind::Chs, pid, atom });
+                self.events.push(Event::Leaf {
+                    kind: LeafKind::Chs,
+                    pid,
+                    atom,
+                });
                 self.add_proved(PK::Chs, atom, neg, pred.fun);
                 true
             }
             crate::solve::chs::Verdict::Fail => false,
             crate::solve::chs::Verdict::Continue => {
                 let anc = self.ancs.len() as u32;
-                self.ancs.push(Anc { atom, fun: pred.fun, neg, pid, parent: self.cur_anc });
+                self.ancs.push(Anc {
+                    atom,
+                    fun: pred.fun,
+                    neg,
+                    pid,
+                    parent: self.cur_anc,
+                });
                 self.cur_anc = anc;
                 let exit = self.push_frame(FK::Exit { anc }, next);
                 let list = self.clause_list(pid, atom);
@@ -754,22 +864,22 @@ impl Machine {
 
     fn clause_list(&self, pid: PredId, atom: Addr) -> ClauseList {
         let pred = self.prog.pred(pid);
-        if pred.index.enabled {
-            if let Some(f) = self.heap.functor_of(atom) {
-                let _ = f;
-                let a1 = self.heap.deref(atom + 1);
-                let key = match self.heap.cell(a1) {
-                    Cell::Atom(s) => Some(IndexKey::Atom(s)),
-                    Cell::Int(i) => Some(IndexKey::Int(i)),
-                    Cell::Fun(f) => Some(IndexKey::Fun(f)),
-                    Cell::Float(x) => Some(IndexKey::Other(Number::Float(x))),
-                    Cell::Num(i) => Some(IndexKey::Other(self.heap.nums[i as usize].clone())),
-                    Cell::Str(i) => Some(IndexKey::Str(self.heap.strs[i as usize].clone())),
-                    _ => None,
-                };
-                if let Some(k) = key {
-                    return ClauseList::new(pred.index.lookup(&k));
-                }
+        if pred.index.enabled
+            && let Some(f) = self.heap.functor_of(atom)
+        {
+            let _ = f;
+            let a1 = self.heap.deref(atom + 1);
+            let key = match self.heap.cell(a1) {
+                Cell::Atom(s) => Some(IndexKey::Atom(s)),
+                Cell::Int(i) => Some(IndexKey::Int(i)),
+                Cell::Fun(f) => Some(IndexKey::Fun(f)),
+                Cell::Float(x) => Some(IndexKey::Other(Number::Float(x))),
+                Cell::Num(i) => Some(IndexKey::Other(self.heap.nums[i as usize].clone())),
+                Cell::Str(i) => Some(IndexKey::Str(self.heap.strs[i as usize].clone())),
+                _ => None,
+            };
+            if let Some(k) = key {
+                return ClauseList::new(pred.index.lookup(&k));
             }
         }
         ClauseList::new(&pred.clauses)
@@ -777,18 +887,37 @@ impl Machine {
 
     /// Tries clauses `pos..` of `list` for `atom`; the body continues with `cont` (the
     /// goal's `Exit` frame).
-    fn try_clauses(&mut self, pid: PredId, atom: Addr, list: ClauseList, pos: u32, cont: u32) -> bool {
+    fn try_clauses(
+        &mut self,
+        pid: PredId,
+        atom: Addr,
+        list: ClauseList,
+        pos: u32,
+        cont: u32,
+    ) -> bool {
         let cl = list.get();
         if pos as usize >= cl.len() {
             return false;
         }
         if (pos as usize) + 1 < cl.len() {
-            self.push_choice(Alt::Clauses { pid, atom, list, pos: pos + 1 }, cont);
+            self.push_choice(
+                Alt::Clauses {
+                    pid,
+                    atom,
+                    list,
+                    pos: pos + 1,
+                },
+                cont,
+            );
         }
         let prog = self.prog.clone();
         let cid = cl[pos as usize];
         let clause = prog.clause(cid);
-        self.events.push(Event::Enter { pid, atom, clause: cid });
+        self.events.push(Event::Enter {
+            pid,
+            atom,
+            clause: cid,
+        });
         let env = self.heap.cells.len() as Addr;
         for _ in 0..clause.nvars {
             self.heap.new_var();
@@ -801,7 +930,14 @@ impl Machine {
         }
         let mut n = cont;
         for g in clause.body.iter().rev() {
-            n = self.push_frame(FK::Goal { g: GRef::new(g), env, nvars: clause.nvars }, n);
+            n = self.push_frame(
+                FK::Goal {
+                    g: GRef::new(g),
+                    env,
+                    nvars: clause.nvars,
+                },
+                n,
+            );
         }
         self.cur = n;
         true

@@ -2,9 +2,9 @@
 
 pub mod builtins;
 pub mod chs;
+pub mod clp;
 pub mod findall;
 pub mod forall;
 pub mod machine;
-pub mod clp;
 
 pub use machine::{ForallAlgo, Limits, Machine, MachineOptions, Stop};
