@@ -21,7 +21,7 @@ pub mod olon;
 use crate::error::{DiagKind, Diagnostic};
 use crate::output::write::{WriteOpts, letter_name, swi_ops, write_term};
 use crate::program::{Program, Query};
-use crate::symbols::{FunId, Interner};
+use crate::symbols::{FunId, Interner, Sym};
 use crate::syntax::ast::{SrcPos, Term, VarId};
 use code::*;
 use dual::{DualOpts, SrcClause, pred_duals};
@@ -540,8 +540,13 @@ type LoweredParts = (
     FxHashMap<(FunId, Polarity), PredId>,
 );
 
-/// Builds preds and clause templates.
-struct Lower {
+/// Builds preds and clause templates. With `base` set (runtime queries), predicates and
+/// symbols are looked up in that program instead: nothing is copied unless the query names
+/// a new atom (then the interner is cloned once, see [`compile_query`]).
+struct Lower<'b> {
+    base: Option<&'b CompiledProgram>,
+    cloned: bool,
+    missing: bool,
     syms: Interner,
     preds: Vec<Pred>,
     clauses: Vec<Clause>,
@@ -550,9 +555,12 @@ struct Lower {
     dynamic: Vec<Key>,
 }
 
-impl Lower {
+impl Lower<'_> {
     fn new(pred_list: &[Key], dynamic: &[Key]) -> Self {
         let mut l = Lower {
+            base: None,
+            cloned: false,
+            missing: false,
             syms: Interner::new(),
             preds: Vec::new(),
             clauses: Vec::new(),
@@ -568,8 +576,58 @@ impl Lower {
         l
     }
 
+    fn intern(&mut self, n: &str) -> Sym {
+        if let Some(b) = self.base
+            && !self.cloned
+        {
+            if let Some(s) = b.symbols.lookup(n) {
+                return s;
+            }
+            self.syms = b.symbols.clone();
+            self.cloned = true;
+        }
+        self.syms.intern(n)
+    }
+
+    fn functor(&mut self, n: &str, arity: u32) -> FunId {
+        if let Some(b) = self.base
+            && !self.cloned
+        {
+            if let Some(f) = b
+                .symbols
+                .lookup(n)
+                .and_then(|s| b.symbols.lookup_functor(s, arity))
+            {
+                return f;
+            }
+            self.syms = b.symbols.clone();
+            self.cloned = true;
+        }
+        self.syms.functor_named(n, arity)
+    }
+
+    /// The predicate of `f` with `pol`, if it exists (either mode).
+    fn find_pred(&self, f: FunId, pol: Polarity) -> Option<&Pred> {
+        match self.base {
+            Some(b) => b.lookup_pred(f, pol).map(|p| b.pred(p)),
+            None => self
+                .by_fun
+                .get(&(f, pol))
+                .map(|p| &self.preds[p.0 as usize]),
+        }
+    }
+
     fn pred(&mut self, k: Key, pol: Polarity) -> PredId {
-        let f = self.syms.functor_named(&k.0, k.1 as u32);
+        let f = self.functor(&k.0, k.1 as u32);
+        if let Some(b) = self.base {
+            return match b.lookup_pred(f, pol) {
+                Some(p) => p,
+                None => {
+                    self.missing = true;
+                    PredId(0)
+                }
+            };
+        }
         self.pred_fun(f, pol)
     }
 
@@ -642,11 +700,11 @@ impl Lower {
                 let n = slots.len() as u32;
                 TermTpl::Var(*slots.entry(*v).or_insert(VarSlot(n)))
             }
-            Term::Atom(a) => TermTpl::Atom(self.syms.intern(a)),
+            Term::Atom(a) => TermTpl::Atom(self.intern(a)),
             Term::Num(n) => TermTpl::Num(n.clone()),
             Term::Str(s) => TermTpl::Str(s.clone()),
             Term::Compound(n, args) => {
-                let f = self.syms.functor_named(n, args.len() as u32);
+                let f = self.functor(n, args.len() as u32);
                 TermTpl::Compound(f, args.iter().map(|a| self.tpl(a, slots)).collect())
             }
         }
@@ -772,13 +830,10 @@ impl Lower {
             let a = goal_atom(g);
             let negated = !std::ptr::eq(a, g);
             if let Class::Pred = classify(a) {
-                let f = self
-                    .syms
-                    .functor_named(a.name().unwrap_or(""), a.arity() as u32);
-                let defined = self.by_fun.get(&(f, Polarity::Pos)).is_some_and(|&p| {
-                    let p = &self.preds[p.0 as usize];
-                    p.is_user || p.dynamic
-                });
+                let f = self.functor(a.name().unwrap_or(""), a.arity() as u32);
+                let defined = self
+                    .find_pred(f, Polarity::Pos)
+                    .is_some_and(|p| p.is_user || p.dynamic);
                 if !defined {
                     let pi = pred_indicator(a.name().unwrap_or(""), a.arity());
                     return Err(Diagnostic::error(
@@ -900,7 +955,8 @@ fn build_index(clauses: &[Clause], ids: &[ClauseId], arity: u32) -> FirstArgInde
 
 /// Compiles a query against an already compiled program (server and library use). New
 /// atoms are interned into a clone of the program's interner, returned when the query
-/// needed any (`None` means the program's interner suffices).
+/// needed any (`None` means the program's interner suffices). Apart from that clone, the
+/// cost is proportional to the query, not to the program.
 pub fn compile_query(
     prog: &CompiledProgram,
     q: &Query,
@@ -908,31 +964,27 @@ pub fn compile_query(
     sort_bindings: bool,
 ) -> Result<(QueryTpl, Option<Interner>), Diagnostic> {
     let mut low = Lower {
-        syms: prog.symbols.clone(),
-        preds: prog.preds.clone(),
+        base: Some(prog),
+        cloned: false,
+        missing: false,
+        syms: Interner::new(),
+        preds: Vec::new(),
         clauses: Vec::new(),
-        by_fun: prog.pred_by_fun.clone(),
+        by_fun: FxHashMap::default(),
         user_keys: Vec::new(),
         dynamic: Vec::new(),
     };
-    let n_syms = low.syms.len();
-    let n_funs = low.syms.functor_count();
-    let n_preds = low.preds.len();
     let qt = low.query(q, with_nmr, sort_bindings)?;
-    if low.preds.len() != n_preds {
-        // the query called an undefined predicate inside a builtin (call/findall);
-        // such calls fail, which the solver sees as an unknown PredId: reject instead.
+    if low.missing {
+        // the query calls an undefined predicate inside a builtin (call/findall), or the
+        // negation of a predicate without a dual: the solver has no `Pred` for it
         return Err(Diagnostic::error(
             DiagKind::ExistenceError { pred: "?".into() },
             Some(q.pos.clone()),
             "the query calls a predicate the program does not define".to_string(),
         ));
     }
-    let ext = if low.syms.len() != n_syms || low.syms.functor_count() != n_funs {
-        Some(low.syms)
-    } else {
-        None
-    };
+    let ext = if low.cloned { Some(low.syms) } else { None };
     Ok((qt, ext))
 }
 
@@ -1123,6 +1175,31 @@ mod tests {
                 .iter()
                 .any(|d| d.is_error() && d.message == "scasp_predicate `foo/1' does not exist")
         );
+    }
+
+    #[test]
+    fn runtime_queries_resolve_against_the_program() {
+        let (p, _) = parse_program_with("t.pl", "c(a). c(b). d(X) :- not c(X).", &NoFiles);
+        let prog = compile(&p, &CompileOptions::default()).program;
+        let q = crate::program::parse_query("q", "c(X), d(a), not c(b)").unwrap();
+        let (qt, ext) = compile_query(&prog, &q, true, false).unwrap();
+        assert!(ext.is_none());
+        assert_eq!(qt.goals.len(), 4);
+        assert!(!qt.sort_bindings);
+        let q = crate::program::parse_query("q", "c(zzz)").unwrap();
+        let (qt, ext) = compile_query(&prog, &q, false, false).unwrap();
+        let ext = ext.expect("a new atom extends the interner");
+        match &qt.goals[0] {
+            GoalTpl::Call(_, args) => match args[0] {
+                TermTpl::Atom(s) => assert_eq!(ext.name(s), "zzz"),
+                ref t => panic!("{t:?}"),
+            },
+            g => panic!("{g:?}"),
+        }
+        let q = crate::program::parse_query("q", "nope(1)").unwrap();
+        assert!(compile_query(&prog, &q, true, false).is_err());
+        let q = crate::program::parse_query("q", "findall(X, nope(X), L)").unwrap();
+        assert!(compile_query(&prog, &q, true, false).is_err());
     }
 
     #[test]
