@@ -4,6 +4,7 @@
 //! `--dump-rules` prints the compiled program. Solving and answer printing are done by the
 //! library's solver and printers.
 
+use anyhow::Context;
 use std::io::Write;
 use std::process::ExitCode;
 use std::sync::Arc;
@@ -124,7 +125,14 @@ fn run(args: &[String]) -> anyhow::Result<ExitCode> {
     let prog = Arc::new(loaded.output.program);
     let ro = run_options(&opts);
     let stdout = std::io::stdout();
-    let mut out = std::io::BufWriter::new(stdout.lock());
+    // `--json=FILE` writes the JSON document to FILE (`-` is stdout)
+    let mut out: Box<dyn Write> = match opts.json.as_deref() {
+        Some(path) if path != "-" => Box::new(std::io::BufWriter::new(
+            std::fs::File::create(path)
+                .with_context(|| format!("ERROR: s(CASP): cannot write {path}"))?,
+        )),
+        _ => Box::new(std::io::BufWriter::new(stdout.lock())),
+    };
     let mut err = stderr.lock();
     let code = output::run_query(prog, Arc::new(query), &ro, &mut out, &mut err)?;
     out.flush()?;
