@@ -6,7 +6,7 @@
 //! derive-based parser. [`load`] reads the input files (and the prelude), compiles them and
 //! collects diagnostics in the oracle's order and shape.
 
-use crate::compile::{CompileOptions, CompileOutput, compile};
+use crate::compile::{CompileOptions, CompileOutput, OlonSearch, compile_with};
 use crate::error::{DiagKind, Diagnostic};
 use crate::program::{Program, parse_program, parse_query};
 
@@ -103,6 +103,8 @@ pub struct CliOptions {
     pub warnings: bool,
     /// `--stats`: print reading and compiling times and program sizes on stderr.
     pub stats: bool,
+    /// `--complete-olon`: the complete odd-loop analysis (§2.4).
+    pub complete_olon: bool,
 }
 
 impl Default for CliOptions {
@@ -136,6 +138,7 @@ impl Default for CliOptions {
             help: false,
             warnings: false,
             stats: false,
+            complete_olon: false,
         }
     }
 }
@@ -157,6 +160,7 @@ Usage: vecsra-scasp [options] file ...
   --timeout=SECONDS   stop a query after SECONDS
   --plaindual         duals without the positive prefix
   --no-nmr            do not run the NMR check
+  --complete-olon     find every odd loop (SCCs) instead of the reference system's search
   --server            speak the JSON-lines protocol on stdin/stdout
   --stats             print reading/compiling times and program sizes on stderr
   --listen ADDR:PORT  speak it over TCP (loopback only unless --token-file is given)
@@ -284,6 +288,7 @@ pub fn parse_args(args: &[String]) -> Result<CliOptions, OptError> {
             "-h" | "--help" | "-?" => o.help = true,
             "--warning" | "-w" => o.warnings = true,
             "--stats" => o.stats = true,
+            "--complete-olon" => o.complete_olon = true,
             "--no-unicode" | "--unicode" | "--color" | "--no-color" => {}
             _ if key.len() > 2
                 && (key.starts_with("-s") || key.starts_with("-n"))
@@ -369,7 +374,12 @@ pub fn load(opts: &CliOptions) -> Result<Loaded, String> {
         }
     }
     let t1 = std::time::Instant::now();
-    let output = compile(&prog, &copts);
+    let search = if opts.complete_olon {
+        OlonSearch::Complete
+    } else {
+        OlonSearch::Oracle
+    };
+    let output = compile_with(&prog, &copts, search);
     let t2 = std::time::Instant::now();
     let soft_error = diags.iter().any(|d| d.kind == DiagKind::InvalidDirective);
     let mut failed = diags

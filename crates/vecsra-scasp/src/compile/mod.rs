@@ -205,6 +205,25 @@ pub fn pred_indicator(name: &str, arity: usize) -> String {
 
 /// Compiles `prog` (§2). Never fails as a whole: problems are diagnostics.
 pub fn compile(prog: &Program, opts: &CompileOptions) -> CompileOutput {
+    compile_with(prog, opts, OlonSearch::Oracle)
+}
+
+/// Which odd-loop analysis to run (§2.4).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum OlonSearch {
+    /// The oracle's depth-first search, copied (default; it can miss odd loops).
+    #[default]
+    Oracle,
+    /// `--complete-olon`: SCCs plus parity labelling; never misses an odd loop.
+    Complete,
+}
+
+/// [`compile`] with a choice of odd-loop analysis.
+pub fn compile_with(
+    prog: &Program,
+    opts: &CompileOptions,
+    olon_search: OlonSearch,
+) -> CompileOutput {
     let mut diags = Vec::new();
     let dopts = DualOpts {
         plain: opts.plain_dual,
@@ -295,7 +314,12 @@ pub fn compile(prog: &Program, opts: &CompileOptions) -> CompileOutput {
         .iter()
         .map(|r| olon::rule_deps(r.head.as_ref(), &r.body, |t| classify(t) == Class::Pred))
         .collect();
-    let olon_ids = olon::olon_rules(&deps);
+    // DIVERGENCE (opt-in): `--complete-olon` may add checks the oracle does not generate.
+    let olon_ids = if olon_search == OlonSearch::Complete {
+        olon::olon_rules_complete(&deps)
+    } else {
+        olon::olon_rules(&deps)
+    };
     let mut checks: Vec<nmr::CheckRule> = Vec::new();
     let to_check = |i: usize, r: &R| nmr::CheckRule {
         head: r.head.clone(),

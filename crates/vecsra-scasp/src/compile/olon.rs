@@ -204,3 +204,159 @@ mod tests {
         assert_eq!(olon_rules(&rules), vec![0, 1, 2]);
     }
 }
+
+/// The complete variant (`--complete-olon`): every rule on an arc inside a strongly
+/// connected component of the dependency graph that contains a cycle with an odd number of
+/// negated arcs. Components are found with Tarjan's algorithm (iteratively); a component
+/// has an odd cycle exactly when its nodes cannot be labelled with parities consistent
+/// with every arc (label(to) = label(from) xor negated). Safe: it never misses an odd loop,
+/// at the price of checks the oracle would not generate.
+pub fn olon_rules_complete(rules: &[RuleDeps]) -> Vec<usize> {
+    use std::collections::HashMap;
+    let mut names: Vec<String> = Vec::new();
+    let mut id: HashMap<String, usize> = HashMap::new();
+    let mut node = |n: &str, names: &mut Vec<String>| -> usize {
+        if let Some(&i) = id.get(n) {
+            return i;
+        }
+        id.insert(n.to_string(), names.len());
+        names.push(n.to_string());
+        names.len() - 1
+    };
+    // arcs: (from, to, neg, rule)
+    let mut arcs: Vec<(usize, usize, bool, usize)> = Vec::new();
+    for (r, d) in rules.iter().enumerate() {
+        let Some(h) = &d.head else { continue };
+        let hi = node(h, &mut names);
+        for (g, neg) in &d.goals {
+            let gi = node(g, &mut names);
+            arcs.push((hi, gi, *neg, r));
+        }
+    }
+    let n = names.len();
+    let mut out_arcs: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for (i, a) in arcs.iter().enumerate() {
+        out_arcs[a.0].push(i);
+    }
+    // iterative Tarjan
+    let mut index = vec![usize::MAX; n];
+    let mut low = vec![0usize; n];
+    let mut on_stack = vec![false; n];
+    let mut comp = vec![usize::MAX; n];
+    let (mut next_index, mut ncomp) = (0usize, 0usize);
+    let mut stack: Vec<usize> = Vec::new();
+    for root in 0..n {
+        if index[root] != usize::MAX {
+            continue;
+        }
+        let mut call: Vec<(usize, usize)> = vec![(root, 0)];
+        index[root] = next_index;
+        low[root] = next_index;
+        next_index += 1;
+        stack.push(root);
+        on_stack[root] = true;
+        while let Some(&mut (v, ref mut k)) = call.last_mut() {
+            if *k < out_arcs[v].len() {
+                let w = arcs[out_arcs[v][*k]].1;
+                *k += 1;
+                if index[w] == usize::MAX {
+                    index[w] = next_index;
+                    low[w] = next_index;
+                    next_index += 1;
+                    stack.push(w);
+                    on_stack[w] = true;
+                    call.push((w, 0));
+                } else if on_stack[w] {
+                    low[v] = low[v].min(index[w]);
+                }
+            } else {
+                call.pop();
+                if let Some(&(u, _)) = call.last() {
+                    low[u] = low[u].min(low[v]);
+                }
+                if low[v] == index[v] {
+                    while let Some(w) = stack.pop() {
+                        on_stack[w] = false;
+                        comp[w] = ncomp;
+                        if w == v {
+                            break;
+                        }
+                    }
+                    ncomp += 1;
+                }
+            }
+        }
+    }
+    // parity labelling per component
+    let mut label: Vec<Option<bool>> = vec![None; n];
+    let mut odd = vec![false; ncomp];
+    for start in 0..n {
+        if label[start].is_some() {
+            continue;
+        }
+        label[start] = Some(false);
+        let mut todo = vec![start];
+        while let Some(v) = todo.pop() {
+            let lv = label[v].unwrap_or(false);
+            for &ai in &out_arcs[v] {
+                let (_, w, neg, _) = arcs[ai];
+                if comp[w] != comp[v] {
+                    continue;
+                }
+                let want = lv ^ neg;
+                match label[w] {
+                    None => {
+                        label[w] = Some(want);
+                        todo.push(w);
+                    }
+                    Some(l) if l != want => odd[comp[v]] = true,
+                    _ => {}
+                }
+            }
+        }
+    }
+    let mut ids: Vec<usize> = arcs
+        .iter()
+        .filter(|a| comp[a.0] == comp[a.1] && odd[comp[a.0]])
+        .map(|a| a.3)
+        .collect();
+    ids.sort_unstable();
+    ids.dedup();
+    ids
+}
+
+#[cfg(test)]
+mod complete_tests {
+    use super::*;
+
+    fn r(h: &str, gs: &[(&str, bool)]) -> RuleDeps {
+        RuleDeps {
+            head: Some(h.into()),
+            goals: gs.iter().map(|(g, n)| (g.to_string(), *n)).collect(),
+        }
+    }
+
+    #[test]
+    fn finds_odd_cycles_in_components() {
+        // even loop only: nothing
+        let rules = vec![r("p_0", &[("q_0", true)]), r("q_0", &[("p_0", true)])];
+        assert!(olon_rules_complete(&rules).is_empty());
+        // p :- not p.
+        assert_eq!(olon_rules_complete(&[r("p_0", &[("p_0", true)])]), vec![0]);
+        // a three-cycle of negations plus an unrelated rule
+        let rules = vec![
+            r("a_0", &[("b_0", true)]),
+            r("b_0", &[("c_0", true)]),
+            r("c_0", &[("a_0", true)]),
+            r("d_0", &[("a_0", false)]),
+        ];
+        assert_eq!(olon_rules_complete(&rules), vec![0, 1, 2]);
+        // agrees with the oracle's search on test 33's program
+        let rules = vec![
+            r("p_0", &[("q_0", true)]),
+            r("q_0", &[("p_0", true)]),
+            r("r_0", &[("r_0", true), ("p_0", false)]),
+        ];
+        assert_eq!(olon_rules_complete(&rules), olon_rules(&rules));
+    }
+}
