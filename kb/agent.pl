@@ -12,10 +12,13 @@ choose_action(A, S, G) :- suggest(A, S, G), legal_action(A, S).
 choose_action(A, S, _) :- legal_action(A, S).
 
 % ------------------------------------------------------------------ mission layers
-% Landed with the mission complete: stop. Landed otherwise: take off. In the air: the next
-% step of the task; once the task is complete, fly home and land.
+% Landed with the mission complete: stop. Landed with work pending: take off. In the air:
+% the next step of the task; once the task is complete, fly home and land.
+% Each task defines mission_complete(G) and mission_pending(G) positively (no negation over
+% an existential variable of a joined body: such negations make constructive negation
+% enumerate whole fact tables; lists from findall/3 are walked instead).
 suggest(done, _, G) :- landed, mission_complete(G).
-suggest(takeoff(Alt), _, G) :- landed, not mission_complete(G), cruise_alt(Alt).
+suggest(takeoff(Alt), _, G) :- landed, mission_pending(G), cruise_alt(Alt).
 suggest(A, S, G) :- airborne, task_step(A, S, G).
 suggest(A, S, G) :- airborne, mission_complete(G), return_step(A, S).
 
@@ -46,8 +49,8 @@ in_camera_range(O) :- distance(O, D), param(camera_range_dm, R), D =< R.
 
 % Findings are reported only when established (see the task files).
 finding(class(O, C)) :- confident_class(O, C).
-finding(damaged(B)) :- building_checked(B), debris_on(B).
-finding(safe(B)) :- building_checked(B), not debris_on(B).
+finding(damaged(B)) :- building_checked(B), verdict(B, damaged(B)).
+finding(safe(B)) :- building_checked(B), verdict(B, safe(B)).
 finding(trespasser(V, Z)) :- vehicle_in_zone(V, Z), zone(Z, no_driving).
 
 % ------------------------------------------------------------------ waypoint roles
@@ -60,6 +63,16 @@ standoff_of(O, Role, W) :- waypoint(W, Role), serves(W, O).
 
 been_at(W) :- visited(W).
 been_at(W) :- at_waypoint(W).
+
+% ------------------------------------------------------------------ list helpers
+in_list(X, [X | _]).
+in_list(X, [_ | T]) :- in_list(X, T).
+
+all_been_at([]).
+all_been_at([W | Ws]) :- been_at(W), all_been_at(Ws).
+
+all_below([], _).
+all_below([P | Ps], T) :- P < T, all_below(Ps, T).
 
 % ------------------------------------------------------------------ global constraints
 % Redundant guards on the derived safety predicates: a model in which one of them is
@@ -82,6 +95,10 @@ been_at(W) :- at_waypoint(W).
 #pred task_step(A, S, G) :: '@(A) is the next step of the task @(G)'.
 #pred return_step(A, S) :: '@(A) brings the drone home'.
 #pred mission_complete(G) :: 'the mission @(G) is complete'.
+#pred mission_pending(G) :: 'work remains for the mission @(G)'.
+#pred in_list(X, L) :: '@(X) is in @(L)'.
+#pred all_been_at(Ws) :: 'the drone has been at every one of @(Ws)'.
+#pred all_below(Ps, T) :: 'every one of @(Ps) is below @(T)'.
 #pred landed :: 'the drone is on the ground'.
 #pred airborne :: 'the drone is flying'.
 #pred at_waypoint(W) :: 'the drone is at waypoint @(W)'.

@@ -14,30 +14,39 @@ building_step(photo(B), _, B) :- at_waypoint(W), viewpoint_of(B, W), not side_do
 building_step(A, S, B) :- next_side(B, W), go_to(S, W, A).
 building_step(report(F), _, B) :- building_checked(B), verdict(B, F).
 
-% The next side: the first viewpoint of B (scenario order) not photographed from yet.
-next_side(B, W) :- viewpoint_of(B, W), not side_done(B, W).
+% The sides of B are its viewpoints in scenario order; the next side is the first one not
+% photographed from yet.
+sides_of(B, Ws) :- findall(W, viewpoint_of(B, W), Ws).
+next_side(B, W) :- sides_of(B, Ws), first_pending_side(Ws, B, W).
+first_pending_side([W | _], B, W) :- not side_done(B, W).
+first_pending_side([W | Ws], B, X) :- side_done(B, W), first_pending_side(Ws, B, X).
 side_done(B, W) :- photo_at(B, _, W).
-building_checked(B) :- viewpoint_of(B, _), not side_pending(B).
-side_pending(B) :- next_side(B, _).
+building_checked(B) :- sides_of(B, [W | Ws]), all_sides_done([W | Ws], B).
+all_sides_done([], _).
+all_sides_done([W | Ws], B) :- side_done(B, W), all_sides_done(Ws, B).
 
-verdict(B, damaged(B)) :- debris_on(B).
-verdict(B, safe(B)) :- not debris_on(B).
-
-% Debris on a building: a debris object on its roof, or a confident photo of damage.
-debris_on(B) :- on_roof(O, B), object(O, debris).
-debris_on(B) :- photo(B, _, damaged_building, P), threshold(T), P >= T.
+% Damage evidence: a debris object on the roof, or a confident photo of damage.
+verdict(B, damaged(B)) :- damage_evidence(B, [_ | _]).
+verdict(B, safe(B)) :- damage_evidence(B, []).
+damage_evidence(B, Es) :- findall(E, evidence(B, E), Es).
+evidence(B, O) :- on_roof(O, B), object(O, debris).
+evidence(B, photo(N)) :- photo(B, N, damaged_building, P), threshold(T), P >= T.
 
 mission_complete(check_debris(Bs)) :- all_reported(Bs).
+mission_pending(check_debris(Bs)) :- first_unreported(Bs, _).
 all_reported([]).
 all_reported([B | Bs]) :- building_reported(B), all_reported(Bs).
 
 #pred first_unreported(Bs, B) :: '@(B) is the first building of @(Bs) not yet reported'.
 #pred building_reported(B) :: 'the state of @(B) has been reported'.
 #pred building_step(A, S, B) :: '@(A) is the next step to check @(B)'.
+#pred sides_of(B, Ws) :: 'the viewpoints around @(B) are @(Ws)'.
 #pred next_side(B, W) :: '@(B) is still to be photographed from @(W)'.
+#pred first_pending_side(Ws, B, W) :: '@(W) is the first of @(Ws) from which @(B) is not photographed'.
 #pred side_done(B, W) :: '@(B) was photographed from @(W)'.
-#pred side_pending(B) :: 'some side of @(B) is not photographed yet'.
 #pred building_checked(B) :: '@(B) was photographed from every side'.
+#pred all_sides_done(Ws, B) :: '@(B) was photographed from each of @(Ws)'.
 #pred verdict(B, F) :: 'the finding for @(B) is @(F)'.
-#pred debris_on(B) :: 'there is debris on @(B)'.
+#pred damage_evidence(B, Es) :: 'the evidence of damage to @(B) is @(Es)'.
+#pred evidence(B, E) :: '@(E) shows damage to @(B)'.
 #pred all_reported(Bs) :: 'every building of @(Bs) has been reported'.

@@ -13,6 +13,8 @@ hand_over_step(drop(P), _, P, R) :- dropoff_of(R, W), at_waypoint(W).
 hand_over_step(A, S, _, R) :- dropoff_of(R, W), go_to(S, W, A).
 
 mission_complete(deliver(P, _)) :- dropped(P), hands_free.
+mission_pending(deliver(P, _)) :- not dropped(P).
+mission_pending(deliver(P, _)) :- holding(P).
 
 #pred retrieve_step(A, S, P) :: '@(A) is the next step to retrieve @(P)'.
 #pred hand_over_step(A, S, P, R) :: '@(A) is the next step to hand @(P) over to @(R)'.

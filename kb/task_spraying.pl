@@ -15,12 +15,14 @@ sprayable(B) :- object(B, bed), not sprayed(B), not obstructed(B), not person_ne
 obstructed(B) :- on_bed(_, B).
 person_near(B) :- person_within(B, _, _).
 
-mission_complete(spray_beds(Bs)) :- not some_sprayable(Bs).
-some_sprayable(Bs) :- first_sprayable(Bs, _).
+mission_complete(spray_beds(Bs)) :- none_sprayable(Bs).
+mission_pending(spray_beds(Bs)) :- first_sprayable(Bs, _).
+none_sprayable([]).
+none_sprayable([B | Bs]) :- not sprayable(B), none_sprayable(Bs).
 
 #pred first_sprayable(Bs, B) :: '@(B) is the first bed of @(Bs) that may be sprayed'.
 #pred bed_step(A, S, B) :: '@(A) is the next step to spray @(B)'.
 #pred sprayable(B) :: 'bed @(B) may be sprayed'.
 #pred obstructed(B) :: 'something lies on bed @(B)'.
 #pred person_near(B) :: 'a person is near bed @(B)'.
-#pred some_sprayable(Bs) :: 'some bed of @(Bs) may still be sprayed'.
+#pred none_sprayable(Bs) :: 'no bed of @(Bs) may be sprayed'.
