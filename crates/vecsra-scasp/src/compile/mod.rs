@@ -1242,3 +1242,143 @@ mod tests {
         assert!(prog.pred(dual).is_user);
     }
 }
+
+#[cfg(test)]
+mod robustness {
+    use super::*;
+    use crate::program::{NoFiles, parse_program_with};
+
+    /// Random programs built from s(CASP) tokens: reading, compiling and listing never
+    /// panic (the proptest/fuzz targets in `tests/` cover the reader on arbitrary bytes).
+    #[test]
+    fn random_token_programs_compile_without_panics() {
+        const VOCAB: &[&str] = &[
+            "p",
+            "q",
+            "r(",
+            "s(",
+            "X",
+            "Y",
+            "_",
+            "a",
+            "1",
+            "-",
+            "not ",
+            ",",
+            ")",
+            "(",
+            ":-",
+            ".\n",
+            "?-",
+            "[",
+            "]",
+            "|",
+            "=",
+            "\\=",
+            "is",
+            "+",
+            "#=",
+            "#>",
+            ":- ",
+            "#show ",
+            "#abducible ",
+            "#pred ",
+            "::",
+            "'t @(X)'",
+            "/",
+            "forall(",
+            "findall(",
+            "call(",
+            "-p(",
+            "0.5",
+            "3r4",
+            "1/0",
+            "{",
+            "}",
+            ";",
+            "->",
+            "\"s\"",
+        ];
+        let mut seed: u64 = 0x2545_f491_4f6c_dd1d;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        for _ in 0..1500 {
+            let n = (next() % 40) as usize;
+            let mut src = String::new();
+            for _ in 0..n {
+                src.push_str(VOCAB[(next() % VOCAB.len() as u64) as usize]);
+                if next() % 3 == 0 {
+                    src.push(' ');
+                }
+            }
+            src.push_str(".\n");
+            let (p, _) = parse_program_with("r.pl", &src, &NoFiles);
+            let out = compile(&p, &CompileOptions::default());
+            let _ = dump_rules(&out);
+            let out = compile_with(
+                &p,
+                &CompileOptions {
+                    plain_dual: true,
+                    ..Default::default()
+                },
+                OlonSearch::Complete,
+            );
+            let _ = dump_rules(&out);
+        }
+        // well-formed random programs (most clauses parse): predicates p..t of arity 0-2
+        let mut ok = 0;
+        for _ in 0..600 {
+            let mut src = String::new();
+            let atom = |r: u64| -> String {
+                let name = ["p", "q", "r", "s", "-t"][(r % 5) as usize];
+                match (r >> 3) % 3 {
+                    0 => name.to_string(),
+                    1 => format!(
+                        "{name}({})",
+                        ["X", "a", "f(Y)", "_"][((r >> 5) % 4) as usize]
+                    ),
+                    _ => format!(
+                        "{name}({}, {})",
+                        ["X", "b", "Y"][((r >> 5) % 3) as usize],
+                        ["Y", "c", "X"][((r >> 7) % 3) as usize]
+                    ),
+                }
+            };
+            for _ in 0..(next() % 6) {
+                let h = atom(next());
+                let body: Vec<String> = (0..(next() % 4))
+                    .map(|_| {
+                        let r = next();
+                        match r % 5 {
+                            0 => format!("not {}", atom(r >> 8)),
+                            1 => "X \\= Y".to_string(),
+                            2 => "Y is X + 1".to_string(),
+                            _ => atom(r >> 8),
+                        }
+                    })
+                    .collect();
+                if next() % 7 == 0 && !body.is_empty() {
+                    src.push_str(&format!(":- {}.\n", body.join(", ")));
+                } else if body.is_empty() {
+                    src.push_str(&format!("{h}.\n"));
+                } else {
+                    src.push_str(&format!("{h} :- {}.\n", body.join(", ")));
+                }
+            }
+            src.push_str(&format!("?- {}.\n", atom(next())));
+            let (p, d) = parse_program_with("r.pl", &src, &NoFiles);
+            ok += d.iter().all(|d| !d.is_error()) as u32;
+            let out = compile(&p, &CompileOptions::default());
+            let _ = dump_rules(&out);
+            let _ = compile_with(&p, &CompileOptions::default(), OlonSearch::Complete);
+        }
+        assert!(
+            ok > 1000,
+            "only {ok} of the generated programs were read without errors"
+        );
+    }
+}
