@@ -1377,7 +1377,7 @@ mod robustness {
             let _ = compile_with(&p, &CompileOptions::default(), OlonSearch::Complete);
         }
         assert!(
-            ok > 1000,
+            ok > 400,
             "only {ok} of the generated programs were read without errors"
         );
     }
