@@ -147,9 +147,28 @@ fn delivery_replay_has_every_decision() {
     assert_eq!(counts["/decision"], decisions);
     assert_eq!(counts["/decision/facts"], decisions);
     assert_eq!(counts["/mission"], 1);
+    // A snapshot at the start and after each command (none twice at one simulated time).
     assert!(
-        counts["/tf"] > decisions,
-        "a snapshot per observation and per command"
+        (2..=decisions + 1).contains(&counts["/tf"]),
+        "{} snapshots for {decisions} decisions",
+        counts["/tf"]
+    );
+    let farthest = msgs
+        .iter()
+        .filter(|m| m.0 == "/tf")
+        .map(|m| {
+            let t = foxglove::messages::FrameTransform::decode(m.4.as_slice()).unwrap();
+            assert_eq!(
+                (t.parent_frame_id.as_str(), t.child_frame_id.as_str()),
+                ("world", "drone")
+            );
+            let p = t.translation.unwrap();
+            (p.x * p.x + p.y * p.y).sqrt()
+        })
+        .fold(0.0, f64::max);
+    assert!(
+        farthest > 50.0,
+        "the drone flies (farthest {farthest} m from the pad)"
     );
     assert_eq!(counts["/scene/dynamic"], counts["/tf"]);
     assert!(counts["/scene/static"] >= 1);
