@@ -21,7 +21,7 @@ use crate::justify::{Node, NodeKind, OwnedAnswer, build_answer};
 use crate::output::model::Names;
 use crate::output::tree::TreeMode;
 use crate::output::{human, json, model, tree, write};
-use crate::program::{FsLoader, parse_query};
+use crate::program::{FsLoader, NoFiles, SourceLoader, parse_query};
 use crate::solve::{ForallAlgo, Limits, Machine, MachineOptions, Stop};
 use crate::syntax::ast::VarId;
 use rustc_hash::FxHashMap;
@@ -54,6 +54,9 @@ struct Entry {
 pub struct EngineService {
     programs: Vec<(String, Entry)>,
     queries: u64,
+    /// No file-system access: `load` with `files` and `#include` are refused (network
+    /// clients, `server::tcp`).
+    no_files: bool,
 }
 
 /// A diagnostic in protocol form.
@@ -171,6 +174,16 @@ impl EngineService {
         EngineService::default()
     }
 
+    /// A server state that never reads the server's files: `load` takes only `text`, and
+    /// an `#include` in it is reported as a missing file (for clients on a network, who
+    /// must not read the server's file system).
+    pub fn without_files() -> EngineService {
+        EngineService {
+            no_files: true,
+            ..EngineService::default()
+        }
+    }
+
     fn entry(&mut self, name: &Option<String>) -> Result<&mut Entry, ErrorBody> {
         let name = name.as_deref().unwrap_or(DEFAULT_PROGRAM);
         self.programs
@@ -203,6 +216,12 @@ impl EngineService {
         let forall = forall_of(r.options.forall.as_deref(), "options.forall")?.unwrap_or_default();
         let sources: Vec<(String, String)> = match (r.text, r.files) {
             (Some(t), None) => vec![(name.clone(), t)],
+            (None, Some(_)) if self.no_files => {
+                return Err(ErrorBody::new(
+                    "bad_request",
+                    "field `files`: this server does not read its own files; send `text`",
+                ));
+            }
             (None, Some(files)) if !files.is_empty() => {
                 let mut v = Vec::new();
                 for f in files {
@@ -234,8 +253,9 @@ impl EngineService {
                 ));
             }
         };
+        let loader: &dyn SourceLoader = if self.no_files { &NoFiles } else { &FsLoader };
         let t0 = Instant::now();
-        let (prog, warnings) = DynProgram::load_sources(&sources, &r.dynamic, unknown, &FsLoader)
+        let (prog, warnings) = DynProgram::load_sources(&sources, &r.dynamic, unknown, loader)
             .map_err(|d| diags_error(&d, "load_error"))?;
         let mut prog = prog;
         let snap = prog.snapshot();
@@ -455,10 +475,10 @@ fn compiled_query(
     nmr: bool,
 ) -> Result<(Arc<CompiledProgram>, Arc<QueryTpl>), ErrorBody> {
     let key = (text.map(str::to_string), nmr);
-    if let Some(c) = e.cache.get(&key) {
-        if c.version == snap.version {
-            return Ok((c.prog.clone(), c.query.clone()));
-        }
+    if let Some(c) = e.cache.get(&key)
+        && c.version == snap.version
+    {
+        return Ok((c.prog.clone(), c.query.clone()));
     }
     let (query, sort) = match text {
         Some(t) => (

@@ -128,11 +128,12 @@
 //! compiled at `load`. See `benches/server.rs` for the cost of a cycle over real pipes.
 
 pub mod handler;
+pub mod tcp;
 pub mod transport;
 pub mod wire;
 
 pub use handler::EngineService;
-pub use transport::{Ctx, MAX_LINE, Service, serve_with};
+pub use transport::{Ctx, MAX_LINE, ServeOptions, Service, serve_with, serve_with_options};
 
 /// Serves the protocol on `input`/`output` with a fresh [`EngineService`] until
 /// `shutdown` or the end of input.

@@ -28,6 +28,27 @@ use std::time::Instant;
 /// with a `bad_request`.
 pub const MAX_LINE: usize = 64 << 20;
 
+/// Options of [`serve_with_options`] (the TCP server, `server::tcp`, sets them per
+/// connection; [`serve_with`] uses the defaults).
+#[derive(Clone, Debug)]
+pub struct ServeOptions {
+    /// Longest accepted input line, in bytes; a longer line is skipped and answered with a
+    /// `bad_request` naming the limit.
+    pub max_line: usize,
+    /// At the end of input (or an input error), cancel the running and queued requests
+    /// instead of finishing them: a network client that went away is not waiting for them.
+    pub cancel_on_eof: bool,
+}
+
+impl Default for ServeOptions {
+    fn default() -> Self {
+        ServeOptions {
+            max_line: MAX_LINE,
+            cancel_on_eof: false,
+        }
+    }
+}
+
 /// What a request handler sees besides its request.
 pub struct Ctx<'a> {
     /// The request's id.
@@ -83,10 +104,10 @@ enum Item {
 }
 
 /// Reads one line into `buf` (without the newline). `Ok(None)` at end of input;
-/// `Ok(Some(false))` for a line longer than [`MAX_LINE`] (skipped to its end).
-fn read_line<R: BufRead>(r: &mut R, buf: &mut Vec<u8>) -> io::Result<Option<bool>> {
+/// `Ok(Some(false))` for a line longer than `max` bytes (skipped to its end).
+fn read_line<R: BufRead>(r: &mut R, buf: &mut Vec<u8>, max: usize) -> io::Result<Option<bool>> {
     buf.clear();
-    let n = <&mut R as io::Read>::take(&mut *r, MAX_LINE as u64 + 1).read_until(b'\n', buf)?;
+    let n = <&mut R as io::Read>::take(&mut *r, max as u64 + 1).read_until(b'\n', buf)?;
     if n == 0 {
         return Ok(None);
     }
@@ -97,7 +118,7 @@ fn read_line<R: BufRead>(r: &mut R, buf: &mut Vec<u8>) -> io::Result<Option<bool
         }
         return Ok(Some(true));
     }
-    if buf.len() > MAX_LINE {
+    if buf.len() > max {
         // Skip the rest of the line.
         loop {
             let avail = r.fill_buf()?;
@@ -117,20 +138,42 @@ fn read_line<R: BufRead>(r: &mut R, buf: &mut Vec<u8>) -> io::Result<Option<bool
     Ok(Some(true)) // last line without a newline
 }
 
-fn reader_loop<R: BufRead, W: Write>(mut input: R, sh: &Shared<W>, tx: mpsc::Sender<Item>) {
+fn cancel_all<W>(sh: &Shared<W>) {
+    for flags in lock(&sh.inflight).values() {
+        for f in flags {
+            f.store(true, Ordering::SeqCst);
+        }
+    }
+}
+
+fn reader_loop<R: BufRead, W: Write>(
+    mut input: R,
+    sh: &Shared<W>,
+    tx: mpsc::Sender<Item>,
+    opts: &ServeOptions,
+) {
     let mut buf = Vec::with_capacity(4096);
     loop {
-        let env = match read_line(&mut input, &mut buf) {
-            Ok(None) => return,
+        let env = match read_line(&mut input, &mut buf, opts.max_line) {
+            Ok(None) => {
+                if opts.cancel_on_eof {
+                    cancel_all(sh);
+                }
+                return;
+            }
             Err(e) => {
-                eprintln!("vecsra-scasp --server: input error: {e}");
+                if opts.cancel_on_eof {
+                    cancel_all(sh);
+                } else {
+                    eprintln!("vecsra-scasp --server: input error: {e}");
+                }
                 return;
             }
             Ok(Some(false)) => Envelope {
                 id: Value::Null,
                 req: Err(ErrorBody::new(
                     "bad_request",
-                    format!("line longer than {MAX_LINE} bytes"),
+                    format!("line longer than {} bytes", opts.max_line),
                 )),
             },
             Ok(Some(true)) => match std::str::from_utf8(&buf) {
@@ -204,6 +247,21 @@ where
     R: BufRead + Send,
     W: Write + Send,
 {
+    serve_with_options(service, input, output, &ServeOptions::default())
+}
+
+/// [`serve_with`] with explicit [`ServeOptions`].
+pub fn serve_with_options<S, R, W>(
+    service: &mut S,
+    input: R,
+    output: W,
+    opts: &ServeOptions,
+) -> io::Result<()>
+where
+    S: Service,
+    R: BufRead + Send,
+    W: Write + Send,
+{
     let started = Instant::now();
     let sh = Shared {
         out: Mutex::new(output),
@@ -216,7 +274,7 @@ where
         let shr = &sh;
         std::thread::Builder::new()
             .name("scasp-server-reader".into())
-            .spawn_scoped(scope, move || reader_loop(input, shr, tx))
+            .spawn_scoped(scope, move || reader_loop(input, shr, tx, opts))
             .map_err(io::Error::other)?;
         while let Ok(Item::Req { id, req, flag }) = rx.recv() {
             let shutdown = matches!(req, Ok(Request::Shutdown));
@@ -339,9 +397,13 @@ mod tests {
         let mut buf = Vec::new();
         let data = format!("{}\n{{\"id\":1,\"op\":\"ping\"}}\n", "x".repeat(10));
         let mut c = Cursor::new(data.into_bytes());
-        assert_eq!(read_line(&mut c, &mut buf).unwrap(), Some(true));
+        assert_eq!(read_line(&mut c, &mut buf, MAX_LINE).unwrap(), Some(true));
         assert_eq!(buf, b"xxxxxxxxxx");
-        assert_eq!(read_line(&mut c, &mut buf).unwrap(), Some(true));
-        assert_eq!(read_line(&mut c, &mut buf).unwrap(), None);
+        assert_eq!(read_line(&mut c, &mut buf, MAX_LINE).unwrap(), Some(true));
+        assert_eq!(read_line(&mut c, &mut buf, MAX_LINE).unwrap(), None);
+        let mut c = Cursor::new(b"0123456789\nok\n".to_vec());
+        assert_eq!(read_line(&mut c, &mut buf, 5).unwrap(), Some(false));
+        assert_eq!(read_line(&mut c, &mut buf, 5).unwrap(), Some(true));
+        assert_eq!(buf, b"ok");
     }
 }

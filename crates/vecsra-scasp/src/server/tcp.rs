@@ -1,0 +1,874 @@
+//! The JSON-lines server over TCP: `vecsra-scasp --listen ADDR:PORT` (issue 9; the
+//! protocol is scasp-engine.md §5.6, exactly as `--server` speaks it on stdin/stdout).
+//!
+//! The paper runs the s(CASP) reasoner as a separate server process that the agent reaches
+//! over TCP. This module serves the *same* request handling as `--server` — one
+//! [`EngineService`] driven by [`serve_with_options`] — on each accepted socket instead of
+//! stdin/stdout, with what a network service needs and the original harness lacked:
+//!
+//! - **Loopback by default.** [`TcpServer::bind`] refuses any address that is not
+//!   loopback unless a token is configured ([`TcpError::TokenRequired`]).
+//! - **A shared token.** With a token (`--token-file FILE`: the file's text without its
+//!   trailing whitespace, at least [`MIN_TOKEN_BYTES`] bytes), the first line of every
+//!   connection must be `{"op":"auth","token":"..."}` (an `id` is optional and echoed).
+//!   The token is compared in constant time. Success answers
+//!   `{"id":..,"ok":true,"auth":true}`; anything else answers one error line of kind
+//!   `auth_failed` and closes the connection. Without a configured token an `auth` first
+//!   line is accepted and answered the same way (clients may always send one); any other
+//!   first line is served as a request.
+//! - **One session per connection.** Each connection has its own thread and its own
+//!   [`EngineService`]: its programs and fact versions are invisible to other clients. At
+//!   most `max_connections` are served at once; one more is answered with an error of
+//!   kind `busy` and closed.
+//! - **Bounds.** A line longer than `max_line_bytes` is skipped and answered with a
+//!   `bad_request` naming the limit; a `load` text or a `facts` text over
+//!   `max_program_bytes` is answered with an error of kind `too_large`; a connection
+//!   holds at most [`MAX_PROGRAMS_PER_CONNECTION`] programs. In each case the connection
+//!   goes on serving.
+//! - **No file-system access.** `load` with `files` and `#include` are refused
+//!   ([`EngineService::without_files`]): a remote client must not read the server's files.
+//! - **Idle connections time out.** When no byte arrives for `idle_timeout` while no
+//!   request of the connection is running, the server writes
+//!   `{"id":null,"ok":false,"error":{"kind":"idle_timeout",...}}` and closes it. A client
+//!   that does not read its answers for `idle_timeout` is disconnected too.
+//! - **A client may vanish at any time.** When its input ends (or the socket fails) the
+//!   connection's running and queued requests are cancelled (`cancel_on_eof`), the
+//!   session is dropped, and the server goes on serving the other clients.
+//! - **`shutdown` ends the connection, not the server** (other clients may be using it);
+//!   the server process stops on a signal.
+//!
+//! DIVERGENCE: the original VECSR-A harness sent the whole program with every query over an
+//! unframed, unauthenticated socket; here a connection loads its programs once and the
+//! messages are the framed JSON lines of §5.6.
+
+use super::EngineService;
+use super::transport::{Ctx, ServeOptions, Service, serve_with_options};
+use super::wire::{Body, ErrorBody, Request, Response};
+use serde_json::Value;
+use std::collections::{HashMap, HashSet};
+use std::io::{self, BufRead, BufReader, Read, Write};
+use std::net::{Shutdown, SocketAddr, TcpListener, TcpStream, ToSocketAddrs};
+use std::path::Path;
+use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+/// Default longest request line over TCP (16 MiB).
+pub const DEFAULT_MAX_LINE_BYTES: usize = 16 << 20;
+/// Default largest `load`/`facts` text over TCP (8 MiB).
+pub const DEFAULT_MAX_PROGRAM_BYTES: usize = 8 << 20;
+/// Default idle timeout (5 minutes).
+pub const DEFAULT_IDLE_TIMEOUT: Duration = Duration::from_secs(300);
+/// Default number of connections served at once.
+pub const DEFAULT_MAX_CONNECTIONS: usize = 32;
+/// Programs one connection may hold (distinct `load` names).
+pub const MAX_PROGRAMS_PER_CONNECTION: usize = 16;
+/// Shortest accepted token, in bytes.
+pub const MIN_TOKEN_BYTES: usize = 16;
+/// Time a connection has to present its token.
+const AUTH_TIMEOUT: Duration = Duration::from_secs(10);
+/// Stack of a connection thread: like the `vecsra-scasp` binary's worker, reading and
+/// printing deep (bounded) terms need more than the default; only touched pages count.
+const CONNECTION_STACK_BYTES: usize = 1 << 30;
+
+/// Why the TCP server cannot start (or a token cannot be read).
+#[derive(Debug, thiserror::Error)]
+pub enum TcpError {
+    /// The address does not parse or resolve.
+    #[error("--listen {addr}: not an ADDR:PORT address ({message})")]
+    BadAddress {
+        /// The address as given.
+        addr: String,
+        /// Why.
+        message: String,
+    },
+    /// A non-loopback address without a token.
+    #[error(
+        "--listen {addr}: refusing to serve on a non-loopback address without a token; \
+         give --token-file FILE (a shared secret of at least {MIN_TOKEN_BYTES} bytes), \
+         or listen on 127.0.0.1"
+    )]
+    TokenRequired {
+        /// The address as given.
+        addr: String,
+    },
+    /// The token file cannot be read.
+    #[error("--token-file {path}: cannot read the token: {source}")]
+    TokenFile {
+        /// The file.
+        path: String,
+        /// The cause.
+        #[source]
+        source: io::Error,
+    },
+    /// The token is too short (or empty).
+    #[error(
+        "--token-file {path}: the token has {len} bytes; at least {MIN_TOKEN_BYTES} are required"
+    )]
+    WeakToken {
+        /// The file.
+        path: String,
+        /// Its length without trailing whitespace.
+        len: usize,
+    },
+    /// Binding failed.
+    #[error("--listen {addr}: cannot listen: {source}")]
+    Bind {
+        /// The address as given.
+        addr: String,
+        /// The cause.
+        #[source]
+        source: io::Error,
+    },
+}
+
+/// A shared secret (its bytes are never printed).
+#[derive(Clone, PartialEq, Eq)]
+pub struct Token(Vec<u8>);
+
+impl std::fmt::Debug for Token {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Token(<{} bytes>)", self.0.len())
+    }
+}
+
+impl Token {
+    /// A token from its text (trailing whitespace removed).
+    ///
+    /// # Errors
+    /// [`TcpError::WeakToken`] when shorter than [`MIN_TOKEN_BYTES`]; `origin` names it.
+    pub fn new(text: &str, origin: &str) -> Result<Token, TcpError> {
+        let t = text.trim_end();
+        if t.len() < MIN_TOKEN_BYTES {
+            return Err(TcpError::WeakToken {
+                path: origin.to_string(),
+                len: t.len(),
+            });
+        }
+        Ok(Token(t.as_bytes().to_vec()))
+    }
+
+    /// Reads a token file: its text without trailing whitespace.
+    ///
+    /// # Errors
+    /// An unreadable file or a weak token.
+    pub fn from_file(path: &Path) -> Result<Token, TcpError> {
+        let text = std::fs::read_to_string(path).map_err(|source| TcpError::TokenFile {
+            path: path.display().to_string(),
+            source,
+        })?;
+        Token::new(&text, &path.display().to_string())
+    }
+
+    /// The token's text (to send it).
+    pub fn as_str(&self) -> &str {
+        std::str::from_utf8(&self.0).unwrap_or("")
+    }
+
+    /// Compares with `other` in time that depends only on the lengths.
+    pub fn matches(&self, other: &[u8]) -> bool {
+        ct_eq(&self.0, other)
+    }
+}
+
+/// Constant-time equality: every byte of the longer input is visited whatever differs.
+pub fn ct_eq(a: &[u8], b: &[u8]) -> bool {
+    let n = a.len().max(b.len());
+    let mut diff = (a.len() ^ b.len()) as u64;
+    for i in 0..n {
+        let x = a.get(i).copied().unwrap_or(0);
+        let y = b.get(i).copied().unwrap_or(0);
+        diff |= u64::from(std::hint::black_box(x ^ y));
+    }
+    std::hint::black_box(diff) == 0
+}
+
+/// How the TCP server runs.
+#[derive(Clone, Debug)]
+pub struct TcpOptions {
+    /// `ADDR:PORT` (port 0: any free port; see [`TcpServer::local_addr`]).
+    pub addr: String,
+    /// The shared token; required for non-loopback addresses.
+    pub token: Option<Token>,
+    /// Longest request line, bytes.
+    pub max_line_bytes: usize,
+    /// Largest `load` or `facts` text, bytes.
+    pub max_program_bytes: usize,
+    /// How long a connection may stay silent while none of its requests runs.
+    pub idle_timeout: Duration,
+    /// Connections served at once.
+    pub max_connections: usize,
+    /// Log connections on stderr.
+    pub log: bool,
+}
+
+impl TcpOptions {
+    /// Defaults for `addr`: no token, the `DEFAULT_*` bounds, logging on.
+    pub fn new(addr: impl Into<String>) -> TcpOptions {
+        TcpOptions {
+            addr: addr.into(),
+            token: None,
+            max_line_bytes: DEFAULT_MAX_LINE_BYTES,
+            max_program_bytes: DEFAULT_MAX_PROGRAM_BYTES,
+            idle_timeout: DEFAULT_IDLE_TIMEOUT,
+            max_connections: DEFAULT_MAX_CONNECTIONS,
+            log: true,
+        }
+    }
+}
+
+struct Shared {
+    opts: TcpOptions,
+    active: AtomicUsize,
+    stop: AtomicBool,
+    next_conn: AtomicU64,
+    /// Open connections (to close them on [`TcpServerHandle::stop`]).
+    conns: Mutex<HashMap<u64, TcpStream>>,
+}
+
+impl Shared {
+    fn log(&self, msg: std::fmt::Arguments<'_>) {
+        if self.opts.log {
+            eprintln!("vecsra-scasp --listen: {msg}");
+        }
+    }
+}
+
+/// A bound TCP server (not yet accepting).
+pub struct TcpServer {
+    listener: TcpListener,
+    local: SocketAddr,
+    shared: Arc<Shared>,
+}
+
+/// True when every address `addr` resolves to is loopback.
+fn resolve(addr: &str) -> Result<Vec<SocketAddr>, TcpError> {
+    let addrs: Vec<SocketAddr> = addr
+        .to_socket_addrs()
+        .map_err(|e| TcpError::BadAddress {
+            addr: addr.to_string(),
+            message: e.to_string(),
+        })?
+        .collect();
+    if addrs.is_empty() {
+        return Err(TcpError::BadAddress {
+            addr: addr.to_string(),
+            message: "resolves to no address".into(),
+        });
+    }
+    Ok(addrs)
+}
+
+impl TcpServer {
+    /// Binds `opts.addr`.
+    ///
+    /// # Errors
+    /// A bad address, a non-loopback address without a token, or a failed bind.
+    pub fn bind(opts: TcpOptions) -> Result<TcpServer, TcpError> {
+        let addrs = resolve(&opts.addr)?;
+        if opts.token.is_none() && addrs.iter().any(|a| !a.ip().is_loopback()) {
+            return Err(TcpError::TokenRequired { addr: opts.addr });
+        }
+        let listener = TcpListener::bind(&addrs[..]).map_err(|source| TcpError::Bind {
+            addr: opts.addr.clone(),
+            source,
+        })?;
+        let local = listener.local_addr().map_err(|source| TcpError::Bind {
+            addr: opts.addr.clone(),
+            source,
+        })?;
+        Ok(TcpServer {
+            listener,
+            local,
+            shared: Arc::new(Shared {
+                opts,
+                active: AtomicUsize::new(0),
+                stop: AtomicBool::new(false),
+                next_conn: AtomicU64::new(1),
+                conns: Mutex::new(HashMap::new()),
+            }),
+        })
+    }
+
+    /// The address actually bound (with the chosen port when the port was 0).
+    pub fn local_addr(&self) -> SocketAddr {
+        self.local
+    }
+
+    /// Accepts connections until [`TcpServerHandle::stop`] (never, for the binary); each
+    /// is served on a thread of its own.
+    ///
+    /// # Errors
+    /// None in practice: accept errors (e.g. out of file descriptors) are logged and the
+    /// loop goes on after a short pause.
+    pub fn run(self) -> io::Result<()> {
+        accept_loop(&self.listener, &self.shared);
+        Ok(())
+    }
+
+    /// Runs the accept loop on a background thread (tests, benches).
+    ///
+    /// # Errors
+    /// When the thread cannot be started.
+    pub fn spawn(self) -> io::Result<TcpServerHandle> {
+        let shared = self.shared.clone();
+        let local = self.local;
+        let listener = self.listener;
+        let sh = shared.clone();
+        let thread = std::thread::Builder::new()
+            .name("scasp-tcp-accept".into())
+            .spawn(move || accept_loop(&listener, &sh))?;
+        Ok(TcpServerHandle {
+            local,
+            shared,
+            thread: Some(thread),
+        })
+    }
+}
+
+/// A server running on a background thread; dropping it stops it.
+pub struct TcpServerHandle {
+    local: SocketAddr,
+    shared: Arc<Shared>,
+    thread: Option<std::thread::JoinHandle<()>>,
+}
+
+impl TcpServerHandle {
+    /// The bound address.
+    pub fn local_addr(&self) -> SocketAddr {
+        self.local
+    }
+
+    /// Connections being served now.
+    pub fn active_connections(&self) -> usize {
+        self.shared.active.load(Ordering::SeqCst)
+    }
+
+    /// Stops accepting and closes every open connection (their clients see the
+    /// connection drop, as when the server process dies).
+    pub fn stop(&mut self) {
+        self.shared.stop.store(true, Ordering::SeqCst);
+        // Wake the accept loop.
+        let _ = TcpStream::connect_timeout(&self.local, Duration::from_secs(1));
+        if let Some(t) = self.thread.take() {
+            let _ = t.join();
+        }
+        let conns: Vec<TcpStream> = lock(&self.shared.conns).drain().map(|(_, s)| s).collect();
+        for s in conns {
+            let _ = s.shutdown(Shutdown::Both);
+        }
+    }
+}
+
+impl Drop for TcpServerHandle {
+    fn drop(&mut self) {
+        self.stop();
+    }
+}
+
+fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(|p| p.into_inner())
+}
+
+fn accept_loop(listener: &TcpListener, sh: &Arc<Shared>) {
+    for conn in listener.incoming() {
+        if sh.stop.load(Ordering::SeqCst) {
+            return;
+        }
+        let stream = match conn {
+            Ok(s) => s,
+            Err(e) => {
+                sh.log(format_args!("accept failed: {e}"));
+                std::thread::sleep(Duration::from_millis(50));
+                continue;
+            }
+        };
+        let peer = stream
+            .peer_addr()
+            .map(|a| a.to_string())
+            .unwrap_or_else(|_| "?".into());
+        if sh.active.load(Ordering::SeqCst) >= sh.opts.max_connections {
+            sh.log(format_args!("{peer}: refused (busy)"));
+            let msg = format!(
+                "the server already serves {} connections (--max-connections); try again later",
+                sh.opts.max_connections
+            );
+            // A small thread, so that a slow client cannot hold up the accept loop.
+            let _ = std::thread::Builder::new()
+                .stack_size(64 << 10)
+                .spawn(move || refuse(&stream, Value::Null, "busy", &msg));
+            continue;
+        }
+        sh.log(format_args!("{peer}: connected"));
+        sh.active.fetch_add(1, Ordering::SeqCst);
+        let id = sh.next_conn.fetch_add(1, Ordering::SeqCst);
+        if let Ok(c) = stream.try_clone() {
+            lock(&sh.conns).insert(id, c);
+        }
+        let sh2 = sh.clone();
+        let spawned = std::thread::Builder::new()
+            .name(format!("scasp-tcp-{id}"))
+            .stack_size(CONNECTION_STACK_BYTES)
+            .spawn(move || {
+                let _guard = ConnGuard { sh: &sh2, id };
+                let why = serve_connection(&stream, &sh2);
+                sh2.log(format_args!("{peer}: closed ({why})"));
+            });
+        if let Err(e) = spawned {
+            sh.log(format_args!("cannot start a connection thread: {e}"));
+            lock(&sh.conns).remove(&id);
+            sh.active.fetch_sub(1, Ordering::SeqCst);
+        }
+    }
+}
+
+/// Decrements the connection count however the connection thread ends.
+struct ConnGuard<'a> {
+    sh: &'a Shared,
+    id: u64,
+}
+
+impl Drop for ConnGuard<'_> {
+    fn drop(&mut self) {
+        lock(&self.sh.conns).remove(&self.id);
+        self.sh.active.fetch_sub(1, Ordering::SeqCst);
+    }
+}
+
+/// Writes one error line, half-closes, and drains what the client still sends (briefly), so
+/// that the error line reaches it instead of being lost to a reset.
+fn refuse(stream: &TcpStream, id: Value, kind: &str, message: &str) {
+    let mut line = Response::err(id, ErrorBody::new(kind, message)).to_line();
+    line.push('\n');
+    let _ = stream.set_write_timeout(Some(Duration::from_secs(2)));
+    let mut w = stream;
+    let _ = w.write_all(line.as_bytes()).and_then(|_| w.flush());
+    let _ = stream.shutdown(Shutdown::Write);
+    let _ = stream.set_read_timeout(Some(Duration::from_millis(200)));
+    let deadline = Instant::now() + Duration::from_secs(1);
+    let mut buf = [0u8; 4096];
+    let mut r = stream;
+    while Instant::now() < deadline {
+        match r.read(&mut buf) {
+            Ok(0) | Err(_) => break,
+            Ok(_) => {}
+        }
+    }
+    let _ = stream.shutdown(Shutdown::Both);
+}
+
+/// When the connection last did something, and whether a request is running.
+struct Activity {
+    running: AtomicUsize,
+    last: Mutex<Instant>,
+}
+
+impl Activity {
+    fn touch(&self) {
+        *lock(&self.last) = Instant::now();
+    }
+}
+
+/// The socket's read side with the idle rule: a read timeout only counts while no request
+/// runs and the last activity (a byte read, a request finished) is older than the timeout.
+struct IdleReader {
+    stream: TcpStream,
+    act: Arc<Activity>,
+    idle: Duration,
+    timed_out: Arc<AtomicBool>,
+}
+
+impl Read for IdleReader {
+    fn read(&mut self, buf: &mut [u8]) -> io::Result<usize> {
+        loop {
+            match self.stream.read(buf) {
+                Ok(n) => {
+                    if n > 0 {
+                        self.act.touch();
+                    }
+                    return Ok(n);
+                }
+                Err(e) if e.kind() == io::ErrorKind::Interrupted => continue,
+                Err(e)
+                    if matches!(
+                        e.kind(),
+                        io::ErrorKind::WouldBlock | io::ErrorKind::TimedOut
+                    ) =>
+                {
+                    let since = lock(&self.act.last).elapsed();
+                    if self.act.running.load(Ordering::SeqCst) > 0 {
+                        self.stream.set_read_timeout(Some(self.idle))?;
+                        continue;
+                    }
+                    if since < self.idle {
+                        let left = (self.idle - since).max(Duration::from_millis(1));
+                        self.stream.set_read_timeout(Some(left))?;
+                        continue;
+                    }
+                    self.timed_out.store(true, Ordering::SeqCst);
+                    return Err(e);
+                }
+                Err(e) => return Err(e),
+            }
+        }
+    }
+}
+
+/// The socket's write side: a failed (or timed-out) write closes the connection, so that a
+/// client that stopped reading cannot make requests pile up.
+struct ConnWriter {
+    stream: TcpStream,
+}
+
+impl Write for ConnWriter {
+    fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+        self.stream.write(buf).inspect_err(|_| {
+            let _ = self.stream.shutdown(Shutdown::Both);
+        })
+    }
+    fn flush(&mut self) -> io::Result<()> {
+        self.stream.flush()
+    }
+}
+
+/// The connection's service: the engine's [`EngineService`] behind the size bounds, with
+/// activity tracking for the idle rule.
+struct Guarded {
+    inner: EngineService,
+    max_program: usize,
+    names: HashSet<String>,
+    act: Arc<Activity>,
+}
+
+impl Guarded {
+    fn check(&self, req: &Request) -> Result<(), ErrorBody> {
+        let too_large = |field: &str, len: usize| {
+            ErrorBody::new(
+                "too_large",
+                format!(
+                    "field `{field}`: {len} bytes is over this server's limit of {} bytes \
+                     (--max-program-bytes)",
+                    self.max_program
+                ),
+            )
+        };
+        match req {
+            Request::Load(l) => {
+                let len = l.text.as_ref().map_or(0, String::len);
+                if len > self.max_program {
+                    return Err(too_large("text", len));
+                }
+                let name = l.name.as_deref().unwrap_or(super::handler::DEFAULT_PROGRAM);
+                if !self.names.contains(name) && self.names.len() >= MAX_PROGRAMS_PER_CONNECTION {
+                    return Err(ErrorBody::new(
+                        "too_large",
+                        format!(
+                            "field `name`: a connection holds at most \
+                             {MAX_PROGRAMS_PER_CONNECTION} programs; reuse a name to replace one"
+                        ),
+                    ));
+                }
+            }
+            Request::Facts(f) => {
+                for (field, t) in [("text", &f.text), ("add", &f.add), ("remove", &f.remove)] {
+                    let len = t.as_ref().map_or(0, String::len);
+                    if len > self.max_program {
+                        return Err(too_large(field, len));
+                    }
+                }
+            }
+            _ => {}
+        }
+        Ok(())
+    }
+}
+
+impl Service for Guarded {
+    fn handle(&mut self, req: Request, ctx: &Ctx<'_>) -> Result<Body, ErrorBody> {
+        self.act.running.fetch_add(1, Ordering::SeqCst);
+        let load_name = match &req {
+            Request::Load(l) => Some(
+                l.name
+                    .clone()
+                    .unwrap_or_else(|| super::handler::DEFAULT_PROGRAM.to_string()),
+            ),
+            _ => None,
+        };
+        let r = self.check(&req).and_then(|()| self.inner.handle(req, ctx));
+        if let (Ok(_), Some(n)) = (&r, load_name) {
+            self.names.insert(n);
+        }
+        self.act.touch();
+        self.act.running.fetch_sub(1, Ordering::SeqCst);
+        r
+    }
+}
+
+/// Reads the first line (at most `max` bytes, without its newline). `None` at end of input
+/// or on a read error; `Some(Err(len))` for a line over the bound.
+fn first_line<R: BufRead>(r: &mut R, max: usize) -> Option<Result<Vec<u8>, ()>> {
+    let mut buf = Vec::new();
+    let n = r.take(max as u64 + 1).read_until(b'\n', &mut buf).ok()?;
+    if n == 0 {
+        return None;
+    }
+    if buf.last() == Some(&b'\n') {
+        buf.pop();
+        if buf.last() == Some(&b'\r') {
+            buf.pop();
+        }
+        return Some(Ok(buf));
+    }
+    if buf.len() > max {
+        return Some(Err(()));
+    }
+    Some(Ok(buf))
+}
+
+/// What a first line is.
+enum Hello {
+    /// `{"op":"auth",...}` with its id and token.
+    Auth(Value, Option<String>),
+    /// Anything else.
+    Other,
+}
+
+fn hello(line: &[u8]) -> Hello {
+    let Ok(Value::Object(m)) = serde_json::from_slice::<Value>(line) else {
+        return Hello::Other;
+    };
+    if m.get("op").and_then(Value::as_str) != Some("auth") {
+        return Hello::Other;
+    }
+    let id = m.get("id").cloned().unwrap_or(Value::Null);
+    let token = m.get("token").and_then(Value::as_str).map(str::to_string);
+    Hello::Auth(id, token)
+}
+
+/// Serves one connection to its end; returns why it ended (for the log).
+fn serve_connection(stream: &TcpStream, sh: &Shared) -> &'static str {
+    let opts = &sh.opts;
+    let _ = stream.set_nodelay(true);
+    let (Ok(rs), Ok(ws)) = (stream.try_clone(), stream.try_clone()) else {
+        return "cannot clone the socket";
+    };
+    let act = Arc::new(Activity {
+        running: AtomicUsize::new(0),
+        last: Mutex::new(Instant::now()),
+    });
+    let timed_out = Arc::new(AtomicBool::new(false));
+    let first_timeout = if opts.token.is_some() {
+        opts.idle_timeout.min(AUTH_TIMEOUT)
+    } else {
+        opts.idle_timeout
+    };
+    if rs.set_read_timeout(Some(first_timeout)).is_err()
+        || ws.set_write_timeout(Some(opts.idle_timeout)).is_err()
+    {
+        return "cannot set socket timeouts";
+    }
+    let mut reader = BufReader::with_capacity(
+        1 << 16,
+        IdleReader {
+            stream: rs,
+            act: act.clone(),
+            idle: first_timeout,
+            timed_out: timed_out.clone(),
+        },
+    );
+    let mut writer = ConnWriter { stream: ws };
+
+    // The handshake: the first line, if it is (or must be) `auth`.
+    let mut replay: Vec<u8> = Vec::new();
+    let looks_json = opts.token.is_some()
+        || reader
+            .fill_buf()
+            .is_ok_and(|b| b.iter().find(|c| !c.is_ascii_whitespace()) == Some(&b'{'));
+    if timed_out.load(Ordering::SeqCst) {
+        let msg = format!(
+            "no request for {} ms: closing the connection (--idle-timeout-ms)",
+            opts.idle_timeout.as_millis()
+        );
+        refuse(stream, Value::Null, "idle_timeout", &msg);
+        return "idle timeout";
+    }
+    if looks_json {
+        let line = match first_line(&mut reader, opts.max_line_bytes) {
+            None if timed_out.load(Ordering::SeqCst) => {
+                refuse(
+                    stream,
+                    Value::Null,
+                    "auth_failed",
+                    "no token presented in time: the first line must be \
+                     {\"op\":\"auth\",\"token\":\"...\"}",
+                );
+                return "no token in time";
+            }
+            None => return "client closed before its first request",
+            Some(Err(())) if opts.token.is_some() => {
+                refuse(
+                    stream,
+                    Value::Null,
+                    "auth_failed",
+                    "this server requires a token: the first line must be \
+                     {\"op\":\"auth\",\"token\":\"...\"} (got an over-long line)",
+                );
+                return "refused: over-long first line";
+            }
+            Some(Err(())) => {
+                // No token needed: answer it as the transport answers any over-long line.
+                let mut l = Response::err(
+                    Value::Null,
+                    ErrorBody::new(
+                        "bad_request",
+                        format!("line longer than {} bytes", opts.max_line_bytes),
+                    ),
+                )
+                .to_line();
+                l.push('\n');
+                if writer.write_all(l.as_bytes()).is_err() {
+                    return "write failed";
+                }
+                skip_line(&mut reader);
+                Vec::new()
+            }
+            Some(Ok(l)) => l,
+        };
+        match (hello(&line), &opts.token) {
+            (Hello::Auth(id, presented), token) => {
+                let ok = match token {
+                    None => true,
+                    Some(t) => presented
+                        .as_deref()
+                        .is_some_and(|p| t.matches(p.as_bytes())),
+                };
+                if !ok {
+                    let msg = if presented.is_none() {
+                        "field `token`: missing"
+                    } else {
+                        "wrong token"
+                    };
+                    refuse(stream, id, "auth_failed", msg);
+                    return "refused: wrong or missing token";
+                }
+                let mut l = serde_json::json!({"id": id, "ok": true, "auth": true}).to_string();
+                l.push('\n');
+                if writer.write_all(l.as_bytes()).is_err() {
+                    return "write failed";
+                }
+            }
+            (Hello::Other, Some(_)) => {
+                refuse(
+                    stream,
+                    Value::Null,
+                    "auth_failed",
+                    "this server requires a token: the first line must be \
+                     {\"op\":\"auth\",\"token\":\"...\"}",
+                );
+                return "refused: no token";
+            }
+            (Hello::Other, None) => {
+                replay = line;
+                replay.push(b'\n');
+            }
+        }
+    }
+    // Authenticated (or no token needed): the ordinary protocol, one session.
+    act.touch();
+    {
+        let r = reader.get_mut();
+        r.idle = opts.idle_timeout;
+        if r.stream.set_read_timeout(Some(opts.idle_timeout)).is_err() {
+            return "cannot set socket timeouts";
+        }
+    }
+    let mut svc = Guarded {
+        inner: EngineService::without_files(),
+        max_program: opts.max_program_bytes,
+        names: HashSet::new(),
+        act,
+    };
+    let so = ServeOptions {
+        max_line: opts.max_line_bytes,
+        cancel_on_eof: true,
+    };
+    let input = io::Cursor::new(replay).chain(reader);
+    let res = serve_with_options(&mut svc, input, &mut writer, &so);
+    if timed_out.load(Ordering::SeqCst) {
+        let msg = format!(
+            "no request for {} ms: closing the connection (--idle-timeout-ms)",
+            opts.idle_timeout.as_millis()
+        );
+        refuse(stream, Value::Null, "idle_timeout", &msg);
+        return "idle timeout";
+    }
+    let _ = stream.shutdown(Shutdown::Both);
+    match res {
+        Ok(()) => "end of input or shutdown",
+        Err(_) => "server error",
+    }
+}
+
+fn skip_line<R: BufRead>(r: &mut R) {
+    loop {
+        let Ok(avail) = r.fill_buf() else { return };
+        if avail.is_empty() {
+            return;
+        }
+        if let Some(p) = avail.iter().position(|&b| b == b'\n') {
+            r.consume(p + 1);
+            return;
+        }
+        let l = avail.len();
+        r.consume(l);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn constant_time_eq_is_equality() {
+        assert!(ct_eq(b"abc", b"abc"));
+        assert!(!ct_eq(b"abc", b"abd"));
+        assert!(!ct_eq(b"abc", b"abcd"));
+        assert!(!ct_eq(b"", b"a"));
+        assert!(ct_eq(b"", b""));
+    }
+
+    #[test]
+    fn weak_tokens_are_refused() {
+        assert!(matches!(
+            Token::new("short\n", "t"),
+            Err(TcpError::WeakToken { len: 5, .. })
+        ));
+        let t = Token::new("0123456789abcdef\n", "t").unwrap();
+        assert_eq!(t.as_str(), "0123456789abcdef");
+        assert!(t.matches(b"0123456789abcdef"));
+        assert!(!format!("{t:?}").contains("0123"));
+    }
+
+    #[test]
+    fn non_loopback_needs_a_token() {
+        let e = TcpServer::bind(TcpOptions::new("0.0.0.0:0")).err().unwrap();
+        assert!(matches!(e, TcpError::TokenRequired { .. }), "{e}");
+        assert!(e.to_string().contains("--token-file"), "{e}");
+        let mut o = TcpOptions::new("0.0.0.0:0");
+        o.token = Some(Token::new("0123456789abcdef", "t").unwrap());
+        assert!(TcpServer::bind(o).is_ok());
+        assert!(TcpServer::bind(TcpOptions::new("127.0.0.1:0")).is_ok());
+        assert!(matches!(
+            TcpServer::bind(TcpOptions::new("nonsense")),
+            Err(TcpError::BadAddress { .. })
+        ));
+    }
+
+    #[test]
+    fn first_line_is_bounded() {
+        let mut c = io::Cursor::new(b"0123456789\nok\n".to_vec());
+        assert_eq!(first_line(&mut c, 5), Some(Err(())));
+        let mut c = io::Cursor::new(b"ok\r\nrest".to_vec());
+        assert_eq!(first_line(&mut c, 5), Some(Ok(b"ok".to_vec())));
+    }
+}
