@@ -541,8 +541,9 @@ fn encode_answer(
     let jnames = Names::new(a, with_tree, true);
     let var_name = |v: VarId| jnames.is_named(v).then(|| jnames.name(v));
     let tnames = Names::new(a, with_tree, false);
+    // every named query variable, as `--json` lists them (an unbound one as a var term)
     let bindings = OrderedMap(
-        a.bindings
+        a.query_vars
             .iter()
             .map(|(k, t)| (k.clone(), term_json(t, &var_name)))
             .collect(),

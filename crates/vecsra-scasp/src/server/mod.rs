@@ -50,8 +50,9 @@
 //!   output as `text`). Answer: `status` — `complete` (search exhausted or `max_answers`
 //!   reached), `timeout`, `limit` (steps or the heap cap) or `cancelled` —, `answers`
 //!   (also when not complete), `version` (the fact version the query saw), `steps`, `ms`.
-//!   Each answer: `n`, `bindings` (bound or constrained query variables as typed terms),
-//!   `text` (the same as the CLI prints them), `constraints` (`not_in` / `clpq`), `model`,
+//!   Each answer: `n`, `bindings` (every named query variable as a typed term, an unbound
+//!   one as a `var`, as `--json` does), `text` (the bound or constrained ones as the CLI
+//!   prints them), `constraints` (`not_in` / `clpq`), `model`,
 //!   `tree`, `human`, `steps`, `ms`. A query sees exactly one fact version. Errors:
 //!   `existence_error` (with `pred`), `syntax_error`, `no_query`, `no_program`.
 //! - `cancel` — `target`: the id of a running or queued request; it stops at its next

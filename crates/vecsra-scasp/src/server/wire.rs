@@ -469,10 +469,11 @@ pub struct QueryResp {
 pub struct AnswerOut {
     /// Answer number, from 1.
     pub n: u64,
-    /// Bound or constrained query variables → typed JSON terms, in binding order.
+    /// Every named query variable → its value as a typed JSON term, in binding order (an
+    /// unbound one as `{"type":"var","name":..}`, as `--json` lists them).
     pub bindings: OrderedMap<Value>,
-    /// The same bindings as printed by the CLI (`move(forward)`; constrained variables
-    /// as `X | {X ∉ [a,b]}`).
+    /// The bound or constrained query variables as the CLI prints them (`move(forward)`;
+    /// constrained variables as `X | {X ∉ [a,b]}`).
     pub text: OrderedMap<String>,
     /// Constraints of constrained query variables (§4.5 `not_in` / `clpq`).
     pub constraints: OrderedMap<Value>,
