@@ -21,47 +21,46 @@ pub enum Verdict {
 }
 
 impl Machine {
-    /// Relatives of functor `fun` in the proved log, newest first (the oracle prepends to
-    /// its assoc lists).
-    fn relatives(&self, fun: crate::symbols::FunId) -> Vec<u32> {
-        match self.proved_by_fun.get(&fun) {
-            Some(v) => v.iter().rev().copied().collect(),
-            None => Vec::new(),
-        }
-    }
-
-    /// Ancestors, nearest first.
-    fn ancestor_ids(&self) -> Vec<u32> {
-        let mut out = Vec::new();
-        let mut a = self.cur_anc;
-        while a != NONE {
-            out.push(a);
-            a = self.ancs[a as usize].parent;
-        }
-        out
-    }
-
     /// Runs the checks of §3.3 for goal `atom` (negated when `neg`) of predicate `pid`.
     pub(crate) fn chs_check(&mut self, pid: PredId, atom: Addr, neg: bool) -> Verdict {
+        let fun = self.prog.pred(pid).fun;
+        // The checks read the relatives of `fun` in the proved log but never change them:
+        // lend the list out of the map instead of copying it (no allocation per goal).
+        let rels = self
+            .proved_by_fun
+            .get_mut(&fun)
+            .map(std::mem::take)
+            .unwrap_or_default();
+        let v = self.chs_check_in(pid, atom, neg, &rels);
+        if let Some(slot) = self.proved_by_fun.get_mut(&fun) {
+            *slot = rels;
+        }
+        v
+    }
+
+    /// [`Machine::chs_check`] with the relatives `rels` of the goal's functor (proved-log
+    /// indices, oldest first; visited newest first, as the oracle prepends to its assoc
+    /// lists). Ancestors are visited nearest first by walking the chain.
+    fn chs_check_in(&mut self, pid: PredId, atom: Addr, neg: bool, rels: &[u32]) -> Verdict {
         let prog = self.prog.clone();
         let syms = &prog.symbols;
         let fun = prog.pred(pid).fun;
         let ground = self.heap.is_ground(syms, atom);
-        let rels = self.relatives(fun);
         // 1. already proved
         if ground {
-            for &r in &rels {
+            for &r in rels.iter().rev() {
                 let e = self.proved[r as usize];
                 if e.kind == PK::Plain && e.neg == neg && self.heap.identical(syms, atom, e.atom) {
                     return Verdict::Proved;
                 }
             }
         }
-        let ancs = self.ancestor_ids();
         // 2. coinductive success
         let mut n: u32 = if neg { 1 } else { 0 };
-        for &ai in &ancs {
+        let mut ai = self.cur_anc;
+        while ai != NONE {
             let p = self.ancs[ai as usize];
+            ai = p.parent;
             if p.fun == fun {
                 if neg && p.neg {
                     if self.heap.variant(syms, atom, p.atom) {
@@ -82,7 +81,7 @@ impl Machine {
             }
         }
         // 3. coinductive failure by contradiction
-        for &r in &rels {
+        for &r in rels.iter().rev() {
             let e = self.proved[r as usize];
             if e.kind == PK::Plain
                 && e.neg != neg
@@ -92,8 +91,10 @@ impl Machine {
                 return Verdict::Fail;
             }
         }
-        for &ai in &ancs {
+        let mut ai = self.cur_anc;
+        while ai != NONE {
             let p = self.ancs[ai as usize];
+            ai = p.parent;
             if p.fun == fun
                 && p.neg != neg
                 && (self.heap.identical(syms, atom, p.atom)
@@ -104,8 +105,10 @@ impl Machine {
         }
         // 4. positive loop
         if !neg {
-            for &ai in &ancs {
+            let mut ai = self.cur_anc;
+            while ai != NONE {
                 let p = self.ancs[ai as usize];
+                ai = p.parent;
                 if p.neg {
                     break;
                 }
@@ -119,20 +122,22 @@ impl Machine {
         }
         // 5. propagate constraints
         if ground {
-            for &r in &rels {
+            for &r in rels.iter().rev() {
                 let e = self.proved[r as usize];
                 if e.kind == PK::Plain && e.neg != neg && !self.differ(atom, e.atom) {
                     return Verdict::Fail;
                 }
             }
-            for &ai in &ancs {
+            let mut ai = self.cur_anc;
+            while ai != NONE {
                 let p = self.ancs[ai as usize];
+                ai = p.parent;
                 if p.fun == fun && p.neg != neg && !self.differ(atom, p.atom) {
                     return Verdict::Fail;
                 }
             }
         } else {
-            for &r in &rels {
+            for &r in rels.iter().rev() {
                 let e = self.proved[r as usize];
                 let matches = if neg {
                     !e.neg && (e.kind == PK::Plain || e.kind == PK::Chs)
@@ -144,8 +149,10 @@ impl Machine {
                 }
             }
             if neg {
-                for &ai in &ancs {
+                let mut ai = self.cur_anc;
+                while ai != NONE {
                     let p = self.ancs[ai as usize];
+                    ai = p.parent;
                     if p.fun == fun && !p.neg && self.heap.unifiable(syms, atom, p.atom) {
                         self.differ_or_undo(atom, p.atom);
                     }
