@@ -27,8 +27,11 @@ fn workspace_bin(name: &str) -> PathBuf {
     target.join("debug").join(name)
 }
 
+/// A message: topic, schema name, `schema encoding/message encoding`, log time, data.
+type Msg = (String, String, String, u64, Vec<u8>);
+
 /// Every message of a file, with its topic, read with chunk CRCs checked; `Err` for any damage.
-fn read_all(bytes: &[u8]) -> Result<Vec<(String, String, String, u64, Vec<u8>)>, String> {
+fn read_all(bytes: &[u8]) -> Result<Vec<Msg>, String> {
     // A first pass checks every record and the data- and summary-section CRCs.
     let mut reader = LinearReader::new_with_options(
         LinearReaderOptions::default()

@@ -402,7 +402,7 @@ fn entity(ns: u64, e: &SceneEntity, frame: &str, pose: FgPose, held: bool) -> Fg
     let color = Some(colour(e.colour));
     match &e.shape {
         Shape::Box { half_extents } => out.cubes.push(CubePrimitive {
-            pose: Some(pose.clone()),
+            pose: Some(pose),
             size: Some(vec3(
                 2.0 * half_extents.x,
                 2.0 * half_extents.y,
@@ -411,7 +411,7 @@ fn entity(ns: u64, e: &SceneEntity, frame: &str, pose: FgPose, held: bool) -> Fg
             color,
         }),
         Shape::Sphere { radius } => out.spheres.push(SpherePrimitive {
-            pose: Some(pose.clone()),
+            pose: Some(pose),
             size: Some(vec3(2.0 * radius, 2.0 * radius, 2.0 * radius)),
             color,
         }),
@@ -419,7 +419,7 @@ fn entity(ns: u64, e: &SceneEntity, frame: &str, pose: FgPose, held: bool) -> Fg
             radius,
             half_height,
         } => out.cylinders.push(CylinderPrimitive {
-            pose: Some(pose.clone()),
+            pose: Some(pose),
             size: Some(vec3(2.0 * radius, 2.0 * radius, 2.0 * half_height)),
             bottom_scale: 1.0,
             top_scale: 1.0,
@@ -427,7 +427,7 @@ fn entity(ns: u64, e: &SceneEntity, frame: &str, pose: FgPose, held: bool) -> Fg
         }),
     }
     if !matches!(e.kind, ObjectKind::Ground | ObjectKind::Road) {
-        let p = pose.position.clone().unwrap_or_default();
+        let p = pose.position.unwrap_or_default();
         out.texts
             .push(label(&e.id, (p.x, p.y, p.z + half_height(&e.shape) + 0.8)));
     }
@@ -1565,7 +1565,7 @@ mod tests {
             widened: 0,
             slice_mismatches: vec![],
         };
-        let err = rec.finish(&report).err().expect("an error").to_string();
+        let err = rec.finish(&report).expect_err("an error").to_string();
         assert!(err.contains("invalid simulated time -1"), "{err}");
     }
 }
