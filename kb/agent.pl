@@ -89,7 +89,7 @@ all_below([P | Ps], T) :- P < T, all_below(Ps, T).
 :- reported(damaged(B)), reported(safe(B)).
 
 % ------------------------------------------------------------------ explanations
-#pred choose_action(A, S, G) :: 'the drone @(S) chooses @(A) for the goal @(G)'.
+#pred choose_action(A, S, G) :: '@(S) chooses @(A) for the goal @(G)'.
 #pred suggest(A, S, G) :: '@(A) is the next step toward @(G)'.
 #pred legal_action(A, S) :: '@(A) is possible and allowed for @(S) now'.
 #pred task_step(A, S, G) :: '@(A) is the next step of the task @(G)'.
@@ -107,9 +107,9 @@ all_below([P | Ps], T) :- P < T, all_below(Ps, T).
 #pred cruise_alt(A) :: 'the cruise altitude is @(A) dm'.
 #pred threshold(T) :: 'a photo needs confidence @(T) to be trusted'.
 #pred param(N, V) :: 'the mission parameter @(N) is @(V)'.
-#pred waypoint(W, R) :: '@(W) is a @(R) waypoint'.
+#pred waypoint(W, R) :: 'waypoint @(W) has the role @(R)'.
 #pred serves(W, T) :: 'waypoint @(W) serves @(T)'.
-#pred object(O, K) :: '@(O) is a @(K)'.
+#pred object(O, K) :: '@(O) is of kind @(K)'.
 #pred holding(P) :: 'the drone carries @(P)'.
 #pred hands_free :: 'the drone carries nothing'.
 #pred distance(O, D) :: '@(O) is @(D) dm from the drone'.
@@ -118,17 +118,17 @@ all_below([P | Ps], T) :- P < T, all_below(Ps, T).
 #pred reported(F) :: '@(F) has been reported'.
 #pred visited(W) :: 'the drone has been at @(W)'.
 #pred been_at(W) :: 'the drone has been at @(W)'.
-#pred sprayed(B) :: 'bed @(B) has been sprayed'.
+#pred sprayed(B) :: '@(B) has been sprayed'.
 #pred picked(P) :: 'package @(P) has been picked up'.
 #pred dropped(P) :: 'package @(P) has been dropped'.
-#pred on_bed(O, B) :: '@(O) lies on bed @(B)'.
+#pred on_bed(O, B) :: '@(O) lies on @(B)'.
 #pred on_roof(O, B) :: '@(O) lies on the roof of @(B)'.
-#pred person_within(B, P, D) :: 'person @(P) is @(D) dm from bed @(B)'.
+#pred person_within(B, P, D) :: '@(P) is @(D) dm from @(B), within the safety radius'.
 #pred vehicle_in_zone(V, Z) :: 'vehicle @(V) is inside zone @(Z)'.
-#pred zone(Z, K) :: '@(Z) is a @(K) zone'.
+#pred zone(Z, K) :: 'zone @(Z) is of kind @(K)'.
 #pred photo(O, N, C, P) :: 'photo @(N) of @(O) showed @(C) with confidence @(P)'.
 #pred photo_at(O, N, W) :: 'photo @(N) of @(O) was taken at @(W)'.
-#pred approach_of(B, W) :: '@(W) is the approach point of bed @(B)'.
+#pred approach_of(B, W) :: '@(W) is the approach point of @(B)'.
 #pred pickup_of(P, W) :: '@(W) is where @(P) is picked up'.
 #pred dropoff_of(R, W) :: '@(W) is the drop-off point at @(R)'.
 #pred viewpoint_of(B, W) :: '@(W) is a viewpoint on @(B)'.

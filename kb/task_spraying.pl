@@ -22,7 +22,7 @@ none_sprayable([B | Bs]) :- not sprayable(B), none_sprayable(Bs).
 
 #pred first_sprayable(Bs, B) :: '@(B) is the first bed of @(Bs) that may be sprayed'.
 #pred bed_step(A, S, B) :: '@(A) is the next step to spray @(B)'.
-#pred sprayable(B) :: 'bed @(B) may be sprayed'.
-#pred obstructed(B) :: 'something lies on bed @(B)'.
-#pred person_near(B) :: 'a person is near bed @(B)'.
+#pred sprayable(B) :: '@(B) may be sprayed'.
+#pred obstructed(B) :: 'something lies on @(B)'.
+#pred person_near(B) :: 'a person is near @(B)'.
 #pred none_sprayable(Bs) :: 'no bed of @(Bs) may be sprayed'.
