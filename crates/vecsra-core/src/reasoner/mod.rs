@@ -9,11 +9,13 @@
 //!   engine is started as `vecsra-cli engine --server` (the running binary re-executed) or as
 //!   any `vecsra-scasp --server` binary.
 //! - [`inproc::InProcReasoner`]: the engine library in the same process (benches).
+//! - [`tcp::TcpReasoner`]: a remote `vecsra-scasp --listen` server over TCP (issue 9).
 //!
 //! Both only send the facts of predicates whose text changed since the previous cycle.
 
 // pub mod inproc; (lands with the engine library API)
 pub mod pipe;
+pub mod tcp;
 
 use std::collections::BTreeMap;
 use std::time::{Duration, Instant};

@@ -254,7 +254,8 @@ impl PipeReasoner {
         }
     }
 
-    fn check_ok(v: &Value, during: &str) -> Result<(), CoreError> {
+    /// `Ok` for an `"ok":true` response, else the engine's error (with its diagnostics).
+    pub(crate) fn check_ok(v: &Value, during: &str) -> Result<(), CoreError> {
         if v.get("ok").and_then(|o| o.as_bool()) == Some(true) {
             return Ok(());
         }

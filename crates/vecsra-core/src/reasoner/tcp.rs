@@ -1,0 +1,648 @@
+//! The reasoner over TCP: a remote `vecsra-scasp --listen HOST:PORT` server speaking the
+//! JSON-lines protocol of scasp-engine.md §5.6 (issue 9; the paper's server-based setup).
+//!
+//! The same requests as [`super::pipe::PipeReasoner`] (load once, facts of the changed
+//! predicates, one query per cycle) over a socket instead of a child's pipes, with what a
+//! network adds:
+//!
+//! - **Token.** When a token is configured (`VECSRA_TOKEN` or `--token-file`, see
+//!   [`TcpEndpoint`]) the first line of every connection is `{"op":"auth","token":..}`;
+//!   a refusal is an [`CoreError::EngineRequest`] of kind `auth_failed` (a configuration
+//!   error, not an engine failure: retrying cannot fix it).
+//! - **Reconnect.** When the connection drops (the server restarted, an idle timeout, a
+//!   reset), the next request reconnects once, reloads every program and resends the last
+//!   facts of each dynamic predicate, then repeats the request: every request this backend
+//!   sends is idempotent (`load` and `facts` replace, `query` only reads), so a repeat
+//!   cannot change the result. [`TcpReasoner::reconnects`] counts them.
+//! - **Safe hold.** When the server cannot be reached again, or does not answer within the
+//!   client deadline (the query's timeout plus a grace period), the request fails with
+//!   [`CoreError::EngineDied`] / [`CoreError::EngineTimeout`], exactly as a dead or hung
+//!   child does: the agent holds a safe state and calls [`Reasoner::restart`], which here
+//!   reconnects (a few attempts with back-off) and reloads; when that fails too the mission
+//!   ends with the error in its report.
+//! - **No blocking forever.** Connecting, writing and reading all have deadlines.
+//!
+//! Plain blocking `std::net` sockets: one request is in flight at a time, so an async
+//! runtime would add nothing.
+
+use std::collections::HashMap;
+use std::io::{BufRead, BufReader, Write};
+use std::net::{Shutdown, SocketAddr, TcpStream, ToSocketAddrs};
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+use serde_json::{Value, json};
+use vecsra_scasp::server::tcp::Token;
+
+use super::pipe::{PipeReasoner, parse_query_response};
+use super::{LoadInfo, ProgramSpec, QueryOptions, QueryResult, Reasoner};
+use crate::error::CoreError;
+
+/// Where the server is and how to prove who we are.
+#[derive(Clone, Debug)]
+pub struct TcpEndpoint {
+    /// `HOST:PORT`.
+    pub addr: String,
+    /// The shared token, if the server wants one.
+    pub token: Option<Token>,
+}
+
+impl TcpEndpoint {
+    /// Parses `tcp://HOST:PORT`. The token comes from `token_file` when given, else from
+    /// the `VECSRA_TOKEN` environment variable when set, else there is none.
+    ///
+    /// # Errors
+    /// [`CoreError::InProcess`]-free: a bad URL or an unreadable/weak token is a
+    /// [`CoreError::EngineRequest`] with `during` = `connect` and a message naming the
+    /// flag or variable.
+    pub fn parse(url: &str, token_file: Option<&Path>) -> Result<TcpEndpoint, CoreError> {
+        let bad = |message: String| CoreError::EngineRequest {
+            during: "connect".into(),
+            kind: "bad_address".into(),
+            message,
+        };
+        let addr = url
+            .strip_prefix("tcp://")
+            .ok_or_else(|| bad(format!("--engine {url}: expected tcp://HOST:PORT")))?
+            .trim_end_matches('/');
+        match addr.rsplit_once(':') {
+            Some((h, p)) if !h.is_empty() && p.parse::<u16>().is_ok() => {}
+            _ => return Err(bad(format!("--engine {url}: expected tcp://HOST:PORT"))),
+        }
+        let token_err = |e: vecsra_scasp::server::tcp::TcpError| CoreError::EngineRequest {
+            during: "connect".into(),
+            kind: "bad_token".into(),
+            message: e.to_string(),
+        };
+        let token = match token_file {
+            Some(f) => Some(Token::from_file(f).map_err(token_err)?),
+            None => match std::env::var("VECSRA_TOKEN") {
+                Ok(t) => Some(Token::new(&t, "VECSRA_TOKEN").map_err(token_err)?),
+                Err(_) => None,
+            },
+        };
+        Ok(TcpEndpoint {
+            addr: addr.to_string(),
+            token,
+        })
+    }
+}
+
+struct Conn {
+    w: TcpStream,
+    r: BufReader<TcpStream>,
+}
+
+/// How a request on the current connection went wrong.
+enum Fail {
+    /// The connection is gone (EOF, reset, broken pipe, idle close): reconnect and repeat.
+    Lost(String),
+    /// Any other failure (deadline, protocol, auth): no repeat.
+    Other(CoreError),
+}
+
+/// A reasoner on a remote engine server.
+pub struct TcpReasoner {
+    ep: TcpEndpoint,
+    conn: Option<Conn>,
+    programs: Vec<ProgramSpec>,
+    /// The last fact text sent per (program, predicate): compared to skip unchanged
+    /// predicates, resent after a reconnect.
+    sent: HashMap<(String, String), String>,
+    next_id: u64,
+    /// Added to a query's own timeout to get the client deadline.
+    grace: Duration,
+    connect_timeout: Duration,
+    connects: u32,
+    reconnects: u32,
+}
+
+impl TcpReasoner {
+    /// A reasoner that will connect to `ep` at its first request.
+    pub fn new(ep: TcpEndpoint) -> TcpReasoner {
+        TcpReasoner {
+            ep,
+            conn: None,
+            programs: Vec::new(),
+            sent: HashMap::new(),
+            next_id: 1,
+            grace: Duration::from_millis(3000),
+            connect_timeout: Duration::from_secs(3),
+            connects: 0,
+            reconnects: 0,
+        }
+    }
+
+    /// Connections opened so far (the first one included).
+    pub fn connects(&self) -> u32 {
+        self.connects
+    }
+
+    /// Dropped connections replaced transparently by a request.
+    pub fn reconnects(&self) -> u32 {
+        self.reconnects
+    }
+
+    fn url(&self) -> String {
+        format!("tcp://{}", self.ep.addr)
+    }
+
+    fn lost(&self, during: &str, why: &str) -> CoreError {
+        CoreError::EngineDied {
+            status: format!("connection to {} lost: {why}", self.url()),
+            during: during.to_string(),
+            stderr_tail: "(a remote server: see its own log)".into(),
+        }
+    }
+
+    /// Opens a connection and presents the token; nothing is loaded yet.
+    fn open(&mut self, during: &str) -> Result<Conn, CoreError> {
+        let addrs: Vec<SocketAddr> = self
+            .ep
+            .addr
+            .to_socket_addrs()
+            .map_err(|e| self.lost(during, &format!("cannot resolve: {e}")))?
+            .collect();
+        let mut last = None;
+        let mut stream = None;
+        for a in &addrs {
+            match TcpStream::connect_timeout(a, self.connect_timeout) {
+                Ok(s) => {
+                    stream = Some(s);
+                    break;
+                }
+                Err(e) => last = Some(e),
+            }
+        }
+        let Some(s) = stream else {
+            let e = last
+                .map(|e| e.to_string())
+                .unwrap_or_else(|| "no address".into());
+            return Err(self.lost(during, &format!("cannot connect: {e}")));
+        };
+        let _ = s.set_nodelay(true);
+        let setup = |e: std::io::Error| self.lost(during, &e.to_string());
+        s.set_write_timeout(Some(Duration::from_secs(30)))
+            .map_err(setup)?;
+        let r = BufReader::with_capacity(1 << 16, s.try_clone().map_err(setup)?);
+        let mut conn = Conn { w: s, r };
+        self.connects += 1;
+        if let Some(t) = self.ep.token.clone() {
+            let req = json!({"op": "auth", "token": t.as_str()});
+            let v = match self.exchange(&mut conn, req, Duration::from_secs(10), "auth") {
+                Ok(v) => v,
+                Err(Fail::Lost(why)) => return Err(self.lost("auth", &why)),
+                Err(Fail::Other(e)) => return Err(e),
+            };
+            PipeReasoner::check_ok(&v, "auth")?;
+        }
+        Ok(conn)
+    }
+
+    /// Connects, reloads every program and resends every last fact text.
+    fn connect_and_restore(&mut self, during: &str) -> Result<(), CoreError> {
+        let mut conn = self.open(during)?;
+        let programs = self.programs.clone();
+        for p in &programs {
+            let v =
+                self.exchange_or_lost(&mut conn, load_req(p), Duration::from_secs(60), "load")?;
+            PipeReasoner::check_ok(&v, "load")?;
+        }
+        // The facts, one request per program, in a stable order.
+        let mut by_prog: Vec<(&String, Vec<(&String, &String)>)> = Vec::new();
+        let mut keys: Vec<&(String, String)> = self.sent.keys().collect();
+        keys.sort();
+        for k in keys {
+            let text = &self.sent[k];
+            match by_prog.iter_mut().find(|(p, _)| *p == &k.0) {
+                Some((_, v)) => v.push((&k.1, text)),
+                None => by_prog.push((&k.0, vec![(&k.1, text)])),
+            }
+        }
+        let reqs: Vec<Value> = by_prog
+            .into_iter()
+            .map(|(prog, preds)| facts_req(prog, &preds))
+            .collect();
+        for req in reqs {
+            let v = self.exchange_or_lost(&mut conn, req, Duration::from_secs(30), "facts")?;
+            PipeReasoner::check_ok(&v, "facts")?;
+        }
+        self.conn = Some(conn);
+        Ok(())
+    }
+
+    fn exchange_or_lost(
+        &mut self,
+        conn: &mut Conn,
+        req: Value,
+        deadline: Duration,
+        op: &str,
+    ) -> Result<Value, CoreError> {
+        match self.exchange(conn, req, deadline, op) {
+            Ok(v) => Ok(v),
+            Err(Fail::Lost(why)) => Err(self.lost(op, &why)),
+            Err(Fail::Other(e)) => Err(e),
+        }
+    }
+
+    /// Writes one request on `conn` and reads the response with the same id.
+    fn exchange(
+        &mut self,
+        conn: &mut Conn,
+        mut req: Value,
+        deadline: Duration,
+        op: &str,
+    ) -> Result<Value, Fail> {
+        let id = self.next_id;
+        self.next_id += 1;
+        req["id"] = json!(id);
+        let mut line = req.to_string();
+        line.push('\n');
+        if let Err(e) = conn
+            .w
+            .write_all(line.as_bytes())
+            .and_then(|_| conn.w.flush())
+        {
+            return Err(Fail::Lost(format!("cannot send `{op}`: {e}")));
+        }
+        let end = Instant::now() + deadline;
+        let mut buf = String::new();
+        loop {
+            let left = end.saturating_duration_since(Instant::now());
+            if left.is_zero() {
+                return Err(Fail::Other(CoreError::EngineTimeout {
+                    during: op.to_string(),
+                    ms: deadline.as_millis() as u64,
+                }));
+            }
+            if let Err(e) = conn.r.get_ref().set_read_timeout(Some(left)) {
+                return Err(Fail::Lost(e.to_string()));
+            }
+            buf.clear();
+            match conn.r.read_line(&mut buf) {
+                Ok(0) => return Err(Fail::Lost("closed by the server".into())),
+                Ok(_) => {}
+                Err(e)
+                    if matches!(
+                        e.kind(),
+                        std::io::ErrorKind::WouldBlock | std::io::ErrorKind::TimedOut
+                    ) =>
+                {
+                    return Err(Fail::Other(CoreError::EngineTimeout {
+                        during: op.to_string(),
+                        ms: deadline.as_millis() as u64,
+                    }));
+                }
+                Err(e) => return Err(Fail::Lost(e.to_string())),
+            }
+            let v: Value = serde_json::from_str(buf.trim_end()).map_err(|e| {
+                Fail::Other(CoreError::Protocol {
+                    during: op.to_string(),
+                    message: format!("not JSON ({e}): {}", buf.trim_end()),
+                })
+            })?;
+            match v.get("id") {
+                Some(Value::Number(n)) if n.as_u64() == Some(id) => return Ok(v),
+                Some(Value::Null) | None => {
+                    let kind = v.pointer("/error/kind").and_then(Value::as_str);
+                    if kind == Some("idle_timeout") {
+                        return Err(Fail::Lost("the server closed an idle connection".into()));
+                    }
+                    if kind == Some("auth_failed") {
+                        // Refused before any request was read: the caller reports it as
+                        // the engine's error (a configuration problem, not a crash).
+                        return Ok(v);
+                    }
+                    return Err(Fail::Other(CoreError::Protocol {
+                        during: op.to_string(),
+                        message: format!("response without an id: {}", buf.trim_end()),
+                    }));
+                }
+                _ => continue, // a late answer to an older request
+            }
+        }
+    }
+
+    /// Sends one request, connecting first if needed; a dropped connection is replaced
+    /// once and the request repeated.
+    fn request(&mut self, req: Value, deadline: Duration) -> Result<Value, CoreError> {
+        let op = req
+            .get("op")
+            .and_then(Value::as_str)
+            .unwrap_or("?")
+            .to_string();
+        let fresh = self.conn.is_none();
+        if fresh {
+            self.connect_and_restore(&op)?;
+        }
+        let mut conn = self.conn.take().expect("connected above");
+        match self.exchange(&mut conn, req.clone(), deadline, &op) {
+            Ok(v) => {
+                self.conn = Some(conn);
+                Ok(v)
+            }
+            Err(Fail::Other(e)) => Err(e), // the connection is dropped: state unknown
+            Err(Fail::Lost(why)) if fresh => Err(self.lost(&op, &why)),
+            Err(Fail::Lost(_)) => {
+                drop(conn);
+                self.connect_and_restore(&op)?;
+                self.reconnects += 1;
+                let mut conn = self.conn.take().expect("connected above");
+                match self.exchange(&mut conn, req, deadline, &op) {
+                    Ok(v) => {
+                        self.conn = Some(conn);
+                        Ok(v)
+                    }
+                    Err(Fail::Lost(why)) => Err(self.lost(&op, &why)),
+                    Err(Fail::Other(e)) => Err(e),
+                }
+            }
+        }
+    }
+}
+
+fn load_req(p: &ProgramSpec) -> Value {
+    json!({"op": "load", "name": p.name, "text": p.text, "dynamic": p.dynamic})
+}
+
+fn facts_req(program: &str, preds: &[(&String, &String)]) -> Value {
+    let mut text = String::new();
+    for (_, t) in preds {
+        text.push_str(t);
+        if !t.is_empty() && !t.ends_with('\n') {
+            text.push('\n');
+        }
+    }
+    let replace: Vec<&String> = preds.iter().map(|(p, _)| *p).collect();
+    json!({"op": "facts", "name": program, "replace": replace, "text": text})
+}
+
+fn load_info(v: &Value) -> LoadInfo {
+    let warnings = v
+        .get("warnings")
+        .and_then(Value::as_array)
+        .map(|ws| {
+            ws.iter()
+                .map(|w| {
+                    let kind = w.get("kind").and_then(Value::as_str).unwrap_or("warning");
+                    let what = w
+                        .get("pred")
+                        .or_else(|| w.get("message"))
+                        .and_then(Value::as_str)
+                        .unwrap_or("");
+                    format!("{kind} {what}")
+                })
+                .collect()
+        })
+        .unwrap_or_default();
+    LoadInfo {
+        warnings,
+        compile_ms: v
+            .pointer("/stats/compile_ms")
+            .and_then(Value::as_f64)
+            .unwrap_or(0.0),
+    }
+}
+
+impl Reasoner for TcpReasoner {
+    fn backend(&self) -> String {
+        self.url()
+    }
+
+    fn load(&mut self, program: &ProgramSpec) -> Result<LoadInfo, CoreError> {
+        // Forget the old version first: a reconnect inside this request must not restore it.
+        self.programs.retain(|p| p.name != program.name);
+        self.sent.retain(|(p, _), _| p != &program.name);
+        let v = self.request(load_req(program), Duration::from_secs(60))?;
+        PipeReasoner::check_ok(&v, "load")?;
+        self.programs.push(program.clone());
+        Ok(load_info(&v))
+    }
+
+    fn replace_facts(
+        &mut self,
+        program: &str,
+        facts: &[(String, String)],
+    ) -> Result<usize, CoreError> {
+        let changed: Vec<(&String, &String)> = facts
+            .iter()
+            .filter(|(pred, t)| self.sent.get(&(program.to_string(), pred.clone())) != Some(t))
+            .map(|(p, t)| (p, t))
+            .collect();
+        if changed.is_empty() {
+            return Ok(0);
+        }
+        let n = changed.len();
+        let req = facts_req(program, &changed);
+        let keys: Vec<((String, String), String)> = changed
+            .iter()
+            .map(|(p, t)| ((program.to_string(), (*p).clone()), (*t).clone()))
+            .collect();
+        let v = self.request(req, Duration::from_secs(30))?;
+        PipeReasoner::check_ok(&v, "facts")?;
+        self.sent.extend(keys);
+        Ok(n)
+    }
+
+    fn query(
+        &mut self,
+        program: &str,
+        query: &str,
+        opts: &QueryOptions,
+    ) -> Result<QueryResult, CoreError> {
+        let req = json!({
+            "op": "query",
+            "name": program,
+            "query": query,
+            "max_answers": 1,
+            "timeout_ms": opts.timeout.as_millis() as u64,
+            "model": false,
+            "tree": "mid",
+            "tree_format": "compact",
+            "human": opts.human,
+        });
+        let v = self.request(req, opts.timeout + self.grace)?;
+        PipeReasoner::check_ok(&v, "query")?;
+        parse_query_response(&v)
+    }
+
+    /// Reconnects (up to five attempts, 100 ms to 1.6 s apart) and reloads every program.
+    fn restart(&mut self) -> Result<(), CoreError> {
+        if let Some(c) = self.conn.take() {
+            let _ = c.w.shutdown(Shutdown::Both);
+        }
+        let mut wait = Duration::from_millis(100);
+        let mut last = None;
+        for _ in 0..5 {
+            match self.connect_and_restore("restart") {
+                Ok(()) => return Ok(()),
+                Err(e) if e.is_engine_failure() => last = Some(e),
+                Err(e) => return Err(e),
+            }
+            std::thread::sleep(wait);
+            wait *= 2;
+        }
+        Err(last.unwrap_or_else(|| self.lost("restart", "no attempt made")))
+    }
+
+    /// Drops the connection abruptly (the server is remote: it cannot be killed from
+    /// here); the next request reconnects.
+    fn kill_engine(&mut self) -> bool {
+        match self.conn.as_ref() {
+            Some(c) => c.w.shutdown(Shutdown::Both).is_ok(),
+            None => false,
+        }
+    }
+}
+
+impl Drop for TcpReasoner {
+    fn drop(&mut self) {
+        if let Some(mut c) = self.conn.take() {
+            // Ends this session on the server at once (not only at our close).
+            let _ = c.w.write_all(b"{\"id\":0,\"op\":\"shutdown\"}\n");
+            let _ = c.w.shutdown(Shutdown::Write);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    use vecsra_scasp::server::tcp::{TcpOptions, TcpServer, TcpServerHandle};
+
+    const TOKEN: &str = "0123456789abcdef-token";
+    const KB: &str = "pos(0).\nact(right) :- pos(X), X < 10.\nact(stop) :- pos(10).\n";
+
+    fn server(addr: &str, token: bool) -> TcpServerHandle {
+        let mut o = TcpOptions::new(addr);
+        o.log = false;
+        if token {
+            o.token = Some(Token::new(TOKEN, "test").unwrap());
+        }
+        TcpServer::bind(o).unwrap().spawn().unwrap()
+    }
+
+    fn endpoint(h: &TcpServerHandle, token: Option<&str>) -> TcpEndpoint {
+        TcpEndpoint {
+            addr: h.local_addr().to_string(),
+            token: token.map(|t| Token::new(t, "test").unwrap()),
+        }
+    }
+
+    fn spec() -> ProgramSpec {
+        ProgramSpec {
+            name: "kb".into(),
+            text: KB.into(),
+            dynamic: vec!["pos/1".into()],
+        }
+    }
+
+    fn act(r: &mut TcpReasoner) -> Result<String, CoreError> {
+        let q = r.query("kb", "act(A)", &QueryOptions::default())?;
+        Ok(q.answer
+            .map(|a| a.bindings["A"].clone())
+            .unwrap_or_default())
+    }
+
+    fn pos(v: u32) -> Vec<(String, String)> {
+        vec![("pos/1".into(), format!("pos({v}).\n"))]
+    }
+
+    #[test]
+    fn a_cycle_over_a_loopback_server() {
+        let h = server("127.0.0.1:0", false);
+        let mut r = TcpReasoner::new(endpoint(&h, None));
+        r.load(&spec()).unwrap();
+        assert_eq!(act(&mut r).unwrap(), "right");
+        let d = r
+            .decide("kb", &pos(10), "act(A)", &QueryOptions::default())
+            .unwrap();
+        assert_eq!(d.timings.preds_sent, 1);
+        assert_eq!(d.result.answer.unwrap().bindings["A"], "stop");
+        // Unchanged facts are not sent again.
+        assert_eq!(r.replace_facts("kb", &pos(10)).unwrap(), 0);
+        assert_eq!(r.connects(), 1);
+        assert!(r.backend().starts_with("tcp://127.0.0.1:"));
+    }
+
+    #[test]
+    fn a_dropped_connection_reconnects_with_the_program_and_facts() {
+        let h = server("127.0.0.1:0", true);
+        let mut r = TcpReasoner::new(endpoint(&h, Some(TOKEN)));
+        r.load(&spec()).unwrap();
+        r.replace_facts("kb", &pos(10)).unwrap();
+        assert!(r.kill_engine());
+        // The next request reconnects, reloads, resends pos(10), and repeats the query.
+        assert_eq!(act(&mut r).unwrap(), "stop");
+        assert_eq!(r.reconnects(), 1);
+        assert_eq!(r.connects(), 2);
+    }
+
+    #[test]
+    fn a_restarted_server_is_found_again() {
+        let mut h = server("127.0.0.1:0", false);
+        let addr = h.local_addr().to_string();
+        let mut r = TcpReasoner::new(endpoint(&h, None));
+        r.load(&spec()).unwrap();
+        r.replace_facts("kb", &pos(10)).unwrap();
+        h.stop();
+        let _h2 = server(&addr, false);
+        assert_eq!(act(&mut r).unwrap(), "stop");
+        assert_eq!(r.reconnects(), 1);
+    }
+
+    #[test]
+    fn a_dead_server_is_an_engine_failure_and_restart_says_why() {
+        let mut h = server("127.0.0.1:0", false);
+        let mut r = TcpReasoner::new(endpoint(&h, None));
+        r.load(&spec()).unwrap();
+        h.stop();
+        let e = act(&mut r).unwrap_err();
+        assert!(e.is_engine_failure(), "{e}");
+        let e = r.restart().unwrap_err();
+        assert!(e.to_string().contains("cannot connect"), "{e}");
+    }
+
+    #[test]
+    fn a_wrong_or_missing_token_is_refused() {
+        let h = server("127.0.0.1:0", true);
+        for tok in [None, Some("0123456789abcdef-wrong")] {
+            let mut r = TcpReasoner::new(endpoint(&h, tok));
+            let e = r.load(&spec()).unwrap_err();
+            assert!(!e.is_engine_failure(), "{e}");
+            match &e {
+                CoreError::EngineRequest { kind, .. } => assert_eq!(kind, "auth_failed"),
+                other => panic!("{other}"),
+            }
+        }
+    }
+
+    #[test]
+    fn endpoints_parse() {
+        let e = TcpEndpoint::parse("tcp://127.0.0.1:7000", None).unwrap();
+        assert_eq!(e.addr, "127.0.0.1:7000");
+        for bad in ["127.0.0.1:7000", "tcp://host", "tcp://:70", "tcp://h:99999"] {
+            assert!(TcpEndpoint::parse(bad, None).is_err(), "{bad}");
+        }
+        let err = TcpEndpoint::parse("tcp://h:1", Some(Path::new("/nonexistent/t")))
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("/nonexistent/t"), "{err}");
+    }
+
+    #[test]
+    fn an_unreachable_server_is_an_engine_failure() {
+        // Port 1 on loopback: nothing listens there in a test environment.
+        let mut r = TcpReasoner::new(TcpEndpoint::parse("tcp://127.0.0.1:1", None).unwrap());
+        let err = r
+            .load(&ProgramSpec {
+                name: "k".into(),
+                text: "p.".into(),
+                dynamic: vec![],
+            })
+            .unwrap_err();
+        assert!(err.is_engine_failure(), "{err}");
+        assert!(err.to_string().contains("tcp://127.0.0.1:1"), "{err}");
+    }
+}
