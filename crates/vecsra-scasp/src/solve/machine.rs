@@ -379,6 +379,8 @@ pub struct Machine {
     started: bool,
     /// CLP(Q) store hook (None until CLP(Q) is used).
     pub clp: crate::constraints::ClpState,
+    /// Ground-fact tables for the `not p(t)` fast path (§6.5 item 5).
+    facts: FactIndex,
 }
 
 impl Machine {
@@ -403,7 +405,9 @@ impl Machine {
             steps: 0,
             started: false,
             clp: Default::default(),
+            facts: FactIndex::default(),
         };
+        m.facts = FactIndex::build(&m.prog);
         let q = m.query.clone();
         m.query_env = m.heap.cells.len() as Addr;
         for _ in 0..q.nvars {
@@ -846,6 +850,23 @@ impl Machine {
             }
             crate::solve::chs::Verdict::Fail => false,
             crate::solve::chs::Verdict::Continue => {
+                if neg {
+                    if let Some(found) = self.fact_probe(pid, atom) {
+                        // Ground `not p(t)` over a predicate of ground facts: the same
+                        // outcome, model literal and default tree as running its dual.
+                        if found {
+                            return false;
+                        }
+                        self.events.push(Event::Enter {
+                            pid,
+                            atom,
+                            clause: pred.clauses[0],
+                        });
+                        self.events.push(Event::Exit);
+                        self.add_proved(PK::Plain, atom, true, pred.fun);
+                        return true;
+                    }
+                }
                 let anc = self.ancs.len() as u32;
                 self.ancs.push(Anc {
                     atom,
@@ -941,5 +962,151 @@ impl Machine {
         }
         self.cur = n;
         true
+    }
+}
+
+/// Hash tables of predicates made only of ground facts, keyed by the dual `PredId`, for the
+/// ground fast path of `not p(t)` (scasp-engine.md §6.5 item 5).
+#[derive(Debug, Default)]
+pub struct FactIndex {
+    by_dual: FxHashMap<PredId, FxHashMap<u64, Vec<ClauseId>>>,
+}
+
+fn mix(h: u64, x: u64) -> u64 {
+    (h.rotate_left(5) ^ x).wrapping_mul(0x517c_c1b7_2722_0a95)
+}
+
+fn hash_number(n: &Number) -> u64 {
+    use std::hash::{Hash, Hasher};
+    let mut h = rustc_hash::FxHasher::default();
+    n.hash(&mut h);
+    h.finish()
+}
+
+fn hash_tpl(t: &TermTpl) -> Option<u64> {
+    Some(match t {
+        TermTpl::Var(_) => return None,
+        TermTpl::Atom(s) => mix(1, s.0 as u64),
+        TermTpl::Num(Number::Int(i)) => mix(2, *i as u64),
+        TermTpl::Num(n) => mix(4, hash_number(n)),
+        TermTpl::Str(_) => return None,
+        TermTpl::Compound(f, args) => {
+            let mut h = mix(3, f.0 as u64);
+            for a in args {
+                h = mix(h, hash_tpl(a)?);
+            }
+            h
+        }
+    })
+}
+
+impl FactIndex {
+    /// Tables for every dual whose positive predicate has only ground facts.
+    pub fn build(prog: &CompiledProgram) -> FactIndex {
+        let mut by_dual = FxHashMap::default();
+        for (i, p) in prog.preds.iter().enumerate() {
+            if p.polarity != Polarity::Pos
+                || p.clauses.is_empty()
+                || p.dynamic
+                || p.clauses.len() < 4
+            {
+                continue;
+            }
+            let Some(dual) = p.complement else { continue };
+            if prog.pred(dual).clauses.is_empty() {
+                continue;
+            }
+            let mut table: FxHashMap<u64, Vec<ClauseId>> = FxHashMap::default();
+            let mut ok = true;
+            for &c in &p.clauses {
+                let cl = prog.clause(c);
+                if !cl.body.is_empty() {
+                    ok = false;
+                    break;
+                }
+                let mut h = 0u64;
+                for a in &cl.head {
+                    match hash_tpl(a) {
+                        Some(x) => h = mix(h, x),
+                        None => {
+                            ok = false;
+                            break;
+                        }
+                    }
+                }
+                if !ok {
+                    break;
+                }
+                table.entry(h).or_default().push(c);
+            }
+            let _ = i;
+            if ok {
+                by_dual.insert(dual, table);
+            }
+        }
+        FactIndex { by_dual }
+    }
+}
+
+impl Machine {
+    fn hash_heap(&self, a: Addr) -> Option<u64> {
+        let d = self.heap.deref(a);
+        Some(match self.heap.cell(d) {
+            Cell::Atom(s) => mix(1, s.0 as u64),
+            Cell::Int(i) => mix(2, i as u64),
+            Cell::Float(f) => mix(4, hash_number(&Number::Float(f))),
+            Cell::Num(i) => mix(4, hash_number(&self.heap.nums[i as usize])),
+            Cell::Fun(f) => {
+                let mut h = mix(3, f.0 as u64);
+                for i in 0..self.syms().fun_arity(f) {
+                    h = mix(h, self.hash_heap(d + 1 + i)?);
+                }
+                h
+            }
+            _ => return None,
+        })
+    }
+
+    /// For a ground `not p(t)` of a fact-table predicate: `Some(true)` when `p(t)` is a
+    /// fact, `Some(false)` when it is not; `None` when the fast path does not apply.
+    fn fact_probe(&mut self, pid: PredId, atom: Addr) -> Option<bool> {
+        let prog = self.prog.clone();
+        if !self.facts.by_dual.contains_key(&pid) {
+            return None;
+        }
+        let d = self.heap.deref(atom);
+        let n = match self.heap.cell(d) {
+            Cell::Fun(f) => prog.symbols.fun_arity(f),
+            _ => return None,
+        };
+        let mut h = 0u64;
+        for i in 0..n {
+            h = mix(h, self.hash_heap(d + 1 + i)?);
+        }
+        let Some(cands) = self
+            .facts
+            .by_dual
+            .get(&pid)
+            .and_then(|t| t.get(&h))
+            .cloned()
+        else {
+            return Some(false);
+        };
+        for c in cands {
+            let cl = prog.clause(c);
+            let mark = self.heap.trail.len() as u32;
+            let mut eq = true;
+            for (i, t) in cl.head.iter().enumerate() {
+                if !self.unify_tpl(t, 0, d + 1 + i as u32) {
+                    eq = false;
+                    break;
+                }
+            }
+            self.heap.undo_trail(mark);
+            if eq {
+                return Some(true);
+            }
+        }
+        Some(false)
     }
 }
