@@ -510,19 +510,44 @@ pub fn one_line_reason(tree: Option<&serde_json::Value>, human: Option<&str>) ->
         return String::from("(no choose_action node in the justification)");
     };
     let (_, kids) = tree_node(node);
-    let mut parts = Vec::new();
-    for k in kids {
-        let (text, grand) = tree_node(k);
-        if text.starts_with("suggest(") && !grand.is_empty() {
-            let (g, _) = tree_node(&grand[0]);
-            parts.push(format!("suggested via {g}"));
-        } else if text.starts_with("legal_action(") {
-            parts.push("legal".to_string());
-        } else {
-            parts.push(text);
+    let Some(suggest) = kids.iter().find(|k| tree_node(k).0.starts_with("suggest(")) else {
+        // The fallback rule: any legal action.
+        let legal = kids
+            .iter()
+            .map(|k| tree_node(k).0)
+            .find(|t| t.starts_with("legal_action("))
+            .unwrap_or_default();
+        return shorten(&format!("no suggestion applies; {legal} holds"), 140);
+    };
+    // Follow the decomposition: at each level the first child that is itself justified by
+    // further literals (a rule, not a fact), up to four levels.
+    let mut chain = Vec::new();
+    let mut cur = suggest;
+    for _ in 0..4 {
+        let (_, kids) = tree_node(cur);
+        match kids.iter().find(|k| !tree_node(k).1.is_empty()) {
+            Some(next) => {
+                chain.push(tree_node(next).0);
+                cur = next;
+            }
+            None => break,
         }
     }
-    shorten(&parts.join(", "), 140)
+    let text = match chain.split_last() {
+        None => "suggested, and legal".to_string(),
+        Some((last, above)) => {
+            let names: Vec<&str> = above
+                .iter()
+                .map(|t| t.split('(').next().unwrap_or(t))
+                .collect();
+            if names.is_empty() {
+                format!("{last}, and legal")
+            } else {
+                format!("{} › {last}, and legal", names.join(" › "))
+            }
+        }
+    };
+    shorten(&text, 140)
 }
 
 fn shorten(s: &str, n: usize) -> String {
@@ -581,14 +606,15 @@ mod tests {
     fn reason_from_compact_tree() {
         let t: serde_json::Value = serde_json::from_str(
             r#"["query","",[["choose_action(move_to(w1),drone,deliver(p,t))","",[
-                 ["suggest(move_to(w1),drone,deliver(p,t))","",[["retrieve(p)","",[]]]],
+                 ["suggest(move_to(w1),drone,deliver(p,t))","",[["airborne","",[]],
+                   ["retrieve(p)","",[["hands_free","",[]]]]]],
                  ["legal_action(move_to(w1),drone)","",[]]]],
                ["o_nmr_check","",[]]]]"#,
         )
         .unwrap();
         assert_eq!(
             one_line_reason(Some(&t), None),
-            "suggested via retrieve(p), legal"
+            "retrieve(p), and legal"
         );
         assert_eq!(one_line_reason(None, None), "(no justification)");
     }

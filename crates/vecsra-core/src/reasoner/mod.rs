@@ -13,7 +13,7 @@
 //!
 //! Both only send the facts of predicates whose text changed since the previous cycle.
 
-// pub mod inproc; (lands with the engine library API)
+pub mod inproc;
 pub mod pipe;
 pub mod tcp;
 

@@ -1,0 +1,199 @@
+//! The in-process reasoner backend, over the engine library API (`vecsra_scasp::api`,
+//! scasp-engine.md §6.7), for benches and for comparing against the pipe backend: the same
+//! programs, facts and queries without a child process or JSON.
+//!
+//! Facts are replaced with `Program::replace_facts`, which yields a new program version per
+//! changed predicate (only changed predicates are replaced). The justification tree is the
+//! library's JSON node form (`{"node":..,"children":[..]}`, scasp-engine.md §4.5), which
+//! [`super::tree_lines`] prints like the compact form the pipe backend receives.
+
+use std::collections::{BTreeMap, HashMap};
+use std::sync::Arc;
+
+use vecsra_scasp::api::{self, Engine, EngineOptions, Program, QueryLimits};
+use vecsra_scasp::output::TreeMode;
+use vecsra_scasp::output::model::Names;
+
+use super::{Answer, LoadInfo, ProgramSpec, QueryOptions, QueryResult, QueryStatus, Reasoner};
+use crate::error::CoreError;
+use crate::record::fnv1a;
+
+/// The engine library in this process.
+pub struct InProcReasoner {
+    engine: Engine,
+    programs: HashMap<String, Arc<Program>>,
+    sent: HashMap<(String, String), u64>,
+}
+
+impl Default for InProcReasoner {
+    fn default() -> Self {
+        InProcReasoner::new()
+    }
+}
+
+impl InProcReasoner {
+    /// A reasoner with the engine's default options.
+    pub fn new() -> InProcReasoner {
+        InProcReasoner {
+            engine: Engine::new(EngineOptions::default()),
+            programs: HashMap::new(),
+            sent: HashMap::new(),
+        }
+    }
+
+    fn program(&self, name: &str) -> Result<&Arc<Program>, CoreError> {
+        self.programs.get(name).ok_or_else(|| CoreError::InProcess {
+            message: format!("no program named `{name}` is loaded"),
+        })
+    }
+}
+
+fn api_err(e: api::ApiError) -> CoreError {
+    CoreError::InProcess {
+        message: e.to_string(),
+    }
+}
+
+impl Reasoner for InProcReasoner {
+    fn backend(&self) -> String {
+        "inproc".into()
+    }
+
+    fn load(&mut self, program: &ProgramSpec) -> Result<LoadInfo, CoreError> {
+        let dynamic: Vec<&str> = program.dynamic.iter().map(String::as_str).collect();
+        let t = std::time::Instant::now();
+        let prog = self
+            .engine
+            .load_str(&program.name, &program.text, &dynamic)
+            .map_err(api_err)?;
+        let info = LoadInfo {
+            warnings: prog.warnings.iter().map(|d| d.to_string()).collect(),
+            compile_ms: super::ms(t.elapsed()),
+        };
+        self.programs.insert(program.name.clone(), prog);
+        self.sent.retain(|(p, _), _| p != &program.name);
+        Ok(info)
+    }
+
+    fn replace_facts(
+        &mut self,
+        program: &str,
+        facts: &[(String, String)],
+    ) -> Result<usize, CoreError> {
+        let mut prog = self.program(program)?.clone();
+        let mut n = 0;
+        for (pred, text) in facts {
+            let h = fnv1a(text.as_bytes());
+            let key = (program.to_string(), pred.clone());
+            if self.sent.get(&key) == Some(&h) {
+                continue;
+            }
+            prog = prog.replace_facts(pred, text).map_err(api_err)?;
+            self.sent.insert(key, h);
+            n += 1;
+        }
+        self.programs.insert(program.to_string(), prog);
+        Ok(n)
+    }
+
+    fn query(
+        &mut self,
+        program: &str,
+        query: &str,
+        opts: &QueryOptions,
+    ) -> Result<QueryResult, CoreError> {
+        let prog = self.program(program)?.clone();
+        let t = std::time::Instant::now();
+        let mut answers = prog
+            .session()
+            .query(
+                query,
+                QueryLimits {
+                    max_answers: Some(1),
+                    timeout: Some(opts.timeout),
+                    ..QueryLimits::default()
+                },
+            )
+            .map_err(api_err)?;
+        let first = answers.next();
+        let status = match (&first, answers.status()) {
+            (Some(Err(api::QueryStatus::Timeout)), _) | (_, api::QueryStatus::Timeout) => {
+                QueryStatus::Timeout
+            }
+            (Some(Err(api::QueryStatus::Limit)), _) | (_, api::QueryStatus::Limit) => {
+                QueryStatus::Limit
+            }
+            (Some(Err(api::QueryStatus::Cancelled)), _) | (_, api::QueryStatus::Cancelled) => {
+                QueryStatus::Cancelled
+            }
+            _ => QueryStatus::Complete,
+        };
+        let steps = answers.steps();
+        let answer = match first {
+            Some(Ok(a)) => {
+                let bindings: BTreeMap<String, String> = a
+                    .data
+                    .query_vars
+                    .iter()
+                    .map(|(n, _)| (n.to_string(), a.binding_text(n)))
+                    .collect();
+                let tree = a.to_json(true).get("tree").cloned();
+                let human = opts.human.then(|| {
+                    let names = Names::new(&a.data, true, false);
+                    vecsra_scasp::output::human::answer_text(
+                        prog.compiled(),
+                        &a.data,
+                        &names,
+                        Some(TreeMode::Mid),
+                    )
+                });
+                Some(Answer {
+                    bindings,
+                    tree,
+                    human,
+                    steps: Some(steps),
+                })
+            }
+            _ => None,
+        };
+        Ok(QueryResult {
+            status,
+            answer,
+            engine_ms: super::ms(t.elapsed()),
+        })
+    }
+
+    fn restart(&mut self) -> Result<(), CoreError> {
+        // Nothing to restart: programs live in this process.
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn facts_then_query() {
+        let mut r = InProcReasoner::new();
+        r.load(&ProgramSpec {
+            name: "k".into(),
+            text: "choose_action(A, S, G) :- at(S, A), not blocked(A).\nblocked(x).\n".into(),
+            dynamic: vec!["at/2".into()],
+        })
+        .unwrap();
+        let facts = vec![("at/2".to_string(), "at(d, x).\nat(d, w1).\n".to_string())];
+        let d = r
+            .decide("k", &facts, "choose_action(A, d, g)", &QueryOptions::default())
+            .unwrap();
+        assert_eq!(d.timings.preds_sent, 1);
+        let a = d.result.answer.unwrap();
+        assert_eq!(a.bindings["A"], "w1");
+        assert!(a.tree.is_some());
+        // Unchanged facts are not sent again.
+        let d = r
+            .decide("k", &facts, "choose_action(A, d, g)", &QueryOptions::default())
+            .unwrap();
+        assert_eq!(d.timings.preds_sent, 0);
+    }
+}
