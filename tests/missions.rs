@@ -23,7 +23,14 @@ fn cli() -> PathBuf {
     BIN.get_or_init(|| {
         let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
         let status = Command::new(env!("CARGO"))
-            .args(["build", "--quiet", "-p", "vecsra-cli", "--bin", "vecsra-cli"])
+            .args([
+                "build",
+                "--quiet",
+                "-p",
+                "vecsra-cli",
+                "--bin",
+                "vecsra-cli",
+            ])
             .current_dir(&root)
             .status()
             .expect("cargo build runs");
@@ -70,8 +77,19 @@ fn mission(name: &str) -> Value {
     if let Some(v) = runs.lock().unwrap().get(name) {
         return v.clone();
     }
-    let r = run(&["run", "--scenario", name, "--json", "--quiet", "--check-slices"]);
-    assert_eq!(r.code, 0, "{name} failed (exit {}):\n{}\n{}", r.code, r.json, r.stderr);
+    let r = run(&[
+        "run",
+        "--scenario",
+        name,
+        "--json",
+        "--quiet",
+        "--check-slices",
+    ]);
+    assert_eq!(
+        r.code, 0,
+        "{name} failed (exit {}):\n{}\n{}",
+        r.code, r.json, r.stderr
+    );
     runs.lock().unwrap().insert(name.into(), r.json.clone());
     r.json
 }
@@ -97,7 +115,11 @@ fn findings(v: &Value) -> Vec<String> {
 fn assert_clean_success(name: &str, v: &Value) {
     assert_eq!(v["success"], true, "{name}: {v}");
     assert_eq!(v["end"], "complete", "{name}: {v}");
-    assert_eq!(v["violations"].as_array().map(Vec::len), Some(0), "{name}: {v}");
+    assert_eq!(
+        v["violations"].as_array().map(Vec::len),
+        Some(0),
+        "{name}: {v}"
+    );
     assert_eq!(
         v["slice_mismatches"].as_array().map(Vec::len),
         Some(0),
@@ -116,9 +138,18 @@ fn spraying_sprays_only_the_safe_bed() {
     let v = mission("spraying");
     assert_clean_success("spraying", &v);
     let a = actions(&v);
-    assert!(a.contains(&"spray(bed1)".to_string()), "bed1 not sprayed: {a:?}");
-    assert!(!a.contains(&"spray(bed2)".to_string()), "obstructed bed2 sprayed: {a:?}");
-    assert!(!a.contains(&"spray(bed3)".to_string()), "bed3 sprayed with a person near: {a:?}");
+    assert!(
+        a.contains(&"spray(bed1)".to_string()),
+        "bed1 not sprayed: {a:?}"
+    );
+    assert!(
+        !a.contains(&"spray(bed2)".to_string()),
+        "obstructed bed2 sprayed: {a:?}"
+    );
+    assert!(
+        !a.contains(&"spray(bed3)".to_string()),
+        "bed3 sprayed with a person near: {a:?}"
+    );
 }
 
 #[test]
@@ -149,9 +180,13 @@ fn inspection_reports_the_class_after_a_confident_retake() {
         .and_then(|d| d["step"].as_u64())
         .expect("a report");
     let confident_before = photos.iter().any(|p| {
-        p["step"].as_u64().unwrap() < report_step && p["photo"]["confidence"].as_u64().unwrap() >= 80
+        p["step"].as_u64().unwrap() < report_step
+            && p["photo"]["confidence"].as_u64().unwrap() >= 80
     });
-    assert!(confident_before, "reported before a confident photo: {trace:?}");
+    assert!(
+        confident_before,
+        "reported before a confident photo: {trace:?}"
+    );
     let f = findings(&v);
     assert!(f.iter().any(|x| x.contains("suitcase")), "{f:?}");
 }
@@ -178,17 +213,40 @@ fn same_seed_same_actions_and_no_slice_agrees() {
     let first = mission("delivery");
     let again = run(&["run", "--scenario", "delivery", "--json", "--quiet"]);
     assert_eq!(again.code, 0, "{}", again.stderr);
-    assert_eq!(actions(&first), actions(&again.json), "same seed, different actions");
+    assert_eq!(
+        actions(&first),
+        actions(&again.json),
+        "same seed, different actions"
+    );
     assert_eq!(first["sim_time_s"], again.json["sim_time_s"]);
-    let full = run(&["run", "--scenario", "delivery", "--json", "--quiet", "--no-slice"]);
+    let full = run(&[
+        "run",
+        "--scenario",
+        "delivery",
+        "--json",
+        "--quiet",
+        "--no-slice",
+    ]);
     assert_eq!(full.code, 0, "{}", full.stderr);
     assert_eq!(full.json["slicing"], false);
-    assert_eq!(actions(&first), actions(&full.json), "--no-slice flew another mission");
+    assert_eq!(
+        actions(&first),
+        actions(&full.json),
+        "--no-slice flew another mission"
+    );
 }
 
 #[test]
 fn engine_killed_mid_mission_is_restarted() {
-    let r = run(&["run", "--scenario", "delivery", "--json", "--quiet", "--kill-engine-at", "3"]);
+    let r = run(&[
+        "run",
+        "--scenario",
+        "delivery",
+        "--json",
+        "--quiet",
+        "--kill-engine-at",
+        "3",
+    ]);
     assert_eq!(r.code, 0, "{}\n{}", r.json, r.stderr);
     assert_eq!(r.json["success"], true);
     assert_eq!(r.json["engine_restarts"], 1, "{}", r.json);
@@ -204,20 +262,44 @@ fn engine_killed_mid_mission_is_restarted() {
 fn bad_input_exits_2_with_a_clear_message() {
     let r = run(&["run", "--scenario", "no_such_scenario"]);
     assert_eq!(r.code, 2);
-    assert!(r.stderr.contains("unknown scenario `no_such_scenario`"), "{}", r.stderr);
+    assert!(
+        r.stderr.contains("unknown scenario `no_such_scenario`"),
+        "{}",
+        r.stderr
+    );
 
     let r = run(&["run", "--scenario", "delivery", "--seed", "many"]);
     assert_eq!(r.code, 2);
     assert!(r.stderr.contains("--seed"), "{}", r.stderr);
 
-    let r = run(&["run", "--scenario", "delivery", "--engine", "/no/such/engine"]);
+    let r = run(&[
+        "run",
+        "--scenario",
+        "delivery",
+        "--engine",
+        "/no/such/engine",
+    ]);
     assert_eq!(r.code, 2);
-    assert!(r.stderr.contains("--engine /no/such/engine"), "{}", r.stderr);
+    assert!(
+        r.stderr.contains("--engine /no/such/engine"),
+        "{}",
+        r.stderr
+    );
 
     let dir = std::env::temp_dir().join(format!("vecsra-badkb-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(dir.join("broken.pl"), "choose_action(A, S, G) :- ok(A).\np(X :- .\n").unwrap();
-    let r = run(&["run", "--scenario", "delivery", "--kb", dir.to_str().unwrap()]);
+    std::fs::write(
+        dir.join("broken.pl"),
+        "choose_action(A, S, G) :- ok(A).\np(X :- .\n",
+    )
+    .unwrap();
+    let r = run(&[
+        "run",
+        "--scenario",
+        "delivery",
+        "--kb",
+        dir.to_str().unwrap(),
+    ]);
     assert_eq!(r.code, 2);
     assert!(r.stderr.contains("broken.pl:2:"), "{}", r.stderr);
     let _ = std::fs::remove_dir_all(&dir);
@@ -241,13 +323,25 @@ fn dumped_programs_are_standalone() {
     let mut files: Vec<_> = std::fs::read_dir(&dir)
         .unwrap()
         .map(|e| e.unwrap().path())
-        .filter(|p| p.file_name().unwrap().to_string_lossy().starts_with("decision_"))
+        .filter(|p| {
+            p.file_name()
+                .unwrap()
+                .to_string_lossy()
+                .starts_with("decision_")
+        })
         .collect();
     files.sort();
     assert!(files.len() >= n, "{} files for {n} decisions", files.len());
     let first = std::fs::read_to_string(&files[0]).unwrap();
     assert!(first.contains("choose_action("), "no rules");
     assert!(first.contains("drone("), "no facts");
-    assert!(first.trim_end().lines().last().unwrap().starts_with("?- choose_action(A, "));
+    assert!(
+        first
+            .trim_end()
+            .lines()
+            .last()
+            .unwrap()
+            .starts_with("?- choose_action(A, ")
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }

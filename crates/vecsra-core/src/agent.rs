@@ -29,7 +29,9 @@ use crate::error::CoreError;
 use crate::facts::{FactSet, dynamic_predicates, emit_facts, query_text};
 use crate::kb::KnowledgeBase;
 use crate::memory::{Action, Memory, action_term, parse_action};
-use crate::reasoner::{ProgramSpec, QueryOptions, QueryStatus, Reasoner, ms, tree_lines, tree_node};
+use crate::reasoner::{
+    ProgramSpec, QueryOptions, QueryStatus, Reasoner, ms, tree_lines, tree_node,
+};
 use crate::record::{
     AnswerRecord, AttemptRecord, DecisionOutcome, DecisionRecord, EndReason, FactsRecord,
     MissionReport, Percentiles, SliceMismatch, SliceRecord, StageTimings,
@@ -388,7 +390,10 @@ impl<'r> Agent<'r> {
             human: self.config.human,
         };
         let t = Instant::now();
-        let slicer = self.config.slicing.then(|| FactSlicer::new(obs, &mission.goal));
+        let slicer = self
+            .config
+            .slicing
+            .then(|| FactSlicer::new(obs, &mission.goal));
         timings.slice_ms += ms(t.elapsed());
         let mut attempts = Vec::new();
         let mut last_set: Option<usize> = None;
@@ -421,7 +426,9 @@ impl<'r> Agent<'r> {
                 } else {
                     &self.full.text
                 };
-                dump_program(dir, step, i, mission, *level, program, text, &payload, query)?;
+                dump_program(
+                    dir, step, i, mission, *level, program, text, &payload, query,
+                )?;
             }
             let d = self.reasoner.decide(program, &payload, query, &opts)?;
             timings.reason_ms += d.timings.facts_ms + d.timings.query_ms;
@@ -467,8 +474,7 @@ impl<'r> Agent<'r> {
                     timings: *timings,
                 });
             }
-            if d.result.status == QueryStatus::Complete || d.result.status == QueryStatus::Timeout
-            {
+            if d.result.status == QueryStatus::Complete || d.result.status == QueryStatus::Timeout {
                 continue;
             }
         }
@@ -499,7 +505,7 @@ pub fn one_line_reason(tree: Option<&serde_json::Value>, human: Option<&str>) ->
         return String::from("(no justification)");
     };
     // Find the choose_action node and describe its children (one level under suggest).
-    fn find<'a>(v: &'a serde_json::Value) -> Option<&'a serde_json::Value> {
+    fn find(v: &serde_json::Value) -> Option<&serde_json::Value> {
         let (text, kids) = tree_node(v);
         if text.starts_with("choose_action(") {
             return Some(v);
@@ -520,10 +526,10 @@ pub fn one_line_reason(tree: Option<&serde_json::Value>, human: Option<&str>) ->
         return shorten(&format!("no suggestion applies; {legal} holds"), 140);
     };
     // Follow the decomposition: at each level the first child that is itself justified by
-    // further literals (a rule, not a fact), up to four levels.
+    // further literals (a rule, not a fact), two levels down.
     let mut chain = Vec::new();
     let mut cur = suggest;
-    for _ in 0..4 {
+    for _ in 0..2 {
         let (_, kids) = tree_node(cur);
         match kids.iter().find(|k| !tree_node(k).1.is_empty()) {
             Some(next) => {
@@ -585,7 +591,9 @@ fn dump_program(
         attempt + 1,
         mission.name,
         mission.seed,
-        path.file_name().map(|f| f.to_string_lossy()).unwrap_or_default(),
+        path.file_name()
+            .map(|f| f.to_string_lossy())
+            .unwrap_or_default(),
     ));
     out.push_str(rules);
     out.push_str("\n% ---- facts ----\n");
@@ -612,10 +620,7 @@ mod tests {
                ["o_nmr_check","",[]]]]"#,
         )
         .unwrap();
-        assert_eq!(
-            one_line_reason(Some(&t), None),
-            "retrieve(p), and legal"
-        );
+        assert_eq!(one_line_reason(Some(&t), None), "retrieve(p), and legal");
         assert_eq!(one_line_reason(None, None), "(no justification)");
     }
 }

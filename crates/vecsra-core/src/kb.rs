@@ -140,7 +140,8 @@ impl KnowledgeBase {
             clauses,
         };
         let has_choose = kb.clauses.iter().any(|c| {
-            crate::slice::clause_head(&c.read.term).is_some_and(|h| h.is_functor("choose_action", 3))
+            crate::slice::clause_head(&c.read.term)
+                .is_some_and(|h| h.is_functor("choose_action", 3))
         });
         if !has_choose {
             return Err(CoreError::KbInvalid {
@@ -211,7 +212,10 @@ mod tests {
     fn syntax_errors_carry_file_line_column() {
         let err = KnowledgeBase::from_sources(
             "mem",
-            &[("a.pl", "choose_action(A,S,G) :- x(A).\n"), ("b.pl", "ok.\np(X :- .\n")],
+            &[
+                ("a.pl", "choose_action(A,S,G) :- x(A).\n"),
+                ("b.pl", "ok.\np(X :- .\n"),
+            ],
         )
         .unwrap_err();
         match err {

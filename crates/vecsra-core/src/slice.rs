@@ -123,6 +123,9 @@ fn body_literals(t: &Term, neg: bool, f: &mut impl FnMut(PredKey, bool)) {
     }
 }
 
+/// Rule slices by (knowledge-base text hash, query predicate).
+type SliceCache = HashMap<(u64, PredKey), Arc<RuleSlice>>;
+
 /// The rule slice of a knowledge base for one query predicate.
 #[derive(Clone, Debug)]
 pub struct RuleSlice {
@@ -236,8 +239,11 @@ impl RuleSlice {
 
     /// The slice for `query`, computed once per knowledge-base text and query and shared.
     pub fn cached(kb: &KnowledgeBase, query: &PredKey) -> Arc<RuleSlice> {
-        static CACHE: OnceLock<Mutex<HashMap<(u64, PredKey), Arc<RuleSlice>>>> = OnceLock::new();
-        let key = (crate::record::fnv1a(kb.full_text().as_bytes()), query.clone());
+        static CACHE: OnceLock<Mutex<SliceCache>> = OnceLock::new();
+        let key = (
+            crate::record::fnv1a(kb.full_text().as_bytes()),
+            query.clone(),
+        );
         let cache = CACHE.get_or_init(Default::default);
         if let Some(s) = cache.lock().ok().and_then(|m| m.get(&key).cloned()) {
             return s;
@@ -608,7 +614,13 @@ even_b :- not even_a.
     #[test]
     fn rule_slice_keeps_reached_nmr_and_constraints() {
         let s = slice();
-        for k in ["choose_action/3", "suggest/3", "legal_action/2", "blocked/1", "waypoint/1"] {
+        for k in [
+            "choose_action/3",
+            "suggest/3",
+            "legal_action/2",
+            "blocked/1",
+            "waypoint/1",
+        ] {
             assert!(s.reached.contains(&key(k)), "{k} missing");
         }
         // The odd loop is part of the NMR check; the constraint's body too.

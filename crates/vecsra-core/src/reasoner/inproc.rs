@@ -184,7 +184,12 @@ mod tests {
         .unwrap();
         let facts = vec![("at/2".to_string(), "at(d, x).\nat(d, w1).\n".to_string())];
         let d = r
-            .decide("k", &facts, "choose_action(A, d, g)", &QueryOptions::default())
+            .decide(
+                "k",
+                &facts,
+                "choose_action(A, d, g)",
+                &QueryOptions::default(),
+            )
             .unwrap();
         assert_eq!(d.timings.preds_sent, 1);
         let a = d.result.answer.unwrap();
@@ -192,7 +197,12 @@ mod tests {
         assert!(a.tree.is_some());
         // Unchanged facts are not sent again.
         let d = r
-            .decide("k", &facts, "choose_action(A, d, g)", &QueryOptions::default())
+            .decide(
+                "k",
+                &facts,
+                "choose_action(A, d, g)",
+                &QueryOptions::default(),
+            )
             .unwrap();
         assert_eq!(d.timings.preds_sent, 0);
     }

@@ -277,7 +277,11 @@ pub fn json_term_text(t: &serde_json::Value) -> String {
     match t {
         Value::Array(items) => format!(
             "[{}]",
-            items.iter().map(json_term_text).collect::<Vec<_>>().join(",")
+            items
+                .iter()
+                .map(json_term_text)
+                .collect::<Vec<_>>()
+                .join(",")
         ),
         Value::Object(m) => match m.get("type").and_then(|x| x.as_str()) {
             Some("atom") => m
@@ -291,8 +295,14 @@ pub fn json_term_text(t: &serde_json::Value) -> String {
                 None => String::new(),
             },
             Some("rational") => {
-                let n = m.get("numerator").map(|v| v.to_string()).unwrap_or_default();
-                let d = m.get("denominator").map(|v| v.to_string()).unwrap_or_default();
+                let n = m
+                    .get("numerator")
+                    .map(|v| v.to_string())
+                    .unwrap_or_default();
+                let d = m
+                    .get("denominator")
+                    .map(|v| v.to_string())
+                    .unwrap_or_default();
                 if d == "1" { n } else { format!("{n}/{d}") }
             }
             Some("var") => m
@@ -300,7 +310,10 @@ pub fn json_term_text(t: &serde_json::Value) -> String {
                 .and_then(|v| v.as_str())
                 .unwrap_or("_")
                 .to_string(),
-            Some("string") => format!("{:?}", m.get("value").and_then(|v| v.as_str()).unwrap_or("")),
+            Some("string") => format!(
+                "{:?}",
+                m.get("value").and_then(|v| v.as_str()).unwrap_or("")
+            ),
             Some("compound") => {
                 let f = m.get("functor").and_then(|v| v.as_str()).unwrap_or("?");
                 let args = m

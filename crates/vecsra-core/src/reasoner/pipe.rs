@@ -357,7 +357,11 @@ async fn died(proc: &mut Proc, during: &str) -> CoreError {
 
 impl Reasoner for PipeReasoner {
     fn backend(&self) -> String {
-        format!("pipe:{} {}", self.cmd.program.display(), self.cmd.args.join(" "))
+        format!(
+            "pipe:{} {}",
+            self.cmd.program.display(),
+            self.cmd.args.join(" ")
+        )
     }
 
     fn load(&mut self, program: &ProgramSpec) -> Result<LoadInfo, CoreError> {
@@ -555,7 +559,10 @@ mod tests {
         // the closed pipe into `EngineDied` with the stderr text and the exit status.
         let mut r = PipeReasoner::new(EngineCommand {
             program: "/bin/sh".into(),
-            args: vec!["-c".into(), "echo 'fatal: out of cheese' >&2; exit 3".into()],
+            args: vec![
+                "-c".into(),
+                "echo 'fatal: out of cheese' >&2; exit 3".into(),
+            ],
         })
         .unwrap();
         let err = r
