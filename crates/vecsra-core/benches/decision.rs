@@ -11,7 +11,7 @@
 //!   and every fact. (`inproc` joins when the in-process backend lands.)
 //! - `growth/<variant>/<N>`: the delivery decisions with N irrelevant objects (debris spread
 //!   on a grid east of the city, beyond the mission area) added to each observation, N in
-//!   10, 100, 1,000, 10,000.
+//!   10, 100, 1,000, 10,000 (the full program only up to 1,000).
 //!
 //! After criterion, the bench prints a Markdown table of per-decision p50/p99 (nearest rank
 //! over 3 passes over the decisions) — the table in the README. Run it with
@@ -333,6 +333,9 @@ fn benches(c: &mut Criterion) {
         .measurement_time(Duration::from_secs(if quick { 1 } else { 2 }));
     for n in GROWTH {
         for (variant, sliced) in [("pipe/sliced", true), ("pipe/full", false)] {
+            if !sliced && n > 1_000 {
+                continue; // tens of thousands of facts per decision: too slow to sample
+            }
             let its = items(&kb, &progs, mission, decisions, sliced, n);
             let mut i = 0;
             g.bench_function(format!("{variant}/{n}"), |b| {
