@@ -850,22 +850,20 @@ impl Machine {
             }
             crate::solve::chs::Verdict::Fail => false,
             crate::solve::chs::Verdict::Continue => {
-                if neg {
-                    if let Some(found) = self.fact_probe(pid, atom) {
-                        // Ground `not p(t)` over a predicate of ground facts: the same
-                        // outcome, model literal and default tree as running its dual.
-                        if found {
-                            return false;
-                        }
-                        self.events.push(Event::Enter {
-                            pid,
-                            atom,
-                            clause: pred.clauses[0],
-                        });
-                        self.events.push(Event::Exit);
-                        self.add_proved(PK::Plain, atom, true, pred.fun);
-                        return true;
+                if neg && let Some(found) = self.fact_probe(pid, atom) {
+                    // Ground `not p(t)` over a predicate of ground facts: the same
+                    // outcome, model literal and default tree as running its dual.
+                    if found {
+                        return false;
                     }
+                    self.events.push(Event::Enter {
+                        pid,
+                        atom,
+                        clause: pred.clauses[0],
+                    });
+                    self.events.push(Event::Exit);
+                    self.add_proved(PK::Plain, atom, true, pred.fun);
+                    return true;
                 }
                 let anc = self.ancs.len() as u32;
                 self.ancs.push(Anc {
