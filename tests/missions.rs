@@ -345,3 +345,33 @@ fn dumped_programs_are_standalone() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn scenarios_list_goals_and_explain_prints_a_justification() {
+    let out = Command::new(cli()).arg("scenarios").output().unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(text.lines().count(), 5, "{text}");
+    assert!(text.contains("deliver(package1, truck1)"), "{text}");
+
+    let out = Command::new(cli())
+        .args(["explain", "--scenario", "delivery", "--step", "2", "--tree"])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(text.starts_with("Decision 2 of delivery"), "{text}");
+    assert!(text.contains("   choose_action("), "{text}");
+    assert!(text.contains("o_nmr_check"), "{text}");
+
+    let out = Command::new(cli())
+        .args(["explain", "--scenario", "delivery", "--step", "0"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--step must be at least 1"));
+}
