@@ -11,6 +11,7 @@ use anyhow::{Context, bail};
 use clap::{Args, Parser, Subcommand};
 use vecsra_core::kb::KnowledgeBase;
 use vecsra_core::reasoner::pipe::EngineCommand;
+use vecsra_core::reasoner::tcp::TcpEndpoint;
 
 /// Explainable UAV autonomy with s(CASP): run missions in a simulated city.
 #[derive(Debug, Parser)]
@@ -48,10 +49,18 @@ pub struct MissionArgs {
     /// Send the whole knowledge base and every fact each decision
     #[arg(long)]
     pub no_slice: bool,
-    /// `bundled` (this binary's engine, re-executed as `vecsra-cli engine --server`) or the
-    /// path of a `vecsra-scasp` binary (started as `PATH --server`)
-    #[arg(long, default_value = "bundled", value_name = "bundled|PATH")]
+    /// `bundled` (this binary's engine, re-executed as `vecsra-cli engine --server`), the
+    /// path of a `vecsra-scasp` binary (started as `PATH --server`), or
+    /// `tcp://HOST:PORT` (a `vecsra-scasp --listen` server)
+    #[arg(
+        long,
+        default_value = "bundled",
+        value_name = "bundled|PATH|tcp://HOST:PORT"
+    )]
     pub engine: String,
+    /// The token for `--engine tcp://...` (default: the `VECSRA_TOKEN` environment variable)
+    #[arg(long, value_name = "FILE")]
+    pub token_file: Option<PathBuf>,
     /// Knowledge-base directory (default: the repository's `kb/`)
     #[arg(long, value_name = "DIR")]
     pub kb: Option<PathBuf>,
@@ -143,6 +152,8 @@ pub struct MissionOptions {
     pub slicing: bool,
     /// How to start the engine.
     pub engine: EngineCommand,
+    /// `--engine tcp://...`: the remote server to use instead of a child (issue 9).
+    pub tcp: Option<TcpEndpoint>,
     /// `bundled` or the path, for display.
     pub engine_label: String,
     /// The knowledge base.
@@ -162,7 +173,17 @@ impl MissionArgs {
         if self.timeout_ms == 0 {
             bail!("--timeout-ms must be at least 1");
         }
-        let engine = if self.engine == "bundled" {
+        let tcp = if self.engine.starts_with("tcp://") {
+            Some(
+                TcpEndpoint::parse(&self.engine, self.token_file.as_deref())
+                    .map_err(|e| anyhow::anyhow!("{e}"))?,
+            )
+        } else if self.token_file.is_some() {
+            bail!("--token-file is for --engine tcp://HOST:PORT");
+        } else {
+            None
+        };
+        let engine = if self.engine == "bundled" || tcp.is_some() {
             let exe = std::env::current_exe()
                 .context("--engine bundled: cannot find this program's own path")?;
             EngineCommand::cli_binary(exe)
@@ -183,6 +204,7 @@ impl MissionArgs {
             scenario,
             slicing: !self.no_slice,
             engine,
+            tcp,
             engine_label: self.engine.clone(),
             kb,
             timeout: std::time::Duration::from_millis(self.timeout_ms),
@@ -222,10 +244,21 @@ mod tests {
             }
             c => panic!("{c:?}"),
         }
-        assert!(Cli::try_parse_from(["vecsra-cli", "run", "--seed", "x", "--scenario", "a"]).is_err());
         assert!(
-            Cli::try_parse_from(["vecsra-cli", "explain", "--scenario", "a", "--step", "1", "--human", "--tree"])
-                .is_err()
+            Cli::try_parse_from(["vecsra-cli", "run", "--seed", "x", "--scenario", "a"]).is_err()
+        );
+        assert!(
+            Cli::try_parse_from([
+                "vecsra-cli",
+                "explain",
+                "--scenario",
+                "a",
+                "--step",
+                "1",
+                "--human",
+                "--tree"
+            ])
+            .is_err()
         );
     }
 }

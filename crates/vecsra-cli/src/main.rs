@@ -27,7 +27,9 @@ use clap::Parser;
 use serde::Serialize;
 use vecsra_core::agent::{Agent, AgentConfig};
 use vecsra_core::env::Violation;
+use vecsra_core::reasoner::Reasoner;
 use vecsra_core::reasoner::pipe::PipeReasoner;
+use vecsra_core::reasoner::tcp::TcpReasoner;
 use vecsra_core::reasoner::tree_lines;
 use vecsra_core::record::{DecisionRecord, EndReason, MissionReport, Percentiles};
 
@@ -187,9 +189,20 @@ fn fly(
 ) -> anyhow::Result<(MissionReport, Vec<String>)> {
     let mut sim = vecsra_sim::Sim::new(&opts.scenario, opts.seed)
         .with_context(|| format!("building the world of `{}`", opts.scenario.name))?;
-    let mut reasoner = PipeReasoner::new(opts.engine.clone())?;
+    let mut pipe;
+    let mut tcp;
+    let reasoner: &mut dyn Reasoner = match &opts.tcp {
+        Some(ep) => {
+            tcp = TcpReasoner::new(ep.clone());
+            &mut tcp
+        }
+        None => {
+            pipe = PipeReasoner::new(opts.engine.clone())?;
+            &mut pipe
+        }
+    };
     let mut agent =
-        Agent::new(&mut reasoner, &opts.kb, config).context("loading the knowledge base into the engine")?;
+        Agent::new(reasoner, &opts.kb, config).context("loading the knowledge base into the engine")?;
     let warnings = agent.load_warnings.clone();
     let report = match mcap {
         None => agent.run(&mut sim, on_decision)?,
@@ -262,10 +275,12 @@ fn run(args: RunArgs) -> anyhow::Result<u8> {
         let replay = mcap_out::read_mcap_file(path)?;
         if !quiet {
             eprintln!(
-                "  wrote {}: {} messages, {} decisions",
+                "  wrote {}: {} messages, {} decisions of `{}`, {:.1} s of simulated time",
                 path.display(),
                 replay.messages,
-                replay.decisions.len()
+                replay.count(mcap_out::TOPIC_DECISION),
+                replay.metadata.get("scenario").map_or("?", String::as_str),
+                replay.time_range_ns.1.saturating_sub(replay.time_range_ns.0) as f64 / 1e9
             );
         }
     }
