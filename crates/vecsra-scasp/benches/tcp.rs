@@ -1,0 +1,171 @@
+//! Criterion bench of one VECSR-A decision over loopback TCP beside pipes (issue 9;
+//! scasp-engine.md §5.6 protocol, `server::tcp`).
+//!
+//! The same decision as `benches/server.rs`: the rule base `benches/programs/uav_cycle.pl`
+//! with its drone state declared dynamic; one *decision* is a `facts` request replacing the
+//! state (16 variants, so no iteration repeats the previous one) and a `query` for the first
+//! `choose_action(A, s0, goal(spray_all))` answer with its model. Both transports talk to a
+//! separate `vecsra-scasp` process, so the difference is the transport alone:
+//!
+//! - `decision_transport/pipe`: `vecsra-scasp --server`, requests on its stdin;
+//! - `decision_transport/tcp_loopback`: `vecsra-scasp --listen 127.0.0.1:0`, one
+//!   connection (`TCP_NODELAY` on both ends), no token;
+//! - `decision_transport/tcp_loopback_token`: the same with `--token-file` (the token is
+//!   checked once per connection, so this should equal the previous line).
+//!
+//! Run: `cargo bench -p vecsra-scasp --bench tcp`.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use serde_json::{Value, json};
+use std::hint::black_box;
+use std::io::{BufRead, BufReader, Read, Write};
+use std::net::{SocketAddr, TcpStream};
+use std::process::{Child, Command, Stdio};
+use std::time::Duration;
+
+const BIN: &str = env!("CARGO_BIN_EXE_vecsra-scasp");
+const PROGRAM: &str = include_str!("programs/uav_cycle.pl");
+const DYNAMIC: [&str; 5] = [
+    "drone_at/3",
+    "battery/1",
+    "is_landed/1",
+    "holding/1",
+    "sprayed/1",
+];
+const QUERY: &str = "choose_action(A, s0, goal(spray_all))";
+const TOKEN: &str = "bench-token-0123456789abcdef";
+
+/// The state facts of cycle `i` (16 variants), as in `benches/server.rs`.
+fn state(i: u64) -> String {
+    let k = i % 16;
+    let sprayed = ["bed0", "bed7", "bed14", "bed3", "bed9"];
+    let mut s = format!(
+        "drone_at({}, {}, 12).\nbattery({}).\nis_landed(false).\nholding(nothing).\n",
+        (k as i64) * 17 - 100,
+        (k as i64) * 11 - 60,
+        90 - k
+    );
+    for b in sprayed.iter().take(3 + (k % 3) as usize) {
+        s.push_str(&format!("sprayed({b}).\n"));
+    }
+    s
+}
+
+/// A server process and a line-oriented connection to it.
+struct Link {
+    child: Child,
+    w: Box<dyn Write>,
+    r: Box<dyn BufRead>,
+    line: String,
+}
+
+impl Link {
+    fn pipe() -> Link {
+        let mut child = Command::new(BIN)
+            .arg("--server")
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::inherit())
+            .spawn()
+            .expect("spawn vecsra-scasp --server");
+        let w = Box::new(child.stdin.take().expect("stdin"));
+        let r = Box::new(BufReader::new(child.stdout.take().expect("stdout")));
+        Link {
+            child,
+            w,
+            r,
+            line: String::new(),
+        }
+    }
+
+    fn tcp(token: bool) -> Link {
+        let mut cmd = Command::new(BIN);
+        cmd.args(["--listen", "127.0.0.1:0"]);
+        if token {
+            let f = std::env::temp_dir().join(format!("vecsra-bench-token-{}", std::process::id()));
+            std::fs::write(&f, TOKEN).expect("write the token file");
+            cmd.arg("--token-file").arg(f);
+        }
+        let mut child = cmd
+            .stderr(Stdio::piped())
+            .spawn()
+            .expect("spawn vecsra-scasp --listen");
+        let mut err = BufReader::new(child.stderr.take().expect("stderr"));
+        let mut l = String::new();
+        err.read_line(&mut l).expect("the listening line");
+        let addr: SocketAddr = l
+            .trim()
+            .strip_prefix("vecsra-scasp: listening on ")
+            .unwrap_or_else(|| panic!("unexpected: {l}"))
+            .parse()
+            .expect("an address");
+        // Keep draining the connection log.
+        std::thread::spawn(move || {
+            let mut sink = Vec::new();
+            let _ = err.read_to_end(&mut sink);
+        });
+        let s = TcpStream::connect(addr).expect("connect");
+        s.set_nodelay(true).expect("nodelay");
+        let w = Box::new(s.try_clone().expect("clone"));
+        let r = Box::new(BufReader::new(s));
+        let mut link = Link {
+            child,
+            w,
+            r,
+            line: String::new(),
+        };
+        if token {
+            link.call(&json!({"id":"a","op":"auth","token":TOKEN}));
+        }
+        link
+    }
+
+    fn call(&mut self, v: &Value) -> Value {
+        let mut s = v.to_string();
+        s.push('\n');
+        self.w.write_all(s.as_bytes()).expect("write");
+        self.w.flush().expect("flush");
+        self.line.clear();
+        self.r.read_line(&mut self.line).expect("read");
+        let r: Value = serde_json::from_str(&self.line).expect("response JSON");
+        assert_eq!(r["ok"], true, "{r}");
+        r
+    }
+
+    fn decision(&mut self, id: u64) -> Value {
+        self.call(&json!({"id":id,"op":"facts","replace":DYNAMIC,"text":state(id)}));
+        self.call(&json!({"id":id + 1,"op":"query","query":QUERY,"max_answers":1,"model":true}))
+    }
+}
+
+impl Drop for Link {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+fn bench_transports(c: &mut Criterion) {
+    let mut g = c.benchmark_group("decision_transport");
+    g.measurement_time(Duration::from_secs(5)).sample_size(30);
+    for (name, mut link) in [
+        ("pipe", Link::pipe()),
+        ("tcp_loopback", Link::tcp(false)),
+        ("tcp_loopback_token", Link::tcp(true)),
+    ] {
+        link.call(&json!({"id":0,"op":"load","text":PROGRAM,"dynamic":DYNAMIC}));
+        let r = link.decision(1);
+        eprintln!("{name}: A = {}", r["answers"][0]["text"]["A"]);
+        let mut id = 10;
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                id += 2;
+                black_box(link.decision(id))
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench_transports);
+criterion_main!(benches);
