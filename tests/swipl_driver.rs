@@ -3,6 +3,8 @@
 //! pass. Where the s(CASP) pack is missing they check the clear `scasp_missing` error; where it
 //! is present they check real answers.
 
+mod common;
+
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::{Command, Stdio};
@@ -91,7 +93,8 @@ fn driver_loads_and_queries_or_reports_missing_pack() {
         eprintln!("skipped: swipl not found (install swi-prolog-nox or set VECSRA_SWIPL)");
         return;
     };
-    let load = r#"{"id":1,"op":"load","text":"p(X) :- q(X), not r(X).\nr(b).\n","dynamic":["q/1"]}"#;
+    let load =
+        r#"{"id":1,"op":"load","text":"p(X) :- q(X), not r(X).\nr(b).\n","dynamic":["q/1"]}"#;
     let facts = r#"{"id":2,"op":"facts","replace":["q/1"],"text":"q(a). q(b)."}"#;
     let query = r#"{"id":3,"op":"query","query":"?- p(X).","max_answers":0,"timeout_ms":5000}"#;
     let (r, _) = exchange(&swipl, &[load, facts, query]);
@@ -112,4 +115,57 @@ fn driver_loads_and_queries_or_reports_missing_pack() {
     let answers = r[2]["answers"].as_array().expect("answers");
     assert_eq!(answers.len(), 1, "{answers:?}");
     assert_eq!(answers[0]["text"]["X"], "a");
+}
+
+#[test]
+fn mission_with_engine_swipl_flies_or_reports_missing_pack() {
+    let Some(swipl) = swipl() else {
+        eprintln!("skipped: swipl not found (install swi-prolog-nox or set VECSRA_SWIPL)");
+        return;
+    };
+    let cli = common::workspace_bin("vecsra-cli");
+    let run = |engine: &str| {
+        Command::new(&cli)
+            .args([
+                "run",
+                "--scenario",
+                "delivery",
+                "--json",
+                "--quiet",
+                "--engine",
+                engine,
+            ])
+            .env("VECSRA_SWIPL", &swipl)
+            .output()
+            .expect("vecsra-cli runs")
+    };
+    let out = run("swipl");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    if !scasp_installed(&swipl) {
+        assert_eq!(out.status.code(), Some(1), "{stderr}");
+        assert!(stderr.contains("scasp_missing"), "{stderr}");
+        assert!(stderr.contains("pack install scasp"), "{stderr}");
+        return;
+    }
+    // With the pack: the same decisions as the bundled engine.
+    let bundled = run("bundled");
+    let actions = |o: &std::process::Output| -> serde_json::Value {
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("--json summary");
+        v["actions"].clone()
+    };
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    assert_eq!(actions(&out), actions(&bundled));
+}
+
+#[test]
+fn engine_swipl_names_a_missing_swipl() {
+    let cli = common::workspace_bin("vecsra-cli");
+    let out = Command::new(&cli)
+        .args(["run", "--scenario", "delivery", "--engine", "swipl"])
+        .env("VECSRA_SWIPL", "/nonexistent/swipl")
+        .output()
+        .expect("vecsra-cli runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("VECSRA_SWIPL"), "{stderr}");
 }

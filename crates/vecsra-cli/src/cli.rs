@@ -50,12 +50,13 @@ pub struct MissionArgs {
     #[arg(long)]
     pub no_slice: bool,
     /// `bundled` (this binary's engine, re-executed as `vecsra-cli engine --server`), the
-    /// path of a `vecsra-scasp` binary (started as `PATH --server`), or
-    /// `tcp://HOST:PORT` (a `vecsra-scasp --listen` server)
+    /// path of a `vecsra-scasp` binary (started as `PATH --server`), `swipl` (the reference
+    /// s(CASP) in SWI-Prolog through `engines/swipl/vecsra_scasp_driver.pl`; `VECSRA_SWIPL`
+    /// names the swipl binary), or `tcp://HOST:PORT` (a `vecsra-scasp --listen` server)
     #[arg(
         long,
         default_value = "bundled",
-        value_name = "bundled|PATH|tcp://HOST:PORT"
+        value_name = "bundled|swipl|PATH|tcp://HOST:PORT"
     )]
     pub engine: String,
     /// The token for `--engine tcp://...` (default: the `VECSRA_TOKEN` environment variable)
@@ -187,6 +188,8 @@ impl MissionArgs {
             let exe = std::env::current_exe()
                 .context("--engine bundled: cannot find this program's own path")?;
             EngineCommand::cli_binary(exe)
+        } else if self.engine == "swipl" {
+            EngineCommand::swipl()?
         } else {
             let p = PathBuf::from(&self.engine);
             if !p.is_file() {

@@ -44,6 +44,12 @@ pub enum CoreError {
         /// What is wrong and what to do.
         message: String,
     },
+    /// The requested engine is not installed or not found (e.g. `--engine swipl`).
+    #[error("{message}")]
+    EngineUnavailable {
+        /// What is missing and how to provide it.
+        message: String,
+    },
     /// The engine program could not be started.
     #[error("cannot start the engine `{program}`: {source}")]
     EngineSpawn {

@@ -61,6 +61,55 @@ impl EngineCommand {
         }
     }
 
+    /// The reference s(CASP) in SWI-Prolog: `swipl engines/swipl/vecsra_scasp_driver.pl`.
+    ///
+    /// `swipl` is taken from `VECSRA_SWIPL` (a path) or else from `PATH`; the driver from
+    /// `VECSRA_SWIPL_DRIVER` or else from this checkout. The driver speaks the same protocol
+    /// as `vecsra-scasp --server` through `library(scasp)`.
+    ///
+    /// # Errors
+    /// [`CoreError::EngineUnavailable`] naming what is missing: `swipl`, or the driver file.
+    pub fn swipl() -> Result<EngineCommand, CoreError> {
+        let program = std::env::var_os("VECSRA_SWIPL")
+            .map(PathBuf::from)
+            .unwrap_or_else(|| PathBuf::from("swipl"));
+        let runs = std::process::Command::new(&program)
+            .arg("--version")
+            .stdin(std::process::Stdio::null())
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::null())
+            .status()
+            .map(|s| s.success())
+            .unwrap_or(false);
+        if !runs {
+            return Err(CoreError::EngineUnavailable {
+                message: format!(
+                    "--engine swipl: cannot run `{}`; install SWI-Prolog (Debian: \
+                     swi-prolog-nox) or set VECSRA_SWIPL to the path of swipl",
+                    program.display()
+                ),
+            });
+        }
+        let driver = std::env::var_os("VECSRA_SWIPL_DRIVER")
+            .map(PathBuf::from)
+            .unwrap_or_else(|| {
+                PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+                    .join("../../engines/swipl/vecsra_scasp_driver.pl")
+            });
+        if !driver.is_file() {
+            return Err(CoreError::EngineUnavailable {
+                message: format!(
+                    "--engine swipl: the driver {} does not exist; set VECSRA_SWIPL_DRIVER",
+                    driver.display()
+                ),
+            });
+        }
+        Ok(EngineCommand {
+            program,
+            args: vec![driver.display().to_string()],
+        })
+    }
+
     /// `program engine --server`: a `vecsra-cli` binary serving its bundled engine.
     pub fn cli_binary(program: impl Into<PathBuf>) -> EngineCommand {
         EngineCommand {
