@@ -201,8 +201,8 @@ fn fly(
             &mut pipe
         }
     };
-    let mut agent =
-        Agent::new(reasoner, &opts.kb, config).context("loading the knowledge base into the engine")?;
+    let mut agent = Agent::new(reasoner, &opts.kb, config)
+        .context("loading the knowledge base into the engine")?;
     let warnings = agent.load_warnings.clone();
     let report = match mcap {
         None => agent.run(&mut sim, on_decision)?,
@@ -223,8 +223,12 @@ fn fly(
 fn run(args: RunArgs) -> anyhow::Result<u8> {
     let opts = args.mission.validate()?;
     if let Some(dir) = &args.dump_programs {
-        std::fs::create_dir_all(dir)
-            .with_context(|| format!("--dump-programs {}: cannot create the directory", dir.display()))?;
+        std::fs::create_dir_all(dir).with_context(|| {
+            format!(
+                "--dump-programs {}: cannot create the directory",
+                dir.display()
+            )
+        })?;
     }
     let config = AgentConfig {
         slicing: opts.slicing,
@@ -280,7 +284,11 @@ fn run(args: RunArgs) -> anyhow::Result<u8> {
                 replay.messages,
                 replay.count(mcap_out::TOPIC_DECISION),
                 replay.metadata.get("scenario").map_or("?", String::as_str),
-                replay.time_range_ns.1.saturating_sub(replay.time_range_ns.0) as f64 / 1e9
+                replay
+                    .time_range_ns
+                    .1
+                    .saturating_sub(replay.time_range_ns.0) as f64
+                    / 1e9
             );
         }
     }
@@ -381,11 +389,16 @@ fn explain(args: ExplainArgs) -> anyhow::Result<u8> {
     };
     let mut wanted: Option<DecisionRecord> = None;
     let step = args.step;
-    let (report, _) = fly(&opts, config, &mut |r| {
-        if r.step == step {
-            wanted = Some(r.clone());
-        }
-    }, None)?;
+    let (report, _) = fly(
+        &opts,
+        config,
+        &mut |r| {
+            if r.step == step {
+                wanted = Some(r.clone());
+            }
+        },
+        None,
+    )?;
     let Some(r) = wanted else {
         anyhow::bail!(
             "--step {step}: the mission made only {} decision(s) ({})",
