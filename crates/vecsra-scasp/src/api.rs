@@ -302,7 +302,7 @@ impl Answers {
         self.status
     }
 
-    /// Goal dispatches so far.
+    /// Steps so far: goal dispatches plus CHS entries visited (what `max_steps` bounds).
     pub fn steps(&self) -> u64 {
         self.machine.steps
     }

@@ -150,7 +150,11 @@ struct SmallStack<T: Copy + Default, const N: usize> {
 impl<T: Copy + Default, const N: usize> SmallStack<T, N> {
     #[inline]
     fn new(first: T) -> Self {
-        let mut s = SmallStack { inline: [T::default(); N], len: 0, spill: Vec::new() };
+        let mut s = SmallStack {
+            inline: [T::default(); N],
+            len: 0,
+            spill: Vec::new(),
+        };
         s.push(first);
         s
     }
@@ -415,7 +419,8 @@ impl Heap {
 
     // ---------------------------------------------------------------- unification
 
-    /// Constructive unification (§3.4): syntactic unification without occurs check; binding
+    /// Constructive unification (§3.4): syntactic unification with an occurs check when a
+    /// variable is bound to a compound (see [`Heap::occurs_in`], a DIVERGENCE); binding
     /// a variable with an exclusion set checks the new value against every member, two
     /// constrained variables merge their sets. `clp_bind` is consulted when a CLP(Q)
     /// variable gets a value; it returns false to reject.
@@ -469,13 +474,13 @@ impl Heap {
                     self.bind_raw(young, old);
                 }
                 (Cell::Ref(_), _) => {
-                    if !self.bind_checked(x, y, &mut pending, clp) {
+                    if !self.bind_checked(syms, x, y, &mut pending, clp) {
                         ok = false;
                         break;
                     }
                 }
                 (_, Cell::Ref(_)) => {
-                    if !self.bind_checked(y, x, &mut pending, clp) {
+                    if !self.bind_checked(syms, y, x, &mut pending, clp) {
                         ok = false;
                         break;
                     }
@@ -541,13 +546,48 @@ impl Heap {
         true
     }
 
+    /// True when unbound variable `v` occurs in the term at `t` (dereferenced address).
+    ///
+    /// DIVERGENCE: the runtime unification (`=`, head unification, `unifiable/3`) performs
+    /// this occurs check whenever a variable is bound to a compound, so binding `X` to
+    /// `f(X)` fails instead of creating the rational tree SWI-Prolog would build. No cyclic
+    /// term ever exists on the heap, so the recursive copy, printing, comparison and
+    /// variant code cannot loop on one. Binding to an atomic or a variable costs nothing
+    /// extra. See `tests/conformance/KNOWN_DIFFERENCES.md`.
+    pub fn occurs_in(&self, syms: &Interner, v: Addr, t: Addr) -> bool {
+        let t = self.deref(t);
+        if !matches!(self.cells[t as usize], Cell::Fun(_)) {
+            return t == v;
+        }
+        let mut stack = vec![t];
+        while let Some(x) = stack.pop() {
+            let Cell::Fun(f) = self.cells[x as usize] else {
+                continue;
+            };
+            let n = syms.fun_arity(f);
+            for i in 0..n {
+                let a = self.deref(x + 1 + i);
+                match self.cells[a as usize] {
+                    Cell::Ref(_) if a == v => return true,
+                    Cell::Fun(_) => stack.push(a),
+                    _ => {}
+                }
+            }
+        }
+        false
+    }
+
     fn bind_checked(
         &mut self,
+        syms: &Interner,
         v: Addr,
         t: Addr,
         pending: &mut Vec<(Vec<Addr>, Addr)>,
         clp: &mut dyn FnMut(&mut Heap, Addr, Addr) -> bool,
     ) -> bool {
+        if matches!(self.cells[t as usize], Cell::Fun(_)) && self.occurs_in(syms, v, t) {
+            return false;
+        }
         if let Some(a) = self.attr(v) {
             let has_clp = a.clp.is_some();
             if !a.excl.is_empty() {
@@ -577,10 +617,18 @@ impl Heap {
             }
             match (self.cells[x as usize], self.cells[y as usize]) {
                 (Cell::Ref(_), _) => {
+                    if self.occurs_in(syms, x, y) {
+                        ok = false;
+                        break;
+                    }
                     out.push((x, y));
                     self.bind_raw(x, y);
                 }
                 (_, Cell::Ref(_)) => {
+                    if self.occurs_in(syms, y, x) {
+                        ok = false;
+                        break;
+                    }
                     out.push((y, x));
                     self.bind_raw(y, x);
                 }
@@ -969,6 +1017,34 @@ mod tests {
         assert!(h.identical(&s, t1, t2));
         h.undo_to(&m);
         assert!(h.is_var(x) && h.is_var(y));
+    }
+
+    #[test]
+    fn occurs_check_refuses_cyclic_bindings() {
+        let (s, mut h) = setup();
+        let f = s.lookup_functor(s.lookup("f").unwrap(), 2).unwrap();
+        let a = s.lookup("a").unwrap();
+        let x = h.new_var();
+        let inner = h.push_compound(f, &[Cell::Ref(x), Cell::Atom(a)]);
+        let t = h.push_compound(f, &[Cell::Atom(a), Cell::Ptr(inner)]);
+        assert!(h.occurs_in(&s, x, t));
+        let m = h.mark();
+        // X = f(a, f(X, a)) fails, both ways round, and leaves X unbound.
+        assert!(!h.unify(&s, x, t));
+        h.undo_to(&m);
+        assert!(!h.unify(&s, t, x));
+        h.undo_to(&m);
+        assert!(h.is_var(x));
+        assert!(h.mgu(&s, x, t).is_none());
+        // f(X, a) = f(f(X, a), a) fails at the inner binding.
+        let t2 = h.push_compound(f, &[Cell::Ptr(inner), Cell::Atom(a)]);
+        assert!(!h.unify(&s, inner, t2));
+        h.undo_to(&m);
+        // A variable not in the term still binds.
+        let y = h.new_var();
+        assert!(!h.occurs_in(&s, y, t));
+        assert!(h.unify(&s, y, t));
+        assert!(h.identical(&s, y, t));
     }
 
     #[test]

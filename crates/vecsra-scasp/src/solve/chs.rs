@@ -31,7 +31,12 @@ impl Machine {
             .get_mut(&fun)
             .map(std::mem::take)
             .unwrap_or_default();
-        let v = self.chs_check_in(pid, atom, neg, &rels);
+        let mut work = 0u64;
+        let v = self.chs_check_in(pid, atom, neg, &rels, &mut work);
+        // Every visited ancestor or proved-log entry counts against the step limit (§3.12),
+        // so it also bounds a deep derivation whose checks grow with its depth (a program
+        // recursing without end does quadratic work here, not in goal dispatches).
+        self.steps += work;
         if let Some(slot) = self.proved_by_fun.get_mut(&fun) {
             *slot = rels;
         }
@@ -41,7 +46,14 @@ impl Machine {
     /// [`Machine::chs_check`] with the relatives `rels` of the goal's functor (proved-log
     /// indices, oldest first; visited newest first, as the oracle prepends to its assoc
     /// lists). Ancestors are visited nearest first by walking the chain.
-    fn chs_check_in(&mut self, pid: PredId, atom: Addr, neg: bool, rels: &[u32]) -> Verdict {
+    fn chs_check_in(
+        &mut self,
+        pid: PredId,
+        atom: Addr,
+        neg: bool,
+        rels: &[u32],
+        work: &mut u64,
+    ) -> Verdict {
         let prog = self.prog.clone();
         let syms = &prog.symbols;
         let fun = prog.pred(pid).fun;
@@ -50,6 +62,7 @@ impl Machine {
         if ground {
             for &r in rels.iter().rev() {
                 let e = self.proved[r as usize];
+                *work += 1;
                 if e.kind == PK::Plain && e.neg == neg && self.heap.identical(syms, atom, e.atom) {
                     return Verdict::Proved;
                 }
@@ -60,6 +73,7 @@ impl Machine {
         let mut ai = self.cur_anc;
         while ai != NONE {
             let p = self.ancs[ai as usize];
+            *work += 1;
             ai = p.parent;
             if p.fun == fun {
                 if neg && p.neg {
@@ -83,6 +97,7 @@ impl Machine {
         // 3. coinductive failure by contradiction
         for &r in rels.iter().rev() {
             let e = self.proved[r as usize];
+            *work += 1;
             if e.kind == PK::Plain
                 && e.neg != neg
                 && (self.heap.identical(syms, atom, e.atom)
@@ -94,6 +109,7 @@ impl Machine {
         let mut ai = self.cur_anc;
         while ai != NONE {
             let p = self.ancs[ai as usize];
+            *work += 1;
             ai = p.parent;
             if p.fun == fun
                 && p.neg != neg
@@ -108,6 +124,7 @@ impl Machine {
             let mut ai = self.cur_anc;
             while ai != NONE {
                 let p = self.ancs[ai as usize];
+                *work += 1;
                 ai = p.parent;
                 if p.neg {
                     break;
@@ -124,6 +141,7 @@ impl Machine {
         if ground {
             for &r in rels.iter().rev() {
                 let e = self.proved[r as usize];
+                *work += 1;
                 if e.kind == PK::Plain && e.neg != neg && !self.differ(atom, e.atom) {
                     return Verdict::Fail;
                 }
@@ -131,6 +149,7 @@ impl Machine {
             let mut ai = self.cur_anc;
             while ai != NONE {
                 let p = self.ancs[ai as usize];
+                *work += 1;
                 ai = p.parent;
                 if p.fun == fun && p.neg != neg && !self.differ(atom, p.atom) {
                     return Verdict::Fail;
@@ -139,6 +158,7 @@ impl Machine {
         } else {
             for &r in rels.iter().rev() {
                 let e = self.proved[r as usize];
+                *work += 1;
                 let matches = if neg {
                     !e.neg && (e.kind == PK::Plain || e.kind == PK::Chs)
                 } else {
@@ -152,6 +172,7 @@ impl Machine {
                 let mut ai = self.cur_anc;
                 while ai != NONE {
                     let p = self.ancs[ai as usize];
+                    *work += 1;
                     ai = p.parent;
                     if p.fun == fun && !p.neg && self.heap.unifiable(syms, atom, p.atom) {
                         self.differ_or_undo(atom, p.atom);

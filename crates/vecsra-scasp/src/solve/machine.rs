@@ -315,7 +315,8 @@ pub enum ForallAlgo {
 /// Resource limits of one query (§3.12).
 #[derive(Clone, Debug, Default)]
 pub struct Limits {
-    /// Stop after this many goal dispatches (`None`: no limit).
+    /// Stop after this many steps: goal dispatches plus the entries visited by the CHS
+    /// checks (see [`Machine::steps`]; `None`: no limit).
     pub max_steps: Option<u64>,
     /// Stop at this instant.
     pub deadline: Option<Instant>,
@@ -374,8 +375,13 @@ pub struct Machine {
     pub query_env: Addr,
     /// Options.
     pub opts: MachineOptions,
-    /// Goal dispatches so far.
+    /// Steps so far: goal dispatches plus the ancestor and proved-log entries visited by
+    /// the CHS checks (`chs.rs`; a derivation deepening without end does work quadratic in
+    /// its depth there, not in goal dispatches).
     pub steps: u64,
+    /// `steps` value at which [`Machine::check_limits`] runs next (every 1024 steps; one
+    /// CHS check may add many).
+    next_check: u64,
     started: bool,
     /// CLP(Q) store hook (None until CLP(Q) is used).
     pub clp: crate::constraints::ClpState,
@@ -403,6 +409,7 @@ impl Machine {
             query_env: 0,
             opts,
             steps: 0,
+            next_check: 1024,
             started: false,
             clp: Default::default(),
             facts: FactIndex::default(),
@@ -516,7 +523,8 @@ impl Machine {
                 return Stop::Answer;
             }
             self.steps += 1;
-            if self.steps & 1023 == 0 {
+            if self.steps >= self.next_check {
+                self.next_check = self.steps + 1024;
                 if let Some(s) = self.check_limits() {
                     return s;
                 }
@@ -696,6 +704,12 @@ impl Machine {
                 if matches!(self.heap.cell(vd), Cell::Ref(_)) && !self.heap.has_attr(vd) {
                     let ad = self.heap.deref(a);
                     if ad != vd {
+                        // DIVERGENCE: occurs check (see `Heap::occurs_in`).
+                        if matches!(self.heap.cell(ad), Cell::Fun(_))
+                            && self.heap.occurs_in(&self.prog.symbols, vd, ad)
+                        {
+                            return false;
+                        }
                         self.heap.bind_raw(vd, ad);
                     }
                     true
