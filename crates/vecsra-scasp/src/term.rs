@@ -93,6 +93,7 @@ pub struct Heap {
     attr_of: FxHashMap<Addr, u32>,
     attrs: Vec<Attr>,
     scratch: Vec<(Addr, Addr)>,
+    pending: Vec<(Addr, Addr)>,
 }
 
 /// Borrowed view of a number cell.
@@ -495,7 +496,7 @@ impl Heap {
     /// constrained variables merge their sets. `clp_bind` is consulted when a CLP(Q)
     /// variable gets a value; it returns false to reject.
     pub fn unify(&mut self, syms: &Interner, a: Addr, b: Addr) -> bool {
-        self.unify_with(syms, a, b, &mut |_, _, _| true)
+        self.unify_in(syms, a, b, &mut |_, _, _| true, true)
     }
 
     /// [`Heap::unify`] with a hook for CLP(Q) variables: `clp(heap, var, value)` is called
@@ -508,10 +509,28 @@ impl Heap {
         b: Addr,
         clp: &mut dyn FnMut(&mut Heap, Addr, Addr) -> bool,
     ) -> bool {
+        self.unify_in(syms, a, b, clp, false)
+    }
+
+    /// [`Heap::unify_with`]. With `early` (no CLP(Q) hook can run), binding a variable to a
+    /// constant in its exclusion set fails at once: the check of that member after the
+    /// unification (`t \= s` with `t == s` ground) could only fail, and a failed
+    /// unification is always undone by the caller, so only the work differs.
+    fn unify_in(
+        &mut self,
+        syms: &Interner,
+        a: Addr,
+        b: Addr,
+        clp: &mut dyn FnMut(&mut Heap, Addr, Addr) -> bool,
+        early: bool,
+    ) -> bool {
         let mut stack = std::mem::take(&mut self.scratch);
         stack.clear();
         stack.push((a, b));
-        let mut pending: Vec<(Vec<Addr>, Addr)> = Vec::new();
+        // (bound variable, its value): the variable's exclusion set is checked against the
+        // value after the whole unification (the set of a bound variable no longer changes)
+        let mut pending = std::mem::take(&mut self.pending);
+        pending.clear();
         let mut ok = true;
         while let Some((x, y)) = stack.pop() {
             let x = self.deref(x);
@@ -544,13 +563,13 @@ impl Heap {
                     self.bind_raw(young, old);
                 }
                 (Cell::Ref(_), _) => {
-                    if !self.bind_checked(syms, x, y, &mut pending, clp) {
+                    if !self.bind_checked(syms, x, y, &mut pending, clp, early) {
                         ok = false;
                         break;
                     }
                 }
                 (_, Cell::Ref(_)) => {
-                    if !self.bind_checked(syms, y, x, &mut pending, clp) {
+                    if !self.bind_checked(syms, y, x, &mut pending, clp, early) {
                         ok = false;
                         break;
                     }
@@ -603,17 +622,25 @@ impl Heap {
         }
         stack.clear();
         self.scratch = stack;
-        if !ok {
-            return false;
-        }
-        for (set, t) in pending {
-            for s in set {
-                if !self.disunify_first(syms, t, s) {
-                    return false;
+        if ok {
+            'outer: for &(v, t) in &pending {
+                let Some(&ai) = self.attr_of.get(&v) else {
+                    continue;
+                };
+                let mut j = 0;
+                while j < self.attrs[ai as usize].excl.len() {
+                    let s = self.attrs[ai as usize].excl[j];
+                    if !self.disunify_first(syms, t, s) {
+                        ok = false;
+                        break 'outer;
+                    }
+                    j += 1;
                 }
             }
         }
-        true
+        pending.clear();
+        self.pending = pending;
+        ok
     }
 
     /// True when unbound variable `v` occurs in the term at `t` (dereferenced address).
@@ -652,8 +679,9 @@ impl Heap {
         syms: &Interner,
         v: Addr,
         t: Addr,
-        pending: &mut Vec<(Vec<Addr>, Addr)>,
+        pending: &mut Vec<(Addr, Addr)>,
         clp: &mut dyn FnMut(&mut Heap, Addr, Addr) -> bool,
+        early: bool,
     ) -> bool {
         if matches!(self.cells[t as usize], Cell::Fun(_)) && self.occurs_in(syms, v, t) {
             return false;
@@ -661,7 +689,13 @@ impl Heap {
         if let Some(a) = self.attr(v) {
             let has_clp = a.clp.is_some();
             if !a.excl.is_empty() {
-                pending.push((a.excl.clone(), t));
+                if early
+                    && self.atomic_key(t).is_some()
+                    && a.excl.iter().any(|&s| self.atomic_eq(s, t))
+                {
+                    return false;
+                }
+                pending.push((v, t));
             }
             if has_clp && !clp(self, v, t) {
                 return false;
@@ -677,7 +711,7 @@ impl Heap {
     pub fn mgu(&mut self, syms: &Interner, a: Addr, b: Addr) -> Option<Vec<(Addr, Addr)>> {
         let mark = self.trail.len() as u32;
         let mut out = Vec::new();
-        let mut stack = vec![(a, b)];
+        let mut stack = PairStack::new((a, b));
         let mut ok = true;
         while let Some((x, y)) = stack.pop() {
             let x = self.deref(x);
@@ -794,12 +828,18 @@ impl Heap {
     /// A hash of the term at `a` when it is ground (`None` when it has a variable), in one
     /// walk. Terms that are [`Heap::identical`] hash alike; the converse needs a check.
     pub fn ground_hash(&self, syms: &Interner, a: Addr) -> Option<u64> {
+        self.ground_hash_or_var(syms, a).ok()
+    }
+
+    /// [`Heap::ground_hash`], or the first unbound variable met (dereferenced) when the term
+    /// is not ground.
+    pub fn ground_hash_or_var(&self, syms: &Interner, a: Addr) -> Result<u64, Addr> {
         let mut h: u64 = 0;
         let mut stack: SmallStack<Addr, 32> = SmallStack::new(a);
         while let Some(x) = stack.pop() {
             let x = self.deref(x);
             let v = match self.cells[x as usize] {
-                Cell::Ref(_) => return None,
+                Cell::Ref(_) => return Err(x),
                 Cell::Fun(f) => {
                     let n = syms.fun_arity(f);
                     for i in (0..n).rev() {
@@ -811,7 +851,13 @@ impl Heap {
             };
             h = hash_mix(h, v);
         }
-        Some(h)
+        Ok(h)
+    }
+
+    /// True when variable `v` (an address that held an unbound variable) is still unbound.
+    #[inline]
+    pub fn is_unbound(&self, v: Addr) -> bool {
+        self.cells[v as usize] == Cell::Ref(v)
     }
 
     /// A hash key of the atomic term at `a` (dereferenced): `None` for a variable or a

@@ -65,7 +65,7 @@ impl Machine {
 
     /// `call(G)` / `not call(G)`.
     fn call_runtime(&mut self, g: Addr, neg: bool, next: u32) -> bool {
-        let prog = self.prog.clone();
+        let prog = self.program();
         let mut d = self.heap.deref(g);
         let mut neg = neg;
         if self.heap.cell(d) == Cell::Fun(FunId::NOT1) {
@@ -90,12 +90,17 @@ impl Machine {
     /// Constructive disunification `a \= b` (§3.4), with a choice point over the bindings
     /// of the most general unifier.
     pub(crate) fn diseq(&mut self, a: Addr, b: Addr) -> bool {
-        let prog = self.prog.clone();
+        let prog = self.program();
         match self.heap.mgu(&prog.symbols, a, b) {
             None => true,
             Some(alts) => {
                 if alts.is_empty() {
                     return false;
+                }
+                if alts.len() == 1 {
+                    // one alternative: no choice point, as `diseq_from` would leave none
+                    let (v, val) = alts[0];
+                    return self.apply_ne(v, val, true);
                 }
                 self.diseq_from(Arc::from(alts), 0)
             }
@@ -122,7 +127,7 @@ impl Machine {
     /// One disunification alternative `var ≠ value`: a ground value joins the exclusion
     /// set; a CLP(Q) variable gets `#<` or `#>` (a choice when `choice`).
     pub(crate) fn apply_ne(&mut self, var: Addr, val: Addr, choice: bool) -> bool {
-        let prog = self.prog.clone();
+        let prog = self.program();
         let vd = self.heap.deref(var);
         if !matches!(self.heap.cell(vd), Cell::Ref(_)) {
             return false;

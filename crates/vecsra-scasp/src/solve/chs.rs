@@ -240,6 +240,7 @@ impl Machine {
         let prog = self.program();
         let syms = &prog.symbols;
         let gh = self.heap.ground_hash(syms, atom);
+        self.last_gh = gh;
         let ground = gh.is_some();
         let (same, comp) = if neg {
             (&rels.neg, &rels.pos)
@@ -256,6 +257,10 @@ impl Machine {
             _ => Class::Unkeyed,
         };
         let plain = |m: &Machine, r: u32| m.proved[r as usize].kind == PK::Plain;
+        let still_nonground = |m: &Machine, r: u32| {
+            let w = m.proved[r as usize].wit;
+            w != NONE && m.heap.is_unbound(w)
+        };
         // 1. already proved
         if let Some(h) = gh {
             for b in same.buckets(class).into_iter().flatten() {
@@ -272,7 +277,9 @@ impl Machine {
                 }
                 for &r in b.nonground.iter().rev() {
                     *work += 1;
+                    // an entry whose variable is still unbound is not ground, so not `G`
                     if plain(self, r)
+                        && !still_nonground(self, r)
                         && self
                             .heap
                             .identical(syms, atom, self.proved[r as usize].atom)
@@ -326,7 +333,10 @@ impl Machine {
             }
             for &r in b.nonground.iter().rev() {
                 *work += 1;
-                if plain(self, r) && contra(self, self.proved[r as usize].atom) {
+                if plain(self, r)
+                    && !(ground && still_nonground(self, r))
+                    && contra(self, self.proved[r as usize].atom)
+                {
                     return Verdict::Fail;
                 }
             }

@@ -133,7 +133,7 @@ impl Machine {
         if self.clp.is_empty() {
             return false;
         }
-        let prog = self.prog.clone();
+        let prog = self.program();
         let syms = &prog.symbols;
         let (g, p) = (self.heap.deref(g), self.heap.deref(p));
         let n = match self.heap.cell(g) {

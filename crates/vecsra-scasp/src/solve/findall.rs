@@ -44,7 +44,7 @@ impl Machine {
     }
 
     pub(crate) fn findall_collect(&mut self, fid: u32) -> bool {
-        let prog = self.prog.clone();
+        let prog = self.program();
         let rec = &self.findalls[fid as usize];
         let mut vars = Vec::new();
         let t = self.heap.to_term(&prog.symbols, rec.tpl, &mut vars);
@@ -53,7 +53,7 @@ impl Machine {
     }
 
     pub(crate) fn findall_end(&mut self, fid: u32) -> bool {
-        let prog = self.prog.clone();
+        let prog = self.program();
         let rec = self.findalls[fid as usize].clone();
         let mut items = Vec::with_capacity(rec.results.len());
         for r in &rec.results {

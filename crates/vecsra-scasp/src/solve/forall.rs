@@ -159,10 +159,14 @@ impl Machine {
         if idx as usize >= todo.len() {
             return true;
         }
-        let c = self.fctx[ctx as usize].clone();
+        let c = &self.fctx[ctx as usize];
+        let (cenv, nvars, body) = (c.env, c.nvars, c.body);
         let st = todo[idx as usize].clone();
-        let env1 = self.copy_env(c.env, c.nvars, &c.vars);
-        let vaddrs: Vec<Addr> = c.vars.iter().map(|s| env1 + s).collect();
+        // the forall variables' slots, borrowed out of the context while the heap changes
+        let vars = std::mem::take(&mut self.fctx[ctx as usize].vars);
+        let env1 = self.copy_env(cenv, nvars, &vars);
+        let vaddrs: Vec<Addr> = vars.iter().map(|s| env1 + s).collect();
+        self.fctx[ctx as usize].vars = vars;
         if !self.apply_store(&vaddrs, &entry) {
             return false;
         }
@@ -201,9 +205,9 @@ impl Machine {
         );
         self.cur = self.push_frame(
             FK::Goal {
-                g: c.body,
+                g: body,
                 env: env1,
-                nvars: c.nvars,
+                nvars,
             },
             after,
         );
@@ -213,7 +217,7 @@ impl Machine {
     /// What a proof needed of variables `vars`: `V = v` for ground ones, `V ≠ s` for each
     /// excluded value (§3.6.1 dump).
     fn dump(&mut self, vars: &[Addr], freeze: bool) -> Vec<Cons> {
-        let prog = self.prog.clone();
+        let prog = self.program();
         let syms = &prog.symbols;
         let mut out = Vec::new();
         for (i, &v) in vars.iter().enumerate() {
@@ -303,8 +307,11 @@ impl Machine {
         st: Store,
         next: u32,
     ) -> bool {
-        let c = self.fctx[ctx as usize].clone();
-        let vaddrs: Vec<Addr> = c.vars.iter().map(|s| env1 + s).collect();
+        let vaddrs: Vec<Addr> = self.fctx[ctx as usize]
+            .vars
+            .iter()
+            .map(|s| env1 + s)
+            .collect();
         let t = self.dump(&vaddrs, false);
         let duals: Arc<[Store]> = Arc::from(Self::make_duals(&t));
         let new_entry = self.append_set(&entry, &st);
@@ -324,13 +331,16 @@ impl Machine {
 
     pub(crate) fn forall_done(&mut self, ctx: u32, barrier: u32, retry: bool, next: u32) -> bool {
         self.cut_to(barrier);
-        let c = self.fctx[ctx as usize].clone();
-        if !retry && !c.free_ground {
-            let a = self.dump(&c.free, true);
+        if !retry && !self.fctx[ctx as usize].free_ground {
+            let free = std::mem::take(&mut self.fctx[ctx as usize].free);
+            let a = self.dump(&free, true);
+            self.fctx[ctx as usize].free = free;
             if !a.is_empty() {
+                let c = &self.fctx[ctx as usize];
+                let (csnap, cont) = (c.snap, c.cont);
                 let duals: Arc<[Store]> = Arc::from(Self::make_duals(&a));
-                let snap = self.retry_snap(&c.snap);
-                self.push_choice_snap(Alt::ForallRetry { ctx, duals, pos: 0 }, c.cont, snap);
+                let snap = self.retry_snap(&csnap);
+                self.push_choice_snap(Alt::ForallRetry { ctx, duals, pos: 0 }, cont, snap);
             }
         }
         let _ = next;
@@ -360,7 +370,7 @@ impl Machine {
             return false;
         }
         let cut_at = self.choices.len() as u32;
-        let c = self.fctx[ctx as usize].clone();
+        let cont = self.fctx[ctx as usize].cont;
         if (pos as usize) + 1 < duals.len() {
             self.push_choice_snap(
                 Alt::ForallRetry {
@@ -368,12 +378,15 @@ impl Machine {
                     duals: duals.clone(),
                     pos: pos + 1,
                 },
-                c.cont,
+                cont,
                 snap,
             );
         }
         let d = duals[pos as usize].clone();
-        if !self.apply_store(&c.free, &d) {
+        let free = std::mem::take(&mut self.fctx[ctx as usize].free);
+        let ok = self.apply_store(&free, &d);
+        self.fctx[ctx as usize].free = free;
+        if !ok {
             return false;
         }
         let done = self.push_frame(
@@ -382,7 +395,7 @@ impl Machine {
                 barrier: cut_at,
                 retry: true,
             },
-            c.cont,
+            cont,
         );
         let empty: Store = Arc::from(Vec::new());
         let todo: Arc<[Store]> = Arc::from(vec![empty.clone()]);
@@ -401,14 +414,13 @@ impl Machine {
     // ------------------------------------------------------------------ prev
 
     pub(crate) fn prev_start(&mut self, ctx: u32, k: u32, env: Addr, next: u32) -> bool {
-        let c = self.fctx[ctx as usize].clone();
-        let slot = c.vars_outer[k as usize];
+        let (slot, nvars) = self.prev_slot(ctx, k);
         let mut next = next;
         if k > 0 {
             self.events.push(Event::ForallEnter { ctx });
             next = self.push_frame(FK::ForallExit, next);
         }
-        let env1 = self.copy_env(env, c.nvars, &[slot]);
+        let env1 = self.copy_env1(env, nvars, slot);
         let barrier = self.choices.len() as u32;
         let check = self.push_frame(
             FK::PrevCheck {
@@ -420,12 +432,37 @@ impl Machine {
             },
             next,
         );
-        self.cur = self.prev_inner(ctx, &c, k, env1, check);
+        self.cur = self.prev_inner(ctx, k, env1, check);
         true
     }
 
-    fn prev_inner(&mut self, ctx: u32, c: &ForallCtx, k: u32, env1: Addr, next: u32) -> u32 {
-        if (k as usize) + 1 < c.vars_outer.len() {
+    /// The slot of variable `k` (outermost first) of forall `ctx`, and the size of its
+    /// environment (no copy of the context: this runs for every level of every proof).
+    #[inline]
+    fn prev_slot(&self, ctx: u32, k: u32) -> (u32, u32) {
+        let c = &self.fctx[ctx as usize];
+        (c.vars_outer[k as usize], c.nvars)
+    }
+
+    /// [`Machine::copy_env`] with the one fresh slot `fresh`.
+    fn copy_env1(&mut self, env: Addr, nvars: u32, fresh: u32) -> Addr {
+        let base = self.heap.cells.len() as Addr;
+        let cells = &mut self.heap.cells;
+        cells.reserve(nvars as usize);
+        for s in 0..nvars {
+            if s == fresh {
+                cells.push(Cell::Ref(base + s));
+            } else {
+                cells.push(Cell::Ref(env + s));
+            }
+        }
+        base
+    }
+
+    fn prev_inner(&mut self, ctx: u32, k: u32, env1: Addr, next: u32) -> u32 {
+        let c = &self.fctx[ctx as usize];
+        let (levels, body, nvars) = (c.vars_outer.len(), c.body, c.nvars);
+        if (k as usize) + 1 < levels {
             self.push_frame(
                 FK::PrevStart {
                     ctx,
@@ -437,9 +474,9 @@ impl Machine {
         } else {
             self.push_frame(
                 FK::Goal {
-                    g: c.body,
+                    g: body,
                     env: env1,
-                    nvars: c.nvars,
+                    nvars,
                 },
                 next,
             )
@@ -459,13 +496,14 @@ impl Machine {
         if !matches!(self.heap.cell(d), Cell::Ref(_)) {
             return false;
         }
-        let ex = self.heap.excl(d).to_vec();
-        if ex.is_empty() {
+        let len = self.heap.excl(d).len();
+        if len == 0 {
             return true;
         }
         self.cut_to(barrier);
         let mut n = next;
-        for v in ex.into_iter().rev() {
+        for i in (0..len).rev() {
+            let v = self.heap.excl(d)[i];
             n = self.push_frame(
                 FK::PrevValue {
                     ctx,
@@ -481,13 +519,12 @@ impl Machine {
     }
 
     pub(crate) fn prev_value(&mut self, ctx: u32, k: u32, env: Addr, val: Addr, next: u32) -> bool {
-        let c = self.fctx[ctx as usize].clone();
-        let slot = c.vars_outer[k as usize];
-        let env2 = self.copy_env(env, c.nvars, &[slot]);
+        let (slot, nvars) = self.prev_slot(ctx, k);
+        let env2 = self.copy_env1(env, nvars, slot);
         if !self.unify(env2 + slot, val) {
             return false;
         }
-        self.cur = self.prev_inner(ctx, &c, k, env2, next);
+        self.cur = self.prev_inner(ctx, k, env2, next);
         true
     }
 }

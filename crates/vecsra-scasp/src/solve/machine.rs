@@ -227,6 +227,9 @@ pub struct Anc {
     pub prev_same: u32,
     /// Number of `not` ancestors from the root down to this one, itself included.
     pub negc: u32,
+    /// The ground hash of the atom when it was ground at its checks (reused when the goal
+    /// is logged at its exit).
+    pub gh: Option<u64>,
 }
 
 /// Kind of a proved-log entry.
@@ -257,6 +260,10 @@ pub struct ProvedEntry {
     pub gh: u64,
     /// [`crate::term::Heap::atomic_key`] of the first argument when logged (a constant stays one).
     pub key: Option<u64>,
+    /// When not `ground`: an unbound variable of the atom when logged ([`NONE`] otherwise).
+    /// While it stays unbound the atom is not ground, so it cannot be identical to a ground
+    /// goal (the checks of §3.3 skip such entries without a term walk).
+    pub wit: Addr,
 }
 
 /// Leaf kinds of the event log.
@@ -432,6 +439,8 @@ pub struct Machine {
     started: bool,
     /// CLP(Q) store hook (None until CLP(Q) is used).
     pub clp: crate::constraints::ClpState,
+    /// The ground hash of the goal the last CHS check ran on, when it was ground.
+    pub(crate) last_gh: Option<u64>,
 }
 
 impl Machine {
@@ -459,6 +468,7 @@ impl Machine {
             next_check: 1024,
             started: false,
             clp: Default::default(),
+            last_gh: None,
         };
         let q = m.query.clone();
         m.query_env = m.heap.cells.len() as Addr;
@@ -557,19 +567,38 @@ impl Machine {
     }
 
     pub(crate) fn add_proved(&mut self, kind: PK, atom: Addr, neg: bool, fun: FunId) {
+        self.add_proved_h(kind, atom, neg, fun, None)
+    }
+
+    /// [`Machine::add_proved`]; `known` is the ground hash of `atom` when it is known to be
+    /// ground (it was when its checks ran: a ground term stays ground and identical).
+    pub(crate) fn add_proved_h(
+        &mut self,
+        kind: PK,
+        atom: Addr,
+        neg: bool,
+        fun: FunId,
+        known: Option<u64>,
+    ) {
         let i = self.proved.len() as u32;
-        let (ground, gh, key) = if kind == PK::Proved {
+        let (ground, gh, key, wit) = if kind == PK::Proved {
             // Reused entries take part in no check (§3.3 reads `Plain` and `Chs` only).
-            (false, 0, None)
+            (false, 0, None, NONE)
         } else {
             let syms = &self.prog.symbols;
-            let gh = self.heap.ground_hash(syms, atom);
+            let gh = match known {
+                Some(h) => Ok(h),
+                None => self.heap.ground_hash_or_var(syms, atom),
+            };
             let d = self.heap.deref(atom);
             let key = match self.heap.cell(d) {
                 Cell::Fun(_) => self.heap.atomic_key(d + 1),
                 _ => None,
             };
-            (gh.is_some(), gh.unwrap_or(0), key)
+            match gh {
+                Ok(h) => (true, h, key, NONE),
+                Err(v) => (false, 0, key, v),
+            }
         };
         let e = ProvedEntry {
             kind,
@@ -579,6 +608,7 @@ impl Machine {
             ground,
             gh,
             key,
+            wit,
         };
         self.proved.push(e);
         if kind != PK::Proved {
@@ -614,6 +644,7 @@ impl Machine {
             parent: self.cur_anc,
             prev_same,
             negc,
+            gh: None,
         });
         self.cur_anc = anc;
         self.anc_undo.push((fun, prev_same));
@@ -743,7 +774,7 @@ impl Machine {
             FK::Exit { anc } => {
                 let a = self.ancs[anc as usize];
                 self.events.push(Event::Exit);
-                self.add_proved(PK::Plain, a.atom, a.neg, a.fun);
+                self.add_proved_h(PK::Plain, a.atom, a.neg, a.fun, a.gh);
                 self.pop_anc(anc);
                 true
             }
@@ -963,7 +994,7 @@ impl Machine {
 
     /// Solves user goal `atom` of predicate `pid` (§3.2 item 6, 8).
     pub(crate) fn call_user(&mut self, pid: PredId, atom: Addr, next: u32) -> bool {
-        let prog = self.prog.clone();
+        let prog = self.program();
         let pred = prog.pred(pid);
         let neg = pred.polarity == Polarity::Neg;
         if pred.clauses.is_empty() && !pred.dynamic {
@@ -1025,10 +1056,11 @@ impl Machine {
                         clause: pred.clauses[0],
                     });
                     self.events.push(Event::Exit);
-                    self.add_proved(PK::Plain, atom, true, pred.fun);
+                    self.add_proved_h(PK::Plain, atom, true, pred.fun, self.last_gh);
                     return true;
                 }
                 let anc = self.push_anc(atom, pred.fun, neg, pid);
+                self.ancs[anc as usize].gh = self.last_gh;
                 let exit = self.push_frame(FK::Exit { anc }, next);
                 if fast && let Some(done) = self.try_dual_skip(pid, atom, exit) {
                     return done;
@@ -1087,7 +1119,7 @@ impl Machine {
                 cont,
             );
         }
-        let prog = self.prog.clone();
+        let prog = self.program();
         let cid = cl[pos as usize];
         let clause = prog.clause(cid);
         self.events.push(Event::Enter {
@@ -1144,7 +1176,7 @@ impl Machine {
     /// fact, `Some(false)` when it is not; `None` when the fast path does not apply. The
     /// tables are built once per program or fact version (`compile::facts`).
     fn fact_probe(&mut self, pid: PredId, atom: Addr) -> Option<bool> {
-        let prog = self.prog.clone();
+        let prog = self.program();
         let table = prog.ground_table(pid)?;
         let d = self.heap.deref(atom);
         let n = match self.heap.cell(d) {
