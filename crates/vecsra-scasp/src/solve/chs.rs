@@ -31,37 +31,73 @@ struct Bucket {
     nonground: Vec<u32>,
     /// `Chs` entries.
     chs: Vec<u32>,
-    /// `Plain` entries ground when logged, by [`crate::term::Heap::ground_hash`] (only
-    /// kept in the per-key buckets).
-    plain_ground: FxHashMap<u64, Vec<u32>>,
+    /// `Plain` entries ground when logged, by [`crate::term::Heap::ground_hash`]: the
+    /// newest entry of each hash, older ones through [`RelTable::chain`] (only kept in the
+    /// per-key buckets; no vector per hash).
+    plain_ground: FxHashMap<u64, u32>,
 }
 
 impl Bucket {
-    fn push(&mut self, i: u32, e: &ProvedEntry, hashed: bool) {
+    fn push(&mut self, i: u32, e: &ProvedEntry, hashed: bool, chain: &mut Vec<u32>) {
         self.all.push(i);
         if !e.ground {
             self.nonground.push(i);
         } else if hashed && e.kind == PK::Plain {
-            self.plain_ground.entry(e.gh).or_default().push(i);
+            let prev = self.plain_ground.insert(e.gh, i).unwrap_or(NONE);
+            if chain.len() <= i as usize {
+                chain.resize(i as usize + 1, NONE);
+            }
+            chain[i as usize] = prev;
         }
         if e.kind == PK::Chs {
             self.chs.push(i);
         }
     }
 
-    fn pop(&mut self, e: &ProvedEntry, hashed: bool) {
+    fn pop(&mut self, i: u32, e: &ProvedEntry, hashed: bool, chain: &[u32]) {
         self.all.pop();
         if !e.ground {
             self.nonground.pop();
-        } else if hashed
-            && e.kind == PK::Plain
-            && let Some(v) = self.plain_ground.get_mut(&e.gh)
-        {
-            v.pop();
+        } else if hashed && e.kind == PK::Plain {
+            match chain[i as usize] {
+                NONE => {
+                    self.plain_ground.remove(&e.gh);
+                }
+                prev => {
+                    self.plain_ground.insert(e.gh, prev);
+                }
+            }
         }
         if e.kind == PK::Chs {
             self.chs.pop();
         }
+    }
+
+    /// The `Plain` ground entries with hash `h`, newest first.
+    fn ground_with<'a>(&self, h: u64, chain: &'a [u32]) -> Chain<'a> {
+        Chain {
+            next: self.plain_ground.get(&h).copied().unwrap_or(NONE),
+            chain,
+        }
+    }
+}
+
+/// Walks a hash chain of [`Bucket::plain_ground`], newest first.
+struct Chain<'a> {
+    next: u32,
+    chain: &'a [u32],
+}
+
+impl Iterator for Chain<'_> {
+    type Item = u32;
+    #[inline]
+    fn next(&mut self) -> Option<u32> {
+        if self.next == NONE {
+            return None;
+        }
+        let r = self.next;
+        self.next = self.chain[r as usize];
+        Some(r)
     }
 }
 
@@ -116,26 +152,26 @@ impl FunRels {
     }
 
     /// Indexes entry `i`.
-    pub(crate) fn push(&mut self, i: u32, e: &ProvedEntry) {
+    fn push(&mut self, i: u32, e: &ProvedEntry, chain: &mut Vec<u32>) {
         let r = self.side(e.neg);
-        r.every.push(i, e, false);
+        r.every.push(i, e, false, chain);
         match e.key {
-            Some(k) => r.by_key.entry(k).or_default().push(i, e, true),
-            None => r.unkeyed.push(i, e, true),
+            Some(k) => r.by_key.entry(k).or_default().push(i, e, true, chain),
+            None => r.unkeyed.push(i, e, true, chain),
         }
     }
 
-    /// Removes entry `e`, the newest one indexed (undo on backtracking).
-    pub(crate) fn pop(&mut self, e: &ProvedEntry) {
+    /// Removes entry `e` (index `i`), the newest one indexed (undo on backtracking).
+    fn pop(&mut self, i: u32, e: &ProvedEntry, chain: &[u32]) {
         let r = self.side(e.neg);
-        r.every.pop(e, false);
+        r.every.pop(i, e, false, chain);
         match e.key {
             Some(k) => {
                 if let Some(b) = r.by_key.get_mut(&k) {
-                    b.pop(e, true);
+                    b.pop(i, e, true, chain);
                 }
             }
-            None => r.unkeyed.pop(e, true),
+            None => r.unkeyed.pop(i, e, true, chain),
         }
     }
 }
@@ -146,9 +182,26 @@ pub struct RelTable {
     /// Functor id → 1 + index into `tabs` (0: none yet).
     slot: Vec<u32>,
     tabs: Vec<FunRels>,
+    /// Proved-log index → the next older entry with the same ground hash in the same
+    /// bucket ([`NONE`]: none), for the entries in a [`Bucket::plain_ground`] chain.
+    chain: Vec<u32>,
 }
 
 impl RelTable {
+    /// Indexes proved-log entry `i` (functor `e.fun`).
+    pub(crate) fn push(&mut self, i: u32, e: &ProvedEntry) {
+        let mut chain = std::mem::take(&mut self.chain);
+        self.get_mut(e.fun).push(i, e, &mut chain);
+        self.chain = chain;
+    }
+
+    /// Removes entry `e` (index `i`), the newest one indexed.
+    pub(crate) fn pop(&mut self, i: u32, e: &ProvedEntry) {
+        let chain = std::mem::take(&mut self.chain);
+        self.get_mut(e.fun).pop(i, e, &chain);
+        self.chain = chain;
+    }
+
     /// The entries of functor `f` (created empty on first use).
     pub(crate) fn get_mut(&mut self, f: FunId) -> &mut FunRels {
         let i = f.0 as usize;
@@ -216,7 +269,7 @@ impl Machine {
         let empty = FunRels::default();
         let mut work = 0u64;
         let rels = table.get(fun).unwrap_or(&empty);
-        let v = self.chs_check_in(fun, atom, neg, rels, &mut work);
+        let v = self.chs_check_in(fun, atom, neg, rels, &table.chain, &mut work);
         // Every visited ancestor or proved-log entry counts against the step limit (§3.12),
         // so it also bounds a deep derivation whose checks grow with its depth.
         self.steps += work;
@@ -235,6 +288,7 @@ impl Machine {
         atom: Addr,
         neg: bool,
         rels: &FunRels,
+        chain: &[u32],
         work: &mut u64,
     ) -> Verdict {
         let prog = self.program();
@@ -264,15 +318,13 @@ impl Machine {
         // 1. already proved
         if let Some(h) = gh {
             for b in same.buckets(class).into_iter().flatten() {
-                if let Some(v) = b.plain_ground.get(&h) {
-                    for &r in v.iter().rev() {
-                        *work += 1;
-                        if self
-                            .heap
-                            .identical(syms, atom, self.proved[r as usize].atom)
-                        {
-                            return Verdict::Proved;
-                        }
+                for r in b.ground_with(h, chain) {
+                    *work += 1;
+                    if self
+                        .heap
+                        .identical(syms, atom, self.proved[r as usize].atom)
+                    {
+                        return Verdict::Proved;
                     }
                 }
                 for &r in b.nonground.iter().rev() {
@@ -321,10 +373,8 @@ impl Machine {
             m.heap.identical(syms, atom, a) || (!ground && m.goal_variant(atom, a))
         };
         for b in comp.buckets(class).into_iter().flatten() {
-            if let Some(h) = gh
-                && let Some(v) = b.plain_ground.get(&h)
-            {
-                for &r in v.iter().rev() {
+            if let Some(h) = gh {
+                for r in b.ground_with(h, chain) {
                     *work += 1;
                     if contra(self, self.proved[r as usize].atom) {
                         return Verdict::Fail;

@@ -290,6 +290,7 @@ fn skipped_row_node(
     skip: &DualSkip,
     row: u32,
     parent: &Node,
+    ne: &std::sync::Arc<str>,
 ) -> Option<Node> {
     let outer = prog.clause(skip.clause);
     let GoalTpl::Not(rpid, _) = outer.body.get(row as usize)? else {
@@ -301,10 +302,7 @@ fn skipped_row_node(
         return None;
     };
     let name = prog.symbols.name_arc(prog.symbols.fun(rp.fun).sym).clone();
-    let diseq = Term::compound(
-        BuiltinId::NotUnify.name(),
-        vec![args.first()?.clone(), key_term(prog, key)?],
-    );
+    let diseq = Term::Compound(ne.clone(), vec![args.first()?.clone(), key_term(prog, key)?]);
     Some(Node {
         kind: NodeKind::Goal,
         neg: true,
@@ -340,9 +338,11 @@ pub fn row_nodes(
     let Some(skip) = prog.dual_skip(pid) else {
         return Vec::new();
     };
-    (from..to)
-        .filter_map(|r| skipped_row_node(prog, skip, r, parent))
-        .collect()
+    // one name for every `\=` node of the run (a shared `Arc`, not one allocation each)
+    let ne: std::sync::Arc<str> = std::sync::Arc::from(BuiltinId::NotUnify.name());
+    let mut out = Vec::with_capacity(to.saturating_sub(from) as usize);
+    out.extend((from..to).filter_map(|r| skipped_row_node(prog, skip, r, parent, &ne)));
+    out
 }
 
 #[cfg(test)]

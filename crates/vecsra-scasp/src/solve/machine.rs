@@ -540,7 +540,8 @@ impl Machine {
         while self.proved.len() > s.proved as usize {
             let e = self.proved.pop().expect("proved entry");
             if e.kind != PK::Proved {
-                self.rels.get_mut(e.fun).pop(&e);
+                let i = self.proved.len() as u32;
+                self.rels.pop(i, &e);
             }
         }
         while self.anc_undo.len() > s.anc_undo as usize {
@@ -612,7 +613,7 @@ impl Machine {
         };
         self.proved.push(e);
         if kind != PK::Proved {
-            self.rels.get_mut(fun).push(i, &e);
+            self.rels.push(i, &e);
         }
     }
 
