@@ -444,17 +444,22 @@ impl Machine {
         (c.vars_outer[k as usize], c.nvars)
     }
 
-    /// [`Machine::copy_env`] with the one fresh slot `fresh`.
+    /// [`Machine::copy_env`] with the one fresh slot `fresh`, for `prev`. Every other slot
+    /// holds what the original slot dereferences to (its value, or a reference to its
+    /// unbound variable) instead of a reference to the slot: the same term for every reader
+    /// (all of them dereference), without the reference chains that nested levels would
+    /// otherwise build (one more link per level). The original's bindings are older than
+    /// the copy, so no backtracking can undo them while the copy lives.
     fn copy_env1(&mut self, env: Addr, nvars: u32, fresh: u32) -> Addr {
         let base = self.heap.cells.len() as Addr;
-        let cells = &mut self.heap.cells;
-        cells.reserve(nvars as usize);
+        self.heap.cells.reserve(nvars as usize);
         for s in 0..nvars {
-            if s == fresh {
-                cells.push(Cell::Ref(base + s));
+            let c = if s == fresh {
+                Cell::Ref(base + s)
             } else {
-                cells.push(Cell::Ref(env + s));
-            }
+                self.heap.ref_cell(env + s)
+            };
+            self.heap.cells.push(c);
         }
         base
     }
