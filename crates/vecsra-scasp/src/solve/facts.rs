@@ -302,7 +302,10 @@ fn skipped_row_node(
         return None;
     };
     let name = prog.symbols.name_arc(prog.symbols.fun(rp.fun).sym).clone();
-    let diseq = Term::Compound(ne.clone(), vec![args.first()?.clone(), key_term(prog, key)?]);
+    let diseq = Term::Compound(
+        ne.clone(),
+        vec![args.first()?.clone(), key_term(prog, key)?],
+    );
     Some(Node {
         kind: NodeKind::Goal,
         neg: true,
