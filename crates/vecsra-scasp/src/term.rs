@@ -90,7 +90,10 @@ pub struct Heap {
     pub strs: Vec<Arc<str>>,
     /// Undo records.
     pub trail: Vec<Undo>,
-    attr_of: FxHashMap<Addr, u32>,
+    /// Cell address → index into `attrs` (`NO_ATTR`: none; addresses past the end have
+    /// none). Dense: looked up on every variable binding. Every change is trailed, and the
+    /// trail is undone before cells are dropped, so no stale entry survives a cell.
+    attr_of: Vec<u32>,
     attrs: Vec<Attr>,
     scratch: Vec<(Addr, Addr)>,
     pending: Vec<(Addr, Addr)>,
@@ -269,13 +272,7 @@ impl Heap {
                 Undo::ExclIns(a, pos) => {
                     self.attrs[a as usize].excl.remove(pos as usize);
                 }
-                Undo::Attr(v, old) => {
-                    if old == NO_ATTR {
-                        self.attr_of.remove(&v);
-                    } else {
-                        self.attr_of.insert(v, old);
-                    }
-                }
+                Undo::Attr(v, old) => self.attr_of[v as usize] = old,
             }
         }
     }
@@ -408,9 +405,18 @@ impl Heap {
 
     // ---------------------------------------------------------------- attributes
 
+    /// Index into `attrs` of the attribute of `v`, or `NO_ATTR`.
+    #[inline]
+    fn attr_idx(&self, v: Addr) -> u32 {
+        self.attr_of.get(v as usize).copied().unwrap_or(NO_ATTR)
+    }
+
     /// The attribute of variable `v` (dereferenced), if any.
     pub fn attr(&self, v: Addr) -> Option<&Attr> {
-        self.attr_of.get(&v).map(|&i| &self.attrs[i as usize])
+        match self.attr_idx(v) {
+            NO_ATTR => None,
+            i => Some(&self.attrs[i as usize]),
+        }
     }
 
     /// The exclusion set of `v` (empty when none).
@@ -428,29 +434,34 @@ impl Heap {
 
     /// True when `v` has any attribute.
     pub fn has_attr(&self, v: Addr) -> bool {
-        self.attr_of.contains_key(&v)
+        self.attr_idx(v) != NO_ATTR
     }
 
     /// Replaces the attribute of `v` (trailed).
     pub fn set_attr(&mut self, v: Addr, a: Attr) {
-        let old = self.attr_of.get(&v).copied().unwrap_or(NO_ATTR);
+        let old = self.attr_idx(v);
         self.attrs.push(a);
         let idx = self.attrs.len() as u32 - 1;
-        self.attr_of.insert(v, idx);
+        if self.attr_of.len() <= v as usize {
+            self.attr_of.resize(v as usize + 1, NO_ATTR);
+        }
+        self.attr_of[v as usize] = idx;
         self.trail.push(Undo::Attr(v, old));
     }
 
     /// Gives `v` an empty attribute when it has none (the oracle's `neg_var/2` side
     /// effect: such a variable counts as constrained for bindings and variant checks).
     pub fn mark_attr(&mut self, v: Addr) {
-        if !self.attr_of.contains_key(&v) {
+        if !self.has_attr(v) {
             self.set_attr(v, Attr::default());
         }
     }
 
     /// Removes the attribute of `v` (trailed).
     pub fn clear_attr(&mut self, v: Addr) {
-        if let Some(old) = self.attr_of.remove(&v) {
+        let old = self.attr_idx(v);
+        if old != NO_ATTR {
+            self.attr_of[v as usize] = NO_ATTR;
             self.trail.push(Undo::Attr(v, old));
         }
     }
@@ -466,7 +477,8 @@ impl Heap {
     /// duplicates; `ord_add_element`).
     pub fn add_excl(&mut self, syms: &Interner, v: Addr, val: Addr) {
         let val = self.deref(val);
-        let Some(&idx) = self.attr_of.get(&v) else {
+        let idx = self.attr_idx(v);
+        if idx == NO_ATTR {
             self.set_attr(
                 v,
                 Attr {
@@ -475,7 +487,7 @@ impl Heap {
                 },
             );
             return;
-        };
+        }
         // In place, with the insertion on the trail: every undo goes through the trail in
         // reverse order, so the arena entry is back as it was whenever a mark is restored
         // (a copy per added value made a set of n values cost O(n²) time and memory).
@@ -624,9 +636,10 @@ impl Heap {
         self.scratch = stack;
         if ok {
             'outer: for &(v, t) in &pending {
-                let Some(&ai) = self.attr_of.get(&v) else {
+                let ai = self.attr_idx(v);
+                if ai == NO_ATTR {
                     continue;
-                };
+                }
                 let mut j = 0;
                 while j < self.attrs[ai as usize].excl.len() {
                     let s = self.attrs[ai as usize].excl[j];

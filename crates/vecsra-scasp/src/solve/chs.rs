@@ -9,6 +9,26 @@ use crate::symbols::FunId;
 use crate::term::{Addr, Cell};
 use rustc_hash::FxHashMap;
 
+#[cfg(test)]
+thread_local! {
+    /// Tests: visit every nonground entry with a full term walk (no witness, no [`XKey`]
+    /// skip), to compare against.
+    static INDEX_OFF: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// False in tests that compare against the unindexed scans.
+#[inline]
+fn index_on() -> bool {
+    #[cfg(test)]
+    {
+        !INDEX_OFF.with(|c| c.get())
+    }
+    #[cfg(not(test))]
+    {
+        true
+    }
+}
+
 /// Outcome of the checks.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Verdict {
@@ -362,9 +382,10 @@ impl Machine {
             _ => Class::Unkeyed,
         };
         let plain = |m: &Machine, r: u32| m.proved[r as usize].kind == PK::Plain;
+        let indexed = index_on();
         let still_nonground = |m: &Machine, r: u32| {
             let w = m.proved[r as usize].wit;
-            w != NONE && m.heap.is_unbound(w)
+            indexed && w != NONE && m.heap.is_unbound(w)
         };
         // 1. already proved
         if let Some(h) = gh {
@@ -542,7 +563,7 @@ impl Machine {
             }
         }
         // a CLP(Q) post binds the variables it fixes without the exclusion check
-        let exact = self.clp.is_empty();
+        let exact = self.clp.is_empty() && index_on();
         for k in b.ng_keys.iter().rev() {
             let a = self.heap.deref(d + 1 + k.pos);
             let skip = exact
@@ -693,5 +714,108 @@ impl Machine {
                 false
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::INDEX_OFF;
+    use crate::api::{Engine, EngineOptions, QueryLimits};
+    use crate::output::tree::TreeMode;
+    use crate::solve::ForallAlgo;
+    use std::path::Path;
+
+    /// Everything an answer prints (bindings, model, default and `--long` trees, JSON) for
+    /// up to `n` answers, with the indexed or the unindexed scans of nonground entries.
+    fn run(src: &str, query: Option<&str>, forall: ForallAlgo, n: usize, off: bool) -> String {
+        INDEX_OFF.with(|c| c.set(off));
+        let prog = Engine::new(EngineOptions {
+            forall,
+            ..Default::default()
+        })
+        .load_str("t.pl", src, &[]);
+        let mut out = String::new();
+        let Ok(prog) = prog else {
+            return "no load".into();
+        };
+        let limits = QueryLimits {
+            max_answers: Some(n),
+            max_steps: Some(3_000_000),
+            ..Default::default()
+        };
+        let it = match query {
+            Some(q) => prog.session().query(q, limits).ok(),
+            None => prog.session().program_query(limits),
+        };
+        let Some(it) = it else {
+            return "no query".into();
+        };
+        for a in it {
+            let Ok(a) = a else {
+                out.push_str("stopped\n");
+                break;
+            };
+            let names: Vec<String> = a.data.query_vars.iter().map(|(n, _)| n.clone()).collect();
+            for v in names {
+                out.push_str(&format!("{v} = {}\n", a.binding_text(&v)));
+            }
+            out.push_str(&a.model_text().join(" "));
+            out.push_str(&a.tree_text(TreeMode::Mid));
+            out.push_str(&a.tree_text(TreeMode::Long));
+            out.push_str(&a.to_json(true).to_string());
+        }
+        INDEX_OFF.with(|c| c.set(false));
+        out
+    }
+
+    /// A nonground entry `not q(X)` with `X ∉ [a]` that becomes ground later is still
+    /// found by rule 1 (already proved) and rule 3 (contradiction); one whose variable
+    /// excludes the goal's constant is rightly left out.
+    #[test]
+    fn excluded_constants_skip_only_entries_that_cannot_match() {
+        let src = "q(a).\nr(b).\nr(c).\ns(X) :- not q(X), r(X).\n";
+        for q in [
+            "not q(X), X = b, not q(b)",
+            "not q(X), X = b, q(b)",
+            "not q(X), not q(a)",
+            "not q(X), q(Y)",
+            "s(X), not q(X)",
+            "not q(X), r(X), not q(c)",
+            "not q(X), X = Y, q(Y)",
+        ] {
+            for forall in [ForallAlgo::All, ForallAlgo::Prev] {
+                let on = run(src, Some(q), forall, 5, false);
+                let off = run(src, Some(q), forall, 5, true);
+                assert_eq!(on, off, "{q}");
+            }
+        }
+        let proved = run(src, Some("not q(X), X = b, not q(b)"), ForallAlgo::All, 1, false);
+        assert!(proved.contains("proved(not q(b))"), "{proved}");
+    }
+
+    /// Every conformance program, under both forall algorithms: the indexed scans print
+    /// exactly what the full scans print.
+    #[test]
+    fn indexed_scans_answer_like_full_scans_on_the_corpus() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/conformance");
+        let mut n = 0;
+        for dir in [root.clone(), root.join("random"), root.join("terms")] {
+            let mut files: Vec<_> = std::fs::read_dir(&dir)
+                .expect("conformance folder")
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| p.extension().is_some_and(|x| x == "pl"))
+                .collect();
+            files.sort();
+            for f in files {
+                let src = std::fs::read_to_string(&f).expect("program");
+                for forall in [ForallAlgo::All, ForallAlgo::Prev] {
+                    let on = run(&src, None, forall, 4, false);
+                    let off = run(&src, None, forall, 4, true);
+                    assert_eq!(on, off, "{} {forall:?}", f.display());
+                }
+                n += 1;
+            }
+        }
+        assert!(n > 300, "{n} programs");
     }
 }
