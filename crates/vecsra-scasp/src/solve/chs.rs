@@ -11,7 +11,7 @@ use rustc_hash::FxHashMap;
 
 #[cfg(test)]
 thread_local! {
-    /// Tests: visit every nonground entry with a full term walk (no witness, no [`XKey`]
+    /// Tests: visit every nonground entry with a full term walk (no witness
     /// skip), to compare against.
     static INDEX_OFF: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
 }
@@ -49,12 +49,6 @@ struct Bucket {
     all: Vec<u32>,
     /// Entries whose atom was not ground when logged.
     nonground: Vec<u32>,
-    /// The `nonground` entries without an [`XKey`].
-    ng_plain: Vec<u32>,
-    /// The `nonground` entries with an [`XKey`], by key; `ng_keys` lists the keys with a
-    /// non-empty list in the order they got one (they empty in reverse order).
-    ng_x: FxHashMap<XKey, Vec<u32>>,
-    ng_keys: Vec<XKey>,
     /// `Chs` entries.
     chs: Vec<u32>,
     /// `Plain` entries ground when logged, by [`crate::term::Heap::ground_hash`]: the
@@ -68,16 +62,6 @@ impl Bucket {
         self.all.push(i);
         if !e.ground {
             self.nonground.push(i);
-            match e.xkey {
-                None => self.ng_plain.push(i),
-                Some(k) => {
-                    let l = self.ng_x.entry(k).or_default();
-                    if l.is_empty() {
-                        self.ng_keys.push(k);
-                    }
-                    l.push(i);
-                }
-            }
         } else if hashed && e.kind == PK::Plain {
             let prev = self.plain_ground.insert(e.gh, i).unwrap_or(NONE);
             if chain.len() <= i as usize {
@@ -94,19 +78,6 @@ impl Bucket {
         self.all.pop();
         if !e.ground {
             self.nonground.pop();
-            match e.xkey {
-                None => {
-                    self.ng_plain.pop();
-                }
-                Some(k) => {
-                    if let Some(l) = self.ng_x.get_mut(&k) {
-                        l.pop();
-                        if l.is_empty() {
-                            self.ng_keys.pop();
-                        }
-                    }
-                }
-            }
         } else if hashed && e.kind == PK::Plain {
             match chain[i as usize] {
                 NONE => {
@@ -129,28 +100,6 @@ impl Bucket {
             chain,
         }
     }
-}
-
-/// What a nonground proved entry is known never to match (exactly, whatever happens to
-/// it later): the variable at argument `pos` of its atom had `val` in its exclusion set
-/// when it was logged. An exclusion set only grows until the entry is undone, and neither
-/// the variable nor a variable it is later bound to can take an excluded value, so the
-/// entry can become neither identical to nor a variant of a goal that has that constant
-/// at `pos`. And since the variable had an attribute, the term at `pos` stays a
-/// non-variable or a variable with an attribute (binding two variables gives the survivor
-/// the union of their sets), so it is never identical to nor a variant of a goal's plain
-/// unattributed variable at `pos` either (§3.3 rules 1 and 3 compare with identity and
-/// variance only). See [`Machine::xkey_of`]. Only used while no CLP(Q) constraint was
-/// posted (a post binds the variables it fixes without the exclusion check).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub struct XKey {
-    /// Argument position (from 0).
-    pub pos: u32,
-    /// The excluded constant: `false` for an atom (`val` its symbol), `true` for a small
-    /// integer.
-    pub int: bool,
-    /// Its value.
-    pub val: u64,
 }
 
 /// Walks a hash chain of [`Bucket::plain_ground`], newest first.
@@ -399,20 +348,17 @@ impl Machine {
                         return Verdict::Proved;
                     }
                 }
-                let mut found = false;
-                self.for_nonground(b, d, false, &mut |m, r| {
+                for &r in b.nonground.iter().rev() {
                     *work += 1;
                     // an entry whose variable is still unbound is not ground, so not `G`
-                    if plain(m, r)
-                        && !still_nonground(m, r)
-                        && m.heap.identical(syms, atom, m.proved[r as usize].atom)
+                    if plain(self, r)
+                        && !still_nonground(self, r)
+                        && self
+                            .heap
+                            .identical(syms, atom, self.proved[r as usize].atom)
                     {
-                        found = true;
+                        return Verdict::Proved;
                     }
-                    found
-                });
-                if found {
-                    return Verdict::Proved;
                 }
             }
         }
@@ -456,19 +402,14 @@ impl Machine {
                     }
                 }
             }
-            let mut found = false;
-            self.for_nonground(b, d, !ground, &mut |m, r| {
+            for &r in b.nonground.iter().rev() {
                 *work += 1;
-                if plain(m, r)
-                    && !(ground && still_nonground(m, r))
-                    && contra(m, m.proved[r as usize].atom)
+                if plain(self, r)
+                    && !(ground && still_nonground(self, r))
+                    && contra(self, self.proved[r as usize].atom)
                 {
-                    found = true;
+                    return Verdict::Fail;
                 }
-                found
-            });
-            if found {
-                return Verdict::Fail;
             }
         }
         let mut ai = top;
@@ -544,82 +485,6 @@ impl Machine {
             }
         }
         Verdict::Continue
-    }
-
-    /// Calls `f` on the nonground entries of `b` that can be identical to or a variant of
-    /// goal `d` (dereferenced atom), newest first within each group, until it returns
-    /// true: the entries of an [`XKey`] whose constant `d` has at its position are left
-    /// out, and with `plain_vars` also those where `d` has a variable without attributes.
-    fn for_nonground(
-        &self,
-        b: &Bucket,
-        d: Addr,
-        plain_vars: bool,
-        f: &mut dyn FnMut(&Machine, u32) -> bool,
-    ) {
-        for &r in b.ng_plain.iter().rev() {
-            if f(self, r) {
-                return;
-            }
-        }
-        // a CLP(Q) post binds the variables it fixes without the exclusion check
-        let exact = self.clp.is_empty() && index_on();
-        for k in b.ng_keys.iter().rev() {
-            let a = self.heap.deref(d + 1 + k.pos);
-            let skip = exact
-                && match self.heap.cell(a) {
-                    Cell::Atom(s) => !k.int && u64::from(s.0) == k.val,
-                    Cell::Int(i) => k.int && i as u64 == k.val,
-                    Cell::Ref(_) => plain_vars && !self.heap.has_attr(a),
-                    _ => false,
-                };
-            if skip {
-                continue;
-            }
-            if let Some(l) = b.ng_x.get(k) {
-                for &r in l.iter().rev() {
-                    if f(self, r) {
-                        return;
-                    }
-                }
-            }
-        }
-    }
-
-    /// The [`XKey`] of nonground atom `atom` as it is now: the first argument that is an
-    /// unbound variable with an atom or small integer in its exclusion set (the first such
-    /// member).
-    pub(crate) fn xkey_of(&self, atom: Addr) -> Option<XKey> {
-        let d = self.heap.deref(atom);
-        let Cell::Fun(f) = self.heap.cell(d) else {
-            return None;
-        };
-        for pos in 0..self.syms().fun_arity(f) {
-            let a = self.heap.deref(d + 1 + pos);
-            if !matches!(self.heap.cell(a), Cell::Ref(_)) {
-                continue;
-            }
-            for &v in self.heap.excl(a) {
-                match self.heap.cell(self.heap.deref(v)) {
-                    Cell::Atom(s) => {
-                        return Some(XKey {
-                            pos,
-                            int: false,
-                            val: u64::from(s.0),
-                        });
-                    }
-                    Cell::Int(i) => {
-                        return Some(XKey {
-                            pos,
-                            int: true,
-                            val: i as u64,
-                        });
-                    }
-                    _ => {}
-                }
-            }
-        }
-        None
     }
 
     fn differ_or_undo(&mut self, a: Addr, b: Addr) {
@@ -768,11 +633,11 @@ mod tests {
         out
     }
 
-    /// A nonground entry `not q(X)` with `X ∉ [a]` that becomes ground later is still
-    /// found by rule 1 (already proved) and rule 3 (contradiction); one whose variable
-    /// excludes the goal's constant is rightly left out.
+    /// A nonground entry `not q(X)` (`X ∉ [a]`) that becomes ground later is still found
+    /// by rule 1 (already proved) and rule 3 (contradiction); while its variable is unbound
+    /// it is skipped for ground goals.
     #[test]
-    fn excluded_constants_skip_only_entries_that_cannot_match() {
+    fn entries_that_become_ground_are_still_found() {
         let src = "q(a).\nr(b).\nr(c).\ns(X) :- not q(X), r(X).\n";
         for q in [
             "not q(X), X = b, not q(b)",
@@ -789,12 +654,18 @@ mod tests {
                 assert_eq!(on, off, "{q}");
             }
         }
-        let proved = run(src, Some("not q(X), X = b, not q(b)"), ForallAlgo::All, 1, false);
+        let proved = run(
+            src,
+            Some("not q(X), X = b, not q(b)"),
+            ForallAlgo::All,
+            1,
+            false,
+        );
         assert!(proved.contains("proved(not q(b))"), "{proved}");
     }
 
-    /// Every conformance program, under both forall algorithms: the indexed scans print
-    /// exactly what the full scans print.
+    /// Every conformance program, under both forall algorithms: the scans that skip
+    /// entries by their witness variable print exactly what the full scans print.
     #[test]
     fn indexed_scans_answer_like_full_scans_on_the_corpus() {
         let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/conformance");

@@ -264,8 +264,6 @@ pub struct ProvedEntry {
     /// While it stays unbound the atom is not ground, so it cannot be identical to a ground
     /// goal (the checks of §3.3 skip such entries without a term walk).
     pub wit: Addr,
-    /// When not `ground`: what the entry can never match (`solve::chs::XKey`).
-    pub xkey: Option<crate::solve::chs::XKey>,
 }
 
 /// Leaf kinds of the event log.
@@ -603,11 +601,6 @@ impl Machine {
                 Err(v) => (false, 0, key, v),
             }
         };
-        let xkey = if ground || kind == PK::Proved {
-            None
-        } else {
-            self.xkey_of(atom)
-        };
         let e = ProvedEntry {
             kind,
             atom,
@@ -617,7 +610,6 @@ impl Machine {
             gh,
             key,
             wit,
-            xkey,
         };
         self.proved.push(e);
         if kind != PK::Proved {
