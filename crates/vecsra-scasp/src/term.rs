@@ -782,6 +782,35 @@ impl Heap {
         }
     }
 
+    /// True when compounds `a` and `b` certainly do not unify, as seen from their
+    /// arguments alone (no binding is made): different functors, two different atoms or
+    /// small integers at the same position, or a constant at a position where the other
+    /// has an unbound variable that excludes it (binding it there, or binding it to a
+    /// variable earlier, leaves the value excluded, so the unification fails whatever its
+    /// order). False means "unknown".
+    pub fn clash_at_top(&self, syms: &Interner, a: Addr, b: Addr) -> bool {
+        let (a, b) = (self.deref(a), self.deref(b));
+        let (Cell::Fun(f), Cell::Fun(g)) = (self.cells[a as usize], self.cells[b as usize]) else {
+            return false;
+        };
+        if f != g {
+            return true;
+        }
+        let excludes = |v: Addr, c: Addr| self.excl(v).iter().any(|&s| self.atomic_eq(s, c));
+        for i in 1..=syms.fun_arity(f) {
+            let (x, y) = (self.deref(a + i), self.deref(b + i));
+            match (self.cells[x as usize], self.cells[y as usize]) {
+                (Cell::Atom(p), Cell::Atom(q)) if p != q => return true,
+                (Cell::Int(p), Cell::Int(q)) if p != q => return true,
+                (Cell::Atom(_), Cell::Int(_)) | (Cell::Int(_), Cell::Atom(_)) => return true,
+                (Cell::Ref(_), Cell::Atom(_) | Cell::Int(_)) if excludes(x, y) => return true,
+                (Cell::Atom(_) | Cell::Int(_), Cell::Ref(_)) if excludes(y, x) => return true,
+                _ => {}
+            }
+        }
+        false
+    }
+
     /// True when `a` and `b` unify (nothing is left bound).
     pub fn unifiable(&mut self, syms: &Interner, a: Addr, b: Addr) -> bool {
         self.mgu(syms, a, b).is_some()
@@ -933,6 +962,30 @@ impl Heap {
         b: Addr,
         clp_same: &dyn Fn(Addr, Addr) -> bool,
     ) -> bool {
+        // A cheap pass over the arguments first: a variable against a non-variable, an
+        // attributed variable against a plain one, or two different constants at the same
+        // position already decide it (the coinductive checks mostly meet such pairs).
+        let (da, db) = (self.deref(a), self.deref(b));
+        if let (Cell::Fun(f), Cell::Fun(g)) = (self.cells[da as usize], self.cells[db as usize])
+        {
+            if f != g {
+                return false;
+            }
+            for i in 1..=syms.fun_arity(f) {
+                let (x, y) = (self.deref(da + i), self.deref(db + i));
+                match (self.cells[x as usize], self.cells[y as usize]) {
+                    (Cell::Ref(_), Cell::Ref(_)) => {
+                        if self.has_attr(x) != self.has_attr(y) {
+                            return false;
+                        }
+                    }
+                    (Cell::Ref(_), _) | (_, Cell::Ref(_)) => return false,
+                    (Cell::Atom(p), Cell::Atom(q)) if p != q => return false,
+                    (Cell::Int(p), Cell::Int(q)) if p != q => return false,
+                    _ => {}
+                }
+            }
+        }
         let mut m1: Vec<(Addr, Addr)> = Vec::new();
         let mut stack = PairStack::new((a, b));
         while let Some((x, y)) = stack.pop() {

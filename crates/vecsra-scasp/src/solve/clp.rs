@@ -208,6 +208,10 @@ impl Machine {
     /// unify with the constraints respected (a value in a variable's exclusion set, or
     /// outside its CLP(Q) bounds, does not unify with it); nothing stays bound.
     pub(crate) fn unifiable_constrained(&mut self, a: Addr, b: Addr) -> bool {
+        // most relatives met by rule 5 clash at an argument (a cheap test, no binding)
+        if self.heap.clash_at_top(&self.prog.symbols, a, b) {
+            return false;
+        }
         let mark = self.heap.trail.len() as u32;
         let ok = self.unify(a, b);
         self.heap.undo_trail(mark);
