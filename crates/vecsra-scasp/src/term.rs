@@ -148,17 +148,18 @@ pub fn compare_numbers(a: &Number, b: &Number) -> Ordering {
 /// A LIFO for term walks: the first `N` entries live inline (on the Rust stack), deeper
 /// terms spill to a `Vec`, so walking a small term allocates nothing (the coinductive
 /// checks compare and inspect atoms on every goal).
-struct SmallStack<T: Copy + Default, const N: usize> {
-    inline: [T; N],
+struct SmallStack<T: Copy, const N: usize> {
+    /// `inline[..len]` is initialized (no zeroing of the whole array per walk).
+    inline: [std::mem::MaybeUninit<T>; N],
     len: usize,
     spill: Vec<T>,
 }
 
-impl<T: Copy + Default, const N: usize> SmallStack<T, N> {
+impl<T: Copy, const N: usize> SmallStack<T, N> {
     #[inline]
     fn new(first: T) -> Self {
         let mut s = SmallStack {
-            inline: [T::default(); N],
+            inline: [const { std::mem::MaybeUninit::uninit() }; N],
             len: 0,
             spill: Vec::new(),
         };
@@ -170,7 +171,7 @@ impl<T: Copy + Default, const N: usize> SmallStack<T, N> {
     fn push(&mut self, p: T) {
         // spill is non-empty only while the inline part is full, so LIFO order holds
         if self.len < N {
-            self.inline[self.len] = p;
+            self.inline[self.len] = std::mem::MaybeUninit::new(p);
             self.len += 1;
         } else {
             self.spill.push(p);
@@ -186,7 +187,8 @@ impl<T: Copy + Default, const N: usize> SmallStack<T, N> {
             return None;
         }
         self.len -= 1;
-        Some(self.inline[self.len])
+        // SAFETY: every slot below `len` was written by `push`.
+        Some(unsafe { self.inline[self.len].assume_init() })
     }
 }
 
@@ -876,6 +878,27 @@ impl Heap {
     /// [`Heap::ground_hash`], or the first unbound variable met (dereferenced) when the term
     /// is not ground.
     pub fn ground_hash_or_var(&self, syms: &Interner, a: Addr) -> Result<u64, Addr> {
+        // Fast path for an atom whose arguments are all atomic or unbound (most goals):
+        // the same pre-order walk as below, without the stack.
+        let d = self.deref(a);
+        if let Cell::Fun(f) = self.cells[d as usize] {
+            let mut h = hash_mix(0, hash_mix(3, f.0 as u64));
+            let mut flat = true;
+            for i in 1..=syms.fun_arity(f) {
+                let x = self.deref(d + i);
+                match self.cells[x as usize] {
+                    Cell::Ref(_) => return Err(x),
+                    Cell::Fun(_) => {
+                        flat = false;
+                        break;
+                    }
+                    _ => h = hash_mix(h, self.atomic_key(x).unwrap_or(0)),
+                }
+            }
+            if flat {
+                return Ok(h);
+            }
+        }
         let mut h: u64 = 0;
         let mut stack: SmallStack<Addr, 32> = SmallStack::new(a);
         while let Some(x) = stack.pop() {

@@ -699,9 +699,20 @@ impl Machine {
             {
                 return Stop::Limit;
             }
-            let fr = self.frames[self.cur as usize].clone();
-            self.cur = fr.next;
-            if !self.step(fr.k, fr.next) && !self.backtrack() {
+            let cur = self.cur as usize;
+            let next = self.frames[cur].next;
+            self.cur = next;
+            // the common kinds are read in place (copies of their fields; no clone of the
+            // frame with its reference counts)
+            let ok = match self.frames[cur].k {
+                FK::Goal { g, env, nvars } => self.dispatch(g, env, nvars, next),
+                FK::Exit { anc } => self.exit_goal(anc),
+                _ => {
+                    let k = self.frames[cur].k.clone();
+                    self.step(k, next)
+                }
+            };
+            if !ok && !self.backtrack() {
                 return Stop::Exhausted;
             }
         }
@@ -768,17 +779,21 @@ impl Machine {
         }
     }
 
+    /// The body of the goal on ancestor `anc` is done: log it as proved.
+    #[inline]
+    fn exit_goal(&mut self, anc: u32) -> bool {
+        let a = self.ancs[anc as usize];
+        self.events.push(Event::Exit);
+        self.add_proved_h(PK::Plain, a.atom, a.neg, a.fun, a.gh);
+        self.pop_anc(anc);
+        true
+    }
+
     fn step(&mut self, k: FK, next: u32) -> bool {
         match k {
             FK::Goal { g, env, nvars } => self.dispatch(g, env, nvars, next),
             FK::Heap { pid, atom } => self.call_user(pid, atom, next),
-            FK::Exit { anc } => {
-                let a = self.ancs[anc as usize];
-                self.events.push(Event::Exit);
-                self.add_proved_h(PK::Plain, a.atom, a.neg, a.fun, a.gh);
-                self.pop_anc(anc);
-                true
-            }
+            FK::Exit { anc } => self.exit_goal(anc),
             FK::ForallTry {
                 ctx,
                 entry,
