@@ -284,11 +284,13 @@ impl Machine {
     pub(crate) fn chs_check(&mut self, pid: PredId, atom: Addr, neg: bool) -> Verdict {
         let fun = self.prog.pred(pid).fun;
         // The checks read the indexed log but never change it: move the table out while
-        // they run (two vectors; no copy, no allocation).
-        let table = std::mem::take(&mut self.rels);
-        let empty = FunRels::default();
+        // they run (three vectors; no copy, no allocation).
+        let mut table = std::mem::take(&mut self.rels);
+        // the functor's slot, made once (an empty default per check would write a large
+        // struct on every goal)
+        table.get_mut(fun);
         let mut work = 0u64;
-        let rels = table.get(fun).unwrap_or(&empty);
+        let rels = table.get(fun).expect("slot made above");
         let v = self.chs_check_in(fun, atom, neg, rels, &table.chain, &mut work);
         // Every visited ancestor or proved-log entry counts against the step limit (§3.12),
         // so it also bounds a deep derivation whose checks grow with its depth.
