@@ -233,6 +233,19 @@ impl VarNames for VarIndex {
     }
 }
 
+/// `a.cmp(b)` (byte order, which is code-point order), with an inline loop: atom names
+/// are short, and exclusion sets of atoms sort by name on every insertion.
+#[inline]
+fn cmp_names(a: &str, b: &str) -> Ordering {
+    let (x, y) = (a.as_bytes(), b.as_bytes());
+    for (p, q) in x.iter().zip(y) {
+        if p != q {
+            return p.cmp(q);
+        }
+    }
+    x.len().cmp(&y.len())
+}
+
 /// One step of the term hashes ([`Heap::ground_hash`], [`Heap::atomic_key`], and the fact
 /// tables' hashes in `compile::facts` and the machine's probe).
 #[inline]
@@ -1112,7 +1125,7 @@ impl Heap {
                     } else if eq_only {
                         Ordering::Less
                     } else {
-                        syms.name(p).cmp(syms.name(q))
+                        cmp_names(syms.name(p), syms.name(q))
                     }
                 }
                 (Cell::Str(p), Cell::Str(q)) => self.strs[p as usize].cmp(&self.strs[q as usize]),
@@ -1129,7 +1142,7 @@ impl Heap {
                         let (ff, gg) = (syms.fun(f), syms.fun(g));
                         ff.arity
                             .cmp(&gg.arity)
-                            .then_with(|| syms.name(ff.sym).cmp(syms.name(gg.sym)))
+                            .then_with(|| cmp_names(syms.name(ff.sym), syms.name(gg.sym)))
                     }
                 }
                 _ => {
