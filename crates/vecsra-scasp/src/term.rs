@@ -848,6 +848,11 @@ impl Heap {
     /// `a \= b` taking the first alternative that succeeds (deterministic form used inside
     /// unification hooks and `differ`).
     pub fn disunify_first(&mut self, syms: &Interner, a: Addr, b: Addr) -> bool {
+        // two constants (the exclusion checks of a binding): no unifier walk
+        let (x, y) = (self.deref(a), self.deref(b));
+        if self.atomic_key(x).is_some() && self.atomic_key(y).is_some() {
+            return !self.atomic_eq(x, y);
+        }
         match self.mgu(syms, a, b) {
             None => true,
             Some(alts) => {

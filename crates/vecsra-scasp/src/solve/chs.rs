@@ -567,6 +567,26 @@ impl Machine {
     /// `a \= b`, first successful alternative (CLP(Q) aware).
     pub(crate) fn disunify_first(&mut self, a: Addr, b: Addr) -> bool {
         let prog = self.program();
+        // A variable against a constant (the common case in `differ`): the unifier is that
+        // one binding, computed without the general walk and its vector.
+        let (x, y) = (self.heap.deref(a), self.heap.deref(b));
+        let atomic = |c: Cell| !matches!(c, Cell::Ref(_) | Cell::Fun(_) | Cell::Ptr(_));
+        let (cx, cy) = (self.heap.cell(x), self.heap.cell(y));
+        let one = match (cx, cy) {
+            _ if x == y => return false,
+            (Cell::Ref(_), c) if atomic(c) => Some((x, y)),
+            (c, Cell::Ref(_)) if atomic(c) => Some((y, x)),
+            _ => None,
+        };
+        if let Some((v, val)) = one {
+            let mark = self.heap.trail.len() as u32;
+            if self.apply_ne(v, val, false) {
+                return true;
+            }
+            self.heap.undo_trail(mark);
+            self.clp.undo_to(mark);
+            return false;
+        }
         match self.heap.mgu(&prog.symbols, a, b) {
             None => true,
             Some(alts) => {
