@@ -97,6 +97,12 @@ pub struct Heap {
     attrs: Vec<Attr>,
     scratch: Vec<(Addr, Addr)>,
     pending: Vec<(Addr, Addr)>,
+    /// Cell address → the newest proved-log entry whose witness variable it is
+    /// (`u32::MAX`: none), kept by the solver (`solve::chs`).
+    pub(crate) watch: Vec<u32>,
+    /// Watched variables bound since the solver last looked (a superset: bindings undone
+    /// since stay listed).
+    pub(crate) woke: Vec<Addr>,
 }
 
 /// Borrowed view of a number cell.
@@ -404,9 +410,27 @@ impl Heap {
     /// Binds unbound variable `v` to the term at `t` (no constraint checks).
     #[inline]
     pub fn bind_raw(&mut self, v: Addr, t: Addr) {
+        self.note_bind(v);
+        self.bind_quiet(v, t);
+    }
+
+    /// [`Heap::bind_raw`] without [`Heap::note_bind`] (for bindings undone at once).
+    #[inline]
+    fn bind_quiet(&mut self, v: Addr, t: Addr) {
         let c = self.ref_cell(t);
         self.cells[v as usize] = c;
         self.trail.push(Undo::Bind(v));
+    }
+
+    /// Records that variable `v` is being bound when some proved-log entry watches it
+    /// (`watch`, set by the solver): every binding of a variable goes through here.
+    #[inline]
+    pub fn note_bind(&mut self, v: Addr) {
+        if let Some(&w) = self.watch.get(v as usize)
+            && w != u32::MAX
+        {
+            self.woke.push(v);
+        }
     }
 
     /// Builds the compound `f(args..)` from argument cells; returns the header address.
@@ -754,7 +778,7 @@ impl Heap {
                         break;
                     }
                     out.push((x, y));
-                    self.bind_raw(x, y);
+                    self.bind_quiet(x, y);
                 }
                 (_, Cell::Ref(_)) => {
                     if self.occurs_in(syms, y, x) {
@@ -762,7 +786,7 @@ impl Heap {
                         break;
                     }
                     out.push((y, x));
-                    self.bind_raw(y, x);
+                    self.bind_quiet(y, x);
                 }
                 (Cell::Fun(f), Cell::Fun(g)) => {
                     if f != g {
@@ -1007,8 +1031,7 @@ impl Heap {
         // attributed variable against a plain one, or two different constants at the same
         // position already decide it (the coinductive checks mostly meet such pairs).
         let (da, db) = (self.deref(a), self.deref(b));
-        if let (Cell::Fun(f), Cell::Fun(g)) = (self.cells[da as usize], self.cells[db as usize])
-        {
+        if let (Cell::Fun(f), Cell::Fun(g)) = (self.cells[da as usize], self.cells[db as usize]) {
             if f != g {
                 return false;
             }

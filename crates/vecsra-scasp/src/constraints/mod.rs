@@ -51,6 +51,7 @@ impl ClpState {
                     if matches!(heap.cell(xd), Cell::Ref(_)) {
                         let n = crate::syntax::ast::Number::rational(v);
                         let c = heap.num_cell(&n);
+                        heap.note_bind(xd);
                         heap.cells[xd as usize] = c;
                         heap.trail.push(Undo::Bind(xd));
                     }

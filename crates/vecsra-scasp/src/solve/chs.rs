@@ -49,6 +49,10 @@ struct Bucket {
     all: Vec<u32>,
     /// Entries whose atom was not ground when logged.
     nonground: Vec<u32>,
+    /// The `nonground` entries whose witness variable was bound at some point since they
+    /// were logged ([`ProvedEntry::revived`], in no particular order): only they can have
+    /// become ground.
+    revived: Vec<u32>,
     /// `Chs` entries.
     chs: Vec<u32>,
     /// `Plain` entries ground when logged, by [`crate::term::Heap::ground_hash`]: the
@@ -78,6 +82,11 @@ impl Bucket {
         self.all.pop();
         if !e.ground {
             self.nonground.pop();
+            if e.revived
+                && let Some(p) = self.revived.iter().rposition(|&x| x == i)
+            {
+                self.revived.swap_remove(p);
+            }
         } else if hashed && e.kind == PK::Plain {
             match chain[i as usize] {
                 NONE => {
@@ -178,6 +187,20 @@ impl FunRels {
         match e.key {
             Some(k) => r.by_key.entry(k).or_default().push(i, e, true, chain),
             None => r.unkeyed.push(i, e, true, chain),
+        }
+    }
+
+    /// Puts entry `i` (nonground, its witness just bound) on its buckets' `revived` lists.
+    fn revive(&mut self, i: u32, e: &ProvedEntry) {
+        let r = self.side(e.neg);
+        r.every.revived.push(i);
+        match e.key {
+            Some(k) => {
+                if let Some(b) = r.by_key.get_mut(&k) {
+                    b.revived.push(i);
+                }
+            }
+            None => r.unkeyed.revived.push(i),
         }
     }
 
@@ -286,6 +309,20 @@ impl Machine {
         // The checks read the indexed log but never change it: move the table out while
         // they run (three vectors; no copy, no allocation).
         let mut table = std::mem::take(&mut self.rels);
+        // entries whose witness variable was bound since the last check: revive them
+        while let Some(v) = self.heap.woke.pop() {
+            let mut r = self.heap.watch.get(v as usize).copied().unwrap_or(NONE);
+            while r != NONE {
+                let e = &mut self.proved[r as usize];
+                let next = e.wit_prev;
+                if !e.revived {
+                    e.revived = true;
+                    let e = *e;
+                    table.get_mut(e.fun).revive(r, &e);
+                }
+                r = next;
+            }
+        }
         // the functor's slot, made once (an empty default per check would write a large
         // struct on every goal)
         table.get_mut(fun);
@@ -350,7 +387,9 @@ impl Machine {
                         return Verdict::Proved;
                     }
                 }
-                for &r in b.nonground.iter().rev() {
+                // only an entry whose witness was bound can have become ground
+                let cands = if indexed { &b.revived } else { &b.nonground };
+                for &r in cands.iter().rev() {
                     *work += 1;
                     // an entry whose variable is still unbound is not ground, so not `G`
                     if plain(self, r)
@@ -404,7 +443,12 @@ impl Machine {
                     }
                 }
             }
-            for &r in b.nonground.iter().rev() {
+            let cands = if indexed && ground {
+                &b.revived
+            } else {
+                &b.nonground
+            };
+            for &r in cands.iter().rev() {
                 *work += 1;
                 if plain(self, r)
                     && !(ground && still_nonground(self, r))
@@ -684,6 +728,19 @@ mod tests {
             false,
         );
         assert!(proved.contains("proved(not q(b))"), "{proved}");
+        // the witness bound by head unification (a plain variable, written in place) and
+        // through a unification of two variables
+        let src = "t(_).\nr(b).\nu(X, X).\n";
+        for q in [
+            "t(X), r(X), t(b)",
+            "t(X), u(X, Y), Y = b, t(b)",
+            "t(X), t(Y), X = Y, Y = b, t(b)",
+        ] {
+            let on = run(src, Some(q), ForallAlgo::All, 5, false);
+            let off = run(src, Some(q), ForallAlgo::All, 5, true);
+            assert_eq!(on, off, "{q}");
+            assert!(on.contains("proved(t(b))"), "{q}: {on}");
+        }
     }
 
     /// Every conformance program, under both forall algorithms: the scans that skip

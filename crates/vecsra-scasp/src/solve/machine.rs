@@ -264,6 +264,11 @@ pub struct ProvedEntry {
     /// While it stays unbound the atom is not ground, so it cannot be identical to a ground
     /// goal (the checks of §3.3 skip such entries without a term walk).
     pub wit: Addr,
+    /// The next older entry with the same witness ([`NONE`]: none).
+    pub wit_prev: u32,
+    /// The witness was bound at some point: the entry is on its buckets' `revived` lists
+    /// (`solve::chs`).
+    pub revived: bool,
 }
 
 /// Leaf kinds of the event log.
@@ -542,6 +547,9 @@ impl Machine {
             if e.kind != PK::Proved {
                 let i = self.proved.len() as u32;
                 self.rels.pop(i, &e);
+                if e.wit != NONE {
+                    self.heap.watch[e.wit as usize] = e.wit_prev;
+                }
             }
         }
         while self.anc_undo.len() > s.anc_undo as usize {
@@ -610,7 +618,20 @@ impl Machine {
             gh,
             key,
             wit,
+            wit_prev: NONE,
+            revived: false,
         };
+        let mut e = e;
+        if wit != NONE {
+            // the entry watches its witness (`solve::chs`: rules 1 and 3 for ground goals
+            // only visit entries whose witness was bound since)
+            let w = &mut self.heap.watch;
+            if w.len() <= wit as usize {
+                w.resize(wit as usize + 1, NONE);
+            }
+            e.wit_prev = w[wit as usize];
+            w[wit as usize] = i;
+        }
         self.proved.push(e);
         if kind != PK::Proved {
             self.rels.push(i, &e);
@@ -941,6 +962,7 @@ impl Machine {
                     (TermTpl::Num(Number::Int(i)), Cell::Int(j)) => *i == j,
                     (_, Cell::Ref(_)) if !self.heap.has_attr(ad) => {
                         let c = self.put_tpl(t, env);
+                        self.heap.note_bind(ad);
                         self.heap.cells[ad as usize] = c;
                         self.heap.trail.push(crate::term::Undo::Bind(ad));
                         true
