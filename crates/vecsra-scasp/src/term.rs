@@ -532,10 +532,24 @@ impl Heap {
         // (a copy per added value made a set of n values cost O(n²) time and memory).
         let found = self.attrs[idx as usize]
             .excl
-            .binary_search_by(|&x| self.compare(syms, x, val));
+            .binary_search_by(|&x| self.compare_members(syms, x, val));
         if let Err(pos) = found {
             self.attrs[idx as usize].excl.insert(pos, val);
             self.trail.push(Undo::ExclIns(idx, pos as u32));
+        }
+    }
+
+    /// [`Heap::compare`] of two exclusion-set members (dereferenced), with the atoms and
+    /// small integers that fill most sets compared directly.
+    #[inline]
+    fn compare_members(&self, syms: &Interner, x: Addr, y: Addr) -> Ordering {
+        match (self.cells[x as usize], self.cells[y as usize]) {
+            (Cell::Atom(p), Cell::Atom(q)) if p == q => Ordering::Equal,
+            (Cell::Atom(p), Cell::Atom(q)) => cmp_names(syms.name(p), syms.name(q)),
+            (Cell::Int(p), Cell::Int(q)) => p.cmp(&q),
+            (Cell::Int(_), Cell::Atom(_)) => Ordering::Less,
+            (Cell::Atom(_), Cell::Int(_)) => Ordering::Greater,
+            _ => self.compare(syms, x, y),
         }
     }
 
