@@ -510,6 +510,7 @@ fn load_program(
             name: name.into(),
             text: kb.text_of(&keep),
             dynamic: dynamic.clone(),
+            forall: vecsra_core::agent::AGENT_FORALL,
         })
         .with_context(|| format!("loading the knowledge base as program `{name}`"))?;
     Ok(Loaded {
@@ -1010,9 +1011,17 @@ pub fn bench_table(
     use vecsra_core::reasoner::Reasoner;
     use vecsra_core::reasoner::inproc::InProcReasoner;
     use vecsra_core::replay::{self, TableSpec};
+    // progress on a terminal only, on one line (as `eval`)
+    let tty = std::io::stderr().is_terminal();
+    let progress = |s: &str| {
+        if tty {
+            eprint!("\r\x1b[2Kbench-table: {s}");
+            let _ = std::io::stderr().flush();
+        }
+    };
     let mut recordings = Vec::new();
     for task in TASKS {
-        eprintln!("bench-table: recording {task}");
+        progress(&format!("recording {task}"));
         let scenario = vecsra_sim::load_scenario(task).with_context(|| format!("task `{task}`"))?;
         let mut sim = vecsra_sim::Sim::new(&scenario, scenario.seed)
             .with_context(|| format!("building `{task}`"))?;
@@ -1038,9 +1047,10 @@ pub fn bench_table(
         passes,
         ..TableSpec::default()
     };
-    let rows = replay::table(&recordings, &mut backends, &spec, &mut |s| {
-        eprintln!("bench-table: {s}")
-    })?;
+    let rows = replay::table(&recordings, &mut backends, &spec, &mut |s| progress(s))?;
+    if tty {
+        eprint!("\r\x1b[2K");
+    }
     let machine = machine();
     let date = utc_now();
     let profile = if cfg!(debug_assertions) {

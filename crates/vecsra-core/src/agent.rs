@@ -32,13 +32,17 @@ use crate::facts::{FactSet, dynamic_predicates, emit_facts, query_text};
 use crate::kb::KnowledgeBase;
 use crate::memory::{Action, Memory, action_term, parse_action};
 use crate::reasoner::{
-    ProgramSpec, QueryOptions, QueryStatus, Reasoner, ms, tree_lines, tree_node,
+    Forall, ProgramSpec, QueryOptions, QueryStatus, Reasoner, ms, tree_lines, tree_node,
 };
 use crate::record::{
     AnswerRecord, AttemptRecord, DecisionOutcome, DecisionRecord, EndReason, FactsRecord,
     MissionReport, Percentiles, SliceMismatch, SliceRecord, StageTimings,
 };
 use crate::slice::{FactSlicer, PredKey, RuleSlice, SliceLevel};
+
+/// The forall algorithm (scasp-engine.md §3.6) of every program the agent loads: the sound
+/// `prev`, as the design recommends for VECSR-A (see [`Forall`]).
+pub const AGENT_FORALL: Forall = Forall::Prev;
 
 /// Engine program holding the rule slice.
 pub const SLICE_PROGRAM: &str = "slice";
@@ -129,6 +133,7 @@ impl<'r> Agent<'r> {
                 name: SLICE_PROGRAM.into(),
                 text: slice.text.clone(),
                 dynamic: slice_dynamic.clone(),
+                forall: AGENT_FORALL,
             })?;
             load_warnings.extend(info.warnings);
         }
@@ -136,6 +141,7 @@ impl<'r> Agent<'r> {
             name: FULL_PROGRAM.into(),
             text: full.text.clone(),
             dynamic: dynamic.clone(),
+            forall: AGENT_FORALL,
         })?;
         load_warnings.extend(info.warnings);
         load_warnings.sort();

@@ -218,11 +218,13 @@ pub fn load_programs(
         name: "slice".into(),
         text: slice.text.clone(),
         dynamic: slice_dynamic.clone(),
+        forall: crate::agent::AGENT_FORALL,
     })?;
     reasoner.load(&ProgramSpec {
         name: "full".into(),
         text: full.text.clone(),
         dynamic: dynamic.clone(),
+        forall: crate::agent::AGENT_FORALL,
     })?;
     Ok(Programs {
         slice,

@@ -148,6 +148,64 @@ fn kb_tests_choose_the_expected_first_action() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
+/// The answers of a response without what may differ between two algorithms that agree:
+/// each answer's time (`ms`) and machine steps (`steps`).
+fn without_costs(answers: &Value) -> Value {
+    let mut a = answers.clone();
+    for ans in a.as_array_mut().into_iter().flatten() {
+        if let Some(o) = ans.as_object_mut() {
+            o.remove("ms");
+            o.remove("steps");
+        }
+    }
+    a
+}
+
+/// The agent runs `forall=prev` (`vecsra_core::agent::AGENT_FORALL`), the sound algorithm,
+/// while the reference's default is `all` (scasp-engine.md §3.6.4): on every `kb/tests` state
+/// both must give the same answers — bindings, constraints, models and justification trees,
+/// all of them, not only the first — so switching costs the KB nothing in compatibility.
+#[test]
+fn kb_tests_answer_the_same_under_both_forall_algorithms() {
+    let cases: Vec<Case> = pl_files(&kb_dir().join("tests"))
+        .iter()
+        .map(|p| read_case(p))
+        .collect();
+    let dynamic: Vec<&str> = dynamic_predicates().to_vec();
+    let mut reqs = vec![json!({
+        "id": 0, "op": "load", "name": "kb", "text": kb_text(), "dynamic": dynamic
+    })];
+    for (i, c) in cases.iter().enumerate() {
+        let id = 1 + 3 * i as u64;
+        reqs.push(
+            json!({"id": id, "op": "facts", "name": "kb", "replace": dynamic, "text": c.facts}),
+        );
+        for (k, algo) in ["all", "prev"].iter().enumerate() {
+            reqs.push(json!({
+                "id": id + 1 + k as u64, "op": "query", "name": "kb", "query": c.query,
+                "max_answers": 0, "tree": true, "forall": algo, "timeout_ms": 60000
+            }));
+        }
+    }
+    let resp = exchange(&reqs);
+    assert_eq!(resp.len(), reqs.len(), "{resp:?}");
+    let mut answers = 0;
+    for (i, c) in cases.iter().enumerate() {
+        let (all, prev) = (&resp[2 + 3 * i], &resp[3 + 3 * i]);
+        assert_eq!(all["ok"], json!(true), "{}: {all}", c.name);
+        assert_eq!(prev["ok"], json!(true), "{}: {prev}", c.name);
+        assert_eq!(all["status"], prev["status"], "{}", c.name);
+        assert_eq!(
+            without_costs(&all["answers"]),
+            without_costs(&prev["answers"]),
+            "{}: the answers differ between forall=all and forall=prev",
+            c.name
+        );
+        answers += all["answers"].as_array().map_or(0, Vec::len);
+    }
+    assert!(answers >= cases.len(), "only {answers} answers over {} states", cases.len());
+}
+
 /// Hostile world names travel through emission, the engine and `parse_action` intact: for
 /// each name, a delivery state whose package, pickup waypoint and drop-off receiver carry
 /// the name must make the KB pick that very package up, or fly to that very waypoint.

@@ -19,7 +19,8 @@ use crate::error::CoreError;
 
 /// The engine library in this process.
 pub struct InProcReasoner {
-    engine: Engine,
+    /// The engine's options besides the forall algorithm, which each load sets.
+    opts: EngineOptions,
     programs: HashMap<String, Arc<Program>>,
     sent: super::SentFacts,
 }
@@ -34,7 +35,7 @@ impl InProcReasoner {
     /// A reasoner with the engine's default options.
     pub fn new() -> InProcReasoner {
         InProcReasoner {
-            engine: Engine::new(EngineOptions::default()),
+            opts: EngineOptions::default(),
             programs: HashMap::new(),
             sent: Default::default(),
         }
@@ -61,8 +62,14 @@ impl Reasoner for InProcReasoner {
     fn load(&mut self, program: &ProgramSpec) -> Result<LoadInfo, CoreError> {
         let dynamic: Vec<&str> = program.dynamic.iter().map(String::as_str).collect();
         let t = std::time::Instant::now();
-        let prog = self
-            .engine
+        let engine = Engine::new(EngineOptions {
+            forall: match program.forall {
+                super::Forall::All => vecsra_scasp::solve::ForallAlgo::All,
+                super::Forall::Prev => vecsra_scasp::solve::ForallAlgo::Prev,
+            },
+            ..self.opts.clone()
+        });
+        let prog = engine
             .load_str(&program.name, &program.text, &dynamic)
             .map_err(api_err)?;
         let info = LoadInfo {
@@ -184,6 +191,7 @@ mod tests {
             name: "k".into(),
             text: "choose_action(A, S, G) :- at(S, A), not blocked(A).\nblocked(x).\n".into(),
             dynamic: vec!["at/2".into()],
+            forall: Default::default(),
         })
         .unwrap();
         let facts = vec![("at/2".to_string(), "at(d, x).\nat(d, w1).\n".to_string())];

@@ -84,6 +84,36 @@ pub struct ProgramSpec {
     pub text: String,
     /// Predicates whose facts change every cycle, e.g. `at/2`.
     pub dynamic: Vec<String>,
+    /// The forall algorithm the program's queries run with (scasp-engine.md §3.6).
+    pub forall: Forall,
+}
+
+/// The forall algorithm of scasp-engine.md §3.6 a program is loaded with.
+///
+/// The agent runs [`Forall::Prev`], the sound algorithm the design recommends for VECSR-A
+/// (§3.6.4, §8 item 1): on every `kb/tests` state and every decision of the bundled missions
+/// both algorithms give the same answers, models and trees (`tests/kb.rs` checks the states).
+/// The reference s(CASP) backend (`engines/swipl`) has no such switch and always runs its
+/// default, `all`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Forall {
+    /// The reference's default (`--forall=all`): exact compatibility, unsound on some
+    /// multi-variable foralls (§3.6.4).
+    All,
+    /// `--forall=prev`: one variable at a time, sound.
+    #[default]
+    Prev,
+}
+
+impl Forall {
+    /// The protocol's name of the algorithm (`load` option `forall`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Forall::All => "all",
+            Forall::Prev => "prev",
+        }
+    }
 }
 
 /// What a load reported.

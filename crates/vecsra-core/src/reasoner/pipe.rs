@@ -95,6 +95,13 @@ pub(crate) struct LoadBody<'a> {
     pub name: &'a str,
     pub text: &'a str,
     pub dynamic: &'a [String],
+    pub options: LoadOptionsBody,
+}
+
+/// The `options` of a `load` request.
+#[derive(Serialize)]
+pub(crate) struct LoadOptionsBody {
+    pub forall: &'static str,
 }
 
 /// The `facts` request: replace the facts of `replace` by those of `text`.
@@ -446,6 +453,9 @@ impl PipeReasoner {
             name: &program.name,
             text: &program.text,
             dynamic: &program.dynamic,
+            options: LoadOptionsBody {
+                forall: program.forall.name(),
+            },
         };
         let v = self.request("load", &req, Duration::from_secs(60))?;
         Self::check_ok(&v, "load")?;
@@ -745,6 +755,7 @@ mod tests {
                 name: "k".into(),
                 text: "p.".into(),
                 dynamic: vec![],
+                forall: Default::default(),
             })
             .unwrap_err();
         assert!(matches!(err, CoreError::EngineSpawn { .. }), "{err}");
@@ -767,6 +778,7 @@ mod tests {
                 name: "k".into(),
                 text: "p.".into(),
                 dynamic: vec![],
+                forall: Default::default(),
             })
             .unwrap_err();
         match err {

@@ -362,7 +362,10 @@ impl TcpReasoner {
 }
 
 fn load_req(p: &ProgramSpec) -> Value {
-    json!({"op": "load", "name": p.name, "text": p.text, "dynamic": p.dynamic})
+    json!({
+        "op": "load", "name": p.name, "text": p.text, "dynamic": p.dynamic,
+        "options": {"forall": p.forall.name()}
+    })
 }
 
 fn facts_req(program: &str, preds: &[(&String, &String)]) -> Value {
@@ -527,6 +530,7 @@ mod tests {
             name: "kb".into(),
             text: KB.into(),
             dynamic: vec!["pos/1".into()],
+            forall: Default::default(),
         }
     }
 
@@ -632,6 +636,7 @@ mod tests {
                 name: "k".into(),
                 text: "p.".into(),
                 dynamic: vec![],
+                forall: Default::default(),
             })
             .unwrap_err();
         assert!(err.is_engine_failure(), "{err}");
