@@ -17,24 +17,26 @@ pub mod inproc;
 pub mod pipe;
 pub mod tcp;
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap};
 use std::time::{Duration, Instant};
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::CoreError;
 
-/// Which fact texts a backend has already given the engine: the hash of the last text sent
-/// per (program, predicate), so that a cycle resends only the predicates that changed.
+/// Which fact texts a backend has already given the engine: the last text sent per program
+/// and predicate, so that a cycle resends only the predicates that changed. The texts are
+/// kept whole and compared byte for byte (a few tens of kilobytes per program; comparing is
+/// faster than hashing them, and no collision can hide a change).
 #[derive(Debug, Default)]
-pub(crate) struct SentFacts(std::collections::HashMap<(String, String), u64>);
+pub(crate) struct SentFacts(HashMap<String, HashMap<String, String>>);
 
-/// The predicates of one change that differ from what was last sent, and the hashes to
-/// record once the engine has taken them ([`SentFacts::record`]).
+/// The predicates of one change that differ from what was last sent, to record once the
+/// engine has taken them ([`SentFacts::record`]).
 pub(crate) struct FactChange<'a> {
+    program: String,
     /// `(predicate, text)` pairs to send, in the caller's order.
     pub changed: Vec<&'a (String, String)>,
-    hashes: Vec<((String, String), u64)>,
 }
 
 impl SentFacts {
@@ -44,29 +46,36 @@ impl SentFacts {
         program: &str,
         facts: &'a [(String, String)],
     ) -> FactChange<'a> {
-        let mut change = FactChange {
-            changed: Vec::new(),
-            hashes: Vec::new(),
-        };
-        for f in facts {
-            let h = crate::record::fnv1a(f.1.as_bytes());
-            let key = (program.to_string(), f.0.clone());
-            if self.0.get(&key) != Some(&h) {
-                change.changed.push(f);
-                change.hashes.push((key, h));
-            }
+        let sent = self.0.get(program);
+        let changed = facts
+            .iter()
+            .filter(|(pred, text)| {
+                sent.and_then(|m| m.get(pred.as_str()))
+                    .is_none_or(|old| old != text)
+            })
+            .collect();
+        FactChange {
+            program: program.to_string(),
+            changed,
         }
-        change
     }
 
     /// Notes that the engine took `change`.
     pub(crate) fn record(&mut self, change: FactChange<'_>) {
-        self.0.extend(change.hashes);
+        let sent = self.0.entry(change.program).or_default();
+        for (pred, text) in change.changed {
+            match sent.get_mut(pred.as_str()) {
+                Some(old) => old.clone_from(text),
+                None => {
+                    sent.insert(pred.clone(), text.clone());
+                }
+            }
+        }
     }
 
     /// Forgets what was sent for `program` (it was loaded again).
     pub(crate) fn forget(&mut self, program: &str) {
-        self.0.retain(|(p, _), _| p != program);
+        self.0.remove(program);
     }
 
     /// Forgets everything (a new engine process).
@@ -413,6 +422,32 @@ pub fn json_term_text(t: &serde_json::Value) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn sent_facts_resends_only_changed_predicates_per_program() {
+        let f = |p: &str, t: &str| (p.to_string(), t.to_string());
+        let names = |c: &FactChange<'_>| -> Vec<String> {
+            c.changed.iter().map(|(p, _)| p.clone()).collect()
+        };
+        let mut sent = SentFacts::default();
+        let v1 = vec![f("at/2", "at(a,1).\n"), f("p/0", "")];
+        let c = sent.change("slice", &v1);
+        assert_eq!(names(&c), ["at/2", "p/0"]);
+        sent.record(c);
+        assert!(sent.change("slice", &v1).changed.is_empty());
+        // another program has its own record
+        assert_eq!(names(&sent.change("full", &v1)), ["at/2", "p/0"]);
+        // one byte differs: only that predicate
+        let v2 = vec![f("at/2", "at(a,2).\n"), f("p/0", "")];
+        let c = sent.change("slice", &v2);
+        assert_eq!(names(&c), ["at/2"]);
+        // not recorded (the engine refused it): still to send
+        assert_eq!(names(&sent.change("slice", &v2)), ["at/2"]);
+        sent.record(sent.change("slice", &v2));
+        assert!(sent.change("slice", &v2).changed.is_empty());
+        sent.forget("slice");
+        assert_eq!(names(&sent.change("slice", &v2)), ["at/2", "p/0"]);
+    }
 
     #[test]
     fn compact_tree_prints_indented() {
