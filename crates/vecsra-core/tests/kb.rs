@@ -203,7 +203,11 @@ fn kb_tests_answer_the_same_under_both_forall_algorithms() {
         );
         answers += all["answers"].as_array().map_or(0, Vec::len);
     }
-    assert!(answers >= cases.len(), "only {answers} answers over {} states", cases.len());
+    assert!(
+        answers >= cases.len(),
+        "only {answers} answers over {} states",
+        cases.len()
+    );
 }
 
 /// Hostile world names travel through emission, the engine and `parse_action` intact: for

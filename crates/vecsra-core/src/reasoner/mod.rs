@@ -82,6 +82,40 @@ impl SentFacts {
     pub(crate) fn clear(&mut self) {
         self.0.clear();
     }
+
+    /// Everything last sent, per program, programs and predicates in name order (to restore
+    /// a new engine connection).
+    pub(crate) fn sorted(&self) -> Vec<(&String, Vec<(&String, &String)>)> {
+        let mut progs: Vec<_> = self
+            .0
+            .iter()
+            .map(|(prog, preds)| {
+                let mut v: Vec<(&String, &String)> = preds.iter().collect();
+                v.sort();
+                (prog, v)
+            })
+            .collect();
+        progs.sort();
+        progs
+    }
+}
+
+/// The `replace` list and the `text` of a `facts` request (scasp-engine.md §5.6) that sets
+/// the given predicates to the given fact texts: the texts concatenated, each ended by a
+/// newline.
+pub(crate) fn facts_request_parts<'a>(
+    preds: impl IntoIterator<Item = (&'a String, &'a String)>,
+) -> (Vec<&'a String>, String) {
+    let mut replace = Vec::new();
+    let mut text = String::new();
+    for (pred, t) in preds {
+        replace.push(pred);
+        text.push_str(t);
+        if !t.is_empty() && !t.ends_with('\n') {
+            text.push('\n');
+        }
+    }
+    (replace, text)
 }
 
 /// A program to load: its name, text and dynamic predicates (`name/arity`).

@@ -108,7 +108,7 @@ pub(crate) struct LoadOptionsBody {
 #[derive(Serialize)]
 pub(crate) struct FactsBody<'a> {
     pub name: &'a str,
-    pub replace: &'a [String],
+    pub replace: &'a [&'a String],
     pub text: &'a str,
 }
 
@@ -537,15 +537,8 @@ impl Reasoner for PipeReasoner {
         facts: &[(String, String)],
     ) -> Result<usize, CoreError> {
         let change = self.sent.change(program, facts);
-        let mut replace = Vec::new();
-        let mut text = String::new();
-        for (pred, t) in &change.changed {
-            replace.push(pred.clone());
-            text.push_str(t);
-            if !t.is_empty() && !t.ends_with('\n') {
-                text.push('\n');
-            }
-        }
+        let (replace, text) =
+            super::facts_request_parts(change.changed.iter().map(|(p, t)| (p, t)));
         if replace.is_empty() {
             return Ok(0);
         }
@@ -701,7 +694,7 @@ mod tests {
             "facts",
             &FactsBody {
                 name: "kb",
-                replace: &["p/1".to_string()],
+                replace: &[&"p/1".to_string()],
                 text: "p(\"a\").\n",
             },
         );

@@ -25,7 +25,6 @@
 //! Plain blocking `std::net` sockets: one request is in flight at a time, so an async
 //! runtime would add nothing.
 
-use std::collections::HashMap;
 use std::io::{BufRead, BufReader, Write};
 use std::net::{Shutdown, SocketAddr, TcpStream, ToSocketAddrs};
 use std::path::Path;
@@ -106,9 +105,9 @@ pub struct TcpReasoner {
     ep: TcpEndpoint,
     conn: Option<Conn>,
     programs: Vec<ProgramSpec>,
-    /// The last fact text sent per (program, predicate): compared to skip unchanged
+    /// The last fact text sent per program and predicate: compared to skip unchanged
     /// predicates, resent after a reconnect.
-    sent: HashMap<(String, String), String>,
+    sent: super::SentFacts,
     next_id: u64,
     /// Added to a query's own timeout to get the client deadline.
     grace: Duration,
@@ -124,7 +123,7 @@ impl TcpReasoner {
             ep,
             conn: None,
             programs: Vec::new(),
-            sent: HashMap::new(),
+            sent: Default::default(),
             next_id: 1,
             grace: Duration::from_millis(3000),
             connect_timeout: Duration::from_secs(3),
@@ -209,19 +208,11 @@ impl TcpReasoner {
             PipeReasoner::check_ok(&v, "load")?;
         }
         // The facts, one request per program, in a stable order.
-        let mut by_prog: Vec<(&String, Vec<(&String, &String)>)> = Vec::new();
-        let mut keys: Vec<&(String, String)> = self.sent.keys().collect();
-        keys.sort();
-        for k in keys {
-            let text = &self.sent[k];
-            match by_prog.iter_mut().find(|(p, _)| *p == &k.0) {
-                Some((_, v)) => v.push((&k.1, text)),
-                None => by_prog.push((&k.0, vec![(&k.1, text)])),
-            }
-        }
-        let reqs: Vec<Value> = by_prog
+        let reqs: Vec<Value> = self
+            .sent
+            .sorted()
             .into_iter()
-            .map(|(prog, preds)| facts_req(prog, &preds))
+            .map(|(prog, preds)| facts_req(prog, preds))
             .collect();
         for req in reqs {
             let v = self.exchange_or_lost(&mut conn, req, Duration::from_secs(30), "facts")?;
@@ -368,15 +359,11 @@ fn load_req(p: &ProgramSpec) -> Value {
     })
 }
 
-fn facts_req(program: &str, preds: &[(&String, &String)]) -> Value {
-    let mut text = String::new();
-    for (_, t) in preds {
-        text.push_str(t);
-        if !t.is_empty() && !t.ends_with('\n') {
-            text.push('\n');
-        }
-    }
-    let replace: Vec<&String> = preds.iter().map(|(p, _)| *p).collect();
+fn facts_req<'a>(
+    program: &str,
+    preds: impl IntoIterator<Item = (&'a String, &'a String)>,
+) -> Value {
+    let (replace, text) = super::facts_request_parts(preds);
     json!({"op": "facts", "name": program, "replace": replace, "text": text})
 }
 
@@ -415,7 +402,7 @@ impl Reasoner for TcpReasoner {
     fn load(&mut self, program: &ProgramSpec) -> Result<LoadInfo, CoreError> {
         // Forget the old version first: a reconnect inside this request must not restore it.
         self.programs.retain(|p| p.name != program.name);
-        self.sent.retain(|(p, _), _| p != &program.name);
+        self.sent.forget(&program.name);
         let v = self.request(load_req(program), Duration::from_secs(60))?;
         PipeReasoner::check_ok(&v, "load")?;
         self.programs.push(program.clone());
@@ -427,23 +414,15 @@ impl Reasoner for TcpReasoner {
         program: &str,
         facts: &[(String, String)],
     ) -> Result<usize, CoreError> {
-        let changed: Vec<(&String, &String)> = facts
-            .iter()
-            .filter(|(pred, t)| self.sent.get(&(program.to_string(), pred.clone())) != Some(t))
-            .map(|(p, t)| (p, t))
-            .collect();
-        if changed.is_empty() {
+        let change = self.sent.change(program, facts);
+        if change.changed.is_empty() {
             return Ok(0);
         }
-        let n = changed.len();
-        let req = facts_req(program, &changed);
-        let keys: Vec<((String, String), String)> = changed
-            .iter()
-            .map(|(p, t)| ((program.to_string(), (*p).clone()), (*t).clone()))
-            .collect();
+        let n = change.changed.len();
+        let req = facts_req(program, change.changed.iter().map(|(p, t)| (p, t)));
         let v = self.request(req, Duration::from_secs(30))?;
         PipeReasoner::check_ok(&v, "facts")?;
-        self.sent.extend(keys);
+        self.sent.record(change);
         Ok(n)
     }
 
