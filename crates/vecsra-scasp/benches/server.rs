@@ -13,12 +13,15 @@
 //! - *uav_cycle*: `benches/programs/uav_cycle.pl` (15 beds, 21 objects, `choose_action/3`)
 //!   with the drone state `drone_at/3`, `battery/1`, `is_landed/1`, `holding/1`,
 //!   `sprayed/1` dynamic; the state changes every iteration (16 variants), so no iteration
-//!   repeats the previous one; query `choose_action(A, s0, goal(spray_all))`.
+//!   repeats the previous one; query `choose_action(A, s0, goal(spray_all))`. Loaded as
+//!   the agent loads its programs, with `forall` = `prev` (§3.6.3), and once more with the
+//!   reference's default `all` for `uav_cycle/decision_pipe_forall_all`.
 //!
 //! Groups:
 //! - `roundtrip/ping_pipe`: a `ping` over real pipes to a spawned `vecsra-scasp --server`
 //!   (answered by its reader thread: the pipe and JSON floor);
-//! - `roundtrip/trivial_pipe`, `uav_cycle/decision_pipe`: a decision over real pipes;
+//! - `roundtrip/trivial_pipe`, `uav_cycle/decision_pipe`: a decision over real pipes
+//!   (`uav_cycle/decision_pipe_forall_all`: the same under `forall` = `all`);
 //! - `roundtrip/trivial_in_process`, `uav_cycle/decision_in_process`: the same two request
 //!   lines parsed, handed to the server's `EngineService` in this process and their
 //!   responses encoded to lines (no pipes, no threads);
@@ -84,17 +87,36 @@ impl Decision for Trivial {
     }
 }
 
-struct Uav;
+/// The `uav_cycle.pl` decision, its program loaded with one forall algorithm (§3.6).
+struct Uav {
+    name: &'static str,
+    forall: &'static str,
+}
+
+/// As the agent loads its programs: `forall` = `prev` (`vecsra_core::agent::AGENT_FORALL`).
+const UAV: Uav = Uav {
+    name: "uav",
+    forall: uav_decision::FORALL,
+};
+/// The reference's default algorithm, `all`.
+const UAV_ALL: Uav = Uav {
+    name: "uav_all",
+    forall: "all",
+};
 
 impl Decision for Uav {
     fn load(&self) -> String {
-        json!({"id":0,"op":"load","name":"uav","text":PROGRAM,"dynamic":DYNAMIC}).to_string()
+        json!({"id":0,"op":"load","name":self.name,"text":PROGRAM,"dynamic":DYNAMIC,
+            "options":{"forall":self.forall}})
+        .to_string()
     }
     fn facts(&self, id: u64) -> String {
-        json!({"id":id,"op":"facts","name":"uav","replace":DYNAMIC,"text":state(id)}).to_string()
+        json!({"id":id,"op":"facts","name":self.name,"replace":DYNAMIC,"text":state(id)})
+            .to_string()
     }
     fn query(&self, id: u64) -> String {
-        format!(r#"{{"id":{id},"op":"query","name":"uav","query":"{QUERY}",{AGENT_OPTS}}}"#)
+        let name = self.name;
+        format!(r#"{{"id":{id},"op":"query","name":"{name}","query":"{QUERY}",{AGENT_OPTS}}}"#)
     }
 }
 
@@ -210,13 +232,14 @@ fn describe(name: &str, r: &Value) {
 
 fn bench_server(c: &mut Criterion) {
     let mut pipe = Pipe::start();
-    for d in [&Trivial as &dyn Decision, &Uav] {
+    for d in [&Trivial as &dyn Decision, &UAV, &UAV_ALL] {
         pipe.call(&d.load());
     }
     describe("trivial", &pipe.decision(&Trivial, 1));
-    describe("uav_cycle", &pipe.decision(&Uav, 1));
+    describe("uav_cycle (forall=prev)", &pipe.decision(&UAV, 1));
+    describe("uav_cycle (forall=all)", &pipe.decision(&UAV_ALL, 1));
     let mut inproc = InProc::new();
-    for d in [&Trivial as &dyn Decision, &Uav] {
+    for d in [&Trivial as &dyn Decision, &UAV] {
         inproc.call(&d.load());
     }
 
@@ -248,19 +271,25 @@ fn bench_server(c: &mut Criterion) {
     g.bench_function("decision_pipe", |b| {
         b.iter(|| {
             id += 2;
-            black_box(pipe.decision(&Uav, id))
+            black_box(pipe.decision(&UAV, id))
+        })
+    });
+    g.bench_function("decision_pipe_forall_all", |b| {
+        b.iter(|| {
+            id += 2;
+            black_box(pipe.decision(&UAV_ALL, id))
         })
     });
     g.bench_function("decision_in_process", |b| {
         b.iter(|| {
             id += 2;
-            black_box(inproc.decision(&Uav, id))
+            black_box(inproc.decision(&UAV, id))
         })
     });
     g.bench_function("query_only_in_process", |b| {
         b.iter(|| {
             id += 1;
-            black_box(inproc.call(&Uav.query(id)))
+            black_box(inproc.call(&UAV.query(id)))
         })
     });
     // one solve, then the answer's copy and encoding alone
@@ -281,7 +310,7 @@ fn bench_server(c: &mut Criterion) {
         prog,
         Arc::new(qt),
         MachineOptions {
-            forall: Default::default(),
+            forall: vecsra_scasp::solve::ForallAlgo::Prev,
             limits: Limits::default(),
             generic_duals: false,
         },

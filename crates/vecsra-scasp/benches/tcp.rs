@@ -29,7 +29,7 @@ use std::time::Duration;
 
 #[path = "common/uav_decision.rs"]
 mod uav_decision;
-use uav_decision::{DYNAMIC, PROGRAM, QUERY, state};
+use uav_decision::{DYNAMIC, FORALL, PROGRAM, QUERY, state};
 
 const BIN: &str = env!("CARGO_BIN_EXE_vecsra-scasp");
 const TOKEN: &str = "bench-token-0123456789abcdef";
@@ -146,7 +146,10 @@ fn bench_transports(c: &mut Criterion) {
         ("tcp_loopback", Link::tcp(false)),
         ("tcp_loopback_token", Link::tcp(true)),
     ] {
-        link.call(&json!({"id":0,"op":"load","name":"uav","text":PROGRAM,"dynamic":DYNAMIC}));
+        link.call(
+            &json!({"id":0,"op":"load","name":"uav","text":PROGRAM,"dynamic":DYNAMIC,
+            "options":{"forall":FORALL}}),
+        );
         link.call(&json!({"id":0,"op":"load","name":"t","text":"p(0).","dynamic":["p/1"]}));
         let r = link.decision(1);
         eprintln!(

@@ -25,7 +25,7 @@ use std::time::Instant;
 
 #[path = "../benches/common/uav_decision.rs"]
 mod uav_decision;
-use uav_decision::{DYNAMIC, PROGRAM, QUERY, state};
+use uav_decision::{DYNAMIC, FORALL, PROGRAM, QUERY, state};
 
 fn status_kb(pid: u32) -> (u64, u64) {
     let s = std::fs::read_to_string(format!("/proc/{pid}/status")).unwrap_or_default();
@@ -88,7 +88,9 @@ fn main() -> ExitCode {
         stdout.read_line(&mut line).expect("read");
         serde_json::from_str(&line).expect("response JSON")
     };
-    let r = call(json!({"id":0,"op":"load","text":PROGRAM,"dynamic":DYNAMIC}));
+    let r = call(
+        json!({"id":0,"op":"load","text":PROGRAM,"dynamic":DYNAMIC,"options":{"forall":FORALL}}),
+    );
     assert_eq!(r["ok"], true, "{r}");
     println!(
         "server {} (pid {pid}), {n} cycles of facts + `{query}`",

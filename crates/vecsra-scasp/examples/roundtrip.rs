@@ -27,7 +27,7 @@ use std::time::Instant;
 
 #[path = "../benches/common/uav_decision.rs"]
 mod uav_decision;
-use uav_decision::{DYNAMIC, PROGRAM, QUERY, state};
+use uav_decision::{DYNAMIC, FORALL, PROGRAM, QUERY, state};
 
 struct Pipe {
     child: Child,
@@ -166,8 +166,8 @@ fn trivial_round_trips(p: &mut Pipe, n: u64) {
 
 fn uav_decisions(p: &mut Pipe, n: u64) {
     {
-        let load =
-            serde_json::json!({"id":1,"op":"load","name":"uav","text":PROGRAM,"dynamic":DYNAMIC});
+        let load = serde_json::json!({"id":1,"op":"load","name":"uav","text":PROGRAM,"dynamic":DYNAMIC,
+                "options":{"forall":FORALL}});
         p.call(&load.to_string());
         let mut steps = 0;
         let m = (n / 20).max(20);

@@ -15,6 +15,10 @@ pub const DYNAMIC: [&str; 5] = [
     "sprayed/1",
 ];
 
+/// The forall algorithm (§3.6) the agent loads its programs with
+/// (`vecsra_core::agent::AGENT_FORALL`): the `load` option `forall`.
+pub const FORALL: &str = "prev";
+
 /// The decision query.
 pub const QUERY: &str = "choose_action(A, s0, goal(spray_all))";
 
