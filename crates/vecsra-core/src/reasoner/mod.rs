@@ -17,24 +17,26 @@ pub mod inproc;
 pub mod pipe;
 pub mod tcp;
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap};
 use std::time::{Duration, Instant};
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::CoreError;
 
-/// Which fact texts a backend has already given the engine: the hash of the last text sent
-/// per (program, predicate), so that a cycle resends only the predicates that changed.
+/// Which fact texts a backend has already given the engine: the last text sent per program
+/// and predicate, so that a cycle resends only the predicates that changed. The texts are
+/// kept whole and compared byte for byte (a few tens of kilobytes per program; comparing is
+/// faster than hashing them, and no collision can hide a change).
 #[derive(Debug, Default)]
-pub(crate) struct SentFacts(std::collections::HashMap<(String, String), u64>);
+pub(crate) struct SentFacts(HashMap<String, HashMap<String, String>>);
 
-/// The predicates of one change that differ from what was last sent, and the hashes to
-/// record once the engine has taken them ([`SentFacts::record`]).
+/// The predicates of one change that differ from what was last sent, to record once the
+/// engine has taken them ([`SentFacts::record`]).
 pub(crate) struct FactChange<'a> {
+    program: String,
     /// `(predicate, text)` pairs to send, in the caller's order.
     pub changed: Vec<&'a (String, String)>,
-    hashes: Vec<((String, String), u64)>,
 }
 
 impl SentFacts {
@@ -44,35 +46,76 @@ impl SentFacts {
         program: &str,
         facts: &'a [(String, String)],
     ) -> FactChange<'a> {
-        let mut change = FactChange {
-            changed: Vec::new(),
-            hashes: Vec::new(),
-        };
-        for f in facts {
-            let h = crate::record::fnv1a(f.1.as_bytes());
-            let key = (program.to_string(), f.0.clone());
-            if self.0.get(&key) != Some(&h) {
-                change.changed.push(f);
-                change.hashes.push((key, h));
-            }
+        let sent = self.0.get(program);
+        let changed = facts
+            .iter()
+            .filter(|(pred, text)| {
+                sent.and_then(|m| m.get(pred.as_str()))
+                    .is_none_or(|old| old != text)
+            })
+            .collect();
+        FactChange {
+            program: program.to_string(),
+            changed,
         }
-        change
     }
 
     /// Notes that the engine took `change`.
     pub(crate) fn record(&mut self, change: FactChange<'_>) {
-        self.0.extend(change.hashes);
+        let sent = self.0.entry(change.program).or_default();
+        for (pred, text) in change.changed {
+            match sent.get_mut(pred.as_str()) {
+                Some(old) => old.clone_from(text),
+                None => {
+                    sent.insert(pred.clone(), text.clone());
+                }
+            }
+        }
     }
 
     /// Forgets what was sent for `program` (it was loaded again).
     pub(crate) fn forget(&mut self, program: &str) {
-        self.0.retain(|(p, _), _| p != program);
+        self.0.remove(program);
     }
 
     /// Forgets everything (a new engine process).
     pub(crate) fn clear(&mut self) {
         self.0.clear();
     }
+
+    /// Everything last sent, per program, programs and predicates in name order (to restore
+    /// a new engine connection).
+    pub(crate) fn sorted(&self) -> Vec<(&String, Vec<(&String, &String)>)> {
+        let mut progs: Vec<_> = self
+            .0
+            .iter()
+            .map(|(prog, preds)| {
+                let mut v: Vec<(&String, &String)> = preds.iter().collect();
+                v.sort();
+                (prog, v)
+            })
+            .collect();
+        progs.sort();
+        progs
+    }
+}
+
+/// The `replace` list and the `text` of a `facts` request (scasp-engine.md §5.6) that sets
+/// the given predicates to the given fact texts: the texts concatenated, each ended by a
+/// newline.
+pub(crate) fn facts_request_parts<'a>(
+    preds: impl IntoIterator<Item = (&'a String, &'a String)>,
+) -> (Vec<&'a String>, String) {
+    let mut replace = Vec::new();
+    let mut text = String::new();
+    for (pred, t) in preds {
+        replace.push(pred);
+        text.push_str(t);
+        if !t.is_empty() && !t.ends_with('\n') {
+            text.push('\n');
+        }
+    }
+    (replace, text)
 }
 
 /// A program to load: its name, text and dynamic predicates (`name/arity`).
@@ -84,6 +127,36 @@ pub struct ProgramSpec {
     pub text: String,
     /// Predicates whose facts change every cycle, e.g. `at/2`.
     pub dynamic: Vec<String>,
+    /// The forall algorithm the program's queries run with (scasp-engine.md §3.6).
+    pub forall: Forall,
+}
+
+/// The forall algorithm of scasp-engine.md §3.6 a program is loaded with.
+///
+/// The agent runs [`Forall::Prev`], the sound algorithm the design recommends for VECSR-A
+/// (§3.6.4, §8 item 1): on every `kb/tests` state and every decision of the bundled missions
+/// both algorithms give the same answers, models and trees (`tests/kb.rs` checks the states).
+/// The reference s(CASP) backend (`engines/swipl`) has no such switch and always runs its
+/// default, `all`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Forall {
+    /// The reference's default (`--forall=all`): exact compatibility, unsound on some
+    /// multi-variable foralls (§3.6.4).
+    All,
+    /// `--forall=prev`: one variable at a time, sound.
+    #[default]
+    Prev,
+}
+
+impl Forall {
+    /// The protocol's name of the algorithm (`load` option `forall`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Forall::All => "all",
+            Forall::Prev => "prev",
+        }
+    }
 }
 
 /// What a load reported.
@@ -383,6 +456,32 @@ pub fn json_term_text(t: &serde_json::Value) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn sent_facts_resends_only_changed_predicates_per_program() {
+        let f = |p: &str, t: &str| (p.to_string(), t.to_string());
+        let names = |c: &FactChange<'_>| -> Vec<String> {
+            c.changed.iter().map(|(p, _)| p.clone()).collect()
+        };
+        let mut sent = SentFacts::default();
+        let v1 = vec![f("at/2", "at(a,1).\n"), f("p/0", "")];
+        let c = sent.change("slice", &v1);
+        assert_eq!(names(&c), ["at/2", "p/0"]);
+        sent.record(c);
+        assert!(sent.change("slice", &v1).changed.is_empty());
+        // another program has its own record
+        assert_eq!(names(&sent.change("full", &v1)), ["at/2", "p/0"]);
+        // one byte differs: only that predicate
+        let v2 = vec![f("at/2", "at(a,2).\n"), f("p/0", "")];
+        let c = sent.change("slice", &v2);
+        assert_eq!(names(&c), ["at/2"]);
+        // not recorded (the engine refused it): still to send
+        assert_eq!(names(&sent.change("slice", &v2)), ["at/2"]);
+        sent.record(sent.change("slice", &v2));
+        assert!(sent.change("slice", &v2).changed.is_empty());
+        sent.forget("slice");
+        assert_eq!(names(&sent.change("slice", &v2)), ["at/2", "p/0"]);
+    }
 
     #[test]
     fn compact_tree_prints_indented() {

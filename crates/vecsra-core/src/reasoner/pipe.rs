@@ -95,13 +95,20 @@ pub(crate) struct LoadBody<'a> {
     pub name: &'a str,
     pub text: &'a str,
     pub dynamic: &'a [String],
+    pub options: LoadOptionsBody,
+}
+
+/// The `options` of a `load` request.
+#[derive(Serialize)]
+pub(crate) struct LoadOptionsBody {
+    pub forall: &'static str,
 }
 
 /// The `facts` request: replace the facts of `replace` by those of `text`.
 #[derive(Serialize)]
 pub(crate) struct FactsBody<'a> {
     pub name: &'a str,
-    pub replace: &'a [String],
+    pub replace: &'a [&'a String],
     pub text: &'a str,
 }
 
@@ -446,6 +453,9 @@ impl PipeReasoner {
             name: &program.name,
             text: &program.text,
             dynamic: &program.dynamic,
+            options: LoadOptionsBody {
+                forall: program.forall.name(),
+            },
         };
         let v = self.request("load", &req, Duration::from_secs(60))?;
         Self::check_ok(&v, "load")?;
@@ -527,15 +537,8 @@ impl Reasoner for PipeReasoner {
         facts: &[(String, String)],
     ) -> Result<usize, CoreError> {
         let change = self.sent.change(program, facts);
-        let mut replace = Vec::new();
-        let mut text = String::new();
-        for (pred, t) in &change.changed {
-            replace.push(pred.clone());
-            text.push_str(t);
-            if !t.is_empty() && !t.ends_with('\n') {
-                text.push('\n');
-            }
-        }
+        let (replace, text) =
+            super::facts_request_parts(change.changed.iter().map(|(p, t)| (p, t)));
         if replace.is_empty() {
             return Ok(0);
         }
@@ -691,7 +694,7 @@ mod tests {
             "facts",
             &FactsBody {
                 name: "kb",
-                replace: &["p/1".to_string()],
+                replace: &[&"p/1".to_string()],
                 text: "p(\"a\").\n",
             },
         );
@@ -745,6 +748,7 @@ mod tests {
                 name: "k".into(),
                 text: "p.".into(),
                 dynamic: vec![],
+                forall: Default::default(),
             })
             .unwrap_err();
         assert!(matches!(err, CoreError::EngineSpawn { .. }), "{err}");
@@ -767,6 +771,7 @@ mod tests {
                 name: "k".into(),
                 text: "p.".into(),
                 dynamic: vec![],
+                forall: Default::default(),
             })
             .unwrap_err();
         match err {
