@@ -313,6 +313,7 @@ fn bench_server(c: &mut Criterion) {
             forall: vecsra_scasp::solve::ForallAlgo::Prev,
             limits: Limits::default(),
             generic_duals: false,
+            no_probes: false,
         },
     );
     assert_eq!(m.next_answer(), Stop::Answer);

@@ -263,6 +263,7 @@ impl Answers {
                     forall,
                     limits,
                     generic_duals: l.long_tree,
+                    no_probes: false,
                 },
             ),
             max: l.max_answers.filter(|&m| m > 0),

@@ -77,6 +77,8 @@ pub struct CliOptions {
     pub timeout: Option<f64>,
     /// `--plaindual`.
     pub plain_dual: bool,
+    /// `--no-probes`: no failure probes (`compile::probe`; same output, more steps).
+    pub no_probes: bool,
     /// `--no-nmr`.
     pub no_nmr: bool,
     /// `--assume`.
@@ -125,6 +127,7 @@ impl Default for CliOptions {
             max_steps: None,
             timeout: None,
             plain_dual: false,
+            no_probes: false,
             no_nmr: false,
             assume: false,
             server: false,
@@ -160,6 +163,7 @@ Usage: vecsra-scasp [options] file ...
   --timeout=SECONDS   stop a query after SECONDS
   --plaindual         duals without the positive prefix
   --no-nmr            do not run the NMR check
+  --no-probes         no failure probes (same answers and trees, more steps)
   --complete-olon     find every odd loop (SCCs) instead of the reference system's search
   --server            speak the JSON-lines protocol on stdin/stdout
   --stats             print reading/compiling times and program sizes on stderr
@@ -266,6 +270,7 @@ pub fn parse_args(args: &[String]) -> Result<CliOptions, OptError> {
                 o.timeout = Some(t);
             }
             "--plaindual" => o.plain_dual = true,
+            "--no-probes" => o.no_probes = true,
             "--no-nmr" | "--nonmr" => o.no_nmr = true,
             "--assume" => o.assume = true,
             "--server" => o.server = true,

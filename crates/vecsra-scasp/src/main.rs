@@ -202,5 +202,6 @@ fn run_options(o: &CliOptions) -> RunOptions {
             cli::ForallAlgo::Prev => ForallAlgo::Prev,
         },
         limits,
+        no_probes: o.no_probes,
     }
 }

@@ -10,7 +10,10 @@
 //! 2. once with the fast fact duals (ground probe, first-argument skip, native rows on a free
 //!    first argument) and once with the
 //!    generic duals (`QueryLimits::long_tree`): bindings, models, default and `--pos`
-//!    trees, JSON and the step-independent status must be identical.
+//!    trees, JSON and the step-independent status must be identical;
+//! 3. once with the failure probes of `compile::probe` and once without (`--no-probes`):
+//!    every output mode must be identical (only the steps may differ), and on
+//!    `benches/programs/uav_cycle.pl` the probes must prune.
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -406,4 +409,105 @@ fn free_first_argument_rows_answer_like_the_generic_duals() {
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// Failure probes (`compile::probe`) cut only branches that fail: with and without them,
+/// every conformance program and the bench programs print the same in every mode, under
+/// both forall algorithms.
+#[test]
+fn failure_probes_change_no_output() {
+    let bench = Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/programs");
+    let mut paths = programs();
+    paths.push(bench.join("uav_cycle.pl"));
+    paths.push(bench.join("scale/uav_cycle_40_120.pl"));
+    let mut failures = Vec::new();
+    let (mut compared, mut with_sites) = (0, 0);
+    for path in paths {
+        let text = std::fs::read_to_string(&path).expect("program");
+        let name = path.file_name().unwrap().to_string_lossy().to_string();
+        let (p, d) = parse_program_with(&name, &text, &NoFiles);
+        if d.iter().any(|d| d.is_error()) || p.query.is_none() {
+            continue;
+        }
+        let out = compile(&p, &CompileOptions::default());
+        let Some(q) = out.program.query.clone() else {
+            continue;
+        };
+        with_sites += (!out.program.probes.is_empty()) as usize;
+        let prog = Arc::new(out.program);
+        let q = Arc::new(q);
+        let (max_answers, own_forall) = args(&text);
+        for forall in [own_forall, ForallAlgo::Prev] {
+            for (mode, tree, human, json) in modes() {
+                let o = |no_probes| RunOptions {
+                    max_answers,
+                    tree,
+                    json,
+                    human,
+                    forall,
+                    limits: Limits {
+                        max_steps: Some(MAX_STEPS),
+                        ..Default::default()
+                    },
+                    no_probes,
+                    ..Default::default()
+                };
+                let a = run(prog.clone(), q.clone(), &o(true));
+                let b = run(prog.clone(), q.clone(), &o(false));
+                if a.contains("limit reached") || b.contains("limit reached") {
+                    // the step limit falls elsewhere when the steps differ
+                    continue;
+                }
+                if a != b {
+                    failures.push(format!(
+                        "{name} [{mode}, {forall:?}]:\n--- no probes\n{a}\n--- probes\n{b}"
+                    ));
+                }
+                compared += 1;
+            }
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "{} differences:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+    assert!(compared > 3000, "{compared} runs");
+    assert!(
+        with_sites >= 10,
+        "only {with_sites} programs have probe sites"
+    );
+}
+
+/// On `uav_cycle.pl` the drone is in range of no bed, so `suggest(spray(B), ..)`'s probe of
+/// `in_range(B)` gives the clause up before `not person_near(B)` is proved for each target
+/// bed: the same first answer in far fewer steps.
+#[test]
+fn failure_probes_prune_the_uav_cycle_decision() {
+    use vecsra_scasp::solve::{Machine, MachineOptions, Stop};
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/programs/uav_cycle.pl");
+    let text = std::fs::read_to_string(&path).expect("uav_cycle.pl");
+    let (p, _) = parse_program_with("uav_cycle.pl", &text, &NoFiles);
+    let out = compile(&p, &CompileOptions::default());
+    let prog = Arc::new(out.program);
+    let q = Arc::new(prog.query.clone().expect("query"));
+    let steps = |no_probes| {
+        let mut m = Machine::new(
+            prog.clone(),
+            q.clone(),
+            MachineOptions {
+                forall: ForallAlgo::Prev,
+                no_probes,
+                ..Default::default()
+            },
+        );
+        assert_eq!(m.next_answer(), Stop::Answer);
+        m.steps
+    };
+    let (without, with) = (steps(true), steps(false));
+    assert!(
+        with * 2 < without,
+        "probes: {with} steps, without: {without} steps"
+    );
 }

@@ -445,6 +445,8 @@ pub struct CompiledProgram {
     pub facts: Arc<FactTables>,
     /// The fact version's region, for a dynamic program.
     pub region: Option<Arc<FactRegion>>,
+    /// Failure probes of the base clauses (`compile::probe`).
+    pub probes: Arc<super::probe::Probes>,
 }
 
 /// The per-version part of a dynamic program (scasp-engine.md §6.6): replacements of the

@@ -18,6 +18,7 @@ pub mod facts;
 pub mod nmr;
 pub mod normalize;
 pub mod olon;
+pub mod probe;
 pub mod region;
 
 use crate::error::{DiagKind, Diagnostic};
@@ -456,6 +457,7 @@ pub fn compile_with(
         listing: Arc::new(listing_ids),
         facts: Arc::new(facts::FactTables::default()),
         region: None,
+        probes: Arc::new(probe::Probes::default()),
     };
     let mut templates = Vec::new();
     // show, templates, dynamic
@@ -499,6 +501,7 @@ pub fn compile_with(
     program.clauses = Arc::new(clauses);
     program.pred_by_fun = Arc::new(by_fun);
     program.facts = Arc::new(facts::FactTables::build(&program));
+    program.probes = Arc::new(probe::analyze(&program));
     CompileOutput {
         program,
         diagnostics: diags,

@@ -35,6 +35,8 @@ pub struct RunOptions {
     pub forall: ForallAlgo,
     /// Limits (`--max-steps`, `--timeout`).
     pub limits: Limits,
+    /// `--no-probes`.
+    pub no_probes: bool,
 }
 
 impl Default for RunOptions {
@@ -47,6 +49,7 @@ impl Default for RunOptions {
             width: 80,
             forall: ForallAlgo::All,
             limits: Limits::default(),
+            no_probes: false,
         }
     }
 }
@@ -75,6 +78,7 @@ pub fn run_query(
             forall: o.forall,
             limits: o.limits.clone(),
             generic_duals: o.tree == Some(TreeMode::Long),
+            no_probes: o.no_probes,
         },
     );
     let qnames = |v: VarId| query_var_name(&query, v);

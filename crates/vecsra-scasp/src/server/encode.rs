@@ -655,6 +655,7 @@ mod tests {
                     forall: ForallAlgo::All,
                     limits,
                     generic_duals: false,
+                    no_probes: false,
                 },
             );
             programs += 1;

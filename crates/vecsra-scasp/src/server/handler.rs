@@ -360,6 +360,7 @@ impl EngineService {
                 forall,
                 limits,
                 generic_duals,
+                no_probes: false,
             };
             let mut m = Machine::new(prog.clone(), qt.clone(), opts);
             let mut last_steps = 0;

@@ -38,7 +38,7 @@ impl Machine {
                             let x = self.heap.push_num(&v);
                             self.unify(a[0], x)
                         }
-                        None => false,
+                        None => self.arith_undecided(),
                     },
                     NotIs => match self.eval(a[1]) {
                         Some(v) => {
@@ -50,9 +50,12 @@ impl Machine {
                     Lt | Gt | Le | Ge => {
                         let (x, y) = match (self.eval(a[0]), self.eval(a[1])) {
                             (Some(x), Some(y)) => (x, y),
-                            _ => return false,
+                            _ => return self.arith_undecided(),
                         };
-                        arith::compare_op(b.name(), &x, &y).unwrap_or(false)
+                        match arith::compare_op(b.name(), &x, &y) {
+                            Ok(r) => r,
+                            Err(_) => self.arith_undecided(),
+                        }
                     }
                     ClpEq | ClpNe | ClpLt | ClpGt | ClpLe | ClpGe => {
                         self.clp_constraint(b, a[0], a[1])

@@ -131,6 +131,16 @@ pub enum FK {
     },
     /// findall: record one solution.
     FindallCollect { fid: u32 },
+    /// Failure probe of site `site` (`compile::probe`): solve the literal `g` in `env`
+    /// once, undo it, and go on with the clause body; if it has no proof, fail.
+    Probe {
+        site: u32,
+        g: GRef,
+        env: Addr,
+        nvars: u32,
+    },
+    /// The probe whose choice point is `cp` found a proof.
+    ProbeOk { cp: u32, site: u32 },
     /// The rows `from..` of the outer fact dual `not p` (`pid`) for goal `atom`, whose
     /// clause environment is `env` (`solve::facts`).
     DualRows {
@@ -178,6 +188,9 @@ pub enum Alt {
     Diseq { alts: Arc<[(Addr, Addr)]>, pos: u32 },
     /// A cut barrier: fails through.
     Barrier,
+    /// The start of failure probe `site`: reached on backtracking when the probe found no
+    /// proof (fail through: the clause is pruned) or was given up (go on with the body).
+    Probe { site: u32 },
     /// forall `all` re-try with dual store `pos` of `duals` on the free variables.
     ForallRetry {
         ctx: u32,
@@ -402,7 +415,16 @@ pub struct MachineOptions {
     /// difference (the ground probe records `not p(t)` without its `not o_p_i` children),
     /// so the CLI and the server set this for `--long`.
     pub generic_duals: bool,
+    /// Do not run the failure probes of `compile::probe` (answers, models and trees are the
+    /// same either way; only the steps differ): for differential tests.
+    pub no_probes: bool,
 }
+
+/// Steps one failure probe may take before it is given up as "unknown" (`compile::probe`).
+const PROBE_BUDGET: u64 = 1 << 20;
+/// A probe site whose probe has succeeded (pruned nothing) this many times in one query is
+/// not probed again in that query.
+const PROBE_MAX_USELESS: u32 = 8;
 
 /// The solver machine for one query.
 pub struct Machine {
@@ -446,6 +468,16 @@ pub struct Machine {
     pub clp: crate::constraints::ClpState,
     /// The ground hash of the goal the last CHS check ran on, when it was ground.
     pub(crate) last_gh: Option<u64>,
+    /// The choice point of the failure probe running now, or [`NONE`] (`compile::probe`).
+    probe_cp: u32,
+    /// The running probe met a builtin it cannot decide on (arithmetic on unbound values)
+    /// or ran out of its budget: it prunes nothing.
+    probe_unknown: bool,
+    /// The step count at which the running probe is given up.
+    probe_deadline: u64,
+    /// Per probe site: how often its probe pruned nothing this query (saturates at
+    /// [`PROBE_MAX_USELESS`], which switches the site off).
+    probe_useless: Vec<u32>,
 }
 
 impl Machine {
@@ -474,7 +506,14 @@ impl Machine {
             started: false,
             clp: Default::default(),
             last_gh: None,
+            probe_cp: NONE,
+            probe_unknown: false,
+            probe_deadline: 0,
+            probe_useless: Vec::new(),
         };
+        if !m.opts.no_probes {
+            m.probe_useless = vec![0; m.prog.probes.len()];
+        }
         let q = m.query.clone();
         m.query_env = m.heap.cells.len() as Addr;
         for _ in 0..q.nvars {
@@ -720,6 +759,14 @@ impl Machine {
             {
                 return Stop::Limit;
             }
+            if self.probe_cp != NONE && self.steps > self.probe_deadline {
+                // the probe ran out of budget: it decides nothing
+                self.probe_give_up();
+                if !self.backtrack() {
+                    return Stop::Exhausted;
+                }
+                continue;
+            }
             let cur = self.cur as usize;
             let next = self.frames[cur].next;
             self.cur = next;
@@ -779,6 +826,7 @@ impl Machine {
     fn resume(&mut self, alt: Alt, snap: Snap) -> bool {
         match alt {
             Alt::Barrier => false,
+            Alt::Probe { site } => self.probe_failed(site),
             Alt::Clauses {
                 pid,
                 atom,
@@ -846,6 +894,13 @@ impl Machine {
             } => self.prev_check(ctx, k, env, copy, barrier, next),
             FK::PrevValue { ctx, k, env, val } => self.prev_value(ctx, k, env, val, next),
             FK::FindallCollect { fid } => self.findall_collect(fid),
+            FK::Probe {
+                site,
+                g,
+                env,
+                nvars,
+            } => self.probe_start(site, g, env, nvars, next),
+            FK::ProbeOk { cp, site } => self.probe_ok(cp, site),
             FK::DualRows {
                 pid,
                 atom,
@@ -1186,8 +1241,86 @@ impl Machine {
                 n,
             );
         }
+        if self.probe_cp == NONE && !self.probe_useless.is_empty() {
+            let sites = prog.probes.of(cid);
+            for site in sites.rev() {
+                if self.probe_useless[site] >= PROBE_MAX_USELESS {
+                    continue;
+                }
+                let lit = prog.probes.sites[site].literal as usize;
+                n = self.push_frame(
+                    FK::Probe {
+                        site: site as u32,
+                        g: GRef::new(&clause.body[lit]),
+                        env,
+                        nvars: clause.nvars,
+                    },
+                    n,
+                );
+            }
+        }
         self.cur = n;
         true
+    }
+
+    // ------------------------------------------------------------------ failure probes
+
+    /// Starts the failure probe of `site` (`compile::probe`): a choice point that prunes the
+    /// clause when the literal has no proof, then the literal, then [`FK::ProbeOk`].
+    fn probe_start(&mut self, site: u32, g: GRef, env: Addr, nvars: u32, next: u32) -> bool {
+        if self.probe_cp != NONE || self.probe_useless[site as usize] >= PROBE_MAX_USELESS {
+            // no nested probes (a probed literal's clauses have no sites anyway)
+            return true;
+        }
+        let cp = self.choices.len() as u32;
+        self.push_choice(Alt::Probe { site }, next);
+        self.probe_cp = cp;
+        self.probe_unknown = false;
+        self.probe_deadline = self.steps + PROBE_BUDGET;
+        let ok = self.push_frame(FK::ProbeOk { cp, site }, next);
+        self.cur = self.push_frame(FK::Goal { g, env, nvars }, ok);
+        true
+    }
+
+    /// The probed literal has a proof: undo all of it and go on with the clause body.
+    fn probe_ok(&mut self, cp: u32, site: u32) -> bool {
+        let u = &mut self.probe_useless[site as usize];
+        *u = (*u + 1).min(PROBE_MAX_USELESS);
+        let ch = self.choices[cp as usize].clone();
+        self.choices.truncate(cp as usize);
+        self.restore(&ch.snap);
+        self.cur = ch.goals;
+        self.probe_cp = NONE;
+        true
+    }
+
+    /// Backtracking reached the start of probe `site`: no proof (prune), unless the probe
+    /// was given up.
+    fn probe_failed(&mut self, site: u32) -> bool {
+        self.probe_cp = NONE;
+        if std::mem::take(&mut self.probe_unknown) {
+            // `cur` is the clause body (restored by `backtrack`)
+            let _ = site;
+            return true;
+        }
+        false
+    }
+
+    /// Gives the running probe up: it will decide nothing; the choice points it made are
+    /// dropped so that the next backtrack reaches its start.
+    pub(crate) fn probe_give_up(&mut self) {
+        if self.probe_cp == NONE {
+            return;
+        }
+        self.probe_unknown = true;
+        self.choices.truncate(self.probe_cp as usize + 1);
+    }
+
+    /// An arithmetic builtin could not evaluate: inside a probe this decides nothing (a more
+    /// general call failing there says nothing of its instances); the builtin fails.
+    pub(crate) fn arith_undecided(&mut self) -> bool {
+        self.probe_give_up();
+        false
     }
 }
 
