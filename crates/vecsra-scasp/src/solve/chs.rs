@@ -333,6 +333,12 @@ impl Machine {
         // so it also bounds a deep derivation whose checks grow with its depth.
         self.steps += work;
         self.rels = table;
+        if v == Verdict::Fail && self.probing() && !self.heap.is_ground(&self.prog.symbols, atom) {
+            // A non-ground goal can fail here by a variant (rules 3 and 4) where its
+            // instances would go on: inside a failure probe (`compile::probe`) that
+            // failure says nothing of the instances, so the probe decides nothing.
+            self.probe_give_up();
+        }
         v
     }
 

@@ -420,8 +420,11 @@ pub struct MachineOptions {
     pub no_probes: bool,
 }
 
-/// Steps one failure probe may take before it is given up as "unknown" (`compile::probe`).
-const PROBE_BUDGET: u64 = 1 << 20;
+/// Steps one failure probe may take before it is given up as "unknown" (`compile::probe`);
+/// a site whose probe was given up is not probed again in the query. With
+/// [`PROBE_MAX_USELESS`] this bounds what the probes of one site can cost a query that they
+/// do not help: 8 successful probes and one given up.
+const PROBE_BUDGET: u64 = 1 << 18;
 /// A probe site whose probe has succeeded (pruned nothing) this many times in one query is
 /// not probed again in that query.
 const PROBE_MAX_USELESS: u32 = 8;
@@ -1299,11 +1302,17 @@ impl Machine {
     fn probe_failed(&mut self, site: u32) -> bool {
         self.probe_cp = NONE;
         if std::mem::take(&mut self.probe_unknown) {
-            // `cur` is the clause body (restored by `backtrack`)
-            let _ = site;
+            // `cur` is the clause body (restored by `backtrack`); the site is not probed
+            // again in this query
+            self.probe_useless[site as usize] = PROBE_MAX_USELESS;
             return true;
         }
         false
+    }
+
+    /// True while a failure probe runs.
+    pub(crate) fn probing(&self) -> bool {
+        self.probe_cp != NONE
     }
 
     /// Gives the running probe up: it will decide nothing; the choice points it made are
