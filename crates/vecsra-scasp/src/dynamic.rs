@@ -17,14 +17,23 @@
 //! compiled base, shared by `Arc`, plus a region built from the current tables only
 //! (`compile::region`): the facts' clauses, the duals of the facts, their indexes and fact
 //! tables. Its cost is proportional to the facts, not to the program.
+//!
+//! A control cycle resends whole predicates of which only a few rows changed. Every plain
+//! fact read (one the reader's fast path takes, `syntax::fastfact`) is kept by its exact
+//! clause text ([`DynProgram`]'s fact cache): the same text at a clause start of a later
+//! fact text is the same fact (the fast path reads a clause from its bytes alone, with the
+//! fixed reader operators), so it is not read, checked and rewritten again — only its
+//! position is new. A text with any other clause is read by the general reader, as before.
 
 use crate::compile::code::CompiledProgram;
 use crate::compile::dual::DualOpts;
-use crate::compile::region::{VersionNames, build_version_named, prepare_base};
+use crate::compile::region::{TableFact, VersionNames, build_version_named, prepare_base};
 use crate::compile::{CompileOptions, compile};
 use crate::error::{DiagKind, Diagnostic, Severity};
 use crate::program::{NoFiles, Program, Query, Rule, SourceLoader, parse_program_with};
-use crate::syntax::ast::Term;
+use crate::syntax::ast::{ReadClause, SrcPos, Term};
+use crate::syntax::fastfact::{At, reader_ops, try_fact};
+use rustc_hash::FxHashMap;
 use std::sync::Arc;
 use std::time::Instant;
 
@@ -152,9 +161,26 @@ pub struct DynProgram {
     /// Declared dynamic predicates, in declaration order.
     dynamic: Vec<(String, u32)>,
     /// Table facts per dynamic predicate (same order as `dynamic`).
-    tables: Vec<Vec<Rule>>,
+    tables: Vec<Vec<TableFact>>,
     version: u64,
     current: Option<Arc<Snapshot>>,
+    /// Plain facts read before, by their clause text (first byte to the end `.`).
+    fact_cache: FxHashMap<Box<str>, CachedFact>,
+}
+
+/// A fact of the fact cache: its dynamic predicate (index into `dynamic`) and the fact.
+#[derive(Clone, Debug)]
+struct CachedFact {
+    slot: usize,
+    rule: Arc<Rule>,
+}
+
+/// Facts the cache holds at most beyond twice the tables' facts before the ones no table
+/// holds are dropped.
+const CACHE_SLACK: usize = 1024;
+
+fn is_layout(b: u8) -> bool {
+    matches!(b, b' ' | b'\t' | b'\n')
 }
 
 /// Parses `name/arity` (the name may be quoted: `'-p'/1`).
@@ -275,7 +301,7 @@ impl DynProgram {
                 dyn_keys.push(k);
             }
         }
-        let mut tables = vec![Vec::new(); dyn_keys.len()];
+        let mut tables: Vec<Vec<TableFact>> = vec![Vec::new(); dyn_keys.len()];
         let mut rules = Vec::with_capacity(prog.rules.len());
         for r in std::mem::take(&mut prog.rules) {
             let slot = match &r.head {
@@ -285,7 +311,7 @@ impl DynProgram {
                 _ => None,
             };
             match slot {
-                Some(i) => tables[i].push(r),
+                Some(i) => tables[i].push(TableFact::new(r)),
                 None => rules.push(r),
             }
         }
@@ -312,6 +338,7 @@ impl DynProgram {
             tables,
             version: 0,
             current: None,
+            fact_cache: FxHashMap::default(),
         };
         let v0 = p.compile_now();
         // the load's figure includes the rules' compile
@@ -430,8 +457,114 @@ impl DynProgram {
             })
     }
 
-    /// Reads a fact text: every clause must be a fact of a dynamic predicate.
-    fn read_facts(&self, what: &str, text: &str) -> Result<Vec<(usize, Rule)>, FactsError> {
+    /// Reads a fact text: every clause must be a fact of a dynamic predicate. Texts of
+    /// plain facts only are read through the fact cache ([`DynProgram::read_plain_facts`]),
+    /// others by the general reader, with the same result.
+    fn read_facts(
+        &mut self,
+        what: &str,
+        text: &str,
+    ) -> Result<Vec<(usize, TableFact)>, FactsError> {
+        if let Some(v) = self.read_plain_facts(what, text) {
+            return Ok(v);
+        }
+        Ok(self
+            .read_facts_general(what, text)?
+            .into_iter()
+            .map(|(i, r)| (i, TableFact::new(r)))
+            .collect())
+    }
+
+    /// Reads `text` when each of its clauses is a plain fact (`syntax::fastfact`) of a
+    /// dynamic predicate, each either found in the fact cache by its text or read by the
+    /// fast path and checked and rewritten as `parse_program_with` does (then cached);
+    /// `None` otherwise (nothing is lost: the caller reads the text again in general).
+    ///
+    /// A clause is looked up from its first byte through the first `.`, when a layout
+    /// character or the end of the text follows: the fast path reads exactly those bytes
+    /// to the same fact, whatever precedes and follows them.
+    fn read_plain_facts(&mut self, what: &str, text: &str) -> Option<Vec<(usize, TableFact)>> {
+        let file: Arc<str> = Arc::from(what);
+        let b = text.as_bytes();
+        let ops = reader_ops();
+        let mut out = Vec::new();
+        let mut at = At {
+            pos: 0,
+            line: 1,
+            col: 1,
+        };
+        loop {
+            // layout, as the fast path skips it
+            while at.pos < b.len() && is_layout(b[at.pos]) {
+                if b[at.pos] == b'\n' {
+                    at.line += 1;
+                    at.col = 1;
+                } else {
+                    at.col += 1;
+                }
+                at.pos += 1;
+            }
+            if at.pos == b.len() {
+                return Some(out);
+            }
+            let pos = SrcPos {
+                file: file.clone(),
+                line: at.line,
+                col: at.col,
+                offset: at.pos as u32,
+            };
+            let end = b[at.pos..].iter().position(|&c| c == b'.')? + at.pos + 1;
+            let key = &text[at.pos..end];
+            if (end == b.len() || is_layout(b[end]))
+                && let Some(c) = self.fact_cache.get(key)
+            {
+                // cached keys are ASCII without newlines: one column per byte
+                out.push((
+                    c.slot,
+                    TableFact {
+                        rule: c.rule.clone(),
+                        pos,
+                    },
+                ));
+                at.col += key.len() as u32;
+                at.pos = end;
+                continue;
+            }
+            let (term, _, next) = try_fact(text, at, ops)?;
+            let rule = crate::program::fact_rule(ReadClause {
+                term,
+                pos: pos.clone(),
+                var_names: Vec::new(),
+            })?;
+            let k = key_of(rule.head.as_ref()?);
+            let slot = self.dynamic.iter().position(|d| *d == k)?;
+            let rule = Arc::new(rule);
+            // a fast fact has no `.` before its end: `key` is the whole clause
+            if next.pos == end && !key.contains('\n') {
+                self.fact_cache.insert(
+                    key.into(),
+                    CachedFact {
+                        slot,
+                        rule: rule.clone(),
+                    },
+                );
+            }
+            out.push((slot, TableFact { rule, pos }));
+            at = next;
+        }
+    }
+
+    /// Drops the cached facts no table holds when the cache has grown well beyond the
+    /// tables.
+    fn trim_fact_cache(&mut self) {
+        if self.fact_cache.len() > 2 * self.fact_count() + CACHE_SLACK {
+            self.fact_cache
+                .retain(|_, c| Arc::strong_count(&c.rule) > 1);
+        }
+    }
+
+    /// [`DynProgram::read_facts`] by the general reader.
+    fn read_facts_general(&self, what: &str, text: &str) -> Result<Vec<(usize, Rule)>, FactsError> {
         let (p, diags) = parse_program_with(what, text, &NoFiles);
         let mut errs: Vec<Diagnostic> = diags.into_iter().filter(Diagnostic::is_error).collect();
         if let Some(q) = &p.query {
@@ -524,13 +657,14 @@ impl DynProgram {
             }
         }
         for (i, r) in rems {
-            let h = r.head.as_ref();
-            self.tables[i].retain(|f| f.head.as_ref() != h);
+            let h = r.rule.head.as_ref();
+            self.tables[i].retain(|f| f.rule.head.as_ref() != h);
             if !touched.contains(&i) {
                 touched.push(i);
             }
         }
         self.version += 1;
+        self.trim_fact_cache();
         Ok(touched.iter().map(|&i| self.tables[i].len()).sum())
     }
 
@@ -696,6 +830,194 @@ mod tests {
         assert!(matches!(e, FactsError::NotDynamic { .. }));
         assert_eq!(p.fact_count(), before);
         assert_eq!(p.version(), 1);
+    }
+
+    /// The rows of every table: head, body, variable names, generated flag, position.
+    type Row = (Option<Term>, Vec<Term>, Vec<Arc<str>>, bool, SrcPos);
+
+    fn rows(p: &DynProgram) -> Vec<Vec<Row>> {
+        p.tables
+            .iter()
+            .map(|t| {
+                t.iter()
+                    .map(|f| {
+                        let r = &*f.rule;
+                        (
+                            r.head.clone(),
+                            r.body.clone(),
+                            r.var_names.clone(),
+                            r.generated,
+                            f.pos.clone(),
+                        )
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// `replace` of `preds` by `text` with the general reader only (no fact cache): what
+    /// the change was before the cache.
+    fn change_general(p: &mut DynProgram, preds: &[&str], text: &str) -> Result<(), FactsError> {
+        let new = p.read_facts_general("facts", text)?;
+        for d in preds {
+            let i = p.slot(&parse_indicator(d).unwrap(), None)?;
+            p.tables[i].clear();
+        }
+        for (i, r) in new {
+            p.tables[i].push(TableFact::new(r));
+        }
+        p.version += 1;
+        Ok(())
+    }
+
+    /// Every answer of `q` on the current version, as the CLI's `--json` with the `--long`
+    /// tree (source positions included).
+    fn answers_json(p: &mut DynProgram, q: &str) -> String {
+        use crate::compile::compile_query;
+        use crate::output::TreeMode;
+        use crate::solve::{Machine, MachineOptions, Stop};
+        let s = p.snapshot();
+        let q = crate::program::parse_query("q", q).unwrap();
+        let (qt, ext) = compile_query(&s.program, &q, true, false).unwrap();
+        let prog = match ext {
+            None => s.program.clone(),
+            Some(symbols) => Arc::new(CompiledProgram {
+                symbols,
+                ..(*s.program).clone()
+            }),
+        };
+        let mut m = Machine::new(prog, Arc::new(qt), MachineOptions::default());
+        let mut out = Vec::new();
+        for n in 1..=20 {
+            if m.next_answer() != Stop::Answer {
+                break;
+            }
+            let a = crate::justify::build_answer(&m);
+            out.push(crate::output::json::answer_json(n, &a, true, TreeMode::Long).to_string());
+        }
+        out.join("\n")
+    }
+
+    const ROWS_KB: &str = "near(X) :- at(X, Y), Y < 3.\nfar(X) :- item(X), not at(X, 0).\n\
+                           item(a). item(b). item(c). item(d).\nedge(X, Y) :- link(X, Y).\n";
+
+    #[test]
+    fn cached_rows_read_exactly_as_the_general_reader() {
+        let texts = [
+            "at(a, 1).\nat(b, 2).\nat(c, 0).\nlink(a, b).\n",
+            // reordered, duplicated, one removed, one new
+            "link(a, b).\nat(c, 0).\nat(a, 1).\nat(a, 1).\nat(d, 5).\n",
+            // other layout: same clause texts at other lines and columns
+            "  at(d, 5).   at(c, 0).\n\n\tlink(a, b). at(a, 1).",
+            // a clause split over lines (not cached) and one at the end without newline
+            "at(a,\n 1).\nat(b, 2). at(c, 0).",
+            // a comment, a variable, a quoted atom: the general reader reads the text
+            "at(a, 1). % comment\nat(b, 2).\n",
+            "at(X, 7).\nat(b, 2).\n",
+            "at('b', 2).\nat(a, 1).\n",
+            "/* at(c, 0).\n */ at(a, 1).\n",
+            // numbers and negative numbers, nested compounds
+            "at(a, -1).\nat(b, 20).\nlink(f(a), g(h(b))).\n",
+            "at(a, -1).\nlink(f(a), g(h(b))).\nat(b, 20).\n",
+            "",
+            "at(c, 0).\n",
+        ];
+        let preds = ["at/2", "link/2"];
+        let mut cached = DynProgram::load_str("kb", ROWS_KB, &preds).unwrap();
+        let mut general = DynProgram::load_str("kb", ROWS_KB, &preds).unwrap();
+        for round in 0..2 {
+            for t in texts {
+                let ps: Vec<String> = preds.iter().map(|s| s.to_string()).collect();
+                cached.change_facts(&ps, Some(t), None, None).unwrap();
+                change_general(&mut general, &preds, t).unwrap();
+                assert_eq!(rows(&cached), rows(&general), "round {round}: {t:?}");
+                for q in [
+                    "near(X)",
+                    "far(X)",
+                    "not at(a, Y)",
+                    "edge(X, Y)",
+                    "at(X, Y)",
+                ] {
+                    assert_eq!(
+                        answers_json(&mut cached, q),
+                        answers_json(&mut general, q),
+                        "round {round}: {t:?} ?- {q}"
+                    );
+                }
+            }
+        }
+        // the plain clause texts are cached once each
+        assert!(cached.fact_cache.contains_key("at(a, 1)."));
+        assert!(cached.fact_cache.contains_key("link(f(a), g(h(b)))."));
+        assert!(!cached.fact_cache.keys().any(|k| k.contains('\n')));
+    }
+
+    #[test]
+    fn cached_rows_keep_the_errors_of_the_general_reader() {
+        let preds: Vec<String> = ["at/2".to_string()].into();
+        let mut p = DynProgram::load_str("kb", ROWS_KB, &["at/2", "link/2"]).unwrap();
+        p.change_facts(&preds, Some("at(a, 1).\nat(b, 2).\n"), None, None)
+            .unwrap();
+        let before = rows(&p);
+        for bad in [
+            // a cached text followed by something that is not layout
+            "at(a, 1).5\n",
+            "at(a, 1).at(b, 2).x",
+            // a fact of a predicate that is not dynamic, after cached ones
+            "at(a, 1).\nitem(e).\n",
+            // a fact of a dynamic predicate not listed in `replace`
+            "at(a, 1).\nlink(a, b).\n",
+            // a rule
+            "at(a, 1).\nat(X, 2) :- item(X).\n",
+            "at(a, 1",
+        ] {
+            let e = p.change_facts(&preds, Some(bad), None, None).unwrap_err();
+            let mut q = DynProgram::load_str("kb", ROWS_KB, &["at/2", "link/2"]).unwrap();
+            let want = match q.read_facts_general("facts", bad) {
+                Err(e) => e,
+                Ok(v) => {
+                    let (i, r) = &v[v.iter().position(|(i, _)| *i != 0).unwrap()];
+                    FactsError::NotDynamic {
+                        pred: format!("{} (not listed in `replace`)", indicator(&q.dynamic[*i])),
+                        at: Some(r.pos.to_string()),
+                    }
+                }
+            };
+            assert_eq!(e, want, "{bad:?}");
+            assert_eq!(rows(&p), before, "{bad:?}");
+        }
+        // add and remove go through the cache too
+        p.change_facts(&[], None, Some("at(c, 3).\nat(a, 1).\n"), Some("at(b, 2)."))
+            .unwrap();
+        let heads: Vec<String> = p.tables[0]
+            .iter()
+            .map(|f| format!("{:?}", f.rule.head.as_ref().unwrap().args()[0]))
+            .collect();
+        let want: Vec<String> = ["a", "c", "a"]
+            .iter()
+            .map(|a| format!("{:?}", Term::atom(a)))
+            .collect();
+        assert_eq!(heads, want);
+    }
+
+    #[test]
+    fn the_fact_cache_keeps_only_what_the_tables_hold() {
+        let mut p = DynProgram::load_str("kb", ROWS_KB, &["at/2"]).unwrap();
+        let n = 300;
+        for v in 0..20 {
+            let text: String = (0..n)
+                .map(|i| format!("at(o{i}, {}).\n", v * n + i))
+                .collect();
+            p.replace_facts("at/2", &text).unwrap();
+            assert!(p.fact_cache.len() <= 2 * p.fact_count() + CACHE_SLACK + n);
+        }
+        p.replace_facts("at/2", "").unwrap();
+        p.replace_facts("at/2", "").unwrap();
+        assert!(
+            p.fact_cache.len() <= CACHE_SLACK + n,
+            "{}",
+            p.fact_cache.len()
+        );
     }
 
     #[test]

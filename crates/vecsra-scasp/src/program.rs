@@ -162,6 +162,32 @@ pub fn parse_query(name: &str, src: &str) -> Result<Query, Diagnostic> {
     })
 }
 
+/// The fact clause `rc` is, as [`parse_program_with`] would add it to a program's rules
+/// (the same checks and rewrites, by the same code): `None` unless it is a fact (a head,
+/// no body) and gives no diagnostic and nothing else (query, directive).
+pub(crate) fn fact_rule(rc: ReadClause) -> Option<Rule> {
+    let mut b = Builder {
+        prog: Program::default(),
+        diags: Vec::new(),
+        loader: &NoFiles,
+        depth: 0,
+    };
+    b.clause("", rc);
+    let p = b.prog;
+    if !b.diags.is_empty()
+        || p.rules.len() != 1
+        || p.query.is_some()
+        || !p.show.is_empty()
+        || !p.preds.is_empty()
+        || !p.abducibles.is_empty()
+        || !p.dynamic.is_empty()
+    {
+        return None;
+    }
+    let r = p.rules.into_iter().next()?;
+    (r.head.is_some() && r.body.is_empty() && !r.generated).then_some(r)
+}
+
 struct Builder<'a> {
     prog: Program,
     diags: Vec<Diagnostic>,

@@ -17,9 +17,30 @@ use super::dual::{DualOpts, SrcClause, clause_dual, clause_dual_name};
 use super::{GenClause, build_index_with};
 use crate::program::Rule;
 use crate::symbols::{FunId, Interner};
-use crate::syntax::ast::{Term, VarId};
+use crate::syntax::ast::{SrcPos, Term, VarId};
 use rustc_hash::FxHashMap;
 use std::sync::Arc;
+
+/// One table fact of a version: the fact as read (a body-less rule, shared by every version
+/// and fact text that holds the same clause text, see `dynamic.rs`) and where it is in the
+/// text it was last given in (the rule's own `pos` is ignored).
+#[derive(Clone, Debug)]
+pub struct TableFact {
+    /// The fact.
+    pub rule: Arc<Rule>,
+    /// Its position in the current fact text.
+    pub pos: SrcPos,
+}
+
+impl TableFact {
+    /// A fact at its own position.
+    pub fn new(rule: Rule) -> TableFact {
+        TableFact {
+            pos: rule.pos.clone(),
+            rule: Arc::new(rule),
+        }
+    }
+}
 
 /// Marks the dynamic predicates of a freshly compiled base (both polarities) as replaced
 /// per version. Call once, before the program is shared.
@@ -75,7 +96,7 @@ impl VersionNames {
     }
 
     /// Makes sure the rows of `tables` (and the base rules) have names.
-    pub fn ensure(&mut self, base: &CompiledProgram, tables: &[Vec<Rule>]) {
+    pub fn ensure(&mut self, base: &CompiledProgram, tables: &[Vec<TableFact>]) {
         let mut grown = false;
         for (i, &pos) in base.dynamic.iter().enumerate() {
             let bp = &base.preds[pos.0 as usize];
@@ -103,7 +124,7 @@ impl VersionNames {
 /// `base.dynamic[i]` has the table facts `tables[i]` (facts: rules without body).
 pub fn build_version(
     base: &CompiledProgram,
-    tables: &[Vec<Rule>],
+    tables: &[Vec<TableFact>],
     dopts: DualOpts,
 ) -> CompiledProgram {
     let mut names = VersionNames::new(base);
@@ -116,7 +137,7 @@ pub fn build_version(
 pub fn build_version_named(
     base: &CompiledProgram,
     names: &VersionNames,
-    tables: &[Vec<Rule>],
+    tables: &[Vec<TableFact>],
     dopts: DualOpts,
 ) -> CompiledProgram {
     let mut b = RegionBuilder {
@@ -154,7 +175,7 @@ struct RegionBuilder<'b> {
 type Slots = FxHashMap<VarId, VarSlot>;
 
 impl RegionBuilder<'_> {
-    fn dynamic_pred(&mut self, i: usize, pos: PredId, facts: &[Rule], dopts: DualOpts) {
+    fn dynamic_pred(&mut self, i: usize, pos: PredId, facts: &[TableFact], dopts: DualOpts) {
         let base = self.base;
         let bp = &base.preds[pos.0 as usize];
         let arity = base.symbols.fun_arity(bp.fun);
@@ -166,13 +187,14 @@ impl RegionBuilder<'_> {
         }
         self.region.preds[2 * i].clauses.reserve(facts.len());
         let mut first_fact_pos = None;
-        for r in facts {
+        for tf in facts {
+            let r = &*tf.rule;
             let Some(h) = &r.head else { continue };
             // the positive fact, after the rules
-            let id = self.fact_clause(pos, h.args(), r);
+            let id = self.fact_clause(pos, h.args(), r, &tf.pos);
             self.region.preds[2 * i].clauses.push(id);
             if first_fact_pos.is_none() {
-                first_fact_pos = Some(r.pos.clone());
+                first_fact_pos = Some(tf.pos.clone());
             }
             // its clause dual, the next row of the outer dual
             let row = self.pred_fun(row_funs[rows.len()], Polarity::Neg);
@@ -209,7 +231,7 @@ impl RegionBuilder<'_> {
                     head: h.args().to_vec(),
                     body: r.body.clone(),
                     nvars: (r.var_names.len() as u32).max(max_var(&all)),
-                    pos: Some(r.pos.clone()),
+                    pos: Some(tf.pos.clone()),
                 };
                 let mut duals = Vec::new();
                 clause_dual(&cname, &c, dopts, &mut duals);
@@ -254,7 +276,7 @@ impl RegionBuilder<'_> {
     }
 
     /// The positive clause of fact `args` (as `compile` lowers a user fact).
-    fn fact_clause(&mut self, pos: PredId, args: &[Term], r: &Rule) -> ClauseId {
+    fn fact_clause(&mut self, pos: PredId, args: &[Term], r: &Rule, at: &SrcPos) -> ClauseId {
         let mut slots = Slots::default();
         let head: Vec<TermTpl> = args.iter().map(|t| self.tpl(t, &mut slots)).collect();
         let mut var_names = vec![None; slots.len()];
@@ -272,7 +294,7 @@ impl RegionBuilder<'_> {
             nvars: slots.len() as u32,
             var_names,
             origin: Origin {
-                pos: Some(r.pos.clone()),
+                pos: Some(at.clone()),
                 generated: r.generated,
             },
         })

@@ -129,6 +129,13 @@ impl Cur<'_> {
     }
 }
 
+/// The reader's operator table (`OpTable::reader`, what `parser::read_clauses` reads with),
+/// built once.
+pub fn reader_ops() -> &'static OpTable {
+    static READER: std::sync::OnceLock<OpTable> = std::sync::OnceLock::new();
+    READER.get_or_init(OpTable::reader)
+}
+
 /// Reads one plain ground fact at `at` in `src`: the term, where it starts, and where the
 /// reader resumes (just after the end `.`). `None` when the clause there is not of the
 /// fast kind (nothing is consumed then).
