@@ -134,6 +134,10 @@ impl<'a> QueryBody<'a> {
     }
 }
 
+/// The mimalloc option set for engine children (see [`PipeReasoner`]'s spawn): `0`
+/// disables transparent huge pages in the child unless the environment sets it already.
+pub const ENGINE_THP_VAR: &str = "MIMALLOC_ALLOW_THP";
+
 /// The program and arguments that start an engine server.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct EngineCommand {
@@ -274,6 +278,15 @@ impl PipeReasoner {
         let cmd = self.cmd.clone();
         let proc = self.rt.block_on(async move {
             let mut c = tokio::process::Command::new(&cmd.program);
+            // The bundled engine allocates with mimalloc, which by default advises its
+            // arenas for transparent huge pages: the server's per-request buffers (fact
+            // versions, solver stacks, answers) then fault in fresh 2 MiB pages that the
+            // kernel zeroes (`clear_page_erms`, a fifth of the server's CPU per decision).
+            // Without huge pages the same memory is reused from 4 KiB pages. A value the
+            // user set is kept.
+            if std::env::var_os(ENGINE_THP_VAR).is_none() {
+                c.env(ENGINE_THP_VAR, "0");
+            }
             c.args(&cmd.args)
                 .stdin(Stdio::piped())
                 .stdout(Stdio::piped())
