@@ -151,6 +151,19 @@ pub fn build_version_named(
             ..Default::default()
         },
     };
+    // every fact adds a clause, a row predicate and (mostly) a lazy row: reserve once
+    let n_facts: usize = tables.iter().map(Vec::len).sum();
+    let arity_sum: usize = base
+        .dynamic
+        .iter()
+        .zip(tables)
+        .map(|(&p, t)| t.len() * base.symbols.fun_arity(base.preds[p.0 as usize].fun) as usize)
+        .sum();
+    b.region.clauses.reserve(n_facts + base.dynamic.len());
+    b.region.preds.reserve(2 * base.dynamic.len() + n_facts);
+    b.region.pred_by_fun.reserve(n_facts);
+    b.region.lazy_rows.reserve(n_facts);
+    b.region.lazy_of.reserve(arity_sum);
     for &pos in &base.dynamic {
         let p = &base.preds[pos.0 as usize];
         b.region.preds.push(p.clone());

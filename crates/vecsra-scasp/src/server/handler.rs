@@ -73,6 +73,9 @@ pub struct EngineService {
     /// The answers of the last query, already encoded: freed after the response is written
     /// (an answer holds its whole recorded tree; freeing it is not the client's wait).
     spent: Vec<AnswerOut>,
+    /// Compiled queries (and with them the fact versions they ran on) replaced by the last
+    /// query: freed after its response is written too.
+    retired: Vec<CachedQuery>,
 }
 
 /// A diagnostic in protocol form.
@@ -330,9 +333,10 @@ impl EngineService {
         };
         let e = self.entry(&q.name)?;
         let snap = e.prog.snapshot();
-        let (prog, qt) = compiled_query(e, &snap, q.query.as_deref(), q.nmr)?;
+        let (prog, qt, old) = compiled_query(e, &snap, q.query.as_deref(), q.nmr)?;
         e.queries += 1;
         let forall = forall_req.unwrap_or(e.forall);
+        self.retired.extend(old);
         self.queries += 1;
         let limits = Limits {
             max_steps: q.max_steps,
@@ -457,7 +461,7 @@ fn compiled_query(
     snap: &Arc<Snapshot>,
     text: Option<&str>,
     nmr: bool,
-) -> Result<(Arc<CompiledProgram>, Arc<QueryTpl>), ErrorBody> {
+) -> Result<(Arc<CompiledProgram>, Arc<QueryTpl>, Option<CachedQuery>), ErrorBody> {
     let slot = usize::from(nmr);
     let cached = match text {
         Some(t) => e.cache.get(&Some(t.to_string())),
@@ -466,7 +470,7 @@ fn compiled_query(
     .and_then(|c| c[slot].as_ref());
     let parsed = match cached {
         Some(c) if Arc::ptr_eq(&c.base, &snap.program) => {
-            return Ok((c.prog.clone(), c.query.clone()));
+            return Ok((c.prog.clone(), c.query.clone(), None));
         }
         Some(c) => c.parsed.clone(),
         None => match text {
@@ -499,13 +503,15 @@ fn compiled_query(
     if !e.cache.contains_key(&key) && e.cache.len() >= QUERY_CACHE {
         e.cache.clear();
     }
-    e.cache.entry(key).or_default()[slot] = Some(CachedQuery {
+    let old = e.cache.entry(key).or_default()[slot].replace(CachedQuery {
         parsed,
         base: snap.program.clone(),
         prog: prog.clone(),
         query: query.clone(),
     });
-    Ok((prog, query))
+    // the query on the previous fact version (often the last holder of that version), for
+    // the caller to free after the response
+    Ok((prog, query, old))
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -582,11 +588,13 @@ pub fn proc_status_kb() -> (Option<u64>, Option<u64>) {
 impl Service for EngineService {
     fn after_response(&mut self) {
         self.spent.clear();
+        self.retired.clear();
     }
 
     fn handle(&mut self, req: Request, ctx: &Ctx<'_>) -> Result<Body, ErrorBody> {
         // (for callers that never call `after_response`)
         self.spent.clear();
+        self.retired.clear();
         match req {
             Request::Load(r) => self.load(r),
             Request::Facts(r) => self.facts(r),
