@@ -431,7 +431,8 @@ pub fn build_answer(m: &Machine) -> OwnedAnswer {
     let key = |v: VarId| vars_addr.get(v.0 as usize).copied().unwrap_or(u32::MAX);
     // dedup identical
     // (first occurrence kept; a hash set, since a model can hold thousands of literals)
-    let mut seen: std::collections::HashSet<&Term> = std::collections::HashSet::new();
+    let mut seen: rustc_hash::FxHashSet<&Term> = rustc_hash::FxHashSet::default();
+    seen.reserve(lits.len());
     let mut keep = vec![false; lits.len()];
     for (i, l) in lits.iter().enumerate() {
         keep[i] = seen.insert(&l.1);
@@ -472,27 +473,24 @@ pub fn build_answer(m: &Machine) -> OwnedAnswer {
     uniq.sort_by(|x, y| {
         compare_terms(&x.0.atom, &y.0.atom, &key).then_with(|| flag(&x.0).cmp(&flag(&y.0)))
     });
-    let mut model: Vec<Literal> = Vec::new();
-    let mut i = 0;
-    while i < uniq.len() {
-        let l = &uniq[i].0;
-        if i + 1 < uniq.len() {
-            let n = &uniq[i + 1].0;
-            if n.atom == l.atom {
-                let drop = !l.classical && n.classical && l.neg != n.neg;
-                if drop && l.neg {
-                    i += 1;
-                    continue;
-                }
-                if drop {
-                    model.push(l.clone());
-                    i += 2;
-                    continue;
-                }
+    // `p` next to `-p` of the other sign: keep the positive one (moved, not copied)
+    let mut model: Vec<Literal> = Vec::with_capacity(uniq.len());
+    let mut it = uniq.into_iter().map(|(l, _)| l).peekable();
+    while let Some(l) = it.next() {
+        if let Some(n) = it.peek()
+            && n.atom == l.atom
+        {
+            let drop = !l.classical && n.classical && l.neg != n.neg;
+            if drop && l.neg {
+                continue;
+            }
+            if drop {
+                model.push(l);
+                it.next();
+                continue;
             }
         }
-        model.push(l.clone());
-        i += 1;
+        model.push(l);
     }
     // variables
     let vars_addr = b.vars.list.clone();

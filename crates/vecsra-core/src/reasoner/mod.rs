@@ -24,49 +24,57 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::CoreError;
 
-/// Which fact texts a backend has already given the engine: the hash of the last text sent
-/// per (program, predicate), so that a cycle resends only the predicates that changed.
+/// Which fact texts a backend has already given the engine: the last text sent per
+/// program and predicate, so that a cycle resends only the predicates that changed. The
+/// texts themselves are kept (a comparison is one `memcmp`; hashing every text of every
+/// cycle byte by byte cost more than the comparison it saved).
 #[derive(Debug, Default)]
-pub(crate) struct SentFacts(std::collections::HashMap<(String, String), u64>);
+pub(crate) struct SentFacts(
+    std::collections::HashMap<String, std::collections::HashMap<String, String>>,
+);
 
-/// The predicates of one change that differ from what was last sent, and the hashes to
-/// record once the engine has taken them ([`SentFacts::record`]).
+/// The predicates of one change that differ from what was last sent ([`SentFacts::record`]
+/// notes them once the engine has taken them).
 pub(crate) struct FactChange<'a> {
     /// `(predicate, text)` pairs to send, in the caller's order.
     pub changed: Vec<&'a (String, String)>,
-    hashes: Vec<((String, String), u64)>,
+    program: &'a str,
 }
 
 impl SentFacts {
     /// The entries of `facts` for `program` whose text differs from the last one sent.
     pub(crate) fn change<'a>(
         &self,
-        program: &str,
+        program: &'a str,
         facts: &'a [(String, String)],
     ) -> FactChange<'a> {
-        let mut change = FactChange {
-            changed: Vec::new(),
-            hashes: Vec::new(),
-        };
-        for f in facts {
-            let h = crate::record::fnv1a(f.1.as_bytes());
-            let key = (program.to_string(), f.0.clone());
-            if self.0.get(&key) != Some(&h) {
-                change.changed.push(f);
-                change.hashes.push((key, h));
-            }
-        }
-        change
+        let sent = self.0.get(program);
+        let changed = facts
+            .iter()
+            .filter(|f| sent.and_then(|m| m.get(&f.0)) != Some(&f.1))
+            .collect();
+        FactChange { changed, program }
     }
 
     /// Notes that the engine took `change`.
     pub(crate) fn record(&mut self, change: FactChange<'_>) {
-        self.0.extend(change.hashes);
+        if change.changed.is_empty() {
+            return;
+        }
+        let m = self.0.entry(change.program.to_string()).or_default();
+        for (pred, text) in change.changed {
+            match m.get_mut(pred) {
+                Some(t) => text.clone_into(t),
+                None => {
+                    m.insert(pred.clone(), text.clone());
+                }
+            }
+        }
     }
 
     /// Forgets what was sent for `program` (it was loaded again).
     pub(crate) fn forget(&mut self, program: &str) {
-        self.0.retain(|(p, _), _| p != program);
+        self.0.remove(program);
     }
 
     /// Forgets everything (a new engine process).
@@ -383,6 +391,37 @@ pub fn json_term_text(t: &serde_json::Value) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn sent_facts_resend_only_changed_texts() {
+        let mut s = SentFacts::default();
+        let f1 = vec![
+            ("at/2".to_string(), "at(a, 1).\n".to_string()),
+            ("clear/2".to_string(), String::new()),
+        ];
+        let c = s.change("slice", &f1);
+        assert_eq!(c.changed.len(), 2);
+        s.record(c);
+        assert!(s.change("slice", &f1).changed.is_empty());
+        // another program has its own record
+        assert_eq!(s.change("full", &f1).changed.len(), 2);
+        let f2 = vec![
+            ("at/2".to_string(), "at(a, 2).\n".to_string()),
+            ("clear/2".to_string(), String::new()),
+        ];
+        let c = s.change("slice", &f2);
+        assert_eq!(c.changed, vec![&f2[0]]);
+        // not recorded: still differs
+        assert_eq!(s.change("slice", &f2).changed.len(), 1);
+        s.record(s.change("slice", &f2));
+        assert!(s.change("slice", &f2).changed.is_empty());
+        assert_eq!(s.change("slice", &f1).changed, vec![&f1[0]]);
+        s.forget("slice");
+        assert_eq!(s.change("slice", &f2).changed.len(), 2);
+        s.record(s.change("slice", &f2));
+        s.clear();
+        assert_eq!(s.change("slice", &f2).changed.len(), 2);
+    }
 
     #[test]
     fn compact_tree_prints_indented() {

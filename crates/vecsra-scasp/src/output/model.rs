@@ -63,9 +63,8 @@ impl Names {
     /// keeps its own CLP(Q) projection (JSON); without it the CLP(Q) printing quirk applies
     /// ([`inline_quirk`]).
     pub fn new(a: &OwnedAnswer, with_tree: bool, named_constrained: bool) -> Names {
-        let model_terms: Vec<Term> = a.model.iter().map(|l| l.atom.clone()).collect();
         let mut terms: Vec<&Term> = a.bindings.iter().map(|(_, t)| t).collect();
-        terms.extend(model_terms.iter());
+        terms.extend(a.model.iter().map(|l| &l.atom));
         if with_tree {
             terms.extend(stack_terms(&a.tree));
         }
