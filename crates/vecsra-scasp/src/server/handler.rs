@@ -76,6 +76,9 @@ pub struct EngineService {
     /// Compiled queries (and with them the fact versions they ran on) replaced by the last
     /// query: freed after its response is written too.
     retired: Vec<CachedQuery>,
+    /// The program whose facts the last request changed: its new version is built when the
+    /// server is idle ([`Service::idle`]), before its next query asks for it.
+    stale: Option<String>,
 }
 
 /// A diagnostic in protocol form.
@@ -301,10 +304,9 @@ impl EngineService {
                 },
                 FactsError::Text(d) => diags_error(&d, "facts_error"),
             })?;
-        Ok(Body::Facts(FactsResp {
-            facts: n,
-            version: e.prog.version(),
-        }))
+        let version = e.prog.version();
+        self.stale = Some(r.name.unwrap_or_else(|| DEFAULT_PROGRAM.to_string()));
+        Ok(Body::Facts(FactsResp { facts: n, version }))
     }
 
     fn query(&mut self, q: QueryReq, ctx: &Ctx<'_>) -> Result<Body, ErrorBody> {
@@ -591,10 +593,21 @@ impl Service for EngineService {
         self.retired.clear();
     }
 
+    fn idle(&mut self) {
+        // the same version the next query would build (`DynProgram::snapshot` builds a
+        // version once): only earlier
+        if let Some(name) = self.stale.take()
+            && let Some((_, e)) = self.programs.iter_mut().find(|(n, _)| *n == name)
+        {
+            e.prog.snapshot();
+        }
+    }
+
     fn handle(&mut self, req: Request, ctx: &Ctx<'_>) -> Result<Body, ErrorBody> {
         // (for callers that never call `after_response`)
         self.spent.clear();
         self.retired.clear();
+        self.stale = None;
         match req {
             Request::Load(r) => self.load(r),
             Request::Facts(r) => self.facts(r),

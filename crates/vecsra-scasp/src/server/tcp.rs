@@ -606,6 +606,10 @@ impl Service for Guarded {
     fn after_response(&mut self) {
         self.inner.after_response();
     }
+
+    fn idle(&mut self) {
+        self.inner.idle();
+    }
 }
 
 /// Reads the first line (at most `max` bytes, without its newline). `None` at end of input

@@ -70,6 +70,12 @@ pub trait Service {
     /// Called after each response has been written: work that need not delay it (the
     /// engine frees the answers of the last query here).
     fn after_response(&mut self) {}
+
+    /// Called after [`Service::after_response`] when no request is waiting: work a later
+    /// request would otherwise do first (the engine builds the fact version a `facts`
+    /// change made stale, while the client prepares its query). A request that arrives
+    /// meanwhile waits for it.
+    fn idle(&mut self) {}
 }
 
 type Flags = FxHashMap<String, Vec<Arc<AtomicBool>>>;
@@ -303,7 +309,8 @@ where
             .name("scasp-server-reader".into())
             .spawn_scoped(scope, move || reader_loop(input, shr, tx, opts))
             .map_err(io::Error::other)?;
-        while let Ok(Item::Req { id, req, flag }) = rx.recv() {
+        let mut next: Option<Item> = None;
+        while let Some(Item::Req { id, req, flag }) = next.take().or_else(|| rx.recv().ok()) {
             let shutdown = matches!(req, Ok(Request::Shutdown));
             let resp = match req {
                 Err(e) => Response::err(id.clone(), e),
@@ -348,6 +355,11 @@ where
             service.after_response();
             if shutdown {
                 break;
+            }
+            match rx.try_recv() {
+                Ok(item) => next = Some(item),
+                Err(mpsc::TryRecvError::Empty) => service.idle(),
+                Err(mpsc::TryRecvError::Disconnected) => {}
             }
         }
         Ok(())
