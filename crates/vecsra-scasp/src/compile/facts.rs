@@ -175,14 +175,22 @@ pub(crate) fn dual_skip<'p>(
     let mut always = Vec::new();
     for (i, k) in row_key.iter().enumerate() {
         match k {
-            Some(k) => by_key.entry(k.clone()).or_default().push(i as u32),
+            Some(k) => match by_key.get_mut(k) {
+                Some(rows) => rows.push(i as u32),
+                None => {
+                    by_key.insert(k.clone(), vec![i as u32]);
+                }
+            },
             None => always.push(i as u32),
         }
     }
-    // merge the never-skippable rows into every key's list, keeping row order
-    for rows in by_key.values_mut() {
-        rows.extend_from_slice(&always);
-        rows.sort_unstable();
+    // merge the never-skippable rows into every key's list, keeping row order (each list
+    // is sorted already)
+    if !always.is_empty() {
+        for rows in by_key.values_mut() {
+            rows.extend_from_slice(&always);
+            rows.sort_unstable();
+        }
     }
     Some(DualSkip {
         clause: cid,
@@ -201,7 +209,8 @@ pub(crate) fn ground_table<'p>(
     if p.polarity != Polarity::Pos || p.clauses.is_empty() {
         return None;
     }
-    let mut table: FxHashMap<u64, Vec<ClauseId>> = FxHashMap::default();
+    let mut table: FxHashMap<u64, Vec<ClauseId>> =
+        FxHashMap::with_capacity_and_hasher(p.clauses.len(), Default::default());
     for &c in &p.clauses {
         let cl = clause(c);
         if !cl.body.is_empty() {

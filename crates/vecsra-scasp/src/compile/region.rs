@@ -63,8 +63,26 @@ pub struct VersionNames {
     symbols: Interner,
     /// Names in the base's interner.
     base_len: usize,
-    /// Per dynamic predicate, the functor of row `k + 1` (`o_p_{k+1}/n`).
-    rows: Vec<Vec<FunId>>,
+    /// Per dynamic predicate, row `k + 1` (`o_p_{k+1}/n`).
+    rows: Vec<Vec<RowName>>,
+    /// Every row functor so far, to check [`VersionNames::rows_unique`].
+    row_funs: rustc_hash::FxHashSet<FunId>,
+    /// No two rows (of any dynamic predicates) share a functor (always so for the names
+    /// `clause_dual_name` makes, checked all the same): a row predicate is then made only
+    /// by its own row.
+    rows_unique: bool,
+}
+
+/// The row predicate `not o_p_k` of a table row, as `RegionBuilder::pred_fun` would make it
+/// (worked out once, when the name is interned).
+#[derive(Clone, Copy, Debug)]
+struct RowName {
+    fun: FunId,
+    /// The base's predicate of that functor, if it has one.
+    base: Option<PredId>,
+    kind: PredKind,
+    sym: crate::symbols::Sym,
+    auxiliary: bool,
 }
 
 impl VersionNames {
@@ -77,6 +95,8 @@ impl VersionNames {
             symbols: base.symbols.clone(),
             base_len: base.symbols.len(),
             rows: vec![Vec::new(); base.dynamic.len()],
+            row_funs: Default::default(),
+            rows_unique: true,
         }
     }
 
@@ -107,10 +127,16 @@ impl VersionNames {
             let name = base.symbols.fun_name(bp.fun).to_string();
             let arity = base.symbols.fun_arity(bp.fun);
             for k in self.rows[i].len()..want {
-                let f = self
-                    .symbols
-                    .functor_named(&clause_dual_name(&name, k + 1), arity);
-                self.rows[i].push(f);
+                let row = clause_dual_name(&name, k + 1);
+                let fun = self.symbols.functor_named(&row, arity);
+                self.rows_unique &= self.row_funs.insert(fun);
+                self.rows[i].push(RowName {
+                    fun,
+                    base: base.pred_by_fun.get(&(fun, Polarity::Neg)).copied(),
+                    kind: super::pred_kind(&row),
+                    sym: self.symbols.fun(fun).sym,
+                    auxiliary: row.starts_with("o_"),
+                });
             }
             grown = true;
         }
@@ -143,6 +169,8 @@ pub fn build_version_named(
     let mut b = RegionBuilder {
         base,
         rows: &names.rows,
+        rows_unique: names.rows_unique,
+        others: false,
         syms: names.symbols.clone(),
         region: FactRegion {
             n_over: 2 * base.dynamic.len() as u32,
@@ -180,7 +208,11 @@ pub fn build_version_named(
 
 struct RegionBuilder<'b> {
     base: &'b CompiledProgram,
-    rows: &'b [Vec<FunId>],
+    rows: &'b [Vec<RowName>],
+    /// See [`VersionNames::rows_unique`].
+    rows_unique: bool,
+    /// A predicate other than a row's was made in the region (a forall helper's, ...).
+    others: bool,
     syms: Interner,
     region: FactRegion,
 }
@@ -195,8 +227,8 @@ impl RegionBuilder<'_> {
         let n_rules = bp.clauses.len();
         let row_funs = &self.rows[i];
         let mut rows: Vec<PredId> = Vec::with_capacity(n_rules + facts.len());
-        for &f in &row_funs[..n_rules] {
-            rows.push(self.pred_fun(f, Polarity::Neg));
+        for r in &row_funs[..n_rules] {
+            rows.push(self.row_pred(r));
         }
         self.region.preds[2 * i].clauses.reserve(facts.len());
         let mut first_fact_pos = None;
@@ -210,7 +242,7 @@ impl RegionBuilder<'_> {
                 first_fact_pos = Some(tf.pos.clone());
             }
             // its clause dual, the next row of the outer dual
-            let row = self.pred_fun(row_funs[rows.len()], Polarity::Neg);
+            let row = self.row_pred(&row_funs[rows.len()]);
             rows.push(row);
             let fact = &self.region.clauses[(id.0 - self.region.base_clauses) as usize];
             if let Some(k) = lazy_equation_count(&fact.head) {
@@ -237,7 +269,7 @@ impl RegionBuilder<'_> {
                 p.clauses = (0..k as u32).map(|j| ClauseId(first.0 + j)).collect();
             } else {
                 // a variable only inside a compound argument: a forall helper (§2.3)
-                let cname = self.syms.fun_name(row_funs[rows.len() - 1]).to_string();
+                let cname = self.syms.fun_name(row_funs[rows.len() - 1].fun).to_string();
                 let mut all = r.body.clone();
                 all.push(h.clone());
                 let c = SrcClause {
@@ -331,6 +363,39 @@ impl RegionBuilder<'_> {
         self.pred_fun(f, pol)
     }
 
+    /// The row predicate of `r`: [`RegionBuilder::pred_fun`] for its functor and `Neg`,
+    /// without looking up what cannot be there.
+    fn row_pred(&mut self, r: &RowName) -> PredId {
+        if let Some(p) = r.base {
+            return p;
+        }
+        // with unique row names, only another kind of predicate can have taken it
+        if (!self.rows_unique || self.others)
+            && let Some(&p) = self.region.pred_by_fun.get(&(r.fun, Polarity::Neg))
+        {
+            return p;
+        }
+        let id = PredId(
+            self.region.base_preds + (self.region.preds.len() - self.region.n_over as usize) as u32,
+        );
+        self.region.preds.push(Pred {
+            fun: r.fun,
+            polarity: Polarity::Neg,
+            kind: r.kind,
+            clauses: Vec::new(),
+            index: FirstArgIndex::default(),
+            is_user: false,
+            printed_name: r.sym,
+            dynamic: false,
+            complement: None,
+            auxiliary: r.auxiliary,
+            slot: NO_SLOT,
+            lazy_row: NO_SLOT,
+        });
+        self.region.pred_by_fun.insert((r.fun, Polarity::Neg), id);
+        id
+    }
+
     /// The predicate of functor `f` and `pol` (see [`RegionBuilder::pred`]).
     fn pred_fun(&mut self, f: FunId, pol: Polarity) -> PredId {
         if let Some(&p) = self.base.pred_by_fun.get(&(f, pol)) {
@@ -345,6 +410,7 @@ impl RegionBuilder<'_> {
         let sym = self.syms.fun(f).sym;
         let name = self.syms.name(sym);
         let (kind, auxiliary) = (super::pred_kind(name), name.starts_with("o_"));
+        self.others = true;
         self.region.preds.push(Pred {
             fun: f,
             polarity: pol,
