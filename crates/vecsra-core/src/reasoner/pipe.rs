@@ -30,15 +30,21 @@ use std::collections::VecDeque;
 use std::path::PathBuf;
 use std::process::Stdio;
 use std::sync::{Arc, Mutex};
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use serde::Serialize;
 use serde_json::Value;
 use tokio::io::{AsyncBufReadExt, AsyncWriteExt, BufReader};
 use tokio::process::{Child, ChildStdin, ChildStdout};
 
-use super::{Answer, LoadInfo, ProgramSpec, QueryOptions, QueryResult, QueryStatus, Reasoner};
+use super::{
+    Answer, Decided, LoadInfo, ProgramSpec, QueryOptions, QueryResult, QueryStatus, ReasonTimings,
+    Reasoner,
+};
 use crate::error::CoreError;
+
+/// Client deadline of a `facts` request.
+const FACTS_DEADLINE: Duration = Duration::from_secs(30);
 
 /// How many stderr lines of the child are kept for error reports.
 const STDERR_TAIL_LINES: usize = 20;
@@ -335,12 +341,26 @@ impl PipeReasoner {
         body: &B,
         deadline: Duration,
     ) -> Result<Value, CoreError> {
-        if self.proc.is_none() {
-            self.spawn()?;
-        }
         let id = self.next_id;
         self.next_id += 1;
         let line = request_line(id, op, body);
+        let mut r = self.exchange(&line, &[(id, op, deadline)])?;
+        Ok(r.pop().expect("one response").0)
+    }
+
+    /// Writes `lines` (one or more requests) and reads the responses of `expect` in order:
+    /// `(id, op, deadline)`, each deadline counted from the previous response. Returns each
+    /// response with the time it was read. The requests are written while the responses
+    /// are read: a child that answers before it has read everything (an error) cannot
+    /// block against us.
+    fn exchange(
+        &mut self,
+        lines: &str,
+        expect: &[(u64, &str, Duration)],
+    ) -> Result<Vec<(Value, std::time::Instant)>, CoreError> {
+        if self.proc.is_none() {
+            self.spawn()?;
+        }
         let mut proc = self.proc.take().expect("spawned above");
         let res = self.rt.block_on(async {
             let Proc {
@@ -349,57 +369,65 @@ impl PipeReasoner {
                 line: buf,
                 ..
             } = &mut proc;
-            // The request is written while the response is read: a child that answers
-            // before it has read the whole line (an error) cannot block against us.
-            let write = async {
-                stdin.write_all(line.as_bytes()).await?;
+            let mut write = Some(async {
+                stdin.write_all(lines.as_bytes()).await?;
                 stdin.flush().await
-            };
-            let read = async {
-                loop {
-                    buf.clear();
-                    match stdout.read_line(buf).await {
-                        Ok(0) | Err(_) => return Err(None),
-                        Ok(_) => {}
-                    }
-                    let l = buf.trim_end();
-                    let v: Value = parse_response_line(l).map_err(|e| {
-                        Some(CoreError::Protocol {
-                            during: op.to_string(),
-                            message: format!("not JSON ({e}): {l}"),
-                        })
-                    })?;
-                    match v.get("id") {
-                        Some(Value::Number(n)) if n.as_u64() == Some(id) => return Ok(v),
-                        Some(Value::Null) | None => {
-                            return Err(Some(CoreError::Protocol {
-                                during: op.to_string(),
-                                message: format!("response without an id: {l}"),
-                            }));
+            });
+            let mut out = Vec::with_capacity(expect.len());
+            for &(id, op, deadline) in expect {
+                let read = async {
+                    loop {
+                        buf.clear();
+                        match stdout.read_line(buf).await {
+                            Ok(0) | Err(_) => return Err(None),
+                            Ok(_) => {}
                         }
-                        _ => continue, // a late answer to an older request
+                        let l = buf.trim_end();
+                        let v: Value = parse_response_line(l).map_err(|e| {
+                            Some(CoreError::Protocol {
+                                during: op.to_string(),
+                                message: format!("not JSON ({e}): {l}"),
+                            })
+                        })?;
+                        match v.get("id") {
+                            Some(Value::Number(n)) if n.as_u64() == Some(id) => return Ok(v),
+                            Some(Value::Null) | None => {
+                                return Err(Some(CoreError::Protocol {
+                                    during: op.to_string(),
+                                    message: format!("response without an id: {l}"),
+                                }));
+                            }
+                            _ => continue, // a late answer to an older request
+                        }
                     }
-                }
-            };
-            let read = async {
-                // a failed write means the child is gone: its stdout ends too
-                let (_, r) = tokio::join!(write, read);
-                r
-            };
-            let outcome = tokio::time::timeout(deadline, read).await;
-            match outcome {
-                Ok(Ok(v)) => Ok(v),
-                Ok(Err(Some(e))) => Err(e),
-                Ok(Err(None)) => Err(died(&mut proc, op).await),
-                Err(_) => {
-                    let _ = proc.child.start_kill();
-                    let _ = tokio::time::timeout(Duration::from_secs(2), proc.child.wait()).await;
-                    Err(CoreError::EngineTimeout {
-                        during: op.to_string(),
-                        ms: deadline.as_millis() as u64,
-                    })
+                };
+                let outcome = match write.take() {
+                    Some(w) => {
+                        let both = async {
+                            // a failed write means the child is gone: its stdout ends too
+                            let (_, r) = tokio::join!(w, read);
+                            r
+                        };
+                        tokio::time::timeout(deadline, both).await
+                    }
+                    None => tokio::time::timeout(deadline, read).await,
+                };
+                match outcome {
+                    Ok(Ok(v)) => out.push((v, std::time::Instant::now())),
+                    Ok(Err(Some(e))) => return Err(e),
+                    Ok(Err(None)) => return Err(died(&mut proc, op).await),
+                    Err(_) => {
+                        let _ = proc.child.start_kill();
+                        let _ =
+                            tokio::time::timeout(Duration::from_secs(2), proc.child.wait()).await;
+                        return Err(CoreError::EngineTimeout {
+                            during: op.to_string(),
+                            ms: deadline.as_millis() as u64,
+                        });
+                    }
                 }
             }
+            Ok(out)
         });
         match res {
             Ok(v) => {
@@ -415,6 +443,34 @@ impl PipeReasoner {
                 Err(e)
             }
         }
+    }
+
+    /// The `facts` request of `change` (`None` when nothing changed).
+    fn facts_line(
+        &mut self,
+        program: &str,
+        change: &super::FactChange<'_>,
+    ) -> Option<(u64, String)> {
+        if change.changed.is_empty() {
+            return None;
+        }
+        let mut replace = Vec::with_capacity(change.changed.len());
+        let mut text = String::with_capacity(change.changed.iter().map(|f| f.1.len() + 1).sum());
+        for (pred, t) in &change.changed {
+            replace.push(pred.clone());
+            text.push_str(t);
+            if !t.is_empty() && !t.ends_with('\n') {
+                text.push('\n');
+            }
+        }
+        let req = FactsBody {
+            name: program,
+            replace: &replace,
+            text: &text,
+        };
+        let id = self.next_id;
+        self.next_id += 1;
+        Some((id, request_line(id, "facts", &req)))
     }
 
     /// `Ok` for an `"ok":true` response, else the engine's error (with its diagnostics).
@@ -540,26 +596,12 @@ impl Reasoner for PipeReasoner {
         facts: &[(String, String)],
     ) -> Result<usize, CoreError> {
         let change = self.sent.change(program, facts);
-        let mut replace = Vec::new();
-        let mut text = String::new();
-        for (pred, t) in &change.changed {
-            replace.push(pred.clone());
-            text.push_str(t);
-            if !t.is_empty() && !t.ends_with('\n') {
-                text.push('\n');
-            }
-        }
-        if replace.is_empty() {
+        let Some((id, line)) = self.facts_line(program, &change) else {
             return Ok(0);
-        }
-        let n = replace.len();
-        let req = FactsBody {
-            name: program,
-            replace: &replace,
-            text: &text,
         };
-        let v = self.request("facts", &req, Duration::from_secs(30))?;
-        Self::check_ok(&v, "facts")?;
+        let n = change.changed.len();
+        let mut r = self.exchange(&line, &[(id, "facts", FACTS_DEADLINE)])?;
+        Self::check_ok(&r.pop().expect("one response").0, "facts")?;
         self.sent.record(change);
         Ok(n)
     }
@@ -574,6 +616,60 @@ impl Reasoner for PipeReasoner {
         let v = self.request("query", &req, opts.timeout + self.grace)?;
         Self::check_ok(&v, "query")?;
         into_query_result(v)
+    }
+
+    /// The `facts` and `query` requests are written together (pipelined): the engine
+    /// runs the query right after the change, without waiting for this process to read
+    /// the change's response and send the query. The same requests, in the same order,
+    /// as [`Reasoner::replace_facts`] then [`Reasoner::query`]; when the change fails, its
+    /// error is returned (the query's response, read all the same, is dropped).
+    fn decide(
+        &mut self,
+        program: &str,
+        facts: &[(String, String)],
+        query: &str,
+        opts: &QueryOptions,
+    ) -> Result<Decided, CoreError> {
+        let t0 = Instant::now();
+        let change = self.sent.change(program, facts);
+        let preds_sent = change.changed.len();
+        let facts_req = self.facts_line(program, &change);
+        let qid = self.next_id;
+        self.next_id += 1;
+        let qline = request_line(qid, "query", &QueryBody::agent(program, query, opts));
+        let qdeadline = opts.timeout + self.grace;
+        let (fv, t1, qv) = match facts_req {
+            Some((fid, mut lines)) => {
+                lines.push_str(&qline);
+                let mut r = self.exchange(
+                    &lines,
+                    &[(fid, "facts", FACTS_DEADLINE), (qid, "query", qdeadline)],
+                )?;
+                let (qv, _) = r.pop().expect("two responses");
+                let (fv, t1) = r.pop().expect("two responses");
+                (Some(fv), t1, qv)
+            }
+            None => {
+                let mut r = self.exchange(&qline, &[(qid, "query", qdeadline)])?;
+                (None, t0, r.pop().expect("one response").0)
+            }
+        };
+        if let Some(fv) = fv {
+            Self::check_ok(&fv, "facts")?;
+            self.sent.record(change);
+        }
+        Self::check_ok(&qv, "query")?;
+        let result = into_query_result(qv)?;
+        let t2 = Instant::now();
+        Ok(Decided {
+            timings: ReasonTimings {
+                facts_ms: super::ms(t1 - t0),
+                query_ms: super::ms(t2 - t1),
+                engine_ms: result.engine_ms,
+                preds_sent,
+            },
+            result,
+        })
     }
 
     fn restart(&mut self) -> Result<(), CoreError> {
@@ -761,6 +857,89 @@ mod tests {
             })
             .unwrap_err();
         assert!(matches!(err, CoreError::EngineSpawn { .. }), "{err}");
+    }
+
+    /// A scripted engine: answers `load`, `facts` (an error when the text holds `bad`) and
+    /// `query` (binding `A` to the request's id), and logs each request's op to `log`. It
+    /// reads the request after a `facts` before answering it: a client that waited for
+    /// the `facts` response before sending its query would hang (and time out).
+    fn scripted_engine(log: &std::path::Path) -> EngineCommand {
+        let script = format!(
+            r#"pending=
+while true; do
+  if [ -n "$pending" ]; then l=$pending; pending=; else IFS= read -r l || exit 0; fi
+  id=$(printf '%s' "$l" | sed 's/^{{"id":\([0-9]*\).*/\1/')
+  op=$(printf '%s' "$l" | sed 's/^{{"id":[0-9]*,"op":"\([a-z]*\)".*/\1/')
+  echo "$op" >> {log}
+  case "$op" in
+    load) echo "{{\"id\":$id,\"ok\":true,\"warnings\":[],\"stats\":{{\"compile_ms\":0}}}}" ;;
+    facts) IFS= read -r pending
+      case "$l" in
+      *bad*) echo "{{\"id\":$id,\"ok\":false,\"error\":{{\"kind\":\"facts_error\",\"message\":\"no\"}}}}" ;;
+      *) echo "{{\"id\":$id,\"ok\":true,\"facts\":1,\"version\":1}}" ;;
+      esac ;;
+    query) echo "{{\"id\":$id,\"ok\":true,\"status\":\"complete\",\"answers\":[{{\"n\":1,\"text\":{{\"A\":\"q$id\"}},\"steps\":3}}],\"ms\":0.1}}" ;;
+    *) exit 0 ;;
+  esac
+done"#,
+            log = log.display()
+        );
+        EngineCommand {
+            program: "/bin/sh".into(),
+            args: vec!["-c".into(), script],
+        }
+    }
+
+    #[test]
+    fn decide_sends_facts_and_query_together_in_order() {
+        let log = std::env::temp_dir().join(format!("vecsra-pipe-decide-{}", std::process::id()));
+        let _ = std::fs::remove_file(&log);
+        let mut r = PipeReasoner::new(scripted_engine(&log)).unwrap();
+        r.load(&ProgramSpec {
+            name: "k".into(),
+            text: "p.".into(),
+            dynamic: vec!["at/2".into()],
+        })
+        .unwrap();
+        let opts = QueryOptions::default();
+        let facts = vec![("at/2".to_string(), "at(a, 1).\n".to_string())];
+        let d = r.decide("k", &facts, "q(A)", &opts).unwrap();
+        assert_eq!(d.timings.preds_sent, 1);
+        // load is request 1, facts 2, query 3
+        assert_eq!(d.result.answer.unwrap().bindings["A"], "q3");
+        // unchanged facts: the query alone
+        let d = r.decide("k", &facts, "q(A)", &opts).unwrap();
+        assert_eq!(d.timings.preds_sent, 0);
+        assert_eq!(d.result.answer.unwrap().bindings["A"], "q4");
+        // a refused change is the error, and is not recorded as sent
+        let bad = vec![("at/2".to_string(), "bad(".to_string())];
+        let e = r.decide("k", &bad, "q(A)", &opts).unwrap_err();
+        assert!(
+            matches!(e, CoreError::EngineRequest { ref during, .. } if during == "facts"),
+            "{e}"
+        );
+        let d = r.decide("k", &bad, "q(A)", &opts).unwrap_err();
+        assert!(matches!(d, CoreError::EngineRequest { .. }));
+        // the stream is still in step: the next decision reads its own responses (the
+        // engine still holds the facts last taken: nothing to send)
+        let d = r.decide("k", &facts, "q(A)", &opts).unwrap();
+        assert_eq!(d.timings.preds_sent, 0);
+        assert_eq!(d.result.answer.unwrap().bindings["A"], "q9");
+        let other = vec![("at/2".to_string(), "at(b, 2).\n".to_string())];
+        let d = r.decide("k", &other, "q(A)", &opts).unwrap();
+        assert_eq!(d.timings.preds_sent, 1);
+        assert_eq!(d.result.answer.unwrap().bindings["A"], "q11");
+        drop(r);
+        let ops = std::fs::read_to_string(&log).unwrap();
+        let ops: Vec<&str> = ops.lines().filter(|l| *l != "shutdown").collect();
+        assert_eq!(
+            ops,
+            [
+                "load", "facts", "query", "query", "facts", "query", "facts", "query", "query",
+                "facts", "query"
+            ]
+        );
+        let _ = std::fs::remove_file(&log);
     }
 
     #[test]
