@@ -972,7 +972,7 @@ mod tests {
             "at(a, 1",
         ] {
             let e = p.change_facts(&preds, Some(bad), None, None).unwrap_err();
-            let mut q = DynProgram::load_str("kb", ROWS_KB, &["at/2", "link/2"]).unwrap();
+            let q = DynProgram::load_str("kb", ROWS_KB, &["at/2", "link/2"]).unwrap();
             let want = match q.read_facts_general("facts", bad) {
                 Err(e) => e,
                 Ok(v) => {

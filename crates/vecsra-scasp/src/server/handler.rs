@@ -457,13 +457,16 @@ fn query_var_name(q: &QueryTpl, v: VarId) -> Option<String> {
         .map(|s| s.to_string())
 }
 
+/// A compiled query: the program to run it on, the query, and the cache entry it replaced.
+type Compiled = (Arc<CompiledProgram>, Arc<QueryTpl>, Option<CachedQuery>);
+
 /// The compiled query of `text` (the program's own query when `None`) on `snap`.
 fn compiled_query(
     e: &mut Entry,
     snap: &Arc<Snapshot>,
     text: Option<&str>,
     nmr: bool,
-) -> Result<(Arc<CompiledProgram>, Arc<QueryTpl>, Option<CachedQuery>), ErrorBody> {
+) -> Result<Compiled, ErrorBody> {
     let slot = usize::from(nmr);
     let cached = match text {
         Some(t) => e.cache.get(&Some(t.to_string())),
