@@ -27,7 +27,9 @@
 
 use crate::compile::code::CompiledProgram;
 use crate::compile::dual::DualOpts;
-use crate::compile::region::{TableFact, VersionNames, build_version_named, prepare_base};
+use crate::compile::region::{
+    TableFact, VersionNames, build_version_named, patch_version, prepare_base,
+};
 use crate::compile::{CompileOptions, compile};
 use crate::error::{DiagKind, Diagnostic, Severity};
 use crate::program::{NoFiles, Program, Query, Rule, SourceLoader, parse_program_with};
@@ -166,6 +168,14 @@ pub struct DynProgram {
     current: Option<Arc<Snapshot>>,
     /// Plain facts read before, by their clause text (first byte to the end `.`).
     fact_cache: FxHashMap<Box<str>, CachedFact>,
+    /// Per dynamic predicate changed since the current snapshot was built: its table as
+    /// of that build (for [`patch_version`], which edits that snapshot in place when no
+    /// one else holds it).
+    built: Vec<Option<Vec<TableFact>>>,
+    /// Versions made by editing the previous one in place.
+    patched: u64,
+    /// The names extend the current snapshot's ([`VersionNames::absorb`]).
+    names_extend: bool,
 }
 
 /// A fact of the fact cache: its dynamic predicate (index into `dynamic`) and the fact.
@@ -301,7 +311,8 @@ impl DynProgram {
                 dyn_keys.push(k);
             }
         }
-        let mut tables: Vec<Vec<TableFact>> = vec![Vec::new(); dyn_keys.len()];
+        let n_dyn = dyn_keys.len();
+        let mut tables: Vec<Vec<TableFact>> = vec![Vec::new(); n_dyn];
         let mut rules = Vec::with_capacity(prog.rules.len());
         for r in std::mem::take(&mut prog.rules) {
             let slot = match &r.head {
@@ -339,6 +350,9 @@ impl DynProgram {
             version: 0,
             current: None,
             fact_cache: FxHashMap::default(),
+            built: vec![None; n_dyn],
+            patched: 0,
+            names_extend: false,
         };
         let v0 = p.compile_now();
         // the load's figure includes the rules' compile
@@ -388,8 +402,17 @@ impl DynProgram {
     fn compile_now(&mut self) -> Arc<Snapshot> {
         let t0 = Instant::now();
         self.names.ensure(&self.base, &self.tables);
-        let program = build_version_named(&self.base, &self.names, &self.tables, self.dual_opts);
-        self.names.absorb(&program);
+        let program = match self.patch_current() {
+            Some(p) => {
+                self.patched += 1;
+                p
+            }
+            None => build_version_named(&self.base, &self.names, &self.tables, self.dual_opts),
+        };
+        for b in &mut self.built {
+            *b = None;
+        }
+        self.names_extend = self.names.absorb(&program);
         let snap = Arc::new(Snapshot {
             version: self.version,
             program: Arc::new(program),
@@ -397,6 +420,57 @@ impl DynProgram {
         });
         self.current = Some(snap.clone());
         snap
+    }
+
+    /// The current snapshot's program edited into the version of the current tables
+    /// ([`patch_version`]), when no one else holds it and the edit is small. Takes the
+    /// current snapshot either way.
+    fn patch_current(&mut self) -> Option<CompiledProgram> {
+        if !self.can_patch() {
+            return None;
+        }
+        let snap = Arc::try_unwrap(self.current.take()?).ok()?;
+        let mut prog = Arc::try_unwrap(snap.program).ok()?;
+        let prev: Vec<&[TableFact]> = self
+            .built
+            .iter()
+            .zip(&self.tables)
+            .map(|(b, t)| b.as_deref().unwrap_or(t))
+            .collect();
+        patch_version(
+            &mut prog,
+            &self.base,
+            &self.names,
+            self.names_extend,
+            &prev,
+            &self.tables,
+            self.dual_opts,
+        )
+        .then_some(prog)
+    }
+
+    /// True when the next version can be made by editing the current snapshot in place
+    /// (if no one else holds it then): a change since has kept the number of facts of
+    /// every table (see [`patch_version`]).
+    pub fn can_patch(&self) -> bool {
+        self.current.is_some()
+            && self.names_extend
+            && self
+                .built
+                .iter()
+                .zip(&self.tables)
+                .all(|(b, t)| b.as_ref().is_none_or(|b| b.len() == t.len()))
+    }
+
+    /// Notes table `i` as the current snapshot has it, before its first change since.
+    fn keep_built(&mut self, i: usize, take: bool) {
+        if self.built[i].is_none() {
+            self.built[i] = Some(if take {
+                std::mem::take(&mut self.tables[i])
+            } else {
+                self.tables[i].clone()
+            });
+        }
     }
 
     /// Builds the program of the current tables now, without caching it (what a fact
@@ -436,6 +510,20 @@ impl DynProgram {
     /// Number of table facts, over all dynamic predicates.
     pub fn fact_count(&self) -> usize {
         self.tables.iter().map(Vec::len).sum()
+    }
+
+    /// How many versions were made by editing the previous one in place (the others were
+    /// built from the rules and the tables).
+    pub fn patched_versions(&self) -> u64 {
+        self.patched
+    }
+
+    /// True when a fact change since the last [`DynProgram::snapshot`] makes the next one
+    /// build a new version.
+    pub fn is_stale(&self) -> bool {
+        self.current
+            .as_ref()
+            .is_none_or(|s| s.version != self.version)
     }
 
     /// The compiled program of the current version (compiled now if a change made the
@@ -648,15 +736,18 @@ impl DynProgram {
         // All checked: apply.
         let mut touched = repl.clone();
         for &i in &repl {
+            self.keep_built(i, true);
             self.tables[i].clear();
         }
         for (i, r) in new.into_iter().chain(adds) {
+            self.keep_built(i, false);
             self.tables[i].push(r);
             if !touched.contains(&i) {
                 touched.push(i);
             }
         }
         for (i, r) in rems {
+            self.keep_built(i, false);
             let h = r.rule.head.as_ref();
             self.tables[i].retain(|f| f.rule.head.as_ref() != h);
             if !touched.contains(&i) {
@@ -867,6 +958,8 @@ mod tests {
             p.tables[i].push(TableFact::new(r));
         }
         p.version += 1;
+        // the next version is built afresh (never an edit of this one)
+        p.current = None;
         Ok(())
     }
 
@@ -998,6 +1091,183 @@ mod tests {
             .map(|a| format!("{:?}", Term::atom(a)))
             .collect();
         assert_eq!(heads, want);
+    }
+
+    /// Everything a version holds, in a canonical text (maps sorted).
+    fn fingerprint(p: &CompiledProgram) -> String {
+        use crate::compile::code::PredId;
+        use std::fmt::Write;
+        let sorted = |mut v: Vec<String>| {
+            v.sort();
+            v
+        };
+        let mut out = String::new();
+        let r = p.region.as_ref().unwrap();
+        writeln!(
+            out,
+            "syms {} {} over {} {} {}",
+            p.symbols.len(),
+            p.symbols.functor_count(),
+            r.n_over,
+            r.base_preds,
+            r.base_clauses
+        )
+        .unwrap();
+        for i in 0..p.symbols.len() {
+            writeln!(out, "{}", p.symbols.name(crate::symbols::Sym(i as u32))).unwrap();
+        }
+        for i in 0..p.pred_count() {
+            let pr = p.pred(PredId(i as u32));
+            let keys = sorted(
+                pr.index
+                    .by_key
+                    .iter()
+                    .map(|(k, v)| format!("{k:?}={v:?}"))
+                    .collect(),
+            );
+            writeln!(
+                out,
+                "pred {i} {:?} {:?} {:?} {:?} ix {} {keys:?} {:?} {} {:?} {} {:?} {} {} {}",
+                pr.fun,
+                pr.polarity,
+                pr.kind,
+                pr.clauses,
+                pr.index.enabled,
+                pr.index.var_clauses,
+                pr.is_user,
+                pr.printed_name,
+                pr.dynamic,
+                pr.complement,
+                pr.auxiliary,
+                pr.slot,
+                pr.lazy_row
+            )
+            .unwrap();
+        }
+        for (j, c) in r.clauses.iter().enumerate() {
+            writeln!(out, "clause {j} {c:?}").unwrap();
+        }
+        for (j, l) in r.lazy_rows.iter().enumerate() {
+            writeln!(
+                out,
+                "lazy {j} {:?} {:?} {:?} {} {:?}",
+                l.row, l.fact, l.first, l.plain, l.key
+            )
+            .unwrap();
+        }
+        writeln!(out, "lazy_of {:?}", r.lazy_of).unwrap();
+        // the rows' clauses (generated here when they were not yet)
+        for k in 0..r.lazy_of.len() as u32 {
+            let id = crate::compile::code::ClauseId(crate::compile::code::LAZY_FIRST + k);
+            writeln!(out, "lazy clause {k} {:?}", p.clause(id)).unwrap();
+        }
+        let pbf = sorted(
+            r.pred_by_fun
+                .iter()
+                .map(|(k, v)| format!("{k:?}={v:?}"))
+                .collect(),
+        );
+        writeln!(out, "by_fun {pbf:?}").unwrap();
+        let ground = sorted(
+            r.facts
+                .ground
+                .iter()
+                .map(|(d, t)| {
+                    let t = sorted(t.iter().map(|(h, v)| format!("{h}={v:?}")).collect());
+                    format!("{d:?}: {t:?}")
+                })
+                .collect(),
+        );
+        writeln!(out, "ground {ground:?}").unwrap();
+        let skip = sorted(
+            r.facts
+                .skip
+                .iter()
+                .map(|(d, s)| {
+                    let k = sorted(
+                        s.by_key
+                            .iter()
+                            .map(|(k, v)| format!("{k:?}={v:?}"))
+                            .collect(),
+                    );
+                    format!(
+                        "{d:?}: {:?} {} {k:?} {:?} {:?}",
+                        s.clause, s.rows, s.always, s.row_key
+                    )
+                })
+                .collect(),
+        );
+        writeln!(out, "skip {skip:?}").unwrap();
+        out
+    }
+
+    #[test]
+    fn versions_edited_in_place_equal_fresh_builds() {
+        let preds = ["at/2", "link/2"];
+        let ps: Vec<String> = preds.iter().map(|s| s.to_string()).collect();
+        let mut p = DynProgram::load_str("kb", ROWS_KB, &preds).unwrap();
+        let mut general = DynProgram::load_str("kb", ROWS_KB, &preds).unwrap();
+        let texts = [
+            "at(a, 1).\nat(b, 2).\nat(c, 0).\nlink(a, b).\n",
+            // one row changed
+            "at(a, 1).\nat(b, 5).\nat(c, 0).\nlink(a, b).\n",
+            // a new atom
+            "at(a, 1).\nat(b, 5).\nat(d, 0).\nlink(a, b).\n",
+            // the same rows elsewhere in the text: positions only
+            "\n\nat(a, 1).   at(b, 5).\nat(d, 0).\n\n  link(a, b).\n",
+            // back, and a compound first argument
+            "at(a, 1).\nat(b, 5).\nat(d, 0).\nlink(f(x), b).\n",
+            // rows swapped
+            "at(d, 0).\nat(a, 1).\nat(b, 5).\nlink(f(x), b).\n",
+            // a variable: another dual shape (built afresh)
+            "at(X, 1).\nat(a, 1).\nat(b, 5).\nlink(f(x), b).\n",
+            "at(c, 1).\nat(a, 1).\nat(b, 5).\nlink(f(x), b).\n",
+            // fewer rows (built afresh), then edits again
+            "at(c, 1).\nlink(a, a).\n",
+            "at(e, 1).\nlink(a, a).\n",
+            "at(e, 1).\nlink(a, e).\n",
+            "at(e, 1).\nlink(a, e).\n",
+        ];
+        for round in 0..2 {
+            for t in texts {
+                p.change_facts(&ps, Some(t), None, None).unwrap();
+                change_general(&mut general, &preds, t).unwrap();
+                let s = p.snapshot();
+                let fresh = p.build_version();
+                assert_eq!(
+                    fingerprint(&s.program),
+                    fingerprint(&fresh),
+                    "round {round}: {t:?}"
+                );
+                drop((s, fresh));
+                // queries run (and generate the rows' duals) between versions
+                for q in [
+                    "near(X)",
+                    "far(X)",
+                    "not at(a, Y)",
+                    "not at(X, 5)",
+                    "edge(X, Y)",
+                ] {
+                    assert_eq!(
+                        answers_json(&mut p, q),
+                        answers_json(&mut general, q),
+                        "round {round}: {t:?} ?- {q}"
+                    );
+                }
+            }
+        }
+        assert!(p.patched_versions() >= 12, "{}", p.patched_versions());
+        assert_eq!(general.patched_versions(), 0);
+        // a version someone still holds is never edited
+        p.replace_facts("at/2", "at(a, 1).\nat(e, 2).\n").unwrap();
+        let held = p.snapshot();
+        let before = fingerprint(&held.program);
+        let n = p.patched_versions();
+        p.replace_facts("at/2", "at(a, 1).\nat(e, 3).\n").unwrap();
+        let next = p.snapshot();
+        assert_eq!(p.patched_versions(), n);
+        assert_eq!(fingerprint(&held.program), before);
+        assert_ne!(fingerprint(&next.program), before);
     }
 
     #[test]

@@ -106,13 +106,19 @@ impl VersionNames {
     /// At most [`VersionNames::MAX_ABSORBED`] names beyond the base are kept, so that fact
     /// texts with ever new atoms do not grow memory without bound (later versions then
     /// intern their new atoms in their own extension, dropped with the version).
-    pub fn absorb(&mut self, version: &CompiledProgram) {
-        if version.symbols.extension_len() > 0
-            && version.symbols.len() <= self.base_len + Self::MAX_ABSORBED
-        {
+    ///
+    /// Returns true when these names now extend the version's (every name of the version
+    /// has the same id here), which [`patch_version`] needs.
+    pub fn absorb(&mut self, version: &CompiledProgram) -> bool {
+        if version.symbols.extension_len() == 0 {
+            return true;
+        }
+        if version.symbols.len() <= self.base_len + Self::MAX_ABSORBED {
             self.symbols = version.symbols.clone();
             self.symbols.freeze();
+            return true;
         }
+        false
     }
 
     /// Makes sure the rows of `tables` (and the base rules) have names.
@@ -247,17 +253,7 @@ impl RegionBuilder<'_> {
             let fact = &self.region.clauses[(id.0 - self.region.base_clauses) as usize];
             if let Some(k) = lazy_equation_count(&fact.head) {
                 // generated on first use (`LazyRow`)
-                let key = if dopts.plain {
-                    None
-                } else {
-                    match fact.head.first() {
-                        Some(TermTpl::Atom(a)) => Some(IndexKey::Atom(*a)),
-                        Some(TermTpl::Num(crate::syntax::ast::Number::Int(n))) => {
-                            Some(IndexKey::Int(*n))
-                        }
-                        _ => None,
-                    }
-                };
+                let key = lazy_key(&fact.head, dopts);
                 let li = self.region.lazy_rows.len() as u32;
                 let first = ClauseId(LAZY_FIRST + self.region.lazy_of.len() as u32);
                 self.region.lazy_of.extend(std::iter::repeat_n(li, k));
@@ -322,27 +318,8 @@ impl RegionBuilder<'_> {
 
     /// The positive clause of fact `args` (as `compile` lowers a user fact).
     fn fact_clause(&mut self, pos: PredId, args: &[Term], r: &Rule, at: &SrcPos) -> ClauseId {
-        let mut slots = Slots::default();
-        let head: Vec<TermTpl> = args.iter().map(|t| self.tpl(t, &mut slots)).collect();
-        let mut var_names = vec![None; slots.len()];
-        for (v, s) in &slots {
-            if let Some(n) = r.var_names.get(v.0 as usize)
-                && &**n != "_"
-            {
-                var_names[s.0 as usize] = Some(self.syms.intern(n));
-            }
-        }
-        self.push_clause(Clause {
-            pred: pos,
-            head,
-            body: Vec::new(),
-            nvars: slots.len() as u32,
-            var_names,
-            origin: Origin {
-                pos: Some(at.clone()),
-                generated: r.generated,
-            },
-        })
+        let c = fact_clause(&mut self.syms, pos, args, r, at);
+        self.push_clause(c)
     }
 
     fn pred_mut(&mut self, id: PredId) -> &mut Pred {
@@ -459,19 +436,7 @@ impl RegionBuilder<'_> {
     }
 
     fn tpl(&mut self, t: &Term, slots: &mut Slots) -> TermTpl {
-        match t {
-            Term::Var(v) => {
-                let n = slots.len() as u32;
-                TermTpl::Var(*slots.entry(*v).or_insert(VarSlot(n)))
-            }
-            Term::Atom(a) => TermTpl::Atom(self.syms.intern(a)),
-            Term::Num(n) => TermTpl::Num(n.clone()),
-            Term::Str(s) => TermTpl::Str(s.clone()),
-            Term::Compound(n, args) => {
-                let f: FunId = self.syms.functor_named(n, args.len() as u32);
-                TermTpl::Compound(f, args.iter().map(|a| self.tpl(a, slots)).collect())
-            }
-        }
+        tpl(&mut self.syms, t, slots)
     }
 
     /// The goals of fact duals: `X = t`, `X \= t`, `not q(..)`, `forall(V, G)`.
@@ -567,6 +532,213 @@ impl RegionBuilder<'_> {
         }
         prog
     }
+}
+
+/// A template of `t` (as `compile` lowers a term): variables numbered by first occurrence
+/// in `slots`, names interned into `syms`.
+fn tpl(syms: &mut Interner, t: &Term, slots: &mut Slots) -> TermTpl {
+    match t {
+        Term::Var(v) => {
+            let n = slots.len() as u32;
+            TermTpl::Var(*slots.entry(*v).or_insert(VarSlot(n)))
+        }
+        Term::Atom(a) => TermTpl::Atom(syms.intern(a)),
+        Term::Num(n) => TermTpl::Num(n.clone()),
+        Term::Str(s) => TermTpl::Str(s.clone()),
+        Term::Compound(n, args) => {
+            let f: FunId = syms.functor_named(n, args.len() as u32);
+            TermTpl::Compound(f, args.iter().map(|a| tpl(syms, a, slots)).collect())
+        }
+    }
+}
+
+/// The positive clause of table fact `r` (head arguments `args`) at `at`, of predicate
+/// `pos` (as `compile` lowers a user fact).
+fn fact_clause(syms: &mut Interner, pos: PredId, args: &[Term], r: &Rule, at: &SrcPos) -> Clause {
+    let mut slots = Slots::default();
+    let head: Vec<TermTpl> = args.iter().map(|t| tpl(syms, t, &mut slots)).collect();
+    let mut var_names = vec![None; slots.len()];
+    for (v, s) in &slots {
+        if let Some(n) = r.var_names.get(v.0 as usize)
+            && &**n != "_"
+        {
+            var_names[s.0 as usize] = Some(syms.intern(n));
+        }
+    }
+    Clause {
+        pred: pos,
+        head,
+        body: Vec::new(),
+        nvars: slots.len() as u32,
+        var_names,
+        origin: Origin {
+            pos: Some(at.clone()),
+            generated: r.generated,
+        },
+    }
+}
+
+/// The constant a table fact's row is skippable on (`compile::facts`): its first argument
+/// when that is an atom or an integer (never with `--plaindual`).
+fn lazy_key(head: &[TermTpl], dopts: DualOpts) -> Option<IndexKey> {
+    if dopts.plain {
+        return None;
+    }
+    match head.first() {
+        Some(TermTpl::Atom(a)) => Some(IndexKey::Atom(*a)),
+        Some(TermTpl::Num(crate::syntax::ast::Number::Int(n))) => Some(IndexKey::Int(*n)),
+        _ => None,
+    }
+}
+
+/// Turns `prog`, the version built (by [`build_version_named`] or this function) from
+/// the tables `prev` over `base` with `names` and `dopts`, into the version of `tables`
+/// in place, when that is a small edit: every table has as many facts as before and every
+/// fact's clause dual is lazy with as many clauses as the fact it replaces (then every
+/// clause and predicate id stays). Only the changed facts are lowered again (a fact is
+/// unchanged when it is the same shared row, `Arc::ptr_eq`), the positions of the others
+/// are updated, and the indexes and fact tables of the predicates with a changed fact are
+/// rebuilt. The result is what [`build_version_named`] builds for `tables` (interned
+/// names included: the new facts' new names get the ids a fresh build would give them).
+///
+/// `names_extend` tells that `names` extend `prog`'s names ([`VersionNames::absorb`]
+/// returned true for it): the version then takes `names` as they are now (what a fresh
+/// build starts from) without changing any id it holds.
+///
+/// Returns false, leaving `prog` in an unspecified state to be dropped, when the edit is
+/// not small (or `prog` shares its region).
+pub fn patch_version(
+    prog: &mut CompiledProgram,
+    base: &CompiledProgram,
+    names: &VersionNames,
+    names_extend: bool,
+    prev: &[&[TableFact]],
+    tables: &[Vec<TableFact>],
+    dopts: DualOpts,
+) -> bool {
+    let n_dyn = base.dynamic.len();
+    if !names_extend
+        || prev.len() != n_dyn
+        || tables.len() != n_dyn
+        || prev.iter().zip(tables).any(|(p, t)| p.len() != t.len())
+        || prog.symbols.len() > names.symbols.len()
+        || prog.symbols.functor_count() > names.symbols.functor_count()
+    {
+        return false;
+    }
+    // the names a fresh build starts from (they extend the version's)
+    prog.symbols = names.symbols.clone();
+    let n_facts: usize = tables.iter().map(Vec::len).sum();
+    let syms = &mut prog.symbols;
+    let ok = (|| {
+        let region = Arc::get_mut(prog.region.as_mut()?)?;
+        let base_clauses = region.base_clauses as usize;
+        let base_preds = region.base_preds as usize;
+        let n_over = region.n_over as usize;
+        // every fact's dual is lazy (no forall helpers: positions live in their clauses)
+        if region.lazy_rows.len() != n_facts || region.preds.len() != n_over + n_facts {
+            return None;
+        }
+        let mut changed = vec![false; n_dyn];
+        let mut j = 0;
+        for i in 0..n_dyn {
+            let pos = base.dynamic[i];
+            let bp = &base.preds[pos.0 as usize];
+            let n_rules = bp.clauses.len();
+            if region.preds[2 * i].clauses.len() != n_rules + tables[i].len() {
+                return None;
+            }
+            for (k, (old, new)) in prev[i].iter().zip(&tables[i]).enumerate() {
+                let lazy = &region.lazy_rows[j];
+                let fact = region.preds[2 * i].clauses[n_rules + k];
+                let (row, first) = (lazy.row, lazy.first);
+                let ci = (fact.0 as usize).checked_sub(base_clauses)?;
+                if lazy.fact != fact || (row.0 as usize) < base_preds || ci >= region.clauses.len()
+                {
+                    return None;
+                }
+                let rp = n_over + row.0 as usize - base_preds;
+                if Arc::ptr_eq(&old.rule, &new.rule) {
+                    // the same fact: only its position may be new (the clauses of its dual,
+                    // when generated, hold it too)
+                    let c = &mut region.clauses[ci];
+                    if c.origin.pos.as_ref() != Some(&new.pos) {
+                        c.origin.pos = Some(new.pos.clone());
+                        let key = region.lazy_rows[j].key.clone();
+                        region.lazy_rows[j] = LazyRow::new(row, fact, first, dopts.plain, key);
+                    }
+                } else {
+                    let h = new.rule.head.as_ref()?;
+                    let c = fact_clause(syms, pos, h.args(), &new.rule, &new.pos);
+                    if lazy_equation_count(&c.head) != Some(region.preds[rp].clauses.len()) {
+                        return None;
+                    }
+                    let key = lazy_key(&c.head, dopts);
+                    region.clauses[ci] = c;
+                    region.lazy_rows[j] = LazyRow::new(row, fact, first, dopts.plain, key);
+                    changed[i] = true;
+                }
+                j += 1;
+            }
+            // the outer dual's position: the first rule's, else the first fact's
+            if let Some(neg) = bp.complement
+                && let Some(&outer) = region.preds[2 * i + 1].clauses.first()
+            {
+                let first_pos = if n_rules > 0 {
+                    base.clause(bp.clauses[0]).origin.pos.clone()
+                } else {
+                    tables[i].first().map(|f| f.pos.clone())
+                };
+                let oi = (outer.0 as usize).checked_sub(base_clauses)?;
+                let oc = region.clauses.get_mut(oi)?;
+                if oc.pred != neg {
+                    return None;
+                }
+                if !oc.body.is_empty() {
+                    oc.origin.pos = first_pos;
+                }
+            }
+        }
+        // indexes of the changed predicates, as `finish` builds them
+        for i in (0..n_dyn).filter(|&i| changed[i]) {
+            let arity = syms.fun_arity(region.preds[2 * i].fun);
+            let ix = {
+                let region_clauses = &region.clauses;
+                let clause = |c: ClauseId| {
+                    let k = c.0 as usize;
+                    if k < base_clauses {
+                        &base.clauses[k]
+                    } else {
+                        &region_clauses[k - base_clauses]
+                    }
+                };
+                build_index_with(&clause, &region.preds[2 * i].clauses, arity)
+            };
+            region.preds[2 * i].index = ix;
+        }
+        Some(changed)
+    })();
+    let Some(changed) = ok else { return false };
+    // the fact tables of the changed predicates (they read the patched program)
+    let Some(mut facts) = prog
+        .region
+        .as_mut()
+        .and_then(Arc::get_mut)
+        .map(|r| std::mem::take(&mut r.facts))
+    else {
+        return false;
+    };
+    for i in (0..n_dyn).filter(|&i| changed[i]) {
+        let pos = base.dynamic[i];
+        facts.add_pred(prog, pos);
+        if let Some(neg) = base.preds[pos.0 as usize].complement {
+            facts.add_pred(prog, neg);
+        }
+    }
+    if let Some(r) = prog.region.as_mut().and_then(Arc::get_mut) {
+        r.facts = facts;
+    }
+    true
 }
 
 /// The number of clauses of the clause dual of a fact with head `head` (its normalized

@@ -44,6 +44,12 @@ const SPENT_KEPT: usize = 8;
 struct CachedQuery {
     /// The parsed query and whether its bindings print sorted (the program's own query).
     parsed: (crate::program::Query, bool),
+    /// The query compiled against a snapshot program, when it still is the current one.
+    compiled: Option<CompiledOn>,
+}
+
+/// A query compiled against one snapshot program.
+struct CompiledOn {
     /// The snapshot program it was compiled against.
     base: Arc<CompiledProgram>,
     /// The program to run it on (`base`, or `base` with the query's new symbols).
@@ -62,6 +68,26 @@ struct Entry {
     cache: QueryCache,
 }
 
+impl Entry {
+    /// The program's current snapshot. When a fact change made it stale, the compiled
+    /// queries let go of the previous version first: into `retired` (freed after the
+    /// response), or dropped when the new version can be made by editing that one in
+    /// place (`DynProgram::can_patch`; it does so when no one else holds it).
+    fn fresh_snapshot(&mut self, retired: &mut Vec<CompiledOn>) -> Arc<Snapshot> {
+        if self.prog.is_stale() {
+            let patch = self.prog.can_patch();
+            for c in self.cache.values_mut().flatten().flatten() {
+                if let Some(on) = c.compiled.take()
+                    && !patch
+                {
+                    retired.push(on);
+                }
+            }
+        }
+        self.prog.snapshot()
+    }
+}
+
 /// The protocol's request handler over the engine.
 #[derive(Default)]
 pub struct EngineService {
@@ -75,7 +101,7 @@ pub struct EngineService {
     spent: Vec<AnswerOut>,
     /// Compiled queries (and with them the fact versions they ran on) replaced by the last
     /// query: freed after its response is written too.
-    retired: Vec<CachedQuery>,
+    retired: Vec<CompiledOn>,
     /// The program whose facts the last request changed: its new version is built when the
     /// server is idle ([`Service::idle`]), before its next query asks for it.
     stale: Option<String>,
@@ -162,6 +188,25 @@ impl EngineService {
         EngineService {
             no_files: true,
             ..EngineService::default()
+        }
+    }
+
+    /// [`EngineService::entry`] and the list of compiled queries to free after the
+    /// response.
+    fn entry_and_retired(
+        &mut self,
+        name: &Option<String>,
+    ) -> Result<(&mut Entry, &mut Vec<CompiledOn>), ErrorBody> {
+        let name = name.as_deref().unwrap_or(DEFAULT_PROGRAM);
+        let EngineService {
+            programs, retired, ..
+        } = self;
+        match programs.iter_mut().find(|(n, _)| n == name) {
+            Some((_, e)) => Ok((e, retired)),
+            None => Err(ErrorBody::new(
+                "no_program",
+                format!("no program named `{name}' is loaded"),
+            )),
         }
     }
 
@@ -333,12 +378,12 @@ impl EngineService {
                 ));
             }
         };
-        let e = self.entry(&q.name)?;
-        let snap = e.prog.snapshot();
+        let (e, retired) = self.entry_and_retired(&q.name)?;
+        let snap = e.fresh_snapshot(retired);
         let (prog, qt, old) = compiled_query(e, &snap, q.query.as_deref(), q.nmr)?;
         e.queries += 1;
         let forall = forall_req.unwrap_or(e.forall);
-        self.retired.extend(old);
+        self.retired.extend(old.and_then(|c| c.compiled));
         self.queries += 1;
         let limits = Limits {
             max_steps: q.max_steps,
@@ -474,7 +519,9 @@ fn compiled_query(
     }
     .and_then(|c| c[slot].as_ref());
     let parsed = match cached {
-        Some(c) if Arc::ptr_eq(&c.base, &snap.program) => {
+        Some(CachedQuery {
+            compiled: Some(c), ..
+        }) if Arc::ptr_eq(&c.base, &snap.program) => {
             return Ok((c.prog.clone(), c.query.clone(), None));
         }
         Some(c) => c.parsed.clone(),
@@ -510,9 +557,11 @@ fn compiled_query(
     }
     let old = e.cache.entry(key).or_default()[slot].replace(CachedQuery {
         parsed,
-        base: snap.program.clone(),
-        prog: prog.clone(),
-        query: query.clone(),
+        compiled: Some(CompiledOn {
+            base: snap.program.clone(),
+            prog: prog.clone(),
+            query: query.clone(),
+        }),
     });
     // the query on the previous fact version (often the last holder of that version), for
     // the caller to free after the response
@@ -602,7 +651,9 @@ impl Service for EngineService {
         if let Some(name) = self.stale.take()
             && let Some((_, e)) = self.programs.iter_mut().find(|(n, _)| *n == name)
         {
-            e.prog.snapshot();
+            e.fresh_snapshot(&mut self.retired);
+            // idle: the previous version can be freed now
+            self.retired.clear();
         }
     }
 
