@@ -3,6 +3,14 @@
 //! - `facts/swap_uav_cycle`: one `facts` change of `benches/programs/uav_cycle.pl` with all
 //!   its fact predicates dynamic (≈ 90 facts): reading the fact text, applying it and
 //!   building the new version (`DynProgram::change_facts` + `snapshot`);
+//!   The same text every time: its facts come from the fact cache (`dynamic.rs`), and
+//!   the version is the previous one edited in place (nothing changed but the version);
+//! - `facts/swap_one_changed`: two texts that differ in the drone's position, in turn
+//!   (the agent's case: the facts resent, a few of them changed): cached rows, and the
+//!   version edited in place (`compile::region::patch_version`);
+//! - `facts/swap_new_rows`: a text whose every row is new (no cached row), and the
+//!   version built afresh when the number of facts changes (one row more or less in
+//!   turn);
 //! - `facts/version_build`: building the version alone (the region of the facts' clauses,
 //!   duals, indexes and tables over the rules compiled once);
 //! - `facts/full_compile`: what a version cost before, a compile of the whole program;
@@ -108,6 +116,43 @@ fn bench(c: &mut Criterion) {
     g.bench_function("swap_uav_cycle", |b| {
         b.iter(|| {
             dp.change_facts(&dynamic, Some(&text), None, None)
+                .expect("facts");
+            black_box(dp.snapshot());
+        })
+    });
+    let moved = text.replacen("drone_at(0, 0, 12).", "drone_at(5, 0, 12).", 1);
+    assert_ne!(moved, text, "the fixture has the drone's position");
+    let mut flip = false;
+    let patched = dp.patched_versions();
+    g.bench_function("swap_one_changed", |b| {
+        b.iter(|| {
+            flip = !flip;
+            let t = if flip { &moved } else { &text };
+            dp.change_facts(&dynamic, Some(t), None, None)
+                .expect("facts");
+            black_box(dp.snapshot());
+        })
+    });
+    assert!(
+        dp.patched_versions() > patched,
+        "versions were edited in place"
+    );
+    let mut n = 0u64;
+    g.bench_function("swap_new_rows", |b| {
+        b.iter(|| {
+            n += 1;
+            // every row new (the last argument counts), one row more every other time
+            let mut t: String = text
+                .lines()
+                .map(|l| match l.strip_prefix("at(") {
+                    Some(rest) => format!("at({}, {n}).\n", &rest[..rest.rfind(',').unwrap_or(0)]),
+                    None => format!("{l}\n"),
+                })
+                .collect();
+            if n % 2 == 0 {
+                t.push_str(&format!("battery({n}).\n"));
+            }
+            dp.change_facts(&dynamic, Some(&t), None, None)
                 .expect("facts");
             black_box(dp.snapshot());
         })
