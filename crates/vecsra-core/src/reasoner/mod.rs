@@ -17,56 +17,57 @@ pub mod inproc;
 pub mod pipe;
 pub mod tcp;
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap};
 use std::time::{Duration, Instant};
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::CoreError;
 
-/// Which fact texts a backend has already given the engine: the last text sent per
-/// program and predicate, so that a cycle resends only the predicates that changed. The
-/// texts themselves are kept (a comparison is one `memcmp`; hashing every text of every
-/// cycle byte by byte cost more than the comparison it saved).
+/// Which fact texts a backend has already given the engine: the last text sent per program
+/// and predicate, so that a cycle resends only the predicates that changed. The texts are
+/// kept whole and compared byte for byte (a few tens of kilobytes per program; comparing is
+/// faster than hashing them, and no collision can hide a change).
 #[derive(Debug, Default)]
-pub(crate) struct SentFacts(
-    std::collections::HashMap<String, std::collections::HashMap<String, String>>,
-);
+pub(crate) struct SentFacts(HashMap<String, HashMap<String, String>>);
 
-/// The predicates of one change that differ from what was last sent ([`SentFacts::record`]
-/// notes them once the engine has taken them).
+/// The predicates of one change that differ from what was last sent, to record once the
+/// engine has taken them ([`SentFacts::record`]).
 pub(crate) struct FactChange<'a> {
+    program: String,
     /// `(predicate, text)` pairs to send, in the caller's order.
     pub changed: Vec<&'a (String, String)>,
-    program: &'a str,
 }
 
 impl SentFacts {
     /// The entries of `facts` for `program` whose text differs from the last one sent.
     pub(crate) fn change<'a>(
         &self,
-        program: &'a str,
+        program: &str,
         facts: &'a [(String, String)],
     ) -> FactChange<'a> {
         let sent = self.0.get(program);
         let changed = facts
             .iter()
-            .filter(|f| sent.and_then(|m| m.get(&f.0)) != Some(&f.1))
+            .filter(|(pred, text)| {
+                sent.and_then(|m| m.get(pred.as_str()))
+                    .is_none_or(|old| old != text)
+            })
             .collect();
-        FactChange { changed, program }
+        FactChange {
+            program: program.to_string(),
+            changed,
+        }
     }
 
     /// Notes that the engine took `change`.
     pub(crate) fn record(&mut self, change: FactChange<'_>) {
-        if change.changed.is_empty() {
-            return;
-        }
-        let m = self.0.entry(change.program.to_string()).or_default();
+        let sent = self.0.entry(change.program).or_default();
         for (pred, text) in change.changed {
-            match m.get_mut(pred) {
-                Some(t) => text.clone_into(t),
+            match sent.get_mut(pred.as_str()) {
+                Some(old) => old.clone_from(text),
                 None => {
-                    m.insert(pred.clone(), text.clone());
+                    sent.insert(pred.clone(), text.clone());
                 }
             }
         }
@@ -81,6 +82,40 @@ impl SentFacts {
     pub(crate) fn clear(&mut self) {
         self.0.clear();
     }
+
+    /// Everything last sent, per program, programs and predicates in name order (to restore
+    /// a new engine connection).
+    pub(crate) fn sorted(&self) -> Vec<(&String, Vec<(&String, &String)>)> {
+        let mut progs: Vec<_> = self
+            .0
+            .iter()
+            .map(|(prog, preds)| {
+                let mut v: Vec<(&String, &String)> = preds.iter().collect();
+                v.sort();
+                (prog, v)
+            })
+            .collect();
+        progs.sort();
+        progs
+    }
+}
+
+/// The `replace` list and the `text` of a `facts` request (scasp-engine.md §5.6) that sets
+/// the given predicates to the given fact texts: the texts concatenated, each ended by a
+/// newline.
+pub(crate) fn facts_request_parts<'a>(
+    preds: impl IntoIterator<Item = (&'a String, &'a String)>,
+) -> (Vec<&'a String>, String) {
+    let mut replace = Vec::new();
+    let mut text = String::new();
+    for (pred, t) in preds {
+        replace.push(pred);
+        text.push_str(t);
+        if !t.is_empty() && !t.ends_with('\n') {
+            text.push('\n');
+        }
+    }
+    (replace, text)
 }
 
 /// A program to load: its name, text and dynamic predicates (`name/arity`).
@@ -92,6 +127,36 @@ pub struct ProgramSpec {
     pub text: String,
     /// Predicates whose facts change every cycle, e.g. `at/2`.
     pub dynamic: Vec<String>,
+    /// The forall algorithm the program's queries run with (scasp-engine.md §3.6).
+    pub forall: Forall,
+}
+
+/// The forall algorithm of scasp-engine.md §3.6 a program is loaded with.
+///
+/// The agent runs [`Forall::Prev`], the sound algorithm the design recommends for VECSR-A
+/// (§3.6.4, §8 item 1): on every `kb/tests` state and every decision of the bundled missions
+/// both algorithms give the same answers, models and trees (`tests/kb.rs` checks the states).
+/// The reference s(CASP) backend (`engines/swipl`) has no such switch and always runs its
+/// default, `all`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Forall {
+    /// The reference's default (`--forall=all`): exact compatibility, unsound on some
+    /// multi-variable foralls (§3.6.4).
+    All,
+    /// `--forall=prev`: one variable at a time, sound.
+    #[default]
+    Prev,
+}
+
+impl Forall {
+    /// The protocol's name of the algorithm (`load` option `forall`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Forall::All => "all",
+            Forall::Prev => "prev",
+        }
+    }
 }
 
 /// What a load reported.
@@ -393,34 +458,29 @@ mod tests {
     use super::*;
 
     #[test]
-    fn sent_facts_resend_only_changed_texts() {
-        let mut s = SentFacts::default();
-        let f1 = vec![
-            ("at/2".to_string(), "at(a, 1).\n".to_string()),
-            ("clear/2".to_string(), String::new()),
-        ];
-        let c = s.change("slice", &f1);
-        assert_eq!(c.changed.len(), 2);
-        s.record(c);
-        assert!(s.change("slice", &f1).changed.is_empty());
+    fn sent_facts_resends_only_changed_predicates_per_program() {
+        let f = |p: &str, t: &str| (p.to_string(), t.to_string());
+        let names = |c: &FactChange<'_>| -> Vec<String> {
+            c.changed.iter().map(|(p, _)| p.clone()).collect()
+        };
+        let mut sent = SentFacts::default();
+        let v1 = vec![f("at/2", "at(a,1).\n"), f("p/0", "")];
+        let c = sent.change("slice", &v1);
+        assert_eq!(names(&c), ["at/2", "p/0"]);
+        sent.record(c);
+        assert!(sent.change("slice", &v1).changed.is_empty());
         // another program has its own record
-        assert_eq!(s.change("full", &f1).changed.len(), 2);
-        let f2 = vec![
-            ("at/2".to_string(), "at(a, 2).\n".to_string()),
-            ("clear/2".to_string(), String::new()),
-        ];
-        let c = s.change("slice", &f2);
-        assert_eq!(c.changed, vec![&f2[0]]);
-        // not recorded: still differs
-        assert_eq!(s.change("slice", &f2).changed.len(), 1);
-        s.record(s.change("slice", &f2));
-        assert!(s.change("slice", &f2).changed.is_empty());
-        assert_eq!(s.change("slice", &f1).changed, vec![&f1[0]]);
-        s.forget("slice");
-        assert_eq!(s.change("slice", &f2).changed.len(), 2);
-        s.record(s.change("slice", &f2));
-        s.clear();
-        assert_eq!(s.change("slice", &f2).changed.len(), 2);
+        assert_eq!(names(&sent.change("full", &v1)), ["at/2", "p/0"]);
+        // one byte differs: only that predicate
+        let v2 = vec![f("at/2", "at(a,2).\n"), f("p/0", "")];
+        let c = sent.change("slice", &v2);
+        assert_eq!(names(&c), ["at/2"]);
+        // not recorded (the engine refused it): still to send
+        assert_eq!(names(&sent.change("slice", &v2)), ["at/2"]);
+        sent.record(sent.change("slice", &v2));
+        assert!(sent.change("slice", &v2).changed.is_empty());
+        sent.forget("slice");
+        assert_eq!(names(&sent.change("slice", &v2)), ["at/2", "p/0"]);
     }
 
     #[test]

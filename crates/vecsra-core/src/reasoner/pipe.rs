@@ -101,13 +101,20 @@ pub(crate) struct LoadBody<'a> {
     pub name: &'a str,
     pub text: &'a str,
     pub dynamic: &'a [String],
+    pub options: LoadOptionsBody,
+}
+
+/// The `options` of a `load` request.
+#[derive(Serialize)]
+pub(crate) struct LoadOptionsBody {
+    pub forall: &'static str,
 }
 
 /// The `facts` request: replace the facts of `replace` by those of `text`.
 #[derive(Serialize)]
 pub(crate) struct FactsBody<'a> {
     pub name: &'a str,
-    pub replace: &'a [String],
+    pub replace: &'a [&'a String],
     pub text: &'a str,
 }
 
@@ -454,15 +461,8 @@ impl PipeReasoner {
         if change.changed.is_empty() {
             return None;
         }
-        let mut replace = Vec::with_capacity(change.changed.len());
-        let mut text = String::with_capacity(change.changed.iter().map(|f| f.1.len() + 1).sum());
-        for (pred, t) in &change.changed {
-            replace.push(pred.clone());
-            text.push_str(t);
-            if !t.is_empty() && !t.ends_with('\n') {
-                text.push('\n');
-            }
-        }
+        let (replace, text) =
+            super::facts_request_parts(change.changed.iter().map(|(p, t)| (p, t)));
         let req = FactsBody {
             name: program,
             replace: &replace,
@@ -515,6 +515,9 @@ impl PipeReasoner {
             name: &program.name,
             text: &program.text,
             dynamic: &program.dynamic,
+            options: LoadOptionsBody {
+                forall: program.forall.name(),
+            },
         };
         let v = self.request("load", &req, Duration::from_secs(60))?;
         Self::check_ok(&v, "load")?;
@@ -800,7 +803,7 @@ mod tests {
             "facts",
             &FactsBody {
                 name: "kb",
-                replace: &["p/1".to_string()],
+                replace: &[&"p/1".to_string()],
                 text: "p(\"a\").\n",
             },
         );
@@ -854,6 +857,7 @@ mod tests {
                 name: "k".into(),
                 text: "p.".into(),
                 dynamic: vec![],
+                forall: Default::default(),
             })
             .unwrap_err();
         assert!(matches!(err, CoreError::EngineSpawn { .. }), "{err}");
@@ -899,6 +903,7 @@ done"#,
             name: "k".into(),
             text: "p.".into(),
             dynamic: vec!["at/2".into()],
+            forall: Default::default(),
         })
         .unwrap();
         let opts = QueryOptions::default();
@@ -959,6 +964,7 @@ done"#,
                 name: "k".into(),
                 text: "p.".into(),
                 dynamic: vec![],
+                forall: Default::default(),
             })
             .unwrap_err();
         match err {
