@@ -149,7 +149,7 @@ fn bench(c: &mut Criterion) {
                     None => format!("{l}\n"),
                 })
                 .collect();
-            if n % 2 == 0 {
+            if n.is_multiple_of(2) {
                 t.push_str(&format!("battery({n}).\n"));
             }
             dp.change_facts(&dynamic, Some(&t), None, None)

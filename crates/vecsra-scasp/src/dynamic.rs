@@ -24,6 +24,12 @@
 //! fact text is the same fact (the fast path reads a clause from its bytes alone, with the
 //! fixed reader operators), so it is not read, checked and rewritten again — only its
 //! position is new. A text with any other clause is read by the general reader, as before.
+//!
+//! When a change keeps the number of facts of every table and no one holds the current
+//! snapshot any more (the server lets go of it before it asks for the next one), the next
+//! version is that snapshot's program edited in place (`compile::region::patch_version`):
+//! only the facts that are not the same shared rows are lowered again. The result equals a
+//! fresh build (tested field by field).
 
 use crate::compile::code::CompiledProgram;
 use crate::compile::dual::DualOpts;

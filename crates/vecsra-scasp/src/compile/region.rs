@@ -11,6 +11,11 @@
 //!
 //! The clauses built here are the ones `compile` builds for the same facts written in the
 //! program after its rules: same templates, same variable slots, same order.
+//!
+//! [`patch_version`] turns a version into the next one in place when every table keeps
+//! its number of facts (all ids stay): the changed facts are lowered again, the others
+//! only get their new positions, and the changed predicates' indexes and fact tables are
+//! rebuilt by the code [`build_version_named`] uses.
 
 use super::code::*;
 use super::dual::{DualOpts, SrcClause, clause_dual, clause_dual_name};
