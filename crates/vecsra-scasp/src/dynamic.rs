@@ -25,16 +25,17 @@
 //! fixed reader operators), so it is not read, checked and rewritten again — only its
 //! position is new. A text with any other clause is read by the general reader, as before.
 //!
-//! When a change keeps the number of facts of every table and no one holds the current
-//! snapshot any more (the server lets go of it before it asks for the next one), the next
-//! version is that snapshot's program edited in place (`compile::region::patch_version`):
-//! only the facts that are not the same shared rows are lowered again. The result equals a
-//! fresh build (tested field by field).
+//! When no one holds the current snapshot any more (the server lets go of it before it
+//! asks for the next one), the next version is made from that snapshot's program: edited
+//! in place when every table keeps its number of facts (`compile::region::patch_version`),
+//! else put together from its pieces (`compile::region::rebuild_version`). Either way only
+//! the facts that are not the same shared rows are lowered again, and the result equals a
+//! fresh build (tested field by field, under random edits).
 
 use crate::compile::code::CompiledProgram;
 use crate::compile::dual::DualOpts;
 use crate::compile::region::{
-    TableFact, VersionNames, build_version_named, patch_version, prepare_base,
+    TableFact, VersionNames, build_version_named, patch_version, prepare_base, rebuild_version,
 };
 use crate::compile::{CompileOptions, compile};
 use crate::error::{DiagKind, Diagnostic, Severity};
@@ -443,7 +444,17 @@ impl DynProgram {
             .zip(&self.tables)
             .map(|(b, t)| b.as_deref().unwrap_or(t))
             .collect();
-        patch_version(
+        // the same number of facts everywhere: every id stays (the cheaper edit)
+        let edit = if prev
+            .iter()
+            .zip(&self.tables)
+            .all(|(p, t)| p.len() == t.len())
+        {
+            patch_version
+        } else {
+            rebuild_version
+        };
+        edit(
             &mut prog,
             &self.base,
             &self.names,
@@ -455,17 +466,11 @@ impl DynProgram {
         .then_some(prog)
     }
 
-    /// True when the next version can be made by editing the current snapshot in place
-    /// (if no one else holds it then): a change since has kept the number of facts of
-    /// every table (see [`patch_version`]).
+    /// True when the next version can be made from the current snapshot's program (if no
+    /// one else holds it then) instead of from the rules and tables alone
+    /// ([`patch_version`], [`rebuild_version`]).
     pub fn can_patch(&self) -> bool {
-        self.current.is_some()
-            && self.names_extend
-            && self
-                .built
-                .iter()
-                .zip(&self.tables)
-                .all(|(b, t)| b.as_ref().is_none_or(|b| b.len() == t.len()))
+        self.current.is_some() && self.names_extend
     }
 
     /// Notes table `i` as the current snapshot has it, before its first change since.
@@ -1274,6 +1279,95 @@ mod tests {
         assert_eq!(p.patched_versions(), n);
         assert_eq!(fingerprint(&held.program), before);
         assert_ne!(fingerprint(&next.program), before);
+    }
+
+    #[test]
+    fn versions_made_from_the_previous_one_equal_fresh_builds_under_random_edits() {
+        // a dynamic predicate with a rule of its own, one without a dual use, --plaindual
+        let kb = format!("{ROWS_KB}link(X, X) :- item(X).\nuse(X) :- not link(X, b).\n");
+        for plain in [false, true] {
+            let preds = ["at/2", "link/2", "mark/1"];
+            let dynamic: Vec<String> = preds.iter().map(|s| s.to_string()).collect();
+            let load = || {
+                DynProgram::load_sources_with(
+                    &[("kb".to_string(), kb.clone())],
+                    &dynamic,
+                    UnknownPolicy::Silent,
+                    &NoFiles,
+                    plain,
+                )
+                .unwrap()
+                .0
+            };
+            let (mut p, mut general) = (load(), load());
+            let pool = [
+                "at(a, 1).",
+                "at(b, 2).",
+                "at(c, 0).",
+                "at(d, 5).",
+                "at(a, 7).",
+                "at(X, 1).",
+                "at(f(a), 2).",
+                "link(a, b).",
+                "link(b, c).",
+                "link(f(x), b).",
+                "link(X, c).",
+                "mark(a).",
+                "mark(b).",
+                "mark(n0).",
+            ];
+            let mut seed = 12345u64;
+            let mut next = |m: u64| {
+                seed = seed
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                (seed >> 33) % m
+            };
+            for step in 0..80 {
+                // replace two or all three predicates
+                let which: Vec<String> = match next(3) {
+                    0 => dynamic.clone(),
+                    1 => vec!["at/2".into(), "link/2".into()],
+                    _ => vec!["mark/1".into(), "at/2".into()],
+                };
+                let n = next(9) as usize;
+                let mut text = String::new();
+                for _ in 0..n {
+                    // now and then a fresh atom
+                    let r = if next(7) == 0 {
+                        format!("mark(n{}).", next(1000))
+                    } else {
+                        pool[next(pool.len() as u64) as usize].to_string()
+                    };
+                    let sep = if next(3) == 0 { ' ' } else { '\n' };
+                    if which.iter().any(|w| r.starts_with(&w[..w.len() - 2])) {
+                        text.push_str(&r);
+                        text.push(sep);
+                    }
+                }
+                let w: Vec<&str> = which.iter().map(String::as_str).collect();
+                p.change_facts(&which, Some(&text), None, None).unwrap();
+                change_general(&mut general, &w, &text).unwrap();
+                let s = p.snapshot();
+                let fresh = p.build_version();
+                assert_eq!(
+                    fingerprint(&s.program),
+                    fingerprint(&fresh),
+                    "plain {plain} step {step}: {text:?}"
+                );
+                drop((s, fresh));
+                if step % 4 == 0 {
+                    for q in ["near(X)", "far(X)", "not at(a, Y)", "use(X)", "edge(X, Y)"] {
+                        assert_eq!(
+                            answers_json(&mut p, q),
+                            answers_json(&mut general, q),
+                            "plain {plain} step {step}: {text:?} ?- {q}"
+                        );
+                    }
+                }
+            }
+            assert!(p.patched_versions() >= 60, "{}", p.patched_versions());
+        }
     }
 
     #[test]

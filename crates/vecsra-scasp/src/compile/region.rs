@@ -15,7 +15,8 @@
 //! [`patch_version`] turns a version into the next one in place when every table keeps
 //! its number of facts (all ids stay): the changed facts are lowered again, the others
 //! only get their new positions, and the changed predicates' indexes and fact tables are
-//! rebuilt by the code [`build_version_named`] uses.
+//! rebuilt by the code [`build_version_named`] uses. [`rebuild_version`] does the same
+//! when facts come and go, moving the previous version's pieces into the new layout.
 
 use super::code::*;
 use super::dual::{DualOpts, SrcClause, clause_dual, clause_dual_name};
@@ -732,6 +733,350 @@ pub fn patch_version(
         .map(|r| std::mem::take(&mut r.facts))
     else {
         return false;
+    };
+    for i in (0..n_dyn).filter(|&i| changed[i]) {
+        let pos = base.dynamic[i];
+        facts.add_pred(prog, pos);
+        if let Some(neg) = base.preds[pos.0 as usize].complement {
+            facts.add_pred(prog, neg);
+        }
+    }
+    if let Some(r) = prog.region.as_mut().and_then(Arc::get_mut) {
+        r.facts = facts;
+    }
+    true
+}
+
+/// A predicate that holds nothing (what a moved-out slot keeps).
+fn empty_pred() -> Pred {
+    Pred {
+        fun: FunId(0),
+        polarity: Polarity::Pos,
+        kind: PredKind::User,
+        clauses: Vec::new(),
+        index: FirstArgIndex::default(),
+        is_user: false,
+        printed_name: crate::symbols::Sym(0),
+        dynamic: false,
+        complement: None,
+        auxiliary: false,
+        slot: NO_SLOT,
+        lazy_row: NO_SLOT,
+    }
+}
+
+/// A clause that holds nothing (what a moved-out slot keeps).
+fn empty_clause() -> Clause {
+    Clause {
+        pred: PredId(0),
+        head: Vec::new(),
+        body: Vec::new(),
+        nvars: 0,
+        var_names: Vec::new(),
+        origin: Origin {
+            pos: None,
+            generated: false,
+        },
+    }
+}
+
+/// `c` moved by `delta` when it is a region clause (ids from `base_clauses`).
+fn shift(c: &mut ClauseId, base_clauses: u32, delta: i64) {
+    if c.0 >= base_clauses && c.0 < LAZY_FIRST {
+        c.0 = (i64::from(c.0) + delta) as u32;
+    }
+}
+
+/// [`patch_version`] for a change that adds or removes facts: `prog`'s region is taken
+/// apart and the version of `tables` is put together from its pieces — the same facts
+/// (the same shared rows) keep their lowered clauses, the rows' predicates are reused by
+/// position (a row's name is its position), the predicates whose facts are all the same
+/// keep their index and fact tables (their clause ids moved), and only new facts are
+/// lowered and the changed predicates' indexes and tables rebuilt, in the layout
+/// [`build_version_named`] gives them. The result equals a fresh build.
+///
+/// Returns false (leaving `prog` in an unspecified state to be dropped) when a version
+/// holds a fact whose dual needs a forall helper, or `prog` shares its region.
+pub fn rebuild_version(
+    prog: &mut CompiledProgram,
+    base: &CompiledProgram,
+    names: &VersionNames,
+    names_extend: bool,
+    prev: &[&[TableFact]],
+    tables: &[Vec<TableFact>],
+    dopts: DualOpts,
+) -> bool {
+    let n_dyn = base.dynamic.len();
+    if !names_extend
+        || !names.rows_unique
+        || prev.len() != n_dyn
+        || tables.len() != n_dyn
+        || prog.symbols.len() > names.symbols.len()
+        || prog.symbols.functor_count() > names.symbols.functor_count()
+    {
+        return false;
+    }
+    let old_facts: usize = prev.iter().map(|t| t.len()).sum();
+    let n_facts: usize = tables.iter().map(Vec::len).sum();
+    let Some(region) = prog.region.as_mut().and_then(Arc::get_mut) else {
+        return false;
+    };
+    let n_over = region.n_over as usize;
+    if region.lazy_rows.len() != old_facts || region.preds.len() != n_over + old_facts {
+        return false;
+    }
+    for (i, &pos) in base.dynamic.iter().enumerate() {
+        let n_rules = base.preds[pos.0 as usize].clauses.len();
+        let rows = &names.rows[i];
+        if rows.len() < n_rules + tables[i].len()
+            || rows[..n_rules].iter().any(|r| r.base.is_none())
+            || rows[n_rules..n_rules + tables[i].len()]
+                .iter()
+                .any(|r| r.base.is_some())
+            || region.preds[2 * i].clauses.len() != n_rules + prev[i].len()
+        {
+            return false;
+        }
+    }
+    prog.symbols = names.symbols.clone();
+    let syms = &mut prog.symbols;
+    let mut old = std::mem::take(region);
+    let base_clauses = old.base_clauses;
+    let base_preds = old.base_preds;
+    let mut new = FactRegion {
+        n_over: old.n_over,
+        base_preds,
+        base_clauses,
+        ..Default::default()
+    };
+    new.clauses.reserve(n_facts + n_dyn);
+    new.preds.reserve(n_over + n_facts);
+    new.lazy_rows.reserve(n_facts);
+    new.lazy_of.reserve(old.lazy_of.len());
+    // old region predicate (index past the replacements) -> new id, for `pred_by_fun`
+    let mut remap = vec![u32::MAX; old_facts];
+    let mut fresh_rows: Vec<(FunId, PredId)> = Vec::new();
+    let mut changed = vec![false; n_dyn];
+    let mut deltas = vec![0i64; n_dyn];
+    for i in 0..n_dyn {
+        new.preds
+            .push(std::mem::replace(&mut old.preds[2 * i], empty_pred()));
+        new.preds
+            .push(std::mem::replace(&mut old.preds[2 * i + 1], empty_pred()));
+    }
+    let mut old_lazy = 0usize;
+    for (i, &pos) in base.dynamic.iter().enumerate() {
+        let bp = &base.preds[pos.0 as usize];
+        let n_rules = bp.clauses.len();
+        let (old_t, new_t) = (prev[i], &tables[i]);
+        let same = old_t.len() == new_t.len()
+            && old_t
+                .iter()
+                .zip(new_t)
+                .all(|(a, b)| Arc::ptr_eq(&a.rule, &b.rule));
+        changed[i] = !same;
+        let old_ids: Vec<ClauseId> = new.preds[2 * i].clauses[n_rules..].to_vec();
+        let old_rows: Vec<PredId> = (0..old_t.len())
+            .map(|k| old.lazy_rows[old_lazy + k].row)
+            .collect();
+        old_lazy += old_t.len();
+        // the old facts by shared row, for a changed table (each used once)
+        let mut by_rule: FxHashMap<*const Rule, usize> = FxHashMap::default();
+        if !same {
+            by_rule.reserve(old_t.len());
+            for (k, f) in old_t.iter().enumerate().rev() {
+                by_rule.insert(Arc::as_ptr(&f.rule), k);
+            }
+        }
+        let first_new = new.base_clauses + new.clauses.len() as u32;
+        if let Some(&o) = old_ids.first() {
+            deltas[i] = i64::from(first_new) - i64::from(o.0);
+        }
+        new.preds[2 * i].clauses.truncate(n_rules);
+        let mut rows: Vec<PredId> = Vec::with_capacity(new_t.len());
+        for (k, tf) in new_t.iter().enumerate() {
+            let reuse = if same {
+                Some(k)
+            } else {
+                by_rule.remove(&Arc::as_ptr(&tf.rule))
+            };
+            let mut c = match reuse {
+                Some(k0) => {
+                    let ci = (old_ids[k0].0 - base_clauses) as usize;
+                    let mut c = std::mem::replace(&mut old.clauses[ci], empty_clause());
+                    if c.origin.pos.as_ref() != Some(&tf.pos) {
+                        c.origin.pos = Some(tf.pos.clone());
+                    }
+                    c
+                }
+                None => {
+                    let Some(h) = &tf.rule.head else {
+                        return false;
+                    };
+                    fact_clause(syms, pos, h.args(), &tf.rule, &tf.pos)
+                }
+            };
+            let Some(n_eq) = lazy_equation_count(&c.head) else {
+                return false;
+            };
+            let key = lazy_key(&c.head, dopts);
+            c.pred = pos;
+            let fact = ClauseId(new.base_clauses + new.clauses.len() as u32);
+            new.clauses.push(c);
+            new.preds[2 * i].clauses.push(fact);
+            // the row's predicate: the one of the same position, else a new one
+            let li = new.lazy_rows.len() as u32;
+            let first = ClauseId(LAZY_FIRST + new.lazy_of.len() as u32);
+            let row = PredId(base_preds + (new.preds.len() - n_over) as u32);
+            let mut rp = match old_rows.get(k) {
+                Some(&r) => {
+                    let j = r.0 as usize - base_preds as usize;
+                    remap[j] = row.0;
+                    std::mem::replace(&mut old.preds[n_over + j], empty_pred())
+                }
+                None => {
+                    let r = &names.rows[i][n_rules + k];
+                    fresh_rows.push((r.fun, row));
+                    Pred {
+                        fun: r.fun,
+                        polarity: Polarity::Neg,
+                        kind: r.kind,
+                        clauses: Vec::new(),
+                        index: FirstArgIndex::default(),
+                        is_user: false,
+                        printed_name: r.sym,
+                        dynamic: false,
+                        complement: None,
+                        auxiliary: r.auxiliary,
+                        slot: NO_SLOT,
+                        lazy_row: NO_SLOT,
+                    }
+                }
+            };
+            rp.lazy_row = li;
+            rp.clauses.clear();
+            rp.clauses
+                .extend((0..n_eq as u32).map(|j| ClauseId(first.0 + j)));
+            new.preds.push(rp);
+            new.lazy_of.extend(std::iter::repeat_n(li, n_eq));
+            new.lazy_rows
+                .push(LazyRow::new(row, fact, first, dopts.plain, key));
+            rows.push(row);
+        }
+        let Some(neg) = bp.complement else { continue };
+        // the outer dual: the old clause, its row goals renumbered
+        let arity = base.symbols.fun_arity(bp.fun);
+        let oc = new.preds[2 * i + 1].clauses.first().copied();
+        let mut outer = match oc {
+            Some(o) if o.0 >= base_clauses => std::mem::replace(
+                &mut old.clauses[(o.0 - base_clauses) as usize],
+                empty_clause(),
+            ),
+            _ => return false,
+        };
+        if outer.pred != neg || outer.body.len() != n_rules + old_t.len() {
+            return false;
+        }
+        outer.body.truncate(n_rules + new_t.len());
+        for (g, &row) in outer.body[n_rules..].iter_mut().zip(&rows) {
+            match g {
+                GoalTpl::Not(r, _) => *r = row,
+                _ => return false,
+            }
+        }
+        let head: Vec<TermTpl> = (0..arity).map(|v| TermTpl::Var(VarSlot(v))).collect();
+        for &row in &rows[outer.body.len() - n_rules..] {
+            outer.body.push(GoalTpl::Not(row, head.clone()));
+        }
+        let first_pos = if n_rules > 0 {
+            base.clause(bp.clauses[0]).origin.pos.clone()
+        } else {
+            new_t.first().map(|f| f.pos.clone())
+        };
+        outer.origin.pos = if outer.body.is_empty() {
+            None
+        } else {
+            first_pos
+        };
+        let id = ClauseId(new.base_clauses + new.clauses.len() as u32);
+        new.clauses.push(outer);
+        new.preds[2 * i + 1].clauses.clear();
+        new.preds[2 * i + 1].clauses.push(id);
+    }
+    // names of the rows: moved ones renumbered, dropped ones gone, new ones added
+    let mut by_fun = std::mem::take(&mut old.pred_by_fun);
+    by_fun.retain(|_, p| {
+        let j = p.0 as usize - base_preds as usize;
+        match remap.get(j) {
+            Some(&n) if n != u32::MAX => {
+                p.0 = n;
+                true
+            }
+            _ => false,
+        }
+    });
+    for (f, p) in fresh_rows {
+        by_fun.insert((f, Polarity::Neg), p);
+    }
+    new.pred_by_fun = by_fun;
+    // indexes: moved for unchanged tables, rebuilt for the others
+    for i in 0..n_dyn {
+        if changed[i] {
+            let arity = syms.fun_arity(new.preds[2 * i].fun);
+            let ix = {
+                let region_clauses = &new.clauses;
+                let clause = |c: ClauseId| {
+                    let k = c.0 as usize;
+                    if k < base_clauses as usize {
+                        &base.clauses[k]
+                    } else {
+                        &region_clauses[k - base_clauses as usize]
+                    }
+                };
+                build_index_with(&clause, &new.preds[2 * i].clauses, arity)
+            };
+            new.preds[2 * i].index = ix;
+        } else {
+            let ix = &mut new.preds[2 * i].index;
+            for v in ix.by_key.values_mut() {
+                for c in v {
+                    shift(c, base_clauses, deltas[i]);
+                }
+            }
+            for c in &mut ix.var_clauses {
+                shift(c, base_clauses, deltas[i]);
+            }
+        }
+    }
+    // fact tables: moved for unchanged tables (their clause ids shifted)
+    let mut facts = std::mem::take(&mut old.facts);
+    for (i, &pos) in base.dynamic.iter().enumerate() {
+        if changed[i] {
+            continue;
+        }
+        let Some(neg) = base.preds[pos.0 as usize].complement else {
+            continue;
+        };
+        if let Some(t) = facts.ground.get_mut(&neg) {
+            for v in t.values_mut() {
+                for c in v {
+                    shift(c, base_clauses, deltas[i]);
+                }
+            }
+        }
+        // the skip index names the outer dual clause, which has a new id
+        if let Some(sk) = facts.skip.get_mut(&neg)
+            && let Some(&o) = new.preds[2 * i + 1].clauses.first()
+        {
+            sk.clause = o;
+        }
+    }
+    new.facts = facts;
+    *Arc::get_mut(prog.region.as_mut().expect("checked")).expect("checked") = new;
+    drop(old);
+    let mut facts = match prog.region.as_mut().and_then(Arc::get_mut) {
+        Some(r) => std::mem::take(&mut r.facts),
+        None => return false,
     };
     for i in (0..n_dyn).filter(|&i| changed[i]) {
         let pos = base.dynamic[i];
