@@ -149,7 +149,7 @@ impl<'a> QueryBody<'a> {
 
 /// The mimalloc option set for engine children (see [`PipeReasoner`]'s spawn): `0`
 /// disables transparent huge pages in the child unless the environment sets it already.
-pub const ENGINE_THP_VAR: &str = "MIMALLOC_ALLOW_THP";
+pub const ENGINE_THP_VAR: &str = vecsra_scasp::server::THP_VAR;
 
 /// The program and arguments that start an engine server.
 #[derive(Clone, Debug, PartialEq, Eq)]

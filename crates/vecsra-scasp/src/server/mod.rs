@@ -137,6 +137,26 @@ pub mod wire;
 pub use handler::EngineService;
 pub use transport::{Ctx, MAX_LINE, ServeOptions, Service, serve_with, serve_with_options};
 
+/// The environment variable of mimalloc's transparent-huge-pages option. When it is not
+/// set, [`no_transparent_huge_pages`] turns huge pages off for the process.
+pub const THP_VAR: &str = "MIMALLOC_ALLOW_THP";
+
+/// Turns transparent huge pages off for this process (Linux `PR_SET_THP_DISABLE`) unless
+/// [`THP_VAR`] is set. mimalloc asks for huge pages on its arenas, so every fresh 2 MiB
+/// page the server touched was zeroed whole by the kernel (`clear_page_erms`): about a
+/// fifth of the server's CPU per decision; with 4 KiB pages the same memory is reused.
+/// The binaries call it at start; a no-op elsewhere.
+pub fn no_transparent_huge_pages() {
+    #[cfg(target_os = "linux")]
+    if std::env::var_os(THP_VAR).is_none() {
+        // SAFETY: prctl with PR_SET_THP_DISABLE only sets a flag of this process; its
+        // failure (an old kernel) changes nothing and is ignored.
+        unsafe {
+            libc::prctl(libc::PR_SET_THP_DISABLE, 1 as libc::c_ulong, 0, 0, 0);
+        }
+    }
+}
+
 /// Serves the protocol on `input`/`output` with a fresh [`EngineService`] until
 /// `shutdown` or the end of input.
 pub fn serve<R, W>(input: R, output: W) -> std::io::Result<()>
