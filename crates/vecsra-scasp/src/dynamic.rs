@@ -17,14 +17,32 @@
 //! compiled base, shared by `Arc`, plus a region built from the current tables only
 //! (`compile::region`): the facts' clauses, the duals of the facts, their indexes and fact
 //! tables. Its cost is proportional to the facts, not to the program.
+//!
+//! A control cycle resends whole predicates of which only a few rows changed. Every plain
+//! fact read (one the reader's fast path takes, `syntax::fastfact`) is kept by its exact
+//! clause text ([`DynProgram`]'s fact cache): the same text at a clause start of a later
+//! fact text is the same fact (the fast path reads a clause from its bytes alone, with the
+//! fixed reader operators), so it is not read, checked and rewritten again — only its
+//! position is new. A text with any other clause is read by the general reader, as before.
+//!
+//! When no one holds the current snapshot any more (the server lets go of it before it
+//! asks for the next one), the next version is made from that snapshot's program: edited
+//! in place when every table keeps its number of facts (`compile::region::patch_version`),
+//! else put together from its pieces (`compile::region::rebuild_version`). Either way only
+//! the facts that are not the same shared rows are lowered again, and the result equals a
+//! fresh build (tested field by field, under random edits).
 
 use crate::compile::code::CompiledProgram;
 use crate::compile::dual::DualOpts;
-use crate::compile::region::{VersionNames, build_version_named, prepare_base};
+use crate::compile::region::{
+    TableFact, VersionNames, build_version_named, patch_version, prepare_base, rebuild_version,
+};
 use crate::compile::{CompileOptions, compile};
 use crate::error::{DiagKind, Diagnostic, Severity};
 use crate::program::{NoFiles, Program, Query, Rule, SourceLoader, parse_program_with};
-use crate::syntax::ast::Term;
+use crate::syntax::ast::{ReadClause, SrcPos, Term};
+use crate::syntax::fastfact::{At, reader_ops, try_fact};
+use rustc_hash::FxHashMap;
 use std::sync::Arc;
 use std::time::Instant;
 
@@ -152,9 +170,34 @@ pub struct DynProgram {
     /// Declared dynamic predicates, in declaration order.
     dynamic: Vec<(String, u32)>,
     /// Table facts per dynamic predicate (same order as `dynamic`).
-    tables: Vec<Vec<Rule>>,
+    tables: Vec<Vec<TableFact>>,
     version: u64,
     current: Option<Arc<Snapshot>>,
+    /// Plain facts read before, by their clause text (first byte to the end `.`).
+    fact_cache: FxHashMap<Box<str>, CachedFact>,
+    /// Per dynamic predicate changed since the current snapshot was built: its table as
+    /// of that build (for [`patch_version`], which edits that snapshot in place when no
+    /// one else holds it).
+    built: Vec<Option<Vec<TableFact>>>,
+    /// Versions made by editing the previous one in place.
+    patched: u64,
+    /// The names extend the current snapshot's ([`VersionNames::absorb`]).
+    names_extend: bool,
+}
+
+/// A fact of the fact cache: its dynamic predicate (index into `dynamic`) and the fact.
+#[derive(Clone, Debug)]
+struct CachedFact {
+    slot: usize,
+    rule: Arc<Rule>,
+}
+
+/// Facts the cache holds at most beyond twice the tables' facts before the ones no table
+/// holds are dropped.
+const CACHE_SLACK: usize = 1024;
+
+fn is_layout(b: u8) -> bool {
+    matches!(b, b' ' | b'\t' | b'\n')
 }
 
 /// Parses `name/arity` (the name may be quoted: `'-p'/1`).
@@ -275,7 +318,8 @@ impl DynProgram {
                 dyn_keys.push(k);
             }
         }
-        let mut tables = vec![Vec::new(); dyn_keys.len()];
+        let n_dyn = dyn_keys.len();
+        let mut tables: Vec<Vec<TableFact>> = vec![Vec::new(); n_dyn];
         let mut rules = Vec::with_capacity(prog.rules.len());
         for r in std::mem::take(&mut prog.rules) {
             let slot = match &r.head {
@@ -285,7 +329,7 @@ impl DynProgram {
                 _ => None,
             };
             match slot {
-                Some(i) => tables[i].push(r),
+                Some(i) => tables[i].push(TableFact::new(r)),
                 None => rules.push(r),
             }
         }
@@ -312,6 +356,10 @@ impl DynProgram {
             tables,
             version: 0,
             current: None,
+            fact_cache: FxHashMap::default(),
+            built: vec![None; n_dyn],
+            patched: 0,
+            names_extend: false,
         };
         let v0 = p.compile_now();
         // the load's figure includes the rules' compile
@@ -361,8 +409,17 @@ impl DynProgram {
     fn compile_now(&mut self) -> Arc<Snapshot> {
         let t0 = Instant::now();
         self.names.ensure(&self.base, &self.tables);
-        let program = build_version_named(&self.base, &self.names, &self.tables, self.dual_opts);
-        self.names.absorb(&program);
+        let program = match self.patch_current() {
+            Some(p) => {
+                self.patched += 1;
+                p
+            }
+            None => build_version_named(&self.base, &self.names, &self.tables, self.dual_opts),
+        };
+        for b in &mut self.built {
+            *b = None;
+        }
+        self.names_extend = self.names.absorb(&program);
         let snap = Arc::new(Snapshot {
             version: self.version,
             program: Arc::new(program),
@@ -370,6 +427,61 @@ impl DynProgram {
         });
         self.current = Some(snap.clone());
         snap
+    }
+
+    /// The current snapshot's program edited into the version of the current tables
+    /// ([`patch_version`]), when no one else holds it and the edit is small. Takes the
+    /// current snapshot either way.
+    fn patch_current(&mut self) -> Option<CompiledProgram> {
+        if !self.can_patch() {
+            return None;
+        }
+        let snap = Arc::try_unwrap(self.current.take()?).ok()?;
+        let mut prog = Arc::try_unwrap(snap.program).ok()?;
+        let prev: Vec<&[TableFact]> = self
+            .built
+            .iter()
+            .zip(&self.tables)
+            .map(|(b, t)| b.as_deref().unwrap_or(t))
+            .collect();
+        // the same number of facts everywhere: every id stays (the cheaper edit)
+        let edit = if prev
+            .iter()
+            .zip(&self.tables)
+            .all(|(p, t)| p.len() == t.len())
+        {
+            patch_version
+        } else {
+            rebuild_version
+        };
+        edit(
+            &mut prog,
+            &self.base,
+            &self.names,
+            self.names_extend,
+            &prev,
+            &self.tables,
+            self.dual_opts,
+        )
+        .then_some(prog)
+    }
+
+    /// True when the next version can be made from the current snapshot's program (if no
+    /// one else holds it then) instead of from the rules and tables alone
+    /// ([`patch_version`], [`rebuild_version`]).
+    pub fn can_patch(&self) -> bool {
+        self.current.is_some() && self.names_extend
+    }
+
+    /// Notes table `i` as the current snapshot has it, before its first change since.
+    fn keep_built(&mut self, i: usize, take: bool) {
+        if self.built[i].is_none() {
+            self.built[i] = Some(if take {
+                std::mem::take(&mut self.tables[i])
+            } else {
+                self.tables[i].clone()
+            });
+        }
     }
 
     /// Builds the program of the current tables now, without caching it (what a fact
@@ -411,6 +523,20 @@ impl DynProgram {
         self.tables.iter().map(Vec::len).sum()
     }
 
+    /// How many versions were made by editing the previous one in place (the others were
+    /// built from the rules and the tables).
+    pub fn patched_versions(&self) -> u64 {
+        self.patched
+    }
+
+    /// True when a fact change since the last [`DynProgram::snapshot`] makes the next one
+    /// build a new version.
+    pub fn is_stale(&self) -> bool {
+        self.current
+            .as_ref()
+            .is_none_or(|s| s.version != self.version)
+    }
+
     /// The compiled program of the current version (compiled now if a change made the
     /// previous one stale). The snapshot stays valid after later changes.
     pub fn snapshot(&mut self) -> Arc<Snapshot> {
@@ -430,8 +556,114 @@ impl DynProgram {
             })
     }
 
-    /// Reads a fact text: every clause must be a fact of a dynamic predicate.
-    fn read_facts(&self, what: &str, text: &str) -> Result<Vec<(usize, Rule)>, FactsError> {
+    /// Reads a fact text: every clause must be a fact of a dynamic predicate. Texts of
+    /// plain facts only are read through the fact cache ([`DynProgram::read_plain_facts`]),
+    /// others by the general reader, with the same result.
+    fn read_facts(
+        &mut self,
+        what: &str,
+        text: &str,
+    ) -> Result<Vec<(usize, TableFact)>, FactsError> {
+        if let Some(v) = self.read_plain_facts(what, text) {
+            return Ok(v);
+        }
+        Ok(self
+            .read_facts_general(what, text)?
+            .into_iter()
+            .map(|(i, r)| (i, TableFact::new(r)))
+            .collect())
+    }
+
+    /// Reads `text` when each of its clauses is a plain fact (`syntax::fastfact`) of a
+    /// dynamic predicate, each either found in the fact cache by its text or read by the
+    /// fast path and checked and rewritten as `parse_program_with` does (then cached);
+    /// `None` otherwise (nothing is lost: the caller reads the text again in general).
+    ///
+    /// A clause is looked up from its first byte through the first `.`, when a layout
+    /// character or the end of the text follows: the fast path reads exactly those bytes
+    /// to the same fact, whatever precedes and follows them.
+    fn read_plain_facts(&mut self, what: &str, text: &str) -> Option<Vec<(usize, TableFact)>> {
+        let file: Arc<str> = Arc::from(what);
+        let b = text.as_bytes();
+        let ops = reader_ops();
+        let mut out = Vec::new();
+        let mut at = At {
+            pos: 0,
+            line: 1,
+            col: 1,
+        };
+        loop {
+            // layout, as the fast path skips it
+            while at.pos < b.len() && is_layout(b[at.pos]) {
+                if b[at.pos] == b'\n' {
+                    at.line += 1;
+                    at.col = 1;
+                } else {
+                    at.col += 1;
+                }
+                at.pos += 1;
+            }
+            if at.pos == b.len() {
+                return Some(out);
+            }
+            let pos = SrcPos {
+                file: file.clone(),
+                line: at.line,
+                col: at.col,
+                offset: at.pos as u32,
+            };
+            let end = b[at.pos..].iter().position(|&c| c == b'.')? + at.pos + 1;
+            let key = &text[at.pos..end];
+            if (end == b.len() || is_layout(b[end]))
+                && let Some(c) = self.fact_cache.get(key)
+            {
+                // cached keys are ASCII without newlines: one column per byte
+                out.push((
+                    c.slot,
+                    TableFact {
+                        rule: c.rule.clone(),
+                        pos,
+                    },
+                ));
+                at.col += key.len() as u32;
+                at.pos = end;
+                continue;
+            }
+            let (term, _, next) = try_fact(text, at, ops)?;
+            let rule = crate::program::fact_rule(ReadClause {
+                term,
+                pos: pos.clone(),
+                var_names: Vec::new(),
+            })?;
+            let k = key_of(rule.head.as_ref()?);
+            let slot = self.dynamic.iter().position(|d| *d == k)?;
+            let rule = Arc::new(rule);
+            // a fast fact has no `.` before its end: `key` is the whole clause
+            if next.pos == end && !key.contains('\n') {
+                self.fact_cache.insert(
+                    key.into(),
+                    CachedFact {
+                        slot,
+                        rule: rule.clone(),
+                    },
+                );
+            }
+            out.push((slot, TableFact { rule, pos }));
+            at = next;
+        }
+    }
+
+    /// Drops the cached facts no table holds when the cache has grown well beyond the
+    /// tables.
+    fn trim_fact_cache(&mut self) {
+        if self.fact_cache.len() > 2 * self.fact_count() + CACHE_SLACK {
+            self.fact_cache
+                .retain(|_, c| Arc::strong_count(&c.rule) > 1);
+        }
+    }
+
+    /// [`DynProgram::read_facts`] by the general reader.
+    fn read_facts_general(&self, what: &str, text: &str) -> Result<Vec<(usize, Rule)>, FactsError> {
         let (p, diags) = parse_program_with(what, text, &NoFiles);
         let mut errs: Vec<Diagnostic> = diags.into_iter().filter(Diagnostic::is_error).collect();
         if let Some(q) = &p.query {
@@ -515,22 +747,26 @@ impl DynProgram {
         // All checked: apply.
         let mut touched = repl.clone();
         for &i in &repl {
+            self.keep_built(i, true);
             self.tables[i].clear();
         }
         for (i, r) in new.into_iter().chain(adds) {
+            self.keep_built(i, false);
             self.tables[i].push(r);
             if !touched.contains(&i) {
                 touched.push(i);
             }
         }
         for (i, r) in rems {
-            let h = r.head.as_ref();
-            self.tables[i].retain(|f| f.head.as_ref() != h);
+            self.keep_built(i, false);
+            let h = r.rule.head.as_ref();
+            self.tables[i].retain(|f| f.rule.head.as_ref() != h);
             if !touched.contains(&i) {
                 touched.push(i);
             }
         }
         self.version += 1;
+        self.trim_fact_cache();
         Ok(touched.iter().map(|&i| self.tables[i].len()).sum())
     }
 
@@ -696,6 +932,462 @@ mod tests {
         assert!(matches!(e, FactsError::NotDynamic { .. }));
         assert_eq!(p.fact_count(), before);
         assert_eq!(p.version(), 1);
+    }
+
+    /// The rows of every table: head, body, variable names, generated flag, position.
+    type Row = (Option<Term>, Vec<Term>, Vec<Arc<str>>, bool, SrcPos);
+
+    fn rows(p: &DynProgram) -> Vec<Vec<Row>> {
+        p.tables
+            .iter()
+            .map(|t| {
+                t.iter()
+                    .map(|f| {
+                        let r = &*f.rule;
+                        (
+                            r.head.clone(),
+                            r.body.clone(),
+                            r.var_names.clone(),
+                            r.generated,
+                            f.pos.clone(),
+                        )
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// `replace` of `preds` by `text` with the general reader only (no fact cache): what
+    /// the change was before the cache.
+    fn change_general(p: &mut DynProgram, preds: &[&str], text: &str) -> Result<(), FactsError> {
+        let new = p.read_facts_general("facts", text)?;
+        for d in preds {
+            let i = p.slot(&parse_indicator(d).unwrap(), None)?;
+            p.tables[i].clear();
+        }
+        for (i, r) in new {
+            p.tables[i].push(TableFact::new(r));
+        }
+        p.version += 1;
+        // the next version is built afresh (never an edit of this one)
+        p.current = None;
+        Ok(())
+    }
+
+    /// Every answer of `q` on the current version, as the CLI's `--json` with the `--long`
+    /// tree (source positions included).
+    fn answers_json(p: &mut DynProgram, q: &str) -> String {
+        use crate::compile::compile_query;
+        use crate::output::TreeMode;
+        use crate::solve::{Machine, MachineOptions, Stop};
+        let s = p.snapshot();
+        let q = crate::program::parse_query("q", q).unwrap();
+        let (qt, ext) = compile_query(&s.program, &q, true, false).unwrap();
+        let prog = match ext {
+            None => s.program.clone(),
+            Some(symbols) => Arc::new(CompiledProgram {
+                symbols,
+                ..(*s.program).clone()
+            }),
+        };
+        let mut m = Machine::new(prog, Arc::new(qt), MachineOptions::default());
+        let mut out = Vec::new();
+        for n in 1..=20 {
+            if m.next_answer() != Stop::Answer {
+                break;
+            }
+            let a = crate::justify::build_answer(&m);
+            out.push(crate::output::json::answer_json(n, &a, true, TreeMode::Long).to_string());
+        }
+        out.join("\n")
+    }
+
+    const ROWS_KB: &str = "near(X) :- at(X, Y), Y < 3.\nfar(X) :- item(X), not at(X, 0).\n\
+                           item(a). item(b). item(c). item(d).\nedge(X, Y) :- link(X, Y).\n";
+
+    #[test]
+    fn cached_rows_read_exactly_as_the_general_reader() {
+        let texts = [
+            "at(a, 1).\nat(b, 2).\nat(c, 0).\nlink(a, b).\n",
+            // reordered, duplicated, one removed, one new
+            "link(a, b).\nat(c, 0).\nat(a, 1).\nat(a, 1).\nat(d, 5).\n",
+            // other layout: same clause texts at other lines and columns
+            "  at(d, 5).   at(c, 0).\n\n\tlink(a, b). at(a, 1).",
+            // a clause split over lines (not cached) and one at the end without newline
+            "at(a,\n 1).\nat(b, 2). at(c, 0).",
+            // a comment, a variable, a quoted atom: the general reader reads the text
+            "at(a, 1). % comment\nat(b, 2).\n",
+            "at(X, 7).\nat(b, 2).\n",
+            "at('b', 2).\nat(a, 1).\n",
+            "/* at(c, 0).\n */ at(a, 1).\n",
+            // numbers and negative numbers, nested compounds
+            "at(a, -1).\nat(b, 20).\nlink(f(a), g(h(b))).\n",
+            "at(a, -1).\nlink(f(a), g(h(b))).\nat(b, 20).\n",
+            "",
+            "at(c, 0).\n",
+        ];
+        let preds = ["at/2", "link/2"];
+        let mut cached = DynProgram::load_str("kb", ROWS_KB, &preds).unwrap();
+        let mut general = DynProgram::load_str("kb", ROWS_KB, &preds).unwrap();
+        for round in 0..2 {
+            for t in texts {
+                let ps: Vec<String> = preds.iter().map(|s| s.to_string()).collect();
+                cached.change_facts(&ps, Some(t), None, None).unwrap();
+                change_general(&mut general, &preds, t).unwrap();
+                assert_eq!(rows(&cached), rows(&general), "round {round}: {t:?}");
+                for q in [
+                    "near(X)",
+                    "far(X)",
+                    "not at(a, Y)",
+                    "edge(X, Y)",
+                    "at(X, Y)",
+                ] {
+                    assert_eq!(
+                        answers_json(&mut cached, q),
+                        answers_json(&mut general, q),
+                        "round {round}: {t:?} ?- {q}"
+                    );
+                }
+            }
+        }
+        // the plain clause texts are cached once each
+        assert!(cached.fact_cache.contains_key("at(a, 1)."));
+        assert!(cached.fact_cache.contains_key("link(f(a), g(h(b)))."));
+        assert!(!cached.fact_cache.keys().any(|k| k.contains('\n')));
+    }
+
+    #[test]
+    fn cached_rows_keep_the_errors_of_the_general_reader() {
+        let preds: Vec<String> = ["at/2".to_string()].into();
+        let mut p = DynProgram::load_str("kb", ROWS_KB, &["at/2", "link/2"]).unwrap();
+        p.change_facts(&preds, Some("at(a, 1).\nat(b, 2).\n"), None, None)
+            .unwrap();
+        let before = rows(&p);
+        for bad in [
+            // a cached text followed by something that is not layout
+            "at(a, 1).5\n",
+            "at(a, 1).at(b, 2).x",
+            // a fact of a predicate that is not dynamic, after cached ones
+            "at(a, 1).\nitem(e).\n",
+            // a fact of a dynamic predicate not listed in `replace`
+            "at(a, 1).\nlink(a, b).\n",
+            // a rule
+            "at(a, 1).\nat(X, 2) :- item(X).\n",
+            "at(a, 1",
+        ] {
+            let e = p.change_facts(&preds, Some(bad), None, None).unwrap_err();
+            let q = DynProgram::load_str("kb", ROWS_KB, &["at/2", "link/2"]).unwrap();
+            let want = match q.read_facts_general("facts", bad) {
+                Err(e) => e,
+                Ok(v) => {
+                    let (i, r) = &v[v.iter().position(|(i, _)| *i != 0).unwrap()];
+                    FactsError::NotDynamic {
+                        pred: format!("{} (not listed in `replace`)", indicator(&q.dynamic[*i])),
+                        at: Some(r.pos.to_string()),
+                    }
+                }
+            };
+            assert_eq!(e, want, "{bad:?}");
+            assert_eq!(rows(&p), before, "{bad:?}");
+        }
+        // add and remove go through the cache too
+        p.change_facts(&[], None, Some("at(c, 3).\nat(a, 1).\n"), Some("at(b, 2)."))
+            .unwrap();
+        let heads: Vec<String> = p.tables[0]
+            .iter()
+            .map(|f| format!("{:?}", f.rule.head.as_ref().unwrap().args()[0]))
+            .collect();
+        let want: Vec<String> = ["a", "c", "a"]
+            .iter()
+            .map(|a| format!("{:?}", Term::atom(a)))
+            .collect();
+        assert_eq!(heads, want);
+    }
+
+    /// Everything a version holds, in a canonical text (maps sorted).
+    fn fingerprint(p: &CompiledProgram) -> String {
+        use crate::compile::code::PredId;
+        use std::fmt::Write;
+        let sorted = |mut v: Vec<String>| {
+            v.sort();
+            v
+        };
+        let mut out = String::new();
+        let r = p.region.as_ref().unwrap();
+        writeln!(
+            out,
+            "syms {} {} over {} {} {}",
+            p.symbols.len(),
+            p.symbols.functor_count(),
+            r.n_over,
+            r.base_preds,
+            r.base_clauses
+        )
+        .unwrap();
+        for i in 0..p.symbols.len() {
+            writeln!(out, "{}", p.symbols.name(crate::symbols::Sym(i as u32))).unwrap();
+        }
+        for i in 0..p.pred_count() {
+            let pr = p.pred(PredId(i as u32));
+            let keys = sorted(
+                pr.index
+                    .by_key
+                    .iter()
+                    .map(|(k, v)| format!("{k:?}={v:?}"))
+                    .collect(),
+            );
+            writeln!(
+                out,
+                "pred {i} {:?} {:?} {:?} {:?} ix {} {keys:?} {:?} {} {:?} {} {:?} {} {} {}",
+                pr.fun,
+                pr.polarity,
+                pr.kind,
+                pr.clauses,
+                pr.index.enabled,
+                pr.index.var_clauses,
+                pr.is_user,
+                pr.printed_name,
+                pr.dynamic,
+                pr.complement,
+                pr.auxiliary,
+                pr.slot,
+                pr.lazy_row
+            )
+            .unwrap();
+        }
+        for (j, c) in r.clauses.iter().enumerate() {
+            writeln!(out, "clause {j} {c:?}").unwrap();
+        }
+        for (j, l) in r.lazy_rows.iter().enumerate() {
+            writeln!(
+                out,
+                "lazy {j} {:?} {:?} {:?} {} {:?}",
+                l.row, l.fact, l.first, l.plain, l.key
+            )
+            .unwrap();
+        }
+        writeln!(out, "lazy_of {:?}", r.lazy_of).unwrap();
+        // the rows' clauses (generated here when they were not yet)
+        for k in 0..r.lazy_of.len() as u32 {
+            let id = crate::compile::code::ClauseId(crate::compile::code::LAZY_FIRST + k);
+            writeln!(out, "lazy clause {k} {:?}", p.clause(id)).unwrap();
+        }
+        let pbf = sorted(
+            r.pred_by_fun
+                .iter()
+                .map(|(k, v)| format!("{k:?}={v:?}"))
+                .collect(),
+        );
+        writeln!(out, "by_fun {pbf:?}").unwrap();
+        let ground = sorted(
+            r.facts
+                .ground
+                .iter()
+                .map(|(d, t)| {
+                    let t = sorted(t.iter().map(|(h, v)| format!("{h}={v:?}")).collect());
+                    format!("{d:?}: {t:?}")
+                })
+                .collect(),
+        );
+        writeln!(out, "ground {ground:?}").unwrap();
+        let skip = sorted(
+            r.facts
+                .skip
+                .iter()
+                .map(|(d, s)| {
+                    let k = sorted(
+                        s.by_key
+                            .iter()
+                            .map(|(k, v)| format!("{k:?}={v:?}"))
+                            .collect(),
+                    );
+                    format!(
+                        "{d:?}: {:?} {} {k:?} {:?} {:?}",
+                        s.clause, s.rows, s.always, s.row_key
+                    )
+                })
+                .collect(),
+        );
+        writeln!(out, "skip {skip:?}").unwrap();
+        out
+    }
+
+    #[test]
+    fn versions_edited_in_place_equal_fresh_builds() {
+        let preds = ["at/2", "link/2"];
+        let ps: Vec<String> = preds.iter().map(|s| s.to_string()).collect();
+        let mut p = DynProgram::load_str("kb", ROWS_KB, &preds).unwrap();
+        let mut general = DynProgram::load_str("kb", ROWS_KB, &preds).unwrap();
+        let texts = [
+            "at(a, 1).\nat(b, 2).\nat(c, 0).\nlink(a, b).\n",
+            // one row changed
+            "at(a, 1).\nat(b, 5).\nat(c, 0).\nlink(a, b).\n",
+            // a new atom
+            "at(a, 1).\nat(b, 5).\nat(d, 0).\nlink(a, b).\n",
+            // the same rows elsewhere in the text: positions only
+            "\n\nat(a, 1).   at(b, 5).\nat(d, 0).\n\n  link(a, b).\n",
+            // back, and a compound first argument
+            "at(a, 1).\nat(b, 5).\nat(d, 0).\nlink(f(x), b).\n",
+            // rows swapped
+            "at(d, 0).\nat(a, 1).\nat(b, 5).\nlink(f(x), b).\n",
+            // a variable: another dual shape (built afresh)
+            "at(X, 1).\nat(a, 1).\nat(b, 5).\nlink(f(x), b).\n",
+            "at(c, 1).\nat(a, 1).\nat(b, 5).\nlink(f(x), b).\n",
+            // fewer rows (built afresh), then edits again
+            "at(c, 1).\nlink(a, a).\n",
+            "at(e, 1).\nlink(a, a).\n",
+            "at(e, 1).\nlink(a, e).\n",
+            "at(e, 1).\nlink(a, e).\n",
+        ];
+        for round in 0..2 {
+            for t in texts {
+                p.change_facts(&ps, Some(t), None, None).unwrap();
+                change_general(&mut general, &preds, t).unwrap();
+                let s = p.snapshot();
+                let fresh = p.build_version();
+                assert_eq!(
+                    fingerprint(&s.program),
+                    fingerprint(&fresh),
+                    "round {round}: {t:?}"
+                );
+                drop((s, fresh));
+                // queries run (and generate the rows' duals) between versions
+                for q in [
+                    "near(X)",
+                    "far(X)",
+                    "not at(a, Y)",
+                    "not at(X, 5)",
+                    "edge(X, Y)",
+                ] {
+                    assert_eq!(
+                        answers_json(&mut p, q),
+                        answers_json(&mut general, q),
+                        "round {round}: {t:?} ?- {q}"
+                    );
+                }
+            }
+        }
+        assert!(p.patched_versions() >= 12, "{}", p.patched_versions());
+        assert_eq!(general.patched_versions(), 0);
+        // a version someone still holds is never edited
+        p.replace_facts("at/2", "at(a, 1).\nat(e, 2).\n").unwrap();
+        let held = p.snapshot();
+        let before = fingerprint(&held.program);
+        let n = p.patched_versions();
+        p.replace_facts("at/2", "at(a, 1).\nat(e, 3).\n").unwrap();
+        let next = p.snapshot();
+        assert_eq!(p.patched_versions(), n);
+        assert_eq!(fingerprint(&held.program), before);
+        assert_ne!(fingerprint(&next.program), before);
+    }
+
+    #[test]
+    fn versions_made_from_the_previous_one_equal_fresh_builds_under_random_edits() {
+        // a dynamic predicate with a rule of its own, one without a dual use, --plaindual
+        let kb = format!("{ROWS_KB}link(X, X) :- item(X).\nuse(X) :- not link(X, b).\n");
+        for plain in [false, true] {
+            let preds = ["at/2", "link/2", "mark/1"];
+            let dynamic: Vec<String> = preds.iter().map(|s| s.to_string()).collect();
+            let load = || {
+                DynProgram::load_sources_with(
+                    &[("kb".to_string(), kb.clone())],
+                    &dynamic,
+                    UnknownPolicy::Silent,
+                    &NoFiles,
+                    plain,
+                )
+                .unwrap()
+                .0
+            };
+            let (mut p, mut general) = (load(), load());
+            let pool = [
+                "at(a, 1).",
+                "at(b, 2).",
+                "at(c, 0).",
+                "at(d, 5).",
+                "at(a, 7).",
+                "at(X, 1).",
+                "at(f(a), 2).",
+                "link(a, b).",
+                "link(b, c).",
+                "link(f(x), b).",
+                "link(X, c).",
+                "mark(a).",
+                "mark(b).",
+                "mark(n0).",
+            ];
+            let mut seed = 12345u64;
+            let mut next = |m: u64| {
+                seed = seed
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                (seed >> 33) % m
+            };
+            for step in 0..80 {
+                // replace two or all three predicates
+                let which: Vec<String> = match next(3) {
+                    0 => dynamic.clone(),
+                    1 => vec!["at/2".into(), "link/2".into()],
+                    _ => vec!["mark/1".into(), "at/2".into()],
+                };
+                let n = next(9) as usize;
+                let mut text = String::new();
+                for _ in 0..n {
+                    // now and then a fresh atom
+                    let r = if next(7) == 0 {
+                        format!("mark(n{}).", next(1000))
+                    } else {
+                        pool[next(pool.len() as u64) as usize].to_string()
+                    };
+                    let sep = if next(3) == 0 { ' ' } else { '\n' };
+                    if which.iter().any(|w| r.starts_with(&w[..w.len() - 2])) {
+                        text.push_str(&r);
+                        text.push(sep);
+                    }
+                }
+                let w: Vec<&str> = which.iter().map(String::as_str).collect();
+                p.change_facts(&which, Some(&text), None, None).unwrap();
+                change_general(&mut general, &w, &text).unwrap();
+                let s = p.snapshot();
+                let fresh = p.build_version();
+                assert_eq!(
+                    fingerprint(&s.program),
+                    fingerprint(&fresh),
+                    "plain {plain} step {step}: {text:?}"
+                );
+                drop((s, fresh));
+                if step % 4 == 0 {
+                    for q in ["near(X)", "far(X)", "not at(a, Y)", "use(X)", "edge(X, Y)"] {
+                        assert_eq!(
+                            answers_json(&mut p, q),
+                            answers_json(&mut general, q),
+                            "plain {plain} step {step}: {text:?} ?- {q}"
+                        );
+                    }
+                }
+            }
+            assert!(p.patched_versions() >= 60, "{}", p.patched_versions());
+        }
+    }
+
+    #[test]
+    fn the_fact_cache_keeps_only_what_the_tables_hold() {
+        let mut p = DynProgram::load_str("kb", ROWS_KB, &["at/2"]).unwrap();
+        let n = 300;
+        for v in 0..20 {
+            let text: String = (0..n)
+                .map(|i| format!("at(o{i}, {}).\n", v * n + i))
+                .collect();
+            p.replace_facts("at/2", &text).unwrap();
+            assert!(p.fact_cache.len() <= 2 * p.fact_count() + CACHE_SLACK + n);
+        }
+        p.replace_facts("at/2", "").unwrap();
+        p.replace_facts("at/2", "").unwrap();
+        assert!(
+            p.fact_cache.len() <= CACHE_SLACK + n,
+            "{}",
+            p.fact_cache.len()
+        );
     }
 
     #[test]

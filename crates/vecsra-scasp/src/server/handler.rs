@@ -44,6 +44,12 @@ const SPENT_KEPT: usize = 8;
 struct CachedQuery {
     /// The parsed query and whether its bindings print sorted (the program's own query).
     parsed: (crate::program::Query, bool),
+    /// The query compiled against a snapshot program, when it still is the current one.
+    compiled: Option<CompiledOn>,
+}
+
+/// A query compiled against one snapshot program.
+struct CompiledOn {
     /// The snapshot program it was compiled against.
     base: Arc<CompiledProgram>,
     /// The program to run it on (`base`, or `base` with the query's new symbols).
@@ -62,6 +68,26 @@ struct Entry {
     cache: QueryCache,
 }
 
+impl Entry {
+    /// The program's current snapshot. When a fact change made it stale, the compiled
+    /// queries let go of the previous version first: into `retired` (freed after the
+    /// response), or dropped when the new version can be made by editing that one in
+    /// place (`DynProgram::can_patch`; it does so when no one else holds it).
+    fn fresh_snapshot(&mut self, retired: &mut Vec<CompiledOn>) -> Arc<Snapshot> {
+        if self.prog.is_stale() {
+            let patch = self.prog.can_patch();
+            for c in self.cache.values_mut().flatten().flatten() {
+                if let Some(on) = c.compiled.take()
+                    && !patch
+                {
+                    retired.push(on);
+                }
+            }
+        }
+        self.prog.snapshot()
+    }
+}
+
 /// The protocol's request handler over the engine.
 #[derive(Default)]
 pub struct EngineService {
@@ -73,6 +99,12 @@ pub struct EngineService {
     /// The answers of the last query, already encoded: freed after the response is written
     /// (an answer holds its whole recorded tree; freeing it is not the client's wait).
     spent: Vec<AnswerOut>,
+    /// Compiled queries (and with them the fact versions they ran on) replaced by the last
+    /// query: freed after its response is written too.
+    retired: Vec<CompiledOn>,
+    /// The program whose facts the last request changed: its new version is built when the
+    /// server is idle ([`Service::idle`]), before its next query asks for it.
+    stale: Option<String>,
 }
 
 /// A diagnostic in protocol form.
@@ -156,6 +188,25 @@ impl EngineService {
         EngineService {
             no_files: true,
             ..EngineService::default()
+        }
+    }
+
+    /// [`EngineService::entry`] and the list of compiled queries to free after the
+    /// response.
+    fn entry_and_retired(
+        &mut self,
+        name: &Option<String>,
+    ) -> Result<(&mut Entry, &mut Vec<CompiledOn>), ErrorBody> {
+        let name = name.as_deref().unwrap_or(DEFAULT_PROGRAM);
+        let EngineService {
+            programs, retired, ..
+        } = self;
+        match programs.iter_mut().find(|(n, _)| n == name) {
+            Some((_, e)) => Ok((e, retired)),
+            None => Err(ErrorBody::new(
+                "no_program",
+                format!("no program named `{name}' is loaded"),
+            )),
         }
     }
 
@@ -298,10 +349,9 @@ impl EngineService {
                 },
                 FactsError::Text(d) => diags_error(&d, "facts_error"),
             })?;
-        Ok(Body::Facts(FactsResp {
-            facts: n,
-            version: e.prog.version(),
-        }))
+        let version = e.prog.version();
+        self.stale = Some(r.name.unwrap_or_else(|| DEFAULT_PROGRAM.to_string()));
+        Ok(Body::Facts(FactsResp { facts: n, version }))
     }
 
     fn query(&mut self, q: QueryReq, ctx: &Ctx<'_>) -> Result<Body, ErrorBody> {
@@ -328,11 +378,12 @@ impl EngineService {
                 ));
             }
         };
-        let e = self.entry(&q.name)?;
-        let snap = e.prog.snapshot();
-        let (prog, qt) = compiled_query(e, &snap, q.query.as_deref(), q.nmr)?;
+        let (e, retired) = self.entry_and_retired(&q.name)?;
+        let snap = e.fresh_snapshot(retired);
+        let (prog, qt, old) = compiled_query(e, &snap, q.query.as_deref(), q.nmr)?;
         e.queries += 1;
         let forall = forall_req.unwrap_or(e.forall);
+        self.retired.extend(old.and_then(|c| c.compiled));
         self.queries += 1;
         let limits = Limits {
             max_steps: q.max_steps,
@@ -452,13 +503,16 @@ fn query_var_name(q: &QueryTpl, v: VarId) -> Option<String> {
         .map(|s| s.to_string())
 }
 
+/// A compiled query: the program to run it on, the query, and the cache entry it replaced.
+type Compiled = (Arc<CompiledProgram>, Arc<QueryTpl>, Option<CachedQuery>);
+
 /// The compiled query of `text` (the program's own query when `None`) on `snap`.
 fn compiled_query(
     e: &mut Entry,
     snap: &Arc<Snapshot>,
     text: Option<&str>,
     nmr: bool,
-) -> Result<(Arc<CompiledProgram>, Arc<QueryTpl>), ErrorBody> {
+) -> Result<Compiled, ErrorBody> {
     let slot = usize::from(nmr);
     let cached = match text {
         Some(t) => e.cache.get(&Some(t.to_string())),
@@ -466,8 +520,10 @@ fn compiled_query(
     }
     .and_then(|c| c[slot].as_ref());
     let parsed = match cached {
-        Some(c) if Arc::ptr_eq(&c.base, &snap.program) => {
-            return Ok((c.prog.clone(), c.query.clone()));
+        Some(CachedQuery {
+            compiled: Some(c), ..
+        }) if Arc::ptr_eq(&c.base, &snap.program) => {
+            return Ok((c.prog.clone(), c.query.clone(), None));
         }
         Some(c) => c.parsed.clone(),
         None => match text {
@@ -500,13 +556,17 @@ fn compiled_query(
     if !e.cache.contains_key(&key) && e.cache.len() >= QUERY_CACHE {
         e.cache.clear();
     }
-    e.cache.entry(key).or_default()[slot] = Some(CachedQuery {
+    let old = e.cache.entry(key).or_default()[slot].replace(CachedQuery {
         parsed,
-        base: snap.program.clone(),
-        prog: prog.clone(),
-        query: query.clone(),
+        compiled: Some(CompiledOn {
+            base: snap.program.clone(),
+            prog: prog.clone(),
+            query: query.clone(),
+        }),
     });
-    Ok((prog, query))
+    // the query on the previous fact version (often the last holder of that version), for
+    // the caller to free after the response
+    Ok((prog, query, old))
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -583,11 +643,26 @@ pub fn proc_status_kb() -> (Option<u64>, Option<u64>) {
 impl Service for EngineService {
     fn after_response(&mut self) {
         self.spent.clear();
+        self.retired.clear();
+    }
+
+    fn idle(&mut self) {
+        // the same version the next query would build (`DynProgram::snapshot` builds a
+        // version once): only earlier
+        if let Some(name) = self.stale.take()
+            && let Some((_, e)) = self.programs.iter_mut().find(|(n, _)| *n == name)
+        {
+            e.fresh_snapshot(&mut self.retired);
+            // idle: the previous version can be freed now
+            self.retired.clear();
+        }
     }
 
     fn handle(&mut self, req: Request, ctx: &Ctx<'_>) -> Result<Body, ErrorBody> {
         // (for callers that never call `after_response`)
         self.spent.clear();
+        self.retired.clear();
+        self.stale = None;
         match req {
             Request::Load(r) => self.load(r),
             Request::Facts(r) => self.facts(r),
