@@ -1052,11 +1052,10 @@ impl Heap {
             for i in 1..=syms.fun_arity(f) {
                 let (x, y) = (self.deref(da + i), self.deref(db + i));
                 match (self.cells[x as usize], self.cells[y as usize]) {
-                    (Cell::Ref(_), Cell::Ref(_)) => {
-                        if self.has_attr(x) != self.has_attr(y) {
-                            return false;
-                        }
+                    (Cell::Ref(_), Cell::Ref(_)) if self.has_attr(x) != self.has_attr(y) => {
+                        return false;
                     }
+                    (Cell::Ref(_), Cell::Ref(_)) => {}
                     (Cell::Ref(_), _) | (_, Cell::Ref(_)) => return false,
                     (Cell::Atom(p), Cell::Atom(q)) if p != q => return false,
                     (Cell::Int(p), Cell::Int(q)) if p != q => return false,
