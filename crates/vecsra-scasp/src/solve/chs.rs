@@ -2,6 +2,17 @@
 //! ancestors and with the proved log before it is expanded. Also the procedure `differ`
 //! (the oracle's `loop_term/2`) that propagates disequalities between a goal and the
 //! complementary goals around it.
+//!
+//! The proved log is indexed (§6.4) by functor, polarity and first-argument constant
+//! ([`RelTable`]); ground `Plain` entries by ground hash (chains, newest first). An entry
+//! that was not ground when logged keeps one of its unbound variables as a *witness*
+//! ([`ProvedEntry::wit`]): while the witness is unbound the entry is not ground, so it can
+//! be identical to no ground goal. Every binding of a watched variable is noted by the heap
+//! ([`crate::term::Heap::note_bind`]); the next check moves the entries watching it onto
+//! their buckets' `revived` lists, and rules 1 and 3 for a ground goal visit only those
+//! (the other nonground entries cannot match it). The verdicts, the order of every visit
+//! that changes the state (rule 5) and so the answers are those of the full scans (tests
+//! below compare both over the conformance corpus); only the step count (work) is smaller.
 
 use super::machine::{Machine, NONE, PK, ProvedEntry};
 use crate::compile::code::PredId;
