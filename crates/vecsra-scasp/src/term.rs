@@ -553,6 +553,91 @@ impl Heap {
         }
     }
 
+    /// One value of a batch of additions to the exclusion set of `v` (which has an
+    /// attribute): `val` is a constant in its own cell whose identity is `key` (an atom's
+    /// symbol, or a small integer flagged `true`). When it is neither in the set as it was
+    /// when the batch began nor in `seen` (the batch's earlier values), a trail record is
+    /// pushed where [`Heap::add_excl`] would push its own, and its trail index returned;
+    /// the set itself and the record's final form only come at [`Heap::excl_merge`].
+    /// Nothing may read the set or undo the trail in between.
+    pub(crate) fn excl_defer(
+        &mut self,
+        syms: &Interner,
+        v: Addr,
+        val: Addr,
+        key: (bool, u64),
+        seen: &mut rustc_hash::FxHashSet<(bool, u64)>,
+    ) -> Option<u32> {
+        let idx = self.attr_idx(v);
+        if seen.contains(&key)
+            || self.attrs[idx as usize]
+                .excl
+                .binary_search_by(|&x| self.compare_members(syms, x, val))
+                .is_ok()
+        {
+            return None;
+        }
+        seen.insert(key);
+        let t = self.trail.len() as u32;
+        self.trail.push(Undo::ExclIns(idx, 0));
+        Some(t)
+    }
+
+    /// Ends a batch of [`Heap::excl_defer`] on `v`: `batch` lists the values that joined
+    /// with their trail records, in the order they were added, `order` the indices of
+    /// `batch` in standard order of the values. The values are merged into the set, and
+    /// each record gets the position the additions one by one would have inserted at (the
+    /// members below the value: those of the old set, plus the earlier values of the
+    /// batch, counted with a Fenwick tree over `order`), so that undoing the records in
+    /// reverse order goes through exactly the sets of the one-by-one additions.
+    pub(crate) fn excl_merge(
+        &mut self,
+        syms: &Interner,
+        v: Addr,
+        batch: &[(Addr, u32)],
+        order: &[u32],
+    ) {
+        let k = batch.len();
+        if k == 0 {
+            return;
+        }
+        let idx = self.attr_idx(v);
+        let old = std::mem::take(&mut self.attrs[idx as usize].excl);
+        let mut out = Vec::with_capacity(old.len() + k);
+        // per batch entry: its rank among the batch values and the old members below it
+        let mut rank = vec![0u32; k];
+        let mut below = vec![0u32; k];
+        let mut i = 0;
+        for (j, &b) in order.iter().enumerate() {
+            let val = batch[b as usize].0;
+            while i < old.len() && self.compare_members(syms, old[i], val) == Ordering::Less {
+                out.push(old[i]);
+                i += 1;
+            }
+            rank[b as usize] = j as u32;
+            below[b as usize] = i as u32;
+            out.push(val);
+        }
+        out.extend_from_slice(&old[i..]);
+        self.attrs[idx as usize].excl = out;
+        let mut fenwick = vec![0u32; k + 1];
+        for (b, &(_, t)) in batch.iter().enumerate() {
+            let r = rank[b] as usize;
+            let mut less = 0;
+            let mut x = r;
+            while x > 0 {
+                less += fenwick[x];
+                x &= x - 1;
+            }
+            self.trail[t as usize] = Undo::ExclIns(idx, below[b] + less);
+            let mut x = r + 1;
+            while x <= k {
+                fenwick[x] += 1;
+                x += x & x.wrapping_neg();
+            }
+        }
+    }
+
     // ---------------------------------------------------------------- unification
 
     /// Constructive unification (§3.4): syntactic unification with an occurs check when a

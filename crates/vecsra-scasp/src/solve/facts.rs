@@ -24,6 +24,10 @@
 //!   the row's atom, its ancestor, its `Exit` frame, the continuation over the later rows —
 //!   and resumes the row's clause list at its second clause, as `Alt::Clauses` would. The
 //!   later rows then see `V = c_i` and take the first case.
+//!   Once `V` has an attribute, a run's exclusions are added as one batch
+//!   (`Heap::excl_defer`/`Heap::excl_merge`): the trail gets the records the one-by-one
+//!   additions leave (positions computed at the merge), so every choice point and every
+//!   undo sees the same sets, without a sorted insertion per row.
 //! - anything else (a compound, a float, a string, a CLP(Q) variable): every remaining row
 //!   runs as a goal, as the outer clause's body.
 //!
@@ -148,6 +152,14 @@ impl Machine {
                 r = run.get(i).copied().unwrap_or(n);
             }
             First::Free(v) => {
+                // Once `v` has an attribute, the run's exclusions are added as one batch
+                // (`Heap::excl_defer`, then one sorted merge): the trail and every choice
+                // point see what the additions one by one leave, without a sorted insertion
+                // (a binary search and a shift of the set) per row.
+                let mut seen = std::mem::take(&mut self.batch_seen);
+                seen.clear();
+                let mut joined = std::mem::take(&mut self.batch_vals);
+                joined.clear();
                 while r < n {
                     let Some(key) = &skip.row_key[r as usize] else {
                         break;
@@ -159,9 +171,11 @@ impl Machine {
                     if self.anc_top_of(rpred.fun) != NONE {
                         break;
                     }
-                    let cell = match key {
-                        IndexKey::Atom(s) => Cell::Atom(*s),
-                        IndexKey::Int(i) => self.heap.num_cell(&Number::Int(*i)),
+                    let (cell, ckey) = match key {
+                        IndexKey::Atom(s) => (Cell::Atom(*s), (false, u64::from(s.0))),
+                        IndexKey::Int(i) => {
+                            (self.heap.num_cell(&Number::Int(*i)), (true, *i as u64))
+                        }
                         _ => break,
                     };
                     if rpred.clauses.len() > 1 {
@@ -178,9 +192,23 @@ impl Machine {
                         );
                     }
                     let c = self.heap.push(cell);
-                    self.heap.add_excl(&prog.symbols, v, c);
+                    if self.heap.has_attr(v) {
+                        if let Some(t) = self.heap.excl_defer(&prog.symbols, v, c, ckey, &mut seen)
+                        {
+                            joined.push((r, c, t));
+                        }
+                    } else {
+                        self.heap.add_excl(&prog.symbols, v, c);
+                    }
                     r += 1;
                 }
+                if !joined.is_empty() {
+                    let order = self.batch_order(pid, skip, &joined);
+                    let batch: Vec<(Addr, u32)> = joined.iter().map(|&(_, c, t)| (c, t)).collect();
+                    self.heap.excl_merge(&prog.symbols, v, &batch, &order);
+                }
+                self.batch_seen = seen;
+                self.batch_vals = joined;
             }
             First::Other => all_goals = true,
         }
@@ -226,6 +254,66 @@ impl Machine {
         }
         self.cur = next;
         true
+    }
+
+    /// The indices of `joined` (row, key cell, trail record; rows in order, distinct keys)
+    /// in standard order of their keys: sorted directly when few, else through the rows of
+    /// `pid` sorted once per machine by key ([`Machine::row_order`]).
+    fn batch_order(
+        &mut self,
+        pid: PredId,
+        skip: &DualSkip,
+        joined: &[(u32, Addr, u32)],
+    ) -> Vec<u32> {
+        if joined.len() < 64 {
+            let syms = &self.program().symbols;
+            let mut v: Vec<u32> = (0..joined.len() as u32).collect();
+            v.sort_by(|&a, &b| {
+                self.heap
+                    .compare(syms, joined[a as usize].1, joined[b as usize].1)
+            });
+            return v;
+        }
+        let order = self.row_order(pid, skip);
+        let mut at = vec![NONE; skip.rows as usize];
+        for (k, &(r, _, _)) in joined.iter().enumerate() {
+            at[r as usize] = k as u32;
+        }
+        order
+            .iter()
+            .filter_map(|&r| match at[r as usize] {
+                NONE => None,
+                k => Some(k),
+            })
+            .collect()
+    }
+
+    /// The rows of the outer dual `pid` with an atom or small-integer key, in standard
+    /// order of their keys (ties in row order), computed once per machine.
+    fn row_order(&mut self, pid: PredId, skip: &DualSkip) -> std::sync::Arc<[u32]> {
+        if let Some(o) = self.row_orders.get(&pid) {
+            return o.clone();
+        }
+        let syms = &self.program().symbols;
+        let mut rows: Vec<u32> = (0..skip.rows)
+            .filter(|&r| {
+                matches!(
+                    skip.row_key[r as usize],
+                    Some(IndexKey::Atom(_) | IndexKey::Int(_))
+                )
+            })
+            .collect();
+        let key = |r: u32| skip.row_key[r as usize].as_ref();
+        rows.sort_by(|&a, &b| match (key(a), key(b)) {
+            (Some(IndexKey::Int(x)), Some(IndexKey::Int(y))) => x.cmp(y),
+            (Some(IndexKey::Int(_)), _) => std::cmp::Ordering::Less,
+            (_, Some(IndexKey::Int(_))) => std::cmp::Ordering::Greater,
+            (Some(IndexKey::Atom(x)), Some(IndexKey::Atom(y))) => syms.name(*x).cmp(syms.name(*y)),
+            _ => std::cmp::Ordering::Equal,
+        });
+        let o: std::sync::Arc<[u32]> = rows.into();
+        self.row_orders.insert(pid, o.clone());
+        o
     }
 
     /// Backtracking into the second clause of natively run row `row` (see
@@ -458,6 +546,40 @@ mod tests {
             let (generic, _) = run(src, q, true);
             assert_eq!(fast, generic, "{q}");
         }
+    }
+
+    /// Long runs of native rows (more than the 64 sorted directly) on a variable that
+    /// already has exclusions are added as one batch: the same sets, the same answers on
+    /// backtracking into the rows' second clauses, and the same trees as the generic duals.
+    #[test]
+    fn batched_exclusions_answer_like_the_generic_duals() {
+        let mut src = String::new();
+        // atoms and integers, in an order that is not the standard order, one key twice
+        for i in 0..90u32 {
+            let k = (i * 37) % 90;
+            if k % 3 == 0 {
+                src.push_str(&format!("s({k}, v).\n"));
+            } else {
+                src.push_str(&format!("s(k{k}, v).\n"));
+            }
+        }
+        src.push_str("s(k7, w).\nt(X) :- X \\= k1, not s(X, v).\n");
+        for q in [
+            "not s(X, v)",
+            "X \\= k5, X \\= 3, not s(X, v)",
+            "t(X)",
+            "t(X), X = zz",
+            "X \\= zz, not s(X, V)",
+            "X \\= k2, not s(X, w), X = k8",
+        ] {
+            let (fast, sf) = run(&src, q, false);
+            let (generic, sg) = run(&src, q, true);
+            assert_eq!(fast, generic, "{q}");
+            assert!(!fast.is_empty(), "{q}: no answer");
+            assert!(sf <= sg, "{q}: {sf} vs {sg}");
+        }
+        let (fast, _) = run(&src, "X \\= k5, not s(X, v)", false);
+        assert!(fast[0].starts_with("X = X | {X ∉ [0,3,6,"), "{}", fast[0]);
     }
 
     #[test]

@@ -446,6 +446,11 @@ pub struct Machine {
     pub clp: crate::constraints::ClpState,
     /// The ground hash of the goal the last CHS check ran on, when it was ground.
     pub(crate) last_gh: Option<u64>,
+    /// Per outer fact dual, its rows in standard order of their keys (`solve::facts`).
+    pub(crate) row_orders: rustc_hash::FxHashMap<PredId, Arc<[u32]>>,
+    /// Scratch of the batched exclusions of `solve::facts` (keys seen, rows that joined).
+    pub(crate) batch_seen: rustc_hash::FxHashSet<(bool, u64)>,
+    pub(crate) batch_vals: Vec<(u32, Addr, u32)>,
 }
 
 impl Machine {
@@ -474,6 +479,9 @@ impl Machine {
             started: false,
             clp: Default::default(),
             last_gh: None,
+            row_orders: Default::default(),
+            batch_seen: Default::default(),
+            batch_vals: Vec::new(),
         };
         let q = m.query.clone();
         m.query_env = m.heap.cells.len() as Addr;
