@@ -481,6 +481,11 @@ pub struct Machine {
     /// Per probe site: how often its probe pruned nothing this query (saturates at
     /// [`PROBE_MAX_USELESS`], which switches the site off).
     probe_useless: Vec<u32>,
+    /// Per outer fact dual, its rows in standard order of their keys (`solve::facts`).
+    pub(crate) row_orders: rustc_hash::FxHashMap<PredId, Arc<[u32]>>,
+    /// Scratch of the batched exclusions of `solve::facts` (keys seen, rows that joined).
+    pub(crate) batch_seen: rustc_hash::FxHashSet<(bool, u64)>,
+    pub(crate) batch_vals: Vec<(u32, Addr, u32)>,
 }
 
 impl Machine {
@@ -513,6 +518,9 @@ impl Machine {
             probe_unknown: false,
             probe_deadline: 0,
             probe_useless: Vec::new(),
+            row_orders: Default::default(),
+            batch_seen: Default::default(),
+            batch_vals: Vec::new(),
         };
         if !m.opts.no_probes {
             m.probe_useless = vec![0; m.prog.probes.len()];
