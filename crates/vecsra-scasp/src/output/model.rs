@@ -3,7 +3,7 @@
 //! bindings and the answer header.
 
 use crate::justify::{Literal, Node, OwnedAnswer};
-use crate::output::write::{arg_to_string, name_vars, term_to_string};
+use crate::output::write::{arg_to_string, term_to_string};
 use crate::syntax::ast::{Term, VarId};
 use rustc_hash::FxHashMap;
 use std::sync::Arc;
@@ -74,47 +74,20 @@ impl Names {
                 fixed.insert(VarId(i as u32), n.clone());
             }
         }
-        let mut names = name_vars(&terms, &fixed, true);
-        if named_constrained {
-            // re-run so that constrained singletons get letters in first-occurrence order
-            let mut order: Vec<VarId> = Vec::new();
-            let mut count: FxHashMap<VarId, u32> = FxHashMap::default();
-            for t in &terms {
-                t.for_each_var(&mut |v| {
-                    let c = count.entry(v).or_insert(0);
-                    if *c == 0 {
-                        order.push(v);
-                    }
-                    *c += 1;
-                });
-            }
-            let taken: std::collections::HashSet<String> = fixed.values().cloned().collect();
-            let mut out = fixed.clone();
-            let mut next = 0u64;
-            for v in order {
-                if out.contains_key(&v) {
-                    continue;
-                }
+        let (order, count) = crate::output::write::var_occurrences(&terms);
+        let names = if named_constrained {
+            // constrained singletons get letters too, in first-occurrence order
+            crate::output::write::assign_names(&order, &fixed, |v| {
                 let constrained = a
                     .vars
                     .get(v.0 as usize)
                     .map(|x| !x.excl.is_empty() || !x.clp.is_empty())
                     .unwrap_or(false);
-                if count[&v] == 1 && !constrained {
-                    out.insert(v, "_".into());
-                    continue;
-                }
-                loop {
-                    let n = crate::output::write::letter_name(next);
-                    next += 1;
-                    if !taken.contains(&n) {
-                        out.insert(v, n);
-                        break;
-                    }
-                }
-            }
-            names = out;
-        }
+                count[v.0 as usize] == 1 && !constrained
+            })
+        } else {
+            crate::output::write::assign_names(&order, &fixed, |v| count[v.0 as usize] == 1)
+        };
         let mut vars = a.vars.clone();
         if !named_constrained {
             inline_quirk(&terms, &mut vars);

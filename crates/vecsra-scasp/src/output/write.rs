@@ -436,25 +436,49 @@ pub fn name_vars(
     fixed: &FxHashMap<VarId, String>,
     singletons_anonymous: bool,
 ) -> FxHashMap<VarId, String> {
+    let (order, count) = var_occurrences(terms);
+    assign_names(&order, fixed, |v| {
+        singletons_anonymous && count[v.0 as usize] == 1
+    })
+}
+
+/// The variables of `terms` in order of first occurrence, and the number of occurrences of
+/// each (indexed by [`VarId`]).
+pub fn var_occurrences(terms: &[&Term]) -> (Vec<VarId>, Vec<u32>) {
     let mut order: Vec<VarId> = Vec::new();
-    let mut count: FxHashMap<VarId, u32> = FxHashMap::default();
+    let mut count: Vec<u32> = Vec::new();
     for t in terms {
         t.for_each_var(&mut |v| {
-            let c = count.entry(v).or_insert(0);
-            if *c == 0 {
+            let i = v.0 as usize;
+            if i >= count.len() {
+                count.resize(i + 1, 0);
+            }
+            if count[i] == 0 {
                 order.push(v);
             }
-            *c += 1;
+            count[i] += 1;
         });
     }
+    (order, count)
+}
+
+/// Names for the variables of `order` (first-occurrence order): `fixed` ones keep their
+/// names, those `anonymous` says are `_`, the others get `A`, `B`, ... in order, skipping
+/// the fixed names.
+pub fn assign_names(
+    order: &[VarId],
+    fixed: &FxHashMap<VarId, String>,
+    anonymous: impl Fn(VarId) -> bool,
+) -> FxHashMap<VarId, String> {
     let taken: std::collections::HashSet<&str> = fixed.values().map(|s| s.as_str()).collect();
     let mut names = fixed.clone();
+    names.reserve(order.len());
     let mut next = 0u64;
-    for v in order {
+    for &v in order {
         if names.contains_key(&v) {
             continue;
         }
-        if singletons_anonymous && count[&v] == 1 {
+        if anonymous(v) {
             names.insert(v, "_".into());
             continue;
         }
