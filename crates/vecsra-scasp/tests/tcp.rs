@@ -492,6 +492,39 @@ fn answers_over_tcp_equal_answers_over_pipes() {
     for (mut p, mut t) in pipes.into_iter().zip(tcp) {
         untimed(&mut p);
         untimed(&mut t);
-        assert_eq!(p, t);
+        if let Some(d) = first_difference(&p, &t, "") {
+            panic!("pipes and TCP differ at {d}\n--- pipes\n{p}\n--- tcp\n{t}");
+        }
+    }
+}
+
+/// The JSON path of the first place where `a` and `b` differ, with both values there.
+fn first_difference(a: &Value, b: &Value, path: &str) -> Option<String> {
+    match (a, b) {
+        (Value::Object(x), Value::Object(y)) => {
+            for (k, v) in x {
+                let p = format!("{path}/{k}");
+                match y.get(k) {
+                    Some(w) => {
+                        if let Some(d) = first_difference(v, w, &p) {
+                            return Some(d);
+                        }
+                    }
+                    None => return Some(format!("{p}: only in the first")),
+                }
+            }
+            y.keys()
+                .find(|k| !x.contains_key(*k))
+                .map(|k| format!("{path}/{k}: only in the second"))
+        }
+        (Value::Array(x), Value::Array(y)) => {
+            for (i, (v, w)) in x.iter().zip(y).enumerate() {
+                if let Some(d) = first_difference(v, w, &format!("{path}/{i}")) {
+                    return Some(d);
+                }
+            }
+            (x.len() != y.len()).then(|| format!("{path}: {} vs {} items", x.len(), y.len()))
+        }
+        _ => (a != b).then(|| format!("{path}: {a} vs {b}")),
     }
 }
