@@ -20,7 +20,8 @@
 //! Groups:
 //! - `roundtrip/ping_pipe`: a `ping` over real pipes to a spawned `vecsra-scasp --server`
 //!   (answered by its reader thread: the pipe and JSON floor);
-//! - `roundtrip/trivial_pipe`, `uav_cycle/decision_pipe`: a decision over real pipes
+//! - `roundtrip/trivial_pipe`, `uav_cycle/decision_pipe`: a decision over real pipes, its
+//!   two request lines written together as the agent writes them
 //!   (`uav_cycle/decision_pipe_forall_all`: the same under `forall` = `all`);
 //! - `roundtrip/trivial_in_process`, `uav_cycle/decision_in_process`: the same two request
 //!   lines parsed, handed to the server's `EngineService` in this process and their
@@ -156,9 +157,23 @@ impl Pipe {
         assert_eq!(r["ok"], true, "{r}");
         r
     }
+    /// A decision as the agent makes it (`vecsra-core`'s pipe reasoner): the `facts` and
+    /// `query` lines written together, then both responses read.
     fn decision(&mut self, d: &dyn Decision, id: u64) -> Value {
-        self.call(&d.facts(id));
-        self.call(&d.query(id + 1))
+        let mut lines = d.facts(id);
+        lines.push('\n');
+        lines.push_str(&d.query(id + 1));
+        lines.push('\n');
+        self.stdin.write_all(lines.as_bytes()).expect("write");
+        self.stdin.flush().expect("flush");
+        let mut last = Value::Null;
+        for _ in 0..2 {
+            self.line.clear();
+            self.stdout.read_line(&mut self.line).expect("read");
+            last = serde_json::from_str(&self.line).expect("response JSON");
+            assert_eq!(last["ok"], true, "{last}");
+        }
+        last
     }
 }
 

@@ -13,8 +13,9 @@
 //!   `tree_format:"compact"`);
 //! - `decision`: `facts` + `query` on the one-fact program (what a trivial cycle costs);
 //! - with `uav` as the second argument, also the `uav_cycle.pl` decision of
-//!   `benches/server.rs` with the agent's options, N/20 times (the solve then dominates);
-//!   `uav-only` runs just those.
+//!   `benches/server.rs` with the agent's options, N/20 times (the solve then dominates),
+//!   once line by line and once with both lines written together as the agent writes
+//!   them; `uav-only` runs just those.
 //!
 //! Run: `cargo build --release -p vecsra-scasp && cargo run --release -p vecsra-scasp
 //! --example roundtrip [N] [uav|uav-only|-] [path/to/vecsra-scasp]`.
@@ -47,6 +48,24 @@ impl Pipe {
         self.line.clear();
         self.stdout.read_line(&mut self.line).expect("read");
         assert!(self.line.contains("\"ok\":true"), "{}", self.line);
+        &self.line
+    }
+
+    /// Two requests written together (as the agent writes `facts` and `query`), then both
+    /// responses read; the second is returned.
+    fn call2(&mut self, a: &str, b: &str) -> &str {
+        self.out.clear();
+        for r in [a, b] {
+            self.out.push_str(r);
+            self.out.push('\n');
+        }
+        self.stdin.write_all(self.out.as_bytes()).expect("write");
+        self.stdin.flush().expect("flush");
+        for _ in 0..2 {
+            self.line.clear();
+            self.stdout.read_line(&mut self.line).expect("read");
+            assert!(self.line.contains("\"ok\":true"), "{}", self.line);
+        }
         &self.line
     }
 }
@@ -183,6 +202,17 @@ fn uav_decisions(p: &mut Pipe, n: u64) {
             steps = v["steps"].as_u64().unwrap_or(0);
         });
         report("decision (uav_cycle)", v);
+        // the same, as the agent sends it: both lines at once
+        let v = time(m, |i| {
+            let f = serde_json::json!({"id":2*i,"op":"facts","name":"uav","replace":DYNAMIC,"text":state(i)});
+            let q = format!(
+                r#"{{"id":{},"op":"query","name":"uav","query":"{}","max_answers":1,"timeout_ms":2000,"model":false,"tree":"mid","tree_format":"compact","human":false}}"#,
+                2 * i + 1,
+                QUERY
+            );
+            p.call2(&f.to_string(), &q);
+        });
+        report("decision (uav_cycle, pipelined)", v);
         println!("uav_cycle decision: {steps} steps");
     }
 }
