@@ -5,7 +5,7 @@
 use crate::justify::{Literal, Node, OwnedAnswer};
 use crate::output::write::{arg_to_string, term_to_string};
 use crate::syntax::ast::{Term, VarId};
-use rustc_hash::FxHashMap;
+use rustc_hash::{FxHashMap, FxHashSet};
 use std::sync::Arc;
 
 /// Variable names of one answer.
@@ -36,21 +36,18 @@ fn stack_terms(root: &Node) -> Vec<&Term> {
 /// occurrence in the term `t(Bindings, Model[, Stack])`, and deletes each variable's
 /// attributes once visited, so a later variable of an already visited connected group prints
 /// plain. `--json` runs without it (`inline_constraints(false)`): callers skip this there.
-fn inline_quirk(terms: &[&Term], vars: &mut [crate::justify::VarInfo]) {
-    let mut seen: std::collections::HashSet<VarId> = std::collections::HashSet::new();
-    let mut groups: std::collections::HashSet<u32> = std::collections::HashSet::new();
-    for t in terms {
-        t.for_each_var(&mut |v| {
-            if !seen.insert(v) {
-                return;
-            }
-            if let Some(info) = vars.get_mut(v.0 as usize)
-                && let Some(g) = info.clp_group
-                && !groups.insert(g)
-            {
-                info.clp.clear();
-            }
-        });
+fn inline_quirk(order: &[VarId], vars: &mut [crate::justify::VarInfo]) {
+    if !vars.iter().any(|v| v.clp_group.is_some()) {
+        return;
+    }
+    let mut groups: FxHashSet<u32> = FxHashSet::default();
+    for v in order {
+        if let Some(info) = vars.get_mut(v.0 as usize)
+            && let Some(g) = info.clp_group
+            && !groups.insert(g)
+        {
+            info.clp.clear();
+        }
     }
 }
 
@@ -90,7 +87,7 @@ impl Names {
         };
         let mut vars = a.vars.clone();
         if !named_constrained {
-            inline_quirk(&terms, &mut vars);
+            inline_quirk(&order, &mut vars);
         }
         Names { names, vars }
     }
