@@ -74,16 +74,21 @@ impl Names {
         let (order, count) = crate::output::write::var_occurrences(&terms);
         let names = if named_constrained {
             // constrained singletons get letters too, in first-occurrence order
-            crate::output::write::assign_names(&order, &fixed, |v| {
-                let constrained = a
-                    .vars
-                    .get(v.0 as usize)
-                    .map(|x| !x.excl.is_empty() || !x.clp.is_empty())
-                    .unwrap_or(false);
-                count[v.0 as usize] == 1 && !constrained
-            })
+            crate::output::write::assign_names(
+                &order,
+                &fixed,
+                |v| {
+                    let constrained = a
+                        .vars
+                        .get(v.0 as usize)
+                        .map(|x| !x.excl.is_empty() || !x.clp.is_empty())
+                        .unwrap_or(false);
+                    count[v.0 as usize] == 1 && !constrained
+                },
+                false,
+            )
         } else {
-            crate::output::write::assign_names(&order, &fixed, |v| count[v.0 as usize] == 1)
+            crate::output::write::assign_names(&order, &fixed, |v| count[v.0 as usize] == 1, false)
         };
         let mut vars = a.vars.clone();
         if !named_constrained {

@@ -437,9 +437,12 @@ pub fn name_vars(
     singletons_anonymous: bool,
 ) -> FxHashMap<VarId, String> {
     let (order, count) = var_occurrences(terms);
-    assign_names(&order, fixed, |v| {
-        singletons_anonymous && count[v.0 as usize] == 1
-    })
+    assign_names(
+        &order,
+        fixed,
+        |v| singletons_anonymous && count[v.0 as usize] == 1,
+        true,
+    )
 }
 
 /// The variables of `terms` in order of first occurrence, and the number of occurrences of
@@ -463,12 +466,14 @@ pub fn var_occurrences(terms: &[&Term]) -> (Vec<VarId>, Vec<u32>) {
 }
 
 /// Names for the variables of `order` (first-occurrence order): `fixed` ones keep their
-/// names, those `anonymous` says are `_`, the others get `A`, `B`, ... in order, skipping
-/// the fixed names.
+/// names, those `anonymous` says are `_` (entered in the map only with `keep_anonymous`:
+/// for readers that take a missing name as `_`), the others get `A`, `B`, ... in order,
+/// skipping the fixed names.
 pub fn assign_names(
     order: &[VarId],
     fixed: &FxHashMap<VarId, String>,
     anonymous: impl Fn(VarId) -> bool,
+    keep_anonymous: bool,
 ) -> FxHashMap<VarId, String> {
     let taken: std::collections::HashSet<&str> = fixed.values().map(|s| s.as_str()).collect();
     let mut names = fixed.clone();
@@ -479,7 +484,9 @@ pub fn assign_names(
             continue;
         }
         if anonymous(v) {
-            names.insert(v, "_".into());
+            if keep_anonymous {
+                names.insert(v, "_".into());
+            }
             continue;
         }
         loop {
