@@ -112,7 +112,7 @@ impl Decision for Uav {
         .to_string()
     }
     fn facts(&self, id: u64) -> String {
-        json!({"id":id,"op":"facts","name":self.name,"replace":DYNAMIC,"text":state(id)})
+        json!({"id":id,"op":"facts","name":self.name,"replace":DYNAMIC,"text":state(id / 2)})
             .to_string()
     }
     fn query(&self, id: u64) -> String {

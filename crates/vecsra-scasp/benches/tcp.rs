@@ -116,7 +116,9 @@ impl Link {
     }
 
     fn decision(&mut self, id: u64) -> Value {
-        self.call(&json!({"id":id,"op":"facts","name":"uav","replace":DYNAMIC,"text":state(id)}));
+        self.call(
+            &json!({"id":id,"op":"facts","name":"uav","replace":DYNAMIC,"text":state(id / 2)}),
+        );
         self.call(&agent_query(id + 1, "uav", QUERY))
     }
 
