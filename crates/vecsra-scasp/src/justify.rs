@@ -34,6 +34,12 @@ pub enum NodeKind {
     Forall,
     /// A findall.
     Findall,
+    /// `k` rows of a fact dual that ran natively (`solve::facts`), each a `not o_p_i(args)`
+    /// node with the single child `arg1 \= c_i`: the node is the first of them (and its
+    /// child). Rows are auxiliary, so no filtered tree shows them; only the variable naming
+    /// of §5.4 counts them, `k` times (`output::model`). (`--long` trees run the generic
+    /// duals, which have no such rows.)
+    Rows(u32),
 }
 
 /// A node of the justification tree.

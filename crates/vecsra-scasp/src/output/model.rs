@@ -15,9 +15,17 @@ pub struct Names {
 }
 
 fn tree_terms<'a>(n: &'a Node, out: &mut Vec<&'a Term>) {
-    out.push(&n.term);
-    for c in &n.children {
-        tree_terms(c, out);
+    // a run of `k` fact-dual rows counts as the `k` rows it stands for (they share their
+    // variables, so only the counts differ from one row)
+    let times = match n.kind {
+        crate::justify::NodeKind::Rows(k) => k,
+        _ => 1,
+    };
+    for _ in 0..times {
+        out.push(&n.term);
+        for c in &n.children {
+            tree_terms(c, out);
+        }
     }
 }
 

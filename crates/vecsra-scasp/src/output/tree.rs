@@ -23,7 +23,7 @@ fn kept(n: &Node, mode: TreeMode) -> bool {
     match n.kind {
         NodeKind::Query => true,
         NodeKind::Chs | NodeKind::Proved | NodeKind::Assume => true,
-        NodeKind::Goal | NodeKind::Undefined => {
+        NodeKind::Goal | NodeKind::Undefined | NodeKind::Rows(_) => {
             if n.global {
                 true
             } else if n.neg {
@@ -137,7 +137,7 @@ pub fn node_text(n: &Node, names: &Names, mode: TreeMode) -> String {
         NodeKind::Chs => format!("chs({})", node_literal(n, names, mode)),
         NodeKind::Proved => format!("proved({})", node_literal(n, names, mode)),
         NodeKind::Assume => format!("assume({})", node_literal(n, names, mode)),
-        NodeKind::Goal | NodeKind::Undefined => node_literal(n, names, mode),
+        NodeKind::Goal | NodeKind::Undefined | NodeKind::Rows(_) => node_literal(n, names, mode),
         NodeKind::Builtin(_) | NodeKind::Forall | NodeKind::Findall => names.term(&n.term),
     }
 }

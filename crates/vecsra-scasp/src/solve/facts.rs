@@ -52,11 +52,15 @@
 //! body is one builtin that runs inside the loop.
 //!
 //! **Trees (§4.1).** The rows not run as goals leave one [`Event::DualRows`] per run,
-//! `from..to`; [`row_nodes`] rebuilds their nodes (`not o_p_i(args)` with the single child
-//! `arg1 \= c_i`) in place when the tree is built, so the unfiltered tree — and the
-//! variable names derived from it — is the generic one in every mode. After backtracking
-//! into row `r`, the event of the rows `from..r` that precede it in the same run is pushed
-//! again (the snapshot was taken before it).
+//! `from..to`; [`row_nodes`] turns a run into one [`NodeKind::Rows`] node: the first row's
+//! node (`not o_p_i(args)` with the single child `arg1 \= c_i`) and the number of rows.
+//! Rows are auxiliary and their child is a `\=`, so no filtered tree (default, `--pos`,
+//! JSON) shows them; the variable naming of §5.4 counts each of their terms once per row
+//! (`output::model`), as it would count the rows made one by one (they all carry the call's
+//! arguments), so the names are the generic duals' in every filtered mode. `--long` trees
+//! come from the generic duals (`long_tree`, set by the CLI and the server for `--long`).
+//! After backtracking into row `r`, the event of the rows `from..r` that precede it in the
+//! same run is pushed again (the snapshot was taken before it).
 //!
 //! **Steps.** The step counter counts frames dispatched (plus the entries visited by CHS
 //! checks, `chs.rs`): one run of rows not run as goals costs the one step of its
@@ -418,7 +422,8 @@ fn skipped_row_node(
 }
 
 /// The nodes of rows `from..to` of the outer dual `pid` recorded by [`Event::DualRows`]
-/// under its node `parent`, in row order.
+/// under its node `parent`: one [`NodeKind::Rows`] node standing for all of them (the first
+/// row, with the count), or none.
 pub fn row_nodes(
     prog: &CompiledProgram,
     pid: PredId,
@@ -429,11 +434,35 @@ pub fn row_nodes(
     let Some(skip) = prog.dual_skip(pid) else {
         return Vec::new();
     };
-    // one name for every `\=` node of the run (a shared `Arc`, not one allocation each)
     let ne: std::sync::Arc<str> = std::sync::Arc::from(BuiltinId::NotUnify.name());
-    let mut out = Vec::with_capacity(to.saturating_sub(from) as usize);
-    out.extend((from..to).filter_map(|r| skipped_row_node(prog, skip, r, parent, &ne)));
-    out
+    let mut first = None;
+    let mut k = 0u32;
+    for r in from..to {
+        if first.is_none() {
+            first = skipped_row_node(prog, skip, r, parent, &ne);
+            k += first.is_some() as u32;
+        } else if skipped_row_exists(prog, skip, r, parent) {
+            k += 1;
+        }
+    }
+    match first {
+        Some(mut n) => {
+            n.kind = NodeKind::Rows(k);
+            vec![n]
+        }
+        None => Vec::new(),
+    }
+}
+
+/// True when [`skipped_row_node`] makes a node for row `row` (without making it).
+fn skipped_row_exists(prog: &CompiledProgram, skip: &DualSkip, row: u32, parent: &Node) -> bool {
+    let outer = prog.clause(skip.clause);
+    matches!(outer.body.get(row as usize), Some(GoalTpl::Not(..)))
+        && skip
+            .row_key
+            .get(row as usize)
+            .is_some_and(|k| k.as_ref().is_some_and(|k| key_term(prog, k).is_some()))
+        && matches!(&parent.term, Term::Compound(_, a) if !a.is_empty())
 }
 
 #[cfg(test)]
@@ -441,8 +470,9 @@ mod tests {
     use crate::api::{Engine, EngineOptions, QueryLimits};
     use crate::output::tree::TreeMode;
 
-    /// Everything an answer prints, `--long` tree included, for `query` on `src`, with
-    /// the fast duals (`long_tree == false`) or the generic ones; plus the steps.
+    /// Everything an answer prints in the default modes for `query` on `src`, with the fast
+    /// duals (`long_tree == false`) or the generic ones; plus the steps. (`--long` trees are
+    /// made from the generic duals: a run of native rows is one `NodeKind::Rows` node.)
     fn run(src: &str, query: &str, long_tree: bool) -> (Vec<String>, u64) {
         let prog = Engine::new(EngineOptions::default())
             .load_str("t.pl", src, &[])
@@ -467,7 +497,7 @@ mod tests {
             }
             out.push(a.model_text().join(" "));
             out.push(a.tree_text(TreeMode::Mid));
-            out.push(a.tree_text(TreeMode::Long));
+            out.push(a.tree_text(TreeMode::Pos));
             out.push(a.to_json(true).to_string());
         }
         (out, it.steps())
@@ -486,7 +516,7 @@ mod tests {
     }
 
     #[test]
-    fn skipped_rows_leave_constraints_trees_and_long_trees_unchanged() {
+    fn skipped_rows_leave_constraints_and_trees_unchanged() {
         // first argument bound: rows p(c,_), p(1,_), p(b,_) are skipped
         let (sf, sg) = same("not p(a, Y)");
         assert!(sf < sg, "the skip saves steps ({sf} vs {sg})");
@@ -502,7 +532,7 @@ mod tests {
         same("not p(1, Y)");
         same("not p(zz, Y)");
         same("not p(b, Y)");
-        // ground calls take the probe (the --long tree is only compared for the skip)
+        // ground calls take the probe
         let (fast, _) = run(FACTS, "not p(c, e)", false);
         let (generic, _) = run(FACTS, "not p(c, e)", true);
         assert_eq!(fast[0], generic[0]);
