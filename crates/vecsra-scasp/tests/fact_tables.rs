@@ -110,6 +110,28 @@ fn fact_predicates(p: &Program) -> Vec<((String, usize), String)> {
         .collect()
 }
 
+/// The options of one run: `-sN`, the output mode, the forall algorithm, the step limit.
+fn run_options(
+    max_answers: usize,
+    tree: Option<TreeMode>,
+    human: bool,
+    json: bool,
+    forall: ForallAlgo,
+) -> RunOptions {
+    RunOptions {
+        max_answers,
+        tree,
+        json,
+        human,
+        forall,
+        limits: Limits {
+            max_steps: Some(MAX_STEPS),
+            ..Default::default()
+        },
+        ..Default::default()
+    }
+}
+
 fn modes() -> Vec<(&'static str, Option<TreeMode>, bool, bool)> {
     vec![
         ("plain", None, false, false),
@@ -233,18 +255,7 @@ fn dynamic_fact_tables_print_what_static_facts_print() {
         let dq = Arc::new(dq);
         let (max_answers, forall) = args(&text);
         for (mode, tree, human, json) in modes() {
-            let o = RunOptions {
-                max_answers,
-                tree,
-                json,
-                human,
-                forall,
-                limits: Limits {
-                    max_steps: Some(MAX_STEPS),
-                    ..Default::default()
-                },
-                ..Default::default()
-            };
+            let o = run_options(max_answers, tree, human, json, forall);
             let a = run(sprog.clone(), q.clone(), &o);
             let b = run(dprog.clone(), dq.clone(), &o);
             if a != b {
@@ -449,17 +460,8 @@ fn failure_probes_change_no_output() {
         for forall in foralls {
             for (mode, tree, human, json) in modes() {
                 let o = |no_probes| RunOptions {
-                    max_answers,
-                    tree,
-                    json,
-                    human,
-                    forall,
-                    limits: Limits {
-                        max_steps: Some(MAX_STEPS),
-                        ..Default::default()
-                    },
                     no_probes,
-                    ..Default::default()
+                    ..run_options(max_answers, tree, human, json, forall)
                 };
                 let a = run(prog.clone(), q.clone(), &o(true));
                 let b = run(prog.clone(), q.clone(), &o(false));

@@ -91,6 +91,26 @@ struct RowName {
     auxiliary: bool,
 }
 
+impl RowName {
+    /// A new (clause-less) row predicate of this name: a dual of polarity `Neg`.
+    fn new_pred(&self) -> Pred {
+        Pred {
+            fun: self.fun,
+            polarity: Polarity::Neg,
+            kind: self.kind,
+            clauses: Vec::new(),
+            index: FirstArgIndex::default(),
+            is_user: false,
+            printed_name: self.sym,
+            dynamic: false,
+            complement: None,
+            auxiliary: self.auxiliary,
+            slot: NO_SLOT,
+            lazy_row: NO_SLOT,
+        }
+    }
+}
+
 impl VersionNames {
     /// Most names [`VersionNames::absorb`] keeps beyond the base's.
     pub const MAX_ABSORBED: usize = 1 << 16;
@@ -361,20 +381,7 @@ impl RegionBuilder<'_> {
         let id = PredId(
             self.region.base_preds + (self.region.preds.len() - self.region.n_over as usize) as u32,
         );
-        self.region.preds.push(Pred {
-            fun: r.fun,
-            polarity: Polarity::Neg,
-            kind: r.kind,
-            clauses: Vec::new(),
-            index: FirstArgIndex::default(),
-            is_user: false,
-            printed_name: r.sym,
-            dynamic: false,
-            complement: None,
-            auxiliary: r.auxiliary,
-            slot: NO_SLOT,
-            lazy_row: NO_SLOT,
-        });
+        self.region.preds.push(r.new_pred());
         self.region.pred_by_fun.insert((r.fun, Polarity::Neg), id);
         id
     }
@@ -937,20 +944,7 @@ pub fn rebuild_version(
                 None => {
                     let r = &names.rows[i][n_rules + k];
                     fresh_rows.push((r.fun, row));
-                    Pred {
-                        fun: r.fun,
-                        polarity: Polarity::Neg,
-                        kind: r.kind,
-                        clauses: Vec::new(),
-                        index: FirstArgIndex::default(),
-                        is_user: false,
-                        printed_name: r.sym,
-                        dynamic: false,
-                        complement: None,
-                        auxiliary: r.auxiliary,
-                        slot: NO_SLOT,
-                        lazy_row: NO_SLOT,
-                    }
+                    r.new_pred()
                 }
             };
             rp.lazy_row = li;
