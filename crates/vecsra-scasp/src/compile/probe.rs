@@ -23,6 +23,26 @@
 //! For VECSR-A's shape, `suggest(spray(B), ..) :- sprayable(B), in_range(B)`: when the
 //! drone is in range of no bed, `in_range(B)` fails for a free `B`, and the clause is given
 //! up before `not person_near(B)` is proved for every target bed.
+//!
+//! A *negation probe* is the converse for a ground `not p(t)` whose `p` is lift-safe and
+//! has a rule: `p`'s proofs are plain SLD over a stratified, non-recursive part of the
+//! program, so `p(t)` has a proof consistent with the CHS exactly when its dual has none.
+//! Before the dual of `p(t)` is expanded, the machine solves `p(t)` once; when it has a
+//! proof, `not p(t)` fails at once (undoing the proof), without the constructive dual
+//! proving, for every value of every body variable, that no clause applies. When it has
+//! none (or the probe is given up), the dual runs as always and builds the answer's
+//! subtree. For `not person_near(B)` with 1,429 persons in the world and one of them near
+//! bed `B`, the positive scan stops at that person; the dual would have gone through every
+//! person before it up to the nested levels of `dist2/3`'s dual.
+//!
+//! A *continuation probe* runs when such a dual is about to be expanded after all (its
+//! negation probe found no proof, so the dual will succeed and may be long): the first call
+//! of a lift-safe predicate among the goals waiting after it (the rest of its clause and of
+//! the clauses of its ancestors, as far as plain goals and exits go) is solved once with
+//! the bindings made so far. Every way to go on from here instantiates that goal further,
+//! so when it has no proof now it has none on any of them: the branch fails at once. In
+//! `suggest(spray(B), ..) :- sprayable(B), in_range(B)` this gives up a sprayable bed that
+//! is out of range before its `not person_near(B)` is proved.
 
 use super::code::{BuiltinId, ClauseId, CompiledProgram, GoalTpl, Polarity, PredId, PredKind};
 
@@ -33,6 +53,12 @@ pub struct Probes {
     pub by_clause: Vec<(u32, u32)>,
     /// Sites in clause order; within a clause in body order. A site's id is its index.
     pub sites: Vec<ProbeSite>,
+    /// Per base predicate (by [`PredId`]): for a dual `not p` whose positive `p` is
+    /// lift-safe and has a rule, that positive predicate (a *negation probe*: a ground
+    /// `not p(t)` fails at once when `p(t)` has a proof, see the module doc).
+    pub negs: Vec<Option<PredId>>,
+    /// Per base predicate: lift-safe (continuation probes, see the module doc).
+    pub safe: Vec<bool>,
 }
 
 /// One probe site.
@@ -59,6 +85,23 @@ impl Probes {
     /// True when the program has no site.
     pub fn is_empty(&self) -> bool {
         self.sites.is_empty()
+    }
+
+    /// The positive predicate a ground call of the dual `p` is probed with, if any.
+    #[inline]
+    pub fn neg_probe(&self, p: PredId) -> Option<PredId> {
+        self.negs.get(p.0 as usize).copied().flatten()
+    }
+
+    /// True when a call of `p` is lift-safe.
+    #[inline]
+    pub fn is_safe(&self, p: PredId) -> bool {
+        self.safe.get(p.0 as usize).copied().unwrap_or(false)
+    }
+
+    /// True when some dual has a negation probe.
+    pub fn has_neg_probes(&self) -> bool {
+        self.negs.iter().any(Option::is_some)
     }
 }
 
@@ -197,6 +240,21 @@ pub fn analyze(prog: &CompiledProgram) -> Probes {
         }
         out.by_clause.push((start, out.sites.len() as u32));
     }
+    out.negs = prog
+        .preds
+        .iter()
+        .map(|pr| {
+            if pr.polarity != Polarity::Neg {
+                return None;
+            }
+            let pos = pr.complement?;
+            let pp = prog.pred(pos);
+            let has_rule = pp.clauses.iter().any(|&c| !prog.clause(c).body.is_empty());
+            (safe.get(pos.0 as usize).copied().unwrap_or(false) && has_rule && !pp.dynamic)
+                .then_some(pos)
+        })
+        .collect();
+    out.safe = safe;
     out
 }
 

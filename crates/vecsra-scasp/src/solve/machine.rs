@@ -141,6 +141,19 @@ pub enum FK {
     },
     /// The probe whose choice point is `cp` found a proof.
     ProbeOk { cp: u32, site: u32 },
+    /// The negation probe (`compile::probe`) whose choice point is `cp` found a proof of
+    /// the positive goal: the ground `not` of dual `pid` fails.
+    NegProbeOk { cp: u32, pid: PredId },
+    /// The continuation probe whose choice point is `cp` found a proof: expand the dual
+    /// goal `atom` of `pid` (ground hash `gh`) as planned, or, when the probed goal is the
+    /// positive form of a waiting ground `not` (`inverted`), fail.
+    ContProbeOk {
+        cp: u32,
+        pid: PredId,
+        atom: Addr,
+        gh: Option<u64>,
+        inverted: bool,
+    },
     /// The rows `from..` of the outer fact dual `not p` (`pid`) for goal `atom`, whose
     /// clause environment is `env` (`solve::facts`).
     DualRows {
@@ -188,6 +201,24 @@ pub enum Alt {
     Diseq { alts: Arc<[(Addr, Addr)]>, pos: u32 },
     /// A cut barrier: fails through.
     Barrier,
+    /// The start of the negation probe of the ground goal `atom` of dual `pid`: reached on
+    /// backtracking when the positive goal had no proof (or the probe was given up); the
+    /// dual is expanded then. `gh` is the goal's ground hash.
+    NegProbe {
+        pid: PredId,
+        atom: Addr,
+        gh: Option<u64>,
+    },
+    /// The start of a continuation probe (`compile::probe`) before the dual goal `atom` of
+    /// `pid` is expanded: reached on backtracking when the probed goal had no proof
+    /// (prune, or expand the dual when `inverted`), or when the probe was given up (expand
+    /// the dual).
+    ContProbe {
+        pid: PredId,
+        atom: Addr,
+        gh: Option<u64>,
+        inverted: bool,
+    },
     /// The start of failure probe `site`: reached on backtracking when the probe found no
     /// proof (fail through: the clause is pruned) or was given up (go on with the body).
     Probe { site: u32 },
@@ -428,6 +459,8 @@ const PROBE_BUDGET: u64 = 1 << 18;
 /// A probe site whose probe has succeeded (pruned nothing) this many times in one query is
 /// not probed again in that query.
 const PROBE_MAX_USELESS: u32 = 8;
+/// Frames of the continuation a continuation probe looks through for a lift-safe call.
+const CONT_PROBE_WALK: usize = 32;
 
 /// The solver machine for one query.
 pub struct Machine {
@@ -481,6 +514,12 @@ pub struct Machine {
     /// Per probe site: how often its probe pruned nothing this query (saturates at
     /// [`PROBE_MAX_USELESS`], which switches the site off).
     probe_useless: Vec<u32>,
+    /// Per dual with a negation probe: useless probes minus useful ones this query (at
+    /// [`PROBE_MAX_USELESS`] the dual is not probed again); empty without negation probes.
+    neg_useless: Vec<i32>,
+    /// Useless continuation probes minus useful ones this query (at [`PROBE_MAX_USELESS`]
+    /// they stop).
+    cont_useless: i32,
     /// Per outer fact dual, its rows in standard order of their keys (`solve::facts`).
     pub(crate) row_orders: rustc_hash::FxHashMap<PredId, Arc<[u32]>>,
     /// Scratch of the batched exclusions of `solve::facts` (keys seen, rows that joined).
@@ -518,12 +557,17 @@ impl Machine {
             probe_unknown: false,
             probe_deadline: 0,
             probe_useless: Vec::new(),
+            neg_useless: Vec::new(),
+            cont_useless: 0,
             row_orders: Default::default(),
             batch_seen: Default::default(),
             batch_vals: Vec::new(),
         };
         if !m.opts.no_probes {
             m.probe_useless = vec![0; m.prog.probes.len()];
+            if m.prog.probes.has_neg_probes() {
+                m.neg_useless = vec![0; m.prog.probes.negs.len()];
+            }
         }
         let q = m.query.clone();
         m.query_env = m.heap.cells.len() as Addr;
@@ -838,6 +882,40 @@ impl Machine {
         match alt {
             Alt::Barrier => false,
             Alt::Probe { site } => self.probe_failed(site),
+            Alt::NegProbe { pid, atom, gh } => {
+                self.probe_cp = NONE;
+                let gave_up = std::mem::take(&mut self.probe_unknown);
+                let u = &mut self.neg_useless[pid.0 as usize];
+                *u = if gave_up {
+                    PROBE_MAX_USELESS as i32
+                } else {
+                    *u + 1
+                };
+                if !gave_up && let Some(started) = self.cont_probe_start(pid, atom, gh, self.cur) {
+                    return started;
+                }
+                self.expand(pid, atom, gh, self.cur)
+            }
+            Alt::ContProbe {
+                pid,
+                atom,
+                gh,
+                inverted,
+            } => {
+                self.probe_cp = NONE;
+                if std::mem::take(&mut self.probe_unknown) {
+                    self.cont_useless = PROBE_MAX_USELESS as i32;
+                    return self.expand(pid, atom, gh, self.cur);
+                }
+                if inverted {
+                    // the waiting `not q(s)` may succeed: go on
+                    self.cont_useless += 1;
+                    return self.expand(pid, atom, gh, self.cur);
+                }
+                // the waiting goal has no proof with the bindings made so far: no way on
+                self.cont_useless = (self.cont_useless - 1).max(-(PROBE_MAX_USELESS as i32));
+                false
+            }
             Alt::Clauses {
                 pid,
                 atom,
@@ -912,6 +990,43 @@ impl Machine {
                 nvars,
             } => self.probe_start(site, g, env, nvars, next),
             FK::ProbeOk { cp, site } => self.probe_ok(cp, site),
+            FK::NegProbeOk { cp, pid } => {
+                // `p(t)` has a proof: `not p(t)` fails; backtracking past the probe's choice
+                // point undoes the proof
+                self.probe_cp = NONE;
+                self.choices.truncate(cp as usize);
+                let u = &mut self.neg_useless[pid.0 as usize];
+                *u = (*u - 1).max(-(PROBE_MAX_USELESS as i32));
+                false
+            }
+            FK::ContProbeOk {
+                cp,
+                pid,
+                atom,
+                gh,
+                inverted: true,
+            } => {
+                // `q(s)` has a proof, so the waiting `not q(s)` fails on every way on
+                let _ = (pid, atom, gh);
+                self.probe_cp = NONE;
+                self.choices.truncate(cp as usize);
+                self.cont_useless = (self.cont_useless - 1).max(-(PROBE_MAX_USELESS as i32));
+                false
+            }
+            FK::ContProbeOk {
+                cp,
+                pid,
+                atom,
+                gh,
+                inverted: false,
+            } => {
+                self.cont_useless += 1;
+                let ch = self.choices[cp as usize].clone();
+                self.choices.truncate(cp as usize);
+                self.restore(&ch.snap);
+                self.probe_cp = NONE;
+                self.expand(pid, atom, gh, ch.goals)
+            }
             FK::DualRows {
                 pid,
                 atom,
@@ -1163,16 +1278,137 @@ impl Machine {
                     self.add_proved_h(PK::Plain, atom, true, pred.fun, self.last_gh);
                     return true;
                 }
-                let anc = self.push_anc(atom, pred.fun, neg, pid);
-                self.ancs[anc as usize].gh = self.last_gh;
-                let exit = self.push_frame(FK::Exit { anc }, next);
-                if fast && let Some(done) = self.try_dual_skip(pid, atom, exit) {
-                    return done;
+                if neg
+                    && self.probe_cp == NONE
+                    && !self.neg_useless.is_empty()
+                    && let Some(pos) = prog.probes.neg_probe(pid)
+                    && self.heap.is_ground(&prog.symbols, atom)
+                {
+                    if self.neg_useless[pid.0 as usize] < PROBE_MAX_USELESS as i32 {
+                        return self.neg_probe_start(pid, pos, atom, next);
+                    }
+                    if let Some(started) = self.cont_probe_start(pid, atom, self.last_gh, next) {
+                        return started;
+                    }
                 }
-                let list = self.clause_list(pid, atom);
-                self.try_clauses(pid, atom, list, 0, exit)
+                self.expand(pid, atom, self.last_gh, next)
             }
         }
+    }
+
+    /// Expands user goal `atom` of `pid` (its CHS check said `Continue`; `gh` is its ground
+    /// hash): its ancestor entry, then its clauses.
+    fn expand(&mut self, pid: PredId, atom: Addr, gh: Option<u64>, next: u32) -> bool {
+        let prog = self.program();
+        let pred = prog.pred(pid);
+        let neg = pred.polarity == Polarity::Neg;
+        let anc = self.push_anc(atom, pred.fun, neg, pid);
+        self.ancs[anc as usize].gh = gh;
+        let exit = self.push_frame(FK::Exit { anc }, next);
+        if neg
+            && !self.opts.generic_duals
+            && let Some(done) = self.try_dual_skip(pid, atom, exit)
+        {
+            return done;
+        }
+        let list = self.clause_list(pid, atom);
+        self.try_clauses(pid, atom, list, 0, exit)
+    }
+
+    /// Starts a continuation probe (`compile::probe`) before the dual goal `atom` of `pid`
+    /// is expanded with continuation `next`: finds the first lift-safe call among the goals
+    /// waiting in `next` and solves it once. `None` when there is none (or the probes are
+    /// off for this query).
+    fn cont_probe_start(
+        &mut self,
+        pid: PredId,
+        atom: Addr,
+        gh: Option<u64>,
+        next: u32,
+    ) -> Option<bool> {
+        if self.cont_useless >= PROBE_MAX_USELESS as i32 || self.probe_cp != NONE {
+            return None;
+        }
+        let prog = self.program();
+        let mut f = next;
+        let mut found = None;
+        for _ in 0..CONT_PROBE_WALK {
+            if f == NONE {
+                break;
+            }
+            let (k, fnext) = {
+                let fr = &self.frames[f as usize];
+                (
+                    match fr.k {
+                        FK::Exit { .. } => None,
+                        FK::Goal { g, env, nvars } => Some((g, env, nvars)),
+                        _ => break,
+                    },
+                    fr.next,
+                )
+            };
+            match k {
+                None => {}
+                Some((g, env, nvars)) => match g.get() {
+                    GoalTpl::Call(p, _) if prog.probes.is_safe(*p) => {
+                        found = Some((FK::Goal { g, env, nvars }, false));
+                        break;
+                    }
+                    GoalTpl::Not(p, args) => {
+                        if let Some(q) = prog.probes.neg_probe(*p) {
+                            let a = self.build_atom(*p, args, env);
+                            if self.heap.is_ground(&prog.symbols, a) {
+                                found = Some((FK::Heap { pid: q, atom: a }, true));
+                                break;
+                            }
+                        }
+                    }
+                    _ => {}
+                },
+            }
+            f = fnext;
+        }
+        let (goal, inverted) = found?;
+        let cp = self.choices.len() as u32;
+        self.push_choice(
+            Alt::ContProbe {
+                pid,
+                atom,
+                gh,
+                inverted,
+            },
+            next,
+        );
+        self.probe_cp = cp;
+        self.probe_unknown = false;
+        self.probe_deadline = self.steps + PROBE_BUDGET;
+        let ok = self.push_frame(
+            FK::ContProbeOk {
+                cp,
+                pid,
+                atom,
+                gh,
+                inverted,
+            },
+            next,
+        );
+        self.cur = self.push_frame(goal, ok);
+        Some(true)
+    }
+
+    /// Starts the negation probe of the ground goal `atom` of dual `pid` (`compile::probe`):
+    /// a choice point that expands the dual when the positive goal (of `pos`) has no proof,
+    /// then that goal, then [`FK::NegProbeOk`].
+    fn neg_probe_start(&mut self, pid: PredId, pos: PredId, atom: Addr, next: u32) -> bool {
+        let cp = self.choices.len() as u32;
+        let gh = self.last_gh;
+        self.push_choice(Alt::NegProbe { pid, atom, gh }, next);
+        self.probe_cp = cp;
+        self.probe_unknown = false;
+        self.probe_deadline = self.steps + PROBE_BUDGET;
+        let ok = self.push_frame(FK::NegProbeOk { cp, pid }, next);
+        self.cur = self.push_frame(FK::Heap { pid: pos, atom }, ok);
+        true
     }
 
     pub(crate) fn clause_list(&self, pid: PredId, atom: Addr) -> ClauseList {
