@@ -4,9 +4,14 @@
 //! `cargo run --release -p vecsra-scasp --example steps -- FILE [RUNS] [ANSWERS] [all|prev]`
 
 use std::time::Instant;
+
+// The allocator of the `vecsra-scasp` binary, so that the figures are the engine's.
+#[global_allocator]
+static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 use vecsra_scasp::api::{Engine, EngineOptions, QueryLimits};
 
 fn main() -> anyhow::Result<()> {
+    vecsra_scasp::server::no_transparent_huge_pages();
     let mut args = std::env::args().skip(1);
     let path = args
         .next()

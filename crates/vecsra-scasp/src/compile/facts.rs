@@ -53,6 +53,9 @@ pub struct DualSkip {
     pub always: Vec<u32>,
     /// Per row, the constant it is skippable on (`None`: never skipped).
     pub row_key: Vec<Option<IndexKey>>,
+    /// `named[r]`: how many rows before `r` are skippable on an atom or an integer (the
+    /// rows a skipped run shows in a tree, `solve::facts::row_nodes`); `rows + 1` entries.
+    pub named: Vec<u32>,
 }
 
 impl DualSkip {
@@ -192,12 +195,20 @@ pub(crate) fn dual_skip<'p>(
             rows.sort_unstable();
         }
     }
+    let mut named = Vec::with_capacity(row_key.len() + 1);
+    let mut n = 0u32;
+    named.push(0);
+    for k in &row_key {
+        n += matches!(k, Some(IndexKey::Atom(_) | IndexKey::Int(_))) as u32;
+        named.push(n);
+    }
     Some(DualSkip {
         clause: cid,
         rows: row_key.len() as u32,
         by_key,
         always,
         row_key,
+        named,
     })
 }
 

@@ -25,7 +25,7 @@
 //! up before `not person_near(B)` is proved for every target bed.
 //!
 //! A *negation probe* is the converse for a ground `not p(t)` whose `p` is lift-safe and
-//! has a rule: `p`'s proofs are plain SLD over a stratified, non-recursive part of the
+//! has a rule with a variable of its body only (so that its dual proves a `forall`): `p`'s proofs are plain SLD over a stratified, non-recursive part of the
 //! program, so `p(t)` has a proof consistent with the CHS exactly when its dual has none.
 //! Before the dual of `p(t)` is expanded, the machine solves `p(t)` once; when it has a
 //! proof, `not p(t)` fails at once (undoing the proof), without the constructive dual
@@ -44,7 +44,9 @@
 //! `suggest(spray(B), ..) :- sprayable(B), in_range(B)` this gives up a sprayable bed that
 //! is out of range before its `not person_near(B)` is proved.
 
-use super::code::{BuiltinId, ClauseId, CompiledProgram, GoalTpl, Polarity, PredId, PredKind};
+use super::code::{
+    BuiltinId, ClauseId, CompiledProgram, GoalTpl, Polarity, PredId, PredKind, TermTpl,
+};
 
 /// The probe sites of a program's base clauses.
 #[derive(Clone, Debug, Default)]
@@ -54,7 +56,8 @@ pub struct Probes {
     /// Sites in clause order; within a clause in body order. A site's id is its index.
     pub sites: Vec<ProbeSite>,
     /// Per base predicate (by [`PredId`]): for a dual `not p` whose positive `p` is
-    /// lift-safe and has a rule, that positive predicate (a *negation probe*: a ground
+    /// lift-safe and has a rule with a variable of its body only, that positive predicate
+    /// (a *negation probe*: a ground
     /// `not p(t)` fails at once when `p(t)` has a proof, see the module doc).
     pub negs: Vec<Option<PredId>>,
     /// Per base predicate: lift-safe (continuation probes, see the module doc).
@@ -212,6 +215,24 @@ fn visit(prog: &CompiledProgram, p: PredId, st: &mut [State]) -> bool {
     st[i] == State::Safe
 }
 
+/// Number of distinct variable slots in head arguments `head`.
+fn head_slots(head: &[TermTpl]) -> usize {
+    fn walk(t: &TermTpl, seen: &mut Vec<u32>) {
+        match t {
+            TermTpl::Var(v) => {
+                if !seen.contains(&v.0) {
+                    seen.push(v.0);
+                }
+            }
+            TermTpl::Compound(_, args) => args.iter().for_each(|a| walk(a, seen)),
+            _ => {}
+        }
+    }
+    let mut seen = Vec::new();
+    head.iter().for_each(|t| walk(t, &mut seen));
+    seen.len()
+}
+
 /// The probe sites of `prog`'s base clauses (see the module doc).
 pub fn analyze(prog: &CompiledProgram) -> Probes {
     let safe = lift_safe(prog);
@@ -249,7 +270,13 @@ pub fn analyze(prog: &CompiledProgram) -> Probes {
             }
             let pos = pr.complement?;
             let pp = prog.pred(pos);
-            let has_rule = pp.clauses.iter().any(|&c| !prog.clause(c).body.is_empty());
+            // a rule with a variable of its body only: its dual proves a `forall` (the
+            // costly case the probe avoids; a dual without one costs about as much as the
+            // probe itself)
+            let has_rule = pp.clauses.iter().any(|&c| {
+                let cl = prog.clause(c);
+                !cl.body.is_empty() && head_slots(&cl.head) < cl.nvars as usize
+            });
             (safe.get(pos.0 as usize).copied().unwrap_or(false) && has_rule && !pp.dynamic)
                 .then_some(pos)
         })

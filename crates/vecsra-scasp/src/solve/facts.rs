@@ -435,34 +435,27 @@ pub fn row_nodes(
         return Vec::new();
     };
     let ne: std::sync::Arc<str> = std::sync::Arc::from(BuiltinId::NotUnify.name());
-    let mut first = None;
-    let mut k = 0u32;
-    for r in from..to {
-        if first.is_none() {
-            first = skipped_row_node(prog, skip, r, parent, &ne);
-            k += first.is_some() as u32;
-        } else if skipped_row_exists(prog, skip, r, parent) {
-            k += 1;
-        }
+    // the rows that make a node: those skippable on an atom or an integer (every row is a
+    // `not o_p_i(..)` goal, `compile::facts::dual_skip`), under a parent with arguments
+    let to = to.min(skip.rows);
+    if from >= to || !matches!(&parent.term, Term::Compound(_, a) if !a.is_empty()) {
+        return Vec::new();
     }
-    match first {
+    let k = skip.named[to as usize] - skip.named[from as usize];
+    if k == 0 {
+        return Vec::new();
+    }
+    // the first such row: the named count steps up after it
+    let base = skip.named[from as usize];
+    let j = skip.named[from as usize..=to as usize].partition_point(|&c| c == base);
+    let first = from + j as u32 - 1;
+    match skipped_row_node(prog, skip, first, parent, &ne) {
         Some(mut n) => {
             n.kind = NodeKind::Rows(k);
             vec![n]
         }
         None => Vec::new(),
     }
-}
-
-/// True when [`skipped_row_node`] makes a node for row `row` (without making it).
-fn skipped_row_exists(prog: &CompiledProgram, skip: &DualSkip, row: u32, parent: &Node) -> bool {
-    let outer = prog.clause(skip.clause);
-    matches!(outer.body.get(row as usize), Some(GoalTpl::Not(..)))
-        && skip
-            .row_key
-            .get(row as usize)
-            .is_some_and(|k| k.as_ref().is_some_and(|k| key_term(prog, k).is_some()))
-        && matches!(&parent.term, Term::Compound(_, a) if !a.is_empty())
 }
 
 #[cfg(test)]
