@@ -219,11 +219,7 @@ fn visit(prog: &CompiledProgram, p: PredId, st: &mut [State]) -> bool {
 fn head_slots(head: &[TermTpl]) -> usize {
     fn walk(t: &TermTpl, seen: &mut Vec<u32>) {
         match t {
-            TermTpl::Var(v) => {
-                if !seen.contains(&v.0) {
-                    seen.push(v.0);
-                }
-            }
+            TermTpl::Var(v) if !seen.contains(&v.0) => seen.push(v.0),
             TermTpl::Compound(_, args) => args.iter().for_each(|a| walk(a, seen)),
             _ => {}
         }
