@@ -522,3 +522,82 @@ fn failure_probes_prune_the_uav_cycle_decision() {
         "probes: {with} steps, without: {without} steps"
     );
 }
+
+/// Negation and continuation probes (`compile::probe`): in a world where most target beds
+/// have a person near (a ground `not near(B)` whose positive `near(B)` has a proof) and one
+/// sprayable bed is out of reach (a lift-safe `reachable(B)` waits after its costly
+/// `not near(B)`), the probes cut most of the search; every mode prints the same under
+/// `prev`, for the first answer and for all of them.
+#[test]
+fn negation_and_continuation_probes_prune_and_change_no_output() {
+    use std::fmt::Write as _;
+    use vecsra_scasp::solve::{Machine, MachineOptions, Stop};
+    let mut src = String::new();
+    // 40 persons on a line, 12 beds; beds 0..9 have a person within 3, beds 10 and 11 none
+    for i in 0..40 {
+        writeln!(src, "person(p{i}). at(p{i}, {}).", i * 10).unwrap();
+    }
+    for j in 0..12 {
+        let x = if j < 10 { j * 40 + 1 } else { 1000 + j * 100 };
+        writeln!(src, "bed(b{j}). target(b{j}). at(b{j}, {x}).").unwrap();
+    }
+    src.push_str(
+        "on(o1, b3). rock(o1). on(o2, b7). rock(o2). on(o3, b11).\n\
+         blocked(B) :- on(O, B), rock(O).\n\
+         near(B) :- person(P), at(P, X), at(B, Y), D is X - Y, D < 3, D > -3.\n\
+         ok(B) :- target(B), not blocked(B), not near(B).\n\
+         reachable(B) :- at(B, Y), Y < 2050.\n\
+         pick(B) :- ok(B), reachable(B).\n\
+         pick(none) :- not some_ok.\n\
+         some_ok :- ok(_).\n\
+         ?- pick(B).\n",
+    );
+    let (p, d) = parse_program_with("probes.pl", &src, &NoFiles);
+    assert!(d.iter().all(|d| !d.is_error()), "{d:?}");
+    let out = compile(&p, &CompileOptions::default());
+    assert!(out.program.probes.has_neg_probes(), "near/1 is probed");
+    let prog = Arc::new(out.program);
+    let q = Arc::new(prog.query.clone().expect("query"));
+    let steps = |no_probes| {
+        let mut m = Machine::new(
+            prog.clone(),
+            q.clone(),
+            MachineOptions {
+                forall: ForallAlgo::Prev,
+                no_probes,
+                ..Default::default()
+            },
+        );
+        assert_eq!(m.next_answer(), Stop::Answer);
+        m.steps
+    };
+    let (without, with) = (steps(true), steps(false));
+    assert!(
+        with * 2 < without,
+        "probes: {with} steps, without: {without} steps"
+    );
+    let mut failures = Vec::new();
+    let mut compared = 0;
+    // (negation probes run under `prev` only; `all` is covered by tests/probe_differential.rs)
+    for forall in [ForallAlgo::Prev] {
+        for max_answers in [1, 0] {
+            for (mode, tree, human, json) in modes() {
+                let o = |no_probes| RunOptions {
+                    no_probes,
+                    ..run_options(max_answers, tree, human, json, forall)
+                };
+                let a = run(prog.clone(), q.clone(), &o(true));
+                let b = run(prog.clone(), q.clone(), &o(false));
+                assert!(!a.contains("limit reached"), "{a}");
+                if a != b {
+                    failures.push(format!(
+                        "[{mode}, {forall:?}, -s{max_answers}]:\n--- no probes\n{a}\n--- probes\n{b}"
+                    ));
+                }
+                compared += 1;
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    assert_eq!(compared, 12);
+}

@@ -35,6 +35,12 @@
 //! bed `B`, the positive scan stops at that person; the dual would have gone through every
 //! person before it up to the nested levels of `dist2/3`'s dual.
 //!
+//! Negation probes rely on the dual being sound: under forall `prev` it is; under `all`
+//! (the reference's algorithm, kept as it is, scasp-engine.md §3.6.4) a dual whose
+//! `forall` covers two variables can succeed although `p(t)` has a proof (`p(a). p(c).
+//! q(c, c). s :- p(X), q(Y, X). ?- not s.` has a model there), so they only run under
+//! `prev`; so does the continuation probe of a waiting `not q(s)`.
+//!
 //! A *continuation probe* runs when such a dual is about to be expanded after all (its
 //! negation probe found no proof, so the dual will succeed and may be long): the first call
 //! of a lift-safe predicate among the goals waiting after it (the rest of its clause and of

@@ -1284,7 +1284,12 @@ impl Machine {
                     && let Some(pos) = prog.probes.neg_probe(pid)
                     && self.heap.is_ground(&prog.symbols, atom)
                 {
-                    if self.neg_useless[pid.0 as usize] < PROBE_MAX_USELESS as i32 {
+                    // Under `all` a dual can succeed where `p(t)` has a proof (the
+                    // reference's unsound forall, scasp-engine.md §3.6.4, kept on purpose):
+                    // no negation probe there.
+                    if self.opts.forall == ForallAlgo::Prev
+                        && self.neg_useless[pid.0 as usize] < PROBE_MAX_USELESS as i32
+                    {
                         return self.neg_probe_start(pid, pos, atom, next);
                     }
                     if let Some(started) = self.cont_probe_start(pid, atom, self.last_gh, next) {
@@ -1354,7 +1359,7 @@ impl Machine {
                         found = Some((FK::Goal { g, env, nvars }, false));
                         break;
                     }
-                    GoalTpl::Not(p, args) => {
+                    GoalTpl::Not(p, args) if self.opts.forall == ForallAlgo::Prev => {
                         if let Some(q) = prog.probes.neg_probe(*p) {
                             let a = self.build_atom(*p, args, env);
                             if self.heap.is_ground(&prog.symbols, a) {
