@@ -15,6 +15,9 @@
 //!    every output mode must be identical (only the steps may differ), and on
 //!    `benches/programs/uav_cycle.pl` the probes must prune.
 
+mod common;
+
+use common::{modes, zero_timings};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use vecsra_scasp::api::{Engine, EngineOptions, QueryLimits, QueryStatus};
@@ -132,17 +135,6 @@ fn run_options(
     }
 }
 
-fn modes() -> Vec<(&'static str, Option<TreeMode>, bool, bool)> {
-    vec![
-        ("plain", None, false, false),
-        ("tree", Some(TreeMode::Mid), false, false),
-        ("pos", Some(TreeMode::Pos), false, false),
-        ("long", Some(TreeMode::Long), false, false),
-        ("human", Some(TreeMode::Mid), true, false),
-        ("json", Some(TreeMode::Mid), false, true),
-    ]
-}
-
 /// Output with timings removed, and the JSON source positions of facts (swapped-in facts
 /// come from another text).
 fn normalize(s: &str) -> String {
@@ -151,27 +143,7 @@ fn normalize(s: &str) -> String {
         .filter(|l| !l.contains("\"source_file\"") && !l.contains("\"source_line\""))
         .map(|l| format!("{l}\n"))
         .collect();
-    let s = s.as_str();
-    let mut out = String::with_capacity(s.len());
-    let b = s.as_bytes();
-    let mut i = 0;
-    while i < b.len() {
-        // "(0.001 sec)", "(0.001 seconds)", "\"time\":0.001"
-        if b[i].is_ascii_digit() && i > 0 && (b[i - 1] == b'(' || b[i - 1] == b':') {
-            let mut j = i;
-            while j < b.len() && (b[j].is_ascii_digit() || b[j] == b'.') {
-                j += 1;
-            }
-            if s[j..].starts_with(" sec") || b[i - 1] == b':' && s[i..j].contains('.') {
-                out.push('0');
-                i = j;
-                continue;
-            }
-        }
-        out.push(b[i] as char);
-        i += 1;
-    }
-    out
+    zero_timings(&s)
 }
 
 fn run(
@@ -491,18 +463,13 @@ fn failure_probes_change_no_output() {
     );
 }
 
-/// On `uav_cycle.pl` the drone is in range of no bed, so `suggest(spray(B), ..)`'s probe of
-/// `in_range(B)` gives the clause up before `not person_near(B)` is proved for each target
-/// bed: the same first answer in far fewer steps.
-#[test]
-fn failure_probes_prune_the_uav_cycle_decision() {
+/// Asserts that the probes take `q` under `prev` to its first answer in fewer than half the
+/// steps it takes without them.
+fn assert_probes_halve_the_steps(
+    prog: &Arc<vecsra_scasp::compile::code::CompiledProgram>,
+    q: &Arc<vecsra_scasp::compile::code::QueryTpl>,
+) {
     use vecsra_scasp::solve::{Machine, MachineOptions, Stop};
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/programs/uav_cycle.pl");
-    let text = std::fs::read_to_string(&path).expect("uav_cycle.pl");
-    let (p, _) = parse_program_with("uav_cycle.pl", &text, &NoFiles);
-    let out = compile(&p, &CompileOptions::default());
-    let prog = Arc::new(out.program);
-    let q = Arc::new(prog.query.clone().expect("query"));
     let steps = |no_probes| {
         let mut m = Machine::new(
             prog.clone(),
@@ -523,6 +490,20 @@ fn failure_probes_prune_the_uav_cycle_decision() {
     );
 }
 
+/// On `uav_cycle.pl` the drone is in range of no bed, so `suggest(spray(B), ..)`'s probe of
+/// `in_range(B)` gives the clause up before `not person_near(B)` is proved for each target
+/// bed: the same first answer in far fewer steps.
+#[test]
+fn failure_probes_prune_the_uav_cycle_decision() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/programs/uav_cycle.pl");
+    let text = std::fs::read_to_string(&path).expect("uav_cycle.pl");
+    let (p, _) = parse_program_with("uav_cycle.pl", &text, &NoFiles);
+    let out = compile(&p, &CompileOptions::default());
+    let prog = Arc::new(out.program);
+    let q = Arc::new(prog.query.clone().expect("query"));
+    assert_probes_halve_the_steps(&prog, &q);
+}
+
 /// Negation and continuation probes (`compile::probe`): in a world where most target beds
 /// have a person near (a ground `not near(B)` whose positive `near(B)` has a proof) and one
 /// sprayable bed is out of reach (a lift-safe `reachable(B)` waits after its costly
@@ -531,7 +512,6 @@ fn failure_probes_prune_the_uav_cycle_decision() {
 #[test]
 fn negation_and_continuation_probes_prune_and_change_no_output() {
     use std::fmt::Write as _;
-    use vecsra_scasp::solve::{Machine, MachineOptions, Stop};
     let mut src = String::new();
     // 40 persons on a line, 12 beds; beds 0..9 have a person within 3, beds 10 and 11 none
     for i in 0..40 {
@@ -558,24 +538,7 @@ fn negation_and_continuation_probes_prune_and_change_no_output() {
     assert!(out.program.probes.has_neg_probes(), "near/1 is probed");
     let prog = Arc::new(out.program);
     let q = Arc::new(prog.query.clone().expect("query"));
-    let steps = |no_probes| {
-        let mut m = Machine::new(
-            prog.clone(),
-            q.clone(),
-            MachineOptions {
-                forall: ForallAlgo::Prev,
-                no_probes,
-                ..Default::default()
-            },
-        );
-        assert_eq!(m.next_answer(), Stop::Answer);
-        m.steps
-    };
-    let (without, with) = (steps(true), steps(false));
-    assert!(
-        with * 2 < without,
-        "probes: {with} steps, without: {without} steps"
-    );
+    assert_probes_halve_the_steps(&prog, &q);
     let mut failures = Vec::new();
     let mut compared = 0;
     // (negation probes run under `prev` only; `all` is covered by tests/probe_differential.rs)

@@ -18,6 +18,9 @@
 //! dropped while some difference remains) and the shrunk program and both outputs are
 //! reported.
 
+mod common;
+
+use common::{modes, zero_timings};
 use std::sync::Arc;
 use vecsra_scasp::compile::code::{CompiledProgram, QueryTpl};
 use vecsra_scasp::compile::{CompileOptions, compile};
@@ -615,41 +618,6 @@ fn steps(
     }
 }
 
-fn modes() -> Vec<(&'static str, Option<TreeMode>, bool, bool)> {
-    vec![
-        ("plain", None, false, false),
-        ("tree", Some(TreeMode::Mid), false, false),
-        ("pos", Some(TreeMode::Pos), false, false),
-        ("long", Some(TreeMode::Long), false, false),
-        ("human", Some(TreeMode::Mid), true, false),
-        ("json", Some(TreeMode::Mid), false, true),
-    ]
-}
-
-/// Output with timings removed.
-fn normalize(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    let b = s.as_bytes();
-    let mut i = 0;
-    while i < b.len() {
-        // "(0.001 sec)", "(0.001 seconds)", "\"time\":0.001"
-        if b[i].is_ascii_digit() && i > 0 && (b[i - 1] == b'(' || b[i - 1] == b':') {
-            let mut j = i;
-            while j < b.len() && (b[j].is_ascii_digit() || b[j] == b'.') {
-                j += 1;
-            }
-            if s[j..].starts_with(" sec") || b[i - 1] == b':' && s[i..j].contains('.') {
-                out.push('0');
-                i = j;
-                continue;
-            }
-        }
-        out.push(b[i] as char);
-        i += 1;
-    }
-    out
-}
-
 fn render(
     prog: &Arc<CompiledProgram>,
     q: &Arc<QueryTpl>,
@@ -676,7 +644,7 @@ fn render(
     let mut out = Vec::new();
     let mut err = Vec::new();
     let code = run_query(prog.clone(), q.clone(), &o, &mut out, &mut err).expect("memory");
-    normalize(&format!(
+    zero_timings(&format!(
         "{}\n%%%% stderr\n{}\n%%%% exit {code}",
         String::from_utf8_lossy(&out),
         String::from_utf8_lossy(&err)

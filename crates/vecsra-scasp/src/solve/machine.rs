@@ -459,6 +459,12 @@ const PROBE_BUDGET: u64 = 1 << 18;
 /// A probe site whose probe has succeeded (pruned nothing) this many times in one query is
 /// not probed again in that query.
 const PROBE_MAX_USELESS: u32 = 8;
+/// A negation or continuation probe decided something: one useless probe fewer on its
+/// score (down to `-PROBE_MAX_USELESS`).
+fn useful(score: &mut i32) {
+    *score = (*score - 1).max(-(PROBE_MAX_USELESS as i32));
+}
+
 /// Frames of the continuation a continuation probe looks through for a lift-safe call.
 const CONT_PROBE_WALK: usize = 32;
 
@@ -913,7 +919,7 @@ impl Machine {
                     return self.expand(pid, atom, gh, self.cur);
                 }
                 // the waiting goal has no proof with the bindings made so far: no way on
-                self.cont_useless = (self.cont_useless - 1).max(-(PROBE_MAX_USELESS as i32));
+                useful(&mut self.cont_useless);
                 false
             }
             Alt::Clauses {
@@ -993,10 +999,8 @@ impl Machine {
             FK::NegProbeOk { cp, pid } => {
                 // `p(t)` has a proof: `not p(t)` fails; backtracking past the probe's choice
                 // point undoes the proof
-                self.probe_cp = NONE;
-                self.choices.truncate(cp as usize);
-                let u = &mut self.neg_useless[pid.0 as usize];
-                *u = (*u - 1).max(-(PROBE_MAX_USELESS as i32));
+                self.end_probe(cp);
+                useful(&mut self.neg_useless[pid.0 as usize]);
                 false
             }
             FK::ContProbeOk {
@@ -1004,27 +1008,18 @@ impl Machine {
                 pid,
                 atom,
                 gh,
-                inverted: true,
+                inverted,
             } => {
-                // `q(s)` has a proof, so the waiting `not q(s)` fails on every way on
-                let _ = (pid, atom, gh);
-                self.probe_cp = NONE;
-                self.choices.truncate(cp as usize);
-                self.cont_useless = (self.cont_useless - 1).max(-(PROBE_MAX_USELESS as i32));
-                false
-            }
-            FK::ContProbeOk {
-                cp,
-                pid,
-                atom,
-                gh,
-                inverted: false,
-            } => {
+                if inverted {
+                    // `q(s)` has a proof, so the waiting `not q(s)` fails on every way on
+                    self.end_probe(cp);
+                    useful(&mut self.cont_useless);
+                    return false;
+                }
                 self.cont_useless += 1;
                 let ch = self.choices[cp as usize].clone();
-                self.choices.truncate(cp as usize);
+                self.end_probe(cp);
                 self.restore(&ch.snap);
-                self.probe_cp = NONE;
                 self.expand(pid, atom, gh, ch.goals)
             }
             FK::DualRows {
@@ -1318,6 +1313,13 @@ impl Machine {
         }
         let list = self.clause_list(pid, atom);
         self.try_clauses(pid, atom, list, 0, exit)
+    }
+
+    /// The probe whose choice point is `cp` is over: drop it and the choice points of its
+    /// proof.
+    fn end_probe(&mut self, cp: u32) {
+        self.probe_cp = NONE;
+        self.choices.truncate(cp as usize);
     }
 
     /// Starts a continuation probe (`compile::probe`) before the dual goal `atom` of `pid`
