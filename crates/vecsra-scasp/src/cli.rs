@@ -159,7 +159,7 @@ Usage: vecsra-scasp [options] file ...
   --unknown=MODE      undefined predicates: warning (default), fail, error
   --forall=ALGO       forall algorithm: all (default) or prev
   --prelude=lists     add member/2, append/3 and length/2
-  --max-steps=N       stop a query after N steps (goal expansions + CHS checks)
+  --max-steps=N       stop a query after N steps (goals, CHS checks, CLP(Q) rows)
   --timeout=SECONDS   stop a query after SECONDS
   --plaindual         duals without the positive prefix
   --no-nmr            do not run the NMR check

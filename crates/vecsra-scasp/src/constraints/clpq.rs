@@ -423,6 +423,9 @@ pub struct ClpStore {
     rows: Vec<Row>,
     /// Variables fixed by the store, in the order they were found.
     fixed: Vec<(ClpVar, BigRational)>,
+    /// Work done by the posts so far (rows visited by the satisfiability check and by each
+    /// projection; never undone): the solver counts it as steps.
+    work: u64,
 }
 
 impl ClpStore {
@@ -448,6 +451,12 @@ impl ClpStore {
     /// True when nothing has been posted (since creation or the last full undo).
     pub fn is_empty(&self) -> bool {
         self.rows.is_empty()
+    }
+
+    /// Work done by the posts so far: the rows each satisfiability check and each projection
+    /// of a post went over (monotonic; undoing a post keeps its work).
+    pub fn work(&self) -> u64 {
+        self.work
     }
 
     /// The value the store fixed for `x`, if any.
@@ -518,6 +527,7 @@ impl ClpStore {
         self.rows.push(row);
         let component = self.component_of(&self.rows[self.rows.len() - 1].e.vars().collect());
         let rows = self.rows_over(&component);
+        self.work += (self.rows.len() + rows.len() * component.len()) as u64;
         match satisfiable(&rows) {
             Ok(true) => {}
             Ok(false) => {
@@ -539,6 +549,7 @@ impl ClpStore {
                 .filter(|v| component.contains(v))
                 .collect();
             let mut found = None;
+            self.work += (active.len() * (1 + vars.len())) as u64;
             for v in vars {
                 match project_rows(&active, v) {
                     Ok(p) => {

@@ -73,7 +73,18 @@ impl Machine {
         let (Some(l), Some(r)) = (self.linexpr(x), self.linexpr(y)) else {
             return false;
         };
-        self.clp.post(&mut self.heap, &l, op, &r)
+        self.clp_post(&l, op, &r)
+    }
+
+    /// Posts `l op r` to the store; the store's work since the last post (this one's and
+    /// that of the unifications of constrained variables in between) counts as steps, so
+    /// that `max_steps` bounds a query whose time goes to the CLP(Q) store.
+    fn clp_post(&mut self, l: &LinExpr, op: CmpOp, r: &LinExpr) -> bool {
+        let ok = self.clp.post(&mut self.heap, l, op, r);
+        let w = self.clp.tc.store().work();
+        self.steps += w - self.clp_work_seen.min(w);
+        self.clp_work_seen = w;
+        ok
     }
 
     /// Posts a CLP(Q) constraint.
@@ -92,7 +103,7 @@ impl Machine {
                     return false;
                 }
                 self.push_choice(Alt::ClpSecond { a: x, b: y, op: 1 }, self.cur);
-                return self.clp.post(&mut self.heap, &l, CmpOp::Lt, &r);
+                return self.clp_post(&l, CmpOp::Lt, &r);
             }
             _ => return false,
         };
@@ -285,5 +296,39 @@ mod tests {
             .map(|a| a.unwrap().binding_text("E"))
             .collect();
         assert_eq!(xs, vec!["E | {E ∉ [c]}", "c"]);
+    }
+
+    /// The store's work counts as steps: a chain of 20 linked `#>` constraints costs far
+    /// more steps than the same chain of `is` (each post checks and projects every row of
+    /// the chain so far), so `max_steps` bounds a query whose time goes to the store.
+    #[test]
+    fn clp_store_work_counts_as_steps() {
+        let steps = |src: &str, q: &str, max_steps: Option<u64>| {
+            let prog = Engine::default().load_str("t", src, &[]).unwrap();
+            let mut it = prog
+                .session()
+                .query(
+                    q,
+                    QueryLimits {
+                        max_steps,
+                        ..Default::default()
+                    },
+                )
+                .unwrap();
+            let first = it.next();
+            (first.is_some_and(|a| a.is_ok()), it.steps(), it.status())
+        };
+        let clp = "chain(0, _).\nchain(N, X) :- N > 0, Y #> X, M is N - 1, chain(M, Y).\n";
+        let plain = "chain(0, _).\nchain(N, X) :- N > 0, Y is X + 1, M is N - 1, chain(M, Y).\n";
+        let (ok_clp, clp_steps, _) = steps(clp, "chain(20, A)", None);
+        let (ok_plain, plain_steps, _) = steps(plain, "chain(20, 0)", None);
+        assert!(ok_clp && ok_plain);
+        assert!(
+            clp_steps > 4 * plain_steps,
+            "CLP chain {clp_steps} steps, plain chain {plain_steps}"
+        );
+        let (ok, _, status) = steps(clp, "chain(20, A)", Some(clp_steps / 2));
+        assert!(!ok);
+        assert_eq!(status, crate::api::QueryStatus::Limit);
     }
 }

@@ -500,7 +500,8 @@ pub struct Machine {
     pub opts: MachineOptions,
     /// Steps so far: goal dispatches plus the ancestor and proved-log entries visited by
     /// the CHS checks (`chs.rs`; a derivation deepening without end does work quadratic in
-    /// its depth there, not in goal dispatches).
+    /// its depth there, not in goal dispatches) plus the rows the CLP(Q) store went over
+    /// (`solve::clp`).
     pub steps: u64,
     /// `steps` value at which [`Machine::check_limits`] runs next (every 1024 steps; one
     /// CHS check may add many).
@@ -526,6 +527,8 @@ pub struct Machine {
     /// Useless continuation probes minus useful ones this query (at [`PROBE_MAX_USELESS`]
     /// they stop).
     cont_useless: i32,
+    /// The CLP(Q) store's work already counted in `steps` (`solve::clp`).
+    pub(crate) clp_work_seen: u64,
     /// Per outer fact dual, its rows in standard order of their keys (`solve::facts`).
     pub(crate) row_orders: rustc_hash::FxHashMap<PredId, Arc<[u32]>>,
     /// Scratch of the batched exclusions of `solve::facts` (keys seen, rows that joined).
@@ -565,6 +568,7 @@ impl Machine {
             probe_useless: Vec::new(),
             neg_useless: Vec::new(),
             cont_useless: 0,
+            clp_work_seen: 0,
             row_orders: Default::default(),
             batch_seen: Default::default(),
             batch_vals: Vec::new(),
