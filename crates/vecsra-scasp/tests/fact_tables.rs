@@ -146,6 +146,18 @@ fn normalize(s: &str) -> String {
     zero_timings(&s)
 }
 
+/// The file name, text and program of the file at `path`, when it reads without errors
+/// and has a query.
+fn read_with_query(path: &Path) -> Option<(String, String, Program)> {
+    let text = std::fs::read_to_string(path).expect("program");
+    let name = path.file_name().unwrap().to_string_lossy().to_string();
+    let (p, d) = parse_program_with(&name, &text, &NoFiles);
+    if d.iter().any(|d| d.is_error()) || p.query.is_none() {
+        return None;
+    }
+    Some((name, text, p))
+}
+
 fn run(
     prog: Arc<vecsra_scasp::compile::code::CompiledProgram>,
     q: Arc<vecsra_scasp::compile::code::QueryTpl>,
@@ -168,12 +180,9 @@ fn dynamic_fact_tables_print_what_static_facts_print() {
     let mut unreadable = 0;
     let mut failures = Vec::new();
     for path in programs() {
-        let text = std::fs::read_to_string(&path).expect("program");
-        let name = path.file_name().unwrap().to_string_lossy().to_string();
-        let (p, d) = parse_program_with(&name, &text, &NoFiles);
-        if d.iter().any(|d| d.is_error()) || p.query.is_none() {
+        let Some((name, text, p)) = read_with_query(&path) else {
             continue;
-        }
+        };
         let out = compile(&p, &CompileOptions::default());
         if out.diagnostics.iter().any(|d| d.is_error()) {
             continue;
@@ -408,12 +417,9 @@ fn failure_probes_change_no_output() {
     let mut failures = Vec::new();
     let (mut compared, mut with_sites) = (0, 0);
     for (i, path) in paths.into_iter().enumerate() {
-        let text = std::fs::read_to_string(&path).expect("program");
-        let name = path.file_name().unwrap().to_string_lossy().to_string();
-        let (p, d) = parse_program_with(&name, &text, &NoFiles);
-        if d.iter().any(|d| d.is_error()) || p.query.is_none() {
+        let Some((name, text, p)) = read_with_query(&path) else {
             continue;
-        }
+        };
         let out = compile(&p, &CompileOptions::default());
         let Some(q) = out.program.query.clone() else {
             continue;

@@ -63,8 +63,8 @@ pub struct Probes {
     pub sites: Vec<ProbeSite>,
     /// Per base predicate (by [`PredId`]): for a dual `not p` whose positive `p` is
     /// lift-safe and has a rule with a variable of its body only, that positive predicate
-    /// (a *negation probe*: a ground
-    /// `not p(t)` fails at once when `p(t)` has a proof, see the module doc).
+    /// (a *negation probe*: a ground `not p(t)` fails at once when `p(t)` has a proof, see
+    /// the module doc). Empty when no dual has one.
     pub negs: Vec<Option<PredId>>,
     /// Per base predicate: lift-safe (continuation probes, see the module doc).
     pub safe: Vec<bool>,
@@ -108,9 +108,9 @@ impl Probes {
         self.safe.get(p.0 as usize).copied().unwrap_or(false)
     }
 
-    /// True when some dual has a negation probe.
+    /// True when some dual has a negation probe (checked when each query starts).
     pub fn has_neg_probes(&self) -> bool {
-        self.negs.iter().any(Option::is_some)
+        !self.negs.is_empty()
     }
 }
 
@@ -283,6 +283,9 @@ pub fn analyze(prog: &CompiledProgram) -> Probes {
                 .then_some(pos)
         })
         .collect();
+    if out.negs.iter().all(Option::is_none) {
+        out.negs.clear();
+    }
     out.safe = safe;
     out
 }

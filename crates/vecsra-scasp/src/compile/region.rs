@@ -733,6 +733,16 @@ pub fn patch_version(
     })();
     let Some(changed) = ok else { return false };
     // the fact tables of the changed predicates (they read the patched program)
+    add_changed_tables(prog, base, &changed)
+}
+
+/// Builds the fact tables of the dynamic predicates `changed` marks (both polarities) into
+/// `prog`'s region; they read `prog` as it is now. False when the region is shared.
+fn add_changed_tables(
+    prog: &mut CompiledProgram,
+    base: &CompiledProgram,
+    changed: &[bool],
+) -> bool {
     let Some(mut facts) = prog
         .region
         .as_mut()
@@ -741,8 +751,7 @@ pub fn patch_version(
     else {
         return false;
     };
-    for i in (0..n_dyn).filter(|&i| changed[i]) {
-        let pos = base.dynamic[i];
+    for (&pos, _) in base.dynamic.iter().zip(changed).filter(|(_, c)| **c) {
         facts.add_pred(prog, pos);
         if let Some(neg) = base.preds[pos.0 as usize].complement {
             facts.add_pred(prog, neg);
@@ -1068,21 +1077,7 @@ pub fn rebuild_version(
     new.facts = facts;
     *Arc::get_mut(prog.region.as_mut().expect("checked")).expect("checked") = new;
     drop(old);
-    let mut facts = match prog.region.as_mut().and_then(Arc::get_mut) {
-        Some(r) => std::mem::take(&mut r.facts),
-        None => return false,
-    };
-    for i in (0..n_dyn).filter(|&i| changed[i]) {
-        let pos = base.dynamic[i];
-        facts.add_pred(prog, pos);
-        if let Some(neg) = base.preds[pos.0 as usize].complement {
-            facts.add_pred(prog, neg);
-        }
-    }
-    if let Some(r) = prog.region.as_mut().and_then(Arc::get_mut) {
-        r.facts = facts;
-    }
-    true
+    add_changed_tables(prog, base, &changed)
 }
 
 /// The number of clauses of the clause dual of a fact with head `head` (its normalized
