@@ -77,7 +77,8 @@ pub struct CliOptions {
     pub timeout: Option<f64>,
     /// `--plaindual`.
     pub plain_dual: bool,
-    /// `--no-probes`: no failure probes (`compile::probe`; same output, more steps).
+    /// `--no-probes`: no failure, negation or continuation probes (`compile::probe`; same
+    /// output, more steps).
     pub no_probes: bool,
     /// `--no-nmr`.
     pub no_nmr: bool,
@@ -163,7 +164,7 @@ Usage: vecsra-scasp [options] file ...
   --timeout=SECONDS   stop a query after SECONDS
   --plaindual         duals without the positive prefix
   --no-nmr            do not run the NMR check
-  --no-probes         no failure probes (same answers and trees, more steps)
+  --no-probes         no probes of any kind (same answers and trees, more steps)
   --complete-olon     find every odd loop (SCCs) instead of the reference system's search
   --server            speak the JSON-lines protocol on stdin/stdout
   --stats             print reading/compiling times and program sizes on stderr

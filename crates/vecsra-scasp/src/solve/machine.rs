@@ -446,7 +446,7 @@ pub struct MachineOptions {
     /// difference (the ground probe records `not p(t)` without its `not o_p_i` children),
     /// so the CLI and the server set this for `--long`.
     pub generic_duals: bool,
-    /// Do not run the failure probes of `compile::probe` (answers, models and trees are the
+    /// Do not run any probe of `compile::probe` (answers, models and trees are the
     /// same either way; only the steps differ): for differential tests.
     pub no_probes: bool,
 }
