@@ -1,7 +1,11 @@
 /*  vecsra_scasp_driver.pl -- the reference s(CASP) behind vecsra's JSON-lines protocol
 
-    Run:  swipl engines/swipl/vecsra_scasp_driver.pl
-          swipl engines/swipl/vecsra_scasp_driver.pl --check   (exit 0 when library(scasp) loads)
+    Run:  swipl [-p library=SCASP_PROLOG_DIR] engines/swipl/vecsra_scasp_driver.pl
+          ... --check   (exit 0 when library(scasp) loads and answers a trivial query,
+                         3 when it is not found, 4 when it does not answer)
+
+    vecsra embeds this file in its binaries and starts it for `--engine swipl`
+    (crates/vecsra-core/src/reasoner/pipe.rs, EngineCommand::swipl).
 
     It reads one JSON object per line on stdin and answers one JSON object per line on stdout,
     speaking the same protocol as `vecsra-scasp --server` (crates/vecsra-scasp/src/server):
@@ -12,14 +16,14 @@
 
     The program of a `load` lives in its own module, which imports library(scasp), so the
     usual s(CASP) syntax (classical negation, `:-` denials, `#pred`, `#show`, `#abducible`)
-    goes through the pack's own term expansion.  Predicates named in `dynamic` are declared
-    with scasp_dynamic/1; `facts` replaces their clauses with scasp_retractall/1 and
+    goes through the pack's own term expansion.  Predicates named in `dynamic` (and their
+    classical negations) are declared dynamic, as `:- scasp_dynamic P as shared` does; `facts` replaces their clauses with scasp_retractall/1 and
     scasp_assert/1.  `query` runs scasp/2 under call_with_time_limit/2 and limit/2 and keeps
     the answers found before a timeout.
 
     Differences from the bundled server, by design of the pack's Prolog API:
-    - `model` items are typed JSON terms of the model literals (no `truth` field);
-    - `tree` is the justification term printed as text, not the §4.5 node structure;
+    - `tree` is the compact form of the library's justification tree (its literals, with
+      the same marks), which can differ in detail from the bundled engine's tree;
     - `max_steps`, `forall`, `nmr`, `human` and `cancel` are not supported and say so.
 */
 
@@ -42,13 +46,7 @@
 main :-
     current_prolog_flag(argv, Argv),
     (   memberchk('--check', Argv)
-    ->  (   scasp_available
-        ->  format(user_error, "vecsra_scasp_driver: library(scasp) is available~n", []),
-            halt(0)
-        ;   missing_message(Msg),
-            format(user_error, "vecsra_scasp_driver: ~w~n", [Msg]),
-            halt(3)
-        )
+    ->  check_and_halt
     ;   true
     ),
     (   scasp_available
@@ -60,10 +58,38 @@ main :-
     set_stream(user_output, encoding(utf8)),
     serve.
 
+%   check_and_halt: the `--check` probe.  Exit 0 when library(scasp) loads and answers a
+%   trivial program (`probe_ok(1).  ?- probe_ok(X).` gives X = 1), 3 when the library is
+%   not found, 4 when it is found but does not answer as it should.
+
+check_and_halt :-
+    (   scasp_available
+    ->  (   catch(check_query, E, (print_message(error, E), fail))
+        ->  format(user_error, "vecsra_scasp_driver: library(scasp) answers~n", []),
+            halt(0)
+        ;   format(user_error,
+                   "vecsra_scasp_driver: library(scasp) loads but does not answer ?- probe_ok(X).~n",
+                   []),
+            halt(4)
+        )
+    ;   missing_message(Msg),
+        format(user_error, "vecsra_scasp_driver: ~w~n", [Msg]),
+        halt(3)
+    ).
+
+check_query :-
+    use_module(library(scasp)),
+    Module = vecsra_driver_check,
+    Module:use_module(library(scasp)),
+    Module:dynamic(probe_ok/1),
+    assertz(Module:probe_ok(1)),
+    findall(X, scasp_dyncall:scasp(Module:probe_ok(X), []), Xs),
+    Xs == [1].
+
 scasp_available :-
     catch(exists_source(library(scasp)), _, fail).
 
-missing_message('library(scasp) is not installed; install it with: swipl pack install scasp').
+missing_message('library(scasp) is not found: give its prolog/ directory with -p library=DIR (vecsra: VECSRA_SCASP_LIB or --scasp-lib), or install the pack with: swipl pack install scasp').
 
 %   serve: the request loop.
 
@@ -212,7 +238,7 @@ load_program(Name, Text, Dynamic, Id) :-
     assertz(collecting),
     get_time(T0),
     catch(( Module:use_module(library(scasp)),
-            forall(member(PI, Dynamic), Module:scasp_dynamic(PI as shared)),
+            forall(member(PI, Dynamic), declare_dynamic(Module, PI)),
             load_files(Module:File, [silent(true)])
           ),
           E,
@@ -231,6 +257,13 @@ load_program(Name, Text, Dynamic, Id) :-
                                       message:"the program did not load",
                                       diagnostics:Diags}})
     ).
+
+%   declare_dynamic(+Module, +Name/Arity): Name/Arity and its classical negation -Name/Arity
+%   become dynamic in Module, as the library's `:- scasp_dynamic Name/Arity as shared`
+%   directive makes them (its scasp_dynamic/1 predicate cannot take the `as shared` form).
+declare_dynamic(Module, Name/Arity) :-
+    atom_concat(-, Name, NName),
+    dynamic([Module:Name/Arity, Module:NName/Arity]).
 
 in_module_clear(Module) :-
     forall(( current_predicate(Module:P), P = N/A, functor(H, N, A),
@@ -362,7 +395,7 @@ collect(Module, Q, Bs, Max, WantTree, T0) :-
     ->  Opts = [model(Model), tree(Tree)]
     ;   Opts = [model(Model)]
     ),
-    Goal = scasp_dyncall:scasp(Module:Q, Opts),
+    Goal = scasp_dyncall:scasp(Module:Q, [source(false)|Opts]),
     forall(limit_answers(Max, Goal),
            ( flag(vecsra_answer_n, N0, N0 + 1), N is N0 + 1,
              get_time(T), Ms is (T - T0) * 1000,
@@ -376,13 +409,49 @@ answer_json(N, Bs, Model, WantTree, Tree, Ms, J) :-
     include(bound_binding, Bs, Bound),
     foldl(binding_json, Bound, _{}, Bindings),
     foldl(binding_text, Bound, _{}, Texts),
-    maplist(term_json, Model, ModelJ),
+    maplist(model_json, Model, ModelJ),
     J0 = _{n:N, bindings:Bindings, text:Texts, constraints:_{}, model:ModelJ, ms:Ms},
     (   WantTree == true
-    ->  format(string(TreeS), "~W", [Tree, [quoted(true), portray(true), max_depth(0)]]),
-        J = J0.put(tree, TreeS)
+    ->  tree_compact(Tree, TreeJ),
+        J = J0.put(tree, TreeJ)
     ;   J = J0
     ).
+
+%   tree_compact(+Tree, -Json): the library's justification tree (Node-Children, with the
+%   source origins removed) as the bundled server's compact form `[text, marks, children]`
+%   (docs/protocol.md): marks "c" for a literal proved by the CHS (coinductive success),
+%   "p" for one proved earlier, "a" for an assumption; `not G` for a negated literal.  The
+%   NMR check node is left out, as the bundled server's default (mid) tree leaves it out.
+
+tree_compact(Tree0, Json) :-
+    copy_term(Tree0, Tree, _Constraints),       % plain variables: constraints are not shown
+    \+ \+ ( numbervars(Tree, 0, _, [singletons(true)]),
+            tree_compact_(Tree, Json0),
+            nb_setval(vecsra_tree, Json0) ),
+    nb_getval(vecsra_tree, Json),
+    nb_setval(vecsra_tree, []).
+
+tree_compact_(Node-Children, [Text, Mark, Kids]) :- !,
+    node_text(Node, Text, Mark),
+    exclude(nmr_check_node, Children, Cs),
+    maplist(tree_compact_, Cs, Kids).
+tree_compact_(Node, J) :-
+    tree_compact_(Node-[], J).
+
+nmr_check_node(o_nmr_check-_).
+nmr_check_node(o_nmr_check).
+
+node_text(goal_origin(G, _), T, M) :- !, node_text(G, T, M).
+node_text(chs(G), T, "c") :- !, goal_text(G, T).
+node_text(proved(G), T, "p") :- !, goal_text(G, T).
+node_text(assume(G), T, "a") :- !, goal_text(G, T).
+node_text(G, T, "") :- goal_text(G, T).
+
+goal_text(not(G), T) :- !,
+    goal_text(G, T0),
+    string_concat("not ", T0, T).
+goal_text(G, T) :-
+    format(string(T), "~W", [G, [quoted(true), portray(true), numbervars(true), max_depth(0)]]).
 
 bound_binding(_Name = V) :- nonvar(V).
 
@@ -393,6 +462,14 @@ binding_json(Name = V, D0, D) :-
 binding_text(Name = V, D0, D) :-
     format(string(S), "~W", [V, [quoted(true), portray(true), max_depth(0)]]),
     D = D0.put(Name, S).
+
+%   model items as the bundled server writes them: {"truth":T, "value":Term}, T being true
+%   for p, false for -p, "unlikely" for not p and "likely" for not -p.
+
+model_json(not(-(G)), _{truth:"likely", value:J}) :- !, term_json(G, J).
+model_json(not(G), _{truth:"unlikely", value:J}) :- !, term_json(G, J).
+model_json(-(G), _{truth:false, value:J}) :- callable(G), !, term_json(G, J).
+model_json(G, _{truth:true, value:J}) :- term_json(G, J).
 
 %   typed JSON terms, as the bundled server writes them
 

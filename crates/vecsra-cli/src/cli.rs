@@ -10,7 +10,7 @@ use std::path::PathBuf;
 use anyhow::{Context, bail};
 use clap::{Args, Parser, Subcommand};
 use vecsra_core::kb::KnowledgeBase;
-use vecsra_core::reasoner::pipe::EngineCommand;
+use vecsra_core::reasoner::pipe::{EngineCommand, SwiplConfig};
 use vecsra_core::reasoner::tcp::TcpEndpoint;
 
 /// Explainable UAV autonomy with s(CASP): run missions in a simulated city.
@@ -51,14 +51,16 @@ pub struct MissionArgs {
     pub no_slice: bool,
     /// `bundled` (this binary's engine, re-executed as `vecsra-cli engine --server`), the
     /// path of a `vecsra-scasp` binary (started as `PATH --server`), `swipl` (the reference
-    /// s(CASP) in SWI-Prolog through `engines/swipl/vecsra_scasp_driver.pl`; `VECSRA_SWIPL`
-    /// names the swipl binary), or `tcp://HOST:PORT` (a `vecsra-scasp --listen` server)
+    /// s(CASP) in SWI-Prolog through the embedded driver, see `--swipl` and `--scasp-lib`), or
+    /// `tcp://HOST:PORT` (a `vecsra-scasp --listen` server)
     #[arg(
         long,
         default_value = "bundled",
         value_name = "bundled|swipl|PATH|tcp://HOST:PORT"
     )]
     pub engine: String,
+    #[command(flatten)]
+    pub swipl: SwiplArgs,
     /// The token for `--engine tcp://...` (default: the `VECSRA_TOKEN` environment variable)
     #[arg(long, value_name = "FILE")]
     pub token_file: Option<PathBuf>,
@@ -68,6 +70,34 @@ pub struct MissionArgs {
     /// Engine time limit per query, milliseconds
     #[arg(long, default_value_t = 5000, value_name = "MS")]
     pub timeout_ms: u64,
+}
+
+/// Where the reference s(CASP) comes from (`--engine swipl`, `--engines ...,swipl`).
+#[derive(Debug, Args, Clone, Default)]
+pub struct SwiplArgs {
+    /// The swipl binary, or a script that starts it, for the swipl engine (default:
+    /// `VECSRA_SWIPL`, else `swipl` on `PATH`)
+    #[arg(long, value_name = "PATH")]
+    pub swipl: Option<PathBuf>,
+    /// The s(CASP) `prolog/` directory for the swipl engine (default: `VECSRA_SCASP_LIB`,
+    /// else the installed `scasp` pack)
+    #[arg(long, value_name = "DIR")]
+    pub scasp_lib: Option<PathBuf>,
+}
+
+impl SwiplArgs {
+    /// The flags over the environment.
+    pub fn config(&self) -> SwiplConfig {
+        SwiplConfig::from_env_or(self.swipl.clone(), self.scasp_lib.clone())
+    }
+
+    /// Probes the engine (see `EngineCommand::swipl`).
+    ///
+    /// # Errors
+    /// swipl or the library is missing, or the probe failed.
+    pub fn command(&self) -> anyhow::Result<EngineCommand> {
+        Ok(EngineCommand::swipl(&self.config())?)
+    }
 }
 
 /// `run` flags.
@@ -198,7 +228,7 @@ impl MissionArgs {
                 .context("--engine bundled: cannot find this program's own path")?;
             EngineCommand::cli_binary(exe)
         } else if self.engine == "swipl" {
-            EngineCommand::swipl()?
+            self.swipl.command()?
         } else {
             let p = PathBuf::from(&self.engine);
             if !p.is_file() {

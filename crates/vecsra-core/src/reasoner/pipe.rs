@@ -160,6 +160,59 @@ pub struct EngineCommand {
     pub args: Vec<String>,
 }
 
+/// Where the reference s(CASP) comes from (`--engine swipl`).
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct SwiplConfig {
+    /// The `swipl` binary, or a script that starts it (default: `swipl` on `PATH`).
+    pub swipl: Option<PathBuf>,
+    /// The s(CASP) `prolog/` directory, added as `-p library=DIR` (default: the installed
+    /// `scasp` pack).
+    pub scasp_lib: Option<PathBuf>,
+}
+
+impl SwiplConfig {
+    /// `VECSRA_SWIPL` and `VECSRA_SCASP_LIB`, each replaced by the flag when one is given.
+    pub fn from_env_or(swipl: Option<PathBuf>, scasp_lib: Option<PathBuf>) -> SwiplConfig {
+        let env = |k: &str| {
+            std::env::var_os(k)
+                .filter(|v| !v.is_empty())
+                .map(PathBuf::from)
+        };
+        SwiplConfig {
+            swipl: swipl.or_else(|| env("VECSRA_SWIPL")),
+            scasp_lib: scasp_lib.or_else(|| env("VECSRA_SCASP_LIB")),
+        }
+    }
+}
+
+/// How long the `--check` probe of the swipl backend may take (it compiles the library).
+const SWIPL_PROBE_LIMIT: Duration = Duration::from_secs(60);
+
+/// The SWI-Prolog driver, embedded so that an installed binary needs no checkout.
+pub const SWIPL_DRIVER: &str = include_str!("../../../../engines/swipl/vecsra_scasp_driver.pl");
+
+/// Writes [`SWIPL_DRIVER`] to `vecsra-driver-<hash>.pl` in the temporary directory (once per
+/// content; written to a unique name, then renamed, so concurrent runs never see half a file)
+/// and returns its path.
+fn swipl_driver_file() -> std::io::Result<PathBuf> {
+    use std::hash::{Hash, Hasher};
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    SWIPL_DRIVER.hash(&mut h);
+    let dir = std::env::temp_dir();
+    let path = dir.join(format!("vecsra-driver-{:016x}.pl", h.finish()));
+    if std::fs::read_to_string(&path).is_ok_and(|t| t == SWIPL_DRIVER) {
+        return Ok(path);
+    }
+    let tmp = dir.join(format!(
+        "vecsra-driver-{:016x}.{}.tmp",
+        h.finish(),
+        std::process::id()
+    ));
+    std::fs::write(&tmp, SWIPL_DRIVER)?;
+    std::fs::rename(&tmp, &path)?;
+    Ok(path)
+}
+
 impl EngineCommand {
     /// `program --server`: an external `vecsra-scasp` binary.
     pub fn scasp_binary(program: impl Into<PathBuf>) -> EngineCommand {
@@ -169,53 +222,136 @@ impl EngineCommand {
         }
     }
 
-    /// The reference s(CASP) in SWI-Prolog: `swipl engines/swipl/vecsra_scasp_driver.pl`.
+    /// The reference s(CASP) in SWI-Prolog: `swipl [-p library=LIB] DRIVER`, where DRIVER is
+    /// the driver embedded in this library (`engines/swipl/vecsra_scasp_driver.pl`, written
+    /// to a file in the temporary directory) unless `VECSRA_SWIPL_DRIVER` names another.
     ///
-    /// `swipl` is taken from `VECSRA_SWIPL` (a path) or else from `PATH`; the driver from
-    /// `VECSRA_SWIPL_DRIVER` or else from this checkout. The driver speaks the same protocol
-    /// as `vecsra-scasp --server` through `library(scasp)`.
+    /// Before it returns, the engine is probed: the driver's `--check` loads `library(scasp)`
+    /// and answers a trivial query. Any wrapper script that starts SWI-Prolog works as
+    /// `cfg.swipl`.
     ///
     /// # Errors
-    /// [`CoreError::EngineUnavailable`] naming what is missing: `swipl`, or the driver file.
-    pub fn swipl() -> Result<EngineCommand, CoreError> {
-        let program = std::env::var_os("VECSRA_SWIPL")
-            .map(PathBuf::from)
-            .unwrap_or_else(|| PathBuf::from("swipl"));
-        let runs = std::process::Command::new(&program)
-            .arg("--version")
-            .stdin(std::process::Stdio::null())
-            .stdout(std::process::Stdio::null())
-            .stderr(std::process::Stdio::null())
-            .status()
-            .map(|s| s.success())
-            .unwrap_or(false);
-        if !runs {
-            return Err(CoreError::EngineUnavailable {
-                message: format!(
-                    "--engine swipl: cannot run `{}`; install SWI-Prolog (Debian: \
-                     swi-prolog-nox) or set VECSRA_SWIPL to the path of swipl",
-                    program.display()
-                ),
-            });
+    /// [`CoreError::EngineUnavailable`] naming what is missing and what to install or set:
+    /// `swipl` cannot be run, the library directory holds no `scasp.pl`, the library is not
+    /// found, or the probe did not answer (with the end of its stderr).
+    pub fn swipl(cfg: &SwiplConfig) -> Result<EngineCommand, CoreError> {
+        let unavailable = |message: String| CoreError::EngineUnavailable { message };
+        let program = cfg.swipl.clone().unwrap_or_else(|| PathBuf::from("swipl"));
+        let mut args = Vec::new();
+        if let Some(lib) = &cfg.scasp_lib {
+            if !lib.join("scasp.pl").is_file() {
+                return Err(unavailable(format!(
+                    "--engine swipl: the s(CASP) library directory {} holds no scasp.pl; \
+                     VECSRA_SCASP_LIB / --scasp-lib must name s(CASP)'s prolog/ directory \
+                     (the one that holds scasp.pl and scasp/)",
+                    lib.display()
+                )));
+            }
+            args.push("-p".to_string());
+            args.push(format!("library={}", lib.display()));
         }
-        let driver = std::env::var_os("VECSRA_SWIPL_DRIVER")
-            .map(PathBuf::from)
-            .unwrap_or_else(|| {
-                PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-                    .join("../../engines/swipl/vecsra_scasp_driver.pl")
-            });
-        if !driver.is_file() {
-            return Err(CoreError::EngineUnavailable {
-                message: format!(
-                    "--engine swipl: the driver {} does not exist; set VECSRA_SWIPL_DRIVER",
-                    driver.display()
+        let driver = match std::env::var_os("VECSRA_SWIPL_DRIVER") {
+            Some(d) => {
+                let d = PathBuf::from(d);
+                if !d.is_file() {
+                    return Err(unavailable(format!(
+                        "--engine swipl: VECSRA_SWIPL_DRIVER names {}, which does not exist",
+                        d.display()
+                    )));
+                }
+                d
+            }
+            None => swipl_driver_file().map_err(|e| {
+                unavailable(format!(
+                    "--engine swipl: cannot write the SWI-Prolog driver to the temporary \
+                     directory: {e}"
+                ))
+            })?,
+        };
+        args.push(driver.display().to_string());
+        let cmd = EngineCommand { program, args };
+        cmd.probe_swipl(cfg)?;
+        Ok(cmd)
+    }
+
+    /// Runs the driver's `--check` (see [`EngineCommand::swipl`]).
+    fn probe_swipl(&self, cfg: &SwiplConfig) -> Result<(), CoreError> {
+        let unavailable = |message: String| CoreError::EngineUnavailable { message };
+        let shown = self.program.display();
+        let mut child = match std::process::Command::new(&self.program)
+            .args(&self.args)
+            .arg("--check")
+            .stdin(Stdio::null())
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+        {
+            Ok(c) => c,
+            Err(e) => {
+                return Err(unavailable(format!(
+                    "--engine swipl: cannot run `{shown}` ({e}); install SWI-Prolog (Debian: \
+                     apt-get install swi-prolog-nox) or set VECSRA_SWIPL / --swipl to the path \
+                     of swipl or of a script that starts it"
+                )));
+            }
+        };
+        let stderr = child.stderr.take();
+        let reader = std::thread::spawn(move || {
+            let mut text = String::new();
+            if let Some(mut e) = stderr {
+                use std::io::Read as _;
+                let _ = e.by_ref().take(64 << 10).read_to_string(&mut text);
+            }
+            text
+        });
+        let t0 = Instant::now();
+        let status = loop {
+            match child.try_wait() {
+                Ok(Some(s)) => break Some(s),
+                Ok(None) if t0.elapsed() < SWIPL_PROBE_LIMIT => {
+                    std::thread::sleep(Duration::from_millis(20));
+                }
+                _ => {
+                    let _ = child.kill();
+                    let _ = child.wait();
+                    break None;
+                }
+            }
+        };
+        let err = reader.join().unwrap_or_default();
+        let tail: Vec<&str> = err.lines().rev().take(6).collect();
+        let tail: Vec<&str> = tail.into_iter().rev().collect();
+        let tail = tail.join("\n");
+        match status.and_then(|s| s.code()) {
+            Some(0) => Ok(()),
+            Some(3) => Err(unavailable(match &cfg.scasp_lib {
+                Some(lib) => format!(
+                    "--engine swipl: `{shown}` does not find library(scasp) in {}; \
+                     VECSRA_SCASP_LIB / --scasp-lib must name s(CASP)'s prolog/ directory",
+                    lib.display()
                 ),
-            });
+                None => format!(
+                    "--engine swipl: `{shown}` has no library(scasp); set VECSRA_SCASP_LIB \
+                     or --scasp-lib to the prolog/ directory of s(CASP) 1.1.4 (for example \
+                     a checkout of github.com/SWI-Prolog/sCASP), or install the pack with \
+                     `swipl pack install scasp`"
+                ),
+            })),
+            None if status.is_none() => Err(unavailable(format!(
+                "--engine swipl: `{shown} {} --check` did not finish within {} s",
+                self.args.join(" "),
+                SWIPL_PROBE_LIMIT.as_secs()
+            ))),
+            code => Err(unavailable(format!(
+                "--engine swipl: `{shown} {} --check` failed ({}): it must load \
+                 library(scasp) and answer a trivial query; its stderr ended with:\n{tail}",
+                self.args.join(" "),
+                match code {
+                    Some(c) => format!("exit {c}"),
+                    None => "killed by a signal".to_string(),
+                }
+            ))),
         }
-        Ok(EngineCommand {
-            program,
-            args: vec![driver.display().to_string()],
-        })
     }
 
     /// `program engine --server`: a `vecsra-cli` binary serving its bundled engine.
