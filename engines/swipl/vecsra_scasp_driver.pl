@@ -270,6 +270,27 @@ in_module_clear(Module) :-
              \+ predicate_property(Module:H, imported_from(_)) ),
            catch(abolish(Module:N/A), _, true)).
 
+%   In an s(CASP) source a `:- Body` statement is a global constraint (the library's file
+%   reader reads it so).  Loaded into a module, SWI-Prolog would run it as a directive
+%   instead, so in the modules of loaded programs it becomes the library's constraint
+%   clause `(-) :- Body`, as the library's own expansion makes of `false :- Body`.  The
+%   library's directives (`:- pred`, `:- show`, `:- abducible`, `:- prolog`) and the Prolog
+%   declarations a program may hold stay directives.
+
+:- multifile user:term_expansion/2.
+user:term_expansion((:- Body), ((-) :- Body)) :-
+    prolog_load_context(module, M),
+    atom_concat(vecsra_prog_, _, M),
+    \+ prolog_directive(Body).
+
+prolog_directive(Body) :-
+    callable(Body),
+    functor(Body, Name, Arity),
+    memberchk(Name/Arity, [ pred/1, show/1, abducible/1, prolog/1, (dynamic)/1,
+                            (discontiguous)/1, use_module/1, use_module/2, ensure_loaded/1,
+                            (scasp_dynamic)/1, (table)/1, set_prolog_flag/2, op/3,
+                            include/1, (initialization)/1, module/2 ]).
+
 :- multifile user:message_hook/3.
 user:message_hook(Term, error, _) :-
     collecting,

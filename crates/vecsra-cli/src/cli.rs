@@ -31,6 +31,9 @@ pub enum Command {
     Explain(ExplainArgs),
     /// Evaluate: the five tasks over N seeds and the three labelled ablations
     Eval(EvalArgs),
+    /// Answer every decision of a `--dump-programs` folder on two or more engines and
+    /// compare them (exit 1 on any disagreement)
+    Replay(ReplayArgs),
     /// List the bundled scenarios with their goals
     Scenarios,
     /// Serve the bundled s(CASP) engine (JSON lines on stdin/stdout)
@@ -172,6 +175,75 @@ pub struct EvalArgs {
     /// Knowledge-base directory (default: the repository's `kb/`)
     #[arg(long, value_name = "DIR")]
     pub kb: Option<PathBuf>,
+}
+
+/// `replay` flags.
+#[derive(Debug, Args)]
+pub struct ReplayArgs {
+    /// A folder written by `run --dump-programs DIR`
+    #[arg(value_name = "DIR")]
+    pub dir: PathBuf,
+    /// The engines to compare, comma-separated: `bundled`, `swipl`, or the path of a
+    /// `vecsra-scasp` binary; the first is the baseline of the time ratios
+    #[arg(long, default_value = "bundled,swipl", value_name = "LIST")]
+    pub engines: String,
+    /// Also compare the first N answers of each decision with their models
+    #[arg(long, default_value_t = 0, value_name = "N")]
+    pub models: usize,
+    /// Each engine's time limit per query, milliseconds
+    #[arg(long, default_value_t = 60000, value_name = "MS")]
+    pub timeout_ms: u64,
+    /// Print the report as one JSON object on stdout
+    #[arg(long)]
+    pub json: bool,
+    /// Print only the disagreements and the summary
+    #[arg(long)]
+    pub quiet: bool,
+    #[command(flatten)]
+    pub swipl: SwiplArgs,
+}
+
+/// Parses `--engines LIST` into engines started over pipes: `bundled` (this binary serving
+/// its engine), `swipl` (the reference, see [`SwiplArgs`]) or the path of a `vecsra-scasp`
+/// binary. Each name at most once.
+///
+/// # Errors
+/// An empty list, a repeated name, a path that is not a file, swipl or its library missing.
+pub fn parse_engines(
+    list: &str,
+    swipl: &SwiplArgs,
+) -> anyhow::Result<Vec<vecsra_core::differential::EngineSpec>> {
+    let mut out: Vec<vecsra_core::differential::EngineSpec> = Vec::new();
+    for label in list.split(',').map(str::trim) {
+        if label.is_empty() {
+            bail!("--engines {list:?}: an empty name; give e.g. `bundled,swipl`");
+        }
+        if out.iter().any(|e| e.label == label) {
+            bail!("--engines {list:?}: `{label}` is named twice");
+        }
+        let command = match label {
+            "bundled" => EngineCommand::cli_binary(
+                std::env::current_exe()
+                    .context("--engines bundled: cannot find this program's own path")?,
+            ),
+            "swipl" => swipl.command()?,
+            path => {
+                let p = PathBuf::from(path);
+                if !p.is_file() {
+                    bail!(
+                        "--engines: `{path}` is not `bundled`, `swipl` or the path of a \
+                         vecsra-scasp binary"
+                    );
+                }
+                EngineCommand::scasp_binary(p)
+            }
+        };
+        out.push(vecsra_core::differential::EngineSpec {
+            label: label.to_string(),
+            command,
+        });
+    }
+    Ok(out)
 }
 
 /// `engine` flags.

@@ -18,6 +18,7 @@ mod cli;
 mod engine;
 mod eval;
 mod mcap_out;
+mod progress;
 
 use std::io::Write as _;
 use std::process::ExitCode;
@@ -64,6 +65,7 @@ fn dispatch(cli: Cli) -> anyhow::Result<u8> {
         Command::Run(args) => run(args),
         Command::Explain(args) => explain(args),
         Command::Eval(args) => eval::eval_command(args),
+        Command::Replay(args) => replay(args),
         Command::Scenarios => {
             let list = vecsra_sim::bundled_scenarios().context("listing the bundled scenarios")?;
             let width = list.iter().map(|(n, _)| n.len()).max().unwrap_or(0);
@@ -83,6 +85,78 @@ fn dispatch(cli: Cli) -> anyhow::Result<u8> {
             Ok(EXIT_OK)
         }
     }
+}
+
+/// `replay DIR --engines LIST`: exit 0 when every decision agrees, 1 otherwise.
+fn replay(args: cli::ReplayArgs) -> anyhow::Result<u8> {
+    use vecsra_core::differential::{ReplayOptions, read_dump_dir, replay};
+    if args.timeout_ms == 0 {
+        anyhow::bail!("--timeout-ms must be at least 1");
+    }
+    let programs = read_dump_dir(&args.dir)?;
+    let engines = cli::parse_engines(&args.engines, &args.swipl)?;
+    if engines.len() < 2 {
+        anyhow::bail!("--engines {}: name at least two engines", args.engines);
+    }
+    let opts = ReplayOptions {
+        models: args.models,
+        timeout: std::time::Duration::from_millis(args.timeout_ms),
+    };
+    let bar = progress::bar(programs.len() as u64, "replaying");
+    let report = replay(&programs, &engines, opts, &mut |n| {
+        bar.set_position(n as u64)
+    })?;
+    bar.finish_and_clear();
+    if args.json {
+        println!("{}", serde_json::to_string(&report)?);
+    } else {
+        let mut out = std::io::stdout().lock();
+        for d in &report.per_decision {
+            if args.quiet && d.agrees() {
+                continue;
+            }
+            let verdict = if d.agrees() { "agree" } else { "DISAGREE" };
+            let _ = writeln!(out, "{}  {verdict}", d.decision);
+            for e in &d.engines {
+                let _ = writeln!(
+                    out,
+                    "    {:<10} {:>10.2} ms  {}  [{}{}]",
+                    e.engine,
+                    e.wall_ms,
+                    e.first,
+                    e.status,
+                    if report.models > 0 {
+                        format!(", {} answers", e.answers)
+                    } else {
+                        String::new()
+                    }
+                );
+            }
+        }
+        let _ = writeln!(
+            out,
+            "{} decisions, {} disagreements{}",
+            report.decisions,
+            report.disagreements,
+            if report.models > 0 {
+                format!(" (first {} answers and models compared)", report.models)
+            } else {
+                " (first answers compared)".to_string()
+            }
+        );
+        for t in &report.totals {
+            let _ = writeln!(
+                out,
+                "  {:<10} total {:>10.1} ms  p50 {:>9.2} ms/decision  {:>8.1}x the {}",
+                t.engine, t.wall_ms, t.wall_ms_p50, t.ratio_to_first, report.engines[0]
+            );
+        }
+    }
+    Ok(if report.disagreements == 0 {
+        EXIT_OK
+    } else {
+        EXIT_FAILED
+    })
 }
 
 /// The `--json` summary (wire type, converted by hand from [`MissionReport`]).

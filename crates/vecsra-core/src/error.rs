@@ -44,6 +44,14 @@ pub enum CoreError {
         /// What is wrong and what to do.
         message: String,
     },
+    /// A `--dump-programs` folder or one of its decision files is unusable for a replay.
+    #[error("{}: {message}", path.display())]
+    DumpInvalid {
+        /// The folder or file.
+        path: PathBuf,
+        /// What is wrong.
+        message: String,
+    },
     /// The requested engine is not installed or not found (e.g. `--engine swipl`).
     #[error("{message}")]
     EngineUnavailable {

@@ -16,6 +16,7 @@
 //! [`record::DecisionRecord`] and the mission ends with a [`record::MissionReport`].
 
 pub mod agent;
+pub mod differential;
 pub mod env;
 pub mod error;
 pub mod facts;

@@ -685,6 +685,153 @@ impl PipeReasoner {
     }
 }
 
+/// A `query` request that asks for up to `max_answers` answers (0: all), with their models
+/// when `model` is set, and no tree.
+#[derive(Serialize)]
+struct AnswersBody<'a> {
+    name: &'a str,
+    query: &'a str,
+    max_answers: u64,
+    timeout_ms: u64,
+    model: bool,
+    tree: bool,
+}
+
+/// A `query` response as [`PipeReasoner::answers`] reads it.
+#[derive(serde::Deserialize)]
+struct AnswersResponse {
+    #[serde(default)]
+    status: Option<String>,
+    #[serde(default)]
+    answers: Vec<AnswerWire>,
+    #[serde(default)]
+    ms: f64,
+}
+
+#[derive(serde::Deserialize)]
+struct AnswerWire {
+    #[serde(default)]
+    text: std::collections::BTreeMap<String, String>,
+    #[serde(default)]
+    model: Option<Vec<ModelItemWire>>,
+}
+
+#[derive(serde::Deserialize)]
+struct ModelItemWire {
+    truth: Value,
+    value: Value,
+}
+
+/// The answers of one query with their models (see [`PipeReasoner::answers`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Answers {
+    /// How the search ended.
+    pub status: QueryStatus,
+    /// Each answer's bindings as printed text, in the engine's order.
+    pub bindings: Vec<std::collections::BTreeMap<String, String>>,
+    /// Each answer's model as sorted literal texts (`p(a)`, `-p(a)`, `not p(a)`,
+    /// `not -p(a)`), when models were asked for.
+    pub models: Vec<Vec<String>>,
+    /// What the engine reports for the query, milliseconds.
+    pub engine_ms: f64,
+}
+
+/// `term` with every variable unnamed (models are compared up to variable names, which
+/// engines choose differently).
+fn anonymous_vars(term: Value) -> Value {
+    match term {
+        Value::Object(mut m) if m.get("type").and_then(Value::as_str) == Some("var") => {
+            m.remove("name");
+            Value::Object(m)
+        }
+        Value::Object(mut m) => {
+            if let Some(Value::Array(args)) = m.remove("args") {
+                m.insert(
+                    "args".into(),
+                    Value::Array(args.into_iter().map(anonymous_vars).collect()),
+                );
+            }
+            Value::Object(m)
+        }
+        Value::Array(items) => Value::Array(items.into_iter().map(anonymous_vars).collect()),
+        other => other,
+    }
+}
+
+impl PipeReasoner {
+    /// Asks `query` of `program` for up to `max_answers` answers (0: all), with their models
+    /// when `with_models` is set (the differential replay, [`crate::differential`]).
+    ///
+    /// # Errors
+    /// As [`Reasoner::query`]; a response that is not a query response is a protocol error.
+    pub fn answers(
+        &mut self,
+        program: &str,
+        query: &str,
+        max_answers: u64,
+        with_models: bool,
+        timeout: Duration,
+    ) -> Result<Answers, CoreError> {
+        let req = AnswersBody {
+            name: program,
+            query,
+            max_answers,
+            timeout_ms: timeout.as_millis() as u64,
+            model: with_models,
+            tree: false,
+        };
+        let v = self.request("query", &req, timeout + self.grace)?;
+        Self::check_ok(&v, "query")?;
+        let r: AnswersResponse = serde_json::from_value(v).map_err(|e| CoreError::Protocol {
+            during: "query".into(),
+            message: format!("not a query response: {e}"),
+        })?;
+        let status = match r.status.as_deref() {
+            Some("complete") | None => QueryStatus::Complete,
+            Some("timeout") => QueryStatus::Timeout,
+            Some("limit") => QueryStatus::Limit,
+            Some("cancelled") => QueryStatus::Cancelled,
+            Some(other) => {
+                return Err(CoreError::Protocol {
+                    during: "query".into(),
+                    message: format!("unknown status `{other}`"),
+                });
+            }
+        };
+        let mut bindings = Vec::with_capacity(r.answers.len());
+        let mut models = Vec::new();
+        for a in r.answers {
+            bindings.push(a.text);
+            if with_models {
+                let mut m: Vec<String> = a
+                    .model
+                    .unwrap_or_default()
+                    .iter()
+                    .map(|item| {
+                        let t = super::json_term_text(&anonymous_vars(item.value.clone()));
+                        match &item.truth {
+                            Value::Bool(true) => t,
+                            Value::Bool(false) => format!("-{t}"),
+                            Value::String(s) if s == "likely" => format!("not -{t}"),
+                            Value::String(s) if s == "unlikely" => format!("not {t}"),
+                            other => format!("{other}:{t}"),
+                        }
+                    })
+                    .collect();
+                m.sort();
+                m.dedup();
+                models.push(m);
+            }
+        }
+        Ok(Answers {
+            status,
+            bindings,
+            models,
+            engine_ms: r.ms,
+        })
+    }
+}
+
 async fn died(proc: &mut Proc, during: &str) -> CoreError {
     let status = match tokio::time::timeout(Duration::from_secs(2), proc.child.wait()).await {
         Ok(Ok(s)) => s.to_string(),
