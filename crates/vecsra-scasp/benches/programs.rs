@@ -1,8 +1,9 @@
 //! Criterion bench over the s(CASP) benchmark programs (issue 3, scasp-engine.md §6.5).
 //!
 //! Inputs: `benches/programs/` (a copy of the project's shared bench folder; its README holds
-//! the reference system's figures) plus the `uav_cycle` decision scaled up by
-//! `programs/scale/gen_uav_cycle.py` (`scale/uav_cycle_B_O.pl`, B beds and O objects).
+//! the reference system's figures) plus the `uav_cycle` decision scaled up
+//! (`scale/uav_cycle_B_O.pl`, B beds and O objects), generated when the bench starts by
+//! `common/scale.rs` (`programs/scale/README.md` has the reference figures for these sizes).
 //!
 //! Everything goes through the library API (`vecsra_scasp::api`, §6.7): `Engine::load_str`
 //! once per program, then per iteration a fresh `Session` runs the program's own query
@@ -48,11 +49,18 @@ const PROGRAMS: &[(&str, bool, ForallAlgo)] = &[
     ("scale/uav_cycle_1000_10000.pl", false, ForallAlgo::Prev),
 ];
 
+#[path = "common/scale.rs"]
+mod scale;
+
 fn dir() -> &'static Path {
     Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/benches/programs"))
 }
 
+/// The program `file` names: a generated `scale/` world, or a file of `benches/programs/`.
 fn read(file: &str) -> Result<(String, String), String> {
+    if let Some(text) = scale::program_for(file) {
+        return Ok((file.to_string(), text));
+    }
     let path = dir().join(file);
     let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     Ok((path.to_string_lossy().into_owned(), text))

@@ -16,6 +16,9 @@
 //!    `benches/programs/uav_cycle.pl` the probes must prune.
 
 mod common;
+#[allow(dead_code)] // `program_for` is the benches' entry point
+#[path = "../benches/common/scale.rs"]
+mod scale;
 
 use common::{modes, zero_timings};
 use std::path::{Path, PathBuf};
@@ -413,7 +416,10 @@ fn failure_probes_change_no_output() {
     let n_corpus = corpus.len();
     let mut paths = corpus;
     paths.push(bench.join("uav_cycle.pl"));
-    paths.push(bench.join("scale/uav_cycle_40_120.pl"));
+    // the 40-bed, 120-object world of `benches/programs.rs`, generated as the bench does
+    let scaled = Path::new(env!("CARGO_TARGET_TMPDIR")).join("uav_cycle_40_120.pl");
+    std::fs::write(&scaled, scale::uav_cycle(40, 120)).expect("write the generated program");
+    paths.push(scaled);
     let mut failures = Vec::new();
     let (mut compared, mut with_sites) = (0, 0);
     for (i, path) in paths.into_iter().enumerate() {
@@ -494,6 +500,22 @@ fn assert_probes_halve_the_steps(
         with * 2 < without,
         "probes: {with} steps, without: {without} steps"
     );
+}
+
+/// The world generator of the benches (`benches/common/scale.rs`) reproduces the world of
+/// `uav_cycle.pl` at its size (15 beds, 21 objects): the same facts, drawn from the same
+/// seed, and the same rules.
+#[test]
+fn the_scale_generator_reproduces_uav_cycle() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/programs/uav_cycle.pl");
+    let text = std::fs::read_to_string(&path).expect("uav_cycle.pl");
+    // the file is two comment lines, then what the generator writes (without its last newline)
+    let body = text.splitn(3, '\n').nth(2).expect("two comment lines");
+    assert_eq!(scale::uav_cycle(15, 21).trim_end(), body.trim_end());
+    let big = scale::uav_cycle(1000, 10_000);
+    // the committed program these sizes were measured on: 506,189 bytes, ending its facts so
+    assert_eq!(big.len(), 506_189);
+    assert!(big.contains("\nat(o9999, -21, 252, 0).\non(o0, bed0).\n"), "{}", &big[..200]);
 }
 
 /// On `uav_cycle.pl` the drone is in range of no bed, so `suggest(spray(B), ..)`'s probe of
