@@ -5,6 +5,7 @@
 //!
 //! `cargo run -p vecsra-scasp --example scale_world -- BEDS OBJECTS [scasp|clingo] > FILE`
 
+#[allow(dead_code)] // `program_for` is the benches' entry point
 #[path = "../benches/common/scale.rs"]
 mod scale;
 
