@@ -118,18 +118,33 @@ fn normalize(v: &mut Value) {
 
 #[test]
 fn rustdoc_example_exchange_replays() {
-    let doc = include_str!("../src/server/mod.rs");
+    replay(include_str!("../src/server/mod.rs"), "//! ", 15);
+}
+
+/// The example exchange of the protocol's document replays too.
+#[test]
+fn docs_protocol_exchange_replays() {
+    replay(include_str!("../../../docs/protocol.md"), "", 8);
+}
+
+/// Replays the exchange documented in `doc` (lines `→ REQUEST` and `← RESPONSE` after
+/// `prefix`) against a fresh server: at least `min_steps` requests, each answered as
+/// documented up to the timing and machine values, the last one `shutdown`.
+fn replay(doc: &str, prefix: &str, min_steps: usize) {
     let mut steps = Vec::new();
     for l in doc.lines() {
-        if let Some(r) = l.strip_prefix("//! → ") {
+        let Some(l) = l.strip_prefix(prefix) else {
+            continue;
+        };
+        if let Some(r) = l.strip_prefix("→ ") {
             steps.push((r.to_string(), None));
-        } else if let Some(a) = l.strip_prefix("//! ← ") {
+        } else if let Some(a) = l.strip_prefix("← ") {
             let last = steps.last_mut().expect("a response follows a request");
             last.1 = Some(a.to_string());
         }
     }
     assert!(
-        steps.len() >= 15,
+        steps.len() >= min_steps,
         "the example exchange has {} steps",
         steps.len()
     );
