@@ -214,12 +214,35 @@ fn md_tokens(line: &str) -> Vec<(usize, &str)> {
     out
 }
 
+/// The doc of `docs/` that the relative path `tok` in file `path` names, if it names one.
+fn relative_doc(path: &str, tok: &str) -> Option<String> {
+    if !tok.starts_with("../") {
+        return None;
+    }
+    let mut parts: Vec<&str> = path.split('/').collect();
+    parts.pop(); // the file's own name
+    for c in tok.split('/') {
+        match c {
+            ".." => {
+                parts.pop()?;
+            }
+            "." => {}
+            c => parts.push(c),
+        }
+    }
+    match parts.as_slice() {
+        ["docs", name] => Some(name.to_string()),
+        _ => None,
+    }
+}
+
 /// Every broken citation of `files` (`(path from the root, text)`), given the docs that
 /// exist (`docs`, by file name) and those that a command writes (`generated`):
 ///
 /// - a path to a doc of `docs/` is written `docs/NAME.md` from the repository root; the file
 ///   must exist (or be a generated doc). The bare name (`scasp-engine.md`, `ARCHITECTURE.md`)
-///   or a relative path (`../docs/kb.md`) is an error;
+///   or a relative path that does not lead to `docs/` from the citing file is an error (one
+///   that does is a path the code reads, as `include_str!` does);
 /// - a path outside the repository (absolute, or through `shared/`) is an error;
 /// - `§N.M` names a numbered heading of the doc named last before it on the same line; in a
 ///   doc itself, a `§` with no doc before it names that doc's own heading; anywhere else it
@@ -254,6 +277,11 @@ fn citation_errors(
                         errors.push(format!("{at}: `{tok}` does not exist"));
                     }
                     cited.push((off, n.to_string()));
+                } else if let Some(n) = relative_doc(path, tok) {
+                    // a path the code reads (`include_str!("../../../docs/protocol.md")`)
+                    if !known(&n) {
+                        errors.push(format!("{at}: `{tok}` does not exist"));
+                    }
                 } else if tok.contains("/docs/") && !tok.contains("/docs/book/") {
                     errors.push(format!(
                         "{at}: `{tok}`: cite it from the repository root, as `docs/{name}`"
@@ -366,6 +394,7 @@ fn the_citation_check_reports_each_kind_of_broken_citation() {
         assert_eq!(check("crates/a/src/lib.rs", text), Vec::<String>::new(), "{text}");
     }
     assert!(check("docs/engine.md", "as §3.6.4 says").is_empty());
+    assert!(check("crates/a/src/lib.rs", "include_str!(\"../../../docs/engine.md\")").is_empty());
     let bad = [
         ("//! docs/nothere.md", "does not exist"),
         ("//! docs/engine.md §2.1", "has no section 2.1"),
@@ -375,6 +404,7 @@ fn the_citation_check_reports_each_kind_of_broken_citation() {
         ("//! engine.md §1.2", "cite it as `docs/engine.md`"),
         ("//! ENGINE.md", "cite it as `docs/engine.md`"),
         ("//! ../../docs/engine.md §1.2", "from the repository root"),
+        ("include_str!(\"../../../docs/nothere.md\")", "does not exist"),
         ("//! /work/shared/docs/engine.md", "outside the repository"),
         ("//! shared/docs/engine.md", "outside the repository"),
         ("//! docs/style.md habit 9", "has no habit 9"),
