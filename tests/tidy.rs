@@ -88,9 +88,16 @@ fn missing_paths(doc: &str, exists: impl Fn(&str) -> bool) -> Vec<String> {
     for line in without_code_blocks(doc).lines() {
         for (i, chunk) in line.split('`').enumerate() {
             // Odd chunks are inside backticks.
-            let is_path = ["crates/", "docs/", "engines/", "kb/", "scenarios/", "tests/"]
-                .iter()
-                .any(|p| chunk.starts_with(p));
+            let is_path = [
+                "crates/",
+                "docs/",
+                "engines/",
+                "kb/",
+                "scenarios/",
+                "tests/",
+            ]
+            .iter()
+            .any(|p| chunk.starts_with(p));
             let plain = !chunk.contains(['*', ' ', '{', '<']);
             if i % 2 == 1 && is_path && plain && !exists(chunk.trim_end_matches('/')) {
                 missing.push(chunk.to_string());
@@ -344,7 +351,13 @@ fn citation_errors(
 #[test]
 fn citations_of_docs_hold() {
     let docs = docs_in(&root().join("docs"));
-    for name in ["architecture.md", "scasp-engine.md", "style.md", "protocol.md", "kb.md"] {
+    for name in [
+        "architecture.md",
+        "scasp-engine.md",
+        "style.md",
+        "protocol.md",
+        "kb.md",
+    ] {
         assert!(docs.contains_key(name), "docs/{name} exists");
     }
     let mut paths = Vec::new();
@@ -391,10 +404,20 @@ fn the_citation_check_reports_each_kind_of_broken_citation() {
         "[link](https://example.invalid/engine.md)",
     ];
     for text in good {
-        assert_eq!(check("crates/a/src/lib.rs", text), Vec::<String>::new(), "{text}");
+        assert_eq!(
+            check("crates/a/src/lib.rs", text),
+            Vec::<String>::new(),
+            "{text}"
+        );
     }
     assert!(check("docs/engine.md", "as §3.6.4 says").is_empty());
-    assert!(check("crates/a/src/lib.rs", "include_str!(\"../../../docs/engine.md\")").is_empty());
+    assert!(
+        check(
+            "crates/a/src/lib.rs",
+            "include_str!(\"../../../docs/engine.md\")"
+        )
+        .is_empty()
+    );
     let bad = [
         ("//! docs/nothere.md", "does not exist"),
         ("//! docs/engine.md §2.1", "has no section 2.1"),
@@ -404,7 +427,10 @@ fn the_citation_check_reports_each_kind_of_broken_citation() {
         ("//! engine.md §1.2", "cite it as `docs/engine.md`"),
         ("//! ENGINE.md", "cite it as `docs/engine.md`"),
         ("//! ../../docs/engine.md §1.2", "from the repository root"),
-        ("include_str!(\"../../../docs/nothere.md\")", "does not exist"),
+        (
+            "include_str!(\"../../../docs/nothere.md\")",
+            "does not exist",
+        ),
         ("//! /work/shared/docs/engine.md", "outside the repository"),
         ("//! shared/docs/engine.md", "outside the repository"),
         ("//! docs/style.md habit 9", "has no habit 9"),

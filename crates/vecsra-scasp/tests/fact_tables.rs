@@ -515,7 +515,11 @@ fn the_scale_generator_reproduces_uav_cycle() {
     let big = scale::uav_cycle(1000, 10_000);
     // the committed program these sizes were measured on: 506,189 bytes, ending its facts so
     assert_eq!(big.len(), 506_189);
-    assert!(big.contains("\nat(o9999, -21, 252, 0).\non(o0, bed0).\n"), "{}", &big[..200]);
+    assert!(
+        big.contains("\nat(o9999, -21, 252, 0).\non(o0, bed0).\n"),
+        "{}",
+        &big[..200]
+    );
 }
 
 /// On `uav_cycle.pl` the drone is in range of no bed, so `suggest(spray(B), ..)`'s probe of

@@ -25,7 +25,9 @@ const SEED: u32 = 5;
 /// The `uav_cycle` decision with `beds` garden beds and `objects` objects (s(CASP) text).
 pub fn uav_cycle(beds: usize, objects: usize) -> String {
     let mut out = world_facts(beds, objects);
-    let rules = &RULES_FROM[RULES_FROM.find(FIRST_RULE).expect("uav_cycle.pl has dist2/3")..];
+    let rules = &RULES_FROM[RULES_FROM
+        .find(FIRST_RULE)
+        .expect("uav_cycle.pl has dist2/3")..];
     out.push_str(rules);
     out.push('\n');
     out
@@ -52,7 +54,12 @@ pub fn world_facts(beds: usize, objects: usize) -> String {
     const KINDS: [&str; 7] = ["rock", "car", "truck", "person", "tree", "van", "bench"];
     for i in 0..objects {
         let (x, y) = (rng.randint(-400, 400), rng.randint(-400, 400));
-        writeln!(out, "object(o{i}, {}).\nat(o{i}, {x}, {y}, 0).", KINDS[i % 7]).unwrap();
+        writeln!(
+            out,
+            "object(o{i}, {}).\nat(o{i}, {x}, {y}, 0).",
+            KINDS[i % 7]
+        )
+        .unwrap();
     }
     for i in (0..beds).step_by(5) {
         writeln!(out, "on(o{i}, bed{i}).").unwrap();
