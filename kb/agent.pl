@@ -1,5 +1,5 @@
 % vecsra knowledge base: the decision pattern, the mission layers, what is legal, and the
-% global safety constraints. Facts are described in kb/README.md. Plain s(CASP) 1.1.4: no
+% global safety constraints. Facts are described in docs/kb.md. Plain s(CASP) 1.1.4: no
 % member/2, no ==, =:=, @<, ;, ->, \+ or !.
 %
 % Query, each decision:   ?- choose_action(A, State, Goal).

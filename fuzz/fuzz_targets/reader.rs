@@ -1,5 +1,5 @@
 //! cargo-fuzz target: arbitrary bytes through the s(CASP) lexer, reader and (once a program
-//! reads) the compiler; any panic is a bug (issue 3, scasp-engine.md §7.3).
+//! reads) the compiler; any panic is a bug (issue 3, docs/scasp-engine.md §7.3).
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;

@@ -19,7 +19,7 @@ import re
 import subprocess
 import sys
 
-# kb/README.md's fact schema (vecsra_core::facts::dynamic_predicates()).
+# docs/kb.md's fact schema (vecsra_core::facts::dynamic_predicates()).
 DYNAMIC = """drone/1 drone_at/3 altitude/1 clearance_below/1 landed/0 airborne/0 holding/1
 hands_free/0 at_waypoint/1 param/2 waypoint/2 serves/2 side/2 object/2 position/4 top/2
 distance/2 moving/1 zone/2 zone_box/6 segment/3 clear/2 blocked/3 crosses_no_fly/3 on_roof/2

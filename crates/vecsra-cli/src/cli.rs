@@ -1,4 +1,4 @@
-//! The command-line definition (one clap table, style.md habit 16) and its validation into
+//! The command-line definition (one clap table, docs/style.md habit 16) and its validation into
 //! [`Options`] before any work starts.
 //!
 //! Exit codes: 0 the mission succeeded (or the command did its job), 1 the mission failed
@@ -177,7 +177,7 @@ pub struct EvalArgs {
 /// `engine` flags.
 #[derive(Debug, Args)]
 pub struct EngineArgs {
-    /// Serve the JSON-lines protocol on stdin/stdout (scasp-engine.md §5.6)
+    /// Serve the JSON-lines protocol on stdin/stdout (docs/scasp-engine.md §5.6)
     #[arg(long)]
     pub server: bool,
 }

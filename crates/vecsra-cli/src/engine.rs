@@ -1,5 +1,5 @@
 //! `vecsra-cli engine --server`: the bundled s(CASP) engine served over stdin/stdout with the
-//! JSON-lines protocol of scasp-engine.md §5.6, by the engine crate's own server
+//! JSON-lines protocol of docs/scasp-engine.md §5.6, by the engine crate's own server
 //! (`vecsra_scasp::server::serve_stdio`). The agent's default reasoner re-executes this
 //! binary with these arguments (`vecsra_core::reasoner::pipe::EngineCommand::cli_binary`).
 

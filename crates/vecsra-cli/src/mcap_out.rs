@@ -1,4 +1,4 @@
-//! The MCAP recording of a mission (`vecsra-cli run ... --mcap FILE`, issue 7; architecture.md,
+//! The MCAP recording of a mission (`vecsra-cli run ... --mcap FILE`, issue 7; docs/architecture.md,
 //! "A decision, step by step", step 6): a file that Foxglove opens as a 3D replay.
 //!
 //! # Channels

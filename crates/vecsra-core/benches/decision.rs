@@ -1,4 +1,4 @@
-//! Reasoning latency per decision (issue 7; style.md habit 14): criterion benches over the
+//! Reasoning latency per decision (issue 7; docs/style.md habit 14): criterion benches over the
 //! core's public API, with one real VECSR-A mission per task as input
 //! ([`vecsra_core::replay`]).
 //!

@@ -1,4 +1,4 @@
-//! The client side of a decision (scasp-engine.md §5.6; issue 4: one decision ≤ 1 ms
+//! The client side of a decision (docs/scasp-engine.md §5.6; issue 4: one decision ≤ 1 ms
 //! median, pipe round trip included): [`Reasoner::decide`] — facts of the changed
 //! predicates, then the query with the agent's options — through each backend, against the
 //! same requests written by a bare blocking client.

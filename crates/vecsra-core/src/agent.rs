@@ -1,4 +1,4 @@
-//! The decision loop (architecture.md, "A decision, step by step"): observe → emit → slice →
+//! The decision loop (docs/architecture.md, "A decision, step by step"): observe → emit → slice →
 //! reason → act → record, within the mission's limits.
 //!
 //! [`Agent::new`] loads the knowledge base into a [`Reasoner`] once: the rule slice as program
@@ -40,7 +40,7 @@ use crate::record::{
 };
 use crate::slice::{FactSlicer, PredKey, RuleSlice, SliceLevel};
 
-/// The forall algorithm (scasp-engine.md §3.6) of every program the agent loads: the sound
+/// The forall algorithm (docs/scasp-engine.md §3.6) of every program the agent loads: the sound
 /// `prev`, as the design recommends for VECSR-A (see [`Forall`]).
 pub const AGENT_FORALL: Forall = Forall::Prev;
 

@@ -1,4 +1,4 @@
-//! The environment contract between the agent and a world (architecture.md, "A decision, step
+//! The environment contract between the agent and a world (docs/architecture.md, "A decision, step
 //! by step", steps 1 and 5).
 //!
 //! The agent talks to the world only through the [`Environment`] trait and the plain,

@@ -1,4 +1,4 @@
-//! The one error type of `vecsra-core` (style.md habit 6).
+//! The one error type of `vecsra-core` (docs/style.md habit 6).
 //!
 //! User-input variants carry the file, line and column at fault; engine variants carry what a
 //! user needs to diagnose a dead or misbehaving engine (its exit status and the tail of its

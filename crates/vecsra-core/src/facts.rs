@@ -1,6 +1,6 @@
 //! Fact emission: an [`Observation`] plus the agent's [`Memory`] become s(CASP) facts with a
-//! fixed schema (architecture.md, "A decision, step by step", step 2; the schema is
-//! documented predicate by predicate in `kb/README.md`).
+//! fixed schema (docs/architecture.md, "A decision, step by step", step 2; the schema is
+//! documented predicate by predicate in `docs/kb.md`).
 //!
 //! # Rules of the emitter
 //! - **Quantized numbers.** Lengths and positions are integers in **decimetres** (rounded to
@@ -425,7 +425,7 @@ fn xyz(p: &Vec3) -> [String; 3] {
 }
 
 /// Observation plus memory plus mission become the facts of one decision (schema:
-/// `kb/README.md`). The goal itself is not a fact: it is the third argument of the
+/// `docs/kb.md`). The goal itself is not a fact: it is the third argument of the
 /// `choose_action/3` query (see [`query_text`]).
 pub fn emit_facts(obs: &Observation, memory: &Memory, mission: &Mission) -> FactSet {
     let mut e = Emitter {

@@ -1,6 +1,6 @@
 //! Loading the knowledge base: every `kb/*.pl` file, read with the engine's own reader
-//! (`vecsra_scasp::syntax`, scasp-engine.md §1.1) so that syntax errors are reported as
-//! `file:line:column` before any engine is started (architecture.md, "The knowledge base").
+//! (`vecsra_scasp::syntax`, docs/scasp-engine.md §1.1) so that syntax errors are reported as
+//! `file:line:column` before any engine is started (docs/architecture.md, "The knowledge base").
 //!
 //! Files are read in name order and kept as written: the text of each clause is the exact
 //! source span from its first token up to the next clause (so comments after a clause travel

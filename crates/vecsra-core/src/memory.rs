@@ -1,6 +1,6 @@
 //! The agent's memory of past events, its facts, and the mapping between action terms (what
 //! the knowledge base answers for `A` in `choose_action(A, S, G)`) and [`Command`]s
-//! (architecture.md, "A decision, step by step", step 5; fact schema in `kb/README.md`).
+//! (docs/architecture.md, "A decision, step by step", step 5; fact schema in `docs/kb.md`).
 //!
 //! # Action terms
 //! Lengths are decimetres, as in the facts; hover times are whole seconds.

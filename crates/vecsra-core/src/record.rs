@@ -1,4 +1,4 @@
-//! The decision record (architecture.md, "A decision, step by step", step 6).
+//! The decision record (docs/architecture.md, "A decision, step by step", step 6).
 //!
 //! Every decision of a mission becomes one [`DecisionRecord`]: the facts sent (in full for the
 //! first decision, then as a hash plus a line diff against the previous decision), the query,

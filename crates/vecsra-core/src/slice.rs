@@ -1,15 +1,15 @@
-//! Program slicing (architecture.md, "A decision, step by step", step 3).
+//! Program slicing (docs/architecture.md, "A decision, step by step", step 3).
 //!
 //! **Rule slice.** From the knowledge base's predicate dependency graph (read with the
-//! engine's reader, scasp-engine.md §1.1) the slice keeps the clauses of every predicate
+//! engine's reader, docs/scasp-engine.md §1.1) the slice keeps the clauses of every predicate
 //! reached from the query predicate `choose_action/3`, plus everything the NMR check reaches
-//! (scasp-engine.md §2.4–2.5): the bodies of all global constraints (denials) and of every
+//! (docs/scasp-engine.md §2.4–2.5): the bodies of all global constraints (denials) and of every
 //! rule that may lie on an odd loop over negation, plus both halves of every `p`/`-p` pair
 //! (the engine adds a denial `:- p, -p` for each pair). Directives (`#pred`, `#show`,
 //! `#abducible`, ...) are always kept. The slice depends only on the rules, so it is computed
 //! once per knowledge base ([`RuleSlice::cached`]).
 //!
-//! Odd loops are found conservatively (the `--complete-olon` variant of §2.4: Tarjan SCCs
+//! Odd loops are found conservatively (the `--complete-olon` variant of docs/scasp-engine.md §2.4: Tarjan SCCs
 //! plus parity labelling): a rule counts as a possible OLON rule when its head and one of its
 //! body predicates share a strongly connected component that holds a cycle with an odd
 //! number of negated arcs. That is a superset of the oracle's DFS result, so every check the

@@ -1,7 +1,7 @@
 //! The knowledge base's decisions on hand-written states: every `kb/tests/*.pl` file holds
-//! facts in the schema of `kb/README.md`, one `?- choose_action(A, S, G).` query and the
+//! facts in the schema of `docs/kb.md`, one `?- choose_action(A, S, G).` query and the
 //! expected first action in a `% expect: TERM` comment. Each is run through the engine the
-//! way the agent runs it (scasp-engine.md §5.6, in process through
+//! way the agent runs it (docs/scasp-engine.md §5.6, in process through
 //! `vecsra_scasp::server::serve`): the KB is loaded once with the emitter's dynamic
 //! predicates, then per file a `facts` request replaces every dynamic predicate with the
 //! file's facts (so a file can only use predicates of the schema) and the query's first
@@ -162,7 +162,7 @@ fn without_costs(answers: &Value) -> Value {
 }
 
 /// The agent runs `forall=prev` (`vecsra_core::agent::AGENT_FORALL`), the sound algorithm,
-/// while the reference's default is `all` (scasp-engine.md §3.6.4): on every `kb/tests` state
+/// while the reference's default is `all` (docs/scasp-engine.md §3.6.4): on every `kb/tests` state
 /// both must give the same answers — bindings, constraints, models and justification trees,
 /// all of them, not only the first — so switching costs the KB nothing in compatibility.
 #[test]

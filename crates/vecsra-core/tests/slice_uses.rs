@@ -1,4 +1,4 @@
-//! The fact slice's use analysis (architecture.md step 3, `slice::RuleSlice::fact_uses`)
+//! The fact slice's use analysis (docs/architecture.md step 3, `slice::RuleSlice::fact_uses`)
 //! against the engine, in process: a sliced query must choose the same action as the full
 //! program. Cases: every `kb/tests/*.pl` state with and without 200 irrelevant objects
 //! added, and a small knowledge base where an object far from the drone matters only through
@@ -17,7 +17,7 @@ fn query_pred() -> PredKey {
 }
 
 /// Decisions run in one batch through the engine's JSON-lines service, in process
-/// (scasp-engine.md §5.6): programs `slice` and `full` loaded once, then per decision the
+/// (docs/scasp-engine.md §5.6): programs `slice` and `full` loaded once, then per decision the
 /// facts of every dynamic predicate replaced and the query asked (first answer, no model).
 struct Batch {
     reqs: Vec<Value>,

@@ -1,4 +1,4 @@
-//! Criterion bench of the fact tables (scasp-engine.md §6.5 items 1 and 5, §6.6).
+//! Criterion bench of the fact tables (docs/scasp-engine.md §6.5 items 1 and 5, §6.6).
 //!
 //! - `facts/swap_uav_cycle`: one `facts` change of `benches/programs/uav_cycle.pl` with all
 //!   its fact predicates dynamic (≈ 90 facts): reading the fact text, applying it and

@@ -1,11 +1,11 @@
-//! Criterion bench over the s(CASP) benchmark programs (issue 3, scasp-engine.md §6.5).
+//! Criterion bench over the s(CASP) benchmark programs (issue 3, docs/scasp-engine.md §6.5).
 //!
 //! Inputs: `benches/programs/` (a copy of the project's shared bench folder; its README holds
 //! the reference system's figures) plus the `uav_cycle` decision scaled up
 //! (`scale/uav_cycle_B_O.pl`, B beds and O objects), generated when the bench starts by
 //! `common/scale.rs` (`programs/scale/README.md` has the reference figures for these sizes).
 //!
-//! Everything goes through the library API (`vecsra_scasp::api`, §6.7): `Engine::load_str`
+//! Everything goes through the library API (`vecsra_scasp::api`, docs/scasp-engine.md §6.7): `Engine::load_str`
 //! once per program, then per iteration a fresh `Session` runs the program's own query
 //! (`Session::program_query`) and collects owned answers. As the reference README does, the
 //! bench measures the first answer (`-s1`) and, where the README measured it, all answers
@@ -34,7 +34,7 @@ const PROBE_TIME: Duration = Duration::from_secs(10);
 
 /// (file, bench all answers too, forall algorithm). The reference figures are for the
 /// default `all`; the `uav_cycle` family also runs under `prev`, the sound algorithm the
-/// agent uses (scasp-engine.md §3.6.4): under `all` the reference and this engine both
+/// agent uses (docs/scasp-engine.md §3.6.4): under `all` the reference and this engine both
 /// search exponentially long on the larger worlds (a failing forall over an obstructed bed
 /// backtracks through every combination of the `on/2` fact duals).
 const PROGRAMS: &[(&str, bool, ForallAlgo)] = &[

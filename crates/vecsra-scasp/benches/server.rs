@@ -1,5 +1,5 @@
 //! Criterion bench of one VECSR-A control-cycle decision through the server
-//! (scasp-engine.md §5.6, §6.5 target: ≤ 1 ms median per decision in server mode, pipe
+//! (docs/scasp-engine.md §5.6, §6.5 target: ≤ 1 ms median per decision in server mode, pipe
 //! round trip included; issue 4), and of the fixed cost around the solve.
 //!
 //! A *decision* is what the agent does every cycle (`vecsra-core`'s pipe reasoner): a
@@ -14,7 +14,7 @@
 //!   with the drone state `drone_at/3`, `battery/1`, `is_landed/1`, `holding/1`,
 //!   `sprayed/1` dynamic; the state changes every iteration (16 variants), so no iteration
 //!   repeats the previous one; query `choose_action(A, s0, goal(spray_all))`. Loaded as
-//!   the agent loads its programs, with `forall` = `prev` (§3.6.3), and once more with the
+//!   the agent loads its programs, with `forall` = `prev` (docs/scasp-engine.md §3.6.3), and once more with the
 //!   reference's default `all` for `uav_cycle/decision_pipe_forall_all`.
 //!
 //! Groups:
@@ -88,7 +88,7 @@ impl Decision for Trivial {
     }
 }
 
-/// The `uav_cycle.pl` decision, its program loaded with one forall algorithm (§3.6).
+/// The `uav_cycle.pl` decision, its program loaded with one forall algorithm (docs/scasp-engine.md §3.6).
 struct Uav {
     name: &'static str,
     forall: &'static str,

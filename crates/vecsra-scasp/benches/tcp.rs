@@ -1,5 +1,5 @@
 //! Criterion bench of one VECSR-A decision over loopback TCP beside pipes (issue 9;
-//! scasp-engine.md §5.6 protocol, `server::tcp`).
+//! docs/scasp-engine.md §5.6 protocol, `server::tcp`).
 //!
 //! The same decisions as `benches/server.rs` (the agent's query options: `model:false`,
 //! `tree:"mid"`, `tree_format:"compact"`): a `facts` request replacing the state, then a

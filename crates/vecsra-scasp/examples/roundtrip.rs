@@ -1,4 +1,4 @@
-//! Fixed cost of a server round trip (scasp-engine.md §5.6; issue 4: one decision ≤ 1 ms
+//! Fixed cost of a server round trip (docs/scasp-engine.md §5.6; issue 4: one decision ≤ 1 ms
 //! median, pipe round trip included): everything around the solve.
 //!
 //! Spawns `vecsra-scasp --server`, then times N round trips of each kind over real pipes,

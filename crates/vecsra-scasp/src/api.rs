@@ -1,4 +1,4 @@
-//! The library API (scasp-engine.md §6.7): [`Engine`] loads programs into immutable,
+//! The library API (docs/scasp-engine.md §6.7): [`Engine`] loads programs into immutable,
 //! shareable [`Program`]s (`Send + Sync`, behind `Arc`); a [`Session`] runs queries and
 //! yields [`Answer`]s that own their terms, with [`QueryLimits`] and a [`QueryStatus`] that
 //! says why the search stopped.
@@ -13,7 +13,7 @@
 //! assert_eq!(a.binding_text("X"), "a");
 //! ```
 //!
-//! Dynamic predicates (§6.6): predicates named at load may have their facts replaced with
+//! Dynamic predicates (docs/scasp-engine.md §6.6): predicates named at load may have their facts replaced with
 //! [`Program::replace_facts`]; this returns a new program version. A program is a
 //! [`DynProgram`]: the rules are compiled once, and a version only builds the clauses,
 //! duals and tables of the new facts (`compile::region`). The load text's facts of a
@@ -60,7 +60,7 @@ pub struct Engine {
     opts: EngineOptions,
 }
 
-/// Per-query limits (§3.12). `None` fields mean no limit.
+/// Per-query limits (docs/scasp-engine.md §3.12). `None` fields mean no limit.
 #[derive(Clone, Debug, Default)]
 pub struct QueryLimits {
     /// Stop after this many answers (`None` or `Some(0)`: all).

@@ -1,5 +1,5 @@
 //! The number tower and `is/2` evaluation, as s(CASP) 1.1.4 on SWI-Prolog 9.0.4 sees them
-//! (scasp-engine.md §3.7, §5.2 for printing, §3.10 for the standard order of numbers).
+//! (docs/scasp-engine.md §3.7, §5.2 for printing, §3.10 for the standard order of numbers).
 //!
 //! The value type is [`Number`] (defined with the owned terms in `syntax::ast`, re-exported
 //! here): small integer (`i64`), big integer, rational (never with denominator 1) and double.
@@ -329,7 +329,7 @@ pub fn compare_op(op: &str, a: &Number, b: &Number) -> Result<bool, ArithError> 
     Ok(r)
 }
 
-/// Prolog's standard order of terms restricted to numbers (§3.10): by value; when the values
+/// Prolog's standard order of terms restricted to numbers (docs/scasp-engine.md §3.10): by value; when the values
 /// are equal a float comes before an integer (`1.0 @< 1`). NaN sorts before every other
 /// number; `-0.0` and `0.0` compare by value (equal), then as identical floats.
 pub fn standard_order(a: &Number, b: &Number) -> Ordering {

@@ -1,4 +1,4 @@
-//! The `scasp` command line (scasp-engine.md §5, §5.5): option parsing and the front end.
+//! The `scasp` command line (docs/scasp-engine.md §5, §5.5): option parsing and the front end.
 //!
 //! Options follow s(CASP) 1.1.4 (`-s0`, `-n5`, `--tree`, `--json=-`, ...) plus the
 //! engine's own (`--dump-rules`, `--prelude`, `--max-steps`, `--timeout`). The parser is
@@ -37,7 +37,7 @@ pub enum Unknown {
 /// `--forall`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum ForallAlgo {
-    /// The default (unsound for several variables, §3.6.4).
+    /// The default (unsound for several variables, docs/scasp-engine.md §3.6.4).
     #[default]
     All,
     /// The sound `prev` algorithm.
@@ -106,7 +106,7 @@ pub struct CliOptions {
     pub warnings: bool,
     /// `--stats`: print reading and compiling times and program sizes on stderr.
     pub stats: bool,
-    /// `--complete-olon`: the complete odd-loop analysis (§2.4).
+    /// `--complete-olon`: the complete odd-loop analysis (docs/scasp-engine.md §2.4).
     pub complete_olon: bool,
 }
 

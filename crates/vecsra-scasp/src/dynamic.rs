@@ -1,4 +1,4 @@
-//! A loaded rule base with changing facts (scasp-engine.md §6.6): the server's `load` and
+//! A loaded rule base with changing facts (docs/scasp-engine.md §6.6): the server's `load` and
 //! `facts` requests, behind versioned immutable snapshots.
 //!
 //! [`DynProgram`] keeps the program as read at `load`, split into its *rules* and the
@@ -9,7 +9,7 @@
 //! query always sees one consistent state, and a query running on another thread keeps the
 //! snapshot it started with. Rules are read once; fact texts are read on their own.
 //!
-//! A dynamic predicate's table facts follow its rules (§6.6), for positive calls and in
+//! A dynamic predicate's table facts follow its rules (docs/scasp-engine.md §6.6), for positive calls and in
 //! its dual. Dynamic predicates are user predicates even when their table is empty.
 //!
 //! The rules are compiled once, at load, with empty tables (OLON analysis, NMR check,
@@ -770,7 +770,7 @@ impl DynProgram {
         Ok(touched.iter().map(|&i| self.tables[i].len()).sum())
     }
 
-    /// Replaces all facts of `pred` (`name/arity`) by those of `text` (§6.7
+    /// Replaces all facts of `pred` (`name/arity`) by those of `text` (docs/scasp-engine.md §6.7
     /// `replace_facts`).
     pub fn replace_facts(&mut self, pred: &str, text: &str) -> Result<usize, FactsError> {
         self.change_facts(&[pred.to_string()], Some(text), None, None)

@@ -1,4 +1,4 @@
-//! Errors and diagnostics of the reader and compiler (scasp-engine.md §1.7, §5.5).
+//! Errors and diagnostics of the reader and compiler (docs/scasp-engine.md §1.7, §5.5).
 //!
 //! [`Diagnostic`] is one message with a severity, a kind, an optional source position and
 //! the text; its `Display` is the oracle's message shape without the `ERROR: `/`Warning: `
@@ -17,7 +17,7 @@ pub enum Severity {
     Error,
 }
 
-/// What a diagnostic is about (machine-readable, used by the server protocol, §5.6).
+/// What a diagnostic is about (machine-readable, used by the server protocol, docs/scasp-engine.md §5.6).
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub enum DiagKind {
     /// A syntax error (`file:line:col: Syntax error: message`).

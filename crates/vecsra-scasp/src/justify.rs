@@ -1,8 +1,8 @@
-//! Justifications and answers (scasp-engine.md §4.1, §3.10): after the machine found an
+//! Justifications and answers (docs/scasp-engine.md §4.1, §3.10): after the machine found an
 //! answer, the event log becomes the unfiltered justification tree, the partial model is
 //! derived from it, and everything is copied out of the heap into owned terms
 //! ([`OwnedAnswer`]) that outlive the machine. Filtering for printing is in
-//! `output::tree` (§4.2).
+//! `output::tree` (docs/scasp-engine.md §4.2).
 
 use crate::compile::code::{
     BuiltinId, CompiledProgram, GoalTpl, Polarity, PredId, PredKind, TermTpl,
@@ -37,7 +37,7 @@ pub enum NodeKind {
     /// `k` rows of a fact dual that ran natively (`solve::facts`), each a `not o_p_i(args)`
     /// node with the single child `arg1 \= c_i`: the node is the first of them (and its
     /// child). Rows are auxiliary, so no filtered tree shows them; only the variable naming
-    /// of §5.4 counts them, `k` times (`output::model`). (`--long` trees run the generic
+    /// of docs/scasp-engine.md §5.4 counts them, `k` times (`output::model`). (`--long` trees run the generic
     /// duals, which have no such rows.)
     Rows(u32),
 }
@@ -101,7 +101,7 @@ pub struct OwnedAnswer {
     pub bindings: Vec<(String, Term)>,
     /// Every named query variable with its value, in the same order (JSON lists them all).
     pub query_vars: Vec<(String, Term)>,
-    /// The partial model, canonical (§3.10).
+    /// The partial model, canonical (docs/scasp-engine.md §3.10).
     pub model: Vec<Literal>,
     /// The unfiltered justification tree (root `query`).
     pub tree: Node,
@@ -283,7 +283,7 @@ impl Builder<'_> {
 
     /// The forall goal as the oracle pushes it on its stack: `forall(X1, forall(X2, G))`
     /// with the original (never bound) forall variables and the body instantiated in the
-    /// goal's environment. Each forall variable occurs twice in it, so §5.4 names it.
+    /// goal's environment. Each forall variable occurs twice in it, so docs/scasp-engine.md §5.4 names it.
     fn forall_term(&mut self, ctx: u32) -> Term {
         let c = &self.m.fctx_ref()[ctx as usize];
         let (env, body, outer) = (c.env, c.body, c.vars_outer.clone());

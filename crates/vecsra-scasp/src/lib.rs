@@ -2,8 +2,8 @@
 //!
 //! Owns the s(CASP) language: reader, compiler (dual rules, NMR check), solver, justification
 //! trees, printers, the JSON-lines server and the library API. The binary `vecsra-scasp`
-//! offers the s(CASP) command line. The design is `shared/docs/scasp-engine.md`; modules are
-//! named after its pipeline stages (§6.1): syntax → compile → solve → justify → output.
+//! offers the s(CASP) command line. The design is `docs/scasp-engine.md`; modules are
+//! named after its pipeline stages (docs/scasp-engine.md §6.1): syntax → compile → solve → justify → output.
 //!
 //! Must not: know anything about drones, the simulator or the agent.
 

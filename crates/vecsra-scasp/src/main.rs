@@ -1,6 +1,6 @@
-//! The `vecsra-scasp` binary: the s(CASP) command line (scasp-engine.md §5).
+//! The `vecsra-scasp` binary: the s(CASP) command line (docs/scasp-engine.md §5).
 //!
-//! Front end: options, reading, compiling, diagnostics and exit codes (§1.7, §5.5);
+//! Front end: options, reading, compiling, diagnostics and exit codes (docs/scasp-engine.md §1.7, §5.5);
 //! `--dump-rules` prints the compiled program. Solving and answer printing are done by the
 //! library's solver and printers.
 
@@ -75,7 +75,7 @@ fn run(args: &[String]) -> anyhow::Result<ExitCode> {
         return listen(addr, &opts);
     }
     if opts.server {
-        // JSON-lines protocol on stdin/stdout (scasp-engine.md §5.6; owned by the server module)
+        // JSON-lines protocol on stdin/stdout (docs/scasp-engine.md §5.6; owned by the server module)
         vecsra_scasp::server::serve_stdio()?;
         return Ok(ExitCode::SUCCESS);
     }

@@ -1,4 +1,4 @@
-//! The program model after reading (scasp-engine.md §1.3–§1.6, §2.6, §6.6).
+//! The program model after reading (docs/scasp-engine.md §1.3–§1.6, §2.6, §6.6).
 //!
 //! [`parse_program`] reads a text (and its `#include`s) into a [`Program`]: rules (facts,
 //! rules and denials, in program order, with the abducible rules where their directive
@@ -6,9 +6,9 @@
 //! oracle loader's rewrites (terms README): integer fractions `A/B` become rationals, atoms
 //! starting with `_` get the prefix `o_`, atoms written with surrounding quote characters
 //! lose them, the `.=.` CLP(Q) spellings become `#=` etc., and `-p(..)` becomes the
-//! predicate `'-p'(..)` (classical negation, §1.5). Constructs s(CASP) does not have
+//! predicate `'-p'(..)` (classical negation, docs/scasp-engine.md §1.5). Constructs s(CASP) does not have
 //! (`;`, `->`, `write/1`, `nl/0`, `not` over builtins other than `is`) are compile
-//! errors here, where the oracle crashes (§1.7).
+//! errors here, where the oracle crashes (docs/scasp-engine.md §1.7).
 
 use crate::error::{DiagKind, Diagnostic};
 use crate::syntax::ast::{Number, QUOTED_NIL, ReadClause, SrcPos, Term, VarId};
@@ -81,7 +81,7 @@ pub struct Program {
     pub preds: Vec<PredDirective>,
     /// Abducible atoms, in directive order.
     pub abducibles: Vec<Term>,
-    /// Predicates declared dynamic (§6.6), as `(name, arity)`.
+    /// Predicates declared dynamic (docs/scasp-engine.md §6.6), as `(name, arity)`.
     pub dynamic: Vec<(String, u32)>,
 }
 
@@ -462,7 +462,7 @@ impl Builder<'_> {
         );
     }
 
-    /// `#abducible p(X)`: the four rules of §2.6.
+    /// `#abducible p(X)`: the four rules of docs/scasp-engine.md §2.6.
     fn abducible(&mut self, atom: Term, rc: &ReadClause, pos: SrcPos) {
         let name = atom.name().unwrap_or("").to_string();
         let twin = Term::compound(&format!("o_{}", strip_o(&name, true)), atom.args().to_vec());
@@ -528,7 +528,7 @@ fn head_atom_or_not(t: &Term) -> Option<Term> {
     }
 }
 
-/// Builtins that have a dual and may appear in bodies (§1.6, §2.3 item 4).
+/// Builtins that have a dual and may appear in bodies (docs/scasp-engine.md §1.6, §2.3 item 4).
 const COMPARISONS: &[&str] = &[
     "=", "\\=", "<", ">", "=<", ">=", "#=", "#<>", "#<", "#>", "#=<", "#>=", "=:=", "=\\=", "@<",
     "@>", "@=<", "@>=",
@@ -554,7 +554,7 @@ pub fn body_literal(t: &Term, pos: &SrcPos) -> Result<Term, Diagnostic> {
         _ if !t.is_callable() => Err(unsupported(pos, "s(CASP): a number or string is not a goal".into())),
         // DIVERGENCE: the oracle reports `invalid_predicate` for `;` and then crashes with a
         // stack overflow (also for `->`, `write/1`, `nl/0` and `not` over a comparison,
-        // §1.7); the engine rejects these constructs with a compile error instead.
+        // docs/scasp-engine.md §1.7); the engine rejects these constructs with a compile error instead.
         (";", 2) | ("|", 2) => Err(unsupported(
             pos,
             "s(CASP): disjunction (;) is not supported in rule bodies; write one rule per alternative".into(),

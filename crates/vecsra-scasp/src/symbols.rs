@@ -1,4 +1,4 @@
-//! Symbol interning: atom and functor names ↔ dense ids (scasp-engine.md §6.1, §6.2).
+//! Symbol interning: atom and functor names ↔ dense ids (docs/scasp-engine.md §6.1, §6.2).
 //!
 //! Every atom name is interned once as a [`Sym`]; every `name/arity` pair as a [`FunId`].
 //! Comparing atoms or functors is then a `u32` compare, and names are looked up only when
@@ -90,7 +90,7 @@ struct Frozen {
 ///
 /// Two levels: a frozen part shared by `Arc` ([`Interner::freeze`]) and a local extension.
 /// Cloning costs only the extension, so a query or a fact version that adds a few names
-/// to a compiled program's interner does not copy the whole table (scasp-engine.md §6.6).
+/// to a compiled program's interner does not copy the whole table (docs/scasp-engine.md §6.6).
 #[derive(Clone, Debug)]
 pub struct Interner {
     frozen: Arc<Frozen>,

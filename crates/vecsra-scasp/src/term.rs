@@ -1,4 +1,4 @@
-//! The runtime heap of terms (scasp-engine.md §6.2, §3.4, §3.10): cells, bindings, the trail,
+//! The runtime heap of terms (docs/scasp-engine.md §6.2, §3.4, §3.10): cells, bindings, the trail,
 //! variable attributes (exclusion sets, CLP(Q) ids), unification, disunification, standard
 //! order, identity and variant checks, and conversion to the owned [`Term`] for printing.
 //!
@@ -640,7 +640,7 @@ impl Heap {
 
     // ---------------------------------------------------------------- unification
 
-    /// Constructive unification (§3.4): syntactic unification with an occurs check when a
+    /// Constructive unification (docs/scasp-engine.md §3.4): syntactic unification with an occurs check when a
     /// variable is bound to a compound (see [`Heap::occurs_in`], a DIVERGENCE); binding
     /// a variable with an exclusion set checks the new value against every member, two
     /// constrained variables merge their sets. `clp_bind` is consulted when a CLP(Q)
@@ -1219,7 +1219,7 @@ impl Heap {
         }
     }
 
-    /// Standard order of terms (§3.10): Var < Number < Atom < String < Compound; numbers by
+    /// Standard order of terms (docs/scasp-engine.md §3.10): Var < Number < Atom < String < Compound; numbers by
     /// value (float first when equal); atoms by code points; compounds by arity, name, then
     /// arguments. Variables by address (creation order).
     pub fn compare(&self, syms: &Interner, a: Addr, b: Addr) -> Ordering {

@@ -1,4 +1,4 @@
-//! The s(CASP) conformance suite as one data-driven test (scasp-engine.md §7.2, issue 3).
+//! The s(CASP) conformance suite as one data-driven test (docs/scasp-engine.md §7.2, issue 3).
 //!
 //! Runs the `vecsra-scasp` binary on every program of `tests/conformance/` (a copy of the
 //! project's shared conformance folder) exactly as that folder's `run.sh` does, and compares

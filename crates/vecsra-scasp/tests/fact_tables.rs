@@ -1,4 +1,4 @@
-//! Differential tests of the fact tables (scasp-engine.md §6.5 items 1 and 5, §6.6).
+//! Differential tests of the fact tables (docs/scasp-engine.md §6.5 items 1 and 5, §6.6).
 //!
 //! Every conformance program (`tests/conformance/`, its `random/`, `clpq/` and `terms/`
 //! folders) is run:

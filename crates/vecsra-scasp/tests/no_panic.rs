@@ -1,5 +1,5 @@
-//! Robustness: no input makes the reader or the compiler panic (issue 3, scasp-engine.md
-//! §7.3 "Fuzzing").
+//! Robustness: no input makes the reader or the compiler panic (issue 3,
+//! docs/scasp-engine.md §7.3 "Fuzzing").
 //!
 //! Three layers:
 //! - proptest over random token streams (a vocabulary of Prolog and s(CASP) tokens glued with
@@ -274,7 +274,7 @@ proptest! {
 }
 
 /// Inputs that have broken readers before, or that the oracle rejects or crashes on
-/// (scasp-engine.md §1.7, the terms README's "left out" list).
+/// (docs/scasp-engine.md §1.7, the terms README's "left out" list).
 const TRICKY: &[&str] = &[
     "",
     ".",

@@ -745,7 +745,7 @@ fn check(text: &str, guard_all: bool, stats: &mut Stats) -> Outcome {
         st.push(row);
     }
     // the outputs without probes; under `all` the reference's forall is unsound when it
-    // covers several variables (scasp-engine.md §3.6.4), the negation probes assume exact
+    // covers several variables (docs/scasp-engine.md §3.6.4), the negation probes assume exact
     // duals: with `guard_all`, `all` is compared only when both algorithms agree without
     // probes (see `negation_probes_change_unsound_all_answers`)
     let mut none_out = Vec::new();
@@ -964,8 +964,8 @@ fn generated_programs_parse() {
 /// Programs the generator found (seeds 312, 1526, 2377 of a longer run, shrunk) where the
 /// probes change the output under `--forall=all`, and the smallest form of them. `s` has a
 /// proof (`p(c), q(c, c)`), but the dual `not s :- forall(X, forall(Y, not o_s_1_vh(X, Y)))`
-/// covers two variables, where the reference's `all` algorithm is unsound (scasp-engine.md
-/// §3.6.4): without probes `not s` succeeds as in the reference; the negation probe of the
+/// covers two variables, where the reference's `all` algorithm is unsound (
+/// docs/scasp-engine.md §3.6.4): without probes `not s` succeeds as in the reference; the negation probe of the
 /// ground `not s` proves `s` first and fails the goal, so the probes print no answer.
 const ALL_UNSOUND: [&str; 4] = [
     "p(a).\np(c).\nq(c, c).\ns :- p(X), q(Y, X).\n?- not s.\n",
@@ -980,7 +980,7 @@ const ALL_UNSOUND: [&str; 4] = [
 /// The negation probes (and the continuation probes of a waiting ground `not q(s)`) assume
 /// that a ground `not p(t)` of a lift-safe `p` succeeds exactly when `p(t)` has no proof.
 /// Under `--forall=all` (the default) the reference's dual can succeed although `p(t)` has
-/// a proof (§3.6.4): for `ALL_UNSOUND[0]` one answer (`not s`, model
+/// a proof (docs/scasp-engine.md §3.6.4): for `ALL_UNSOUND[0]` one answer (`not s`, model
 /// `{ not s, p(c), not q(c,a), ... }`). Those probes run under `prev` only, so the answers
 /// of `all` stay the reference's, unsound ones included.
 #[test]

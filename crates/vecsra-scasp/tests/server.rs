@@ -1,4 +1,4 @@
-//! Protocol tests of `vecsra-scasp --server` (scasp-engine.md §5.6, §6.6; issue 4): the
+//! Protocol tests of `vecsra-scasp --server` (docs/scasp-engine.md §5.6, §6.6; issue 4): the
 //! rustdoc example exchange replayed, every conformance program answered through the
 //! server equal to the CLI's `--json`, fact swaps between queries, timeouts and cancel,
 //! malformed input (the process survives), a 1 MB program and 10,000 queries in a row.

@@ -1,5 +1,5 @@
 //! The in-process reasoner backend, over the engine library API (`vecsra_scasp::api`,
-//! scasp-engine.md §6.7), for benches and for comparing against the pipe backend: the same
+//! docs/scasp-engine.md §6.7), for benches and for comparing against the pipe backend: the same
 //! programs, facts and queries without a child process or JSON.
 //!
 //! Facts are replaced with `Program::replace_facts_of`: one new program version per change,

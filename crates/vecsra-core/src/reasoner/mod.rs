@@ -1,11 +1,11 @@
-//! The reasoner: the agent's view of an s(CASP) engine (architecture.md, step 4;
-//! scasp-engine.md §5.6 and §6.6).
+//! The reasoner: the agent's view of an s(CASP) engine (docs/architecture.md, step 4;
+//! docs/scasp-engine.md §5.6 and §6.6).
 //!
 //! A [`Reasoner`] loads a program once with its dynamic predicates, then, every control cycle,
 //! replaces the facts of those predicates and asks one query with a timeout. Two backends:
 //!
 //! - [`pipe::PipeReasoner`] (the default): an engine child process speaking the JSON-lines
-//!   protocol of scasp-engine.md §5.6 over its stdin/stdout, driven by tokio. The bundled
+//!   protocol of docs/scasp-engine.md §5.6 over its stdin/stdout, driven by tokio. The bundled
 //!   engine is started as `vecsra-cli engine --server` (the running binary re-executed) or as
 //!   any `vecsra-scasp --server` binary.
 //! - [`inproc::InProcReasoner`]: the engine library in the same process (benches).
@@ -100,7 +100,7 @@ impl SentFacts {
     }
 }
 
-/// The `replace` list and the `text` of a `facts` request (scasp-engine.md §5.6) that sets
+/// The `replace` list and the `text` of a `facts` request (docs/scasp-engine.md §5.6) that sets
 /// the given predicates to the given fact texts: the texts concatenated, each ended by a
 /// newline.
 pub(crate) fn facts_request_parts<'a>(
@@ -127,14 +127,14 @@ pub struct ProgramSpec {
     pub text: String,
     /// Predicates whose facts change every cycle, e.g. `at/2`.
     pub dynamic: Vec<String>,
-    /// The forall algorithm the program's queries run with (scasp-engine.md §3.6).
+    /// The forall algorithm the program's queries run with (docs/scasp-engine.md §3.6).
     pub forall: Forall,
 }
 
-/// The forall algorithm of scasp-engine.md §3.6 a program is loaded with.
+/// The forall algorithm of docs/scasp-engine.md §3.6 a program is loaded with.
 ///
 /// The agent runs [`Forall::Prev`], the sound algorithm the design recommends for VECSR-A
-/// (§3.6.4, §8 item 1): on every `kb/tests` state and every decision of the bundled missions
+/// (docs/scasp-engine.md §3.6.4, §8 item 1): on every `kb/tests` state and every decision of the bundled missions
 /// both algorithms give the same answers, models and trees (`tests/kb.rs` checks the states).
 /// The reference s(CASP) backend (`engines/swipl`) has no such switch and always runs its
 /// default, `all`.
@@ -142,7 +142,7 @@ pub struct ProgramSpec {
 #[serde(rename_all = "lowercase")]
 pub enum Forall {
     /// The reference's default (`--forall=all`): exact compatibility, unsound on some
-    /// multi-variable foralls (§3.6.4).
+    /// multi-variable foralls (docs/scasp-engine.md §3.6.4).
     All,
     /// `--forall=prev`: one variable at a time, sound.
     #[default]
@@ -186,7 +186,7 @@ impl Default for QueryOptions {
     }
 }
 
-/// How a query ended (scasp-engine.md §5.6).
+/// How a query ended (docs/scasp-engine.md §5.6).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum QueryStatus {
@@ -395,7 +395,7 @@ fn json_node_text(n: &serde_json::Value) -> String {
     }
 }
 
-/// The text of a protocol-JSON term (scasp-engine.md §4.5 encodings).
+/// The text of a protocol-JSON term (docs/scasp-engine.md §4.5 encodings).
 pub fn json_term_text(t: &serde_json::Value) -> String {
     use serde_json::Value;
     match t {

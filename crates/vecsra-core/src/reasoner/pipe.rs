@@ -1,8 +1,8 @@
 //! The default reasoner backend: an engine child process over pipes, speaking the JSON-lines
-//! protocol of scasp-engine.md §5.6 (requests on its stdin, responses on its stdout, one
+//! protocol of docs/scasp-engine.md §5.6 (requests on its stdin, responses on its stdout, one
 //! object per line).
 //!
-//! The child is treated as a fallible resource (style.md habit 8): it is spawned with
+//! The child is treated as a fallible resource (docs/style.md habit 8): it is spawned with
 //! `kill_on_drop`, each request is written while its response is already being read, in
 //! the same future (so a full stdout pipe can never deadlock against a blocked write, and no
 //! writer task or channel sits between a request and the pipe), its stderr is drained
@@ -853,7 +853,7 @@ impl Drop for PipeReasoner {
     }
 }
 
-/// Parses a `query` response (scasp-engine.md §5.6). The tree is copied out of `v`; see
+/// Parses a `query` response (docs/scasp-engine.md §5.6). The tree is copied out of `v`; see
 /// [`into_query_result`] to move it.
 pub fn parse_query_response(v: &Value) -> Result<QueryResult, CoreError> {
     into_query_result(v.clone())

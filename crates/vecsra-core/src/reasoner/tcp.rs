@@ -1,5 +1,5 @@
 //! The reasoner over TCP: a remote `vecsra-scasp --listen HOST:PORT` server speaking the
-//! JSON-lines protocol of scasp-engine.md §5.6 (issue 9; the paper's server-based setup).
+//! JSON-lines protocol of docs/scasp-engine.md §5.6 (issue 9; the paper's server-based setup).
 //!
 //! The same requests as [`super::pipe::PipeReasoner`] (load once, facts of the changed
 //! predicates, one query per cycle) over a socket instead of a child's pipes, with what a

@@ -15,7 +15,7 @@ pub const DYNAMIC: [&str; 5] = [
     "sprayed/1",
 ];
 
-/// The forall algorithm (§3.6) the agent loads its programs with
+/// The forall algorithm (docs/scasp-engine.md §3.6) the agent loads its programs with
 /// (`vecsra_core::agent::AGENT_FORALL`): the `load` option `forall`.
 pub const FORALL: &str = "prev";
 

@@ -1,4 +1,4 @@
-//! The compiled program: clause templates, predicates, indexes (scasp-engine.md §6.3, §2.8).
+//! The compiled program: clause templates, predicates, indexes (docs/scasp-engine.md §6.3, §2.8).
 //!
 //! This is the interface between the compiler (`compile::*`) and the solver (`solve::*`).
 //! Everything here is computed once per program and is immutable afterwards
@@ -11,7 +11,7 @@
 //!   [`Pred::complement`].
 //! - Generated predicates carry the oracle's printed names (`o_p_1`, `o_p_1_vh3`, `o_chk_1`,
 //!   `o__chk_1_1`, `o_nmr_check`, `'-p'` for classical negation), so printing needs no
-//!   name mangling (§2.1).
+//!   name mangling (docs/scasp-engine.md §2.1).
 //! - Clause templates use clause-local variable slots `0..nvars`; calling a clause copies
 //!   it into the heap with `nvars` fresh variables.
 
@@ -60,7 +60,7 @@ impl TermTpl {
     }
 }
 
-/// The builtins of §1.6 (and the always-failing comparisons the oracle does not define).
+/// The builtins of docs/scasp-engine.md §1.6 (and the always-failing comparisons the oracle does not define).
 ///
 /// Each builtin takes its arguments from [`GoalTpl::Builtin`]'s argument list, in source
 /// order (`X = Y` has args `[X, Y]`).
@@ -70,15 +70,15 @@ pub enum BuiltinId {
     True,
     /// `fail` / `false`: fails. (`fail/0` also draws the "does not exist" warning at load.)
     Fail,
-    /// `not true`: fails (§3.2 item 3).
+    /// `not true`: fails (docs/scasp-engine.md §3.2 item 3).
     NotTrue,
-    /// `X = Y`: unification respecting disequality constraints (§3.4).
+    /// `X = Y`: unification respecting disequality constraints (docs/scasp-engine.md §3.4).
     Unify,
-    /// `X \= Y`: constructive disunification (§3.4).
+    /// `X \= Y`: constructive disunification (docs/scasp-engine.md §3.4).
     NotUnify,
     /// `X is E`: arithmetic evaluation; an evaluation error fails.
     Is,
-    /// `not (X is E)`: `X` differs from the value of `E` (§3.2 item 2).
+    /// `not (X is E)`: `X` differs from the value of `E` (docs/scasp-engine.md §3.2 item 2).
     NotIs,
     /// `X < Y` (numeric).
     Lt,
@@ -88,7 +88,7 @@ pub enum BuiltinId {
     Le,
     /// `X >= Y`.
     Ge,
-    /// `X #= Y` (CLP(Q), §3.9).
+    /// `X #= Y` (CLP(Q), docs/scasp-engine.md §3.9).
     ClpEq,
     /// `X #<> Y`.
     ClpNe,
@@ -172,13 +172,13 @@ pub enum GoalTpl {
     /// `not A`: the `PredId` is that of `A`'s **dual** (polarity [`Polarity::Neg`]);
     /// the arguments are `A`'s arguments.
     Not(PredId, Vec<TermTpl>),
-    /// A builtin (§1.6, §3.7) with its arguments.
+    /// A builtin (docs/scasp-engine.md §1.6, §3.7) with its arguments.
     Builtin(BuiltinId, Vec<TermTpl>),
     /// `forall(X1, forall(X2, ... G))`, flattened: `vars` lists `X1..Xn` **outermost
     /// first** (the design's innermost-first list `[Xn..X1]` is `vars` reversed); the body
     /// is the innermost goal (in generated code always a [`GoalTpl::Not`]).
     Forall(Vec<VarSlot>, Box<GoalTpl>),
-    /// `findall(Template, Goal, List)` (§3.8).
+    /// `findall(Template, Goal, List)` (docs/scasp-engine.md §3.8).
     Findall(TermTpl, Box<GoalTpl>, TermTpl),
     /// A conjunction `(G1, G2, ...)`, only inside `findall`/`forall` goals written by users.
     Conj(Vec<GoalTpl>),
@@ -193,7 +193,7 @@ pub enum Polarity {
     Neg,
 }
 
-/// What produced a predicate (§2.1). Indices `i` count from 1, as printed.
+/// What produced a predicate (docs/scasp-engine.md §2.1). Indices `i` count from 1, as printed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum PredKind {
     /// A user predicate (positive; includes classically negated `'-p'` and the positive
@@ -212,11 +212,11 @@ pub enum PredKind {
     ChkClause(u32),
     /// `o_nmr_check`.
     NmrCheck,
-    /// The abducible helpers `o_p`, `abducible/1`, `o_abducible/1` (§2.6).
+    /// The abducible helpers `o_p`, `abducible/1`, `o_abducible/1` (docs/scasp-engine.md §2.6).
     Abducible,
 }
 
-/// First-argument index of a predicate's clauses (§6.5 item 1).
+/// First-argument index of a predicate's clauses (docs/scasp-engine.md §6.5 item 1).
 ///
 /// `lookup(key)` gives, in clause order, the clauses whose first head argument has that
 /// key **or is a variable**. Calls whose first argument is unbound use
@@ -286,19 +286,19 @@ pub struct Pred {
     pub clauses: Vec<ClauseId>,
     /// First-argument index over `clauses`.
     pub index: FirstArgIndex,
-    /// True when the **positive** predicate of `fun` has at least one clause (the §2.8
+    /// True when the **positive** predicate of `fun` has at least one clause (the docs/scasp-engine.md §2.8
     /// "user predicate" flag). Same value on both polarities. A `not A` goal is collected
-    /// into the model only when this holds (§3.10).
+    /// into the model only when this holds (docs/scasp-engine.md §3.10).
     pub is_user: bool,
     /// The name printed for the atom (equal to `fun`'s name: generated predicates are
     /// named as the oracle prints them).
     pub printed_name: Sym,
-    /// Declared dynamic at load (§6.6): a user predicate even when it has no clauses.
+    /// Declared dynamic at load (docs/scasp-engine.md §6.6): a user predicate even when it has no clauses.
     pub dynamic: bool,
     /// The other polarity of the same functor, when it exists in `preds`.
     pub complement: Option<PredId>,
     /// True when the printed name starts with `o_` (auxiliary; hidden from models and
-    /// default trees, §2.1).
+    /// default trees, docs/scasp-engine.md §2.1).
     pub auxiliary: bool,
     /// For the positive and dual predicates of a dynamic predicate in the base of a
     /// [`crate::dynamic::DynProgram`]: the slot of their per-version replacement in
@@ -340,7 +340,7 @@ pub struct Clause {
     pub origin: Origin,
 }
 
-/// One `#show` entry: `p/n` or `not p/n` (§1.4, §3.10 step 5).
+/// One `#show` entry: `p/n` or `not p/n` (docs/scasp-engine.md §1.4, §3.10 step 5).
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct ShowItem {
     /// The predicate's functor (`'-p'/n` for `#show -p/n`).
@@ -356,7 +356,7 @@ pub struct ShowSet {
     pub items: Vec<ShowItem>,
 }
 
-/// A piece of a `#pred` text (§4.4).
+/// A piece of a `#pred` text (docs/scasp-engine.md §4.4).
 #[derive(Clone, Debug, PartialEq)]
 pub enum TextPart {
     /// Literal text.
@@ -371,7 +371,7 @@ pub enum TextPart {
     },
 }
 
-/// A `#pred Pattern :: 'Text'` template for `--human` output (§4.4).
+/// A `#pred Pattern :: 'Text'` template for `--human` output (docs/scasp-engine.md §4.4).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Template {
     /// The atom pattern as written (`p(X)`, `not p(X)`, `-p(X)`); variables are
@@ -387,7 +387,7 @@ pub struct Template {
     pub pos: SrcPos,
 }
 
-/// The query (§2.7): its goals, with `o_nmr_check` appended unless disabled.
+/// The query (docs/scasp-engine.md §2.7): its goals, with `o_nmr_check` appended unless disabled.
 #[derive(Clone, Debug)]
 pub struct QueryTpl {
     /// The goals in order; the last one is `Call(nmr_check)` when `with_nmr`.
@@ -408,10 +408,10 @@ pub struct QueryTpl {
     pub pos: Option<SrcPos>,
 }
 
-/// A compiled program (§6.3). Immutable and `Send + Sync`; cheap to clone (the large parts
+/// A compiled program (docs/scasp-engine.md §6.3). Immutable and `Send + Sync`; cheap to clone (the large parts
 /// are shared by `Arc`).
 ///
-/// A fact version of a dynamic program (§6.6) is the rule base compiled once (`preds`,
+/// A fact version of a dynamic program (docs/scasp-engine.md §6.6) is the rule base compiled once (`preds`,
 /// `clauses`, `pred_by_fun`: shared by every version) plus a [`FactRegion`] with the
 /// dynamic predicates' clauses, their duals, indexes and fact tables. Always go through
 /// [`CompiledProgram::pred`], [`CompiledProgram::clause`] and
@@ -449,7 +449,7 @@ pub struct CompiledProgram {
     pub probes: Arc<super::probe::Probes>,
 }
 
-/// The per-version part of a dynamic program (scasp-engine.md §6.6): replacements of the
+/// The per-version part of a dynamic program (docs/scasp-engine.md §6.6): replacements of the
 /// dynamic predicates (both polarities), the predicates their facts' duals need, the
 /// clauses of both, and their fact tables.
 #[derive(Clone, Debug, Default)]
@@ -482,8 +482,8 @@ pub struct FactRegion {
 /// The first id of the lazily generated clauses of a [`FactRegion`].
 pub const LAZY_FIRST: u32 = 1 << 31;
 
-/// The clause dual `not o_p_i` of one table fact (§2.3), generated from the fact's clause
-/// on first use: for the normalized equations `E1..Ek` of the fact's head (§2.2), clause `j`
+/// The clause dual `not o_p_i` of one table fact (docs/scasp-engine.md §2.3), generated from the fact's clause
+/// on first use: for the normalized equations `E1..Ek` of the fact's head (docs/scasp-engine.md §2.2), clause `j`
 /// is `E1, .., E(j-1), neg(Ej)` (or `neg(Ej)` alone with `--plaindual`). Only facts whose
 /// variables all occur as direct arguments are lazy (the others need a forall helper and are
 /// built eagerly).
@@ -546,7 +546,7 @@ impl LazyRow {
     }
 }
 
-/// The normalized head equations of a fact's head (§2.2) over the dual's slots (argument
+/// The normalized head equations of a fact's head (docs/scasp-engine.md §2.2) over the dual's slots (argument
 /// `i` is slot `i`): `(slot, right-hand side)` in order; `None` when a variable occurs only
 /// inside compound arguments.
 pub fn fact_equations(head: &[TermTpl]) -> Option<Vec<(u32, TermTpl)>> {
@@ -584,7 +584,7 @@ pub fn fact_equations(head: &[TermTpl]) -> Option<Vec<(u32, TermTpl)>> {
     Some(eqs)
 }
 
-/// The clauses of the clause dual (predicate `row`) of fact clause `fact` (§2.3), as
+/// The clauses of the clause dual (predicate `row`) of fact clause `fact` (docs/scasp-engine.md §2.3), as
 /// `compile` lowers them. The fact must satisfy [`fact_equations`].
 pub fn fact_dual_clauses(fact: &Clause, row: PredId, plain: bool) -> Vec<Clause> {
     let eqs = fact_equations(&fact.head).unwrap_or_default();
@@ -693,7 +693,7 @@ impl CompiledProgram {
             .as_ref()
             .and_then(|r| r.pred_by_fun.get(&(fun, polarity)).copied())
     }
-    /// The ground-probe table of dual `dual` (§6.5 item 5), if its predicate is made of
+    /// The ground-probe table of dual `dual` (docs/scasp-engine.md §6.5 item 5), if its predicate is made of
     /// ground facts only.
     #[inline]
     pub fn ground_table(&self, dual: PredId) -> Option<&FxHashMap<u64, Vec<ClauseId>>> {

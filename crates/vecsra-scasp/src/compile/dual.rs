@@ -1,4 +1,4 @@
-//! Dual rules (scasp-engine.md §2.3): the clauses of `not p` for every predicate.
+//! Dual rules (docs/scasp-engine.md §2.3): the clauses of `not p` for every predicate.
 //!
 //! For `p/n` with clauses `C1..Cm`: the outer dual `not p(X) :- not o_p_1(X), ...,
 //! not o_p_m(X)` (a fact when `m = 0`), and for each clause `Ci` the clause duals
@@ -24,7 +24,7 @@ pub struct SrcClause {
 }
 
 /// The printed name of the dual of clause `i` of predicate `name`: `o_p_i`, or
-/// `o__x_i` when the name already starts with `o_` (§2.1).
+/// `o__x_i` when the name already starts with `o_` (docs/scasp-engine.md §2.1).
 pub fn clause_dual_name(name: &str, i: usize) -> String {
     match name.strip_prefix("o_") {
         Some(rest) => format!("o__{rest}_{i}"),
@@ -32,7 +32,7 @@ pub fn clause_dual_name(name: &str, i: usize) -> String {
     }
 }
 
-/// `neg(G)` of §2.3 item 4.
+/// `neg(G)` of docs/scasp-engine.md §2.3 item 4.
 pub fn neg(g: &Term) -> Term {
     if let Term::Compound(n, a) = g {
         if &**n == "not" && a.len() == 1 {

@@ -1,11 +1,11 @@
-//! Fact tables for the fast fact duals (scasp-engine.md §6.5 items 1 and 5, §6.6), built
+//! Fact tables for the fast fact duals (docs/scasp-engine.md §6.5 items 1 and 5, §6.6), built
 //! once per compiled program (and once per fact version of a dynamic program, see
 //! `dynamic.rs`), never per query.
 //!
 //! Two tables, both keyed by the `PredId` of a dual `not p`:
 //!
 //! - [`FactTables::ground`]: for a predicate made only of ground facts, a hash of each
-//!   fact's arguments. A ground `not p(t)` is then decided by one probe (§6.5 item 5).
+//!   fact's arguments. A ground `not p(t)` is then decided by one probe (docs/scasp-engine.md §6.5 item 5).
 //! - [`FactTables::skip`]: the first-argument skip of the outer dual
 //!   `not p(X..) :- not o_p_1(X..), ..., not o_p_m(X..)`. Row `i` is *skippable on key
 //!   `c'`* when the clause dual `not o_p_i` is exactly the one of a fact whose first

@@ -1,4 +1,4 @@
-//! The compiler: normalization, duals, odd loops, NMR check, code generation (scasp-engine.md §2).
+//! The compiler: normalization, duals, odd loops, NMR check, code generation (docs/scasp-engine.md §2).
 //!
 //! [`compile`] turns a [`Program`] into a [`CompiledProgram`]:
 //! 1. the predicate list in the oracle's order (query predicates, then each rule's head and
@@ -90,11 +90,11 @@ impl GenClause {
 /// Options of the compiler.
 #[derive(Clone, Debug, Default)]
 pub struct CompileOptions {
-    /// `--plaindual` (§2.3).
+    /// `--plaindual` (docs/scasp-engine.md §2.3).
     pub plain_dual: bool,
     /// `--no-nmr`: do not append `o_nmr_check` to the query.
     pub no_nmr: bool,
-    /// Predicates declared dynamic (§6.6), `name/arity`.
+    /// Predicates declared dynamic (docs/scasp-engine.md §6.6), `name/arity`.
     pub dynamic: Vec<(String, u32)>,
     /// A query that replaces the program's (`--query`); bindings keep source order.
     pub query: Option<Query>,
@@ -206,12 +206,12 @@ pub fn pred_indicator(name: &str, arity: usize) -> String {
     crate::output::write::term_to_string(&t, &|v| format!("_{}", v.0))
 }
 
-/// Compiles `prog` (§2). Never fails as a whole: problems are diagnostics.
+/// Compiles `prog` (docs/scasp-engine.md §2). Never fails as a whole: problems are diagnostics.
 pub fn compile(prog: &Program, opts: &CompileOptions) -> CompileOutput {
     compile_with(prog, opts, OlonSearch::Oracle)
 }
 
-/// Which odd-loop analysis to run (§2.4).
+/// Which odd-loop analysis to run (docs/scasp-engine.md §2.4).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum OlonSearch {
     /// The oracle's depth-first search, copied (default; it can miss odd loops).
@@ -512,7 +512,7 @@ pub fn compile_with(
 
 /// ``scasp_predicate `p/1' does not exist`` (with a hint for `!` and `\+`).
 ///
-/// DIVERGENCE: for `!/0` and `(\+)/1` the warning ends with a hint (§1.3 asks for it); the
+/// DIVERGENCE: for `!/0` and `(\+)/1` the warning ends with a hint (docs/scasp-engine.md §1.3 asks for it); the
 /// oracle prints the bare warning.
 pub fn undefined_message(name: &str, arity: usize) -> String {
     let pi = pred_indicator(name, arity);
@@ -774,7 +774,7 @@ impl Lower<'_> {
                 Class::Builtin(BuiltinId::Inf | BuiltinId::Sup) => {
                     GoalTpl::Builtin(BuiltinId::True, vec![])
                 }
-                // `not findall(..)` always fails (§3.2); so does a negated forall.
+                // `not findall(..)` always fails (docs/scasp-engine.md §3.2); so does a negated forall.
                 Class::Findall | Class::Forall => GoalTpl::Builtin(BuiltinId::Fail, vec![]),
                 Class::Builtin(b) => {
                     // negated comparisons are rejected by the loader; generated code
@@ -886,7 +886,7 @@ impl Lower<'_> {
             } else if matches!(classify(a), Class::Builtin(BuiltinId::Call))
                 || negated && matches!(classify(a), Class::Builtin(BuiltinId::Inf | BuiltinId::Sup))
             {
-                // `call/1` in a query and `not inf/sup(..)` are errors for the oracle (§1.6)
+                // `call/1` in a query and `not inf/sup(..)` are errors for the oracle (docs/scasp-engine.md §1.6)
                 let pi = pred_indicator(a.name().unwrap_or(""), a.arity());
                 let pi = if negated { format!("not {pi}") } else { pi };
                 return Err(Diagnostic::error(

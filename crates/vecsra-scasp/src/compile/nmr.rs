@@ -1,4 +1,4 @@
-//! The NMR check (scasp-engine.md §2.5): one sub-check per denial and per OLON rule.
+//! The NMR check (docs/scasp-engine.md §2.5): one sub-check per denial and per OLON rule.
 //!
 //! Check order: denials first (user denials in program order, then the classical-negation
 //! denials), then the OLON rules ordered by (head arity, internal head name, head arguments

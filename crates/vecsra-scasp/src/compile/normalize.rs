@@ -1,4 +1,4 @@
-//! Head normalization of a clause before its dual is built (scasp-engine.md §2.2).
+//! Head normalization of a clause before its dual is built (docs/scasp-engine.md §2.2).
 //!
 //! `p(t1..tn) :- B` becomes `p(V1..Vn) :- E, B` over distinct head variables: compound
 //! arguments are replaced by fresh variables first (equations `Z = f(..)`), then repeated

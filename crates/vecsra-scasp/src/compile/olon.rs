@@ -1,11 +1,11 @@
-//! Odd loops over negation: the oracle's call-graph search, reproduced (scasp-engine.md §2.4).
+//! Odd loops over negation: the oracle's call-graph search, reproduced (docs/scasp-engine.md §2.4).
 //!
 //! Rules are numbered in program order (denials get numbers but no arcs). Arcs
 //! `(head, goal, negated, rule)` are sorted by internal names (`p_1` for `p/1`, `c_p_1`
 //! for `-p/1`) and merged; a depth-first search from each node in turn, with a visited set
 //! of `(node, parity)` shared across roots, records cycles with an odd number of negated
 //! arcs. The rules on those cycles are the OLON rules. Like the oracle's, this search can
-//! miss cycles (the design keeps that, §8.3).
+//! miss cycles (the design keeps that, docs/scasp-engine.md §8 item 3).
 
 use crate::syntax::ast::Term;
 use std::collections::BTreeMap;

@@ -1,5 +1,5 @@
 //! Failure probes: an exact pruning of clause bodies that are bound to fail (an addition to
-//! scasp-engine.md §6.5; no part of the reference's semantics).
+//! docs/scasp-engine.md §6.5; no part of the reference's semantics).
 //!
 //! A positive predicate is *lift-safe* when its proofs are plain SLD resolution: every
 //! clause body holds only positive calls of lift-safe predicates (or of fact predicates, or
@@ -36,7 +36,7 @@
 //! person before it up to the nested levels of `dist2/3`'s dual.
 //!
 //! Negation probes rely on the dual being sound: under forall `prev` it is; under `all`
-//! (the reference's algorithm, kept as it is, scasp-engine.md §3.6.4) a dual whose
+//! (the reference's algorithm, kept as it is, docs/scasp-engine.md §3.6.4) a dual whose
 //! `forall` covers two variables can succeed although `p(t)` has a proof (`p(a). p(c).
 //! q(c, c). s :- p(X), q(Y, X). ?- not s.` has a model there), so they only run under
 //! `prev`; so does the continuation probe of a waiting `not q(s)`.

@@ -1,10 +1,10 @@
-//! Fact versions of a dynamic program without recompiling the rules (scasp-engine.md §6.6).
+//! Fact versions of a dynamic program without recompiling the rules (docs/scasp-engine.md §6.6).
 //!
 //! The rule base is compiled once with empty fact tables ([`prepare_base`]): its dynamic
 //! predicates (both polarities) get a [`Pred::slot`]. A fact version ([`build_version`])
 //! shares everything of the base by `Arc` and adds a [`FactRegion`]: replacements of the
 //! dynamic predicates whose clause lists are the base rules followed by the table facts,
-//! the outer duals over rules and facts, the clause duals of the facts (§2.3 applied to
+//! the outer duals over rules and facts, the clause duals of the facts (docs/scasp-engine.md §2.3 applied to
 //! each fact, named `o_p_i` after the rules' rows), their first-argument indexes and the
 //! fact tables of `compile::facts`. The work is proportional to the facts; new atoms go
 //! into the version's extension of the base's (frozen) interner.
@@ -290,7 +290,7 @@ impl RegionBuilder<'_> {
                 p.lazy_row = li;
                 p.clauses = (0..k as u32).map(|j| ClauseId(first.0 + j)).collect();
             } else {
-                // a variable only inside a compound argument: a forall helper (§2.3)
+                // a variable only inside a compound argument: a forall helper (docs/scasp-engine.md §2.3)
                 let cname = self.syms.fun_name(row_funs[rows.len() - 1].fun).to_string();
                 let mut all = r.body.clone();
                 all.push(h.clone());
@@ -1081,7 +1081,7 @@ pub fn rebuild_version(
 }
 
 /// The number of clauses of the clause dual of a fact with head `head` (its normalized
-/// head equations, §2.2), when the dual needs no forall helper (every variable occurs as a
+/// head equations, docs/scasp-engine.md §2.2), when the dual needs no forall helper (every variable occurs as a
 /// direct argument), without allocating.
 fn lazy_equation_count(head: &[TermTpl]) -> Option<usize> {
     let direct = |s: VarSlot| head.contains(&TermTpl::Var(s));

@@ -1,4 +1,4 @@
-//! CLP(Q): linear constraints over the rationals (scasp-engine.md §3.9, the `clpq/`
+//! CLP(Q): linear constraints over the rationals (docs/scasp-engine.md §3.9, the `clpq/`
 //! conformance programs).
 //!
 //! # Model
@@ -100,7 +100,7 @@ pub enum CmpOp {
 
 impl CmpOp {
     /// The operator for a goal name: `#=`, `#<>`, `#<`, `#>`, `#=<`, `#>=` and the Ciao
-    /// spellings `.=.`, `.<>.`, `.<.`, `.>.`, `.=<.`, `.>=.` (§1.2).
+    /// spellings `.=.`, `.<>.`, `.<.`, `.>.`, `.=<.`, `.>=.` (docs/scasp-engine.md §1.2).
     pub fn from_name(name: &str) -> Option<CmpOp> {
         Some(match name {
             "#=" | ".=." => CmpOp::Eq,

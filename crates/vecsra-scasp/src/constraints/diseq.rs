@@ -1,4 +1,4 @@
-//! Disequality constraints (scasp-engine.md §3.4): a variable may carry an *exclusion set*,
+//! Disequality constraints (docs/scasp-engine.md §3.4): a variable may carry an *exclusion set*,
 //! a sorted set of ground terms it must not equal; there are no var≠var constraints.
 //!
 //! The sets live in the attribute slot of [`crate::term::Heap`] (`Attr::excl`); binding and

@@ -1,5 +1,5 @@
-//! Constraint stores attached to solver variables: disequality (exclusion sets, §3.4) and
-//! CLP(Q) linear constraints over the rationals (§3.9).
+//! Constraint stores attached to solver variables: disequality (exclusion sets, docs/scasp-engine.md §3.4) and
+//! CLP(Q) linear constraints over the rationals (docs/scasp-engine.md §3.9).
 //!
 //! [`ClpState`] connects the solver to the CLP(Q) store of [`clpq`]: heap variables that
 //! take part in a constraint get a CLP id in their attribute slot, posts are undone when the

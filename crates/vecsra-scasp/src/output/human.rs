@@ -1,4 +1,4 @@
-//! `--human` output (scasp-engine.md §4.4): `#pred` templates fill the justification with
+//! `--human` output (docs/scasp-engine.md §4.4): `#pred` templates fill the justification with
 //! text; literals without a template use the default sentences. **quirk**: the model part
 //! ignores the templates (1.1.4 prints `flies holds for tweety` there).
 

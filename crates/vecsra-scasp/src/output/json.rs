@@ -1,4 +1,4 @@
-//! `--json` output, as the oracle writes it (scasp-engine.md §4.5): terms, model terms with
+//! `--json` output, as the oracle writes it (docs/scasp-engine.md §4.5): terms, model terms with
 //! a truth value, trees and constraints.
 
 use crate::justify::{Literal, Node, NodeKind, OwnedAnswer, classical_name, rename};

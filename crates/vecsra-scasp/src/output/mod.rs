@@ -1,4 +1,4 @@
-//! Printing (scasp-engine.md §4.3–4.5, §5.1–5.4).
+//! Printing (docs/scasp-engine.md §4.3–4.5, §5.1–5.4).
 //!
 //! [`run_query`] is what the command line calls after loading: it solves the query and
 //! prints the answers in the selected format (plain text, `--tree`, `--json`, `--human`).

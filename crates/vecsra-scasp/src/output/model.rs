@@ -1,4 +1,4 @@
-//! Text of answers (scasp-engine.md §5.1, §5.3, §5.4): variable names, constrained
+//! Text of answers (docs/scasp-engine.md §5.1, §5.3, §5.4): variable names, constrained
 //! variables inlined as `X | {X ∉ [a,b]}`, model literals, the column-major model table,
 //! bindings and the answer header.
 
@@ -30,7 +30,7 @@ fn tree_terms<'a>(n: &'a Node, out: &mut Vec<&'a Term>) {
 }
 
 /// The node terms of the unfiltered tree in the order the oracle's naming meets them
-/// (§5.4): its stack `StackOut` lists the goals of the derivation newest first, so the
+/// (docs/scasp-engine.md §5.4): its stack `StackOut` lists the goals of the derivation newest first, so the
 /// walk is the reverse of the derivation (pre-)order, each term read left to right.
 fn stack_terms(root: &Node) -> Vec<&Term> {
     let mut v = Vec::new();
@@ -60,7 +60,7 @@ fn inline_quirk(order: &[VarId], vars: &mut [crate::justify::VarInfo]) {
 }
 
 impl Names {
-    /// Names for printing `a` (§5.4): query variables keep their names; the others are `_`
+    /// Names for printing `a` (docs/scasp-engine.md §5.4): query variables keep their names; the others are `_`
     /// when they occur once in (bindings, model[, tree]) and `A`, `B`, ... otherwise, in
     /// order of first occurrence; the tree is read as the oracle's stack, newest goal
     /// first (see [`stack_terms`]).
@@ -181,7 +181,7 @@ pub fn literal_text(l: &Literal, names: &Names) -> String {
     s
 }
 
-/// The length the oracle's layout gives literal `l` (§5.3): it measures the literal with
+/// The length the oracle's layout gives literal `l` (docs/scasp-engine.md §5.3): it measures the literal with
 /// `write_length/3` (`writeq` style), not as printed: a classical negation counts as `-`
 /// (printed `¬ `), and `not` glues to it without a space (`not-p(a)`, printed `not ¬ p(a)`).
 pub fn literal_layout_len(l: &Literal, names: &Names) -> usize {
@@ -194,7 +194,7 @@ pub fn literal_layout_len(l: &Literal, names: &Names) -> usize {
     }
 }
 
-/// The model table (§5.3) of `model` at width `w`, literals printed with `names` and
+/// The model table (docs/scasp-engine.md §5.3) of `model` at width `w`, literals printed with `names` and
 /// measured with [`literal_layout_len`].
 pub fn model_table_of(model: &[Literal], names: &Names, w: usize) -> String {
     let items: Vec<String> = model.iter().map(|l| literal_text(l, names)).collect();
@@ -202,7 +202,7 @@ pub fn model_table_of(model: &[Literal], names: &Names, w: usize) -> String {
     model_table_with(&items, &lens, w)
 }
 
-/// The model table (§5.3) for literal texts `items` at width `w` (each measured by its
+/// The model table (docs/scasp-engine.md §5.3) for literal texts `items` at width `w` (each measured by its
 /// printed length; [`model_table_of`] measures as the oracle does).
 pub fn model_table(items: &[String], w: usize) -> String {
     let lens: Vec<usize> = items.iter().map(|s| s.chars().count()).collect();
@@ -320,7 +320,7 @@ mod tests {
         );
     }
 
-    /// §5.4: with `--tree` the hidden variables are named in the order of the oracle's
+    /// docs/scasp-engine.md §5.4: with `--tree` the hidden variables are named in the order of the oracle's
     /// stack (newest goal first), and every forall goal `forall(V, G)` on it holds its
     /// variable twice, so it takes a name. Regression for test 38 (`L1`/`H1`).
     #[test]
@@ -372,7 +372,7 @@ mod tests {
         assert!(j.contains(r##""Y":{"constraints":[{"type":"#>=""##), "{j}");
     }
 
-    /// §5.3: the layout measures `¬ p` as `-p` and `not ¬ p` as `not-p` (`clpq/10`).
+    /// docs/scasp-engine.md §5.3: the layout measures `¬ p` as `-p` and `not ¬ p` as `not-p` (`clpq/10`).
     #[test]
     fn layout_measures_classical_negation_as_written() {
         use crate::justify::Literal;

@@ -1,4 +1,4 @@
-//! Justification trees for printing (scasp-engine.md §4.2, §4.3): the default (`--mid`)
+//! Justification trees for printing (docs/scasp-engine.md §4.2, §4.3): the default (`--mid`)
 //! and `--pos` filters, `--long` (unfiltered), and the plain text layout with `←` and `∧`.
 
 use crate::compile::code::BuiltinId;
@@ -142,7 +142,7 @@ pub fn node_text(n: &Node, names: &Names, mode: TreeMode) -> String {
     }
 }
 
-/// The plain text tree (§4.3), without the `% Justification` heading.
+/// The plain text tree (docs/scasp-engine.md §4.3), without the `% Justification` heading.
 pub fn tree_text(root: &Node, names: &Names, mode: TreeMode) -> String {
     let roots = filter(root, mode);
     let mut lines: Vec<String> = Vec::new();

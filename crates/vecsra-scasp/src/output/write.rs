@@ -1,4 +1,4 @@
-//! The term writer: SWI `writeq`/`print` style (scasp-engine.md §5.2) and variable naming (§5.4).
+//! The term writer: SWI `writeq`/`print` style (docs/scasp-engine.md §5.2) and variable naming (§5.4).
 //!
 //! This is the one writer of the crate. It prints owned [`Term`]s; the solver converts heap
 //! terms to `Term` first. What it reproduces from SWI-Prolog 9:
@@ -14,7 +14,7 @@
 //! - lists `[a,b|T]`, curly terms `{a,b}`, strings `"a\"b"`, `'$VAR'(N)` as `A`, `B1`, ...
 //!
 //! Variables print through a caller-supplied naming function, so answers can inline their
-//! constraints (`X | {X ∉ [a]}`) and choose names as §5.4 says ([`name_vars`]).
+//! constraints (`X | {X ∉ [a]}`) and choose names as docs/scasp-engine.md §5.4 says ([`name_vars`]).
 
 use crate::syntax::ast::{Number, QUOTED_NIL, Term, VarId};
 use crate::syntax::lexer::{is_alnum, is_atom_start, is_symbol_char};
@@ -426,7 +426,7 @@ impl Writer<'_, '_> {
     }
 }
 
-/// Variable names for an answer or listing (§5.4).
+/// Variable names for an answer or listing (docs/scasp-engine.md §5.4).
 ///
 /// `fixed` names keep their names (query variables); the other variables of `terms` get
 /// `_` when they occur once (if `singletons_anonymous`) and `A`, `B`, ..., `Z`, `A1`, ...

@@ -1,4 +1,4 @@
-//! Answer encoding of the protocol (scasp-engine.md §4.5, §5.6): one answer's `bindings`,
+//! Answer encoding of the protocol (docs/scasp-engine.md §4.5, §5.6): one answer's `bindings`,
 //! `text`, `constraints`, `model` and `tree` written straight from the [`OwnedAnswer`]
 //! into the response line, with no intermediate `serde_json::Value`.
 //!
@@ -19,7 +19,7 @@ use serde::{Serialize, Serializer};
 
 impl AnswerOut {
     /// Answer `n` of a query: the names are computed once (as `--json` and the plain text
-    /// name variables, §5.4); everything else is encoded when the response is written.
+    /// name variables, docs/scasp-engine.md §5.4); everything else is encoded when the response is written.
     pub fn new(
         n: u64,
         answer: OwnedAnswer,
@@ -412,7 +412,7 @@ impl Serialize for JsonNodeHead<'_> {
     }
 }
 
-/// A compact tree node `[text, marks, children]` (§4.5).
+/// A compact tree node `[text, marks, children]` (docs/scasp-engine.md §4.5).
 struct CompactNode<'a> {
     f: &'a FilteredRef<'a>,
     names: &'a Names,

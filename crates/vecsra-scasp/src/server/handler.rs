@@ -1,4 +1,4 @@
-//! The engine behind the protocol (scasp-engine.md §5.6, §6.6): programs by name, `load`,
+//! The engine behind the protocol (docs/scasp-engine.md §5.6, §6.6): programs by name, `load`,
 //! `facts`, `query` with limits, `stats`, `shutdown`.
 //!
 //! Each program is a [`DynProgram`]; a query takes its current [`Snapshot`] and compiles
@@ -7,7 +7,7 @@
 //! [`Machine`] with the request's limits plus the request's cancel flag, and encodes each
 //! answer ([`super::encode`]): `bindings` in the protocol's typed JSON, `text` as the CLI
 //! prints bindings, `model`/`tree`/`constraints` as the CLI's `--json` writes them with the
-//! protocol's integers `{"type":"int",...}` (§4.5 last paragraph), written straight into
+//! protocol's integers `{"type":"int",...}` (docs/scasp-engine.md §4.5 last paragraph), written straight into
 //! the response line when it is sent.
 
 use super::transport::{Ctx, Service, shutdown_body};
@@ -592,7 +592,7 @@ fn encode_answer(
     out
 }
 
-/// Appends answer `n` as the CLI prints it (§5.1).
+/// Appends answer `n` as the CLI prints it (docs/scasp-engine.md §5.1).
 fn cli_answer_text(
     out: &mut String,
     prog: &CompiledProgram,

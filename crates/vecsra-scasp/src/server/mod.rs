@@ -1,4 +1,4 @@
-//! The JSON-lines server: `vecsra-scasp --server` (scasp-engine.md §5.6, §6.6, §6.7).
+//! The JSON-lines server: `vecsra-scasp --server` (docs/scasp-engine.md §5.6, §6.6, §6.7).
 //!
 //! A long-lived engine for the agent: it loads rule bases once, swaps their dynamic facts
 //! every control cycle and answers queries with limits, over stdin/stdout. This module is a
@@ -66,7 +66,7 @@
 //!
 //! ## Terms
 //!
-//! As `--json` (§4.5) except integers: `{"type":"atom","value":"a"}`,
+//! As `--json` (docs/scasp-engine.md §4.5) except integers: `{"type":"atom","value":"a"}`,
 //! `{"type":"int","value":3}` (a string value outside ±2^53),
 //! `{"type":"rational","numerator":3,"denominator":2}`, `{"type":"number","value":2.5}`
 //! (floats), `{"type":"string","value":"s"}`, `{"type":"var","name":"X"}` (no name for

@@ -1,5 +1,5 @@
 //! The JSON-lines server over TCP: `vecsra-scasp --listen ADDR:PORT` (issue 9; the
-//! protocol is scasp-engine.md §5.6, exactly as `--server` speaks it on stdin/stdout).
+//! protocol is docs/scasp-engine.md §5.6, exactly as `--server` speaks it on stdin/stdout).
 //!
 //! The paper runs the s(CASP) reasoner as a separate server process that the agent reaches
 //! over TCP. This module serves the *same* request handling as `--server` — one
@@ -39,7 +39,7 @@
 //!
 //! DIVERGENCE: the original VECSR-A harness sent the whole program with every query over an
 //! unframed, unauthenticated socket; here a connection loads its programs once and the
-//! messages are the framed JSON lines of §5.6.
+//! messages are the framed JSON lines of docs/scasp-engine.md §5.6.
 
 use super::EngineService;
 use super::transport::{Ctx, ServeOptions, Service, serve_with_options};

@@ -1,4 +1,4 @@
-//! The server's threads (scasp-engine.md §5.6): a reader thread that splits input lines,
+//! The server's threads (docs/scasp-engine.md §5.6): a reader thread that splits input lines,
 //! answers `ping` and `cancel` out of band and queues every other request; the calling
 //! thread that handles the queue one request at a time, in order; one writer lock so that
 //! every response is one whole line.

@@ -1,4 +1,4 @@
-//! Wire types of the JSON-lines protocol (scasp-engine.md §5.6): one serde struct per
+//! Wire types of the JSON-lines protocol (docs/scasp-engine.md §5.6): one serde struct per
 //! request and per response body, the error object, and the typed JSON encoding of terms.
 //!
 //! Requests are parsed in two steps: the envelope (`id`, `op`) from a
@@ -129,7 +129,7 @@ pub struct QueryReq {
     /// Include the justification tree.
     #[serde(default)]
     pub tree: TreeOpt,
-    /// `"json"` (default, §4.5 nodes) or `"compact"` (`[text, marks, children]`).
+    /// `"json"` (default, docs/scasp-engine.md §4.5 nodes) or `"compact"` (`[text, marks, children]`).
     #[serde(default)]
     pub tree_format: Option<String>,
     /// Add the `--human` rendering of each answer.
@@ -483,7 +483,7 @@ pub struct QueryResp {
 /// `bindings` (every named query variable → its value as a typed JSON term, in binding
 /// order; an unbound one as `{"type":"var","name":..}`, as `--json` lists them), `text`
 /// (the bound or constrained query variables as the CLI prints them: `move(forward)`,
-/// `X | {X ∉ [a,b]}`), `constraints` (§4.5 `not_in` / `clpq` of constrained query
+/// `X | {X ∉ [a,b]}`), `constraints` (docs/scasp-engine.md §4.5 `not_in` / `clpq` of constrained query
 /// variables), `model` (when asked: `{"truth":..,"value":term}` items as the CLI prints
 /// them), `tree` (when asked), `human` (when asked), `steps` (goal expansions since the
 /// previous answer) and `ms` (wall time since the query start or the previous answer).
@@ -595,7 +595,7 @@ impl<T: Serialize> Serialize for OrderedMap<T> {
 
 // --------------------------------------------------------------------------------- terms
 
-/// A term in the protocol's typed JSON (§4.5, §5.6), serialized without building a
+/// A term in the protocol's typed JSON (docs/scasp-engine.md §4.5, §5.6), serialized without building a
 /// `Value`: `{"type":"atom","value":"a"}`, `{"type":"int","value":3}` (a string value
 /// outside ±2^53), `{"type":"rational","numerator":3,"denominator":2}`,
 /// `{"type":"number","value":2.5}` (floats; non-finite ones as strings `"inf"`, `"-inf"`,
@@ -608,7 +608,7 @@ pub struct JsonTerm<'a> {
     /// Names of its variables (`None` for anonymous ones).
     pub var_name: &'a dyn Fn(crate::syntax::ast::VarId) -> Option<String>,
     /// Write object keys in alphabetical order (`args`, `functor`, `type`), as the `model`,
-    /// `tree` and `constraints` items are written; else in the §4.5 order (`type`,
+    /// `tree` and `constraints` items are written; else in the docs/scasp-engine.md §4.5 order (`type`,
     /// `functor`, `args`), as `bindings` are.
     pub sorted: bool,
 }

@@ -1,5 +1,5 @@
-//! Builtins at run time (scasp-engine.md §1.6, §3.7): unification, constructive
-//! disunification with its choice of alternatives (§3.4), `is`, `not is`, arithmetic
+//! Builtins at run time (docs/scasp-engine.md §1.6, §3.7): unification, constructive
+//! disunification with its choice of alternatives (docs/scasp-engine.md §3.4), `is`, `not is`, arithmetic
 //! comparisons, CLP(Q) constraints, `call/1`, and the builtins that always fail in 1.1.4.
 
 use super::machine::{Alt, Event, Machine};
@@ -90,7 +90,7 @@ impl Machine {
         }
     }
 
-    /// Constructive disunification `a \= b` (§3.4), with a choice point over the bindings
+    /// Constructive disunification `a \= b` (docs/scasp-engine.md §3.4), with a choice point over the bindings
     /// of the most general unifier.
     pub(crate) fn diseq(&mut self, a: Addr, b: Addr) -> bool {
         let prog = self.program();

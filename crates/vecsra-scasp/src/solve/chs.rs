@@ -1,9 +1,9 @@
-//! The coinductive checks (scasp-engine.md §3.3): every user goal is compared with its
+//! The coinductive checks (docs/scasp-engine.md §3.3): every user goal is compared with its
 //! ancestors and with the proved log before it is expanded. Also the procedure `differ`
 //! (the oracle's `loop_term/2`) that propagates disequalities between a goal and the
 //! complementary goals around it.
 //!
-//! The proved log is indexed (§6.4) by functor, polarity and first-argument constant
+//! The proved log is indexed (docs/scasp-engine.md §6.4) by functor, polarity and first-argument constant
 //! ([`RelTable`]); ground `Plain` entries by ground hash (chains, newest first). An entry
 //! that was not ground when logged keeps one of its unbound variables as a *witness*
 //! ([`ProvedEntry::wit`]): while the witness is unbound the entry is not ground, so it can
@@ -141,7 +141,7 @@ impl Iterator for Chain<'_> {
     }
 }
 
-/// The proved-log entries of one functor and polarity, indexed for the checks (§6.4).
+/// The proved-log entries of one functor and polarity, indexed for the checks (docs/scasp-engine.md §6.4).
 /// An entry whose first argument is a constant other than the goal's can take part in no
 /// check (it is neither identical, nor a variant, nor unifiable, and `differ` stops at
 /// once on it), so entries are bucketed by the constant of their first argument.
@@ -314,7 +314,7 @@ fn desc<'a>(bs: [Option<&'a Bucket>; 2], f: impl Fn(&'a Bucket) -> &'a [u32]) ->
 }
 
 impl Machine {
-    /// Runs the checks of §3.3 for goal `atom` (negated when `neg`) of predicate `pid`.
+    /// Runs the checks of docs/scasp-engine.md §3.3 for goal `atom` (negated when `neg`) of predicate `pid`.
     pub(crate) fn chs_check(&mut self, pid: PredId, atom: Addr, neg: bool) -> Verdict {
         let fun = self.prog.pred(pid).fun;
         // The checks read the indexed log but never change it: move the table out while
@@ -340,7 +340,7 @@ impl Machine {
         let mut work = 0u64;
         let rels = table.get(fun).expect("slot made above");
         let v = self.chs_check_in(fun, atom, neg, rels, &table.chain, &mut work);
-        // Every visited ancestor or proved-log entry counts against the step limit (§3.12),
+        // Every visited ancestor or proved-log entry counts against the step limit (docs/scasp-engine.md §3.12),
         // so it also bounds a deep derivation whose checks grow with its depth.
         self.steps += work;
         self.rels = table;
@@ -558,7 +558,7 @@ impl Machine {
         }
     }
 
-    /// `differ(A, B)` (§3.3; the oracle's `loop_term/2`): make the atoms different at the
+    /// `differ(A, B)` (docs/scasp-engine.md §3.3; the oracle's `loop_term/2`): make the atoms different at the
     /// first argument position where that is possible, unifying the positions before it.
     /// On failure the caller undoes.
     pub(crate) fn differ(&mut self, a: Addr, b: Addr) -> bool {

@@ -1,4 +1,4 @@
-//! CLP(Q) goals in the solver (scasp-engine.md §3.9): posting `#=`-family constraints,
+//! CLP(Q) goals in the solver (docs/scasp-engine.md §3.9): posting `#=`-family constraints,
 //! `#<>` as a choice (`#<` first, then `#>`), disequality on CLP(Q) variables (`#>` first,
 //! then `#<`), projection of the constraints for printing, and the subsumption test of the
 //! positive-loop check.
@@ -51,7 +51,7 @@ impl Machine {
         self.post(x, op, y)
     }
 
-    /// The projection of CLP(Q) variable `v` as `(op, bound)` pairs (dump of §3.6.1).
+    /// The projection of CLP(Q) variable `v` as `(op, bound)` pairs (dump of docs/scasp-engine.md §3.6.1).
     pub(crate) fn clp_bounds(&self, v: Addr) -> Vec<(CmpOp, Number)> {
         let Some(id) = self.heap.clp_id(v) else {
             return Vec::new();
@@ -215,7 +215,7 @@ impl Machine {
         self.clp.tc.store().group_of(id).first().copied()
     }
 
-    /// The oracle's `\+ A \= B` in the coinductive checks (§3.3 rule 5): `A` and `B`
+    /// The oracle's `\+ A \= B` in the coinductive checks (docs/scasp-engine.md §3.3 rule 5): `A` and `B`
     /// unify with the constraints respected (a value in a variable's exclusion set, or
     /// outside its CLP(Q) bounds, does not unify with it); nothing stays bound.
     pub(crate) fn unifiable_constrained(&mut self, a: Addr, b: Addr) -> bool {
@@ -230,7 +230,7 @@ impl Machine {
         ok
     }
 
-    /// The variant check of the coinductive checks (§3.3): SWI's `=@=` compares attributed
+    /// The variant check of the coinductive checks (docs/scasp-engine.md §3.3): SWI's `=@=` compares attributed
     /// variables by their attributes, so two CLP(Q) variables are variants only when their
     /// constraints are; this engine compares their projections (`clpq/10`: `battery(B)`
     /// with `B` in `[30,100]` is no variant of a proved `not battery(B')` with `B' < 30`).
@@ -281,7 +281,7 @@ mod tests {
         );
     }
 
-    /// `random/210`: the constraint propagation of the coinductive checks (§3.3 rule 5)
+    /// `random/210`: the constraint propagation of the coinductive checks (docs/scasp-engine.md §3.3 rule 5)
     /// only looks at relatives that *unify* with the goal, constraints included. The proved
     /// `p(A,A)` with `A ∉ [c]` does not unify with `p(E,c)`, so `E` is not bound to `c`
     /// from `A`'s exclusion set and both answers of the dual remain.

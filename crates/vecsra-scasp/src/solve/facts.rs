@@ -1,4 +1,4 @@
-//! Fast fact duals at run time (scasp-engine.md §6.5 items 1 and 5, §2.3, §3.3, §4.1): the
+//! Fast fact duals at run time (docs/scasp-engine.md §6.5 items 1 and 5, §2.3, §3.3, §4.1): the
 //! rows of an outer dual `not p(X..) :- not o_p_1(X..), ..., not o_p_m(X..)` whose clause
 //! dual is that of a fact with a constant first argument `c_i` (see `compile::facts` for the
 //! exact shape: first clause `V1 \= c_i`, every later clause starting with `V1 = c_i`), and
@@ -16,7 +16,7 @@
 //!   that cannot succeed: it is *skipped* (no choice point; the generic run's choice point
 //!   only fails). The rows to run are those of `DualSkip::lookup(c)` (binary search).
 //! - an unbound variable `V` without a CLP(Q) id: the generic row would add `V ∉ {c_i}`
-//!   (`\=`, §3.4: the mgu of `V` and `c_i` is `V = c_i`, attributes ignored) and leave a
+//!   (`\=`, docs/scasp-engine.md §3.4: the mgu of `V` and `c_i` is `V = c_i`, attributes ignored) and leave a
 //!   choice point on its second clause. The row is run *natively*: one choice point
 //!   ([`Alt::DualRow`]) with the same snapshot position in the derivation, then the same
 //!   exclusion added to `V` (`Heap::add_excl`, same order: row order). On backtracking,
@@ -34,7 +34,7 @@
 //! A row whose first argument is free is run natively only when no `not o_p_i` ancestor is
 //! open on the current chain (`anc_top_of`, O(1)); otherwise it runs as a goal.
 //!
-//! **Why the CHS checks of the rows not run as goals can change no verdict (§3.3).** The
+//! **Why the CHS checks of the rows not run as goals can change no verdict (docs/scasp-engine.md §3.3).** The
 //! predicate `o_p_i` is an auxiliary clause dual: it is only ever called negated, and only
 //! as row `i` of `not p` (no positive `o_p_i` clause exists, so a positive call fails
 //! before any check and leaves no entry). For a native row the goal `not o_p_i(V, ..)` is
@@ -51,11 +51,11 @@
 //! goal whose first argument is `c_i`. Ancestors of these rows are never observable: their
 //! body is one builtin that runs inside the loop.
 //!
-//! **Trees (§4.1).** The rows not run as goals leave one [`Event::DualRows`] per run,
+//! **Trees (docs/scasp-engine.md §4.1).** The rows not run as goals leave one [`Event::DualRows`] per run,
 //! `from..to`; [`row_nodes`] turns a run into one [`NodeKind::Rows`] node: the first row's
 //! node (`not o_p_i(args)` with the single child `arg1 \= c_i`) and the number of rows.
 //! Rows are auxiliary and their child is a `\=`, so no filtered tree (default, `--pos`,
-//! JSON) shows them; the variable naming of §5.4 counts each of their terms once per row
+//! JSON) shows them; the variable naming of docs/scasp-engine.md §5.4 counts each of their terms once per row
 //! (`output::model`), as it would count the rows made one by one (they all carry the call's
 //! arguments), so the names are the generic duals' in every filtered mode. `--long` trees
 //! come from the generic duals (`long_tree`, set by the CLI and the server for `--long`).

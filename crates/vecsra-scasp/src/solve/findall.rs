@@ -1,4 +1,4 @@
-//! `findall/3` (scasp-engine.md §3.8): runs the goal to exhaustion in a sub-search that
+//! `findall/3` (docs/scasp-engine.md §3.8): runs the goal to exhaustion in a sub-search that
 //! shares the ancestor chain and proved log, collects a copy of the template per solution,
 //! then unifies the list.
 //!

@@ -1,4 +1,4 @@
-//! `forall` (scasp-engine.md §3.6): the oracle's default algorithm `all` (cover the domain
+//! `forall` (docs/scasp-engine.md §3.6): the oracle's default algorithm `all` (cover the domain
 //! of the forall variables piece by piece, then re-try the free variables on the duals of
 //! what the first run needed) and the sound per-variable algorithm `prev`.
 //!
@@ -11,7 +11,7 @@
 //!   forall has at most two solutions;
 //! - `append_set` drops an entry constraint when a constraint of the new store has the same
 //!   operator and value, *whatever variable it is on* (constraint terms are compared by
-//!   unification with the variables free) — part of the unsoundness of §3.6.4;
+//!   unification with the variables free) — part of the unsoundness of docs/scasp-engine.md §3.6.4;
 //! - a variable bound to a non-ground term contributes nothing to a dump.
 
 use super::machine::{Alt, Cons, Event, FK, ForallAlgo, ForallCtx, GRef, Machine, Snap, Store};
@@ -215,7 +215,7 @@ impl Machine {
     }
 
     /// What a proof needed of variables `vars`: `V = v` for ground ones, `V ≠ s` for each
-    /// excluded value (§3.6.1 dump).
+    /// excluded value (docs/scasp-engine.md §3.6.1 dump).
     fn dump(&mut self, vars: &[Addr], freeze: bool) -> Vec<Cons> {
         let prog = self.program();
         let syms = &prog.symbols;

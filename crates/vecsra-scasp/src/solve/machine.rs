@@ -1,4 +1,4 @@
-//! The solver machine (scasp-engine.md §6.4, §3.2, §3.11, §3.12): an explicit goal stack
+//! The solver machine (docs/scasp-engine.md §6.4, §3.2, §3.11, §3.12): an explicit goal stack
 //! (a persistent list of frames in an arena), choice points, the trail (in [`Heap`]), the
 //! ancestor chain, the proved log and the justification event log. No Rust recursion is
 //! used for solving: every goal is a frame, every alternative a choice point.
@@ -67,7 +67,7 @@ impl ClauseList {
     }
 }
 
-/// One atomic constraint of a forall store (§3.6.1): on forall variable `var` (an index
+/// One atomic constraint of a forall store (docs/scasp-engine.md §3.6.1): on forall variable `var` (an index
 /// into the forall's innermost-first variable list).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Cons {
@@ -94,7 +94,7 @@ pub enum FK {
     Heap { pid: PredId, atom: Addr },
     /// End of the body of the goal on ancestor `anc`.
     Exit { anc: u32 },
-    /// forall `all`: cover store `idx` of `todo` (§3.6.2).
+    /// forall `all`: cover store `idx` of `todo` (docs/scasp-engine.md §3.6.2).
     ForallTry {
         ctx: u32,
         entry: Store,
@@ -112,7 +112,7 @@ pub enum FK {
     ForallDone { ctx: u32, barrier: u32, retry: bool },
     /// Close a forall node in the event log.
     ForallExit,
-    /// forall `prev` (§3.6.3), level `k`.
+    /// forall `prev` (docs/scasp-engine.md §3.6.3), level `k`.
     PrevStart { ctx: u32, k: u32, env: Addr },
     /// forall `prev`: inspect the variable after a proof.
     PrevCheck {
@@ -267,7 +267,7 @@ pub struct Anc {
     /// Parent ancestor or [`NONE`].
     pub parent: u32,
     /// The nearest ancestor above this one with the same functor, or [`NONE`] (the
-    /// per-predicate chain the checks of §3.3 walk, §6.4).
+    /// per-predicate chain the checks of docs/scasp-engine.md §3.3 walk, §6.4).
     pub prev_same: u32,
     /// Number of `not` ancestors from the root down to this one, itself included.
     pub negc: u32,
@@ -306,7 +306,7 @@ pub struct ProvedEntry {
     pub key: Option<u64>,
     /// When not `ground`: an unbound variable of the atom when logged ([`NONE`] otherwise).
     /// While it stays unbound the atom is not ground, so it cannot be identical to a ground
-    /// goal (the checks of §3.3 skip such entries without a term walk).
+    /// goal (the checks of docs/scasp-engine.md §3.3 skip such entries without a term walk).
     pub wit: Addr,
     /// The next older entry with the same witness ([`NONE`]: none).
     pub wit_prev: u32,
@@ -326,7 +326,7 @@ pub enum LeafKind {
     Undefined,
 }
 
-/// Justification events (§4.1).
+/// Justification events (docs/scasp-engine.md §4.1).
 #[derive(Clone, Copy, Debug)]
 pub enum Event {
     /// A user goal is expanded with `clause`.
@@ -394,7 +394,7 @@ pub struct FindallRec {
     pub results: Vec<crate::syntax::ast::Term>,
 }
 
-/// Which forall algorithm to run (§3.6).
+/// Which forall algorithm to run (docs/scasp-engine.md §3.6).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum ForallAlgo {
     /// The oracle's default (`all`, with the re-try of free variables).
@@ -404,7 +404,7 @@ pub enum ForallAlgo {
     Prev,
 }
 
-/// Resource limits of one query (§3.12).
+/// Resource limits of one query (docs/scasp-engine.md §3.12).
 #[derive(Clone, Debug, Default)]
 pub struct Limits {
     /// Stop after this many steps: goal dispatches plus the entries visited by the CHS
@@ -695,7 +695,7 @@ impl Machine {
     ) {
         let i = self.proved.len() as u32;
         let (ground, gh, key, wit) = if kind == PK::Proved {
-            // Reused entries take part in no check (§3.3 reads `Plain` and `Chs` only).
+            // Reused entries take part in no check (docs/scasp-engine.md §3.3 reads `Plain` and `Chs` only).
             (false, 0, None, NONE)
         } else {
             let syms = &self.prog.symbols;
@@ -1210,7 +1210,7 @@ impl Machine {
         }
     }
 
-    /// Solves user goal `atom` of predicate `pid` (§3.2 item 6, 8).
+    /// Solves user goal `atom` of predicate `pid` (docs/scasp-engine.md §3.2 item 6, 8).
     pub(crate) fn call_user(&mut self, pid: PredId, atom: Addr, next: u32) -> bool {
         let prog = self.program();
         let pred = prog.pred(pid);
@@ -1284,7 +1284,7 @@ impl Machine {
                     && self.heap.is_ground(&prog.symbols, atom)
                 {
                     // Under `all` a dual can succeed where `p(t)` has a proof (the
-                    // reference's unsound forall, scasp-engine.md §3.6.4, kept on purpose):
+                    // reference's unsound forall, docs/scasp-engine.md §3.6.4, kept on purpose):
                     // no negation probe there.
                     if self.opts.forall == ForallAlgo::Prev
                         && self.neg_useless[pid.0 as usize] < PROBE_MAX_USELESS as i32

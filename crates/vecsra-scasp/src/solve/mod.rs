@@ -1,4 +1,4 @@
-//! The solver (scasp-engine.md §3): the machine and its parts.
+//! The solver (docs/scasp-engine.md §3): the machine and its parts.
 
 pub mod builtins;
 pub mod chs;

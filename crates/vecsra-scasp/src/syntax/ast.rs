@@ -1,10 +1,10 @@
-//! Owned terms: what the reader produces and what the writer prints (scasp-engine.md §1.1, §5.2).
+//! Owned terms: what the reader produces and what the writer prints (docs/scasp-engine.md §1.1, §5.2).
 //!
 //! [`Term`] is the one owned term type of the crate: reader output, compiler input, and the
 //! type that runtime heap terms are converted to for printing (`output::write`). Atom and
 //! functor names are shared strings, so a `Term` needs no interner and outlives any program.
 //! Variables are numbered ([`VarId`]); their source names live beside the term (a
-//! [`ReadClause`]'s `var_names`) or are chosen at print time (§5.4).
+//! [`ReadClause`]'s `var_names`) or are chosen at print time (docs/scasp-engine.md §5.4).
 
 use num_bigint::BigInt;
 use num_rational::BigRational;

@@ -1,4 +1,4 @@
-//! A fast path of the reader (scasp-engine.md §1.1, §6.6) for the clauses a control cycle
+//! A fast path of the reader (docs/scasp-engine.md §1.1, §6.6) for the clauses a control cycle
 //! sends most: ground facts written plainly, such as `at(o3, 232, -14, 0).`.
 //!
 //! [`try_fact`] accepts only a strict subset of the syntax — a name of lower-case ASCII

@@ -1,4 +1,4 @@
-//! The tokenizer of the reader (scasp-engine.md §1.1): Prolog tokens with positions.
+//! The tokenizer of the reader (docs/scasp-engine.md §1.1): Prolog tokens with positions.
 //!
 //! Follows SWI-Prolog's token syntax where the design needs it: quoted atoms with escapes,
 //! `0'c` character codes, `0x`/`0o`/`0b` integers, `_` digit groups, floats with

@@ -1,4 +1,4 @@
-//! The reader: lexer, operator-precedence parser and owned terms (scasp-engine.md §1.1, §1.2).
+//! The reader: lexer, operator-precedence parser and owned terms (docs/scasp-engine.md §1.1, §1.2).
 
 pub mod ast;
 pub mod fastfact;

@@ -1,4 +1,4 @@
-//! Operator tables (scasp-engine.md §1.2): SWI-Prolog's defaults plus the s(CASP) additions.
+//! Operator tables (docs/scasp-engine.md §1.2): SWI-Prolog's defaults plus the s(CASP) additions.
 //!
 //! Three tables exist because the oracle reads and writes with different operator sets:
 //! [`OpTable::reader`] (SWI defaults, s(CASP) operators, `::` and the `#` directive
@@ -117,7 +117,7 @@ const SCASP_WRITE_OPS: &[(u32, OpType, &[&str])] = &[
 ];
 
 // DIVERGENCE: `.=.`, `.<>.`, ... (the Ciao spellings of the CLP(Q) comparisons) are a syntax
-// error for the oracle; the engine reads them as aliases of `#=`, `#<>`, ... (§1.2). Also,
+// error for the oracle; the engine reads them as aliases of `#=`, `#<>`, ... (docs/scasp-engine.md §1.2). Also,
 // `#compute 3 {q}.` is a syntax error here, where the oracle reports an invalid directive.
 const SCASP_READ_OPS: &[(u32, OpType, &[&str])] = &[
     (900, OpType::Fy, &["not"]),
@@ -160,7 +160,7 @@ impl OpTable {
         t
     }
 
-    /// The table terms are read with: SWI defaults plus the s(CASP) operators (§1.2).
+    /// The table terms are read with: SWI defaults plus the s(CASP) operators (docs/scasp-engine.md §1.2).
     pub fn reader() -> Self {
         let mut t = Self::swi();
         t.add_all(SCASP_READ_OPS);

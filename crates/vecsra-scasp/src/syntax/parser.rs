@@ -1,4 +1,4 @@
-//! Operator-precedence parser over the tokens of [`super::lexer`] (scasp-engine.md §1.1, §1.2).
+//! Operator-precedence parser over the tokens of [`super::lexer`] (docs/scasp-engine.md §1.1, §1.2).
 //!
 //! Reads a text clause by clause (as SWI does: the tokens up to the clause-ending `.` first,
 //! then the term), so one syntax error skips one clause and reading continues; every error
