@@ -11,6 +11,7 @@ use anyhow::{Context, bail};
 use clap::{Args, Parser, Subcommand};
 use vecsra_core::kb::KnowledgeBase;
 use vecsra_core::reasoner::pipe::{EngineCommand, SwiplConfig};
+use vecsra_core::reasoner::reply;
 use vecsra_core::reasoner::tcp::TcpEndpoint;
 
 /// Explainable UAV autonomy with s(CASP): run missions in a simulated city.
@@ -73,7 +74,59 @@ pub struct MissionArgs {
     /// Engine time limit per query, milliseconds
     #[arg(long, default_value_t = 5000, value_name = "MS")]
     pub timeout_ms: u64,
+    #[command(flatten)]
+    pub reply: ReplyArgs,
 }
+
+/// The bounds on every engine reply (docs/reliability.md §2); anything past them is an
+/// engine fault: safe hold, restart, then a clean end.
+#[derive(Debug, Args, Clone)]
+pub struct ReplyArgs {
+    /// Longest engine reply accepted, bytes
+    #[arg(long, default_value_t = reply::DEFAULT_MAX_REPLY_BYTES, value_name = "BYTES")]
+    pub max_reply_bytes: usize,
+    /// Deepest nesting of arrays and objects accepted in an engine reply
+    #[arg(long, default_value_t = reply::DEFAULT_MAX_REPLY_DEPTH, value_name = "LEVELS")]
+    pub max_reply_depth: usize,
+    /// Added to --timeout-ms (and to --load-timeout-ms) to get the deadline of each engine
+    /// reply, milliseconds
+    #[arg(long, default_value_t = reply::DEFAULT_GRACE.as_millis() as u64, value_name = "MS")]
+    pub reply_grace_ms: u64,
+    /// Time limit of loading the knowledge base into the engine, milliseconds
+    #[arg(long, default_value_t = reply::DEFAULT_LOAD_TIMEOUT.as_millis() as u64, value_name = "MS")]
+    pub load_timeout_ms: u64,
+}
+
+impl ReplyArgs {
+    /// The limits, the `facts` deadline following the query's `timeout`.
+    ///
+    /// # Errors
+    /// A bound too small for any reply, or too large to be enforced.
+    pub fn limits(&self, timeout: std::time::Duration) -> anyhow::Result<reply::ReplyLimits> {
+        if !(1024..=MAX_REPLY_BYTES).contains(&self.max_reply_bytes) {
+            bail!("--max-reply-bytes must be between 1024 and {MAX_REPLY_BYTES}");
+        }
+        if !(8..=MAX_REPLY_DEPTH).contains(&self.max_reply_depth) {
+            bail!("--max-reply-depth must be between 8 and {MAX_REPLY_DEPTH}");
+        }
+        if self.load_timeout_ms == 0 {
+            bail!("--load-timeout-ms must be at least 1");
+        }
+        Ok(reply::ReplyLimits {
+            max_reply_bytes: self.max_reply_bytes,
+            max_depth: self.max_reply_depth,
+            grace: std::time::Duration::from_millis(self.reply_grace_ms),
+            load_timeout: std::time::Duration::from_millis(self.load_timeout_ms),
+            facts_timeout: timeout,
+        })
+    }
+}
+
+/// Highest `--max-reply-bytes` (4 GiB).
+const MAX_REPLY_BYTES: usize = 1 << 32;
+
+/// Highest `--max-reply-depth`: deeper replies would need a parser stack of gigabytes.
+const MAX_REPLY_DEPTH: usize = 100_000;
 
 /// Where the reference s(CASP) comes from (`--engine swipl`, `--engines ...,swipl`).
 #[derive(Debug, Args, Clone, Default)]
@@ -272,6 +325,8 @@ pub struct MissionOptions {
     pub kb: KnowledgeBase,
     /// Per-query engine time limit.
     pub timeout: std::time::Duration,
+    /// The bounds and deadlines of every engine reply.
+    pub limits: reply::ReplyLimits,
 }
 
 impl MissionArgs {
@@ -311,6 +366,8 @@ impl MissionArgs {
             }
             EngineCommand::scasp_binary(p)
         };
+        let timeout = std::time::Duration::from_millis(self.timeout_ms);
+        let limits = self.reply.limits(timeout)?;
         let dir = self.kb.clone().unwrap_or_else(KnowledgeBase::default_dir);
         let kb = KnowledgeBase::load_dir(&dir).context("loading the knowledge base")?;
         Ok(MissionOptions {
@@ -321,7 +378,8 @@ impl MissionArgs {
             tcp,
             engine_label: self.engine.clone(),
             kb,
-            timeout: std::time::Duration::from_millis(self.timeout_ms),
+            timeout,
+            limits,
         })
     }
 }

@@ -280,11 +280,11 @@ fn fly(
     let mut tcp;
     let reasoner: &mut dyn Reasoner = match &opts.tcp {
         Some(ep) => {
-            tcp = TcpReasoner::new(ep.clone());
+            tcp = TcpReasoner::new(ep.clone()).with_limits(opts.limits);
             &mut tcp
         }
         None => {
-            pipe = PipeReasoner::new(opts.engine.clone())?;
+            pipe = PipeReasoner::new(opts.engine.clone())?.with_limits(opts.limits);
             &mut pipe
         }
     };

@@ -93,6 +93,15 @@ pub enum CoreError {
         /// What was wrong.
         message: String,
     },
+    /// The engine's reply broke a bound or is not a protocol line (too long, too deep, not
+    /// UTF-8, not JSON; docs/reliability.md §2): an engine failure.
+    #[error("the engine sent a bad reply to `{during}`: {fault}")]
+    BadReply {
+        /// The request in flight.
+        during: String,
+        /// What was wrong with the reply.
+        fault: crate::reasoner::reply::ReplyFault,
+    },
     /// The engine answered a request with an error.
     #[error("the engine rejected `{during}`: {kind}: {message}")]
     EngineRequest {
@@ -136,6 +145,7 @@ impl CoreError {
             CoreError::EngineDied { .. }
                 | CoreError::EngineTimeout { .. }
                 | CoreError::Protocol { .. }
+                | CoreError::BadReply { .. }
         )
     }
 }

@@ -15,7 +15,10 @@
 
 pub mod inproc;
 pub mod pipe;
+pub mod reply;
 pub mod tcp;
+
+pub use reply::{ReplyFault, ReplyLimits};
 
 use std::collections::{BTreeMap, HashMap};
 use std::time::{Duration, Instant};

@@ -6,11 +6,14 @@
 //! `kill_on_drop`, each request is written while its response is already being read, in
 //! the same future (so a full stdout pipe can never deadlock against a blocked write, and no
 //! writer task or channel sits between a request and the pipe), its stderr is drained
-//! continuously into a tail buffer, and when it dies its exit is awaited and reported as
-//! [`CoreError::EngineDied`] with the tail of its stderr. A request that gets no response
-//! within the client deadline (the query's own timeout plus a grace period) kills the child
-//! and yields [`CoreError::EngineTimeout`]. [`Reasoner::restart`] spawns a new child and
-//! reloads every program.
+//! continuously into a bounded tail ([`StderrTail`]: 20 lines of at most 1 KiB), and when it
+//! dies its exit is awaited and reported as [`CoreError::EngineDied`] with the tail of its
+//! stderr. Every reply is read within the [`ReplyLimits`] of [`super::reply`] (length,
+//! nesting, UTF-8, JSON; docs/reliability.md §2): a reply past them kills the child and
+//! yields [`CoreError::BadReply`]. A request that gets no response within its client
+//! deadline (the query's own timeout plus the grace; the load and facts deadlines of
+//! [`ReplyLimits`]) kills the child and yields [`CoreError::EngineTimeout`].
+//! [`Reasoner::restart`] spawns a new child and reloads every program.
 //!
 //! Exchange, as sent and received by this module:
 //!
@@ -34,23 +37,82 @@ use std::time::{Duration, Instant};
 
 use serde::Serialize;
 use serde_json::Value;
-use tokio::io::{AsyncBufReadExt, AsyncWriteExt, BufReader};
+use tokio::io::{AsyncBufReadExt, AsyncReadExt, AsyncWriteExt, BufReader};
 use tokio::process::{Child, ChildStdin, ChildStdout};
 
+use super::reply::{LineReader, ReplyLimits, Take, excerpt, parse_reply};
 use super::{
     Answer, Decided, LoadInfo, ProgramSpec, QueryOptions, QueryResult, QueryStatus, ReasonTimings,
     Reasoner,
 };
 use crate::error::CoreError;
 
-/// Client deadline of a `facts` request.
-const FACTS_DEADLINE: Duration = Duration::from_secs(30);
-
 /// How many stderr lines of the child are kept for error reports.
 const STDERR_TAIL_LINES: usize = 20;
 
-/// A reused response buffer larger than this is given back after the response.
-const KEEP_LINE: usize = 1 << 20;
+/// How many bytes of each kept stderr line are kept (the rest is cut).
+const STDERR_LINE_BYTES: usize = 1024;
+
+/// The end of an engine's stderr: its last [`STDERR_TAIL_LINES`] lines, each cut to
+/// [`STDERR_LINE_BYTES`] (docs/reliability.md §2.3). An endless stream, with or without
+/// newlines, keeps at most about 21 KiB here.
+#[derive(Debug, Default)]
+pub(crate) struct StderrTail {
+    lines: VecDeque<String>,
+    cur: Vec<u8>,
+    cut: bool,
+    /// Bytes seen in all.
+    pub bytes: u64,
+}
+
+impl StderrTail {
+    /// Takes a chunk of the stream.
+    pub(crate) fn push(&mut self, chunk: &[u8]) {
+        self.bytes = self.bytes.saturating_add(chunk.len() as u64);
+        for piece in chunk.split_inclusive(|&b| b == b'\n') {
+            let (body, nl) = match piece.split_last() {
+                Some((b'\n', body)) => (body, true),
+                _ => (piece, false),
+            };
+            let room = STDERR_LINE_BYTES.saturating_sub(self.cur.len());
+            if body.len() > room {
+                self.cur.extend_from_slice(&body[..room]);
+                self.cut = true;
+            } else {
+                self.cur.extend_from_slice(body);
+            }
+            if nl {
+                self.end_line();
+            }
+        }
+    }
+
+    fn end_line(&mut self) {
+        let mut l = String::from_utf8_lossy(&self.cur).into_owned();
+        if self.cut {
+            l.push_str(" …(cut)");
+        }
+        if self.lines.len() == STDERR_TAIL_LINES {
+            self.lines.pop_front();
+        }
+        self.lines.push_back(l);
+        self.cur.clear();
+        self.cut = false;
+    }
+
+    /// The kept lines and the unfinished one, joined by newlines.
+    pub(crate) fn text(&self) -> String {
+        let mut out: Vec<String> = self.lines.iter().cloned().collect();
+        if !self.cur.is_empty() {
+            let mut l = String::from_utf8_lossy(&self.cur).into_owned();
+            if self.cut {
+                l.push_str(" …(cut)");
+            }
+            out.push(l);
+        }
+        out.join("\n")
+    }
+}
 
 /// `{"id":id,"op":op,<body's fields>}` and a newline: the body (a struct) is serialized
 /// once, straight into the line.
@@ -61,39 +123,6 @@ pub(crate) fn request_line<B: Serialize>(id: u64, op: &str, body: &B) -> String 
     // an op name is a plain identifier: no escaping needed
     format!("{{\"id\":{id},\"op\":\"{op}\"{sep}{rest}\n")
 }
-
-/// Parses one response line. Deeply nested answers (a justification tree or a term more
-/// than 128 levels deep, serde_json's default limit) are parsed again without the limit,
-/// on a thread with a large stack, instead of failing the request.
-pub(crate) fn parse_response_line(l: &str) -> serde_json::Result<Value> {
-    use serde::Deserialize;
-    match serde_json::from_str(l) {
-        Err(e) if e.to_string().starts_with("recursion limit exceeded") => {
-            let unbounded = || {
-                let mut de = serde_json::Deserializer::from_str(l);
-                de.disable_recursion_limit();
-                let v = Value::deserialize(&mut de)?;
-                de.end()?;
-                Ok(v)
-            };
-            std::thread::scope(|s| {
-                std::thread::Builder::new()
-                    .stack_size(DEEP_STACK)
-                    .spawn_scoped(s, unbounded)
-                    .map(|h| h.join().unwrap_or(Err(e)))
-                    .unwrap_or_else(|_| {
-                        Err(serde_json::Error::io(std::io::Error::other(
-                            "cannot start a parser thread",
-                        )))
-                    })
-            })
-        }
-        r => r,
-    }
-}
-
-/// Stack of the thread that parses deeply nested responses.
-const DEEP_STACK: usize = 512 << 20;
 
 /// The `load` request of a program.
 #[derive(Serialize)]
@@ -367,9 +396,9 @@ struct Proc {
     child: Child,
     stdin: ChildStdin,
     stdout: BufReader<ChildStdout>,
-    /// The response line being read (reused).
-    line: String,
-    stderr_tail: Arc<Mutex<VecDeque<String>>>,
+    /// The reply line being read (reused).
+    reader: LineReader,
+    stderr_tail: Arc<Mutex<StderrTail>>,
     stderr_task: tokio::task::JoinHandle<()>,
 }
 
@@ -382,8 +411,8 @@ pub struct PipeReasoner {
     /// Hash of the last fact text sent per (program, predicate).
     sent: super::SentFacts,
     next_id: u64,
-    /// Added to a query's own timeout to get the client deadline.
-    grace: Duration,
+    /// The bounds and deadlines of every reply.
+    limits: ReplyLimits,
     /// How many children have been spawned.
     spawns: u32,
 }
@@ -408,9 +437,20 @@ impl PipeReasoner {
             programs: Vec::new(),
             sent: Default::default(),
             next_id: 1,
-            grace: Duration::from_millis(3000),
+            limits: ReplyLimits::default(),
             spawns: 0,
         })
+    }
+
+    /// The same reasoner with other reply bounds and deadlines.
+    pub fn with_limits(mut self, limits: ReplyLimits) -> PipeReasoner {
+        self.limits = limits;
+        self
+    }
+
+    /// The reply bounds and deadlines in force.
+    pub fn limits(&self) -> &ReplyLimits {
+        &self.limits
     }
 
     /// The process id of the running child, if any.
@@ -448,16 +488,19 @@ impl PipeReasoner {
             let stdin = child.stdin.take().expect("piped stdin");
             let stdout = child.stdout.take().expect("piped stdout");
             let stderr = child.stderr.take().expect("piped stderr");
-            let tail = Arc::new(Mutex::new(VecDeque::new()));
+            let tail = Arc::new(Mutex::new(StderrTail::default()));
             let tail2 = tail.clone();
             let stderr_task = tokio::spawn(async move {
-                let mut lines = BufReader::new(stderr).lines();
-                while let Ok(Some(l)) = lines.next_line().await {
-                    if let Ok(mut t) = tail2.lock() {
-                        if t.len() == STDERR_TAIL_LINES {
-                            t.pop_front();
+                let mut stderr = stderr;
+                let mut buf = vec![0u8; 8192];
+                loop {
+                    match stderr.read(&mut buf).await {
+                        Ok(0) | Err(_) => break,
+                        Ok(n) => {
+                            if let Ok(mut t) = tail2.lock() {
+                                t.push(&buf[..n]);
+                            }
                         }
-                        t.push_back(l);
                     }
                 }
             });
@@ -465,7 +508,7 @@ impl PipeReasoner {
                 child,
                 stdin,
                 stdout: BufReader::with_capacity(1 << 16, stdout),
-                line: String::with_capacity(4096),
+                reader: LineReader::default(),
                 stderr_tail: tail,
                 stderr_task,
             })
@@ -505,11 +548,12 @@ impl PipeReasoner {
             self.spawn()?;
         }
         let mut proc = self.proc.take().expect("spawned above");
+        let limits = self.limits;
         let res = self.rt.block_on(async {
             let Proc {
                 stdin,
                 stdout,
-                line: buf,
+                reader,
                 ..
             } = &mut proc;
             let mut write = Some(async {
@@ -518,26 +562,35 @@ impl PipeReasoner {
             });
             let mut out = Vec::with_capacity(expect.len());
             for &(id, op, deadline) in expect {
+                reader.begin_reply();
                 let read = async {
                     loop {
-                        buf.clear();
-                        match stdout.read_line(buf).await {
-                            Ok(0) | Err(_) => return Err(None),
-                            Ok(_) => {}
+                        reader.next_line();
+                        loop {
+                            // EOF or a broken pipe: the child is gone
+                            let chunk = match stdout.fill_buf().await {
+                                Ok([]) | Err(_) => return Err(None),
+                                Ok(c) => c,
+                            };
+                            let (n, t) = reader
+                                .take(chunk, limits.max_reply_bytes)
+                                .map_err(|f| Some(f.during(op)))?;
+                            stdout.consume(n);
+                            if t == Take::Line {
+                                break;
+                            }
                         }
-                        let l = buf.trim_end();
-                        let v: Value = parse_response_line(l).map_err(|e| {
-                            Some(CoreError::Protocol {
-                                during: op.to_string(),
-                                message: format!("not JSON ({e}): {l}"),
-                            })
-                        })?;
+                        let v: Value =
+                            parse_reply(&reader.line, &limits).map_err(|f| Some(f.during(op)))?;
                         match v.get("id") {
                             Some(Value::Number(n)) if n.as_u64() == Some(id) => return Ok(v),
                             Some(Value::Null) | None => {
                                 return Err(Some(CoreError::Protocol {
                                     during: op.to_string(),
-                                    message: format!("response without an id: {l}"),
+                                    message: format!(
+                                        "response without an id: {}",
+                                        excerpt(&reader.line)
+                                    ),
                                 }));
                             }
                             _ => continue, // a late answer to an older request
@@ -574,9 +627,7 @@ impl PipeReasoner {
         });
         match res {
             Ok(v) => {
-                if proc.line.capacity() > KEEP_LINE {
-                    proc.line = String::new();
-                }
+                proc.reader.begin_reply();
                 self.proc = Some(proc);
                 Ok(v)
             }
@@ -655,7 +706,7 @@ impl PipeReasoner {
                 forall: program.forall.name(),
             },
         };
-        let v = self.request("load", &req, Duration::from_secs(60))?;
+        let v = self.request("load", &req, self.limits.load_deadline())?;
         Self::check_ok(&v, "load")?;
         let warnings = v
             .get("warnings")
@@ -780,7 +831,7 @@ impl PipeReasoner {
             model: with_models,
             tree: false,
         };
-        let v = self.request("query", &req, timeout + self.grace)?;
+        let v = self.request("query", &req, self.limits.query_deadline(timeout))?;
         Self::check_ok(&v, "query")?;
         let r: AnswersResponse = serde_json::from_value(v).map_err(|e| CoreError::Protocol {
             during: "query".into(),
@@ -846,7 +897,7 @@ async fn died(proc: &mut Proc, during: &str) -> CoreError {
     let stderr_tail = proc
         .stderr_tail
         .lock()
-        .map(|t| t.iter().cloned().collect::<Vec<_>>().join("\n"))
+        .map(|t| t.text())
         .unwrap_or_default();
     CoreError::EngineDied {
         status,
@@ -886,7 +937,8 @@ impl Reasoner for PipeReasoner {
             return Ok(0);
         };
         let n = change.changed.len();
-        let mut r = self.exchange(&line, &[(id, "facts", FACTS_DEADLINE)])?;
+        let deadline = self.limits.facts_deadline();
+        let mut r = self.exchange(&line, &[(id, "facts", deadline)])?;
         Self::check_ok(&r.pop().expect("one response").0, "facts")?;
         self.sent.record(change);
         Ok(n)
@@ -899,7 +951,7 @@ impl Reasoner for PipeReasoner {
         opts: &QueryOptions,
     ) -> Result<QueryResult, CoreError> {
         let req = QueryBody::agent(program, query, opts);
-        let v = self.request("query", &req, opts.timeout + self.grace)?;
+        let v = self.request("query", &req, self.limits.query_deadline(opts.timeout))?;
         Self::check_ok(&v, "query")?;
         into_query_result(v)
     }
@@ -923,13 +975,14 @@ impl Reasoner for PipeReasoner {
         let qid = self.next_id;
         self.next_id += 1;
         let qline = request_line(qid, "query", &QueryBody::agent(program, query, opts));
-        let qdeadline = opts.timeout + self.grace;
+        let qdeadline = self.limits.query_deadline(opts.timeout);
+        let fdeadline = self.limits.facts_deadline();
         let (fv, t1, qv) = match facts_req {
             Some((fid, mut lines)) => {
                 lines.push_str(&qline);
                 let mut r = self.exchange(
                     &lines,
-                    &[(fid, "facts", FACTS_DEADLINE), (qid, "query", qdeadline)],
+                    &[(fid, "facts", fdeadline), (qid, "query", qdeadline)],
                 )?;
                 let (qv, _) = r.pop().expect("two responses");
                 let (fv, t1) = r.pop().expect("two responses");
@@ -1102,24 +1155,6 @@ mod tests {
         );
         let v: Value = serde_json::from_str(&l).unwrap();
         assert_eq!(v["text"], "p(\"a\").\n");
-    }
-
-    #[test]
-    fn deep_responses_parse() {
-        let depth = 5000;
-        let tree = format!("{}{}", "[\"p\",\"\",[".repeat(depth), "]]".repeat(depth));
-        let line = format!(r#"{{"id":1,"ok":true,"answers":[{{"tree":{tree}}}]}}"#);
-        assert!(serde_json::from_str::<Value>(&line).is_err());
-        let v = parse_response_line(&line).unwrap();
-        let mut d = 0;
-        let mut cur = &v["answers"][0]["tree"];
-        while let Some(k) = cur.get(2).and_then(|c| c.get(0)) {
-            cur = k;
-            d += 1;
-        }
-        assert_eq!(d, depth - 1);
-        std::mem::forget(v); // dropping a 5000-deep Value recurses too
-        assert!(parse_response_line("{\"id\":").is_err());
     }
 
     #[test]

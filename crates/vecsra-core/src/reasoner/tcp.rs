@@ -20,7 +20,12 @@
 //!   child does: the agent holds a safe state and calls [`Reasoner::restart`], which here
 //!   reconnects (a few attempts with back-off) and reloads; when that fails too the mission
 //!   ends with the error in its report.
-//! - **No blocking forever.** Connecting, writing and reading all have deadlines.
+//! - **No blocking forever.** Connecting, writing and reading all have deadlines; the write
+//!   and the reply of one request share one absolute deadline, checked between reads, so a
+//!   peer that trickles one byte a second cannot extend it.
+//! - **Bounded replies.** Every reply is read within the [`ReplyLimits`] of
+//!   [`super::reply`] (docs/reliability.md §2); a reply past them is a
+//!   [`CoreError::BadReply`], an engine failure.
 //!
 //! Plain blocking `std::net` sockets: one request is in flight at a time, so an async
 //! runtime would add nothing.
@@ -33,7 +38,8 @@ use std::time::{Duration, Instant};
 use serde_json::{Value, json};
 use vecsra_scasp::server::tcp::Token;
 
-use super::pipe::{PipeReasoner, QueryBody, into_query_result, parse_response_line};
+use super::pipe::{PipeReasoner, QueryBody, into_query_result};
+use super::reply::{LineReader, ReplyLimits, Take, excerpt, parse_reply};
 use super::{LoadInfo, ProgramSpec, QueryOptions, QueryResult, Reasoner};
 use crate::error::CoreError;
 
@@ -90,6 +96,7 @@ impl TcpEndpoint {
 struct Conn {
     w: TcpStream,
     r: BufReader<TcpStream>,
+    reader: LineReader,
 }
 
 /// How a request on the current connection went wrong.
@@ -109,8 +116,8 @@ pub struct TcpReasoner {
     /// predicates, resent after a reconnect.
     sent: super::SentFacts,
     next_id: u64,
-    /// Added to a query's own timeout to get the client deadline.
-    grace: Duration,
+    /// The bounds and deadlines of every reply.
+    limits: ReplyLimits,
     connect_timeout: Duration,
     connects: u32,
     reconnects: u32,
@@ -125,11 +132,17 @@ impl TcpReasoner {
             programs: Vec::new(),
             sent: Default::default(),
             next_id: 1,
-            grace: Duration::from_millis(3000),
+            limits: ReplyLimits::default(),
             connect_timeout: Duration::from_secs(3),
             connects: 0,
             reconnects: 0,
         }
+    }
+
+    /// The same reasoner with other reply bounds and deadlines.
+    pub fn with_limits(mut self, limits: ReplyLimits) -> TcpReasoner {
+        self.limits = limits;
+        self
     }
 
     /// Connections opened so far (the first one included).
@@ -181,14 +194,17 @@ impl TcpReasoner {
         };
         let _ = s.set_nodelay(true);
         let setup = |e: std::io::Error| self.lost(during, &e.to_string());
-        s.set_write_timeout(Some(Duration::from_secs(30)))
-            .map_err(setup)?;
         let r = BufReader::with_capacity(1 << 16, s.try_clone().map_err(setup)?);
-        let mut conn = Conn { w: s, r };
+        let mut conn = Conn {
+            w: s,
+            r,
+            reader: LineReader::default(),
+        };
         self.connects += 1;
         if let Some(t) = self.ep.token.clone() {
             let req = json!({"op": "auth", "token": t.as_str()});
-            let v = match self.exchange(&mut conn, req, Duration::from_secs(10), "auth") {
+            let deadline = self.limits.facts_deadline();
+            let v = match self.exchange(&mut conn, req, deadline, "auth") {
                 Ok(v) => v,
                 Err(Fail::Lost(why)) => return Err(self.lost("auth", &why)),
                 Err(Fail::Other(e)) => return Err(e),
@@ -203,8 +219,8 @@ impl TcpReasoner {
         let mut conn = self.open(during)?;
         let programs = self.programs.clone();
         for p in &programs {
-            let v =
-                self.exchange_or_lost(&mut conn, load_req(p), Duration::from_secs(60), "load")?;
+            let deadline = self.limits.load_deadline();
+            let v = self.exchange_or_lost(&mut conn, load_req(p), deadline, "load")?;
             PipeReasoner::check_ok(&v, "load")?;
         }
         // The facts, one request per program, in a stable order.
@@ -215,7 +231,8 @@ impl TcpReasoner {
             .map(|(prog, preds)| facts_req(prog, preds))
             .collect();
         for req in reqs {
-            let v = self.exchange_or_lost(&mut conn, req, Duration::from_secs(30), "facts")?;
+            let deadline = self.limits.facts_deadline();
+            let v = self.exchange_or_lost(&mut conn, req, deadline, "facts")?;
             PipeReasoner::check_ok(&v, "facts")?;
         }
         self.conn = Some(conn);
@@ -249,49 +266,72 @@ impl TcpReasoner {
         req["id"] = json!(id);
         let mut line = req.to_string();
         line.push('\n');
-        if let Err(e) = conn
-            .w
-            .write_all(line.as_bytes())
-            .and_then(|_| conn.w.flush())
-        {
-            return Err(Fail::Lost(format!("cannot send `{op}`: {e}")));
-        }
-        let end = Instant::now() + deadline;
-        let mut buf = String::new();
-        loop {
+        // One absolute deadline for the write and the reply: a peer that reads or writes
+        // one byte at a time cannot extend it.
+        let now = Instant::now();
+        // (a deadline past the clock's range waits for good: it cannot be reached anyway)
+        let end = now
+            .checked_add(deadline)
+            .unwrap_or_else(|| now + Duration::from_secs(1 << 40));
+        let timeout = || {
+            Fail::Other(CoreError::EngineTimeout {
+                during: op.to_string(),
+                ms: deadline.as_millis() as u64,
+            })
+        };
+        let is_timeout = |e: &std::io::Error| {
+            matches!(
+                e.kind(),
+                std::io::ErrorKind::WouldBlock | std::io::ErrorKind::TimedOut
+            )
+        };
+        let mut out = line.as_bytes();
+        while !out.is_empty() {
             let left = end.saturating_duration_since(Instant::now());
             if left.is_zero() {
-                return Err(Fail::Other(CoreError::EngineTimeout {
-                    during: op.to_string(),
-                    ms: deadline.as_millis() as u64,
-                }));
+                return Err(timeout());
             }
-            if let Err(e) = conn.r.get_ref().set_read_timeout(Some(left)) {
+            if let Err(e) = conn.w.set_write_timeout(Some(left)) {
                 return Err(Fail::Lost(e.to_string()));
             }
-            buf.clear();
-            match conn.r.read_line(&mut buf) {
-                Ok(0) => return Err(Fail::Lost("closed by the server".into())),
-                Ok(_) => {}
-                Err(e)
-                    if matches!(
-                        e.kind(),
-                        std::io::ErrorKind::WouldBlock | std::io::ErrorKind::TimedOut
-                    ) =>
-                {
-                    return Err(Fail::Other(CoreError::EngineTimeout {
-                        during: op.to_string(),
-                        ms: deadline.as_millis() as u64,
-                    }));
-                }
-                Err(e) => return Err(Fail::Lost(e.to_string())),
+            match conn.w.write(out) {
+                Ok(0) => return Err(Fail::Lost(format!("cannot send `{op}`: closed"))),
+                Ok(n) => out = &out[n..],
+                Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+                Err(e) if is_timeout(&e) => return Err(timeout()),
+                Err(e) => return Err(Fail::Lost(format!("cannot send `{op}`: {e}"))),
             }
-            let v: Value = parse_response_line(buf.trim_end()).map_err(|e| {
-                Fail::Other(CoreError::Protocol {
-                    during: op.to_string(),
-                    message: format!("not JSON ({e}): {}", buf.trim_end()),
-                })
-            })?;
+        }
+        let limits = self.limits;
+        let Conn { r, reader, .. } = conn;
+        reader.begin_reply();
+        loop {
+            reader.next_line();
+            loop {
+                let left = end.saturating_duration_since(Instant::now());
+                if left.is_zero() {
+                    return Err(timeout());
+                }
+                if let Err(e) = r.get_ref().set_read_timeout(Some(left)) {
+                    return Err(Fail::Lost(e.to_string()));
+                }
+                let chunk = match r.fill_buf() {
+                    Ok([]) => return Err(Fail::Lost("closed by the server".into())),
+                    Ok(c) => c,
+                    Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+                    Err(e) if is_timeout(&e) => return Err(timeout()),
+                    Err(e) => return Err(Fail::Lost(e.to_string())),
+                };
+                let (n, t) = reader
+                    .take(chunk, limits.max_reply_bytes)
+                    .map_err(|f| Fail::Other(f.during(op)))?;
+                r.consume(n);
+                if t == Take::Line {
+                    break;
+                }
+            }
+            let v: Value =
+                parse_reply(&reader.line, &limits).map_err(|f| Fail::Other(f.during(op)))?;
             match v.get("id") {
                 Some(Value::Number(n)) if n.as_u64() == Some(id) => return Ok(v),
                 Some(Value::Null) | None => {
@@ -306,7 +346,7 @@ impl TcpReasoner {
                     }
                     return Err(Fail::Other(CoreError::Protocol {
                         during: op.to_string(),
-                        message: format!("response without an id: {}", buf.trim_end()),
+                        message: format!("response without an id: {}", excerpt(&reader.line)),
                     }));
                 }
                 _ => continue, // a late answer to an older request
@@ -403,7 +443,7 @@ impl Reasoner for TcpReasoner {
         // Forget the old version first: a reconnect inside this request must not restore it.
         self.programs.retain(|p| p.name != program.name);
         self.sent.forget(&program.name);
-        let v = self.request(load_req(program), Duration::from_secs(60))?;
+        let v = self.request(load_req(program), self.limits.load_deadline())?;
         PipeReasoner::check_ok(&v, "load")?;
         self.programs.push(program.clone());
         Ok(load_info(&v))
@@ -420,7 +460,7 @@ impl Reasoner for TcpReasoner {
         }
         let n = change.changed.len();
         let req = facts_req(program, change.changed.iter().map(|(p, t)| (p, t)));
-        let v = self.request(req, Duration::from_secs(30))?;
+        let v = self.request(req, self.limits.facts_deadline())?;
         PipeReasoner::check_ok(&v, "facts")?;
         self.sent.record(change);
         Ok(n)
@@ -435,7 +475,7 @@ impl Reasoner for TcpReasoner {
         let mut req = serde_json::to_value(QueryBody::agent(program, query, opts))
             .unwrap_or_else(|_| json!({}));
         req["op"] = json!("query");
-        let v = self.request(req, opts.timeout + self.grace)?;
+        let v = self.request(req, self.limits.query_deadline(opts.timeout))?;
         PipeReasoner::check_ok(&v, "query")?;
         into_query_result(v)
     }
