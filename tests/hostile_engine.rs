@@ -2,7 +2,9 @@
 //! --engine FAKE --json --timeout-ms 1000` against the fake engine of `tests/bin/fake_engine.rs`,
 //! which takes off and then answers every query with one kind of hostile reply: 100,000-deep
 //! nesting, an endless line, an endless stderr stream with no reply, bytes that are not
-//! UTF-8, a line that is not JSON, silence, and (over TCP) one byte a second.
+//! UTF-8, a line that is not JSON, a refusal of every query, silence, and (over TCP) one
+//! byte a second or a 100,000-deep reply. One more run puts `--max-reply-bytes` below the
+//! real engine's replies.
 //!
 //! Each run must end cleanly: no signal, exit 1, the `--json` summary with `engine_failed`
 //! and a message naming the fault, the failed decisions held a safe state (the airborne drone
@@ -216,6 +218,12 @@ fn a_garbage_line_is_refused() {
             .unwrap()
             .contains("this is not a reply")
     );
+}
+
+#[test]
+fn a_refused_query_mid_mission_is_held_like_a_failure() {
+    let o = fly_fake("reject");
+    assert_clean_end(&o, "the engine rejected `query`: hostile: no query today");
 }
 
 #[test]

@@ -8,6 +8,7 @@
 //! - `endless-stderr`: no reply, while stderr streams without end (lines and one endless line);
 //! - `not-utf8`: a reply with bytes that are not UTF-8;
 //! - `garbage`: a line that is not JSON;
+//! - `reject`: a well-formed refusal (`"ok":false`) of every query;
 //! - `silent`: no reply at all;
 //! - `trickle`: a valid reply, one byte a second.
 //!
@@ -120,6 +121,15 @@ fn hostile(out: &mut impl Write, mode: &str, id: &str) {
                 }
                 std::thread::sleep(Duration::from_secs(1));
             }
+            forever()
+        }
+        "reject" => {
+            let _ = write!(
+                out,
+                "{{\"id\":{id},\"ok\":false,\"error\":{{\"kind\":\"hostile\",\
+                 \"message\":\"no query today\"}}}}\n"
+            );
+            let _ = out.flush();
             forever()
         }
         // "silent", "endless-stderr" and anything else: no reply

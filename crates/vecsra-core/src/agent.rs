@@ -18,9 +18,10 @@
 //!
 //! When no action is legal the drone holds a safe state (hovers when airborne, stays put when
 //! landed) and the mission ends with "no legal plan", justified by the engine's proof of
-//! `not choose_action(A, State, Goal)`. When the engine dies or hangs the drone holds a safe
-//! state, the engine is restarted once for that failure, and the mission goes on; a failed
-//! restart ends the mission.
+//! `not choose_action(A, State, Goal)`. When the engine dies, hangs, sends a reply past its
+//! bounds or refuses a request, the drone holds a safe state, the engine is restarted once
+//! for that failure, and the mission goes on; a failed restart, or a failure past the
+//! restart budget, ends the mission (docs/reliability.md §2.4).
 
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -237,7 +238,9 @@ impl<'r> Agent<'r> {
                 outcome: DecisionOutcome::Done,
             };
             let found = match attempt {
-                Err(e) if e.is_engine_failure() => {
+                // A refused `facts` or `query` mid-mission is handled as a failure too: the
+                // programs loaded, so the engine is misbehaving (docs/reliability.md §2.4).
+                Err(e) if e.is_engine_failure() || matches!(e, CoreError::EngineRequest { .. }) => {
                     let held = self.hold_safe_state(env, &obs);
                     if let Some(c) = &held {
                         actions.push(action_term(c));

@@ -1014,9 +1014,10 @@ impl Reasoner for PipeReasoner {
     fn restart(&mut self) -> Result<(), CoreError> {
         if let Some(mut p) = self.proc.take() {
             let _ = p.child.start_kill();
-            let _ = self
-                .rt
-                .block_on(tokio::time::timeout(Duration::from_secs(2), p.child.wait()));
+            // (the timer must be made inside the runtime: built outside, it panics)
+            let _ = self.rt.block_on(async {
+                tokio::time::timeout(Duration::from_secs(2), p.child.wait()).await
+            });
         }
         self.spawn()?;
         let programs = self.programs.clone();
