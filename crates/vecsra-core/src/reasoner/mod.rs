@@ -15,6 +15,7 @@
 
 pub mod inproc;
 pub mod pipe;
+pub mod proto;
 pub mod reply;
 pub mod tcp;
 
