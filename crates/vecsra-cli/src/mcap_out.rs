@@ -1462,7 +1462,10 @@ mod tests {
                     bindings: BTreeMap::from([("A".to_string(), action.to_string())]),
                     steps: None,
                 }),
-                justification: Some(serde_json::json!(["choose_action", [], []])),
+                justification: Some(vecsra_core::reasoner::Tree::leaf(
+                    "choose_action",
+                    vecsra_core::reasoner::Mark::None,
+                )),
                 human: None,
                 reason: "scripted".into(),
                 timings: StageTimings::default(),

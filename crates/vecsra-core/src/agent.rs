@@ -33,7 +33,7 @@ use crate::facts::{FactSet, dynamic_predicates, emit_facts, query_text};
 use crate::kb::KnowledgeBase;
 use crate::memory::{Action, Memory, action_term, parse_action};
 use crate::reasoner::{
-    Forall, ProgramSpec, QueryOptions, QueryStatus, Reasoner, ms, tree_lines, tree_node,
+    Forall, ProgramSpec, QueryOptions, QueryStatus, Reasoner, Tree, ms, tree_lines,
 };
 use crate::record::{
     AnswerRecord, AttemptRecord, DecisionOutcome, DecisionRecord, EndReason, FactsRecord,
@@ -504,7 +504,7 @@ struct Found {
 
 /// A one-line reason from a justification: the human text's first line under the chosen
 /// action when there is one, else the literals that justified `choose_action` in the tree.
-pub fn one_line_reason(tree: Option<&serde_json::Value>, human: Option<&str>) -> String {
+pub fn one_line_reason(tree: Option<&Tree>, human: Option<&str>) -> String {
     if let Some(h) = human {
         let lines: Vec<&str> = h.lines().map(str::trim).filter(|l| !l.is_empty()).collect();
         if let Some(l) = lines.iter().find(|l| !l.starts_with("I would like")) {
@@ -514,23 +514,21 @@ pub fn one_line_reason(tree: Option<&serde_json::Value>, human: Option<&str>) ->
     let Some(tree) = tree else {
         return String::from("(no justification)");
     };
-    // Find the choose_action node and describe its children (one level under suggest).
-    fn find(v: &serde_json::Value) -> Option<&serde_json::Value> {
-        let (text, kids) = tree_node(v);
-        if text.starts_with("choose_action(") {
-            return Some(v);
-        }
-        kids.iter().find_map(find)
-    }
-    let Some(node) = find(tree) else {
+    // Find the choose_action node (depth first, no recursion) and describe its children
+    // (one level under suggest).
+    let Some(node) = tree
+        .walk()
+        .map(|(_, t)| t)
+        .find(|t| t.label().starts_with("choose_action("))
+    else {
         return String::from("(no choose_action node in the justification)");
     };
-    let (_, kids) = tree_node(node);
-    let Some(suggest) = kids.iter().find(|k| tree_node(k).0.starts_with("suggest(")) else {
+    let kids = &node.children;
+    let Some(suggest) = kids.iter().find(|k| k.label().starts_with("suggest(")) else {
         // The fallback rule: any legal action.
         let legal = kids
             .iter()
-            .map(|k| tree_node(k).0)
+            .map(Tree::label)
             .find(|t| t.starts_with("legal_action("))
             .unwrap_or_default();
         return shorten(&format!("no suggestion applies; {legal} holds"), 140);
@@ -540,10 +538,9 @@ pub fn one_line_reason(tree: Option<&serde_json::Value>, human: Option<&str>) ->
     let mut chain = Vec::new();
     let mut cur = suggest;
     for _ in 0..2 {
-        let (_, kids) = tree_node(cur);
-        match kids.iter().find(|k| !tree_node(k).1.is_empty()) {
+        match cur.children.iter().find(|k| !k.children.is_empty()) {
             Some(next) => {
-                chain.push(tree_node(next).0);
+                chain.push(next.label());
                 cur = next;
             }
             None => break,
@@ -622,7 +619,7 @@ mod tests {
 
     #[test]
     fn reason_from_compact_tree() {
-        let t: serde_json::Value = serde_json::from_str(
+        let t: Tree = serde_json::from_str(
             r#"["query","",[["choose_action(move_to(w1),drone,deliver(p,t))","",[
                  ["suggest(move_to(w1),drone,deliver(p,t))","",[["airborne","",[]],
                    ["retrieve(p)","",[["hands_free","",[]]]]]],

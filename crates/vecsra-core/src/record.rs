@@ -196,8 +196,8 @@ pub struct DecisionRecord {
     pub slice: SliceRecord,
     /// The answer, when there was one.
     pub answer: Option<AnswerRecord>,
-    /// The justification tree (compact form, see `reasoner::tree_lines`).
-    pub justification: Option<serde_json::Value>,
+    /// The justification tree (written in the compact form `[text, marks, children]`).
+    pub justification: Option<crate::reasoner::Tree>,
     /// The `--human` justification, when it was asked for.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub human: Option<String>,

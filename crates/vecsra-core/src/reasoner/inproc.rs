@@ -7,7 +7,7 @@
 //! server's own encoder (`vecsra_scasp::server::encode`) with the pipe backend's options,
 //! so bindings and the compact justification tree are exactly what a pipe would carry.
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::HashMap;
 use std::sync::Arc;
 
 use vecsra_scasp::api::{self, Engine, EngineOptions, Program, QueryLimits};
@@ -149,15 +149,13 @@ impl Reasoner for InProcReasoner {
                         Some(TreeMode::Mid),
                     )
                 });
-                let mut v = serde_json::to_value(&out).unwrap_or_default();
-                let bindings: BTreeMap<String, String> = match v.get_mut("text") {
-                    Some(serde_json::Value::Object(m)) => std::mem::take(m)
-                        .into_iter()
-                        .map(|(k, t)| (k, t.as_str().unwrap_or_default().to_string()))
-                        .collect(),
-                    _ => BTreeMap::new(),
-                };
-                let tree = v.get_mut("tree").map(serde_json::Value::take);
+                // read back with the clients' own protocol types (trusted: no reply bounds)
+                let wire: Option<super::proto::AnswerWire> = serde_json::to_value(&out)
+                    .ok()
+                    .and_then(|v| serde_json::from_value(v).ok());
+                let mut wire = wire.unwrap_or_default();
+                let bindings = wire.binding_texts();
+                let tree = wire.tree.take();
                 Some(Answer {
                     bindings,
                     tree,

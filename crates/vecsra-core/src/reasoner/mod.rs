@@ -19,6 +19,7 @@ pub mod proto;
 pub mod reply;
 pub mod tcp;
 
+pub use proto::{Mark, Tree};
 pub use reply::{ReplyFault, ReplyLimits};
 
 use std::collections::{BTreeMap, HashMap};
@@ -209,9 +210,8 @@ pub enum QueryStatus {
 pub struct Answer {
     /// Each query variable's binding as printed text, e.g. `A` → `move_to(w1)`.
     pub bindings: BTreeMap<String, String>,
-    /// The justification tree as the engine sent it (compact form: `[text, marks,
-    /// children]`, see [`tree_lines`]).
-    pub tree: Option<serde_json::Value>,
+    /// The justification tree (read from the compact form `[text, marks, children]`).
+    pub tree: Option<Tree>,
     /// The `--human` justification text, when asked for.
     pub human: Option<String>,
     /// Solver steps, when reported.
@@ -330,131 +330,9 @@ pub fn ms(d: Duration) -> f64 {
     d.as_secs_f64() * 1000.0
 }
 
-/// The lines of a justification tree, indented three spaces per level, from either the
-/// compact form (`[text, marks, children]`) or the full JSON form (`{"node":..,
-/// "children":[..]}`).
-pub fn tree_lines(tree: &serde_json::Value) -> Vec<String> {
-    let mut out = Vec::new();
-    walk_tree(tree, 0, &mut out);
-    out
-}
-
-fn walk_tree(v: &serde_json::Value, depth: usize, out: &mut Vec<String>) {
-    let (text, children) = tree_node(v);
-    out.push(format!("{}{}", "   ".repeat(depth), text));
-    for c in children {
-        walk_tree(c, depth + 1, out);
-    }
-}
-
-/// The text and children of one tree node (either form).
-pub fn tree_node(v: &serde_json::Value) -> (String, &[serde_json::Value]) {
-    use serde_json::Value;
-    match v {
-        Value::Array(a) if a.len() == 3 => {
-            let text = a[0].as_str().unwrap_or("?").to_string();
-            let marks = a[1].as_str().unwrap_or("");
-            let text = match marks {
-                "c" => format!("chs({text})"),
-                "p" => format!("proved({text})"),
-                "a" => format!("assume({text})"),
-                _ => text,
-            };
-            let kids = a[2].as_array().map(|v| v.as_slice()).unwrap_or(&[]);
-            (text, kids)
-        }
-        Value::Object(m) => {
-            let text = m
-                .get("node")
-                .map(json_node_text)
-                .unwrap_or_else(|| "?".into());
-            let kids = m
-                .get("children")
-                .and_then(|c| c.as_array())
-                .map(|v| v.as_slice())
-                .unwrap_or(&[]);
-            (text, kids)
-        }
-        other => (other.to_string(), &[]),
-    }
-}
-
-fn json_node_text(n: &serde_json::Value) -> String {
-    let value = n.get("value").map(json_term_text).unwrap_or_default();
-    let body = match n.get("truth") {
-        Some(serde_json::Value::Bool(false)) => format!("not {value}"),
-        Some(serde_json::Value::String(s)) if s == "likely" => format!("not -{value}"),
-        Some(serde_json::Value::String(s)) if s == "unlikely" => format!("-{value}"),
-        _ => value,
-    };
-    let mark = |k: &str| n.get(k).and_then(|b| b.as_bool()).unwrap_or(false);
-    if mark("chs") {
-        format!("chs({body})")
-    } else if mark("proved") {
-        format!("proved({body})")
-    } else if mark("assume") {
-        format!("assume({body})")
-    } else {
-        body
-    }
-}
-
-/// The text of a protocol-JSON term (docs/scasp-engine.md §4.5 encodings).
-pub fn json_term_text(t: &serde_json::Value) -> String {
-    use serde_json::Value;
-    match t {
-        Value::Array(items) => format!(
-            "[{}]",
-            items
-                .iter()
-                .map(json_term_text)
-                .collect::<Vec<_>>()
-                .join(",")
-        ),
-        Value::Object(m) => match m.get("type").and_then(|x| x.as_str()) {
-            Some("atom") => m
-                .get("value")
-                .and_then(|v| v.as_str())
-                .map(vecsra_scasp::output::write::atom_text)
-                .unwrap_or_default(),
-            Some("int") | Some("number") => match m.get("value") {
-                Some(Value::String(s)) => s.clone(),
-                Some(v) => v.to_string(),
-                None => String::new(),
-            },
-            Some("rational") => {
-                let n = m
-                    .get("numerator")
-                    .map(|v| v.to_string())
-                    .unwrap_or_default();
-                let d = m
-                    .get("denominator")
-                    .map(|v| v.to_string())
-                    .unwrap_or_default();
-                if d == "1" { n } else { format!("{n}/{d}") }
-            }
-            Some("var") => m
-                .get("name")
-                .and_then(|v| v.as_str())
-                .unwrap_or("_")
-                .to_string(),
-            Some("string") => format!(
-                "{:?}",
-                m.get("value").and_then(|v| v.as_str()).unwrap_or("")
-            ),
-            Some("compound") => {
-                let f = m.get("functor").and_then(|v| v.as_str()).unwrap_or("?");
-                let args = m
-                    .get("args")
-                    .and_then(|a| a.as_array())
-                    .map(|a| a.iter().map(json_term_text).collect::<Vec<_>>().join(","))
-                    .unwrap_or_default();
-                format!("{}({args})", vecsra_scasp::output::write::atom_text(f))
-            }
-            _ => t.to_string(),
-        },
-        other => other.to_string(),
-    }
+/// The lines of a justification tree, indented three spaces per level ([`Tree::lines`]).
+pub fn tree_lines(tree: &Tree) -> Vec<String> {
+    tree.lines()
 }
 
 #[cfg(test)]
@@ -485,26 +363,5 @@ mod tests {
         assert!(sent.change("slice", &v2).changed.is_empty());
         sent.forget("slice");
         assert_eq!(names(&sent.change("slice", &v2)), ["at/2", "p/0"]);
-    }
-
-    #[test]
-    fn compact_tree_prints_indented() {
-        let v: serde_json::Value =
-            serde_json::from_str(r#"["query","",[["p","",[["not q","",[["p","c",[]]]]]]]]"#)
-                .unwrap();
-        assert_eq!(
-            tree_lines(&v),
-            vec!["query", "   p", "      not q", "         chs(p)"]
-        );
-    }
-
-    #[test]
-    fn json_tree_prints_indented() {
-        let v: serde_json::Value = serde_json::from_str(
-            r#"{"node":{"truth":true,"value":{"type":"compound","functor":"move_to","args":[{"type":"atom","value":"w1"}]}},
-                "children":[{"node":{"truth":false,"value":{"type":"atom","value":"blocked"}},"children":[]}]}"#,
-        )
-        .unwrap();
-        assert_eq!(tree_lines(&v), vec!["move_to(w1)", "   not blocked"]);
     }
 }

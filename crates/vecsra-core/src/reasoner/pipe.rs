@@ -35,15 +35,13 @@ use std::process::Stdio;
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
-use serde::Serialize;
-use serde_json::Value;
 use tokio::io::{AsyncBufReadExt, AsyncReadExt, AsyncWriteExt, BufReader};
 use tokio::process::{Child, ChildStdin, ChildStdout};
 
+use super::proto::{self, QueryReq, QueryResp, Reply, ReplyHead, Request, TreeOpt, millis};
 use super::reply::{LineReader, ReplyLimits, Take, excerpt, parse_reply};
 use super::{
-    Answer, Decided, LoadInfo, ProgramSpec, QueryOptions, QueryResult, QueryStatus, ReasonTimings,
-    Reasoner,
+    Decided, LoadInfo, ProgramSpec, QueryOptions, QueryResult, QueryStatus, ReasonTimings, Reasoner,
 };
 use crate::error::CoreError;
 
@@ -111,68 +109,6 @@ impl StderrTail {
             out.push(l);
         }
         out.join("\n")
-    }
-}
-
-/// `{"id":id,"op":op,<body's fields>}` and a newline: the body (a struct) is serialized
-/// once, straight into the line.
-pub(crate) fn request_line<B: Serialize>(id: u64, op: &str, body: &B) -> String {
-    let body = serde_json::to_string(body).unwrap_or_else(|_| "{}".into());
-    let rest = body.strip_prefix('{').unwrap_or("}");
-    let sep = if rest == "}" { "" } else { "," };
-    // an op name is a plain identifier: no escaping needed
-    format!("{{\"id\":{id},\"op\":\"{op}\"{sep}{rest}\n")
-}
-
-/// The `load` request of a program.
-#[derive(Serialize)]
-pub(crate) struct LoadBody<'a> {
-    pub name: &'a str,
-    pub text: &'a str,
-    pub dynamic: &'a [String],
-    pub options: LoadOptionsBody,
-}
-
-/// The `options` of a `load` request.
-#[derive(Serialize)]
-pub(crate) struct LoadOptionsBody {
-    pub forall: &'static str,
-}
-
-/// The `facts` request: replace the facts of `replace` by those of `text`.
-#[derive(Serialize)]
-pub(crate) struct FactsBody<'a> {
-    pub name: &'a str,
-    pub replace: &'a [&'a String],
-    pub text: &'a str,
-}
-
-/// The agent's `query` request: the first answer, no model, the default tree in compact
-/// form (the agent records every decision's justification), `--human` when asked.
-#[derive(Serialize)]
-pub(crate) struct QueryBody<'a> {
-    pub name: &'a str,
-    pub query: &'a str,
-    pub max_answers: u64,
-    pub timeout_ms: u64,
-    pub model: bool,
-    pub tree: &'static str,
-    pub tree_format: &'static str,
-    pub human: bool,
-}
-
-impl<'a> QueryBody<'a> {
-    pub(crate) fn agent(name: &'a str, query: &'a str, opts: &QueryOptions) -> QueryBody<'a> {
-        QueryBody {
-            name,
-            query,
-            max_answers: 1,
-            timeout_ms: opts.timeout.as_millis() as u64,
-            model: false,
-            tree: "mid",
-            tree_format: "compact",
-            human: opts.human,
-        }
     }
 }
 
@@ -519,19 +455,18 @@ impl PipeReasoner {
         Ok(())
     }
 
-    /// Sends one request and waits for the response with the same id. `body` is the
-    /// request object without `id` and `op` (serialized straight into the line).
-    fn request<B: Serialize>(
-        &mut self,
-        op: &str,
-        body: &B,
-        deadline: Duration,
-    ) -> Result<Value, CoreError> {
-        let id = self.next_id;
-        self.next_id += 1;
-        let line = request_line(id, op, body);
+    /// Sends one request and waits for the response with the same id.
+    fn request(&mut self, req: Request<'_>, deadline: Duration) -> Result<Reply, CoreError> {
+        let (id, line, op) = self.line(req);
         let mut r = self.exchange(&line, &[(id, op, deadline)])?;
         Ok(r.pop().expect("one response").0)
+    }
+
+    /// The next id, the line of `req` and its op's name.
+    fn line(&mut self, req: Request<'_>) -> (u64, String, &'static str) {
+        let id = self.next_id;
+        self.next_id += 1;
+        (id, proto::request_line(id, &req), req.op())
     }
 
     /// Writes `lines` (one or more requests) and reads the responses of `expect` in order:
@@ -543,7 +478,7 @@ impl PipeReasoner {
         &mut self,
         lines: &str,
         expect: &[(u64, &str, Duration)],
-    ) -> Result<Vec<(Value, std::time::Instant)>, CoreError> {
+    ) -> Result<Vec<(Reply, std::time::Instant)>, CoreError> {
         if self.proc.is_none() {
             self.spawn()?;
         }
@@ -580,11 +515,14 @@ impl PipeReasoner {
                                 break;
                             }
                         }
-                        let v: Value =
+                        let head: ReplyHead =
                             parse_reply(&reader.line, &limits).map_err(|f| Some(f.during(op)))?;
-                        match v.get("id") {
-                            Some(Value::Number(n)) if n.as_u64() == Some(id) => return Ok(v),
-                            Some(Value::Null) | None => {
+                        match &head.id {
+                            Some(proto::Id::Num(n)) if *n == id => {
+                                let line = std::mem::take(&mut reader.line);
+                                return Ok(Reply { head, line });
+                            }
+                            None => {
                                 return Err(Some(CoreError::Protocol {
                                     during: op.to_string(),
                                     message: format!(
@@ -639,7 +577,7 @@ impl PipeReasoner {
         }
     }
 
-    /// The `facts` request of `change` (`None` when nothing changed).
+    /// The `facts` request of `change` (`None` when nothing changed): its id and line.
     fn facts_line(
         &mut self,
         program: &str,
@@ -648,129 +586,17 @@ impl PipeReasoner {
         if change.changed.is_empty() {
             return None;
         }
-        let (replace, text) =
-            super::facts_request_parts(change.changed.iter().map(|(p, t)| (p, t)));
-        let req = FactsBody {
-            name: program,
-            replace: &replace,
-            text: &text,
-        };
-        let id = self.next_id;
-        self.next_id += 1;
-        Some((id, request_line(id, "facts", &req)))
-    }
-
-    /// `Ok` for an `"ok":true` response, else the engine's error (with its diagnostics).
-    pub(crate) fn check_ok(v: &Value, during: &str) -> Result<(), CoreError> {
-        if v.get("ok").and_then(|o| o.as_bool()) == Some(true) {
-            return Ok(());
-        }
-        let err = v.get("error").cloned().unwrap_or(Value::Null);
-        let kind = err
-            .get("kind")
-            .and_then(|k| k.as_str())
-            .unwrap_or("error")
-            .to_string();
-        let mut message = err
-            .get("message")
-            .and_then(|k| k.as_str())
-            .unwrap_or("")
-            .to_string();
-        if let Some(diags) = v
-            .get("diagnostics")
-            .or_else(|| err.get("diagnostics"))
-            .and_then(|d| d.as_array())
-        {
-            for d in diags {
-                let pos = match (d.get("line"), d.get("column")) {
-                    (Some(l), Some(c)) => format!("{l}:{c}: "),
-                    _ => String::new(),
-                };
-                let m = d.get("message").and_then(|m| m.as_str()).unwrap_or("");
-                message.push_str(&format!("\n  {pos}{m}"));
-            }
-        }
-        Err(CoreError::EngineRequest {
-            during: during.to_string(),
-            kind,
-            message,
-        })
+        let req = proto::facts_req(program, change.changed.iter().map(|(p, t)| (p, t)));
+        let (id, line, _) = self.line(req);
+        Some((id, line))
     }
 
     fn load_one(&mut self, program: &ProgramSpec) -> Result<LoadInfo, CoreError> {
-        let req = LoadBody {
-            name: &program.name,
-            text: &program.text,
-            dynamic: &program.dynamic,
-            options: LoadOptionsBody {
-                forall: program.forall.name(),
-            },
-        };
-        let v = self.request("load", &req, self.limits.load_deadline())?;
-        Self::check_ok(&v, "load")?;
-        let warnings = v
-            .get("warnings")
-            .and_then(|w| w.as_array())
-            .map(|ws| {
-                ws.iter()
-                    .map(|w| {
-                        let kind = w.get("kind").and_then(|k| k.as_str()).unwrap_or("warning");
-                        let what = w
-                            .get("pred")
-                            .or_else(|| w.get("message"))
-                            .and_then(|p| p.as_str())
-                            .unwrap_or("");
-                        format!("{kind} {what}")
-                    })
-                    .collect()
-            })
-            .unwrap_or_default();
-        let compile_ms = v
-            .pointer("/stats/compile_ms")
-            .and_then(|c| c.as_f64())
-            .unwrap_or(0.0);
-        Ok(LoadInfo {
-            warnings,
-            compile_ms,
-        })
+        let deadline = self.limits.load_deadline();
+        let r = self.request(proto::load_req(program), deadline)?;
+        let body: proto::LoadResp = r.ok_body(&self.limits, "load")?;
+        Ok(body.into())
     }
-}
-
-/// A `query` request that asks for up to `max_answers` answers (0: all), with their models
-/// when `model` is set, and no tree.
-#[derive(Serialize)]
-struct AnswersBody<'a> {
-    name: &'a str,
-    query: &'a str,
-    max_answers: u64,
-    timeout_ms: u64,
-    model: bool,
-    tree: bool,
-}
-
-/// A `query` response as [`PipeReasoner::answers`] reads it.
-#[derive(serde::Deserialize)]
-struct AnswersResponse {
-    #[serde(default)]
-    status: Option<String>,
-    #[serde(default)]
-    answers: Vec<AnswerWire>,
-    #[serde(default)]
-    ms: f64,
-}
-
-#[derive(serde::Deserialize)]
-struct AnswerWire {
-    #[serde(default)]
-    text: std::collections::BTreeMap<String, String>,
-    #[serde(default)]
-    model: Option<Vec<ModelItemWire>>,
-}
-
-#[derive(serde::Deserialize)]
-struct ModelItemWire {
-    truth: Value,
-    value: Value,
 }
 
 /// The answers of one query with their models (see [`PipeReasoner::answers`]).
@@ -787,28 +613,6 @@ pub struct Answers {
     pub engine_ms: f64,
 }
 
-/// `term` with every variable unnamed (models are compared up to variable names, which
-/// engines choose differently).
-fn anonymous_vars(term: Value) -> Value {
-    match term {
-        Value::Object(mut m) if m.get("type").and_then(Value::as_str) == Some("var") => {
-            m.remove("name");
-            Value::Object(m)
-        }
-        Value::Object(mut m) => {
-            if let Some(Value::Array(args)) = m.remove("args") {
-                m.insert(
-                    "args".into(),
-                    Value::Array(args.into_iter().map(anonymous_vars).collect()),
-                );
-            }
-            Value::Object(m)
-        }
-        Value::Array(items) => Value::Array(items.into_iter().map(anonymous_vars).collect()),
-        other => other,
-    }
-}
-
 impl PipeReasoner {
     /// Asks `query` of `program` for up to `max_answers` answers (0: all), with their models
     /// when `with_models` is set (the differential replay, [`crate::differential`]).
@@ -823,51 +627,28 @@ impl PipeReasoner {
         with_models: bool,
         timeout: Duration,
     ) -> Result<Answers, CoreError> {
-        let req = AnswersBody {
-            name: program,
-            query,
+        let req = Request::Query(QueryReq {
+            name: program.into(),
+            query: query.into(),
             max_answers,
-            timeout_ms: timeout.as_millis() as u64,
+            timeout_ms: millis(timeout),
             model: with_models,
-            tree: false,
-        };
-        let v = self.request("query", &req, self.limits.query_deadline(timeout))?;
-        Self::check_ok(&v, "query")?;
-        let r: AnswersResponse = serde_json::from_value(v).map_err(|e| CoreError::Protocol {
-            during: "query".into(),
-            message: format!("not a query response: {e}"),
-        })?;
-        let status = match r.status.as_deref() {
-            Some("complete") | None => QueryStatus::Complete,
-            Some("timeout") => QueryStatus::Timeout,
-            Some("limit") => QueryStatus::Limit,
-            Some("cancelled") => QueryStatus::Cancelled,
-            Some(other) => {
-                return Err(CoreError::Protocol {
-                    during: "query".into(),
-                    message: format!("unknown status `{other}`"),
-                });
-            }
-        };
+            tree: TreeOpt::Off,
+            tree_format: None,
+            human: None,
+        });
+        let r = self.request(req, self.limits.query_deadline(timeout))?;
+        let r: QueryResp = r.ok_body(&self.limits, "query")?;
         let mut bindings = Vec::with_capacity(r.answers.len());
         let mut models = Vec::new();
-        for a in r.answers {
-            bindings.push(a.text);
+        for mut a in r.answers {
+            bindings.push(a.binding_texts());
             if with_models {
                 let mut m: Vec<String> = a
                     .model
                     .unwrap_or_default()
                     .iter()
-                    .map(|item| {
-                        let t = super::json_term_text(&anonymous_vars(item.value.clone()));
-                        match &item.truth {
-                            Value::Bool(true) => t,
-                            Value::Bool(false) => format!("-{t}"),
-                            Value::String(s) if s == "likely" => format!("not -{t}"),
-                            Value::String(s) if s == "unlikely" => format!("not {t}"),
-                            other => format!("{other}:{t}"),
-                        }
-                    })
+                    .map(proto::ModelItem::literal)
                     .collect();
                 m.sort();
                 m.dedup();
@@ -875,7 +656,7 @@ impl PipeReasoner {
             }
         }
         Ok(Answers {
-            status,
+            status: r.status,
             bindings,
             models,
             engine_ms: r.ms,
@@ -939,7 +720,7 @@ impl Reasoner for PipeReasoner {
         let n = change.changed.len();
         let deadline = self.limits.facts_deadline();
         let mut r = self.exchange(&line, &[(id, "facts", deadline)])?;
-        Self::check_ok(&r.pop().expect("one response").0, "facts")?;
+        r.pop().expect("one response").0.check("facts")?;
         self.sent.record(change);
         Ok(n)
     }
@@ -950,10 +731,10 @@ impl Reasoner for PipeReasoner {
         query: &str,
         opts: &QueryOptions,
     ) -> Result<QueryResult, CoreError> {
-        let req = QueryBody::agent(program, query, opts);
-        let v = self.request("query", &req, self.limits.query_deadline(opts.timeout))?;
-        Self::check_ok(&v, "query")?;
-        into_query_result(v)
+        let req = proto::agent_query(program, query, opts);
+        let r = self.request(req, self.limits.query_deadline(opts.timeout))?;
+        let body: QueryResp = r.ok_body(&self.limits, "query")?;
+        Ok(body.into())
     }
 
     /// The `facts` and `query` requests are written together (pipelined): the engine
@@ -972,9 +753,7 @@ impl Reasoner for PipeReasoner {
         let change = self.sent.change(program, facts);
         let preds_sent = change.changed.len();
         let facts_req = self.facts_line(program, &change);
-        let qid = self.next_id;
-        self.next_id += 1;
-        let qline = request_line(qid, "query", &QueryBody::agent(program, query, opts));
+        let (qid, qline, _) = self.line(proto::agent_query(program, query, opts));
         let qdeadline = self.limits.query_deadline(opts.timeout);
         let fdeadline = self.limits.facts_deadline();
         let (fv, t1, qv) = match facts_req {
@@ -994,11 +773,10 @@ impl Reasoner for PipeReasoner {
             }
         };
         if let Some(fv) = fv {
-            Self::check_ok(&fv, "facts")?;
+            fv.check("facts")?;
             self.sent.record(change);
         }
-        Self::check_ok(&qv, "query")?;
-        let result = into_query_result(qv)?;
+        let result: QueryResult = qv.ok_body::<QueryResp>(&self.limits, "query")?.into();
         let t2 = Instant::now();
         Ok(Decided {
             timings: ReasonTimings {
@@ -1054,117 +832,90 @@ impl Drop for PipeReasoner {
     }
 }
 
-/// Parses a `query` response (docs/scasp-engine.md §5.6). The tree is copied out of `v`; see
-/// [`into_query_result`] to move it.
-pub fn parse_query_response(v: &Value) -> Result<QueryResult, CoreError> {
-    into_query_result(v.clone())
-}
-
-/// Parses a `query` response, moving the answer's tree (and `--human` text) out of it.
-pub fn into_query_result(mut v: Value) -> Result<QueryResult, CoreError> {
-    let status = match v.get("status").and_then(|s| s.as_str()) {
-        Some("complete") | None => QueryStatus::Complete,
-        Some("timeout") => QueryStatus::Timeout,
-        Some("limit") => QueryStatus::Limit,
-        Some("cancelled") => QueryStatus::Cancelled,
-        Some(other) => {
-            return Err(CoreError::Protocol {
-                during: "query".into(),
-                message: format!("unknown status `{other}`"),
-            });
-        }
-    };
-    let engine_ms = v.get("ms").and_then(|m| m.as_f64()).unwrap_or(0.0);
-    let answer = v
-        .get_mut("answers")
-        .and_then(|a| a.as_array_mut())
-        .and_then(|a| a.first_mut())
-        .map(|a| {
-            let mut bindings = std::collections::BTreeMap::new();
-            if let Some(Value::Object(m)) = a.get_mut("text") {
-                for (k, t) in std::mem::take(m) {
-                    let t = match t {
-                        Value::String(s) => s,
-                        _ => String::new(),
-                    };
-                    bindings.insert(k, t);
-                }
-            } else if let Some(Value::Object(m)) = a.get("bindings") {
-                for (k, t) in m {
-                    bindings.insert(k.clone(), super::json_term_text(t));
-                }
-            }
-            let human = match a.get_mut("human").map(Value::take) {
-                Some(Value::String(h)) => Some(h),
-                _ => a
-                    .get("tree_human")
-                    .and_then(|h| h.as_str())
-                    .map(str::to_string),
-            };
-            Answer {
-                bindings,
-                tree: a.get_mut("tree").map(Value::take).filter(|t| !t.is_null()),
-                human,
-                steps: a.get("steps").and_then(|s| s.as_u64()),
-            }
-        });
-    Ok(QueryResult {
-        status,
-        answer,
-        engine_ms,
-    })
-}
-
 #[cfg(test)]
 mod tests {
+    use super::proto::Envelope;
     use super::*;
+
+    fn query_result(line: &str) -> QueryResult {
+        let r: QueryResp = parse_reply(line.as_bytes(), &ReplyLimits::default()).unwrap();
+        r.into()
+    }
 
     #[test]
     fn query_response_parses() {
-        let v: Value = serde_json::from_str(
+        let r = query_result(
             r#"{"id":3,"ok":true,"status":"complete","answers":[{"n":1,"bindings":{"A":{"type":"compound","functor":"move","args":[{"type":"atom","value":"forward"}]}},"text":{"A":"move(forward)"},"tree":["query","",[]],"steps":1840,"ms":0.31}],"ms":0.35}"#,
-        )
-        .unwrap();
-        let r = parse_query_response(&v).unwrap();
+        );
         assert_eq!(r.status, QueryStatus::Complete);
         let a = r.answer.unwrap();
         assert_eq!(a.bindings["A"], "move(forward)");
         assert_eq!(a.steps, Some(1840));
+        assert_eq!(a.tree.unwrap().lines(), ["query"]);
         assert!((r.engine_ms - 0.35).abs() < 1e-9);
+        // typed bindings when there is no text
+        let r = query_result(
+            r#"{"id":3,"ok":true,"answers":[{"bindings":{"A":{"type":"compound","functor":"move","args":[{"type":"atom","value":"forward"}]}}}]}"#,
+        );
+        assert_eq!(r.answer.unwrap().bindings["A"], "move(forward)");
     }
 
     #[test]
     fn request_lines_put_id_and_op_first() {
-        let l = request_line(
-            7,
-            "facts",
-            &FactsBody {
-                name: "kb",
-                replace: &[&"p/1".to_string()],
-                text: "p(\"a\").\n",
-            },
-        );
+        let p1 = "p/1".to_string();
+        let text = "p(\"a\").\n".to_string();
+        let l = Envelope {
+            id: 7,
+            req: proto::facts_req("kb", [(&p1, &text)]),
+        }
+        .line();
         assert_eq!(
             l,
             "{\"id\":7,\"op\":\"facts\",\"name\":\"kb\",\"replace\":[\"p/1\"],\"text\":\"p(\\\"a\\\").\\n\"}\n"
         );
-        #[derive(Serialize)]
-        struct Empty {}
         assert_eq!(
-            request_line(1, "ping", &Empty {}),
+            Envelope {
+                id: 1,
+                req: Request::Ping {}
+            }
+            .line(),
             "{\"id\":1,\"op\":\"ping\"}\n"
         );
-        let v: Value = serde_json::from_str(&l).unwrap();
-        assert_eq!(v["text"], "p(\"a\").\n");
     }
 
     #[test]
     fn no_answer_is_not_an_error() {
-        let v: Value =
-            serde_json::from_str(r#"{"id":3,"ok":true,"status":"timeout","answers":[]}"#).unwrap();
-        let r = parse_query_response(&v).unwrap();
+        let r = query_result(r#"{"id":3,"ok":true,"status":"timeout","answers":[]}"#);
         assert_eq!(r.status, QueryStatus::Timeout);
         assert!(r.answer.is_none());
+    }
+
+    #[test]
+    fn refusals_are_typed() {
+        let reply = |l: &str| Reply {
+            head: parse_reply(l.as_bytes(), &ReplyLimits::default()).unwrap(),
+            line: l.as_bytes().to_vec(),
+        };
+        let e = reply(r#"{"id":1,"ok":false,"error":{"kind":"syntax_error","message":"bad","diagnostics":[{"kind":"syntax_error","line":3,"column":4,"message":"here"}]}}"#)
+            .check("load")
+            .unwrap_err();
+        match e {
+            CoreError::EngineRequest { kind, message, .. } => {
+                assert_eq!(kind, "syntax_error");
+                assert_eq!(message, "bad\n  3:4: here");
+            }
+            e => panic!("{e}"),
+        }
+        // a refusal without an error object is not the protocol: an engine failure
+        let e = reply(r#"{"id":1,"ok":false}"#).check("query").unwrap_err();
+        assert!(e.is_engine_failure(), "{e}");
+        // a reply without `ok` does not even have a head
+        assert!(parse_reply::<ReplyHead>(br#"{"id":1}"#, &ReplyLimits::default()).is_err());
+        // a body of the wrong shape is a bad reply
+        let e = reply(r#"{"id":1,"ok":true,"status":"exploded"}"#)
+            .ok_body::<QueryResp>(&ReplyLimits::default(), "query")
+            .unwrap_err();
+        assert!(matches!(e, CoreError::BadReply { .. }), "{e}");
     }
 
     #[test]

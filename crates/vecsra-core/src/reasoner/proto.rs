@@ -30,6 +30,9 @@ use serde::ser::SerializeTuple;
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 pub use super::QueryStatus as Status;
+use super::reply::{ReplyLimits, parse_reply};
+use super::{Answer, LoadInfo, ProgramSpec, QueryOptions, QueryResult};
+use crate::error::CoreError;
 
 // ------------------------------------------------------------------------------ requests
 
@@ -46,11 +49,23 @@ pub struct Envelope<'a> {
 impl Envelope<'_> {
     /// The request as one line, newline included.
     pub fn line(&self) -> String {
-        // plain data: serializing cannot fail
-        let mut l = serde_json::to_string(self).unwrap_or_default();
-        l.push('\n');
-        l
+        request_line(self.id, &self.req)
     }
+}
+
+/// The line of request `req` with id `id`, newline included (as [`Envelope::line`], without
+/// moving the request).
+pub fn request_line(id: u64, req: &Request<'_>) -> String {
+    #[derive(Serialize)]
+    struct Ref<'r, 'a> {
+        id: u64,
+        #[serde(flatten)]
+        req: &'r Request<'a>,
+    }
+    // plain data: serializing cannot fail
+    let mut l = serde_json::to_string(&Ref { id, req }).unwrap_or_default();
+    l.push('\n');
+    l
 }
 
 /// Every request the agent's clients send (docs/protocol.md §2, §6).
@@ -716,6 +731,166 @@ impl<'de> Deserialize<'de> for Tree {
             }
         }
         d.deserialize_any(V)
+    }
+}
+
+// ---------------------------------------------------------------------- the clients' glue
+
+/// The reply awaited, found: its head and its line (the body is read by [`Reply::body`]).
+#[derive(Debug)]
+pub(crate) struct Reply {
+    /// `id`, `ok`, `error`.
+    pub head: ReplyHead,
+    /// The whole line.
+    pub line: Vec<u8>,
+}
+
+impl Reply {
+    /// `Ok` for `"ok":true`, else the engine's error with its diagnostics
+    /// ([`CoreError::EngineRequest`]); a refusal without an error object is a protocol error.
+    pub(crate) fn check(&self, during: &str) -> Result<(), CoreError> {
+        if self.head.ok {
+            return Ok(());
+        }
+        let Some(err) = &self.head.error else {
+            return Err(CoreError::Protocol {
+                during: during.to_string(),
+                message: format!(
+                    "a refusal without an error object: {}",
+                    super::reply::excerpt(&self.line)
+                ),
+            });
+        };
+        let mut message = err.message.clone();
+        for d in &err.diagnostics {
+            let pos = match (d.line, d.column) {
+                (Some(l), Some(c)) => format!("{l}:{c}: "),
+                _ => String::new(),
+            };
+            message.push_str(&format!("\n  {pos}{}", d.message));
+        }
+        Err(CoreError::EngineRequest {
+            during: during.to_string(),
+            kind: err.kind.clone(),
+            message,
+        })
+    }
+
+    /// The body of the reply as `T` (within `limits`); a body of the wrong shape is a bad
+    /// reply.
+    pub(crate) fn body<T>(&self, limits: &ReplyLimits, during: &str) -> Result<T, CoreError>
+    where
+        T: serde::de::DeserializeOwned + Send,
+    {
+        parse_reply(&self.line, limits).map_err(|f| f.during(during))
+    }
+
+    /// [`Reply::check`], then the body.
+    pub(crate) fn ok_body<T>(&self, limits: &ReplyLimits, during: &str) -> Result<T, CoreError>
+    where
+        T: serde::de::DeserializeOwned + Send,
+    {
+        self.check(during)?;
+        self.body(limits, during)
+    }
+}
+
+/// The `load` request of `p`.
+pub(crate) fn load_req(p: &ProgramSpec) -> Request<'_> {
+    Request::Load(LoadReq {
+        name: Cow::Borrowed(&p.name),
+        text: Cow::Borrowed(&p.text),
+        dynamic: Cow::Borrowed(&p.dynamic),
+        options: LoadOptions { forall: p.forall },
+    })
+}
+
+/// The `facts` request setting each of `preds` to its text.
+pub(crate) fn facts_req<'a>(
+    program: &'a str,
+    preds: impl IntoIterator<Item = (&'a String, &'a String)>,
+) -> Request<'a> {
+    let (replace, text) = super::facts_request_parts(preds);
+    Request::Facts(FactsReq {
+        name: Cow::Borrowed(program),
+        replace: replace
+            .into_iter()
+            .map(|p| Cow::Borrowed(p.as_str()))
+            .collect(),
+        text: Cow::Owned(text),
+    })
+}
+
+/// [`facts_req`] owning its texts.
+pub(crate) fn facts_req_owned<'a>(
+    program: &str,
+    preds: impl IntoIterator<Item = (&'a String, &'a String)>,
+) -> Request<'static> {
+    let (replace, text) = super::facts_request_parts(preds);
+    Request::Facts(FactsReq {
+        name: Cow::Owned(program.to_string()),
+        replace: replace.into_iter().map(|p| Cow::Owned(p.clone())).collect(),
+        text: Cow::Owned(text),
+    })
+}
+
+/// The agent's `query`: the first answer, no model, the default tree in compact form (the
+/// agent records every decision's justification), `--human` when asked.
+pub(crate) fn agent_query<'a>(name: &'a str, query: &'a str, opts: &QueryOptions) -> Request<'a> {
+    Request::Query(QueryReq {
+        name: Cow::Borrowed(name),
+        query: Cow::Borrowed(query),
+        max_answers: 1,
+        timeout_ms: millis(opts.timeout),
+        model: false,
+        tree: TreeOpt::Mid,
+        tree_format: Some(TreeFormat::Compact),
+        human: Some(opts.human),
+    })
+}
+
+/// A duration in whole milliseconds (saturating).
+pub(crate) fn millis(d: std::time::Duration) -> u64 {
+    u64::try_from(d.as_millis()).unwrap_or(u64::MAX)
+}
+
+impl From<LoadResp> for LoadInfo {
+    fn from(r: LoadResp) -> LoadInfo {
+        LoadInfo {
+            warnings: r.warnings.iter().map(Diagnostic::warning_text).collect(),
+            compile_ms: r.stats.compile_ms,
+        }
+    }
+}
+
+impl From<QueryResp> for QueryResult {
+    /// The first answer's bindings as text, its tree and `--human` text moved out.
+    fn from(r: QueryResp) -> QueryResult {
+        let answer = r.answers.into_iter().next().map(|mut a| Answer {
+            bindings: a.binding_texts(),
+            tree: a.tree.take(),
+            human: a.human.take().or_else(|| a.tree_human.take()),
+            steps: a.steps,
+        });
+        QueryResult {
+            status: r.status,
+            answer,
+            engine_ms: r.ms,
+        }
+    }
+}
+
+impl ModelItem {
+    /// The literal as text (`p(a)`, `-p(a)`, `not -p(a)`, `not p(a)`), variables unnamed.
+    pub fn literal(&self) -> String {
+        let t = self.value.clone().anonymous().text();
+        match &self.truth {
+            Truth::Bool(true) => t,
+            Truth::Bool(false) => format!("-{t}"),
+            Truth::Word(w) if w == "likely" => format!("not -{t}"),
+            Truth::Word(w) if w == "unlikely" => format!("not {t}"),
+            Truth::Word(w) => format!("{w:?}:{t}"),
+        }
     }
 }
 

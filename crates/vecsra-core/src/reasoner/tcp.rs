@@ -35,10 +35,9 @@ use std::net::{Shutdown, SocketAddr, TcpStream, ToSocketAddrs};
 use std::path::Path;
 use std::time::{Duration, Instant};
 
-use serde_json::{Value, json};
 use vecsra_scasp::server::tcp::Token;
 
-use super::pipe::{PipeReasoner, QueryBody, into_query_result};
+use super::proto::{self, QueryResp, Reply, ReplyHead, Request};
 use super::reply::{LineReader, ReplyLimits, Take, excerpt, parse_reply};
 use super::{LoadInfo, ProgramSpec, QueryOptions, QueryResult, Reasoner};
 use crate::error::CoreError;
@@ -202,14 +201,16 @@ impl TcpReasoner {
         };
         self.connects += 1;
         if let Some(t) = self.ep.token.clone() {
-            let req = json!({"op": "auth", "token": t.as_str()});
+            let req = Request::Auth {
+                token: t.as_str().into(),
+            };
             let deadline = self.limits.facts_deadline();
-            let v = match self.exchange(&mut conn, req, deadline, "auth") {
-                Ok(v) => v,
+            let r = match self.exchange(&mut conn, &req, deadline) {
+                Ok(r) => r,
                 Err(Fail::Lost(why)) => return Err(self.lost("auth", &why)),
                 Err(Fail::Other(e)) => return Err(e),
             };
-            PipeReasoner::check_ok(&v, "auth")?;
+            r.check("auth")?;
         }
         Ok(conn)
     }
@@ -220,20 +221,20 @@ impl TcpReasoner {
         let programs = self.programs.clone();
         for p in &programs {
             let deadline = self.limits.load_deadline();
-            let v = self.exchange_or_lost(&mut conn, load_req(p), deadline, "load")?;
-            PipeReasoner::check_ok(&v, "load")?;
+            let r = self.exchange_or_lost(&mut conn, &proto::load_req(p), deadline)?;
+            r.check("load")?;
         }
         // The facts, one request per program, in a stable order.
-        let reqs: Vec<Value> = self
+        let reqs: Vec<Request<'static>> = self
             .sent
             .sorted()
             .into_iter()
-            .map(|(prog, preds)| facts_req(prog, preds))
+            .map(|(prog, preds)| proto::facts_req_owned(prog, preds))
             .collect();
         for req in reqs {
             let deadline = self.limits.facts_deadline();
-            let v = self.exchange_or_lost(&mut conn, req, deadline, "facts")?;
-            PipeReasoner::check_ok(&v, "facts")?;
+            let r = self.exchange_or_lost(&mut conn, &req, deadline)?;
+            r.check("facts")?;
         }
         self.conn = Some(conn);
         Ok(())
@@ -242,13 +243,12 @@ impl TcpReasoner {
     fn exchange_or_lost(
         &mut self,
         conn: &mut Conn,
-        req: Value,
+        req: &Request<'_>,
         deadline: Duration,
-        op: &str,
-    ) -> Result<Value, CoreError> {
-        match self.exchange(conn, req, deadline, op) {
-            Ok(v) => Ok(v),
-            Err(Fail::Lost(why)) => Err(self.lost(op, &why)),
+    ) -> Result<Reply, CoreError> {
+        match self.exchange(conn, req, deadline) {
+            Ok(r) => Ok(r),
+            Err(Fail::Lost(why)) => Err(self.lost(req.op(), &why)),
             Err(Fail::Other(e)) => Err(e),
         }
     }
@@ -257,15 +257,13 @@ impl TcpReasoner {
     fn exchange(
         &mut self,
         conn: &mut Conn,
-        mut req: Value,
+        req: &Request<'_>,
         deadline: Duration,
-        op: &str,
-    ) -> Result<Value, Fail> {
+    ) -> Result<Reply, Fail> {
         let id = self.next_id;
         self.next_id += 1;
-        req["id"] = json!(id);
-        let mut line = req.to_string();
-        line.push('\n');
+        let op = req.op();
+        let line = proto::request_line(id, req);
         // One absolute deadline for the write and the reply: a peer that reads or writes
         // one byte at a time cannot extend it.
         let now = Instant::now();
@@ -330,19 +328,23 @@ impl TcpReasoner {
                     break;
                 }
             }
-            let v: Value =
+            let head: ReplyHead =
                 parse_reply(&reader.line, &limits).map_err(|f| Fail::Other(f.during(op)))?;
-            match v.get("id") {
-                Some(Value::Number(n)) if n.as_u64() == Some(id) => return Ok(v),
-                Some(Value::Null) | None => {
-                    let kind = v.pointer("/error/kind").and_then(Value::as_str);
+            match &head.id {
+                Some(proto::Id::Num(n)) if *n == id => {
+                    let line = std::mem::take(&mut reader.line);
+                    return Ok(Reply { head, line });
+                }
+                None => {
+                    let kind = head.error.as_ref().map(|e| e.kind.as_str());
                     if kind == Some("idle_timeout") {
                         return Err(Fail::Lost("the server closed an idle connection".into()));
                     }
                     if kind == Some("auth_failed") {
                         // Refused before any request was read: the caller reports it as
                         // the engine's error (a configuration problem, not a crash).
-                        return Ok(v);
+                        let line = std::mem::take(&mut reader.line);
+                        return Ok(Reply { head, line });
                     }
                     return Err(Fail::Other(CoreError::Protocol {
                         during: op.to_string(),
@@ -356,81 +358,35 @@ impl TcpReasoner {
 
     /// Sends one request, connecting first if needed; a dropped connection is replaced
     /// once and the request repeated.
-    fn request(&mut self, req: Value, deadline: Duration) -> Result<Value, CoreError> {
-        let op = req
-            .get("op")
-            .and_then(Value::as_str)
-            .unwrap_or("?")
-            .to_string();
+    fn request(&mut self, req: &Request<'_>, deadline: Duration) -> Result<Reply, CoreError> {
+        let op = req.op();
         let fresh = self.conn.is_none();
         if fresh {
-            self.connect_and_restore(&op)?;
+            self.connect_and_restore(op)?;
         }
         let mut conn = self.conn.take().expect("connected above");
-        match self.exchange(&mut conn, req.clone(), deadline, &op) {
-            Ok(v) => {
+        match self.exchange(&mut conn, req, deadline) {
+            Ok(r) => {
                 self.conn = Some(conn);
-                Ok(v)
+                Ok(r)
             }
             Err(Fail::Other(e)) => Err(e), // the connection is dropped: state unknown
-            Err(Fail::Lost(why)) if fresh => Err(self.lost(&op, &why)),
+            Err(Fail::Lost(why)) if fresh => Err(self.lost(op, &why)),
             Err(Fail::Lost(_)) => {
                 drop(conn);
-                self.connect_and_restore(&op)?;
+                self.connect_and_restore(op)?;
                 self.reconnects += 1;
                 let mut conn = self.conn.take().expect("connected above");
-                match self.exchange(&mut conn, req, deadline, &op) {
-                    Ok(v) => {
+                match self.exchange(&mut conn, req, deadline) {
+                    Ok(r) => {
                         self.conn = Some(conn);
-                        Ok(v)
+                        Ok(r)
                     }
-                    Err(Fail::Lost(why)) => Err(self.lost(&op, &why)),
+                    Err(Fail::Lost(why)) => Err(self.lost(op, &why)),
                     Err(Fail::Other(e)) => Err(e),
                 }
             }
         }
-    }
-}
-
-fn load_req(p: &ProgramSpec) -> Value {
-    json!({
-        "op": "load", "name": p.name, "text": p.text, "dynamic": p.dynamic,
-        "options": {"forall": p.forall.name()}
-    })
-}
-
-fn facts_req<'a>(
-    program: &str,
-    preds: impl IntoIterator<Item = (&'a String, &'a String)>,
-) -> Value {
-    let (replace, text) = super::facts_request_parts(preds);
-    json!({"op": "facts", "name": program, "replace": replace, "text": text})
-}
-
-fn load_info(v: &Value) -> LoadInfo {
-    let warnings = v
-        .get("warnings")
-        .and_then(Value::as_array)
-        .map(|ws| {
-            ws.iter()
-                .map(|w| {
-                    let kind = w.get("kind").and_then(Value::as_str).unwrap_or("warning");
-                    let what = w
-                        .get("pred")
-                        .or_else(|| w.get("message"))
-                        .and_then(Value::as_str)
-                        .unwrap_or("");
-                    format!("{kind} {what}")
-                })
-                .collect()
-        })
-        .unwrap_or_default();
-    LoadInfo {
-        warnings,
-        compile_ms: v
-            .pointer("/stats/compile_ms")
-            .and_then(Value::as_f64)
-            .unwrap_or(0.0),
     }
 }
 
@@ -443,10 +399,10 @@ impl Reasoner for TcpReasoner {
         // Forget the old version first: a reconnect inside this request must not restore it.
         self.programs.retain(|p| p.name != program.name);
         self.sent.forget(&program.name);
-        let v = self.request(load_req(program), self.limits.load_deadline())?;
-        PipeReasoner::check_ok(&v, "load")?;
+        let r = self.request(&proto::load_req(program), self.limits.load_deadline())?;
+        let body: proto::LoadResp = r.ok_body(&self.limits, "load")?;
         self.programs.push(program.clone());
-        Ok(load_info(&v))
+        Ok(body.into())
     }
 
     fn replace_facts(
@@ -459,9 +415,9 @@ impl Reasoner for TcpReasoner {
             return Ok(0);
         }
         let n = change.changed.len();
-        let req = facts_req(program, change.changed.iter().map(|(p, t)| (p, t)));
-        let v = self.request(req, self.limits.facts_deadline())?;
-        PipeReasoner::check_ok(&v, "facts")?;
+        let req = proto::facts_req(program, change.changed.iter().map(|(p, t)| (p, t)));
+        let r = self.request(&req, self.limits.facts_deadline())?;
+        r.check("facts")?;
         self.sent.record(change);
         Ok(n)
     }
@@ -472,12 +428,10 @@ impl Reasoner for TcpReasoner {
         query: &str,
         opts: &QueryOptions,
     ) -> Result<QueryResult, CoreError> {
-        let mut req = serde_json::to_value(QueryBody::agent(program, query, opts))
-            .unwrap_or_else(|_| json!({}));
-        req["op"] = json!("query");
-        let v = self.request(req, self.limits.query_deadline(opts.timeout))?;
-        PipeReasoner::check_ok(&v, "query")?;
-        into_query_result(v)
+        let req = proto::agent_query(program, query, opts);
+        let r = self.request(&req, self.limits.query_deadline(opts.timeout))?;
+        let body: QueryResp = r.ok_body(&self.limits, "query")?;
+        Ok(body.into())
     }
 
     /// Reconnects (up to five attempts, 100 ms to 1.6 s apart) and reloads every program.
