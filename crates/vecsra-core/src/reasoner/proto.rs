@@ -1086,6 +1086,111 @@ mod tests {
         assert_eq!(e.error.unwrap().kind, "no_program");
     }
 
+    /// Both sides of the wire with these types: the client's requests of every kind go
+    /// through the bundled server (`vecsra_scasp::server::serve`, whose request structs
+    /// refuse unknown fields), and every response it writes is read back with the client's
+    /// types.
+    #[test]
+    fn the_bundled_server_reads_every_request_and_the_client_reads_every_response() {
+        let spec = ProgramSpec {
+            name: "kb".into(),
+            text: "p(X) :- q(X), not r(X).\nr(b).\n".into(),
+            dynamic: vec!["q/1".into()],
+            forall: super::super::Forall::Prev,
+        };
+        let q1 = "q/1".to_string();
+        let facts = "q(a).\nq(b).\nq(c).\n".to_string();
+        let opts = QueryOptions {
+            timeout: std::time::Duration::from_secs(5),
+            human: false,
+        };
+        let reqs: Vec<Request> = vec![
+            load_req(&spec),
+            facts_req("kb", [(&q1, &facts)]),
+            agent_query("kb", "p(A)", &opts),
+            Request::Query(QueryReq {
+                name: "kb".into(),
+                query: "p(A)".into(),
+                max_answers: 0,
+                timeout_ms: 5000,
+                model: true,
+                tree: TreeOpt::Off,
+                tree_format: None,
+                human: None,
+            }),
+            agent_query("nope", "p(A)", &opts),
+            Request::Cancel { target: 99 },
+            Request::Ping {},
+            Request::Stats {},
+            Request::Shutdown {},
+        ];
+        let input: String = reqs
+            .iter()
+            .enumerate()
+            .map(|(i, r)| request_line(i as u64 + 1, r))
+            .collect();
+        let mut out = Vec::new();
+        vecsra_scasp::server::serve(std::io::Cursor::new(input), &mut out).unwrap();
+        let limits = ReplyLimits::default();
+        let mut replies: Vec<Reply> = out
+            .split(|&b| b == b'\n')
+            .filter(|l| !l.is_empty())
+            .map(|l| Reply {
+                head: parse_reply(l, &limits).unwrap(),
+                line: l.to_vec(),
+            })
+            .collect();
+        replies.sort_by_key(|r| match r.head.id {
+            Some(Id::Num(n)) => n,
+            _ => u64::MAX,
+        });
+        assert_eq!(
+            replies.len(),
+            reqs.len(),
+            "{}",
+            String::from_utf8_lossy(&out)
+        );
+        let ok = |i: usize| {
+            replies[i]
+                .check(reqs[i].op())
+                .unwrap_or_else(|e| panic!("{e}"));
+        };
+        for i in [0, 1, 2, 3, 5, 6, 7, 8] {
+            ok(i);
+        }
+        let load: LoadResp = replies[0].body(&limits, "load").unwrap();
+        assert!(load.warnings.is_empty(), "{load:?}");
+        let f: FactsResp = replies[1].body(&limits, "facts").unwrap();
+        assert_eq!((f.facts, f.version), (3, 1));
+        let agent: QueryResult = replies[2]
+            .body::<QueryResp>(&limits, "query")
+            .unwrap()
+            .into();
+        assert_eq!(agent.status, Status::Complete);
+        let a = agent.answer.unwrap();
+        assert_eq!(a.bindings["A"], "a");
+        let tree = a.tree.expect("a compact tree");
+        assert!(
+            tree.walk().any(|(_, t)| t.text == "not r(a)"),
+            "{:?}",
+            tree.lines()
+        );
+        let all: QueryResp = replies[3].body(&limits, "query").unwrap();
+        let texts: Vec<String> = all
+            .answers
+            .into_iter()
+            .map(|mut a| {
+                assert!(a.model.as_ref().is_some_and(|m| !m.is_empty()));
+                a.binding_texts()["A"].clone()
+            })
+            .collect();
+        assert_eq!(texts, ["a", "c"]);
+        match replies[4].check("query").unwrap_err() {
+            CoreError::EngineRequest { kind, .. } => assert_eq!(kind, "no_program"),
+            e => panic!("{e}"),
+        }
+    }
+
     #[test]
     fn trees_read_both_forms_and_refuse_bad_marks() {
         let t: Tree =
