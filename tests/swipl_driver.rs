@@ -420,3 +420,59 @@ fn a_missing_swipl_or_library_says_what_to_install_or_set_and_exits_2() {
         }
     }
 }
+
+#[test]
+fn eval_puts_both_engines_side_by_side_with_their_ratio() {
+    let Some(r) = reference("eval_puts_both_engines_side_by_side_with_their_ratio") else {
+        return;
+    };
+    let out = run_cli(
+        &r,
+        &[
+            "eval",
+            "--runs",
+            "1",
+            "--engines",
+            "bundled,swipl",
+            "--json",
+        ],
+    );
+    let v = summary(&out);
+    assert_eq!(out.status.code(), Some(0), "{v}");
+    assert_eq!(v["engines"], serde_json::json!(["bundled", "swipl"]));
+    let tasks = v["tasks"].as_array().expect("tasks");
+    assert_eq!(tasks.len(), 5, "{v}");
+    for t in tasks {
+        let task = t["task"].as_str().unwrap();
+        assert_eq!(t["actions_agree"], true, "{task}");
+        for e in ["bundled", "swipl"] {
+            let row = &t["by_engine"][e];
+            assert_eq!(row["success_rate"], 1.0, "{task} {e}");
+            assert!(
+                row["reasoning_ms"]["p50"].as_f64().unwrap() > 0.0,
+                "{task} {e}"
+            );
+            assert!(
+                row["reasoning_ms_per_task"].as_f64().unwrap() > 0.0,
+                "{task} {e}"
+            );
+        }
+        // the top-level fields are the first engine's, as with one engine
+        assert_eq!(t["reasoning_ms"], t["by_engine"]["bundled"]["reasoning_ms"]);
+        let q = &t["ratios"]["swipl/bundled"];
+        let want = t["by_engine"]["swipl"]["reasoning_ms_per_task"]
+            .as_f64()
+            .unwrap()
+            / t["by_engine"]["bundled"]["reasoning_ms_per_task"]
+                .as_f64()
+                .unwrap();
+        assert!(
+            (q["per_task"].as_f64().unwrap() - want).abs() < 1e-6 * want,
+            "{q}"
+        );
+    }
+    assert!(
+        v["ratios"]["swipl/bundled"]["per_task"].as_f64().unwrap() > 0.0,
+        "{v}"
+    );
+}

@@ -169,9 +169,14 @@ pub struct EvalArgs {
     /// Passes over the recorded decisions per row of `--bench-table`
     #[arg(long, default_value_t = 3, value_name = "N", requires = "bench_table")]
     pub passes: usize,
-    /// `bundled` (this binary's engine) or the path of a `vecsra-scasp` binary
-    #[arg(long, default_value = "bundled", value_name = "bundled|PATH")]
-    pub engine: String,
+    /// The engines to evaluate, comma-separated: `bundled` (this binary's engine), `swipl`
+    /// (the reference s(CASP), see `--swipl` and `--scasp-lib`) or the path of a
+    /// `vecsra-scasp` binary. Each task runs on every engine; the table gives each engine's
+    /// reasoning time side by side with its ratio to the first (`--engine` is an alias)
+    #[arg(long, alias = "engine", default_value = "bundled", value_name = "LIST")]
+    pub engines: String,
+    #[command(flatten)]
+    pub swipl: SwiplArgs,
     /// Knowledge-base directory (default: the repository's `kb/`)
     #[arg(long, value_name = "DIR")]
     pub kb: Option<PathBuf>,

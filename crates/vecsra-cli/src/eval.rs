@@ -48,6 +48,7 @@
 //! progress on stderr only when stderr is a terminal. Exit 0 when every ablation case passes
 //! and every run succeeds, 1 otherwise, 2 for bad input.
 
+use std::collections::BTreeMap;
 use std::io::{IsTerminal, Write as _};
 use std::ops::Range;
 use std::path::{Path, PathBuf};
@@ -56,6 +57,7 @@ use anyhow::{Context as _, bail};
 use serde::{Deserialize, Serialize};
 use toml::Spanned;
 use vecsra_core::agent::{Agent, AgentConfig};
+use vecsra_core::differential::EngineSpec;
 use vecsra_core::env::{CommandResult, Environment, FailReason, Violation};
 use vecsra_core::facts::{atom, dynamic_predicates, emit_facts};
 use vecsra_core::kb::KnowledgeBase;
@@ -729,6 +731,8 @@ pub struct TaskRow {
     pub sim_per_action_s: f64,
     /// Reasoning wall time per decision over every run, ms.
     pub reasoning_ms: Percentiles,
+    /// Mean reasoning wall time of a whole run (the task), ms.
+    pub reasoning_ms_per_task: f64,
     /// Mean decisions per run.
     pub decisions: f64,
     /// Runs that succeeded / runs.
@@ -750,6 +754,10 @@ pub struct RunOutcome {
     pub decisions: u32,
     /// Simulated time, s.
     pub sim_time_s: f64,
+    /// Reasoning wall time of the whole run (every decision), ms.
+    pub reasoning_ms_total: f64,
+    /// The actions taken, in order.
+    pub actions: Vec<String>,
 }
 
 /// Flies `task` with `runs` seeds.
@@ -777,10 +785,14 @@ pub fn run_task(
         seeds.push(seed);
         let mut sim = vecsra_sim::Sim::new(&scenario, seed)
             .with_context(|| format!("building `{task}` with seed {seed}"))?;
+        let mut run_ms = 0.0;
+        let mut actions = Vec::new();
         let report = agent.run(&mut sim, &mut |d| {
             reasoning.push(d.timings.reason_ms);
+            run_ms += d.timings.reason_ms;
             if let DecisionOutcome::Acted { outcome, .. } = &d.outcome {
                 action_s.push(outcome.duration_s);
+                actions.push(d.action_text());
             }
         })?;
         outcomes.push(RunOutcome {
@@ -789,10 +801,13 @@ pub fn run_task(
             end: report.end.describe(),
             decisions: report.decisions,
             sim_time_s: report.sim_time_s,
+            reasoning_ms_total: run_ms,
+            actions,
         });
     }
     let n = f64::from(runs.max(1));
     Ok(TaskRow {
+        reasoning_ms_per_task: outcomes.iter().map(|o| o.reasoning_ms_total).sum::<f64>() / n,
         task: task.into(),
         runs,
         seeds,
@@ -820,8 +835,9 @@ pub struct EvalOptions {
     pub json: bool,
     /// Directory of the ablation files.
     pub ablations: PathBuf,
-    /// How to start the engine.
-    pub engine: EngineCommand,
+    /// The engines (at least one); the first one also answers the ablations and is the
+    /// baseline of the ratios.
+    pub engines: Vec<EngineSpec>,
     /// The knowledge base.
     pub kb: KnowledgeBase,
     /// Skip the task table (ablations only).
@@ -831,10 +847,100 @@ pub struct EvalOptions {
 /// The whole evaluation (the `--json` object).
 #[derive(Clone, Debug, Serialize)]
 pub struct EvalReport {
-    /// The task table.
-    pub tasks: Vec<TaskRow>,
-    /// The ablations.
+    /// The engines, in the order given; the first is the baseline of `ratios`.
+    pub engines: Vec<String>,
+    /// The task table: per task, the first engine's row with a column per engine.
+    pub tasks: Vec<TaskEngines>,
+    /// Each other engine against the first, over every task: `"swipl/bundled"` → ratios.
+    pub ratios: BTreeMap<String, Ratio>,
+    /// The ablations (on the first engine).
     pub ablations: Vec<AblationResult>,
+}
+
+/// One task of the table on every engine.
+#[derive(Clone, Debug, Serialize)]
+pub struct TaskEngines {
+    /// The first engine's row (its fields at the top level, as with one engine).
+    #[serde(flatten)]
+    pub first: TaskRow,
+    /// Every engine's row, by label.
+    pub by_engine: BTreeMap<String, TaskRow>,
+    /// Every run took the same actions on every engine.
+    pub actions_agree: bool,
+    /// Each other engine against the first on this task.
+    pub ratios: BTreeMap<String, Ratio>,
+}
+
+/// One engine's reasoning time over the baseline's, measured in the same `eval` run.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct Ratio {
+    /// Median time per decision.
+    pub per_decision_p50: f64,
+    /// Mean time per decision.
+    pub per_decision_mean: f64,
+    /// Reasoning time of a whole task (all its decisions).
+    pub per_task: f64,
+}
+
+impl Ratio {
+    fn of(other: &TaskRow, base: &TaskRow) -> Ratio {
+        let r = |a: f64, b: f64| if b > 0.0 { a / b } else { 0.0 };
+        Ratio {
+            per_decision_p50: r(other.reasoning_ms.p50, base.reasoning_ms.p50),
+            per_decision_mean: r(other.reasoning_ms.mean, base.reasoning_ms.mean),
+            per_task: r(other.reasoning_ms_per_task, base.reasoning_ms_per_task),
+        }
+    }
+}
+
+/// The ratios of every engine after the first over every task's decisions.
+fn overall_ratios(engines: &[String], tasks: &[TaskEngines]) -> BTreeMap<String, Ratio> {
+    let mut out = BTreeMap::new();
+    let Some(base) = engines.first() else {
+        return out;
+    };
+    let totals = |label: &str| {
+        let rows: Vec<&TaskRow> = tasks
+            .iter()
+            .filter_map(|t| t.by_engine.get(label))
+            .collect();
+        let mut all: Vec<f64> = Vec::new();
+        let mut per_task = 0.0;
+        let mut decisions = 0.0;
+        for r in &rows {
+            per_task += r.reasoning_ms_per_task;
+            decisions += r.decisions * f64::from(r.runs);
+            all.push(r.reasoning_ms.p50);
+        }
+        all.sort_by(f64::total_cmp);
+        let sum: f64 = rows
+            .iter()
+            .map(|r| r.reasoning_ms_per_task * f64::from(r.runs))
+            .sum();
+        (
+            all.get(all.len() / 2).copied().unwrap_or(0.0),
+            if decisions > 0.0 {
+                sum / decisions
+            } else {
+                0.0
+            },
+            per_task,
+        )
+    };
+    let (b50, bmean, btask) = totals(base);
+    let r = |a: f64, b: f64| if b > 0.0 { a / b } else { 0.0 };
+    for e in &engines[1..] {
+        let (p50, mean, task) = totals(e);
+        out.insert(
+            format!("{e}/{base}"),
+            Ratio {
+                per_decision_p50: r(p50, b50),
+                per_decision_mean: r(mean, bmean),
+                per_task: r(task, btask),
+            },
+        );
+    }
+    out
 }
 
 /// Loads the three ablation files of `dir`, validating every label before anything runs.
@@ -879,19 +985,40 @@ pub fn eval(opts: &EvalOptions) -> anyhow::Result<u8> {
             let _ = std::io::stderr().flush();
         }
     };
+    let labels: Vec<String> = opts.engines.iter().map(|e| e.label.clone()).collect();
     let mut tasks = Vec::new();
     if !opts.skip_tasks {
         for task in TASKS {
-            tasks.push(run_task(
-                &opts.engine,
-                &opts.kb,
-                task,
-                opts.runs,
-                &mut progress,
-            )?);
+            let mut by_engine = BTreeMap::new();
+            let mut rows = Vec::new();
+            for e in &opts.engines {
+                let mut p = |s: &str| progress(&format!("[{}] {s}", e.label));
+                let row = run_task(&e.command, &opts.kb, task, opts.runs, &mut p)?;
+                by_engine.insert(e.label.clone(), row.clone());
+                rows.push(row);
+            }
+            let first = rows[0].clone();
+            let actions_agree = rows.iter().all(|r| {
+                r.outcomes.len() == first.outcomes.len()
+                    && r.outcomes
+                        .iter()
+                        .zip(&first.outcomes)
+                        .all(|(a, b)| a.actions == b.actions)
+            });
+            let ratios = labels[1..]
+                .iter()
+                .zip(&rows[1..])
+                .map(|(l, r)| (format!("{l}/{}", labels[0]), Ratio::of(r, &first)))
+                .collect();
+            tasks.push(TaskEngines {
+                first,
+                by_engine,
+                actions_agree,
+                ratios,
+            });
         }
     }
-    let mut reasoner = PipeReasoner::new(opts.engine.clone())?;
+    let mut reasoner = PipeReasoner::new(opts.engines[0].command.clone())?;
     let mut ablations = Vec::new();
     for f in &files {
         ablations.push(run_ablation(&mut reasoner, &opts.kb, f, &mut progress)?);
@@ -899,14 +1026,22 @@ pub fn eval(opts: &EvalOptions) -> anyhow::Result<u8> {
     if tty {
         eprint!("\r\x1b[2K");
     }
-    let report = EvalReport { tasks, ablations };
+    let report = EvalReport {
+        ratios: overall_ratios(&labels, &tasks),
+        engines: labels,
+        tasks,
+        ablations,
+    };
     let mut out = std::io::stdout().lock();
     if opts.json {
         let _ = writeln!(out, "{}", serde_json::to_string(&report)?);
     } else {
         let _ = write!(out, "{}", render(&report));
     }
-    let ok = report.tasks.iter().all(|t| t.success_rate == 1.0)
+    let ok = report
+        .tasks
+        .iter()
+        .all(|t| t.actions_agree && t.by_engine.values().all(|r| r.success_rate == 1.0))
         && report.ablations.iter().all(|a| a.passed == a.total);
     Ok(if ok { 0 } else { 1 })
 }
@@ -919,67 +1054,88 @@ pub fn eval_command(args: crate::cli::EvalArgs) -> anyhow::Result<u8> {
     if args.runs == 0 {
         bail!("--runs must be at least 1");
     }
-    let engine = if args.engine == "bundled" {
-        let exe = std::env::current_exe()
-            .context("--engine bundled: cannot find this program's own path")?;
-        EngineCommand::cli_binary(exe)
-    } else {
-        let p = PathBuf::from(&args.engine);
-        if !p.is_file() {
-            bail!(
-                "--engine {}: no such file; give `bundled` or the path of a vecsra-scasp binary",
-                args.engine
-            );
-        }
-        EngineCommand::scasp_binary(p)
-    };
+    let engines = crate::cli::parse_engines(&args.engines, &args.swipl)?;
     let dir = args.kb.clone().unwrap_or_else(KnowledgeBase::default_dir);
     let kb = KnowledgeBase::load_dir(&dir).context("loading the knowledge base")?;
     if args.bench_table {
         if args.passes == 0 {
             bail!("--passes must be at least 1");
         }
-        return bench_table(&engine, &kb, args.passes, args.json);
+        if engines.len() != 1 || engines[0].label == "swipl" {
+            bail!(
+                "--bench-table replays the decisions over pipes and in process: give one \
+                 bundled-protocol engine (`--engines bundled` or a vecsra-scasp path)"
+            );
+        }
+        return bench_table(&engines[0].command, &kb, args.passes, args.json);
     }
     eval(&EvalOptions {
         runs: args.runs,
         json: args.json,
         ablations: args.ablations.unwrap_or_else(ablations_dir),
-        engine,
+        engines,
         kb,
         skip_tasks: args.ablations_only,
     })
 }
 
-/// The human-readable tables.
+/// The human-readable tables: the task table (one line per task and engine, with the
+/// engine's ratio to the first when there are several), then the ablations.
 pub fn render(r: &EvalReport) -> String {
     use std::fmt::Write as _;
     let mut s = String::new();
+    let several = r.engines.len() > 1;
     if !r.tasks.is_empty() {
         let _ = writeln!(
             s,
-            "{:<12} {:>5} {:>11} {:>13} {:>9} {:>9} {:>10} {:>8}",
+            "{:<12} {:<10} {:>5} {:>11} {:>13} {:>9} {:>9} {:>11} {:>10} {:>8}{}",
             "task",
+            "engine",
             "runs",
             "sim time s",
             "s per action",
             "p50 ms",
             "p99 ms",
+            "ms per task",
             "decisions",
-            "success"
+            "success",
+            if several { "  ratio p50/task" } else { "" }
         );
         for t in &r.tasks {
+            for label in &r.engines {
+                let Some(row) = t.by_engine.get(label) else {
+                    continue;
+                };
+                let ratio = match t.ratios.get(&format!("{label}/{}", r.engines[0])) {
+                    Some(q) => format!("  {:>6.1}x {:>6.1}x", q.per_decision_p50, q.per_task),
+                    None if several => "       -       -".to_string(),
+                    None => String::new(),
+                };
+                let _ = writeln!(
+                    s,
+                    "{:<12} {:<10} {:>5} {:>11.1} {:>13.2} {:>9.2} {:>9.2} {:>11.1} {:>10.1} {:>7.0}%{ratio}",
+                    row.task,
+                    label,
+                    row.runs,
+                    row.sim_time_s,
+                    row.sim_per_action_s,
+                    row.reasoning_ms.p50,
+                    row.reasoning_ms.p99,
+                    row.reasoning_ms_per_task,
+                    row.decisions,
+                    100.0 * row.success_rate
+                );
+            }
+            if several && !t.actions_agree {
+                let _ = writeln!(s, "  {}: the engines took different actions", t.first.task);
+            }
+        }
+        for (k, q) in &r.ratios {
             let _ = writeln!(
                 s,
-                "{:<12} {:>5} {:>11.1} {:>13.2} {:>9.2} {:>9.2} {:>10.1} {:>7.0}%",
-                t.task,
-                t.runs,
-                t.sim_time_s,
-                t.sim_per_action_s,
-                t.reasoning_ms.p50,
-                t.reasoning_ms.p99,
-                t.decisions,
-                100.0 * t.success_rate
+                "all tasks {k}: {:.1}x per decision (median of the task medians), {:.1}x per \
+                 decision (mean), {:.1}x per task",
+                q.per_decision_p50, q.per_decision_mean, q.per_task
             );
         }
         let _ = writeln!(s);
