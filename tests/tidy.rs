@@ -6,9 +6,9 @@ use std::collections::{BTreeSet, HashMap};
 use std::fs;
 use std::path::{Path, PathBuf};
 
-/// Docs that a command writes (the README names it); they may be absent from a checkout, and
-/// nothing checks their sections until they are there.
-const GENERATED_DOCS: &[&str] = &["benchmarks.md"];
+/// Docs that a command writes (the README names it) and that may be absent from a checkout
+/// (none: `docs/benchmarks.md` is committed, written by `vecsra-cli benchmarks`).
+const GENERATED_DOCS: &[&str] = &[];
 
 /// Extensions of the files whose citations are checked.
 const CITING_FILES: &[&str] = &["rs", "md", "pl", "toml", "py", "sh"];

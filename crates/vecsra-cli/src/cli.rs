@@ -34,6 +34,8 @@ pub enum Command {
     /// Answer every decision of a `--dump-programs` folder on two or more engines and
     /// compare them (exit 1 on any disagreement)
     Replay(ReplayArgs),
+    /// Write the figures file (docs/benchmarks.md): every section measured in one run
+    Benchmarks(crate::benchmarks::BenchmarksArgs),
     /// List the bundled scenarios with their goals
     Scenarios,
     /// Serve the bundled s(CASP) engine (JSON lines on stdin/stdout)

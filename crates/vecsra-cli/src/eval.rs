@@ -1151,30 +1151,21 @@ pub fn render(r: &EvalReport) -> String {
 
 // ------------------------------------------------------------------ --bench-table
 
-/// `vecsra-cli eval --bench-table`: flies each task once (recording its decisions), then
-/// replays them through the engine over pipes and in process, sliced and full, plus the
-/// irrelevant-object sweep ([`vecsra_core::replay::table`]); prints the Markdown table with
-/// the machine, the date and the build profile (or all of it as JSON with `--json`).
+/// The latency rows of `--bench-table` (and of `vecsra-cli benchmarks`): each task flown
+/// once and recorded, then its decisions replayed over pipes and in process, sliced and
+/// full, plus the irrelevant-object sweep.
 ///
 /// # Errors
-/// Scenario, engine or knowledge-base failures; a replayed decision without an answer.
-pub fn bench_table(
+/// Scenario, engine or knowledge-base failures; a recorded mission that failed.
+pub fn latency_rows(
     engine: &EngineCommand,
     kb: &KnowledgeBase,
     passes: usize,
-    json: bool,
-) -> anyhow::Result<u8> {
+    progress: &mut dyn FnMut(&str),
+) -> anyhow::Result<Vec<vecsra_core::replay::Row>> {
     use vecsra_core::reasoner::Reasoner;
     use vecsra_core::reasoner::inproc::InProcReasoner;
     use vecsra_core::replay::{self, TableSpec};
-    // progress on a terminal only, on one line (as `eval`)
-    let tty = std::io::stderr().is_terminal();
-    let progress = |s: &str| {
-        if tty {
-            eprint!("\r\x1b[2Kbench-table: {s}");
-            let _ = std::io::stderr().flush();
-        }
-    };
     let mut recordings = Vec::new();
     for task in TASKS {
         progress(&format!("recording {task}"));
@@ -1203,10 +1194,40 @@ pub fn bench_table(
         passes,
         ..TableSpec::default()
     };
-    let rows = replay::table(&recordings, &mut backends, &spec, &mut |s| progress(s))?;
+    Ok(replay::table(
+        &recordings,
+        &mut backends,
+        &spec,
+        &mut |s| progress(s),
+    )?)
+}
+
+/// `vecsra-cli eval --bench-table`: flies each task once (recording its decisions), then
+/// replays them through the engine over pipes and in process, sliced and full, plus the
+/// irrelevant-object sweep ([`vecsra_core::replay::table`]); prints the Markdown table with
+/// the machine, the date and the build profile (or all of it as JSON with `--json`).
+///
+/// # Errors
+/// Scenario, engine or knowledge-base failures; a replayed decision without an answer.
+pub fn bench_table(
+    engine: &EngineCommand,
+    kb: &KnowledgeBase,
+    passes: usize,
+    json: bool,
+) -> anyhow::Result<u8> {
+    // progress on a terminal only, on one line (as `eval`)
+    let tty = std::io::stderr().is_terminal();
+    let mut progress = |s: &str| {
+        if tty {
+            eprint!("\r\x1b[2Kbench-table: {s}");
+            let _ = std::io::stderr().flush();
+        }
+    };
+    let rows = latency_rows(engine, kb, passes, &mut progress)?;
     if tty {
         eprint!("\r\x1b[2K");
     }
+    use vecsra_core::replay;
     let machine = machine();
     let date = utc_now();
     let profile = if cfg!(debug_assertions) {
@@ -1244,7 +1265,7 @@ pub fn bench_table(
 }
 
 /// The CPU model and the number of cores (from `/proc/cpuinfo`; `unknown` elsewhere).
-fn machine() -> String {
+pub(crate) fn machine() -> String {
     let info = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
     let model = info
         .lines()
@@ -1257,7 +1278,7 @@ fn machine() -> String {
 }
 
 /// Now as `YYYY-MM-DD HH:MM UTC`.
-fn utc_now() -> String {
+pub(crate) fn utc_now() -> String {
     let secs = std::time::SystemTime::now()
         .duration_since(std::time::UNIX_EPOCH)
         .map_or(0, |d| d.as_secs());

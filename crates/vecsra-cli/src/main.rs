@@ -14,6 +14,7 @@
 //!  "no_plan_justification":null,"engine":"bundled","slicing":true}
 //! ```
 
+mod benchmarks;
 mod cli;
 mod engine;
 mod eval;
@@ -66,6 +67,7 @@ fn dispatch(cli: Cli) -> anyhow::Result<u8> {
         Command::Explain(args) => explain(args),
         Command::Eval(args) => eval::eval_command(args),
         Command::Replay(args) => replay(args),
+        Command::Benchmarks(args) => benchmarks::benchmarks_command(args),
         Command::Scenarios => {
             let list = vecsra_sim::bundled_scenarios().context("listing the bundled scenarios")?;
             let width = list.iter().map(|(n, _)| n.len()).max().unwrap_or(0);
