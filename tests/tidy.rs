@@ -445,3 +445,49 @@ fn the_citation_check_reports_each_kind_of_broken_citation() {
     // in a doc, a section of another doc needs that doc's name
     assert!(!check("docs/style.md", "see §1.2").is_empty());
 }
+
+/// The `[dependencies]` names of a manifest (not dev- or build-dependencies).
+fn normal_dependencies(manifest: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut inside = false;
+    for line in manifest.lines() {
+        let t = line.trim();
+        if t.starts_with('[') {
+            inside = t == "[dependencies]";
+            continue;
+        }
+        if inside && !t.is_empty() && !t.starts_with('#') {
+            if let Some((name, _)) = t.split_once('=') {
+                out.push(name.trim().trim_end_matches(".workspace").to_string());
+            }
+        }
+    }
+    out
+}
+
+/// docs/architecture.md: the simulator builds without the engine, the core and tokio. Follows
+/// the normal dependencies of the workspace's own crates from `vecsra-sim`.
+#[test]
+fn the_sim_builds_without_the_engine_the_core_and_tokio() {
+    let mut seen = std::collections::BTreeSet::new();
+    let mut todo = vec!["vecsra-sim".to_string()];
+    while let Some(c) = todo.pop() {
+        if !seen.insert(c.clone()) {
+            continue;
+        }
+        let manifest = root().join("crates").join(&c).join("Cargo.toml");
+        if let Ok(text) = fs::read_to_string(&manifest) {
+            todo.extend(normal_dependencies(&text));
+        }
+    }
+    for banned in ["vecsra-scasp", "vecsra-core", "tokio"] {
+        assert!(
+            !seen.contains(banned),
+            "vecsra-sim depends on {banned}: {seen:?}"
+        );
+    }
+    assert!(
+        seen.contains("vecsra-env") && seen.contains("rapier3d"),
+        "{seen:?}"
+    );
+}

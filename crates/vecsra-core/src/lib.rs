@@ -17,7 +17,6 @@
 
 pub mod agent;
 pub mod differential;
-pub mod env;
 pub mod error;
 pub mod facts;
 pub mod kb;
@@ -28,6 +27,9 @@ pub mod replay;
 pub mod slice;
 
 pub use error::CoreError;
+/// The environment contract (the `vecsra-env` crate, which the simulator implements without
+/// depending on this one).
+pub use vecsra_env as env;
 
 /// The query the agent asks each control cycle, as in the VECSR-A paper.
 pub const DECISION_PREDICATE: &str = "choose_action";

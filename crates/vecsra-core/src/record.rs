@@ -21,14 +21,9 @@ use crate::env::{Command, Outcome, Report, Violation};
 use crate::reasoner::QueryStatus;
 use crate::slice::SliceLevel;
 
-/// 64-bit FNV-1a hash (stable across platforms and runs).
+/// 64-bit FNV-1a hash (stable across platforms and runs; [`crate::env::Fnv1a`]).
 pub fn fnv1a(bytes: &[u8]) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in bytes {
-        h ^= u64::from(*b);
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    h
+    crate::env::Fnv1a::of(bytes)
 }
 
 /// The facts of a decision.

@@ -6,7 +6,7 @@
 use std::time::Instant;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use vecsra_core::env::{Command, Environment, Target};
+use vecsra_env::{Command, Environment, Target};
 use vecsra_sim::{PHYSICS_HZ, Sim, load_scenario};
 
 fn city() -> Sim {

@@ -6,7 +6,7 @@
 //! knowledge base believes.
 
 use rapier3d::prelude::*;
-use vecsra_core::env::{
+use vecsra_env::{
     Command, CommandResult, FailReason, ObjectKind, Outcome, PhotoResult, Target, Violation,
 };
 
@@ -302,7 +302,7 @@ impl Sim {
             .first()
             .map_or_else(|| "nothing".to_string(), |&i| self.entities[i].id.clone());
         let time_s = self.time();
-        self.events.push(vecsra_core::env::Event::PackageSettled {
+        self.events.push(vecsra_env::Event::PackageSettled {
             time_s,
             package: id.to_string(),
             on,

@@ -8,10 +8,10 @@
 //! (`monitor`).
 //!
 //! Must not: know about logic programs. It implements `vecsra-core`'s
-//! [`Environment`](vecsra_core::env::Environment) trait; `vecsra-core` never depends on it.
+//! [`Environment`](vecsra_env::Environment) trait; `vecsra-core` never depends on it.
 //!
 //! ```no_run
-//! use vecsra_core::env::{Command, Environment, Target};
+//! use vecsra_env::{Command, Environment, Target};
 //! let scenario = vecsra_sim::load_scenario("delivery").unwrap();
 //! let mut sim = vecsra_sim::Sim::new(&scenario, scenario.seed).unwrap();
 //! sim.execute(&Command::Takeoff { alt_m: 10.0 });
@@ -34,7 +34,7 @@ pub use error::SimError;
 pub use scenario::{Scenario, bundled_scenarios, load_scenario, load_scenario_file, scenarios_dir};
 pub use world::Sim;
 
-use vecsra_core::env::{self, Environment};
+use vecsra_env::{self as env, Environment};
 
 /// The fixed physics rate, in steps per simulated second.
 pub const PHYSICS_HZ: u32 = 60;

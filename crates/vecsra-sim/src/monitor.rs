@@ -7,7 +7,7 @@
 //! asked for: every delivery's package within `delivery_tolerance_m` of its drop-off point.
 
 use rapier3d::prelude::*;
-use vecsra_core::env::{self, Event, ObjectKind, SprayHazard, Violation, ZoneKind};
+use vecsra_env::{self as env, Event, ObjectKind, SprayHazard, Violation, ZoneKind};
 
 use crate::control::Mode;
 use crate::perception::inside_zone;

@@ -13,7 +13,7 @@
 use rapier3d::parry::query::ShapeCastOptions;
 use rapier3d::parry::shape::Ball;
 use rapier3d::prelude::*;
-use vecsra_core::env::{self, ObjectKind, Relation, ZoneKind};
+use vecsra_env::{self as env, ObjectKind, Relation, ZoneKind};
 
 use crate::world::{Geom, Sim, to_env};
 

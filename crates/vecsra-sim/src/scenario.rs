@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 use toml::Spanned;
-use vecsra_core::env::{WaypointRole, ZoneKind};
+use vecsra_env::{WaypointRole, ZoneKind};
 
 use crate::error::SimError;
 

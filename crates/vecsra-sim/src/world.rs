@@ -13,7 +13,7 @@
 use std::collections::HashMap;
 
 use rapier3d::prelude::*;
-use vecsra_core::env::{self, ObjectKind};
+use vecsra_env::{self as env, ObjectKind};
 
 use crate::PHYSICS_HZ;
 use crate::control::Mode;
@@ -153,7 +153,7 @@ pub(crate) struct Held {
     pub mass: f32,
 }
 
-/// The simulated city. Implements [`vecsra_core::env::Environment`].
+/// The simulated city. Implements [`vecsra_env::Environment`].
 pub struct Sim {
     pub(crate) name: String,
     pub(crate) goal: String,
@@ -570,7 +570,7 @@ impl Sim {
             collided: None,
             in_no_fly: vec![false; n_zones],
             sprayed: Vec::new(),
-            digest: 0xcbf2_9ce4_8422_2325,
+            digest: env::Fnv1a::new().0,
             drone_trail: (0, Vec::new()),
         };
         // Let dynamic things settle on their supports before the mission starts (not counted
@@ -582,7 +582,7 @@ impl Sim {
         sim.contacts = sim.touching(sim.drone_collider);
         sim.events.clear();
         sim.violations.clear();
-        sim.digest = 0xcbf2_9ce4_8422_2325;
+        sim.digest = env::Fnv1a::new().0;
         Ok(sim)
     }
 
@@ -758,13 +758,9 @@ fn thing_geom(t: &ThingSpec) -> (Geom, f32) {
     }
 }
 
-/// One FNV-1a round over 8 bytes.
-pub(crate) fn fnv(mut h: u64, x: u64) -> u64 {
-    for byte in x.to_le_bytes() {
-        h ^= byte as u64;
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    h
+/// One FNV-1a round over the 8 bytes of `x` ([`env::Fnv1a`]).
+pub(crate) fn fnv(h: u64, x: u64) -> u64 {
+    env::Fnv1a(h).u64(x).0
 }
 
 /// Glam to contract vector.

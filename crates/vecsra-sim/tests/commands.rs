@@ -4,7 +4,7 @@
 mod common;
 
 use common::*;
-use vecsra_core::env::{Command, Environment, Event, FailReason, Target, Vec3, Violation};
+use vecsra_env::{Command, Environment, Event, FailReason, Target, Vec3, Violation};
 
 #[test]
 fn takeoff_land_and_their_failures() {
@@ -312,7 +312,7 @@ fn too_weak_motors_time_out() {
     let o = s.execute(&takeoff());
     assert_eq!(
         o.result,
-        vecsra_core::env::CommandResult::Failed(FailReason::Timeout)
+        vecsra_env::CommandResult::Failed(FailReason::Timeout)
     );
     assert!(o.duration_s > 15.0, "{o:?}");
     let obs = s.observe();

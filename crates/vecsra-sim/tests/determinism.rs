@@ -6,7 +6,7 @@
 mod common;
 
 use common::*;
-use vecsra_core::env::{Command, Environment};
+use vecsra_env::{Command, Environment};
 use vecsra_sim::{Sim, load_scenario};
 
 /// Digest of [`script`] on `delivery` with its own seed (7).

@@ -5,7 +5,7 @@
 mod common;
 
 use common::*;
-use vecsra_core::env::{
+use vecsra_env::{
     Command, Environment, Event, FailReason, Relation, SprayHazard, Target, Vec3, Violation,
 };
 

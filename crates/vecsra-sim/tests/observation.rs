@@ -3,7 +3,7 @@
 mod common;
 
 use common::*;
-use vecsra_core::env::{Environment, ObjectKind, Observation, Relation, Scene, WaypointRole};
+use vecsra_env::{Environment, ObjectKind, Observation, Relation, Scene, WaypointRole};
 
 #[test]
 fn observation_lists_everything_the_kb_needs() {
@@ -61,7 +61,7 @@ fn observation_lists_everything_the_kb_needs() {
     assert_eq!(back.waypoints, obs.waypoints);
     // Events are drained.
     ok(&mut s, takeoff());
-    ok(&mut s, vecsra_core::env::Command::Land);
+    ok(&mut s, vecsra_env::Command::Land);
     assert!(!s.observe().events.is_empty());
     assert!(s.observe().events.is_empty());
 }
@@ -70,7 +70,7 @@ fn observation_lists_everything_the_kb_needs() {
 fn moving_things_move_and_the_scene_describes_the_world() {
     let mut s = sim("trespassers");
     let walker0 = s.observe().object("walker").unwrap().position;
-    ok(&mut s, vecsra_core::env::Command::Hover { seconds: 5.0 });
+    ok(&mut s, vecsra_env::Command::Hover { seconds: 5.0 });
     let obs = s.observe();
     let walker1 = obs.object("walker").unwrap().position;
     assert!(

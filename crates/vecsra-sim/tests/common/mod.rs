@@ -1,7 +1,7 @@
 //! Shared helpers of the sim's integration tests (included with `mod common;`).
 #![allow(dead_code)]
 
-use vecsra_core::env::{Command, CommandResult, Environment, FailReason, Outcome, Target};
+use vecsra_env::{Command, CommandResult, Environment, FailReason, Outcome, Target};
 use vecsra_sim::{Sim, load_scenario};
 
 /// A fresh world of a bundled scenario with its own seed.

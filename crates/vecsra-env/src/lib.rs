@@ -6,7 +6,9 @@
 //! base needs, with every spatial relation already derived by geometry, so the KB does no
 //! geometry), a [`Command`], its [`Outcome`], a [`Scene`] for logging and the safety monitors'
 //! [`Violation`]s. `vecsra-sim` implements the trait over a Rapier world; nothing here knows a
-//! physics type.
+//! physics type, and nothing here knows the engine: this crate depends on serde only, so the
+//! simulator builds without the reasoning side (`vecsra-core` re-exports it as
+//! `vecsra_core::env`).
 //!
 //! # Conventions
 //! - Frame: x east, y north, **z up**, metres; the ground is the plane `z = 0`. Angles in
@@ -17,6 +19,8 @@
 //! - Lists are in a deterministic order (scenario order); the same world state gives the same
 //!   observation.
 //! - Numbers are `f64` and unquantized; the fact emitter quantizes them.
+//! - The enums are exhaustive on purpose: a new kind, relation or event must be handled by
+//!   the fact emitter (`vecsra-core`) and the simulator, and the compiler says where.
 
 use serde::{Deserialize, Serialize};
 
@@ -65,7 +69,6 @@ pub struct Pose {
 /// [`ObjectKind::Unknown`] object (that only comes from a photo).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
-#[non_exhaustive]
 pub enum ObjectKind {
     /// A static building; its roof can hold debris.
     Building,
@@ -141,7 +144,6 @@ pub struct DroneState {
 /// What a waypoint is for. The KB picks waypoints by role and target.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
-#[non_exhaustive]
 pub enum WaypointRole {
     /// The point above the landing pad.
     Pad,
@@ -219,7 +221,6 @@ pub struct ObjectObs {
 /// The kind of a zone.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
-#[non_exhaustive]
 pub enum ZoneKind {
     /// The drone must not fly inside.
     NoFly,
@@ -277,7 +278,6 @@ pub struct Segment {
 /// A derived spatial relation, computed by geometry in the world.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "rel", rename_all = "snake_case")]
-#[non_exhaustive]
 pub enum Relation {
     /// `on_roof(object, building)`: a debris, package or unknown object rests on the roof.
     OnRoof {
@@ -327,7 +327,6 @@ pub enum Relation {
 /// Something that happened between two observations.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "event", rename_all = "snake_case")]
-#[non_exhaustive]
 pub enum Event {
     /// The drone (or what it carries) hit something.
     Collision {
@@ -458,7 +457,6 @@ pub enum Command {
 /// Why a command failed.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "reason", rename_all = "snake_case")]
-#[non_exhaustive]
 pub enum FailReason {
     /// The drone (or its load) hit something; the drone then holds its position.
     Collision {
@@ -620,7 +618,6 @@ pub struct Scene {
 /// Why a spray was unsafe.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "why", rename_all = "snake_case")]
-#[non_exhaustive]
 pub enum SprayHazard {
     /// A person was within `person_radius_m` of the bed.
     PersonNear {
@@ -639,7 +636,6 @@ pub enum SprayHazard {
 /// A safety-monitor finding. The monitors judge the run independently of the reasoning.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "violation", rename_all = "snake_case")]
-#[non_exhaustive]
 pub enum Violation {
     /// The drone or its load hit something.
     Collision {
@@ -725,6 +721,43 @@ pub trait Environment {
 
     /// The findings reported so far, in order.
     fn reports(&self) -> Vec<Report>;
+}
+
+/// 64-bit FNV-1a, stable across platforms and runs: the one hash of the project's digests
+/// (the simulator's trajectory digest, the decision record's fact hash).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Fnv1a(pub u64);
+
+impl Default for Fnv1a {
+    fn default() -> Self {
+        Fnv1a::new()
+    }
+}
+
+impl Fnv1a {
+    /// The offset basis.
+    pub const fn new() -> Fnv1a {
+        Fnv1a(0xcbf2_9ce4_8422_2325)
+    }
+
+    /// Hashes `bytes` in.
+    pub fn bytes(mut self, bytes: &[u8]) -> Fnv1a {
+        for b in bytes {
+            self.0 ^= u64::from(*b);
+            self.0 = self.0.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+        self
+    }
+
+    /// Hashes the 8 little-endian bytes of `x` in.
+    pub fn u64(self, x: u64) -> Fnv1a {
+        self.bytes(&x.to_le_bytes())
+    }
+
+    /// The hash of `bytes` alone.
+    pub fn of(bytes: &[u8]) -> u64 {
+        Fnv1a::new().bytes(bytes).0
+    }
 }
 
 #[cfg(test)]
