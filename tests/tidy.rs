@@ -456,10 +456,11 @@ fn normal_dependencies(manifest: &str) -> Vec<String> {
             inside = t == "[dependencies]";
             continue;
         }
-        if inside && !t.is_empty() && !t.starts_with('#') {
-            if let Some((name, _)) = t.split_once('=') {
-                out.push(name.trim().trim_end_matches(".workspace").to_string());
-            }
+        if !inside || t.is_empty() || t.starts_with('#') {
+            continue;
+        }
+        if let Some((name, _)) = t.split_once('=') {
+            out.push(name.trim().trim_end_matches(".workspace").to_string());
         }
     }
     out
