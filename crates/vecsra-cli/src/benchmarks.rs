@@ -22,7 +22,7 @@ use vecsra_core::differential::{self, EngineSpec, ReplayOptions};
 use vecsra_core::kb::KnowledgeBase;
 use vecsra_core::reasoner::pipe::{EngineCommand, PipeReasoner};
 
-use crate::eval::{self, TASKS};
+use vecsra_eval::eval::{self, TASKS};
 
 /// `benchmarks` flags.
 #[derive(Debug, clap::Args)]

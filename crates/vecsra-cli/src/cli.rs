@@ -123,7 +123,7 @@ pub struct RunArgs {
     /// Also ask every sliced decision on the full program and fail on any difference
     #[arg(long)]
     pub check_slices: bool,
-    /// Write the mission as an MCAP file (Foxglove 3D replay, simulated time; see `mcap_out`)
+    /// Write the mission as an MCAP file (Foxglove 3D replay, simulated time; see `vecsra_eval::mcap`)
     #[arg(long, value_name = "FILE")]
     pub mcap: Option<PathBuf>,
     /// Test hook: kill the engine process just before decision K's query

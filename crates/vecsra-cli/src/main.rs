@@ -18,7 +18,6 @@ mod benchmarks;
 mod cli;
 mod engine;
 mod eval;
-mod mcap_out;
 mod progress;
 
 use std::io::Write as _;
@@ -274,7 +273,7 @@ fn fly(
     opts: &MissionOptions,
     config: AgentConfig,
     on_decision: &mut dyn FnMut(&DecisionRecord),
-    mcap: Option<mcap_out::McapRecorder<std::io::BufWriter<std::fs::File>>>,
+    mcap: Option<vecsra_eval::mcap::McapRecorder<std::io::BufWriter<std::fs::File>>>,
 ) -> anyhow::Result<(MissionReport, Vec<String>)> {
     let mut sim = vecsra_sim::Sim::new(&opts.scenario, opts.seed)
         .with_context(|| format!("building the world of `{}`", opts.scenario.name))?;
@@ -296,7 +295,7 @@ fn fly(
     let report = match mcap {
         None => agent.run(&mut sim, on_decision)?,
         Some(recorder) => {
-            mcap_out::record_mission(recorder, &mut sim, |env, sink| {
+            vecsra_eval::mcap::record_mission(recorder, &mut sim, |env, sink| {
                 Ok::<_, anyhow::Error>(agent.run(env, &mut |d| {
                     sink(d);
                     on_decision(d);
@@ -343,9 +342,9 @@ fn run(args: RunArgs) -> anyhow::Result<u8> {
     };
     let mcap = match &args.mcap {
         Some(path) => Some(
-            mcap_out::McapRecorder::create(
+            vecsra_eval::mcap::McapRecorder::create(
                 path,
-                &mcap_out::RunInfo {
+                &vecsra_eval::mcap::RunInfo {
                     scenario: opts.scenario.name.clone(),
                     seed: opts.seed,
                     goal: opts.scenario.goal.clone(),
@@ -365,13 +364,13 @@ fn run(args: RunArgs) -> anyhow::Result<u8> {
     print_summary(&report);
     if let Some(path) = &args.mcap {
         // Read the file back: --mcap promises a whole, valid replay.
-        let replay = mcap_out::read_mcap_file(path)?;
+        let replay = vecsra_eval::mcap::read_mcap_file(path)?;
         if !quiet {
             eprintln!(
                 "  wrote {}: {} messages, {} decisions of `{}`, {:.1} s of simulated time",
                 path.display(),
                 replay.messages,
-                replay.count(mcap_out::TOPIC_DECISION),
+                replay.count(vecsra_eval::mcap::TOPIC_DECISION),
                 replay.metadata.get("scenario").map_or("?", String::as_str),
                 replay
                     .time_range_ns

@@ -1395,13 +1395,15 @@ pub fn read_mcap(bytes: &[u8]) -> Result<Replay, McapReadError> {
 ///
 /// # Errors
 /// The file cannot be read, or either check fails.
-pub fn read_mcap_file(path: &Path) -> anyhow::Result<Replay> {
-    let bytes = std::fs::read(path)
-        .map_err(|e| anyhow::anyhow!("cannot read `{}`: {e}", path.display()))?;
-    let replay = read_mcap(&bytes).map_err(|e| anyhow::anyhow!("`{}`: {e}", path.display()))?;
+pub fn read_mcap_file(path: &Path) -> crate::Result<Replay> {
+    let bytes = std::fs::read(path).map_err(|e| {
+        crate::error::EvalError::Input(format!("cannot read `{}`: {e}", path.display()))
+    })?;
+    let replay = read_mcap(&bytes)
+        .map_err(|e| crate::error::EvalError::Input(format!("`{}`: {e}", path.display())))?;
     replay
         .check()
-        .map_err(|e| anyhow::anyhow!("`{}`: {e}", path.display()))?;
+        .map_err(|e| crate::error::EvalError::Input(format!("`{}`: {e}", path.display())))?;
     Ok(replay)
 }
 
