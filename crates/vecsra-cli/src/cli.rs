@@ -35,6 +35,8 @@ pub enum Command {
     /// Answer every decision of a `--dump-programs` folder on two or more engines and
     /// compare them (exit 1 on any disagreement)
     Replay(ReplayArgs),
+    /// Write the figures file (docs/benchmarks.md): every section measured in one run
+    Benchmarks(crate::benchmarks::BenchmarksArgs),
     /// List the bundled scenarios with their goals
     Scenarios,
     /// Serve the bundled s(CASP) engine (JSON lines on stdin/stdout)
@@ -174,7 +176,7 @@ pub struct RunArgs {
     /// Also ask every sliced decision on the full program and fail on any difference
     #[arg(long)]
     pub check_slices: bool,
-    /// Write the mission as an MCAP file (Foxglove 3D replay, simulated time; see `mcap_out`)
+    /// Write the mission as an MCAP file (Foxglove 3D replay, simulated time; see `vecsra_eval::mcap`)
     #[arg(long, value_name = "FILE")]
     pub mcap: Option<PathBuf>,
     /// Test hook: kill the engine process just before decision K's query
@@ -222,9 +224,14 @@ pub struct EvalArgs {
     /// Passes over the recorded decisions per row of `--bench-table`
     #[arg(long, default_value_t = 3, value_name = "N", requires = "bench_table")]
     pub passes: usize,
-    /// `bundled` (this binary's engine) or the path of a `vecsra-scasp` binary
-    #[arg(long, default_value = "bundled", value_name = "bundled|PATH")]
-    pub engine: String,
+    /// The engines to evaluate, comma-separated: `bundled` (this binary's engine), `swipl`
+    /// (the reference s(CASP), see `--swipl` and `--scasp-lib`) or the path of a
+    /// `vecsra-scasp` binary. Each task runs on every engine; the table gives each engine's
+    /// reasoning time side by side with its ratio to the first (`--engine` is an alias)
+    #[arg(long, alias = "engine", default_value = "bundled", value_name = "LIST")]
+    pub engines: String,
+    #[command(flatten)]
+    pub swipl: SwiplArgs,
     /// Knowledge-base directory (default: the repository's `kb/`)
     #[arg(long, value_name = "DIR")]
     pub kb: Option<PathBuf>,
