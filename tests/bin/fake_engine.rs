@@ -124,10 +124,10 @@ fn hostile(out: &mut impl Write, mode: &str, id: &str) {
             forever()
         }
         "reject" => {
-            let _ = write!(
+            let _ = writeln!(
                 out,
                 "{{\"id\":{id},\"ok\":false,\"error\":{{\"kind\":\"hostile\",\
-                 \"message\":\"no query today\"}}}}\n"
+                 \"message\":\"no query today\"}}}}"
             );
             let _ = out.flush();
             forever()
