@@ -154,7 +154,7 @@ impl Reasoner for InProcReasoner {
                     .ok()
                     .and_then(|v| serde_json::from_value(v).ok());
                 let mut wire = wire.unwrap_or_default();
-                let bindings = wire.binding_texts();
+                let bindings = super::proto::binding_texts(&mut wire);
                 let tree = wire.tree.take();
                 Some(Answer {
                     bindings,

@@ -19,7 +19,7 @@ pub mod proto;
 pub mod reply;
 pub mod tcp;
 
-pub use proto::{Mark, Tree};
+pub use proto::{Forall, Mark, Status as QueryStatus, Tree};
 pub use reply::{ReplyFault, ReplyLimits};
 
 use std::collections::{BTreeMap, HashMap};
@@ -136,34 +136,6 @@ pub struct ProgramSpec {
     pub forall: Forall,
 }
 
-/// The forall algorithm of docs/scasp-engine.md §3.6 a program is loaded with.
-///
-/// The agent runs [`Forall::Prev`], the sound algorithm the design recommends for VECSR-A
-/// (docs/scasp-engine.md §3.6.4, §8 item 1): on every `kb/tests` state and every decision of the bundled missions
-/// both algorithms give the same answers, models and trees (`tests/kb.rs` checks the states).
-/// The reference s(CASP) backend (`engines/swipl`) has no such switch and always runs its
-/// default, `all`.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Forall {
-    /// The reference's default (`--forall=all`): exact compatibility, unsound on some
-    /// multi-variable foralls (docs/scasp-engine.md §3.6.4).
-    All,
-    /// `--forall=prev`: one variable at a time, sound.
-    #[default]
-    Prev,
-}
-
-impl Forall {
-    /// The protocol's name of the algorithm (`load` option `forall`).
-    pub fn name(self) -> &'static str {
-        match self {
-            Forall::All => "all",
-            Forall::Prev => "prev",
-        }
-    }
-}
-
 /// What a load reported.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
 pub struct LoadInfo {
@@ -189,20 +161,6 @@ impl Default for QueryOptions {
             human: false,
         }
     }
-}
-
-/// How a query ended (docs/scasp-engine.md §5.6).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum QueryStatus {
-    /// The search finished (or found the answer asked for).
-    Complete,
-    /// The engine's time limit was hit.
-    Timeout,
-    /// A step or memory limit was hit.
-    Limit,
-    /// The query was cancelled.
-    Cancelled,
 }
 
 /// One answer of a query.

@@ -642,13 +642,13 @@ impl PipeReasoner {
         let mut bindings = Vec::with_capacity(r.answers.len());
         let mut models = Vec::new();
         for mut a in r.answers {
-            bindings.push(a.binding_texts());
+            bindings.push(proto::binding_texts(&mut a));
             if with_models {
                 let mut m: Vec<String> = a
                     .model
                     .unwrap_or_default()
                     .iter()
-                    .map(proto::ModelItem::literal)
+                    .map(proto::model_literal)
                     .collect();
                 m.sort();
                 m.dedup();

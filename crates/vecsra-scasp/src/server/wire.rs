@@ -444,19 +444,11 @@ pub struct FactsResp {
     pub version: u64,
 }
 
-/// Final state of a query.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Status {
-    /// Search exhausted or `max_answers` reached.
-    Complete,
-    /// `timeout_ms` ran out.
-    Timeout,
-    /// `max_steps` or the memory cap ran out.
-    Limit,
-    /// A `cancel` stopped it.
-    Cancelled,
-}
+/// Final state of a query: the protocol's one status type, shared with the clients
+/// (`vecsra_proto::Status`: `complete` when the search is exhausted or `max_answers` reached,
+/// `timeout` when `timeout_ms` ran out, `limit` for `max_steps` or the memory cap,
+/// `cancelled` after a `cancel`).
+pub use vecsra_proto::Status;
 
 /// `query` response body.
 #[derive(Debug, Serialize)]
