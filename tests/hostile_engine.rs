@@ -232,6 +232,30 @@ fn silence_past_the_deadline_is_a_timeout_derived_from_timeout_ms() {
     assert_clean_end(&o, "did not answer `query` within 4000 ms");
 }
 
+#[test]
+fn a_hostile_reply_to_the_first_load_ends_the_run_before_take_off() {
+    // Nothing has flown yet: the run ends with the error and exit 1 (no summary, no hold).
+    let state = state_file("deep-load");
+    let mut cmd = Command::new(common::workspace_bin("vecsra-cli"));
+    let out = cmd
+        .args(["run", "--scenario", "delivery", "--engine", FAKE, "--json"])
+        .env("VECSRA_FAKE_MODE", "deep-load")
+        .env("VECSRA_FAKE_STATE", &state)
+        .output()
+        .unwrap();
+    let _ = std::fs::remove_file(&state);
+    let err = String::from_utf8_lossy(&out.stderr);
+    use std::os::unix::process::ExitStatusExt;
+    assert_eq!(out.status.signal(), None, "{err}");
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("bad reply to `load`") && err.contains("nested deeper than 1000 levels"),
+        "{err}"
+    );
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(out.stdout.is_empty());
+}
+
 /// The fake engine serving TCP in `mode`, and its address.
 struct FakeServer {
     child: Child,

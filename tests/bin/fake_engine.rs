@@ -9,6 +9,7 @@
 //! - `not-utf8`: a reply with bytes that are not UTF-8;
 //! - `garbage`: a line that is not JSON;
 //! - `reject`: a well-formed refusal (`"ok":false`) of every query;
+//! - `deep-load`: the 100,000-deep reply to the first `load` already;
 //! - `silent`: no reply at all;
 //! - `trickle`: a valid reply, one byte a second.
 //!
@@ -52,6 +53,10 @@ fn serve(input: impl Read, mut out: impl Write, mode: &str, first_life: bool) {
         let id = field(&l, "id").unwrap_or("0").to_string();
         let reply = match field(&l, "op").unwrap_or("") {
             "auth" => format!("{{\"id\":{id},\"ok\":true}}\n"),
+            "load" if mode == "deep-load" => {
+                hostile(&mut out, "deep", &id);
+                return;
+            }
             "load" => format!(
                 "{{\"id\":{id},\"ok\":true,\"warnings\":[],\"stats\":{{\"compile_ms\":0}}}}\n"
             ),

@@ -275,7 +275,7 @@ impl<'r> Agent<'r> {
                 widened += 1;
             }
 
-            let Some(answer) = found.answer else {
+            let Some(mut answer) = found.answer else {
                 // No legal action: hold a safe state and say why.
                 let held = self.hold_safe_state(env, &obs);
                 if let Some(c) = &held {
@@ -290,8 +290,8 @@ impl<'r> Agent<'r> {
             };
             let action_text = answer.bindings.get("A").cloned().unwrap_or_default();
             record.reason = one_line_reason(answer.tree.as_ref(), answer.human.as_deref());
-            record.justification = answer.tree.clone();
-            record.human = answer.human.clone();
+            record.justification = answer.tree.take();
+            record.human = answer.human.take();
             record.answer = Some(AnswerRecord {
                 action: action_text.clone(),
                 bindings: answer.bindings.clone(),

@@ -391,6 +391,46 @@ mod tests {
         std::mem::forget(v); // dropping a 5000-deep Value recurses
     }
 
+    proptest::proptest! {
+        /// Any bytes, cut into any chunks: the line never passes the bound, and parsing
+        /// whatever line comes out never panics.
+        #[test]
+        fn any_bytes_stay_within_the_bounds(
+            bytes in proptest::collection::vec(proptest::prelude::any::<u8>(), 0..400),
+            cut in 1usize..50,
+            limit in 16usize..200,
+        ) {
+            let mut r = LineReader::default();
+            r.begin_reply();
+            let lim = limits(limit, 8);
+            let mut at = 0;
+            while at < bytes.len() {
+                let end = (at + cut).min(bytes.len());
+                match r.take(&bytes[at..end], limit) {
+                    Ok((n, t)) => {
+                        proptest::prop_assert!(n >= 1 && n <= end - at);
+                        at += n;
+                        if t == Take::Line {
+                            let _ = parse_reply::<Value>(&r.line, &lim);
+                            r.next_line();
+                        }
+                    }
+                    Err(_) => break,
+                }
+                proptest::prop_assert!(r.line.len() <= limit);
+            }
+            let _ = parse_reply::<Value>(&bytes, &lim);
+        }
+
+        /// Nesting built from brackets: refused exactly when deeper than the bound.
+        #[test]
+        fn nesting_is_refused_exactly_past_the_bound(depth in 1usize..300, bound in 8usize..200) {
+            let line = format!("{}{}", "[".repeat(depth), "]".repeat(depth));
+            let r = parse_reply::<Value>(line.as_bytes(), &limits(1 << 20, bound));
+            proptest::prop_assert_eq!(r.is_err(), depth > bound);
+        }
+    }
+
     #[test]
     fn faults_are_named() {
         let deep = format!("{}{}", "[".repeat(100_000), "]".repeat(100_000));
