@@ -168,7 +168,7 @@ fn reference_section(
             ..AgentConfig::default()
         };
         let mut agent = Agent::new(&mut reasoner, kb, config)?;
-        let report = agent.run(&mut sim, &mut |_| {})?;
+        let report = agent.run(&mut sim, &mut ())?;
         anyhow::ensure!(
             report.success,
             "{task}: the mission failed on the bundled engine"

@@ -26,7 +26,7 @@ use std::process::ExitCode;
 use anyhow::Context as _;
 use clap::Parser;
 use serde::Serialize;
-use vecsra_core::agent::{Agent, AgentConfig};
+use vecsra_core::agent::{Agent, AgentConfig, OnDecision};
 use vecsra_core::env::Violation;
 use vecsra_core::reasoner::Reasoner;
 
@@ -293,13 +293,12 @@ fn fly(
         .context("loading the knowledge base into the engine")?;
     let warnings = agent.load_warnings.clone();
     let report = match mcap {
-        None => agent.run(&mut sim, on_decision)?,
+        None => agent.run(&mut sim, &mut OnDecision(on_decision))?,
         Some(recorder) => {
-            vecsra_eval::mcap::record_mission(recorder, &mut sim, |env, sink| {
-                Ok::<_, anyhow::Error>(agent.run(env, &mut |d| {
-                    sink(d);
-                    on_decision(d);
-                })?)
+            vecsra_eval::mcap::record_mission(recorder, &mut sim, |env, recorder| {
+                Ok::<_, anyhow::Error>(
+                    agent.run(env, &mut (recorder, OnDecision(&mut *on_decision)))?,
+                )
             })
             .context("--mcap")?
             .0

@@ -163,7 +163,8 @@ impl<'r> Agent<'r> {
         &self.slice
     }
 
-    /// Flies the mission in `env`, calling `on_decision` after every decision.
+    /// Flies the mission in `env`; `observer` sees the world after every observation and
+    /// every command, every decision's record, and the end.
     ///
     /// # Errors
     /// Errors that are not engine failures (those are handled by restarting): a bad action
@@ -171,7 +172,17 @@ impl<'r> Agent<'r> {
     pub fn run(
         &mut self,
         env: &mut dyn Environment,
-        on_decision: &mut dyn FnMut(&DecisionRecord),
+        observer: &mut dyn Observer,
+    ) -> Result<MissionReport, CoreError> {
+        let report = self.fly(env, observer)?;
+        observer.on_end(&report);
+        Ok(report)
+    }
+
+    fn fly(
+        &mut self,
+        env: &mut dyn Environment,
+        observer: &mut dyn Observer,
     ) -> Result<MissionReport, CoreError> {
         let mission = env.mission();
         let mut memory = Memory::new();
@@ -203,6 +214,7 @@ impl<'r> Agent<'r> {
             let t = Instant::now();
             let obs = env.observe();
             timings.observe_ms = ms(t.elapsed());
+            observer.on_observe(env);
 
             let t = Instant::now();
             let facts = emit_facts(&obs, &memory, &mission);
@@ -239,6 +251,12 @@ impl<'r> Agent<'r> {
             let found = match attempt {
                 Err(e) if e.is_engine_failure() => {
                     let held = self.hold_safe_state(env, &obs);
+                    if held.is_some() {
+                        observer.on_step(env);
+                    }
+                    if held.is_some() {
+                        observer.on_step(env);
+                    }
                     if let Some(c) = &held {
                         actions.push(action_term(c));
                     }
@@ -255,7 +273,7 @@ impl<'r> Agent<'r> {
                         restarted: restart.is_ok(),
                     };
                     record.sim_time_after_s = env.sim_time();
-                    on_decision(&record);
+                    observer.on_decision(&record);
                     reasoning.push(record.timings.reason_ms);
                     match restart {
                         Ok(()) => continue,
@@ -275,6 +293,9 @@ impl<'r> Agent<'r> {
             let Some(answer) = found.answer else {
                 // No legal action: hold a safe state and say why.
                 let held = self.hold_safe_state(env, &obs);
+                if held.is_some() {
+                    observer.on_step(env);
+                }
                 if let Some(c) = &held {
                     actions.push(action_term(c));
                 }
@@ -282,11 +303,11 @@ impl<'r> Agent<'r> {
                 record.reason = "no legal action".into();
                 record.outcome = DecisionOutcome::NoLegalPlan { held };
                 record.sim_time_after_s = env.sim_time();
-                on_decision(&record);
+                observer.on_decision(&record);
                 break EndReason::NoLegalPlan { justification };
             };
             let action_text = answer.bindings.get("A").cloned().unwrap_or_default();
-            record.reason = one_line_reason(answer.tree.as_ref(), answer.human.as_deref());
+            record.reason = one_line_reason(answer.tree.as_ref());
             record.justification = answer.tree.clone();
             record.human = answer.human.clone();
             record.answer = Some(AnswerRecord {
@@ -302,13 +323,14 @@ impl<'r> Agent<'r> {
                 Action::Done => {
                     record.outcome = DecisionOutcome::Done;
                     record.sim_time_after_s = env.sim_time();
-                    on_decision(&record);
+                    observer.on_decision(&record);
                     break EndReason::Complete;
                 }
                 Action::Command(cmd) => {
                     let t = Instant::now();
                     let outcome = env.execute(&cmd);
                     record.timings.act_ms = ms(t.elapsed());
+                    observer.on_step(env);
                     memory.record(&obs, &cmd, &outcome);
                     actions.push(action_text);
                     record.outcome = DecisionOutcome::Acted {
@@ -316,7 +338,7 @@ impl<'r> Agent<'r> {
                         outcome,
                     };
                     record.sim_time_after_s = env.sim_time();
-                    on_decision(&record);
+                    observer.on_decision(&record);
                 }
             }
         };
@@ -493,21 +515,76 @@ impl<'r> Agent<'r> {
     }
 }
 
+/// What watches a mission as it flies (docs/architecture.md, "A decision, step by step"):
+/// progress lines, the MCAP recorder, the evaluation. Every method has an empty default, so an
+/// observer implements only what it needs. `()` observes nothing; [`OnDecision`] wraps a
+/// closure over the records; a pair `(A, B)` is both.
+pub trait Observer {
+    /// The world was just observed (step 1), before the facts are emitted.
+    fn on_observe(&mut self, _env: &mut dyn Environment) {}
+    /// A command (the chosen action or a safe hold) has finished: the world moved.
+    fn on_step(&mut self, _env: &mut dyn Environment) {}
+    /// A decision is complete; its record is final.
+    fn on_decision(&mut self, _record: &DecisionRecord) {}
+    /// The mission ended with this report.
+    fn on_end(&mut self, _report: &MissionReport) {}
+}
+
+impl Observer for () {}
+
+/// An [`Observer`] that calls a closure with every decision record.
+pub struct OnDecision<F: FnMut(&DecisionRecord)>(pub F);
+
+impl<F: FnMut(&DecisionRecord)> Observer for OnDecision<F> {
+    fn on_decision(&mut self, record: &DecisionRecord) {
+        (self.0)(record);
+    }
+}
+
+impl<A: Observer + ?Sized> Observer for &mut A {
+    fn on_observe(&mut self, env: &mut dyn Environment) {
+        (**self).on_observe(env);
+    }
+    fn on_step(&mut self, env: &mut dyn Environment) {
+        (**self).on_step(env);
+    }
+    fn on_decision(&mut self, record: &DecisionRecord) {
+        (**self).on_decision(record);
+    }
+    fn on_end(&mut self, report: &MissionReport) {
+        (**self).on_end(report);
+    }
+}
+
+impl<A: Observer, B: Observer> Observer for (A, B) {
+    fn on_observe(&mut self, env: &mut dyn Environment) {
+        self.0.on_observe(env);
+        self.1.on_observe(env);
+    }
+    fn on_step(&mut self, env: &mut dyn Environment) {
+        self.0.on_step(env);
+        self.1.on_step(env);
+    }
+    fn on_decision(&mut self, record: &DecisionRecord) {
+        self.0.on_decision(record);
+        self.1.on_decision(record);
+    }
+    fn on_end(&mut self, report: &MissionReport) {
+        self.0.on_end(report);
+        self.1.on_end(report);
+    }
+}
+
 struct Found {
     answer: Option<crate::reasoner::Answer>,
     attempts: Vec<AttemptRecord>,
     timings: StageTimings,
 }
 
-/// A one-line reason from a justification: the human text's first line under the chosen
-/// action when there is one, else the literals that justified `choose_action` in the tree.
-pub fn one_line_reason(tree: Option<&serde_json::Value>, human: Option<&str>) -> String {
-    if let Some(h) = human {
-        let lines: Vec<&str> = h.lines().map(str::trim).filter(|l| !l.is_empty()).collect();
-        if let Some(l) = lines.iter().find(|l| !l.starts_with("I would like")) {
-            return shorten(l, 140);
-        }
-    }
+/// A one-line reason from a justification's structure: the literals that justified
+/// `choose_action` in the tree, following the task decomposition under `suggest` (never the
+/// wording of a rendering, which the knowledge base's `#pred` templates decide).
+pub fn one_line_reason(tree: Option<&serde_json::Value>) -> String {
     let Some(tree) = tree else {
         return String::from("(no justification)");
     };
@@ -614,6 +691,255 @@ fn dump_program(
 }
 
 #[cfg(test)]
+mod loop_tests {
+    //! The loop driven by a fake reasoner (scripted actions) in a fake world: no engine, no
+    //! simulator.
+
+    use super::*;
+    use crate::env::{CommandResult, DroneState, Outcome, Report, Scene, Vec3, Violation};
+    use crate::reasoner::{Answer, LoadInfo, QueryResult};
+
+    /// Answers every `choose_action` query with the next scripted action (`None`: no
+    /// answer), counting the queries.
+    struct Scripted {
+        actions: Vec<Option<&'static str>>,
+        asked: usize,
+    }
+
+    impl Reasoner for Scripted {
+        fn backend(&self) -> String {
+            "scripted".into()
+        }
+        fn load(&mut self, _: &ProgramSpec) -> Result<LoadInfo, CoreError> {
+            Ok(LoadInfo::default())
+        }
+        fn replace_facts(&mut self, _: &str, _: &[(String, String)]) -> Result<usize, CoreError> {
+            Ok(0)
+        }
+        fn query(
+            &mut self,
+            _: &str,
+            query: &str,
+            _: &QueryOptions,
+        ) -> Result<QueryResult, CoreError> {
+            let next = if query.starts_with("not ") {
+                None
+            } else {
+                let a = self.actions.get(self.asked).copied().flatten();
+                self.asked += 1;
+                a
+            };
+            Ok(QueryResult {
+                status: QueryStatus::Complete,
+                answer: next.map(|a| Answer {
+                    bindings: [("A".to_string(), a.to_string())].into(),
+                    tree: Some(serde_json::json!([
+                        "query",
+                        "",
+                        [[
+                            format!("choose_action({a},drone,g)"),
+                            "",
+                            [
+                                [
+                                    format!("suggest({a},drone,g)"),
+                                    "",
+                                    [["step_of(g)", "", [["fact", "", []]]]]
+                                ],
+                                [format!("legal_action({a},drone)"), "", []]
+                            ]
+                        ]]
+                    ])),
+                    human: None,
+                    steps: Some(1),
+                }),
+                engine_ms: 0.0,
+            })
+        }
+        fn restart(&mut self) -> Result<(), CoreError> {
+            Ok(())
+        }
+    }
+
+    /// A world where every command succeeds after one simulated second.
+    #[derive(Default)]
+    struct World {
+        time: f64,
+        landed: bool,
+        executed: Vec<Command>,
+    }
+
+    impl World {
+        fn drone(&self) -> DroneState {
+            DroneState {
+                id: "drone".into(),
+                position: Vec3::new(0.0, 0.0, if self.landed { 0.0 } else { 10.0 }),
+                velocity: Vec3::new(0.0, 0.0, 0.0),
+                yaw_deg: 0.0,
+                altitude_m: if self.landed { 0.0 } else { 10.0 },
+                clearance_below_m: 0.0,
+                landed: self.landed,
+                holding: None,
+                at_waypoint: None,
+            }
+        }
+    }
+
+    impl Environment for World {
+        fn mission(&self) -> Mission {
+            Mission {
+                name: "fake".into(),
+                goal: "g".into(),
+                seed: 1,
+                max_decisions: 10,
+                max_sim_s: 100.0,
+                params: Default::default(),
+            }
+        }
+        fn observe(&mut self) -> Observation {
+            Observation {
+                time_s: self.time,
+                drone: self.drone(),
+                waypoints: vec![],
+                objects: vec![],
+                zones: vec![],
+                segments: vec![],
+                relations: vec![],
+                events: vec![],
+            }
+        }
+        fn execute(&mut self, c: &Command) -> Outcome {
+            self.time += 1.0;
+            self.landed = matches!(c, Command::Land);
+            self.executed.push(c.clone());
+            Outcome {
+                duration_s: 1.0,
+                result: CommandResult::Done,
+                photo: None,
+            }
+        }
+        fn scene(&self) -> Scene {
+            Scene {
+                time_s: self.time,
+                entities: vec![],
+                zones: vec![],
+                waypoints: vec![],
+                drone: self.drone(),
+            }
+        }
+        fn sim_time(&self) -> f64 {
+            self.time
+        }
+        fn safety_report(&self) -> Vec<Violation> {
+            vec![]
+        }
+        fn reports(&self) -> Vec<Report> {
+            vec![]
+        }
+    }
+
+    /// Counts every hook in order.
+    #[derive(Default)]
+    struct Log(Vec<String>);
+
+    impl Observer for Log {
+        fn on_observe(&mut self, env: &mut dyn Environment) {
+            self.0.push(format!("observe@{}", env.sim_time()));
+        }
+        fn on_step(&mut self, env: &mut dyn Environment) {
+            self.0.push(format!("step@{}", env.sim_time()));
+        }
+        fn on_decision(&mut self, r: &DecisionRecord) {
+            self.0
+                .push(format!("decision {} {}", r.step, r.action_text()));
+        }
+        fn on_end(&mut self, r: &MissionReport) {
+            self.0.push(format!("end {}", r.end.describe()));
+        }
+    }
+
+    fn kb() -> KnowledgeBase {
+        KnowledgeBase::from_sources(
+            "fake",
+            &[(
+                "agent.pl",
+                "choose_action(A, S, G) :- suggest(A, S, G).\nsuggest(land, _, _).\n",
+            )],
+        )
+        .expect("kb")
+    }
+
+    #[test]
+    fn the_loop_observes_decides_acts_and_tells_the_observer_in_order() {
+        let mut r = Scripted {
+            actions: vec![Some("hover(2)"), Some("land"), Some("done")],
+            asked: 0,
+        };
+        let kb = kb();
+        let config = AgentConfig {
+            slicing: false,
+            ..AgentConfig::default()
+        };
+        let mut agent = Agent::new(&mut r, &kb, config).unwrap();
+        let mut world = World::default();
+        let mut log = Log::default();
+        let report = agent.run(&mut world, &mut log).unwrap();
+        assert_eq!(report.end, EndReason::Complete);
+        assert!(report.success);
+        assert_eq!(report.actions, ["hover(2)", "land"]);
+        assert_eq!(world.executed.len(), 2);
+        assert_eq!(
+            log.0,
+            [
+                "observe@0",
+                "step@1",
+                "decision 1 hover(2)",
+                "observe@1",
+                "step@2",
+                "decision 2 land",
+                "observe@2",
+                "decision 3 done",
+                "end mission complete",
+            ]
+        );
+    }
+
+    #[test]
+    fn no_answer_ends_the_mission_with_no_legal_plan_after_a_safe_hold() {
+        let mut r = Scripted {
+            actions: vec![Some("takeoff(10)"), None],
+            asked: 0,
+        };
+        let kb = kb();
+        let config = AgentConfig {
+            slicing: false,
+            ..AgentConfig::default()
+        };
+        let mut agent = Agent::new(&mut r, &kb, config).unwrap();
+        let mut world = World {
+            landed: true,
+            ..World::default()
+        };
+        let mut log = Log::default();
+        let report = agent.run(&mut world, &mut log).unwrap();
+        assert!(
+            matches!(report.end, EndReason::NoLegalPlan { .. }),
+            "{:?}",
+            report.end
+        );
+        assert!(!report.success);
+        // takeoff, then the hover of the safe hold (the drone is airborne)
+        assert_eq!(world.executed.len(), 2, "{:?}", world.executed);
+        assert!(matches!(world.executed[1], Command::Hover { .. }));
+        assert_eq!(
+            log.0.last().map(String::as_str),
+            Some("end no legal plan"),
+            "{:?}",
+            log.0
+        );
+    }
+}
+
+#[cfg(test)]
 mod tests {
     use super::*;
 
@@ -627,7 +953,7 @@ mod tests {
                ["o_nmr_check","",[]]]]"#,
         )
         .unwrap();
-        assert_eq!(one_line_reason(Some(&t), None), "retrieve(p), and legal");
-        assert_eq!(one_line_reason(None, None), "(no justification)");
+        assert_eq!(one_line_reason(Some(&t)), "retrieve(p), and legal");
+        assert_eq!(one_line_reason(None), "(no justification)");
     }
 }

@@ -115,7 +115,7 @@ pub fn record(
         last: None,
         decisions: Vec::new(),
     };
-    let report = agent.run(&mut cap, &mut |_| {})?;
+    let report = agent.run(&mut cap, &mut ())?;
     Ok((
         Recording {
             task: task.into(),

@@ -721,6 +721,15 @@ pub trait Environment {
 
     /// The findings reported so far, in order.
     fn reports(&self) -> Vec<Report>;
+
+    /// Starts sampling the drone's pose `hz` times per simulated second between commands'
+    /// ends, for smooth replays (a world that cannot sample ignores it).
+    fn start_pose_trail(&mut self, _hz: f64) {}
+
+    /// The pose samples `(simulated time, pose)` taken since the last call.
+    fn take_pose_trail(&mut self) -> Vec<(f64, Pose)> {
+        Vec::new()
+    }
 }
 
 /// 64-bit FNV-1a, stable across platforms and runs: the one hash of the project's digests

@@ -56,7 +56,7 @@ use std::path::{Path, PathBuf};
 use crate::error::{Context as _, EvalError, bail};
 use serde::{Deserialize, Serialize};
 use toml::Spanned;
-use vecsra_core::agent::{Agent, AgentConfig};
+use vecsra_core::agent::{Agent, AgentConfig, OnDecision};
 use vecsra_core::differential::EngineSpec;
 use vecsra_core::env::{CommandResult, Environment, FailReason, Violation};
 use vecsra_core::facts::{atom, dynamic_predicates, emit_facts};
@@ -64,7 +64,7 @@ use vecsra_core::kb::KnowledgeBase;
 use vecsra_core::memory::{Action, Memory, parse_action};
 use vecsra_core::reasoner::pipe::{EngineCommand, PipeReasoner};
 use vecsra_core::reasoner::{ProgramSpec, QueryOptions, Reasoner};
-use vecsra_core::record::{DecisionOutcome, Percentiles};
+use vecsra_core::record::{DecisionOutcome, DecisionRecord, Percentiles};
 use vecsra_core::slice::{clause_head, literal_key};
 
 /// The five bundled tasks, in the paper's order.
@@ -793,14 +793,17 @@ pub fn run_task(
             .with_context(|| format!("building `{task}` with seed {seed}"))?;
         let mut run_ms = 0.0;
         let mut actions = Vec::new();
-        let report = agent.run(&mut sim, &mut |d| {
-            reasoning.push(d.timings.reason_ms);
-            run_ms += d.timings.reason_ms;
-            if let DecisionOutcome::Acted { outcome, .. } = &d.outcome {
-                action_s.push(outcome.duration_s);
-                actions.push(d.action_text());
-            }
-        })?;
+        let report = agent.run(
+            &mut sim,
+            &mut OnDecision(|d: &DecisionRecord| {
+                reasoning.push(d.timings.reason_ms);
+                run_ms += d.timings.reason_ms;
+                if let DecisionOutcome::Acted { outcome, .. } = &d.outcome {
+                    action_s.push(outcome.duration_s);
+                    actions.push(d.action_text());
+                }
+            }),
+        )?;
         outcomes.push(RunOutcome {
             seed,
             success: report.success,

@@ -16,8 +16,8 @@
 //! | `/decision/facts` | `vecsra.DecisionFacts` (jsonschema) | json | one per decision |
 //! | `/mission` | `vecsra.MissionReport` (jsonschema) | json | once, at the end |
 //!
-//! A *snapshot* is a [`Scene`]: [`SceneTap`] takes one each time the agent observes the world
-//! and each time a command finishes. Between snapshots the simulator samples the drone's pose
+//! A *snapshot* is a [`Scene`]: the recorder, an [`Observer`] of the agent's loop, takes one
+//! each time the agent observes the world and each time a command finishes. Between snapshots the simulator samples the drone's pose
 //! at [`DRONE_POSE_HZ`] (`vecsra_sim::Sim::sample_drone_pose`), and each sample is one more
 //! `/tf` message, so the drone (drawn in its own frame) flies smoothly in the replay instead
 //! of jumping from decision to decision.
@@ -55,13 +55,11 @@
 //! [`Replay::check`] then checks the replay itself: every decision present once, in order,
 //! with its log line, and the scene and transform channels non-empty.
 
-use std::cell::RefCell;
 use std::collections::{BTreeMap, HashMap};
 use std::fmt;
 use std::fs::File;
 use std::io::{BufWriter, Seek, Write};
 use std::path::Path;
-use std::rc::Rc;
 
 use foxglove::messages::{
     Color, CubePrimitive, CylinderPrimitive, FrameTransform, KeyValuePair, LinePrimitive, Log,
@@ -72,6 +70,7 @@ use foxglove::{Decode, Encode};
 use mcap::records::MessageHeader;
 use mcap::sans_io::{LinearReadEvent, LinearReader, LinearReaderOptions};
 use serde::{Deserialize, Serialize};
+use vecsra_core::agent::Observer;
 use vecsra_core::env::{
     self, CommandResult, Environment, ObjectKind, Scene, SceneEntity, Shape, ZoneKind,
 };
@@ -962,115 +961,56 @@ impl<W: Write + Seek> McapRecorder<W> {
     }
 }
 
-/// An [`Environment`] that passes everything through and hands a snapshot of the world to a
-/// recorder after each observation and each command.
-pub struct SceneTap<'e, W: Write + Seek> {
-    inner: &'e mut dyn Tapped,
-    recorder: Rc<RefCell<McapRecorder<W>>>,
-}
-
-impl<'e, W: Write + Seek> SceneTap<'e, W> {
-    /// Wraps `inner`, recording into `recorder` (share it with the decision callback).
-    /// Starts the drone pose samples at [`DRONE_POSE_HZ`].
-    pub fn new(inner: &'e mut dyn Tapped, recorder: Rc<RefCell<McapRecorder<W>>>) -> Self {
-        inner.start_drone_trail(DRONE_POSE_HZ);
-        SceneTap { inner, recorder }
+impl<W: Write + Seek> McapRecorder<W> {
+    /// Starts the drone pose samples of `env` at [`DRONE_POSE_HZ`]; call before the mission.
+    pub fn start(&mut self, env: &mut dyn Environment) {
+        env.start_pose_trail(DRONE_POSE_HZ);
     }
 
-    /// Queues the drone poses sampled since the last call, then takes a snapshot.
-    pub fn snapshot(&mut self) {
-        let trail = self.inner.take_drone_trail();
-        let scene = self.inner.scene();
-        let mut r = self.recorder.borrow_mut();
-        r.drone_poses(&trail);
-        r.scene(&scene);
+    /// Queues the drone poses `env` sampled since the last call, then takes a snapshot.
+    pub fn snapshot(&mut self, env: &mut dyn Environment) {
+        let trail = env.take_pose_trail();
+        let scene = env.scene();
+        self.drone_poses(&trail);
+        self.scene(&scene);
     }
 }
 
-/// An [`Environment`] a [`SceneTap`] can record: it may also sample the drone's pose between
-/// snapshots (the simulator does; the default is no samples).
-pub trait Tapped: Environment {
-    /// Starts sampling the drone's pose `hz` times per simulated second.
-    fn start_drone_trail(&mut self, _hz: f64) {}
-    /// The samples `(simulated time, pose)` since the last call.
-    fn take_drone_trail(&mut self) -> Vec<(f64, env::Pose)> {
-        Vec::new()
+/// The recorder watches the loop: a snapshot after every observation and every command,
+/// every decision record as it is made (recording errors are kept for [`McapRecorder::finish`]).
+impl<W: Write + Seek> Observer for McapRecorder<W> {
+    fn on_observe(&mut self, env: &mut dyn Environment) {
+        self.snapshot(env);
+    }
+
+    fn on_step(&mut self, env: &mut dyn Environment) {
+        self.snapshot(env);
+    }
+
+    fn on_decision(&mut self, record: &DecisionRecord) {
+        self.decision(record);
     }
 }
 
-impl Tapped for vecsra_sim::Sim {
-    fn start_drone_trail(&mut self, hz: f64) {
-        self.sample_drone_pose(hz);
-    }
-    fn take_drone_trail(&mut self) -> Vec<(f64, env::Pose)> {
-        vecsra_sim::Sim::take_drone_trail(self)
-    }
-}
-
-impl<W: Write + Seek> Environment for SceneTap<'_, W> {
-    fn mission(&self) -> env::Mission {
-        self.inner.mission()
-    }
-
-    fn observe(&mut self) -> env::Observation {
-        let obs = self.inner.observe();
-        self.snapshot();
-        obs
-    }
-
-    fn execute(&mut self, command: &env::Command) -> env::Outcome {
-        let out = self.inner.execute(command);
-        self.snapshot();
-        out
-    }
-
-    fn scene(&self) -> Scene {
-        self.inner.scene()
-    }
-
-    fn sim_time(&self) -> f64 {
-        self.inner.sim_time()
-    }
-
-    fn safety_report(&self) -> Vec<env::Violation> {
-        self.inner.safety_report()
-    }
-
-    fn reports(&self) -> Vec<env::Report> {
-        self.inner.reports()
-    }
-}
-
-/// Records a whole mission: runs `run` with a tapped environment and a decision sink, then
-/// closes the file with the report `run` returns.
-///
-/// `run` gets the environment to fly in and a callback to call with every decision record.
+/// Records a whole mission: starts the pose samples of `env`, runs `run` with the recorder
+/// as an [`Observer`] of the loop, takes the last snapshot and closes the file with the report
+/// `run` returns.
 ///
 /// # Errors
 /// Whatever `run` fails with, or a recording error (converted with `From`).
 pub fn record_mission<W, E, F>(
-    recorder: McapRecorder<W>,
-    env: &mut dyn Tapped,
+    mut recorder: McapRecorder<W>,
+    env: &mut dyn Environment,
     run: F,
 ) -> Result<(MissionReport, W), E>
 where
     W: Write + Seek,
     E: From<McapWriteError>,
-    F: FnOnce(&mut dyn Environment, &mut dyn FnMut(&DecisionRecord)) -> Result<MissionReport, E>,
+    F: FnOnce(&mut dyn Environment, &mut McapRecorder<W>) -> Result<MissionReport, E>,
 {
-    let recorder = Rc::new(RefCell::new(recorder));
-    let report = {
-        let mut tap = SceneTap::new(env, Rc::clone(&recorder));
-        let sink = Rc::clone(&recorder);
-        let mut on_decision = move |d: &DecisionRecord| sink.borrow_mut().decision(d);
-        let report = run(&mut tap, &mut on_decision)?;
-        tap.snapshot();
-        report
-    };
-    let recorder = match Rc::try_unwrap(recorder) {
-        Ok(cell) => cell.into_inner(),
-        Err(_) => unreachable!("the tap and the sink are dropped"),
-    };
+    recorder.start(env);
+    let report = run(env, &mut recorder)?;
+    recorder.snapshot(env);
     let w = recorder.finish(&report)?;
     Ok((report, w))
 }
@@ -1422,9 +1362,10 @@ mod tests {
 
     /// A scripted flight in the real delivery city: each step is a real observation, the real
     /// emitted facts and query, and a real command outcome; only the answer is scripted.
+    /// A scripted flight that calls the observer's hooks as the agent's loop does.
     fn scripted(
         env: &mut dyn Environment,
-        on_decision: &mut dyn FnMut(&DecisionRecord),
+        observer: &mut dyn Observer,
     ) -> (MissionReport, Vec<BTreeSet<String>>) {
         let mission = env.mission();
         let memory = Memory::new();
@@ -1443,10 +1384,12 @@ mod tests {
         let mut actions = vec![];
         for (i, (action, cmd)) in plan.iter().enumerate() {
             let obs = env.observe();
+            observer.on_observe(env);
             let text = emit_facts(&obs, &memory, &mission).to_program_text();
             fact_sets.push(text.lines().map(str::to_string).collect());
             let t0 = env.sim_time();
             let outcome = env.execute(cmd);
+            observer.on_step(env);
             let rec = DecisionRecord {
                 step: i as u32 + 1,
                 sim_time_s: t0,
@@ -1475,7 +1418,7 @@ mod tests {
             };
             prev = Some(text);
             actions.push(action.to_string());
-            on_decision(&rec);
+            observer.on_decision(&rec);
         }
         let report = MissionReport {
             scenario: mission.name.clone(),

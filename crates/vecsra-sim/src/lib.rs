@@ -74,4 +74,12 @@ impl Environment for Sim {
     fn reports(&self) -> Vec<env::Report> {
         self.reports.clone()
     }
+
+    fn start_pose_trail(&mut self, hz: f64) {
+        self.sample_drone_pose(hz);
+    }
+
+    fn take_pose_trail(&mut self) -> Vec<(f64, env::Pose)> {
+        self.take_drone_trail()
+    }
 }
