@@ -67,7 +67,8 @@ pub struct MissionArgs {
     /// The token for `--engine tcp://...` (default: the `VECSRA_TOKEN` environment variable)
     #[arg(long, value_name = "FILE")]
     pub token_file: Option<PathBuf>,
-    /// Knowledge-base directory (default: the repository's `kb/`)
+    /// Knowledge-base directory (default: the bundled knowledge base, embedded in this binary;
+    /// `export-kb DIR` writes it out for editing)
     #[arg(long, value_name = "DIR")]
     pub kb: Option<PathBuf>,
     /// Engine time limit per query, milliseconds
@@ -172,7 +173,8 @@ pub struct EvalArgs {
     /// `bundled` (this binary's engine) or the path of a `vecsra-scasp` binary
     #[arg(long, default_value = "bundled", value_name = "bundled|PATH")]
     pub engine: String,
-    /// Knowledge-base directory (default: the repository's `kb/`)
+    /// Knowledge-base directory (default: the bundled knowledge base, embedded in this binary;
+    /// `export-kb DIR` writes it out for editing)
     #[arg(long, value_name = "DIR")]
     pub kb: Option<PathBuf>,
 }
@@ -311,8 +313,8 @@ impl MissionArgs {
             }
             EngineCommand::scasp_binary(p)
         };
-        let dir = self.kb.clone().unwrap_or_else(KnowledgeBase::default_dir);
-        let kb = KnowledgeBase::load_dir(&dir).context("loading the knowledge base")?;
+        let kb = KnowledgeBase::load_or_bundled(self.kb.as_deref())
+            .context("loading the knowledge base")?;
         Ok(MissionOptions {
             seed: self.seed.unwrap_or(scenario.seed),
             scenario,

@@ -99,7 +99,7 @@ fn bench_case(
 
 fn benches(c: &mut Criterion) {
     let quick = std::env::var_os("VECSRA_BENCH_QUICK").is_some();
-    let kb = KnowledgeBase::load_dir(&KnowledgeBase::default_dir()).expect("kb loads");
+    let kb = KnowledgeBase::bundled().expect("kb loads");
     let engine = engine();
     let recorded: Vec<Recording> = TASKS.iter().map(|t| record(&kb, &engine, t)).collect();
     let mut pipe = PipeReasoner::new(engine.clone()).expect("reasoner");

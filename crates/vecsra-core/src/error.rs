@@ -22,6 +22,15 @@ pub enum CoreError {
         #[source]
         source: std::io::Error,
     },
+    /// A knowledge-base directory or file is unusable: missing, not a directory, a directory
+    /// or device where a file should be, too large, or not UTF-8.
+    #[error("{}: {message}", path.display())]
+    KbPath {
+        /// The directory or file.
+        path: PathBuf,
+        /// What is wrong and what to do.
+        message: String,
+    },
     /// A knowledge-base file has a syntax error.
     #[error("{file}:{line}:{column}: syntax error: {message}")]
     KbSyntax {

@@ -6,20 +6,25 @@
 //! source span from its first token up to the next clause (so comments after a clause travel
 //! with it). A rule slice ([`crate::slice`]) is a subset of these spans in source order, which
 //! is what the engine is sent and what `--dump-programs` writes.
+//!
+//! The repository's `kb/*.pl` are embedded in the binary ([`BUNDLED_KB`]) and used unless
+//! `--kb DIR` names another directory, so an installed binary needs no checkout.
 
 use std::path::{Path, PathBuf};
 
 use vecsra_scasp::syntax::{ReadClause, read_clauses};
 
 use crate::error::CoreError;
+use crate::textfile::{MAX_TEXT_FILE_BYTES, read_text};
 
 /// One knowledge-base file.
 #[derive(Clone, Debug)]
 pub struct KbFile {
     /// Its path.
     pub path: PathBuf,
-    /// The name used in diagnostics (the path relative to the working directory when
-    /// possible, as given otherwise).
+    /// The name used in diagnostics and in the programs sent and dumped: `kb/NAME.pl` for
+    /// the bundled knowledge base, else the path (relative to the working directory when it
+    /// is below it, as given otherwise).
     pub name: String,
     /// Its text.
     pub text: String,
@@ -47,33 +52,117 @@ pub struct KnowledgeBase {
     pub clauses: Vec<KbClause>,
 }
 
-impl KnowledgeBase {
-    /// The repository's `kb/` directory (where the bundled knowledge base lives).
-    pub fn default_dir() -> PathBuf {
-        PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../kb"))
-    }
+/// The bundled knowledge base (`kb/*.pl` of the repository), embedded in every binary at
+/// build time: `(file name, text)` in name order. [`KnowledgeBase::bundled`] loads it;
+/// `vecsra-cli export-kb DIR` writes it out for editing. A test checks that this list names
+/// every `kb/*.pl` file, so a new file cannot be left out.
+pub const BUNDLED_KB: &[(&str, &str)] = &[
+    ("agent.pl", include_str!("../../../kb/agent.pl")),
+    ("nav.pl", include_str!("../../../kb/nav.pl")),
+    ("task_debris.pl", include_str!("../../../kb/task_debris.pl")),
+    (
+        "task_delivery.pl",
+        include_str!("../../../kb/task_delivery.pl"),
+    ),
+    ("task_inspect.pl", include_str!("../../../kb/task_inspect.pl")),
+    (
+        "task_spraying.pl",
+        include_str!("../../../kb/task_spraying.pl"),
+    ),
+    (
+        "task_trespassers.pl",
+        include_str!("../../../kb/task_trespassers.pl"),
+    ),
+];
 
-    /// Loads every `*.pl` file of `dir` (not recursive), in name order.
+/// The label of the bundled knowledge base in messages (its files are named `kb/NAME.pl`).
+pub const BUNDLED_KB_LABEL: &str = "kb (bundled)";
+
+impl KnowledgeBase {
+    /// The bundled knowledge base ([`BUNDLED_KB`]); its files are named `kb/agent.pl`, ... in
+    /// diagnostics and in the programs the agent sends and dumps, wherever the binary runs.
     ///
     /// # Errors
-    /// [`CoreError::KbIo`] when the directory or a file cannot be read,
-    /// [`CoreError::KbSyntax`] for the first syntax error (with the count of further ones),
-    /// [`CoreError::KbInvalid`] when there is no `.pl` file or no `choose_action/3` rule.
+    /// As [`KnowledgeBase::from_sources`] (only if the bundled files were broken).
+    pub fn bundled() -> Result<Self, CoreError> {
+        let files = BUNDLED_KB
+            .iter()
+            .map(|(n, t)| {
+                let name = format!("kb/{n}");
+                (PathBuf::from(&name), name, t.to_string())
+            })
+            .collect();
+        Self::from_files(Path::new(BUNDLED_KB_LABEL), files)
+    }
+
+    /// `--kb DIR` when given, else the bundled knowledge base.
+    ///
+    /// # Errors
+    /// As [`KnowledgeBase::load_dir`].
+    pub fn load_or_bundled(dir: Option<&Path>) -> Result<Self, CoreError> {
+        match dir {
+            Some(d) => Self::load_dir(d),
+            None => Self::bundled(),
+        }
+    }
+
+    /// Loads every `*.pl` file of `dir` (not recursive), in name order. Each file must be a
+    /// regular UTF-8 file of at most [`MAX_TEXT_FILE_BYTES`]; diagnostics name it by its path
+    /// (relative to the working directory when it is below it).
+    ///
+    /// # Errors
+    /// [`CoreError::KbPath`] when `dir` is missing or not a directory, or a `.pl` entry is
+    /// not a readable regular UTF-8 file; [`CoreError::KbIo`] when the directory cannot be
+    /// listed; [`CoreError::KbSyntax`] for the first syntax error (with the count of further
+    /// ones); [`CoreError::KbInvalid`] when there is no `.pl` file or no `choose_action/3`
+    /// rule.
     pub fn load_dir(dir: &Path) -> Result<Self, CoreError> {
+        match std::fs::metadata(dir) {
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+                return Err(CoreError::KbPath {
+                    path: dir.to_path_buf(),
+                    message: "does not exist; give `--kb` the directory holding the knowledge \
+                              base's `.pl` files (or leave `--kb` out for the bundled one)"
+                        .into(),
+                });
+            }
+            Err(source) => {
+                return Err(CoreError::KbIo {
+                    path: dir.to_path_buf(),
+                    source,
+                });
+            }
+            Ok(m) if !m.is_dir() => {
+                return Err(CoreError::KbPath {
+                    path: dir.to_path_buf(),
+                    message: "is not a directory; give `--kb` the directory holding the \
+                              knowledge base's `.pl` files"
+                        .into(),
+                });
+            }
+            Ok(_) => {}
+        }
         let entries = std::fs::read_dir(dir).map_err(|source| CoreError::KbIo {
             path: dir.to_path_buf(),
             source,
         })?;
-        let mut paths: Vec<PathBuf> = entries
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| p.is_file() && p.extension().is_some_and(|x| x == "pl"))
-            .collect();
+        let mut paths = Vec::new();
+        for e in entries {
+            let e = e.map_err(|source| CoreError::KbIo {
+                path: dir.to_path_buf(),
+                source,
+            })?;
+            let p = e.path();
+            if p.extension().is_some_and(|x| x == "pl") {
+                paths.push(p);
+            }
+        }
         paths.sort();
         let mut sources = Vec::new();
         for path in paths {
-            let text = std::fs::read_to_string(&path).map_err(|source| CoreError::KbIo {
+            let text = read_text(&path, MAX_TEXT_FILE_BYTES).map_err(|e| CoreError::KbPath {
                 path: path.clone(),
-                source,
+                message: e.to_string(),
             })?;
             let name = display_name(&path);
             sources.push((path, name, text));
@@ -189,17 +278,12 @@ impl KnowledgeBase {
     }
 }
 
+/// The path relative to the working directory when it is below it, else as given.
 fn display_name(path: &Path) -> String {
     if let Ok(cwd) = std::env::current_dir()
         && let Ok(rel) = path.strip_prefix(&cwd)
     {
         return rel.display().to_string();
-    }
-    // Show `kb/x.pl` for the bundled directory rather than a long `../..` path.
-    if let (Some(parent), Some(file)) = (path.parent(), path.file_name())
-        && let Some(dir) = parent.file_name()
-    {
-        return format!("{}/{}", dir.to_string_lossy(), file.to_string_lossy());
     }
     path.display().to_string()
 }
@@ -207,6 +291,52 @@ fn display_name(path: &Path) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn bundled_kb_loads_with_stable_names() {
+        let kb = KnowledgeBase::bundled().unwrap();
+        let names: Vec<&str> = kb.files.iter().map(|f| f.name.as_str()).collect();
+        assert_eq!(names[0], "kb/agent.pl");
+        assert!(names.iter().all(|n| n.starts_with("kb/") && n.ends_with(".pl")));
+        assert!(kb.full_text().starts_with("% ---- kb/agent.pl ----\n"));
+    }
+
+    #[test]
+    fn bundled_kb_lists_every_kb_file() {
+        // Tests may look at the checkout; the binary never does.
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../kb");
+        let mut on_disk: Vec<String> = std::fs::read_dir(&dir)
+            .unwrap()
+            .filter_map(|e| e.ok())
+            .map(|e| e.file_name().to_string_lossy().into_owned())
+            .filter(|n| n.ends_with(".pl"))
+            .collect();
+        on_disk.sort();
+        let bundled: Vec<String> = BUNDLED_KB.iter().map(|(n, _)| n.to_string()).collect();
+        assert_eq!(bundled, on_disk, "BUNDLED_KB must list every kb/*.pl file");
+        for (n, t) in BUNDLED_KB {
+            assert_eq!(&std::fs::read_to_string(dir.join(n)).unwrap(), t, "{n}");
+        }
+    }
+
+    #[test]
+    fn kb_paths_say_what_is_wrong() {
+        let base = std::env::temp_dir().join(format!("vecsra-kb-paths-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&base);
+        std::fs::create_dir_all(base.join("sub.pl")).unwrap();
+        let e = KnowledgeBase::load_dir(&base.join("nope")).unwrap_err().to_string();
+        assert!(e.contains("nope: does not exist"), "{e}");
+        std::fs::write(base.join("file"), "x").unwrap();
+        let e = KnowledgeBase::load_dir(&base.join("file")).unwrap_err().to_string();
+        assert!(e.contains("is not a directory"), "{e}");
+        let e = KnowledgeBase::load_dir(&base).unwrap_err().to_string();
+        assert!(e.contains("sub.pl: is a directory, not a file"), "{e}");
+        std::fs::remove_dir_all(base.join("sub.pl")).unwrap();
+        std::fs::write(base.join("a.pl"), b"choose_action(A,B,C).\n% \xfe\n").unwrap();
+        let e = KnowledgeBase::load_dir(&base).unwrap_err().to_string();
+        assert!(e.contains("a.pl: is not UTF-8 text (invalid byte at line 2, column 3)"), "{e}");
+        let _ = std::fs::remove_dir_all(&base);
+    }
 
     #[test]
     fn syntax_errors_carry_file_line_column() {

@@ -26,6 +26,7 @@ pub mod reasoner;
 pub mod record;
 pub mod replay;
 pub mod slice;
+pub mod textfile;
 
 pub use error::CoreError;
 

@@ -15,6 +15,16 @@ pub enum SimError {
         #[source]
         source: std::io::Error,
     },
+    /// A scenario, layout or ablation file is missing or unreadable (a directory, a device,
+    /// too large, not UTF-8).
+    #[error("{}: {problem}", file.display())]
+    File {
+        /// The file.
+        file: PathBuf,
+        /// What is wrong.
+        #[source]
+        problem: vecsra_core::textfile::TextFileError,
+    },
     /// A scenario or layout file is malformed or inconsistent.
     #[error("{}:{line}:{column}: field `{field}`: {message}", file.display())]
     Input {

@@ -21,6 +21,7 @@
 //! println!("{} segments", obs.segments.len());
 //! ```
 
+pub mod bundle;
 mod commands;
 mod control;
 mod error;
@@ -28,10 +29,12 @@ mod monitor;
 mod perception;
 mod rng;
 pub mod scenario;
+mod validate;
 mod world;
 
 pub use error::SimError;
-pub use scenario::{Scenario, bundled_scenarios, load_scenario, load_scenario_file, scenarios_dir};
+pub use bundle::read_source;
+pub use scenario::{Scenario, bundled_scenarios, load_scenario, load_scenario_file};
 pub use world::Sim;
 
 use vecsra_core::env::{self, Environment};

@@ -573,14 +573,9 @@ pub struct Scenario {
     pub deliveries: Vec<Delivery>,
 }
 
-/// The directory of the bundled scenarios (`scenarios/` at the repository root).
-pub fn scenarios_dir() -> PathBuf {
-    let raw = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
-    raw.canonicalize().unwrap_or(raw)
-}
-
-/// The names of the bundled missions (not layouts), sorted.
-const BUNDLED: [&str; 5] = [
+/// The names of the bundled missions (not layouts), sorted; their files are embedded
+/// ([`crate::bundle`]).
+pub const BUNDLED: [&str; 5] = [
     "debris",
     "delivery",
     "inspection",
@@ -596,41 +591,55 @@ pub fn bundled_scenarios() -> Result<Vec<(String, String)>, SimError> {
         .collect()
 }
 
-/// Loads a scenario by bundled name (e.g. `delivery`) or by path to a mission file.
+/// Loads a scenario by bundled name (e.g. `delivery`, from the copy embedded in the binary)
+/// or by path to a mission file (its layout is read from the same directory). A bundled name
+/// wins over a file of the same name without `.toml`; `./delivery` names the file.
+///
+/// # Errors
+/// [`SimError::UnknownScenario`] for a name that is neither bundled nor a path,
+/// [`SimError::File`] for a path that cannot be read (missing, a directory, a device, not
+/// UTF-8), [`SimError::Input`] for anything wrong inside the files.
 pub fn load_scenario(name_or_path: &str) -> Result<Scenario, SimError> {
-    let as_path = Path::new(name_or_path);
-    let path = if as_path.is_file() {
-        as_path.to_path_buf()
-    } else {
-        let p = scenarios_dir().join(format!("{name_or_path}.toml"));
-        if BUNDLED.contains(&name_or_path) && p.is_file() {
-            p
-        } else {
-            return Err(SimError::UnknownScenario {
-                name: name_or_path.to_string(),
-                available: BUNDLED.join(", "),
-            });
-        }
-    };
-    load_scenario_file(&path)
+    if BUNDLED.contains(&name_or_path) {
+        return load_scenario_file(&crate::bundle::path(&format!(
+            "scenarios/{name_or_path}.toml"
+        )));
+    }
+    let path = Path::new(name_or_path);
+    let looks_like_path = name_or_path.ends_with(".toml")
+        || name_or_path.contains('/')
+        || name_or_path.contains(std::path::MAIN_SEPARATOR);
+    if looks_like_path || crate::bundle::exists(path) {
+        return load_scenario_file(path);
+    }
+    Err(SimError::UnknownScenario {
+        name: name_or_path.to_string(),
+        available: BUNDLED.join(", "),
+    })
 }
 
-/// Loads a mission file and its layout from explicit paths.
+/// Loads a mission file and its layout from explicit paths (on disk, or bundled paths such
+/// as `bundled:scenarios/delivery.toml`).
+///
+/// # Errors
+/// As [`load_scenario`].
 pub fn load_scenario_file(path: &Path) -> Result<Scenario, SimError> {
-    let (mission, msrc): (MissionFile, String) = parse_file(path)?;
-    let layout_path = path
-        .parent()
-        .unwrap_or(Path::new("."))
-        .join(format!("{}.toml", mission.layout));
+    let path = crate::bundle::normalize(path);
+    let (mission, msrc): (MissionFile, String) = parse_file(&path)?;
+    let layout_path = crate::bundle::normalize(
+        &path
+            .parent()
+            .unwrap_or(Path::new("."))
+            .join(format!("{}.toml", mission.layout)),
+    );
     let (layout, lsrc): (LayoutFile, String) = parse_file(&layout_path)?;
-    resolve(path, &msrc, mission, &layout_path, &lsrc, layout)
+    crate::validate::numbers(&path, &msrc)?;
+    crate::validate::numbers(&layout_path, &lsrc)?;
+    resolve(&path, &msrc, mission, &layout_path, &lsrc, layout)
 }
 
 fn parse_file<T: serde::de::DeserializeOwned>(path: &Path) -> Result<(T, String), SimError> {
-    let src = std::fs::read_to_string(path).map_err(|source| SimError::Io {
-        file: path.to_path_buf(),
-        source,
-    })?;
+    let src = crate::bundle::read_source(path)?;
     match toml::from_str::<T>(&src) {
         Ok(v) => Ok((v, src)),
         Err(e) => {
@@ -648,7 +657,7 @@ fn parse_file<T: serde::de::DeserializeOwned>(path: &Path) -> Result<(T, String)
 }
 
 /// A located input error.
-fn input_error(
+pub(crate) fn input_error(
     path: &Path,
     src: &str,
     span: Range<usize>,

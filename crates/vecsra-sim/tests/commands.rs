@@ -300,9 +300,9 @@ fn too_weak_motors_time_out() {
     // A mission override leaves the motors too weak to lift the drone: takeoff times out.
     let dir = std::env::temp_dir().join(format!("vecsra-sim-weak-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    std::fs::copy(
-        vecsra_sim::scenarios_dir().join("city.toml"),
+    std::fs::write(
         dir.join("city.toml"),
+        vecsra_sim::read_source(&vecsra_sim::bundle::path("scenarios/city.toml")).unwrap(),
     )
     .unwrap();
     let mission = "name = \"weak\"\nlayout = \"city\"\ngoal = \"inspect(obj1)\"\nseed = 1\n\n[limits]\nmax_decisions = 5\nmax_sim_s = 60.0\n\n[params]\nmax_thrust_ratio = 0.5\n";

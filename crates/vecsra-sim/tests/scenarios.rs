@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use vecsra_sim::{SimError, bundled_scenarios, load_scenario, scenarios_dir};
+use vecsra_sim::{SimError, bundled_scenarios, load_scenario};
 
 #[test]
 fn bundled_scenarios_load_with_goals() {
@@ -36,7 +36,7 @@ fn bundled_scenarios_load_with_goals() {
 fn scratch(name: &str, mission: &str, layout_patch: Option<(&str, &str)>) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("vecsra-sim-test-{}-{name}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let mut city = std::fs::read_to_string(scenarios_dir().join("city.toml")).unwrap();
+    let mut city = vecsra_sim::read_source(&vecsra_sim::bundle::path("scenarios/city.toml")).unwrap();
     if let Some((from, to)) = layout_patch {
         assert!(city.contains(from));
         city = city.replacen(from, to, 1);
@@ -168,4 +168,68 @@ fn mission_overrides_apply() {
     assert_eq!(file, p);
     assert_eq!(field, "debris.pos");
     assert_eq!(line, 12);
+}
+
+/// Every class of bad number the hostile-input review found (issue 20 §2.5) is refused at
+/// its place, before a world is built.
+#[test]
+fn bad_numbers_are_refused_at_their_place() {
+    let cases: [(&str, &str, &str, &str); 8] = [
+        ("[params]\nmax_speed_v = 0\n", "params.max_speed_v", "between 0.5 and 20 m/s, found 0", "0"),
+        ("[params]\nmax_speed_h = 1e-9\n", "params.max_speed_h", "found 1e-9", "1e-9"),
+        ("[params]\ndrone_radius_m = 1e10\n", "params.drone_radius_m", "found 1e10", "1e10"),
+        ("[params]\ndrone_radius_m = 1e30\n", "params.drone_radius_m", "found 1e30", "1e30"),
+        ("[params]\nmax_speed_h = -8.0\n", "params.max_speed_h", "found -8.0", "-8.0"),
+        ("[params]\nmax_speed_h = nan\n", "params.max_speed_h", "must be a finite number, found nan", "nan"),
+        ("[params]\ncamera_range_m = inf\n", "params.camera_range_m", "must be a finite number, found inf", "inf"),
+        (
+            "[[set]]\nid = \"package1\"\npos = [nan, 5.0]\n",
+            "set.pos",
+            "must be a finite number, found nan",
+            "nan",
+        ),
+    ];
+    for (i, (extra, want_field, want_msg, literal)) in cases.iter().enumerate() {
+        let m = format!("{GOOD}\n{extra}");
+        let p = scratch(&format!("num{i}"), &m, None);
+        let (file, line, column, field, message) = input_err(&p);
+        assert_eq!(file, p);
+        assert_eq!(&field, want_field, "{extra}");
+        assert!(message.contains(want_msg), "{extra}: {message}");
+        // The line and column are those of the literal.
+        let at = m.lines().nth(line - 1).unwrap();
+        let col_byte = at.char_indices().nth(column - 1).unwrap().0;
+        assert!(at[col_byte..].starts_with(literal), "{at:?} at {column}: {extra}");
+    }
+    // The layout's numbers are checked too, located in the layout.
+    let p = scratch("numlayout", GOOD, Some(("height = 40.0", "height = 1e30")));
+    let (file, _, _, field, message) = input_err(&p);
+    assert!(file.ends_with("city.toml"), "{file:?}");
+    assert_eq!(field, "buildings.height");
+    assert!(message.contains("found 1e30"), "{message}");
+    // A negative mover speed.
+    let m = format!("{GOOD}\n[[set]]\nid = \"car_intruder\"\nspeed_mps = -3.0\n");
+    let p = scratch("numspeed", &m, None);
+    assert_eq!(input_err(&p).3, "set.speed_mps");
+}
+
+/// A path that is a directory, a device or not UTF-8 says so instead of "does not exist".
+#[test]
+fn unreadable_paths_say_why() {
+    let dir = std::env::temp_dir().join(format!("vecsra-sim-paths-{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("adir.toml")).unwrap();
+    let e = load_scenario(dir.join("adir.toml").to_str().unwrap()).unwrap_err().to_string();
+    assert!(e.ends_with("adir.toml: is a directory, not a file"), "{e}");
+    let e = load_scenario("/dev/null").unwrap_err().to_string();
+    assert_eq!(e, "/dev/null: is not a regular file (a device, a FIFO or a socket)");
+    std::fs::write(dir.join("bin.toml"), b"name = \"\xff\"\n").unwrap();
+    let e = load_scenario(dir.join("bin.toml").to_str().unwrap()).unwrap_err().to_string();
+    assert!(e.ends_with("bin.toml: is not UTF-8 text (invalid byte at line 1, column 9)"), "{e}");
+    let e = load_scenario(dir.join("none.toml").to_str().unwrap()).unwrap_err().to_string();
+    assert!(e.ends_with("none.toml: does not exist"), "{e}");
+    // A mission whose layout is missing names the layout file.
+    std::fs::write(dir.join("lonely.toml"), GOOD).unwrap();
+    let e = load_scenario(dir.join("lonely.toml").to_str().unwrap()).unwrap_err().to_string();
+    assert!(e.ends_with("city.toml: does not exist"), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
 }
