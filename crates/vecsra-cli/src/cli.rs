@@ -36,6 +36,12 @@ pub enum Command {
     Replay(ReplayArgs),
     /// List the bundled scenarios with their goals
     Scenarios,
+    /// Write the bundled knowledge base (embedded in this binary) into DIR for editing; use
+    /// the copy with `--kb DIR`
+    ExportKb(ExportArgs),
+    /// Write the bundled scenarios (the missions, the city layout and `ablations/`) into DIR
+    /// for editing; use them with `--scenario DIR/NAME.toml`, `eval --ablations DIR/ablations`
+    ExportScenarios(ExportArgs),
     /// Serve the bundled s(CASP) engine (JSON lines on stdin/stdout)
     Engine(EngineArgs),
 }
@@ -155,7 +161,8 @@ pub struct EvalArgs {
     /// Print the results as one JSON object on stdout
     #[arg(long)]
     pub json: bool,
-    /// Directory of the labelled ablation files (default: the repository's `scenarios/ablations/`)
+    /// Directory of the labelled ablation files (default: the bundled ones, embedded in this
+    /// binary; `export-scenarios DIR` writes them to `DIR/ablations`)
     #[arg(long, value_name = "DIR")]
     pub ablations: Option<PathBuf>,
     /// Run only the ablations, not the task table
@@ -246,6 +253,17 @@ pub fn parse_engines(
         });
     }
     Ok(out)
+}
+
+/// `export-kb` and `export-scenarios` flags.
+#[derive(Debug, Args)]
+pub struct ExportArgs {
+    /// The directory to write into (created if missing)
+    #[arg(value_name = "DIR")]
+    pub dir: PathBuf,
+    /// Overwrite files that already exist (without it, nothing is written when any exists)
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// `engine` flags.

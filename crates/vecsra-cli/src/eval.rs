@@ -77,12 +77,10 @@ pub const TASKS: [&str; 5] = [
 /// The three ablation files.
 pub const ABLATIONS: [&str; 3] = ["navigation", "interaction", "constraints"];
 
-/// The directory of the bundled ablation files.
+/// The directory of the bundled ablation files: embedded in the binary
+/// (`bundled:scenarios/ablations`, see `vecsra_sim::bundle`).
 pub fn ablations_dir() -> PathBuf {
-    PathBuf::from(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../scenarios/ablations"
-    ))
+    vecsra_sim::bundle::path("scenarios/ablations")
 }
 
 // ------------------------------------------------------------------ files
@@ -256,8 +254,7 @@ fn check_scenario(path: &Path, src: &str, s: &Spanned<String>) -> anyhow::Result
 /// # Errors
 /// `FILE:LINE:COLUMN: field `FIELD`: message` for the first problem.
 pub fn load_ablation(path: &Path) -> anyhow::Result<AblationFile> {
-    let src = std::fs::read_to_string(path)
-        .with_context(|| format!("cannot read ablation file `{}`", path.display()))?;
+    let src = vecsra_sim::read_source(path).context("cannot read the ablation file")?;
     let raw: RawFile = toml::from_str(&src).map_err(|e| {
         let span = e.span().unwrap_or(0..0);
         let field = field_of(&src, &span, e.message());
@@ -845,7 +842,7 @@ pub fn load_ablations(dir: &Path) -> anyhow::Result<Vec<AblationFile>> {
     let mut files = Vec::new();
     for name in ABLATIONS {
         let path = dir.join(format!("{name}.toml"));
-        if !path.is_file() {
+        if !vecsra_sim::bundle::exists(&path) {
             bail!("{}: missing ablation file", path.display());
         }
         let f = load_ablation(&path)?;

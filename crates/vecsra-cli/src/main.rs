@@ -17,6 +17,7 @@
 mod cli;
 mod engine;
 mod eval;
+mod export;
 mod mcap_out;
 mod progress;
 
@@ -75,6 +76,26 @@ fn dispatch(cli: Cli) -> anyhow::Result<u8> {
                     break; // broken pipe: stop quietly
                 }
             }
+            Ok(EXIT_OK)
+        }
+        Command::ExportKb(args) => {
+            let written = export::export(&args.dir, &export::kb_files(), args.force)?;
+            eprintln!(
+                "wrote the bundled knowledge base ({} files) to {}; use it with --kb {}",
+                written.len(),
+                args.dir.display(),
+                args.dir.display()
+            );
+            Ok(EXIT_OK)
+        }
+        Command::ExportScenarios(args) => {
+            let written = export::export(&args.dir, &export::scenario_files(), args.force)?;
+            eprintln!(
+                "wrote the bundled scenarios ({} files) to {}; run one with --scenario {}",
+                written.len(),
+                args.dir.display(),
+                args.dir.join("delivery.toml").display()
+            );
             Ok(EXIT_OK)
         }
         Command::Engine(args) => {
@@ -264,6 +285,7 @@ fn end_tag(e: &EndReason) -> &'static str {
         EndReason::TimeLimit => "time_limit",
         EndReason::EngineFailed { .. } => "engine_failed",
         EndReason::Stopped => "stopped",
+        EndReason::Aborted { .. } => "aborted",
     }
 }
 
@@ -310,12 +332,7 @@ fn fly(
 fn run(args: RunArgs) -> anyhow::Result<u8> {
     let opts = args.mission.validate()?;
     if let Some(dir) = &args.dump_programs {
-        std::fs::create_dir_all(dir).with_context(|| {
-            format!(
-                "--dump-programs {}: cannot create the directory",
-                dir.display()
-            )
-        })?;
+        check_dump_dir(dir)?;
     }
     let config = AgentConfig {
         slicing: opts.slicing,
@@ -423,6 +440,22 @@ fn run(args: RunArgs) -> anyhow::Result<u8> {
         let _ = writeln!(std::io::stdout().lock(), "{line}");
     }
     Ok(if report.success { EXIT_OK } else { EXIT_FAILED })
+}
+
+/// `--dump-programs DIR`: created if missing, and refused before the mission starts unless a
+/// file can be written in it (a write that fails later ends the mission with a safe hold).
+fn check_dump_dir(dir: &std::path::Path) -> anyhow::Result<()> {
+    let shown = dir.display();
+    if dir.exists() && !dir.is_dir() {
+        anyhow::bail!("--dump-programs {shown}: exists and is not a directory");
+    }
+    std::fs::create_dir_all(dir)
+        .with_context(|| format!("--dump-programs {shown}: cannot create the directory"))?;
+    let probe = dir.join(format!(".vecsra-write-probe-{}", std::process::id()));
+    std::fs::write(&probe, b"")
+        .with_context(|| format!("--dump-programs {shown}: cannot write into the directory"))?;
+    let _ = std::fs::remove_file(&probe);
+    Ok(())
 }
 
 fn print_summary(report: &MissionReport) {

@@ -166,8 +166,10 @@ impl<'r> Agent<'r> {
     /// Flies the mission in `env`, calling `on_decision` after every decision.
     ///
     /// # Errors
-    /// Errors that are not engine failures (those are handled by restarting): a bad action
-    /// term, an unwritable dump directory, a knowledge base the engine rejects.
+    /// None so far: an engine failure is handled by a safe hold and a restart, and any other
+    /// failure of a decision (an action term that does not parse, a `--dump-programs` write)
+    /// by a safe hold and [`EndReason::Aborted`]. The `Result` is kept for the backends'
+    /// sake.
     pub fn run(
         &mut self,
         env: &mut dyn Environment,
@@ -262,7 +264,16 @@ impl<'r> Agent<'r> {
                         Err(error) => break EndReason::EngineFailed { error },
                     }
                 }
-                Err(e) => return Err(e),
+                Err(e) => {
+                    // Not the engine (a `--dump-programs` write failed): hold a safe state
+                    // and end the mission with its report rather than mid-air with nothing.
+                    if let Some(c) = self.hold_safe_state(env, &obs) {
+                        actions.push(action_term(&c));
+                    }
+                    break EndReason::Aborted {
+                        error: e.to_string(),
+                    };
+                }
                 Ok(a) => a,
             };
             record.timings = found.timings;
@@ -294,10 +305,21 @@ impl<'r> Agent<'r> {
                 bindings: answer.bindings.clone(),
                 steps: answer.steps,
             });
-            let action = parse_action(&action_text).map_err(|e| CoreError::BadAction {
-                action: action_text.clone(),
-                message: e.to_string(),
-            })?;
+            let action = match parse_action(&action_text) {
+                Ok(a) => a,
+                Err(e) => {
+                    let e = CoreError::BadAction {
+                        action: action_text.clone(),
+                        message: e.to_string(),
+                    };
+                    if let Some(c) = self.hold_safe_state(env, &obs) {
+                        actions.push(action_term(&c));
+                    }
+                    break EndReason::Aborted {
+                        error: e.to_string(),
+                    };
+                }
+            };
             match action {
                 Action::Done => {
                     record.outcome = DecisionOutcome::Done;

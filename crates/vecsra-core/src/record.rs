@@ -243,6 +243,13 @@ pub enum EndReason {
     },
     /// The run was stopped on request after a given decision (`explain`).
     Stopped,
+    /// A decision failed for a reason other than the engine (a `--dump-programs` write
+    /// failed, the knowledge base answered an action that does not parse): the drone held a
+    /// safe state and the mission ended.
+    Aborted {
+        /// The error, rendered.
+        error: String,
+    },
 }
 
 impl EndReason {
@@ -255,6 +262,7 @@ impl EndReason {
             EndReason::TimeLimit => "simulated-time limit reached".into(),
             EndReason::EngineFailed { error } => format!("engine failed: {error}"),
             EndReason::Stopped => "stopped".into(),
+            EndReason::Aborted { error } => format!("aborted after a safe hold: {error}"),
         }
     }
 }

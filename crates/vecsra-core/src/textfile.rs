@@ -40,9 +40,9 @@ pub enum TextFileError {
         /// 1-based column (characters) of the first invalid byte.
         column: usize,
     },
-    /// Another I/O error (permissions, ...).
+    /// Another I/O error (permissions, ...); shown in the message, so not also a `source`.
     #[error("cannot be read: {0}")]
-    Io(#[source] std::io::Error),
+    Io(std::io::Error),
 }
 
 /// Reads `path` as UTF-8 text of at most `max` bytes; only regular files (symbolic links are

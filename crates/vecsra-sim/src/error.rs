@@ -21,8 +21,7 @@ pub enum SimError {
     File {
         /// The file.
         file: PathBuf,
-        /// What is wrong.
-        #[source]
+        /// What is wrong (shown in the message, so not also a `source`).
         problem: vecsra_core::textfile::TextFileError,
     },
     /// A scenario or layout file is malformed or inconsistent.
