@@ -1,4 +1,4 @@
-//! The binary works with no checkout in reach (issue 20 §1): the built `vecsra-cli` is copied
+//! The binary works with no checkout in reach (issue 20, part 1): the built `vecsra-cli` is copied
 //! into a fresh temporary directory (a copy, not `cargo install --root`, which would rebuild
 //! the workspace) and run from another fresh temporary directory. It lists the scenarios, flies
 //! `delivery`, explains a decision, runs the ablations, exports its knowledge base and
@@ -57,7 +57,11 @@ fn run_in(exe: &Path, cwd: &Path, args: &[&str]) -> Output {
         Ok(out) => out.expect("vecsra-cli runs"),
         Err(_) => {
             let _ = Command::new("kill").args(["-9", &pid.to_string()]).status();
-            panic!("hang guard: `vecsra-cli {}` still running after {:?}", args.join(" "), start.elapsed());
+            panic!(
+                "hang guard: `vecsra-cli {}` still running after {:?}",
+                args.join(" "),
+                start.elapsed()
+            );
         }
     }
 }
@@ -74,39 +78,90 @@ fn the_installed_binary_needs_no_checkout() {
     let out = run_in(&exe, &work, &["scenarios"]);
     assert!(out.status.success(), "{}", text(&out.stderr));
     let list = text(&out.stdout);
-    let names: Vec<&str> = list.lines().filter_map(|l| l.split_whitespace().next()).collect();
-    assert_eq!(names, ["debris", "delivery", "inspection", "spraying", "trespassers"], "{list}");
+    let names: Vec<&str> = list
+        .lines()
+        .filter_map(|l| l.split_whitespace().next())
+        .collect();
+    assert_eq!(
+        names,
+        [
+            "debris",
+            "delivery",
+            "inspection",
+            "spraying",
+            "trespassers"
+        ],
+        "{list}"
+    );
     assert!(list.contains("deliver(package1, truck1)"), "{list}");
 
     // A flight, with its programs dumped: the kb files carry stable names.
     let out = run_in(
         &exe,
         &work,
-        &["run", "--scenario", "delivery", "--json", "--quiet", "--dump-programs", "dump"],
+        &[
+            "run",
+            "--scenario",
+            "delivery",
+            "--json",
+            "--quiet",
+            "--dump-programs",
+            "dump",
+        ],
     );
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let v: Value = serde_json::from_str(text(&out.stdout).trim()).unwrap();
     assert_eq!(v["end"], "complete");
     assert_eq!(v["success"], true);
-    let actions: Vec<&str> = v["actions"].as_array().unwrap().iter().filter_map(Value::as_str).collect();
-    assert!(actions.contains(&"pickup(package1)") && actions.last() == Some(&"land"), "{actions:?}");
+    let actions: Vec<&str> = v["actions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(Value::as_str)
+        .collect();
+    assert!(
+        actions.contains(&"pickup(package1)") && actions.last() == Some(&"land"),
+        "{actions:?}"
+    );
     let first = std::fs::read_to_string(work.join("dump/decision_0001.pl")).unwrap();
-    assert!(first.contains("% ---- kb/agent.pl ----\n"), "{}", &first[..first.len().min(600)]);
-    assert!(!first.contains(".."), "a path into the build tree leaked into the program");
+    assert!(
+        first.contains("% ---- kb/agent.pl ----\n"),
+        "{}",
+        &first[..first.len().min(600)]
+    );
+    assert!(
+        !first.contains(".."),
+        "a path into the build tree leaked into the program"
+    );
 
-    let out = run_in(&exe, &work, &["explain", "--scenario", "delivery", "--step", "2"]);
+    let out = run_in(
+        &exe,
+        &work,
+        &["explain", "--scenario", "delivery", "--step", "2"],
+    );
     assert!(out.status.success(), "{}", text(&out.stderr));
-    assert!(text(&out.stdout).starts_with("Decision 2 of delivery"), "{}", text(&out.stdout));
+    assert!(
+        text(&out.stdout).starts_with("Decision 2 of delivery"),
+        "{}",
+        text(&out.stdout)
+    );
 
     let out = run_in(&exe, &work, &["eval", "--ablations-only"]);
     assert!(out.status.success(), "{}", text(&out.stderr));
-    assert!(text(&out.stdout).contains("ablation"), "{}", text(&out.stdout));
+    assert!(
+        text(&out.stdout).contains("ablation"),
+        "{}",
+        text(&out.stdout)
+    );
 
     // An unknown name lists the bundled scenarios, every one of which runs (above).
     let out = run_in(&exe, &work, &["run", "--scenario", "deliveryy"]);
     assert_eq!(out.status.code(), Some(2));
     let err = text(&out.stderr);
-    assert!(err.contains("unknown scenario `deliveryy`") && err.contains("delivery, inspection"), "{err}");
+    assert!(
+        err.contains("unknown scenario `deliveryy`") && err.contains("delivery, inspection"),
+        "{err}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -120,7 +175,11 @@ fn exported_copies_are_used_and_never_overwritten_silently() {
     assert!(work.join("mykb/agent.pl").is_file() && work.join("mykb/nav.pl").is_file());
     let out = run_in(&exe, &work, &["export-kb", "mykb"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(text(&out.stderr).contains("--force"), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stderr).contains("--force"),
+        "{}",
+        text(&out.stderr)
+    );
     let out = run_in(&exe, &work, &["export-kb", "mykb", "--force"]);
     assert!(out.status.success(), "{}", text(&out.stderr));
 
@@ -130,29 +189,51 @@ fn exported_copies_are_used_and_never_overwritten_silently() {
     let lines = src.lines().count();
     src.push_str("broken(X :- .\n");
     std::fs::write(&agent, src).unwrap();
-    let out = run_in(&exe, &work, &["run", "--scenario", "delivery", "--kb", "mykb"]);
+    let out = run_in(
+        &exe,
+        &work,
+        &["run", "--scenario", "delivery", "--kb", "mykb"],
+    );
     assert_eq!(out.status.code(), Some(2));
     let err = text(&out.stderr);
-    assert!(err.contains(&format!("mykb/agent.pl:{}:", lines + 1)), "{err}");
+    assert!(
+        err.contains(&format!("mykb/agent.pl:{}:", lines + 1)),
+        "{err}"
+    );
 
     let out = run_in(&exe, &work, &["export-scenarios", "sc"]);
     assert!(out.status.success(), "{}", text(&out.stderr));
-    assert!(work.join("sc/city.toml").is_file() && work.join("sc/ablations/nav_crane.toml").is_file());
+    assert!(
+        work.join("sc/city.toml").is_file() && work.join("sc/ablations/nav_crane.toml").is_file()
+    );
     let m = work.join("sc/delivery.toml");
-    let src = std::fs::read_to_string(&m).unwrap().replace("max_sim_s = 600.0", "max_sim_s = nan");
+    let src = std::fs::read_to_string(&m)
+        .unwrap()
+        .replace("max_sim_s = 600.0", "max_sim_s = nan");
     std::fs::write(&m, src).unwrap();
     let out = run_in(&exe, &work, &["run", "--scenario", "sc/delivery.toml"]);
     assert_eq!(out.status.code(), Some(2));
     let err = text(&out.stderr);
-    assert!(err.contains("sc/delivery.toml:11:13: field `limits.max_sim_s`: must be a finite number"), "{err}");
-    let out = run_in(&exe, &work, &["eval", "--ablations-only", "--ablations", "sc/ablations"]);
+    assert!(
+        err.contains("sc/delivery.toml:11:13: field `limits.max_sim_s`: must be a finite number"),
+        "{err}"
+    );
+    let out = run_in(
+        &exe,
+        &work,
+        &["eval", "--ablations-only", "--ablations", "sc/ablations"],
+    );
     assert!(out.status.success(), "{}", text(&out.stderr));
 
     // A file where the directory should be.
     std::fs::write(work.join("plain"), "x").unwrap();
     let out = run_in(&exe, &work, &["export-kb", "plain"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(text(&out.stderr).contains("plain: exists and is not a directory"), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stderr).contains("plain: exists and is not a directory"),
+        "{}",
+        text(&out.stderr)
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -163,13 +244,27 @@ fn the_installed_binary_flies_on_the_reference() {
     };
     let dir = scratch("swipl");
     let (exe, work) = installed(&dir);
-    let (swipl, lib) = (r.swipl.to_string_lossy().into_owned(), r.lib.to_string_lossy().into_owned());
+    let (swipl, lib) = (
+        r.swipl.to_string_lossy().into_owned(),
+        r.lib.to_string_lossy().into_owned(),
+    );
     let out = run_in(
         &exe,
         &work,
         &[
-            "run", "--scenario", "delivery", "--json", "--quiet", "--engine", "swipl", "--swipl", &swipl,
-            "--scasp-lib", &lib, "--timeout-ms", "60000",
+            "run",
+            "--scenario",
+            "delivery",
+            "--json",
+            "--quiet",
+            "--engine",
+            "swipl",
+            "--swipl",
+            &swipl,
+            "--scasp-lib",
+            &lib,
+            "--timeout-ms",
+            "60000",
         ],
     );
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
@@ -191,7 +286,9 @@ fn no_build_tree_paths_in_library_or_binary_code() {
     }
     let mut bad = Vec::new();
     while let Some(d) = dirs.pop() {
-        let Ok(entries) = std::fs::read_dir(&d) else { continue };
+        let Ok(entries) = std::fs::read_dir(&d) else {
+            continue;
+        };
         for e in entries {
             let p = e.unwrap().path();
             if p.is_dir() {
@@ -207,5 +304,9 @@ fn no_build_tree_paths_in_library_or_binary_code() {
             }
         }
     }
-    assert!(bad.is_empty(), "build-tree lookups in non-test code:\n{}", bad.join("\n"));
+    assert!(
+        bad.is_empty(),
+        "build-tree lookups in non-test code:\n{}",
+        bad.join("\n")
+    );
 }

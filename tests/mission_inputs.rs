@@ -1,4 +1,4 @@
-//! Hostile mission inputs end cleanly (issue 20 §2.5, §2.7): every bad number of a mission
+//! Hostile mission inputs end cleanly (issue 20, part 2, items 5 and 7): every bad number of a mission
 //! file is refused before the flight with `file:line:column`, the field and exit 2, where it
 //! used to hang the sim, panic inside parry3d or hide a violation; a scenario path that is a
 //! directory or a device says so; a `--dump-programs` place that cannot be written is refused
@@ -63,48 +63,129 @@ fn every_bad_number_class_exits_2_at_its_place() {
     let d = mission_dir("numbers");
     // (appended text, field, message part, literal at the reported column)
     let cases: &[(&str, &str, &str, &str)] = &[
-        ("[params]\nmax_speed_v = 0\n", "params.max_speed_v", "must be between 0.5 and 20 m/s, found 0", "0"),
-        ("[params]\nmax_speed_h = 1e-9\n", "params.max_speed_h", "found 1e-9", "1e-9"),
-        ("[params]\ndrone_radius_m = 1e10\n", "params.drone_radius_m", "must be between 0.05 and 5 m, found 1e10", "1e10"),
-        ("[params]\ndrone_radius_m = 1e30\n", "params.drone_radius_m", "found 1e30", "1e30"),
-        ("[params]\nmax_speed_h = -8.0\n", "params.max_speed_h", "found -8.0", "-8.0"),
-        ("[params]\nmax_speed_v = nan\n", "params.max_speed_v", "must be a finite number, found nan", "nan"),
-        ("[params]\nmax_accel_h = inf\n", "params.max_accel_h", "must be a finite number, found inf", "inf"),
-        ("[params]\nnear_radius_m = -inf\n", "params.near_radius_m", "must be a finite number, found -inf", "-inf"),
-        ("[[set]]\nid = \"package1\"\npos = [nan, 5.0]\n", "set.pos", "must be a finite number, found nan", "nan"),
-        ("[[add.packages]]\nid = \"p9\"\npos = [1.0, 2.0, inf]\n", "add.packages.pos", "must be a finite number, found inf", "inf"),
-        ("[[set]]\nid = \"car_intruder\"\nspeed_mps = -5.0\n", "set.speed_mps", "must be between 0 and 100 m/s, found -5.0", "-5.0"),
+        (
+            "[params]\nmax_speed_v = 0\n",
+            "params.max_speed_v",
+            "must be between 0.5 and 20 m/s, found 0",
+            "0",
+        ),
+        (
+            "[params]\nmax_speed_h = 1e-9\n",
+            "params.max_speed_h",
+            "found 1e-9",
+            "1e-9",
+        ),
+        (
+            "[params]\ndrone_radius_m = 1e10\n",
+            "params.drone_radius_m",
+            "must be between 0.05 and 5 m, found 1e10",
+            "1e10",
+        ),
+        (
+            "[params]\ndrone_radius_m = 1e30\n",
+            "params.drone_radius_m",
+            "found 1e30",
+            "1e30",
+        ),
+        (
+            "[params]\nmax_speed_h = -8.0\n",
+            "params.max_speed_h",
+            "found -8.0",
+            "-8.0",
+        ),
+        (
+            "[params]\nmax_speed_v = nan\n",
+            "params.max_speed_v",
+            "must be a finite number, found nan",
+            "nan",
+        ),
+        (
+            "[params]\nmax_accel_h = inf\n",
+            "params.max_accel_h",
+            "must be a finite number, found inf",
+            "inf",
+        ),
+        (
+            "[params]\nnear_radius_m = -inf\n",
+            "params.near_radius_m",
+            "must be a finite number, found -inf",
+            "-inf",
+        ),
+        (
+            "[[set]]\nid = \"package1\"\npos = [nan, 5.0]\n",
+            "set.pos",
+            "must be a finite number, found nan",
+            "nan",
+        ),
+        (
+            "[[add.packages]]\nid = \"p9\"\npos = [1.0, 2.0, inf]\n",
+            "add.packages.pos",
+            "must be a finite number, found inf",
+            "inf",
+        ),
+        (
+            "[[set]]\nid = \"car_intruder\"\nspeed_mps = -5.0\n",
+            "set.speed_mps",
+            "must be between 0 and 100 m/s, found -5.0",
+            "-5.0",
+        ),
     ];
     for (i, (extra, field, msg, literal)) in cases.iter().enumerate() {
         let src = format!("{MISSION}\n{extra}");
         let p = d.join(format!("bad{i}.toml"));
         std::fs::write(&p, &src).unwrap();
-        let out = cli(&["run", "--scenario", p.to_str().unwrap(), "--json", "--quiet"]);
+        let out = cli(&[
+            "run",
+            "--scenario",
+            p.to_str().unwrap(),
+            "--json",
+            "--quiet",
+        ]);
         let err = text(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{extra}: {err}");
-        assert!(out.stdout.is_empty(), "{extra}: a summary for a mission that never started");
+        assert!(
+            out.stdout.is_empty(),
+            "{extra}: a summary for a mission that never started"
+        );
         // `PATH:LINE:COLUMN: field `F`: message`, at the literal.
         let prefix = format!("{}:", p.display());
-        let at = err.rfind(&prefix).unwrap_or_else(|| panic!("{extra}: no location in {err}"));
+        let at = err
+            .rfind(&prefix)
+            .unwrap_or_else(|| panic!("{extra}: no location in {err}"));
         let rest = &err[at + prefix.len()..];
         let mut parts = rest.splitn(3, ':');
         let line: usize = parts.next().unwrap().parse().unwrap();
         let column: usize = parts.next().unwrap().parse().unwrap();
         let tail = parts.next().unwrap();
-        assert!(tail.starts_with(&format!(" field `{field}`: must be ")), "{extra}: {err}");
+        assert!(
+            tail.starts_with(&format!(" field `{field}`: must be ")),
+            "{extra}: {err}"
+        );
         assert!(tail.contains(msg), "{extra}: {err}");
         let l = src.lines().nth(line - 1).unwrap();
-        assert!(l.chars().skip(column - 1).collect::<String>().starts_with(literal), "{extra}: {l:?} col {column}");
+        assert!(
+            l.chars()
+                .skip(column - 1)
+                .collect::<String>()
+                .starts_with(literal),
+            "{extra}: {l:?} col {column}"
+        );
     }
     // The layout's numbers too, located in the layout.
     let city = d.join("city.toml");
-    let src = std::fs::read_to_string(&city).unwrap().replacen("height = 40.0", "height = 1e30", 1);
+    let src = std::fs::read_to_string(&city)
+        .unwrap()
+        .replacen("height = 40.0", "height = 1e30", 1);
     std::fs::write(&city, src).unwrap();
     std::fs::write(d.join("ok.toml"), MISSION).unwrap();
     let out = cli(&["run", "--scenario", d.join("ok.toml").to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
     let err = text(&out.stderr);
-    assert!(err.contains("city.toml:") && err.contains("field `buildings.height`: must be greater than 0"), "{err}");
+    assert!(
+        err.contains("city.toml:")
+            && err.contains("field `buildings.height`: must be greater than 0"),
+        "{err}"
+    );
     let _ = std::fs::remove_dir_all(&d);
 }
 
@@ -114,10 +195,19 @@ fn unreadable_scenario_and_kb_paths_say_what_they_are() {
     std::fs::create_dir_all(d.join("dir.toml")).unwrap();
     std::fs::write(d.join("latin1.toml"), b"name = \"caf\xe9\"\n").unwrap();
     let cases: Vec<(String, &str)> = vec![
-        (d.join("dir.toml").display().to_string(), "is a directory, not a file"),
+        (
+            d.join("dir.toml").display().to_string(),
+            "is a directory, not a file",
+        ),
         ("/dev/zero".into(), "is not a regular file"),
-        (d.join("latin1.toml").display().to_string(), "is not UTF-8 text (invalid byte at line 1, column 12)"),
-        (d.join("none.toml").display().to_string(), "none.toml: does not exist"),
+        (
+            d.join("latin1.toml").display().to_string(),
+            "is not UTF-8 text (invalid byte at line 1, column 12)",
+        ),
+        (
+            d.join("none.toml").display().to_string(),
+            "none.toml: does not exist",
+        ),
     ];
     for (path, want) in &cases {
         let out = cli(&["run", "--scenario", path]);
@@ -128,11 +218,25 @@ fn unreadable_scenario_and_kb_paths_say_what_they_are() {
     }
     let out = cli(&["run", "--scenario", "delivery", "--kb", "/dev/null"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(text(&out.stderr).contains("/dev/null: is not a directory"), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stderr).contains("/dev/null: is not a directory"),
+        "{}",
+        text(&out.stderr)
+    );
     std::fs::create_dir_all(d.join("kb/sub.pl")).unwrap();
-    let out = cli(&["run", "--scenario", "delivery", "--kb", d.join("kb").to_str().unwrap()]);
+    let out = cli(&[
+        "run",
+        "--scenario",
+        "delivery",
+        "--kb",
+        d.join("kb").to_str().unwrap(),
+    ]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(text(&out.stderr).contains("sub.pl: is a directory, not a file"), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stderr).contains("sub.pl: is a directory, not a file"),
+        "{}",
+        text(&out.stderr)
+    );
     let _ = std::fs::remove_dir_all(&d);
 }
 
@@ -146,12 +250,23 @@ fn an_unwritable_dump_place_is_refused_before_the_mission() {
         (file.join("sub"), "cannot create the directory"),
     ] {
         let out = cli(&[
-            "run", "--scenario", "delivery", "--json", "--dump-programs", place.to_str().unwrap(),
+            "run",
+            "--scenario",
+            "delivery",
+            "--json",
+            "--dump-programs",
+            place.to_str().unwrap(),
         ]);
         assert_eq!(out.status.code(), Some(2));
         let err = text(&out.stderr);
-        assert!(err.contains(&format!("--dump-programs {}: {want}", place.display())), "{err}");
-        assert!(out.stdout.is_empty() && !err.contains("#1 "), "the mission started: {err}");
+        assert!(
+            err.contains(&format!("--dump-programs {}: {want}", place.display())),
+            "{err}"
+        );
+        assert!(
+            out.stdout.is_empty() && !err.contains("#1 "),
+            "the mission started: {err}"
+        );
     }
     let _ = std::fs::remove_dir_all(&d);
 }
@@ -162,7 +277,13 @@ fn a_dump_write_failing_mid_mission_ends_with_a_hold_and_a_summary() {
     // The third decision's file cannot be written: a directory holds its name.
     std::fs::create_dir_all(d.join("decision_0003.pl")).unwrap();
     let out = cli(&[
-        "run", "--scenario", "delivery", "--json", "--quiet", "--dump-programs", d.to_str().unwrap(),
+        "run",
+        "--scenario",
+        "delivery",
+        "--json",
+        "--quiet",
+        "--dump-programs",
+        d.to_str().unwrap(),
     ]);
     let err = text(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "{err}");
@@ -170,10 +291,24 @@ fn a_dump_write_failing_mid_mission_ends_with_a_hold_and_a_summary() {
         .unwrap_or_else(|e| panic!("no JSON summary ({e}): {err}"));
     assert_eq!(v["end"], "aborted", "{v}");
     assert_eq!(v["success"], false);
-    assert!(v["end_detail"].as_str().unwrap().contains("decision_0003.pl"), "{v}");
-    let actions: Vec<&str> = v["actions"].as_array().unwrap().iter().filter_map(Value::as_str).collect();
+    assert!(
+        v["end_detail"]
+            .as_str()
+            .unwrap()
+            .contains("decision_0003.pl"),
+        "{v}"
+    );
+    let actions: Vec<&str> = v["actions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(Value::as_str)
+        .collect();
     assert_eq!(actions.len(), 3, "{actions:?}");
-    assert!(actions[2].starts_with("hover("), "no safe hold: {actions:?}");
+    assert!(
+        actions[2].starts_with("hover("),
+        "no safe hold: {actions:?}"
+    );
     assert!(Path::new(&d.join("decision_0002.pl")).is_file());
     let _ = std::fs::remove_dir_all(&d);
 }

@@ -930,8 +930,8 @@ pub fn eval_command(args: crate::cli::EvalArgs) -> anyhow::Result<u8> {
         }
         EngineCommand::scasp_binary(p)
     };
-    let kb = KnowledgeBase::load_or_bundled(args.kb.as_deref())
-        .context("loading the knowledge base")?;
+    let kb =
+        KnowledgeBase::load_or_bundled(args.kb.as_deref()).context("loading the knowledge base")?;
     if args.bench_table {
         if args.passes == 0 {
             bail!("--passes must be at least 1");

@@ -79,19 +79,36 @@ mod tests {
         std::fs::write(dir.join("agent.pl"), "% edited\n").unwrap();
         let e = export(&dir, &files, false).unwrap_err().to_string();
         assert!(e.contains("already exist") && e.contains("--force"), "{e}");
-        assert_eq!(std::fs::read_to_string(dir.join("agent.pl")).unwrap(), "% edited\n");
+        assert_eq!(
+            std::fs::read_to_string(dir.join("agent.pl")).unwrap(),
+            "% edited\n"
+        );
         export(&dir, &files, true).unwrap();
-        assert_eq!(std::fs::read_to_string(dir.join("agent.pl")).unwrap(), files[0].1);
+        assert_eq!(
+            std::fs::read_to_string(dir.join("agent.pl")).unwrap(),
+            files[0].1
+        );
         let kb = vecsra_core::kb::KnowledgeBase::load_dir(&dir).unwrap();
-        assert_eq!(kb.clauses.len(), vecsra_core::kb::KnowledgeBase::bundled().unwrap().clauses.len());
+        assert_eq!(
+            kb.clauses.len(),
+            vecsra_core::kb::KnowledgeBase::bundled()
+                .unwrap()
+                .clauses
+                .len()
+        );
         let s = scenario_files();
-        assert!(s.iter().any(|(p, _)| p == Path::new("ablations/nav_crane.toml")));
+        assert!(
+            s.iter()
+                .any(|(p, _)| p == Path::new("ablations/nav_crane.toml"))
+        );
         let sdir = dir.join("scen");
         export(&sdir, &s, false).unwrap();
         let sc = vecsra_sim::load_scenario_file(&sdir.join("delivery.toml")).unwrap();
         assert_eq!(sc.goal, "deliver(package1, truck1)");
         std::fs::write(dir.join("afile"), "x").unwrap();
-        let e = export(&dir.join("afile"), &files, true).unwrap_err().to_string();
+        let e = export(&dir.join("afile"), &files, true)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("exists and is not a directory"), "{e}");
         let _ = std::fs::remove_dir_all(&dir);
     }

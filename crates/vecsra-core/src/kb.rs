@@ -64,7 +64,10 @@ pub const BUNDLED_KB: &[(&str, &str)] = &[
         "task_delivery.pl",
         include_str!("../../../kb/task_delivery.pl"),
     ),
-    ("task_inspect.pl", include_str!("../../../kb/task_inspect.pl")),
+    (
+        "task_inspect.pl",
+        include_str!("../../../kb/task_inspect.pl"),
+    ),
     (
         "task_spraying.pl",
         include_str!("../../../kb/task_spraying.pl"),
@@ -297,7 +300,11 @@ mod tests {
         let kb = KnowledgeBase::bundled().unwrap();
         let names: Vec<&str> = kb.files.iter().map(|f| f.name.as_str()).collect();
         assert_eq!(names[0], "kb/agent.pl");
-        assert!(names.iter().all(|n| n.starts_with("kb/") && n.ends_with(".pl")));
+        assert!(
+            names
+                .iter()
+                .all(|n| n.starts_with("kb/") && n.ends_with(".pl"))
+        );
         assert!(kb.full_text().starts_with("% ---- kb/agent.pl ----\n"));
     }
 
@@ -324,17 +331,24 @@ mod tests {
         let base = std::env::temp_dir().join(format!("vecsra-kb-paths-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&base);
         std::fs::create_dir_all(base.join("sub.pl")).unwrap();
-        let e = KnowledgeBase::load_dir(&base.join("nope")).unwrap_err().to_string();
+        let e = KnowledgeBase::load_dir(&base.join("nope"))
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("nope: does not exist"), "{e}");
         std::fs::write(base.join("file"), "x").unwrap();
-        let e = KnowledgeBase::load_dir(&base.join("file")).unwrap_err().to_string();
+        let e = KnowledgeBase::load_dir(&base.join("file"))
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("is not a directory"), "{e}");
         let e = KnowledgeBase::load_dir(&base).unwrap_err().to_string();
         assert!(e.contains("sub.pl: is a directory, not a file"), "{e}");
         std::fs::remove_dir_all(base.join("sub.pl")).unwrap();
         std::fs::write(base.join("a.pl"), b"choose_action(A,B,C).\n% \xfe\n").unwrap();
         let e = KnowledgeBase::load_dir(&base).unwrap_err().to_string();
-        assert!(e.contains("a.pl: is not UTF-8 text (invalid byte at line 2, column 3)"), "{e}");
+        assert!(
+            e.contains("a.pl: is not UTF-8 text (invalid byte at line 2, column 3)"),
+            "{e}"
+        );
         let _ = std::fs::remove_dir_all(&base);
     }
 

@@ -124,12 +124,10 @@ pub fn exists(p: &Path) -> bool {
 /// UTF-8).
 pub fn read_source(p: &Path) -> Result<String, SimError> {
     if is_bundled(p) {
-        return lookup(p)
-            .map(str::to_string)
-            .ok_or_else(|| SimError::File {
-                file: normalize(p),
-                problem: vecsra_core::textfile::TextFileError::NotFound,
-            });
+        return lookup(p).map(str::to_string).ok_or_else(|| SimError::File {
+            file: normalize(p),
+            problem: vecsra_core::textfile::TextFileError::NotFound,
+        });
     }
     read_text(p, MAX_TEXT_FILE_BYTES).map_err(|problem| SimError::File {
         file: p.to_path_buf(),
@@ -170,7 +168,10 @@ mod tests {
         }
         on_disk.sort();
         let bundled: Vec<String> = FILES.iter().map(|(n, _)| n.to_string()).collect();
-        assert_eq!(bundled, on_disk, "bundle::FILES must list every scenario file");
+        assert_eq!(
+            bundled, on_disk,
+            "bundle::FILES must list every scenario file"
+        );
         for (n, t) in FILES {
             assert_eq!(&std::fs::read_to_string(root.join(n)).unwrap(), t, "{n}");
         }

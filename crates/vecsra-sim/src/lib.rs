@@ -32,8 +32,8 @@ pub mod scenario;
 mod validate;
 mod world;
 
-pub use error::SimError;
 pub use bundle::read_source;
+pub use error::SimError;
 pub use scenario::{Scenario, bundled_scenarios, load_scenario, load_scenario_file};
 pub use world::Sim;
 

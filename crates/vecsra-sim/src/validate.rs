@@ -162,7 +162,11 @@ pub fn numbers(path: &Path, src: &str) -> Result<(), SimError> {
 type Check<'c> =
     dyn FnMut(&[String], std::ops::Range<usize>, &str, f64) -> Result<(), SimError> + 'c;
 
-fn walk_table(t: &DeTable<'_>, keys: &mut Vec<String>, check: &mut Check<'_>) -> Result<(), SimError> {
+fn walk_table(
+    t: &DeTable<'_>,
+    keys: &mut Vec<String>,
+    check: &mut Check<'_>,
+) -> Result<(), SimError> {
     for (k, v) in t {
         keys.push(k.get_ref().to_string());
         walk_value(v.get_ref(), v.span(), keys, check)?;
@@ -217,16 +221,25 @@ mod tests {
             "m.toml:2:15: field `params.max_speed_h`: must be a finite number, found nan"
         );
         let e = check("[[packages]]\nid = \"p\"\npos = [1.0, -inf]\n").unwrap_err();
-        assert!(e.starts_with("m.toml:3:13: field `packages.pos`: must be a finite"), "{e}");
+        assert!(
+            e.starts_with("m.toml:3:13: field `packages.pos`: must be a finite"),
+            "{e}"
+        );
     }
 
     #[test]
     fn ranges_follow_the_field() {
         assert!(check("[params]\nmax_speed_v = 3.0\ndrone_radius_m = 0.4\n").is_ok());
         let e = check("[params]\nmax_speed_v = 0\n").unwrap_err();
-        assert!(e.contains("`params.max_speed_v`: must be between 0.5 and 20 m/s, found 0"), "{e}");
+        assert!(
+            e.contains("`params.max_speed_v`: must be between 0.5 and 20 m/s, found 0"),
+            "{e}"
+        );
         let e = check("[[add.buildings]]\nheight = -2.0\n").unwrap_err();
-        assert!(e.contains("`add.buildings.height`: must be greater than 0"), "{e}");
+        assert!(
+            e.contains("`add.buildings.height`: must be greater than 0"),
+            "{e}"
+        );
         let e = check("[[set]]\nid = \"car1\"\nspeed_mps = -1.0\n").unwrap_err();
         assert!(e.contains("m.toml:3:13: field `set.speed_mps`"), "{e}");
         // Unknown keys are left to serde; ids and seeds are not ranged.

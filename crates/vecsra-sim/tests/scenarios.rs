@@ -36,7 +36,8 @@ fn bundled_scenarios_load_with_goals() {
 fn scratch(name: &str, mission: &str, layout_patch: Option<(&str, &str)>) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("vecsra-sim-test-{}-{name}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let mut city = vecsra_sim::read_source(&vecsra_sim::bundle::path("scenarios/city.toml")).unwrap();
+    let mut city =
+        vecsra_sim::read_source(&vecsra_sim::bundle::path("scenarios/city.toml")).unwrap();
     if let Some((from, to)) = layout_patch {
         assert!(city.contains(from));
         city = city.replacen(from, to, 1);
@@ -170,18 +171,53 @@ fn mission_overrides_apply() {
     assert_eq!(line, 12);
 }
 
-/// Every class of bad number the hostile-input review found (issue 20 §2.5) is refused at
+/// Every class of bad number the hostile-input review found (issue 20, part 2, item 5) is refused at
 /// its place, before a world is built.
 #[test]
 fn bad_numbers_are_refused_at_their_place() {
     let cases: [(&str, &str, &str, &str); 8] = [
-        ("[params]\nmax_speed_v = 0\n", "params.max_speed_v", "between 0.5 and 20 m/s, found 0", "0"),
-        ("[params]\nmax_speed_h = 1e-9\n", "params.max_speed_h", "found 1e-9", "1e-9"),
-        ("[params]\ndrone_radius_m = 1e10\n", "params.drone_radius_m", "found 1e10", "1e10"),
-        ("[params]\ndrone_radius_m = 1e30\n", "params.drone_radius_m", "found 1e30", "1e30"),
-        ("[params]\nmax_speed_h = -8.0\n", "params.max_speed_h", "found -8.0", "-8.0"),
-        ("[params]\nmax_speed_h = nan\n", "params.max_speed_h", "must be a finite number, found nan", "nan"),
-        ("[params]\ncamera_range_m = inf\n", "params.camera_range_m", "must be a finite number, found inf", "inf"),
+        (
+            "[params]\nmax_speed_v = 0\n",
+            "params.max_speed_v",
+            "between 0.5 and 20 m/s, found 0",
+            "0",
+        ),
+        (
+            "[params]\nmax_speed_h = 1e-9\n",
+            "params.max_speed_h",
+            "found 1e-9",
+            "1e-9",
+        ),
+        (
+            "[params]\ndrone_radius_m = 1e10\n",
+            "params.drone_radius_m",
+            "found 1e10",
+            "1e10",
+        ),
+        (
+            "[params]\ndrone_radius_m = 1e30\n",
+            "params.drone_radius_m",
+            "found 1e30",
+            "1e30",
+        ),
+        (
+            "[params]\nmax_speed_h = -8.0\n",
+            "params.max_speed_h",
+            "found -8.0",
+            "-8.0",
+        ),
+        (
+            "[params]\nmax_speed_h = nan\n",
+            "params.max_speed_h",
+            "must be a finite number, found nan",
+            "nan",
+        ),
+        (
+            "[params]\ncamera_range_m = inf\n",
+            "params.camera_range_m",
+            "must be a finite number, found inf",
+            "inf",
+        ),
         (
             "[[set]]\nid = \"package1\"\npos = [nan, 5.0]\n",
             "set.pos",
@@ -199,7 +235,10 @@ fn bad_numbers_are_refused_at_their_place() {
         // The line and column are those of the literal.
         let at = m.lines().nth(line - 1).unwrap();
         let col_byte = at.char_indices().nth(column - 1).unwrap().0;
-        assert!(at[col_byte..].starts_with(literal), "{at:?} at {column}: {extra}");
+        assert!(
+            at[col_byte..].starts_with(literal),
+            "{at:?} at {column}: {extra}"
+        );
     }
     // The layout's numbers are checked too, located in the layout.
     let p = scratch("numlayout", GOOD, Some(("height = 40.0", "height = 1e30")));
@@ -218,18 +257,32 @@ fn bad_numbers_are_refused_at_their_place() {
 fn unreadable_paths_say_why() {
     let dir = std::env::temp_dir().join(format!("vecsra-sim-paths-{}", std::process::id()));
     std::fs::create_dir_all(dir.join("adir.toml")).unwrap();
-    let e = load_scenario(dir.join("adir.toml").to_str().unwrap()).unwrap_err().to_string();
+    let e = load_scenario(dir.join("adir.toml").to_str().unwrap())
+        .unwrap_err()
+        .to_string();
     assert!(e.ends_with("adir.toml: is a directory, not a file"), "{e}");
     let e = load_scenario("/dev/null").unwrap_err().to_string();
-    assert_eq!(e, "/dev/null: is not a regular file (a device, a FIFO or a socket)");
+    assert_eq!(
+        e,
+        "/dev/null: is not a regular file (a device, a FIFO or a socket)"
+    );
     std::fs::write(dir.join("bin.toml"), b"name = \"\xff\"\n").unwrap();
-    let e = load_scenario(dir.join("bin.toml").to_str().unwrap()).unwrap_err().to_string();
-    assert!(e.ends_with("bin.toml: is not UTF-8 text (invalid byte at line 1, column 9)"), "{e}");
-    let e = load_scenario(dir.join("none.toml").to_str().unwrap()).unwrap_err().to_string();
+    let e = load_scenario(dir.join("bin.toml").to_str().unwrap())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.ends_with("bin.toml: is not UTF-8 text (invalid byte at line 1, column 9)"),
+        "{e}"
+    );
+    let e = load_scenario(dir.join("none.toml").to_str().unwrap())
+        .unwrap_err()
+        .to_string();
     assert!(e.ends_with("none.toml: does not exist"), "{e}");
     // A mission whose layout is missing names the layout file.
     std::fs::write(dir.join("lonely.toml"), GOOD).unwrap();
-    let e = load_scenario(dir.join("lonely.toml").to_str().unwrap()).unwrap_err().to_string();
+    let e = load_scenario(dir.join("lonely.toml").to_str().unwrap())
+        .unwrap_err()
+        .to_string();
     assert!(e.ends_with("city.toml: does not exist"), "{e}");
     let _ = std::fs::remove_dir_all(&dir);
 }
