@@ -9,7 +9,7 @@
 
 use std::path::{Component, Path, PathBuf};
 
-use vecsra_core::textfile::{MAX_TEXT_FILE_BYTES, read_text};
+use vecsra_env::textfile::{MAX_TEXT_FILE_BYTES, read_text};
 
 use crate::error::SimError;
 
@@ -126,7 +126,7 @@ pub fn read_source(p: &Path) -> Result<String, SimError> {
     if is_bundled(p) {
         return lookup(p).map(str::to_string).ok_or_else(|| SimError::File {
             file: normalize(p),
-            problem: vecsra_core::textfile::TextFileError::NotFound,
+            problem: vecsra_env::textfile::TextFileError::NotFound,
         });
     }
     read_text(p, MAX_TEXT_FILE_BYTES).map_err(|problem| SimError::File {

@@ -22,7 +22,7 @@ pub enum SimError {
         /// The file.
         file: PathBuf,
         /// What is wrong (shown in the message, so not also a `source`).
-        problem: vecsra_core::textfile::TextFileError,
+        problem: vecsra_env::textfile::TextFileError,
     },
     /// A scenario or layout file is malformed or inconsistent.
     #[error("{}:{line}:{column}: field `{field}`: {message}", file.display())]

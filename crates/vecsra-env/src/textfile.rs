@@ -5,6 +5,10 @@
 //! Only regular files are read, so `/dev/zero` or a FIFO cannot make a reader block or grow
 //! without bound; the size is checked before reading and again while reading (a file that
 //! grows between the two is cut at the bound and refused).
+//!
+//! It lives here, with the environment contract, because both sides read user files: the
+//! agent core its knowledge base, the simulator its scenarios (`vecsra-core` re-exports it as
+//! `vecsra_core::textfile`). Like the rest of this crate it needs nothing beyond `std`.
 
 use std::io::Read as _;
 use std::path::Path;
@@ -14,26 +18,21 @@ use std::path::Path;
 pub const MAX_TEXT_FILE_BYTES: u64 = 16 << 20;
 
 /// Why a text file could not be read.
-#[derive(Debug, thiserror::Error)]
+#[derive(Debug)]
 #[non_exhaustive]
 pub enum TextFileError {
     /// Nothing exists at the path.
-    #[error("does not exist")]
     NotFound,
     /// The path is a directory.
-    #[error("is a directory, not a file")]
     Directory,
     /// The path is a device, a FIFO or a socket.
-    #[error("is not a regular file (a device, a FIFO or a socket)")]
     NotRegular,
     /// The file is larger than the bound.
-    #[error("is larger than the limit of {max} bytes")]
     TooLarge {
         /// The bound, bytes.
         max: u64,
     },
     /// The file is not UTF-8 text.
-    #[error("is not UTF-8 text (invalid byte at line {line}, column {column})")]
     NotUtf8 {
         /// 1-based line of the first invalid byte.
         line: usize,
@@ -41,9 +40,28 @@ pub enum TextFileError {
         column: usize,
     },
     /// Another I/O error (permissions, ...); shown in the message, so not also a `source`.
-    #[error("cannot be read: {0}")]
     Io(std::io::Error),
 }
+
+impl std::fmt::Display for TextFileError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            TextFileError::NotFound => write!(f, "does not exist"),
+            TextFileError::Directory => write!(f, "is a directory, not a file"),
+            TextFileError::NotRegular => {
+                write!(f, "is not a regular file (a device, a FIFO or a socket)")
+            }
+            TextFileError::TooLarge { max } => write!(f, "is larger than the limit of {max} bytes"),
+            TextFileError::NotUtf8 { line, column } => write!(
+                f,
+                "is not UTF-8 text (invalid byte at line {line}, column {column})"
+            ),
+            TextFileError::Io(e) => write!(f, "cannot be read: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for TextFileError {}
 
 /// Reads `path` as UTF-8 text of at most `max` bytes; only regular files (symbolic links are
 /// followed).
