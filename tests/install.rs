@@ -1,7 +1,7 @@
 //! The binary works with no checkout in reach (issue 20, part 1): the built `vecsra-cli` is copied
 //! into a fresh temporary directory (a copy, not `cargo install --root`, which would rebuild
 //! the workspace) and run from another fresh temporary directory. It lists the scenarios, flies
-//! `delivery`, explains a decision, runs the ablations, exports its knowledge base and
+//! `delivery`, explains a decision, runs the evaluation (tasks and ablations), exports its knowledge base and
 //! scenarios, uses edited copies of both, and, when the reference is present, flies with
 //! `--engine swipl`. A tidy check keeps `env!("CARGO_MANIFEST_DIR")` out of non-test code.
 
@@ -146,13 +146,19 @@ fn the_installed_binary_needs_no_checkout() {
         text(&out.stdout)
     );
 
-    let out = run_in(&exe, &work, &["eval", "--ablations-only"]);
+    let out = run_in(&exe, &work, &["eval", "--runs", "1"]);
     assert!(out.status.success(), "{}", text(&out.stderr));
-    assert!(
-        text(&out.stdout).contains("ablation"),
-        "{}",
-        text(&out.stdout)
-    );
+    let table = text(&out.stdout);
+    for t in [
+        "inspection",
+        "debris",
+        "trespassers",
+        "spraying",
+        "delivery",
+        "ablation Constraints",
+    ] {
+        assert!(table.contains(t), "no `{t}` in the eval table:\n{table}");
+    }
 
     // An unknown name lists the bundled scenarios, every one of which runs (above).
     let out = run_in(&exe, &work, &["run", "--scenario", "deliveryy"]);
