@@ -944,6 +944,18 @@ fn resolve(
             ));
         }
     }
+    for z in &ents.zones {
+        if !(z.min[0] < z.max[0] && z.min[1] < z.max[1]) {
+            return Err(files.locate_id(
+                &z.id,
+                "zones.min",
+                format!(
+                    "zone `{}`: `min` {:?} must be south-west of `max` {:?} (smaller x and y)",
+                    z.id, z.min, z.max
+                ),
+            ));
+        }
+    }
     let mut deliveries = Vec::new();
     for d in &mission.deliveries {
         if !ents.packages.iter().any(|p| &p.id == d.package.get_ref()) {

@@ -246,6 +246,14 @@ fn bad_numbers_are_refused_at_their_place() {
     assert!(file.ends_with("city.toml"), "{file:?}");
     assert_eq!(field, "buildings.height");
     assert!(message.contains("found 1e30"), "{message}");
+    // An inverted zone.
+    let m = format!(
+        "{GOOD}\n[[add.zones]]\nid = \"z9\"\nkind = \"search\"\nmin = [10.0, 10.0]\nmax = [-10.0, 20.0]\n"
+    );
+    let p = scratch("numzone", &m, None);
+    let (file, _, _, field, message) = input_err(&p);
+    assert_eq!((file, field.as_str()), (p, "zones.min"));
+    assert!(message.contains("must be south-west of `max`"), "{message}");
     // A negative mover speed.
     let m = format!("{GOOD}\n[[set]]\nid = \"car_intruder\"\nspeed_mps = -3.0\n");
     let p = scratch("numspeed", &m, None);
