@@ -53,8 +53,7 @@ pub fn benchmarks_command(args: BenchmarksArgs) -> anyhow::Result<u8> {
     if args.runs == 0 || args.passes == 0 {
         anyhow::bail!("--runs and --passes must be at least 1");
     }
-    let kb = KnowledgeBase::load_dir(&KnowledgeBase::default_dir())
-        .context("loading the knowledge base")?;
+    let kb = KnowledgeBase::bundled().context("loading the knowledge base")?;
     let bundled = EngineSpec {
         label: "bundled".into(),
         command: EngineCommand::cli_binary(

@@ -38,6 +38,12 @@ pub enum Command {
     Benchmarks(crate::benchmarks::BenchmarksArgs),
     /// List the bundled scenarios with their goals
     Scenarios,
+    /// Write the bundled knowledge base (embedded in this binary) into DIR for editing; use
+    /// the copy with `--kb DIR`
+    ExportKb(ExportArgs),
+    /// Write the bundled scenarios (the missions, the city layout and `ablations/`) into DIR
+    /// for editing; use them with `--scenario DIR/NAME.toml`, `eval --ablations DIR/ablations`
+    ExportScenarios(ExportArgs),
     /// Serve the bundled s(CASP) engine (JSON lines on stdin/stdout)
     Engine(EngineArgs),
 }
@@ -69,7 +75,8 @@ pub struct MissionArgs {
     /// The token for `--engine tcp://...` (default: the `VECSRA_TOKEN` environment variable)
     #[arg(long, value_name = "FILE")]
     pub token_file: Option<PathBuf>,
-    /// Knowledge-base directory (default: the repository's `kb/`)
+    /// Knowledge-base directory (default: the bundled knowledge base, embedded in this binary;
+    /// `export-kb DIR` writes it out for editing)
     #[arg(long, value_name = "DIR")]
     pub kb: Option<PathBuf>,
     /// Engine time limit per query, milliseconds
@@ -156,7 +163,8 @@ pub struct EvalArgs {
     /// Print the results as one JSON object on stdout
     #[arg(long)]
     pub json: bool,
-    /// Directory of the labelled ablation files (default: the repository's `scenarios/ablations/`)
+    /// Directory of the labelled ablation files (default: the bundled ones, embedded in this
+    /// binary; `export-scenarios DIR` writes them to `DIR/ablations`)
     #[arg(long, value_name = "DIR")]
     pub ablations: Option<PathBuf>,
     /// Run only the ablations, not the task table
@@ -179,7 +187,8 @@ pub struct EvalArgs {
     pub engines: String,
     #[command(flatten)]
     pub swipl: SwiplArgs,
-    /// Knowledge-base directory (default: the repository's `kb/`)
+    /// Knowledge-base directory (default: the bundled knowledge base, embedded in this binary;
+    /// `export-kb DIR` writes it out for editing)
     #[arg(long, value_name = "DIR")]
     pub kb: Option<PathBuf>,
 }
@@ -253,6 +262,17 @@ pub fn parse_engines(
     Ok(out)
 }
 
+/// `export-kb` and `export-scenarios` flags.
+#[derive(Debug, Args)]
+pub struct ExportArgs {
+    /// The directory to write into (created if missing)
+    #[arg(value_name = "DIR")]
+    pub dir: PathBuf,
+    /// Overwrite files that already exist (without it, nothing is written when any exists)
+    #[arg(long)]
+    pub force: bool,
+}
+
 /// `engine` flags.
 #[derive(Debug, Args)]
 pub struct EngineArgs {
@@ -318,8 +338,8 @@ impl MissionArgs {
             }
             EngineCommand::scasp_binary(p)
         };
-        let dir = self.kb.clone().unwrap_or_else(KnowledgeBase::default_dir);
-        let kb = KnowledgeBase::load_dir(&dir).context("loading the knowledge base")?;
+        let kb = KnowledgeBase::load_or_bundled(self.kb.as_deref())
+            .context("loading the knowledge base")?;
         Ok(MissionOptions {
             seed: self.seed.unwrap_or(scenario.seed),
             scenario,

@@ -8,7 +8,8 @@
 //! [`Violation`]s. `vecsra-sim` implements the trait over a Rapier world; nothing here knows a
 //! physics type, and nothing here knows the engine: this crate depends on serde only, so the
 //! simulator builds without the reasoning side (`vecsra-core` re-exports it as
-//! `vecsra_core::env`).
+//! `vecsra_core::env`). One small utility both sides need also lives here: [`textfile`],
+//! bounded reading of the user's knowledge-base and scenario files.
 //!
 //! # Conventions
 //! - Frame: x east, y north, **z up**, metres; the ground is the plane `z = 0`. Angles in
@@ -23,6 +24,8 @@
 //!   the fact emitter (`vecsra-core`) and the simulator, and the compiler says where.
 
 use serde::{Deserialize, Serialize};
+
+pub mod textfile;
 
 /// An identifier from the scenario file (object, waypoint, zone or drone id).
 pub type Id = String;
