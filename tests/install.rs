@@ -46,7 +46,18 @@ fn run_in(exe: &Path, cwd: &Path, args: &[&str]) -> Output {
             cmd.env_remove(k);
         }
     }
-    let child = cmd.spawn().expect("vecsra-cli starts");
+    // A copy just written can be "busy" for a moment: another test thread may fork while the
+    // copy's file is still open, and its child holds the descriptor until it execs.
+    let mut tries = 0;
+    let child = loop {
+        match cmd.spawn() {
+            Err(e) if e.kind() == std::io::ErrorKind::ExecutableFileBusy && tries < 100 => {
+                tries += 1;
+                std::thread::sleep(Duration::from_millis(20));
+            }
+            r => break r.expect("vecsra-cli starts"),
+        }
+    };
     let pid = child.id();
     let (tx, rx) = std::sync::mpsc::channel();
     std::thread::spawn(move || {
