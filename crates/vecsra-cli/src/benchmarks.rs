@@ -53,8 +53,7 @@ pub fn benchmarks_command(args: BenchmarksArgs) -> anyhow::Result<u8> {
     if args.runs == 0 || args.passes == 0 {
         anyhow::bail!("--runs and --passes must be at least 1");
     }
-    let kb = KnowledgeBase::load_dir(&KnowledgeBase::default_dir())
-        .context("loading the knowledge base")?;
+    let kb = KnowledgeBase::bundled().context("loading the knowledge base")?;
     let bundled = EngineSpec {
         label: "bundled".into(),
         command: EngineCommand::cli_binary(
@@ -168,7 +167,7 @@ fn reference_section(
             ..AgentConfig::default()
         };
         let mut agent = Agent::new(&mut reasoner, kb, config)?;
-        let report = agent.run(&mut sim, &mut |_| {})?;
+        let report = agent.run(&mut sim, &mut ())?;
         anyhow::ensure!(
             report.success,
             "{task}: the mission failed on the bundled engine"

@@ -30,6 +30,8 @@ pub use error::CoreError;
 /// The environment contract (the `vecsra-env` crate, which the simulator implements without
 /// depending on this one).
 pub use vecsra_env as env;
+/// Bounded, precise reading of user text files (re-exported from `vecsra-env`).
+pub use vecsra_env::textfile;
 
 /// The query the agent asks each control cycle, as in the VECSR-A paper.
 pub const DECISION_PREDICATE: &str = "choose_action";

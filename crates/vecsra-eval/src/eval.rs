@@ -56,7 +56,7 @@ use std::path::{Path, PathBuf};
 use crate::error::{Context as _, EvalError, bail};
 use serde::{Deserialize, Serialize};
 use toml::Spanned;
-use vecsra_core::agent::{Agent, AgentConfig};
+use vecsra_core::agent::{Agent, AgentConfig, OnDecision};
 use vecsra_core::differential::EngineSpec;
 use vecsra_core::env::{CommandResult, Environment, FailReason, Violation};
 use vecsra_core::facts::{atom, dynamic_predicates, emit_facts};
@@ -64,7 +64,7 @@ use vecsra_core::kb::KnowledgeBase;
 use vecsra_core::memory::{Action, Memory, parse_action};
 use vecsra_core::reasoner::pipe::{EngineCommand, PipeReasoner};
 use vecsra_core::reasoner::{ProgramSpec, QueryOptions, Reasoner};
-use vecsra_core::record::{DecisionOutcome, Percentiles};
+use vecsra_core::record::{DecisionOutcome, DecisionRecord, Percentiles};
 use vecsra_core::slice::{clause_head, literal_key};
 
 /// The five bundled tasks, in the paper's order.
@@ -79,12 +79,10 @@ pub const TASKS: [&str; 5] = [
 /// The three ablation files.
 pub const ABLATIONS: [&str; 3] = ["navigation", "interaction", "constraints"];
 
-/// The directory of the bundled ablation files.
+/// The directory of the bundled ablation files: embedded in the binary
+/// (`bundled:scenarios/ablations`, see `vecsra_sim::bundle`).
 pub fn ablations_dir() -> PathBuf {
-    PathBuf::from(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../scenarios/ablations"
-    ))
+    vecsra_sim::bundle::path("scenarios/ablations")
 }
 
 // ------------------------------------------------------------------ files
@@ -261,8 +259,8 @@ fn check_scenario(path: &Path, src: &str, s: &Spanned<String>) -> crate::Result<
 /// # Errors
 /// `FILE:LINE:COLUMN: field `FIELD`: message` for the first problem.
 pub fn load_ablation(path: &Path) -> crate::Result<AblationFile> {
-    let src = std::fs::read_to_string(path)
-        .with_context(|| format!("cannot read ablation file `{}`", path.display()))?;
+    let src = vecsra_sim::read_source(path)
+        .map_err(|e| EvalError::Input(format!("cannot read the ablation file: {e}")))?;
     let raw: RawFile = toml::from_str(&src).map_err(|e| {
         let span = e.span().unwrap_or(0..0);
         let field = field_of(&src, &span, e.message());
@@ -793,14 +791,17 @@ pub fn run_task(
             .with_context(|| format!("building `{task}` with seed {seed}"))?;
         let mut run_ms = 0.0;
         let mut actions = Vec::new();
-        let report = agent.run(&mut sim, &mut |d| {
-            reasoning.push(d.timings.reason_ms);
-            run_ms += d.timings.reason_ms;
-            if let DecisionOutcome::Acted { outcome, .. } = &d.outcome {
-                action_s.push(outcome.duration_s);
-                actions.push(d.action_text());
-            }
-        })?;
+        let report = agent.run(
+            &mut sim,
+            &mut OnDecision(|d: &DecisionRecord| {
+                reasoning.push(d.timings.reason_ms);
+                run_ms += d.timings.reason_ms;
+                if let DecisionOutcome::Acted { outcome, .. } = &d.outcome {
+                    action_s.push(outcome.duration_s);
+                    actions.push(d.action_text());
+                }
+            }),
+        )?;
         outcomes.push(RunOutcome {
             seed,
             success: report.success,
@@ -957,7 +958,7 @@ pub fn load_ablations(dir: &Path) -> crate::Result<Vec<AblationFile>> {
     let mut files = Vec::new();
     for name in ABLATIONS {
         let path = dir.join(format!("{name}.toml"));
-        if !path.is_file() {
+        if !vecsra_sim::bundle::exists(&path) {
             bail!("{}: missing ablation file", path.display());
         }
         let f = load_ablation(&path)?;

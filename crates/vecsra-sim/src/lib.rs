@@ -21,6 +21,7 @@
 //! println!("{} segments", obs.segments.len());
 //! ```
 
+pub mod bundle;
 mod commands;
 mod control;
 mod error;
@@ -28,10 +29,12 @@ mod monitor;
 mod perception;
 mod rng;
 pub mod scenario;
+mod validate;
 mod world;
 
+pub use bundle::read_source;
 pub use error::SimError;
-pub use scenario::{Scenario, bundled_scenarios, load_scenario, load_scenario_file, scenarios_dir};
+pub use scenario::{Scenario, bundled_scenarios, load_scenario, load_scenario_file};
 pub use world::Sim;
 
 use vecsra_env::{self as env, Environment};
@@ -73,5 +76,13 @@ impl Environment for Sim {
 
     fn reports(&self) -> Vec<env::Report> {
         self.reports.clone()
+    }
+
+    fn start_pose_trail(&mut self, hz: f64) {
+        self.sample_drone_pose(hz);
+    }
+
+    fn take_pose_trail(&mut self) -> Vec<(f64, env::Pose)> {
+        self.take_drone_trail()
     }
 }
