@@ -69,10 +69,13 @@ pub fn read_dump_dir(dir: &Path) -> Result<Vec<DecisionProgram>, CoreError> {
 /// # Errors
 /// The file cannot be read, or has no query line.
 pub fn read_decision(path: &Path) -> Result<DecisionProgram, CoreError> {
-    let text = std::fs::read_to_string(path).map_err(|e| CoreError::DumpInvalid {
-        path: path.to_path_buf(),
-        message: format!("cannot read: {e}"),
-    })?;
+    let text =
+        crate::textfile::read_text(path, crate::textfile::MAX_TEXT_FILE_BYTES).map_err(|e| {
+            CoreError::DumpInvalid {
+                path: path.to_path_buf(),
+                message: e.to_string(),
+            }
+        })?;
     let (line_no, query_line) = text
         .lines()
         .enumerate()
