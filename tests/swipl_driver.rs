@@ -149,6 +149,13 @@ fn driver_answers_with_the_library_as_the_bundled_server_does() {
         .collect();
     assert_eq!(kids, ["q(a)", "not r(a)"], "{tree}");
     assert_eq!(resp[3]["answers"], Value::Array(vec![]), "{:?}", resp[3]);
+    // `human`: the library's sentences from the program's #pred templates
+    let load =
+        r#"{"id":1,"op":"load","text":"p(X) :- q(X).\nq(7).\n#pred p(X) :: '@(X) is fine'.\n"}"#;
+    let query = r#"{"id":2,"op":"query","query":"p(X)","tree":"mid","human":true}"#;
+    let (h, _) = exchange(&r.swipl, Some(&r.lib), &[load, query]);
+    let text = h[1]["answers"][0]["human"].as_str().unwrap_or_default();
+    assert!(text.contains("7 is fine"), "{:?}", h[1]);
     assert_eq!(
         resp[4]["answers"].as_array().map(Vec::len),
         Some(1),

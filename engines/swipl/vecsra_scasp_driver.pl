@@ -24,7 +24,8 @@
     Differences from the bundled server, by design of the pack's Prolog API:
     - `tree` is the compact form of the library's justification tree (its literals, with
       the same marks), which can differ in detail from the bundled engine's tree;
-    - `max_steps`, `forall`, `nmr`, `human` and `cancel` are not supported and say so.
+    - `human: true` gives the library's own sentences for the tree (its wording);
+    - `max_steps`, `forall`, `nmr` and `cancel` are not supported and say so.
 */
 
 :- module(vecsra_scasp_driver, []).
@@ -378,7 +379,8 @@ run_query(Module, QText0, Req, Id) :-
     ;   (   get_dict(max_answers, Req, Max0) -> true ; Max0 = 1 ),
         (   Max0 =:= 0 -> Max = inf ; Max = Max0 ),
         (   get_dict(timeout_ms, Req, TMs), number(TMs) -> Secs is TMs / 1000 ; Secs = inf ),
-        (   get_dict(tree, Req, TreeOpt), TreeOpt \== false -> WantTree = true ; WantTree = false ),
+        (   get_dict(tree, Req, TreeOpt), TreeOpt \== false -> WantTree0 = true ; WantTree0 = false ),
+        (   get_dict(human, Req, true) -> WantTree = human ; WantTree = WantTree0 ),
         retractall(answer_found(_)),
         get_time(T0),
         catch(( collect_answers(Module, Q, Bs, Max, Secs, WantTree, T0), Status = "complete" ),
@@ -412,7 +414,7 @@ collect_answers(Module, Q, Bs, Max, Secs, WantTree, T0) :-
 
 collect(Module, Q, Bs, Max, WantTree, T0) :-
     flag(vecsra_answer_n, _, 0),
-    (   WantTree == true
+    (   WantTree \== false
     ->  Opts = [model(Model), tree(Tree)]
     ;   Opts = [model(Model)]
     ),
@@ -420,23 +422,35 @@ collect(Module, Q, Bs, Max, WantTree, T0) :-
     forall(limit_answers(Max, Goal),
            ( flag(vecsra_answer_n, N0, N0 + 1), N is N0 + 1,
              get_time(T), Ms is (T - T0) * 1000,
-             answer_json(N, Bs, Model, WantTree, Tree, Ms, J),
+             answer_json(Module, N, Bs, Model, WantTree, Tree, Ms, J),
              assertz(answer_found(J)) )).
 
 limit_answers(inf, Goal) :- !, call(Goal).
 limit_answers(Max, Goal) :- limit(Max, Goal).
 
-answer_json(N, Bs, Model, WantTree, Tree, Ms, J) :-
+answer_json(Module, N, Bs, Model, WantTree, Tree, Ms, J) :-
     include(bound_binding, Bs, Bound),
     foldl(binding_json, Bound, _{}, Bindings),
     foldl(binding_text, Bound, _{}, Texts),
     maplist(model_json, Model, ModelJ),
     J0 = _{n:N, bindings:Bindings, text:Texts, constraints:_{}, model:ModelJ, ms:Ms},
-    (   WantTree == true
-    ->  tree_compact(Tree, TreeJ),
-        J = J0.put(tree, TreeJ)
-    ;   J = J0
+    (   WantTree == false
+    ->  J = J0
+    ;   tree_compact(Tree, TreeJ),
+        J1 = J0.put(tree, TreeJ),
+        (   WantTree == human
+        ->  human_text(Module, Tree, H),
+            J = J1.put(human, H)
+        ;   J = J1
+        )
     ).
+
+%   human_text(+Module, +Tree, -Text): the library's rendering of the justification as
+%   sentences, from the program's `#pred` templates (`human: true`).
+
+human_text(Module, Tree, Text) :-
+    with_output_to(string(Text),
+                   scasp_stack:print_justification_tree(Module:Tree, [human(true)])).
 
 %   tree_compact(+Tree, -Json): the library's justification tree (Node-Children, with the
 %   source origins removed) as the bundled server's compact form `[text, marks, children]`
