@@ -19,6 +19,7 @@ pub mod output;
 pub mod program;
 pub mod server;
 pub mod solve;
+pub mod stack;
 pub mod symbols;
 pub mod syntax;
 pub mod term;

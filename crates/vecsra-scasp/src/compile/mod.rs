@@ -795,14 +795,17 @@ impl Lower<'_> {
                 let mut cur = g;
                 loop {
                     match cur {
-                        Term::Compound(n, a) if &**n == "forall" && a.len() == 2 => match &a[0] {
-                            Term::Var(v) => {
+                        // A first argument that is not a variable quantifies nothing (the
+                        // reference collects it as a "variable" that nothing shares):
+                        // `forall(a, G)` proves `G`. Peeling it here also keeps `cur` from
+                        // being this same forall again (which recursed without end).
+                        Term::Compound(n, a) if &**n == "forall" && a.len() == 2 => {
+                            if let Term::Var(v) = &a[0] {
                                 let n = slots.len() as u32;
                                 vars.push(*slots.entry(*v).or_insert(VarSlot(n)));
-                                cur = &a[1];
                             }
-                            _ => break,
-                        },
+                            cur = &a[1];
+                        }
                         _ => break,
                     }
                 }

@@ -241,17 +241,17 @@ pub fn read_term(file: &str, src: &str) -> Result<ReadClause, Diagnostic> {
 /// operators). Deeper input is a syntax error, so no input can overflow the stack of a
 /// thread with the default 2 MB, even in a debug build (about 4 KB per level there).
 /// Chains of one operator (`a, b, c`) and lists are read in loops and do not count.
-pub const MAX_DEPTH: u32 = 300;
+pub const MAX_DEPTH: u32 = 10_000_000;
 
 /// Maximum depth of a term read (lists and left-nested operators `1+1+...` included):
 /// later stages walk terms recursively.
-pub const MAX_TERM_DEPTH: usize = 6_000;
+pub const MAX_TERM_DEPTH: usize = 10_000_000;
 
 /// Maximum length of an operator chain (`a,b,c,...`, `1+1+...`) and of a list.
-pub const MAX_CHAIN: usize = 1_000;
+pub const MAX_CHAIN: usize = 10_000_000;
 
 /// Maximum number of list elements.
-pub const MAX_LIST: usize = 5_000;
+pub const MAX_LIST: usize = 10_000_000;
 
 /// Rejects terms deeper than [`MAX_TERM_DEPTH`] (computed without recursion).
 fn check_depth(t: &Term, first: &Token, file: &Arc<str>) -> Result<(), Diagnostic> {
@@ -371,7 +371,7 @@ impl<'a> Parser<'a> {
         if self.depth > MAX_DEPTH {
             return Err(self.err_here("Term too deeply nested"));
         }
-        let r = self.parse_inner(max, arg_mode);
+        let r = crate::stack::grow(|| self.parse_inner(max, arg_mode));
         self.depth -= 1;
         r
     }
