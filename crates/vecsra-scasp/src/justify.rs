@@ -125,6 +125,7 @@ impl Literal {
 
 /// Standard order of owned terms; variables compare by `var_key`.
 pub fn compare_terms(a: &Term, b: &Term, var_key: &dyn Fn(VarId) -> u32) -> Ordering {
+        crate::stack::grow(|| {
     fn rank(t: &Term) -> u8 {
         match t {
             Term::Var(_) => 0,
@@ -158,7 +159,8 @@ pub fn compare_terms(a: &Term, b: &Term, var_key: &dyn Fn(VarId) -> u32) -> Orde
             }),
         _ => Ordering::Equal,
     }
-}
+})
+    }
 
 /// Strips the classical-negation prefix of a predicate name: `'-p'` → `p`.
 pub fn classical_name(name: &str) -> Option<&str> {
@@ -303,6 +305,7 @@ impl Builder<'_> {
     }
 
     fn tpl_term(&mut self, t: &TermTpl, env: Addr) -> Term {
+        crate::stack::grow(|| {
         match t {
             TermTpl::Var(s) => self
                 .m
@@ -321,6 +324,7 @@ impl Builder<'_> {
                 Term::Compound(name, args)
             }
         }
+    })
     }
 
     fn atom_tpl_term(&mut self, pid: PredId, args: &[TermTpl], env: Addr) -> Term {
@@ -338,6 +342,7 @@ impl Builder<'_> {
 
     /// A body goal template as a term (`not p(..)` as `not(p(..))`, raw names).
     fn goal_tpl_term(&mut self, g: &GoalTpl, env: Addr) -> Term {
+        crate::stack::grow(|| {
         match g {
             GoalTpl::Call(pid, args) => self.atom_tpl_term(*pid, args, env),
             GoalTpl::Not(pid, args) => {
@@ -391,6 +396,7 @@ impl Builder<'_> {
                 t
             }
         }
+    })
     }
 }
 
@@ -526,6 +532,7 @@ pub fn build_answer(m: &Machine) -> OwnedAnswer {
 }
 
 fn collect_model(prog: &CompiledProgram, n: &Node, out: &mut Vec<(Literal, Term)>) {
+        crate::stack::grow(|| {
     if n.kind == NodeKind::Goal
         && let Some(pid) = n.pred
     {
@@ -559,7 +566,8 @@ fn collect_model(prog: &CompiledProgram, n: &Node, out: &mut Vec<(Literal, Term)
     for c in &n.children {
         collect_model(prog, c, out);
     }
-}
+})
+    }
 
 /// `t` with its principal functor renamed to `name`.
 pub fn rename(t: &Term, name: &str) -> Term {

@@ -495,6 +495,7 @@ fn strip_o(name: &str, _twin: bool) -> &str {
 
 /// Splits a `,`-conjunction into its conjuncts.
 pub fn flatten_conj(t: &Term, out: &mut Vec<Term>) {
+        crate::stack::grow(|| {
     match t {
         Term::Compound(n, a) if &**n == "," && a.len() == 2 => {
             flatten_conj(&a[0], out);
@@ -502,7 +503,8 @@ pub fn flatten_conj(t: &Term, out: &mut Vec<Term>) {
         }
         t => out.push(t.clone()),
     }
-}
+})
+    }
 
 /// A head atom: callable, with `-p(..)` turned into `'-p'(..)`.
 fn head_atom(t: &Term) -> Option<Term> {
@@ -602,6 +604,7 @@ pub fn body_literal(t: &Term, pos: &SrcPos) -> Result<Term, Diagnostic> {
 
 /// The loader's term rewrites (see the module doc).
 pub fn rewrite(t: &Term, pos: &SrcPos, diags: &mut Vec<Diagnostic>) -> Term {
+        crate::stack::grow(|| {
     match t {
         Term::Atom(a) => Term::Atom(rewrite_atom(a)),
         Term::Compound(n, args) => {
@@ -638,7 +641,8 @@ pub fn rewrite(t: &Term, pos: &SrcPos, diags: &mut Vec<Diagnostic>) -> Term {
         }
         t => t.clone(),
     }
-}
+})
+    }
 
 fn rewrite_atom(a: &Arc<str>) -> Arc<str> {
     if &**a == QUOTED_NIL {

@@ -1291,6 +1291,7 @@ impl Heap {
         a: Addr,
         rename: &mut Option<FxHashMap<Addr, Addr>>,
     ) -> Addr {
+        crate::stack::grow(|| {
         let a = self.deref(a);
         match self.cells[a as usize] {
             Cell::Ref(_) => match rename {
@@ -1316,11 +1317,13 @@ impl Heap {
             }
             c => self.push(c),
         }
+    })
     }
 
     /// Converts the term at `a` to an owned [`Term`]; variables are numbered in order of
     /// first occurrence through `vars` (which collects their addresses).
     pub fn to_term<V: VarNames>(&self, syms: &Interner, a: Addr, vars: &mut V) -> Term {
+        crate::stack::grow(|| {
         let a = self.deref(a);
         match self.cells[a as usize] {
             Cell::Ref(_) => Term::Var(VarId(vars.var_id(a))),
@@ -1338,6 +1341,7 @@ impl Heap {
             }
             Cell::Ptr(h) => self.to_term(syms, h, vars),
         }
+    })
     }
 
     /// Builds an owned term on the heap. Variables map through `vars` (created on first
@@ -1348,6 +1352,7 @@ impl Heap {
         t: &Term,
         vars: &mut FxHashMap<VarId, Addr>,
     ) -> Option<Addr> {
+        crate::stack::grow(|| {
         Some(match t {
             Term::Var(v) => {
                 if let Some(&a) = vars.get(v) {
@@ -1378,6 +1383,7 @@ impl Heap {
                 self.push_compound(f, &cells)
             }
         })
+    })
     }
 }
 

@@ -52,11 +52,13 @@ pub enum TermTpl {
 impl TermTpl {
     /// True when the template contains no variable slot.
     pub fn is_ground(&self) -> bool {
+        crate::stack::grow(|| {
         match self {
             TermTpl::Var(_) => false,
             TermTpl::Compound(_, a) => a.iter().all(TermTpl::is_ground),
             _ => true,
         }
+    })
     }
 }
 
@@ -564,6 +566,7 @@ pub fn fact_equations(head: &[TermTpl]) -> Option<Vec<(u32, TermTpl)>> {
         }
     }
     fn remap(t: &TermTpl, map: &[(u32, u32)]) -> Option<TermTpl> {
+        crate::stack::grow(|| {
         Some(match t {
             TermTpl::Var(s) => TermTpl::Var(VarSlot(map.iter().find(|(f, _)| *f == s.0)?.1)),
             TermTpl::Compound(f, args) => {
@@ -575,6 +578,7 @@ pub fn fact_equations(head: &[TermTpl]) -> Option<Vec<(u32, TermTpl)>> {
             }
             t => t.clone(),
         })
+    })
     }
     for (i, a) in head.iter().enumerate() {
         if let TermTpl::Compound(..) = a {

@@ -68,6 +68,7 @@ impl DualSkip {
 /// Hash of a ground template (`None` when it has variables or strings); must agree with
 /// the machine's hash of heap terms.
 pub(crate) fn hash_tpl(t: &TermTpl) -> Option<u64> {
+        crate::stack::grow(|| {
     Some(match t {
         TermTpl::Var(_) => return None,
         TermTpl::Atom(s) => mix(1, s.0 as u64),
@@ -82,7 +83,8 @@ pub(crate) fn hash_tpl(t: &TermTpl) -> Option<u64> {
             h
         }
     })
-}
+})
+    }
 
 /// The key a skippable row is skipped on: atoms and small integers only (their
 /// unifiability is identity of the key).

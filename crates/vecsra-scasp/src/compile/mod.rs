@@ -736,6 +736,7 @@ impl Lower<'_> {
     }
 
     fn tpl(&mut self, t: &Term, slots: &mut FxHashMap<VarId, VarSlot>) -> TermTpl {
+        crate::stack::grow(|| {
         match t {
             Term::Var(v) => {
                 let n = slots.len() as u32;
@@ -749,10 +750,13 @@ impl Lower<'_> {
                 TermTpl::Compound(f, args.iter().map(|a| self.tpl(a, slots)).collect())
             }
         }
+    })
     }
 
     fn args(&mut self, t: &Term, slots: &mut FxHashMap<VarId, VarSlot>) -> Vec<TermTpl> {
+        crate::stack::grow(|| {
         t.args().iter().map(|a| self.tpl(a, slots)).collect()
+    })
     }
 
     fn goal(&mut self, g: &Term, slots: &mut FxHashMap<VarId, VarSlot>) -> GoalTpl {

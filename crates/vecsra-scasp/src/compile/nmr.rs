@@ -37,6 +37,7 @@ fn cmp_named(
     na: &[std::sync::Arc<str>],
     nb: &[std::sync::Arc<str>],
 ) -> Ordering {
+        crate::stack::grow(|| {
     use crate::syntax::ast::Number;
     fn rank(t: &Term) -> u8 {
         match t {
@@ -76,7 +77,8 @@ fn cmp_named(
             }),
         _ => rank(a).cmp(&rank(b)),
     }
-}
+})
+    }
 
 /// Orders the OLON rules as the oracle does.
 pub fn sort_olon(rules: &mut [CheckRule]) {

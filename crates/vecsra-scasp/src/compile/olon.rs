@@ -189,6 +189,7 @@ fn head_order(a: Option<&Term>, b: Option<&Term>) -> std::cmp::Ordering {
         }
     }
     fn cmp(a: &Term, b: &Term) -> Ordering {
+        crate::stack::grow(|| {
         let (ra, rb) = (rank(a), rank(b));
         if ra != rb {
             return ra.cmp(&rb);
@@ -211,6 +212,7 @@ fn head_order(a: Option<&Term>, b: Option<&Term>) -> std::cmp::Ordering {
                 }),
             _ => Ordering::Equal,
         }
+    })
     }
     match (a, b) {
         (Some(a), Some(b)) => cmp(a, b),
@@ -227,6 +229,7 @@ pub fn rule_deps_named(
     is_pred_goal: impl Fn(&Term) -> bool,
 ) -> RuleDeps {
     fn named(t: &Term, names: &[std::sync::Arc<str>]) -> Term {
+        crate::stack::grow(|| {
         match t {
             Term::Var(v) => {
                 let n = names
@@ -240,6 +243,7 @@ pub fn rule_deps_named(
             }
             other => other.clone(),
         }
+    })
     }
     let mut d = rule_deps(head, body, is_pred_goal);
     d.head_term = head.map(|h| named(h, var_names));

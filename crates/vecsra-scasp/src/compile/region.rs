@@ -449,11 +449,14 @@ impl RegionBuilder<'_> {
     }
 
     fn tpl(&mut self, t: &Term, slots: &mut Slots) -> TermTpl {
+        crate::stack::grow(|| {
         tpl(&mut self.syms, t, slots)
+    })
     }
 
     /// The goals of fact duals: `X = t`, `X \= t`, `not q(..)`, `forall(V, G)`.
     fn goal(&mut self, g: &Term, slots: &mut Slots) -> GoalTpl {
+        crate::stack::grow(|| {
         match g {
             Term::Compound(n, a) if &**n == "not" && a.len() == 1 => {
                 let inner = &a[0];
@@ -492,6 +495,7 @@ impl RegionBuilder<'_> {
             // fact duals contain nothing else; keep a failing goal rather than panic
             _ => GoalTpl::Builtin(BuiltinId::Fail, vec![]),
         }
+    })
     }
 
     fn finish(mut self) -> CompiledProgram {
@@ -550,6 +554,7 @@ impl RegionBuilder<'_> {
 /// A template of `t` (as `compile` lowers a term): variables numbered by first occurrence
 /// in `slots`, names interned into `syms`.
 fn tpl(syms: &mut Interner, t: &Term, slots: &mut Slots) -> TermTpl {
+        crate::stack::grow(|| {
     match t {
         Term::Var(v) => {
             let n = slots.len() as u32;
@@ -563,7 +568,8 @@ fn tpl(syms: &mut Interner, t: &Term, slots: &mut Slots) -> TermTpl {
             TermTpl::Compound(f, args.iter().map(|a| tpl(syms, a, slots)).collect())
         }
     }
-}
+})
+    }
 
 /// The positive clause of table fact `r` (head arguments `args`) at `at`, of predicate
 /// `pos` (as `compile` lowers a user fact).
@@ -1086,11 +1092,13 @@ pub fn rebuild_version(
 fn lazy_equation_count(head: &[TermTpl]) -> Option<usize> {
     let direct = |s: VarSlot| head.contains(&TermTpl::Var(s));
     fn vars_ok(t: &TermTpl, direct: &dyn Fn(VarSlot) -> bool) -> bool {
+        crate::stack::grow(|| {
         match t {
             TermTpl::Var(s) => direct(*s),
             TermTpl::Compound(_, args) => args.iter().all(|a| vars_ok(a, direct)),
             _ => true,
         }
+    })
     }
     let mut k = 0;
     for (i, a) in head.iter().enumerate() {

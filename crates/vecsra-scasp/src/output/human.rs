@@ -11,6 +11,7 @@ use rustc_hash::FxHashMap;
 
 /// One-way matching of a template pattern against a term.
 fn matches(p: &Term, t: &Term, b: &mut FxHashMap<VarId, Term>) -> bool {
+        crate::stack::grow(|| {
     match (p, t) {
         (Term::Var(v), _) => {
             if let Some(x) = b.get(v) {
@@ -24,7 +25,8 @@ fn matches(p: &Term, t: &Term, b: &mut FxHashMap<VarId, Term>) -> bool {
         }
         _ => p == t,
     }
-}
+})
+    }
 
 fn value_text(t: &Term, names: &Names) -> String {
     match t {
@@ -95,6 +97,7 @@ fn literal_sentence(
     names: &Names,
     use_tpl: bool,
 ) -> String {
+        crate::stack::grow(|| {
     if use_tpl {
         let raw_classical = if classical {
             Some(Term::Compound("-".into(), vec![atom.clone()]))
@@ -125,7 +128,8 @@ fn literal_sentence(
         (false, true) => format!("it is not the case that {inner}"),
         (true, true) => format!("it may be the case that {inner}"),
     }
-}
+})
+    }
 
 fn node_sentence(prog: &CompiledProgram, n: &Node, names: &Names) -> String {
     if n.nmr {
@@ -169,6 +173,7 @@ fn node_sentence(prog: &CompiledProgram, n: &Node, names: &Names) -> String {
 }
 
 fn emit(prog: &CompiledProgram, n: &Node, depth: usize, names: &Names, lines: &mut Vec<String>) {
+        crate::stack::grow(|| {
     let pad = " ".repeat(3 * depth);
     let text = node_sentence(prog, n, names);
     if n.children.is_empty() {
@@ -185,7 +190,8 @@ fn emit(prog: &CompiledProgram, n: &Node, depth: usize, names: &Names, lines: &m
             l.push_str(", and");
         }
     }
-}
+})
+    }
 
 /// `% Query` block text of `--human`.
 pub fn query_text(prog: &CompiledProgram, q: &QueryTpl) -> String {

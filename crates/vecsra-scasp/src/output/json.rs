@@ -17,6 +17,7 @@ fn int_value(b: &num_bigint::BigInt) -> Value {
 
 /// A term as JSON (lists become arrays; integers are rationals with denominator 1).
 pub fn term_json(t: &Term, names: &Names) -> Value {
+        crate::stack::grow(|| {
     match t {
         Term::Var(v) => var_json(*v, names),
         Term::Atom(a) if &**a == "[]" => Value::Array(vec![]),
@@ -44,15 +45,29 @@ pub fn term_json(t: &Term, names: &Names) -> Value {
                         other => {
                             // partial list: write the tail as a cons cell chain
                             let _ = other;
-                            return json!({"type":"compound","functor":"[|]","args":args.iter().map(|x| term_json(x, names)).collect::<Vec<_>>()});
+                            return compound_json("[|]", args, names);
                         }
                     }
                 }
                 return Value::Array(items);
             }
-            json!({"type":"compound","functor":&**f,"args":args.iter().map(|x| term_json(x, names)).collect::<Vec<_>>()})
+            compound_json(f, args, names)
         }
     }
+})
+    }
+
+/// `{"type":"compound","functor":F,"args":[..]}`, built in place: `json!` would serialize
+/// the argument values again at each level (quadratic in the depth of the term).
+fn compound_json(f: &str, args: &[Term], names: &Names) -> Value {
+    let mut m = Map::new();
+    m.insert("type".into(), Value::String("compound".into()));
+    m.insert("functor".into(), Value::String(f.into()));
+    m.insert(
+        "args".into(),
+        Value::Array(args.iter().map(|x| term_json(x, names)).collect()),
+    );
+    Value::Object(m)
 }
 
 fn var_json(v: VarId, names: &Names) -> Value {
@@ -81,6 +96,7 @@ pub fn literal_json(l: &Literal, names: &Names) -> Map<String, Value> {
 }
 
 fn node_json(n: &Node, names: &Names) -> Value {
+        crate::stack::grow(|| {
     let mut m = Map::new();
     match n.kind {
         NodeKind::Query | NodeKind::Builtin(_) | NodeKind::Forall | NodeKind::Findall => {
@@ -112,8 +128,16 @@ fn node_json(n: &Node, names: &Names) -> Value {
             }
         }
     }
-    json!({"node": Value::Object(m), "children": n.children.iter().map(|c| node_json(c, names)).collect::<Vec<_>>()})
-}
+    // built in place: `json!` would serialize the children again at each level
+    let mut o = Map::new();
+    o.insert("node".into(), Value::Object(m));
+    o.insert(
+        "children".into(),
+        Value::Array(n.children.iter().map(|c| node_json(c, names)).collect()),
+    );
+    Value::Object(o)
+})
+    }
 
 /// One answer object.
 pub fn answer_json(n: usize, a: &OwnedAnswer, with_tree: bool, mode: TreeMode) -> Value {
@@ -185,20 +209,29 @@ pub fn document(
 }
 
 fn query_term_json(t: &Term, names: &dyn Fn(VarId) -> Option<String>) -> Value {
+        crate::stack::grow(|| {
     match t {
         Term::Var(v) => match names(*v) {
             Some(n) => json!({"type":"var","name":n}),
             None => json!({"type":"var"}),
         },
         Term::Compound(f, args) if &**f != "[|]" => {
-            json!({"type":"compound","functor":&**f,"args":args.iter().map(|x| query_term_json(x, names)).collect::<Vec<_>>()})
+            let mut m = Map::new();
+            m.insert("type".into(), Value::String("compound".into()));
+            m.insert("functor".into(), Value::String(f.to_string()));
+            m.insert(
+                "args".into(),
+                Value::Array(args.iter().map(|x| query_term_json(x, names)).collect()),
+            );
+            Value::Object(m)
         }
         other => {
             let empty = Names::empty();
             term_json(other, &empty)
         }
     }
-}
+})
+    }
 
 /// Pretty JSON as the oracle prints it (`--width=0`: one line).
 pub fn to_text(v: &Value, width: usize) -> String {

@@ -48,6 +48,7 @@ fn kept(n: &Node, mode: TreeMode) -> bool {
 
 /// The filtered tree (a dropped node is replaced by its filtered children).
 pub fn filter(n: &Node, mode: TreeMode) -> Vec<Node> {
+        crate::stack::grow(|| {
     if mode == TreeMode::Long {
         return vec![n.clone()];
     }
@@ -65,7 +66,8 @@ pub fn filter(n: &Node, mode: TreeMode) -> Vec<Node> {
     } else {
         children
     }
-}
+})
+    }
 
 /// A node of a filtered tree that borrows the recorded one: what [`filter`] builds, without
 /// cloning the nodes and their terms (the server encodes every answer's tree this way).
@@ -79,6 +81,7 @@ pub struct FilteredRef<'a> {
 
 /// [`filter`] by reference: the same nodes, in the same order, as borrowed [`FilteredRef`]s.
 pub fn filter_ref(n: &Node, mode: TreeMode) -> Vec<FilteredRef<'_>> {
+        crate::stack::grow(|| {
     fn whole(n: &Node) -> FilteredRef<'_> {
         FilteredRef {
             node: n,
@@ -100,7 +103,8 @@ pub fn filter_ref(n: &Node, mode: TreeMode) -> Vec<FilteredRef<'_>> {
     } else {
         children
     }
-}
+})
+    }
 
 /// The atom of a node as the default tree prints it (`-p(a)` becomes `-(p(a))`).
 fn display_atom(n: &Node, mode: TreeMode) -> Term {
@@ -156,6 +160,7 @@ pub fn tree_text(root: &Node, names: &Names, mode: TreeMode) -> String {
 }
 
 fn emit(n: &Node, depth: usize, names: &Names, mode: TreeMode, lines: &mut Vec<String>) {
+        crate::stack::grow(|| {
     let pad = " ".repeat(3 * depth);
     let text = node_text(n, names, mode);
     if n.children.is_empty() {
@@ -172,4 +177,5 @@ fn emit(n: &Node, depth: usize, names: &Names, mode: TreeMode, lines: &mut Vec<S
             l.push_str(" ∧");
         }
     }
-}
+})
+    }

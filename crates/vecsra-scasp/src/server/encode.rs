@@ -544,6 +544,7 @@ mod tests {
     }
 
     fn compact_node(n: &Node, names: &Names, mode: TreeMode) -> Value {
+        crate::stack::grow(|| {
         let text = match n.kind {
             NodeKind::Chs | NodeKind::Proved | NodeKind::Assume => {
                 tree::node_literal(n, names, mode)
@@ -562,6 +563,7 @@ mod tests {
             .map(|c| compact_node(c, names, mode))
             .collect();
         j!([text, marks, children])
+    })
     }
 
     /// The previous encoding, as a line.

@@ -150,6 +150,7 @@ impl Machine {
 
     /// Evaluates an arithmetic expression; `None` on any error.
     pub(crate) fn eval(&self, e: Addr) -> Option<Number> {
+        crate::stack::grow(|| {
         let d = self.heap.deref(e);
         match self.heap.cell(d) {
             Cell::Int(i) => Some(Number::Int(i)),
@@ -166,5 +167,6 @@ impl Machine {
             }
             _ => None,
         }
+    })
     }
 }

@@ -13,6 +13,7 @@ use crate::term::{Addr, Cell, Heap};
 impl Machine {
     /// The linear expression of the term at `a`; unbound variables become CLP(Q) variables.
     fn linexpr(&mut self, a: Addr) -> Option<LinExpr> {
+        crate::stack::grow(|| {
         let d = self.heap.deref(a);
         match self.heap.cell(d) {
             Cell::Ref(_) => {
@@ -44,6 +45,7 @@ impl Machine {
             }
             _ => None,
         }
+    })
     }
 
     /// Posts `x op y` for heap terms (forall stores).

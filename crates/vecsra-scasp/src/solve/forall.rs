@@ -21,6 +21,7 @@ use std::sync::Arc;
 
 impl Machine {
     fn collect_tpl_vars(&self, t: &TermTpl, env: Addr, skip: &[u32], out: &mut Vec<Addr>) {
+        crate::stack::grow(|| {
         match t {
             TermTpl::Var(s) if !skip.contains(&s.0) => {
                 self.heap.term_vars(self.syms(), env + s.0, out);
@@ -32,9 +33,11 @@ impl Machine {
             }
             _ => {}
         }
+    })
     }
 
     fn collect_goal_vars(&self, g: &GoalTpl, env: Addr, skip: &[u32], out: &mut Vec<Addr>) {
+        crate::stack::grow(|| {
         match g {
             GoalTpl::Call(_, args) | GoalTpl::Not(_, args) | GoalTpl::Builtin(_, args) => {
                 for a in args {
@@ -57,6 +60,7 @@ impl Machine {
                 }
             }
         }
+    })
     }
 
     /// Starts a forall goal.

@@ -1039,6 +1039,7 @@ impl Machine {
 
     /// Builds the cell for template `t` in environment `env`.
     pub(crate) fn put_tpl(&mut self, t: &TermTpl, env: Addr) -> Cell {
+        crate::stack::grow(|| {
         match t {
             TermTpl::Var(s) => self.heap.ref_cell(env + s.0),
             TermTpl::Atom(s) => Cell::Atom(*s),
@@ -1056,6 +1057,7 @@ impl Machine {
                 Cell::Ptr(h)
             }
         }
+    })
     }
 
     /// Builds template `t` and returns an address for it.
@@ -1093,6 +1095,7 @@ impl Machine {
     /// Unifies template `t` (environment `env`, whose unbound slots are fresh) with the
     /// term at `a`.
     pub(crate) fn unify_tpl(&mut self, t: &TermTpl, env: Addr, a: Addr) -> bool {
+        crate::stack::grow(|| {
         match t {
             TermTpl::Var(s) => {
                 let v = env + s.0;
@@ -1159,6 +1162,7 @@ impl Machine {
                 }
             }
         }
+    })
     }
 
     /// Constructive unification with the CLP(Q) hook.
@@ -1590,6 +1594,7 @@ impl Machine {
 
 impl Machine {
     fn hash_heap(&self, a: Addr) -> Option<u64> {
+        crate::stack::grow(|| {
         let d = self.heap.deref(a);
         Some(match self.heap.cell(d) {
             Cell::Atom(s) => mix(1, s.0 as u64),
@@ -1605,6 +1610,7 @@ impl Machine {
             }
             _ => return None,
         })
+    })
     }
 
     /// For a ground `not p(t)` of a fact-table predicate: `Some(true)` when `p(t)` is a
