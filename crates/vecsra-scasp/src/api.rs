@@ -254,6 +254,7 @@ impl Answers {
             deadline: l.timeout.map(|t| Instant::now() + t),
             cancel: l.cancel.clone(),
             max_cells: l.max_cells,
+            max_depth: None,
         };
         Answers {
             machine: Machine::new(

@@ -44,6 +44,12 @@ pub enum ForallAlgo {
     Prev,
 }
 
+/// Default `--max-depth`: a proof deeper than this many goals stops with a resource-limit
+/// error instead of growing until memory runs out. (Each goal's checks visit its ancestors
+/// of the same predicate unless its first argument is a constant, so a derivation this deep
+/// already takes the reference system hours.) The library and the server set no depth limit.
+pub const DEFAULT_MAX_DEPTH: u32 = 100_000;
+
 /// Parsed command line.
 #[derive(Clone, Debug)]
 pub struct CliOptions {
@@ -73,6 +79,8 @@ pub struct CliOptions {
     pub prelude: Vec<String>,
     /// `--max-steps=N`.
     pub max_steps: Option<u64>,
+    /// `--max-depth=N` (0: no limit); [`DEFAULT_MAX_DEPTH`] when not given.
+    pub max_depth: u32,
     /// `--timeout=SECONDS` (fractions allowed).
     pub timeout: Option<f64>,
     /// `--plaindual`.
@@ -126,6 +134,7 @@ impl Default for CliOptions {
             forall: ForallAlgo::All,
             prelude: Vec::new(),
             max_steps: None,
+            max_depth: DEFAULT_MAX_DEPTH,
             timeout: None,
             plain_dual: false,
             no_probes: false,
@@ -161,6 +170,7 @@ Usage: vecsra-scasp [options] file ...
   --forall=ALGO       forall algorithm: all (default) or prev
   --prelude=lists     add member/2, append/3 and length/2
   --max-steps=N       stop a query after N steps (goals, CHS checks, CLP(Q) rows)
+  --max-depth=N       stop a query whose proof is deeper than N goals (default 100000, 0 = none)
   --timeout=SECONDS   stop a query after SECONDS
   --plaindual         duals without the positive prefix
   --no-nmr            do not run the NMR check
@@ -261,6 +271,7 @@ pub fn parse_args(args: &[String]) -> Result<CliOptions, OptError> {
                 }
             }
             "--max-steps" => o.max_steps = Some(num("--max-steps", &need("--max-steps")?)?),
+            "--max-depth" => o.max_depth = num("--max-depth", &need("--max-depth")?)?,
             "--timeout" => {
                 let t: f64 = num("--timeout", &need("--timeout")?)?;
                 if !(t > 0.0 && t.is_finite()) {

@@ -185,6 +185,7 @@ fn run_options(o: &CliOptions) -> RunOptions {
         deadline: o
             .timeout
             .map(|t| Instant::now() + Duration::from_secs_f64(t)),
+        max_depth: (o.max_depth > 0).then_some(o.max_depth),
         ..Limits::default()
     };
     RunOptions {

@@ -139,7 +139,8 @@ pub fn run_query(
     match stop {
         Stop::Limit => writeln!(
             err,
-            "Warning: s(CASP): step or memory limit reached after {n} answer(s)"
+            "ERROR: s(CASP): resource limit reached (steps, memory or proof depth; see \
+             --max-steps, --max-depth) after {n} answer(s)"
         )?,
         Stop::Timeout => writeln!(
             err,
@@ -148,12 +149,15 @@ pub fn run_query(
         Stop::Cancelled => writeln!(err, "Warning: s(CASP): cancelled after {n} answer(s)")?,
         _ => {}
     }
-    if n == 0 && !o.json {
+    let stopped = matches!(stop, Stop::Limit | Stop::Timeout | Stop::Cancelled);
+    // a query stopped by a limit has not shown that there are no models
+    if n == 0 && !o.json && !stopped {
         writeln!(
             err,
             "Warning: s(CASP): No models ({:.3} seconds)",
             start.elapsed().as_secs_f64()
         )?;
     }
-    Ok(0)
+    // the resource limit is an error (exit code 1); a time limit stays a warning
+    Ok(if stop == Stop::Limit { 1 } else { 0 })
 }

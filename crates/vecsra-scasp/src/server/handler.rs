@@ -390,6 +390,7 @@ impl EngineService {
             deadline,
             cancel: Some(ctx.cancel.clone()),
             max_cells: Some(DEFAULT_MAX_CELLS),
+            max_depth: None,
         };
         let mode = tree_mode(q.tree);
         let mut answers = Vec::new();

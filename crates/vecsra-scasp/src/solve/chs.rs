@@ -421,14 +421,19 @@ impl Machine {
             }
         }
         // 2. coinductive success
-        let top = self.anc_top_of(fun);
+        let walk = self.anc_walk(
+            fun,
+            match class {
+                Class::Const(k) => Some(k),
+                Class::Unkeyed | Class::Var => None,
+            },
+        );
         let cur_negc = self.cur_negc();
         let init: u32 = if neg { 1 } else { 0 };
-        let mut ai = top;
-        while ai != NONE {
+        let mut w = walk;
+        while let Some(ai) = w.next(&self.ancs) {
             let p = self.ancs[ai as usize];
             *work += 1;
-            ai = p.prev_same;
             // `not` ancestors strictly nearer than `p`.
             let n = init + cur_negc - p.negc;
             if neg && p.neg {
@@ -475,22 +480,20 @@ impl Machine {
                 }
             }
         }
-        let mut ai = top;
-        while ai != NONE {
+        let mut w = walk;
+        while let Some(ai) = w.next(&self.ancs) {
             let p = self.ancs[ai as usize];
             *work += 1;
-            ai = p.prev_same;
             if p.neg != neg && contra(self, p.atom) {
                 return Verdict::Fail;
             }
         }
         // 4. positive loop: ancestors nearer than the nearest `not` ancestor
         if !neg {
-            let mut ai = top;
-            while ai != NONE {
+            let mut w = walk;
+            while let Some(ai) = w.next(&self.ancs) {
                 let p = self.ancs[ai as usize];
                 *work += 1;
-                ai = p.prev_same;
                 if p.neg || p.negc != cur_negc {
                     break;
                 }
@@ -510,11 +513,10 @@ impl Machine {
                     return Verdict::Fail;
                 }
             }
-            let mut ai = top;
-            while ai != NONE {
+            let mut w = walk;
+            while let Some(ai) = w.next(&self.ancs) {
                 let p = self.ancs[ai as usize];
                 *work += 1;
-                ai = p.prev_same;
                 if p.neg != neg && !self.differ(atom, p.atom) {
                     return Verdict::Fail;
                 }
@@ -528,11 +530,10 @@ impl Machine {
                     self.differ_or_undo(atom, e);
                 }
             }
-            let mut ai = top;
-            while ai != NONE {
+            let mut w = walk;
+            while let Some(ai) = w.next(&self.ancs) {
                 let p = self.ancs[ai as usize];
                 *work += 1;
-                ai = p.prev_same;
                 if !p.neg && self.unifiable_constrained(atom, p.atom) {
                     self.differ_or_undo(atom, p.atom);
                 }

@@ -271,9 +271,60 @@ pub struct Anc {
     pub prev_same: u32,
     /// Number of `not` ancestors from the root down to this one, itself included.
     pub negc: u32,
+    /// Number of ancestors from the root down to this one, itself included.
+    pub depth: u32,
     /// The ground hash of the atom when it was ground at its checks (reused when the goal
     /// is logged at its exit).
     pub gh: Option<u64>,
+    /// [`crate::term::Heap::atomic_key`] of the first argument when pushed (`None`: not a
+    /// constant, or arity 0).
+    pub key: Option<u64>,
+    /// The nearest ancestor above this one with the same functor and the same `key`, or
+    /// [`NONE`]: a goal whose first argument is a constant `k` can only meet ancestors
+    /// keyed `k` or unkeyed (see [`AncWalk`]).
+    pub prev_key: u32,
+}
+
+/// The ancestors of one functor a check visits, nearest first: all of them (`prev_same`),
+/// or, for a goal whose first argument is a constant, the merge of the ancestors keyed by
+/// that constant and the unkeyed ones (`prev_key`). An ancestor whose first argument was a
+/// different constant when pushed still has it, so it is neither identical to, a variant
+/// of, unifiable with nor subsuming the goal, and `differ` with it changes nothing: the
+/// checks skip it with the same verdicts, and a deep recursion over distinct constants
+/// costs one visit per check instead of one per ancestor.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct AncWalk {
+    /// Next ancestor of the keyed chain (or of the whole chain when `all`).
+    a: u32,
+    /// Next ancestor of the unkeyed chain.
+    b: u32,
+    all: bool,
+}
+
+impl AncWalk {
+    /// The next ancestor, nearest first.
+    #[inline]
+    pub(crate) fn next(&mut self, ancs: &[Anc]) -> Option<u32> {
+        if self.all {
+            let i = self.a;
+            if i == NONE {
+                return None;
+            }
+            self.a = ancs[i as usize].prev_same;
+            return Some(i);
+        }
+        // indices grow with depth, so the larger one is the nearer ancestor
+        let pick_a = match (self.a, self.b) {
+            (NONE, NONE) => return None,
+            (NONE, _) => false,
+            (_, NONE) => true,
+            (a, b) => a > b,
+        };
+        let i = if pick_a { self.a } else { self.b };
+        let n = ancs[i as usize].prev_key;
+        if pick_a { self.a = n } else { self.b = n }
+        Some(i)
+    }
 }
 
 /// Kind of a proved-log entry.
@@ -416,6 +467,8 @@ pub struct Limits {
     pub cancel: Option<Arc<AtomicBool>>,
     /// Maximum number of heap cells (memory cap).
     pub max_cells: Option<usize>,
+    /// Maximum depth of the proof: user goals open on the current ancestor chain.
+    pub max_depth: Option<u32>,
 }
 
 /// Why solving stopped.
@@ -487,8 +540,11 @@ pub struct Machine {
     pub(crate) rels: crate::solve::chs::RelTable,
     /// The nearest ancestor of each functor on the current chain.
     pub(crate) anc_top: Vec<u32>,
-    /// Undo log of `anc_top`: (functor, previous value).
-    pub(crate) anc_undo: Vec<(FunId, u32)>,
+    /// Undo log of `anc_top` and `anc_key_top`: (functor, previous value, key, previous
+    /// value of the keyed top).
+    pub(crate) anc_undo: Vec<(FunId, u32, Option<u64>, u32)>,
+    /// The nearest ancestor of each functor and first-argument key ([`Anc::key`]).
+    pub(crate) anc_key_top: rustc_hash::FxHashMap<(FunId, Option<u64>), u32>,
     /// The justification log.
     pub events: Vec<Event>,
     pub(crate) fctx: Vec<ForallCtx>,
@@ -551,6 +607,7 @@ impl Machine {
             rels: Default::default(),
             anc_top: Vec::new(),
             anc_undo: Vec::new(),
+            anc_key_top: Default::default(),
             events: Vec::with_capacity(1024),
             fctx: Vec::new(),
             findalls: Vec::new(),
@@ -657,8 +714,9 @@ impl Machine {
             }
         }
         while self.anc_undo.len() > s.anc_undo as usize {
-            let (f, old) = self.anc_undo.pop().expect("anc undo entry");
+            let (f, old, key, old_key) = self.anc_undo.pop().expect("anc undo entry");
             self.set_anc_top(f, old);
+            self.set_anc_key_top(f, key, old_key);
         }
         self.events.truncate(s.events as usize);
         self.fctx.truncate(s.fctx as usize);
@@ -751,6 +809,35 @@ impl Machine {
         self.anc_top[i] = v;
     }
 
+    fn set_anc_key_top(&mut self, f: FunId, key: Option<u64>, v: u32) {
+        if v == NONE {
+            self.anc_key_top.remove(&(f, key));
+        } else {
+            self.anc_key_top.insert((f, key), v);
+        }
+    }
+
+    fn anc_key_top_of(&self, f: FunId, key: Option<u64>) -> u32 {
+        self.anc_key_top.get(&(f, key)).copied().unwrap_or(NONE)
+    }
+
+    /// The ancestors of functor `f` that a check of a goal whose first argument has key
+    /// `key` ([`crate::term::Heap::atomic_key`]) must visit.
+    pub(crate) fn anc_walk(&self, f: FunId, key: Option<u64>) -> AncWalk {
+        match key {
+            Some(_) => AncWalk {
+                a: self.anc_key_top_of(f, key),
+                b: self.anc_key_top_of(f, None),
+                all: false,
+            },
+            None => AncWalk {
+                a: self.anc_top_of(f),
+                b: NONE,
+                all: true,
+            },
+        }
+    }
+
     /// The nearest ancestor of functor `f` on the current chain, or [`NONE`].
     #[inline]
     pub(crate) fn anc_top_of(&self, f: FunId) -> u32 {
@@ -762,6 +849,9 @@ impl Machine {
         let anc = self.ancs.len() as u32;
         let prev_same = self.anc_top_of(fun);
         let negc = self.cur_negc() + u32::from(neg);
+        let key = self.first_arg_key(atom);
+        let prev_key = self.anc_key_top_of(fun, key);
+        let depth = self.cur_depth() + 1;
         self.ancs.push(Anc {
             atom,
             fun,
@@ -770,11 +860,15 @@ impl Machine {
             parent: self.cur_anc,
             prev_same,
             negc,
+            depth,
             gh: None,
+            key,
+            prev_key,
         });
         self.cur_anc = anc;
-        self.anc_undo.push((fun, prev_same));
+        self.anc_undo.push((fun, prev_same, key, prev_key));
         self.set_anc_top(fun, anc);
+        self.set_anc_key_top(fun, key, anc);
         anc
     }
 
@@ -783,8 +877,29 @@ impl Machine {
         let a = self.ancs[anc as usize];
         debug_assert_eq!(self.cur_anc, anc, "ancestors leave in stack order");
         self.cur_anc = a.parent;
-        self.anc_undo.push((a.fun, anc));
+        self.anc_undo.push((a.fun, anc, a.key, anc));
         self.set_anc_top(a.fun, a.prev_same);
+        self.set_anc_key_top(a.fun, a.key, a.prev_key);
+    }
+
+    /// [`crate::term::Heap::atomic_key`] of the first argument of `atom` (`None` for an
+    /// atom of arity 0 or a first argument that is not a constant).
+    pub(crate) fn first_arg_key(&self, atom: Addr) -> Option<u64> {
+        let d = self.heap.deref(atom);
+        match self.heap.cell(d) {
+            Cell::Fun(_) => self.heap.atomic_key(d + 1),
+            _ => None,
+        }
+    }
+
+    /// Depth of the current ancestor chain.
+    #[inline]
+    pub(crate) fn cur_depth(&self) -> u32 {
+        if self.cur_anc == NONE {
+            0
+        } else {
+            self.ancs[self.cur_anc as usize].depth
+        }
     }
 
     /// `not` ancestors on the current chain.
@@ -870,6 +985,11 @@ impl Machine {
         }
         if let Some(mc) = l.max_cells
             && self.heap.cells.len() > mc
+        {
+            return Some(Stop::Limit);
+        }
+        if let Some(md) = l.max_depth
+            && self.cur_depth() > md
         {
             return Some(Stop::Limit);
         }
