@@ -19,9 +19,9 @@ use vecsra_scasp::solve::{ForallAlgo, Limits};
 #[global_allocator]
 static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
-/// Stack of the worker thread: reading, compiling and printing walk terms recursively, so
-/// deep (but bounded, see `syntax::parser::MAX_TERM_DEPTH`) input needs more than the
-/// default 8 MB. Only touched pages are committed.
+/// Stack of the worker thread. The recursive walks over terms grow their stack on the heap
+/// when it runs low (`vecsra_scasp::stack`), so this only sets where they start doing so.
+/// Only touched pages are committed.
 const STACK_BYTES: usize = 1 << 30;
 
 fn main() -> ExitCode {

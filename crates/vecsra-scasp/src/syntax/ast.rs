@@ -304,3 +304,24 @@ impl ReadClause {
             .unwrap_or("_")
     }
 }
+
+/// Drops deep terms without recursion: the arguments of a compound are moved onto a
+/// work list before the compound itself goes, so a term nested a million deep (a long
+/// list) is freed in a loop on any thread's stack.
+impl Drop for Term {
+    fn drop(&mut self) {
+        let Term::Compound(_, args) = self else {
+            return;
+        };
+        if args.iter().all(|a| !matches!(a, Term::Compound(..))) {
+            return;
+        }
+        let mut work: Vec<Term> = std::mem::take(args);
+        while let Some(mut t) = work.pop() {
+            if let Term::Compound(_, a) = &mut t {
+                work.append(a);
+            }
+            // `t` now has no arguments: dropping it recurses no further
+        }
+    }
+}

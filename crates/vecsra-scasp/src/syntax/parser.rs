@@ -235,19 +235,18 @@ pub fn read_term(file: &str, src: &str) -> Result<ReadClause, Diagnostic> {
 }
 
 // DIVERGENCE: the oracle is bounded only by the Prolog stacks; the engine rejects clauses
-// beyond the limits below with a syntax error so that no input can crash it.
+// beyond the limits below with a syntax error. They are far above what any phase needs:
+// every recursive walk grows its stack on the heap (`crate::stack::grow`), so the limits
+// only bound memory.
 
 /// Maximum nesting of the parser's recursion (brackets, compound arguments, prefix
-/// operators). Deeper input is a syntax error, so no input can overflow the stack of a
-/// thread with the default 2 MB, even in a debug build (about 4 KB per level there).
-/// Chains of one operator (`a, b, c`) and lists are read in loops and do not count.
+/// operators). Chains of one operator (`a, b, c`) and lists are read in loops.
 pub const MAX_DEPTH: u32 = 10_000_000;
 
-/// Maximum depth of a term read (lists and left-nested operators `1+1+...` included):
-/// later stages walk terms recursively.
+/// Maximum depth of a term read (lists and left-nested operators `1+1+...` included).
 pub const MAX_TERM_DEPTH: usize = 10_000_000;
 
-/// Maximum length of an operator chain (`a,b,c,...`, `1+1+...`) and of a list.
+/// Maximum length of an operator chain (`a,b,c,...`, `1+1+...`).
 pub const MAX_CHAIN: usize = 10_000_000;
 
 /// Maximum number of list elements.
@@ -756,7 +755,9 @@ mod depth_tests {
     use super::*;
 
     #[test]
-    fn deep_nesting_is_an_error_not_a_crash() {
+    fn deep_nesting_reads_on_a_small_stack() {
+        // the test thread has the default 2 MB stack: reading grows it on the heap
+        // (`stack::grow`) and dropping a term does not recurse (`ast::Term`'s `Drop`)
         for open in ["f(", "(", "[", "- "] {
             let close = match open {
                 "f(" | "(" => ")",
@@ -765,14 +766,14 @@ mod depth_tests {
             };
             let src = format!("p({}a{}).", open.repeat(100_000), close.repeat(100_000));
             let (c, e) = read_clauses("deep.pl", &src);
-            assert!(c.is_empty() && e.len() == 1, "{open}");
+            assert!(c.len() == 1 && e.is_empty(), "{open}: {e:?}");
         }
         let src = format!("p(X) :- X = {}.", vec!["1"; 60_000].join("+"));
         let (c, e) = read_clauses("deep.pl", &src);
-        assert!(c.is_empty() && e.len() == 1);
+        assert!(c.len() == 1 && e.is_empty(), "{e:?}");
         let src = format!("p :- {}.", vec!["q"; 60_000].join(","));
         let (c, e) = read_clauses("deep.pl", &src);
-        assert!(c.is_empty() && e.len() == 1);
+        assert!(c.len() == 1 && e.is_empty(), "{e:?}");
     }
 
     #[test]

@@ -1,0 +1,225 @@
+//! Stress tests of the `vecsra-scasp` binary on input-sized structures (issue 14, item 5):
+//! a list of 100,000 elements and a term nested 100,000 deep are read, compiled, solved and
+//! printed (plain, `--tree`, `--human`); a recursion a million levels deep and a `not` over
+//! a deep chain end with the resource-limit error of the default limits (`--max-depth`);
+//! a user-defined `forall/2` compiles. Each runs the built binary in a child process, so a
+//! stack overflow (SIGABRT/SIGSEGV) shows as a failure: every test asserts an exit *code*
+//! and the answer or error text. The child has a hang guard (minutes, far above the
+//! seconds these take), which only turns a hang into a failure and times nothing.
+
+use std::io::Write;
+use std::path::PathBuf;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// Hang guard for one run of the binary.
+const GUARD: Duration = Duration::from_secs(300);
+
+struct Run {
+    code: i32,
+    stdout: String,
+    stderr: String,
+}
+
+fn program_file(name: &str, text: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("vecsra-scasp-stress-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let p = dir.join(name);
+    std::fs::File::create(&p)
+        .and_then(|mut f| f.write_all(text.as_bytes()))
+        .expect("write program");
+    p
+}
+
+/// Runs the binary; fails the test if it ended by a signal or ran past [`GUARD`].
+fn run(args: &[&str], file: &PathBuf) -> Run {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_vecsra-scasp"))
+        .args(args)
+        .arg(file)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("start vecsra-scasp");
+    let start = Instant::now();
+    // read the pipes on threads so a large output cannot block the child
+    let mut out = child.stdout.take().expect("stdout");
+    let mut err = child.stderr.take().expect("stderr");
+    let t_out = std::thread::spawn(move || {
+        let mut s = String::new();
+        std::io::Read::read_to_string(&mut out, &mut s).map(|_| s)
+    });
+    let t_err = std::thread::spawn(move || {
+        let mut s = String::new();
+        std::io::Read::read_to_string(&mut err, &mut s).map(|_| s)
+    });
+    let status = loop {
+        if let Some(st) = child.try_wait().expect("wait") {
+            break st;
+        }
+        if start.elapsed() > GUARD {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("vecsra-scasp {args:?} {} hung (killed)", file.display());
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    let stdout = t_out.join().expect("join").expect("read stdout");
+    let stderr = t_err.join().expect("join").expect("read stderr");
+    let Some(code) = status.code() else {
+        use std::os::unix::process::ExitStatusExt;
+        panic!(
+            "vecsra-scasp {args:?} {} ended by signal {:?}; stderr tail: {}",
+            file.display(),
+            status.signal(),
+            tail(&stderr)
+        );
+    };
+    Run {
+        code,
+        stdout,
+        stderr,
+    }
+}
+
+fn tail(s: &str) -> &str {
+    let n = s.len().saturating_sub(2000);
+    let mut i = n;
+    while !s.is_char_boundary(i) {
+        i += 1;
+    }
+    &s[i..]
+}
+
+fn list_program(n: usize) -> String {
+    let items: Vec<String> = (0..n).map(|i| i.to_string()).collect();
+    format!(
+        "p([{}]).\nfirst([X|_], X).\n?- p(L), first(L, F).\n",
+        items.join(",")
+    )
+}
+
+fn nested_program(n: usize) -> String {
+    format!(
+        "p({}a{}).\nhead(f(X), X).\n?- p(T), head(T, S).\n",
+        "f(".repeat(n),
+        ")".repeat(n)
+    )
+}
+
+#[test]
+fn list_of_100000_elements_is_answered() {
+    let n = 100_000;
+    let f = program_file("list.pl", &list_program(n));
+    let r = run(&["-s1"], &f);
+    assert_eq!(r.code, 0, "stderr: {}", tail(&r.stderr));
+    assert!(r.stdout.contains("Answer 1"), "{}", tail(&r.stdout));
+    assert!(r.stdout.contains("F = 0"), "{}", tail(&r.stdout));
+    // the whole list is printed, last element included
+    let last = format!(",{}]", n - 1);
+    assert!(r.stdout.contains(&last), "{}", tail(&r.stdout));
+    for args in [["-s1", "--tree"], ["-s1", "--human"]] {
+        let r = run(&args, &f);
+        assert_eq!(r.code, 0, "{args:?}: {}", tail(&r.stderr));
+        assert!(r.stdout.contains(&last), "{args:?}: {}", tail(&r.stdout));
+    }
+}
+
+#[test]
+fn term_nested_100000_deep_is_answered() {
+    let n = 100_000;
+    let f = program_file("nested.pl", &nested_program(n));
+    for args in [
+        &["-s1"][..],
+        &["-s1", "--tree"][..],
+        &["-s1", "--human"][..],
+    ] {
+        let r = run(args, &f);
+        assert_eq!(r.code, 0, "{args:?}: {}", tail(&r.stderr));
+        assert!(r.stdout.contains("Answer 1"), "{args:?}: {}", tail(&r.stdout));
+        // `S` is the term one level down: n-1 `f(`s around `a`
+        let s_line = r
+            .stdout
+            .lines()
+            .find(|l| l.starts_with("S = "))
+            .unwrap_or_else(|| panic!("{args:?}: no binding of S: {}", tail(&r.stdout)));
+        let expected = format!("S = {}a{}", "f(".repeat(n - 1), ")".repeat(n - 1));
+        assert!(s_line == expected, "{args:?}: wrong S ({} bytes)", s_line.len());
+    }
+}
+
+#[test]
+fn nested_term_in_json_is_answered() {
+    // JSON is indented per level (as the reference writes it), so its size grows with the
+    // square of the depth: a shallower term keeps the output small.
+    let n = 2_000;
+    let f = program_file("nested_json.pl", &nested_program(n));
+    let r = run(&["-s1", "--json"], &f);
+    assert_eq!(r.code, 0, "{}", tail(&r.stderr));
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).expect("one JSON document");
+    assert_eq!(v["answers"].as_array().map(|a| a.len()), Some(1));
+}
+
+#[test]
+fn recursion_a_million_levels_deep_stops_at_the_depth_limit() {
+    let f = program_file(
+        "rec.pl",
+        "c(0).\nc(N) :- N > 0, M is N-1, c(M).\n?- c(1000000).\n",
+    );
+    let r = run(&[], &f);
+    assert_eq!(r.code, 1, "stdout: {}", tail(&r.stdout));
+    assert!(
+        r.stderr.contains("resource limit reached"),
+        "{}",
+        tail(&r.stderr)
+    );
+    assert!(!r.stdout.contains("Answer 1"));
+    // within a raised limit the same recursion (here 20,000 deep) is answered
+    let f = program_file(
+        "rec20k.pl",
+        "c(0).\nc(N) :- N > 0, M is N-1, c(M).\n?- c(20000).\n",
+    );
+    let r = run(&["-s1"], &f);
+    assert_eq!(r.code, 0, "{}", tail(&r.stderr));
+    assert!(r.stdout.contains("c(20000)"), "{}", tail(&r.stdout));
+}
+
+#[test]
+fn not_over_a_deep_chain_stops_at_the_depth_limit() {
+    let f = program_file(
+        "notchain.pl",
+        "q(N) :- N > 0, M is N-1, q(M).\n?- not q(1000000).\n",
+    );
+    let r = run(&[], &f);
+    assert_eq!(r.code, 1, "stdout: {}", tail(&r.stdout));
+    assert!(
+        r.stderr.contains("resource limit reached"),
+        "{}",
+        tail(&r.stderr)
+    );
+    // a shorter chain is answered: `q(N)` fails for every N (no base case)
+    let f = program_file(
+        "notchain5k.pl",
+        "q(N) :- N > 0, M is N-1, q(M).\n?- not q(5000).\n",
+    );
+    let r = run(&["-s1"], &f);
+    assert_eq!(r.code, 0, "{}", tail(&r.stderr));
+    assert!(r.stdout.contains("not q(5000)"), "{}", tail(&r.stdout));
+}
+
+#[test]
+fn user_defined_forall_compiles() {
+    // used to recurse without end in the compiler (SIGABRT); the reference: no models
+    let f = program_file(
+        "forall.pl",
+        "p :- forall(a,b). forall(A,B) :- q. q. ?- p.\n",
+    );
+    let r = run(&["-s0"], &f);
+    assert_eq!(r.code, 0, "{}", tail(&r.stderr));
+    assert!(r.stderr.contains("No models"), "{}", r.stderr);
+    // with `b` true, `forall(a, b)` holds: `a` quantifies nothing
+    let f = program_file("forall2.pl", "p :- forall(a,b). a. b. ?- p.\n");
+    let r = run(&["-s0"], &f);
+    assert_eq!(r.code, 0, "{}", tail(&r.stderr));
+    assert!(r.stdout.contains("Answer 1"), "{}", r.stdout);
+}
