@@ -157,9 +157,23 @@ pub fn parse_query(name: &str, src: &str) -> Result<Query, Diagnostic> {
     }
     Ok(Query {
         goals: out,
-        var_names: rc.var_names,
+        var_names: name_anonymous(rc.var_names),
         pos: rc.pos,
     })
+}
+
+/// Names the anonymous variables of a query `_V0`, `_V1`, ... in the order they occur, as
+/// the reference's reader does (`bind_anon/2`), so that the query, the model and the
+/// bindings show them by name (`_V0 = unloaded`).
+pub(crate) fn name_anonymous(mut names: Vec<Arc<str>>) -> Vec<Arc<str>> {
+    let mut i = 0;
+    for n in names.iter_mut() {
+        if &**n == "_" {
+            *n = Arc::from(format!("_V{i}"));
+            i += 1;
+        }
+    }
+    names
 }
 
 /// The fact clause `rc` is, as [`parse_program_with`] would add it to a program's rules
@@ -242,7 +256,7 @@ impl Builder<'_> {
                 }
                 self.prog.query = Some(Query {
                     goals: lits,
-                    var_names: rc.var_names.clone(),
+                    var_names: name_anonymous(rc.var_names.clone()),
                     pos,
                 });
             }

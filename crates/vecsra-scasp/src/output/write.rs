@@ -85,9 +85,11 @@ pub fn write_term(t: &Term, prec: u32, o: &WriteOpts<'_>) -> String {
     let mut w = Writer {
         out: String::new(),
         o,
+        fresh: false,
+        spaces: Vec::new(),
     };
     w.term(t, prec, false);
-    w.out
+    w.finish()
 }
 
 /// The text of atom `name` as `writeq` prints it.
@@ -241,11 +243,41 @@ fn class_of(c: char) -> Class {
 struct Writer<'a, 'b> {
     out: String,
     o: &'a WriteOpts<'b>,
+    /// The next [`Writer::emit`] starts an operand whose space is decided by its prefix
+    /// operator: no glue space.
+    fresh: bool,
+    /// Byte offsets of `out` where a space goes in (ascending): a prefix operator decides
+    /// on the space before its operand after writing the operand in place, and the spaces
+    /// go in at the end in one pass (inserting each at once would copy the rest of the
+    /// text, quadratic in a chain `- - - ... 1`).
+    spaces: Vec<usize>,
 }
 
 impl Writer<'_, '_> {
+    /// The text, with the pending spaces in.
+    fn finish(self) -> String {
+        if self.spaces.is_empty() {
+            return self.out;
+        }
+        let mut spaces = self.spaces;
+        spaces.sort_unstable();
+        let mut res = String::with_capacity(self.out.len() + spaces.len());
+        let mut from = 0;
+        for at in spaces {
+            res.push_str(&self.out[from..at]);
+            res.push(' ');
+            from = at;
+        }
+        res.push_str(&self.out[from..]);
+        res
+    }
+
     /// Appends a token, inserting a space when it would glue with the previous one.
     fn emit(&mut self, s: &str) {
+        if std::mem::take(&mut self.fresh) {
+            self.out.push_str(s);
+            return;
+        }
         if let (Some(last), Some(first)) = (self.out.chars().last(), s.chars().next()) {
             let (a, b) = (class_of(last), class_of(first));
             if a == b && a != Class::Other {
@@ -373,20 +405,25 @@ impl Writer<'_, '_> {
                 self.emit("(");
             }
             self.atom(name);
-            // write the operand separately to decide on the space
-            let mut sub = Writer {
-                out: String::new(),
-                o: self.o,
-            };
-            sub.term(&args[0], def.right_max(), true);
-            let s = sub.out;
-            let first = s.chars().next().unwrap_or(' ');
+            // write the operand in place as if on its own, then decide on the space
+            let last = self.out.chars().last();
+            let start = self.out.len();
+            self.fresh = true;
+            self.term(&args[0], def.right_max(), true);
+            self.fresh = false;
+            let first = self.out[start..].chars().next().unwrap_or(' ');
             let num_operand = matches!(args[0], Term::Num(_)) || first.is_ascii_digit();
-            if first == '(' || ((name == "-" || name == "+") && num_operand) {
-                self.out.push(' ');
-                self.out.push_str(&s);
+            let space = if first == '(' || ((name == "-" || name == "+") && num_operand) {
+                true
             } else {
-                self.emit(&s);
+                // what `emit` does between two tokens
+                last.is_some_and(|l| {
+                    let (a, b) = (class_of(l), class_of(first));
+                    a == b && a != Class::Other
+                })
+            };
+            if space && start < self.out.len() {
+                self.spaces.push(start);
             }
             if open {
                 self.out.push(')');

@@ -77,16 +77,20 @@ impl Machine {
         }
         let fun = match self.heap.cell(d) {
             Cell::Fun(f) => f,
+            // no functor, so no predicate and no dual: the call fails either way
             Cell::Atom(s) => match prog.symbols.lookup_functor(s, 0) {
                 Some(f) => f,
-                None => return neg,
+                None => return false,
             },
             _ => return false,
         };
         let pol = if neg { Polarity::Neg } else { Polarity::Pos };
+        // As the reference: `call(not G)` and `not call(G)` solve `not G` as a user
+        // predicate, which fails where the program has no dual of `G` (a predicate that
+        // appears only inside `call/1`), as `call(G)` fails where it has no clauses.
         match prog.lookup_pred(fun, pol) {
             Some(pid) => self.call_user(pid, d, next),
-            None => neg,
+            None => false,
         }
     }
 

@@ -249,6 +249,12 @@ pub const MAX_TERM_DEPTH: usize = 10_000_000;
 /// Maximum length of an operator chain (`a,b,c,...`, `1+1+...`).
 pub const MAX_CHAIN: usize = 10_000_000;
 
+/// Maximum number of goals in one conjunction `a, b, c, ...`: the dual of a clause with a
+/// body of `n` goals has about `n²/2` goals (each dual clause repeats the goals before the
+/// one it negates), so a longer body is refused with a clear error instead of compiling for
+/// minutes.
+pub const MAX_CONJ: usize = 1_000;
+
 /// Maximum number of list elements.
 pub const MAX_LIST: usize = 10_000_000;
 
@@ -413,6 +419,12 @@ impl<'a> Parser<'a> {
                         operands.push(r);
                         if operands.len() > MAX_CHAIN {
                             return Err(self.err_here("Term too deep (operator chain too long)"));
+                        }
+                        if operands.len() > MAX_CONJ && names[0] == "," {
+                            return Err(self.err_here(&format!(
+                                "Conjunction too long (more than {MAX_CONJ} goals; its dual \
+                                 would repeat them quadratically)"
+                            )));
                         }
                         let next = match self.peek_tok() {
                             Some(Tok::Name(n)) | Some(Tok::QName(n)) => Some(n.as_str()),
@@ -771,7 +783,12 @@ mod depth_tests {
         let src = format!("p(X) :- X = {}.", vec!["1"; 60_000].join("+"));
         let (c, e) = read_clauses("deep.pl", &src);
         assert!(c.len() == 1 && e.is_empty(), "{e:?}");
+        // a long conjunction is refused (its dual is quadratic), clearly and at once
         let src = format!("p :- {}.", vec!["q"; 60_000].join(","));
+        let (c, e) = read_clauses("deep.pl", &src);
+        assert!(c.is_empty() && e.len() == 1, "{e:?}");
+        assert!(format!("{e:?}").contains("Conjunction too long"), "{e:?}");
+        let src = format!("p :- {}.", vec!["q"; MAX_CONJ].join(","));
         let (c, e) = read_clauses("deep.pl", &src);
         assert!(c.len() == 1 && e.is_empty(), "{e:?}");
     }
