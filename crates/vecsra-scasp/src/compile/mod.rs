@@ -799,14 +799,21 @@ impl Lower<'_> {
                 let mut cur = g;
                 loop {
                     match cur {
-                        // A first argument that is not a variable quantifies nothing (the
-                        // reference collects it as a "variable" that nothing shares):
-                        // `forall(a, G)` proves `G`. Peeling it here also keeps `cur` from
-                        // being this same forall again (which recursed without end).
+                        // A first argument that is not a variable stands for its variables,
+                        // as in the reference (which copies it with the goal as if it were
+                        // the variable): `forall(f(X, Y), G)` quantifies `X` and `Y`, and
+                        // `forall(a, G)` just proves `G`. Peeling it here also keeps `cur`
+                        // from being this same forall again (which recursed without end).
                         Term::Compound(n, a) if &**n == "forall" && a.len() == 2 => {
-                            if let Term::Var(v) = &a[0] {
+                            let mut tvars = Vec::new();
+                            a[0].for_each_var(&mut |v| {
+                                if !tvars.contains(&v) {
+                                    tvars.push(v);
+                                }
+                            });
+                            for v in tvars {
                                 let n = slots.len() as u32;
-                                vars.push(*slots.entry(*v).or_insert(VarSlot(n)));
+                                vars.push(*slots.entry(v).or_insert(VarSlot(n)));
                             }
                             cur = &a[1];
                         }
