@@ -50,6 +50,18 @@ impl ClpState {
                     let xd = heap.deref(x);
                     if matches!(heap.cell(xd), Cell::Ref(_)) {
                         let n = crate::syntax::ast::Number::rational(v);
+                        // a value the variable's disequalities exclude (`X \= 1, X #= 1`)
+                        // fails, as the reference's attribute hook does on unification
+                        let excluded = heap.excl(xd).iter().any(|&e| {
+                            heap.number(e).is_some_and(|r| {
+                                let m = r.to_number();
+                                !matches!(m, crate::syntax::ast::Number::Float(_))
+                                    && crate::term::compare_numbers(&m, &n).is_eq()
+                            })
+                        });
+                        if excluded {
+                            return false;
+                        }
                         let c = heap.num_cell(&n);
                         heap.note_bind(xd);
                         heap.cells[xd as usize] = c;
