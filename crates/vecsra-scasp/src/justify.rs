@@ -125,42 +125,42 @@ impl Literal {
 
 /// Standard order of owned terms; variables compare by `var_key`.
 pub fn compare_terms(a: &Term, b: &Term, var_key: &dyn Fn(VarId) -> u32) -> Ordering {
-        crate::stack::grow(|| {
-    fn rank(t: &Term) -> u8 {
-        match t {
-            Term::Var(_) => 0,
-            Term::Num(_) => 1,
-            Term::Atom(_) => 3,
-            Term::Str(_) => 4,
-            Term::Compound(..) => 5,
+    crate::stack::grow(|| {
+        fn rank(t: &Term) -> u8 {
+            match t {
+                Term::Var(_) => 0,
+                Term::Num(_) => 1,
+                Term::Atom(_) => 3,
+                Term::Str(_) => 4,
+                Term::Compound(..) => 5,
+            }
         }
-    }
-    let (ra, rb) = (rank(a), rank(b));
-    if ra != rb {
-        return ra.cmp(&rb);
-    }
-    match (a, b) {
-        (Term::Var(x), Term::Var(y)) => var_key(*x).cmp(&var_key(*y)),
-        (Term::Num(x), Term::Num(y)) => crate::arith::standard_order(x, y),
-        (Term::Atom(x), Term::Atom(y)) => x.cmp(y),
-        (Term::Str(x), Term::Str(y)) => x.cmp(y),
-        (Term::Compound(f, xs), Term::Compound(g, ys)) => xs
-            .len()
-            .cmp(&ys.len())
-            .then_with(|| f.cmp(g))
-            .then_with(|| {
-                for (x, y) in xs.iter().zip(ys) {
-                    let o = compare_terms(x, y, var_key);
-                    if o != Ordering::Equal {
-                        return o;
+        let (ra, rb) = (rank(a), rank(b));
+        if ra != rb {
+            return ra.cmp(&rb);
+        }
+        match (a, b) {
+            (Term::Var(x), Term::Var(y)) => var_key(*x).cmp(&var_key(*y)),
+            (Term::Num(x), Term::Num(y)) => crate::arith::standard_order(x, y),
+            (Term::Atom(x), Term::Atom(y)) => x.cmp(y),
+            (Term::Str(x), Term::Str(y)) => x.cmp(y),
+            (Term::Compound(f, xs), Term::Compound(g, ys)) => xs
+                .len()
+                .cmp(&ys.len())
+                .then_with(|| f.cmp(g))
+                .then_with(|| {
+                    for (x, y) in xs.iter().zip(ys) {
+                        let o = compare_terms(x, y, var_key);
+                        if o != Ordering::Equal {
+                            return o;
+                        }
                     }
-                }
-                Ordering::Equal
-            }),
-        _ => Ordering::Equal,
-    }
-})
-    }
+                    Ordering::Equal
+                }),
+            _ => Ordering::Equal,
+        }
+    })
+}
 
 /// Strips the classical-negation prefix of a predicate name: `'-p'` → `p`.
 pub fn classical_name(name: &str) -> Option<&str> {
@@ -305,8 +305,7 @@ impl Builder<'_> {
     }
 
     fn tpl_term(&mut self, t: &TermTpl, env: Addr) -> Term {
-        crate::stack::grow(|| {
-        match t {
+        crate::stack::grow(|| match t {
             TermTpl::Var(s) => self
                 .m
                 .heap
@@ -323,8 +322,7 @@ impl Builder<'_> {
                 let args = args.iter().map(|a| self.tpl_term(a, env)).collect();
                 Term::Compound(name, args)
             }
-        }
-    })
+        })
     }
 
     fn atom_tpl_term(&mut self, pid: PredId, args: &[TermTpl], env: Addr) -> Term {
@@ -342,8 +340,7 @@ impl Builder<'_> {
 
     /// A body goal template as a term (`not p(..)` as `not(p(..))`, raw names).
     fn goal_tpl_term(&mut self, g: &GoalTpl, env: Addr) -> Term {
-        crate::stack::grow(|| {
-        match g {
+        crate::stack::grow(|| match g {
             GoalTpl::Call(pid, args) => self.atom_tpl_term(*pid, args, env),
             GoalTpl::Not(pid, args) => {
                 let a = self.atom_tpl_term(*pid, args, env);
@@ -395,8 +392,7 @@ impl Builder<'_> {
                 }
                 t
             }
-        }
-    })
+        })
     }
 }
 
@@ -532,42 +528,42 @@ pub fn build_answer(m: &Machine) -> OwnedAnswer {
 }
 
 fn collect_model(prog: &CompiledProgram, n: &Node, out: &mut Vec<(Literal, Term)>) {
-        crate::stack::grow(|| {
-    if n.kind == NodeKind::Goal
-        && let Some(pid) = n.pred
-    {
-        let pred = prog.pred(pid);
-        let name = prog.symbols.fun_name(pred.fun);
-        let keep = (!n.neg || pred.is_user)
-            && !n.nmr
-            && !name.starts_with("o_")
-            && !name.ends_with('$')
-            && name != "abducible";
-        if keep {
-            let (classical, atom) = match classical_name(name) {
-                Some(base) => (true, rename(&n.term, base)),
-                None => (false, n.term.clone()),
-            };
-            let raw = if n.neg {
-                Term::Compound(Arc::from("not"), vec![n.term.clone()])
-            } else {
-                n.term.clone()
-            };
-            out.push((
-                Literal {
-                    neg: n.neg,
-                    classical,
-                    atom,
-                },
-                raw,
-            ));
+    crate::stack::grow(|| {
+        if n.kind == NodeKind::Goal
+            && let Some(pid) = n.pred
+        {
+            let pred = prog.pred(pid);
+            let name = prog.symbols.fun_name(pred.fun);
+            let keep = (!n.neg || pred.is_user)
+                && !n.nmr
+                && !name.starts_with("o_")
+                && !name.ends_with('$')
+                && name != "abducible";
+            if keep {
+                let (classical, atom) = match classical_name(name) {
+                    Some(base) => (true, rename(&n.term, base)),
+                    None => (false, n.term.clone()),
+                };
+                let raw = if n.neg {
+                    Term::Compound(Arc::from("not"), vec![n.term.clone()])
+                } else {
+                    n.term.clone()
+                };
+                out.push((
+                    Literal {
+                        neg: n.neg,
+                        classical,
+                        atom,
+                    },
+                    raw,
+                ));
+            }
         }
-    }
-    for c in &n.children {
-        collect_model(prog, c, out);
-    }
-})
-    }
+        for c in &n.children {
+            collect_model(prog, c, out);
+        }
+    })
+}
 
 /// `t` with its principal functor renamed to `name`.
 pub fn rename(t: &Term, name: &str) -> Term {

@@ -509,16 +509,14 @@ fn strip_o(name: &str, _twin: bool) -> &str {
 
 /// Splits a `,`-conjunction into its conjuncts.
 pub fn flatten_conj(t: &Term, out: &mut Vec<Term>) {
-        crate::stack::grow(|| {
-    match t {
+    crate::stack::grow(|| match t {
         Term::Compound(n, a) if &**n == "," && a.len() == 2 => {
             flatten_conj(&a[0], out);
             flatten_conj(&a[1], out);
         }
         t => out.push(t.clone()),
-    }
-})
-    }
+    })
+}
 
 /// A head atom: callable, with `-p(..)` turned into `'-p'(..)`.
 fn head_atom(t: &Term) -> Option<Term> {
@@ -618,45 +616,45 @@ pub fn body_literal(t: &Term, pos: &SrcPos) -> Result<Term, Diagnostic> {
 
 /// The loader's term rewrites (see the module doc).
 pub fn rewrite(t: &Term, pos: &SrcPos, diags: &mut Vec<Diagnostic>) -> Term {
-        crate::stack::grow(|| {
-    match t {
-        Term::Atom(a) => Term::Atom(rewrite_atom(a)),
-        Term::Compound(n, args) => {
-            let args: Vec<Term> = args.iter().map(|a| rewrite(a, pos, diags)).collect();
-            if &**n == "/"
-                && args.len() == 2
-                && let (Term::Num(x), Term::Num(y)) = (&args[0], &args[1])
-                && let (Some(p), Some(q)) = (x.to_bigint(), y.to_bigint())
-            {
-                match Number::ratio(p, q) {
-                    Some(r) => return Term::Num(r),
-                    None => {
-                        // DIVERGENCE: the oracle's loader dies with a zero-division error
-                        // and a backtrace; the engine reports the clause instead.
-                        diags.push(unsupported(
+    crate::stack::grow(|| {
+        match t {
+            Term::Atom(a) => Term::Atom(rewrite_atom(a)),
+            Term::Compound(n, args) => {
+                let args: Vec<Term> = args.iter().map(|a| rewrite(a, pos, diags)).collect();
+                if &**n == "/"
+                    && args.len() == 2
+                    && let (Term::Num(x), Term::Num(y)) = (&args[0], &args[1])
+                    && let (Some(p), Some(q)) = (x.to_bigint(), y.to_bigint())
+                {
+                    match Number::ratio(p, q) {
+                        Some(r) => return Term::Num(r),
+                        None => {
+                            // DIVERGENCE: the oracle's loader dies with a zero-division error
+                            // and a backtrace; the engine reports the clause instead.
+                            diags.push(unsupported(
                                     pos,
                                     "s(CASP): integer division by zero in a term (the reference system crashes while loading)"
                                         .into(),
                                 ));
-                        return Term::Compound(n.clone(), args);
+                            return Term::Compound(n.clone(), args);
+                        }
                     }
                 }
+                let name = match &**n {
+                    ".=." => Arc::from("#="),
+                    ".<>." => Arc::from("#<>"),
+                    ".<." => Arc::from("#<"),
+                    ".>." => Arc::from("#>"),
+                    ".=<." => Arc::from("#=<"),
+                    ".>=." => Arc::from("#>="),
+                    _ => rewrite_atom(n),
+                };
+                Term::Compound(name, args)
             }
-            let name = match &**n {
-                ".=." => Arc::from("#="),
-                ".<>." => Arc::from("#<>"),
-                ".<." => Arc::from("#<"),
-                ".>." => Arc::from("#>"),
-                ".=<." => Arc::from("#=<"),
-                ".>=." => Arc::from("#>="),
-                _ => rewrite_atom(n),
-            };
-            Term::Compound(name, args)
+            t => t.clone(),
         }
-        t => t.clone(),
-    }
-})
-    }
+    })
+}
 
 fn rewrite_atom(a: &Arc<str>) -> Arc<str> {
     if &**a == QUOTED_NIL {

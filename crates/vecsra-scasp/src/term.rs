@@ -1292,56 +1292,56 @@ impl Heap {
         rename: &mut Option<FxHashMap<Addr, Addr>>,
     ) -> Addr {
         crate::stack::grow(|| {
-        let a = self.deref(a);
-        match self.cells[a as usize] {
-            Cell::Ref(_) => match rename {
-                Some(m) => {
-                    if let Some(&n) = m.get(&a) {
-                        n
-                    } else {
-                        let n = self.new_var();
-                        m.insert(a, n);
-                        n
+            let a = self.deref(a);
+            match self.cells[a as usize] {
+                Cell::Ref(_) => match rename {
+                    Some(m) => {
+                        if let Some(&n) = m.get(&a) {
+                            n
+                        } else {
+                            let n = self.new_var();
+                            m.insert(a, n);
+                            n
+                        }
                     }
+                    None => a,
+                },
+                Cell::Fun(f) => {
+                    let n = syms.fun_arity(f);
+                    let mut args = Vec::with_capacity(n as usize);
+                    for i in 0..n {
+                        let sub = self.copy_term(syms, a + 1 + i, rename);
+                        args.push(self.ref_cell(sub));
+                    }
+                    self.push_compound(f, &args)
                 }
-                None => a,
-            },
-            Cell::Fun(f) => {
-                let n = syms.fun_arity(f);
-                let mut args = Vec::with_capacity(n as usize);
-                for i in 0..n {
-                    let sub = self.copy_term(syms, a + 1 + i, rename);
-                    args.push(self.ref_cell(sub));
-                }
-                self.push_compound(f, &args)
+                c => self.push(c),
             }
-            c => self.push(c),
-        }
-    })
+        })
     }
 
     /// Converts the term at `a` to an owned [`Term`]; variables are numbered in order of
     /// first occurrence through `vars` (which collects their addresses).
     pub fn to_term<V: VarNames>(&self, syms: &Interner, a: Addr, vars: &mut V) -> Term {
         crate::stack::grow(|| {
-        let a = self.deref(a);
-        match self.cells[a as usize] {
-            Cell::Ref(_) => Term::Var(VarId(vars.var_id(a))),
-            Cell::Atom(s) => Term::Atom(syms.name_arc(s).clone()),
-            Cell::Int(i) => Term::Num(Number::Int(i)),
-            Cell::Float(f) => Term::Num(Number::Float(f)),
-            Cell::Num(i) => Term::Num(self.nums[i as usize].clone()),
-            Cell::Str(i) => Term::Str(self.strs[i as usize].clone()),
-            Cell::Fun(f) => {
-                let fu = syms.fun(f);
-                let args = (0..fu.arity)
-                    .map(|i| self.to_term(syms, a + 1 + i, vars))
-                    .collect();
-                Term::Compound(syms.name_arc(fu.sym).clone(), args)
+            let a = self.deref(a);
+            match self.cells[a as usize] {
+                Cell::Ref(_) => Term::Var(VarId(vars.var_id(a))),
+                Cell::Atom(s) => Term::Atom(syms.name_arc(s).clone()),
+                Cell::Int(i) => Term::Num(Number::Int(i)),
+                Cell::Float(f) => Term::Num(Number::Float(f)),
+                Cell::Num(i) => Term::Num(self.nums[i as usize].clone()),
+                Cell::Str(i) => Term::Str(self.strs[i as usize].clone()),
+                Cell::Fun(f) => {
+                    let fu = syms.fun(f);
+                    let args = (0..fu.arity)
+                        .map(|i| self.to_term(syms, a + 1 + i, vars))
+                        .collect();
+                    Term::Compound(syms.name_arc(fu.sym).clone(), args)
+                }
+                Cell::Ptr(h) => self.to_term(syms, h, vars),
             }
-            Cell::Ptr(h) => self.to_term(syms, h, vars),
-        }
-    })
+        })
     }
 
     /// Builds an owned term on the heap. Variables map through `vars` (created on first
@@ -1353,37 +1353,37 @@ impl Heap {
         vars: &mut FxHashMap<VarId, Addr>,
     ) -> Option<Addr> {
         crate::stack::grow(|| {
-        Some(match t {
-            Term::Var(v) => {
-                if let Some(&a) = vars.get(v) {
-                    a
-                } else {
-                    let a = self.new_var();
-                    vars.insert(*v, a);
-                    a
+            Some(match t {
+                Term::Var(v) => {
+                    if let Some(&a) = vars.get(v) {
+                        a
+                    } else {
+                        let a = self.new_var();
+                        vars.insert(*v, a);
+                        a
+                    }
                 }
-            }
-            Term::Atom(s) => {
-                let sym = syms.lookup(s)?;
-                self.push(Cell::Atom(sym))
-            }
-            Term::Num(n) => self.push_num(n),
-            Term::Str(s) => {
-                let c = self.str_cell(s);
-                self.push(c)
-            }
-            Term::Compound(name, args) => {
-                let sym = syms.lookup(name)?;
-                let f = syms.lookup_functor(sym, args.len() as u32)?;
-                let mut cells = Vec::with_capacity(args.len());
-                for x in args {
-                    let a = self.from_term(syms, x, vars)?;
-                    cells.push(self.ref_cell(a));
+                Term::Atom(s) => {
+                    let sym = syms.lookup(s)?;
+                    self.push(Cell::Atom(sym))
                 }
-                self.push_compound(f, &cells)
-            }
+                Term::Num(n) => self.push_num(n),
+                Term::Str(s) => {
+                    let c = self.str_cell(s);
+                    self.push(c)
+                }
+                Term::Compound(name, args) => {
+                    let sym = syms.lookup(name)?;
+                    let f = syms.lookup_functor(sym, args.len() as u32)?;
+                    let mut cells = Vec::with_capacity(args.len());
+                    for x in args {
+                        let a = self.from_term(syms, x, vars)?;
+                        cells.push(self.ref_cell(a));
+                    }
+                    self.push_compound(f, &cells)
+                }
+            })
         })
-    })
     }
 }
 

@@ -408,7 +408,11 @@ fn reference_suite_agreement() {
     let differs = listed(&known, "Differences");
 
     let all = programs(&test_dir);
-    let progs: Vec<String> = all.iter().filter(|p| !no_ref.contains(*p)).cloned().collect();
+    let progs: Vec<String> = all
+        .iter()
+        .filter(|p| !no_ref.contains(*p))
+        .cloned()
+        .collect();
 
     // expected models of the programs with a `.pass` file, in one swipl run
     let pass_of = |p: &str| test_dir.join(p).with_extension("pass");
@@ -545,9 +549,7 @@ fn reference_suite_agreement() {
         all.len(),
         all.len() - total
     );
-    println!(
-        "reference suite, stricter: {same_models} / {total} also have the same first model"
-    );
+    println!("reference suite, stricter: {same_models} / {total} also have the same first model");
     let _ = std::fs::remove_dir_all(&tmp);
     assert!(
         agree * 100 >= total * 95,

@@ -118,11 +118,9 @@ fn list_of_100000_elements_is_answered() {
     // the whole list is printed, last element included
     let last = format!(",{}]", n - 1);
     assert!(r.stdout.contains(&last), "{}", tail(&r.stdout));
-    for args in [["-s1", "--tree"]] {
-        let r = run(&args, &f);
-        assert_eq!(r.code, 0, "{args:?}: {}", tail(&r.stderr));
-        assert!(r.stdout.contains(&last), "{args:?}: {}", tail(&r.stdout));
-    }
+    let r = run(&["-s1", "--tree"], &f);
+    assert_eq!(r.code, 0, "--tree: {}", tail(&r.stderr));
+    assert!(r.stdout.contains(&last), "--tree: {}", tail(&r.stdout));
 }
 
 #[test]
@@ -132,7 +130,11 @@ fn term_nested_100000_deep_is_answered() {
     for args in [&["-s1"][..], &["-s1", "--tree"][..]] {
         let r = run(args, &f);
         assert_eq!(r.code, 0, "{args:?}: {}", tail(&r.stderr));
-        assert!(r.stdout.contains("Answer 1"), "{args:?}: {}", tail(&r.stdout));
+        assert!(
+            r.stdout.contains("Answer 1"),
+            "{args:?}: {}",
+            tail(&r.stdout)
+        );
         // `S` is the term one level down: n-1 `f(`s around `a`
         let s_line = r
             .stdout
@@ -141,7 +143,11 @@ fn term_nested_100000_deep_is_answered() {
             .map(|l| l.trim_end_matches(','))
             .unwrap_or_else(|| panic!("{args:?}: no binding of S: {}", tail(&r.stdout)));
         let expected = format!("S = {}a{}", "f(".repeat(n - 1), ")".repeat(n - 1));
-        assert!(s_line == expected, "{args:?}: wrong S ({} bytes)", s_line.len());
+        assert!(
+            s_line == expected,
+            "{args:?}: wrong S ({} bytes)",
+            s_line.len()
+        );
     }
 }
 

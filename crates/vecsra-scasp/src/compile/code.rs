@@ -52,13 +52,11 @@ pub enum TermTpl {
 impl TermTpl {
     /// True when the template contains no variable slot.
     pub fn is_ground(&self) -> bool {
-        crate::stack::grow(|| {
-        match self {
+        crate::stack::grow(|| match self {
             TermTpl::Var(_) => false,
             TermTpl::Compound(_, a) => a.iter().all(TermTpl::is_ground),
             _ => true,
-        }
-    })
+        })
     }
 }
 
@@ -567,18 +565,18 @@ pub fn fact_equations(head: &[TermTpl]) -> Option<Vec<(u32, TermTpl)>> {
     }
     fn remap(t: &TermTpl, map: &[(u32, u32)]) -> Option<TermTpl> {
         crate::stack::grow(|| {
-        Some(match t {
-            TermTpl::Var(s) => TermTpl::Var(VarSlot(map.iter().find(|(f, _)| *f == s.0)?.1)),
-            TermTpl::Compound(f, args) => {
-                let mut out = Vec::with_capacity(args.len());
-                for a in args {
-                    out.push(remap(a, map)?);
+            Some(match t {
+                TermTpl::Var(s) => TermTpl::Var(VarSlot(map.iter().find(|(f, _)| *f == s.0)?.1)),
+                TermTpl::Compound(f, args) => {
+                    let mut out = Vec::with_capacity(args.len());
+                    for a in args {
+                        out.push(remap(a, map)?);
+                    }
+                    TermTpl::Compound(*f, out)
                 }
-                TermTpl::Compound(*f, out)
-            }
-            t => t.clone(),
+                t => t.clone(),
+            })
         })
-    })
     }
     for (i, a) in head.iter().enumerate() {
         if let TermTpl::Compound(..) = a {

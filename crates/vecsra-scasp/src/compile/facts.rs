@@ -68,23 +68,23 @@ impl DualSkip {
 /// Hash of a ground template (`None` when it has variables or strings); must agree with
 /// the machine's hash of heap terms.
 pub(crate) fn hash_tpl(t: &TermTpl) -> Option<u64> {
-        crate::stack::grow(|| {
-    Some(match t {
-        TermTpl::Var(_) => return None,
-        TermTpl::Atom(s) => mix(1, s.0 as u64),
-        TermTpl::Num(Number::Int(i)) => mix(2, *i as u64),
-        TermTpl::Num(n) => mix(4, hash_number(n)),
-        TermTpl::Str(_) => return None,
-        TermTpl::Compound(f, args) => {
-            let mut h = mix(3, f.0 as u64);
-            for a in args {
-                h = mix(h, hash_tpl(a)?);
+    crate::stack::grow(|| {
+        Some(match t {
+            TermTpl::Var(_) => return None,
+            TermTpl::Atom(s) => mix(1, s.0 as u64),
+            TermTpl::Num(Number::Int(i)) => mix(2, *i as u64),
+            TermTpl::Num(n) => mix(4, hash_number(n)),
+            TermTpl::Str(_) => return None,
+            TermTpl::Compound(f, args) => {
+                let mut h = mix(3, f.0 as u64);
+                for a in args {
+                    h = mix(h, hash_tpl(a)?);
+                }
+                h
             }
-            h
-        }
+        })
     })
-})
-    }
+}
 
 /// The key a skippable row is skipped on: atoms and small integers only (their
 /// unifiability is identity of the key).

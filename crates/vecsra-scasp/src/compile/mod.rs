@@ -736,8 +736,7 @@ impl Lower<'_> {
     }
 
     fn tpl(&mut self, t: &Term, slots: &mut FxHashMap<VarId, VarSlot>) -> TermTpl {
-        crate::stack::grow(|| {
-        match t {
+        crate::stack::grow(|| match t {
             Term::Var(v) => {
                 let n = slots.len() as u32;
                 TermTpl::Var(*slots.entry(*v).or_insert(VarSlot(n)))
@@ -749,14 +748,11 @@ impl Lower<'_> {
                 let f = self.functor(n, args.len() as u32);
                 TermTpl::Compound(f, args.iter().map(|a| self.tpl(a, slots)).collect())
             }
-        }
-    })
+        })
     }
 
     fn args(&mut self, t: &Term, slots: &mut FxHashMap<VarId, VarSlot>) -> Vec<TermTpl> {
-        crate::stack::grow(|| {
-        t.args().iter().map(|a| self.tpl(a, slots)).collect()
-    })
+        crate::stack::grow(|| t.args().iter().map(|a| self.tpl(a, slots)).collect())
     }
 
     fn goal(&mut self, g: &Term, slots: &mut FxHashMap<VarId, VarSlot>) -> GoalTpl {

@@ -37,48 +37,50 @@ fn cmp_named(
     na: &[std::sync::Arc<str>],
     nb: &[std::sync::Arc<str>],
 ) -> Ordering {
-        crate::stack::grow(|| {
-    use crate::syntax::ast::Number;
-    fn rank(t: &Term) -> u8 {
-        match t {
-            Term::Var(_) => 0,
-            Term::Num(_) => 1,
-            Term::Atom(_) => 3,
-            Term::Str(_) => 4,
-            Term::Compound(..) => 5,
+    crate::stack::grow(|| {
+        use crate::syntax::ast::Number;
+        fn rank(t: &Term) -> u8 {
+            match t {
+                Term::Var(_) => 0,
+                Term::Num(_) => 1,
+                Term::Atom(_) => 3,
+                Term::Str(_) => 4,
+                Term::Compound(..) => 5,
+            }
         }
-    }
-    let name = |v: &VarId, n: &[std::sync::Arc<str>]| {
-        n.get(v.0 as usize)
-            .map(|s| s.to_string())
-            .unwrap_or_default()
-    };
-    match (a, b) {
-        (Term::Var(x), Term::Var(y)) => name(x, na).cmp(&name(y, nb)),
-        (Term::Num(x), Term::Num(y)) => {
-            let (fx, fy) = (x.to_f64(), y.to_f64());
-            fx.partial_cmp(&fy)
-                .unwrap_or(Ordering::Equal)
-                .then_with(|| matches!(y, Number::Float(_)).cmp(&matches!(x, Number::Float(_))))
-        }
-        (Term::Atom(x), Term::Atom(y)) | (Term::Str(x), Term::Str(y)) => x.chars().cmp(y.chars()),
-        (Term::Compound(fx, ax), Term::Compound(fy, ay)) => ax
-            .len()
-            .cmp(&ay.len())
-            .then_with(|| fx.chars().cmp(fy.chars()))
-            .then_with(|| {
-                for (p, q) in ax.iter().zip(ay) {
-                    let o = cmp_named(p, q, na, nb);
-                    if o != Ordering::Equal {
-                        return o;
+        let name = |v: &VarId, n: &[std::sync::Arc<str>]| {
+            n.get(v.0 as usize)
+                .map(|s| s.to_string())
+                .unwrap_or_default()
+        };
+        match (a, b) {
+            (Term::Var(x), Term::Var(y)) => name(x, na).cmp(&name(y, nb)),
+            (Term::Num(x), Term::Num(y)) => {
+                let (fx, fy) = (x.to_f64(), y.to_f64());
+                fx.partial_cmp(&fy)
+                    .unwrap_or(Ordering::Equal)
+                    .then_with(|| matches!(y, Number::Float(_)).cmp(&matches!(x, Number::Float(_))))
+            }
+            (Term::Atom(x), Term::Atom(y)) | (Term::Str(x), Term::Str(y)) => {
+                x.chars().cmp(y.chars())
+            }
+            (Term::Compound(fx, ax), Term::Compound(fy, ay)) => ax
+                .len()
+                .cmp(&ay.len())
+                .then_with(|| fx.chars().cmp(fy.chars()))
+                .then_with(|| {
+                    for (p, q) in ax.iter().zip(ay) {
+                        let o = cmp_named(p, q, na, nb);
+                        if o != Ordering::Equal {
+                            return o;
+                        }
                     }
-                }
-                Ordering::Equal
-            }),
-        _ => rank(a).cmp(&rank(b)),
-    }
-})
-    }
+                    Ordering::Equal
+                }),
+            _ => rank(a).cmp(&rank(b)),
+        }
+    })
+}
 
 /// Orders the OLON rules as the oracle does.
 pub fn sort_olon(rules: &mut [CheckRule]) {

@@ -190,29 +190,29 @@ fn head_order(a: Option<&Term>, b: Option<&Term>) -> std::cmp::Ordering {
     }
     fn cmp(a: &Term, b: &Term) -> Ordering {
         crate::stack::grow(|| {
-        let (ra, rb) = (rank(a), rank(b));
-        if ra != rb {
-            return ra.cmp(&rb);
-        }
-        match (a, b) {
-            (Term::Num(x), Term::Num(y)) => crate::arith::standard_order(x, y),
-            (Term::Atom(x), Term::Atom(y)) => x.cmp(y),
-            (Term::Compound(f, xs), Term::Compound(g, ys)) => xs
-                .len()
-                .cmp(&ys.len())
-                .then_with(|| f.cmp(g))
-                .then_with(|| {
-                    for (x, y) in xs.iter().zip(ys) {
-                        let o = cmp(x, y);
-                        if o != Ordering::Equal {
-                            return o;
+            let (ra, rb) = (rank(a), rank(b));
+            if ra != rb {
+                return ra.cmp(&rb);
+            }
+            match (a, b) {
+                (Term::Num(x), Term::Num(y)) => crate::arith::standard_order(x, y),
+                (Term::Atom(x), Term::Atom(y)) => x.cmp(y),
+                (Term::Compound(f, xs), Term::Compound(g, ys)) => xs
+                    .len()
+                    .cmp(&ys.len())
+                    .then_with(|| f.cmp(g))
+                    .then_with(|| {
+                        for (x, y) in xs.iter().zip(ys) {
+                            let o = cmp(x, y);
+                            if o != Ordering::Equal {
+                                return o;
+                            }
                         }
-                    }
-                    Ordering::Equal
-                }),
-            _ => Ordering::Equal,
-        }
-    })
+                        Ordering::Equal
+                    }),
+                _ => Ordering::Equal,
+            }
+        })
     }
     match (a, b) {
         (Some(a), Some(b)) => cmp(a, b),
@@ -229,8 +229,7 @@ pub fn rule_deps_named(
     is_pred_goal: impl Fn(&Term) -> bool,
 ) -> RuleDeps {
     fn named(t: &Term, names: &[std::sync::Arc<str>]) -> Term {
-        crate::stack::grow(|| {
-        match t {
+        crate::stack::grow(|| match t {
             Term::Var(v) => {
                 let n = names
                     .get(v.0 as usize)
@@ -242,8 +241,7 @@ pub fn rule_deps_named(
                 Term::Compound(f.clone(), a.iter().map(|x| named(x, names)).collect())
             }
             other => other.clone(),
-        }
-    })
+        })
     }
     let mut d = rule_deps(head, body, is_pred_goal);
     d.head_term = head.map(|h| named(h, var_names));

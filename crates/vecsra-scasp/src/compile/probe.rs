@@ -224,13 +224,11 @@ fn visit(prog: &CompiledProgram, p: PredId, st: &mut [State]) -> bool {
 /// Number of distinct variable slots in head arguments `head`.
 fn head_slots(head: &[TermTpl]) -> usize {
     fn walk(t: &TermTpl, seen: &mut Vec<u32>) {
-        crate::stack::grow(|| {
-        match t {
+        crate::stack::grow(|| match t {
             TermTpl::Var(v) if !seen.contains(&v.0) => seen.push(v.0),
             TermTpl::Compound(_, args) => args.iter().for_each(|a| walk(a, seen)),
             _ => {}
-        }
-    })
+        })
     }
     let mut seen = Vec::new();
     head.iter().for_each(|t| walk(t, &mut seen));

@@ -449,53 +449,51 @@ impl RegionBuilder<'_> {
     }
 
     fn tpl(&mut self, t: &Term, slots: &mut Slots) -> TermTpl {
-        crate::stack::grow(|| {
-        tpl(&mut self.syms, t, slots)
-    })
+        crate::stack::grow(|| tpl(&mut self.syms, t, slots))
     }
 
     /// The goals of fact duals: `X = t`, `X \= t`, `not q(..)`, `forall(V, G)`.
     fn goal(&mut self, g: &Term, slots: &mut Slots) -> GoalTpl {
         crate::stack::grow(|| {
-        match g {
-            Term::Compound(n, a) if &**n == "not" && a.len() == 1 => {
-                let inner = &a[0];
-                let pid = self.pred(
-                    inner.name().unwrap_or(""),
-                    inner.arity() as u32,
-                    Polarity::Neg,
-                );
-                let args = inner.args().iter().map(|x| self.tpl(x, slots)).collect();
-                GoalTpl::Not(pid, args)
-            }
-            Term::Compound(n, a) if &**n == "forall" && a.len() == 2 => {
-                let mut vars = Vec::new();
-                let mut cur = g;
-                while let Term::Compound(n, a) = cur
-                    && &**n == "forall"
-                    && a.len() == 2
-                    && let Term::Var(v) = &a[0]
-                {
-                    let k = slots.len() as u32;
-                    vars.push(*slots.entry(*v).or_insert(VarSlot(k)));
-                    cur = &a[1];
+            match g {
+                Term::Compound(n, a) if &**n == "not" && a.len() == 1 => {
+                    let inner = &a[0];
+                    let pid = self.pred(
+                        inner.name().unwrap_or(""),
+                        inner.arity() as u32,
+                        Polarity::Neg,
+                    );
+                    let args = inner.args().iter().map(|x| self.tpl(x, slots)).collect();
+                    GoalTpl::Not(pid, args)
                 }
-                let body = self.goal(cur, slots);
-                GoalTpl::Forall(vars, Box::new(body))
+                Term::Compound(n, a) if &**n == "forall" && a.len() == 2 => {
+                    let mut vars = Vec::new();
+                    let mut cur = g;
+                    while let Term::Compound(n, a) = cur
+                        && &**n == "forall"
+                        && a.len() == 2
+                        && let Term::Var(v) = &a[0]
+                    {
+                        let k = slots.len() as u32;
+                        vars.push(*slots.entry(*v).or_insert(VarSlot(k)));
+                        cur = &a[1];
+                    }
+                    let body = self.goal(cur, slots);
+                    GoalTpl::Forall(vars, Box::new(body))
+                }
+                Term::Compound(n, a) if a.len() == 2 && (&**n == "=" || &**n == "\\=") => {
+                    let b = if &**n == "=" {
+                        BuiltinId::Unify
+                    } else {
+                        BuiltinId::NotUnify
+                    };
+                    let args = a.iter().map(|x| self.tpl(x, slots)).collect();
+                    GoalTpl::Builtin(b, args)
+                }
+                // fact duals contain nothing else; keep a failing goal rather than panic
+                _ => GoalTpl::Builtin(BuiltinId::Fail, vec![]),
             }
-            Term::Compound(n, a) if a.len() == 2 && (&**n == "=" || &**n == "\\=") => {
-                let b = if &**n == "=" {
-                    BuiltinId::Unify
-                } else {
-                    BuiltinId::NotUnify
-                };
-                let args = a.iter().map(|x| self.tpl(x, slots)).collect();
-                GoalTpl::Builtin(b, args)
-            }
-            // fact duals contain nothing else; keep a failing goal rather than panic
-            _ => GoalTpl::Builtin(BuiltinId::Fail, vec![]),
-        }
-    })
+        })
     }
 
     fn finish(mut self) -> CompiledProgram {
@@ -554,8 +552,7 @@ impl RegionBuilder<'_> {
 /// A template of `t` (as `compile` lowers a term): variables numbered by first occurrence
 /// in `slots`, names interned into `syms`.
 fn tpl(syms: &mut Interner, t: &Term, slots: &mut Slots) -> TermTpl {
-        crate::stack::grow(|| {
-    match t {
+    crate::stack::grow(|| match t {
         Term::Var(v) => {
             let n = slots.len() as u32;
             TermTpl::Var(*slots.entry(*v).or_insert(VarSlot(n)))
@@ -567,9 +564,8 @@ fn tpl(syms: &mut Interner, t: &Term, slots: &mut Slots) -> TermTpl {
             let f: FunId = syms.functor_named(n, args.len() as u32);
             TermTpl::Compound(f, args.iter().map(|a| tpl(syms, a, slots)).collect())
         }
-    }
-})
-    }
+    })
+}
 
 /// The positive clause of table fact `r` (head arguments `args`) at `at`, of predicate
 /// `pos` (as `compile` lowers a user fact).
@@ -1092,13 +1088,11 @@ pub fn rebuild_version(
 fn lazy_equation_count(head: &[TermTpl]) -> Option<usize> {
     let direct = |s: VarSlot| head.contains(&TermTpl::Var(s));
     fn vars_ok(t: &TermTpl, direct: &dyn Fn(VarSlot) -> bool) -> bool {
-        crate::stack::grow(|| {
-        match t {
+        crate::stack::grow(|| match t {
             TermTpl::Var(s) => direct(*s),
             TermTpl::Compound(_, args) => args.iter().all(|a| vars_ok(a, direct)),
             _ => true,
-        }
-    })
+        })
     }
     let mut k = 0;
     for (i, a) in head.iter().enumerate() {

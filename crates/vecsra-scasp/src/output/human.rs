@@ -11,8 +11,7 @@ use rustc_hash::FxHashMap;
 
 /// One-way matching of a template pattern against a term.
 fn matches(p: &Term, t: &Term, b: &mut FxHashMap<VarId, Term>) -> bool {
-        crate::stack::grow(|| {
-    match (p, t) {
+    crate::stack::grow(|| match (p, t) {
         (Term::Var(v), _) => {
             if let Some(x) = b.get(v) {
                 return x == t;
@@ -24,9 +23,8 @@ fn matches(p: &Term, t: &Term, b: &mut FxHashMap<VarId, Term>) -> bool {
             f == g && xs.len() == ys.len() && xs.iter().zip(ys).all(|(x, y)| matches(x, y, b))
         }
         _ => p == t,
-    }
-})
-    }
+    })
+}
 
 fn value_text(t: &Term, names: &Names) -> String {
     match t {
@@ -97,39 +95,39 @@ fn literal_sentence(
     names: &Names,
     use_tpl: bool,
 ) -> String {
-        crate::stack::grow(|| {
-    if use_tpl {
-        let raw_classical = if classical {
-            Some(Term::Compound("-".into(), vec![atom.clone()]))
-        } else {
-            None
-        };
-        for tpl in prog.templates.iter() {
-            let mut b = FxHashMap::default();
-            let cand: Vec<Term> = match (&raw_classical, neg) {
-                (Some(c), false) => vec![c.clone()],
-                (Some(c), true) => vec![Term::Compound("not".into(), vec![c.clone()])],
-                (None, false) => vec![atom.clone()],
-                (None, true) => vec![Term::Compound("not".into(), vec![atom.clone()])],
+    crate::stack::grow(|| {
+        if use_tpl {
+            let raw_classical = if classical {
+                Some(Term::Compound("-".into(), vec![atom.clone()]))
+            } else {
+                None
             };
-            if cand.iter().any(|c| matches(&tpl.pattern, c, &mut b)) {
-                return fill(tpl, &b, names);
+            for tpl in prog.templates.iter() {
+                let mut b = FxHashMap::default();
+                let cand: Vec<Term> = match (&raw_classical, neg) {
+                    (Some(c), false) => vec![c.clone()],
+                    (Some(c), true) => vec![Term::Compound("not".into(), vec![c.clone()])],
+                    (None, false) => vec![atom.clone()],
+                    (None, true) => vec![Term::Compound("not".into(), vec![atom.clone()])],
+                };
+                if cand.iter().any(|c| matches(&tpl.pattern, c, &mut b)) {
+                    return fill(tpl, &b, names);
+                }
             }
         }
-    }
-    let inner = if use_tpl && (neg || classical) {
-        literal_sentence(prog, false, false, atom, names, true)
-    } else {
-        default_atom_text(atom, names)
-    };
-    match (neg, classical) {
-        (false, false) => inner,
-        (true, false) => format!("there is no evidence that {inner}"),
-        (false, true) => format!("it is not the case that {inner}"),
-        (true, true) => format!("it may be the case that {inner}"),
-    }
-})
-    }
+        let inner = if use_tpl && (neg || classical) {
+            literal_sentence(prog, false, false, atom, names, true)
+        } else {
+            default_atom_text(atom, names)
+        };
+        match (neg, classical) {
+            (false, false) => inner,
+            (true, false) => format!("there is no evidence that {inner}"),
+            (false, true) => format!("it is not the case that {inner}"),
+            (true, true) => format!("it may be the case that {inner}"),
+        }
+    })
+}
 
 fn node_sentence(prog: &CompiledProgram, n: &Node, names: &Names) -> String {
     if n.nmr {
@@ -173,25 +171,25 @@ fn node_sentence(prog: &CompiledProgram, n: &Node, names: &Names) -> String {
 }
 
 fn emit(prog: &CompiledProgram, n: &Node, depth: usize, names: &Names, lines: &mut Vec<String>) {
-        crate::stack::grow(|| {
-    let pad = " ".repeat(3 * depth);
-    let text = node_sentence(prog, n, names);
-    if n.children.is_empty() {
-        lines.push(format!("{pad}{text}"));
-        return;
-    }
-    lines.push(format!("{pad}{text}, because"));
-    let k = n.children.len();
-    for (i, c) in n.children.iter().enumerate() {
-        emit(prog, c, depth + 1, names, lines);
-        if i + 1 < k
-            && let Some(l) = lines.last_mut()
-        {
-            l.push_str(", and");
+    crate::stack::grow(|| {
+        let pad = " ".repeat(3 * depth);
+        let text = node_sentence(prog, n, names);
+        if n.children.is_empty() {
+            lines.push(format!("{pad}{text}"));
+            return;
         }
-    }
-})
-    }
+        lines.push(format!("{pad}{text}, because"));
+        let k = n.children.len();
+        for (i, c) in n.children.iter().enumerate() {
+            emit(prog, c, depth + 1, names, lines);
+            if i + 1 < k
+                && let Some(l) = lines.last_mut()
+            {
+                l.push_str(", and");
+            }
+        }
+    })
+}
 
 /// `% Query` block text of `--human`.
 pub fn query_text(prog: &CompiledProgram, q: &QueryTpl) -> String {

@@ -17,45 +17,47 @@ fn int_value(b: &num_bigint::BigInt) -> Value {
 
 /// A term as JSON (lists become arrays; integers are rationals with denominator 1).
 pub fn term_json(t: &Term, names: &Names) -> Value {
-        crate::stack::grow(|| {
-    match t {
-        Term::Var(v) => var_json(*v, names),
-        Term::Atom(a) if &**a == "[]" => Value::Array(vec![]),
-        Term::Atom(a) => json!({"type":"atom","value":&**a}),
-        Term::Str(s) => json!({"type":"string","value":&**s}),
-        Term::Num(n) => match n {
-            Number::Int(i) => json!({"type":"rational","numerator":i,"denominator":1}),
-            Number::Big(b) => json!({"type":"rational","numerator":int_value(b),"denominator":1}),
-            Number::Rat(r) => {
-                json!({"type":"rational","numerator":int_value(r.numer()),"denominator":int_value(r.denom())})
-            }
-            Number::Float(f) => json!({"type":"number","value":f}),
-        },
-        Term::Compound(f, args) => {
-            if &**f == "[|]" && args.len() == 2 {
-                let mut items = Vec::new();
-                let mut cur = t;
-                loop {
-                    match cur {
-                        Term::Compound(g, a) if &**g == "[|]" && a.len() == 2 => {
-                            items.push(term_json(&a[0], names));
-                            cur = &a[1];
-                        }
-                        Term::Atom(n) if &**n == "[]" => break,
-                        other => {
-                            // partial list: write the tail as a cons cell chain
-                            let _ = other;
-                            return compound_json("[|]", args, names);
+    crate::stack::grow(|| {
+        match t {
+            Term::Var(v) => var_json(*v, names),
+            Term::Atom(a) if &**a == "[]" => Value::Array(vec![]),
+            Term::Atom(a) => json!({"type":"atom","value":&**a}),
+            Term::Str(s) => json!({"type":"string","value":&**s}),
+            Term::Num(n) => match n {
+                Number::Int(i) => json!({"type":"rational","numerator":i,"denominator":1}),
+                Number::Big(b) => {
+                    json!({"type":"rational","numerator":int_value(b),"denominator":1})
+                }
+                Number::Rat(r) => {
+                    json!({"type":"rational","numerator":int_value(r.numer()),"denominator":int_value(r.denom())})
+                }
+                Number::Float(f) => json!({"type":"number","value":f}),
+            },
+            Term::Compound(f, args) => {
+                if &**f == "[|]" && args.len() == 2 {
+                    let mut items = Vec::new();
+                    let mut cur = t;
+                    loop {
+                        match cur {
+                            Term::Compound(g, a) if &**g == "[|]" && a.len() == 2 => {
+                                items.push(term_json(&a[0], names));
+                                cur = &a[1];
+                            }
+                            Term::Atom(n) if &**n == "[]" => break,
+                            other => {
+                                // partial list: write the tail as a cons cell chain
+                                let _ = other;
+                                return compound_json("[|]", args, names);
+                            }
                         }
                     }
+                    return Value::Array(items);
                 }
-                return Value::Array(items);
+                compound_json(f, args, names)
             }
-            compound_json(f, args, names)
         }
-    }
-})
-    }
+    })
+}
 
 /// `{"type":"compound","functor":F,"args":[..]}`, built in place: `json!` would serialize
 /// the argument values again at each level (quadratic in the depth of the term).
@@ -96,48 +98,48 @@ pub fn literal_json(l: &Literal, names: &Names) -> Map<String, Value> {
 }
 
 fn node_json(n: &Node, names: &Names) -> Value {
-        crate::stack::grow(|| {
-    let mut m = Map::new();
-    match n.kind {
-        NodeKind::Query | NodeKind::Builtin(_) | NodeKind::Forall | NodeKind::Findall => {
-            m.insert("truth".into(), json!(true));
-            m.insert("value".into(), term_json(&n.term, names));
-        }
-        _ => {
-            let (classical, atom) = match n.term.name().and_then(classical_name) {
-                Some(base) if n.pred.is_some() => (true, rename(&n.term, base)),
-                _ => (false, n.term.clone()),
-            };
-            m.insert("truth".into(), truth(n.neg, classical));
-            m.insert("value".into(), term_json(&atom, names));
-            match n.kind {
-                NodeKind::Chs => {
-                    m.insert("chs".into(), json!(true));
-                }
-                NodeKind::Assume => {
-                    m.insert("assume".into(), json!(true));
-                }
-                NodeKind::Proved => {
-                    m.insert("proved".into(), json!(true));
-                }
-                _ => {}
+    crate::stack::grow(|| {
+        let mut m = Map::new();
+        match n.kind {
+            NodeKind::Query | NodeKind::Builtin(_) | NodeKind::Forall | NodeKind::Findall => {
+                m.insert("truth".into(), json!(true));
+                m.insert("value".into(), term_json(&n.term, names));
             }
-            if let Some(o) = &n.origin {
-                m.insert("source_file".into(), json!(&*o.file));
-                m.insert("source_line".into(), json!(o.line));
+            _ => {
+                let (classical, atom) = match n.term.name().and_then(classical_name) {
+                    Some(base) if n.pred.is_some() => (true, rename(&n.term, base)),
+                    _ => (false, n.term.clone()),
+                };
+                m.insert("truth".into(), truth(n.neg, classical));
+                m.insert("value".into(), term_json(&atom, names));
+                match n.kind {
+                    NodeKind::Chs => {
+                        m.insert("chs".into(), json!(true));
+                    }
+                    NodeKind::Assume => {
+                        m.insert("assume".into(), json!(true));
+                    }
+                    NodeKind::Proved => {
+                        m.insert("proved".into(), json!(true));
+                    }
+                    _ => {}
+                }
+                if let Some(o) = &n.origin {
+                    m.insert("source_file".into(), json!(&*o.file));
+                    m.insert("source_line".into(), json!(o.line));
+                }
             }
         }
-    }
-    // built in place: `json!` would serialize the children again at each level
-    let mut o = Map::new();
-    o.insert("node".into(), Value::Object(m));
-    o.insert(
-        "children".into(),
-        Value::Array(n.children.iter().map(|c| node_json(c, names)).collect()),
-    );
-    Value::Object(o)
-})
-    }
+        // built in place: `json!` would serialize the children again at each level
+        let mut o = Map::new();
+        o.insert("node".into(), Value::Object(m));
+        o.insert(
+            "children".into(),
+            Value::Array(n.children.iter().map(|c| node_json(c, names)).collect()),
+        );
+        Value::Object(o)
+    })
+}
 
 /// One answer object.
 pub fn answer_json(n: usize, a: &OwnedAnswer, with_tree: bool, mode: TreeMode) -> Value {
@@ -209,8 +211,7 @@ pub fn document(
 }
 
 fn query_term_json(t: &Term, names: &dyn Fn(VarId) -> Option<String>) -> Value {
-        crate::stack::grow(|| {
-    match t {
+    crate::stack::grow(|| match t {
         Term::Var(v) => match names(*v) {
             Some(n) => json!({"type":"var","name":n}),
             None => json!({"type":"var"}),
@@ -229,9 +230,8 @@ fn query_term_json(t: &Term, names: &dyn Fn(VarId) -> Option<String>) -> Value {
             let empty = Names::empty();
             term_json(other, &empty)
         }
-    }
-})
-    }
+    })
+}
 
 /// Pretty JSON as the oracle prints it (`--width=0`: one line).
 pub fn to_text(v: &Value, width: usize) -> String {

@@ -15,21 +15,21 @@ pub struct Names {
 }
 
 fn tree_terms<'a>(n: &'a Node, out: &mut Vec<&'a Term>) {
-        crate::stack::grow(|| {
-    // a run of `k` fact-dual rows counts as the `k` rows it stands for (they share their
-    // variables, so only the counts differ from one row)
-    let times = match n.kind {
-        crate::justify::NodeKind::Rows(k) => k,
-        _ => 1,
-    };
-    for _ in 0..times {
-        out.push(&n.term);
-        for c in &n.children {
-            tree_terms(c, out);
+    crate::stack::grow(|| {
+        // a run of `k` fact-dual rows counts as the `k` rows it stands for (they share their
+        // variables, so only the counts differ from one row)
+        let times = match n.kind {
+            crate::justify::NodeKind::Rows(k) => k,
+            _ => 1,
+        };
+        for _ in 0..times {
+            out.push(&n.term);
+            for c in &n.children {
+                tree_terms(c, out);
+            }
         }
-    }
-})
-    }
+    })
+}
 
 /// The node terms of the unfiltered tree in the order the oracle's naming meets them
 /// (§5.4): its stack `StackOut` lists the goals of the derivation newest first, so the

@@ -48,26 +48,26 @@ fn kept(n: &Node, mode: TreeMode) -> bool {
 
 /// The filtered tree (a dropped node is replaced by its filtered children).
 pub fn filter(n: &Node, mode: TreeMode) -> Vec<Node> {
-        crate::stack::grow(|| {
-    if mode == TreeMode::Long {
-        return vec![n.clone()];
-    }
-    let mut children = Vec::new();
-    for c in &n.children {
-        children.extend(filter(c, mode));
-    }
-    if kept(n, mode) {
-        if n.nmr && children.is_empty() {
-            return Vec::new();
+    crate::stack::grow(|| {
+        if mode == TreeMode::Long {
+            return vec![n.clone()];
         }
-        let mut m = n.clone();
-        m.children = children;
-        vec![m]
-    } else {
-        children
-    }
-})
-    }
+        let mut children = Vec::new();
+        for c in &n.children {
+            children.extend(filter(c, mode));
+        }
+        if kept(n, mode) {
+            if n.nmr && children.is_empty() {
+                return Vec::new();
+            }
+            let mut m = n.clone();
+            m.children = children;
+            vec![m]
+        } else {
+            children
+        }
+    })
+}
 
 /// A node of a filtered tree that borrows the recorded one: what [`filter`] builds, without
 /// cloning the nodes and their terms (the server encodes every answer's tree this way).
@@ -81,30 +81,30 @@ pub struct FilteredRef<'a> {
 
 /// [`filter`] by reference: the same nodes, in the same order, as borrowed [`FilteredRef`]s.
 pub fn filter_ref(n: &Node, mode: TreeMode) -> Vec<FilteredRef<'_>> {
-        crate::stack::grow(|| {
-    fn whole(n: &Node) -> FilteredRef<'_> {
-        FilteredRef {
-            node: n,
-            children: n.children.iter().map(whole).collect(),
+    crate::stack::grow(|| {
+        fn whole(n: &Node) -> FilteredRef<'_> {
+            FilteredRef {
+                node: n,
+                children: n.children.iter().map(whole).collect(),
+            }
         }
-    }
-    if mode == TreeMode::Long {
-        return vec![whole(n)];
-    }
-    let mut children = Vec::new();
-    for c in &n.children {
-        children.extend(filter_ref(c, mode));
-    }
-    if kept(n, mode) {
-        if n.nmr && children.is_empty() {
-            return Vec::new();
+        if mode == TreeMode::Long {
+            return vec![whole(n)];
         }
-        vec![FilteredRef { node: n, children }]
-    } else {
-        children
-    }
-})
-    }
+        let mut children = Vec::new();
+        for c in &n.children {
+            children.extend(filter_ref(c, mode));
+        }
+        if kept(n, mode) {
+            if n.nmr && children.is_empty() {
+                return Vec::new();
+            }
+            vec![FilteredRef { node: n, children }]
+        } else {
+            children
+        }
+    })
+}
 
 /// The atom of a node as the default tree prints it (`-p(a)` becomes `-(p(a))`).
 fn display_atom(n: &Node, mode: TreeMode) -> Term {
@@ -160,22 +160,22 @@ pub fn tree_text(root: &Node, names: &Names, mode: TreeMode) -> String {
 }
 
 fn emit(n: &Node, depth: usize, names: &Names, mode: TreeMode, lines: &mut Vec<String>) {
-        crate::stack::grow(|| {
-    let pad = " ".repeat(3 * depth);
-    let text = node_text(n, names, mode);
-    if n.children.is_empty() {
-        lines.push(format!("{pad}{text}"));
-        return;
-    }
-    lines.push(format!("{pad}{text} ←"));
-    let k = n.children.len();
-    for (i, c) in n.children.iter().enumerate() {
-        emit(c, depth + 1, names, mode, lines);
-        if i + 1 < k
-            && let Some(l) = lines.last_mut()
-        {
-            l.push_str(" ∧");
+    crate::stack::grow(|| {
+        let pad = " ".repeat(3 * depth);
+        let text = node_text(n, names, mode);
+        if n.children.is_empty() {
+            lines.push(format!("{pad}{text}"));
+            return;
         }
-    }
-})
-    }
+        lines.push(format!("{pad}{text} ←"));
+        let k = n.children.len();
+        for (i, c) in n.children.iter().enumerate() {
+            emit(c, depth + 1, names, mode, lines);
+            if i + 1 < k
+                && let Some(l) = lines.last_mut()
+            {
+                l.push_str(" ∧");
+            }
+        }
+    })
+}

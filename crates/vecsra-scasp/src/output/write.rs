@@ -310,8 +310,7 @@ impl Writer<'_, '_> {
     /// Writes `t` at priority `prec`; `op_arg` is true for operands of operators (then
     /// operator atoms are bracketed).
     fn term(&mut self, t: &Term, prec: u32, op_arg: bool) {
-        crate::stack::grow(|| {
-        match t {
+        crate::stack::grow(|| match t {
             Term::Var(v) => {
                 let s = (self.o.var)(*v);
                 self.emit(&s);
@@ -338,8 +337,7 @@ impl Writer<'_, '_> {
                 }
             }
             Term::Compound(name, args) => self.compound(name, args, prec),
-        }
-    })
+        })
     }
 
     fn compound(&mut self, name: &str, args: &[Term], prec: u32) {

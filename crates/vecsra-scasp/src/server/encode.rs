@@ -545,25 +545,25 @@ mod tests {
 
     fn compact_node(n: &Node, names: &Names, mode: TreeMode) -> Value {
         crate::stack::grow(|| {
-        let text = match n.kind {
-            NodeKind::Chs | NodeKind::Proved | NodeKind::Assume => {
-                tree::node_literal(n, names, mode)
-            }
-            _ => tree::node_text(n, names, mode),
-        };
-        let marks = match n.kind {
-            NodeKind::Chs => "c",
-            NodeKind::Proved => "p",
-            NodeKind::Assume => "a",
-            _ => "",
-        };
-        let children: Vec<Value> = n
-            .children
-            .iter()
-            .map(|c| compact_node(c, names, mode))
-            .collect();
-        j!([text, marks, children])
-    })
+            let text = match n.kind {
+                NodeKind::Chs | NodeKind::Proved | NodeKind::Assume => {
+                    tree::node_literal(n, names, mode)
+                }
+                _ => tree::node_text(n, names, mode),
+            };
+            let marks = match n.kind {
+                NodeKind::Chs => "c",
+                NodeKind::Proved => "p",
+                NodeKind::Assume => "a",
+                _ => "",
+            };
+            let children: Vec<Value> = n
+                .children
+                .iter()
+                .map(|c| compact_node(c, names, mode))
+                .collect();
+            j!([text, marks, children])
+        })
     }
 
     /// The previous encoding, as a line.

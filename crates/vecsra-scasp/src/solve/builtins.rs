@@ -155,22 +155,22 @@ impl Machine {
     /// Evaluates an arithmetic expression; `None` on any error.
     pub(crate) fn eval(&self, e: Addr) -> Option<Number> {
         crate::stack::grow(|| {
-        let d = self.heap.deref(e);
-        match self.heap.cell(d) {
-            Cell::Int(i) => Some(Number::Int(i)),
-            Cell::Float(f) => Some(Number::Float(f)),
-            Cell::Num(i) => Some(self.heap.nums[i as usize].clone()),
-            Cell::Atom(s) => arith::eval_functor(self.syms().name(s), &[]).ok(),
-            Cell::Fun(f) => {
-                let fu = self.syms().fun(f);
-                let mut args = Vec::with_capacity(fu.arity as usize);
-                for i in 0..fu.arity {
-                    args.push(self.eval(d + 1 + i)?);
+            let d = self.heap.deref(e);
+            match self.heap.cell(d) {
+                Cell::Int(i) => Some(Number::Int(i)),
+                Cell::Float(f) => Some(Number::Float(f)),
+                Cell::Num(i) => Some(self.heap.nums[i as usize].clone()),
+                Cell::Atom(s) => arith::eval_functor(self.syms().name(s), &[]).ok(),
+                Cell::Fun(f) => {
+                    let fu = self.syms().fun(f);
+                    let mut args = Vec::with_capacity(fu.arity as usize);
+                    for i in 0..fu.arity {
+                        args.push(self.eval(d + 1 + i)?);
+                    }
+                    arith::eval_functor(self.syms().name(fu.sym), &args).ok()
                 }
-                arith::eval_functor(self.syms().name(fu.sym), &args).ok()
+                _ => None,
             }
-            _ => None,
-        }
-    })
+        })
     }
 }

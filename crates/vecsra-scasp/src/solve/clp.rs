@@ -14,38 +14,38 @@ impl Machine {
     /// The linear expression of the term at `a`; unbound variables become CLP(Q) variables.
     fn linexpr(&mut self, a: Addr) -> Option<LinExpr> {
         crate::stack::grow(|| {
-        let d = self.heap.deref(a);
-        match self.heap.cell(d) {
-            Cell::Ref(_) => {
-                let id = match self.heap.clp_id(d) {
-                    Some(id) => id,
-                    None => {
-                        self.heap.set_clp(d, d);
-                        d
-                    }
-                };
-                Some(LinExpr::var(id))
-            }
-            Cell::Int(_) | Cell::Float(_) | Cell::Num(_) => {
-                let n = self.heap.number(d)?.to_number();
-                LinExpr::number(&n).ok()
-            }
-            Cell::Fun(f) => {
-                let fu = self.syms().fun(f);
-                let name = self.syms().name(fu.sym).to_string();
-                match (name.as_str(), fu.arity) {
-                    ("-", 1) => Some(self.linexpr(d + 1)?.neg()),
-                    ("+", 1) => self.linexpr(d + 1),
-                    ("+", 2) => Some(self.linexpr(d + 1)?.add(&self.linexpr(d + 2)?)),
-                    ("-", 2) => Some(self.linexpr(d + 1)?.sub(&self.linexpr(d + 2)?)),
-                    ("*", 2) => self.linexpr(d + 1)?.mul(&self.linexpr(d + 2)?).ok(),
-                    ("/", 2) => self.linexpr(d + 1)?.div(&self.linexpr(d + 2)?).ok(),
-                    _ => None,
+            let d = self.heap.deref(a);
+            match self.heap.cell(d) {
+                Cell::Ref(_) => {
+                    let id = match self.heap.clp_id(d) {
+                        Some(id) => id,
+                        None => {
+                            self.heap.set_clp(d, d);
+                            d
+                        }
+                    };
+                    Some(LinExpr::var(id))
                 }
+                Cell::Int(_) | Cell::Float(_) | Cell::Num(_) => {
+                    let n = self.heap.number(d)?.to_number();
+                    LinExpr::number(&n).ok()
+                }
+                Cell::Fun(f) => {
+                    let fu = self.syms().fun(f);
+                    let name = self.syms().name(fu.sym).to_string();
+                    match (name.as_str(), fu.arity) {
+                        ("-", 1) => Some(self.linexpr(d + 1)?.neg()),
+                        ("+", 1) => self.linexpr(d + 1),
+                        ("+", 2) => Some(self.linexpr(d + 1)?.add(&self.linexpr(d + 2)?)),
+                        ("-", 2) => Some(self.linexpr(d + 1)?.sub(&self.linexpr(d + 2)?)),
+                        ("*", 2) => self.linexpr(d + 1)?.mul(&self.linexpr(d + 2)?).ok(),
+                        ("/", 2) => self.linexpr(d + 1)?.div(&self.linexpr(d + 2)?).ok(),
+                        _ => None,
+                    }
+                }
+                _ => None,
             }
-            _ => None,
-        }
-    })
+        })
     }
 
     /// Posts `x op y` for heap terms (forall stores).

@@ -21,8 +21,7 @@ use std::sync::Arc;
 
 impl Machine {
     fn collect_tpl_vars(&self, t: &TermTpl, env: Addr, skip: &[u32], out: &mut Vec<Addr>) {
-        crate::stack::grow(|| {
-        match t {
+        crate::stack::grow(|| match t {
             TermTpl::Var(s) if !skip.contains(&s.0) => {
                 self.heap.term_vars(self.syms(), env + s.0, out);
             }
@@ -32,13 +31,11 @@ impl Machine {
                 }
             }
             _ => {}
-        }
-    })
+        })
     }
 
     fn collect_goal_vars(&self, g: &GoalTpl, env: Addr, skip: &[u32], out: &mut Vec<Addr>) {
-        crate::stack::grow(|| {
-        match g {
+        crate::stack::grow(|| match g {
             GoalTpl::Call(_, args) | GoalTpl::Not(_, args) | GoalTpl::Builtin(_, args) => {
                 for a in args {
                     self.collect_tpl_vars(a, env, skip, out);
@@ -59,8 +56,7 @@ impl Machine {
                     self.collect_goal_vars(x, env, skip, out);
                 }
             }
-        }
-    })
+        })
     }
 
     /// Starts a forall goal.

@@ -322,7 +322,11 @@ impl AncWalk {
         };
         let i = if pick_a { self.a } else { self.b };
         let n = ancs[i as usize].prev_key;
-        if pick_a { self.a = n } else { self.b = n }
+        if pick_a {
+            self.a = n
+        } else {
+            self.b = n
+        }
         Some(i)
     }
 }
@@ -1159,8 +1163,7 @@ impl Machine {
 
     /// Builds the cell for template `t` in environment `env`.
     pub(crate) fn put_tpl(&mut self, t: &TermTpl, env: Addr) -> Cell {
-        crate::stack::grow(|| {
-        match t {
+        crate::stack::grow(|| match t {
             TermTpl::Var(s) => self.heap.ref_cell(env + s.0),
             TermTpl::Atom(s) => Cell::Atom(*s),
             TermTpl::Num(n) => self.heap.num_cell(n),
@@ -1176,8 +1179,7 @@ impl Machine {
                 }
                 Cell::Ptr(h)
             }
-        }
-    })
+        })
     }
 
     /// Builds template `t` and returns an address for it.
@@ -1216,73 +1218,73 @@ impl Machine {
     /// term at `a`.
     pub(crate) fn unify_tpl(&mut self, t: &TermTpl, env: Addr, a: Addr) -> bool {
         crate::stack::grow(|| {
-        match t {
-            TermTpl::Var(s) => {
-                let v = env + s.0;
-                let vd = self.heap.deref(v);
-                if matches!(self.heap.cell(vd), Cell::Ref(_)) && !self.heap.has_attr(vd) {
-                    let ad = self.heap.deref(a);
-                    if ad != vd {
-                        // DIVERGENCE: occurs check (see `Heap::occurs_in`).
-                        if matches!(self.heap.cell(ad), Cell::Fun(_))
-                            && self.heap.occurs_in(&self.prog.symbols, vd, ad)
-                        {
-                            return false;
-                        }
-                        self.heap.bind_raw(vd, ad);
-                    }
-                    true
-                } else {
-                    self.unify(v, a)
-                }
-            }
-            TermTpl::Compound(f, args) => {
-                let ad = self.heap.deref(a);
-                match self.heap.cell(ad) {
-                    Cell::Fun(g) => {
-                        if g != *f {
-                            return false;
-                        }
-                        for (i, x) in args.iter().enumerate() {
-                            if !self.unify_tpl(x, env, ad + 1 + i as u32) {
+            match t {
+                TermTpl::Var(s) => {
+                    let v = env + s.0;
+                    let vd = self.heap.deref(v);
+                    if matches!(self.heap.cell(vd), Cell::Ref(_)) && !self.heap.has_attr(vd) {
+                        let ad = self.heap.deref(a);
+                        if ad != vd {
+                            // DIVERGENCE: occurs check (see `Heap::occurs_in`).
+                            if matches!(self.heap.cell(ad), Cell::Fun(_))
+                                && self.heap.occurs_in(&self.prog.symbols, vd, ad)
+                            {
                                 return false;
                             }
+                            self.heap.bind_raw(vd, ad);
                         }
                         true
-                    }
-                    Cell::Ref(_) => {
-                        let b = self.build(t, env);
-                        self.unify(ad, b)
-                    }
-                    _ => false,
-                }
-            }
-            _ => {
-                let ad = self.heap.deref(a);
-                let c = self.heap.cell(ad);
-                match (t, c) {
-                    (TermTpl::Atom(s), Cell::Atom(q)) => *s == q,
-                    (TermTpl::Num(Number::Int(i)), Cell::Int(j)) => *i == j,
-                    (_, Cell::Ref(_)) if !self.heap.has_attr(ad) => {
-                        let c = self.put_tpl(t, env);
-                        self.heap.note_bind(ad);
-                        self.heap.cells[ad as usize] = c;
-                        self.heap.trail.push(crate::term::Undo::Bind(ad));
-                        true
-                    }
-                    (_, Cell::Ref(_)) => {
-                        let b = self.build(t, env);
-                        self.unify(ad, b)
-                    }
-                    (TermTpl::Atom(_), _) | (TermTpl::Num(Number::Int(_)), _) => false,
-                    _ => {
-                        let b = self.build(t, env);
-                        self.unify(ad, b)
+                    } else {
+                        self.unify(v, a)
                     }
                 }
+                TermTpl::Compound(f, args) => {
+                    let ad = self.heap.deref(a);
+                    match self.heap.cell(ad) {
+                        Cell::Fun(g) => {
+                            if g != *f {
+                                return false;
+                            }
+                            for (i, x) in args.iter().enumerate() {
+                                if !self.unify_tpl(x, env, ad + 1 + i as u32) {
+                                    return false;
+                                }
+                            }
+                            true
+                        }
+                        Cell::Ref(_) => {
+                            let b = self.build(t, env);
+                            self.unify(ad, b)
+                        }
+                        _ => false,
+                    }
+                }
+                _ => {
+                    let ad = self.heap.deref(a);
+                    let c = self.heap.cell(ad);
+                    match (t, c) {
+                        (TermTpl::Atom(s), Cell::Atom(q)) => *s == q,
+                        (TermTpl::Num(Number::Int(i)), Cell::Int(j)) => *i == j,
+                        (_, Cell::Ref(_)) if !self.heap.has_attr(ad) => {
+                            let c = self.put_tpl(t, env);
+                            self.heap.note_bind(ad);
+                            self.heap.cells[ad as usize] = c;
+                            self.heap.trail.push(crate::term::Undo::Bind(ad));
+                            true
+                        }
+                        (_, Cell::Ref(_)) => {
+                            let b = self.build(t, env);
+                            self.unify(ad, b)
+                        }
+                        (TermTpl::Atom(_), _) | (TermTpl::Num(Number::Int(_)), _) => false,
+                        _ => {
+                            let b = self.build(t, env);
+                            self.unify(ad, b)
+                        }
+                    }
+                }
             }
-        }
-    })
+        })
     }
 
     /// Constructive unification with the CLP(Q) hook.
@@ -1715,22 +1717,22 @@ impl Machine {
 impl Machine {
     fn hash_heap(&self, a: Addr) -> Option<u64> {
         crate::stack::grow(|| {
-        let d = self.heap.deref(a);
-        Some(match self.heap.cell(d) {
-            Cell::Atom(s) => mix(1, s.0 as u64),
-            Cell::Int(i) => mix(2, i as u64),
-            Cell::Float(f) => mix(4, hash_number(&Number::Float(f))),
-            Cell::Num(i) => mix(4, hash_number(&self.heap.nums[i as usize])),
-            Cell::Fun(f) => {
-                let mut h = mix(3, f.0 as u64);
-                for i in 0..self.syms().fun_arity(f) {
-                    h = mix(h, self.hash_heap(d + 1 + i)?);
+            let d = self.heap.deref(a);
+            Some(match self.heap.cell(d) {
+                Cell::Atom(s) => mix(1, s.0 as u64),
+                Cell::Int(i) => mix(2, i as u64),
+                Cell::Float(f) => mix(4, hash_number(&Number::Float(f))),
+                Cell::Num(i) => mix(4, hash_number(&self.heap.nums[i as usize])),
+                Cell::Fun(f) => {
+                    let mut h = mix(3, f.0 as u64);
+                    for i in 0..self.syms().fun_arity(f) {
+                        h = mix(h, self.hash_heap(d + 1 + i)?);
+                    }
+                    h
                 }
-                h
-            }
-            _ => return None,
+                _ => return None,
+            })
         })
-    })
     }
 
     /// For a ground `not p(t)` of a fact-table predicate: `Some(true)` when `p(t)` is a

@@ -293,8 +293,7 @@ mod tests {
             let mut src = String::new();
             for _ in 0..1 + rnd(4) {
                 fn arg(r: &mut dyn FnMut(u64) -> u64, atoms: &[&str], d: u32) -> String {
-        crate::stack::grow(|| {
-                    match r(6) {
+                    crate::stack::grow(|| match r(6) {
                         0 | 1 => atoms[r(atoms.len() as u64) as usize].to_string(),
                         2 => format!("{}", r(2000) as i64 - 1000),
                         3 => ["007", "1.5", "0", "- 2", "-0", "12a"][r(6) as usize].to_string(),
@@ -304,9 +303,8 @@ mod tests {
                             format!("f{}({})", r(3), a.join(","))
                         }
                         _ => "z".to_string(),
-                    }
-                })
-    }
+                    })
+                }
                 let head = arg(&mut rnd, &atoms, 0);
                 src.push_str(layout[rnd(layout.len() as u64) as usize]);
                 src.push_str(&head);
