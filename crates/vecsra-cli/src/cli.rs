@@ -1,4 +1,4 @@
-//! The command-line definition (one clap table, style.md habit 16) and its validation into
+//! The command-line definition (one clap table, docs/style.md habit 16) and its validation into
 //! [`Options`] before any work starts.
 //!
 //! Exit codes: 0 the mission succeeded (or the command did its job), 1 the mission failed
@@ -10,7 +10,7 @@ use std::path::PathBuf;
 use anyhow::{Context, bail};
 use clap::{Args, Parser, Subcommand};
 use vecsra_core::kb::KnowledgeBase;
-use vecsra_core::reasoner::pipe::EngineCommand;
+use vecsra_core::reasoner::pipe::{EngineCommand, SwiplConfig};
 use vecsra_core::reasoner::tcp::TcpEndpoint;
 
 /// Explainable UAV autonomy with s(CASP): run missions in a simulated city.
@@ -31,8 +31,19 @@ pub enum Command {
     Explain(ExplainArgs),
     /// Evaluate: the five tasks over N seeds and the three labelled ablations
     Eval(EvalArgs),
+    /// Answer every decision of a `--dump-programs` folder on two or more engines and
+    /// compare them (exit 1 on any disagreement)
+    Replay(ReplayArgs),
+    /// Write the figures file (docs/benchmarks.md): every section measured in one run
+    Benchmarks(crate::benchmarks::BenchmarksArgs),
     /// List the bundled scenarios with their goals
     Scenarios,
+    /// Write the bundled knowledge base (embedded in this binary) into DIR for editing; use
+    /// the copy with `--kb DIR`
+    ExportKb(ExportArgs),
+    /// Write the bundled scenarios (the missions, the city layout and `ablations/`) into DIR
+    /// for editing; use them with `--scenario DIR/NAME.toml`, `eval --ablations DIR/ablations`
+    ExportScenarios(ExportArgs),
     /// Serve the bundled s(CASP) engine (JSON lines on stdin/stdout)
     Engine(EngineArgs),
 }
@@ -51,23 +62,54 @@ pub struct MissionArgs {
     pub no_slice: bool,
     /// `bundled` (this binary's engine, re-executed as `vecsra-cli engine --server`), the
     /// path of a `vecsra-scasp` binary (started as `PATH --server`), `swipl` (the reference
-    /// s(CASP) in SWI-Prolog through `engines/swipl/vecsra_scasp_driver.pl`; `VECSRA_SWIPL`
-    /// names the swipl binary), or `tcp://HOST:PORT` (a `vecsra-scasp --listen` server)
+    /// s(CASP) in SWI-Prolog through the embedded driver, see `--swipl` and `--scasp-lib`), or
+    /// `tcp://HOST:PORT` (a `vecsra-scasp --listen` server)
     #[arg(
         long,
         default_value = "bundled",
         value_name = "bundled|swipl|PATH|tcp://HOST:PORT"
     )]
     pub engine: String,
+    #[command(flatten)]
+    pub swipl: SwiplArgs,
     /// The token for `--engine tcp://...` (default: the `VECSRA_TOKEN` environment variable)
     #[arg(long, value_name = "FILE")]
     pub token_file: Option<PathBuf>,
-    /// Knowledge-base directory (default: the repository's `kb/`)
+    /// Knowledge-base directory (default: the bundled knowledge base, embedded in this binary;
+    /// `export-kb DIR` writes it out for editing)
     #[arg(long, value_name = "DIR")]
     pub kb: Option<PathBuf>,
     /// Engine time limit per query, milliseconds
     #[arg(long, default_value_t = 5000, value_name = "MS")]
     pub timeout_ms: u64,
+}
+
+/// Where the reference s(CASP) comes from (`--engine swipl`, `--engines ...,swipl`).
+#[derive(Debug, Args, Clone, Default)]
+pub struct SwiplArgs {
+    /// The swipl binary, or a script that starts it, for the swipl engine (default:
+    /// `VECSRA_SWIPL`, else `swipl` on `PATH`)
+    #[arg(long, value_name = "PATH")]
+    pub swipl: Option<PathBuf>,
+    /// The s(CASP) `prolog/` directory for the swipl engine (default: `VECSRA_SCASP_LIB`,
+    /// else the installed `scasp` pack)
+    #[arg(long, value_name = "DIR")]
+    pub scasp_lib: Option<PathBuf>,
+}
+
+impl SwiplArgs {
+    /// The flags over the environment.
+    pub fn config(&self) -> SwiplConfig {
+        SwiplConfig::from_env_or(self.swipl.clone(), self.scasp_lib.clone())
+    }
+
+    /// Probes the engine (see `EngineCommand::swipl`).
+    ///
+    /// # Errors
+    /// swipl or the library is missing, or the probe failed.
+    pub fn command(&self) -> anyhow::Result<EngineCommand> {
+        Ok(EngineCommand::swipl(&self.config())?)
+    }
 }
 
 /// `run` flags.
@@ -88,7 +130,7 @@ pub struct RunArgs {
     /// Also ask every sliced decision on the full program and fail on any difference
     #[arg(long)]
     pub check_slices: bool,
-    /// Write the mission as an MCAP file (Foxglove 3D replay, simulated time; see `mcap_out`)
+    /// Write the mission as an MCAP file (Foxglove 3D replay, simulated time; see `vecsra_eval::mcap`)
     #[arg(long, value_name = "FILE")]
     pub mcap: Option<PathBuf>,
     /// Test hook: kill the engine process just before decision K's query
@@ -121,7 +163,8 @@ pub struct EvalArgs {
     /// Print the results as one JSON object on stdout
     #[arg(long)]
     pub json: bool,
-    /// Directory of the labelled ablation files (default: the repository's `scenarios/ablations/`)
+    /// Directory of the labelled ablation files (default: the bundled ones, embedded in this
+    /// binary; `export-scenarios DIR` writes them to `DIR/ablations`)
     #[arg(long, value_name = "DIR")]
     pub ablations: Option<PathBuf>,
     /// Run only the ablations, not the task table
@@ -136,18 +179,104 @@ pub struct EvalArgs {
     /// Passes over the recorded decisions per row of `--bench-table`
     #[arg(long, default_value_t = 3, value_name = "N", requires = "bench_table")]
     pub passes: usize,
-    /// `bundled` (this binary's engine) or the path of a `vecsra-scasp` binary
-    #[arg(long, default_value = "bundled", value_name = "bundled|PATH")]
-    pub engine: String,
-    /// Knowledge-base directory (default: the repository's `kb/`)
+    /// The engines to evaluate, comma-separated: `bundled` (this binary's engine), `swipl`
+    /// (the reference s(CASP), see `--swipl` and `--scasp-lib`) or the path of a
+    /// `vecsra-scasp` binary. Each task runs on every engine; the table gives each engine's
+    /// reasoning time side by side with its ratio to the first (`--engine` is an alias)
+    #[arg(long, alias = "engine", default_value = "bundled", value_name = "LIST")]
+    pub engines: String,
+    #[command(flatten)]
+    pub swipl: SwiplArgs,
+    /// Knowledge-base directory (default: the bundled knowledge base, embedded in this binary;
+    /// `export-kb DIR` writes it out for editing)
     #[arg(long, value_name = "DIR")]
     pub kb: Option<PathBuf>,
+}
+
+/// `replay` flags.
+#[derive(Debug, Args)]
+pub struct ReplayArgs {
+    /// A folder written by `run --dump-programs DIR`
+    #[arg(value_name = "DIR")]
+    pub dir: PathBuf,
+    /// The engines to compare, comma-separated: `bundled`, `swipl`, or the path of a
+    /// `vecsra-scasp` binary; the first is the baseline of the time ratios
+    #[arg(long, default_value = "bundled,swipl", value_name = "LIST")]
+    pub engines: String,
+    /// Also compare the first N answers of each decision with their models
+    #[arg(long, default_value_t = 0, value_name = "N")]
+    pub models: usize,
+    /// Each engine's time limit per query, milliseconds
+    #[arg(long, default_value_t = 60000, value_name = "MS")]
+    pub timeout_ms: u64,
+    /// Print the report as one JSON object on stdout
+    #[arg(long)]
+    pub json: bool,
+    /// Print only the disagreements and the summary
+    #[arg(long)]
+    pub quiet: bool,
+    #[command(flatten)]
+    pub swipl: SwiplArgs,
+}
+
+/// Parses `--engines LIST` into engines started over pipes: `bundled` (this binary serving
+/// its engine), `swipl` (the reference, see [`SwiplArgs`]) or the path of a `vecsra-scasp`
+/// binary. Each name at most once.
+///
+/// # Errors
+/// An empty list, a repeated name, a path that is not a file, swipl or its library missing.
+pub fn parse_engines(
+    list: &str,
+    swipl: &SwiplArgs,
+) -> anyhow::Result<Vec<vecsra_core::differential::EngineSpec>> {
+    let mut out: Vec<vecsra_core::differential::EngineSpec> = Vec::new();
+    for label in list.split(',').map(str::trim) {
+        if label.is_empty() {
+            bail!("--engines {list:?}: an empty name; give e.g. `bundled,swipl`");
+        }
+        if out.iter().any(|e| e.label == label) {
+            bail!("--engines {list:?}: `{label}` is named twice");
+        }
+        let command = match label {
+            "bundled" => EngineCommand::cli_binary(
+                std::env::current_exe()
+                    .context("--engines bundled: cannot find this program's own path")?,
+            ),
+            "swipl" => swipl.command()?,
+            path => {
+                let p = PathBuf::from(path);
+                if !p.is_file() {
+                    bail!(
+                        "--engines: `{path}` is not `bundled`, `swipl` or the path of a \
+                         vecsra-scasp binary"
+                    );
+                }
+                EngineCommand::scasp_binary(p)
+            }
+        };
+        out.push(vecsra_core::differential::EngineSpec {
+            label: label.to_string(),
+            command,
+        });
+    }
+    Ok(out)
+}
+
+/// `export-kb` and `export-scenarios` flags.
+#[derive(Debug, Args)]
+pub struct ExportArgs {
+    /// The directory to write into (created if missing)
+    #[arg(value_name = "DIR")]
+    pub dir: PathBuf,
+    /// Overwrite files that already exist (without it, nothing is written when any exists)
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// `engine` flags.
 #[derive(Debug, Args)]
 pub struct EngineArgs {
-    /// Serve the JSON-lines protocol on stdin/stdout (scasp-engine.md §5.6)
+    /// Serve the JSON-lines protocol on stdin/stdout (docs/scasp-engine.md §5.6)
     #[arg(long)]
     pub server: bool,
 }
@@ -198,7 +327,7 @@ impl MissionArgs {
                 .context("--engine bundled: cannot find this program's own path")?;
             EngineCommand::cli_binary(exe)
         } else if self.engine == "swipl" {
-            EngineCommand::swipl()?
+            self.swipl.command()?
         } else {
             let p = PathBuf::from(&self.engine);
             if !p.is_file() {
@@ -209,8 +338,8 @@ impl MissionArgs {
             }
             EngineCommand::scasp_binary(p)
         };
-        let dir = self.kb.clone().unwrap_or_else(KnowledgeBase::default_dir);
-        let kb = KnowledgeBase::load_dir(&dir).context("loading the knowledge base")?;
+        let kb = KnowledgeBase::load_or_bundled(self.kb.as_deref())
+            .context("loading the knowledge base")?;
         Ok(MissionOptions {
             seed: self.seed.unwrap_or(scenario.seed),
             scenario,

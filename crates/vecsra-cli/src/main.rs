@@ -14,10 +14,12 @@
 //!  "no_plan_justification":null,"engine":"bundled","slicing":true}
 //! ```
 
+mod benchmarks;
 mod cli;
 mod engine;
 mod eval;
-mod mcap_out;
+mod export;
+mod progress;
 
 use std::io::Write as _;
 use std::process::ExitCode;
@@ -25,7 +27,7 @@ use std::process::ExitCode;
 use anyhow::Context as _;
 use clap::Parser;
 use serde::Serialize;
-use vecsra_core::agent::{Agent, AgentConfig};
+use vecsra_core::agent::{Agent, AgentConfig, OnDecision};
 use vecsra_core::env::Violation;
 use vecsra_core::reasoner::Reasoner;
 
@@ -64,6 +66,8 @@ fn dispatch(cli: Cli) -> anyhow::Result<u8> {
         Command::Run(args) => run(args),
         Command::Explain(args) => explain(args),
         Command::Eval(args) => eval::eval_command(args),
+        Command::Replay(args) => replay(args),
+        Command::Benchmarks(args) => benchmarks::benchmarks_command(args),
         Command::Scenarios => {
             let list = vecsra_sim::bundled_scenarios().context("listing the bundled scenarios")?;
             let width = list.iter().map(|(n, _)| n.len()).max().unwrap_or(0);
@@ -75,6 +79,26 @@ fn dispatch(cli: Cli) -> anyhow::Result<u8> {
             }
             Ok(EXIT_OK)
         }
+        Command::ExportKb(args) => {
+            let written = export::export(&args.dir, &export::kb_files(), args.force)?;
+            eprintln!(
+                "wrote the bundled knowledge base ({} files) to {}; use it with --kb {}",
+                written.len(),
+                args.dir.display(),
+                args.dir.display()
+            );
+            Ok(EXIT_OK)
+        }
+        Command::ExportScenarios(args) => {
+            let written = export::export(&args.dir, &export::scenario_files(), args.force)?;
+            eprintln!(
+                "wrote the bundled scenarios ({} files) to {}; run one with --scenario {}",
+                written.len(),
+                args.dir.display(),
+                args.dir.join("delivery.toml").display()
+            );
+            Ok(EXIT_OK)
+        }
         Command::Engine(args) => {
             if !args.server {
                 anyhow::bail!("`engine` needs `--server` (the only mode it has)");
@@ -83,6 +107,78 @@ fn dispatch(cli: Cli) -> anyhow::Result<u8> {
             Ok(EXIT_OK)
         }
     }
+}
+
+/// `replay DIR --engines LIST`: exit 0 when every decision agrees, 1 otherwise.
+fn replay(args: cli::ReplayArgs) -> anyhow::Result<u8> {
+    use vecsra_core::differential::{ReplayOptions, read_dump_dir, replay};
+    if args.timeout_ms == 0 {
+        anyhow::bail!("--timeout-ms must be at least 1");
+    }
+    let programs = read_dump_dir(&args.dir)?;
+    let engines = cli::parse_engines(&args.engines, &args.swipl)?;
+    if engines.len() < 2 {
+        anyhow::bail!("--engines {}: name at least two engines", args.engines);
+    }
+    let opts = ReplayOptions {
+        models: args.models,
+        timeout: std::time::Duration::from_millis(args.timeout_ms),
+    };
+    let bar = progress::bar(programs.len() as u64, "replaying");
+    let report = replay(&programs, &engines, opts, &mut |n| {
+        bar.set_position(n as u64)
+    })?;
+    bar.finish_and_clear();
+    if args.json {
+        println!("{}", serde_json::to_string(&report)?);
+    } else {
+        let mut out = std::io::stdout().lock();
+        for d in &report.per_decision {
+            if args.quiet && d.agrees() {
+                continue;
+            }
+            let verdict = if d.agrees() { "agree" } else { "DISAGREE" };
+            let _ = writeln!(out, "{}  {verdict}", d.decision);
+            for e in &d.engines {
+                let _ = writeln!(
+                    out,
+                    "    {:<10} {:>10.2} ms  {}  [{}{}]",
+                    e.engine,
+                    e.wall_ms,
+                    e.first,
+                    e.status,
+                    if report.models > 0 {
+                        format!(", {} answers", e.answers)
+                    } else {
+                        String::new()
+                    }
+                );
+            }
+        }
+        let _ = writeln!(
+            out,
+            "{} decisions, {} disagreements{}",
+            report.decisions,
+            report.disagreements,
+            if report.models > 0 {
+                format!(" (first {} answers and models compared)", report.models)
+            } else {
+                " (first answers compared)".to_string()
+            }
+        );
+        for t in &report.totals {
+            let _ = writeln!(
+                out,
+                "  {:<10} total {:>10.1} ms  p50 {:>9.2} ms/decision  {:>8.1}x the {}",
+                t.engine, t.wall_ms, t.wall_ms_p50, t.ratio_to_first, report.engines[0]
+            );
+        }
+    }
+    Ok(if report.disagreements == 0 {
+        EXIT_OK
+    } else {
+        EXIT_FAILED
+    })
 }
 
 /// The `--json` summary (wire type, converted by hand from [`MissionReport`]).
@@ -190,6 +286,7 @@ fn end_tag(e: &EndReason) -> &'static str {
         EndReason::TimeLimit => "time_limit",
         EndReason::EngineFailed { .. } => "engine_failed",
         EndReason::Stopped => "stopped",
+        EndReason::Aborted { .. } => "aborted",
     }
 }
 
@@ -198,7 +295,7 @@ fn fly(
     opts: &MissionOptions,
     config: AgentConfig,
     on_decision: &mut dyn FnMut(&DecisionRecord),
-    mcap: Option<mcap_out::McapRecorder<std::io::BufWriter<std::fs::File>>>,
+    mcap: Option<vecsra_eval::mcap::McapRecorder<std::io::BufWriter<std::fs::File>>>,
 ) -> anyhow::Result<(MissionReport, Vec<String>)> {
     let mut sim = vecsra_sim::Sim::new(&opts.scenario, opts.seed)
         .with_context(|| format!("building the world of `{}`", opts.scenario.name))?;
@@ -218,13 +315,12 @@ fn fly(
         .context("loading the knowledge base into the engine")?;
     let warnings = agent.load_warnings.clone();
     let report = match mcap {
-        None => agent.run(&mut sim, on_decision)?,
+        None => agent.run(&mut sim, &mut OnDecision(on_decision))?,
         Some(recorder) => {
-            mcap_out::record_mission(recorder, &mut sim, |env, sink| {
-                Ok::<_, anyhow::Error>(agent.run(env, &mut |d| {
-                    sink(d);
-                    on_decision(d);
-                })?)
+            vecsra_eval::mcap::record_mission(recorder, &mut sim, |env, recorder| {
+                Ok::<_, anyhow::Error>(
+                    agent.run(env, &mut (recorder, OnDecision(&mut *on_decision)))?,
+                )
             })
             .context("--mcap")?
             .0
@@ -236,12 +332,7 @@ fn fly(
 fn run(args: RunArgs) -> anyhow::Result<u8> {
     let opts = args.mission.validate()?;
     if let Some(dir) = &args.dump_programs {
-        std::fs::create_dir_all(dir).with_context(|| {
-            format!(
-                "--dump-programs {}: cannot create the directory",
-                dir.display()
-            )
-        })?;
+        check_dump_dir(dir)?;
     }
     let config = AgentConfig {
         slicing: opts.slicing,
@@ -267,9 +358,9 @@ fn run(args: RunArgs) -> anyhow::Result<u8> {
     };
     let mcap = match &args.mcap {
         Some(path) => Some(
-            mcap_out::McapRecorder::create(
+            vecsra_eval::mcap::McapRecorder::create(
                 path,
-                &mcap_out::RunInfo {
+                &vecsra_eval::mcap::RunInfo {
                     scenario: opts.scenario.name.clone(),
                     seed: opts.seed,
                     goal: opts.scenario.goal.clone(),
@@ -289,13 +380,13 @@ fn run(args: RunArgs) -> anyhow::Result<u8> {
     print_summary(&report);
     if let Some(path) = &args.mcap {
         // Read the file back: --mcap promises a whole, valid replay.
-        let replay = mcap_out::read_mcap_file(path)?;
+        let replay = vecsra_eval::mcap::read_mcap_file(path)?;
         if !quiet {
             eprintln!(
                 "  wrote {}: {} messages, {} decisions of `{}`, {:.1} s of simulated time",
                 path.display(),
                 replay.messages,
-                replay.count(mcap_out::TOPIC_DECISION),
+                replay.count(vecsra_eval::mcap::TOPIC_DECISION),
                 replay.metadata.get("scenario").map_or("?", String::as_str),
                 replay
                     .time_range_ns
@@ -349,6 +440,22 @@ fn run(args: RunArgs) -> anyhow::Result<u8> {
         let _ = writeln!(std::io::stdout().lock(), "{line}");
     }
     Ok(if report.success { EXIT_OK } else { EXIT_FAILED })
+}
+
+/// `--dump-programs DIR`: created if missing, and refused before the mission starts unless a
+/// file can be written in it (a write that fails later ends the mission with a safe hold).
+fn check_dump_dir(dir: &std::path::Path) -> anyhow::Result<()> {
+    let shown = dir.display();
+    if dir.exists() && !dir.is_dir() {
+        anyhow::bail!("--dump-programs {shown}: exists and is not a directory");
+    }
+    std::fs::create_dir_all(dir)
+        .with_context(|| format!("--dump-programs {shown}: cannot create the directory"))?;
+    let probe = dir.join(format!(".vecsra-write-probe-{}", std::process::id()));
+    std::fs::write(&probe, b"")
+        .with_context(|| format!("--dump-programs {shown}: cannot write into the directory"))?;
+    let _ = std::fs::remove_file(&probe);
+    Ok(())
 }
 
 fn print_summary(report: &MissionReport) {

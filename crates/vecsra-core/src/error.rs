@@ -1,4 +1,4 @@
-//! The one error type of `vecsra-core` (style.md habit 6).
+//! The one error type of `vecsra-core` (docs/style.md habit 6).
 //!
 //! User-input variants carry the file, line and column at fault; engine variants carry what a
 //! user needs to diagnose a dead or misbehaving engine (its exit status and the tail of its
@@ -22,6 +22,15 @@ pub enum CoreError {
         #[source]
         source: std::io::Error,
     },
+    /// A knowledge-base directory or file is unusable: missing, not a directory, a directory
+    /// or device where a file should be, too large, or not UTF-8.
+    #[error("{}: {message}", path.display())]
+    KbPath {
+        /// The directory or file.
+        path: PathBuf,
+        /// What is wrong and what to do.
+        message: String,
+    },
     /// A knowledge-base file has a syntax error.
     #[error("{file}:{line}:{column}: syntax error: {message}")]
     KbSyntax {
@@ -42,6 +51,14 @@ pub enum CoreError {
         /// The knowledge-base directory.
         dir: PathBuf,
         /// What is wrong and what to do.
+        message: String,
+    },
+    /// A `--dump-programs` folder or one of its decision files is unusable for a replay.
+    #[error("{}: {message}", path.display())]
+    DumpInvalid {
+        /// The folder or file.
+        path: PathBuf,
+        /// What is wrong.
         message: String,
     },
     /// The requested engine is not installed or not found (e.g. `--engine swipl`).

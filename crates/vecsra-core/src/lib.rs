@@ -16,7 +16,7 @@
 //! [`record::DecisionRecord`] and the mission ends with a [`record::MissionReport`].
 
 pub mod agent;
-pub mod env;
+pub mod differential;
 pub mod error;
 pub mod facts;
 pub mod kb;
@@ -27,6 +27,11 @@ pub mod replay;
 pub mod slice;
 
 pub use error::CoreError;
+/// The environment contract (the `vecsra-env` crate, which the simulator implements without
+/// depending on this one).
+pub use vecsra_env as env;
+/// Bounded, precise reading of user text files (re-exported from `vecsra-env`).
+pub use vecsra_env::textfile;
 
 /// The query the agent asks each control cycle, as in the VECSR-A paper.
 pub const DECISION_PREDICATE: &str = "choose_action";

@@ -1,4 +1,4 @@
-//! The decision record (architecture.md, "A decision, step by step", step 6).
+//! The decision record (docs/architecture.md, "A decision, step by step", step 6).
 //!
 //! Every decision of a mission becomes one [`DecisionRecord`]: the facts sent (in full for the
 //! first decision, then as a hash plus a line diff against the previous decision), the query,
@@ -21,14 +21,9 @@ use crate::env::{Command, Outcome, Report, Violation};
 use crate::reasoner::QueryStatus;
 use crate::slice::SliceLevel;
 
-/// 64-bit FNV-1a hash (stable across platforms and runs).
+/// 64-bit FNV-1a hash (stable across platforms and runs; [`crate::env::Fnv1a`]).
 pub fn fnv1a(bytes: &[u8]) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in bytes {
-        h ^= u64::from(*b);
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    h
+    crate::env::Fnv1a::of(bytes)
 }
 
 /// The facts of a decision.
@@ -243,6 +238,13 @@ pub enum EndReason {
     },
     /// The run was stopped on request after a given decision (`explain`).
     Stopped,
+    /// A decision failed for a reason other than the engine (a `--dump-programs` write
+    /// failed, the knowledge base answered an action that does not parse): the drone held a
+    /// safe state and the mission ended.
+    Aborted {
+        /// The error, rendered.
+        error: String,
+    },
 }
 
 impl EndReason {
@@ -255,6 +257,7 @@ impl EndReason {
             EndReason::TimeLimit => "simulated-time limit reached".into(),
             EndReason::EngineFailed { error } => format!("engine failed: {error}"),
             EndReason::Stopped => "stopped".into(),
+            EndReason::Aborted { error } => format!("aborted after a safe hold: {error}"),
         }
     }
 }

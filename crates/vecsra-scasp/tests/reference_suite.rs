@@ -3,8 +3,8 @@
 //! Programs: every `*.pl` under the vendored `test/{all,le,min,small}_programs` folders,
 //! **unique by content** (byte-identical files count once, under the first path in the
 //! order all_programs, le_programs, min_programs, small_programs, then sorted). Programs
-//! that the reference answers in no time are left out when listed under "Reference gives
-//! no answer within 60 s" in `tests/conformance/KNOWN_DIFFERENCES.md` (so that this test
+//! that the reference does not answer are left out when listed under "Suite: reference
+//! gives no answer within 60 s" in `tests/conformance/KNOWN_DIFFERENCES.md` (so that this test
 //! does not wait a minute for each); any other program whose reference run passes the
 //! 60 s guard fails the test with a request to list it.
 //!
@@ -30,7 +30,7 @@
 //! `.pass` models' rationals as `NrD`).
 //!
 //! Enforcement: the test prints agree/total per folder and fails when agreement is below
-//! 95%, when a program that is not listed under "Differences" in `KNOWN_DIFFERENCES.md`
+//! 95%, when a program that is not listed under "Suite: differences" in `KNOWN_DIFFERENCES.md`
 //! disagrees, or when a listed one now agrees (the list must stay honest).
 //!
 //! Needs the vendored suite (`../shared/vendor/scasp` beside the workspace, or
@@ -311,14 +311,16 @@ fn parse_pass_output(out: &str) -> BTreeMap<String, Vec<Vec<String>>> {
     res
 }
 
-/// Program paths (relative to `test/`) listed under a `## ` section whose title starts
-/// with `section`: lines `- \`PATH\` ...`.
+/// Program paths (relative to `test/`) listed under a `### Suite: ` section whose title
+/// starts with `section`: lines `- \`PATH\` ...`.
 fn listed(md: &str, section: &str) -> BTreeSet<String> {
     let mut on = false;
     let mut res = BTreeSet::new();
     for l in md.lines() {
-        if let Some(t) = l.strip_prefix("## ") {
-            on = t.starts_with(section);
+        if l.starts_with('#') {
+            on = l
+                .strip_prefix("### Suite: ")
+                .is_some_and(|t| t.starts_with(section));
             continue;
         }
         if on
@@ -404,8 +406,8 @@ fn reference_suite_agreement() {
     let known_path =
         Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/conformance/KNOWN_DIFFERENCES.md");
     let known = std::fs::read_to_string(&known_path).expect("KNOWN_DIFFERENCES.md");
-    let no_ref = listed(&known, "Reference gives no answer");
-    let differs = listed(&known, "Differences");
+    let no_ref = listed(&known, "reference gives no answer");
+    let differs = listed(&known, "differences");
 
     let all = programs(&test_dir);
     let progs: Vec<String> = all
@@ -450,7 +452,7 @@ fn reference_suite_agreement() {
                         let ref_out = run_guarded(r).map_err(|e| format!("reference: {e}"))?;
                         if ref_out.code.is_none() {
                             return Err("REFERENCE gave no answer within 60 s: list it under \
-                                        \"Reference gives no answer within 60 s\""
+                                        \"Suite: reference gives no answer within 60 s\""
                                 .to_string());
                         }
                         let ours = run_guarded(o).map_err(|e| format!("ours: {e}"))?;

@@ -8,10 +8,10 @@
 //! (`monitor`).
 //!
 //! Must not: know about logic programs. It implements `vecsra-core`'s
-//! [`Environment`](vecsra_core::env::Environment) trait; `vecsra-core` never depends on it.
+//! [`Environment`](vecsra_env::Environment) trait; `vecsra-core` never depends on it.
 //!
 //! ```no_run
-//! use vecsra_core::env::{Command, Environment, Target};
+//! use vecsra_env::{Command, Environment, Target};
 //! let scenario = vecsra_sim::load_scenario("delivery").unwrap();
 //! let mut sim = vecsra_sim::Sim::new(&scenario, scenario.seed).unwrap();
 //! sim.execute(&Command::Takeoff { alt_m: 10.0 });
@@ -21,6 +21,7 @@
 //! println!("{} segments", obs.segments.len());
 //! ```
 
+pub mod bundle;
 mod commands;
 mod control;
 mod error;
@@ -28,13 +29,15 @@ mod monitor;
 mod perception;
 mod rng;
 pub mod scenario;
+mod validate;
 mod world;
 
+pub use bundle::read_source;
 pub use error::SimError;
-pub use scenario::{Scenario, bundled_scenarios, load_scenario, load_scenario_file, scenarios_dir};
+pub use scenario::{Scenario, bundled_scenarios, load_scenario, load_scenario_file};
 pub use world::Sim;
 
-use vecsra_core::env::{self, Environment};
+use vecsra_env::{self as env, Environment};
 
 /// The fixed physics rate, in steps per simulated second.
 pub const PHYSICS_HZ: u32 = 60;
@@ -73,5 +76,13 @@ impl Environment for Sim {
 
     fn reports(&self) -> Vec<env::Report> {
         self.reports.clone()
+    }
+
+    fn start_pose_trail(&mut self, hz: f64) {
+        self.sample_drone_pose(hz);
+    }
+
+    fn take_pose_trail(&mut self) -> Vec<(f64, env::Pose)> {
+        self.take_drone_trail()
     }
 }

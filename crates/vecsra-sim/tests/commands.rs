@@ -4,7 +4,7 @@
 mod common;
 
 use common::*;
-use vecsra_core::env::{Command, Environment, Event, FailReason, Target, Vec3, Violation};
+use vecsra_env::{Command, Environment, Event, FailReason, Target, Vec3, Violation};
 
 #[test]
 fn takeoff_land_and_their_failures() {
@@ -300,9 +300,9 @@ fn too_weak_motors_time_out() {
     // A mission override leaves the motors too weak to lift the drone: takeoff times out.
     let dir = std::env::temp_dir().join(format!("vecsra-sim-weak-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    std::fs::copy(
-        vecsra_sim::scenarios_dir().join("city.toml"),
+    std::fs::write(
         dir.join("city.toml"),
+        vecsra_sim::read_source(&vecsra_sim::bundle::path("scenarios/city.toml")).unwrap(),
     )
     .unwrap();
     let mission = "name = \"weak\"\nlayout = \"city\"\ngoal = \"inspect(obj1)\"\nseed = 1\n\n[limits]\nmax_decisions = 5\nmax_sim_s = 60.0\n\n[params]\nmax_thrust_ratio = 0.5\n";
@@ -312,7 +312,7 @@ fn too_weak_motors_time_out() {
     let o = s.execute(&takeoff());
     assert_eq!(
         o.result,
-        vecsra_core::env::CommandResult::Failed(FailReason::Timeout)
+        vecsra_env::CommandResult::Failed(FailReason::Timeout)
     );
     assert!(o.duration_s > 15.0, "{o:?}");
     let obs = s.observe();

@@ -1,8 +1,8 @@
 //! The default reasoner backend: an engine child process over pipes, speaking the JSON-lines
-//! protocol of scasp-engine.md §5.6 (requests on its stdin, responses on its stdout, one
+//! protocol of docs/scasp-engine.md §5.6 (requests on its stdin, responses on its stdout, one
 //! object per line).
 //!
-//! The child is treated as a fallible resource (style.md habit 8): it is spawned with
+//! The child is treated as a fallible resource (docs/style.md habit 8): it is spawned with
 //! `kill_on_drop`, each request is written while its response is already being read, in
 //! the same future (so a full stdout pipe can never deadlock against a blocked write, and no
 //! writer task or channel sits between a request and the pipe), its stderr is drained
@@ -160,6 +160,59 @@ pub struct EngineCommand {
     pub args: Vec<String>,
 }
 
+/// Where the reference s(CASP) comes from (`--engine swipl`).
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct SwiplConfig {
+    /// The `swipl` binary, or a script that starts it (default: `swipl` on `PATH`).
+    pub swipl: Option<PathBuf>,
+    /// The s(CASP) `prolog/` directory, added as `-p library=DIR` (default: the installed
+    /// `scasp` pack).
+    pub scasp_lib: Option<PathBuf>,
+}
+
+impl SwiplConfig {
+    /// `VECSRA_SWIPL` and `VECSRA_SCASP_LIB`, each replaced by the flag when one is given.
+    pub fn from_env_or(swipl: Option<PathBuf>, scasp_lib: Option<PathBuf>) -> SwiplConfig {
+        let env = |k: &str| {
+            std::env::var_os(k)
+                .filter(|v| !v.is_empty())
+                .map(PathBuf::from)
+        };
+        SwiplConfig {
+            swipl: swipl.or_else(|| env("VECSRA_SWIPL")),
+            scasp_lib: scasp_lib.or_else(|| env("VECSRA_SCASP_LIB")),
+        }
+    }
+}
+
+/// How long the `--check` probe of the swipl backend may take (it compiles the library).
+const SWIPL_PROBE_LIMIT: Duration = Duration::from_secs(60);
+
+/// The SWI-Prolog driver, embedded so that an installed binary needs no checkout.
+pub const SWIPL_DRIVER: &str = include_str!("../../../../engines/swipl/vecsra_scasp_driver.pl");
+
+/// Writes [`SWIPL_DRIVER`] to `vecsra-driver-<hash>.pl` in the temporary directory (once per
+/// content; written to a unique name, then renamed, so concurrent runs never see half a file)
+/// and returns its path.
+fn swipl_driver_file() -> std::io::Result<PathBuf> {
+    use std::hash::{Hash, Hasher};
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    SWIPL_DRIVER.hash(&mut h);
+    let dir = std::env::temp_dir();
+    let path = dir.join(format!("vecsra-driver-{:016x}.pl", h.finish()));
+    if std::fs::read_to_string(&path).is_ok_and(|t| t == SWIPL_DRIVER) {
+        return Ok(path);
+    }
+    let tmp = dir.join(format!(
+        "vecsra-driver-{:016x}.{}.tmp",
+        h.finish(),
+        std::process::id()
+    ));
+    std::fs::write(&tmp, SWIPL_DRIVER)?;
+    std::fs::rename(&tmp, &path)?;
+    Ok(path)
+}
+
 impl EngineCommand {
     /// `program --server`: an external `vecsra-scasp` binary.
     pub fn scasp_binary(program: impl Into<PathBuf>) -> EngineCommand {
@@ -169,53 +222,136 @@ impl EngineCommand {
         }
     }
 
-    /// The reference s(CASP) in SWI-Prolog: `swipl engines/swipl/vecsra_scasp_driver.pl`.
+    /// The reference s(CASP) in SWI-Prolog: `swipl [-p library=LIB] DRIVER`, where DRIVER is
+    /// the driver embedded in this library (`engines/swipl/vecsra_scasp_driver.pl`, written
+    /// to a file in the temporary directory) unless `VECSRA_SWIPL_DRIVER` names another.
     ///
-    /// `swipl` is taken from `VECSRA_SWIPL` (a path) or else from `PATH`; the driver from
-    /// `VECSRA_SWIPL_DRIVER` or else from this checkout. The driver speaks the same protocol
-    /// as `vecsra-scasp --server` through `library(scasp)`.
+    /// Before it returns, the engine is probed: the driver's `--check` loads `library(scasp)`
+    /// and answers a trivial query. Any wrapper script that starts SWI-Prolog works as
+    /// `cfg.swipl`.
     ///
     /// # Errors
-    /// [`CoreError::EngineUnavailable`] naming what is missing: `swipl`, or the driver file.
-    pub fn swipl() -> Result<EngineCommand, CoreError> {
-        let program = std::env::var_os("VECSRA_SWIPL")
-            .map(PathBuf::from)
-            .unwrap_or_else(|| PathBuf::from("swipl"));
-        let runs = std::process::Command::new(&program)
-            .arg("--version")
-            .stdin(std::process::Stdio::null())
-            .stdout(std::process::Stdio::null())
-            .stderr(std::process::Stdio::null())
-            .status()
-            .map(|s| s.success())
-            .unwrap_or(false);
-        if !runs {
-            return Err(CoreError::EngineUnavailable {
-                message: format!(
-                    "--engine swipl: cannot run `{}`; install SWI-Prolog (Debian: \
-                     swi-prolog-nox) or set VECSRA_SWIPL to the path of swipl",
-                    program.display()
-                ),
-            });
+    /// [`CoreError::EngineUnavailable`] naming what is missing and what to install or set:
+    /// `swipl` cannot be run, the library directory holds no `scasp.pl`, the library is not
+    /// found, or the probe did not answer (with the end of its stderr).
+    pub fn swipl(cfg: &SwiplConfig) -> Result<EngineCommand, CoreError> {
+        let unavailable = |message: String| CoreError::EngineUnavailable { message };
+        let program = cfg.swipl.clone().unwrap_or_else(|| PathBuf::from("swipl"));
+        let mut args = Vec::new();
+        if let Some(lib) = &cfg.scasp_lib {
+            if !lib.join("scasp.pl").is_file() {
+                return Err(unavailable(format!(
+                    "--engine swipl: the s(CASP) library directory {} holds no scasp.pl; \
+                     VECSRA_SCASP_LIB / --scasp-lib must name s(CASP)'s prolog/ directory \
+                     (the one that holds scasp.pl and scasp/)",
+                    lib.display()
+                )));
+            }
+            args.push("-p".to_string());
+            args.push(format!("library={}", lib.display()));
         }
-        let driver = std::env::var_os("VECSRA_SWIPL_DRIVER")
-            .map(PathBuf::from)
-            .unwrap_or_else(|| {
-                PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-                    .join("../../engines/swipl/vecsra_scasp_driver.pl")
-            });
-        if !driver.is_file() {
-            return Err(CoreError::EngineUnavailable {
-                message: format!(
-                    "--engine swipl: the driver {} does not exist; set VECSRA_SWIPL_DRIVER",
-                    driver.display()
+        let driver = match std::env::var_os("VECSRA_SWIPL_DRIVER") {
+            Some(d) => {
+                let d = PathBuf::from(d);
+                if !d.is_file() {
+                    return Err(unavailable(format!(
+                        "--engine swipl: VECSRA_SWIPL_DRIVER names {}, which does not exist",
+                        d.display()
+                    )));
+                }
+                d
+            }
+            None => swipl_driver_file().map_err(|e| {
+                unavailable(format!(
+                    "--engine swipl: cannot write the SWI-Prolog driver to the temporary \
+                     directory: {e}"
+                ))
+            })?,
+        };
+        args.push(driver.display().to_string());
+        let cmd = EngineCommand { program, args };
+        cmd.probe_swipl(cfg)?;
+        Ok(cmd)
+    }
+
+    /// Runs the driver's `--check` (see [`EngineCommand::swipl`]).
+    fn probe_swipl(&self, cfg: &SwiplConfig) -> Result<(), CoreError> {
+        let unavailable = |message: String| CoreError::EngineUnavailable { message };
+        let shown = self.program.display();
+        let mut child = match std::process::Command::new(&self.program)
+            .args(&self.args)
+            .arg("--check")
+            .stdin(Stdio::null())
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+        {
+            Ok(c) => c,
+            Err(e) => {
+                return Err(unavailable(format!(
+                    "--engine swipl: cannot run `{shown}` ({e}); install SWI-Prolog (Debian: \
+                     apt-get install swi-prolog-nox) or set VECSRA_SWIPL / --swipl to the path \
+                     of swipl or of a script that starts it"
+                )));
+            }
+        };
+        let stderr = child.stderr.take();
+        let reader = std::thread::spawn(move || {
+            let mut text = String::new();
+            if let Some(mut e) = stderr {
+                use std::io::Read as _;
+                let _ = e.by_ref().take(64 << 10).read_to_string(&mut text);
+            }
+            text
+        });
+        let t0 = Instant::now();
+        let status = loop {
+            match child.try_wait() {
+                Ok(Some(s)) => break Some(s),
+                Ok(None) if t0.elapsed() < SWIPL_PROBE_LIMIT => {
+                    std::thread::sleep(Duration::from_millis(20));
+                }
+                _ => {
+                    let _ = child.kill();
+                    let _ = child.wait();
+                    break None;
+                }
+            }
+        };
+        let err = reader.join().unwrap_or_default();
+        let tail: Vec<&str> = err.lines().rev().take(6).collect();
+        let tail: Vec<&str> = tail.into_iter().rev().collect();
+        let tail = tail.join("\n");
+        match status.and_then(|s| s.code()) {
+            Some(0) => Ok(()),
+            Some(3) => Err(unavailable(match &cfg.scasp_lib {
+                Some(lib) => format!(
+                    "--engine swipl: `{shown}` does not find library(scasp) in {}; \
+                     VECSRA_SCASP_LIB / --scasp-lib must name s(CASP)'s prolog/ directory",
+                    lib.display()
                 ),
-            });
+                None => format!(
+                    "--engine swipl: `{shown}` has no library(scasp); set VECSRA_SCASP_LIB \
+                     or --scasp-lib to the prolog/ directory of s(CASP) 1.1.4 (for example \
+                     a checkout of github.com/SWI-Prolog/sCASP), or install the pack with \
+                     `swipl pack install scasp`"
+                ),
+            })),
+            None if status.is_none() => Err(unavailable(format!(
+                "--engine swipl: `{shown} {} --check` did not finish within {} s",
+                self.args.join(" "),
+                SWIPL_PROBE_LIMIT.as_secs()
+            ))),
+            code => Err(unavailable(format!(
+                "--engine swipl: `{shown} {} --check` failed ({}): it must load \
+                 library(scasp) and answer a trivial query; its stderr ended with:\n{tail}",
+                self.args.join(" "),
+                match code {
+                    Some(c) => format!("exit {c}"),
+                    None => "killed by a signal".to_string(),
+                }
+            ))),
         }
-        Ok(EngineCommand {
-            program,
-            args: vec![driver.display().to_string()],
-        })
     }
 
     /// `program engine --server`: a `vecsra-cli` binary serving its bundled engine.
@@ -549,6 +685,153 @@ impl PipeReasoner {
     }
 }
 
+/// A `query` request that asks for up to `max_answers` answers (0: all), with their models
+/// when `model` is set, and no tree.
+#[derive(Serialize)]
+struct AnswersBody<'a> {
+    name: &'a str,
+    query: &'a str,
+    max_answers: u64,
+    timeout_ms: u64,
+    model: bool,
+    tree: bool,
+}
+
+/// A `query` response as [`PipeReasoner::answers`] reads it.
+#[derive(serde::Deserialize)]
+struct AnswersResponse {
+    #[serde(default)]
+    status: Option<String>,
+    #[serde(default)]
+    answers: Vec<AnswerWire>,
+    #[serde(default)]
+    ms: f64,
+}
+
+#[derive(serde::Deserialize)]
+struct AnswerWire {
+    #[serde(default)]
+    text: std::collections::BTreeMap<String, String>,
+    #[serde(default)]
+    model: Option<Vec<ModelItemWire>>,
+}
+
+#[derive(serde::Deserialize)]
+struct ModelItemWire {
+    truth: Value,
+    value: Value,
+}
+
+/// The answers of one query with their models (see [`PipeReasoner::answers`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Answers {
+    /// How the search ended.
+    pub status: QueryStatus,
+    /// Each answer's bindings as printed text, in the engine's order.
+    pub bindings: Vec<std::collections::BTreeMap<String, String>>,
+    /// Each answer's model as sorted literal texts (`p(a)`, `-p(a)`, `not p(a)`,
+    /// `not -p(a)`), when models were asked for.
+    pub models: Vec<Vec<String>>,
+    /// What the engine reports for the query, milliseconds.
+    pub engine_ms: f64,
+}
+
+/// `term` with every variable unnamed (models are compared up to variable names, which
+/// engines choose differently).
+fn anonymous_vars(term: Value) -> Value {
+    match term {
+        Value::Object(mut m) if m.get("type").and_then(Value::as_str) == Some("var") => {
+            m.remove("name");
+            Value::Object(m)
+        }
+        Value::Object(mut m) => {
+            if let Some(Value::Array(args)) = m.remove("args") {
+                m.insert(
+                    "args".into(),
+                    Value::Array(args.into_iter().map(anonymous_vars).collect()),
+                );
+            }
+            Value::Object(m)
+        }
+        Value::Array(items) => Value::Array(items.into_iter().map(anonymous_vars).collect()),
+        other => other,
+    }
+}
+
+impl PipeReasoner {
+    /// Asks `query` of `program` for up to `max_answers` answers (0: all), with their models
+    /// when `with_models` is set (the differential replay, [`crate::differential`]).
+    ///
+    /// # Errors
+    /// As [`Reasoner::query`]; a response that is not a query response is a protocol error.
+    pub fn answers(
+        &mut self,
+        program: &str,
+        query: &str,
+        max_answers: u64,
+        with_models: bool,
+        timeout: Duration,
+    ) -> Result<Answers, CoreError> {
+        let req = AnswersBody {
+            name: program,
+            query,
+            max_answers,
+            timeout_ms: timeout.as_millis() as u64,
+            model: with_models,
+            tree: false,
+        };
+        let v = self.request("query", &req, timeout + self.grace)?;
+        Self::check_ok(&v, "query")?;
+        let r: AnswersResponse = serde_json::from_value(v).map_err(|e| CoreError::Protocol {
+            during: "query".into(),
+            message: format!("not a query response: {e}"),
+        })?;
+        let status = match r.status.as_deref() {
+            Some("complete") | None => QueryStatus::Complete,
+            Some("timeout") => QueryStatus::Timeout,
+            Some("limit") => QueryStatus::Limit,
+            Some("cancelled") => QueryStatus::Cancelled,
+            Some(other) => {
+                return Err(CoreError::Protocol {
+                    during: "query".into(),
+                    message: format!("unknown status `{other}`"),
+                });
+            }
+        };
+        let mut bindings = Vec::with_capacity(r.answers.len());
+        let mut models = Vec::new();
+        for a in r.answers {
+            bindings.push(a.text);
+            if with_models {
+                let mut m: Vec<String> = a
+                    .model
+                    .unwrap_or_default()
+                    .iter()
+                    .map(|item| {
+                        let t = super::json_term_text(&anonymous_vars(item.value.clone()));
+                        match &item.truth {
+                            Value::Bool(true) => t,
+                            Value::Bool(false) => format!("-{t}"),
+                            Value::String(s) if s == "likely" => format!("not -{t}"),
+                            Value::String(s) if s == "unlikely" => format!("not {t}"),
+                            other => format!("{other}:{t}"),
+                        }
+                    })
+                    .collect();
+                m.sort();
+                m.dedup();
+                models.push(m);
+            }
+        }
+        Ok(Answers {
+            status,
+            bindings,
+            models,
+            engine_ms: r.ms,
+        })
+    }
+}
+
 async fn died(proc: &mut Proc, during: &str) -> CoreError {
     let status = match tokio::time::timeout(Duration::from_secs(2), proc.child.wait()).await {
         Ok(Ok(s)) => s.to_string(),
@@ -717,7 +1000,7 @@ impl Drop for PipeReasoner {
     }
 }
 
-/// Parses a `query` response (scasp-engine.md §5.6). The tree is copied out of `v`; see
+/// Parses a `query` response (docs/scasp-engine.md §5.6). The tree is copied out of `v`; see
 /// [`into_query_result`] to move it.
 pub fn parse_query_response(v: &Value) -> Result<QueryResult, CoreError> {
     into_query_result(v.clone())
