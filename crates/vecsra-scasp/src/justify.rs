@@ -65,6 +65,20 @@ pub struct Node {
     pub children: Vec<Node>,
 }
 
+/// Drops deep trees without recursion (a proof a hundred thousand goals deep is a chain
+/// of that many nodes): the children move onto a work list first.
+impl Drop for Node {
+    fn drop(&mut self) {
+        if self.children.iter().all(|c| c.children.is_empty()) {
+            return;
+        }
+        let mut work: Vec<Node> = std::mem::take(&mut self.children);
+        while let Some(mut n) = work.pop() {
+            work.append(&mut n.children);
+        }
+    }
+}
+
 /// A literal of the partial model.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Literal {
@@ -571,5 +585,39 @@ pub fn rename(t: &Term, name: &str) -> Term {
         Term::Atom(_) => Term::atom(name),
         Term::Compound(_, a) => Term::Compound(Arc::from(name), a.clone()),
         other => other.clone(),
+    }
+}
+
+#[cfg(test)]
+mod drop_tests {
+    use super::*;
+
+    /// A proof chain and a term far deeper than the test thread's 2 MB stack could drop
+    /// recursively.
+    #[test]
+    fn deep_trees_and_terms_drop_without_recursion() {
+        let leaf = || Node {
+            kind: NodeKind::Goal,
+            neg: false,
+            term: Term::atom("p"),
+            pred: None,
+            origin: None,
+            aux: false,
+            global: false,
+            nmr: false,
+            children: Vec::new(),
+        };
+        let mut root = leaf();
+        for _ in 0..300_000 {
+            let mut parent = leaf();
+            parent.children.push(root);
+            root = parent;
+        }
+        drop(root);
+        let mut t = Term::atom("a");
+        for _ in 0..300_000 {
+            t = Term::compound("f", vec![t]);
+        }
+        drop(t);
     }
 }

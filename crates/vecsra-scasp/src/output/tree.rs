@@ -79,6 +79,19 @@ pub struct FilteredRef<'a> {
     pub children: Vec<FilteredRef<'a>>,
 }
 
+/// Drops deep filtered trees without recursion, as [`Node`]'s `Drop` does.
+impl Drop for FilteredRef<'_> {
+    fn drop(&mut self) {
+        if self.children.iter().all(|c| c.children.is_empty()) {
+            return;
+        }
+        let mut work: Vec<FilteredRef<'_>> = std::mem::take(&mut self.children);
+        while let Some(mut n) = work.pop() {
+            work.append(&mut n.children);
+        }
+    }
+}
+
 /// [`filter`] by reference: the same nodes, in the same order, as borrowed [`FilteredRef`]s.
 pub fn filter_ref(n: &Node, mode: TreeMode) -> Vec<FilteredRef<'_>> {
     crate::stack::grow(|| {
