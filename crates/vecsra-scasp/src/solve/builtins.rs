@@ -77,16 +77,20 @@ impl Machine {
         }
         let fun = match self.heap.cell(d) {
             Cell::Fun(f) => f,
+            // no functor, so no predicate and no dual: the call fails either way
             Cell::Atom(s) => match prog.symbols.lookup_functor(s, 0) {
                 Some(f) => f,
-                None => return neg,
+                None => return false,
             },
             _ => return false,
         };
         let pol = if neg { Polarity::Neg } else { Polarity::Pos };
+        // As the reference: `call(not G)` and `not call(G)` solve `not G` as a user
+        // predicate, which fails where the program has no dual of `G` (a predicate that
+        // appears only inside `call/1`), as `call(G)` fails where it has no clauses.
         match prog.lookup_pred(fun, pol) {
             Some(pid) => self.call_user(pid, d, next),
-            None => neg,
+            None => false,
         }
     }
 
@@ -150,21 +154,23 @@ impl Machine {
 
     /// Evaluates an arithmetic expression; `None` on any error.
     pub(crate) fn eval(&self, e: Addr) -> Option<Number> {
-        let d = self.heap.deref(e);
-        match self.heap.cell(d) {
-            Cell::Int(i) => Some(Number::Int(i)),
-            Cell::Float(f) => Some(Number::Float(f)),
-            Cell::Num(i) => Some(self.heap.nums[i as usize].clone()),
-            Cell::Atom(s) => arith::eval_functor(self.syms().name(s), &[]).ok(),
-            Cell::Fun(f) => {
-                let fu = self.syms().fun(f);
-                let mut args = Vec::with_capacity(fu.arity as usize);
-                for i in 0..fu.arity {
-                    args.push(self.eval(d + 1 + i)?);
+        crate::stack::grow(|| {
+            let d = self.heap.deref(e);
+            match self.heap.cell(d) {
+                Cell::Int(i) => Some(Number::Int(i)),
+                Cell::Float(f) => Some(Number::Float(f)),
+                Cell::Num(i) => Some(self.heap.nums[i as usize].clone()),
+                Cell::Atom(s) => arith::eval_functor(self.syms().name(s), &[]).ok(),
+                Cell::Fun(f) => {
+                    let fu = self.syms().fun(f);
+                    let mut args = Vec::with_capacity(fu.arity as usize);
+                    for i in 0..fu.arity {
+                        args.push(self.eval(d + 1 + i)?);
+                    }
+                    arith::eval_functor(self.syms().name(fu.sym), &args).ok()
                 }
-                arith::eval_functor(self.syms().name(fu.sym), &args).ok()
+                _ => None,
             }
-            _ => None,
-        }
+        })
     }
 }

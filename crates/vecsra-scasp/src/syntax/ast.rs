@@ -137,12 +137,12 @@ impl Eq for Number {}
 
 impl std::hash::Hash for Number {
     fn hash<H: std::hash::Hasher>(&self, h: &mut H) {
-        match self {
+        crate::stack::grow(|| match self {
             Number::Int(i) => (0u8, i).hash(h),
             Number::Big(b) => (1u8, &**b).hash(h),
             Number::Rat(r) => (2u8, r.numer(), r.denom()).hash(h),
             Number::Float(f) => (3u8, f.to_bits()).hash(h),
-        }
+        })
     }
 }
 
@@ -219,19 +219,19 @@ impl Term {
     }
     /// True when the term contains no variable.
     pub fn is_ground(&self) -> bool {
-        match self {
+        crate::stack::grow(|| match self {
             Term::Var(_) => false,
             Term::Compound(_, a) => a.iter().all(Term::is_ground),
             _ => true,
-        }
+        })
     }
     /// Calls `f` on every variable occurrence, left to right, depth first.
     pub fn for_each_var(&self, f: &mut impl FnMut(VarId)) {
-        match self {
+        crate::stack::grow(|| match self {
             Term::Var(v) => f(*v),
             Term::Compound(_, a) => a.iter().for_each(|t| t.for_each_var(f)),
             _ => {}
-        }
+        })
     }
     /// The distinct variables in order of first occurrence.
     pub fn vars(&self) -> Vec<VarId> {
@@ -245,13 +245,13 @@ impl Term {
     }
     /// Replaces variables by `f(v)` (a substitution over owned terms).
     pub fn map_vars(&self, f: &mut impl FnMut(VarId) -> Term) -> Term {
-        match self {
+        crate::stack::grow(|| match self {
             Term::Var(v) => f(*v),
             Term::Compound(n, a) => {
                 Term::Compound(n.clone(), a.iter().map(|t| t.map_vars(f)).collect())
             }
             t => t.clone(),
-        }
+        })
     }
 }
 
@@ -294,5 +294,26 @@ impl ReadClause {
             .get(v.0 as usize)
             .map(|s| &**s)
             .unwrap_or("_")
+    }
+}
+
+/// Drops deep terms without recursion: the arguments of a compound are moved onto a
+/// work list before the compound itself goes, so a term nested a million deep (a long
+/// list) is freed in a loop on any thread's stack.
+impl Drop for Term {
+    fn drop(&mut self) {
+        let Term::Compound(_, args) = self else {
+            return;
+        };
+        if args.iter().all(|a| !matches!(a, Term::Compound(..))) {
+            return;
+        }
+        let mut work: Vec<Term> = std::mem::take(args);
+        while let Some(mut t) = work.pop() {
+            if let Term::Compound(_, a) = &mut t {
+                work.append(a);
+            }
+            // `t` now has no arguments: dropping it recurses no further
+        }
     }
 }
