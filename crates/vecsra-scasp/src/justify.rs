@@ -65,6 +65,20 @@ pub struct Node {
     pub children: Vec<Node>,
 }
 
+/// Drops deep trees without recursion (a proof a hundred thousand goals deep is a chain
+/// of that many nodes): the children move onto a work list first.
+impl Drop for Node {
+    fn drop(&mut self) {
+        if self.children.iter().all(|c| c.children.is_empty()) {
+            return;
+        }
+        let mut work: Vec<Node> = std::mem::take(&mut self.children);
+        while let Some(mut n) = work.pop() {
+            work.append(&mut n.children);
+        }
+    }
+}
+
 /// A literal of the partial model.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Literal {
@@ -125,39 +139,41 @@ impl Literal {
 
 /// Standard order of owned terms; variables compare by `var_key`.
 pub fn compare_terms(a: &Term, b: &Term, var_key: &dyn Fn(VarId) -> u32) -> Ordering {
-    fn rank(t: &Term) -> u8 {
-        match t {
-            Term::Var(_) => 0,
-            Term::Num(_) => 1,
-            Term::Atom(_) => 3,
-            Term::Str(_) => 4,
-            Term::Compound(..) => 5,
+    crate::stack::grow(|| {
+        fn rank(t: &Term) -> u8 {
+            match t {
+                Term::Var(_) => 0,
+                Term::Num(_) => 1,
+                Term::Atom(_) => 3,
+                Term::Str(_) => 4,
+                Term::Compound(..) => 5,
+            }
         }
-    }
-    let (ra, rb) = (rank(a), rank(b));
-    if ra != rb {
-        return ra.cmp(&rb);
-    }
-    match (a, b) {
-        (Term::Var(x), Term::Var(y)) => var_key(*x).cmp(&var_key(*y)),
-        (Term::Num(x), Term::Num(y)) => crate::arith::standard_order(x, y),
-        (Term::Atom(x), Term::Atom(y)) => x.cmp(y),
-        (Term::Str(x), Term::Str(y)) => x.cmp(y),
-        (Term::Compound(f, xs), Term::Compound(g, ys)) => xs
-            .len()
-            .cmp(&ys.len())
-            .then_with(|| f.cmp(g))
-            .then_with(|| {
-                for (x, y) in xs.iter().zip(ys) {
-                    let o = compare_terms(x, y, var_key);
-                    if o != Ordering::Equal {
-                        return o;
+        let (ra, rb) = (rank(a), rank(b));
+        if ra != rb {
+            return ra.cmp(&rb);
+        }
+        match (a, b) {
+            (Term::Var(x), Term::Var(y)) => var_key(*x).cmp(&var_key(*y)),
+            (Term::Num(x), Term::Num(y)) => crate::arith::standard_order(x, y),
+            (Term::Atom(x), Term::Atom(y)) => x.cmp(y),
+            (Term::Str(x), Term::Str(y)) => x.cmp(y),
+            (Term::Compound(f, xs), Term::Compound(g, ys)) => xs
+                .len()
+                .cmp(&ys.len())
+                .then_with(|| f.cmp(g))
+                .then_with(|| {
+                    for (x, y) in xs.iter().zip(ys) {
+                        let o = compare_terms(x, y, var_key);
+                        if o != Ordering::Equal {
+                            return o;
+                        }
                     }
-                }
-                Ordering::Equal
-            }),
-        _ => Ordering::Equal,
-    }
+                    Ordering::Equal
+                }),
+            _ => Ordering::Equal,
+        }
+    })
 }
 
 /// Strips the classical-negation prefix of a predicate name: `'-p'` → `p`.
@@ -303,7 +319,7 @@ impl Builder<'_> {
     }
 
     fn tpl_term(&mut self, t: &TermTpl, env: Addr) -> Term {
-        match t {
+        crate::stack::grow(|| match t {
             TermTpl::Var(s) => self
                 .m
                 .heap
@@ -320,7 +336,7 @@ impl Builder<'_> {
                 let args = args.iter().map(|a| self.tpl_term(a, env)).collect();
                 Term::Compound(name, args)
             }
-        }
+        })
     }
 
     fn atom_tpl_term(&mut self, pid: PredId, args: &[TermTpl], env: Addr) -> Term {
@@ -338,7 +354,7 @@ impl Builder<'_> {
 
     /// A body goal template as a term (`not p(..)` as `not(p(..))`, raw names).
     fn goal_tpl_term(&mut self, g: &GoalTpl, env: Addr) -> Term {
-        match g {
+        crate::stack::grow(|| match g {
             GoalTpl::Call(pid, args) => self.atom_tpl_term(*pid, args, env),
             GoalTpl::Not(pid, args) => {
                 let a = self.atom_tpl_term(*pid, args, env);
@@ -390,7 +406,7 @@ impl Builder<'_> {
                 }
                 t
             }
-        }
+        })
     }
 }
 
@@ -526,39 +542,41 @@ pub fn build_answer(m: &Machine) -> OwnedAnswer {
 }
 
 fn collect_model(prog: &CompiledProgram, n: &Node, out: &mut Vec<(Literal, Term)>) {
-    if n.kind == NodeKind::Goal
-        && let Some(pid) = n.pred
-    {
-        let pred = prog.pred(pid);
-        let name = prog.symbols.fun_name(pred.fun);
-        let keep = (!n.neg || pred.is_user)
-            && !n.nmr
-            && !name.starts_with("o_")
-            && !name.ends_with('$')
-            && name != "abducible";
-        if keep {
-            let (classical, atom) = match classical_name(name) {
-                Some(base) => (true, rename(&n.term, base)),
-                None => (false, n.term.clone()),
-            };
-            let raw = if n.neg {
-                Term::Compound(Arc::from("not"), vec![n.term.clone()])
-            } else {
-                n.term.clone()
-            };
-            out.push((
-                Literal {
-                    neg: n.neg,
-                    classical,
-                    atom,
-                },
-                raw,
-            ));
+    crate::stack::grow(|| {
+        if n.kind == NodeKind::Goal
+            && let Some(pid) = n.pred
+        {
+            let pred = prog.pred(pid);
+            let name = prog.symbols.fun_name(pred.fun);
+            let keep = (!n.neg || pred.is_user)
+                && !n.nmr
+                && !name.starts_with("o_")
+                && !name.ends_with('$')
+                && name != "abducible";
+            if keep {
+                let (classical, atom) = match classical_name(name) {
+                    Some(base) => (true, rename(&n.term, base)),
+                    None => (false, n.term.clone()),
+                };
+                let raw = if n.neg {
+                    Term::Compound(Arc::from("not"), vec![n.term.clone()])
+                } else {
+                    n.term.clone()
+                };
+                out.push((
+                    Literal {
+                        neg: n.neg,
+                        classical,
+                        atom,
+                    },
+                    raw,
+                ));
+            }
         }
-    }
-    for c in &n.children {
-        collect_model(prog, c, out);
-    }
+        for c in &n.children {
+            collect_model(prog, c, out);
+        }
+    })
 }
 
 /// `t` with its principal functor renamed to `name`.
@@ -567,5 +585,39 @@ pub fn rename(t: &Term, name: &str) -> Term {
         Term::Atom(_) => Term::atom(name),
         Term::Compound(_, a) => Term::Compound(Arc::from(name), a.clone()),
         other => other.clone(),
+    }
+}
+
+#[cfg(test)]
+mod drop_tests {
+    use super::*;
+
+    /// A proof chain and a term far deeper than the test thread's 2 MB stack could drop
+    /// recursively.
+    #[test]
+    fn deep_trees_and_terms_drop_without_recursion() {
+        let leaf = || Node {
+            kind: NodeKind::Goal,
+            neg: false,
+            term: Term::atom("p"),
+            pred: None,
+            origin: None,
+            aux: false,
+            global: false,
+            nmr: false,
+            children: Vec::new(),
+        };
+        let mut root = leaf();
+        for _ in 0..300_000 {
+            let mut parent = leaf();
+            parent.children.push(root);
+            root = parent;
+        }
+        drop(root);
+        let mut t = Term::atom("a");
+        for _ in 0..300_000 {
+            t = Term::compound("f", vec![t]);
+        }
+        drop(t);
     }
 }

@@ -736,7 +736,7 @@ impl Lower<'_> {
     }
 
     fn tpl(&mut self, t: &Term, slots: &mut FxHashMap<VarId, VarSlot>) -> TermTpl {
-        match t {
+        crate::stack::grow(|| match t {
             Term::Var(v) => {
                 let n = slots.len() as u32;
                 TermTpl::Var(*slots.entry(*v).or_insert(VarSlot(n)))
@@ -748,11 +748,11 @@ impl Lower<'_> {
                 let f = self.functor(n, args.len() as u32);
                 TermTpl::Compound(f, args.iter().map(|a| self.tpl(a, slots)).collect())
             }
-        }
+        })
     }
 
     fn args(&mut self, t: &Term, slots: &mut FxHashMap<VarId, VarSlot>) -> Vec<TermTpl> {
-        t.args().iter().map(|a| self.tpl(a, slots)).collect()
+        crate::stack::grow(|| t.args().iter().map(|a| self.tpl(a, slots)).collect())
     }
 
     fn goal(&mut self, g: &Term, slots: &mut FxHashMap<VarId, VarSlot>) -> GoalTpl {
@@ -795,14 +795,24 @@ impl Lower<'_> {
                 let mut cur = g;
                 loop {
                     match cur {
-                        Term::Compound(n, a) if &**n == "forall" && a.len() == 2 => match &a[0] {
-                            Term::Var(v) => {
+                        // A first argument that is not a variable stands for its variables,
+                        // as in the reference (which copies it with the goal as if it were
+                        // the variable): `forall(f(X, Y), G)` quantifies `X` and `Y`, and
+                        // `forall(a, G)` just proves `G`. Peeling it here also keeps `cur`
+                        // from being this same forall again (which recursed without end).
+                        Term::Compound(n, a) if &**n == "forall" && a.len() == 2 => {
+                            let mut tvars = Vec::new();
+                            a[0].for_each_var(&mut |v| {
+                                if !tvars.contains(&v) {
+                                    tvars.push(v);
+                                }
+                            });
+                            for v in tvars {
                                 let n = slots.len() as u32;
-                                vars.push(*slots.entry(*v).or_insert(VarSlot(n)));
-                                cur = &a[1];
+                                vars.push(*slots.entry(v).or_insert(VarSlot(n)));
                             }
-                            _ => break,
-                        },
+                            cur = &a[1];
+                        }
                         _ => break,
                     }
                 }
