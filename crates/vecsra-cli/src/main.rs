@@ -250,6 +250,7 @@ fn trace_of(r: &DecisionRecord) -> TraceOut {
         DecisionOutcome::Done => ("mission_complete".into(), None),
         DecisionOutcome::NoLegalPlan { .. } => ("no_legal_plan".into(), None),
         DecisionOutcome::EngineFailure { .. } => ("engine_failure".into(), None),
+        DecisionOutcome::Aborted { .. } => ("aborted".into(), None),
     };
     TraceOut {
         step: r.step,

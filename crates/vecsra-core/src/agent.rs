@@ -182,189 +182,32 @@ impl<'r> Agent<'r> {
         Ok(report)
     }
 
+    /// The loop: observe → facts → decide → act → record, until one decision ends the
+    /// mission or a limit is reached. Each turn's record is finished in one place (here) and
+    /// the run ends in one place (the `break`).
     fn fly(
         &mut self,
         env: &mut dyn Environment,
         observer: &mut dyn Observer,
     ) -> Result<MissionReport, CoreError> {
         let mission = env.mission();
-        let mut memory = Memory::new();
-        let mut prev_facts: Option<String> = None;
-        let mut actions = Vec::new();
-        let mut reasoning = Vec::new();
-        let mut restarts = 0u32;
-        let mut widened = 0u32;
-        let mut decisions = 0u32;
+        let mut run = RunState::default();
         let radius = mission
             .params
             .get("slice_radius_m")
             .copied()
             .unwrap_or(self.config.slice_radius_m);
         let end = loop {
-            if decisions >= mission.max_decisions {
-                break EndReason::DecisionLimit;
+            if let Some(limit) = self.limit_reached(&mission, env, run.decisions) {
+                break limit;
             }
-            if env.sim_time() >= mission.max_sim_s {
-                break EndReason::TimeLimit;
-            }
-            if self.config.stop_after.is_some_and(|k| decisions >= k) {
-                break EndReason::Stopped;
-            }
-            decisions += 1;
-            let step = decisions;
-            let mut timings = StageTimings::default();
-
-            let t = Instant::now();
-            let obs = env.observe();
-            timings.observe_ms = ms(t.elapsed());
-            observer.on_observe(env);
-
-            let t = Instant::now();
-            let facts = emit_facts(&obs, &memory, &mission);
-            let query = query_text(&obs, &mission);
-            let facts_text = facts.to_program_text();
-            timings.emit_ms = ms(t.elapsed());
-            let facts_record = FactsRecord::new(&facts_text, prev_facts.as_deref());
-            prev_facts = Some(facts_text);
-
-            if self.config.kill_engine_before == Some(step) {
-                self.reasoner.kill_engine();
-            }
-
-            let attempt = self.attempts(step, &obs, &mission, &facts, &query, radius, &mut timings);
-            let mut record = DecisionRecord {
-                step,
-                sim_time_s: obs.time_s,
-                sim_time_after_s: obs.time_s,
-                query: query.clone(),
-                facts: facts_record,
-                slice: SliceRecord {
-                    enabled: self.config.slicing,
-                    rules: [self.slice.keep.len(), self.slice.total_clauses],
-                    facts_total: facts.len(),
-                    attempts: Vec::new(),
-                },
-                answer: None,
-                justification: None,
-                human: None,
-                reason: String::new(),
-                timings,
-                outcome: DecisionOutcome::Done,
-            };
-            let found = match attempt {
-                // A refused `facts` or `query` mid-mission is handled as a failure too: the
-                // programs loaded, so the engine is misbehaving (docs/reliability.md §2.4).
-                Err(e) if e.is_engine_failure() || matches!(e, CoreError::EngineRequest { .. }) => {
-                    let held = self.hold_safe_state(env, &obs);
-                    if held.is_some() {
-                        observer.on_step(env);
-                    }
-                    if held.is_some() {
-                        observer.on_step(env);
-                    }
-                    if let Some(c) = &held {
-                        actions.push(action_term(c));
-                    }
-                    restarts += 1;
-                    let restart = if restarts > self.config.max_restarts {
-                        Err(e.to_string())
-                    } else {
-                        self.reasoner.restart().map_err(|r| r.to_string())
-                    };
-                    record.reason = format!("engine failure: {e}");
-                    record.outcome = DecisionOutcome::EngineFailure {
-                        error: e.to_string(),
-                        held,
-                        restarted: restart.is_ok(),
-                    };
-                    record.sim_time_after_s = env.sim_time();
-                    observer.on_decision(&record);
-                    reasoning.push(record.timings.reason_ms);
-                    match restart {
-                        Ok(()) => continue,
-                        Err(error) => break EndReason::EngineFailed { error },
-                    }
-                }
-                Err(e) => {
-                    // Not the engine (a `--dump-programs` write failed): hold a safe state
-                    // and end the mission with its report rather than mid-air with nothing.
-                    if let Some(c) = self.hold_safe_state(env, &obs) {
-                        actions.push(action_term(&c));
-                    }
-                    break EndReason::Aborted {
-                        error: e.to_string(),
-                    };
-                }
-                Ok(a) => a,
-            };
-            record.timings = found.timings;
-            record.slice.attempts = found.attempts;
-            reasoning.push(record.timings.reason_ms);
-            if record.slice.attempts.len() > 1 && found.answer.is_some() {
-                widened += 1;
-            }
-
-            let Some(mut answer) = found.answer else {
-                // No legal action: hold a safe state and say why.
-                let held = self.hold_safe_state(env, &obs);
-                if held.is_some() {
-                    observer.on_step(env);
-                }
-                if let Some(c) = &held {
-                    actions.push(action_term(c));
-                }
-                let justification = self.why_not(&query);
-                record.reason = "no legal action".into();
-                record.outcome = DecisionOutcome::NoLegalPlan { held };
-                record.sim_time_after_s = env.sim_time();
-                observer.on_decision(&record);
-                break EndReason::NoLegalPlan { justification };
-            };
-            let action_text = answer.bindings.get("A").cloned().unwrap_or_default();
-            record.reason = one_line_reason(answer.tree.as_ref());
-            record.justification = answer.tree.take();
-            record.human = answer.human.take();
-            record.answer = Some(AnswerRecord {
-                action: action_text.clone(),
-                bindings: answer.bindings.clone(),
-                steps: answer.steps,
-            });
-            let action = match parse_action(&action_text) {
-                Ok(a) => a,
-                Err(e) => {
-                    let e = CoreError::BadAction {
-                        action: action_text.clone(),
-                        message: e.to_string(),
-                    };
-                    if let Some(c) = self.hold_safe_state(env, &obs) {
-                        actions.push(action_term(&c));
-                    }
-                    break EndReason::Aborted {
-                        error: e.to_string(),
-                    };
-                }
-            };
-            match action {
-                Action::Done => {
-                    record.outcome = DecisionOutcome::Done;
-                    record.sim_time_after_s = env.sim_time();
-                    observer.on_decision(&record);
-                    break EndReason::Complete;
-                }
-                Action::Command(cmd) => {
-                    let t = Instant::now();
-                    let outcome = env.execute(&cmd);
-                    record.timings.act_ms = ms(t.elapsed());
-                    observer.on_step(env);
-                    memory.record(&obs, &cmd, &outcome);
-                    actions.push(action_text);
-                    record.outcome = DecisionOutcome::Acted {
-                        command: cmd,
-                        outcome,
-                    };
-                    record.sim_time_after_s = env.sim_time();
-                    observer.on_decision(&record);
-                }
+            run.decisions += 1;
+            let (mut record, end) = self.turn(env, observer, &mission, radius, &mut run)?;
+            record.sim_time_after_s = env.sim_time();
+            run.reasoning.push(record.timings.reason_ms);
+            observer.on_decision(&record);
+            if let Some(end) = end {
+                break end;
             }
         };
         let violations = env.safety_report();
@@ -374,16 +217,207 @@ impl<'r> Agent<'r> {
             goal: mission.goal.clone(),
             success: end == EndReason::Complete && violations.is_empty(),
             end,
-            actions,
-            decisions,
+            actions: run.actions,
+            decisions: run.decisions,
             sim_time_s: env.sim_time(),
-            reasoning_ms: Percentiles::of(&reasoning),
+            reasoning_ms: Percentiles::of(&run.reasoning),
             violations,
             reports: env.reports(),
-            engine_restarts: restarts,
-            widened,
+            engine_restarts: run.restarts,
+            widened: run.widened,
             slice_mismatches: std::mem::take(&mut self.mismatches),
         })
+    }
+
+    /// The decision, time or `stop_after` limit that ends the mission before decision
+    /// `decisions + 1`, if any.
+    fn limit_reached(
+        &self,
+        mission: &Mission,
+        env: &dyn Environment,
+        decisions: u32,
+    ) -> Option<EndReason> {
+        if decisions >= mission.max_decisions {
+            Some(EndReason::DecisionLimit)
+        } else if env.sim_time() >= mission.max_sim_s {
+            Some(EndReason::TimeLimit)
+        } else if self.config.stop_after.is_some_and(|k| decisions >= k) {
+            Some(EndReason::Stopped)
+        } else {
+            None
+        }
+    }
+
+    /// One turn: observe, emit the facts, decide (through the slicing ladder), act. Returns
+    /// the decision's record (all but the time after it) and, when the turn ends the mission,
+    /// why.
+    fn turn(
+        &mut self,
+        env: &mut dyn Environment,
+        observer: &mut dyn Observer,
+        mission: &Mission,
+        radius: f64,
+        run: &mut RunState,
+    ) -> Result<(DecisionRecord, Option<EndReason>), CoreError> {
+        let step = run.decisions;
+        let mut timings = StageTimings::default();
+
+        let t = Instant::now();
+        let obs = env.observe();
+        timings.observe_ms = ms(t.elapsed());
+        observer.on_observe(env);
+
+        let t = Instant::now();
+        let facts = emit_facts(&obs, &run.memory, mission);
+        let query = query_text(&obs, mission);
+        let facts_text = facts.to_program_text();
+        timings.emit_ms = ms(t.elapsed());
+        let facts_record = FactsRecord::new(&facts_text, run.prev_facts.as_deref());
+        run.prev_facts = Some(facts_text);
+
+        if self.config.kill_engine_before == Some(step) {
+            self.reasoner.kill_engine();
+        }
+
+        let attempt = self.attempts(step, &obs, mission, &facts, &query, radius, &mut timings);
+        let mut record = DecisionRecord {
+            step,
+            sim_time_s: obs.time_s,
+            sim_time_after_s: obs.time_s,
+            query: query.clone(),
+            facts: facts_record,
+            slice: SliceRecord {
+                enabled: self.config.slicing,
+                rules: [self.slice.keep.len(), self.slice.total_clauses],
+                facts_total: facts.len(),
+                attempts: Vec::new(),
+            },
+            answer: None,
+            justification: None,
+            human: None,
+            reason: String::new(),
+            timings,
+            outcome: DecisionOutcome::Done,
+        };
+        let found = match attempt {
+            // A refused `facts` or `query` mid-mission is handled as a failure too: the
+            // programs loaded, so the engine is misbehaving (docs/reliability.md §2.4).
+            Err(e) if e.is_engine_failure() || matches!(e, CoreError::EngineRequest { .. }) => {
+                let held = self.hold(env, &obs, observer, run);
+                run.restarts += 1;
+                let restart = if run.restarts > self.config.max_restarts {
+                    Err(e.to_string())
+                } else {
+                    self.reasoner.restart().map_err(|r| r.to_string())
+                };
+                record.reason = format!("engine failure: {e}");
+                record.outcome = DecisionOutcome::EngineFailure {
+                    error: e.to_string(),
+                    held,
+                    restarted: restart.is_ok(),
+                };
+                let end = restart.err().map(|error| EndReason::EngineFailed { error });
+                return Ok((record, end));
+            }
+            // Not the engine (a `--dump-programs` write failed): hold a safe state and end
+            // the mission with its report rather than mid-air with nothing.
+            Err(e) => return Ok(self.abort(env, &obs, observer, run, record, e)),
+            Ok(a) => a,
+        };
+        record.timings = found.timings;
+        record.slice.attempts = found.attempts;
+        if record.slice.attempts.len() > 1 && found.answer.is_some() {
+            run.widened += 1;
+        }
+
+        let Some(mut answer) = found.answer else {
+            // No legal action: hold a safe state and say why.
+            let held = self.hold(env, &obs, observer, run);
+            let justification = self.why_not(&query);
+            record.reason = "no legal action".into();
+            record.outcome = DecisionOutcome::NoLegalPlan { held };
+            return Ok((record, Some(EndReason::NoLegalPlan { justification })));
+        };
+        let action_text = answer.bindings.get("A").cloned().unwrap_or_default();
+        record.reason = one_line_reason(answer.tree.as_ref());
+        record.justification = answer.tree.take();
+        record.human = answer.human.take();
+        record.answer = Some(AnswerRecord {
+            action: action_text.clone(),
+            bindings: answer.bindings.clone(),
+            steps: answer.steps,
+        });
+        let action = match parse_action(&action_text) {
+            Ok(a) => a,
+            Err(e) => {
+                let e = CoreError::BadAction {
+                    action: action_text.clone(),
+                    message: e.to_string(),
+                };
+                return Ok(self.abort(env, &obs, observer, run, record, e));
+            }
+        };
+        match action {
+            Action::Done => {
+                record.outcome = DecisionOutcome::Done;
+                Ok((record, Some(EndReason::Complete)))
+            }
+            Action::Command(cmd) => {
+                let t = Instant::now();
+                let outcome = env.execute(&cmd);
+                record.timings.act_ms = ms(t.elapsed());
+                observer.on_step(env);
+                run.memory.record(&obs, &cmd, &outcome);
+                run.actions.push(action_text);
+                record.outcome = DecisionOutcome::Acted {
+                    command: cmd,
+                    outcome,
+                };
+                Ok((record, None))
+            }
+        }
+    }
+
+    /// Holds a safe state (see [`Agent::hold_safe_state`]), tells the observer the world
+    /// moved and notes the command among the mission's actions.
+    fn hold(
+        &mut self,
+        env: &mut dyn Environment,
+        obs: &Observation,
+        observer: &mut dyn Observer,
+        run: &mut RunState,
+    ) -> Option<Command> {
+        let held = self.hold_safe_state(env, obs);
+        if let Some(c) = &held {
+            observer.on_step(env);
+            run.actions.push(action_term(c));
+        }
+        held
+    }
+
+    /// Ends the mission on a failure that is not the engine's: a safe hold, the record of
+    /// the decision with the error, and [`EndReason::Aborted`].
+    fn abort(
+        &mut self,
+        env: &mut dyn Environment,
+        obs: &Observation,
+        observer: &mut dyn Observer,
+        run: &mut RunState,
+        mut record: DecisionRecord,
+        e: CoreError,
+    ) -> (DecisionRecord, Option<EndReason>) {
+        let held = self.hold(env, obs, observer, run);
+        record.reason = format!("aborted: {e}");
+        record.outcome = DecisionOutcome::Aborted {
+            error: e.to_string(),
+            held,
+        };
+        (
+            record,
+            Some(EndReason::Aborted {
+                error: e.to_string(),
+            }),
+        )
     }
 
     /// Hover when airborne; stay put when landed. Returns the command executed.
@@ -598,6 +632,18 @@ impl<A: Observer, B: Observer> Observer for (A, B) {
         self.0.on_end(report);
         self.1.on_end(report);
     }
+}
+
+/// What a mission run carries from one turn to the next.
+#[derive(Default)]
+struct RunState {
+    memory: Memory,
+    prev_facts: Option<String>,
+    actions: Vec<String>,
+    reasoning: Vec<f64>,
+    restarts: u32,
+    widened: u32,
+    decisions: u32,
 }
 
 struct Found {

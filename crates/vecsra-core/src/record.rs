@@ -172,6 +172,14 @@ pub enum DecisionOutcome {
         /// True when the engine came back.
         restarted: bool,
     },
+    /// A failure that is not the engine's (an action that does not parse, a
+    /// `--dump-programs` write) ended the mission after a safe hold.
+    Aborted {
+        /// The error, rendered.
+        error: String,
+        /// The safe-state command executed, if any.
+        held: Option<Command>,
+    },
 }
 
 /// One decision of a mission.
@@ -210,6 +218,7 @@ impl DecisionRecord {
         match (&self.answer, &self.outcome) {
             (Some(a), _) => a.action.clone(),
             (None, DecisionOutcome::NoLegalPlan { .. }) => "(no legal plan)".into(),
+            (None, DecisionOutcome::Aborted { .. }) => "(aborted)".into(),
             (None, DecisionOutcome::EngineFailure { .. }) => "(engine failure)".into(),
             (None, _) => "(none)".into(),
         }

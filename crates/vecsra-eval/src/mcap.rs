@@ -638,6 +638,7 @@ pub fn log_line(rec: &DecisionRecord) -> (String, log::Level) {
             ),
             log::Level::Error,
         ),
+        DecisionOutcome::Aborted { error, .. } => (format!("aborted: {error}"), log::Level::Error),
     };
     (
         format!(
