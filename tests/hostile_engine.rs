@@ -233,27 +233,77 @@ fn silence_past_the_deadline_is_a_timeout_derived_from_timeout_ms() {
 }
 
 #[test]
-fn a_hostile_reply_to_the_first_load_ends_the_run_before_take_off() {
-    // Nothing has flown yet: the run ends with the error and exit 1 (no summary, no hold).
-    let state = state_file("deep-load");
-    let mut cmd = Command::new(common::workspace_bin("vecsra-cli"));
-    let out = cmd
-        .args(["run", "--scenario", "delivery", "--engine", FAKE, "--json"])
-        .env("VECSRA_FAKE_MODE", "deep-load")
-        .env("VECSRA_FAKE_STATE", &state)
-        .output()
-        .unwrap();
-    let _ = std::fs::remove_file(&state);
-    let err = String::from_utf8_lossy(&out.stderr);
-    use std::os::unix::process::ExitStatusExt;
-    assert_eq!(out.status.signal(), None, "{err}");
-    assert_eq!(out.status.code(), Some(1), "{err}");
-    assert!(
-        err.contains("bad reply to `load`") && err.contains("nested deeper than 1000 levels"),
-        "{err}"
+fn an_engine_that_crashes_mid_mission_is_restarted_and_the_mission_goes_on() {
+    // The real engine behind a proxy that exits at the third query of its first life: the
+    // decision is a safe hold, the engine is restarted with its programs, and the mission
+    // ends as it would have.
+    let state = state_file("crash-at");
+    let o = fly(
+        FAKE,
+        &["--quiet"],
+        &[
+            ("VECSRA_FAKE_MODE", "crash-at=3".to_string()),
+            ("VECSRA_FAKE_STATE", state.display().to_string()),
+            (
+                "VECSRA_FAKE_REAL",
+                common::workspace_bin("vecsra-scasp").display().to_string(),
+            ),
+        ],
     );
-    assert!(!err.contains("panicked"), "{err}");
-    assert!(out.stdout.is_empty());
+    let _ = std::fs::remove_file(&state);
+    let j = &o.json;
+    assert_eq!(o.code, Some(0), "{j}\n{}", o.stderr);
+    assert_eq!(j["success"], true, "{j}");
+    assert_eq!(j["engine_restarts"], 1, "{j}");
+    let trace = j["trace"].as_array().unwrap();
+    assert_eq!(trace[2]["result"], "engine_failure", "{trace:?}");
+    assert!(trace.len() > 3, "the mission went on after the restart");
+    // The safe-state hold while the engine restarted is part of the flown actions.
+    let a: Vec<&str> = j["actions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(Value::as_str)
+        .collect();
+    assert!(a.iter().any(|x| x.starts_with("hover(")), "{a:?}");
+    // The same mission as without the crash, but for that hold.
+    let clean = run_cli(&["run", "--scenario", "delivery", "--json", "--quiet"], &[]);
+    let mut flown = a.clone();
+    if let Some(i) = flown.iter().position(|x| x.starts_with("hover(")) {
+        flown.remove(i);
+    }
+    let expected: Vec<&str> = clean.json["actions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(Value::as_str)
+        .collect();
+    assert_eq!(flown, expected);
+}
+
+#[test]
+fn a_hostile_reply_to_the_first_load_ends_the_run_before_take_off() {
+    // Nothing has flown yet: the engine is restarted within the budget, then the run ends
+    // with exit 1 and its summary (`engine_failed`, no decision, no action: the drone is
+    // still where it started).
+    let o = fly_fake("deep-load");
+    let j = &o.json;
+    assert_eq!(o.code, Some(1), "{j}\n{}", o.stderr);
+    assert_eq!(j["end"], "engine_failed", "{j}");
+    assert_eq!(j["decisions"], 0, "{j}");
+    assert_eq!(j["actions"].as_array().map(Vec::len), Some(0), "{j}");
+    let detail = j["end_detail"].as_str().unwrap_or_default();
+    assert!(
+        detail.contains("bad reply to `load`") && detail.contains("nested deeper than 1000 levels"),
+        "{j}"
+    );
+    assert!(
+        o.stderr.contains("loading the knowledge base"),
+        "{}",
+        o.stderr
+    );
+    assert!(!o.stderr.contains("panicked"), "{}", o.stderr);
+    assert!(o.peak_kib < 128 * 1024, "peak RSS {} KiB", o.peak_kib);
 }
 
 /// The fake engine serving TCP in `mode`, and its address.

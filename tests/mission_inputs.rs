@@ -312,3 +312,59 @@ fn a_dump_write_failing_mid_mission_ends_with_a_hold_and_a_summary() {
     assert!(Path::new(&d.join("decision_0002.pl")).is_file());
     let _ = std::fs::remove_dir_all(&d);
 }
+
+#[test]
+fn a_knowledge_base_the_engine_refuses_is_bad_input_at_its_kb_line() {
+    // The reader accepts `#foo(bar).` (it is well-formed); the engine refuses the directive
+    // when the program loads. The error names the kb file and line, not the generated
+    // program's, and the run exits 2 before take-off.
+    let d = scratch("kb-refused");
+    let kb = d.join("kb");
+    let out = cli(&["export-kb", kb.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let nav = kb.join("nav.pl");
+    let mut src = std::fs::read_to_string(&nav).unwrap();
+    if !src.ends_with('\n') {
+        src.push('\n');
+    }
+    let line = src.lines().count() + 2;
+    src.push_str("nav_extra(1).\n#foo(bar).\n");
+    std::fs::write(&nav, src).unwrap();
+    let out = cli(&[
+        "run",
+        "--scenario",
+        "delivery",
+        "--kb",
+        kb.to_str().unwrap(),
+        "--quiet",
+    ]);
+    let err = text(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains(&format!("nav.pl:{line}:1: sCASP: invalid directive foo")),
+        "{err}"
+    );
+    assert!(!err.contains("slice:"), "{err}");
+
+    // An include the kb cannot follow is refused by the reader, at the directive.
+    let mut src = std::fs::read_to_string(&nav).unwrap();
+    src = src.replace("#foo(bar).\n", "#include 'no_such_part'.\n");
+    std::fs::write(&nav, src).unwrap();
+    let out = cli(&[
+        "run",
+        "--scenario",
+        "delivery",
+        "--kb",
+        kb.to_str().unwrap(),
+        "--quiet",
+    ]);
+    let err = text(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains(&format!(
+            "nav.pl:{line}:1: #include no_such_part: not found"
+        )),
+        "{err}"
+    );
+    let _ = std::fs::remove_dir_all(&d);
+}

@@ -5,8 +5,7 @@
 //! the inspected class is reported only after a confident photo, with at least one retake;
 //! the trespassing vehicle and the damaged building are reported. Also: every sliced decision
 //! agrees with the full program (`--check-slices`), `--no-slice` flies the same mission, runs
-//! are deterministic, bad input exits 2 with a clear message, and a mission survives its
-//! engine being killed.
+//! are deterministic, bad input exits 2 with a clear message.
 //!
 //! Each scenario is flown once per process and shared by the tests that look at it.
 
@@ -215,28 +214,6 @@ fn same_seed_same_actions_and_no_slice_agrees() {
         actions(&full.json),
         "--no-slice flew another mission"
     );
-}
-
-#[test]
-fn engine_killed_mid_mission_is_restarted() {
-    let r = run(&[
-        "run",
-        "--scenario",
-        "delivery",
-        "--json",
-        "--quiet",
-        "--kill-engine-at",
-        "3",
-    ]);
-    assert_eq!(r.code, 0, "{}\n{}", r.json, r.stderr);
-    assert_eq!(r.json["success"], true);
-    assert_eq!(r.json["engine_restarts"], 1, "{}", r.json);
-    let trace = r.json["trace"].as_array().unwrap();
-    assert_eq!(trace[2]["result"], "engine_failure", "{trace:?}");
-    assert!(trace.len() > 3, "the mission went on after the restart");
-    // The safe-state hold while the engine restarted is part of the flown actions.
-    let a = actions(&r.json);
-    assert!(a.iter().any(|x| x.starts_with("hover(")), "{a:?}");
 }
 
 #[test]

@@ -11,7 +11,12 @@
 //! - `reject`: a well-formed refusal (`"ok":false`) of every query;
 //! - `deep-load`: the 100,000-deep reply to the first `load` already;
 //! - `silent`: no reply at all;
-//! - `trickle`: a valid reply, one byte a second.
+//! - `trickle`: a valid reply, one byte a second;
+//! - `crash-at=N`: a faithful engine that crashes. It runs the real engine named by
+//!   `VECSRA_FAKE_REAL` (started with `--server`) and passes every line through, until the
+//!   N-th query of its first life: then it exits at once without a reply, as a crashing
+//!   engine would. Later lives pass everything through (fault injection for the restart
+//!   path lives here, in a test engine, not in the agent).
 //!
 //! Started as `fake-engine --server` it serves stdin/stdout (a child of `vecsra-cli run
 //! --engine PATH`); `VECSRA_FAKE_STATE` names a file whose existence means "not the first
@@ -142,6 +147,59 @@ fn hostile(out: &mut impl Write, mode: &str, id: &str) {
     }
 }
 
+/// `crash-at=N`: passes lines between stdin/stdout and the real engine, and exits before
+/// the `crash_at`-th query of the first life.
+fn proxy(crash_at: u32, first_life: bool) {
+    use std::process::{Command, Stdio};
+    let real = std::env::var_os("VECSRA_FAKE_REAL").expect("VECSRA_FAKE_REAL names the engine");
+    let mut child = Command::new(real)
+        .arg("--server")
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .expect("the real engine starts");
+    let mut to_real = child.stdin.take().expect("piped stdin");
+    let mut from_real = BufReader::new(child.stdout.take().expect("piped stdout"));
+    let mut input = BufReader::new(std::io::stdin().lock());
+    let mut out = std::io::stdout().lock();
+    let (mut line, mut reply) = (String::new(), String::new());
+    loop {
+        line.clear();
+        if !matches!(input.read_line(&mut line), Ok(n) if n > 0) {
+            break;
+        }
+        let op = field(&line, "op").unwrap_or("");
+        if op == "query" {
+            let n = QUERIES.fetch_add(1, Ordering::SeqCst) + 1;
+            if first_life && n == crash_at {
+                let _ = child.kill();
+                std::process::exit(70);
+            }
+        }
+        if to_real
+            .write_all(line.as_bytes())
+            .and_then(|_| to_real.flush())
+            .is_err()
+            || op == "shutdown"
+        {
+            break;
+        }
+        reply.clear();
+        if !matches!(from_real.read_line(&mut reply), Ok(n) if n > 0) {
+            break;
+        }
+        if out
+            .write_all(reply.as_bytes())
+            .and_then(|_| out.flush())
+            .is_err()
+        {
+            break;
+        }
+    }
+    drop(to_real);
+    let _ = child.wait();
+}
+
 fn main() {
     let mode = std::env::var("VECSRA_FAKE_MODE").unwrap_or_else(|_| "silent".into());
     if std::env::args().any(|a| a == "--listen") {
@@ -162,6 +220,10 @@ fn main() {
     let first_life = state.as_ref().is_none_or(|p| !p.exists());
     if let Some(p) = &state {
         let _ = std::fs::write(p, b"alive");
+    }
+    if let Some(n) = mode.strip_prefix("crash-at=") {
+        proxy(n.parse().expect("crash-at=N takes a number"), first_life);
+        return;
     }
     if mode == "endless-stderr" {
         std::thread::spawn(|| {

@@ -186,9 +186,6 @@ pub struct RunArgs {
     /// Write the mission as an MCAP file (Foxglove 3D replay, simulated time; see `vecsra_eval::mcap`)
     #[arg(long, value_name = "FILE")]
     pub mcap: Option<PathBuf>,
-    /// Test hook: kill the engine process just before decision K's query
-    #[arg(long, hide = true, value_name = "K")]
-    pub kill_engine_at: Option<u32>,
 }
 
 /// `explain` flags.

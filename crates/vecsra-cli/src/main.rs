@@ -29,6 +29,7 @@ use clap::Parser;
 use serde::Serialize;
 use vecsra_core::agent::{Agent, AgentConfig, OnDecision};
 use vecsra_core::env::Violation;
+use vecsra_core::error::CoreError;
 use vecsra_core::reasoner::Reasoner;
 
 // The solver, the answer encoder and the fact reader allocate many small objects per
@@ -312,8 +313,21 @@ fn fly(
             &mut pipe
         }
     };
-    let mut agent = Agent::new(reasoner, &opts.kb, config)
-        .context("loading the knowledge base into the engine")?;
+    let mut agent = match Agent::new(reasoner, &opts.kb, config) {
+        Ok(a) => a,
+        // The engine failed before the first decision: the drone never left its start,
+        // and the run still ends with its summary.
+        Err(e) if e.is_engine_failure() => {
+            eprintln!("error: loading the knowledge base into the engine: {e}");
+            return Ok((
+                vecsra_core::agent::engine_failed_before_flight(&sim, &e),
+                Vec::new(),
+            ));
+        }
+        Err(e) => {
+            return Err(anyhow::Error::new(e).context("loading the knowledge base into the engine"));
+        }
+    };
     let warnings = agent.load_warnings.clone();
     let report = match mcap {
         None => agent.run(&mut sim, &mut OnDecision(on_decision))?,
@@ -339,7 +353,6 @@ fn run(args: RunArgs) -> anyhow::Result<u8> {
         slicing: opts.slicing,
         query_timeout: opts.timeout,
         dump_dir: args.dump_programs.clone(),
-        kill_engine_before: args.kill_engine_at,
         differential: args.check_slices,
         ..AgentConfig::default()
     };
@@ -373,6 +386,15 @@ fn run(args: RunArgs) -> anyhow::Result<u8> {
     };
     let (report, _warnings) = match fly(&opts, config, &mut on_decision, mcap) {
         Ok(r) => r,
+        // The engine refused the knowledge base: bad input, like a syntax error in it.
+        Err(e)
+            if matches!(
+                e.downcast_ref::<CoreError>(),
+                Some(CoreError::KbRejected { .. })
+            ) =>
+        {
+            return Err(e);
+        }
         Err(e) => {
             eprintln!("error: {e:#}");
             return Ok(EXIT_FAILED);

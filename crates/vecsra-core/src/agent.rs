@@ -28,7 +28,7 @@ use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use crate::env::{Command, Environment, Mission, Observation};
-use crate::error::CoreError;
+use crate::error::{CoreError, KbDiagnostic};
 use crate::facts::{FactSet, dynamic_predicates, emit_facts, query_text};
 use crate::kb::KnowledgeBase;
 use crate::memory::{Action, Memory, action_term, parse_action};
@@ -65,8 +65,6 @@ pub struct AgentConfig {
     pub dump_dir: Option<PathBuf>,
     /// Stop after this decision (used by `explain`).
     pub stop_after: Option<u32>,
-    /// Fault injection for tests: kill the engine just before this decision's query.
-    pub kill_engine_before: Option<u32>,
     /// Seconds of a safe-state hover.
     pub safe_hover_s: f64,
     /// Engine restarts allowed per mission (one per failure).
@@ -85,7 +83,6 @@ impl Default for AgentConfig {
             human: false,
             dump_dir: None,
             stop_after: None,
-            kill_engine_before: None,
             safe_hover_s: 2.0,
             max_restarts: 3,
             differential: false,
@@ -106,6 +103,69 @@ pub struct Agent<'r> {
     mismatches: Vec<SliceMismatch>,
 }
 
+/// The report of a mission that never flew because its engine failed before the first
+/// decision (while loading the programs): the drone is where it started, which is the
+/// safe state, and the report says why ([`EndReason::EngineFailed`]).
+pub fn engine_failed_before_flight(env: &dyn Environment, error: &CoreError) -> MissionReport {
+    let mission = env.mission();
+    let violations = env.safety_report();
+    MissionReport {
+        scenario: mission.name.clone(),
+        seed: mission.seed,
+        goal: mission.goal.clone(),
+        success: false,
+        end: EndReason::EngineFailed {
+            error: error.to_string(),
+        },
+        actions: Vec::new(),
+        decisions: 0,
+        sim_time_s: env.sim_time(),
+        reasoning_ms: Percentiles::of(&[]),
+        violations,
+        reports: env.reports(),
+        engine_restarts: 0,
+        widened: 0,
+        slice_mismatches: Vec::new(),
+    }
+}
+
+/// The diagnostics of a refused program `program` (the clauses `keep` of `kb`), placed in
+/// the knowledge base's files.
+fn kb_rejected(
+    kb: &KnowledgeBase,
+    keep: &[usize],
+    program: &str,
+    diagnostics: &[vecsra_proto::Diagnostic],
+) -> CoreError {
+    let diagnostics = diagnostics
+        .iter()
+        .filter(|d| d.severity.as_deref() != Some("warning"))
+        .map(|d| {
+            let placed = match (d.line, d.column) {
+                (Some(l), Some(c)) if d.file.as_deref().is_none_or(|f| f == program) => {
+                    kb.locate(keep, l as usize, c as usize)
+                }
+                _ => None,
+            };
+            match placed {
+                Some((file, line, column)) => KbDiagnostic {
+                    file: file.to_string(),
+                    line,
+                    column,
+                    message: d.message.clone(),
+                },
+                None => KbDiagnostic {
+                    file: d.file.clone().unwrap_or_else(|| program.to_string()),
+                    line: d.line.unwrap_or(0) as usize,
+                    column: d.column.unwrap_or(0) as usize,
+                    message: d.message.clone(),
+                },
+            }
+        })
+        .collect();
+    CoreError::KbRejected { diagnostics }
+}
+
 /// The query predicate, `choose_action/3`.
 pub fn query_pred() -> PredKey {
     PredKey {
@@ -115,10 +175,12 @@ pub fn query_pred() -> PredKey {
 }
 
 impl<'r> Agent<'r> {
-    /// Computes the slices (cached per knowledge base) and loads the programs.
+    /// Computes the slices (cached per knowledge base) and loads the programs. An engine
+    /// that fails while loading is restarted, within [`AgentConfig::max_restarts`].
     ///
     /// # Errors
-    /// Engine failures and load errors.
+    /// [`CoreError::KbRejected`] when the engine refuses a program (its diagnostics placed
+    /// in the knowledge base's files); the last engine failure when the restarts are spent.
     pub fn new(
         reasoner: &'r mut dyn Reasoner,
         kb: &KnowledgeBase,
@@ -128,23 +190,48 @@ impl<'r> Agent<'r> {
         let slice = RuleSlice::cached(kb, &query_pred());
         let full = Arc::new(RuleSlice::full(kb, &query_pred()));
         let slice_dynamic = slice.dynamic_in_slice(&dynamic);
-        let mut load_warnings = Vec::new();
+        let mut programs = Vec::new();
         if config.slicing {
-            let info = reasoner.load(&ProgramSpec {
-                name: SLICE_PROGRAM.into(),
-                text: slice.text.clone(),
-                dynamic: slice_dynamic.clone(),
-                forall: AGENT_FORALL,
-            })?;
-            load_warnings.extend(info.warnings);
+            programs.push((
+                &slice.keep,
+                ProgramSpec {
+                    name: SLICE_PROGRAM.into(),
+                    text: slice.text.clone(),
+                    dynamic: slice_dynamic.clone(),
+                    forall: AGENT_FORALL,
+                },
+            ));
         }
-        let info = reasoner.load(&ProgramSpec {
-            name: FULL_PROGRAM.into(),
-            text: full.text.clone(),
-            dynamic: dynamic.clone(),
-            forall: AGENT_FORALL,
-        })?;
-        load_warnings.extend(info.warnings);
+        programs.push((
+            &full.keep,
+            ProgramSpec {
+                name: FULL_PROGRAM.into(),
+                text: full.text.clone(),
+                dynamic: dynamic.clone(),
+                forall: AGENT_FORALL,
+            },
+        ));
+        let mut load_warnings = Vec::new();
+        let mut restarts = 0;
+        let mut i = 0;
+        while i < programs.len() {
+            let (keep, spec) = &programs[i];
+            match reasoner.load(spec) {
+                Ok(info) => {
+                    load_warnings.extend(info.warnings);
+                    i += 1;
+                }
+                Err(e) if e.is_engine_failure() && restarts < config.max_restarts => {
+                    // `restart` reloads what had loaded; go on with the rest.
+                    restarts += 1;
+                    reasoner.restart()?;
+                }
+                Err(CoreError::EngineRequest { diagnostics, .. }) if !diagnostics.is_empty() => {
+                    return Err(kb_rejected(kb, keep, &spec.name, &diagnostics));
+                }
+                Err(e) => return Err(e),
+            }
+        }
         load_warnings.sort();
         load_warnings.dedup();
         Ok(Agent {
@@ -274,10 +361,6 @@ impl<'r> Agent<'r> {
         timings.emit_ms = ms(t.elapsed());
         let facts_record = FactsRecord::new(&facts_text, run.prev_facts.as_deref());
         run.prev_facts = Some(facts_text);
-
-        if self.config.kill_engine_before == Some(step) {
-            self.reasoner.kill_engine();
-        }
 
         let attempt = self.attempts(step, &obs, mission, &facts, &query, radius, &mut timings);
         let mut record = DecisionRecord {

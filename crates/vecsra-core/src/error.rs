@@ -45,6 +45,19 @@ pub enum CoreError {
         /// How many further syntax errors the knowledge base has.
         more: usize,
     },
+    /// An `#include` of a knowledge-base file cannot be followed (missing, not a regular
+    /// UTF-8 file, too large, a cycle, too deep).
+    #[error("{file}:{line}:{column}: {message}")]
+    KbInclude {
+        /// The including file, as named in diagnostics.
+        file: String,
+        /// 1-based line of the directive.
+        line: u32,
+        /// 1-based column of the directive.
+        column: u32,
+        /// What is wrong.
+        message: String,
+    },
     /// The knowledge base is readable but unusable (no `.pl` file, no `choose_action/3`).
     #[error("knowledge base {}: {message}", dir.display())]
     KbInvalid {
@@ -118,8 +131,18 @@ pub enum CoreError {
         during: String,
         /// The engine's error kind (e.g. `existence_error`, `syntax_error`).
         kind: String,
-        /// The engine's message.
+        /// The engine's message (its diagnostics appended, one per line).
         message: String,
+        /// The diagnostics of a refused `load` or `facts`, with their positions in the
+        /// program sent ([`CoreError::KbRejected`] maps them back to the knowledge base).
+        diagnostics: Vec<vecsra_proto::Diagnostic>,
+    },
+    /// The engine refused a program built from the knowledge base: each diagnostic at its
+    /// knowledge-base file, line and column (bad input, like a syntax error).
+    #[error("the engine refused the knowledge base:{}", .diagnostics.iter().map(|d| format!("\n  {d}")).collect::<String>())]
+    KbRejected {
+        /// What the engine said, placed in the knowledge base.
+        diagnostics: Vec<KbDiagnostic>,
     },
     /// An in-process engine call failed.
     #[error("engine: {message}")]
@@ -144,6 +167,34 @@ pub enum CoreError {
         #[source]
         source: std::io::Error,
     },
+}
+
+/// One engine diagnostic placed in the knowledge base.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct KbDiagnostic {
+    /// The knowledge-base file (as named in diagnostics, e.g. `kb/nav.pl`), or the program
+    /// name when the position is outside every clause (or absent).
+    pub file: String,
+    /// Line in that file, from 1 (0: no position).
+    pub line: usize,
+    /// Column, from 1 (0: no position).
+    pub column: usize,
+    /// The engine's message.
+    pub message: String,
+}
+
+impl std::fmt::Display for KbDiagnostic {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if self.line == 0 {
+            write!(f, "{}: {}", self.file, self.message)
+        } else {
+            write!(
+                f,
+                "{}:{}:{}: {}",
+                self.file, self.line, self.column, self.message
+            )
+        }
+    }
 }
 
 impl CoreError {

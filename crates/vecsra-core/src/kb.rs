@@ -95,7 +95,7 @@ impl KnowledgeBase {
                 (PathBuf::from(&name), name, t.to_string())
             })
             .collect();
-        Self::from_files(Path::new(BUNDLED_KB_LABEL), files)
+        Self::from_files(Path::new(BUNDLED_KB_LABEL), files, false)
     }
 
     /// `--kb DIR` when given, else the bundled knowledge base.
@@ -170,7 +170,7 @@ impl KnowledgeBase {
             let name = display_name(&path);
             sources.push((path, name, text));
         }
-        Self::from_files(dir, sources)
+        Self::from_files(dir, sources, true)
     }
 
     /// Builds a knowledge base from in-memory sources `(name, text)` (tests, benches).
@@ -182,10 +182,14 @@ impl KnowledgeBase {
             .iter()
             .map(|(n, t)| (PathBuf::from(n), n.to_string(), t.to_string()))
             .collect();
-        Self::from_files(Path::new(label), files)
+        Self::from_files(Path::new(label), files, false)
     }
 
-    fn from_files(dir: &Path, sources: Vec<(PathBuf, String, String)>) -> Result<Self, CoreError> {
+    fn from_files(
+        dir: &Path,
+        sources: Vec<(PathBuf, String, String)>,
+        on_disk: bool,
+    ) -> Result<Self, CoreError> {
         if sources.is_empty() {
             return Err(CoreError::KbInvalid {
                 dir: dir.to_path_buf(),
@@ -194,25 +198,22 @@ impl KnowledgeBase {
                     .into(),
             });
         }
-        let mut files = Vec::new();
-        let mut clauses = Vec::new();
-        let mut errors = Vec::new();
-        for (path, name, text) in sources {
-            let (read, diags) = read_clauses(&name, &text);
-            errors.extend(diags.into_iter().filter(|d| d.is_error()));
-            let fi = files.len();
-            let starts: Vec<usize> = read.iter().map(|c| c.pos.offset as usize).collect();
-            for (i, rc) in read.into_iter().enumerate() {
-                let start = starts[i];
-                let end = starts.get(i + 1).copied().unwrap_or(text.len());
-                clauses.push(KbClause {
-                    file: fi,
-                    read: rc,
-                    span: start..end,
-                });
+        let mut reader = Reader::default();
+        for (path, _, text) in &sources {
+            if let Ok(c) = std::fs::canonicalize(path) {
+                reader.seen.insert(c);
             }
-            files.push(KbFile { path, name, text });
+            reader.total += text.len() as u64;
         }
+        for (path, name, text) in sources {
+            reader.add(path, name, text, on_disk, 0)?;
+        }
+        let Reader {
+            files,
+            clauses,
+            errors,
+            ..
+        } = reader;
         if let Some(first) = errors.first() {
             let (file, line, column) = match &first.pos {
                 Some(p) => (p.file.to_string(), p.line, p.col),
@@ -274,10 +275,197 @@ impl KnowledgeBase {
         out
     }
 
+    /// Where line `line`, column `column` (both from 1) of [`Self::text_of`]`(keep)` comes
+    /// from: the file name, line and column in the knowledge base. `None` when the position
+    /// is on a file-header comment or past the text.
+    pub fn locate(
+        &self,
+        keep: &[usize],
+        line: usize,
+        column: usize,
+    ) -> Option<(&str, usize, usize)> {
+        // Mirrors `text_of` line by line.
+        let mut cur = 1; // the slice line the next text starts on
+        let mut last_file = usize::MAX;
+        for &i in keep {
+            let c = &self.clauses[i];
+            if c.file != last_file {
+                cur += 1; // the `% ---- name ----` header
+                last_file = c.file;
+                if line < cur {
+                    return None;
+                }
+            }
+            let t = self.clause_text(i);
+            let lines = t.matches('\n').count() + usize::from(!t.ends_with('\n'));
+            if line < cur + lines {
+                let f = &self.files[c.file];
+                let before = &f.text[..c.span.start];
+                let start_line = before.matches('\n').count() + 1;
+                let start_col = before.len() - before.rfind('\n').map_or(0, |p| p + 1) + 1;
+                let k = line - cur;
+                let col = if k == 0 {
+                    column + start_col - 1
+                } else {
+                    column
+                };
+                return Some((&f.name, start_line + k, col));
+            }
+            cur += lines;
+        }
+        None
+    }
+
     /// The whole knowledge base as one program text.
     pub fn full_text(&self) -> String {
         let all: Vec<usize> = (0..self.clauses.len()).collect();
         self.text_of(&all)
+    }
+}
+
+/// Bounds on `#include` in a knowledge base (docs/kb.md, "Includes").
+const MAX_INCLUDE_DEPTH: usize = 32;
+/// All knowledge-base text together, included files too.
+const MAX_KB_BYTES: u64 = 64 << 20;
+
+/// Reads files into clauses, following `#include` directives.
+#[derive(Default)]
+struct Reader {
+    files: Vec<KbFile>,
+    clauses: Vec<KbClause>,
+    errors: Vec<vecsra_scasp::error::Diagnostic>,
+    /// Canonical paths of the files read (an include of one of them adds nothing).
+    seen: std::collections::HashSet<PathBuf>,
+    /// The include chain being followed (canonical paths), for cycle detection.
+    stack: Vec<PathBuf>,
+    /// Bytes read so far.
+    total: u64,
+}
+
+impl Reader {
+    /// Adds file `name` (at `path`, holding `text`) and, in place of each include directive,
+    /// the file it names (when `on_disk`; an in-memory knowledge base cannot include).
+    fn add(
+        &mut self,
+        path: PathBuf,
+        name: String,
+        text: String,
+        on_disk: bool,
+        depth: usize,
+    ) -> Result<(), CoreError> {
+        let (read, diags) = read_clauses(&name, &text);
+        self.errors
+            .extend(diags.into_iter().filter(|d| d.is_error()));
+        let fi = self.files.len();
+        let starts: Vec<usize> = read.iter().map(|c| c.pos.offset as usize).collect();
+        let canonical = std::fs::canonicalize(&path).ok();
+        self.files.push(KbFile {
+            path: path.clone(),
+            name: name.clone(),
+            text,
+        });
+        if let Some(c) = &canonical {
+            self.stack.push(c.clone());
+        }
+        for (i, rc) in read.into_iter().enumerate() {
+            if let Some(target) = include_target(&rc.term) {
+                let at = |message: String| CoreError::KbInclude {
+                    file: name.clone(),
+                    line: rc.pos.line,
+                    column: rc.pos.col,
+                    message,
+                };
+                if !on_disk {
+                    return Err(at(format!(
+                        "#include {target}: the bundled knowledge base cannot include files;                          export it (`vecsra-cli export-kb DIR`) and use `--kb DIR`"
+                    )));
+                }
+                self.include(&path, &target, depth).map_err(at)?;
+                continue;
+            }
+            let start = starts[i];
+            let end = starts
+                .get(i + 1)
+                .copied()
+                .unwrap_or(self.files[fi].text.len());
+            self.clauses.push(KbClause {
+                file: fi,
+                read: rc,
+                span: start..end,
+            });
+        }
+        if canonical.is_some() {
+            self.stack.pop();
+        }
+        Ok(())
+    }
+
+    /// Follows `#include target` of the file at `from`: relative to that file's directory,
+    /// trying `target.asp`, `target.pl` and `target` as the engine does.
+    fn include(&mut self, from: &Path, target: &str, depth: usize) -> Result<(), String> {
+        if depth + 1 > MAX_INCLUDE_DEPTH {
+            return Err(format!(
+                "#include {target}: includes nested deeper than {MAX_INCLUDE_DEPTH} levels"
+            ));
+        }
+        let base = from.parent().unwrap_or(Path::new(""));
+        let cand = base.join(target);
+        let found = [".asp", ".pl", ""]
+            .iter()
+            .map(|ext| PathBuf::from(format!("{}{ext}", cand.display())))
+            .find(|p| std::fs::symlink_metadata(p).is_ok())
+            .ok_or_else(|| {
+                format!(
+                    "#include {target}: not found (looked for {0}.asp, {0}.pl and {0})",
+                    cand.display()
+                )
+            })?;
+        let canonical = std::fs::canonicalize(&found)
+            .map_err(|e| format!("#include {target}: {}: {e}", found.display()))?;
+        if let Some(k) = self.stack.iter().position(|p| *p == canonical) {
+            let chain: Vec<String> = self.stack[k..]
+                .iter()
+                .chain(std::iter::once(&canonical))
+                .map(|p| display_name(p))
+                .collect();
+            return Err(format!(
+                "#include {target}: an include cycle: {}",
+                chain.join(" → ")
+            ));
+        }
+        if !self.seen.insert(canonical.clone()) {
+            // Already part of the knowledge base: including it again adds nothing.
+            return Ok(());
+        }
+        let left = MAX_KB_BYTES.saturating_sub(self.total);
+        let text = read_text(&found, left.min(MAX_TEXT_FILE_BYTES)).map_err(|e| {
+            let more = if left < MAX_TEXT_FILE_BYTES {
+                format!(" (the knowledge base may hold {MAX_KB_BYTES} bytes in all)")
+            } else {
+                String::new()
+            };
+            format!("#include {target}: {}: {e}{more}", found.display())
+        })?;
+        self.total += text.len() as u64;
+        let name = display_name(&canonical);
+        self.add(found, name, text, true, depth + 1)
+            .map_err(|e| e.to_string())
+    }
+}
+
+/// The file an include directive names: `#include F.`, `#include(F).` or `:- include(F).`.
+fn include_target(t: &vecsra_scasp::syntax::Term) -> Option<String> {
+    use vecsra_scasp::syntax::Term;
+    let inner = match t {
+        Term::Compound(n, a) if a.len() == 1 && (&**n == "#" || &**n == ":-") => &a[0],
+        _ => return None,
+    };
+    match inner {
+        Term::Compound(n, a) if a.len() == 1 && &**n == "include" => match &a[0] {
+            Term::Atom(f) | Term::Str(f) => Some(f.to_string()),
+            _ => None,
+        },
+        _ => None,
     }
 }
 
@@ -375,6 +563,113 @@ mod tests {
     fn missing_choose_action_is_reported() {
         let err = KnowledgeBase::from_sources("mem", &[("a.pl", "p(1).\n")]).unwrap_err();
         assert!(err.to_string().contains("choose_action/3"), "{err}");
+    }
+
+    #[test]
+    fn includes_are_relative_bounded_and_acyclic() {
+        let base = std::env::temp_dir().join(format!("vecsra-kb-inc-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&base);
+        let kb = base.join("kb");
+        std::fs::create_dir_all(kb.join("lib")).unwrap();
+        std::fs::create_dir_all(base.join("common")).unwrap();
+        // Relative to the including file, not the working directory; a file included twice
+        // (here: by main.pl and by lib/nav.pl) is read once.
+        std::fs::write(
+            kb.join("main.pl"),
+            "choose_action(A, S, G) :- nav(A).\n#include 'lib/nav'.\n:- include('../common/util.pl').\n",
+        )
+        .unwrap();
+        std::fs::write(
+            kb.join("lib/nav.asp"),
+            "nav(go) :- util.\n#include '../../common/util'.\n",
+        )
+        .unwrap();
+        std::fs::write(base.join("common/util.pl"), "util.\n").unwrap();
+        let k = KnowledgeBase::load_dir(&kb).unwrap();
+        let text = k.full_text();
+        assert_eq!(text.matches("util.\n").count(), 2, "{text}"); // `:- util.` body + fact
+        assert!(text.contains("nav(go) :- util."), "{text}");
+        assert!(
+            !text.contains("include"),
+            "directives are followed, not sent: {text}"
+        );
+        assert_eq!(k.files.len(), 3);
+
+        // A cycle is named, with the file and line of the directive.
+        std::fs::write(kb.join("lib/nav.asp"), "nav(go).\n\n#include '../main'.\n").unwrap();
+        let e = KnowledgeBase::load_dir(&kb).unwrap_err().to_string();
+        assert!(e.contains("an include cycle"), "{e}");
+        assert!(e.contains("nav.asp:3:1"), "{e}");
+
+        // Missing, a directory, a device, too large for what is left.
+        for (target, want) in [
+            ("nothing_here", "not found"),
+            ("..", "is a directory"),
+            ("/dev/zero", "not a regular file"),
+        ] {
+            std::fs::write(
+                kb.join("lib/nav.asp"),
+                format!("nav(go).\n#include '{target}'.\n"),
+            )
+            .unwrap();
+            let e = KnowledgeBase::load_dir(&kb).unwrap_err().to_string();
+            assert!(e.contains(want), "{target}: {e}");
+            assert!(
+                e.contains("main.pl:2:1"),
+                "the chain starts at main.pl: {e}"
+            );
+        }
+
+        // The bundled or in-memory knowledge base cannot include.
+        let e = KnowledgeBase::from_sources(
+            "mem",
+            &[("a.pl", "choose_action(a, b, c).\n#include 'x'.\n")],
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("a.pl:2:1") && e.contains("cannot include"),
+            "{e}"
+        );
+        let _ = std::fs::remove_dir_all(&base);
+    }
+
+    #[test]
+    fn slice_positions_map_back_to_the_kb_file() {
+        let kb = KnowledgeBase::from_sources(
+            "mem",
+            &[
+                (
+                    "a.pl",
+                    "% head\nchoose_action(A, S, G) :- p(A).\n\np(1). p(2).\nq :-\n    r.\n",
+                ),
+                ("b.pl", "r.\ns :- t.\n"),
+            ],
+        )
+        .unwrap();
+        // keep p(2), q, and s (not choose_action, p(1), r)
+        let names: Vec<String> = (0..kb.clauses.len())
+            .map(|i| kb.clause_text(i).to_string())
+            .collect();
+        let keep: Vec<usize> = names
+            .iter()
+            .enumerate()
+            .filter(|(_, t)| t.starts_with("p(2)") || t.starts_with("q") || t.starts_with("s"))
+            .map(|(i, _)| i)
+            .collect();
+        let text = kb.text_of(&keep);
+        let lines: Vec<&str> = text.lines().collect();
+        for (l, want) in [
+            ("p(2)", ("a.pl", 4usize, 7usize)),
+            ("    r.", ("a.pl", 6, 1)),
+            ("s :- t.", ("b.pl", 2, 1)),
+        ] {
+            let at = lines.iter().position(|x| x.starts_with(l)).unwrap() + 1;
+            assert_eq!(kb.locate(&keep, at, 1), Some(want), "{l} in\n{text}");
+        }
+        // headers and lines past the end have no place in the kb
+        assert_eq!(kb.locate(&keep, 1, 1), None);
+        assert_eq!(kb.locate(&keep, lines.len() + 1, 1), None);
     }
 
     #[test]

@@ -275,12 +275,6 @@ pub trait Reasoner {
     /// # Errors
     /// When the engine cannot be started or a program no longer loads.
     fn restart(&mut self) -> Result<(), CoreError>;
-
-    /// Kills the engine abruptly, as a crash would (used by the fault-injection test of the
-    /// restart logic). Returns false when the backend has no process to kill.
-    fn kill_engine(&mut self) -> bool {
-        false
-    }
 }
 
 /// A duration in milliseconds.

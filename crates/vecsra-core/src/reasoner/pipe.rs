@@ -804,13 +804,6 @@ impl Reasoner for PipeReasoner {
         }
         Ok(())
     }
-
-    fn kill_engine(&mut self) -> bool {
-        match self.proc.as_mut() {
-            Some(p) => p.child.start_kill().is_ok(),
-            None => false,
-        }
-    }
 }
 
 impl Drop for PipeReasoner {

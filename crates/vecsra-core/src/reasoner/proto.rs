@@ -104,6 +104,7 @@ impl Reply {
             during: during.to_string(),
             kind: err.kind.clone(),
             message,
+            diagnostics: err.diagnostics.clone(),
         })
     }
 

@@ -64,6 +64,7 @@ impl TcpEndpoint {
             during: "connect".into(),
             kind: "bad_address".into(),
             message,
+            diagnostics: Vec::new(),
         };
         let addr = url
             .strip_prefix("tcp://")
@@ -77,6 +78,7 @@ impl TcpEndpoint {
             during: "connect".into(),
             kind: "bad_token".into(),
             message: e.to_string(),
+            diagnostics: Vec::new(),
         };
         let token = match token_file {
             Some(f) => Some(Token::from_file(f).map_err(token_err)?),
@@ -452,10 +454,13 @@ impl Reasoner for TcpReasoner {
         }
         Err(last.unwrap_or_else(|| self.lost("restart", "no attempt made")))
     }
+}
 
-    /// Drops the connection abruptly (the server is remote: it cannot be killed from
-    /// here); the next request reconnects.
-    fn kill_engine(&mut self) -> bool {
+#[cfg(test)]
+impl TcpReasoner {
+    /// Test-only fault: drops the connection abruptly, as a network failure would; the next
+    /// request reconnects.
+    fn drop_connection(&mut self) -> bool {
         match self.conn.as_ref() {
             Some(c) => c.w.shutdown(Shutdown::Both).is_ok(),
             None => false,
@@ -541,7 +546,7 @@ mod tests {
         let mut r = TcpReasoner::new(endpoint(&h, Some(TOKEN)));
         r.load(&spec()).unwrap();
         r.replace_facts("kb", &pos(10)).unwrap();
-        assert!(r.kill_engine());
+        assert!(r.drop_connection());
         // The next request reconnects, reloads, resends pos(10), and repeats the query.
         assert_eq!(act(&mut r).unwrap(), "stop");
         assert_eq!(r.reconnects(), 1);
