@@ -2,7 +2,7 @@
 //! entry, negation probes of ground `not p(t)`, continuation probes before a dual is
 //! expanded): they must never change any output, only the step count.
 //!
-//! A seeded generator (splitmix64, deterministic) writes many small programs aimed at the
+//! A seeded generator (PCG, deterministic) writes many small programs aimed at the
 //! probes' preconditions: fact tables (some with integer arguments), lift-safe rules
 //! (positive bodies of facts and other lift-safe predicates, `is`, `<`, `>=`, `=`, ...),
 //! non-lift-safe rules with `not` of lift-safe predicates called with ground and non-ground
@@ -42,16 +42,18 @@ const DEADLINE: std::time::Duration = std::time::Duration::from_secs(2);
 
 // ---------------------------------------------------------------------------- the PRNG
 
-/// splitmix64.
-struct Rng(u64);
+/// The seeded generator (PCG, `rand_pcg`), with the draws the program writer needs.
+struct Rng(rand_pcg::Pcg64Mcg);
 
 impl Rng {
+    fn new(seed: u64) -> Self {
+        use rand_core::SeedableRng;
+        Rng(rand_pcg::Pcg64Mcg::seed_from_u64(seed))
+    }
+
     fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
+        use rand_core::Rng as _;
+        self.0.next_u64()
     }
 
     /// Uniform in `0..n` (`n > 0`).
@@ -296,7 +298,7 @@ fn gen_types(r: &mut Rng, max: usize) -> Vec<Ty> {
 }
 
 fn generate(seed: u64) -> Prog {
-    let mut r = Rng(seed.wrapping_mul(0x2545_f491_4f6c_dd1d) ^ 0x1234_5678);
+    let mut r = Rng::new(seed);
     let clp = r.pct(15);
     let mut clauses: Vec<(Option<String>, Vec<String>)> = Vec::new();
     let mut preds: Vec<PredInfo> = Vec::new();

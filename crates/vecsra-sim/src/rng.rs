@@ -1,23 +1,24 @@
-//! The world's one seeded random generator (SplitMix64): every random choice of the sim
-//! (photo noise, misclassification) draws from it, so a seed fixes the run.
+//! The world's one seeded random generator: every random choice of the sim (photo noise,
+//! misclassification) draws from it, so a seed fixes the run. The generator is PCG
+//! (`rand_pcg::Pcg64Mcg`, deterministic across platforms); this module only adds the two
+//! draws the sim needs.
 
-/// SplitMix64, small and fully deterministic across platforms.
+use rand_core::{Rng as _, SeedableRng};
+use rand_pcg::Pcg64Mcg;
+
+/// The sim's generator.
 #[derive(Clone, Debug)]
-pub struct Rng(u64);
+pub struct Rng(Pcg64Mcg);
 
 impl Rng {
     /// A generator from a seed.
     pub fn new(seed: u64) -> Self {
-        Self(seed ^ 0x5eed_5eed_5eed_5eed)
+        Self(Pcg64Mcg::seed_from_u64(seed))
     }
 
     /// The next 64 random bits.
     pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
 
     /// Uniform in `[0, 1)`.
