@@ -18,7 +18,6 @@
 //!   order, facts in observation (scenario) order, memory facts in the order of events.
 
 use std::collections::BTreeMap;
-use std::fmt::Write as _;
 
 use crate::env::{Event, Mission, Observation, Relation, Vec3, ZoneKind};
 use crate::memory::Memory;
@@ -271,64 +270,23 @@ pub fn is_plain_atom(s: &str) -> bool {
     if !cs.all(|c| c.is_ascii_alphanumeric() || c == '_') {
         return false;
     }
-    !OPERATOR_WORDS.contains(&s)
+    // An operator of the engine's reader (`not`, `is`, `mod`, `table`, ...) is quoted.
+    static READER_OPS: std::sync::OnceLock<vecsra_scasp::syntax::ops::OpTable> =
+        std::sync::OnceLock::new();
+    !READER_OPS
+        .get_or_init(vecsra_scasp::syntax::ops::OpTable::reader)
+        .is_op(s)
 }
 
-/// Alphanumeric operator names (SWI-Prolog defaults plus the s(CASP) additions); ids equal
-/// to one of them are quoted.
-const OPERATOR_WORDS: &[&str] = &[
-    "not",
-    "is",
-    "mod",
-    "rem",
-    "div",
-    "rdiv",
-    "xor",
-    "divmod",
-    "table",
-    "show",
-    "pred",
-    "include",
-    "abducible",
-    "compute",
-    "dynamic",
-    "discontiguous",
-    "initialization",
-    "meta_predicate",
-    "module_transparent",
-    "multifile",
-    "public",
-    "thread_local",
-    "thread_initialization",
-    "volatile",
-    "as",
-    "tnot",
-];
-
 /// A constant as a Prolog atom: bare when [`is_plain_atom`], otherwise single-quoted with
-/// escapes (`\\`, `\'`, `\n`, `\t`, `\r`, and `\xHH\` for other control characters).
-/// Never produces a variable, a number, an operator or anything but one atom token.
+/// the engine's own escapes (`vecsra_scasp::output::write::quote`). Never produces a
+/// variable, a number, an operator or anything but one atom token.
 pub fn atom(s: &str) -> String {
     if is_plain_atom(s) {
-        return s.to_string();
+        s.to_string()
+    } else {
+        vecsra_scasp::output::write::quote(s, '\'')
     }
-    let mut out = String::with_capacity(s.len() + 2);
-    out.push('\'');
-    for c in s.chars() {
-        match c {
-            '\\' => out.push_str("\\\\"),
-            '\'' => out.push_str("\\'"),
-            '\n' => out.push_str("\\n"),
-            '\t' => out.push_str("\\t"),
-            '\r' => out.push_str("\\r"),
-            c if c.is_control() => {
-                let _ = write!(out, "\\x{:x}\\", c as u32);
-            }
-            c => out.push(c),
-        }
-    }
-    out.push('\'');
-    out
 }
 
 /// Metres to whole decimetres (rounded to nearest; non-finite values become 0).
@@ -742,7 +700,8 @@ pub(crate) mod tests {
         assert_eq!(atom("x\\"), "'x\\\\'");
         assert_eq!(atom("not"), "'not'");
         assert_eq!(atom("line\nbreak"), "'line\\nbreak'");
-        assert_eq!(atom("\u{0}"), "'\\x0\\'");
+        assert_eq!(atom("\u{0}"), "'\\0\\'"); // SWI's octal escape
+        assert_eq!(atom("\u{1}"), "'\\x1\\'");
     }
 
     #[test]

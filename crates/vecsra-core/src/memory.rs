@@ -115,19 +115,7 @@ fn write_into(t: &Term, out: &mut String) -> bool {
             true
         }
         Term::Str(s) => {
-            out.push('"');
-            for c in s.chars() {
-                match c {
-                    '\\' => out.push_str("\\\\"),
-                    '"' => out.push_str("\\\""),
-                    '\n' => out.push_str("\\n"),
-                    c if c.is_control() => {
-                        let _ = write!(out, "\\x{:x}\\", c as u32);
-                    }
-                    c => out.push(c),
-                }
-            }
-            out.push('"');
+            out.push_str(&vecsra_scasp::output::write::quote(s, '"'));
             true
         }
         Term::Compound(f, args) if &**f == "[|]" && args.len() == 2 => {
