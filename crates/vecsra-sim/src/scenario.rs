@@ -285,7 +285,7 @@ pub struct ZoneSpec {
     /// Its id.
     pub id: String,
     /// `no_fly`, `no_driving` or `search`.
-    pub kind: ZoneKindSpec,
+    pub kind: ZoneKind,
     /// South-west corner (x, y).
     pub min: [f64; 2],
     /// North-east corner (x, y).
@@ -299,68 +299,6 @@ fn default_ceiling() -> f64 {
     500.0
 }
 
-/// Zone kinds as written in files.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum ZoneKindSpec {
-    /// The drone must not fly inside.
-    NoFly,
-    /// Vehicles must not drive inside.
-    NoDriving,
-    /// A search area.
-    Search,
-}
-
-impl From<ZoneKindSpec> for ZoneKind {
-    fn from(k: ZoneKindSpec) -> Self {
-        match k {
-            ZoneKindSpec::NoFly => ZoneKind::NoFly,
-            ZoneKindSpec::NoDriving => ZoneKind::NoDriving,
-            ZoneKindSpec::Search => ZoneKind::Search,
-        }
-    }
-}
-
-/// Waypoint roles as written in files.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum RoleSpec {
-    /// Above the pad.
-    Pad,
-    /// Pickup point.
-    Pickup,
-    /// Drop-off point.
-    Dropoff,
-    /// Bed approach point.
-    Approach,
-    /// Building side viewpoint.
-    Viewpoint,
-    /// Search waypoint.
-    Search,
-    /// Far standoff point.
-    StandoffFar,
-    /// Near standoff point.
-    StandoffNear,
-    /// Plain navigation point.
-    Transit,
-}
-
-impl From<RoleSpec> for WaypointRole {
-    fn from(r: RoleSpec) -> Self {
-        match r {
-            RoleSpec::Pad => WaypointRole::Pad,
-            RoleSpec::Pickup => WaypointRole::Pickup,
-            RoleSpec::Dropoff => WaypointRole::Dropoff,
-            RoleSpec::Approach => WaypointRole::Approach,
-            RoleSpec::Viewpoint => WaypointRole::Viewpoint,
-            RoleSpec::Search => WaypointRole::Search,
-            RoleSpec::StandoffFar => WaypointRole::StandoffFar,
-            RoleSpec::StandoffNear => WaypointRole::StandoffNear,
-            RoleSpec::Transit => WaypointRole::Transit,
-        }
-    }
-}
-
 /// A named point in the air.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -371,15 +309,15 @@ pub struct WaypointSpec {
     pub pos: [f64; 3],
     /// What it is for.
     #[serde(default = "default_role")]
-    pub role: RoleSpec,
+    pub role: WaypointRole,
     /// The object or zone it serves.
     pub target: Option<Spanned<String>>,
     /// Building side for viewpoints.
     pub side: Option<String>,
 }
 
-fn default_role() -> RoleSpec {
-    RoleSpec::Transit
+fn default_role() -> WaypointRole {
+    WaypointRole::Transit
 }
 
 /// The entity lists a layout holds and a mission may add to.

@@ -513,7 +513,7 @@ impl Sim {
             .map(|w| env::Waypoint {
                 id: w.id.clone(),
                 position: env::Vec3::new(w.pos[0], w.pos[1], w.pos[2]),
-                role: w.role.into(),
+                role: w.role,
                 target: w.target.as_ref().map(|t| t.get_ref().clone()),
                 side: w.side.clone(),
             })
@@ -523,7 +523,7 @@ impl Sim {
             .iter()
             .map(|z| env::Zone {
                 id: z.id.clone(),
-                kind: z.kind.into(),
+                kind: z.kind,
                 min: z.min,
                 max: z.max,
                 ceiling_m: z.ceiling_m,

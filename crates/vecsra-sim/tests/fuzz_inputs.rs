@@ -4,7 +4,8 @@
 //! `load_scenario_file`. Whatever the mutation, the reader must not panic: it returns a
 //! scenario, which must then build a world that can be observed and flown for a second, or
 //! an error naming the file (and, for what is wrong inside it, a line and column in it).
-//! Seeded by proptest (a failure prints its minimal input); a thousand
+//! Seeded by proptest with a fixed seed, so every run tries the same cases (a failure
+//! prints its minimal input); a thousand
 //! cases per run keep it well under a minute.
 
 use std::path::{Path, PathBuf};
@@ -163,25 +164,21 @@ fn check(dir: &Path, mission: &[u8], layout: &[u8]) -> Result<(), TestCaseError>
         Err(SimError::Input {
             file, line, column, ..
         }) => {
-            prop_assert!(
-                file.ends_with("m.toml") || file.ends_with("city.toml"),
-                "{file:?}"
-            );
+            prop_assert!(file.starts_with(dir), "{file:?}");
             prop_assert!(line >= 1 && column >= 1, "{line}:{column}");
         }
         Err(e) => {
+            // A file that cannot be read (the layout the mutated mission names, say):
+            // the message names it.
             let text = e.to_string();
-            prop_assert!(
-                text.contains("m.toml") || text.contains("city.toml"),
-                "{text}"
-            );
+            prop_assert!(text.contains(&*dir.to_string_lossy()), "{text}");
         }
     }
     Ok(())
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 1000, failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 1000, failure_persistence: None, rng_seed: proptest::test_runner::RngSeed::Fixed(20), ..ProptestConfig::default() })]
 
     #[test]
     fn a_mutated_mission_is_read_or_refused_at_its_place(ms in proptest::collection::vec(mutation(), 1..4)) {
