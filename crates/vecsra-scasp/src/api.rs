@@ -79,6 +79,11 @@ pub struct QueryLimits {
     /// no first-argument skip), so that [`Answer::tree_text`] with `TreeMode::Long` equals
     /// the CLI's `--long` tree. Other outputs are the same either way.
     pub long_tree: bool,
+    /// Dynamic consistency checking (`--dcc`, docs/scasp-engine.md §3.13): the denials are
+    /// checked while solving, as soon as the literals they name are in the partial model.
+    /// Same answers, fewer steps where a denial prunes; like the reference system's
+    /// `--dcc`, meant for [`ForallAlgo::Prev`] (see [`EngineOptions::forall`]).
+    pub dcc: bool,
 }
 
 /// Why a query stopped.
@@ -256,17 +261,19 @@ impl Answers {
             max_cells: l.max_cells,
             max_depth: None,
         };
+        let mut machine = Machine::new(
+            prog,
+            q,
+            MachineOptions {
+                forall,
+                limits,
+                generic_duals: l.long_tree,
+                no_probes: false,
+            },
+        );
+        machine.set_dcc(l.dcc);
         Answers {
-            machine: Machine::new(
-                prog,
-                q,
-                MachineOptions {
-                    forall,
-                    limits,
-                    generic_duals: l.long_tree,
-                    no_probes: false,
-                },
-            ),
+            machine,
             max: l.max_answers.filter(|&m| m > 0),
             n: 0,
             status: QueryStatus::Running,

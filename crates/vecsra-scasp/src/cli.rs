@@ -116,6 +116,9 @@ pub struct CliOptions {
     pub stats: bool,
     /// `--complete-olon`: the complete odd-loop analysis (docs/scasp-engine.md §2.4).
     pub complete_olon: bool,
+    /// `--dcc`: dynamic consistency checking (docs/scasp-engine.md §3.13). As in the
+    /// reference system it selects `--forall=prev`, and another `--forall` is an error.
+    pub dcc: bool,
 }
 
 impl Default for CliOptions {
@@ -152,6 +155,7 @@ impl Default for CliOptions {
             warnings: false,
             stats: false,
             complete_olon: false,
+            dcc: false,
         }
     }
 }
@@ -168,6 +172,8 @@ Usage: vecsra-scasp [options] file ...
   --dump-rules        print the compiled program (user rules, duals, NMR check) and exit
   --unknown=MODE      undefined predicates: warning (default), fail, error
   --forall=ALGO       forall algorithm: all (default) or prev
+  --dcc               check the denials while solving (dynamic consistency checking;
+                      selects --forall=prev)
   --prelude=lists     add member/2, append/3 and length/2
   --max-steps=N       stop a query after N steps (goals, CHS checks, CLP(Q) rows)
   --max-depth=N       stop a query whose proof is deeper than N goals (default 100000, 0 = none)
@@ -202,6 +208,7 @@ fn num<T: std::str::FromStr>(opt: &str, v: &str) -> Result<T, OptError> {
 /// Parses the arguments (without the program name).
 pub fn parse_args(args: &[String]) -> Result<CliOptions, OptError> {
     let mut o = CliOptions::default();
+    let mut forall_given = false;
     let mut it = args.iter().peekable();
     while let Some(a) = it.next() {
         let a = a.as_str();
@@ -249,6 +256,7 @@ pub fn parse_args(args: &[String]) -> Result<CliOptions, OptError> {
                 }
             }
             "--forall" => {
+                forall_given = true;
                 o.forall = match need("--forall")?.as_str() {
                     "all" => ForallAlgo::All,
                     "prev" => ForallAlgo::Prev,
@@ -306,6 +314,7 @@ pub fn parse_args(args: &[String]) -> Result<CliOptions, OptError> {
             "--warning" | "-w" => o.warnings = true,
             "--stats" => o.stats = true,
             "--complete-olon" => o.complete_olon = true,
+            "--dcc" => o.dcc = true,
             "--no-unicode" | "--unicode" | "--color" | "--no-color" => {}
             _ if key.len() > 2
                 && (key.starts_with("-s") || key.starts_with("-n"))
@@ -329,6 +338,15 @@ pub fn parse_args(args: &[String]) -> Result<CliOptions, OptError> {
             }
             _ => o.files.push(a.to_string()),
         }
+    }
+    if o.dcc {
+        // as the reference system: `--dcc` runs with the `prev` forall
+        if forall_given && o.forall != ForallAlgo::Prev {
+            return Err(OptError(
+                "ERROR: s(CASP): Option --dcc can only be used with --forall=prev".into(),
+            ));
+        }
+        o.forall = ForallAlgo::Prev;
     }
     Ok(o)
 }

@@ -205,5 +205,6 @@ fn run_options(o: &CliOptions) -> RunOptions {
         },
         limits,
         no_probes: o.no_probes,
+        dcc: o.dcc,
     }
 }

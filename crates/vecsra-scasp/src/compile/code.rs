@@ -408,6 +408,47 @@ pub struct QueryTpl {
     pub pos: Option<SrcPos>,
 }
 
+/// One dynamic consistency rule (`--dcc`, docs/scasp-engine.md §3.13): when a ground
+/// literal matching `trigger(args)` enters the partial model, the denial it comes from is
+/// violated if every goal of `body` (the denial's other literals: user literals first, in
+/// order, then its builtins, in order) holds against the partial model.
+#[derive(Clone, Debug)]
+pub struct DccRule {
+    /// The trigger literal's arguments (slots of this rule).
+    pub args: Vec<TermTpl>,
+    /// The rest of the denial: [`GoalTpl::Call`] and [`GoalTpl::Not`] goals, then
+    /// [`GoalTpl::Builtin`] goals.
+    pub body: Vec<GoalTpl>,
+    /// Number of variable slots.
+    pub nvars: u32,
+    /// The denial's number among the program's denials (from 0).
+    pub denial: u32,
+}
+
+/// The dynamic consistency rules of a program, by trigger functor and polarity (`true`:
+/// the trigger is `not p(..)`).
+#[derive(Clone, Debug, Default)]
+pub struct DccRules {
+    /// Trigger `(functor, negated)` → its rules, in denial order.
+    pub by_trigger: FxHashMap<(FunId, bool), Vec<DccRule>>,
+}
+
+impl DccRules {
+    /// The rules a literal of functor `fun` (negated when `neg`) triggers.
+    #[inline]
+    pub fn of(&self, fun: FunId, neg: bool) -> &[DccRule] {
+        self.by_trigger
+            .get(&(fun, neg))
+            .map(|v| &v[..])
+            .unwrap_or(&[])
+    }
+
+    /// True when no literal triggers a rule.
+    pub fn is_empty(&self) -> bool {
+        self.by_trigger.is_empty()
+    }
+}
+
 /// A compiled program (docs/scasp-engine.md §6.3). Immutable and `Send + Sync`; cheap to clone (the large parts
 /// are shared by `Arc`).
 ///
@@ -447,6 +488,8 @@ pub struct CompiledProgram {
     pub region: Option<Arc<FactRegion>>,
     /// Failure probes of the base clauses (`compile::probe`).
     pub probes: Arc<super::probe::Probes>,
+    /// The dynamic consistency rules of the denials (used with `--dcc`).
+    pub dcc: Arc<DccRules>,
 }
 
 /// The per-version part of a dynamic program (docs/scasp-engine.md §6.6): replacements of the

@@ -458,7 +458,12 @@ pub fn compile_with(
         facts: Arc::new(facts::FactTables::default()),
         region: None,
         probes: Arc::new(probe::Probes::default()),
+        dcc: Arc::new(DccRules::default()),
     };
+    program.dcc = Arc::new(dcc_rules(
+        &mut low,
+        rules.iter().filter(|r| r.head.is_none()).map(|r| &r.body[..]),
+    ));
     let mut templates = Vec::new();
     // show, templates, dynamic
     if !prog.show.is_empty() {
@@ -508,6 +513,54 @@ pub fn compile_with(
         listing,
         query_listing,
     }
+}
+
+/// The dynamic consistency rules of the denials `bodies` (docs/scasp-engine.md §3.13): one
+/// rule per user literal (`p(..)` or `not p(..)`) of each denial, whose body is the rest of
+/// the denial with its user literals first. A denial with a goal the check cannot evaluate
+/// against the partial model (`forall`, `findall`, `call/1`, a conjunction) gives no rules,
+/// so it is checked by the NMR check only.
+fn dcc_rules<'t>(low: &mut Lower, bodies: impl Iterator<Item = &'t [Term]>) -> DccRules {
+    let mut out = DccRules::default();
+    for (d, body) in bodies.enumerate() {
+        for (j, t) in body.iter().enumerate() {
+            let a = goal_atom(t);
+            if classify(a) != Class::Pred {
+                continue;
+            }
+            let neg = !std::ptr::eq(a, t);
+            let mut slots: FxHashMap<VarId, VarSlot> = FxHashMap::default();
+            let args = low.args(a, &mut slots);
+            let fun = low.functor(a.name().unwrap_or(""), a.arity() as u32);
+            let (mut lits, mut tests) = (Vec::new(), Vec::new());
+            let mut usable = true;
+            for (k, g) in body.iter().enumerate() {
+                if k == j {
+                    continue;
+                }
+                match low.goal(g, &mut slots) {
+                    g @ (GoalTpl::Call(..) | GoalTpl::Not(..)) => lits.push(g),
+                    GoalTpl::Builtin(BuiltinId::Call | BuiltinId::NotCall, _) => usable = false,
+                    g @ GoalTpl::Builtin(..) => tests.push(g),
+                    _ => usable = false,
+                }
+            }
+            if !usable {
+                break;
+            }
+            lits.extend(tests);
+            out.by_trigger
+                .entry((fun, neg))
+                .or_default()
+                .push(DccRule {
+                    args,
+                    body: lits,
+                    nvars: slots.len() as u32,
+                    denial: d as u32,
+                });
+        }
+    }
+    out
 }
 
 /// ``scasp_predicate `p/1' does not exist`` (with a hint for `!` and `\+`).

@@ -37,6 +37,8 @@ pub struct RunOptions {
     pub limits: Limits,
     /// `--no-probes`.
     pub no_probes: bool,
+    /// `--dcc`: dynamic consistency checking (`solve::dcc`).
+    pub dcc: bool,
 }
 
 impl Default for RunOptions {
@@ -50,6 +52,7 @@ impl Default for RunOptions {
             forall: ForallAlgo::All,
             limits: Limits::default(),
             no_probes: false,
+            dcc: false,
         }
     }
 }
@@ -81,6 +84,7 @@ pub fn run_query(
             no_probes: o.no_probes,
         },
     );
+    m.set_dcc(o.dcc);
     let qnames = |v: VarId| query_var_name(&query, v);
     if !o.json {
         let var = |v: VarId| qnames(v).unwrap_or_else(|| "_".into());

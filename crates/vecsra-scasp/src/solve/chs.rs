@@ -269,6 +269,24 @@ impl RelTable {
         &mut self.tabs[self.slot[i] as usize - 1]
     }
 
+    /// Proved-log indices of the `Plain` and `Chs` entries of functor `f` (negated when
+    /// `neg`) that a literal whose first argument has key `key`
+    /// ([`crate::term::Heap::atomic_key`]) can match: for a constant, its bucket and the
+    /// unkeyed one; otherwise all (`solve::dcc`).
+    pub(crate) fn entries(&self, f: FunId, neg: bool, key: Option<u64>) -> [&[u32]; 2] {
+        let Some(r) = self.get(f) else {
+            return [&[], &[]];
+        };
+        let side = if neg { &r.neg } else { &r.pos };
+        match key {
+            Some(k) => [
+                side.by_key.get(&k).map_or(&[][..], |b| &b.all[..]),
+                &side.unkeyed.all[..],
+            ],
+            None => [&side.every.all[..], &[]],
+        }
+    }
+
     /// The entries of functor `f`, if any were logged.
     fn get(&self, f: FunId) -> Option<&FunRels> {
         match self.slot.get(f.0 as usize) {

@@ -31,6 +31,9 @@ impl Machine {
             results: Vec::new(),
         });
         self.push_choice(Alt::FindallEnd { fid }, next);
+        // the sub-search runs until backtracking reaches `FindallEnd`, whose snapshot
+        // restores the depth
+        self.findall_depth += 1;
         let collect = self.push_frame(FK::FindallCollect { fid }, NONE);
         self.cur = self.push_frame(
             FK::Goal {

@@ -185,6 +185,7 @@ pub struct Snap {
     pub(crate) fctx: u32,
     pub(crate) findalls: u32,
     pub(crate) anc_undo: u32,
+    pub(crate) findall_depth: u32,
 }
 
 /// Alternatives of a choice point.
@@ -594,6 +595,12 @@ pub struct Machine {
     /// Scratch of the batched exclusions of `solve::facts` (keys seen, rows that joined).
     pub(crate) batch_seen: rustc_hash::FxHashSet<(bool, u64)>,
     pub(crate) batch_vals: Vec<(u32, Addr, u32)>,
+    /// Dynamic consistency checking is on (`--dcc`, `solve::dcc`).
+    pub(crate) dcc: bool,
+    /// Number of `findall/3` goals whose sub-search is running (no dcc checks there).
+    pub(crate) findall_depth: u32,
+    /// Derivations the dynamic consistency checks cut off so far.
+    pub dcc_pruned: u64,
 }
 
 impl Machine {
@@ -633,6 +640,9 @@ impl Machine {
             row_orders: Default::default(),
             batch_seen: Default::default(),
             batch_vals: Vec::new(),
+            dcc: false,
+            findall_depth: 0,
+            dcc_pruned: 0,
         };
         if !m.opts.no_probes {
             m.probe_useless = vec![0; m.prog.probes.len()];
@@ -658,6 +668,14 @@ impl Machine {
         }
         m.cur = next;
         m
+    }
+
+    /// Turns dynamic consistency checking (`--dcc`, docs/scasp-engine.md §3.13) on or off
+    /// for this query (off by default); call it before the first answer. It prunes
+    /// derivations that violate a denial as soon as the literals involved are in the
+    /// partial model, and, like the reference system, is meant for `ForallAlgo::Prev`.
+    pub fn set_dcc(&mut self, on: bool) {
+        self.dcc = on && !self.prog.dcc.is_empty();
     }
 
     /// The foralls of the current derivation.
@@ -698,6 +716,7 @@ impl Machine {
             fctx: self.fctx.len() as u32,
             findalls: self.findalls.len() as u32,
             anc_undo: self.anc_undo.len() as u32,
+            findall_depth: self.findall_depth,
         }
     }
 
@@ -725,6 +744,7 @@ impl Machine {
         self.events.truncate(s.events as usize);
         self.fctx.truncate(s.fctx as usize);
         self.findalls.truncate(s.findalls as usize);
+        self.findall_depth = s.findall_depth;
     }
 
     pub(crate) fn push_choice(&mut self, alt: Alt, goals: u32) {
@@ -1077,6 +1097,15 @@ impl Machine {
         let a = self.ancs[anc as usize];
         self.events.push(Event::Exit);
         self.add_proved_h(PK::Plain, a.atom, a.neg, a.fun, a.gh);
+        // a goal ground when expanded was checked then (`expand`); one that became ground
+        // while proved is checked now
+        if self.dcc
+            && a.gh.is_none()
+            && self.proved.last().is_some_and(|e| e.ground)
+            && self.dcc_violated(a.fun, a.neg, a.atom)
+        {
+            return false;
+        }
         self.pop_anc(anc);
         true
     }
@@ -1383,7 +1412,9 @@ impl Machine {
                     atom,
                 });
                 self.add_proved(PK::Chs, atom, neg, pred.fun);
-                true
+                !(self.dcc
+                    && self.proved.last().is_some_and(|e| e.ground)
+                    && self.dcc_violated(pred.fun, neg, atom))
             }
             crate::solve::chs::Verdict::Fail => false,
             crate::solve::chs::Verdict::Continue => {
@@ -1401,7 +1432,7 @@ impl Machine {
                     });
                     self.events.push(Event::Exit);
                     self.add_proved_h(PK::Plain, atom, true, pred.fun, self.last_gh);
-                    return true;
+                    return !(self.dcc && self.dcc_violated(pred.fun, true, atom));
                 }
                 if neg
                     && self.probe_cp == NONE
@@ -1434,6 +1465,9 @@ impl Machine {
         let neg = pred.polarity == Polarity::Neg;
         let anc = self.push_anc(atom, pred.fun, neg, pid);
         self.ancs[anc as usize].gh = gh;
+        if self.dcc && gh.is_some() && self.dcc_violated(pred.fun, neg, atom) {
+            return false;
+        }
         let exit = self.push_frame(FK::Exit { anc }, next);
         if neg
             && !self.opts.generic_duals

@@ -3,6 +3,7 @@
 pub mod builtins;
 pub mod chs;
 pub mod clp;
+pub mod dcc;
 pub mod facts;
 pub mod findall;
 pub mod forall;
