@@ -289,6 +289,11 @@ impl Answers {
     pub fn steps(&self) -> u64 {
         self.machine.steps
     }
+
+    /// Derivations cut off by the dynamic consistency checks so far ([`QueryLimits::dcc`]).
+    pub fn dcc_pruned(&self) -> u64 {
+        self.machine.dcc_pruned
+    }
 }
 
 impl Iterator for Answers {

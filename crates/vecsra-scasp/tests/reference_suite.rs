@@ -8,7 +8,8 @@
 //! does not wait a minute for each); any other program whose reference run passes the
 //! 60 s guard fails the test with a request to list it.
 //!
-//! Both engines run as the command line does, `-s0 FILE` in the program's folder: ours is
+//! Both engines run as the command line does, `-s0 FILE` in the program's folder (with
+//! `--dcc` for the programs of a `dcc/` folder, which are written for it): ours is
 //! the built binary, the reference a saved state of `prolog/scasp/main.pl` built once per
 //! run in a temporary folder. Their outputs are read into answers (the `% Model` block and
 //! the `% Bindings` block of each `Answer N`).
@@ -445,8 +446,13 @@ fn reference_suite_agreement() {
                     let dir = file.parent().expect("folder").to_path_buf();
                     let name = file.file_name().expect("name").to_owned();
                     let mut r = Command::new(&state);
-                    r.arg("-s0").arg(&name).current_dir(&dir);
                     let mut o = Command::new(env!("CARGO_BIN_EXE_vecsra-scasp"));
+                    if p.contains("/dcc/") {
+                        // the suite's dcc programs are meant for `--dcc`
+                        r.arg("--dcc");
+                        o.arg("--dcc");
+                    }
+                    r.arg("-s0").arg(&name).current_dir(&dir);
                     o.arg("-s0").arg(&name).current_dir(&dir);
                     let verdict = (|| {
                         let ref_out = run_guarded(r).map_err(|e| format!("reference: {e}"))?;

@@ -1,0 +1,378 @@
+//! Dynamic consistency checking (`--dcc`, docs/scasp-engine.md §3.13).
+//!
+//! - `hamilton_c_agrees_with_the_reference`: the reference suite's `dcc/hamilton_c.pl` with
+//!   `--dcc` on both engines: same answers (count, models, bindings). Needs the vendored
+//!   suite and `swipl` (`VECSRA_SCASP_VENDOR`, `VECSRA_SCASP_LIB`, `VECSRA_SWIPL`); skipped
+//!   with a printed reason without them, a failure under `CI=true`.
+//! - `dcc_changes_no_output_on_the_conformance_corpus`: every conformance program with a
+//!   denial, run with `--dcc` and with `--forall=prev` (what `--dcc` selects): the printed
+//!   answers are identical; the test also counts the programs where dcc pruned and checks
+//!   that it did somewhere.
+//! - small programs where the checks prune: same answers as without, fewer steps.
+
+mod common;
+
+use std::io::Read;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+use vecsra_scasp::api::{Engine, EngineOptions, QueryLimits};
+use vecsra_scasp::cli;
+use vecsra_scasp::output::{RunOptions, run_query};
+use vecsra_scasp::solve::{ForallAlgo, Limits};
+
+/// Hang guard of one run (not a speed requirement).
+const GUARD: Duration = Duration::from_secs(120);
+
+fn in_ci() -> bool {
+    std::env::var("CI").is_ok_and(|v| v == "true")
+}
+
+fn unavailable(why: &str) {
+    if in_ci() {
+        panic!("dcc reference test cannot run in CI: {why}");
+    }
+    eprintln!("SKIPPED: {why}");
+}
+
+fn vendor_dir() -> PathBuf {
+    match std::env::var_os("VECSRA_SCASP_VENDOR") {
+        Some(d) => PathBuf::from(d),
+        None => Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/vendor/scasp"),
+    }
+}
+
+fn scasp_lib() -> PathBuf {
+    match std::env::var_os("VECSRA_SCASP_LIB") {
+        Some(d) => PathBuf::from(d),
+        None => vendor_dir().join("prolog"),
+    }
+}
+
+fn hamilton() -> PathBuf {
+    vendor_dir().join("test/all_programs/dcc/hamilton_c.pl")
+}
+
+/// Runs `cmd` (no stdin), killing it after [`GUARD`]; `None` when killed.
+fn run_guarded(mut cmd: Command) -> Option<(String, i32)> {
+    let mut child = cmd
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("spawn");
+    let mut out = child.stdout.take().expect("stdout");
+    let reader = std::thread::spawn(move || {
+        let mut s = Vec::new();
+        let _ = out.read_to_end(&mut s);
+        String::from_utf8_lossy(&s).into_owned()
+    });
+    let start = Instant::now();
+    let status = loop {
+        if let Some(st) = child.try_wait().expect("wait") {
+            break Some(st);
+        }
+        if start.elapsed() > GUARD {
+            let _ = child.kill();
+            let _ = child.wait();
+            break None;
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    };
+    let stdout = reader.join().unwrap_or_default();
+    status.map(|s| (stdout, s.code().unwrap_or(-1)))
+}
+
+/// The answers of a command-line run: per answer, its `% Model` and `% Bindings` lines.
+fn answers(out: &str) -> Vec<Vec<String>> {
+    let mut res: Vec<Vec<String>> = Vec::new();
+    let mut on = false;
+    for l in out.lines() {
+        if l.contains(" Answer ") && l.contains(" sec)") {
+            res.push(Vec::new());
+            on = false;
+        } else if l == "% Model" {
+            on = true;
+        } else if on && !l.starts_with("% ―") && !l.trim().is_empty() {
+            if let Some(a) = res.last_mut() {
+                a.push(l.trim_end().to_string());
+            }
+        }
+    }
+    res
+}
+
+#[test]
+fn hamilton_c_agrees_with_the_reference() {
+    let file = hamilton();
+    if !file.is_file() {
+        return unavailable(&format!("no vendored suite at {}", file.display()));
+    }
+    let swipl = std::env::var("VECSRA_SWIPL").unwrap_or_else(|_| "swipl".into());
+    if Command::new(&swipl)
+        .arg("--version")
+        .stdout(Stdio::null())
+        .status()
+        .map(|s| !s.success())
+        .unwrap_or(true)
+    {
+        return unavailable(&format!("`{swipl}` does not run (set VECSRA_SWIPL)"));
+    }
+    let dir = file.parent().expect("folder");
+    let mut r = Command::new(&swipl);
+    r.arg(scasp_lib().join("scasp/main.pl"))
+        .args(["-s0", "--dcc", "hamilton_c.pl"])
+        .current_dir(dir);
+    let (ref_out, ref_code) = run_guarded(r).expect("the reference gave no answer in time");
+    let mut o = Command::new(env!("CARGO_BIN_EXE_vecsra-scasp"));
+    o.args(["-s0", "--dcc", "hamilton_c.pl"]).current_dir(dir);
+    let (our_out, our_code) = run_guarded(o).expect("no answer in time");
+    assert_eq!(our_code, ref_code);
+    let (ours, theirs) = (answers(&our_out), answers(&ref_out));
+    assert_eq!(theirs.len(), 3, "the reference's answers:\n{ref_out}");
+    assert_eq!(ours, theirs, "ours:\n{our_out}\nreference:\n{ref_out}");
+    // the run it stands for: `--dcc` selects `--forall=prev`, whose answers are the same
+    let mut p = Command::new(env!("CARGO_BIN_EXE_vecsra-scasp"));
+    p.args(["-s0", "--forall=prev", "hamilton_c.pl"])
+        .current_dir(dir);
+    let (prev_out, _) = run_guarded(p).expect("no answer in time");
+    assert_eq!(
+        common::zero_timings(&prev_out),
+        common::zero_timings(&our_out)
+    );
+}
+
+/// Output of the command line on `file` with `args` (in-process; stdout and stderr).
+fn cli_run(file: &Path, dcc: bool) -> Result<(String, String), String> {
+    let args = vec!["-s0".to_string(), file.display().to_string()];
+    let opts = cli::parse_args(&args).map_err(|e| e.0)?;
+    let loaded = cli::load(&opts)?;
+    if loaded.failed {
+        return Err("does not load".into());
+    }
+    let Some(q) = loaded.output.program.query.clone() else {
+        return Err("no query".into());
+    };
+    let ro = RunOptions {
+        max_answers: 0,
+        forall: ForallAlgo::Prev,
+        dcc,
+        limits: Limits {
+            max_steps: Some(20_000_000),
+            ..Limits::default()
+        },
+        ..RunOptions::default()
+    };
+    let (mut out, mut err) = (Vec::new(), Vec::new());
+    run_query(
+        Arc::new(loaded.output.program),
+        Arc::new(q),
+        &ro,
+        &mut out,
+        &mut err,
+    )
+    .map_err(|e| e.to_string())?;
+    Ok((
+        common::zero_timings(&String::from_utf8_lossy(&out)),
+        common::zero_timings(&String::from_utf8_lossy(&err)),
+    ))
+}
+
+fn corpus() -> Vec<PathBuf> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/conformance");
+    let mut res = Vec::new();
+    for d in [root.clone(), root.join("clpq"), root.join("random")] {
+        let mut ps: Vec<PathBuf> = std::fs::read_dir(&d)
+            .expect("conformance folder")
+            .flatten()
+            .map(|e| e.path())
+            .filter(|p| p.extension().is_some_and(|e| e == "pl"))
+            .collect();
+        ps.sort();
+        res.extend(ps);
+    }
+    res
+}
+
+#[test]
+fn dcc_changes_no_output_on_the_conformance_corpus() {
+    let mut with_rules = 0;
+    let mut pruned_in = 0;
+    let mut checked = 0;
+    for p in corpus() {
+        let text = std::fs::read_to_string(&p).expect("read");
+        let opts = cli::parse_args(&[p.display().to_string()]).expect("args");
+        let Ok(loaded) = cli::load(&opts) else {
+            continue;
+        };
+        if loaded.failed || loaded.output.program.dcc.is_empty() {
+            continue;
+        }
+        with_rules += 1;
+        let (Ok(plain), Ok(dcc)) = (cli_run(&p, false), cli_run(&p, true)) else {
+            continue;
+        };
+        checked += 1;
+        assert_eq!(plain, dcc, "{}: --dcc changes the output\n{text}", p.display());
+        // did a check fire? (the same query through the library)
+        let prog = Engine::new(EngineOptions {
+            forall: ForallAlgo::Prev,
+            ..Default::default()
+        })
+        .load_str("p", &text, &[])
+        .expect("load");
+        if let Some(mut a) = prog.session().program_query(QueryLimits {
+            dcc: true,
+            max_steps: Some(20_000_000),
+            ..Default::default()
+        }) {
+            for _ in a.by_ref() {}
+            pruned_in += usize::from(a.dcc_pruned() > 0);
+        }
+    }
+    println!(
+        "dcc differential: {checked} of {with_rules} programs with denials compared, \
+         identical output; the checks pruned in {pruned_in}"
+    );
+    assert!(checked >= 40, "only {checked} programs compared");
+    assert!(pruned_in > 0, "no program was pruned");
+}
+
+/// (answers as text, steps, pruned) of `query` on `src` with and without dcc.
+fn both(src: &str, query: &str) -> [(Vec<Vec<String>>, u64, u64); 2] {
+    let prog = Engine::new(EngineOptions {
+        forall: ForallAlgo::Prev,
+        ..Default::default()
+    })
+    .load_str("t", src, &[])
+    .expect("load");
+    [false, true].map(|dcc| {
+        let mut it = prog
+            .session()
+            .query(
+                query,
+                QueryLimits {
+                    dcc,
+                    max_steps: Some(50_000_000),
+                    ..Default::default()
+                },
+            )
+            .expect("query");
+        let mut res = Vec::new();
+        for a in it.by_ref() {
+            let a = a.expect("no limit");
+            let mut m = a.model_text();
+            m.push(format!("X = {}", a.binding_text("X")));
+            res.push(m);
+        }
+        (res, it.steps(), it.dcc_pruned())
+    })
+}
+
+#[test]
+fn a_denial_prunes_a_choice_early() {
+    // ten binary choices, the first two of which a denial forbids together: without dcc
+    // every combination of the other eight is built before the NMR check rejects it
+    let mut src = String::from(":- a1, a2.\n");
+    for i in 1..=10 {
+        src.push_str(&format!("a{i} :- not b{i}.\nb{i} :- not a{i}.\n"));
+    }
+    src.push_str("q(X) :- X = 1");
+    for i in 1..=10 {
+        src.push_str(&format!(", c{i}"));
+    }
+    src.push_str(".\n");
+    for i in 1..=10 {
+        src.push_str(&format!("c{i} :- a{i}.\nc{i} :- b{i}.\n"));
+    }
+    let [plain, dcc] = both(&src, "q(X)");
+    println!(
+        "ten choices, one denial: {} steps without dcc, {} with ({} pruned)",
+        plain.1, dcc.1, dcc.2
+    );
+    assert_eq!(plain.0.len(), 768, "3 * 2^8 models");
+    assert_eq!(plain.0, dcc.0);
+    assert_eq!(plain.2, 0);
+    assert!(dcc.2 > 0, "no pruning");
+    assert!(
+        dcc.1 < plain.1,
+        "steps: {} with dcc, {} without",
+        dcc.1,
+        plain.1
+    );
+}
+
+#[test]
+fn builtins_and_negated_literals_in_denials() {
+    let src = "
+        item(1). item(2). item(3). item(4).
+        in(X) :- item(X), not out(X).
+        out(X) :- item(X), not in(X).
+        % no two chosen items that differ by one
+        :- in(X), in(Y), Y is X + 1.
+        % item 4 must be out unless 1 is in
+        :- in(4), not in(1).
+        pick(X) :- in(X).
+    ";
+    let [plain, dcc] = both(src, "pick(X)");
+    assert!(!plain.0.is_empty());
+    assert_eq!(plain.0, dcc.0);
+    assert!(dcc.2 > 0, "no pruning");
+    assert!(dcc.1 < plain.1);
+}
+
+#[test]
+fn variables_only_in_the_denial_and_classical_negation() {
+    let src = "
+        p(a). p(b). p(c).
+        sel(X) :- p(X), not unsel(X).
+        unsel(X) :- p(X), not sel(X).
+        -sel(X) :- p(X), X \\= a, X \\= b.
+        % at most one selected
+        :- sel(X), sel(Y), X \\= Y.
+        q(X) :- sel(X).
+    ";
+    let [plain, dcc] = both(src, "q(X)");
+    assert!(!plain.0.is_empty());
+    assert_eq!(plain.0, dcc.0);
+    assert!(dcc.2 > 0, "no pruning");
+}
+
+#[test]
+fn findall_bodies_are_not_checked() {
+    // the literals proved inside findall are not kept in the model, so a denial over
+    // them is not violated by it: with or without dcc, the same answers
+    let src = "
+        r(1). r(2).
+        s(X) :- r(X), not t(X).
+        t(X) :- r(X), not s(X).
+        :- s(1), s(2).
+        q(X) :- s(2), findall(Y, s(Y), X).
+    ";
+    let [plain, dcc] = both(src, "q(X)");
+    // `s(1)` is proved inside the findall while `s(2)` is in the model
+    assert!(
+        plain.0.iter().any(|m| m.iter().any(|l| l == "X = [1,2]")),
+        "{:?}",
+        plain.0
+    );
+    assert_eq!(plain.0, dcc.0);
+}
+
+#[test]
+fn the_cli_selects_prev_and_rejects_all() {
+    let o = cli::parse_args(&["--dcc".to_string(), "f.pl".to_string()]).expect("ok");
+    assert!(o.dcc);
+    assert_eq!(o.forall, cli::ForallAlgo::Prev);
+    let e = cli::parse_args(&[
+        "--dcc".to_string(),
+        "--forall=all".to_string(),
+        "f.pl".to_string(),
+    ])
+    .unwrap_err();
+    assert_eq!(
+        e.0,
+        "ERROR: s(CASP): Option --dcc can only be used with --forall=prev"
+    );
+}
