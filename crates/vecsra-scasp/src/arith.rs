@@ -89,24 +89,46 @@ pub enum ArithError {
     /// The expression contains a non-number that is not evaluable (an atom, a string...).
     #[error("type error: `evaluable' expected, found `{0}'")]
     NotEvaluable(String),
+    /// The deadline of [`ArithFlags::deadline`] passed during an expensive evaluation.
+    #[error("time limit reached during arithmetic evaluation")]
+    Timeout,
 }
 
-/// The Prolog flags that change arithmetic.
+impl ArithError {
+    /// True for the errors that stop a query instead of failing its goal: a result above
+    /// the size bound ([`ArithError::TooLarge`]) and the deadline ([`ArithError::Timeout`]).
+    pub fn is_resource(&self) -> bool {
+        matches!(self, ArithError::TooLarge(_) | ArithError::Timeout)
+    }
+}
+
+/// The Prolog flags that change arithmetic, and the resource bounds of an evaluation.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ArithFlags {
     /// SWI `prefer_rationals`: `/` and `**`/`^` with integers give rationals where inexact.
     /// The oracle sets it (`set_prolog_flag(prefer_rationals, true)` in s(CASP)'s `main/2`).
     pub prefer_rationals: bool,
+    /// Largest bit size of an integer (or of a rational's numerator and denominator) that an
+    /// evaluation builds; a result estimated above it is refused before it is computed, with
+    /// [`ArithError::TooLarge`]. [`MAX_INT_BITS`] by default.
+    pub max_int_bits: u64,
+    /// Expensive evaluations (powers, products and shifts of large integers) check this
+    /// deadline before and while they compute, with [`ArithError::Timeout`].
+    pub deadline: Option<std::time::Instant>,
 }
 
 impl ArithFlags {
     /// The flags of the oracle (s(CASP) 1.1.4 command line): `prefer_rationals=true`.
     pub const ORACLE: ArithFlags = ArithFlags {
         prefer_rationals: true,
+        max_int_bits: MAX_INT_BITS,
+        deadline: None,
     };
     /// Plain SWI-Prolog 9 defaults: `prefer_rationals=false`.
     pub const SWI_DEFAULT: ArithFlags = ArithFlags {
         prefer_rationals: false,
+        max_int_bits: MAX_INT_BITS,
+        deadline: None,
     };
 }
 
@@ -116,9 +138,22 @@ impl Default for ArithFlags {
     }
 }
 
-/// Largest bit size of an integer result that evaluation will build (about 1.2 million
-/// decimal digits); beyond it [`ArithError::TooLarge`]. SWI's limit is its stack size.
-pub const MAX_INT_BITS: u64 = 1 << 22;
+/// Default largest bit size of an integer result that evaluation will build (8 Mbit, about
+/// 2.5 million decimal digits, 1 MiB); beyond it [`ArithError::TooLarge`], a resource error
+/// that stops the query. SWI's limit is its stack size. [`ArithFlags::max_int_bits`] sets
+/// another bound.
+pub const MAX_INT_BITS: u64 = 1 << 23;
+
+/// Operand size (bits) from which a multiplication, power or shift counts as expensive:
+/// the deadline is checked before it (and between the squarings of a power).
+pub const EXPENSIVE_BITS: u64 = 1 << 16;
+
+fn check_deadline(flags: ArithFlags) -> Result<(), ArithError> {
+    match flags.deadline {
+        Some(d) if std::time::Instant::now() >= d => Err(ArithError::Timeout),
+        _ => Ok(()),
+    }
+}
 
 /// SWI-Prolog's `max_tagged_integer` on 64-bit machines (9.0.4): 2^60 - 1.
 pub const MAX_TAGGED_INTEGER: i64 = (1 << 60) - 1;
@@ -270,12 +305,53 @@ fn to_rat(n: &Number) -> BigRational {
         .expect("to_rat is only called on integers and rationals")
 }
 
-fn check_bits(b: &BigInt, what: &'static str) -> Result<(), ArithError> {
-    if b.bits() > MAX_INT_BITS {
+fn check_bits(flags: ArithFlags, b: &BigInt, what: &'static str) -> Result<(), ArithError> {
+    if b.bits() > flags.max_int_bits {
         Err(ArithError::TooLarge(what))
     } else {
         Ok(())
     }
+}
+
+/// The bound of `flags` on a result, checked on any integer or rational `n`.
+fn check_result(flags: ArithFlags, n: Number, what: &'static str) -> Result<Number, ArithError> {
+    match &n {
+        Number::Big(b) => check_bits(flags, b, what)?,
+        Number::Rat(r) => {
+            check_bits(flags, r.numer(), what)?;
+            check_bits(flags, r.denom(), what)?;
+        }
+        _ => {}
+    }
+    Ok(n)
+}
+
+/// Bit size of the integer `n` (of the larger of a rational's numerator and denominator),
+/// 64 for the others.
+pub fn number_bits(n: &Number) -> u64 {
+    match n {
+        Number::Big(b) => b.bits(),
+        Number::Rat(r) => r.numer().bits().max(r.denom().bits()),
+        _ => 64,
+    }
+}
+
+/// Refuses (or checks the deadline before) a product of operands of `bits_a` and `bits_b`
+/// bits.
+fn guard_product(
+    flags: ArithFlags,
+    bits_a: u64,
+    bits_b: u64,
+    what: &'static str,
+) -> Result<(), ArithError> {
+    let est = bits_a.saturating_add(bits_b);
+    if est > flags.max_int_bits.saturating_add(1) {
+        return Err(ArithError::TooLarge(what));
+    }
+    if est > EXPENSIVE_BITS {
+        check_deadline(flags)?;
+    }
+    Ok(())
 }
 
 // ---------------------------------------------------------------------------------------
@@ -780,8 +856,9 @@ fn big_log(b: &BigInt) -> f64 {
     top.ln() + (shift as f64) * std::f64::consts::LN_2
 }
 
-/// Integer power `b ^ e` for `e >= 0`, with the size guard.
-fn int_pow(b: &BigInt, e: &BigInt) -> Result<BigInt, ArithError> {
+/// Integer power `b ^ e` for `e >= 0`, with the size guard and, for large results, the
+/// deadline checked between the squarings.
+fn int_pow(flags: ArithFlags, b: &BigInt, e: &BigInt) -> Result<BigInt, ArithError> {
     if b.is_zero() || b.is_one() {
         return Ok(if e.is_zero() {
             BigInt::one()
@@ -797,18 +874,34 @@ fn int_pow(b: &BigInt, e: &BigInt) -> Result<BigInt, ArithError> {
         });
     }
     let e64 = e.to_u64().ok_or(ArithError::TooLarge("^"))?;
-    if (b.bits().saturating_sub(1)).saturating_mul(e64) > MAX_INT_BITS {
+    // the result has floor(e * log2 |b|) + 1 bits
+    let log2b = big_log(&b.abs()) / std::f64::consts::LN_2;
+    if (e64 as f64 * log2b).floor() >= flags.max_int_bits as f64 {
         return Err(ArithError::TooLarge("^"));
     }
-    let e32 = u32::try_from(e64).map_err(|_| ArithError::TooLarge("^"))?;
-    Ok(num_traits::pow::Pow::pow(b, e32))
+    let est = b.bits().saturating_mul(e64);
+    if est <= EXPENSIVE_BITS {
+        let e32 = u32::try_from(e64).map_err(|_| ArithError::TooLarge("^"))?;
+        return Ok(num_traits::pow::Pow::pow(b, e32));
+    }
+    // square and multiply, most significant bit first, with the deadline between steps
+    check_deadline(flags)?;
+    let mut acc = b.clone();
+    for i in (0..63 - e64.leading_zeros()).rev() {
+        acc = &acc * &acc;
+        if e64 >> i & 1 == 1 {
+            acc *= b;
+        }
+        check_deadline(flags)?;
+    }
+    Ok(acc)
 }
 
-fn rat_pow(b: &BigRational, e: &BigInt) -> Result<BigRational, ArithError> {
+fn rat_pow(flags: ArithFlags, b: &BigRational, e: &BigInt) -> Result<BigRational, ArithError> {
     let neg_exp = e.is_negative();
     let ea = e.abs();
-    let n = int_pow(b.numer(), &ea)?;
-    let d = int_pow(b.denom(), &ea)?;
+    let n = int_pow(flags, b.numer(), &ea)?;
+    let d = int_pow(flags, b.denom(), &ea)?;
     if neg_exp {
         if n.is_zero() {
             return Err(ArithError::ZeroDivisor);
@@ -828,20 +921,20 @@ fn exact_pow(
 ) -> Result<Number, ArithError> {
     let e = need_int(b)?;
     match a {
-        Number::Rat(r) => Ok(rat(rat_pow(r, &e)?)),
+        Number::Rat(r) => Ok(rat(rat_pow(flags, r, &e)?)),
         _ => {
             let base = need_int(a)?;
             if !e.is_negative() {
-                return Ok(big(int_pow(&base, &e)?));
+                return Ok(big(int_pow(flags, &base, &e)?));
             }
             if base.is_zero() {
                 return Err(ArithError::ZeroDivisor);
             }
             if base.is_one() || base == BigInt::from(-1) {
-                return Ok(big(int_pow(&base, &e.abs())?));
+                return Ok(big(int_pow(flags, &base, &e.abs())?));
             }
             if flags.prefer_rationals {
-                Ok(rat(rat_pow(&BigRational::from_integer(base), &e)?))
+                Ok(rat(rat_pow(flags, &BigRational::from_integer(base), &e)?))
             } else if op == "**" {
                 float_result(to_float(a)?.powf(to_float(b)?), true)
             } else {
@@ -854,7 +947,7 @@ fn exact_pow(
     }
 }
 
-fn shift(a: &Number, b: &Number, left: bool) -> Result<Number, ArithError> {
+fn shift(flags: ArithFlags, a: &Number, b: &Number, left: bool) -> Result<Number, ArithError> {
     let x = need_int(a)?;
     let s = need_int(b)?;
     let s = s.to_i64().ok_or(ArithError::TooLarge("<<"))?;
@@ -864,8 +957,11 @@ fn shift(a: &Number, b: &Number, left: bool) -> Result<Number, ArithError> {
         if x.is_zero() {
             return Ok(Number::Int(0));
         }
-        if x.bits().saturating_add(s) > MAX_INT_BITS {
+        if x.bits().saturating_add(s) > flags.max_int_bits {
             return Err(ArithError::TooLarge("<<"));
+        }
+        if x.bits().saturating_add(s) > EXPENSIVE_BITS {
+            check_deadline(flags)?;
         }
         Ok(big(x << (s as usize)))
     } else {
@@ -902,6 +998,15 @@ fn eval2(flags: ArithFlags, name: &str, a: &Number, b: &Number) -> Result<Number
                     return Ok(Number::Int(r));
                 }
             }
+            let what = match name {
+                "*" => "*",
+                "-" => "-",
+                _ => "+",
+            };
+            let (ba, bb) = (number_bits(a), number_bits(b));
+            if name == "*" {
+                guard_product(flags, ba, bb, what)?;
+            }
             if exact == 0 {
                 let (x, y) = (need_int(a)?, need_int(b)?);
                 let r = match name {
@@ -909,15 +1014,21 @@ fn eval2(flags: ArithFlags, name: &str, a: &Number, b: &Number) -> Result<Number
                     "-" => x - y,
                     _ => x * y,
                 };
-                check_bits(&r, "*")?;
+                check_bits(flags, &r, what)?;
                 return Ok(big(r));
             }
+            // a rational sum or product multiplies numerators and denominators
+            guard_product(flags, ba, bb, what)?;
             let (x, y) = (to_rat(a), to_rat(b));
-            Ok(rat(match name {
-                "+" | "plus" => x + y,
-                "-" => x - y,
-                _ => x * y,
-            }))
+            check_result(
+                flags,
+                rat(match name {
+                    "+" | "plus" => x + y,
+                    "-" => x - y,
+                    _ => x * y,
+                }),
+                what,
+            )
         }
         "/" => {
             if any_float {
@@ -931,9 +1042,10 @@ fn eval2(flags: ArithFlags, name: &str, a: &Number, b: &Number) -> Result<Number
             if y.is_zero() {
                 return Err(ArithError::ZeroDivisor);
             }
+            guard_product(flags, number_bits(a), number_bits(b), "/")?;
             let q = x / y;
             if q.is_integer() || flags.prefer_rationals || exact == 1 {
-                Ok(rat(q))
+                check_result(flags, rat(q), "/")
             } else {
                 float_result(to_float(a)? / to_float(b)?, true)
             }
@@ -946,7 +1058,8 @@ fn eval2(flags: ArithFlags, name: &str, a: &Number, b: &Number) -> Result<Number
             if y.is_zero() {
                 return Err(ArithError::ZeroDivisor);
             }
-            Ok(rat(x / y))
+            guard_product(flags, number_bits(a), number_bits(b), "rdiv")?;
+            check_result(flags, rat(x / y), "rdiv")
         }
         "//" | "mod" | "rem" | "div" | "gcd" => {
             if let (Number::Int(x), Number::Int(y)) = (a, b) {
@@ -970,6 +1083,9 @@ fn eval2(flags: ArithFlags, name: &str, a: &Number, b: &Number) -> Result<Number
             let (x, y) = (need_int(a)?, need_int(b)?);
             if y.is_zero() && name != "gcd" {
                 return Err(ArithError::ZeroDivisor);
+            }
+            if x.bits().max(y.bits()) > EXPENSIVE_BITS {
+                check_deadline(flags)?;
             }
             Ok(big(match name {
                 "//" => &x / &y,
@@ -1026,8 +1142,8 @@ fn eval2(flags: ArithFlags, name: &str, a: &Number, b: &Number) -> Result<Number
             }
             exact_pow(flags, "^", a, b)
         }
-        ">>" => shift(a, b, false),
-        "<<" => shift(a, b, true),
+        ">>" => shift(flags, a, b, false),
+        "<<" => shift(flags, a, b, true),
         "/\\" | "\\/" | "xor" => {
             let (x, y) = (need_int(a)?, need_int(b)?);
             Ok(big(match name {

@@ -50,6 +50,22 @@ pub enum ForallAlgo {
 /// already takes the reference system hours.) The library and the server set no depth limit.
 pub const DEFAULT_MAX_DEPTH: u32 = 100_000;
 
+/// Default `--timeout` of a query run from the command line, in seconds (`--timeout=0` or
+/// `--timeout=inf`: none). Every program of the reference's own suite and of the conformance
+/// suite answers well within it.
+pub const DEFAULT_TIMEOUT_SECS: f64 = 60.0;
+
+/// A `--timeout` at or above this many seconds (about 31 years) means no limit: such a
+/// deadline cannot be reached, and larger values do not fit a deadline at all.
+pub const MAX_TIMEOUT_SECS: f64 = 1e9;
+
+/// Default `--max-memory`, in MiB (0: none): bounds the heap cells, the big numbers on the
+/// heap and the terms a `findall/3` collects, each to this size (docs/reliability.md).
+pub const DEFAULT_MAX_MEMORY_MIB: u64 = 4096;
+
+/// Largest `--max-memory` accepted, in MiB (1 TiB).
+pub const MAX_MEMORY_MIB: u64 = 1 << 20;
+
 /// Parsed command line.
 #[derive(Clone, Debug)]
 pub struct CliOptions {
@@ -81,8 +97,14 @@ pub struct CliOptions {
     pub max_steps: Option<u64>,
     /// `--max-depth=N` (0: no limit); [`DEFAULT_MAX_DEPTH`] when not given.
     pub max_depth: u32,
-    /// `--timeout=SECONDS` (fractions allowed).
+    /// `--timeout=SECONDS` (fractions allowed); `None`: no limit. [`DEFAULT_TIMEOUT_SECS`]
+    /// when not given.
     pub timeout: Option<f64>,
+    /// `--max-memory=MIB` (0: none); [`DEFAULT_MAX_MEMORY_MIB`] when not given.
+    pub max_memory_mib: u64,
+    /// `--max-int-bits=N`: the largest integer arithmetic builds, in bits (0: none);
+    /// [`crate::arith::MAX_INT_BITS`] when not given.
+    pub max_int_bits: u64,
     /// `--plaindual`.
     pub plain_dual: bool,
     /// `--no-probes`: no failure, negation or continuation probes (`compile::probe`; same
@@ -138,7 +160,9 @@ impl Default for CliOptions {
             prelude: Vec::new(),
             max_steps: None,
             max_depth: DEFAULT_MAX_DEPTH,
-            timeout: None,
+            timeout: Some(DEFAULT_TIMEOUT_SECS),
+            max_memory_mib: DEFAULT_MAX_MEMORY_MIB,
+            max_int_bits: crate::arith::MAX_INT_BITS,
             plain_dual: false,
             no_probes: false,
             no_nmr: false,
@@ -177,7 +201,10 @@ Usage: vecsra-scasp [options] file ...
   --prelude=lists     add member/2, append/3 and length/2
   --max-steps=N       stop a query after N steps (goals, CHS checks, CLP(Q) rows)
   --max-depth=N       stop a query whose proof is deeper than N goals (default 100000, 0 = none)
-  --timeout=SECONDS   stop a query after SECONDS
+  --timeout=SECONDS   stop a query after SECONDS (default 60; 0 or inf = none)
+  --max-memory=MIB    bound the heap, the big numbers and each findall/3 to MIB MiB
+                      (default 4096, 0 = none)
+  --max-int-bits=N    largest integer arithmetic builds, in bits (default 8388608, 0 = none)
   --plaindual         duals without the positive prefix
   --no-nmr            do not run the NMR check
   --no-probes         no probes of any kind (same answers and trees, more steps)
@@ -204,6 +231,52 @@ fn num<T: std::str::FromStr>(opt: &str, v: &str) -> Result<T, OptError> {
         ))
     })
 }
+
+/// An integer option value in `lo..=hi`; out of range (or not an integer of that range,
+/// such as `18446744073709551616`), a clear error naming the option and the range.
+fn num_in(opt: &str, v: &str, lo: u64, hi: u64) -> Result<u64, OptError> {
+    match v.trim().parse::<u64>() {
+        Ok(n) if (lo..=hi).contains(&n) => Ok(n),
+        _ => Err(OptError(format!(
+            "ERROR: Invalid value for option {opt}: {v} (an integer from {lo} to {hi}) \
+             (-h for help)"
+        ))),
+    }
+}
+
+/// Parses a `--timeout` value: seconds (fractions allowed) or `inf`/`infinite`/`none`;
+/// `None` for no limit (0, `inf`, or at least [`MAX_TIMEOUT_SECS`]).
+pub fn parse_timeout(v: &str) -> Result<Option<f64>, OptError> {
+    let bad = || {
+        OptError(format!(
+            "ERROR: Invalid value for option --timeout: {v} (seconds, 0 or inf for no limit) \
+             (-h for help)"
+        ))
+    };
+    let t = match v.trim() {
+        "inf" | "infinite" | "infinity" | "none" => return Ok(None),
+        s => s.parse::<f64>().map_err(|_| bad())?,
+    };
+    if t.is_nan() || t < 0.0 {
+        return Err(bad());
+    }
+    if t == 0.0 || t >= MAX_TIMEOUT_SECS {
+        return Ok(None);
+    }
+    Ok(Some(t))
+}
+
+/// The deadline `secs` seconds from now; `None` when it cannot be represented (no limit).
+pub fn deadline_after(secs: f64) -> Option<std::time::Instant> {
+    let d = std::time::Duration::try_from_secs_f64(secs).ok()?;
+    std::time::Instant::now().checked_add(d)
+}
+
+/// Largest `--max-line-bytes` and `--max-program-bytes` accepted (4 GiB).
+pub const MAX_TCP_BYTES: u64 = 1 << 32;
+
+/// Largest `--idle-timeout-ms` accepted (30 days).
+pub const MAX_IDLE_MS: u64 = 30 * 24 * 3600 * 1000;
 
 /// Parses the arguments (without the program name).
 pub fn parse_args(args: &[String]) -> Result<CliOptions, OptError> {
@@ -232,7 +305,7 @@ pub fn parse_args(args: &[String]) -> Result<CliOptions, OptError> {
             "--human" => o.human = true,
             "--json" => o.json = Some(val.unwrap_or("-").to_string()),
             "--width" => {
-                let w: usize = num("--width", &need("--width")?)?;
+                let w = num_in("--width", &need("--width")?, 0, 1_000_000)? as usize;
                 // 0 means "one line" (JSON). DIVERGENCE: 1..7 crash the oracle; rejected here
                 if (1..8).contains(&w) {
                     return Err(OptError(format!(
@@ -278,16 +351,20 @@ pub fn parse_args(args: &[String]) -> Result<CliOptions, OptError> {
                     o.prelude.push(p.to_string());
                 }
             }
-            "--max-steps" => o.max_steps = Some(num("--max-steps", &need("--max-steps")?)?),
-            "--max-depth" => o.max_depth = num("--max-depth", &need("--max-depth")?)?,
-            "--timeout" => {
-                let t: f64 = num("--timeout", &need("--timeout")?)?;
-                if !(t > 0.0 && t.is_finite()) {
-                    return Err(OptError(format!(
-                        "ERROR: Invalid value for option --timeout: {t}"
-                    )));
-                }
-                o.timeout = Some(t);
+            "--max-steps" => {
+                o.max_steps = Some(num_in("--max-steps", &need("--max-steps")?, 0, u64::MAX)?)
+            }
+            "--max-depth" => {
+                o.max_depth =
+                    num_in("--max-depth", &need("--max-depth")?, 0, u32::MAX as u64)? as u32
+            }
+            "--timeout" => o.timeout = parse_timeout(&need("--timeout")?)?,
+            "--max-memory" => {
+                o.max_memory_mib =
+                    num_in("--max-memory", &need("--max-memory")?, 0, MAX_MEMORY_MIB)?
+            }
+            "--max-int-bits" => {
+                o.max_int_bits = num_in("--max-int-bits", &need("--max-int-bits")?, 0, u64::MAX)?
             }
             "--plaindual" => o.plain_dual = true,
             "--no-probes" => o.no_probes = true,
@@ -297,17 +374,21 @@ pub fn parse_args(args: &[String]) -> Result<CliOptions, OptError> {
             "--listen" => o.listen = Some(need("--listen")?),
             "--token-file" => o.token_file = Some(need("--token-file")?),
             "--max-line-bytes" => {
-                o.max_line_bytes = Some(num("--max-line-bytes", &need("--max-line-bytes")?)?)
+                let v = need("--max-line-bytes")?;
+                o.max_line_bytes = Some(num_in("--max-line-bytes", &v, 1, MAX_TCP_BYTES)? as usize)
             }
             "--max-program-bytes" => {
+                let v = need("--max-program-bytes")?;
                 o.max_program_bytes =
-                    Some(num("--max-program-bytes", &need("--max-program-bytes")?)?)
+                    Some(num_in("--max-program-bytes", &v, 1, MAX_TCP_BYTES)? as usize)
             }
             "--idle-timeout-ms" => {
-                o.idle_timeout_ms = Some(num("--idle-timeout-ms", &need("--idle-timeout-ms")?)?)
+                let v = need("--idle-timeout-ms")?;
+                o.idle_timeout_ms = Some(num_in("--idle-timeout-ms", &v, 1, MAX_IDLE_MS)?)
             }
             "--max-connections" => {
-                o.max_connections = Some(num("--max-connections", &need("--max-connections")?)?)
+                let v = need("--max-connections")?;
+                o.max_connections = Some(num_in("--max-connections", &v, 1, 65_536)? as usize)
             }
             "--version" => o.version = true,
             "-h" | "--help" | "-?" => o.help = true,
@@ -329,7 +410,7 @@ pub fn parse_args(args: &[String]) -> Result<CliOptions, OptError> {
                 let v = it.next().ok_or_else(|| {
                     OptError(format!("ERROR: Option {key} needs a value (-h for help)"))
                 })?;
-                o.answers = Some(num(key, v)?);
+                o.answers = Some(num_in(key, v, 0, u32::MAX as u64)?);
             }
             _ if key.starts_with('-') && key.len() > 1 => {
                 return Err(OptError(format!(
@@ -495,6 +576,60 @@ mod tests {
         assert_eq!(
             parse_args(&args("--bogus")).unwrap_err().0,
             "ERROR: Unknown option: --bogus (-h for help)"
+        );
+    }
+
+    #[test]
+    fn default_limits_and_timeout_values() {
+        let o = parse_args(&args("f.pl")).unwrap();
+        assert_eq!(o.timeout, Some(DEFAULT_TIMEOUT_SECS));
+        assert_eq!(o.max_memory_mib, DEFAULT_MAX_MEMORY_MIB);
+        assert_eq!(o.max_int_bits, crate::arith::MAX_INT_BITS);
+        assert_eq!(o.max_depth, DEFAULT_MAX_DEPTH);
+        for (v, t) in [
+            ("2.5", Some(2.5)),
+            ("0", None),
+            ("inf", None),
+            ("1e19", None),
+            ("1e300", None),
+            ("999999999", Some(999_999_999.0)),
+        ] {
+            assert_eq!(parse_timeout(v).unwrap(), t, "{v}");
+        }
+        for v in ["-1", "nan", "", "1s"] {
+            assert!(parse_timeout(v).unwrap_err().0.contains("--timeout"), "{v}");
+        }
+        // the largest finite timeout still gives a deadline, never a panic
+        assert!(deadline_after(MAX_TIMEOUT_SECS * 0.999).is_some());
+        assert!(deadline_after(f64::MAX).is_none());
+    }
+
+    #[test]
+    fn numeric_flags_are_range_checked() {
+        let e = parse_args(&args("--max-line-bytes 18446744073709551615 f.pl")).unwrap_err();
+        assert!(
+            e.0.contains("--max-line-bytes") && e.0.contains("from 1 to"),
+            "{}",
+            e.0
+        );
+        let o = parse_args(&args("--max-line-bytes 4096 --max-connections=3 f.pl")).unwrap();
+        assert_eq!(o.max_line_bytes, Some(4096));
+        assert_eq!(o.max_connections, Some(3));
+        for a in [
+            "--max-program-bytes=0",
+            "--idle-timeout-ms=0",
+            "--max-connections=100000",
+            "--max-depth=-1",
+            "--max-memory=99999999",
+            "-s -3",
+        ] {
+            assert!(parse_args(&args(&format!("{a} f.pl"))).is_err(), "{a}");
+        }
+        assert_eq!(
+            parse_args(&args("--max-memory=0 f.pl"))
+                .unwrap()
+                .max_memory_mib,
+            0
         );
     }
 }

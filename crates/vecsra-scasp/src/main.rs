@@ -8,7 +8,7 @@ use anyhow::Context;
 use std::io::Write;
 use std::process::ExitCode;
 use std::sync::Arc;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 use vecsra_scasp::cli::{self, CliOptions};
 use vecsra_scasp::compile::dump_rules;
 use vecsra_scasp::output::{self, RunOptions, TreeMode};
@@ -54,8 +54,9 @@ fn run(args: &[String]) -> anyhow::Result<ExitCode> {
     let opts: CliOptions = match cli::parse_args(args) {
         Ok(o) => o,
         Err(e) => {
+            // a bad command line is a usage error: status 2, the message names the option
             eprintln!("{}", e.0);
-            return Ok(ExitCode::from(1));
+            return Ok(ExitCode::from(2));
         }
     };
     if opts.help {
@@ -153,24 +154,18 @@ fn listen(addr: &str, o: &CliOptions) -> anyhow::Result<ExitCode> {
     if let Some(f) = &o.token_file {
         t.token = Some(Token::from_file(std::path::Path::new(f))?);
     }
-    let positive = |name: &str, v: u64| {
-        if v == 0 {
-            Err(anyhow::anyhow!("ERROR: {name} must be at least 1"))
-        } else {
-            Ok(v)
-        }
-    };
+    // the ranges are checked by `cli::parse_args` (each at least 1)
     if let Some(n) = o.max_line_bytes {
-        t.max_line_bytes = positive("--max-line-bytes", n as u64)? as usize;
+        t.max_line_bytes = n;
     }
     if let Some(n) = o.max_program_bytes {
-        t.max_program_bytes = positive("--max-program-bytes", n as u64)? as usize;
+        t.max_program_bytes = n;
     }
     if let Some(n) = o.idle_timeout_ms {
-        t.idle_timeout = Duration::from_millis(positive("--idle-timeout-ms", n)?);
+        t.idle_timeout = Duration::from_millis(n);
     }
     if let Some(n) = o.max_connections {
-        t.max_connections = positive("--max-connections", n as u64)? as usize;
+        t.max_connections = n;
     }
     let server = TcpServer::bind(t).map_err(|e| anyhow::anyhow!("ERROR: {e}"))?;
     eprintln!("vecsra-scasp: listening on {}", server.local_addr());
@@ -178,14 +173,21 @@ fn listen(addr: &str, o: &CliOptions) -> anyhow::Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
+/// Bytes counted per term node a `findall/3` collects, for `--max-memory` (an owned term
+/// node with its share of the argument vector).
+const FINDALL_NODE_BYTES: u64 = 64;
+
 /// The solver/printer options of the command line.
 fn run_options(o: &CliOptions) -> RunOptions {
+    // `--max-memory`: the heap cells, the big numbers and each findall's terms, each
+    // bounded by the same number of bytes (docs/reliability.md, engine limits)
+    let mem = (o.max_memory_mib > 0).then(|| o.max_memory_mib.saturating_mul(1 << 20));
     let limits = Limits {
         max_steps: o.max_steps,
-        deadline: o
-            .timeout
-            .map(|t| Instant::now() + Duration::from_secs_f64(t)),
+        deadline: o.timeout.and_then(cli::deadline_after),
         max_depth: (o.max_depth > 0).then_some(o.max_depth),
+        max_cells: mem
+            .map(|b| (b / std::mem::size_of::<vecsra_scasp::term::Cell>() as u64) as usize),
         ..Limits::default()
     };
     RunOptions {
@@ -206,5 +208,12 @@ fn run_options(o: &CliOptions) -> RunOptions {
         limits,
         no_probes: o.no_probes,
         dcc: o.dcc,
+        max_int_bits: if o.max_int_bits == 0 {
+            u64::MAX
+        } else {
+            o.max_int_bits
+        },
+        max_num_bits: mem.map_or(u64::MAX, |b| b.saturating_mul(8)),
+        max_findall_nodes: mem.map_or(usize::MAX, |b| (b / FINDALL_NODE_BYTES) as usize),
     }
 }

@@ -86,6 +86,9 @@ pub struct Heap {
     pub cells: Vec<Cell>,
     /// Big integers and rationals (and any number that is not `Int`/`Float`).
     pub nums: Vec<Number>,
+    /// Running total of the bit sizes of `nums[..=i]` ([`crate::arith::number_bits`]), for
+    /// the memory bound on big numbers ([`Heap::num_bits`]).
+    num_bits: Vec<u64>,
     /// String constants.
     pub strs: Vec<Arc<str>>,
     /// Undo records.
@@ -304,7 +307,14 @@ impl Heap {
         self.cells.truncate(m.cells as usize);
         self.attrs.truncate(m.attrs as usize);
         self.nums.truncate(m.nums as usize);
+        self.num_bits.truncate(m.nums as usize);
         self.strs.truncate(m.strs as usize);
+    }
+
+    /// Total bit size of the big numbers on the heap.
+    #[inline]
+    pub fn num_bits(&self) -> u64 {
+        self.num_bits.last().copied().unwrap_or(0)
     }
 
     /// A fresh unbound variable.
@@ -327,7 +337,9 @@ impl Heap {
             Number::Int(i) => Cell::Int(*i),
             Number::Float(f) => Cell::Float(*f),
             other => {
+                let total = self.num_bits() + crate::arith::number_bits(other);
                 self.nums.push(other.clone());
+                self.num_bits.push(total);
                 Cell::Num(self.nums.len() as u32 - 1)
             }
         }

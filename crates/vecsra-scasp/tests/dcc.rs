@@ -214,7 +214,12 @@ fn dcc_changes_no_output_on_the_conformance_corpus() {
             continue;
         };
         checked += 1;
-        assert_eq!(plain, dcc, "{}: --dcc changes the output\n{text}", p.display());
+        assert_eq!(
+            plain,
+            dcc,
+            "{}: --dcc changes the output\n{text}",
+            p.display()
+        );
         // did a check fire? (the same query through the library)
         let prog = Engine::new(EngineOptions {
             forall: ForallAlgo::Prev,

@@ -462,7 +462,10 @@ pub fn compile_with(
     };
     program.dcc = Arc::new(dcc_rules(
         &mut low,
-        rules.iter().filter(|r| r.head.is_none()).map(|r| &r.body[..]),
+        rules
+            .iter()
+            .filter(|r| r.head.is_none())
+            .map(|r| &r.body[..]),
     ));
     let mut templates = Vec::new();
     // show, templates, dynamic
@@ -549,15 +552,12 @@ fn dcc_rules<'t>(low: &mut Lower, bodies: impl Iterator<Item = &'t [Term]>) -> D
                 break;
             }
             lits.extend(tests);
-            out.by_trigger
-                .entry((fun, neg))
-                .or_default()
-                .push(DccRule {
-                    args,
-                    body: lits,
-                    nvars: slots.len() as u32,
-                    denial: d as u32,
-                });
+            out.by_trigger.entry((fun, neg)).or_default().push(DccRule {
+                args,
+                body: lits,
+                nvars: slots.len() as u32,
+                denial: d as u32,
+            });
         }
     }
     out

@@ -76,6 +76,30 @@ pub enum ClpError {
     /// Fourier–Motzkin elimination grew beyond [`MAX_ROWS`] rows.
     #[error("constraint system too large ({0} rows)")]
     TooComplex(usize),
+    /// The deadline set with [`with_deadline`] passed during an elimination.
+    #[error("time limit reached in the constraint store")]
+    Timeout,
+}
+
+thread_local! {
+    /// The deadline the eliminations of this thread check ([`with_deadline`]).
+    static DEADLINE: std::cell::Cell<Option<std::time::Instant>> =
+        const { std::cell::Cell::new(None) };
+}
+
+/// Runs `f` with `deadline` checked inside the Fourier–Motzkin eliminations (an elimination
+/// past it gives [`ClpError::Timeout`]); the previous deadline is restored afterwards.
+pub fn with_deadline<R>(deadline: Option<std::time::Instant>, f: impl FnOnce() -> R) -> R {
+    let old = DEADLINE.with(|d| d.replace(deadline));
+    let r = f();
+    DEADLINE.with(|d| d.set(old));
+    r
+}
+
+fn past_deadline() -> bool {
+    DEADLINE
+        .with(|d| d.get())
+        .is_some_and(|t| std::time::Instant::now() >= t)
 }
 
 /// Upper limit on the rows that one elimination may produce before giving up.
@@ -970,7 +994,13 @@ fn fourier_motzkin(mut rows: Vec<Row>, keep: Option<ClpVar>) -> Result<Option<Ve
                 rest.push(r);
             }
         }
-        for p in &pos {
+        if pos.len() * neg.len() > 64 && past_deadline() {
+            return Err(ClpError::Timeout);
+        }
+        for (i, p) in pos.iter().enumerate() {
+            if i % 64 == 63 && past_deadline() {
+                return Err(ClpError::Timeout);
+            }
             let kp = p.e.coeff(x);
             for n in &neg {
                 let kn = -n.e.coeff(x);

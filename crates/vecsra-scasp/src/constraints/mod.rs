@@ -17,9 +17,17 @@ pub struct ClpState {
     /// The store, stamped with trail lengths.
     pub tc: clpq::TrailedClp,
     used: bool,
+    /// A post was abandoned because the deadline of [`clpq::with_deadline`] passed (the
+    /// solver ends the query with a timeout; [`ClpState::take_timed_out`]).
+    timed_out: bool,
 }
 
 impl ClpState {
+    /// True once after a post was abandoned at the deadline.
+    pub fn take_timed_out(&mut self) -> bool {
+        std::mem::take(&mut self.timed_out)
+    }
+
     /// True when no CLP(Q) constraint was ever posted (the fast path of unification).
     pub fn is_empty(&self) -> bool {
         !self.used
@@ -69,6 +77,10 @@ impl ClpState {
                     }
                 }
                 true
+            }
+            Err(clpq::ClpError::Timeout) => {
+                self.timed_out = true;
+                false
             }
             _ => false,
         }

@@ -39,6 +39,13 @@ pub struct RunOptions {
     pub no_probes: bool,
     /// `--dcc`: dynamic consistency checking (`solve::dcc`).
     pub dcc: bool,
+    /// `--max-int-bits` ([`Machine::set_max_int_bits`]).
+    pub max_int_bits: u64,
+    /// The big-number part of `--max-memory`, in bits ([`Machine::set_max_num_bits`]).
+    pub max_num_bits: u64,
+    /// The findall part of `--max-memory`, in term nodes
+    /// ([`Machine::set_max_findall_nodes`]).
+    pub max_findall_nodes: usize,
 }
 
 impl Default for RunOptions {
@@ -53,7 +60,28 @@ impl Default for RunOptions {
             limits: Limits::default(),
             no_probes: false,
             dcc: false,
+            max_int_bits: crate::arith::MAX_INT_BITS,
+            max_num_bits: crate::solve::machine::DEFAULT_MAX_NUM_BITS,
+            max_findall_nodes: crate::solve::machine::DEFAULT_MAX_FINDALL_NODES,
         }
+    }
+}
+
+/// What a builtin's resource limit was, for the CLI's error line.
+pub fn limit_text(r: &crate::solve::machine::LimitReason) -> String {
+    use crate::solve::machine::LimitReason;
+    match r {
+        LimitReason::Arith(crate::arith::ArithError::TooLarge(op)) => {
+            format!("an integer result of `{op}' would be larger than the bound of --max-int-bits")
+        }
+        LimitReason::Arith(e) => e.to_string(),
+        LimitReason::Findall { nodes } => {
+            format!("findall/3 collected more than {nodes} term nodes")
+        }
+        LimitReason::NumberMemory { bits } => format!(
+            "the big numbers of the query hold more than {} MiB; see --max-memory",
+            bits / 8 / (1 << 20)
+        ),
     }
 }
 
@@ -85,6 +113,9 @@ pub fn run_query(
         },
     );
     m.set_dcc(o.dcc);
+    m.set_max_int_bits(o.max_int_bits);
+    m.set_max_num_bits(o.max_num_bits);
+    m.set_max_findall_nodes(o.max_findall_nodes);
     let qnames = |v: VarId| query_var_name(&query, v);
     if !o.json {
         let var = |v: VarId| qnames(v).unwrap_or_else(|| "_".into());
@@ -140,17 +171,22 @@ pub fn run_query(
         let doc = json::document(&query.literals, &qnames, &json_answers);
         writeln!(out, "{}", json::to_text(&doc, o.width))?;
     }
-    match stop {
-        Stop::Limit => writeln!(
+    match (stop, &m.limit_reason) {
+        (Stop::Limit, Some(r)) => writeln!(
+            err,
+            "ERROR: s(CASP): resource limit reached ({}) after {n} answer(s)",
+            limit_text(r)
+        )?,
+        (Stop::Limit, None) => writeln!(
             err,
             "ERROR: s(CASP): resource limit reached (steps, memory or proof depth; see \
-             --max-steps, --max-depth) after {n} answer(s)"
+             --max-steps, --max-memory, --max-depth) after {n} answer(s)"
         )?,
-        Stop::Timeout => writeln!(
+        (Stop::Timeout, _) => writeln!(
             err,
             "Warning: s(CASP): time limit reached after {n} answer(s)"
         )?,
-        Stop::Cancelled => writeln!(err, "Warning: s(CASP): cancelled after {n} answer(s)")?,
+        (Stop::Cancelled, _) => writeln!(err, "Warning: s(CASP): cancelled after {n} answer(s)")?,
         _ => {}
     }
     let stopped = matches!(stop, Stop::Limit | Stop::Timeout | Stop::Cancelled);

@@ -152,24 +152,61 @@ impl Machine {
         true
     }
 
-    /// Evaluates an arithmetic expression; `None` on any error.
-    pub(crate) fn eval(&self, e: Addr) -> Option<Number> {
+    /// Evaluates an arithmetic expression; `None` on any error. A resource error (a result
+    /// above the machine's integer bound, or the deadline passing inside an expensive
+    /// operation, docs/scasp-engine.md §3.12) also stops the query: it is noted in
+    /// [`Machine::pending_stop`], which the solving loop returns after this step. A large
+    /// result makes the loop check its limits (the deadline) after this step.
+    pub(crate) fn eval(&mut self, e: Addr) -> Option<Number> {
+        let flags = arith::ArithFlags {
+            max_int_bits: self.max_int_bits,
+            deadline: self.opts.limits.deadline,
+            ..arith::ArithFlags::ORACLE
+        };
+        match self.eval_with(flags, e) {
+            Ok(n) => {
+                if arith::number_bits(&n) > arith::EXPENSIVE_BITS {
+                    self.check_limits_now();
+                }
+                Some(n)
+            }
+            Err(Some(err)) if err.is_resource() => {
+                self.stop_for(match err {
+                    arith::ArithError::Timeout => super::Stop::Timeout,
+                    _ => super::Stop::Limit,
+                });
+                self.limit_reason = Some(super::machine::LimitReason::Arith(err));
+                None
+            }
+            Err(_) => None,
+        }
+    }
+
+    /// [`Machine::eval`] without its side effects: `Err(None)` when the term is not an
+    /// arithmetic expression (an unbound variable, a string).
+    fn eval_with(
+        &self,
+        flags: arith::ArithFlags,
+        e: Addr,
+    ) -> Result<Number, Option<arith::ArithError>> {
         crate::stack::grow(|| {
             let d = self.heap.deref(e);
             match self.heap.cell(d) {
-                Cell::Int(i) => Some(Number::Int(i)),
-                Cell::Float(f) => Some(Number::Float(f)),
-                Cell::Num(i) => Some(self.heap.nums[i as usize].clone()),
-                Cell::Atom(s) => arith::eval_functor(self.syms().name(s), &[]).ok(),
+                Cell::Int(i) => Ok(Number::Int(i)),
+                Cell::Float(f) => Ok(Number::Float(f)),
+                Cell::Num(i) => Ok(self.heap.nums[i as usize].clone()),
+                Cell::Atom(s) => {
+                    arith::eval_functor_with(flags, self.syms().name(s), &[]).map_err(Some)
+                }
                 Cell::Fun(f) => {
                     let fu = self.syms().fun(f);
                     let mut args = Vec::with_capacity(fu.arity as usize);
                     for i in 0..fu.arity {
-                        args.push(self.eval(d + 1 + i)?);
+                        args.push(self.eval_with(flags, d + 1 + i)?);
                     }
-                    arith::eval_functor(self.syms().name(fu.sym), &args).ok()
+                    arith::eval_functor_with(flags, self.syms().name(fu.sym), &args).map_err(Some)
                 }
-                _ => None,
+                _ => Err(None),
             }
         })
     }

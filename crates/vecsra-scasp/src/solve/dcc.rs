@@ -8,7 +8,7 @@
 //! every model extending this derivation contains, so the derivation fails now instead of
 //! in the NMR check at the end.
 //!
-//! Only ground literals take part, as the trigger and as the literals matched: a ground
+//! DIVERGENCE: only ground literals take part, as the trigger and as the literals matched: a ground
 //! literal of the partial model stays in every model the derivation can still produce, so
 //! a check that fires only prunes derivations whose NMR check could not succeed. The
 //! reference matches its stack by unification, also against literals that are not ground.

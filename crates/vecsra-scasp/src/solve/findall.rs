@@ -12,6 +12,20 @@ use crate::symbols::{FunId, Sym};
 use crate::term::{Addr, Cell};
 use rustc_hash::FxHashMap;
 
+/// Number of nodes (atoms, numbers, variables, compounds) of `t`.
+fn term_nodes(t: &crate::syntax::ast::Term) -> usize {
+    use crate::syntax::ast::Term;
+    let mut n = 0usize;
+    let mut todo = vec![t];
+    while let Some(t) = todo.pop() {
+        n += 1;
+        if let Term::Compound(_, args) = t {
+            todo.extend(args.iter());
+        }
+    }
+    n
+}
+
 impl Machine {
     pub(crate) fn findall_start(
         &mut self,
@@ -29,6 +43,7 @@ impl Machine {
             tpl,
             list,
             results: Vec::new(),
+            nodes: 0,
         });
         self.push_choice(Alt::FindallEnd { fid }, next);
         // the sub-search runs until backtracking reaches `FindallEnd`, whose snapshot
@@ -51,7 +66,19 @@ impl Machine {
         let rec = &self.findalls[fid as usize];
         let mut vars = Vec::new();
         let t = self.heap.to_term(&prog.symbols, rec.tpl, &mut vars);
-        self.findalls[fid as usize].results.push(t);
+        let n = term_nodes(&t);
+        let rec = &mut self.findalls[fid as usize];
+        rec.results.push(t);
+        rec.nodes = rec.nodes.saturating_add(n);
+        if rec.nodes > self.max_findall_nodes {
+            self.limit_reason = Some(super::machine::LimitReason::Findall {
+                nodes: self.max_findall_nodes,
+            });
+            self.stop_for(super::Stop::Limit);
+        }
+        // a findall can run long between two steps of the main loop: the limits (deadline,
+        // cancel flag) are checked after every solution
+        self.check_limits_now();
         false
     }
 

@@ -448,7 +448,17 @@ pub struct FindallRec {
     pub list: Addr,
     /// Collected solutions (owned copies).
     pub results: Vec<crate::syntax::ast::Term>,
+    /// Term nodes in `results` (bounded by [`Machine::set_max_findall_nodes`]).
+    pub nodes: usize,
 }
+
+/// Default bound on the term nodes one `findall/3` collects (about 16 million; a node is
+/// an atom, number, variable or compound of a collected solution).
+pub const DEFAULT_MAX_FINDALL_NODES: usize = 1 << 24;
+
+/// Default memory bound on the big numbers (integers above 64 bits, rationals) on the heap
+/// of one query: 8 Gbit (1 GiB).
+pub const DEFAULT_MAX_NUM_BITS: u64 = 1 << 33;
 
 /// Which forall algorithm to run (docs/scasp-engine.md §3.6).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -474,6 +484,24 @@ pub struct Limits {
     pub max_cells: Option<usize>,
     /// Maximum depth of the proof: user goals open on the current ancestor chain.
     pub max_depth: Option<u32>,
+}
+
+/// What a limit that a builtin met was (see [`Machine::limit_reason`]).
+#[derive(Clone, Debug, PartialEq)]
+pub enum LimitReason {
+    /// An arithmetic result above the integer size bound, or the deadline passing inside
+    /// an expensive evaluation.
+    Arith(crate::arith::ArithError),
+    /// A `findall/3` collected more term nodes than its bound.
+    Findall {
+        /// The bound that was exceeded.
+        nodes: usize,
+    },
+    /// The heap of big numbers grew above the memory bound.
+    NumberMemory {
+        /// The bound, in bits.
+        bits: u64,
+    },
 }
 
 /// Why solving stopped.
@@ -595,6 +623,19 @@ pub struct Machine {
     /// Scratch of the batched exclusions of `solve::facts` (keys seen, rows that joined).
     pub(crate) batch_seen: rustc_hash::FxHashSet<(bool, u64)>,
     pub(crate) batch_vals: Vec<(u32, Addr, u32)>,
+    /// A limit met inside a step (a builtin's resource error): the solving loop returns it
+    /// after the step.
+    pub(crate) pending_stop: Option<Stop>,
+    /// Why the last `Stop::Limit` or `Stop::Timeout` happened, when a builtin knows more
+    /// than the loop (docs/scasp-engine.md §3.12).
+    pub limit_reason: Option<LimitReason>,
+    /// Bit size bound of the integers arithmetic builds ([`crate::arith::MAX_INT_BITS`]
+    /// unless [`Machine::set_max_int_bits`] says otherwise).
+    pub(crate) max_int_bits: u64,
+    /// Bound on the total bit size of the big numbers on the heap.
+    pub(crate) max_num_bits: u64,
+    /// Bound on the term nodes one `findall/3` collects.
+    pub(crate) max_findall_nodes: usize,
     /// Dynamic consistency checking is on (`--dcc`, `solve::dcc`).
     pub(crate) dcc: bool,
     /// Number of `findall/3` goals whose sub-search is running (no dcc checks there).
@@ -640,6 +681,11 @@ impl Machine {
             row_orders: Default::default(),
             batch_seen: Default::default(),
             batch_vals: Vec::new(),
+            pending_stop: None,
+            limit_reason: None,
+            max_int_bits: crate::arith::MAX_INT_BITS,
+            max_num_bits: DEFAULT_MAX_NUM_BITS,
+            max_findall_nodes: DEFAULT_MAX_FINDALL_NODES,
             dcc: false,
             findall_depth: 0,
             dcc_pruned: 0,
@@ -676,6 +722,38 @@ impl Machine {
     /// partial model, and, like the reference system, is meant for `ForallAlgo::Prev`.
     pub fn set_dcc(&mut self, on: bool) {
         self.dcc = on && !self.prog.dcc.is_empty();
+    }
+
+    /// Sets the largest bit size of an integer that arithmetic may build in this query
+    /// (default [`crate::arith::MAX_INT_BITS`]); a larger result ends the query with
+    /// [`Stop::Limit`] and [`LimitReason::Arith`].
+    pub fn set_max_int_bits(&mut self, bits: u64) {
+        self.max_int_bits = bits;
+    }
+
+    /// Sets the memory bound on the big numbers of this query's heap, in bits (default
+    /// [`DEFAULT_MAX_NUM_BITS`]); above it the query ends with [`Stop::Limit`].
+    pub fn set_max_num_bits(&mut self, bits: u64) {
+        self.max_num_bits = bits;
+    }
+
+    /// Sets the bound on the term nodes one `findall/3` may collect (default
+    /// [`DEFAULT_MAX_FINDALL_NODES`]); above it the query ends with [`Stop::Limit`].
+    pub fn set_max_findall_nodes(&mut self, nodes: usize) {
+        self.max_findall_nodes = nodes;
+    }
+
+    /// Ends the query with `s` after the current step (the first reason wins).
+    pub(crate) fn stop_for(&mut self, s: Stop) {
+        if self.pending_stop.is_none() {
+            self.pending_stop = Some(s);
+        }
+    }
+
+    /// Makes the solving loop check the limits (deadline, cancel flag, heap cap) after the
+    /// current step, as after an expensive builtin.
+    pub(crate) fn check_limits_now(&mut self) {
+        self.next_check = self.steps;
     }
 
     /// The foralls of the current derivation.
@@ -948,6 +1026,11 @@ impl Machine {
     }
 
     fn run(&mut self) -> Stop {
+        // the CLP(Q) store's eliminations check the deadline too
+        crate::constraints::clpq::with_deadline(self.opts.limits.deadline, || self.run_loop())
+    }
+
+    fn run_loop(&mut self) -> Stop {
         loop {
             if self.cur == NONE {
                 return Stop::Answer;
@@ -984,13 +1067,25 @@ impl Machine {
                     self.step(k, next)
                 }
             };
+            if !ok && self.clp.take_timed_out() {
+                self.stop_for(Stop::Timeout);
+            }
+            if let Some(s) = self.pending_stop.take() {
+                return s;
+            }
             if !ok && !self.backtrack() {
                 return Stop::Exhausted;
             }
         }
     }
 
-    fn check_limits(&self) -> Option<Stop> {
+    fn check_limits(&mut self) -> Option<Stop> {
+        if self.heap.num_bits() > self.max_num_bits {
+            self.limit_reason = Some(LimitReason::NumberMemory {
+                bits: self.max_num_bits,
+            });
+            return Some(Stop::Limit);
+        }
         let l = &self.opts.limits;
         if let Some(ms) = l.max_steps
             && self.steps > ms

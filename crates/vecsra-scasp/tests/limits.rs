@@ -1,0 +1,235 @@
+//! Limits inside long builtins and the command line's default limits (docs/reliability.md,
+//! "Engine limits"). Each test runs the built binary in a child process with a generous
+//! hang guard; the guard only turns a hang into a failure, no test times anything.
+
+use std::io::Write;
+use std::path::PathBuf;
+use std::process::{Command, Stdio};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+use vecsra_scasp::output::{RunOptions, run_query};
+
+/// Hang guard of one run.
+const GUARD: Duration = Duration::from_secs(20);
+
+struct Run {
+    code: i32,
+    stdout: String,
+    stderr: String,
+}
+
+fn program(name: &str, text: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("vecsra-scasp-limits-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let p = dir.join(name);
+    std::fs::File::create(&p)
+        .and_then(|mut f| f.write_all(text.as_bytes()))
+        .expect("write program");
+    p
+}
+
+/// Runs the binary with `args`; fails on a signal or when the guard runs out.
+fn run(args: &[&str]) -> Run {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_vecsra-scasp"))
+        .args(args)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("start vecsra-scasp");
+    let mut out = child.stdout.take().expect("stdout");
+    let mut err = child.stderr.take().expect("stderr");
+    let t_out = std::thread::spawn(move || {
+        let mut s = String::new();
+        let _ = std::io::Read::read_to_string(&mut out, &mut s);
+        s
+    });
+    let t_err = std::thread::spawn(move || {
+        let mut s = String::new();
+        let _ = std::io::Read::read_to_string(&mut err, &mut s);
+        s
+    });
+    let start = Instant::now();
+    let status = loop {
+        if let Some(st) = child.try_wait().expect("wait") {
+            break st;
+        }
+        if start.elapsed() > GUARD {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("{args:?}: still running after the {GUARD:?} hang guard");
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    };
+    let code = status
+        .code()
+        .unwrap_or_else(|| panic!("{args:?}: ended by a signal ({status:?})"));
+    Run {
+        code,
+        stdout: t_out.join().unwrap_or_default(),
+        stderr: t_err.join().unwrap_or_default(),
+    }
+}
+
+/// The case: sixty goals `X is 3^2600000` (4.1 Mbit each, under the integer bound;
+/// a fraction of a second each) with a 100 ms limit end with the time-limit status, not
+/// `true` after many seconds.
+#[test]
+fn long_big_integer_goals_stop_at_the_deadline() {
+    let goals: Vec<String> = (0..60).map(|i| format!("X{i} is 3^2600000")).collect();
+    let f = program("pow60.pl", &format!("p :- {}.\n?- p.\n", goals.join(", ")));
+    let r = run(&["--timeout=0.1", f.to_str().unwrap()]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(
+        r.stderr.contains("time limit reached after 0 answer(s)"),
+        "{}",
+        r.stderr
+    );
+    assert!(!r.stdout.contains("Answer"), "{}", r.stdout);
+}
+
+#[test]
+fn integers_above_the_bound_are_a_resource_error() {
+    // 3^6000000 has 9.5 Mbit, above the default 8 Mbit: refused before it is computed
+    let f = program("pow_big.pl", "p :- X is 3^6000000.\nq.\n?- p.\n");
+    let r = run(&[f.to_str().unwrap()]);
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert!(
+        r.stderr.contains("resource limit reached") && r.stderr.contains("--max-int-bits"),
+        "{}",
+        r.stderr
+    );
+    assert!(!r.stdout.contains("Answer"), "{}", r.stdout);
+    // the bound is a flag: small bounds refuse small powers, products and shifts
+    for (goal, refused) in [
+        ("X is 2^900", false),
+        ("X is 2^2000", true),
+        ("Y is 2^600, X is Y*Y", true),
+        ("X is 1 << 1500", true),
+        ("X is 1 << 900", false),
+    ] {
+        let f = program("pow_small.pl", &format!("p :- {goal}.\n?- p.\n"));
+        let r = run(&["--max-int-bits=1000", f.to_str().unwrap()]);
+        assert_eq!(
+            r.stderr.contains("resource limit reached"),
+            refused,
+            "{goal}: {}",
+            r.stderr
+        );
+        assert_eq!(
+            r.stdout.contains("Answer 1"),
+            !refused,
+            "{goal}: {}",
+            r.stdout
+        );
+    }
+}
+
+#[test]
+fn findall_collections_are_bounded() {
+    let mut src = String::new();
+    for i in 0..20_000 {
+        src.push_str(&format!("n({i}).\n"));
+    }
+    src.push_str("q(L) :- findall(X, n(X), L).\n?- q(L).\n");
+    let f = program("findall.pl", &src);
+    // 1 MiB: 16384 term nodes for one findall
+    let r = run(&["--max-memory=1", f.to_str().unwrap()]);
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert!(
+        r.stderr
+            .contains("resource limit reached (findall/3 collected more than"),
+        "{}",
+        r.stderr
+    );
+    // under the default bound it collects all
+    let r = run(&[f.to_str().unwrap()]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(r.stdout.contains("Answer 1"));
+    // the library's bound ([`Machine::set_max_findall_nodes`] through `RunOptions`)
+    let opts = vecsra_scasp::cli::parse_args(&[f.display().to_string()]).expect("args");
+    let loaded = vecsra_scasp::cli::load(&opts).expect("load");
+    let q = loaded.output.program.query.clone().expect("query");
+    let ro = RunOptions {
+        max_findall_nodes: 1000,
+        ..RunOptions::default()
+    };
+    let (mut out, mut err) = (Vec::new(), Vec::new());
+    let code = run_query(
+        Arc::new(loaded.output.program),
+        Arc::new(q),
+        &ro,
+        &mut out,
+        &mut err,
+    )
+    .expect("run");
+    assert_eq!(code, 1);
+    assert!(
+        String::from_utf8_lossy(&err).contains("findall/3 collected more than 1000 term nodes")
+    );
+}
+
+#[test]
+fn a_runaway_recursion_ends_under_the_default_limits() {
+    // without a depth limit the deadline stops it (a short one here; the default is 60 s)
+    let f = program(
+        "runaway.pl",
+        "p(X) :- X > 0, Y is X-1, p(Y).\n?- p(1000000000).\n",
+    );
+    let r = run(&["--max-depth=0", "--timeout=0.5", f.to_str().unwrap()]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(r.stderr.contains("time limit reached"), "{}", r.stderr);
+    // with the defaults, the depth limit ends it first
+    let r = run(&[f.to_str().unwrap()]);
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert!(r.stderr.contains("resource limit reached"), "{}", r.stderr);
+}
+
+#[test]
+fn huge_and_bad_flag_values() {
+    let f = program("ok.pl", "p.\n?- p.\n");
+    let file = f.to_str().unwrap();
+    // huge time limits mean no limit (they used to overflow a Duration and panic)
+    for t in [
+        "--timeout=1e300",
+        "--timeout=1e19",
+        "--timeout=inf",
+        "--timeout=0",
+    ] {
+        let r = run(&[t, file]);
+        assert_eq!(r.code, 0, "{t}: {}", r.stderr);
+        assert!(r.stdout.contains("Answer 1"), "{t}: {}", r.stdout);
+    }
+    // out of range or malformed: status 2 and a message naming the option
+    for (args, opt) in [
+        (
+            vec!["--max-line-bytes", "18446744073709551615"],
+            "--max-line-bytes",
+        ),
+        (vec!["--max-line-bytes", "0"], "--max-line-bytes"),
+        (
+            vec!["--max-program-bytes=99999999999999999999"],
+            "--max-program-bytes",
+        ),
+        (
+            vec!["--idle-timeout-ms=18446744073709551615"],
+            "--idle-timeout-ms",
+        ),
+        (vec!["--max-connections=0"], "--max-connections"),
+        (vec!["--timeout=-1"], "--timeout"),
+        (vec!["--timeout=nan"], "--timeout"),
+        (vec!["--timeout=soon"], "--timeout"),
+        (vec!["--max-steps=-5"], "--max-steps"),
+        (vec!["--max-depth=4294967296"], "--max-depth"),
+        (vec!["--max-memory=2000000"], "--max-memory"),
+        (vec!["--width=18446744073709551615"], "--width"),
+        (vec!["--bogus"], "--bogus"),
+    ] {
+        let mut a = args.clone();
+        a.push(file);
+        let r = run(&a);
+        assert_eq!(r.code, 2, "{args:?}: {}", r.stderr);
+        assert!(r.stderr.contains(opt), "{args:?}: {}", r.stderr);
+        assert!(r.stdout.is_empty(), "{args:?}: {}", r.stdout);
+    }
+}
