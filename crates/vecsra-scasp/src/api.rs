@@ -84,6 +84,14 @@ pub struct QueryLimits {
     /// Same answers, fewer steps where a denial prunes; like the reference system's
     /// `--dcc`, meant for [`ForallAlgo::Prev`] (see [`EngineOptions::forall`]).
     pub dcc: bool,
+    /// Largest integer arithmetic may build, in bits (`None`:
+    /// [`crate::arith::MAX_INT_BITS`]); a larger result ends the query with
+    /// [`QueryStatus::Limit`].
+    pub max_int_bits: Option<u64>,
+    /// Most term nodes one `findall/3` may collect (`None`:
+    /// [`crate::solve::machine::DEFAULT_MAX_FINDALL_NODES`]); more end the query with
+    /// [`QueryStatus::Limit`].
+    pub max_findall_nodes: Option<usize>,
 }
 
 /// Why a query stopped.
@@ -272,6 +280,12 @@ impl Answers {
             },
         );
         machine.set_dcc(l.dcc);
+        if let Some(b) = l.max_int_bits {
+            machine.set_max_int_bits(b);
+        }
+        if let Some(n) = l.max_findall_nodes {
+            machine.set_max_findall_nodes(n);
+        }
         Answers {
             machine,
             max: l.max_answers.filter(|&m| m > 0),
@@ -437,6 +451,36 @@ mod tests {
             .unwrap();
         assert_eq!(it.next().map(|r| r.err()), Some(Some(QueryStatus::Limit)));
         assert_eq!(it.status(), QueryStatus::Limit);
+    }
+
+    #[test]
+    fn big_integers_and_findall_are_bounded() {
+        let prog = Engine::default()
+            .load_str("t", "n(1). n(2). n(3). q(L) :- findall(X, n(X), L).", &[])
+            .unwrap();
+        let s = prog.session();
+        let run = |q: &str, l: QueryLimits| {
+            let mut it = s.query(q, l).unwrap();
+            let first = it.next().map(|r| r.is_ok());
+            (first, it.status())
+        };
+        let small = || QueryLimits {
+            max_int_bits: Some(100),
+            max_findall_nodes: Some(5),
+            ..Default::default()
+        };
+        assert_eq!(run("X is 2^90", small()).0, Some(true));
+        assert_eq!(
+            run("X is 2^200", small()),
+            (Some(false), QueryStatus::Limit)
+        );
+        // [1,2,3] collects 3 nodes; twice that is over 5
+        assert_eq!(run("q(L)", small()).0, Some(true));
+        assert_eq!(
+            run("q(L), findall(L, q(L), M)", small()),
+            (Some(false), QueryStatus::Limit)
+        );
+        assert_eq!(run("X is 2^200", QueryLimits::default()).0, Some(true));
     }
 
     #[test]

@@ -994,7 +994,7 @@ fn fourier_motzkin(mut rows: Vec<Row>, keep: Option<ClpVar>) -> Result<Option<Ve
                 rest.push(r);
             }
         }
-        if pos.len() * neg.len() > 64 && past_deadline() {
+        if past_deadline() {
             return Err(ClpError::Timeout);
         }
         for (i, p) in pos.iter().enumerate() {
@@ -1102,6 +1102,23 @@ mod tests {
     const Y: ClpVar = 2;
     const Z: ClpVar = 3;
     const W: ClpVar = 4;
+
+    #[test]
+    fn eliminations_stop_at_the_deadline() {
+        let build = |s: &mut ClpStore| -> Result<(), ClpError> {
+            s.post(&v(X).sub(&v(Y)), CmpOp::Ge, &c(0))?;
+            s.post(&v(Y).sub(&v(X)), CmpOp::Ge, &c(-1))?;
+            Ok(())
+        };
+        assert_eq!(build(&mut ClpStore::new()), Ok(()));
+        let now = Some(std::time::Instant::now());
+        assert_eq!(
+            with_deadline(now, || build(&mut ClpStore::new())),
+            Err(ClpError::Timeout)
+        );
+        // the deadline is scoped
+        assert_eq!(build(&mut ClpStore::new()), Ok(()));
+    }
 
     #[test]
     fn test30_bounds_and_dual() {
