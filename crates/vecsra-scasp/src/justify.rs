@@ -311,7 +311,9 @@ impl Builder<'_> {
                     .to_term(&self.prog.symbols, env + s, &mut self.vars)
             })
             .collect();
-        let mut t = self.goal_tpl_term(body.get(), env);
+        // SAFETY: `body` is the body of a forall context of `self.m`, a template of the
+        // program that machine holds; the machine is borrowed for the builder's life.
+        let mut t = self.goal_tpl_term(unsafe { body.get() }, env);
         for v in vars.into_iter().rev() {
             t = Term::Compound(Arc::from("forall"), vec![v, t]);
         }

@@ -94,10 +94,12 @@ fn answers(out: &str) -> Vec<Vec<String>> {
             on = false;
         } else if l == "% Model" {
             on = true;
-        } else if on && !l.starts_with("% ―") && !l.trim().is_empty() {
-            if let Some(a) = res.last_mut() {
-                a.push(l.trim_end().to_string());
-            }
+        } else if on
+            && !l.starts_with("% ―")
+            && !l.trim().is_empty()
+            && let Some(a) = res.last_mut()
+        {
+            a.push(l.trim_end().to_string());
         }
     }
     res

@@ -68,7 +68,8 @@ impl Machine {
 
     /// `call(G)` / `not call(G)`.
     fn call_runtime(&mut self, g: Addr, neg: bool, next: u32) -> bool {
-        let prog = self.program();
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
         let mut d = self.heap.deref(g);
         let mut neg = neg;
         if self.heap.cell(d) == Cell::Fun(FunId::NOT1) {
@@ -97,7 +98,8 @@ impl Machine {
     /// Constructive disunification `a \= b` (docs/scasp-engine.md §3.4), with a choice point over the bindings
     /// of the most general unifier.
     pub(crate) fn diseq(&mut self, a: Addr, b: Addr) -> bool {
-        let prog = self.program();
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
         match self.heap.mgu(&prog.symbols, a, b) {
             None => true,
             Some(alts) => {
@@ -134,7 +136,8 @@ impl Machine {
     /// One disunification alternative `var ≠ value`: a ground value joins the exclusion
     /// set; a CLP(Q) variable gets `#<` or `#>` (a choice when `choice`).
     pub(crate) fn apply_ne(&mut self, var: Addr, val: Addr, choice: bool) -> bool {
-        let prog = self.program();
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
         let vd = self.heap.deref(var);
         if !matches!(self.heap.cell(vd), Cell::Ref(_)) {
             return false;

@@ -385,7 +385,8 @@ impl Machine {
         chain: &[u32],
         work: &mut u64,
     ) -> Verdict {
-        let prog = self.program();
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
         let syms = &prog.symbols;
         let gh = self.heap.ground_hash(syms, atom);
         self.last_gh = gh;
@@ -581,7 +582,8 @@ impl Machine {
     /// first argument position where that is possible, unifying the positions before it.
     /// On failure the caller undoes.
     pub(crate) fn differ(&mut self, a: Addr, b: Addr) -> bool {
-        let prog = self.program();
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
         let syms = &prog.symbols;
         let (a, b) = (self.heap.deref(a), self.heap.deref(b));
         let n = match self.heap.cell(a) {
@@ -603,7 +605,8 @@ impl Machine {
 
     /// The oracle's `loop_var_disequality/2` (committed to its first solution).
     fn make_different(&mut self, x: Addr, y: Addr) -> bool {
-        let prog = self.program();
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
         let syms = &prog.symbols;
         let (xd, yd) = (self.heap.deref(x), self.heap.deref(y));
         let xv = matches!(self.heap.cell(xd), Cell::Ref(_));
@@ -646,7 +649,8 @@ impl Machine {
 
     /// `a \= b`, first successful alternative (CLP(Q) aware).
     pub(crate) fn disunify_first(&mut self, a: Addr, b: Addr) -> bool {
-        let prog = self.program();
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
         // A variable against a constant (the common case in `differ`): the unifier is that
         // one binding, computed without the general walk and its vector.
         let (x, y) = (self.heap.deref(a), self.heap.deref(b));

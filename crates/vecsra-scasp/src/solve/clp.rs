@@ -146,7 +146,8 @@ impl Machine {
         if self.clp.is_empty() {
             return false;
         }
-        let prog = self.program();
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
         let syms = &prog.symbols;
         let (g, p) = (self.heap.deref(g), self.heap.deref(p));
         let n = match self.heap.cell(g) {

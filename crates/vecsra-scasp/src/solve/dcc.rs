@@ -31,7 +31,8 @@ impl Machine {
         if !self.dcc || self.findall_depth > 0 {
             return false;
         }
-        let prog = self.program();
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
         let rules = prog.dcc.of(fun, neg);
         if rules.is_empty() {
             return false;
@@ -75,7 +76,8 @@ impl Machine {
         };
         match g {
             GoalTpl::Call(pid, args) | GoalTpl::Not(pid, args) => {
-                let prog = self.program();
+                // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+                let prog = unsafe { self.program() };
                 let p = prog.pred(*pid);
                 let neg = matches!(g, GoalTpl::Not(..));
                 let fun = p.fun;
@@ -123,11 +125,7 @@ impl Machine {
                 false
             }
             GoalTpl::Builtin(b, args) => {
-                if self.dcc_test(*b, args, env) {
-                    self.dcc_body(r, i + 1, env, work)
-                } else {
-                    false
-                }
+                self.dcc_test(*b, args, env) && self.dcc_body(r, i + 1, env, work)
             }
             // not generated (`compile::dcc_rules` keeps no other goal)
             _ => false,
@@ -169,7 +167,8 @@ impl Machine {
     /// argument it needs is not ground (the rule does not fire).
     fn dcc_test(&mut self, b: BuiltinId, args: &[TermTpl], env: Addr) -> bool {
         use BuiltinId::*;
-        let prog = self.program();
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
         let syms = &prog.symbols;
         let mut a = [NONE; 3];
         for (k, t) in args.iter().take(3).enumerate() {

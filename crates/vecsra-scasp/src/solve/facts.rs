@@ -103,7 +103,8 @@ impl Machine {
     /// goal's `Exit` frame). `None` when they do not apply (the caller runs the generic
     /// clauses); otherwise whether the expansion started.
     pub(crate) fn try_dual_skip(&mut self, pid: PredId, atom: Addr, cont: u32) -> Option<bool> {
-        let prog = self.program();
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
         let skip = prog.dual_skip(pid)?;
         match first_arg(&self.heap, atom) {
             First::Key(k) if skip.lookup(&k).len() < skip.rows as usize => {}
@@ -141,7 +142,8 @@ impl Machine {
         from: u32,
         cont: u32,
     ) -> bool {
-        let prog = self.program();
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
         let Some(skip) = prog.dual_skip(pid) else {
             return false;
         };
@@ -270,7 +272,8 @@ impl Machine {
         joined: &[(u32, Addr, u32)],
     ) -> Vec<u32> {
         if joined.len() < 64 {
-            let syms = &self.program().symbols;
+            // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+            let syms = &unsafe { self.program() }.symbols;
             let mut v: Vec<u32> = (0..joined.len() as u32).collect();
             v.sort_by(|&a, &b| {
                 self.heap
@@ -298,7 +301,8 @@ impl Machine {
         if let Some(o) = self.row_orders.get(&pid) {
             return o.clone();
         }
-        let syms = &self.program().symbols;
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let syms = &unsafe { self.program() }.symbols;
         let mut rows: Vec<u32> = (0..skip.rows)
             .filter(|&r| {
                 matches!(
@@ -332,7 +336,8 @@ impl Machine {
         from: u32,
         cont: u32,
     ) -> bool {
-        let prog = self.program();
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
         let Some(skip) = prog.dual_skip(pid) else {
             return false;
         };

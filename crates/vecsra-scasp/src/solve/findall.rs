@@ -62,7 +62,8 @@ impl Machine {
     }
 
     pub(crate) fn findall_collect(&mut self, fid: u32) -> bool {
-        let prog = self.program();
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
         let rec = &self.findalls[fid as usize];
         let mut vars = Vec::new();
         let t = self.heap.to_term(&prog.symbols, rec.tpl, &mut vars);
@@ -83,7 +84,8 @@ impl Machine {
     }
 
     pub(crate) fn findall_end(&mut self, fid: u32) -> bool {
-        let prog = self.program();
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
         let rec = self.findalls[fid as usize].clone();
         let mut items = Vec::with_capacity(rec.results.len());
         for r in &rec.results {

@@ -71,7 +71,9 @@ impl Machine {
         let vars_outer: Vec<u32> = vars.iter().map(|v| v.0).collect();
         let vars_inner: Vec<u32> = vars_outer.iter().rev().copied().collect();
         let mut free = Vec::new();
-        self.collect_goal_vars(body.get(), env, &vars_outer, &mut free);
+        // SAFETY: `body` was made by `dispatch` from a forall template of this machine's
+        // program or query; used only here, while `self` lives.
+        self.collect_goal_vars(unsafe { body.get() }, env, &vars_outer, &mut free);
         let free_ground = free.is_empty();
         let ctx = self.fctx.len() as u32;
         self.events.push(Event::ForallEnter { ctx });
@@ -217,7 +219,8 @@ impl Machine {
     /// What a proof needed of variables `vars`: `V = v` for ground ones, `V ≠ s` for each
     /// excluded value (docs/scasp-engine.md §3.6.1 dump).
     fn dump(&mut self, vars: &[Addr], freeze: bool) -> Vec<Cons> {
-        let prog = self.program();
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
         let syms = &prog.symbols;
         let mut out = Vec::new();
         for (i, &v) in vars.iter().enumerate() {

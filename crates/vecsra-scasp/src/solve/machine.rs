@@ -25,14 +25,23 @@ fn trace_on() -> bool {
 /// End of the goal list / no ancestor.
 pub const NONE: u32 = u32::MAX;
 
-/// A pointer to a goal template inside the program (or query) the machine holds by `Arc`.
-/// Valid as long as the machine lives: programs and queries are immutable.
+/// A pointer to a goal template inside the program (or query) a [`Machine`] holds by `Arc`
+/// (frames and forall contexts keep these instead of borrowing the program, so that the
+/// machine can change while they exist). Reading one is `unsafe` ([`GRef::get`]): the
+/// pointer does not keep the template alive.
+///
+/// ```compile_fail
+/// // the reference it gives is not tied to the machine: only `unsafe` code may take it
+/// fn template(g: vecsra_scasp::solve::machine::GRef) -> &'static vecsra_scasp::compile::code::GoalTpl {
+///     g.get()
+/// }
+/// ```
 #[derive(Clone, Copy, Debug)]
 pub struct GRef(*const GoalTpl);
 
-// SAFETY: a GRef points into an `Arc<CompiledProgram>` / `Arc<QueryTpl>` that the machine
-// keeps alive and never mutates; reading it from another thread is as safe as reading the
-// Arc's contents.
+// SAFETY: a GRef is a plain address of a `GoalTpl`, which is `Send + Sync` and immutable
+// behind its `Arc`; moving or sharing the address between threads is as safe as sharing a
+// `&GoalTpl`. Dereferencing it is what needs care, and that is `GRef::get`'s contract.
 unsafe impl Send for GRef {}
 unsafe impl Sync for GRef {}
 
@@ -40,19 +49,30 @@ impl GRef {
     pub(crate) fn new(g: &GoalTpl) -> GRef {
         GRef(g as *const GoalTpl)
     }
+
     /// The template.
+    ///
+    /// # Safety
+    ///
+    /// `self` must have been made by `GRef::new` from a template inside the
+    /// `CompiledProgram` or the `QueryTpl` that a [`Machine`] holds (its `prog` and `query`
+    /// `Arc`s, including the bodies nested in their goals and the lazily built clauses of a
+    /// fact region), that machine must still be alive, and the returned reference must not
+    /// be used after it is dropped. The machine never replaces those `Arc`s after
+    /// [`Machine::new`] and their contents are immutable, so the template stays in place
+    /// for the machine's whole life.
     #[inline]
-    pub fn get<'a>(self) -> &'a GoalTpl {
-        // SAFETY: see the type's comment; the referent outlives every use inside the
-        // machine because the machine owns an Arc of its container.
+    pub unsafe fn get<'a>(self) -> &'a GoalTpl {
+        // SAFETY: the caller guarantees the pointee is alive and unchanged (see above).
         unsafe { &*self.0 }
     }
 }
 
-/// A raw slice of clause ids inside the program.
+/// A raw slice of clause ids inside the program a [`Machine`] holds (a choice point's
+/// remaining clauses). Reading it is `unsafe` ([`ClauseList::get`]).
 #[derive(Clone, Copy, Debug)]
 pub struct ClauseList(*const ClauseId, u32);
-// SAFETY: as for GRef.
+// SAFETY: as for `GRef`: the address of an immutable `[ClauseId]`.
 unsafe impl Send for ClauseList {}
 unsafe impl Sync for ClauseList {}
 
@@ -60,9 +80,18 @@ impl ClauseList {
     fn new(s: &[ClauseId]) -> ClauseList {
         ClauseList(s.as_ptr(), s.len() as u32)
     }
+
+    /// The clause ids.
+    ///
+    /// # Safety
+    ///
+    /// `self` must have been made by `ClauseList::new` from a clause list of a predicate of
+    /// the `CompiledProgram` that a live [`Machine`] holds (`Machine::clause_list`), and the
+    /// returned slice must not be used after that machine is dropped; as for [`GRef::get`],
+    /// the program stays in place and unchanged while the machine lives.
     #[inline]
-    fn get<'a>(self) -> &'a [ClauseId] {
-        // SAFETY: points into the immutable program held by the machine.
+    unsafe fn get<'a>(self) -> &'a [ClauseId] {
+        // SAFETY: the caller guarantees the slice is alive and unchanged (see above).
         unsafe { std::slice::from_raw_parts(self.0, self.1 as usize) }
     }
 }
@@ -556,10 +585,12 @@ const CONT_PROBE_WALK: usize = 32;
 
 /// The solver machine for one query.
 pub struct Machine {
-    /// The program.
+    /// The program (never replaced after [`Machine::new`]: frames, choice points and
+    /// [`Machine::program`] point into it).
     pub(crate) prog: Arc<CompiledProgram>,
-    /// The query being solved.
-    pub query: Arc<QueryTpl>,
+    /// The query being solved (never replaced after [`Machine::new`]: frames point into it,
+    /// see [`GRef::get`]).
+    pub(crate) query: Arc<QueryTpl>,
     /// Heap, trail, attributes.
     pub heap: Heap,
     pub(crate) frames: Vec<Frame>,
@@ -762,14 +793,24 @@ impl Machine {
     }
 
     /// The program, borrowed apart from `self` so that solving code can read it while it
-    /// changes the heap, without reference-count traffic on the `Arc` per goal.
+    /// changes the machine, without reference-count traffic on the `Arc` per goal.
+    ///
+    /// # Safety
+    ///
+    /// The returned reference is not tied to the borrow of `self`: the caller must not use
+    /// it after this machine is dropped (in practice: only inside the method that took it,
+    /// never stored in the machine or returned). The machine owns an `Arc` of the program
+    /// for its whole life, never replaces it (no code assigns `prog` after
+    /// [`Machine::new`]) and the program is immutable, so it stays valid until then.
     #[inline]
-    pub(crate) fn program<'a>(&self) -> &'a CompiledProgram {
-        // SAFETY: the machine owns an `Arc` of the program for its whole life and never
-        // replaces it (no code assigns `prog` after `Machine::new`), and the program is
-        // immutable; so the referent outlives every borrow taken while the machine lives,
-        // and callers never keep it past the machine (it is only used inside methods).
+    pub(crate) unsafe fn program<'a>(&self) -> &'a CompiledProgram {
+        // SAFETY: the caller keeps the reference within the machine's life (see above).
         unsafe { &*Arc::as_ptr(&self.prog) }
+    }
+
+    /// The query being solved.
+    pub fn query_tpl(&self) -> &Arc<QueryTpl> {
+        &self.query
     }
 
     /// The interner.
@@ -1426,7 +1467,10 @@ impl Machine {
     // ------------------------------------------------------------------ dispatch
 
     fn dispatch(&mut self, g: GRef, env: Addr, nvars: u32, next: u32) -> bool {
-        match g.get() {
+        // SAFETY: every `FK::Goal` frame's GRef is made from a template of this machine's
+        // program or query (`Machine::new`, `try_clauses`, `dispatch`, the probes); the
+        // reference is used only in this call, while `self` lives.
+        match unsafe { g.get() } {
             GoalTpl::Call(pid, args) => {
                 let atom = self.build_atom(*pid, args, env);
                 self.call_user(*pid, atom, next)
@@ -1462,7 +1506,8 @@ impl Machine {
 
     /// Solves user goal `atom` of predicate `pid` (docs/scasp-engine.md §3.2 item 6, 8).
     pub(crate) fn call_user(&mut self, pid: PredId, atom: Addr, next: u32) -> bool {
-        let prog = self.program();
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
         let pred = prog.pred(pid);
         let neg = pred.polarity == Polarity::Neg;
         if pred.clauses.is_empty() && !pred.dynamic {
@@ -1555,7 +1600,8 @@ impl Machine {
     /// Expands user goal `atom` of `pid` (its CHS check said `Continue`; `gh` is its ground
     /// hash): its ancestor entry, then its clauses.
     fn expand(&mut self, pid: PredId, atom: Addr, gh: Option<u64>, next: u32) -> bool {
-        let prog = self.program();
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
         let pred = prog.pred(pid);
         let neg = pred.polarity == Polarity::Neg;
         let anc = self.push_anc(atom, pred.fun, neg, pid);
@@ -1595,7 +1641,8 @@ impl Machine {
         if self.cont_useless >= PROBE_MAX_USELESS as i32 || self.probe_cp != NONE {
             return None;
         }
-        let prog = self.program();
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
         let mut f = next;
         let mut found = None;
         for _ in 0..CONT_PROBE_WALK {
@@ -1615,7 +1662,9 @@ impl Machine {
             };
             match k {
                 None => {}
-                Some((g, env, nvars)) => match g.get() {
+                // SAFETY: the GRef of an `FK::Goal` frame of this machine (see `dispatch`),
+                // used only in this call.
+                Some((g, env, nvars)) => match unsafe { g.get() } {
                     GoalTpl::Call(p, _) if prog.probes.is_safe(*p) => {
                         found = Some((FK::Goal { g, env, nvars }, false));
                         break;
@@ -1710,7 +1759,9 @@ impl Machine {
         pos: u32,
         cont: u32,
     ) -> bool {
-        let cl = list.get();
+        // SAFETY: `list` comes from `clause_list` on this machine's program (directly or
+        // through an `Alt::Clauses` choice point of this machine); used only in this call.
+        let cl = unsafe { list.get() };
         if pos as usize >= cl.len() {
             return false;
         }
@@ -1725,7 +1776,8 @@ impl Machine {
                 cont,
             );
         }
-        let prog = self.program();
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
         let cid = cl[pos as usize];
         let clause = prog.clause(cid);
         self.events.push(Event::Enter {
@@ -1868,7 +1920,8 @@ impl Machine {
     /// fact, `Some(false)` when it is not; `None` when the fast path does not apply. The
     /// tables are built once per program or fact version (`compile::facts`).
     fn fact_probe(&mut self, pid: PredId, atom: Addr) -> Option<bool> {
-        let prog = self.program();
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
         let table = prog.ground_table(pid)?;
         let d = self.heap.deref(atom);
         let n = match self.heap.cell(d) {
