@@ -1,7 +1,8 @@
 //! Solves a program's own query (`?- ...`) repeatedly and prints the machine steps and the
 //! solve time per run: a quick probe for profiling the solver (`perf record` on this).
 //!
-//! `cargo run --release -p vecsra-scasp --example steps -- FILE [RUNS] [ANSWERS] [all|prev]`
+//! `cargo run --release -p vecsra-scasp --example steps -- FILE [RUNS] [ANSWERS] [all|prev|dcc]`
+//! (`dcc`: `prev` with dynamic consistency checking, as `--dcc`).
 
 use std::time::Instant;
 
@@ -15,13 +16,15 @@ fn main() -> anyhow::Result<()> {
     let mut args = std::env::args().skip(1);
     let path = args
         .next()
-        .ok_or_else(|| anyhow::anyhow!("usage: steps FILE [RUNS] [ANSWERS] [all|prev]"))?;
+        .ok_or_else(|| anyhow::anyhow!("usage: steps FILE [RUNS] [ANSWERS] [all|prev|dcc]"))?;
     let runs: usize = args.next().map(|s| s.parse()).transpose()?.unwrap_or(10);
     let answers: usize = args.next().map(|s| s.parse()).transpose()?.unwrap_or(1);
-    let forall = match args.next().as_deref() {
+    let mode = args.next();
+    let dcc = mode.as_deref() == Some("dcc");
+    let forall = match mode.as_deref() {
         None | Some("all") => vecsra_scasp::solve::ForallAlgo::All,
-        Some("prev") => vecsra_scasp::solve::ForallAlgo::Prev,
-        Some(o) => anyhow::bail!("unknown forall algorithm {o:?} (all or prev)"),
+        Some("prev" | "dcc") => vecsra_scasp::solve::ForallAlgo::Prev,
+        Some(o) => anyhow::bail!("unknown forall algorithm {o:?} (all, prev or dcc)"),
     };
     let src = std::fs::read_to_string(&path)?;
     let t0 = Instant::now();
@@ -38,6 +41,7 @@ fn main() -> anyhow::Result<()> {
         let t = Instant::now();
         let limits = QueryLimits {
             max_answers: Some(answers),
+            dcc,
             ..Default::default()
         };
         let mut it = prog
