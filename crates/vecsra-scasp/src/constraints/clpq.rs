@@ -76,6 +76,30 @@ pub enum ClpError {
     /// Fourier–Motzkin elimination grew beyond [`MAX_ROWS`] rows.
     #[error("constraint system too large ({0} rows)")]
     TooComplex(usize),
+    /// The deadline set with [`with_deadline`] passed during an elimination.
+    #[error("time limit reached in the constraint store")]
+    Timeout,
+}
+
+thread_local! {
+    /// The deadline the eliminations of this thread check ([`with_deadline`]).
+    static DEADLINE: std::cell::Cell<Option<std::time::Instant>> =
+        const { std::cell::Cell::new(None) };
+}
+
+/// Runs `f` with `deadline` checked inside the Fourier–Motzkin eliminations (an elimination
+/// past it gives [`ClpError::Timeout`]); the previous deadline is restored afterwards.
+pub fn with_deadline<R>(deadline: Option<std::time::Instant>, f: impl FnOnce() -> R) -> R {
+    let old = DEADLINE.with(|d| d.replace(deadline));
+    let r = f();
+    DEADLINE.with(|d| d.set(old));
+    r
+}
+
+fn past_deadline() -> bool {
+    DEADLINE
+        .with(|d| d.get())
+        .is_some_and(|t| std::time::Instant::now() >= t)
 }
 
 /// Upper limit on the rows that one elimination may produce before giving up.
@@ -970,7 +994,13 @@ fn fourier_motzkin(mut rows: Vec<Row>, keep: Option<ClpVar>) -> Result<Option<Ve
                 rest.push(r);
             }
         }
-        for p in &pos {
+        if past_deadline() {
+            return Err(ClpError::Timeout);
+        }
+        for (i, p) in pos.iter().enumerate() {
+            if i % 64 == 63 && past_deadline() {
+                return Err(ClpError::Timeout);
+            }
             let kp = p.e.coeff(x);
             for n in &neg {
                 let kn = -n.e.coeff(x);
@@ -1072,6 +1102,23 @@ mod tests {
     const Y: ClpVar = 2;
     const Z: ClpVar = 3;
     const W: ClpVar = 4;
+
+    #[test]
+    fn eliminations_stop_at_the_deadline() {
+        let build = |s: &mut ClpStore| -> Result<(), ClpError> {
+            s.post(&v(X).sub(&v(Y)), CmpOp::Ge, &c(0))?;
+            s.post(&v(Y).sub(&v(X)), CmpOp::Ge, &c(-1))?;
+            Ok(())
+        };
+        assert_eq!(build(&mut ClpStore::new()), Ok(()));
+        let now = Some(std::time::Instant::now());
+        assert_eq!(
+            with_deadline(now, || build(&mut ClpStore::new())),
+            Err(ClpError::Timeout)
+        );
+        // the deadline is scoped
+        assert_eq!(build(&mut ClpStore::new()), Ok(()));
+    }
 
     #[test]
     fn test30_bounds_and_dual() {

@@ -25,14 +25,23 @@ fn trace_on() -> bool {
 /// End of the goal list / no ancestor.
 pub const NONE: u32 = u32::MAX;
 
-/// A pointer to a goal template inside the program (or query) the machine holds by `Arc`.
-/// Valid as long as the machine lives: programs and queries are immutable.
+/// A pointer to a goal template inside the program (or query) a [`Machine`] holds by `Arc`
+/// (frames and forall contexts keep these instead of borrowing the program, so that the
+/// machine can change while they exist). Reading one is `unsafe` ([`GRef::get`]): the
+/// pointer does not keep the template alive.
+///
+/// ```compile_fail
+/// // the reference it gives is not tied to the machine: only `unsafe` code may take it
+/// fn template(g: vecsra_scasp::solve::machine::GRef) -> &'static vecsra_scasp::compile::code::GoalTpl {
+///     g.get()
+/// }
+/// ```
 #[derive(Clone, Copy, Debug)]
 pub struct GRef(*const GoalTpl);
 
-// SAFETY: a GRef points into an `Arc<CompiledProgram>` / `Arc<QueryTpl>` that the machine
-// keeps alive and never mutates; reading it from another thread is as safe as reading the
-// Arc's contents.
+// SAFETY: a GRef is a plain address of a `GoalTpl`, which is `Send + Sync` and immutable
+// behind its `Arc`; moving or sharing the address between threads is as safe as sharing a
+// `&GoalTpl`. Dereferencing it is what needs care, and that is `GRef::get`'s contract.
 unsafe impl Send for GRef {}
 unsafe impl Sync for GRef {}
 
@@ -40,19 +49,30 @@ impl GRef {
     pub(crate) fn new(g: &GoalTpl) -> GRef {
         GRef(g as *const GoalTpl)
     }
+
     /// The template.
+    ///
+    /// # Safety
+    ///
+    /// `self` must have been made by `GRef::new` from a template inside the
+    /// `CompiledProgram` or the `QueryTpl` that a [`Machine`] holds (its `prog` and `query`
+    /// `Arc`s, including the bodies nested in their goals and the lazily built clauses of a
+    /// fact region), that machine must still be alive, and the returned reference must not
+    /// be used after it is dropped. The machine never replaces those `Arc`s after
+    /// [`Machine::new`] and their contents are immutable, so the template stays in place
+    /// for the machine's whole life.
     #[inline]
-    pub fn get<'a>(self) -> &'a GoalTpl {
-        // SAFETY: see the type's comment; the referent outlives every use inside the
-        // machine because the machine owns an Arc of its container.
+    pub unsafe fn get<'a>(self) -> &'a GoalTpl {
+        // SAFETY: the caller guarantees the pointee is alive and unchanged (see above).
         unsafe { &*self.0 }
     }
 }
 
-/// A raw slice of clause ids inside the program.
+/// A raw slice of clause ids inside the program a [`Machine`] holds (a choice point's
+/// remaining clauses). Reading it is `unsafe` ([`ClauseList::get`]).
 #[derive(Clone, Copy, Debug)]
 pub struct ClauseList(*const ClauseId, u32);
-// SAFETY: as for GRef.
+// SAFETY: as for `GRef`: the address of an immutable `[ClauseId]`.
 unsafe impl Send for ClauseList {}
 unsafe impl Sync for ClauseList {}
 
@@ -60,9 +80,18 @@ impl ClauseList {
     fn new(s: &[ClauseId]) -> ClauseList {
         ClauseList(s.as_ptr(), s.len() as u32)
     }
+
+    /// The clause ids.
+    ///
+    /// # Safety
+    ///
+    /// `self` must have been made by `ClauseList::new` from a clause list of a predicate of
+    /// the `CompiledProgram` that a live [`Machine`] holds (`Machine::clause_list`), and the
+    /// returned slice must not be used after that machine is dropped; as for [`GRef::get`],
+    /// the program stays in place and unchanged while the machine lives.
     #[inline]
-    fn get<'a>(self) -> &'a [ClauseId] {
-        // SAFETY: points into the immutable program held by the machine.
+    unsafe fn get<'a>(self) -> &'a [ClauseId] {
+        // SAFETY: the caller guarantees the slice is alive and unchanged (see above).
         unsafe { std::slice::from_raw_parts(self.0, self.1 as usize) }
     }
 }
@@ -185,6 +214,7 @@ pub struct Snap {
     pub(crate) fctx: u32,
     pub(crate) findalls: u32,
     pub(crate) anc_undo: u32,
+    pub(crate) findall_depth: u32,
 }
 
 /// Alternatives of a choice point.
@@ -447,7 +477,17 @@ pub struct FindallRec {
     pub list: Addr,
     /// Collected solutions (owned copies).
     pub results: Vec<crate::syntax::ast::Term>,
+    /// Term nodes in `results` (bounded by [`Machine::set_max_findall_nodes`]).
+    pub nodes: usize,
 }
+
+/// Default bound on the term nodes one `findall/3` collects (about 16 million; a node is
+/// an atom, number, variable or compound of a collected solution).
+pub const DEFAULT_MAX_FINDALL_NODES: usize = 1 << 24;
+
+/// Default memory bound on the big numbers (integers above 64 bits, rationals) on the heap
+/// of one query: 8 Gbit (1 GiB).
+pub const DEFAULT_MAX_NUM_BITS: u64 = 1 << 33;
 
 /// Which forall algorithm to run (docs/scasp-engine.md §3.6).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -473,6 +513,24 @@ pub struct Limits {
     pub max_cells: Option<usize>,
     /// Maximum depth of the proof: user goals open on the current ancestor chain.
     pub max_depth: Option<u32>,
+}
+
+/// What a limit that a builtin met was (see [`Machine::limit_reason`]).
+#[derive(Clone, Debug, PartialEq)]
+pub enum LimitReason {
+    /// An arithmetic result above the integer size bound, or the deadline passing inside
+    /// an expensive evaluation.
+    Arith(crate::arith::ArithError),
+    /// A `findall/3` collected more term nodes than its bound.
+    Findall {
+        /// The bound that was exceeded.
+        nodes: usize,
+    },
+    /// The heap of big numbers grew above the memory bound.
+    NumberMemory {
+        /// The bound, in bits.
+        bits: u64,
+    },
 }
 
 /// Why solving stopped.
@@ -527,10 +585,12 @@ const CONT_PROBE_WALK: usize = 32;
 
 /// The solver machine for one query.
 pub struct Machine {
-    /// The program.
+    /// The program (never replaced after [`Machine::new`]: frames, choice points and
+    /// [`Machine::program`] point into it).
     pub(crate) prog: Arc<CompiledProgram>,
-    /// The query being solved.
-    pub query: Arc<QueryTpl>,
+    /// The query being solved (never replaced after [`Machine::new`]: frames point into it,
+    /// see [`GRef::get`]).
+    pub(crate) query: Arc<QueryTpl>,
     /// Heap, trail, attributes.
     pub heap: Heap,
     pub(crate) frames: Vec<Frame>,
@@ -594,6 +654,25 @@ pub struct Machine {
     /// Scratch of the batched exclusions of `solve::facts` (keys seen, rows that joined).
     pub(crate) batch_seen: rustc_hash::FxHashSet<(bool, u64)>,
     pub(crate) batch_vals: Vec<(u32, Addr, u32)>,
+    /// A limit met inside a step (a builtin's resource error): the solving loop returns it
+    /// after the step.
+    pub(crate) pending_stop: Option<Stop>,
+    /// Why the last `Stop::Limit` or `Stop::Timeout` happened, when a builtin knows more
+    /// than the loop (docs/scasp-engine.md §3.12).
+    pub limit_reason: Option<LimitReason>,
+    /// Bit size bound of the integers arithmetic builds ([`crate::arith::MAX_INT_BITS`]
+    /// unless [`Machine::set_max_int_bits`] says otherwise).
+    pub(crate) max_int_bits: u64,
+    /// Bound on the total bit size of the big numbers on the heap.
+    pub(crate) max_num_bits: u64,
+    /// Bound on the term nodes one `findall/3` collects.
+    pub(crate) max_findall_nodes: usize,
+    /// Dynamic consistency checking is on (`--dcc`, `solve::dcc`).
+    pub(crate) dcc: bool,
+    /// Number of `findall/3` goals whose sub-search is running (no dcc checks there).
+    pub(crate) findall_depth: u32,
+    /// Derivations the dynamic consistency checks cut off so far.
+    pub dcc_pruned: u64,
 }
 
 impl Machine {
@@ -633,6 +712,14 @@ impl Machine {
             row_orders: Default::default(),
             batch_seen: Default::default(),
             batch_vals: Vec::new(),
+            pending_stop: None,
+            limit_reason: None,
+            max_int_bits: crate::arith::MAX_INT_BITS,
+            max_num_bits: DEFAULT_MAX_NUM_BITS,
+            max_findall_nodes: DEFAULT_MAX_FINDALL_NODES,
+            dcc: false,
+            findall_depth: 0,
+            dcc_pruned: 0,
         };
         if !m.opts.no_probes {
             m.probe_useless = vec![0; m.prog.probes.len()];
@@ -660,20 +747,70 @@ impl Machine {
         m
     }
 
+    /// Turns dynamic consistency checking (`--dcc`, docs/scasp-engine.md §3.13) on or off
+    /// for this query (off by default); call it before the first answer. It prunes
+    /// derivations that violate a denial as soon as the literals involved are in the
+    /// partial model, and, like the reference system, is meant for `ForallAlgo::Prev`.
+    pub fn set_dcc(&mut self, on: bool) {
+        self.dcc = on && !self.prog.dcc.is_empty();
+    }
+
+    /// Sets the largest bit size of an integer that arithmetic may build in this query
+    /// (default [`crate::arith::MAX_INT_BITS`]); a larger result ends the query with
+    /// [`Stop::Limit`] and [`LimitReason::Arith`].
+    pub fn set_max_int_bits(&mut self, bits: u64) {
+        self.max_int_bits = bits;
+    }
+
+    /// Sets the memory bound on the big numbers of this query's heap, in bits (default
+    /// [`DEFAULT_MAX_NUM_BITS`]); above it the query ends with [`Stop::Limit`].
+    pub fn set_max_num_bits(&mut self, bits: u64) {
+        self.max_num_bits = bits;
+    }
+
+    /// Sets the bound on the term nodes one `findall/3` may collect (default
+    /// [`DEFAULT_MAX_FINDALL_NODES`]); above it the query ends with [`Stop::Limit`].
+    pub fn set_max_findall_nodes(&mut self, nodes: usize) {
+        self.max_findall_nodes = nodes;
+    }
+
+    /// Ends the query with `s` after the current step (the first reason wins).
+    pub(crate) fn stop_for(&mut self, s: Stop) {
+        if self.pending_stop.is_none() {
+            self.pending_stop = Some(s);
+        }
+    }
+
+    /// Makes the solving loop check the limits (deadline, cancel flag, heap cap) after the
+    /// current step, as after an expensive builtin.
+    pub(crate) fn check_limits_now(&mut self) {
+        self.next_check = self.steps;
+    }
+
     /// The foralls of the current derivation.
     pub fn fctx_ref(&self) -> &[ForallCtx] {
         &self.fctx
     }
 
     /// The program, borrowed apart from `self` so that solving code can read it while it
-    /// changes the heap, without reference-count traffic on the `Arc` per goal.
+    /// changes the machine, without reference-count traffic on the `Arc` per goal.
+    ///
+    /// # Safety
+    ///
+    /// The returned reference is not tied to the borrow of `self`: the caller must not use
+    /// it after this machine is dropped (in practice: only inside the method that took it,
+    /// never stored in the machine or returned). The machine owns an `Arc` of the program
+    /// for its whole life, never replaces it (no code assigns `prog` after
+    /// [`Machine::new`]) and the program is immutable, so it stays valid until then.
     #[inline]
-    pub(crate) fn program<'a>(&self) -> &'a CompiledProgram {
-        // SAFETY: the machine owns an `Arc` of the program for its whole life and never
-        // replaces it (no code assigns `prog` after `Machine::new`), and the program is
-        // immutable; so the referent outlives every borrow taken while the machine lives,
-        // and callers never keep it past the machine (it is only used inside methods).
+    pub(crate) unsafe fn program<'a>(&self) -> &'a CompiledProgram {
+        // SAFETY: the caller keeps the reference within the machine's life (see above).
         unsafe { &*Arc::as_ptr(&self.prog) }
+    }
+
+    /// The query being solved.
+    pub fn query_tpl(&self) -> &Arc<QueryTpl> {
+        &self.query
     }
 
     /// The interner.
@@ -698,6 +835,7 @@ impl Machine {
             fctx: self.fctx.len() as u32,
             findalls: self.findalls.len() as u32,
             anc_undo: self.anc_undo.len() as u32,
+            findall_depth: self.findall_depth,
         }
     }
 
@@ -725,6 +863,7 @@ impl Machine {
         self.events.truncate(s.events as usize);
         self.fctx.truncate(s.fctx as usize);
         self.findalls.truncate(s.findalls as usize);
+        self.findall_depth = s.findall_depth;
     }
 
     pub(crate) fn push_choice(&mut self, alt: Alt, goals: u32) {
@@ -928,6 +1067,11 @@ impl Machine {
     }
 
     fn run(&mut self) -> Stop {
+        // the CLP(Q) store's eliminations check the deadline too
+        crate::constraints::clpq::with_deadline(self.opts.limits.deadline, || self.run_loop())
+    }
+
+    fn run_loop(&mut self) -> Stop {
         loop {
             if self.cur == NONE {
                 return Stop::Answer;
@@ -964,13 +1108,25 @@ impl Machine {
                     self.step(k, next)
                 }
             };
+            if !ok && self.clp.take_timed_out() {
+                self.stop_for(Stop::Timeout);
+            }
+            if let Some(s) = self.pending_stop.take() {
+                return s;
+            }
             if !ok && !self.backtrack() {
                 return Stop::Exhausted;
             }
         }
     }
 
-    fn check_limits(&self) -> Option<Stop> {
+    fn check_limits(&mut self) -> Option<Stop> {
+        if self.heap.num_bits() > self.max_num_bits {
+            self.limit_reason = Some(LimitReason::NumberMemory {
+                bits: self.max_num_bits,
+            });
+            return Some(Stop::Limit);
+        }
         let l = &self.opts.limits;
         if let Some(ms) = l.max_steps
             && self.steps > ms
@@ -1077,6 +1233,15 @@ impl Machine {
         let a = self.ancs[anc as usize];
         self.events.push(Event::Exit);
         self.add_proved_h(PK::Plain, a.atom, a.neg, a.fun, a.gh);
+        // a goal ground when expanded was checked then (`expand`); one that became ground
+        // while proved is checked now
+        if self.dcc
+            && a.gh.is_none()
+            && self.proved.last().is_some_and(|e| e.ground)
+            && self.dcc_violated(a.fun, a.neg, a.atom)
+        {
+            return false;
+        }
         self.pop_anc(anc);
         true
     }
@@ -1302,7 +1467,10 @@ impl Machine {
     // ------------------------------------------------------------------ dispatch
 
     fn dispatch(&mut self, g: GRef, env: Addr, nvars: u32, next: u32) -> bool {
-        match g.get() {
+        // SAFETY: every `FK::Goal` frame's GRef is made from a template of this machine's
+        // program or query (`Machine::new`, `try_clauses`, `dispatch`, the probes); the
+        // reference is used only in this call, while `self` lives.
+        match unsafe { g.get() } {
             GoalTpl::Call(pid, args) => {
                 let atom = self.build_atom(*pid, args, env);
                 self.call_user(*pid, atom, next)
@@ -1338,7 +1506,8 @@ impl Machine {
 
     /// Solves user goal `atom` of predicate `pid` (docs/scasp-engine.md §3.2 item 6, 8).
     pub(crate) fn call_user(&mut self, pid: PredId, atom: Addr, next: u32) -> bool {
-        let prog = self.program();
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
         let pred = prog.pred(pid);
         let neg = pred.polarity == Polarity::Neg;
         if pred.clauses.is_empty() && !pred.dynamic {
@@ -1383,7 +1552,9 @@ impl Machine {
                     atom,
                 });
                 self.add_proved(PK::Chs, atom, neg, pred.fun);
-                true
+                !(self.dcc
+                    && self.proved.last().is_some_and(|e| e.ground)
+                    && self.dcc_violated(pred.fun, neg, atom))
             }
             crate::solve::chs::Verdict::Fail => false,
             crate::solve::chs::Verdict::Continue => {
@@ -1401,7 +1572,7 @@ impl Machine {
                     });
                     self.events.push(Event::Exit);
                     self.add_proved_h(PK::Plain, atom, true, pred.fun, self.last_gh);
-                    return true;
+                    return !(self.dcc && self.dcc_violated(pred.fun, true, atom));
                 }
                 if neg
                     && self.probe_cp == NONE
@@ -1429,11 +1600,15 @@ impl Machine {
     /// Expands user goal `atom` of `pid` (its CHS check said `Continue`; `gh` is its ground
     /// hash): its ancestor entry, then its clauses.
     fn expand(&mut self, pid: PredId, atom: Addr, gh: Option<u64>, next: u32) -> bool {
-        let prog = self.program();
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
         let pred = prog.pred(pid);
         let neg = pred.polarity == Polarity::Neg;
         let anc = self.push_anc(atom, pred.fun, neg, pid);
         self.ancs[anc as usize].gh = gh;
+        if self.dcc && gh.is_some() && self.dcc_violated(pred.fun, neg, atom) {
+            return false;
+        }
         let exit = self.push_frame(FK::Exit { anc }, next);
         if neg
             && !self.opts.generic_duals
@@ -1466,7 +1641,8 @@ impl Machine {
         if self.cont_useless >= PROBE_MAX_USELESS as i32 || self.probe_cp != NONE {
             return None;
         }
-        let prog = self.program();
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
         let mut f = next;
         let mut found = None;
         for _ in 0..CONT_PROBE_WALK {
@@ -1486,7 +1662,9 @@ impl Machine {
             };
             match k {
                 None => {}
-                Some((g, env, nvars)) => match g.get() {
+                // SAFETY: the GRef of an `FK::Goal` frame of this machine (see `dispatch`),
+                // used only in this call.
+                Some((g, env, nvars)) => match unsafe { g.get() } {
                     GoalTpl::Call(p, _) if prog.probes.is_safe(*p) => {
                         found = Some((FK::Goal { g, env, nvars }, false));
                         break;
@@ -1581,7 +1759,9 @@ impl Machine {
         pos: u32,
         cont: u32,
     ) -> bool {
-        let cl = list.get();
+        // SAFETY: `list` comes from `clause_list` on this machine's program (directly or
+        // through an `Alt::Clauses` choice point of this machine); used only in this call.
+        let cl = unsafe { list.get() };
         if pos as usize >= cl.len() {
             return false;
         }
@@ -1596,7 +1776,8 @@ impl Machine {
                 cont,
             );
         }
-        let prog = self.program();
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
         let cid = cl[pos as usize];
         let clause = prog.clause(cid);
         self.events.push(Event::Enter {
@@ -1739,7 +1920,8 @@ impl Machine {
     /// fact, `Some(false)` when it is not; `None` when the fast path does not apply. The
     /// tables are built once per program or fact version (`compile::facts`).
     fn fact_probe(&mut self, pid: PredId, atom: Addr) -> Option<bool> {
-        let prog = self.program();
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
         let table = prog.ground_table(pid)?;
         let d = self.heap.deref(atom);
         let n = match self.heap.cell(d) {
