@@ -3,11 +3,13 @@
 //!
 //! - [`eval`]: the paper's evaluation (the task table over seeds and engines, side by side,
 //!   and the three labelled ablations) and the latency table of recorded decisions;
-//! - [`mcap`]: the MCAP recording of a mission for Foxglove, and its reading back.
+//! - [`mcap`]: the MCAP recording of a mission for Foxglove, and its reading back;
+//! - [`benchmarks`]: the figures file, `docs/benchmarks.md`, measured in one run.
 //!
 //! The differential replay of decisions on several engines is
 //! `vecsra_core::differential` (it needs no simulator).
 
+pub mod benchmarks;
 pub mod error;
 pub mod eval;
 pub mod mcap;
