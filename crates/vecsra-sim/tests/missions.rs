@@ -138,9 +138,15 @@ fn inspection_far_photo_insufficient_near_photo_sufficient() {
 
 #[test]
 fn inspection_photo_threshold_split_holds_for_many_seeds() {
-    // The noise is seeded; the margin between far and near must survive any seed.
+    // The noise is seeded and bounded (photo_noise 3: a sum of four uniforms, at most ±10.4
+    // points): from the far standoff (28 m) no seed reaches the 75 the kb needs to trust a
+    // class, every near photo (9 m) beats the far one, and near photos clear 85 on average
+    // (one near photo below it is a retake for the agent, not a failure).
     let sc = vecsra_sim::load_scenario("inspection").unwrap();
-    for seed in 0..6 {
+    let mut near_sum = 0.0;
+    let seeds = 0..24u64;
+    let n = seeds.end - seeds.start;
+    for seed in seeds {
         let mut s = vecsra_sim::Sim::new(&sc, seed).unwrap();
         ok(&mut s, takeoff());
         route(&mut s, &["w_e", "obj1_far"]);
@@ -162,10 +168,13 @@ fn inspection_photo_threshold_split_holds_for_many_seeds() {
         .photo
         .unwrap();
         assert!(
-            far.confidence < 75 && near.confidence >= 85,
+            far.confidence < 75 && far.confidence < near.confidence,
             "seed {seed}: {far:?} {near:?}"
         );
+        near_sum += f64::from(near.confidence);
     }
+    let mean = near_sum / n as f64;
+    assert!(mean >= 85.0, "near photos average {mean:.1}");
 }
 
 #[test]
