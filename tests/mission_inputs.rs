@@ -329,42 +329,24 @@ fn a_knowledge_base_the_engine_refuses_is_bad_input_at_its_kb_line() {
     }
     let line = src.lines().count() + 2;
     src.push_str("nav_extra(1).\n#foo(bar).\n");
-    std::fs::write(&nav, src).unwrap();
-    let out = cli(&[
-        "run",
-        "--scenario",
-        "delivery",
-        "--kb",
-        kb.to_str().unwrap(),
-        "--quiet",
-    ]);
-    let err = text(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{err}");
-    assert!(
-        err.contains(&format!("nav.pl:{line}:1: sCASP: invalid directive foo")),
-        "{err}"
+    // Runs delivery on the edited kb: exit 2, and stderr names `want` and not the program.
+    let refused = |src: &str, want: &str| {
+        std::fs::write(&nav, src).unwrap();
+        let kb = kb.to_str().unwrap();
+        let out = cli(&["run", "--scenario", "delivery", "--kb", kb, "--quiet"]);
+        let err = text(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{err}");
+        assert!(err.contains(want), "{want}: {err}");
+        assert!(!err.contains("slice:"), "{err}");
+    };
+    refused(
+        &src,
+        &format!("nav.pl:{line}:1: sCASP: invalid directive foo"),
     );
-    assert!(!err.contains("slice:"), "{err}");
-
     // An include the kb cannot follow is refused by the reader, at the directive.
-    let mut src = std::fs::read_to_string(&nav).unwrap();
-    src = src.replace("#foo(bar).\n", "#include 'no_such_part'.\n");
-    std::fs::write(&nav, src).unwrap();
-    let out = cli(&[
-        "run",
-        "--scenario",
-        "delivery",
-        "--kb",
-        kb.to_str().unwrap(),
-        "--quiet",
-    ]);
-    let err = text(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{err}");
-    assert!(
-        err.contains(&format!(
-            "nav.pl:{line}:1: #include no_such_part: not found"
-        )),
-        "{err}"
+    refused(
+        &src.replace("#foo(bar).\n", "#include 'no_such_part'.\n"),
+        &format!("nav.pl:{line}:1: #include no_such_part: not found"),
     );
     let _ = std::fs::remove_dir_all(&d);
 }
