@@ -1,16 +1,22 @@
 //! The engine protocol (docs/protocol.md) as serde types, one set for both sides: every
-//! request, the reply head every response line has ([`ReplyHead`]: `id`, `ok`, `error`),
-//! the body of each op's response ([`LoadResp`], [`FactsResp`], [`QueryResp`]), the status
-//! of a query ([`Status`], which the bundled server writes too), the error object, terms and
-//! the justification [`Tree`]. Serde only, no engine: the agent's clients
-//! (`vecsra_core::reasoner::pipe` and `tcp`) and the engine's server can both depend on it.
+//! request ([`Request`], read by a server with [`parse_request`]), the response line a server
+//! writes ([`Response`]: `id`, `ok`, then the op's [`Body`]), the reply head every client reads
+//! first ([`ReplyHead`]: `id`, `ok`, `error`), the body of each op's response ([`LoadResp`],
+//! [`FactsResp`], [`QueryResp`], [`CancelResp`], [`PingResp`], [`StatsResp`],
+//! [`ShutdownResp`], [`AuthResp`]), the status of a query ([`Status`]), the error object
+//! ([`ErrorBody`]), terms and the justification [`Tree`]. Serde only, no engine: the agent's
+//! clients (`vecsra_core::reasoner::pipe` and `tcp`) and the engine's server
+//! (`vecsra_scasp::server`) both depend on it.
 //!
 //! A reader of untrusted replies must bound them before handing them to serde (the nesting
 //! of a reply is what serde recurses on): `vecsra_core::reasoner::reply` does
-//! (docs/reliability.md §2.1). Dropping and walking a [`Tree`] are iterative.
+//! (docs/reliability.md §2.1). Dropping and walking a [`Tree`] are iterative. A server bounds
+//! its request lines before [`parse_request`] (docs/reliability.md §3).
 //!
-//! The readers skip fields they do not use, so a server may add fields; a client's request
-//! has only the fields the server knows (it refuses unknown ones).
+//! The clients skip fields of a response they do not use, so a server may add fields; a
+//! request has only the fields the server knows: the server refuses unknown ones
+//! (`deny_unknown_fields`), and a client does not write the fields it leaves at their
+//! defaults.
 //!
 //! One replayed exchange (the agent's first decision; docs/protocol.md §8 has a longer one):
 //!
@@ -78,7 +84,9 @@ impl Forall {
 
 // ------------------------------------------------------------------------------ requests
 
-/// A request line: `{"id":..,"op":..,<the op's fields>}` (id and op first).
+/// A client's request line: `{"id":..,"op":..,<the op's fields>}` (id and op first). The
+/// server reads any id a client may send ([`parse_request`]); the agent's clients number
+/// their requests.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Envelope<'a> {
     /// The request's id, echoed by its response.
@@ -110,11 +118,11 @@ pub fn request_line(id: u64, req: &Request<'_>) -> String {
     l
 }
 
-/// Every request the agent's clients send (docs/protocol.md §2, §6).
+/// Every request of the protocol (docs/protocol.md §2, §6).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "op", rename_all = "snake_case")]
 pub enum Request<'a> {
-    /// Present the token (TCP).
+    /// Present the token (TCP, the first line of a connection).
     Auth {
         /// The shared token.
         token: Cow<'a, str>,
@@ -128,7 +136,7 @@ pub enum Request<'a> {
     /// Stop a running or queued request.
     Cancel {
         /// Its id.
-        target: u64,
+        target: Id,
     },
     /// Is the server alive (and what is it doing)?
     Ping {},
@@ -154,44 +162,208 @@ impl Request<'_> {
     }
 }
 
-/// `load`: compile `text` as program `name` with its dynamic predicates.
+/// The program name of a request without `name`.
+pub const DEFAULT_PROGRAM: &str = "kb";
+
+fn kb<'a>() -> Cow<'a, str> {
+    Cow::Borrowed(DEFAULT_PROGRAM)
+}
+
+fn one() -> u64 {
+    1
+}
+
+fn yes() -> bool {
+    true
+}
+
+fn is_true(b: &bool) -> bool {
+    *b
+}
+
+/// A program name: absent or `null` is [`DEFAULT_PROGRAM`].
+fn de_name<'de, D: Deserializer<'de>>(d: D) -> Result<Cow<'static, str>, D::Error> {
+    Ok(Option::<String>::deserialize(d)?.map_or_else(kb, Cow::Owned))
+}
+
+/// An option named by a string on the wire.
+trait WireName: Sized {
+    /// What the field accepts, for the error.
+    const EXPECTED: &'static str;
+    /// The value named `s`.
+    fn from_wire(s: &str) -> Option<Self>;
+}
+
+impl WireName for Forall {
+    const EXPECTED: &'static str = "\"all\" or \"prev\"";
+    fn from_wire(s: &str) -> Option<Forall> {
+        match s {
+            "all" => Some(Forall::All),
+            "prev" => Some(Forall::Prev),
+            _ => None,
+        }
+    }
+}
+
+/// An optional named value: absent or `null` is `None`; anything but one of the names is
+/// an error naming `field`.
+fn de_named<'de, D: Deserializer<'de>, T: WireName>(
+    d: D,
+    field: &str,
+) -> Result<Option<T>, D::Error> {
+    match Option::<serde_json::Value>::deserialize(d)? {
+        None | Some(serde_json::Value::Null) => Ok(None),
+        Some(v) => v.as_str().and_then(T::from_wire).map(Some).ok_or_else(|| {
+            de::Error::custom(format_args!(
+                "field `{field}`: expected {}, got {v}",
+                T::EXPECTED
+            ))
+        }),
+    }
+}
+
+fn de_load_forall<'de, D: Deserializer<'de>>(d: D) -> Result<Option<Forall>, D::Error> {
+    de_named(d, "options.forall")
+}
+
+fn de_unknown<'de, D: Deserializer<'de>>(d: D) -> Result<Option<Unknown>, D::Error> {
+    de_named(d, "options.unknown")
+}
+
+fn de_query_forall<'de, D: Deserializer<'de>>(d: D) -> Result<Option<Forall>, D::Error> {
+    de_named(d, "forall")
+}
+
+fn de_tree_format<'de, D: Deserializer<'de>>(d: D) -> Result<Option<TreeFormat>, D::Error> {
+    de_named(d, "tree_format")
+}
+
+fn de_format<'de, D: Deserializer<'de>>(d: D) -> Result<Option<Format>, D::Error> {
+    de_named(d, "format")
+}
+
+/// `load`: compile a program (`text`, or the server's `files`) as `name` with its dynamic
+/// predicates. Fields a request does not know are errors.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct LoadReq<'a> {
-    /// The program's name.
+    /// The program's name ([`DEFAULT_PROGRAM`] when absent); a later load of the name
+    /// replaces it.
+    #[serde(default = "kb", deserialize_with = "de_name")]
     pub name: Cow<'a, str>,
-    /// The program text.
-    pub text: Cow<'a, str>,
+    /// The program text. Exactly one of `text` and `files` is given.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub text: Option<Cow<'a, str>>,
+    /// Files of the server's to read, in order, as the command line merges several files
+    /// (refused by a server that does not read its files: TCP).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub files: Option<Vec<String>>,
     /// `name/arity` of the predicates `facts` may change.
+    #[serde(default)]
     pub dynamic: Cow<'a, [String]>,
     /// Compile options.
+    #[serde(default)]
     pub options: LoadOptions,
 }
 
-/// The `options` of a `load`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub struct LoadOptions {
-    /// The program's forall algorithm.
-    pub forall: Forall,
+impl Default for LoadReq<'_> {
+    fn default() -> Self {
+        LoadReq {
+            name: kb(),
+            text: None,
+            files: None,
+            dynamic: Cow::Borrowed(&[]),
+            options: LoadOptions::default(),
+        }
+    }
 }
 
-/// `facts`: the facts of `replace` become those of `text`.
+/// What a program does with calls of predicates it does not define (`load` option
+/// `unknown`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Unknown {
+    /// A warning at load; the call fails (the default).
+    Warning,
+    /// The load fails.
+    Error,
+    /// No warning printed (the diagnostic is still reported); also read as `"fail"`.
+    Silent,
+}
+
+impl WireName for Unknown {
+    const EXPECTED: &'static str = "\"warning\", \"error\" or \"silent\"";
+    fn from_wire(s: &str) -> Option<Unknown> {
+        match s {
+            "warning" => Some(Unknown::Warning),
+            "error" => Some(Unknown::Error),
+            "silent" | "fail" => Some(Unknown::Silent),
+            _ => None,
+        }
+    }
+}
+
+/// The `options` of a `load`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LoadOptions {
+    /// The program's forall algorithm (the engine's default when absent).
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "de_load_forall"
+    )]
+    pub forall: Option<Forall>,
+    /// Calls of undefined predicates ([`Unknown::Warning`] when absent).
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "de_unknown"
+    )]
+    pub unknown: Option<Unknown>,
+}
+
+/// `facts`: the facts of `replace` become those of `text`; `add` appends facts, `remove`
+/// deletes every identical copy. One atomic change.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct FactsReq<'a> {
-    /// The program.
+    /// The program ([`DEFAULT_PROGRAM`] when absent).
+    #[serde(default = "kb", deserialize_with = "de_name")]
     pub name: Cow<'a, str>,
-    /// The predicates replaced.
+    /// The predicates replaced (`name/arity`).
+    #[serde(default)]
     pub replace: Vec<Cow<'a, str>>,
-    /// Their new facts.
-    pub text: Cow<'a, str>,
+    /// The new facts of the `replace` predicates (empty: they become empty).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub text: Option<Cow<'a, str>>,
+    /// Facts appended.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub add: Option<Cow<'a, str>>,
+    /// Facts deleted (every identical copy).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub remove: Option<Cow<'a, str>>,
+}
+
+impl Default for FactsReq<'_> {
+    fn default() -> Self {
+        FactsReq {
+            name: kb(),
+            replace: Vec::new(),
+            text: None,
+            add: None,
+            remove: None,
+        }
+    }
 }
 
 /// The `tree` option of a query.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum TreeOpt {
-    /// No tree (`false`).
+    /// No tree (`false`, or `null`).
     #[default]
     Off,
-    /// The default filter (`"mid"`).
+    /// The default filter (`"mid"`, or `true`).
     Mid,
     /// Positive literals (`"pos"`).
     Pos,
@@ -212,25 +384,18 @@ impl Serialize for TreeOpt {
 
 impl<'de> Deserialize<'de> for TreeOpt {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        struct V;
-        impl Visitor<'_> for V {
-            type Value = TreeOpt;
-            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-                f.write_str("false, true, \"mid\", \"pos\" or \"long\"")
-            }
-            fn visit_bool<E: de::Error>(self, b: bool) -> Result<TreeOpt, E> {
-                Ok(if b { TreeOpt::Mid } else { TreeOpt::Off })
-            }
-            fn visit_str<E: de::Error>(self, s: &str) -> Result<TreeOpt, E> {
-                match s {
-                    "mid" => Ok(TreeOpt::Mid),
-                    "pos" => Ok(TreeOpt::Pos),
-                    "long" => Ok(TreeOpt::Long),
-                    _ => Err(E::invalid_value(de::Unexpected::Str(s), &self)),
-                }
-            }
+        use serde_json::Value;
+        let v = Value::deserialize(d)?;
+        match &v {
+            Value::Bool(false) | Value::Null => Ok(TreeOpt::Off),
+            Value::Bool(true) => Ok(TreeOpt::Mid),
+            Value::String(s) if s == "mid" => Ok(TreeOpt::Mid),
+            Value::String(s) if s == "pos" => Ok(TreeOpt::Pos),
+            Value::String(s) if s == "long" => Ok(TreeOpt::Long),
+            _ => Err(de::Error::custom(format_args!(
+                "field `tree`: expected false, true, \"mid\", \"pos\" or \"long\", got {v}"
+            ))),
         }
-        d.deserialize_any(V)
     }
 }
 
@@ -240,45 +405,231 @@ impl<'de> Deserialize<'de> for TreeOpt {
 pub enum TreeFormat {
     /// `[text, marks, children]` nodes ([`Tree`]).
     Compact,
-    /// `--json` nodes.
+    /// `--json` nodes (the default).
     Json,
 }
 
-/// `query`.
+impl WireName for TreeFormat {
+    const EXPECTED: &'static str = "\"json\" or \"compact\"";
+    fn from_wire(s: &str) -> Option<TreeFormat> {
+        match s {
+            "json" => Some(TreeFormat::Json),
+            "compact" => Some(TreeFormat::Compact),
+            _ => None,
+        }
+    }
+}
+
+/// The `format` of a query: `text` adds the command line's exact output.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Format {
+    /// The answers only (the default).
+    Json,
+    /// The answers and `text`, the command line's output.
+    Text,
+}
+
+impl WireName for Format {
+    const EXPECTED: &'static str = "\"json\" or \"text\"";
+    fn from_wire(s: &str) -> Option<Format> {
+        match s {
+            "json" => Some(Format::Json),
+            "text" => Some(Format::Text),
+            _ => None,
+        }
+    }
+}
+
+/// `query`. The fields a client leaves at their default are not written (the reference
+/// driver refuses some of them).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct QueryReq<'a> {
-    /// The program.
+    /// The program ([`DEFAULT_PROGRAM`] when absent).
+    #[serde(default = "kb", deserialize_with = "de_name")]
     pub name: Cow<'a, str>,
-    /// The literals asked.
-    pub query: Cow<'a, str>,
-    /// Answers wanted (0: all).
+    /// The literals asked, with or without `?-` and `.` (absent: the program's own `?- Q.`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub query: Option<Cow<'a, str>>,
+    /// Answers wanted (0: all; 1 when absent).
+    #[serde(default = "one")]
     pub max_answers: u64,
     /// The engine-side time limit.
-    pub timeout_ms: u64,
-    /// Include each answer's model.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub timeout_ms: Option<u64>,
+    /// The engine-side step limit.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_steps: Option<u64>,
+    /// Include each answer's model (true when absent).
+    #[serde(default = "yes")]
     pub model: bool,
     /// Include the justification tree.
+    #[serde(default)]
     pub tree: TreeOpt,
     /// The tree's form, when a tree is asked for.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "de_tree_format"
+    )]
     pub tree_format: Option<TreeFormat>,
     /// Include the `--human` text (not sent when `None`: the reference driver refuses it
     /// in some requests).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub human: Option<bool>,
+    /// Run the NMR check (true when absent; written only when false).
+    #[serde(default = "yes", skip_serializing_if = "is_true")]
+    pub nmr: bool,
+    /// The forall algorithm of this query (the program's when absent).
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "de_query_forall"
+    )]
+    pub forall: Option<Forall>,
+    /// `text` adds the command line's output as `text`.
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "de_format"
+    )]
+    pub format: Option<Format>,
+}
+
+impl Default for QueryReq<'_> {
+    /// The protocol's defaults: program `kb`, its own query, one answer, no limits, with
+    /// the model, no tree, the NMR check on.
+    fn default() -> Self {
+        QueryReq {
+            name: kb(),
+            query: None,
+            max_answers: 1,
+            timeout_ms: None,
+            max_steps: None,
+            model: true,
+            tree: TreeOpt::Off,
+            tree_format: None,
+            human: None,
+            nmr: true,
+            forall: None,
+            format: None,
+        }
+    }
+}
+
+/// A request line as the server reads it: its id (`None` when the line has no readable
+/// id) and the request, or the error that answers it.
+#[derive(Debug)]
+pub struct Parsed {
+    /// The request's `id`.
+    pub id: Option<Id>,
+    /// The request, or the error to answer with (`bad_request`, `unknown_op`).
+    pub req: Result<Request<'static>, ErrorBody>,
+}
+
+/// The ops a server answers, as the `unknown_op` message lists them.
+pub const OPS: &str = "load, facts, query, cancel, ping, stats or shutdown";
+
+/// The error answering op `op`, which the server does not know.
+pub fn unknown_op(op: &str) -> ErrorBody {
+    ErrorBody::new(
+        "unknown_op",
+        format!("unknown op `{op}` (expected {OPS})"),
+    )
+}
+
+/// Reads one request line (docs/protocol.md §1, §2). Never fails: a line that is not JSON,
+/// not an object, has no number or string `id`, no string `op`, a field the op does not
+/// know or a field of the wrong type is a [`Parsed`] holding a `bad_request` that says so;
+/// an op the server does not know is an `unknown_op`. `auth` is read (its handling is the
+/// TCP server's).
+pub fn parse_request(line: &str) -> Parsed {
+    use serde_json::Value;
+    let bad = |id: Option<Id>, msg: String| Parsed {
+        id,
+        req: Err(ErrorBody::new("bad_request", msg)),
+    };
+    let v: Value = match serde_json::from_str(line) {
+        Ok(v) => v,
+        Err(e) => return bad(None, format!("malformed JSON: {e}")),
+    };
+    let Value::Object(mut obj) = v else {
+        return bad(None, "a request must be a JSON object".into());
+    };
+    let id = match obj.remove("id") {
+        None | Some(Value::Null) => {
+            return bad(None, "field `id`: missing (a number or a string)".into());
+        }
+        Some(v @ (Value::Number(_) | Value::String(_))) => match serde_json::from_value(v) {
+            Ok(id) => id,
+            Err(e) => return bad(None, format!("field `id`: {e}")),
+        },
+        Some(v) => {
+            return bad(
+                None,
+                format!("field `id`: expected a number or a string, got {v}"),
+            );
+        }
+    };
+    let op = match obj.remove("op") {
+        Some(Value::String(s)) => s,
+        Some(other) => {
+            return bad(
+                Some(id),
+                format!("field `op`: expected a string, got {other}"),
+            );
+        }
+        None => return bad(Some(id), "field `op`: missing".into()),
+    };
+    let rest = Value::Object(obj);
+    fn body<T: serde::de::DeserializeOwned>(op: &str, v: Value) -> Result<T, ErrorBody> {
+        serde_json::from_value(v)
+            .map_err(|e| ErrorBody::new("bad_request", format!("op `{op}`: {e}")))
+    }
+    #[derive(Deserialize)]
+    #[serde(deny_unknown_fields)]
+    struct Target {
+        target: Id,
+    }
+    #[derive(Deserialize)]
+    #[serde(deny_unknown_fields)]
+    struct Token {
+        token: String,
+    }
+    #[derive(Deserialize)]
+    #[serde(deny_unknown_fields)]
+    struct NoArgs {}
+    let req = match op.as_str() {
+        "load" => body::<LoadReq>(&op, rest).map(Request::Load),
+        "facts" => body::<FactsReq>(&op, rest).map(Request::Facts),
+        "query" => body::<QueryReq>(&op, rest).map(Request::Query),
+        "cancel" => body::<Target>(&op, rest).map(|t| Request::Cancel { target: t.target }),
+        "auth" => body::<Token>(&op, rest).map(|t| Request::Auth {
+            token: Cow::Owned(t.token),
+        }),
+        "ping" => body::<NoArgs>(&op, rest).map(|_| Request::Ping {}),
+        "stats" => body::<NoArgs>(&op, rest).map(|_| Request::Stats {}),
+        "shutdown" => body::<NoArgs>(&op, rest).map(|_| Request::Shutdown {}),
+        _ => Err(unknown_op(&op)),
+    };
+    Parsed { id: Some(id), req }
 }
 
 // ----------------------------------------------------------------------------- responses
 
-/// A response's id: the request's (a number here; the server echoes strings too), or
-/// `null` for a line the server could not read.
-#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+/// A request's id as a response echoes it: a number or a string (`null`, [`None`] in a
+/// [`ReplyHead`], for a line the server could not read). The agent's clients send
+/// non-negative integers ([`Id::Num`]); a server echoes any other number as it came.
+#[derive(Clone, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(untagged)]
 pub enum Id {
-    /// A numeric id.
+    /// A non-negative integer id.
     Num(u64),
     /// A string id.
     Str(String),
+    /// Any other number (negative, fractional).
+    Other(serde_json::Number),
 }
 
 /// What every response line has: its id, `ok`, and the error when `ok` is false. Read first
@@ -295,10 +646,93 @@ pub struct ReplyHead {
     pub error: Option<ErrorBody>,
 }
 
+/// A response line as a server writes it: `{"id":..,"ok":..,<the body's fields>}`, keys in
+/// this order. `A` is the type of a query's answers: [`AnswerWire`] to read them, or what
+/// a server encodes them from (the bundled server writes each answer straight from the
+/// engine's, in the same shape).
+#[derive(Debug, Serialize)]
+pub struct Response<A = AnswerWire> {
+    /// The request's id (`null` for a line without a readable one).
+    pub id: Option<Id>,
+    /// True on success.
+    pub ok: bool,
+    /// The op's fields, or the error.
+    #[serde(flatten)]
+    pub body: Body<A>,
+}
+
+impl<A: Serialize> Response<A> {
+    /// A success.
+    pub fn ok(id: Option<Id>, body: Body<A>) -> Self {
+        Response { id, ok: true, body }
+    }
+
+    /// A failure.
+    pub fn err(id: Option<Id>, error: ErrorBody) -> Self {
+        Response {
+            id,
+            ok: false,
+            body: Body::Error(ErrorReply { error }),
+        }
+    }
+
+    /// Appends the response as one line of JSON (no final newline) to `out`. An encoding
+    /// failure (not expected: every body is plain data) appends an `internal` error line.
+    pub fn write_line(&self, out: &mut Vec<u8>) {
+        let start = out.len();
+        if let Err(e) = serde_json::to_writer(&mut *out, self) {
+            out.truncate(start);
+            let mut msg = String::from("cannot encode response: ");
+            msg.push_str(&e.to_string());
+            let line = Response::<AnswerWire>::err(None, ErrorBody::new("internal", msg));
+            let _ = serde_json::to_writer(&mut *out, &line);
+        }
+    }
+
+    /// The response as one line of JSON, without the final newline.
+    pub fn to_line(&self) -> String {
+        let mut v = Vec::new();
+        self.write_line(&mut v);
+        String::from_utf8(v).unwrap_or_default()
+    }
+}
+
+/// The body of a response, one per op, or the error.
+#[derive(Debug, Serialize)]
+#[serde(untagged)]
+pub enum Body<A = AnswerWire> {
+    /// `load`.
+    Load(LoadResp),
+    /// `facts`.
+    Facts(FactsResp),
+    /// `query`.
+    Query(QueryResp<A>),
+    /// `cancel`.
+    Cancel(CancelResp),
+    /// `ping`.
+    Ping(PingResp),
+    /// `stats`.
+    Stats(StatsResp),
+    /// `shutdown`.
+    Shutdown(ShutdownResp),
+    /// `auth`.
+    Auth(AuthResp),
+    /// Any failure.
+    Error(ErrorReply),
+}
+
+/// `{"error":{...}}`, the body of a failure.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ErrorReply {
+    /// The error.
+    pub error: ErrorBody,
+}
+
 /// The error object (docs/protocol.md §5).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ErrorBody {
-    /// Machine-readable kind (`syntax_error`, `no_program`, `auth_failed`, ...).
+    /// Machine-readable kind (`bad_request`, `syntax_error`, `no_program`, `auth_failed`,
+    /// `too_large`, ...).
     pub kind: String,
     /// The predicate at fault, when there is one.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -311,10 +745,22 @@ pub struct ErrorBody {
     pub diagnostics: Vec<Diagnostic>,
 }
 
+impl ErrorBody {
+    /// An error of `kind` with `message`.
+    pub fn new(kind: &str, message: impl Into<String>) -> ErrorBody {
+        ErrorBody {
+            kind: kind.to_string(),
+            message: message.into(),
+            ..Default::default()
+        }
+    }
+}
+
 /// One diagnostic of a `load` or `facts`.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Diagnostic {
-    /// `syntax_error`, `undefined_predicate`, ...
+    /// `syntax_error`, `invalid_directive`, `undefined_predicate`, `unsupported`,
+    /// `existence_error`, `no_query`, `io_error`.
     #[serde(default)]
     pub kind: String,
     /// `error` or `warning`.
@@ -329,10 +775,10 @@ pub struct Diagnostic {
     /// Line, from 1.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub line: Option<u32>,
-    /// Column, from 1.
+    /// Column, from 1 (characters).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub column: Option<u32>,
-    /// The message.
+    /// The message (for syntax errors: the text after `Syntax error: `).
     #[serde(default)]
     pub message: String,
 }
@@ -349,9 +795,21 @@ impl Diagnostic {
     }
 }
 
-/// Compile statistics of a `load` (the client reads only the time).
+/// Compile statistics of a `load` (the agent reads only the time).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct LoadStats {
+    /// User clauses (rules and facts, the dynamic facts of the text included).
+    #[serde(default)]
+    pub rules: u64,
+    /// Generated dual clauses.
+    #[serde(default)]
+    pub duals: u64,
+    /// NMR sub-checks.
+    #[serde(default)]
+    pub checks: u64,
+    /// Predicates (both polarities).
+    #[serde(default)]
+    pub preds: u64,
     /// Reading and compiling, milliseconds.
     #[serde(default)]
     pub compile_ms: f64,
@@ -360,12 +818,21 @@ pub struct LoadStats {
 /// The body of a `load` response.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct LoadResp {
+    /// The program's name.
+    #[serde(default)]
+    pub name: String,
     /// Warnings of the load.
     #[serde(default)]
     pub warnings: Vec<Diagnostic>,
     /// Compile statistics.
     #[serde(default)]
     pub stats: LoadStats,
+    /// The dynamic predicates, as declared.
+    #[serde(default)]
+    pub dynamic: Vec<String>,
+    /// The fact version (0 after a load).
+    #[serde(default)]
+    pub version: u64,
 }
 
 /// The body of a `facts` response.
@@ -379,18 +846,93 @@ pub struct FactsResp {
     pub version: u64,
 }
 
-/// The body of a `query` response.
+/// The body of a `query` response; `A` is the type of an answer ([`Response`]).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct QueryResp {
+pub struct QueryResp<A = AnswerWire> {
     /// How the search ended (`complete` when absent).
     #[serde(default = "complete")]
     pub status: Status,
-    /// The answers found.
+    /// The answers found (with every status).
+    #[serde(default = "Vec::new")]
+    pub answers: Vec<A>,
+    /// The fact version the query saw.
     #[serde(default)]
-    pub answers: Vec<AnswerWire>,
+    pub version: u64,
+    /// Goal expansions of the whole query.
+    #[serde(default)]
+    pub steps: u64,
     /// Wall time of the query, milliseconds.
     #[serde(default)]
     pub ms: f64,
+    /// With `"format":"text"`: the command line's output for these answers.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub text: Option<String>,
+}
+
+/// The body of a `cancel` response.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct CancelResp {
+    /// The request cancelled.
+    pub target: Id,
+    /// True when it was running or queued (it answers `cancelled`); false when it had
+    /// finished or never existed.
+    pub cancelled: bool,
+}
+
+/// The body of a `ping` response.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct PingResp {
+    /// Always true.
+    pub pong: bool,
+    /// The id of the request being handled, if any.
+    #[serde(default)]
+    pub busy: Option<Id>,
+}
+
+/// One loaded program in `stats`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ProgramStats {
+    /// Its name.
+    pub name: String,
+    /// Its fact version.
+    pub version: u64,
+    /// Facts held by its dynamic predicates.
+    pub facts: u64,
+    /// Its compile statistics.
+    pub stats: LoadStats,
+    /// Queries answered on it.
+    pub queries: u64,
+}
+
+/// The body of a `stats` response.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct StatsResp {
+    /// Loaded programs, by name.
+    pub programs: Vec<ProgramStats>,
+    /// Requests received (all ops).
+    pub requests: u64,
+    /// Queries answered.
+    pub queries: u64,
+    /// Milliseconds since the server (or the connection) started.
+    pub uptime_ms: f64,
+    /// Resident set size now, KiB (`null` where unknown).
+    pub rss_kb: Option<u64>,
+    /// Peak resident set size, KiB (`null` where unknown).
+    pub peak_rss_kb: Option<u64>,
+}
+
+/// The body of a `shutdown` response.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct ShutdownResp {
+    /// Always true.
+    pub bye: bool,
+}
+
+/// The body of an `auth` response.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct AuthResp {
+    /// Always true (a refused token is an `auth_failed` error).
+    pub auth: bool,
 }
 
 fn complete() -> Status {
@@ -704,38 +1246,58 @@ mod tests {
             },
             Request::Load(LoadReq {
                 name: "slice".into(),
-                text: "p :- not q.\n".into(),
+                text: Some("p :- not q.\n".into()),
                 dynamic: Cow::Borrowed(&dynamic),
                 options: LoadOptions {
-                    forall: Forall::Prev,
+                    forall: Some(Forall::Prev),
+                    unknown: Some(Unknown::Error),
                 },
+                ..LoadReq::default()
+            }),
+            Request::Load(LoadReq {
+                files: Some(vec!["a.pl".into(), "b.pl".into()]),
+                ..LoadReq::default()
             }),
             Request::Facts(FactsReq {
                 name: "slice".into(),
                 replace: vec!["at/2".into()],
-                text: "at(d, \"w\").\n".into(),
+                text: Some("at(d, \"w\").\n".into()),
+                ..FactsReq::default()
+            }),
+            Request::Facts(FactsReq {
+                add: Some("at(e, w).".into()),
+                remove: Some("at(d, \"w\").".into()),
+                ..FactsReq::default()
             }),
             Request::Query(QueryReq {
                 name: "slice".into(),
-                query: "p(X)".into(),
+                query: Some("p(X)".into()),
                 max_answers: 1,
-                timeout_ms: 1000,
+                timeout_ms: Some(1000),
                 model: false,
                 tree: TreeOpt::Mid,
                 tree_format: Some(TreeFormat::Compact),
                 human: Some(true),
+                ..QueryReq::default()
             }),
             Request::Query(QueryReq {
                 name: "full".into(),
-                query: "q".into(),
+                query: Some("q".into()),
                 max_answers: 0,
-                timeout_ms: 5,
-                model: true,
-                tree: TreeOpt::Off,
-                tree_format: None,
-                human: None,
+                timeout_ms: Some(5),
+                max_steps: Some(100),
+                tree: TreeOpt::Long,
+                tree_format: Some(TreeFormat::Json),
+                nmr: false,
+                forall: Some(Forall::All),
+                format: Some(Format::Text),
+                ..QueryReq::default()
             }),
-            Request::Cancel { target: 3 },
+            Request::Query(QueryReq::default()),
+            Request::Cancel { target: Id::Num(3) },
+            Request::Cancel {
+                target: Id::Str("q7".into()),
+            },
             Request::Ping {},
             Request::Stats {},
             Request::Shutdown {},
@@ -749,6 +1311,10 @@ mod tests {
             assert!(line.ends_with("}\n") && !line[..line.len() - 1].contains('\n'));
             let back: Envelope = serde_json::from_str(&line).unwrap();
             assert_eq!(back, e, "{line}");
+            // the server's reader gives the same request and id
+            let p = parse_request(line.trim_end());
+            assert_eq!(p.id, Some(Id::Num(i as u64)), "{line}");
+            assert_eq!(p.req.as_ref(), Ok(&e.req), "{line}");
             ops.push(e.req.op());
         }
         ops.dedup();
@@ -765,7 +1331,118 @@ mod tests {
             serde_json::from_str::<TreeOpt>("true").unwrap(),
             TreeOpt::Mid
         );
+        assert_eq!(
+            serde_json::from_str::<TreeOpt>("null").unwrap(),
+            TreeOpt::Off
+        );
         assert!(serde_json::from_str::<TreeOpt>("\"tall\"").is_err());
+    }
+
+    #[test]
+    fn the_agents_requests_are_written_as_before() {
+        // the fields a client leaves at their defaults are not written: the reference
+        // driver refuses some of them
+        let q = Request::Query(QueryReq {
+            name: "slice".into(),
+            query: Some("p(A)".into()),
+            timeout_ms: Some(2000),
+            model: false,
+            tree: TreeOpt::Mid,
+            tree_format: Some(TreeFormat::Compact),
+            human: Some(false),
+            ..QueryReq::default()
+        });
+        assert_eq!(
+            request_line(3, &q),
+            "{\"id\":3,\"op\":\"query\",\"name\":\"slice\",\"query\":\"p(A)\",\"max_answers\":1,\
+             \"timeout_ms\":2000,\"model\":false,\"tree\":\"mid\",\"tree_format\":\"compact\",\
+             \"human\":false}\n"
+        );
+        let l = Request::Load(LoadReq {
+            name: "kb".into(),
+            text: Some("p.".into()),
+            options: LoadOptions {
+                forall: Some(Forall::Prev),
+                unknown: None,
+            },
+            ..LoadReq::default()
+        });
+        assert_eq!(
+            request_line(1, &l),
+            "{\"id\":1,\"op\":\"load\",\"name\":\"kb\",\"text\":\"p.\",\"dynamic\":[],\
+             \"options\":{\"forall\":\"prev\"}}\n"
+        );
+    }
+
+    #[test]
+    fn the_server_reads_defaults_and_refuses_bad_fields() {
+        let p = parse_request(r#"{"id":"a","op":"query","tree":"pos","max_answers":0}"#);
+        assert_eq!(p.id, Some(Id::Str("a".into())));
+        let Ok(Request::Query(q)) = p.req else {
+            panic!("{p:?}")
+        };
+        assert_eq!(q.name, DEFAULT_PROGRAM);
+        assert_eq!((q.tree, q.max_answers, q.query), (TreeOpt::Pos, 0, None));
+        assert!(q.model && q.nmr && q.human.is_none() && q.timeout_ms.is_none());
+        let p = parse_request(r#"{"id":-2.5,"op":"facts","name":null,"text":""}"#);
+        assert_eq!(p.id, Some(Id::Other(serde_json::Number::from_f64(-2.5).unwrap())));
+        let Ok(Request::Facts(f)) = p.req else {
+            panic!("{p:?}")
+        };
+        assert_eq!((f.name.as_ref(), f.text.as_deref()), ("kb", Some("")));
+        let p = parse_request(r#"{"id":1,"op":"load","options":{"unknown":"fail"}}"#);
+        let Ok(Request::Load(l)) = p.req else {
+            panic!("{p:?}")
+        };
+        assert_eq!(l.options.unknown, Some(Unknown::Silent));
+        assert_eq!((l.text, l.files), (None, None));
+
+        let err = |line: &str| {
+            let p = parse_request(line);
+            let e = p.req.expect_err(line);
+            (p.id, e.kind, e.message)
+        };
+        let (id, kind, msg) = err("{not json");
+        assert_eq!((id, kind.as_str()), (None, "bad_request"));
+        assert!(msg.starts_with("malformed JSON: "), "{msg}");
+        let (_, kind, msg) = err("[1,2]");
+        assert_eq!((kind.as_str(), msg.as_str()), ("bad_request", "a request must be a JSON object"));
+        let (id, _, msg) = err(r#"{"op":"ping"}"#);
+        assert_eq!((id, msg.as_str()), (None, "field `id`: missing (a number or a string)"));
+        let (id, _, msg) = err(r#"{"id":[1],"op":"ping"}"#);
+        assert_eq!((id, msg.as_str()), (None, "field `id`: expected a number or a string, got [1]"));
+        let (id, _, msg) = err(r#"{"id":4}"#);
+        assert_eq!((id, msg.as_str()), (Some(Id::Num(4)), "field `op`: missing"));
+        let (_, _, msg) = err(r#"{"id":4,"op":7}"#);
+        assert_eq!(msg, "field `op`: expected a string, got 7");
+        let (id, kind, msg) = err(r#"{"id":5,"op":"frobnicate"}"#);
+        assert_eq!((id, kind.as_str()), (Some(Id::Num(5)), "unknown_op"));
+        assert_eq!(
+            msg,
+            "unknown op `frobnicate` (expected load, facts, query, cancel, ping, stats or shutdown)"
+        );
+        for (line, field) in [
+            (r#"{"id":5,"op":"query","quer":"p"}"#, "`quer`"),
+            (r#"{"id":5,"op":"query","tree":7}"#, "field `tree`: expected false"),
+            (r#"{"id":5,"op":"query","format":"xml"}"#, "field `format`: expected \"json\" or \"text\", got \"xml\""),
+            (r#"{"id":5,"op":"query","tree_format":"svg"}"#, "field `tree_format`"),
+            (r#"{"id":5,"op":"query","forall":"some"}"#, "field `forall`"),
+            (r#"{"id":5,"op":"load","options":{"forall":1}}"#, "field `options.forall`"),
+            (r#"{"id":5,"op":"load","options":{"unknown":"loud"}}"#, "field `options.unknown`"),
+            (r#"{"id":5,"op":"load","options":{"speed":1}}"#, "`speed`"),
+            (r#"{"id":5,"op":"load","files":"a.pl"}"#, "invalid type"),
+            (r#"{"id":5,"op":"facts","replace":"p/1"}"#, "invalid type"),
+            (r#"{"id":5,"op":"cancel"}"#, "`target`"),
+            (r#"{"id":5,"op":"cancel","target":[1]}"#, "did not match"),
+            (r#"{"id":5,"op":"ping","x":1}"#, "`x`"),
+            (r#"{"id":5,"op":"auth"}"#, "`token`"),
+        ] {
+            let (id, kind, msg) = err(line);
+            assert_eq!((id, kind.as_str()), (Some(Id::Num(5)), "bad_request"), "{line}");
+            assert!(msg.contains(field), "{line}: {msg}");
+            let op = line.split("\"op\":\"").nth(1).unwrap().split('"').next().unwrap();
+            assert!(msg.starts_with(&format!("op `{op}`: ")), "{line}: {msg}");
+        }
     }
 
     #[test]
@@ -775,26 +1452,32 @@ mod tests {
             ok: true,
             error: None,
         });
+        let error = ErrorBody {
+            kind: "syntax_error".into(),
+            pred: Some("p/1".into()),
+            message: "bad".into(),
+            diagnostics: vec![Diagnostic {
+                kind: "syntax_error".into(),
+                severity: Some("error".into()),
+                pred: None,
+                file: Some("kb".into()),
+                line: Some(3),
+                column: Some(7),
+                message: "operator expected".into(),
+            }],
+        };
         round_trip(&ReplyHead {
             id: None,
             ok: false,
-            error: Some(ErrorBody {
-                kind: "syntax_error".into(),
-                pred: Some("p/1".into()),
-                message: "bad".into(),
-                diagnostics: vec![Diagnostic {
-                    kind: "syntax_error".into(),
-                    severity: Some("error".into()),
-                    pred: None,
-                    file: Some("kb".into()),
-                    line: Some(3),
-                    column: Some(7),
-                    message: "operator expected".into(),
-                }],
-            }),
+            error: Some(error.clone()),
         });
         round_trip(&ReplyHead {
             id: Some(Id::Str("c".into())),
+            ok: true,
+            error: None,
+        });
+        round_trip(&ReplyHead {
+            id: Some(Id::Other(serde_json::Number::from(-1))),
             ok: true,
             error: None,
         });
@@ -804,10 +1487,21 @@ mod tests {
             ..Default::default()
         };
         assert_eq!(w.warning_text(), "undefined_predicate member/2");
-        round_trip(&LoadResp {
+        let stats = LoadStats {
+            rules: 9,
+            duals: 35,
+            checks: 1,
+            preds: 29,
+            compile_ms: 1.5,
+        };
+        let load = LoadResp {
+            name: "slice".into(),
             warnings: vec![w],
-            stats: LoadStats { compile_ms: 1.5 },
-        });
+            stats,
+            dynamic: vec!["at/2".into()],
+            version: 0,
+        };
+        round_trip(&load);
         round_trip(&FactsResp {
             facts: 4,
             version: 9,
@@ -853,13 +1547,77 @@ mod tests {
                     tree_human: None,
                     steps: Some(12),
                 }],
+                version: 3,
+                steps: 40,
                 ms: 0.25,
+                text: (status == Status::Limit).then(|| "% Query\n?- p.\n".into()),
             });
         }
         // an absent status is `complete`
         let q: QueryResp = serde_json::from_str(r#"{"answers":[]}"#).unwrap();
         assert_eq!(q.status, Status::Complete);
         assert!(serde_json::from_str::<QueryResp>(r#"{"status":"exploded"}"#).is_err());
+        let cancel = CancelResp {
+            target: Id::Num(7),
+            cancelled: true,
+        };
+        round_trip(&cancel);
+        let ping = PingResp {
+            pong: true,
+            busy: Some(Id::Str("q".into())),
+        };
+        round_trip(&ping);
+        let stats_resp = StatsResp {
+            programs: vec![ProgramStats {
+                name: "kb".into(),
+                version: 2,
+                facts: 5,
+                stats,
+                queries: 3,
+            }],
+            requests: 10,
+            queries: 3,
+            uptime_ms: 12.5,
+            rss_kb: Some(5000),
+            peak_rss_kb: None,
+        };
+        round_trip(&stats_resp);
+        round_trip(&ShutdownResp { bye: true });
+        round_trip(&AuthResp { auth: true });
+        round_trip(&ErrorReply {
+            error: error.clone(),
+        });
+
+        // whole response lines: the head first, then the op's body, as the clients read
+        // them; keys in the fixed order
+        let lines: Vec<(Response, &str)> = vec![
+            (Response::ok(Some(Id::Num(1)), Body::Load(load.clone())), "{\"id\":1,\"ok\":true,\"name\":"),
+            (Response::ok(Some(Id::Num(2)), Body::Facts(FactsResp { facts: 1, version: 2 })), "{\"id\":2,\"ok\":true,\"facts\":1,\"version\":2}"),
+            (Response::ok(Some(Id::Num(3)), Body::Query(QueryResp { status: Status::Timeout, answers: vec![], version: 1, steps: 5, ms: 1.0, text: None })), "{\"id\":3,\"ok\":true,\"status\":\"timeout\",\"answers\":[],\"version\":1,\"steps\":5,\"ms\":1.0}"),
+            (Response::ok(Some(Id::Num(4)), Body::Cancel(cancel.clone())), "{\"id\":4,\"ok\":true,\"target\":7,\"cancelled\":true}"),
+            (Response::ok(Some(Id::Num(5)), Body::Ping(PingResp { pong: true, busy: None })), "{\"id\":5,\"ok\":true,\"pong\":true,\"busy\":null}"),
+            (Response::ok(Some(Id::Num(6)), Body::Stats(stats_resp.clone())), "{\"id\":6,\"ok\":true,\"programs\":[{\"name\":\"kb\""),
+            (Response::ok(Some(Id::Num(7)), Body::Shutdown(ShutdownResp { bye: true })), "{\"id\":7,\"ok\":true,\"bye\":true}"),
+            (Response::ok(None, Body::Auth(AuthResp { auth: true })), "{\"id\":null,\"ok\":true,\"auth\":true}"),
+            (Response::err(Some(Id::Num(9)), error.clone()), "{\"id\":9,\"ok\":false,\"error\":{\"kind\":\"syntax_error\",\"pred\":\"p/1\",\"message\":\"bad\",\"diagnostics\":[{\"kind\":\"syntax_error\",\"severity\":\"error\",\"file\":\"kb\",\"line\":3,\"column\":7,\"message\":\"operator expected\"}]}}"),
+        ];
+        for (r, prefix) in &lines {
+            let line = r.to_line();
+            assert!(line.starts_with(prefix), "{line}");
+            let head: ReplyHead = serde_json::from_str(&line).unwrap();
+            assert_eq!((&head.id, head.ok), (&r.id, r.ok), "{line}");
+            match &r.body {
+                Body::Load(b) => assert_eq!(&serde_json::from_str::<LoadResp>(&line).unwrap(), b),
+                Body::Facts(b) => assert_eq!(&serde_json::from_str::<FactsResp>(&line).unwrap(), b),
+                Body::Query(b) => assert_eq!(&serde_json::from_str::<QueryResp>(&line).unwrap(), b),
+                Body::Cancel(b) => assert_eq!(&serde_json::from_str::<CancelResp>(&line).unwrap(), b),
+                Body::Ping(b) => assert_eq!(&serde_json::from_str::<PingResp>(&line).unwrap(), b),
+                Body::Stats(b) => assert_eq!(&serde_json::from_str::<StatsResp>(&line).unwrap(), b),
+                Body::Shutdown(b) => assert_eq!(&serde_json::from_str::<ShutdownResp>(&line).unwrap(), b),
+                Body::Auth(b) => assert_eq!(&serde_json::from_str::<AuthResp>(&line).unwrap(), b),
+                Body::Error(b) => assert_eq!(head.error.as_ref(), Some(&b.error)),
+            }
+        }
     }
 
     #[test]

@@ -629,13 +629,14 @@ impl PipeReasoner {
     ) -> Result<Answers, CoreError> {
         let req = Request::Query(QueryReq {
             name: program.into(),
-            query: query.into(),
+            query: Some(query.into()),
             max_answers,
-            timeout_ms: millis(timeout),
+            timeout_ms: Some(millis(timeout)),
             model: with_models,
             tree: TreeOpt::Off,
             tree_format: None,
             human: None,
+            ..QueryReq::default()
         });
         let r = self.request(req, self.limits.query_deadline(timeout))?;
         let r: QueryResp = r.ok_body(&self.limits, "query")?;

@@ -130,9 +130,13 @@ impl Reply {
 pub(crate) fn load_req(p: &ProgramSpec) -> Request<'_> {
     Request::Load(LoadReq {
         name: Cow::Borrowed(&p.name),
-        text: Cow::Borrowed(&p.text),
+        text: Some(Cow::Borrowed(&p.text)),
+        files: None,
         dynamic: Cow::Borrowed(&p.dynamic),
-        options: LoadOptions { forall: p.forall },
+        options: LoadOptions {
+            forall: Some(p.forall),
+            unknown: None,
+        },
     })
 }
 
@@ -148,7 +152,8 @@ pub(crate) fn facts_req<'a>(
             .into_iter()
             .map(|p| Cow::Borrowed(p.as_str()))
             .collect(),
-        text: Cow::Owned(text),
+        text: Some(Cow::Owned(text)),
+        ..FactsReq::default()
     })
 }
 
@@ -161,7 +166,8 @@ pub(crate) fn facts_req_owned<'a>(
     Request::Facts(FactsReq {
         name: Cow::Owned(program.to_string()),
         replace: replace.into_iter().map(|p| Cow::Owned(p.clone())).collect(),
-        text: Cow::Owned(text),
+        text: Some(Cow::Owned(text)),
+        ..FactsReq::default()
     })
 }
 
@@ -170,13 +176,14 @@ pub(crate) fn facts_req_owned<'a>(
 pub(crate) fn agent_query<'a>(name: &'a str, query: &'a str, opts: &QueryOptions) -> Request<'a> {
     Request::Query(QueryReq {
         name: Cow::Borrowed(name),
-        query: Cow::Borrowed(query),
+        query: Some(Cow::Borrowed(query)),
         max_answers: 1,
-        timeout_ms: millis(opts.timeout),
+        timeout_ms: Some(millis(opts.timeout)),
         model: false,
         tree: TreeOpt::Mid,
         tree_format: Some(TreeFormat::Compact),
         human: Some(opts.human),
+        ..QueryReq::default()
     })
 }
 
@@ -240,16 +247,19 @@ mod tests {
             agent_query("kb", "p(A)", &opts),
             Request::Query(QueryReq {
                 name: "kb".into(),
-                query: "p(A)".into(),
+                query: Some("p(A)".into()),
                 max_answers: 0,
-                timeout_ms: 5000,
+                timeout_ms: Some(5000),
                 model: true,
                 tree: TreeOpt::Off,
                 tree_format: None,
                 human: None,
+                ..QueryReq::default()
             }),
             agent_query("nope", "p(A)", &opts),
-            Request::Cancel { target: 99 },
+            Request::Cancel {
+                target: Id::Num(99),
+            },
             Request::Ping {},
             Request::Stats {},
             Request::Shutdown {},
