@@ -85,27 +85,180 @@ pub struct Program {
     pub dynamic: Vec<(String, u32)>,
 }
 
-/// How to find included files.
-pub trait SourceLoader {
-    /// The text of `path`, or an error message.
-    fn load(&self, path: &Path) -> Result<String, String>;
+/// Largest file one `#include` may read through [`FsLoader`] (64 MiB).
+pub const MAX_INCLUDE_FILE_BYTES: u64 = 64 << 20;
+/// Largest number of bytes all the `#include`s of one program may read together through
+/// [`FsLoader`] (64 MiB). Each file is read once (see [`parse_program_with`]), so this
+/// bounds the whole expansion.
+pub const MAX_INCLUDE_TOTAL_BYTES: u64 = 64 << 20;
+
+/// Why an included file cannot be read (the message names the path).
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum IncludeError {
+    /// No file at the path.
+    #[error("{path} not found")]
+    NotFound {
+        /// The path tried.
+        path: String,
+    },
+    /// A directory.
+    #[error("{path} is a directory")]
+    IsDir {
+        /// The path.
+        path: String,
+    },
+    /// A device, a pipe, a socket: anything but a regular file.
+    #[error("{path} is not a regular file")]
+    NotRegular {
+        /// The path.
+        path: String,
+    },
+    /// Bytes that are not UTF-8.
+    #[error("{path} is not UTF-8 at byte {offset}")]
+    NotUtf8 {
+        /// The path.
+        path: String,
+        /// Offset of the first bad byte.
+        offset: usize,
+    },
+    /// Over the size bound.
+    #[error("{path} is too large: {size} bytes, over the bound of {limit} bytes")]
+    TooLarge {
+        /// The path.
+        path: String,
+        /// Its size (at least; a growing file is cut at the bound).
+        size: u64,
+        /// The bound.
+        limit: u64,
+    },
+    /// Another read error.
+    #[error("{path}: {message}")]
+    Io {
+        /// The path.
+        path: String,
+        /// The system's message.
+        message: String,
+    },
+    /// The loader reads no files.
+    #[error("{path}: not read (this server does not read its files)")]
+    Refused {
+        /// The path.
+        path: String,
+    },
 }
 
-/// Loads include files from the file system.
-pub struct FsLoader;
+/// How to find included files.
+pub trait SourceLoader {
+    /// The text of `path`, at most `max_bytes` bytes long.
+    ///
+    /// # Errors
+    /// [`IncludeError::NotFound`] when nothing is at `path` (the next candidate name is
+    /// tried), any other [`IncludeError`] when something is there that cannot be read.
+    fn load(&self, path: &Path, max_bytes: u64) -> Result<String, IncludeError>;
 
-impl SourceLoader for FsLoader {
-    fn load(&self, path: &Path) -> Result<String, String> {
-        std::fs::read_to_string(path).map_err(|e| e.to_string())
+    /// The most bytes all the includes of one program may read together.
+    fn max_total_bytes(&self) -> u64 {
+        MAX_INCLUDE_TOTAL_BYTES
+    }
+
+    /// Whether the loader reads the file system (so that the including files' real paths
+    /// are looked up, for cycles).
+    fn reads_files(&self) -> bool {
+        true
     }
 }
 
-/// A loader that finds nothing (for programs given as text without a file system).
+/// Loads include files from the file system, each at most [`MAX_INCLUDE_FILE_BYTES`] and
+/// all of them together at most [`MAX_INCLUDE_TOTAL_BYTES`].
+pub struct FsLoader;
+
+impl SourceLoader for FsLoader {
+    fn load(&self, path: &Path, max_bytes: u64) -> Result<String, IncludeError> {
+        read_source(path, max_bytes.min(MAX_INCLUDE_FILE_BYTES))
+    }
+}
+
+/// Loads include files from the file system with explicit bounds (the server's, derived
+/// from its memory bound of a request).
+#[derive(Clone, Copy, Debug)]
+pub struct BoundedFs {
+    /// Largest file.
+    pub max_file_bytes: u64,
+    /// All the includes of one program together.
+    pub max_total_bytes: u64,
+}
+
+impl SourceLoader for BoundedFs {
+    fn load(&self, path: &Path, max_bytes: u64) -> Result<String, IncludeError> {
+        read_source(path, max_bytes.min(self.max_file_bytes))
+    }
+    fn max_total_bytes(&self) -> u64 {
+        self.max_total_bytes
+    }
+}
+
+/// Reads the regular file `path` as UTF-8, at most `limit` bytes: a directory, a device, a
+/// file over the bound or a text that is not UTF-8 is an error that says so, and at most
+/// `limit + 1` bytes are read whatever the file is.
+pub fn read_source(path: &Path, limit: u64) -> Result<String, IncludeError> {
+    use std::io::Read;
+    let shown = || path.display().to_string();
+    let io = |e: std::io::Error| match e.kind() {
+        std::io::ErrorKind::NotFound => IncludeError::NotFound { path: shown() },
+        _ => IncludeError::Io {
+            path: shown(),
+            message: e.to_string(),
+        },
+    };
+    let meta = std::fs::metadata(path).map_err(io)?;
+    if meta.is_dir() {
+        return Err(IncludeError::IsDir { path: shown() });
+    }
+    if !meta.is_file() {
+        return Err(IncludeError::NotRegular { path: shown() });
+    }
+    if meta.len() > limit {
+        return Err(IncludeError::TooLarge {
+            path: shown(),
+            size: meta.len(),
+            limit,
+        });
+    }
+    let f = std::fs::File::open(path).map_err(io)?;
+    // the file may have changed since: check what is opened, and read at most the bound
+    let meta = f.metadata().map_err(io)?;
+    if !meta.is_file() {
+        return Err(IncludeError::NotRegular { path: shown() });
+    }
+    let mut bytes = Vec::with_capacity(usize::try_from(meta.len().min(limit)).unwrap_or(0));
+    f.take(limit.saturating_add(1))
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > limit {
+        return Err(IncludeError::TooLarge {
+            path: shown(),
+            size: bytes.len() as u64,
+            limit,
+        });
+    }
+    String::from_utf8(bytes).map_err(|e| IncludeError::NotUtf8 {
+        path: shown(),
+        offset: e.utf8_error().valid_up_to(),
+    })
+}
+
+/// A loader that reads nothing (for programs given as text without a file system): every
+/// `#include` is an error saying so.
 pub struct NoFiles;
 
 impl SourceLoader for NoFiles {
-    fn load(&self, path: &Path) -> Result<String, String> {
-        Err(format!("{} does not exist", path.display()))
+    fn load(&self, path: &Path, _max_bytes: u64) -> Result<String, IncludeError> {
+        Err(IncludeError::Refused {
+            path: path.display().to_string(),
+        })
+    }
+    fn reads_files(&self) -> bool {
+        false
     }
 }
 
@@ -118,6 +271,14 @@ pub fn parse_program(name: &str, src: &str) -> (Program, Vec<Diagnostic>) {
 }
 
 /// Like [`parse_program`] with an explicit include loader.
+///
+/// `#include(F)` reads `F` (then `F.asp`... in the order `F.asp`, `F.pl`, `F`) relative to
+/// the directory of the including file (for a text without a file, such as a server's
+/// `load` text, the current directory). Only regular UTF-8 files are read, each within the
+/// loader's bound and all of them together within [`SourceLoader::max_total_bytes`]. A file
+/// that is already being read further up the include chain is an error naming the cycle;
+/// a file already included elsewhere is not read again, so that no include graph expands
+/// more than once per file.
 pub fn parse_program_with(
     name: &str,
     src: &str,
@@ -131,7 +292,17 @@ pub fn parse_program_with(
         diags: Vec::new(),
         loader,
         depth: 0,
+        stack: Vec::new(),
+        seen: Vec::new(),
+        budget: loader.max_total_bytes(),
     };
+    if loader.reads_files()
+        && let Ok(real) = std::fs::canonicalize(name)
+        && real.is_file()
+    {
+        b.stack.push(real.clone());
+        b.seen.push(real);
+    }
     b.text(name, src);
     // report in source order (syntax errors are found before the clauses are processed)
     let mut diags = b.diags;
@@ -185,6 +356,9 @@ pub(crate) fn fact_rule(rc: ReadClause) -> Option<Rule> {
         diags: Vec::new(),
         loader: &NoFiles,
         depth: 0,
+        stack: Vec::new(),
+        seen: Vec::new(),
+        budget: 0,
     };
     b.clause("", rc);
     let p = b.prog;
@@ -207,6 +381,12 @@ struct Builder<'a> {
     diags: Vec<Diagnostic>,
     loader: &'a dyn SourceLoader,
     depth: u32,
+    /// The real paths of the files being read, outermost first (the include chain).
+    stack: Vec<PathBuf>,
+    /// The real paths of every file read so far.
+    seen: Vec<PathBuf>,
+    /// Bytes the includes may still read.
+    budget: u64,
 }
 
 impl Builder<'_> {
@@ -459,20 +639,87 @@ impl Builder<'_> {
         } else {
             base.join(target)
         };
+        let mut tried = Vec::new();
         for ext in [".asp", ".pl", ""] {
-            let p = PathBuf::from(format!("{}{ext}", cand.display()));
-            if let Ok(text) = self.loader.load(&p) {
-                let name = p.display().to_string();
-                self.depth += 1;
-                self.text(&name, &text);
-                self.depth -= 1;
-                return;
+            let mut p = cand.clone().into_os_string();
+            p.push(ext);
+            let p = PathBuf::from(p);
+            let real = if self.loader.reads_files() {
+                match std::fs::canonicalize(&p) {
+                    Ok(r) => Some(r),
+                    Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+                        tried.push(p.display().to_string());
+                        continue;
+                    }
+                    Err(_) => None,
+                }
+            } else {
+                None
+            };
+            if let Some(r) = &real {
+                if let Some(at) = self.stack.iter().position(|s| s == r) {
+                    let chain: Vec<String> = self.stack[at..]
+                        .iter()
+                        .chain(std::iter::once(r))
+                        .map(|s| s.display().to_string())
+                        .collect();
+                    return self.err(
+                        DiagKind::Io,
+                        pos,
+                        format!(
+                            "s(CASP): include file {target} is already being read: include cycle {}",
+                            chain.join(" -> ")
+                        ),
+                    );
+                }
+                if self.seen.contains(r) {
+                    // read once: a second include adds nothing (and cannot expand a graph)
+                    return;
+                }
+            }
+            match self.loader.load(&p, self.budget) {
+                Ok(text) => {
+                    self.budget = self.budget.saturating_sub(text.len() as u64);
+                    let name = p.display().to_string();
+                    if let Some(r) = real {
+                        self.seen.push(r.clone());
+                        self.stack.push(r);
+                    }
+                    self.depth += 1;
+                    self.text(&name, &text);
+                    self.depth -= 1;
+                    if self.loader.reads_files() {
+                        self.stack.pop();
+                    }
+                    return;
+                }
+                Err(IncludeError::NotFound { path }) => tried.push(path),
+                Err(IncludeError::TooLarge { path, size, limit }) if limit == self.budget => {
+                    return self.err(
+                        DiagKind::Io,
+                        pos,
+                        format!(
+                            "s(CASP): include file {path} is too large: {size} bytes, over the \
+                             {limit} bytes the includes of this program may still read"
+                        ),
+                    );
+                }
+                Err(e) => {
+                    return self.err(
+                        DiagKind::Io,
+                        pos,
+                        format!("s(CASP): include file {e}"),
+                    );
+                }
             }
         }
         self.err(
             DiagKind::Io,
             pos,
-            format!("s(CASP): include file {target} does not exist"),
+            format!(
+                "s(CASP): include file {target} not found (tried {})",
+                tried.join(", ")
+            ),
         );
     }
 
