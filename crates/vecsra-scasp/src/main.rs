@@ -51,7 +51,16 @@ fn main() -> ExitCode {
 }
 
 fn run(args: &[String]) -> anyhow::Result<ExitCode> {
-    let opts: CliOptions = match cli::parse_args(args) {
+    // the server's own flags first (`server::limits`), the command line's after
+    let mut args = args.to_vec();
+    let server_flags = match vecsra_scasp::server::limits::take_flags(&mut args) {
+        Ok(f) => f,
+        Err(e) => {
+            eprintln!("{e}");
+            return Ok(ExitCode::from(1));
+        }
+    };
+    let opts: CliOptions = match cli::parse_args(&args) {
         Ok(o) => o,
         Err(e) => {
             eprintln!("{}", e.0);
@@ -59,7 +68,7 @@ fn run(args: &[String]) -> anyhow::Result<ExitCode> {
         }
     };
     if opts.help {
-        print!("{}", cli::USAGE);
+        print!("{}\n{}", cli::USAGE, vecsra_scasp::server::limits::USAGE);
         return Ok(ExitCode::SUCCESS);
     }
     if opts.version {
@@ -72,11 +81,11 @@ fn run(args: &[String]) -> anyhow::Result<ExitCode> {
     }
     if let Some(addr) = &opts.listen {
         // The same protocol over TCP, one session per connection (issue 9; server::tcp).
-        return listen(addr, &opts);
+        return listen(addr, &opts, &server_flags);
     }
     if opts.server {
         // JSON-lines protocol on stdin/stdout (docs/scasp-engine.md §5.6; owned by the server module)
-        vecsra_scasp::server::serve_stdio()?;
+        vecsra_scasp::server::serve_stdio_with(&server_flags)?;
         return Ok(ExitCode::SUCCESS);
     }
     if opts.files.is_empty() {
@@ -147,9 +156,17 @@ fn run(args: &[String]) -> anyhow::Result<ExitCode> {
 }
 
 /// `--listen ADDR:PORT`: binds, prints `listening on ADDR` on stderr, serves forever.
-fn listen(addr: &str, o: &CliOptions) -> anyhow::Result<ExitCode> {
+fn listen(
+    addr: &str,
+    o: &CliOptions,
+    flags: &vecsra_scasp::server::ServerFlags,
+) -> anyhow::Result<ExitCode> {
     use vecsra_scasp::server::tcp::{TcpOptions, TcpServer, Token};
     let mut t = TcpOptions::new(addr);
+    t.memory = flags.memory();
+    if let Some(q) = flags.queue {
+        t.max_queue = q;
+    }
     if let Some(f) = &o.token_file {
         t.token = Some(Token::from_file(std::path::Path::new(f))?);
     }

@@ -270,7 +270,7 @@ fn a_server_without_file_access() {
         r["error"]["message"]
             .as_str()
             .unwrap()
-            .contains("does not exist"),
+            .contains("not read (this server does not read its files)"),
         "{r}"
     );
 }

@@ -10,10 +10,12 @@
 //! protocol's integers `{"type":"int",...}` (docs/scasp-engine.md §4.5 last paragraph), written straight into
 //! the response line when it is sent.
 
+use super::limits::{MemoryGuard, MemoryLimits, mib};
 use super::transport::{Ctx, Service, shutdown_body};
 use super::wire::{
-    AnswerOut, Body, DiagOut, ErrorBody, FactsReq, FactsResp, LoadReq, LoadResp, LoadStats,
-    ProgramStats, QueryReq, QueryResp, Request, StatsResp, Status, TreeOpt,
+    AnswerOut, Body, CancelResp, Diagnostic as DiagOut, ErrorBody, FactsReq,
+    FactsResp, Format, Forall, LoadReq, LoadResp, LoadStats, PingResp, ProgramStats, QueryReq,
+    QueryResp, Request, StatsResp, Status, TreeFormat, TreeOpt, Unknown,
 };
 use crate::compile::code::{CompiledProgram, QueryTpl};
 use crate::compile::compile_query;
@@ -23,17 +25,16 @@ use crate::justify::{OwnedAnswer, build_answer};
 use crate::output::model::Names;
 use crate::output::tree::TreeMode;
 use crate::output::{human, model, tree, write};
-use crate::program::{FsLoader, NoFiles, SourceLoader, parse_query};
+use crate::program::{BoundedFs, NoFiles, SourceLoader, parse_query, read_source};
 use crate::solve::{ForallAlgo, Limits, Machine, MachineOptions, Stop};
 use crate::syntax::ast::VarId;
 use rustc_hash::FxHashMap;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-/// Default heap cap of a query, in cells (16 bytes each): 16 Mi cells = 256 MiB.
+/// Default heap cap of a query, in cells (16 bytes each): 16 Mi cells = 256 MiB (at most a
+/// quarter of the request bound, `server::limits`).
 pub const DEFAULT_MAX_CELLS: usize = 16 << 20;
-/// Name used when a request has no `name`.
-pub const DEFAULT_PROGRAM: &str = "kb";
 const QUERY_CACHE: usize = 256;
 /// Answers of one query whose freeing waits until its response is written (the rest are
 /// freed at once, so that a query with many answers does not hold them all).
@@ -61,6 +62,9 @@ struct CompiledOn {
 type QueryCache = FxHashMap<Option<String>, [Option<CachedQuery>; 2]>;
 
 struct Entry {
+    /// The estimated size of the program (`server::limits`), counted against the
+    /// connection's bound while it is held.
+    bytes: u64,
     prog: DynProgram,
     forall: ForallAlgo,
     stats: LoadStats,
@@ -92,6 +96,11 @@ impl Entry {
 #[derive(Default)]
 pub struct EngineService {
     programs: Vec<(String, Entry)>,
+    /// The memory bounds of a request and of this session (`server::limits`).
+    limits: MemoryLimits,
+    /// The process's bound and the watchdog of running queries (none: only the request and
+    /// session bounds hold).
+    guard: Option<Arc<MemoryGuard>>,
     queries: u64,
     /// No file-system access: `load` with `files` and `#include` are refused (network
     /// clients, `server::tcp`).
@@ -120,11 +129,14 @@ pub fn diag_out(d: &Diagnostic) -> DiagOut {
     };
     DiagOut {
         kind: kind.to_string(),
-        severity: if d.severity == Severity::Error {
-            "error"
-        } else {
-            "warning"
-        },
+        severity: Some(
+            if d.severity == Severity::Error {
+                "error"
+            } else {
+                "warning"
+            }
+            .to_string(),
+        ),
         pred,
         file: d.pos.as_ref().map(|p| p.file.to_string()),
         line: d.pos.as_ref().map(|p| p.line),
@@ -154,16 +166,16 @@ fn diags_error(diags: &[Diagnostic], default_kind: &str) -> ErrorBody {
     }
 }
 
-fn forall_of(s: Option<&str>, field: &str) -> Result<Option<ForallAlgo>, ErrorBody> {
-    match s {
-        None => Ok(None),
-        Some("all") => Ok(Some(ForallAlgo::All)),
-        Some("prev") => Ok(Some(ForallAlgo::Prev)),
-        Some(o) => Err(ErrorBody::new(
-            "bad_request",
-            format!("field `{field}`: expected \"all\" or \"prev\", got {o:?}"),
-        )),
-    }
+fn forall_of(f: Option<Forall>) -> Option<ForallAlgo> {
+    f.map(|f| match f {
+        Forall::All => ForallAlgo::All,
+        Forall::Prev => ForallAlgo::Prev,
+    })
+}
+
+/// The error of a request past a memory bound.
+fn memory_error(message: String) -> ErrorBody {
+    ErrorBody::new("memory_limit", message)
 }
 
 fn tree_mode(t: TreeOpt) -> Option<TreeMode> {
@@ -182,8 +194,8 @@ impl EngineService {
     }
 
     /// A server state that never reads the server's files: `load` takes only `text`, and
-    /// an `#include` in it is reported as a missing file (for clients on a network, who
-    /// must not read the server's file system).
+    /// an `#include` in it is an error saying so (for clients on a network, who must not
+    /// read the server's file system).
     pub fn without_files() -> EngineService {
         EngineService {
             no_files: true,
@@ -191,13 +203,77 @@ impl EngineService {
         }
     }
 
+    /// This state with the memory bounds `limits` and, when given, the process's `guard`
+    /// (`server::limits`).
+    pub fn with_limits(
+        mut self,
+        limits: MemoryLimits,
+        guard: Option<Arc<MemoryGuard>>,
+    ) -> EngineService {
+        self.limits = limits;
+        self.guard = guard;
+        self
+    }
+
+    /// The estimated size of the programs this session holds, bytes.
+    pub fn held_bytes(&self) -> u64 {
+        self.programs.iter().map(|(_, e)| e.bytes).sum()
+    }
+
+    /// Checks that `text_bytes` more bytes of text (`what`: the request and field) fit the
+    /// request, session and process bounds; `replacing`: the held program the text replaces.
+    fn admit_text(
+        &self,
+        what: &str,
+        text_bytes: u64,
+        replacing: Option<&str>,
+    ) -> Result<u64, ErrorBody> {
+        let l = &self.limits;
+        let est = MemoryLimits::load_estimate(text_bytes);
+        if est > l.request {
+            return Err(memory_error(format!(
+                "{what}: {text_bytes} bytes of text need about {} once compiled, over the \
+                 bound of one request, {} (--max-request-bytes; at most {} bytes of text)",
+                mib(est),
+                mib(l.request),
+                l.max_text_bytes()
+            )));
+        }
+        let held: u64 = self
+            .programs
+            .iter()
+            .filter(|(n, _)| Some(n.as_str()) != replacing)
+            .map(|(_, e)| e.bytes)
+            .sum();
+        if held.saturating_add(est) > l.connection {
+            return Err(memory_error(format!(
+                "{what}: about {} more beside the {} of programs this connection holds is \
+                 over its bound of {} (--max-connection-bytes)",
+                mib(est),
+                mib(held),
+                mib(l.connection)
+            )));
+        }
+        if let Some(g) = &self.guard
+            && let Err(rss) = g.admit(est)
+        {
+            return Err(memory_error(format!(
+                "{what}: about {} more beside the server's {} resident is over its bound of \
+                 {} (--max-memory-bytes); try again later",
+                mib(est),
+                mib(rss),
+                mib(l.total)
+            )));
+        }
+        Ok(est)
+    }
+
     /// [`EngineService::entry`] and the list of compiled queries to free after the
     /// response.
     fn entry_and_retired(
         &mut self,
-        name: &Option<String>,
+        name: &str,
     ) -> Result<(&mut Entry, &mut Vec<CompiledOn>), ErrorBody> {
-        let name = name.as_deref().unwrap_or(DEFAULT_PROGRAM);
         let EngineService {
             programs, retired, ..
         } = self;
@@ -210,8 +286,7 @@ impl EngineService {
         }
     }
 
-    fn entry(&mut self, name: &Option<String>) -> Result<&mut Entry, ErrorBody> {
-        let name = name.as_deref().unwrap_or(DEFAULT_PROGRAM);
+    fn entry(&mut self, name: &str) -> Result<&mut Entry, ErrorBody> {
         self.programs
             .iter_mut()
             .find(|(n, _)| n == name)
@@ -221,27 +296,19 @@ impl EngineService {
             })
     }
 
-    fn load(&mut self, r: LoadReq) -> Result<Body, ErrorBody> {
-        let name = r
-            .name
-            .clone()
-            .unwrap_or_else(|| DEFAULT_PROGRAM.to_string());
-        let unknown = match r.options.unknown.as_deref() {
-            None | Some("warning") => UnknownPolicy::Warning,
-            Some("error") => UnknownPolicy::Error,
-            Some("silent") | Some("fail") => UnknownPolicy::Silent,
-            Some(o) => {
-                return Err(ErrorBody::new(
-                    "bad_request",
-                    format!(
-                        "field `options.unknown`: expected \"warning\", \"error\" or \"silent\", got {o:?}"
-                    ),
-                ));
-            }
+    fn load(&mut self, r: LoadReq<'static>) -> Result<Body, ErrorBody> {
+        let name = r.name.into_owned();
+        let unknown = match r.options.unknown {
+            None | Some(Unknown::Warning) => UnknownPolicy::Warning,
+            Some(Unknown::Error) => UnknownPolicy::Error,
+            Some(Unknown::Silent) => UnknownPolicy::Silent,
         };
-        let forall = forall_of(r.options.forall.as_deref(), "options.forall")?.unwrap_or_default();
-        let sources: Vec<(String, String)> = match (r.text, r.files) {
-            (Some(t), None) => vec![(name.clone(), t)],
+        let forall = forall_of(r.options.forall).unwrap_or_default();
+        let (sources, est): (Vec<(String, String)>, u64) = match (r.text, r.files) {
+            (Some(t), None) => {
+                let est = self.admit_text("field `text`", t.len() as u64, Some(&name))?;
+                (vec![(name.clone(), t.into_owned())], est)
+            }
             (None, Some(_)) if self.no_files => {
                 return Err(ErrorBody::new(
                     "bad_request",
@@ -249,22 +316,31 @@ impl EngineService {
                 ));
             }
             (None, Some(files)) if !files.is_empty() => {
+                // sizes first: nothing is read past the bound
+                let mut total = 0u64;
+                for f in &files {
+                    total = total
+                        .saturating_add(std::fs::metadata(f).map_or(0, |m| m.len()));
+                }
+                let est = self.admit_text("field `files`", total, Some(&name))?;
                 let mut v = Vec::new();
+                let mut left = self.limits.max_text_bytes();
                 for f in files {
-                    match std::fs::read_to_string(&f) {
-                        Ok(t) => v.push((f, t)),
+                    match read_source(std::path::Path::new(&f), left) {
+                        Ok(t) => {
+                            left = left.saturating_sub(t.len() as u64);
+                            v.push((f, t));
+                        }
                         Err(e) => {
                             return Err(ErrorBody {
                                 kind: "io_error".into(),
-                                message: format!(
-                                    "ERROR: s(CASP): Input file {f} does not exist ({e})"
-                                ),
+                                message: format!("ERROR: s(CASP): Input file {e}"),
                                 ..Default::default()
                             });
                         }
                     }
                 }
-                v
+                (v, est)
             }
             (Some(_), Some(_)) => {
                 return Err(ErrorBody::new(
@@ -279,28 +355,37 @@ impl EngineService {
                 ));
             }
         };
-        let loader: &dyn SourceLoader = if self.no_files { &NoFiles } else { &FsLoader };
+        // the includes may bring what the request bound leaves
+        let text_bytes: u64 = sources.iter().map(|s| s.1.len() as u64).sum();
+        let fs = BoundedFs {
+            max_file_bytes: crate::program::MAX_INCLUDE_FILE_BYTES,
+            max_total_bytes: self.limits.max_text_bytes().saturating_sub(text_bytes),
+        };
+        let loader: &dyn SourceLoader = if self.no_files { &NoFiles } else { &fs };
         let t0 = Instant::now();
-        let (prog, warnings) = DynProgram::load_sources(&sources, &r.dynamic, unknown, loader)
+        let dynamic: Vec<String> = r.dynamic.into_owned();
+        let (prog, warnings) = DynProgram::load_sources(&sources, &dynamic, unknown, loader)
             .map_err(|d| diags_error(&d, "load_error"))?;
+        drop(sources);
         let mut prog = prog;
         let snap = prog.snapshot();
         let c = counts(&snap.program);
         let stats = LoadStats {
-            rules: c.rules,
-            duals: c.duals,
-            checks: c.checks,
-            preds: c.preds,
+            rules: c.rules as u64,
+            duals: c.duals as u64,
+            checks: c.checks as u64,
+            preds: c.preds as u64,
             compile_ms: dur_ms(t0.elapsed()),
         };
         let resp = LoadResp {
             name: name.clone(),
             warnings: warnings.iter().map(diag_out).collect(),
-            stats: stats.clone(),
+            stats,
             dynamic: prog.dynamic(),
             version: prog.version(),
         };
         let entry = Entry {
+            bytes: est,
             prog,
             forall,
             stats,
@@ -314,7 +399,16 @@ impl EngineService {
         Ok(Body::Load(resp))
     }
 
-    fn facts(&mut self, r: FactsReq) -> Result<Body, ErrorBody> {
+    fn facts(&mut self, r: FactsReq<'static>) -> Result<Body, ErrorBody> {
+        let new_bytes = [&r.text, &r.add]
+            .iter()
+            .map(|t| t.as_ref().map_or(0, |t| t.len() as u64))
+            .sum();
+        if self.entry(&r.name).is_ok() {
+            // the facts a change brings are bounded as a load's text (not counted in the
+            // session's programs: a replacement frees what it replaces)
+            self.admit_text("op `facts`", new_bytes, Some(&r.name))?;
+        }
         let e = self.entry(&r.name)?;
         if r.replace.is_empty() && r.add.is_none() && r.remove.is_none() {
             if r.text.is_some() {
@@ -328,10 +422,11 @@ impl EngineService {
                 "fields `replace`, `add`, `remove`: give at least one",
             ));
         }
+        let replace: Vec<String> = r.replace.iter().map(|p| p.to_string()).collect();
         let n = e
             .prog
             .change_facts(
-                &r.replace,
+                &replace,
                 r.text.as_deref(),
                 r.add.as_deref(),
                 r.remove.as_deref(),
@@ -350,34 +445,33 @@ impl EngineService {
                 FactsError::Text(d) => diags_error(&d, "facts_error"),
             })?;
         let version = e.prog.version();
-        self.stale = Some(r.name.unwrap_or_else(|| DEFAULT_PROGRAM.to_string()));
-        Ok(Body::Facts(FactsResp { facts: n, version }))
+        self.stale = Some(r.name.into_owned());
+        Ok(Body::Facts(FactsResp {
+            facts: n as u64,
+            version,
+        }))
     }
 
-    fn query(&mut self, q: QueryReq, ctx: &Ctx<'_>) -> Result<Body, ErrorBody> {
+    fn query(&mut self, q: QueryReq<'static>, ctx: &Ctx<'_>) -> Result<Body, ErrorBody> {
         let start = Instant::now();
         let deadline = q.timeout_ms.map(|ms| start + Duration::from_millis(ms));
-        let forall_req = forall_of(q.forall.as_deref(), "forall")?;
-        let text_format = match q.format.as_deref() {
-            None | Some("json") => false,
-            Some("text") => true,
-            Some(o) => {
-                return Err(ErrorBody::new(
-                    "bad_request",
-                    format!("field `format`: expected \"json\" or \"text\", got {o:?}"),
-                ));
-            }
-        };
-        let compact = match q.tree_format.as_deref() {
-            None | Some("json") => false,
-            Some("compact") => true,
-            Some(o) => {
-                return Err(ErrorBody::new(
-                    "bad_request",
-                    format!("field `tree_format`: expected \"json\" or \"compact\", got {o:?}"),
-                ));
-            }
-        };
+        let forall_req = forall_of(q.forall);
+        let text_format = q.format == Some(Format::Text);
+        let compact = q.tree_format == Some(TreeFormat::Compact);
+        let human_text = q.human.unwrap_or(false);
+        if let Some(g) = &self.guard
+            && let Err(rss) = g.admit(0)
+        {
+            return Err(memory_error(format!(
+                "op `query`: the server's {} resident is over its bound of {} \
+                 (--max-memory-bytes); try again later",
+                mib(rss),
+                mib(self.limits.total)
+            )));
+        }
+        let max_cells = self.limits.max_cells(DEFAULT_MAX_CELLS);
+        let max_answer_bytes = self.limits.max_answer_bytes();
+        let watching = self.guard.as_ref().map(|g| g.watch(ctx.cancel.clone()));
         let (e, retired) = self.entry_and_retired(&q.name)?;
         let snap = e.fresh_snapshot(retired);
         let (prog, qt, old) = compiled_query(e, &snap, q.query.as_deref(), q.nmr)?;
@@ -389,14 +483,14 @@ impl EngineService {
             max_steps: q.max_steps,
             deadline,
             cancel: Some(ctx.cancel.clone()),
-            max_cells: Some(DEFAULT_MAX_CELLS),
+            max_cells: Some(max_cells),
             max_depth: None,
         };
         let mode = tree_mode(q.tree);
         let mut answers = Vec::new();
         let mut text = text_format.then(|| {
             let var = |v: VarId| query_var_name(&qt, v).unwrap_or_else(|| "_".into());
-            if q.human {
+            if human_text {
                 format!("{}\n", human::query_text(&prog, &qt))
             } else {
                 format!("% Query\n{}\n", write::format_query(&qt.literals, &var))
@@ -416,6 +510,7 @@ impl EngineService {
             };
             let mut m = Machine::new(prog.clone(), qt.clone(), opts);
             let mut last_steps = 0;
+            let mut answer_bytes = 0usize;
             let mut t_prev = Instant::now();
             loop {
                 let stop = m.next_answer();
@@ -435,7 +530,12 @@ impl EngineService {
                         break;
                     }
                     Stop::Cancelled => {
-                        status = Status::Cancelled;
+                        // stopped by the memory watchdog: a limit, not the client's cancel
+                        status = if watching.as_ref().is_some_and(|w| w.tripped()) {
+                            Status::Limit
+                        } else {
+                            Status::Cancelled
+                        };
                         break;
                     }
                 }
@@ -445,16 +545,23 @@ impl EngineService {
                 let ms = dur_ms(now - t_prev);
                 t_prev = now;
                 if let Some(t) = text.as_mut() {
-                    cli_answer_text(t, &prog, &a, n, ms / 1e3, mode, q.human);
+                    cli_answer_text(t, &prog, &a, n, ms / 1e3, mode, human_text);
                 }
                 let out = encode_answer(&prog, a, n, &q, mode, compact, m.steps - last_steps, ms);
                 last_steps = m.steps;
-                answers.push(out.to_raw());
+                let raw = out.to_raw();
+                answer_bytes += raw.get().len() + text.as_ref().map_or(0, String::len);
+                answers.push(raw);
                 if self.spent.len() < SPENT_KEPT {
                     self.spent.push(out);
                 }
                 if q.max_answers != 0 && n >= q.max_answers {
                     status = Status::Complete;
+                    break;
+                }
+                if answer_bytes > max_answer_bytes {
+                    // the response would pass the request's bound: the answers so far
+                    status = Status::Limit;
                     break;
                 }
             }
@@ -478,8 +585,8 @@ impl EngineService {
                 .map(|(n, e)| ProgramStats {
                     name: n.clone(),
                     version: e.prog.version(),
-                    facts: e.prog.fact_count(),
-                    stats: e.stats.clone(),
+                    facts: e.prog.fact_count() as u64,
+                    stats: e.stats,
                     queries: e.queries,
                 })
                 .collect(),
@@ -575,14 +682,14 @@ fn encode_answer(
     prog: &CompiledProgram,
     a: OwnedAnswer,
     n: u64,
-    q: &QueryReq,
+    q: &QueryReq<'_>,
     mode: Option<TreeMode>,
     compact: bool,
     steps: u64,
     ms: f64,
 ) -> AnswerOut {
     let mut out = AnswerOut::new(n, a, q.model, mode.map(|m| (m, compact)), steps, ms);
-    if q.human {
+    if q.human == Some(true) {
         out.human = Some(human::answer_text(
             prog,
             &out.answer,
@@ -659,7 +766,7 @@ impl Service for EngineService {
         }
     }
 
-    fn handle(&mut self, req: Request, ctx: &Ctx<'_>) -> Result<Body, ErrorBody> {
+    fn handle(&mut self, req: Request<'static>, ctx: &Ctx<'_>) -> Result<Body, ErrorBody> {
         // (for callers that never call `after_response`)
         self.spent.clear();
         self.retired.clear();
@@ -667,18 +774,19 @@ impl Service for EngineService {
         match req {
             Request::Load(r) => self.load(r),
             Request::Facts(r) => self.facts(r),
-            Request::Query(q) => self.query(*q, ctx),
-            Request::Stats => Ok(self.stats(ctx)),
-            Request::Shutdown => Ok(shutdown_body()),
+            Request::Query(q) => self.query(q, ctx),
+            Request::Stats {} => Ok(self.stats(ctx)),
+            Request::Shutdown {} => Ok(shutdown_body()),
             // answered by the transport; kept total for direct callers
-            Request::Ping => Ok(Body::Ping(super::wire::PingResp {
+            Request::Ping {} => Ok(Body::Ping(PingResp {
                 pong: true,
                 busy: None,
             })),
-            Request::Cancel(c) => Ok(Body::Cancel(super::wire::CancelResp {
-                target: c.target,
+            Request::Cancel { target } => Ok(Body::Cancel(CancelResp {
+                target,
                 cancelled: false,
             })),
+            Request::Auth { .. } => Err(super::wire::unknown_op("auth")),
         }
     }
 }

@@ -2,9 +2,10 @@
 //!
 //! A long-lived engine for the agent: it loads rule bases once, swaps their dynamic facts
 //! every control cycle and answers queries with limits, over stdin/stdout. This module is a
-//! thin layer over the library: [`wire`] has the protocol types, [`transport`] the threads
-//! (reader, queue, out-of-band `ping`/`cancel`), [`handler`] the engine calls, and
-//! [`crate::dynamic`] the versioned fact tables.
+//! thin layer over the library: [`wire`] has the protocol types (those of `vecsra_proto`, the
+//! one set the clients use too), [`transport`] the threads (reader, bounded queue,
+//! out-of-band `ping`/`cancel`), [`handler`] the engine calls, [`limits`] the memory bounds,
+//! and [`crate::dynamic`] the versioned fact tables.
 //!
 //! # Protocol
 //!
@@ -130,11 +131,13 @@
 
 pub mod encode;
 pub mod handler;
+pub mod limits;
 pub mod tcp;
 pub mod transport;
 pub mod wire;
 
 pub use handler::EngineService;
+pub use limits::{MemoryGuard, MemoryLimits, ServerFlags};
 pub use transport::{Ctx, MAX_LINE, ServeOptions, Service, serve_with, serve_with_options};
 
 /// The environment variable of mimalloc's transparent-huge-pages option. When it is not
@@ -168,9 +171,48 @@ where
     serve_with(&mut svc, input, output)
 }
 
-/// Serves the protocol on stdin/stdout until `shutdown` or the end of input (what
-/// `vecsra-scasp --server` runs; `vecsra-cli engine --server` can call it too).
+/// Serves the protocol on stdin/stdout until `shutdown` or the end of input, with the
+/// default bounds (`vecsra-cli engine --server` runs it).
 pub fn serve_stdio() -> std::io::Result<()> {
+    serve_stdio_with(&ServerFlags::default())
+}
+
+/// Serves the protocol on stdin/stdout until `shutdown`, the end of input or a client that
+/// is gone (what `vecsra-scasp --server` runs), within the memory bounds of `flags`
+/// (`server::limits`): one session, whose requests may read the server's files (`load` with
+/// `files`, `#include`): its client is the local process that started it.
+pub fn serve_stdio_with(flags: &ServerFlags) -> std::io::Result<()> {
+    let memory = flags.memory();
     let input = std::io::BufReader::with_capacity(1 << 16, std::io::stdin());
-    serve(input, std::io::stdout())
+    let mut svc = EngineService::new().with_limits(memory, Some(MemoryGuard::new(memory)));
+    let opts = ServeOptions {
+        max_line: memory.max_line(MAX_LINE),
+        max_queue: flags.queue.unwrap_or(transport::DEFAULT_MAX_QUEUE),
+        max_queue_bytes: usize::try_from(memory.connection)
+            .unwrap_or(usize::MAX)
+            .min(transport::DEFAULT_MAX_QUEUE_BYTES),
+        output_gone: Some(stdout_gone),
+        ..ServeOptions::default()
+    };
+    serve_with_options(&mut svc, input, std::io::stdout(), &opts)
+}
+
+/// True when the reader of this process's stdout is gone (a pipe whose read end is closed,
+/// a socket the peer shut down): `poll` reports an error or a hang-up on it.
+fn stdout_gone() -> bool {
+    #[cfg(unix)]
+    {
+        let mut p = libc::pollfd {
+            fd: 1,
+            events: 0,
+            revents: 0,
+        };
+        // SAFETY: one valid pollfd, no timeout; poll only reads and writes `p`.
+        let n = unsafe { libc::poll(&mut p, 1, 0) };
+        n == 1 && (p.revents & (libc::POLLERR | libc::POLLHUP | libc::POLLNVAL)) != 0
+    }
+    #[cfg(not(unix))]
+    {
+        false
+    }
 }

@@ -42,10 +42,14 @@
 //! messages are the framed JSON lines of docs/scasp-engine.md §5.6.
 
 use super::EngineService;
-use super::transport::{Ctx, ServeOptions, Service, serve_with_options};
-use super::wire::{Body, ErrorBody, Request, Response};
+use super::limits::{MemoryGuard, MemoryLimits};
+use super::transport::{
+    Activity, Ctx, DEFAULT_MAX_QUEUE, DEFAULT_MAX_QUEUE_BYTES, MAX_LINE_CAP, ServeOptions,
+    Service, serve_with_options,
+};
+use super::wire::{AuthResp, Body, ErrorBody, Id, Request, Response};
 use serde_json::Value;
-use std::collections::{HashMap, HashSet};
+use std::collections::{HashMap, HashSet, VecDeque};
 use std::io::{self, BufRead, BufReader, Read, Write};
 use std::net::{Shutdown, SocketAddr, TcpListener, TcpStream, ToSocketAddrs};
 use std::path::Path;
@@ -65,11 +69,13 @@ pub const DEFAULT_MAX_CONNECTIONS: usize = 32;
 pub const MAX_PROGRAMS_PER_CONNECTION: usize = 16;
 /// Shortest accepted token, in bytes.
 pub const MIN_TOKEN_BYTES: usize = 16;
-/// Time a connection has to present its token.
-const AUTH_TIMEOUT: Duration = Duration::from_secs(10);
-/// Stack of a connection thread: like the `vecsra-scasp` binary's worker, reading and
-/// printing deep (bounded) terms need more than the default; only touched pages count.
-const CONNECTION_STACK_BYTES: usize = 1 << 30;
+/// Default time a connection has, from its accept, to present its token (or, without a
+/// token, its first line).
+pub const DEFAULT_AUTH_TIMEOUT: Duration = Duration::from_secs(10);
+/// Stack of a connection thread. The recursive walks over terms grow their stack on the
+/// heap when it runs low (`crate::stack`), so this only sets where they start doing so;
+/// small, so that hundreds of connections do not reserve gigabytes of address space.
+pub const CONNECTION_STACK_BYTES: usize = 16 << 20;
 
 /// Why the TCP server cannot start (or a token cannot be read).
 #[derive(Debug, thiserror::Error)]
@@ -196,8 +202,17 @@ pub struct TcpOptions {
     pub max_program_bytes: usize,
     /// How long a connection may stay silent while none of its requests runs.
     pub idle_timeout: Duration,
-    /// Connections served at once.
+    /// Connections served at once (sessions, after their first line); as many more may
+    /// be waiting to present their first line, the one waiting longest being closed when
+    /// one more arrives.
     pub max_connections: usize,
+    /// Time from a connection's accept to its first line (the token): absolute, however
+    /// the bytes trickle in.
+    pub auth_timeout: Duration,
+    /// The memory bounds (`server::limits`): per request, per connection, in total.
+    pub memory: MemoryLimits,
+    /// Requests that may wait behind a connection's running one.
+    pub max_queue: usize,
     /// Log connections on stderr.
     pub log: bool,
 }
@@ -212,18 +227,34 @@ impl TcpOptions {
             max_program_bytes: DEFAULT_MAX_PROGRAM_BYTES,
             idle_timeout: DEFAULT_IDLE_TIMEOUT,
             max_connections: DEFAULT_MAX_CONNECTIONS,
+            auth_timeout: DEFAULT_AUTH_TIMEOUT,
+            memory: MemoryLimits::default(),
+            max_queue: DEFAULT_MAX_QUEUE,
             log: true,
         }
+    }
+
+    /// The line bound in effect: `max_line_bytes`, at most [`MAX_LINE_CAP`] and the request
+    /// bound (so that any value, even `u64::MAX`, is sane).
+    pub fn line_bound(&self) -> usize {
+        self.memory
+            .max_line(self.max_line_bytes.clamp(1, MAX_LINE_CAP))
     }
 }
 
 struct Shared {
     opts: TcpOptions,
+    /// Sessions being served (connections past their first line).
     active: AtomicUsize,
     stop: AtomicBool,
     next_conn: AtomicU64,
     /// Open connections (to close them on [`TcpServerHandle::stop`]).
     conns: Mutex<HashMap<u64, TcpStream>>,
+    /// Connections waiting for their first line, oldest first, with the flag that says
+    /// they were closed to make room.
+    pending: Mutex<VecDeque<(u64, TcpStream, Arc<AtomicBool>)>>,
+    /// The process's memory bound, shared by every connection.
+    memory: Arc<MemoryGuard>,
 }
 
 impl Shared {
@@ -265,6 +296,7 @@ impl TcpServer {
     /// # Errors
     /// A bad address, a non-loopback address without a token, or a failed bind.
     pub fn bind(opts: TcpOptions) -> Result<TcpServer, TcpError> {
+        let opts_memory = opts.memory;
         let addrs = resolve(&opts.addr)?;
         if opts.token.is_none() && addrs.iter().any(|a| !a.ip().is_loopback()) {
             return Err(TcpError::TokenRequired { addr: opts.addr });
@@ -286,6 +318,8 @@ impl TcpServer {
                 stop: AtomicBool::new(false),
                 next_conn: AtomicU64::new(1),
                 conns: Mutex::new(HashMap::new()),
+                pending: Mutex::new(VecDeque::new()),
+                memory: MemoryGuard::new(opts_memory),
             }),
         })
     }
@@ -394,50 +428,108 @@ fn accept_loop(listener: &TcpListener, sh: &Arc<Shared>) {
                 sh.opts.max_connections
             );
             // A small thread, so that a slow client cannot hold up the accept loop.
-            let _ = std::thread::Builder::new()
+            let refuser = std::thread::Builder::new()
                 .stack_size(64 << 10)
-                .spawn(move || refuse(&stream, Value::Null, "busy", &msg));
+                .spawn(move || refuse(&stream, None, "busy", &msg));
+            if let Err(e) = refuser {
+                sh.log(format_args!("cannot start a thread to refuse {peer}: {e}"));
+            }
             continue;
         }
-        sh.log(format_args!("{peer}: connected"));
-        sh.active.fetch_add(1, Ordering::SeqCst);
         let id = sh.next_conn.fetch_add(1, Ordering::SeqCst);
-        if let Ok(c) = stream.try_clone() {
-            lock(&sh.conns).insert(id, c);
+        let evicted = Arc::new(AtomicBool::new(false));
+        let (Ok(c1), Ok(c2)) = (stream.try_clone(), stream.try_clone()) else {
+            sh.log(format_args!("{peer}: cannot clone the socket"));
+            refuse_now(&stream, "busy", "the server cannot serve this connection now");
+            continue;
+        };
+        {
+            // at most `max_connections` connections wait for their first line: one more
+            // closes the one waiting longest (a slow or silent peer), so that waiting
+            // peers cannot lock out a client that presents its token at once
+            let mut p = lock(&sh.pending);
+            while p.len() >= sh.opts.max_connections.max(1) {
+                let Some((_, s, flag)) = p.pop_front() else {
+                    break;
+                };
+                flag.store(true, Ordering::SeqCst);
+                let _ = s.shutdown(Shutdown::Read);
+            }
+            p.push_back((id, c1, evicted.clone()));
         }
+        lock(&sh.conns).insert(id, c2);
         let sh2 = sh.clone();
         let spawned = std::thread::Builder::new()
             .name(format!("scasp-tcp-{id}"))
             .stack_size(CONNECTION_STACK_BYTES)
             .spawn(move || {
-                let _guard = ConnGuard { sh: &sh2, id };
-                let why = serve_connection(&stream, &sh2);
+                let mut guard = ConnGuard {
+                    sh: &sh2,
+                    id,
+                    session: false,
+                };
+                let why = serve_connection(&stream, &sh2, &evicted, &mut guard);
                 sh2.log(format_args!("{peer}: closed ({why})"));
             });
         if let Err(e) = spawned {
             sh.log(format_args!("cannot start a connection thread: {e}"));
-            lock(&sh.conns).remove(&id);
-            sh.active.fetch_sub(1, Ordering::SeqCst);
+            lock(&sh.pending).retain(|(i, _, _)| *i != id);
+            if let Some(s) = lock(&sh.conns).remove(&id) {
+                refuse_now(
+                    &s,
+                    "busy",
+                    &format!("the server cannot start a thread for this connection ({e}); try again later"),
+                );
+            }
         }
     }
 }
 
-/// Decrements the connection count however the connection thread ends.
+/// Writes one error line from the accept loop without waiting for a slow peer, and closes.
+fn refuse_now(stream: &TcpStream, kind: &str, message: &str) {
+    let mut line = Response::err(None, ErrorBody::new(kind, message)).to_line();
+    line.push('\n');
+    let _ = stream.set_write_timeout(Some(Duration::from_millis(200)));
+    let mut w = stream;
+    let _ = w.write_all(line.as_bytes()).and_then(|_| w.flush());
+    let _ = stream.shutdown(Shutdown::Both);
+}
+
+/// Takes a connection out of the waiting ones and counts it as a session; false when the
+/// sessions are at their bound.
+fn enter_session(sh: &Shared, guard: &mut ConnGuard<'_>) -> bool {
+    lock(&sh.pending).retain(|(i, _, _)| *i != guard.id);
+    let admitted = sh
+        .active
+        .fetch_update(Ordering::SeqCst, Ordering::SeqCst, |n| {
+            (n < sh.opts.max_connections).then_some(n + 1)
+        })
+        .is_ok();
+    guard.session = admitted;
+    admitted
+}
+
+/// Undoes the bookkeeping of a connection however its thread ends.
 struct ConnGuard<'a> {
     sh: &'a Shared,
     id: u64,
+    /// Counted in [`Shared::active`].
+    session: bool,
 }
 
 impl Drop for ConnGuard<'_> {
     fn drop(&mut self) {
         lock(&self.sh.conns).remove(&self.id);
-        self.sh.active.fetch_sub(1, Ordering::SeqCst);
+        lock(&self.sh.pending).retain(|(i, _, _)| *i != self.id);
+        if self.session {
+            self.sh.active.fetch_sub(1, Ordering::SeqCst);
+        }
     }
 }
 
 /// Writes one error line, half-closes, and drains what the client still sends (briefly), so
 /// that the error line reaches it instead of being lost to a reset.
-fn refuse(stream: &TcpStream, id: Value, kind: &str, message: &str) {
+fn refuse(stream: &TcpStream, id: Option<Id>, kind: &str, message: &str) {
     let mut line = Response::err(id, ErrorBody::new(kind, message)).to_line();
     line.push('\n');
     let _ = stream.set_write_timeout(Some(Duration::from_secs(2)));
@@ -457,20 +549,9 @@ fn refuse(stream: &TcpStream, id: Value, kind: &str, message: &str) {
     let _ = stream.shutdown(Shutdown::Both);
 }
 
-/// When the connection last did something, and whether a request is running.
-struct Activity {
-    running: AtomicUsize,
-    last: Mutex<Instant>,
-}
-
-impl Activity {
-    fn touch(&self) {
-        *lock(&self.last) = Instant::now();
-    }
-}
-
-/// The socket's read side with the idle rule: a read timeout only counts while no request
-/// runs and the last activity (a byte read, a request finished) is older than the timeout.
+/// The socket's read side with the idle rule: while no request of the connection runs, a
+/// read must come within `idle` of the last complete request ([`Activity`]): an absolute
+/// deadline that bytes which do not complete a line cannot move.
 struct IdleReader {
     stream: TcpStream,
     act: Arc<Activity>,
@@ -481,33 +562,31 @@ struct IdleReader {
 impl Read for IdleReader {
     fn read(&mut self, buf: &mut [u8]) -> io::Result<usize> {
         loop {
-            match self.stream.read(buf) {
-                Ok(n) => {
-                    if n > 0 {
-                        self.act.touch();
+            let wait = if self.act.running() {
+                self.idle
+            } else {
+                match self.idle.checked_sub(self.act.since()) {
+                    Some(left) if !left.is_zero() => left,
+                    _ => {
+                        self.timed_out.store(true, Ordering::SeqCst);
+                        return Err(io::Error::new(
+                            io::ErrorKind::TimedOut,
+                            "no complete request in time",
+                        ));
                     }
-                    return Ok(n);
                 }
-                Err(e) if e.kind() == io::ErrorKind::Interrupted => continue,
+            };
+            self.stream
+                .set_read_timeout(Some(wait.max(Duration::from_millis(1))))?;
+            match self.stream.read(buf) {
+                Ok(n) => return Ok(n),
                 Err(e)
                     if matches!(
                         e.kind(),
-                        io::ErrorKind::WouldBlock | io::ErrorKind::TimedOut
-                    ) =>
-                {
-                    let since = lock(&self.act.last).elapsed();
-                    if self.act.running.load(Ordering::SeqCst) > 0 {
-                        self.stream.set_read_timeout(Some(self.idle))?;
-                        continue;
-                    }
-                    if since < self.idle {
-                        let left = (self.idle - since).max(Duration::from_millis(1));
-                        self.stream.set_read_timeout(Some(left))?;
-                        continue;
-                    }
-                    self.timed_out.store(true, Ordering::SeqCst);
-                    return Err(e);
-                }
+                        io::ErrorKind::Interrupted
+                            | io::ErrorKind::WouldBlock
+                            | io::ErrorKind::TimedOut
+                    ) => {}
                 Err(e) => return Err(e),
             }
         }
@@ -531,17 +610,15 @@ impl Write for ConnWriter {
     }
 }
 
-/// The connection's service: the engine's [`EngineService`] behind the size bounds, with
-/// activity tracking for the idle rule.
+/// The connection's service: the engine's [`EngineService`] behind the size bounds.
 struct Guarded {
     inner: EngineService,
     max_program: usize,
     names: HashSet<String>,
-    act: Arc<Activity>,
 }
 
 impl Guarded {
-    fn check(&self, req: &Request) -> Result<(), ErrorBody> {
+    fn check(&self, req: &Request<'_>) -> Result<(), ErrorBody> {
         let too_large = |field: &str, len: usize| {
             ErrorBody::new(
                 "too_large",
@@ -554,11 +631,11 @@ impl Guarded {
         };
         match req {
             Request::Load(l) => {
-                let len = l.text.as_ref().map_or(0, String::len);
+                let len = l.text.as_ref().map_or(0, |t| t.len());
                 if len > self.max_program {
                     return Err(too_large("text", len));
                 }
-                let name = l.name.as_deref().unwrap_or(super::handler::DEFAULT_PROGRAM);
+                let name: &str = &l.name;
                 if !self.names.contains(name) && self.names.len() >= MAX_PROGRAMS_PER_CONNECTION {
                     return Err(ErrorBody::new(
                         "too_large",
@@ -571,7 +648,7 @@ impl Guarded {
             }
             Request::Facts(f) => {
                 for (field, t) in [("text", &f.text), ("add", &f.add), ("remove", &f.remove)] {
-                    let len = t.as_ref().map_or(0, String::len);
+                    let len = t.as_ref().map_or(0, |t| t.len());
                     if len > self.max_program {
                         return Err(too_large(field, len));
                     }
@@ -584,22 +661,15 @@ impl Guarded {
 }
 
 impl Service for Guarded {
-    fn handle(&mut self, req: Request, ctx: &Ctx<'_>) -> Result<Body, ErrorBody> {
-        self.act.running.fetch_add(1, Ordering::SeqCst);
+    fn handle(&mut self, req: Request<'static>, ctx: &Ctx<'_>) -> Result<Body, ErrorBody> {
         let load_name = match &req {
-            Request::Load(l) => Some(
-                l.name
-                    .clone()
-                    .unwrap_or_else(|| super::handler::DEFAULT_PROGRAM.to_string()),
-            ),
+            Request::Load(l) => Some(l.name.to_string()),
             _ => None,
         };
         let r = self.check(&req).and_then(|()| self.inner.handle(req, ctx));
         if let (Ok(_), Some(n)) = (&r, load_name) {
             self.names.insert(n);
         }
-        self.act.touch();
-        self.act.running.fetch_sub(1, Ordering::SeqCst);
         r
     }
 
@@ -613,10 +683,13 @@ impl Service for Guarded {
 }
 
 /// Reads the first line (at most `max` bytes, without its newline). `None` at end of input
-/// or on a read error; `Some(Err(len))` for a line over the bound.
+/// or on a read error; `Some(Err(()))` for a line over the bound.
 fn first_line<R: BufRead>(r: &mut R, max: usize) -> Option<Result<Vec<u8>, ()>> {
     let mut buf = Vec::new();
-    let n = r.take(max as u64 + 1).read_until(b'\n', &mut buf).ok()?;
+    let n = r
+        .take((max as u64).saturating_add(1))
+        .read_until(b'\n', &mut buf)
+        .ok()?;
     if n == 0 {
         return None;
     }
@@ -636,7 +709,7 @@ fn first_line<R: BufRead>(r: &mut R, max: usize) -> Option<Result<Vec<u8>, ()>> 
 /// What a first line is.
 enum Hello {
     /// `{"op":"auth",...}` with its id and token.
-    Auth(Value, Option<String>),
+    Auth(Option<Id>, Option<String>),
     /// Anything else.
     Other,
 }
@@ -648,31 +721,32 @@ fn hello(line: &[u8]) -> Hello {
     if m.get("op").and_then(Value::as_str) != Some("auth") {
         return Hello::Other;
     }
-    let id = m.get("id").cloned().unwrap_or(Value::Null);
+    let id = m
+        .get("id")
+        .cloned()
+        .and_then(|v| serde_json::from_value::<Id>(v).ok());
     let token = m.get("token").and_then(Value::as_str).map(str::to_string);
     Hello::Auth(id, token)
 }
 
 /// Serves one connection to its end; returns why it ended (for the log).
-fn serve_connection(stream: &TcpStream, sh: &Shared) -> &'static str {
+fn serve_connection(
+    stream: &TcpStream,
+    sh: &Shared,
+    evicted: &AtomicBool,
+    guard: &mut ConnGuard<'_>,
+) -> &'static str {
     let opts = &sh.opts;
+    let max_line = opts.line_bound();
     let _ = stream.set_nodelay(true);
     let (Ok(rs), Ok(ws)) = (stream.try_clone(), stream.try_clone()) else {
         return "cannot clone the socket";
     };
-    let act = Arc::new(Activity {
-        running: AtomicUsize::new(0),
-        last: Mutex::new(Instant::now()),
-    });
+    // the first line's deadline counts from the accept
+    let act = Activity::new();
     let timed_out = Arc::new(AtomicBool::new(false));
-    let first_timeout = if opts.token.is_some() {
-        opts.idle_timeout.min(AUTH_TIMEOUT)
-    } else {
-        opts.idle_timeout
-    };
-    if rs.set_read_timeout(Some(first_timeout)).is_err()
-        || ws.set_write_timeout(Some(opts.idle_timeout)).is_err()
-    {
+    let first_timeout = opts.idle_timeout.min(opts.auth_timeout);
+    if ws.set_write_timeout(Some(opts.idle_timeout)).is_err() {
         return "cannot set socket timeouts";
     }
     let mut reader = BufReader::with_capacity(
@@ -685,6 +759,8 @@ fn serve_connection(stream: &TcpStream, sh: &Shared) -> &'static str {
         },
     );
     let mut writer = ConnWriter { stream: ws };
+    let evicted_msg = "closed: more connections are waiting to present their first line \
+                       than --max-connections, and this one waited longest";
 
     // The handshake: the first line, if it is (or must be) `auth`.
     let mut replay: Vec<u8> = Vec::new();
@@ -692,20 +768,40 @@ fn serve_connection(stream: &TcpStream, sh: &Shared) -> &'static str {
         || reader
             .fill_buf()
             .is_ok_and(|b| b.iter().find(|c| !c.is_ascii_whitespace()) == Some(&b'{'));
+    if evicted.load(Ordering::SeqCst) {
+        refuse(stream, None, "busy", evicted_msg);
+        return "closed to make room";
+    }
     if timed_out.load(Ordering::SeqCst) {
-        let msg = format!(
-            "no request for {} ms: closing the connection (--idle-timeout-ms)",
-            opts.idle_timeout.as_millis()
-        );
-        refuse(stream, Value::Null, "idle_timeout", &msg);
-        return "idle timeout";
+        let (kind, msg) = if opts.token.is_some() {
+            (
+                "auth_failed",
+                "no token presented in time: the first line must be \
+                 {\"op\":\"auth\",\"token\":\"...\"}"
+                    .to_string(),
+            )
+        } else {
+            (
+                "idle_timeout",
+                format!(
+                    "no request for {} ms: closing the connection (--idle-timeout-ms)",
+                    first_timeout.as_millis()
+                ),
+            )
+        };
+        refuse(stream, None, kind, &msg);
+        return "no first line in time";
     }
     if looks_json {
-        let line = match first_line(&mut reader, opts.max_line_bytes) {
+        let line = match first_line(&mut reader, max_line) {
+            None if evicted.load(Ordering::SeqCst) => {
+                refuse(stream, None, "busy", evicted_msg);
+                return "closed to make room";
+            }
             None if timed_out.load(Ordering::SeqCst) => {
                 refuse(
                     stream,
-                    Value::Null,
+                    None,
                     "auth_failed",
                     "no token presented in time: the first line must be \
                      {\"op\":\"auth\",\"token\":\"...\"}",
@@ -716,7 +812,7 @@ fn serve_connection(stream: &TcpStream, sh: &Shared) -> &'static str {
             Some(Err(())) if opts.token.is_some() => {
                 refuse(
                     stream,
-                    Value::Null,
+                    None,
                     "auth_failed",
                     "this server requires a token: the first line must be \
                      {\"op\":\"auth\",\"token\":\"...\"} (got an over-long line)",
@@ -724,13 +820,13 @@ fn serve_connection(stream: &TcpStream, sh: &Shared) -> &'static str {
                 return "refused: over-long first line";
             }
             Some(Err(())) => {
+                if !enter_session(sh, guard) {
+                    return refuse_busy(stream, sh);
+                }
                 // No token needed: answer it as the transport answers any over-long line.
                 let mut l = Response::err(
-                    Value::Null,
-                    ErrorBody::new(
-                        "bad_request",
-                        format!("line longer than {} bytes", opts.max_line_bytes),
-                    ),
+                    None,
+                    ErrorBody::new("bad_request", format!("line longer than {max_line} bytes")),
                 )
                 .to_line();
                 l.push('\n');
@@ -759,7 +855,11 @@ fn serve_connection(stream: &TcpStream, sh: &Shared) -> &'static str {
                     refuse(stream, id, "auth_failed", msg);
                     return "refused: wrong or missing token";
                 }
-                let mut l = serde_json::json!({"id": id, "ok": true, "auth": true}).to_string();
+                if !guard.session && !enter_session(sh, guard) {
+                    return refuse_busy(stream, sh);
+                }
+                let mut l =
+                    Response::ok(id, Body::Auth(AuthResp { auth: true })).to_line();
                 l.push('\n');
                 if writer.write_all(l.as_bytes()).is_err() {
                     return "write failed";
@@ -768,7 +868,7 @@ fn serve_connection(stream: &TcpStream, sh: &Shared) -> &'static str {
             (Hello::Other, Some(_)) => {
                 refuse(
                     stream,
-                    Value::Null,
+                    None,
                     "auth_failed",
                     "this server requires a token: the first line must be \
                      {\"op\":\"auth\",\"token\":\"...\"}",
@@ -781,33 +881,37 @@ fn serve_connection(stream: &TcpStream, sh: &Shared) -> &'static str {
             }
         }
     }
+    if !guard.session && !enter_session(sh, guard) {
+        return refuse_busy(stream, sh);
+    }
     // Authenticated (or no token needed): the ordinary protocol, one session.
     act.touch();
-    {
-        let r = reader.get_mut();
-        r.idle = opts.idle_timeout;
-        if r.stream.set_read_timeout(Some(opts.idle_timeout)).is_err() {
-            return "cannot set socket timeouts";
-        }
-    }
+    reader.get_mut().idle = opts.idle_timeout;
     let mut svc = Guarded {
-        inner: EngineService::without_files(),
+        inner: EngineService::without_files()
+            .with_limits(opts.memory, Some(sh.memory.clone())),
         max_program: opts.max_program_bytes,
         names: HashSet::new(),
-        act,
     };
     let so = ServeOptions {
-        max_line: opts.max_line_bytes,
+        max_line,
         cancel_on_eof: true,
+        max_queue: opts.max_queue,
+        max_queue_bytes: usize::try_from(opts.memory.connection)
+            .unwrap_or(usize::MAX)
+            .min(DEFAULT_MAX_QUEUE_BYTES),
+        output_gone: None,
+        activity: Some(act),
     };
     let input = io::Cursor::new(replay).chain(reader);
     let res = serve_with_options(&mut svc, input, &mut writer, &so);
+    drop(svc);
     if timed_out.load(Ordering::SeqCst) {
         let msg = format!(
             "no request for {} ms: closing the connection (--idle-timeout-ms)",
             opts.idle_timeout.as_millis()
         );
-        refuse(stream, Value::Null, "idle_timeout", &msg);
+        refuse(stream, None, "idle_timeout", &msg);
         return "idle timeout";
     }
     let _ = stream.shutdown(Shutdown::Both);
@@ -815,6 +919,16 @@ fn serve_connection(stream: &TcpStream, sh: &Shared) -> &'static str {
         Ok(()) => "end of input or shutdown",
         Err(_) => "server error",
     }
+}
+
+/// Refuses a connection past `--max-connections` sessions.
+fn refuse_busy(stream: &TcpStream, sh: &Shared) -> &'static str {
+    let msg = format!(
+        "the server already serves {} connections (--max-connections); try again later",
+        sh.opts.max_connections
+    );
+    refuse(stream, None, "busy", &msg);
+    "refused (busy)"
 }
 
 fn skip_line<R: BufRead>(r: &mut R) {
