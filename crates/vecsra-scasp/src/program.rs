@@ -984,4 +984,100 @@ mod tests {
         assert_eq!(d.len(), 1);
         assert_eq!(d[0].message, "sCASP: invalid directive foo");
     }
+
+    /// A fresh directory for one test's files.
+    fn scratch(name: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!("vecsra-include-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).unwrap();
+        d
+    }
+
+    fn read(path: &Path) -> (Program, Vec<Diagnostic>) {
+        let text = std::fs::read_to_string(path).unwrap();
+        parse_program_with(&path.display().to_string(), &text, &FsLoader)
+    }
+
+    fn errors(d: &[Diagnostic]) -> Vec<String> {
+        d.iter().filter(|d| d.is_error()).map(|d| d.message.clone()).collect()
+    }
+
+    #[test]
+    fn includes_resolve_against_the_including_file_once_each() {
+        let d = scratch("graph");
+        std::fs::create_dir_all(d.join("sub")).unwrap();
+        // a -> sub/b -> c (relative to sub/), a -> sub/c directly too: c is read once
+        std::fs::write(d.join("a.pl"), "#include('sub/b.pl').\n#include('sub/c').\np :- q.\n")
+            .unwrap();
+        std::fs::write(d.join("sub/b.pl"), "#include('c.pl').\nq :- r.\n").unwrap();
+        std::fs::write(d.join("sub/c.pl"), "r.\n").unwrap();
+        let (pr, diags) = read(&d.join("a.pl"));
+        assert!(errors(&diags).is_empty(), "{diags:?}");
+        assert_eq!(pr.rules.len(), 3, "{:?}", pr.rules);
+        // a chain of files each including the next twice: linear, not 2^30
+        for i in 0..30 {
+            std::fs::write(
+                d.join(format!("x{i}.pl")),
+                format!("#include('x{n}.pl').\n#include('x{n}.pl').\nx{i}.\n", n = i + 1),
+            )
+            .unwrap();
+        }
+        std::fs::write(d.join("x30.pl"), "x30.\n").unwrap();
+        let (pr, diags) = read(&d.join("x0.pl"));
+        assert!(errors(&diags).is_empty(), "{diags:?}");
+        assert_eq!(pr.rules.len(), 31);
+        let _ = std::fs::remove_dir_all(&d);
+    }
+
+    #[test]
+    fn include_cycles_and_unreadable_files_are_errors_that_say_why() {
+        let d = scratch("bad");
+        // a 65-byte file that includes itself twice
+        let me = d.join("me.pl");
+        std::fs::write(&me, "#include('me.pl').\n#include('me.pl').\np.\n").unwrap();
+        let (pr, diags) = read(&me);
+        let e = errors(&diags);
+        assert_eq!(e.len(), 2, "{e:?}");
+        assert!(e[0].contains("include cycle") && e[0].contains("me.pl -> "), "{e:?}");
+        assert_eq!(pr.rules.len(), 1);
+        // a -> b -> a names the chain
+        std::fs::write(d.join("a.pl"), "#include('b').\n").unwrap();
+        std::fs::write(d.join("b.pl"), "#include('a').\n").unwrap();
+        let e = errors(&read(&d.join("a.pl")).1);
+        assert!(e[0].contains("a.pl -> ") && e[0].contains("b.pl -> "), "{e:?}");
+        std::fs::create_dir_all(d.join("dir")).unwrap();
+        std::fs::write(d.join("latin1.pl"), b"p('\xe9').\n").unwrap();
+        std::fs::write(d.join("big.pl"), "p.\n".repeat(100)).unwrap();
+        for (target, want) in [
+            ("dir", "is a directory"),
+            ("/dev/zero", "/dev/zero is not a regular file"),
+            ("latin1", "is not UTF-8 at byte 3"),
+            ("missing", "not found (tried "),
+        ] {
+            let top = d.join("top.pl");
+            std::fs::write(&top, format!("#include('{target}').\n")).unwrap();
+            let e = errors(&read(&top).1);
+            assert_eq!(e.len(), 1, "{target}: {e:?}");
+            assert!(e[0].contains(want), "{target}: {e:?}");
+        }
+        // the size bounds: per file, and for all the includes of a program together
+        let small = BoundedFs {
+            max_file_bytes: 100,
+            max_total_bytes: 1000,
+        };
+        let src = format!("#include('{}').\n", d.join("big.pl").display());
+        let (_, diags) = parse_program_with("t", &src, &small);
+        let e = errors(&diags);
+        assert!(e[0].contains("is too large: 300 bytes, over the bound of 100"), "{e:?}");
+        let tight = BoundedFs {
+            max_file_bytes: 1000,
+            max_total_bytes: 200,
+        };
+        let e = errors(&parse_program_with("t", &src, &tight).1);
+        assert!(e[0].contains("the includes of this program may still read"), "{e:?}");
+        // a loader without files says so
+        let e = errors(&parse_program_with("t", &src, &NoFiles).1);
+        assert!(e[0].contains("this server does not read its files"), "{e:?}");
+        let _ = std::fs::remove_dir_all(&d);
+    }
 }

@@ -36,10 +36,11 @@ pub const DEFAULT_MAX_CONNECTION_BYTES: u64 = 2 << 30;
 pub const DEFAULT_MAX_MEMORY_BYTES: u64 = 3 << 30;
 /// Smallest value a memory flag accepts (1 MiB).
 pub const MIN_MEMORY_BYTES: u64 = 1 << 20;
-/// Estimated bytes of a compiled program per byte of its text: the worst case measured on
-/// the release build (one-line facts of a static predicate, about 250 bytes per byte of
-/// text, 4.5 KB per fact; docs/reliability.md §3.3), with a margin.
-pub const LOAD_BYTES_PER_BYTE: u64 = 320;
+/// Estimated bytes of a compiled program per byte of its text: above the worst case
+/// measured on the release build (peak resident size of a `load` per byte of its text: 468
+/// for `p(a).` repeated, 417 for distinct atoms `pN.`, 305 for `p(N).`, 257 for
+/// `fact(N, aK).`, 238 for rules; docs/reliability.md §3.3).
+pub const LOAD_BYTES_PER_BYTE: u64 = 512;
 /// Bytes of one heap cell of the solver.
 pub const CELL_BYTES: u64 = 16;
 /// How often the watchdog samples the resident size while a query runs.

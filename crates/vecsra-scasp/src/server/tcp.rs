@@ -793,11 +793,13 @@ fn serve_connection(
         return "no first line in time";
     }
     if looks_json {
-        let line = match first_line(&mut reader, max_line) {
-            None if evicted.load(Ordering::SeqCst) => {
-                refuse(stream, None, "busy", evicted_msg);
-                return "closed to make room";
-            }
+        let first = first_line(&mut reader, max_line);
+        if evicted.load(Ordering::SeqCst) {
+            // (what was read of its line when its reading was shut down is not a line)
+            refuse(stream, None, "busy", evicted_msg);
+            return "closed to make room";
+        }
+        let line = match first {
             None if timed_out.load(Ordering::SeqCst) => {
                 refuse(
                     stream,

@@ -692,4 +692,106 @@ mod tests {
         assert_eq!(read_line(&mut c, &mut buf, usize::MAX).unwrap(), Line::Ok);
         assert_eq!(buf, b"abc");
     }
+
+    #[test]
+    fn a_line_that_is_not_utf8_is_answered_with_its_offset() {
+        let mut out = Vec::new();
+        let input = b"{\"id\":1,\"op\":\"p\xffing\"}\n{\"id\":2,\"op\":\"ping\"}\n".to_vec();
+        serve_with(&mut Mock, Cursor::new(input), &mut out).unwrap();
+        let r: Vec<serde_json::Value> = String::from_utf8(out)
+            .unwrap()
+            .lines()
+            .map(|l| serde_json::from_str(l).unwrap())
+            .collect();
+        assert_eq!(r.len(), 2, "{r:?}");
+        assert_eq!(r[0]["error"]["kind"], "bad_request");
+        let msg = r[0]["error"]["message"].as_str().unwrap();
+        assert!(msg.contains("byte 15 (0xff)"), "{msg}");
+        assert_eq!(r[1]["pong"], true);
+    }
+
+    /// Lines produced on demand, counted: `{"id":0,"op":"query","query":"wait"}`, then
+    /// `n` requests.
+    struct Lines {
+        n: usize,
+        made: Arc<std::sync::atomic::AtomicUsize>,
+        cur: Vec<u8>,
+    }
+
+    impl io::Read for Lines {
+        fn read(&mut self, buf: &mut [u8]) -> io::Result<usize> {
+            if self.cur.is_empty() {
+                let i = self.made.load(Ordering::SeqCst);
+                if i > self.n {
+                    return Ok(0);
+                }
+                self.cur = if i == 0 {
+                    b"{\"id\":0,\"op\":\"query\",\"query\":\"gate\"}\n".to_vec()
+                } else {
+                    format!("{{\"id\":{i},\"op\":\"facts\",\"text\":\"{}\"}}\n", "x".repeat(100))
+                        .into_bytes()
+                };
+                self.made.fetch_add(1, Ordering::SeqCst);
+            }
+            let k = buf.len().min(self.cur.len());
+            buf[..k].copy_from_slice(&self.cur[..k]);
+            self.cur.drain(..k);
+            Ok(k)
+        }
+    }
+
+    static GATE: AtomicBool = AtomicBool::new(false);
+
+    struct Gated;
+    impl Service for Gated {
+        fn handle(&mut self, req: Request<'static>, _: &Ctx<'_>) -> Result<Body, ErrorBody> {
+            if let Request::Query(_) = req {
+                let t = Instant::now();
+                while !GATE.load(Ordering::SeqCst) && t.elapsed().as_secs() < 120 {
+                    std::thread::sleep(Duration::from_millis(2));
+                }
+            }
+            Err(ErrorBody::new("mock", ""))
+        }
+    }
+
+    #[test]
+    fn the_queue_behind_a_running_request_is_bounded() {
+        let made = Arc::new(std::sync::atomic::AtomicUsize::new(0));
+        let input = io::BufReader::with_capacity(
+            64,
+            Lines {
+                n: 2000,
+                made: made.clone(),
+                cur: Vec::new(),
+            },
+        );
+        let opts = ServeOptions {
+            max_queue: 4,
+            max_queue_bytes: 1 << 20,
+            ..ServeOptions::default()
+        };
+        let server = std::thread::spawn(move || {
+            let mut out = Vec::new();
+            serve_with_options(&mut Gated, input, &mut out, &opts).unwrap();
+            out
+        });
+        // while the first request runs, the reader stops once the queue is full
+        let mut last = usize::MAX;
+        let t = Instant::now();
+        loop {
+            std::thread::sleep(Duration::from_millis(200));
+            let now = made.load(Ordering::SeqCst);
+            if now == last || t.elapsed().as_secs() > 60 {
+                break;
+            }
+            last = now;
+        }
+        let read = made.load(Ordering::SeqCst);
+        assert!(read <= 8, "{read} lines read while one request runs");
+        // released, every request is answered
+        GATE.store(true, Ordering::SeqCst);
+        let out = server.join().unwrap();
+        assert_eq!(out.iter().filter(|&&b| b == b'\n').count(), 2001);
+    }
 }

@@ -228,7 +228,9 @@ impl Serialize for JsonTerm<'_> {
                 m.serialize_entry("value", &**a)?;
                 m.end()
             }
-            Term::Compound(f, args) => {
+            // one level deeper per argument: on a heap-grown stack when the thread's runs
+            // low (a connection thread's is small, `server::tcp`)
+            Term::Compound(f, args) => crate::stack::grow(|| {
                 if let Some(items) = proper_list_items(self.term) {
                     let mut q = s.serialize_seq(Some(items.len()))?;
                     for it in items {
@@ -256,7 +258,7 @@ impl Serialize for JsonTerm<'_> {
                     m.serialize_entry("args", &args)?;
                 }
                 m.end()
-            }
+            }),
         }
     }
 }

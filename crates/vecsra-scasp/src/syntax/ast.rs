@@ -146,8 +146,10 @@ impl std::hash::Hash for Number {
     }
 }
 
-/// An owned Prolog term.
-#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+/// An owned Prolog term. Cloning, comparing, hashing and dropping go one level deeper per
+/// argument on a heap-grown stack when the thread's runs low ([`crate::stack`]), so a term
+/// as deep as its input costs no thread stack (the server's connection threads are small).
+#[derive(Debug)]
 pub enum Term {
     /// A variable.
     Var(VarId),
@@ -300,6 +302,65 @@ impl ReadClause {
 /// Drops deep terms without recursion: the arguments of a compound are moved onto a
 /// work list before the compound itself goes, so a term nested a million deep (a long
 /// list) is freed in a loop on any thread's stack.
+impl Clone for Term {
+    fn clone(&self) -> Term {
+        match self {
+            Term::Var(v) => Term::Var(*v),
+            Term::Atom(a) => Term::Atom(a.clone()),
+            Term::Num(n) => Term::Num(n.clone()),
+            Term::Str(s) => Term::Str(s.clone()),
+            Term::Compound(f, a) => crate::stack::grow(|| Term::Compound(f.clone(), a.clone())),
+        }
+    }
+}
+
+impl PartialEq for Term {
+    fn eq(&self, other: &Term) -> bool {
+        match (self, other) {
+            (Term::Var(a), Term::Var(b)) => a == b,
+            (Term::Atom(a), Term::Atom(b)) => a == b,
+            (Term::Num(a), Term::Num(b)) => a == b,
+            (Term::Str(a), Term::Str(b)) => a == b,
+            (Term::Compound(f, a), Term::Compound(g, b)) => {
+                f == g && crate::stack::grow(|| a == b)
+            }
+            _ => false,
+        }
+    }
+}
+
+impl Eq for Term {}
+
+impl std::hash::Hash for Term {
+    /// As `#[derive(Hash)]` hashes (the variant's index as an `isize`, then the fields), so
+    /// that hash-ordered tables keep their order.
+    fn hash<H: std::hash::Hasher>(&self, h: &mut H) {
+        match self {
+            Term::Var(v) => {
+                h.write_isize(0);
+                v.hash(h);
+            }
+            Term::Atom(a) => {
+                h.write_isize(1);
+                a.hash(h);
+            }
+            Term::Num(n) => {
+                h.write_isize(2);
+                n.hash(h);
+            }
+            Term::Str(s) => {
+                h.write_isize(3);
+                s.hash(h);
+            }
+            Term::Compound(f, a) => {
+                h.write_isize(4);
+                f.hash(h);
+                crate::stack::grow(|| a.hash(h));
+            }
+        }
+    }
+}
+
 impl Drop for Term {
     fn drop(&mut self) {
         let Term::Compound(_, args) = self else {
