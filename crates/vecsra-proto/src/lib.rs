@@ -533,10 +533,7 @@ pub const OPS: &str = "load, facts, query, cancel, ping, stats or shutdown";
 
 /// The error answering op `op`, which the server does not know.
 pub fn unknown_op(op: &str) -> ErrorBody {
-    ErrorBody::new(
-        "unknown_op",
-        format!("unknown op `{op}` (expected {OPS})"),
-    )
+    ErrorBody::new("unknown_op", format!("unknown op `{op}` (expected {OPS})"))
 }
 
 /// Reads one request line (docs/protocol.md §1, §2). Never fails: a line that is not JSON,
@@ -1385,7 +1382,10 @@ mod tests {
         assert_eq!((q.tree, q.max_answers, q.query), (TreeOpt::Pos, 0, None));
         assert!(q.model && q.nmr && q.human.is_none() && q.timeout_ms.is_none());
         let p = parse_request(r#"{"id":-2.5,"op":"facts","name":null,"text":""}"#);
-        assert_eq!(p.id, Some(Id::Other(serde_json::Number::from_f64(-2.5).unwrap())));
+        assert_eq!(
+            p.id,
+            Some(Id::Other(serde_json::Number::from_f64(-2.5).unwrap()))
+        );
         let Ok(Request::Facts(f)) = p.req else {
             panic!("{p:?}")
         };
@@ -1406,13 +1406,25 @@ mod tests {
         assert_eq!((id, kind.as_str()), (None, "bad_request"));
         assert!(msg.starts_with("malformed JSON: "), "{msg}");
         let (_, kind, msg) = err("[1,2]");
-        assert_eq!((kind.as_str(), msg.as_str()), ("bad_request", "a request must be a JSON object"));
+        assert_eq!(
+            (kind.as_str(), msg.as_str()),
+            ("bad_request", "a request must be a JSON object")
+        );
         let (id, _, msg) = err(r#"{"op":"ping"}"#);
-        assert_eq!((id, msg.as_str()), (None, "field `id`: missing (a number or a string)"));
+        assert_eq!(
+            (id, msg.as_str()),
+            (None, "field `id`: missing (a number or a string)")
+        );
         let (id, _, msg) = err(r#"{"id":[1],"op":"ping"}"#);
-        assert_eq!((id, msg.as_str()), (None, "field `id`: expected a number or a string, got [1]"));
+        assert_eq!(
+            (id, msg.as_str()),
+            (None, "field `id`: expected a number or a string, got [1]")
+        );
         let (id, _, msg) = err(r#"{"id":4}"#);
-        assert_eq!((id, msg.as_str()), (Some(Id::Num(4)), "field `op`: missing"));
+        assert_eq!(
+            (id, msg.as_str()),
+            (Some(Id::Num(4)), "field `op`: missing")
+        );
         let (_, _, msg) = err(r#"{"id":4,"op":7}"#);
         assert_eq!(msg, "field `op`: expected a string, got 7");
         let (id, kind, msg) = err(r#"{"id":5,"op":"frobnicate"}"#);
@@ -1423,12 +1435,27 @@ mod tests {
         );
         for (line, field) in [
             (r#"{"id":5,"op":"query","quer":"p"}"#, "`quer`"),
-            (r#"{"id":5,"op":"query","tree":7}"#, "field `tree`: expected false"),
-            (r#"{"id":5,"op":"query","format":"xml"}"#, "field `format`: expected \"json\" or \"text\", got \"xml\""),
-            (r#"{"id":5,"op":"query","tree_format":"svg"}"#, "field `tree_format`"),
+            (
+                r#"{"id":5,"op":"query","tree":7}"#,
+                "field `tree`: expected false",
+            ),
+            (
+                r#"{"id":5,"op":"query","format":"xml"}"#,
+                "field `format`: expected \"json\" or \"text\", got \"xml\"",
+            ),
+            (
+                r#"{"id":5,"op":"query","tree_format":"svg"}"#,
+                "field `tree_format`",
+            ),
             (r#"{"id":5,"op":"query","forall":"some"}"#, "field `forall`"),
-            (r#"{"id":5,"op":"load","options":{"forall":1}}"#, "field `options.forall`"),
-            (r#"{"id":5,"op":"load","options":{"unknown":"loud"}}"#, "field `options.unknown`"),
+            (
+                r#"{"id":5,"op":"load","options":{"forall":1}}"#,
+                "field `options.forall`",
+            ),
+            (
+                r#"{"id":5,"op":"load","options":{"unknown":"loud"}}"#,
+                "field `options.unknown`",
+            ),
             (r#"{"id":5,"op":"load","options":{"speed":1}}"#, "`speed`"),
             (r#"{"id":5,"op":"load","files":"a.pl"}"#, "invalid type"),
             (r#"{"id":5,"op":"facts","replace":"p/1"}"#, "invalid type"),
@@ -1438,9 +1465,19 @@ mod tests {
             (r#"{"id":5,"op":"auth"}"#, "`token`"),
         ] {
             let (id, kind, msg) = err(line);
-            assert_eq!((id, kind.as_str()), (Some(Id::Num(5)), "bad_request"), "{line}");
+            assert_eq!(
+                (id, kind.as_str()),
+                (Some(Id::Num(5)), "bad_request"),
+                "{line}"
+            );
             assert!(msg.contains(field), "{line}: {msg}");
-            let op = line.split("\"op\":\"").nth(1).unwrap().split('"').next().unwrap();
+            let op = line
+                .split("\"op\":\"")
+                .nth(1)
+                .unwrap()
+                .split('"')
+                .next()
+                .unwrap();
             assert!(msg.starts_with(&format!("op `{op}`: ")), "{line}: {msg}");
         }
     }
@@ -1591,15 +1628,64 @@ mod tests {
         // whole response lines: the head first, then the op's body, as the clients read
         // them; keys in the fixed order
         let lines: Vec<(Response, &str)> = vec![
-            (Response::ok(Some(Id::Num(1)), Body::Load(load.clone())), "{\"id\":1,\"ok\":true,\"name\":"),
-            (Response::ok(Some(Id::Num(2)), Body::Facts(FactsResp { facts: 1, version: 2 })), "{\"id\":2,\"ok\":true,\"facts\":1,\"version\":2}"),
-            (Response::ok(Some(Id::Num(3)), Body::Query(QueryResp { status: Status::Timeout, answers: vec![], version: 1, steps: 5, ms: 1.0, text: None })), "{\"id\":3,\"ok\":true,\"status\":\"timeout\",\"answers\":[],\"version\":1,\"steps\":5,\"ms\":1.0}"),
-            (Response::ok(Some(Id::Num(4)), Body::Cancel(cancel.clone())), "{\"id\":4,\"ok\":true,\"target\":7,\"cancelled\":true}"),
-            (Response::ok(Some(Id::Num(5)), Body::Ping(PingResp { pong: true, busy: None })), "{\"id\":5,\"ok\":true,\"pong\":true,\"busy\":null}"),
-            (Response::ok(Some(Id::Num(6)), Body::Stats(stats_resp.clone())), "{\"id\":6,\"ok\":true,\"programs\":[{\"name\":\"kb\""),
-            (Response::ok(Some(Id::Num(7)), Body::Shutdown(ShutdownResp { bye: true })), "{\"id\":7,\"ok\":true,\"bye\":true}"),
-            (Response::ok(None, Body::Auth(AuthResp { auth: true })), "{\"id\":null,\"ok\":true,\"auth\":true}"),
-            (Response::err(Some(Id::Num(9)), error.clone()), "{\"id\":9,\"ok\":false,\"error\":{\"kind\":\"syntax_error\",\"pred\":\"p/1\",\"message\":\"bad\",\"diagnostics\":[{\"kind\":\"syntax_error\",\"severity\":\"error\",\"file\":\"kb\",\"line\":3,\"column\":7,\"message\":\"operator expected\"}]}}"),
+            (
+                Response::ok(Some(Id::Num(1)), Body::Load(load.clone())),
+                "{\"id\":1,\"ok\":true,\"name\":",
+            ),
+            (
+                Response::ok(
+                    Some(Id::Num(2)),
+                    Body::Facts(FactsResp {
+                        facts: 1,
+                        version: 2,
+                    }),
+                ),
+                "{\"id\":2,\"ok\":true,\"facts\":1,\"version\":2}",
+            ),
+            (
+                Response::ok(
+                    Some(Id::Num(3)),
+                    Body::Query(QueryResp {
+                        status: Status::Timeout,
+                        answers: vec![],
+                        version: 1,
+                        steps: 5,
+                        ms: 1.0,
+                        text: None,
+                    }),
+                ),
+                "{\"id\":3,\"ok\":true,\"status\":\"timeout\",\"answers\":[],\"version\":1,\"steps\":5,\"ms\":1.0}",
+            ),
+            (
+                Response::ok(Some(Id::Num(4)), Body::Cancel(cancel.clone())),
+                "{\"id\":4,\"ok\":true,\"target\":7,\"cancelled\":true}",
+            ),
+            (
+                Response::ok(
+                    Some(Id::Num(5)),
+                    Body::Ping(PingResp {
+                        pong: true,
+                        busy: None,
+                    }),
+                ),
+                "{\"id\":5,\"ok\":true,\"pong\":true,\"busy\":null}",
+            ),
+            (
+                Response::ok(Some(Id::Num(6)), Body::Stats(stats_resp.clone())),
+                "{\"id\":6,\"ok\":true,\"programs\":[{\"name\":\"kb\"",
+            ),
+            (
+                Response::ok(Some(Id::Num(7)), Body::Shutdown(ShutdownResp { bye: true })),
+                "{\"id\":7,\"ok\":true,\"bye\":true}",
+            ),
+            (
+                Response::ok(None, Body::Auth(AuthResp { auth: true })),
+                "{\"id\":null,\"ok\":true,\"auth\":true}",
+            ),
+            (
+                Response::err(Some(Id::Num(9)), error.clone()),
+                "{\"id\":9,\"ok\":false,\"error\":{\"kind\":\"syntax_error\",\"pred\":\"p/1\",\"message\":\"bad\",\"diagnostics\":[{\"kind\":\"syntax_error\",\"severity\":\"error\",\"file\":\"kb\",\"line\":3,\"column\":7,\"message\":\"operator expected\"}]}}",
+            ),
         ];
         for (r, prefix) in &lines {
             let line = r.to_line();
@@ -1610,10 +1696,14 @@ mod tests {
                 Body::Load(b) => assert_eq!(&serde_json::from_str::<LoadResp>(&line).unwrap(), b),
                 Body::Facts(b) => assert_eq!(&serde_json::from_str::<FactsResp>(&line).unwrap(), b),
                 Body::Query(b) => assert_eq!(&serde_json::from_str::<QueryResp>(&line).unwrap(), b),
-                Body::Cancel(b) => assert_eq!(&serde_json::from_str::<CancelResp>(&line).unwrap(), b),
+                Body::Cancel(b) => {
+                    assert_eq!(&serde_json::from_str::<CancelResp>(&line).unwrap(), b)
+                }
                 Body::Ping(b) => assert_eq!(&serde_json::from_str::<PingResp>(&line).unwrap(), b),
                 Body::Stats(b) => assert_eq!(&serde_json::from_str::<StatsResp>(&line).unwrap(), b),
-                Body::Shutdown(b) => assert_eq!(&serde_json::from_str::<ShutdownResp>(&line).unwrap(), b),
+                Body::Shutdown(b) => {
+                    assert_eq!(&serde_json::from_str::<ShutdownResp>(&line).unwrap(), b)
+                }
                 Body::Auth(b) => assert_eq!(&serde_json::from_str::<AuthResp>(&line).unwrap(), b),
                 Body::Error(b) => assert_eq!(head.error.as_ref(), Some(&b.error)),
             }

@@ -705,11 +705,7 @@ impl Builder<'_> {
                     );
                 }
                 Err(e) => {
-                    return self.err(
-                        DiagKind::Io,
-                        pos,
-                        format!("s(CASP): include file {e}"),
-                    );
+                    return self.err(DiagKind::Io, pos, format!("s(CASP): include file {e}"));
                 }
             }
         }
@@ -999,7 +995,10 @@ mod tests {
     }
 
     fn errors(d: &[Diagnostic]) -> Vec<String> {
-        d.iter().filter(|d| d.is_error()).map(|d| d.message.clone()).collect()
+        d.iter()
+            .filter(|d| d.is_error())
+            .map(|d| d.message.clone())
+            .collect()
     }
 
     #[test]
@@ -1007,8 +1006,11 @@ mod tests {
         let d = scratch("graph");
         std::fs::create_dir_all(d.join("sub")).unwrap();
         // a -> sub/b -> c (relative to sub/), a -> sub/c directly too: c is read once
-        std::fs::write(d.join("a.pl"), "#include('sub/b.pl').\n#include('sub/c').\np :- q.\n")
-            .unwrap();
+        std::fs::write(
+            d.join("a.pl"),
+            "#include('sub/b.pl').\n#include('sub/c').\np :- q.\n",
+        )
+        .unwrap();
         std::fs::write(d.join("sub/b.pl"), "#include('c.pl').\nq :- r.\n").unwrap();
         std::fs::write(d.join("sub/c.pl"), "r.\n").unwrap();
         let (pr, diags) = read(&d.join("a.pl"));
@@ -1018,7 +1020,10 @@ mod tests {
         for i in 0..30 {
             std::fs::write(
                 d.join(format!("x{i}.pl")),
-                format!("#include('x{n}.pl').\n#include('x{n}.pl').\nx{i}.\n", n = i + 1),
+                format!(
+                    "#include('x{n}.pl').\n#include('x{n}.pl').\nx{i}.\n",
+                    n = i + 1
+                ),
             )
             .unwrap();
         }
@@ -1038,13 +1043,19 @@ mod tests {
         let (pr, diags) = read(&me);
         let e = errors(&diags);
         assert_eq!(e.len(), 2, "{e:?}");
-        assert!(e[0].contains("include cycle") && e[0].contains("me.pl -> "), "{e:?}");
+        assert!(
+            e[0].contains("include cycle") && e[0].contains("me.pl -> "),
+            "{e:?}"
+        );
         assert_eq!(pr.rules.len(), 1);
         // a -> b -> a names the chain
         std::fs::write(d.join("a.pl"), "#include('b').\n").unwrap();
         std::fs::write(d.join("b.pl"), "#include('a').\n").unwrap();
         let e = errors(&read(&d.join("a.pl")).1);
-        assert!(e[0].contains("a.pl -> ") && e[0].contains("b.pl -> "), "{e:?}");
+        assert!(
+            e[0].contains("a.pl -> ") && e[0].contains("b.pl -> "),
+            "{e:?}"
+        );
         std::fs::create_dir_all(d.join("dir")).unwrap();
         std::fs::write(d.join("latin1.pl"), b"p('\xe9').\n").unwrap();
         std::fs::write(d.join("big.pl"), "p.\n".repeat(100)).unwrap();
@@ -1068,16 +1079,25 @@ mod tests {
         let src = format!("#include('{}').\n", d.join("big.pl").display());
         let (_, diags) = parse_program_with("t", &src, &small);
         let e = errors(&diags);
-        assert!(e[0].contains("is too large: 300 bytes, over the bound of 100"), "{e:?}");
+        assert!(
+            e[0].contains("is too large: 300 bytes, over the bound of 100"),
+            "{e:?}"
+        );
         let tight = BoundedFs {
             max_file_bytes: 1000,
             max_total_bytes: 200,
         };
         let e = errors(&parse_program_with("t", &src, &tight).1);
-        assert!(e[0].contains("the includes of this program may still read"), "{e:?}");
+        assert!(
+            e[0].contains("the includes of this program may still read"),
+            "{e:?}"
+        );
         // a loader without files says so
         let e = errors(&parse_program_with("t", &src, &NoFiles).1);
-        assert!(e[0].contains("this server does not read its files"), "{e:?}");
+        assert!(
+            e[0].contains("this server does not read its files"),
+            "{e:?}"
+        );
         let _ = std::fs::remove_dir_all(&d);
     }
 }

@@ -31,7 +31,14 @@ fn status_kb(pid: u32, field: &str) -> u64 {
     let s = std::fs::read_to_string(format!("/proc/{pid}/status")).unwrap_or_default();
     s.lines()
         .find(|l| l.starts_with(field))
-        .and_then(|l| l[field.len()..].trim().trim_end_matches("kB").trim().parse().ok())
+        .and_then(|l| {
+            l[field.len()..]
+                .trim()
+                .trim_end_matches("kB")
+                .trim()
+                .parse()
+                .ok()
+        })
         .unwrap_or(0)
 }
 
@@ -111,7 +118,10 @@ impl Stdio_ {
     }
     fn recv(&mut self) -> Value {
         let mut l = String::new();
-        assert!(self.stdout.read_line(&mut l).unwrap() > 0, "the server closed stdout");
+        assert!(
+            self.stdout.read_line(&mut l).unwrap() > 0,
+            "the server closed stdout"
+        );
         serde_json::from_str(&l).unwrap_or_else(|e| panic!("{e}: {l}"))
     }
     fn pid(&self) -> u32 {
@@ -126,7 +136,9 @@ impl Stdio_ {
 }
 
 fn facts_text(n: usize) -> String {
-    (0..n).map(|i| format!("fact({i}, a{}).\n", i % 100)).collect()
+    (0..n)
+        .map(|i| format!("fact({i}, a{}).\n", i % 100))
+        .collect()
 }
 
 #[test]
@@ -159,7 +171,10 @@ fn oversized_loads_are_refused_before_parsing_and_serving_goes_on() {
     assert_eq!(kind(&r), "memory_limit", "{r}");
     assert!(message(&r).contains("at most 65536 bytes of text"), "{r}");
     // a line past the request bound is skipped, not read whole
-    let line = format!("{{\"id\":2,\"op\":\"load\",\"text\":\"{}\"}}\n", "p. ".repeat(12 << 20));
+    let line = format!(
+        "{{\"id\":2,\"op\":\"load\",\"text\":\"{}\"}}\n",
+        "p. ".repeat(12 << 20)
+    );
     s.send_raw(line.as_bytes());
     let r = s.recv();
     assert_eq!(kind(&r), "bad_request", "{r}");
@@ -197,10 +212,17 @@ fn oversized_loads_are_refused_before_parsing_and_serving_goes_on() {
         ["--max-queue", "0"],
         ["--max-memory-bytes", "18446744073709551615"],
     ] {
-        let out = Command::new(BIN).arg("--server").args(bad).output().unwrap();
+        let out = Command::new(BIN)
+            .arg("--server")
+            .args(bad)
+            .output()
+            .unwrap();
         assert_eq!(out.status.code(), Some(1), "{bad:?}");
         let err = String::from_utf8_lossy(&out.stderr);
-        assert!(err.contains(bad[0]) && err.contains("expected a whole number"), "{err}");
+        assert!(
+            err.contains(bad[0]) && err.contains("expected a whole number"),
+            "{err}"
+        );
     }
 }
 
@@ -239,9 +261,15 @@ fn pipelined_requests_queue_within_a_bound() {
         last = now;
     }
     let blocked_at = written.load(Ordering::SeqCst);
-    assert!(blocked_at < N, "the writer was never held back ({blocked_at} written)");
+    assert!(
+        blocked_at < N,
+        "the writer was never held back ({blocked_at} written)"
+    );
     let peak = peak_mib(s.pid());
-    assert!(peak < 200, "peak {peak} MiB with {blocked_at} requests written");
+    assert!(
+        peak < 200,
+        "peak {peak} MiB with {blocked_at} requests written"
+    );
     // now read every answer: all of them come, in order
     for i in 0..N {
         let r = s.recv();
@@ -260,7 +288,8 @@ fn a_vanished_stdio_client_cancels_its_query() {
     let mut s = Stdio_::start(&[]);
     assert_eq!(s.call(json!({"id":1,"op":"load","text":NAT}))["ok"], true);
     // an endless query with a ten-minute limit, then the client closes both pipes
-    let q = json!({"id":2,"op":"query","query":"nat(N), N = a","max_answers":0,"timeout_ms":600000});
+    let q =
+        json!({"id":2,"op":"query","query":"nat(N), N = a","max_answers":0,"timeout_ms":600000});
     s.send_raw(format!("{q}\n").as_bytes());
     std::thread::sleep(Duration::from_millis(300));
     let Stdio_ {
@@ -280,12 +309,19 @@ fn a_line_that_is_not_utf8_is_answered_and_includes_are_bounded() {
     let mut s = Stdio_::start(&[]);
     s.send_raw(b"{\"id\":1,\"op\":\"load\",\"text\":\"p('\xe9').\"}\n");
     let r = s.recv();
-    assert_eq!((kind(&r), r["id"].clone()), ("bad_request", Value::Null), "{r}");
+    assert_eq!(
+        (kind(&r), r["id"].clone()),
+        ("bad_request", Value::Null),
+        "{r}"
+    );
     assert!(message(&r).contains("byte 31 (0xe9)"), "{r}");
     // includes: a device, a directory, a file including itself twice
     let r = s.call(json!({"id":2,"op":"load","text":"#include('/dev/zero').\np.\n"}));
     assert_eq!(kind(&r), "io_error", "{r}");
-    assert!(message(&r).contains("/dev/zero is not a regular file"), "{r}");
+    assert!(
+        message(&r).contains("/dev/zero is not a regular file"),
+        "{r}"
+    );
     let r = s.call(json!({"id":3,"op":"load","text":"#include('/tmp').\np.\n"}));
     assert!(message(&r).contains("/tmp is a directory"), "{r}");
     let dir = std::env::temp_dir().join(format!("vecsra-hostile-{}", std::process::id()));
@@ -296,7 +332,10 @@ fn a_line_that_is_not_utf8_is_answered_and_includes_are_bounded() {
     assert_eq!(kind(&r), "io_error", "{r}");
     assert!(message(&r).contains("include cycle"), "{r}");
     let r = s.call(json!({"id":5,"op":"load","files":["/dev/zero"]}));
-    assert!(message(&r).contains("/dev/zero is not a regular file"), "{r}");
+    assert!(
+        message(&r).contains("/dev/zero is not a regular file"),
+        "{r}"
+    );
     assert_eq!(s.call(json!({"id":6,"op":"ping"}))["pong"], true);
     let peak = peak_mib(s.pid());
     assert!(peak < 160, "peak {peak} MiB");
@@ -434,16 +473,17 @@ fn slowloris_peers_do_not_lock_out_a_client_with_the_token() {
     let addr = srv.addr;
     // 32 peers (the default --max-connections) each trickle a byte every 500 ms
     let peers: Vec<_> = (0..32)
-        .map(|_| {
-            std::thread::spawn(move || trickle(addr, b"{", Duration::from_millis(500)))
-        })
+        .map(|_| std::thread::spawn(move || trickle(addr, b"{", Duration::from_millis(500))))
         .collect();
     std::thread::sleep(Duration::from_secs(2));
     // the client with the token is served at once
     let mut c = Client::connect(addr);
     let a = c.call(json!({"id":"a","op":"auth","token":TOKEN}));
     assert_eq!(a, json!({"id":"a","ok":true,"auth":true}));
-    assert_eq!(c.call(json!({"id":1,"op":"load","text":PROGRAM}))["ok"], true);
+    assert_eq!(
+        c.call(json!({"id":1,"op":"load","text":PROGRAM}))["ok"],
+        true
+    );
     let r = c.call(json!({"id":2,"op":"query","query":"safe(A)","model":false}));
     assert_eq!(r["answers"][0]["text"]["A"], "right", "{r}");
     // every slow peer is closed with an error line: the one waiting longest to make room,
@@ -454,7 +494,10 @@ fn slowloris_peers_do_not_lock_out_a_client_with_the_token() {
         assert!(!message(&r).is_empty(), "{r}");
         kinds.push(kind(&r).to_string());
     }
-    assert!(kinds.iter().all(|k| k == "auth_failed" || k == "busy"), "{kinds:?}");
+    assert!(
+        kinds.iter().all(|k| k == "auth_failed" || k == "busy"),
+        "{kinds:?}"
+    );
     assert!(kinds.iter().any(|k| k == "busy"), "{kinds:?}");
     assert!(kinds.iter().any(|k| k == "auth_failed"), "{kinds:?}");
     // the session is still served
@@ -498,7 +541,8 @@ fn a_vanished_tcp_client_cancels_its_query() {
     let pid = srv.child.id();
     let mut c = Client::connect(srv.addr);
     assert_eq!(c.call(json!({"id":1,"op":"load","text":NAT}))["ok"], true);
-    let q = json!({"id":2,"op":"query","query":"nat(N), N = a","max_answers":0,"timeout_ms":600000});
+    let q =
+        json!({"id":2,"op":"query","query":"nat(N), N = a","max_answers":0,"timeout_ms":600000});
     c.send_raw(format!("{q}\n").as_bytes());
     std::thread::sleep(Duration::from_millis(500));
     let busy = cpu_ticks(pid);
@@ -510,7 +554,10 @@ fn a_vanished_tcp_client_cancels_its_query() {
     let t0 = cpu_ticks(pid);
     std::thread::sleep(Duration::from_secs(2));
     let used = cpu_ticks(pid) - t0;
-    assert!(used < 50, "{used} ticks of CPU in 2 s after the client left");
+    assert!(
+        used < 50,
+        "{used} ticks of CPU in 2 s after the client left"
+    );
     let mut d = Client::connect(srv.addr);
     assert_eq!(d.call(json!({"id":1,"op":"ping"}))["busy"], Value::Null);
 }
@@ -550,7 +597,10 @@ fn two_hundred_clients_each_get_an_answer_or_an_error_line() {
                         return Ok((false, kind(&v).to_string(), message(&v).to_string()));
                     }
                     if v["id"] == 2 {
-                        let a = v["answers"][0]["text"]["A"].as_str().unwrap_or("").to_string();
+                        let a = v["answers"][0]["text"]["A"]
+                            .as_str()
+                            .unwrap_or("")
+                            .to_string();
                         return Ok((true, a, String::new()));
                     }
                 }
@@ -601,11 +651,21 @@ fn deep_terms_fit_the_small_connection_stacks() {
     let text = format!("p({}a{}).\n", "f(".repeat(depth), ")".repeat(depth));
     let r = c.call(json!({"id":1,"op":"load","text":text}));
     assert_eq!(r["ok"], true, "{r}");
-    c.send_raw(format!("{}\n", json!({"id":2,"op":"query","query":"p(X)","model":false})).as_bytes());
+    c.send_raw(
+        format!(
+            "{}\n",
+            json!({"id":2,"op":"query","query":"p(X)","model":false})
+        )
+        .as_bytes(),
+    );
     // the answer nests deeper than a JSON reader's default limit: read it as text
     let mut l = String::new();
     c.r.read_line(&mut l).unwrap();
-    assert!(l.starts_with("{\"id\":2,\"ok\":true,\"status\":\"complete\""), "{}", &l[..l.len().min(300)]);
+    assert!(
+        l.starts_with("{\"id\":2,\"ok\":true,\"status\":\"complete\""),
+        "{}",
+        &l[..l.len().min(300)]
+    );
     assert_eq!(l.matches("\"functor\":\"f\"").count(), depth);
     assert_eq!(c.call(json!({"id":3,"op":"ping"}))["pong"], true);
 }

@@ -13,9 +13,9 @@
 use super::limits::{MemoryGuard, MemoryLimits, mib};
 use super::transport::{Ctx, Service, shutdown_body};
 use super::wire::{
-    AnswerOut, Body, CancelResp, Diagnostic as DiagOut, ErrorBody, FactsReq,
-    FactsResp, Format, Forall, LoadReq, LoadResp, LoadStats, PingResp, ProgramStats, QueryReq,
-    QueryResp, Request, StatsResp, Status, TreeFormat, TreeOpt, Unknown,
+    AnswerOut, Body, CancelResp, Diagnostic as DiagOut, ErrorBody, FactsReq, FactsResp, Forall,
+    Format, LoadReq, LoadResp, LoadStats, PingResp, ProgramStats, QueryReq, QueryResp, Request,
+    StatsResp, Status, TreeFormat, TreeOpt, Unknown,
 };
 use crate::compile::code::{CompiledProgram, QueryTpl};
 use crate::compile::compile_query;
@@ -319,8 +319,7 @@ impl EngineService {
                 // sizes first: nothing is read past the bound
                 let mut total = 0u64;
                 for f in &files {
-                    total = total
-                        .saturating_add(std::fs::metadata(f).map_or(0, |m| m.len()));
+                    total = total.saturating_add(std::fs::metadata(f).map_or(0, |m| m.len()));
                 }
                 let est = self.admit_text("field `files`", total, Some(&name))?;
                 let mut v = Vec::new();

@@ -82,7 +82,10 @@ impl MemoryLimits {
     /// bound.
     pub fn max_cells(&self, default: usize) -> usize {
         let cells = self.request / 4 / CELL_BYTES;
-        usize::try_from(cells).unwrap_or(usize::MAX).min(default).max(1)
+        usize::try_from(cells)
+            .unwrap_or(usize::MAX)
+            .min(default)
+            .max(1)
     }
 
     /// The most bytes of encoded answers one query may return.
@@ -244,11 +247,7 @@ impl Watching {
 
 impl Drop for Watching {
     fn drop(&mut self) {
-        let mut w = self
-            .guard
-            .watch
-            .lock()
-            .unwrap_or_else(|p| p.into_inner());
+        let mut w = self.guard.watch.lock().unwrap_or_else(|p| p.into_inner());
         w.queries.retain(|(k, _)| *k != self.key);
     }
 }
@@ -350,9 +349,16 @@ mod tests {
 
     #[test]
     fn flags_are_taken_out_and_checked() {
-        let mut a: Vec<String> = ["--server", "--max-request-bytes", "2097152", "-s0", "--max-queue", "3"]
-            .map(String::from)
-            .to_vec();
+        let mut a: Vec<String> = [
+            "--server",
+            "--max-request-bytes",
+            "2097152",
+            "-s0",
+            "--max-queue",
+            "3",
+        ]
+        .map(String::from)
+        .to_vec();
         let f = take_flags(&mut a).unwrap();
         assert_eq!(a, ["--server", "-s0"]);
         assert_eq!(f.request, Some(2 << 20));

@@ -18,19 +18,26 @@
 //!   first line is served as a request.
 //! - **One session per connection.** Each connection has its own thread and its own
 //!   [`EngineService`]: its programs and fact versions are invisible to other clients. At
-//!   most `max_connections` are served at once; one more is answered with an error of
-//!   kind `busy` and closed.
+//!   most `max_connections` sessions are served at once; one more is answered with an error
+//!   of kind `busy` and closed. As many more connections may be waiting for their first
+//!   line; one more closes the one waiting longest (`busy`), so that slow or silent peers
+//!   cannot lock out a client that presents its token at once. A connection thread's stack
+//!   is [`CONNECTION_STACK_BYTES`] (the engine's walks grow theirs on the heap), and a
+//!   connection whose thread cannot start is answered `busy` too, never dropped silently.
 //! - **Bounds.** A line longer than `max_line_bytes` is skipped and answered with a
 //!   `bad_request` naming the limit; a `load` text or a `facts` text over
 //!   `max_program_bytes` is answered with an error of kind `too_large`; a connection
-//!   holds at most [`MAX_PROGRAMS_PER_CONNECTION`] programs. In each case the connection
-//!   goes on serving.
+//!   holds at most [`MAX_PROGRAMS_PER_CONNECTION`] programs; the memory bounds of
+//!   `server::limits` hold per request, per connection and for the whole process
+//!   (`memory_limit`). In each case the connection goes on serving.
 //! - **No file-system access.** `load` with `files` and `#include` are refused
 //!   ([`EngineService::without_files`]): a remote client must not read the server's files.
-//! - **Idle connections time out.** When no byte arrives for `idle_timeout` while no
-//!   request of the connection is running, the server writes
-//!   `{"id":null,"ok":false,"error":{"kind":"idle_timeout",...}}` and closes it. A client
-//!   that does not read its answers for `idle_timeout` is disconnected too.
+//! - **Absolute deadlines.** With a token, the first line must come within `auth_timeout`
+//!   (10 s) of the accept. After it, when `idle_timeout` passes from the last complete
+//!   request (a whole line read, or a response written) while no request of the connection
+//!   runs, the server writes `{"id":null,"ok":false,"error":{"kind":"idle_timeout",...}}`
+//!   and closes it. Bytes that do not complete a line move neither deadline. A client that
+//!   does not read its answers for `idle_timeout` is disconnected too.
 //! - **A client may vanish at any time.** When its input ends (or the socket fails) the
 //!   connection's running and queued requests are cancelled (`cancel_on_eof`), the
 //!   session is dropped, and the server goes on serving the other clients.
@@ -44,8 +51,8 @@
 use super::EngineService;
 use super::limits::{MemoryGuard, MemoryLimits};
 use super::transport::{
-    Activity, Ctx, DEFAULT_MAX_QUEUE, DEFAULT_MAX_QUEUE_BYTES, MAX_LINE_CAP, ServeOptions,
-    Service, serve_with_options,
+    Activity, Ctx, DEFAULT_MAX_QUEUE, DEFAULT_MAX_QUEUE_BYTES, MAX_LINE_CAP, ServeOptions, Service,
+    serve_with_options,
 };
 use super::wire::{AuthResp, Body, ErrorBody, Id, Request, Response};
 use serde_json::Value;
@@ -206,8 +213,8 @@ pub struct TcpOptions {
     /// be waiting to present their first line, the one waiting longest being closed when
     /// one more arrives.
     pub max_connections: usize,
-    /// Time from a connection's accept to its first line (the token): absolute, however
-    /// the bytes trickle in.
+    /// Time from a connection's accept to its first line when a token is required (without
+    /// one, the idle timeout): absolute, however the bytes trickle in.
     pub auth_timeout: Duration,
     /// The memory bounds (`server::limits`): per request, per connection, in total.
     pub memory: MemoryLimits,
@@ -440,7 +447,11 @@ fn accept_loop(listener: &TcpListener, sh: &Arc<Shared>) {
         let evicted = Arc::new(AtomicBool::new(false));
         let (Ok(c1), Ok(c2)) = (stream.try_clone(), stream.try_clone()) else {
             sh.log(format_args!("{peer}: cannot clone the socket"));
-            refuse_now(&stream, "busy", "the server cannot serve this connection now");
+            refuse_now(
+                &stream,
+                "busy",
+                "the server cannot serve this connection now",
+            );
             continue;
         };
         {
@@ -478,7 +489,9 @@ fn accept_loop(listener: &TcpListener, sh: &Arc<Shared>) {
                 refuse_now(
                     &s,
                     "busy",
-                    &format!("the server cannot start a thread for this connection ({e}); try again later"),
+                    &format!(
+                        "the server cannot start a thread for this connection ({e}); try again later"
+                    ),
                 );
             }
         }
@@ -745,7 +758,11 @@ fn serve_connection(
     // the first line's deadline counts from the accept
     let act = Activity::new();
     let timed_out = Arc::new(AtomicBool::new(false));
-    let first_timeout = opts.idle_timeout.min(opts.auth_timeout);
+    let first_timeout = if opts.token.is_some() {
+        opts.idle_timeout.min(opts.auth_timeout)
+    } else {
+        opts.idle_timeout
+    };
     if ws.set_write_timeout(Some(opts.idle_timeout)).is_err() {
         return "cannot set socket timeouts";
     }
@@ -860,8 +877,7 @@ fn serve_connection(
                 if !guard.session && !enter_session(sh, guard) {
                     return refuse_busy(stream, sh);
                 }
-                let mut l =
-                    Response::ok(id, Body::Auth(AuthResp { auth: true })).to_line();
+                let mut l = Response::ok(id, Body::Auth(AuthResp { auth: true })).to_line();
                 l.push('\n');
                 if writer.write_all(l.as_bytes()).is_err() {
                     return "write failed";
@@ -890,8 +906,7 @@ fn serve_connection(
     act.touch();
     reader.get_mut().idle = opts.idle_timeout;
     let mut svc = Guarded {
-        inner: EngineService::without_files()
-            .with_limits(opts.memory, Some(sh.memory.clone())),
+        inner: EngineService::without_files().with_limits(opts.memory, Some(sh.memory.clone())),
         max_program: opts.max_program_bytes,
         names: HashSet::new(),
     };

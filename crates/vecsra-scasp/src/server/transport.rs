@@ -23,8 +23,8 @@
 //! the end of input and a client that is gone stop the loop.
 
 use super::wire::{
-    Body, CancelResp, ErrorBody, Id, Parsed, PingResp, Request, Response, ShutdownResp,
-    parse_line, unknown_op,
+    Body, CancelResp, ErrorBody, Id, Parsed, PingResp, Request, Response, ShutdownResp, parse_line,
+    unknown_op,
 };
 use rustc_hash::FxHashMap;
 use std::collections::VecDeque;
@@ -728,8 +728,11 @@ mod tests {
                 self.cur = if i == 0 {
                     b"{\"id\":0,\"op\":\"query\",\"query\":\"gate\"}\n".to_vec()
                 } else {
-                    format!("{{\"id\":{i},\"op\":\"facts\",\"text\":\"{}\"}}\n", "x".repeat(100))
-                        .into_bytes()
+                    format!(
+                        "{{\"id\":{i},\"op\":\"facts\",\"text\":\"{}\"}}\n",
+                        "x".repeat(100)
+                    )
+                    .into_bytes()
                 };
                 self.made.fetch_add(1, Ordering::SeqCst);
             }

@@ -15,10 +15,9 @@ use serde::{Serialize, Serializer};
 use serde_json::Value;
 
 pub use vecsra_proto::{
-    AuthResp, CancelResp, DEFAULT_PROGRAM, Diagnostic, ErrorBody, ErrorReply, FactsReq,
-    FactsResp, Forall, Format, Id, LoadOptions, LoadReq, LoadResp, LoadStats, Parsed, PingResp,
-    ProgramStats, QueryReq, Request, ShutdownResp, StatsResp, Status, TreeFormat, TreeOpt,
-    Unknown, unknown_op,
+    AuthResp, CancelResp, DEFAULT_PROGRAM, Diagnostic, ErrorBody, ErrorReply, FactsReq, FactsResp,
+    Forall, Format, Id, LoadOptions, LoadReq, LoadResp, LoadStats, Parsed, PingResp, ProgramStats,
+    QueryReq, Request, ShutdownResp, StatsResp, Status, TreeFormat, TreeOpt, Unknown, unknown_op,
 };
 
 /// Largest integer magnitude written as a JSON number (`±2^53`); larger ones are strings.

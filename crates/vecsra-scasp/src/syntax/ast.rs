@@ -321,9 +321,7 @@ impl PartialEq for Term {
             (Term::Atom(a), Term::Atom(b)) => a == b,
             (Term::Num(a), Term::Num(b)) => a == b,
             (Term::Str(a), Term::Str(b)) => a == b,
-            (Term::Compound(f, a), Term::Compound(g, b)) => {
-                f == g && crate::stack::grow(|| a == b)
-            }
+            (Term::Compound(f, a), Term::Compound(g, b)) => f == g && crate::stack::grow(|| a == b),
             _ => false,
         }
     }
