@@ -615,8 +615,12 @@ fn two_hundred_clients_each_get_an_answer_or_an_error_line() {
                 served += 1;
             }
             Ok((false, k, m)) => {
+                // past the sessions, or past what the address space holds: said, not dropped
                 assert_eq!(k, "busy", "{m}");
-                assert!(m.contains("--max-connections"), "{m}");
+                assert!(
+                    m.contains("--max-connections") || m.contains("cannot start a thread"),
+                    "{m}"
+                );
             }
             Err(e) => panic!("{e}"),
         }
@@ -644,7 +648,7 @@ fn absurd_line_bounds_are_sane_and_bad_bytes_are_answered() {
 #[test]
 fn deep_terms_fit_the_small_connection_stacks() {
     // 100,000 levels of nesting through reading, compiling, solving and encoding, on a
-    // connection thread (whose stack is 16 MiB: the walks grow theirs on the heap)
+    // connection thread (whose stack is 8 MiB: the walks grow theirs on the heap)
     let srv = Listener::start(&[], None);
     let mut c = Client::connect(srv.addr);
     let depth = 100_000;

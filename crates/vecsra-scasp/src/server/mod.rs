@@ -19,8 +19,14 @@
 //! `{"kind", "message"[, "pred"][, "diagnostics"]}`. Unknown fields are `bad_request`s
 //! that name the field.
 //!
-//! Nothing ends the process but `shutdown` and the end of input: a malformed line is
-//! answered `{"id":null,"ok":false,"error":{"kind":"bad_request",...}}`, an unknown op
+//! Bounds (docs/reliability.md §3): memory per request, per session and in total
+//! ([`limits`], `--max-request-bytes`, `--max-connection-bytes`, `--max-memory-bytes`; a
+//! request past one is answered `memory_limit`), the queue of pipelined requests
+//! (`--max-queue`), the line length. A client that is gone (its stdout closed) cancels its
+//! requests.
+//!
+//! Nothing ends the process but `shutdown`, the end of input and a client that is gone: a
+//! malformed line is answered `{"id":null,"ok":false,"error":{"kind":"bad_request",...}}`, an unknown op
 //! with kind `unknown_op`, a program with errors with its diagnostics, a query that runs
 //! away with the answers found so far and its status, and an internal failure (a panic)
 //! with kind `internal`.

@@ -20,8 +20,9 @@
 //!   [`EngineService`]: its programs and fact versions are invisible to other clients. At
 //!   most `max_connections` sessions are served at once; one more is answered with an error
 //!   of kind `busy` and closed. As many more connections may be waiting for their first
-//!   line; one more closes the one waiting longest (`busy`), so that slow or silent peers
-//!   cannot lock out a client that presents its token at once. A connection thread's stack
+//!   line; one more closes the one waiting longest when it has waited a second (`busy`),
+//!   so that slow or silent peers cannot lock out a client that presents its token at once
+//!   (in a burst of fresh connections the new one is refused `busy` instead). A connection thread's stack
 //!   is [`CONNECTION_STACK_BYTES`] (the engine's walks grow theirs on the heap), and a
 //!   connection whose thread cannot start is answered `busy` too, never dropped silently.
 //! - **Bounds.** A line longer than `max_line_bytes` is skipped and answered with a
@@ -76,13 +77,16 @@ pub const DEFAULT_MAX_CONNECTIONS: usize = 32;
 pub const MAX_PROGRAMS_PER_CONNECTION: usize = 16;
 /// Shortest accepted token, in bytes.
 pub const MIN_TOKEN_BYTES: usize = 16;
-/// Default time a connection has, from its accept, to present its token (or, without a
-/// token, its first line).
+/// How long a connection waits for its first line before one more arriving may close it.
+const EVICT_AFTER: Duration = Duration::from_secs(1);
+/// Longest first line of a connection when a token is required (its `auth` line).
+pub const MAX_AUTH_LINE_BYTES: usize = 64 << 10;
+/// Default time a connection has, from its accept, to present its token.
 pub const DEFAULT_AUTH_TIMEOUT: Duration = Duration::from_secs(10);
 /// Stack of a connection thread. The recursive walks over terms grow their stack on the
 /// heap when it runs low (`crate::stack`), so this only sets where they start doing so;
 /// small, so that hundreds of connections do not reserve gigabytes of address space.
-pub const CONNECTION_STACK_BYTES: usize = 16 << 20;
+pub const CONNECTION_STACK_BYTES: usize = 8 << 20;
 
 /// Why the TCP server cannot start (or a token cannot be read).
 #[derive(Debug, thiserror::Error)]
@@ -259,7 +263,7 @@ struct Shared {
     conns: Mutex<HashMap<u64, TcpStream>>,
     /// Connections waiting for their first line, oldest first, with the flag that says
     /// they were closed to make room.
-    pending: Mutex<VecDeque<(u64, TcpStream, Arc<AtomicBool>)>>,
+    pending: Mutex<VecDeque<(u64, TcpStream, Arc<AtomicBool>, Instant)>>,
     /// The process's memory bound, shared by every connection.
     memory: Arc<MemoryGuard>,
 }
@@ -435,11 +439,17 @@ fn accept_loop(listener: &TcpListener, sh: &Arc<Shared>) {
                 sh.opts.max_connections
             );
             // A small thread, so that a slow client cannot hold up the accept loop.
+            let spare = stream.try_clone();
             let refuser = std::thread::Builder::new()
                 .stack_size(64 << 10)
                 .spawn(move || refuse(&stream, None, "busy", &msg));
-            if let Err(e) = refuser {
+            if let (Err(e), Ok(s)) = (refuser, spare) {
                 sh.log(format_args!("cannot start a thread to refuse {peer}: {e}"));
+                refuse_now(
+                    &s,
+                    "busy",
+                    "the server already serves its --max-connections",
+                );
             }
             continue;
         }
@@ -456,17 +466,40 @@ fn accept_loop(listener: &TcpListener, sh: &Arc<Shared>) {
         };
         {
             // at most `max_connections` connections wait for their first line: one more
-            // closes the one waiting longest (a slow or silent peer), so that waiting
-            // peers cannot lock out a client that presents its token at once
+            // closes the one waiting longest when it has waited a while (a slow or silent
+            // peer), so that waiting peers cannot lock out a client that presents its token
+            // at once; in a burst of fresh connections the new one is refused instead
             let mut p = lock(&sh.pending);
-            while p.len() >= sh.opts.max_connections.max(1) {
-                let Some((_, s, flag)) = p.pop_front() else {
-                    break;
-                };
-                flag.store(true, Ordering::SeqCst);
-                let _ = s.shutdown(Shutdown::Read);
+            let mut full = p.len() >= sh.opts.max_connections.max(1);
+            while full && p.front().is_some_and(|o| o.3.elapsed() >= EVICT_AFTER) {
+                if let Some((_, s, flag, _)) = p.pop_front() {
+                    flag.store(true, Ordering::SeqCst);
+                    let _ = s.shutdown(Shutdown::Read);
+                }
+                full = p.len() >= sh.opts.max_connections.max(1);
             }
-            p.push_back((id, c1, evicted.clone()));
+            if full {
+                drop(p);
+                sh.log(format_args!("{peer}: refused (too many waiting)"));
+                let msg = format!(
+                    "{} connections are waiting to send their first line (--max-connections); \
+                     try again later",
+                    sh.opts.max_connections
+                );
+                let spare = stream.try_clone();
+                let refuser = std::thread::Builder::new()
+                    .stack_size(64 << 10)
+                    .spawn(move || refuse(&stream, None, "busy", &msg));
+                if let (Err(_), Ok(s)) = (refuser, spare) {
+                    refuse_now(
+                        &s,
+                        "busy",
+                        "too many connections are waiting (--max-connections)",
+                    );
+                }
+                continue;
+            }
+            p.push_back((id, c1, evicted.clone(), Instant::now()));
         }
         lock(&sh.conns).insert(id, c2);
         let sh2 = sh.clone();
@@ -484,7 +517,7 @@ fn accept_loop(listener: &TcpListener, sh: &Arc<Shared>) {
             });
         if let Err(e) = spawned {
             sh.log(format_args!("cannot start a connection thread: {e}"));
-            lock(&sh.pending).retain(|(i, _, _)| *i != id);
+            lock(&sh.pending).retain(|p| p.0 != id);
             if let Some(s) = lock(&sh.conns).remove(&id) {
                 refuse_now(
                     &s,
@@ -498,20 +531,31 @@ fn accept_loop(listener: &TcpListener, sh: &Arc<Shared>) {
     }
 }
 
-/// Writes one error line from the accept loop without waiting for a slow peer, and closes.
+/// Writes one error line from the accept loop without waiting for a slow peer, drains what
+/// the peer already sent (so that the close is not a reset that loses the line), and closes.
 fn refuse_now(stream: &TcpStream, kind: &str, message: &str) {
     let mut line = Response::err(None, ErrorBody::new(kind, message)).to_line();
     line.push('\n');
     let _ = stream.set_write_timeout(Some(Duration::from_millis(200)));
     let mut w = stream;
     let _ = w.write_all(line.as_bytes()).and_then(|_| w.flush());
-    let _ = stream.shutdown(Shutdown::Both);
+    let _ = stream.shutdown(Shutdown::Write);
+    if stream.set_nonblocking(true).is_ok() {
+        let mut buf = [0u8; 4096];
+        let mut r = stream;
+        for _ in 0..256 {
+            match r.read(&mut buf) {
+                Ok(n) if n > 0 => {}
+                _ => break,
+            }
+        }
+    }
 }
 
 /// Takes a connection out of the waiting ones and counts it as a session; false when the
 /// sessions are at their bound.
 fn enter_session(sh: &Shared, guard: &mut ConnGuard<'_>) -> bool {
-    lock(&sh.pending).retain(|(i, _, _)| *i != guard.id);
+    lock(&sh.pending).retain(|p| p.0 != guard.id);
     let admitted = sh
         .active
         .fetch_update(Ordering::SeqCst, Ordering::SeqCst, |n| {
@@ -533,7 +577,7 @@ struct ConnGuard<'a> {
 impl Drop for ConnGuard<'_> {
     fn drop(&mut self) {
         lock(&self.sh.conns).remove(&self.id);
-        lock(&self.sh.pending).retain(|(i, _, _)| *i != self.id);
+        lock(&self.sh.pending).retain(|p| p.0 != self.id);
         if self.session {
             self.sh.active.fetch_sub(1, Ordering::SeqCst);
         }
@@ -810,7 +854,13 @@ fn serve_connection(
         return "no first line in time";
     }
     if looks_json {
-        let first = first_line(&mut reader, max_line);
+        // with a token the first line is an `auth` line: a few bytes, not a program
+        let first_max = if opts.token.is_some() {
+            max_line.min(MAX_AUTH_LINE_BYTES)
+        } else {
+            max_line
+        };
+        let first = first_line(&mut reader, first_max);
         if evicted.load(Ordering::SeqCst) {
             // (what was read of its line when its reading was shut down is not a line)
             refuse(stream, None, "busy", evicted_msg);
@@ -923,6 +973,16 @@ fn serve_connection(
     let input = io::Cursor::new(replay).chain(reader);
     let res = serve_with_options(&mut svc, input, &mut writer, &so);
     drop(svc);
+    if let Err(e) = &res {
+        // (its only error: the session's reader thread could not start)
+        refuse(
+            stream,
+            None,
+            "busy",
+            &format!("the server cannot start a thread for this connection ({e}); try again later"),
+        );
+        return "cannot start the session";
+    }
     if timed_out.load(Ordering::SeqCst) {
         let msg = format!(
             "no request for {} ms: closing the connection (--idle-timeout-ms)",

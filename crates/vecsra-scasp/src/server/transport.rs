@@ -605,7 +605,7 @@ where
 
 /// Stack of the reader thread: it parses request lines (`serde_json` recurses once per
 /// nesting level of a line: 128 levels at most, its recursion limit).
-const READER_STACK_BYTES: usize = 2 << 20;
+const READER_STACK_BYTES: usize = 1 << 20;
 
 /// A `shutdown` body (for services).
 pub fn shutdown_body() -> Body {
