@@ -253,6 +253,10 @@ impl TcpOptions {
     }
 }
 
+/// A connection waiting for its first line: its number, a handle on its socket, the flag
+/// set when it is closed to make room, and when it was accepted.
+type Waiting = (u64, TcpStream, Arc<AtomicBool>, Instant);
+
 struct Shared {
     opts: TcpOptions,
     /// Sessions being served (connections past their first line).
@@ -263,7 +267,7 @@ struct Shared {
     conns: Mutex<HashMap<u64, TcpStream>>,
     /// Connections waiting for their first line, oldest first, with the flag that says
     /// they were closed to make room.
-    pending: Mutex<VecDeque<(u64, TcpStream, Arc<AtomicBool>, Instant)>>,
+    pending: Mutex<VecDeque<Waiting>>,
     /// The process's memory bound, shared by every connection.
     memory: Arc<MemoryGuard>,
 }
