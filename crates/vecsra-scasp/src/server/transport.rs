@@ -704,10 +704,14 @@ mod tests {
             .map(|l| serde_json::from_str(l).unwrap())
             .collect();
         assert_eq!(r.len(), 2, "{r:?}");
-        assert_eq!(r[0]["error"]["kind"], "bad_request");
-        let msg = r[0]["error"]["message"].as_str().unwrap();
+        // (the ping is answered out of band: either order)
+        let err = r.iter().find(|v| v["ok"] == false).expect("the error");
+        assert_eq!(err["error"]["kind"], "bad_request");
+        assert_eq!(err["id"], serde_json::Value::Null);
+        let msg = err["error"]["message"].as_str().unwrap();
         assert!(msg.contains("byte 15 (0xff)"), "{msg}");
-        assert_eq!(r[1]["pong"], true);
+        let ping = r.iter().find(|v| v["id"] == 2).expect("the ping");
+        assert_eq!(ping["pong"], true);
     }
 
     /// Lines produced on demand, counted: `{"id":0,"op":"query","query":"wait"}`, then
