@@ -8,7 +8,7 @@
 
 use crate::compile::{CompileOptions, CompileOutput, OlonSearch, compile_with};
 use crate::error::{DiagKind, Diagnostic};
-use crate::program::{Program, parse_program, parse_query};
+use crate::program::{IncludeError, MAX_INCLUDE_FILE_BYTES, Program, parse_program, parse_query};
 
 /// Which justification tree filter.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -465,8 +465,15 @@ pub fn load(opts: &CliOptions) -> Result<Loaded, String> {
     let mut prog = Program::default();
     let mut diags = Vec::new();
     for f in &opts.files {
-        let text = std::fs::read_to_string(f)
-            .map_err(|_| format!("ERROR: s(CASP): Input file {f} does not exist"))?;
+        // Missing: the reference's words; anything else that cannot be read says what it is
+        // (a directory, a device, not UTF-8, too large) instead of "does not exist".
+        let text = crate::program::read_source(std::path::Path::new(f), MAX_INCLUDE_FILE_BYTES)
+            .map_err(|e| match e {
+                IncludeError::NotFound { .. } => {
+                    format!("ERROR: s(CASP): Input file {f} does not exist")
+                }
+                e => format!("ERROR: s(CASP): Input file {e}"),
+            })?;
         let (p, d) = parse_program(f, &text);
         diags.extend(d);
         merge(&mut prog, p);

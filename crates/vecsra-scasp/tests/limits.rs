@@ -233,3 +233,27 @@ fn huge_and_bad_flag_values() {
         assert!(r.stdout.is_empty(), "{args:?}: {}", r.stdout);
     }
 }
+
+#[test]
+fn an_input_file_that_is_not_a_program_file_says_what_it_is() {
+    // The reference's words for a missing file; the precise reason for anything else that
+    // cannot be read (a device is never read: `/dev/zero` used to be read without end).
+    let bad = program("bad_utf8.pl", "p.\n");
+    std::fs::write(&bad, b"p.\n\xff\n").unwrap();
+    let dir = bad.parent().unwrap().display().to_string();
+    let bad = bad.display().to_string();
+    for (file, want) in [
+        ("/no/such/file.pl", "does not exist".to_string()),
+        (dir.as_str(), "is a directory".to_string()),
+        ("/dev/zero", "is not a regular file".to_string()),
+        (bad.as_str(), "is not UTF-8 at byte 3".to_string()),
+    ] {
+        let r = run(&[file]);
+        assert_eq!(r.code, 1, "{file}: {}", r.stderr);
+        assert!(
+            r.stderr.contains(&format!("Input file {file} {want}")),
+            "{file}: {}",
+            r.stderr
+        );
+    }
+}
