@@ -635,7 +635,25 @@ fn two_hundred_clients_each_get_an_answer_or_an_error_line() {
 
 #[test]
 fn absurd_line_bounds_are_sane_and_bad_bytes_are_answered() {
-    let srv = Listener::start(&["--max-line-bytes", "18446744073709551615"], None);
+    // Past its range the flag is refused before anything is served (it used to wrap to 0)...
+    let out = Command::new(env!("CARGO_BIN_EXE_vecsra-scasp"))
+        .args([
+            "--listen",
+            "127.0.0.1:0",
+            "--max-line-bytes",
+            "18446744073709551615",
+        ])
+        .stdin(Stdio::null())
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("--max-line-bytes") && err.contains("4294967296"),
+        "{err}"
+    );
+    // ... and its largest value is read as the request bound, not taken as 4 GiB of buffer.
+    let srv = Listener::start(&["--max-line-bytes", "4294967296"], None);
     let mut c = Client::connect(srv.addr);
     assert_eq!(c.call(json!({"id":1,"op":"ping"}))["pong"], true);
     c.send_raw(b"{\"id\":2,\"op\":\"ping\",\"x\":\"\xff\"}\n");
