@@ -33,17 +33,27 @@ impl Sim {
             .map(|(d, _)| d - self.params.drone_radius_m as f32)
     }
 
-    /// First hit straight down from `p`: distance and entity.
-    pub(crate) fn ray_down(&self, p: Vector) -> Option<(f32, usize)> {
-        let pred = |_h: ColliderHandle, c: &Collider| self.query_filter_ok(c);
+    /// Runs `f` with the scene's queries over the solid colliders: no sensors, only what
+    /// `query_filter_ok` admits, and only those that pass `keep` too.
+    fn with_solid_query<R>(
+        &self,
+        keep: &dyn Fn(&Collider) -> bool,
+        f: impl FnOnce(&QueryPipeline<'_>) -> R,
+    ) -> R {
+        let pred = |_h: ColliderHandle, c: &Collider| self.query_filter_ok(c) && keep(c);
         let q = self.broad.as_query_pipeline(
             self.narrow.query_dispatcher(),
             &self.bodies,
             &self.colliders,
             QueryFilter::default().exclude_sensors().predicate(&pred),
         );
+        f(&q)
+    }
+
+    /// First hit straight down from `p`: distance and entity.
+    pub(crate) fn ray_down(&self, p: Vector) -> Option<(f32, usize)> {
         let ray = Ray::new(p, Vector::new(0.0, 0.0, -1.0));
-        let (h, toi) = q.cast_ray(&ray, 1000.0, true)?;
+        let (h, toi) = self.with_solid_query(&|_| true, |q| q.cast_ray(&ray, 1000.0, true))?;
         Some((toi, self.entity_of(h)?))
     }
 
@@ -54,13 +64,11 @@ impl Sim {
         if d.length() < 1e-4 {
             return None;
         }
-        let pred = |_h: ColliderHandle, c: &Collider| self.query_filter_ok(c);
-        let q = self.broad.as_query_pipeline(
-            self.narrow.query_dispatcher(),
-            &self.bodies,
-            &self.colliders,
-            QueryFilter::default().exclude_sensors().predicate(&pred),
-        );
+        self.with_solid_query(&|_| true, |q| self.first_hit(q, a, d))
+    }
+
+    /// The first entity the drone's ball (and its load) hits moving by `d` from `a`.
+    fn first_hit(&self, q: &QueryPipeline<'_>, a: Vector, d: Vector) -> Option<usize> {
         let margin = self.params.segment_margin_m as f32;
         let opts = ShapeCastOptions {
             max_time_of_impact: 1.0,
@@ -295,14 +303,6 @@ impl Sim {
         };
         // Occlusion: rays to sample points on the target.
         let target_body = self.entities[i].body;
-        let pred =
-            |_h: ColliderHandle, c: &Collider| self.query_filter_ok(c) && c.parent() != target_body;
-        let q = self.broad.as_query_pipeline(
-            self.narrow.query_dispatcher(),
-            &self.bodies,
-            &self.colliders,
-            QueryFilter::default().exclude_sensors().predicate(&pred),
-        );
         let k = 0.8;
         let samples = [
             aim,
@@ -313,19 +313,19 @@ impl Sim {
             aim + Vector::new(0.0, 0.0, half.z * k),
             aim - Vector::new(0.0, 0.0, half.z * k * 0.5),
         ];
-        let mut visible = 0;
-        for s in samples {
-            let dir = s - cam;
-            let len = dir.length();
-            if len < 1e-3 {
-                visible += 1;
-                continue;
-            }
-            let ray = Ray::new(cam, dir / len);
-            if q.cast_ray(&ray, len - 0.05, true).is_none() {
-                visible += 1;
-            }
-        }
+        let not_target = |c: &Collider| c.parent() != target_body;
+        let visible = self.with_solid_query(&not_target, |q| {
+            samples
+                .iter()
+                .filter(|&&s| {
+                    let dir = s - cam;
+                    let len = dir.length();
+                    len < 1e-3
+                        || q.cast_ray(&Ray::new(cam, dir / len), len - 0.05, true)
+                            .is_none()
+                })
+                .count()
+        });
         let vis = visible as f32 / samples.len() as f32;
         ((100.0 * s_size * s_angle * vis) as f64, d)
     }
