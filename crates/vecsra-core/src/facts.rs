@@ -271,21 +271,21 @@ pub fn is_plain_atom(s: &str) -> bool {
         return false;
     }
     // An operator of the engine's reader (`not`, `is`, `mod`, `table`, ...) is quoted.
-    static READER_OPS: std::sync::OnceLock<vecsra_scasp::syntax::ops::OpTable> =
+    static READER_OPS: std::sync::OnceLock<vecsra_scasp::syntax::OpTable> =
         std::sync::OnceLock::new();
     !READER_OPS
-        .get_or_init(vecsra_scasp::syntax::ops::OpTable::reader)
+        .get_or_init(vecsra_scasp::syntax::OpTable::reader)
         .is_op(s)
 }
 
 /// A constant as a Prolog atom: bare when [`is_plain_atom`], otherwise single-quoted with
-/// the engine's own escapes (`vecsra_scasp::output::write::quote`). Never produces a
+/// the engine's own escapes (`vecsra_scasp::syntax::quote`). Never produces a
 /// variable, a number, an operator or anything but one atom token.
 pub fn atom(s: &str) -> String {
     if is_plain_atom(s) {
         s.to_string()
     } else {
-        vecsra_scasp::output::write::quote(s, '\'')
+        vecsra_scasp::syntax::quote(s, '\'')
     }
 }
 

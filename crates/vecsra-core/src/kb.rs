@@ -333,7 +333,7 @@ const MAX_KB_BYTES: u64 = 64 << 20;
 struct Reader {
     files: Vec<KbFile>,
     clauses: Vec<KbClause>,
-    errors: Vec<vecsra_scasp::error::Diagnostic>,
+    errors: Vec<vecsra_scasp::syntax::Diagnostic>,
     /// Canonical paths of the files read (an include of one of them adds nothing).
     seen: std::collections::HashSet<PathBuf>,
     /// The include chain being followed (canonical paths), for cycle detection.

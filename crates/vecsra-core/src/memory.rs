@@ -115,7 +115,7 @@ fn write_into(t: &Term, out: &mut String) -> bool {
             true
         }
         Term::Str(s) => {
-            out.push_str(&vecsra_scasp::output::write::quote(s, '"'));
+            out.push_str(&vecsra_scasp::syntax::quote(s, '"'));
             true
         }
         Term::Compound(f, args) if &**f == "[|]" && args.len() == 2 => {

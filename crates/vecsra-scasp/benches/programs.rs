@@ -24,8 +24,7 @@ use std::hint::black_box;
 use std::path::Path;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
-use vecsra_scasp::api::{Engine, EngineOptions, Program, QueryLimits, QueryStatus};
-use vecsra_scasp::solve::ForallAlgo;
+use vecsra_scasp::api::{Engine, EngineOptions, ForallAlgo, Program, QueryLimits, Status};
 
 /// Step budget of the probe run (goal dispatches).
 const PROBE_STEPS: u64 = 200_000_000;
@@ -77,13 +76,17 @@ fn load(name: &str, text: &str, forall: ForallAlgo) -> Result<Arc<Program>, Stri
 
 /// Runs the program's query for `max` answers (0 = all). Returns (answers, steps, status,
 /// bindings of the first answer).
-fn solve(p: &Arc<Program>, max: usize, limits: QueryLimits) -> (usize, u64, QueryStatus, String) {
+fn solve(
+    p: &Arc<Program>,
+    max: usize,
+    limits: QueryLimits,
+) -> (usize, u64, Option<Status>, String) {
     let limits = QueryLimits {
         max_answers: Some(max),
         ..limits
     };
     let Some(mut answers) = p.session().program_query(limits) else {
-        return (0, 0, QueryStatus::Complete, String::new());
+        return (0, 0, Some(Status::Complete), String::new());
     };
     let mut n = 0;
     let mut first = String::new();
@@ -92,10 +95,9 @@ fn solve(p: &Arc<Program>, max: usize, limits: QueryLimits) -> (usize, u64, Quer
             Ok(a) => {
                 if n == 0 {
                     first = a
-                        .data
-                        .bindings
+                        .bound_variables()
                         .iter()
-                        .map(|(name, _)| format!("{name} = {}", a.binding_text(name)))
+                        .map(|name| format!("{name} = {}", a.binding_text(name)))
                         .collect::<Vec<_>>()
                         .join(", ");
                 }
@@ -117,7 +119,7 @@ fn probe(p: &Arc<Program>, max: usize) -> Result<String, String> {
     let (n, steps, status, first) = solve(p, max, limits);
     let took = t.elapsed();
     match status {
-        QueryStatus::Complete | QueryStatus::Running => Ok(format!(
+        Some(Status::Complete) | None => Ok(format!(
             "{n} answer(s), {steps} steps, {took:?}; first: {}",
             if first.is_empty() {
                 "no bindings"
@@ -125,13 +127,13 @@ fn probe(p: &Arc<Program>, max: usize) -> Result<String, String> {
                 &first
             }
         )),
-        QueryStatus::Limit => Err(format!(
+        Some(Status::Limit) => Err(format!(
             "exceeded the step budget ({PROBE_STEPS} steps) after {n} answer(s)"
         )),
-        QueryStatus::Timeout => Err(format!(
+        Some(Status::Timeout) => Err(format!(
             "exceeded {PROBE_TIME:?} ({steps} steps, {n} answer(s))"
         )),
-        QueryStatus::Cancelled => Err("cancelled".to_string()),
+        Some(Status::Cancelled) => Err("cancelled".to_string()),
     }
 }
 

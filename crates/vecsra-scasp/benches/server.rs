@@ -53,8 +53,9 @@ use vecsra_scasp::dynamic::DynProgram;
 use vecsra_scasp::justify::build_answer;
 use vecsra_scasp::output::tree::TreeMode;
 use vecsra_scasp::program::parse_query;
+use vecsra_scasp::server::handler::EngineService;
+use vecsra_scasp::server::transport::{Ctx, Service};
 use vecsra_scasp::server::wire::{AnswerOut, Request, Response, parse_line};
-use vecsra_scasp::server::{Ctx, EngineService, Service};
 use vecsra_scasp::solve::{Limits, Machine, MachineOptions, Stop};
 
 #[path = "common/uav_decision.rs"]

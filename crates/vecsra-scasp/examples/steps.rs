@@ -22,8 +22,8 @@ fn main() -> anyhow::Result<()> {
     let mode = args.next();
     let dcc = mode.as_deref() == Some("dcc");
     let forall = match mode.as_deref() {
-        None | Some("all") => vecsra_scasp::solve::ForallAlgo::All,
-        Some("prev" | "dcc") => vecsra_scasp::solve::ForallAlgo::Prev,
+        None | Some("all") => vecsra_scasp::api::ForallAlgo::All,
+        Some("prev" | "dcc") => vecsra_scasp::api::ForallAlgo::Prev,
         Some(o) => anyhow::bail!("unknown forall algorithm {o:?} (all, prev or dcc)"),
     };
     let src = std::fs::read_to_string(&path)?;

@@ -19,16 +19,20 @@
 //! duals and tables of the new facts (`compile::region`). The load text's facts of a
 //! dynamic predicate are its version-0 table, replaced like any other.
 
+pub use crate::Status;
 use crate::compile::code::{CompiledProgram, QueryTpl};
 use crate::compile::compile_query;
 use crate::dynamic::{DynProgram, FactsError, UnknownPolicy};
 use crate::error::Diagnostic;
-use crate::justify::{OwnedAnswer, build_answer};
+use crate::justify::{NodeKind, OwnedAnswer, build_answer};
 use crate::output::model::{Names, literal_text};
-use crate::output::tree::{TreeMode, tree_text};
+pub use crate::output::tree::TreeMode;
+use crate::output::tree::{FilteredRef, filter_ref, node_literal, node_text, tree_text};
 use crate::program::{NoFiles, parse_query};
-use crate::solve::{ForallAlgo, Limits, Machine, MachineOptions, Stop};
+pub use crate::solve::ForallAlgo;
+use crate::solve::{Limits, Machine, MachineOptions};
 use crate::syntax::ast::Term;
+use std::collections::BTreeMap;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 use std::time::{Duration, Instant};
@@ -86,27 +90,12 @@ pub struct QueryLimits {
     pub dcc: bool,
     /// Largest integer arithmetic may build, in bits (`None`:
     /// [`crate::arith::MAX_INT_BITS`]); a larger result ends the query with
-    /// [`QueryStatus::Limit`].
+    /// [`Status::Limit`].
     pub max_int_bits: Option<u64>,
     /// Most term nodes one `findall/3` may collect (`None`:
     /// [`crate::solve::machine::DEFAULT_MAX_FINDALL_NODES`]); more end the query with
-    /// [`QueryStatus::Limit`].
+    /// [`Status::Limit`].
     pub max_findall_nodes: Option<usize>,
-}
-
-/// Why a query stopped.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum QueryStatus {
-    /// Still running (more answers may come).
-    Running,
-    /// The search is exhausted or `max_answers` was reached.
-    Complete,
-    /// The step budget or heap cap ran out.
-    Limit,
-    /// The deadline passed.
-    Timeout,
-    /// Cancelled through the flag.
-    Cancelled,
 }
 
 /// A loaded program: immutable, `Send + Sync`, shared behind `Arc`.
@@ -252,7 +241,8 @@ pub struct Answers {
     machine: Machine,
     max: Option<usize>,
     n: usize,
-    status: QueryStatus,
+    prog: Arc<CompiledProgram>,
+    status: Option<Status>,
 }
 
 impl Answers {
@@ -270,7 +260,7 @@ impl Answers {
             max_depth: None,
         };
         let mut machine = Machine::new(
-            prog,
+            prog.clone(),
             q,
             MachineOptions {
                 forall,
@@ -290,12 +280,13 @@ impl Answers {
             machine,
             max: l.max_answers.filter(|&m| m > 0),
             n: 0,
-            status: QueryStatus::Running,
+            prog,
+            status: None,
         }
     }
 
-    /// Why the search stopped (`Running` while answers may still come).
-    pub fn status(&self) -> QueryStatus {
+    /// Why the search stopped (`None` while answers may still come).
+    pub fn status(&self) -> Option<Status> {
         self.status
     }
 
@@ -311,42 +302,38 @@ impl Answers {
 }
 
 impl Iterator for Answers {
-    type Item = Result<Answer, QueryStatus>;
+    type Item = Result<Answer, Status>;
 
-    /// The next answer; after the last one, `None` (see [`Answers::status`]).
+    /// The next answer; after the last one, `None` (see [`Answers::status`]). A search
+    /// stopped by a limit, the deadline or the cancel flag yields that status once, as an
+    /// error.
     fn next(&mut self) -> Option<Self::Item> {
-        if self.status != QueryStatus::Running {
+        if self.status.is_some() {
             return None;
         }
         if let Some(m) = self.max
             && self.n >= m
         {
-            self.status = QueryStatus::Complete;
+            self.status = Some(Status::Complete);
             return None;
         }
-        match self.machine.next_answer() {
-            Stop::Answer => {
+        let stop = self.machine.next_answer();
+        match stop.status() {
+            None => {
                 self.n += 1;
                 Some(Ok(Answer {
                     n: self.n,
                     data: build_answer(&self.machine),
+                    prog: self.prog.clone(),
                 }))
             }
-            Stop::Exhausted => {
-                self.status = QueryStatus::Complete;
+            Some(Status::Complete) => {
+                self.status = Some(Status::Complete);
                 None
             }
-            Stop::Limit => {
-                self.status = QueryStatus::Limit;
-                Some(Err(QueryStatus::Limit))
-            }
-            Stop::Timeout => {
-                self.status = QueryStatus::Timeout;
-                Some(Err(QueryStatus::Timeout))
-            }
-            Stop::Cancelled => {
-                self.status = QueryStatus::Cancelled;
-                Some(Err(QueryStatus::Cancelled))
+            Some(s) => {
+                self.status = Some(s);
+                Some(Err(s))
             }
         }
     }
@@ -358,7 +345,9 @@ pub struct Answer {
     /// Answer number, from 1.
     pub n: usize,
     /// Bindings, model, tree and variable constraints.
-    pub data: OwnedAnswer,
+    pub(crate) data: OwnedAnswer,
+    /// The program that answered (its symbols name the answer's terms; `--human` text).
+    prog: Arc<CompiledProgram>,
 }
 
 impl Answer {
@@ -369,6 +358,22 @@ impl Answer {
             .iter()
             .find(|(n, _)| n == name)
             .map(|(_, t)| t)
+    }
+
+    /// The names of the query's named variables, in print order (`binding` of each is its
+    /// value).
+    pub fn query_variables(&self) -> Vec<&str> {
+        self.data
+            .query_vars
+            .iter()
+            .map(|(n, _)| n.as_str())
+            .collect()
+    }
+
+    /// The names of the query variables that are bound or constrained, in print order (the
+    /// ones the CLI prints and [`Answer::bindings_text`] has).
+    pub fn bound_variables(&self) -> Vec<&str> {
+        self.data.bindings.iter().map(|(n, _)| n.as_str()).collect()
     }
 
     /// The value of `name` as the CLI prints it (`move(forward)`, `X | {X ∉ [a]}`); empty
@@ -394,6 +399,55 @@ impl Answer {
     pub fn tree_text(&self, mode: TreeMode) -> String {
         let names = Names::new(&self.data, true, false);
         tree_text(&self.data.tree, &names, mode)
+    }
+
+    /// The bound or constrained query variables as the CLI prints them, by name: the
+    /// protocol's `text` bindings. `with_tree` names variables as an answer printed with its
+    /// tree does (the tree's variables count when numbering them).
+    pub fn bindings_text(&self, with_tree: bool) -> BTreeMap<String, String> {
+        let names = Names::new(&self.data, with_tree, false);
+        self.data
+            .bindings
+            .iter()
+            .map(|(k, t)| (k.clone(), names.term(t)))
+            .collect()
+    }
+
+    /// The justification tree filtered as `mode`, in the protocol's typed compact form
+    /// (docs/protocol.md §3: each node's literal as the plain tree prints it and its mark),
+    /// exactly what the server's `tree_format: "compact"` carries. `None` when the filter
+    /// leaves no root.
+    pub fn tree(&self, mode: TreeMode) -> Option<vecsra_proto::Tree> {
+        fn node(f: &FilteredRef<'_>, names: &Names, mode: TreeMode) -> vecsra_proto::Tree {
+            use vecsra_proto::Mark;
+            let n = f.node;
+            let (text, mark) = match n.kind {
+                NodeKind::Chs => (node_literal(n, names, mode), Mark::Chs),
+                NodeKind::Proved => (node_literal(n, names, mode), Mark::Proved),
+                NodeKind::Assume => (node_literal(n, names, mode), Mark::Assume),
+                _ => (node_text(n, names, mode), Mark::None),
+            };
+            let children = f
+                .children
+                .iter()
+                .map(|c| crate::stack::grow(|| node(c, names, mode)))
+                .collect();
+            vecsra_proto::Tree {
+                text,
+                mark,
+                children,
+            }
+        }
+        let names = Names::new(&self.data, true, false);
+        let roots = filter_ref(&self.data.tree, mode);
+        roots.first().map(|r| node(r, &names, mode))
+    }
+
+    /// The answer as `--human` prints it (the justification in natural language when
+    /// `tree` is given, then the bindings).
+    pub fn human_text(&self, tree: Option<TreeMode>) -> String {
+        let names = Names::new(&self.data, tree.is_some(), false);
+        crate::output::human::answer_text(&self.prog, &self.data, &names, tree)
     }
 
     /// The answer as the oracle's `--json` answer object.
@@ -449,8 +503,8 @@ mod tests {
                 },
             )
             .unwrap();
-        assert_eq!(it.next().map(|r| r.err()), Some(Some(QueryStatus::Limit)));
-        assert_eq!(it.status(), QueryStatus::Limit);
+        assert_eq!(it.next().map(|r| r.err()), Some(Some(Status::Limit)));
+        assert_eq!(it.status(), Some(Status::Limit));
     }
 
     #[test]
@@ -472,13 +526,13 @@ mod tests {
         assert_eq!(run("X is 2^90", small()).0, Some(true));
         assert_eq!(
             run("X is 2^200", small()),
-            (Some(false), QueryStatus::Limit)
+            (Some(false), Some(Status::Limit))
         );
         // [1,2,3] collects 3 nodes; twice that is over 5
         assert_eq!(run("q(L)", small()).0, Some(true));
         assert_eq!(
             run("q(L), findall(L, q(L), M)", small()),
-            (Some(false), QueryStatus::Limit)
+            (Some(false), Some(Status::Limit))
         );
         assert_eq!(run("X is 2^200", QueryLimits::default()).0, Some(true));
     }

@@ -7,22 +7,46 @@
 //!
 //! Must not: know anything about drones, the simulator or the agent.
 
+/// Declares modules that are internal to the crate: `pub(crate)`, or `pub` but hidden from
+/// the docs with the `bench-internals` feature, which only this crate's own tests, benches
+/// and examples enable (through their self dev-dependency), never another crate.
+macro_rules! internal_mods {
+    ($($m:ident),* $(,)?) => {$(
+        #[cfg(feature = "bench-internals")]
+        #[doc(hidden)]
+        pub mod $m;
+        #[cfg(not(feature = "bench-internals"))]
+        pub(crate) mod $m;
+    )*};
+}
+
 pub mod api;
-pub mod arith;
-pub mod cli;
-pub mod compile;
-pub mod constraints;
-pub mod dynamic;
-pub mod error;
-pub mod justify;
-pub mod output;
-pub mod program;
 pub mod server;
-pub mod solve;
-pub mod stack;
-pub mod symbols;
 pub mod syntax;
-pub mod term;
+
+internal_mods!(
+    arith,
+    cli,
+    command,
+    compile,
+    constraints,
+    dynamic,
+    error,
+    justify,
+    output,
+    program,
+    solve,
+    stack,
+    symbols,
+    term,
+);
+
+pub use command::run_command_line;
+
+/// How a query ended: the one status type of every way to drive the solver (the library
+/// API's [`api::Answers::status`], the command line's exit path and the server's `status`
+/// field), the protocol's own (`vecsra_proto::Status`, docs/protocol.md §3).
+pub use vecsra_proto::Status;
 
 /// The version of s(CASP) whose behaviour this engine reproduces.
 pub const REFERENCE_VERSION: &str = "1.1.4";

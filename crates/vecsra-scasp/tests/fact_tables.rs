@@ -23,7 +23,7 @@ mod scale;
 use common::{modes, zero_timings};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use vecsra_scasp::api::{Engine, EngineOptions, QueryLimits, QueryStatus};
+use vecsra_scasp::api::{Engine, EngineOptions, QueryLimits, Status};
 use vecsra_scasp::compile::{CompileOptions, compile, compile_query};
 use vecsra_scasp::dynamic::{DynProgram, UnknownPolicy};
 use vecsra_scasp::output::tree::TreeMode;
@@ -276,7 +276,7 @@ struct Seen {
     json: String,
 }
 
-fn answers(text: &str, name: &str, long_tree: bool) -> Option<(Vec<Seen>, QueryStatus)> {
+fn answers(text: &str, name: &str, long_tree: bool) -> Option<(Vec<Seen>, Option<Status>)> {
     let (max_answers, forall) = args(text);
     let prog = Engine::new(EngineOptions {
         forall,
@@ -293,7 +293,7 @@ fn answers(text: &str, name: &str, long_tree: bool) -> Option<(Vec<Seen>, QueryS
     let mut out = Vec::new();
     for a in it.by_ref() {
         let Ok(a) = a else { break };
-        let names: Vec<String> = a.data.query_vars.iter().map(|(n, _)| n.clone()).collect();
+        let names = a.query_variables();
         out.push(Seen {
             bindings: names.iter().map(|n| a.binding_text(n)).collect(),
             model: a.model_text(),
@@ -320,7 +320,7 @@ fn fast_fact_duals_answer_like_the_generic_duals() {
             continue;
         };
         compared += 1;
-        if sf == QueryStatus::Limit || sg == QueryStatus::Limit {
+        if sf == Some(Status::Limit) || sg == Some(Status::Limit) {
             // fewer steps may find more answers before the limit: compare what both found
             let n = fast.len().min(generic.len());
             if fast[..n] != generic[..n] {
@@ -389,7 +389,7 @@ fn free_first_argument_rows_answer_like_the_generic_duals() {
         let name = format!("free{i}.pl");
         let (fast, sf) = answers(&text, &name, false).expect("fast run");
         let (generic, sg) = answers(&text, &name, true).expect("generic run");
-        assert_ne!(sf, QueryStatus::Limit, "{p}");
+        assert_ne!(sf, Some(Status::Limit), "{p}");
         if fast != generic || sf != sg {
             failures.push(format!("{p}:\n{sf:?} {fast:#?}\n{sg:?} {generic:#?}"));
         }

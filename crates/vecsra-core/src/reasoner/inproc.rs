@@ -3,16 +3,15 @@
 //! programs, facts and queries without a child process or JSON.
 //!
 //! Facts are replaced with `Program::replace_facts_of`: one new program version per change,
-//! holding every changed predicate (unchanged predicates are not sent again). The answer is encoded by the
-//! server's own encoder (`vecsra_scasp::server::encode`) with the pipe backend's options,
-//! so bindings and the compact justification tree are exactly what a pipe would carry.
+//! holding every changed predicate (unchanged predicates are not sent again). The answer's
+//! text bindings and its typed compact justification tree come straight from the engine's
+//! [`vecsra_scasp::api::Answer`] (`bindings_text`, `tree`), with the pipe backend's
+//! options: what a pipe would carry, without encoding it.
 
 use std::collections::HashMap;
 use std::sync::Arc;
 
-use vecsra_scasp::api::{self, Engine, EngineOptions, Program, QueryLimits};
-use vecsra_scasp::output::TreeMode;
-use vecsra_scasp::server::wire::AnswerOut;
+use vecsra_scasp::api::{self, Engine, EngineOptions, ForallAlgo, Program, QueryLimits, TreeMode};
 
 use super::{Answer, LoadInfo, ProgramSpec, QueryOptions, QueryResult, QueryStatus, Reasoner};
 use crate::error::CoreError;
@@ -64,8 +63,8 @@ impl Reasoner for InProcReasoner {
         let t = std::time::Instant::now();
         let engine = Engine::new(EngineOptions {
             forall: match program.forall {
-                super::Forall::All => vecsra_scasp::solve::ForallAlgo::All,
-                super::Forall::Prev => vecsra_scasp::solve::ForallAlgo::Prev,
+                super::Forall::All => ForallAlgo::All,
+                super::Forall::Prev => ForallAlgo::Prev,
             },
             ..self.opts.clone()
         });
@@ -123,46 +122,22 @@ impl Reasoner for InProcReasoner {
             )
             .map_err(api_err)?;
         let first = answers.next();
-        let status = match (&first, answers.status()) {
-            (Some(Err(api::QueryStatus::Timeout)), _) | (_, api::QueryStatus::Timeout) => {
-                QueryStatus::Timeout
-            }
-            (Some(Err(api::QueryStatus::Limit)), _) | (_, api::QueryStatus::Limit) => {
-                QueryStatus::Limit
-            }
-            (Some(Err(api::QueryStatus::Cancelled)), _) | (_, api::QueryStatus::Cancelled) => {
-                QueryStatus::Cancelled
-            }
-            _ => QueryStatus::Complete,
+        // the engine's status is the protocol's (`QueryStatus` is `vecsra_scasp::Status`);
+        // a search that stops after its first answer is complete
+        let status = match &first {
+            Some(Err(s)) => *s,
+            _ => answers.status().unwrap_or(QueryStatus::Complete),
         };
         let steps = answers.steps();
         let answer = match first {
-            Some(Ok(a)) => {
-                // the server's own answer encoding (`vecsra_scasp::server::encode`) with the
-                // pipe backend's options: `text` bindings and the compact default tree
-                let out = AnswerOut::new(1, a.data, false, Some((TreeMode::Mid, true)), steps, 0.0);
-                let human = opts.human.then(|| {
-                    vecsra_scasp::output::human::answer_text(
-                        prog.compiled(),
-                        &out.answer,
-                        out.text_names(),
-                        Some(TreeMode::Mid),
-                    )
-                });
-                // read back with the clients' own protocol types (trusted: no reply bounds)
-                let wire: Option<super::proto::AnswerWire> = serde_json::to_value(&out)
-                    .ok()
-                    .and_then(|v| serde_json::from_value(v).ok());
-                let mut wire = wire.unwrap_or_default();
-                let bindings = super::proto::binding_texts(&mut wire);
-                let tree = wire.tree.take();
-                Some(Answer {
-                    bindings,
-                    tree,
-                    human,
-                    steps: Some(steps),
-                })
-            }
+            Some(Ok(a)) => Some(Answer {
+                // the pipe backend's options: `text` bindings named with the tree, and the
+                // compact default (`mid`) tree
+                bindings: a.bindings_text(true),
+                tree: a.tree(TreeMode::Mid),
+                human: opts.human.then(|| a.human_text(Some(TreeMode::Mid))),
+                steps: Some(steps),
+            }),
             _ => None,
         };
         Ok(QueryResult {

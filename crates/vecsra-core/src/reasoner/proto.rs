@@ -17,7 +17,7 @@ use crate::error::CoreError;
 
 /// The term as the engine prints it (`move_to(w1)`, `[a,b]`, `'A b'`, `X`).
 pub fn term_text(t: &Term) -> String {
-    use vecsra_scasp::output::write::atom_text;
+    use vecsra_scasp::syntax::atom_text;
     let list = |items: &[Term]| items.iter().map(term_text).collect::<Vec<_>>().join(",");
     match t {
         Term::List(items) => format!("[{}]", list(items)),

@@ -11,7 +11,8 @@ pub mod write;
 
 use crate::compile::code::{CompiledProgram, QueryTpl};
 use crate::justify::build_answer;
-use crate::solve::{ForallAlgo, Limits, Machine, MachineOptions, Stop};
+use crate::Status;
+use crate::solve::{ForallAlgo, Limits, Machine, MachineOptions};
 use crate::syntax::ast::VarId;
 use std::io::Write;
 use std::sync::Arc;
@@ -128,11 +129,11 @@ pub fn run_query(
     }
     let mut n = 0usize;
     let mut json_answers = Vec::new();
-    let mut stop;
+    let mut status = Status::Complete;
     loop {
         let t0 = Instant::now();
-        stop = m.next_answer();
-        if stop != Stop::Answer {
+        if let Some(s) = m.next_answer().status() {
+            status = s;
             break;
         }
         n += 1;
@@ -163,7 +164,6 @@ pub fn run_query(
             writeln!(out)?;
         }
         if o.max_answers != 0 && n >= o.max_answers {
-            stop = Stop::Exhausted;
             break;
         }
     }
@@ -171,25 +171,25 @@ pub fn run_query(
         let doc = json::document(&query.literals, &qnames, &json_answers);
         writeln!(out, "{}", json::to_text(&doc, o.width))?;
     }
-    match (stop, &m.limit_reason) {
-        (Stop::Limit, Some(r)) => writeln!(
+    match (status, &m.limit_reason) {
+        (Status::Limit, Some(r)) => writeln!(
             err,
             "ERROR: s(CASP): resource limit reached ({}) after {n} answer(s)",
             limit_text(r)
         )?,
-        (Stop::Limit, None) => writeln!(
+        (Status::Limit, None) => writeln!(
             err,
             "ERROR: s(CASP): resource limit reached (steps, memory or proof depth; see \
              --max-steps, --max-memory, --max-depth) after {n} answer(s)"
         )?,
-        (Stop::Timeout, _) => writeln!(
+        (Status::Timeout, _) => writeln!(
             err,
             "Warning: s(CASP): time limit reached after {n} answer(s)"
         )?,
-        (Stop::Cancelled, _) => writeln!(err, "Warning: s(CASP): cancelled after {n} answer(s)")?,
+        (Status::Cancelled, _) => writeln!(err, "Warning: s(CASP): cancelled after {n} answer(s)")?,
         _ => {}
     }
-    let stopped = matches!(stop, Stop::Limit | Stop::Timeout | Stop::Cancelled);
+    let stopped = status != Status::Complete;
     // a query stopped by a limit has not shown that there are no models
     if n == 0 && !o.json && !stopped {
         writeln!(
@@ -199,5 +199,5 @@ pub fn run_query(
         )?;
     }
     // the resource limit is an error (exit code 1); a time limit stays a warning
-    Ok(if stop == Stop::Limit { 1 } else { 0 })
+    Ok(if status == Status::Limit { 1 } else { 0 })
 }

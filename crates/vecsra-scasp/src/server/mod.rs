@@ -128,14 +128,11 @@
 //! A control cycle is one `facts` and one or a few `query` requests; the rules are
 //! compiled at `load`. See `benches/server.rs` for the cost of a cycle over real pipes.
 
-pub mod encode;
-pub mod handler;
+internal_mods!(encode, handler, transport, wire);
 pub mod tcp;
-pub mod transport;
-pub mod wire;
 
-pub use handler::EngineService;
-pub use transport::{Ctx, MAX_LINE, ServeOptions, Service, serve_with, serve_with_options};
+pub(crate) use handler::EngineService;
+pub(crate) use transport::serve_with;
 
 /// The environment variable of mimalloc's transparent-huge-pages option. When it is not
 /// set, [`no_transparent_huge_pages`] turns huge pages off for the process.

@@ -332,6 +332,6 @@ mod tests {
         );
         let (ok, _, status) = steps(clp, "chain(20, A)", Some(clp_steps / 2));
         assert!(!ok);
-        assert_eq!(status, crate::api::QueryStatus::Limit);
+        assert_eq!(status, Some(crate::Status::Limit));
     }
 }

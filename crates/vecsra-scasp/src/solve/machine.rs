@@ -548,6 +548,22 @@ pub enum Stop {
     Cancelled,
 }
 
+impl Stop {
+    /// How the search ended, as the status every driver reports ([`crate::Status`]: the
+    /// library API, the command line and the server), or `None` for [`Stop::Answer`] (the
+    /// search goes on).
+    pub fn status(self) -> Option<crate::Status> {
+        use crate::Status;
+        match self {
+            Stop::Answer => None,
+            Stop::Exhausted => Some(Status::Complete),
+            Stop::Limit => Some(Status::Limit),
+            Stop::Timeout => Some(Status::Timeout),
+            Stop::Cancelled => Some(Status::Cancelled),
+        }
+    }
+}
+
 /// Machine options.
 #[derive(Clone, Debug, Default)]
 pub struct MachineOptions {

@@ -1,10 +1,9 @@
 //! The reader: lexer, operator-precedence parser and owned terms (docs/scasp-engine.md §1.1, §1.2).
 
-pub mod ast;
-pub mod fastfact;
-pub mod lexer;
-pub mod ops;
-pub mod parser;
+internal_mods!(ast, fastfact, lexer, ops, parser);
 
+pub use crate::error::Diagnostic;
+pub use crate::output::write::{atom_text, quote};
 pub use ast::{Number, ReadClause, SrcPos, Term, VarId};
+pub use ops::OpTable;
 pub use parser::{read_clauses, read_term};
