@@ -1,7 +1,7 @@
 //! The library API (docs/scasp-engine.md §6.7): [`Engine`] loads programs into immutable,
 //! shareable [`Program`]s (`Send + Sync`, behind `Arc`); a [`Session`] runs queries and
-//! yields [`Answer`]s that own their terms, with [`QueryLimits`] and a [`QueryStatus`] that
-//! says why the search stopped.
+//! yields [`Answer`]s that own their terms, with [`QueryLimits`] and a [`Status`] (the one
+//! status type of the crate) that says why the search stopped.
 //!
 //! ```
 //! use vecsra_scasp::api::{Engine, EngineOptions, QueryLimits};
@@ -535,6 +535,55 @@ mod tests {
             (Some(false), Some(Status::Limit))
         );
         assert_eq!(run("X is 2^200", QueryLimits::default()).0, Some(true));
+    }
+
+    /// The typed answer is what the server encodes: on every conformance program with a
+    /// query, each answer's `bindings_text(true)`, `tree(mode)` and `human_text` equal the
+    /// protocol's `text`, compact `tree` and `--human` text of the same answer (what the
+    /// in-process reasoner relies on to match the pipe).
+    #[test]
+    fn typed_answers_equal_the_server_encoding_on_the_conformance_programs() {
+        use crate::server::wire::AnswerOut;
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/conformance");
+        let mut files: Vec<_> = std::fs::read_dir(&dir)
+            .unwrap()
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|x| x == "pl"))
+            .collect();
+        files.sort();
+        let mut answers = 0;
+        for f in files {
+            let text = std::fs::read_to_string(&f).unwrap();
+            let Ok(prog) = Engine::default().load_str("t", &text, &[]) else {
+                continue;
+            };
+            let Some(it) = prog.session().program_query(QueryLimits {
+                max_answers: Some(3),
+                max_steps: Some(100_000),
+                ..Default::default()
+            }) else {
+                continue;
+            };
+            for a in it.map_while(Result::ok) {
+                for mode in [TreeMode::Mid, TreeMode::Pos, TreeMode::Long] {
+                    let out = AnswerOut::new(1, a.data.clone(), false, Some((mode, true)), 0, 0.0);
+                    let wire = serde_json::to_value(&out).unwrap();
+                    let tree = a.tree(mode).map(|t| serde_json::to_value(t).unwrap());
+                    assert_eq!(tree.as_ref(), wire.get("tree"), "{}", f.display());
+                    let texts = serde_json::to_value(a.bindings_text(true)).unwrap();
+                    assert_eq!(Some(&texts), wire.get("text"), "{}", f.display());
+                    let human = crate::output::human::answer_text(
+                        prog.compiled(),
+                        &out.answer,
+                        out.text_names(),
+                        Some(mode),
+                    );
+                    assert_eq!(a.human_text(Some(mode)), human, "{}", f.display());
+                }
+                answers += 1;
+            }
+        }
+        assert!(answers > 50, "only {answers} answers compared");
     }
 
     #[test]

@@ -85,9 +85,11 @@ pub enum ArithError {
     },
     /// The expression contains an unbound variable (raised by the caller that walks terms).
     #[error("arguments are not sufficiently instantiated")]
+    #[allow(dead_code, reason = "not constructed by the evaluator; part of its documented error set")]
     Instantiation,
     /// The expression contains a non-number that is not evaluable (an atom, a string...).
     #[error("type error: `evaluable' expected, found `{0}'")]
+    #[allow(dead_code, reason = "not constructed by the evaluator; part of its documented error set")]
     NotEvaluable(String),
     /// The deadline of [`ArithFlags::deadline`] passed during an expensive evaluation.
     #[error("time limit reached during arithmetic evaluation")]
@@ -125,6 +127,7 @@ impl ArithFlags {
         deadline: None,
     };
     /// Plain SWI-Prolog 9 defaults: `prefer_rationals=false`.
+    #[cfg(any(test, feature = "bench-internals"))]
     pub const SWI_DEFAULT: ArithFlags = ArithFlags {
         prefer_rationals: false,
         max_int_bits: MAX_INT_BITS,
@@ -503,6 +506,7 @@ pub fn format_float(f: f64) -> String {
 // ---------------------------------------------------------------------------------------
 
 /// True when `name/arity` is an arithmetic function that [`eval_functor`] knows.
+#[cfg(any(test, feature = "bench-internals"))]
 pub fn is_evaluable(name: &str, arity: usize) -> bool {
     matches!(
         (name, arity),
@@ -590,6 +594,7 @@ pub fn is_evaluable(name: &str, arity: usize) -> bool {
 /// let r = eval_functor("/", &[Number::Int(7), Number::Int(2)]).unwrap();
 /// assert_eq!(format_number(&r), "7/2");
 /// ```
+#[cfg(any(test, feature = "bench-internals"))]
 pub fn eval_functor(name: &str, args: &[Number]) -> Result<Number, ArithError> {
     eval_functor_with(ArithFlags::ORACLE, name, args)
 }

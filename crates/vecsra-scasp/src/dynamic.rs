@@ -112,6 +112,10 @@ pub struct Snapshot {
     pub program: Arc<CompiledProgram>,
     /// Wall time of building the version (the fact region; at load, the rules' compile
     /// too), in milliseconds.
+    #[cfg_attr(
+        not(feature = "bench-internals"),
+        allow(dead_code, reason = "read by tests and benches only")
+    )]
     pub compile_ms: f64,
 }
 
@@ -157,6 +161,10 @@ pub fn counts(p: &CompiledProgram) -> ProgramCounts {
 /// compiled rules are shared).
 #[derive(Clone, Debug)]
 pub struct DynProgram {
+    #[cfg_attr(
+        not(feature = "bench-internals"),
+        allow(dead_code, reason = "read by tests and benches only")
+    )]
     name: String,
     /// The rules compiled once, with empty tables (prepared for fact regions); no query
     /// (queries are compiled on their own).
@@ -248,6 +256,7 @@ impl DynProgram {
     /// text declares) and compiles version 0. `loader` resolves `#include`s. On success
     /// returns the program and its warnings; on failure every diagnostic (errors first as
     /// they occur, warnings included).
+    #[cfg(any(test, feature = "bench-internals"))]
     pub fn load(
         name: &str,
         text: &str,
@@ -395,6 +404,7 @@ impl DynProgram {
     }
 
     /// Like [`DynProgram::load`] for a text without includes and default options.
+    #[cfg(any(test, feature = "bench-internals"))]
     pub fn load_str(
         name: &str,
         text: &str,
@@ -486,6 +496,7 @@ impl DynProgram {
 
     /// Builds the program of the current tables now, without caching it (what a fact
     /// change costs at the next query; for benches and tests).
+    #[cfg(any(test, feature = "bench-internals"))]
     pub fn build_version(&mut self) -> CompiledProgram {
         self.names.ensure(&self.base, &self.tables);
         let program = build_version_named(&self.base, &self.names, &self.tables, self.dual_opts);
@@ -494,11 +505,13 @@ impl DynProgram {
     }
 
     /// The compiled rules shared by every version (empty fact tables).
+    #[cfg(any(test, feature = "bench-internals"))]
     pub fn base(&self) -> &Arc<CompiledProgram> {
         &self.base
     }
 
     /// The program's name.
+    #[cfg(any(test, feature = "bench-internals"))]
     pub fn name(&self) -> &str {
         &self.name
     }
@@ -525,6 +538,7 @@ impl DynProgram {
 
     /// How many versions were made by editing the previous one in place (the others were
     /// built from the rules and the tables).
+    #[cfg(any(test, feature = "bench-internals"))]
     pub fn patched_versions(&self) -> u64 {
         self.patched
     }

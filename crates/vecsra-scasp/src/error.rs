@@ -109,30 +109,6 @@ impl fmt::Display for Diagnostic {
     }
 }
 
-/// The crate's error type for operations that fail as a whole.
-#[derive(Debug, thiserror::Error)]
-pub enum Error {
-    /// The program has errors; the diagnostics say which (warnings may be included).
-    #[error("{}", render_all(.0))]
-    Program(Vec<Diagnostic>),
-    /// A file could not be read.
-    #[error("ERROR: s(CASP): Input file {path} does not exist")]
-    Io {
-        /// The path as given.
-        path: String,
-        /// The underlying error.
-        #[source]
-        source: std::io::Error,
-    },
-}
-
-fn render_all(d: &[Diagnostic]) -> String {
-    d.iter()
-        .map(Diagnostic::render)
-        .collect::<Vec<_>>()
-        .join("\n")
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -25,6 +25,7 @@ pub enum NodeKind {
     /// `proved(G)`.
     Proved,
     /// `assume(G)` (with `--assume`).
+    #[allow(dead_code, reason = "no node is recorded with it yet; the printers and the server encode the mark")]
     Assume,
     /// The negation of an undefined predicate (a leaf).
     Undefined,
@@ -124,17 +125,6 @@ pub struct OwnedAnswer {
 }
 
 impl Literal {
-    /// The literal as a term the oracle would write: `not(A)`, `-(A)`, `not(-(A))`.
-    pub fn to_term(&self) -> Term {
-        let mut t = self.atom.clone();
-        if self.classical {
-            t = Term::Compound(Arc::from("-"), vec![t]);
-        }
-        if self.neg {
-            t = Term::Compound(Arc::from("not"), vec![t]);
-        }
-        t
-    }
 }
 
 /// Standard order of owned terms; variables compare by `var_key`.

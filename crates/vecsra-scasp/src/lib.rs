@@ -5,6 +5,39 @@
 //! offers the s(CASP) command line. The design is `docs/scasp-engine.md`; modules are
 //! named after its pipeline stages (docs/scasp-engine.md §6.1): syntax → compile → solve → justify → output.
 //!
+//! # The facade
+//!
+//! Other crates see only this (docs/scasp-engine.md §6.7):
+//!
+//! - [`api`]: load a program ([`api::Engine::load_str`]), replace its dynamic facts
+//!   ([`api::Program::replace_facts`]), query it with [`api::QueryLimits`] and read the
+//!   [`api::Answer`]s: bindings, model, justification tree (text, typed, natural language).
+//! - [`Status`]: how a query ended, the one status type of the library, the command line
+//!   and the server (the protocol's, `vecsra_proto::Status`).
+//! - [`syntax`]: the reader (`read_clauses`, `read_term`, `Term`, `Diagnostic`, ...) for
+//!   tools that read s(CASP) text themselves.
+//! - [`server`]: the JSON-lines server's entry points ([`server::serve`],
+//!   [`server::serve_stdio`], [`server::tcp`]).
+//! - [`run_command_line`]: the `vecsra-scasp` command line.
+//!
+//! Every other module is internal (`pub(crate)`). The feature `bench-internals` makes them
+//! `pub` (hidden) for the crate's own integration tests, benches and examples, which enable
+//! it through a dev-dependency on the crate itself; no other crate enables it.
+//!
+//! ```
+//! use vecsra_scasp::Status;
+//! use vecsra_scasp::api::{Engine, QueryLimits, TreeMode};
+//! let prog = Engine::default()
+//!     .load_str("kb", "p(a). q(X) :- p(X), not r(X).", &[])
+//!     .unwrap();
+//! let mut answers = prog.session().query("q(X)", QueryLimits::default()).unwrap();
+//! let a = answers.next().unwrap().unwrap();
+//! assert_eq!(a.binding_text("X"), "a");
+//! assert_eq!(a.tree(TreeMode::Mid).unwrap().text, "query");
+//! assert!(answers.next().is_none());
+//! assert_eq!(answers.status(), Some(Status::Complete));
+//! ```
+//!
 //! Must not: know anything about drones, the simulator or the agent.
 
 /// Declares modules that are internal to the crate: `pub(crate)`, or `pub` but hidden from

@@ -392,12 +392,6 @@ impl Heap {
         }
     }
 
-    /// The address of argument `i` (from 0) of the compound at dereferenced address `h`.
-    #[inline]
-    pub fn arg(&self, h: Addr, i: u32) -> Addr {
-        h + 1 + i
-    }
-
     /// The number at `a`, if it is one.
     pub fn number(&self, a: Addr) -> Option<NumRef<'_>> {
         match self.cells[self.deref(a) as usize] {
@@ -505,15 +499,6 @@ impl Heap {
     pub fn mark_attr(&mut self, v: Addr) {
         if !self.has_attr(v) {
             self.set_attr(v, Attr::default());
-        }
-    }
-
-    /// Removes the attribute of `v` (trailed).
-    pub fn clear_attr(&mut self, v: Addr) {
-        let old = self.attr_idx(v);
-        if old != NO_ATTR {
-            self.attr_of[v as usize] = NO_ATTR;
-            self.trail.push(Undo::Attr(v, old));
         }
     }
 
@@ -959,11 +944,6 @@ impl Heap {
             }
         }
         false
-    }
-
-    /// True when `a` and `b` unify (nothing is left bound).
-    pub fn unifiable(&mut self, syms: &Interner, a: Addr, b: Addr) -> bool {
-        self.mgu(syms, a, b).is_some()
     }
 
     /// Applies disunification alternative `(var, value)`: succeeds only when `value` is

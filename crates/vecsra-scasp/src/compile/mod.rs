@@ -43,6 +43,7 @@ pub struct GenClause {
     /// Body literals (`not(A)` for negation, `forall(V, G)`, builtins).
     pub body: Vec<Term>,
     /// Variables are below this number.
+    #[allow(dead_code, reason = "computed with the clause, read by no stage yet")]
     pub nvars: u32,
     /// Where the source clause is.
     pub pos: Option<SrcPos>,

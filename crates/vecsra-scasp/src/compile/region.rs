@@ -178,19 +178,7 @@ impl VersionNames {
     }
 }
 
-/// Builds the version of `base` (prepared with [`prepare_base`]) whose dynamic predicate
-/// `base.dynamic[i]` has the table facts `tables[i]` (facts: rules without body).
-pub fn build_version(
-    base: &CompiledProgram,
-    tables: &[Vec<TableFact>],
-    dopts: DualOpts,
-) -> CompiledProgram {
-    let mut names = VersionNames::new(base);
-    names.ensure(base, tables);
-    build_version_named(base, &names, tables, dopts)
-}
-
-/// [`build_version`] with names interned beforehand ([`VersionNames::ensure`] for
+/// Builds a version of `base` with names interned beforehand ([`VersionNames::ensure`] for
 /// `tables`): no row name is interned again.
 pub fn build_version_named(
     base: &CompiledProgram,

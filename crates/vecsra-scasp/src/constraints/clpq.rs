@@ -111,6 +111,7 @@ pub enum CmpOp {
     /// `#=`
     Eq,
     /// `#<>`
+    #[allow(dead_code, reason = "built only by `CmpOp::from_name`, which only tests use")]
     Ne,
     /// `#<`
     Lt,
@@ -125,6 +126,7 @@ pub enum CmpOp {
 impl CmpOp {
     /// The operator for a goal name: `#=`, `#<>`, `#<`, `#>`, `#=<`, `#>=` and the Ciao
     /// spellings `.=.`, `.<>.`, `.<.`, `.>.`, `.=<.`, `.>=.` (docs/scasp-engine.md §1.2).
+    #[cfg(any(test, feature = "bench-internals"))]
     pub fn from_name(name: &str) -> Option<CmpOp> {
         Some(match name {
             "#=" | ".=." => CmpOp::Eq,
@@ -163,7 +165,9 @@ impl CmpOp {
         }
     }
 
+
     /// True when `a op b` holds for two numbers.
+    #[cfg(test)]
     pub fn holds(self, a: &BigRational, b: &BigRational) -> bool {
         match self {
             CmpOp::Eq => a == b,
@@ -214,11 +218,6 @@ impl LinExpr {
                 .expect("integers and rationals convert to rationals"),
         };
         Ok(LinExpr::constant(r))
-    }
-
-    /// The constant part.
-    pub fn constant_part(&self) -> &BigRational {
-        &self.constant
     }
 
     /// The variables with non-zero coefficients, ascending.
@@ -347,12 +346,14 @@ pub struct Bound {
 
 impl Bound {
     /// The bound as a number of the tower (an integer when the denominator is 1).
+    #[cfg(any(test, feature = "bench-internals"))]
     pub fn value_number(&self) -> Number {
         Number::rational(self.value.clone())
     }
 
     /// The bound as the oracle prints it after the variable name `name`: `X#>3`,
     /// `X#>=3/2`, `Z#>= -10`, `Z#< -5/2` (a space before a negative number).
+    #[cfg(any(test, feature = "bench-internals"))]
     pub fn render(&self, name: &str) -> String {
         let v = arith::format_number(&self.value_number());
         let sep = if v.starts_with('-') { " " } else { "" };
@@ -423,6 +424,7 @@ impl Projection {
 
     /// The oracle's text for the constraint set: `{X#>3,X#=<10}`; `None` when
     /// unconstrained.
+    #[cfg(any(test, feature = "bench-internals"))]
     pub fn render(&self, name: &str) -> Option<String> {
         let cs = self.constraints();
         if cs.is_empty() {
@@ -454,6 +456,7 @@ pub struct ClpStore {
 
 impl ClpStore {
     /// An empty store.
+    #[cfg(any(test, feature = "bench-internals"))]
     pub fn new() -> ClpStore {
         ClpStore::default()
     }
@@ -473,6 +476,7 @@ impl ClpStore {
     }
 
     /// True when nothing has been posted (since creation or the last full undo).
+    #[cfg(any(test, feature = "bench-internals"))]
     pub fn is_empty(&self) -> bool {
         self.rows.is_empty()
     }
@@ -602,17 +606,20 @@ impl ClpStore {
 
     /// Tells the store that the solver bound `x` to the number `value` (a unification of a
     /// constrained variable). Same result convention as [`ClpStore::post`].
+    #[cfg(any(test, feature = "bench-internals"))]
     pub fn bind(&mut self, x: ClpVar, value: &Number) -> Result<Option<Posted>, ClpError> {
         self.post(&LinExpr::var(x), CmpOp::Eq, &LinExpr::number(value)?)
     }
 
     /// Tells the store that the solver unified two variables.
+    #[cfg(any(test, feature = "bench-internals"))]
     pub fn unify(&mut self, x: ClpVar, y: ClpVar) -> Result<Option<Posted>, ClpError> {
         self.post(&LinExpr::var(x), CmpOp::Eq, &LinExpr::var(y))
     }
 
     /// The two branches of `lhs #<> rhs`, in the oracle's order: `lhs #< rhs`, then
     /// `lhs #> rhs`.
+    #[cfg(any(test, feature = "bench-internals"))]
     pub fn ne_alternatives() -> [CmpOp; 2] {
         [CmpOp::Lt, CmpOp::Gt]
     }
@@ -624,6 +631,7 @@ impl ClpStore {
     }
 
     /// True when the store entails `lhs op rhs` (every solution satisfies it).
+    #[cfg(any(test, feature = "bench-internals"))]
     pub fn entails(&self, lhs: &LinExpr, op: CmpOp, rhs: &LinExpr) -> Result<bool, ClpError> {
         for d in op.duals() {
             let mut copy = self.clone();
@@ -734,6 +742,7 @@ pub struct TrailedClp {
 
 impl TrailedClp {
     /// An empty store.
+    #[cfg(any(test, feature = "bench-internals"))]
     pub fn new() -> TrailedClp {
         TrailedClp::default()
     }
@@ -760,6 +769,7 @@ impl TrailedClp {
     }
 
     /// [`ClpStore::bind`], stamped with the current trail length.
+    #[cfg(any(test, feature = "bench-internals"))]
     pub fn bind(
         &mut self,
         trail_len: u32,
@@ -786,6 +796,7 @@ impl TrailedClp {
     }
 
     /// True when nothing is posted.
+    #[cfg(any(test, feature = "bench-internals"))]
     pub fn is_empty(&self) -> bool {
         self.store.is_empty()
     }
@@ -827,6 +838,7 @@ impl Projector<'_> {
 
     /// [`Projector::project`] rendered as the oracle prints it: `Some("{X#>3,X#=<10}")`, or
     /// `None` when there is nothing to print.
+    #[cfg(any(test, feature = "bench-internals"))]
     pub fn render(&mut self, x: ClpVar, name: &str) -> Result<Option<String>, ClpError> {
         let cs = self.project(x)?;
         if cs.is_empty() {

@@ -4,28 +4,25 @@
 //! The sets live in the attribute slot of [`crate::term::Heap`] (`Attr::excl`); binding and
 //! merging are part of [`crate::term::Heap::unify`], constructive disunification is
 //! [`crate::term::Heap::mgu`] plus the per-binding alternatives applied by the solver
-//! (`solve::builtins`). This module offers read access for printing.
-
-use crate::symbols::Interner;
-use crate::syntax::ast::Term;
-use crate::term::{Addr, Heap};
-
-/// The exclusion set of variable `v` as owned terms, in standard order.
-pub fn exclusion_terms(heap: &Heap, syms: &Interner, v: Addr) -> Vec<Term> {
-    let v = heap.deref(v);
-    heap.excl(v)
-        .iter()
-        .map(|&e| {
-            let mut vars = Vec::new();
-            heap.to_term(syms, e, &mut vars)
-        })
-        .collect()
-}
+//! (`solve::builtins`). The printers read the sets from the heap.
 
 #[cfg(test)]
 mod tests {
-    use super::*;
-    use crate::term::Cell;
+    use crate::symbols::Interner;
+    use crate::syntax::ast::Term;
+    use crate::term::{Addr, Cell, Heap};
+
+    /// The exclusion set of variable `v` as owned terms, in standard order.
+    pub fn exclusion_terms(heap: &Heap, syms: &Interner, v: Addr) -> Vec<Term> {
+        let v = heap.deref(v);
+        heap.excl(v)
+            .iter()
+            .map(|&e| {
+                let mut vars = Vec::new();
+                heap.to_term(syms, e, &mut vars)
+            })
+            .collect()
+    }
 
     #[test]
     fn exclusion_set_is_sorted() {

@@ -206,6 +206,7 @@ pub fn model_table_of(model: &[Literal], names: &Names, w: usize) -> String {
 
 /// The model table (docs/scasp-engine.md §5.3) for literal texts `items` at width `w` (each measured by its
 /// printed length; [`model_table_of`] measures as the oracle does).
+#[cfg(any(test, feature = "bench-internals"))]
 pub fn model_table(items: &[String], w: usize) -> String {
     let lens: Vec<usize> = items.iter().map(|s| s.chars().count()).collect();
     model_table_with(items, &lens, w)

@@ -50,11 +50,6 @@ pub fn swi_ops() -> &'static OpTable {
     T.get_or_init(OpTable::swi)
 }
 
-/// `_G<n>`: the fallback name of a variable nobody named.
-pub fn default_var_name(v: VarId) -> String {
-    format!("_G{}", v.0)
-}
-
 /// Writes `t` with `print/1` style options (quoted, numbervars, s(CASP) operators) at
 /// priority 1200 (top level: `a:-b`), naming variables with `var`.
 pub fn term_to_string(t: &Term, var: &dyn Fn(VarId) -> String) -> String {
@@ -468,6 +463,7 @@ impl Writer<'_, '_> {
 /// `fixed` names keep their names (query variables); the other variables of `terms` get
 /// `_` when they occur once (if `singletons_anonymous`) and `A`, `B`, ..., `Z`, `A1`, ...
 /// otherwise, in order of first occurrence, skipping names already taken by `fixed`.
+#[cfg(any(test, feature = "bench-internals"))]
 pub fn name_vars(
     terms: &[&Term],
     fixed: &FxHashMap<VarId, String>,

@@ -230,6 +230,7 @@ pub enum Alt {
     /// Next disunification branch.
     Diseq { alts: Arc<[(Addr, Addr)]>, pos: u32 },
     /// A cut barrier: fails through.
+    #[allow(dead_code, reason = "no choice point of this kind is pushed yet")]
     Barrier,
     /// The start of the negation probe of the ground goal `atom` of dual `pid`: reached on
     /// backtracking when the positive goal had no proof (or the probe was given up); the
@@ -293,6 +294,7 @@ pub struct Anc {
     /// True for `not A`.
     pub neg: bool,
     /// The predicate (polarity included).
+    #[allow(dead_code, reason = "written for every ancestor, read by no check yet")]
     pub pid: PredId,
     /// Parent ancestor or [`NONE`].
     pub parent: u32,
@@ -408,6 +410,7 @@ pub enum LeafKind {
     /// `proved(G)`.
     Proved,
     /// The negation of an undefined predicate (succeeds as a leaf).
+    #[allow(dead_code, reason = "no leaf of this kind is recorded yet")]
     Undefined,
 }
 
@@ -437,6 +440,7 @@ pub enum Event {
     /// A forall node opens (`ctx` names the forall).
     ForallEnter { ctx: u32 },
     /// A findall node opens.
+    #[allow(dead_code, reason = "not recorded yet; the justification builder handles it")]
     FindallEnter { fid: u32 },
     /// Rows `from..to` of the outer fact dual `not p` (`pid`, the innermost open node)
     /// succeeded at their first clause `V1 \= c` without running as goals (skipped on a
@@ -822,11 +826,6 @@ impl Machine {
     pub(crate) unsafe fn program<'a>(&self) -> &'a CompiledProgram {
         // SAFETY: the caller keeps the reference within the machine's life (see above).
         unsafe { &*Arc::as_ptr(&self.prog) }
-    }
-
-    /// The query being solved.
-    pub fn query_tpl(&self) -> &Arc<QueryTpl> {
-        &self.query
     }
 
     /// The interner.

@@ -10,7 +10,6 @@ use super::ast::{Number, ReadClause, SrcPos, Term, VarId};
 use super::lexer::{LexError, Lexer, Tok, Token};
 use super::ops::OpTable;
 use crate::error::Diagnostic;
-use num_bigint::BigInt;
 use std::sync::Arc;
 
 /// Reads all clauses of `src` (named `file` in positions) with the reader's operator
@@ -651,11 +650,6 @@ impl<'a> Parser<'a> {
         }
         Ok((Term::Atom(Arc::from(name)), 0))
     }
-}
-
-/// Helper for tests and tools: the value of an integer token text.
-pub fn parse_int(s: &str) -> Option<BigInt> {
-    s.parse().ok()
 }
 
 #[cfg(test)]
