@@ -44,6 +44,15 @@
 /// the docs with the `bench-internals` feature, which only this crate's own tests, benches
 /// and examples enable (through their self dev-dependency), never another crate.
 macro_rules! internal_mods {
+    (#[$a:meta] $($m:ident),* $(,)?) => {$(
+        #[$a]
+        #[cfg(feature = "bench-internals")]
+        #[doc(hidden)]
+        pub mod $m;
+        #[$a]
+        #[cfg(not(feature = "bench-internals"))]
+        pub(crate) mod $m;
+    )*};
     ($($m:ident),* $(,)?) => {$(
         #[cfg(feature = "bench-internals")]
         #[doc(hidden)]

@@ -11,7 +11,7 @@
 //! errors here, where the oracle crashes (docs/scasp-engine.md §1.7).
 
 use crate::error::{DiagKind, Diagnostic};
-use crate::syntax::ast::{Number, QUOTED_NIL, ReadClause, SrcPos, Term, VarId};
+use crate::syntax::ast::{Number, QUOTED_NIL, ReadClause, SrcPos, Term};
 use crate::syntax::parser::read_clauses;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -672,14 +672,6 @@ fn rewrite_atom(a: &Arc<str>) -> Arc<str> {
     } else {
         a.clone()
     }
-}
-
-/// The variables of `t` that are named (not `_`), for diagnostics.
-pub fn named_vars(t: &Term, names: &[Arc<str>]) -> Vec<(VarId, Arc<str>)> {
-    t.vars()
-        .into_iter()
-        .filter_map(|v| names.get(v.0 as usize).map(|n| (v, n.clone())))
-        .collect()
 }
 
 #[cfg(test)]

@@ -1338,6 +1338,10 @@ impl Heap {
 
     /// Builds an owned term on the heap. Variables map through `vars` (created on first
     /// use). Functors are looked up in `syms`; unknown functors yield `None`.
+    #[allow(
+        clippy::wrong_self_convention,
+        reason = "builds on this heap: `self` is where the term goes"
+    )]
     pub fn from_term(
         &mut self,
         syms: &Interner,

@@ -128,7 +128,16 @@
 //! A control cycle is one `facts` and one or a few `query` requests; the rules are
 //! compiled at `load`. See `benches/server.rs` for the cost of a cycle over real pipes.
 
-internal_mods!(encode, handler, transport, wire);
+internal_mods!(encode, handler);
+internal_mods!(
+    // `wire::{OrderedMap, term_json}` serve `encode`'s tests, `transport::Ctx::id` the benches
+    #[cfg_attr(
+        not(any(test, feature = "bench-internals")),
+        allow(dead_code, reason = "items used by tests and benches only")
+    )]
+    transport,
+    wire,
+);
 pub mod tcp;
 
 pub(crate) use handler::EngineService;
