@@ -25,8 +25,8 @@ use crate::term::{Addr, Cell};
 
 impl Machine {
     /// True when the ground literal `atom` (functor `fun`, negated when `neg`), which has
-    /// just entered the partial model, completes the body of a denial (docs/scasp-engine.md
-    /// §3.13). Changes nothing (every binding made while matching is undone).
+    /// just entered the partial model, completes the body of a denial
+    /// (docs/scasp-engine.md §3.13). Changes nothing (every binding made while matching is undone).
     pub(crate) fn dcc_violated(&mut self, fun: FunId, neg: bool, atom: Addr) -> bool {
         if !self.dcc || self.findall_depth > 0 {
             return false;
