@@ -276,13 +276,26 @@ impl Answers {
         if let Some(n) = l.max_findall_nodes {
             machine.set_max_findall_nodes(n);
         }
+        Answers::drive(prog, machine, l.max_answers.unwrap_or(0))
+    }
+
+    /// The solver driver: the answers of `machine` (set up for `prog`), at most `max` of
+    /// them (`0`: all), each built once the machine stops at it, ending with the machine's
+    /// stop as a [`Status`]. Library queries and the command line (`output::run_query`)
+    /// both run through it.
+    pub(crate) fn drive(prog: Arc<CompiledProgram>, machine: Machine, max: usize) -> Answers {
         Answers {
             machine,
-            max: l.max_answers.filter(|&m| m > 0),
+            max: (max > 0).then_some(max),
             n: 0,
             prog,
             status: None,
         }
+    }
+
+    /// The machine (after the search: what stopped it, `Machine::limit_reason`).
+    pub(crate) fn machine(&self) -> &Machine {
+        &self.machine
     }
 
     /// Why the search stopped (`None` while answers may still come).

@@ -10,7 +10,6 @@ pub mod tree;
 pub mod write;
 
 use crate::compile::code::{CompiledProgram, QueryTpl};
-use crate::justify::build_answer;
 use crate::Status;
 use crate::solve::{ForallAlgo, Limits, Machine, MachineOptions};
 use crate::syntax::ast::VarId;
@@ -129,29 +128,29 @@ pub fn run_query(
     }
     let mut n = 0usize;
     let mut json_answers = Vec::new();
-    let mut status = Status::Complete;
+    // the solver driver of the library API (`api::Answers`): it stops after `-sN` answers
+    let mut answers = crate::api::Answers::drive(prog.clone(), m, o.max_answers);
     loop {
         let t0 = Instant::now();
-        if let Some(s) = m.next_answer().status() {
-            status = s;
+        let Some(Ok(answer)) = answers.next() else {
             break;
-        }
+        };
         n += 1;
-        let a = build_answer(&m);
+        let a = &answer.data;
         let secs = t0.elapsed().as_secs_f64();
         if o.json {
             json_answers.push(json::answer_json(
                 n,
-                &a,
+                a,
                 o.tree.is_some(),
                 o.tree.unwrap_or_default(),
             ));
         } else {
             let with_tree = o.tree.is_some();
-            let names = model::Names::new(&a, with_tree, false);
+            let names = model::Names::new(a, with_tree, false);
             writeln!(out, "{}", model::answer_header(n, secs))?;
             if o.human {
-                write!(out, "{}", human::answer_text(&prog, &a, &names, o.tree))?;
+                write!(out, "{}", human::answer_text(&prog, a, &names, o.tree))?;
             } else {
                 if let Some(mode) = o.tree {
                     writeln!(out, "% Justification")?;
@@ -159,19 +158,17 @@ pub fn run_query(
                 }
                 writeln!(out, "% Model")?;
                 writeln!(out, "{}", model::model_table_of(&a.model, &names, o.width))?;
-                writeln!(out, "{}", model::bindings_text(&a, &names))?;
+                writeln!(out, "{}", model::bindings_text(a, &names))?;
             }
             writeln!(out)?;
         }
-        if o.max_answers != 0 && n >= o.max_answers {
-            break;
-        }
     }
+    let status = answers.status().unwrap_or(Status::Complete);
     if o.json {
         let doc = json::document(&query.literals, &qnames, &json_answers);
         writeln!(out, "{}", json::to_text(&doc, o.width))?;
     }
-    match (status, &m.limit_reason) {
+    match (status, &answers.machine().limit_reason) {
         (Status::Limit, Some(r)) => writeln!(
             err,
             "ERROR: s(CASP): resource limit reached ({}) after {n} answer(s)",
