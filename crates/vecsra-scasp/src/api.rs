@@ -148,7 +148,11 @@ impl Engine {
 }
 
 impl Program {
-    /// The compiled program.
+    /// The compiled program (an internal type, not part of the facade; hidden from the
+    /// docs). Kept public for now: it is what keeps the compiled program's accessors and
+    /// the symbol table's constants reachable; without it about 35 of them are dead code to
+    /// sort out (docs/scasp-engine.md §6.7).
+    #[doc(hidden)]
     pub fn compiled(&self) -> &Arc<CompiledProgram> {
         &self.compiled
     }
