@@ -5,24 +5,90 @@
 //! offers the s(CASP) command line. The design is `docs/scasp-engine.md`; modules are
 //! named after its pipeline stages (docs/scasp-engine.md §6.1): syntax → compile → solve → justify → output.
 //!
+//! # The facade
+//!
+//! Other crates see only this (docs/scasp-engine.md §6.7):
+//!
+//! - [`api`]: load a program ([`api::Engine::load_str`]), replace its dynamic facts
+//!   ([`api::Program::replace_facts`]), query it with [`api::QueryLimits`] and read the
+//!   [`api::Answer`]s: bindings, model, justification tree (text, typed, natural language).
+//! - [`Status`]: how a query ended, the one status type of the library, the command line
+//!   and the server (the protocol's, `vecsra_proto::Status`).
+//! - [`syntax`]: the reader (`read_clauses`, `read_term`, `Term`, `Diagnostic`, ...) for
+//!   tools that read s(CASP) text themselves.
+//! - [`server`]: the JSON-lines server's entry points ([`server::serve`],
+//!   [`server::serve_stdio`], [`server::tcp`]).
+//! - [`run_command_line`]: the `vecsra-scasp` command line.
+//!
+//! Every other module is internal (`pub(crate)`). The feature `bench-internals` makes them
+//! `pub` (hidden) for the crate's own integration tests, benches and examples, which enable
+//! it through a dev-dependency on the crate itself; no other crate enables it.
+//!
+//! ```
+//! use vecsra_scasp::Status;
+//! use vecsra_scasp::api::{Engine, QueryLimits, TreeMode};
+//! let prog = Engine::default()
+//!     .load_str("kb", "p(a). q(X) :- p(X), not r(X).", &[])
+//!     .unwrap();
+//! let mut answers = prog.session().query("q(X)", QueryLimits::default()).unwrap();
+//! let a = answers.next().unwrap().unwrap();
+//! assert_eq!(a.binding_text("X"), "a");
+//! assert_eq!(a.tree(TreeMode::Mid).unwrap().text, "query");
+//! assert!(answers.next().is_none());
+//! assert_eq!(answers.status(), Some(Status::Complete));
+//! ```
+//!
 //! Must not: know anything about drones, the simulator or the agent.
 
+/// Declares modules that are internal to the crate: `pub(crate)`, or `pub` but hidden from
+/// the docs with the `bench-internals` feature, which only this crate's own tests, benches
+/// and examples enable (through their self dev-dependency), never another crate.
+macro_rules! internal_mods {
+    (#[$a:meta] $($m:ident),* $(,)?) => {$(
+        #[$a]
+        #[cfg(feature = "bench-internals")]
+        #[doc(hidden)]
+        pub mod $m;
+        #[$a]
+        #[cfg(not(feature = "bench-internals"))]
+        pub(crate) mod $m;
+    )*};
+    ($($m:ident),* $(,)?) => {$(
+        #[cfg(feature = "bench-internals")]
+        #[doc(hidden)]
+        pub mod $m;
+        #[cfg(not(feature = "bench-internals"))]
+        pub(crate) mod $m;
+    )*};
+}
+
 pub mod api;
-pub mod arith;
-pub mod cli;
-pub mod compile;
-pub mod constraints;
-pub mod dynamic;
-pub mod error;
-pub mod justify;
-pub mod output;
-pub mod program;
 pub mod server;
-pub mod solve;
-pub mod stack;
-pub mod symbols;
 pub mod syntax;
-pub mod term;
+
+internal_mods!(
+    arith,
+    cli,
+    command,
+    compile,
+    constraints,
+    dynamic,
+    error,
+    justify,
+    output,
+    program,
+    solve,
+    stack,
+    symbols,
+    term,
+);
+
+pub use command::run_command_line;
+
+/// How a query ended: the one status type of every way to drive the solver (the library
+/// API's [`api::Answers::status`], the command line's exit path and the server's `status`
+/// field), the protocol's own (`vecsra_proto::Status`, docs/protocol.md §3).
+pub use vecsra_proto::Status;
 
 /// The version of s(CASP) whose behaviour this engine reproduces.
 pub const REFERENCE_VERSION: &str = "1.1.4";

@@ -392,12 +392,6 @@ impl Heap {
         }
     }
 
-    /// The address of argument `i` (from 0) of the compound at dereferenced address `h`.
-    #[inline]
-    pub fn arg(&self, h: Addr, i: u32) -> Addr {
-        h + 1 + i
-    }
-
     /// The number at `a`, if it is one.
     pub fn number(&self, a: Addr) -> Option<NumRef<'_>> {
         match self.cells[self.deref(a) as usize] {
@@ -505,15 +499,6 @@ impl Heap {
     pub fn mark_attr(&mut self, v: Addr) {
         if !self.has_attr(v) {
             self.set_attr(v, Attr::default());
-        }
-    }
-
-    /// Removes the attribute of `v` (trailed).
-    pub fn clear_attr(&mut self, v: Addr) {
-        let old = self.attr_idx(v);
-        if old != NO_ATTR {
-            self.attr_of[v as usize] = NO_ATTR;
-            self.trail.push(Undo::Attr(v, old));
         }
     }
 
@@ -961,11 +946,6 @@ impl Heap {
         false
     }
 
-    /// True when `a` and `b` unify (nothing is left bound).
-    pub fn unifiable(&mut self, syms: &Interner, a: Addr, b: Addr) -> bool {
-        self.mgu(syms, a, b).is_some()
-    }
-
     /// Applies disunification alternative `(var, value)`: succeeds only when `value` is
     /// ground (it joins `var`'s exclusion set). CLP(Q) variables are not handled here.
     pub fn apply_diseq_alt(&mut self, syms: &Interner, var: Addr, value: Addr) -> bool {
@@ -1358,6 +1338,10 @@ impl Heap {
 
     /// Builds an owned term on the heap. Variables map through `vars` (created on first
     /// use). Functors are looked up in `syms`; unknown functors yield `None`.
+    #[allow(
+        clippy::wrong_self_convention,
+        reason = "builds on this heap: `self` is where the term goes"
+    )]
     pub fn from_term(
         &mut self,
         syms: &Interner,

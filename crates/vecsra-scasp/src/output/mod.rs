@@ -10,8 +10,8 @@ pub mod tree;
 pub mod write;
 
 use crate::compile::code::{CompiledProgram, QueryTpl};
-use crate::justify::build_answer;
-use crate::solve::{ForallAlgo, Limits, Machine, MachineOptions, Stop};
+use crate::Status;
+use crate::solve::{ForallAlgo, Limits, Machine, MachineOptions};
 use crate::syntax::ast::VarId;
 use std::io::Write;
 use std::sync::Arc;
@@ -128,29 +128,29 @@ pub fn run_query(
     }
     let mut n = 0usize;
     let mut json_answers = Vec::new();
-    let mut stop;
+    // the solver driver of the library API (`api::Answers`): it stops after `-sN` answers
+    let mut answers = crate::api::Answers::drive(prog.clone(), m, o.max_answers);
     loop {
         let t0 = Instant::now();
-        stop = m.next_answer();
-        if stop != Stop::Answer {
+        let Some(Ok(answer)) = answers.next() else {
             break;
-        }
+        };
         n += 1;
-        let a = build_answer(&m);
+        let a = &answer.data;
         let secs = t0.elapsed().as_secs_f64();
         if o.json {
             json_answers.push(json::answer_json(
                 n,
-                &a,
+                a,
                 o.tree.is_some(),
                 o.tree.unwrap_or_default(),
             ));
         } else {
             let with_tree = o.tree.is_some();
-            let names = model::Names::new(&a, with_tree, false);
+            let names = model::Names::new(a, with_tree, false);
             writeln!(out, "{}", model::answer_header(n, secs))?;
             if o.human {
-                write!(out, "{}", human::answer_text(&prog, &a, &names, o.tree))?;
+                write!(out, "{}", human::answer_text(&prog, a, &names, o.tree))?;
             } else {
                 if let Some(mode) = o.tree {
                     writeln!(out, "% Justification")?;
@@ -158,38 +158,35 @@ pub fn run_query(
                 }
                 writeln!(out, "% Model")?;
                 writeln!(out, "{}", model::model_table_of(&a.model, &names, o.width))?;
-                writeln!(out, "{}", model::bindings_text(&a, &names))?;
+                writeln!(out, "{}", model::bindings_text(a, &names))?;
             }
             writeln!(out)?;
         }
-        if o.max_answers != 0 && n >= o.max_answers {
-            stop = Stop::Exhausted;
-            break;
-        }
     }
+    let status = answers.status().unwrap_or(Status::Complete);
     if o.json {
         let doc = json::document(&query.literals, &qnames, &json_answers);
         writeln!(out, "{}", json::to_text(&doc, o.width))?;
     }
-    match (stop, &m.limit_reason) {
-        (Stop::Limit, Some(r)) => writeln!(
+    match (status, &answers.machine().limit_reason) {
+        (Status::Limit, Some(r)) => writeln!(
             err,
             "ERROR: s(CASP): resource limit reached ({}) after {n} answer(s)",
             limit_text(r)
         )?,
-        (Stop::Limit, None) => writeln!(
+        (Status::Limit, None) => writeln!(
             err,
             "ERROR: s(CASP): resource limit reached (steps, memory or proof depth; see \
              --max-steps, --max-memory, --max-depth) after {n} answer(s)"
         )?,
-        (Stop::Timeout, _) => writeln!(
+        (Status::Timeout, _) => writeln!(
             err,
             "Warning: s(CASP): time limit reached after {n} answer(s)"
         )?,
-        (Stop::Cancelled, _) => writeln!(err, "Warning: s(CASP): cancelled after {n} answer(s)")?,
+        (Status::Cancelled, _) => writeln!(err, "Warning: s(CASP): cancelled after {n} answer(s)")?,
         _ => {}
     }
-    let stopped = matches!(stop, Stop::Limit | Stop::Timeout | Stop::Cancelled);
+    let stopped = status != Status::Complete;
     // a query stopped by a limit has not shown that there are no models
     if n == 0 && !o.json && !stopped {
         writeln!(
@@ -199,5 +196,5 @@ pub fn run_query(
         )?;
     }
     // the resource limit is an error (exit code 1); a time limit stays a warning
-    Ok(if stop == Stop::Limit { 1 } else { 0 })
+    Ok(if status == Status::Limit { 1 } else { 0 })
 }

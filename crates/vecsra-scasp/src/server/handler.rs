@@ -26,7 +26,7 @@ use crate::output::model::Names;
 use crate::output::tree::TreeMode;
 use crate::output::{human, model, tree, write};
 use crate::program::{BoundedFs, NoFiles, SourceLoader, parse_query, read_source};
-use crate::solve::{ForallAlgo, Limits, Machine, MachineOptions, Stop};
+use crate::solve::{ForallAlgo, Limits, Machine, MachineOptions};
 use crate::syntax::ast::VarId;
 use rustc_hash::FxHashMap;
 use std::sync::Arc;
@@ -514,27 +514,15 @@ impl EngineService {
             loop {
                 let stop = m.next_answer();
                 steps_total = m.steps;
-                match stop {
-                    Stop::Answer => {}
-                    Stop::Exhausted => {
-                        status = Status::Complete;
-                        break;
-                    }
-                    Stop::Limit => {
+                match stop.status() {
+                    None => {}
+                    // stopped by the memory watchdog: a limit, not the client's cancel
+                    Some(Status::Cancelled) if watching.as_ref().is_some_and(|w| w.tripped()) => {
                         status = Status::Limit;
                         break;
                     }
-                    Stop::Timeout => {
-                        status = Status::Timeout;
-                        break;
-                    }
-                    Stop::Cancelled => {
-                        // stopped by the memory watchdog: a limit, not the client's cancel
-                        status = if watching.as_ref().is_some_and(|w| w.tripped()) {
-                            Status::Limit
-                        } else {
-                            Status::Cancelled
-                        };
+                    Some(s) => {
+                        status = s;
                         break;
                     }
                 }

@@ -135,16 +135,21 @@
 //! A control cycle is one `facts` and one or a few `query` requests; the rules are
 //! compiled at `load`. See `benches/server.rs` for the cost of a cycle over real pipes.
 
-pub mod encode;
-pub mod handler;
-pub mod limits;
+internal_mods!(encode, handler, limits);
+internal_mods!(
+    // `wire::{OrderedMap, term_json}` serve `encode`'s tests, `transport::Ctx::id` the benches
+    #[cfg_attr(
+        not(any(test, feature = "bench-internals")),
+        allow(dead_code, reason = "items used by tests and benches only")
+    )]
+    transport,
+    wire,
+);
 pub mod tcp;
-pub mod transport;
-pub mod wire;
 
-pub use handler::EngineService;
-pub use limits::{MemoryGuard, MemoryLimits, ServerFlags};
-pub use transport::{Ctx, MAX_LINE, ServeOptions, Service, serve_with, serve_with_options};
+pub(crate) use handler::EngineService;
+pub(crate) use limits::{MemoryGuard, ServerFlags};
+pub(crate) use transport::{MAX_LINE, ServeOptions, serve_with, serve_with_options};
 
 /// The environment variable of mimalloc's transparent-huge-pages option. When it is not
 /// set, [`no_transparent_huge_pages`] turns huge pages off for the process.
