@@ -24,7 +24,7 @@ use crate::compile::code::{CompiledProgram, QueryTpl};
 use crate::compile::compile_query;
 use crate::dynamic::{DynProgram, FactsError, UnknownPolicy};
 use crate::error::Diagnostic;
-use crate::justify::{NodeKind, OwnedAnswer, build_answer};
+use crate::justify::{NodeKind, OwnedAnswer, answer_bytes_left, try_build_answer};
 use crate::output::model::{Names, literal_text};
 pub use crate::output::tree::TreeMode;
 use crate::output::tree::{FilteredRef, filter_ref, node_literal, node_text, tree_text};
@@ -247,6 +247,11 @@ pub struct Answers {
     n: usize,
     prog: Arc<CompiledProgram>,
     status: Option<Status>,
+    /// How many times its counted bytes a kept answer takes until the caller drops it
+    /// (`0`: answers are not kept, each is bounded alone; see [`Answers::keep_answers`]).
+    keep_factor: u64,
+    /// Bytes counted for the answers kept so far (with `keep_factor` above 0).
+    kept: u64,
 }
 
 impl Answers {
@@ -294,7 +299,22 @@ impl Answers {
             n: 0,
             prog,
             status: None,
+            keep_factor: 0,
+            kept: 0,
         }
+    }
+
+    /// The caller keeps every answer until the end, each taking `factor` times the bytes
+    /// it is counted as (the command line's `--json` document): the answers together,
+    /// not each alone, then stay within what the memory bound leaves after the heap.
+    pub(crate) fn keep_answers(&mut self, factor: u64) {
+        self.keep_factor = factor.max(1);
+    }
+
+    /// The bytes the kept answers take: what they were counted as, times the factor of
+    /// [`Answers::keep_answers`] (`0` when answers are not kept).
+    pub(crate) fn kept_bytes(&self) -> u64 {
+        self.kept.saturating_mul(self.keep_factor)
     }
 
     /// The machine (after the search: what stopped it, `Machine::limit_reason`).
@@ -337,12 +357,31 @@ impl Iterator for Answers {
         let stop = self.machine.next_answer();
         match stop.status() {
             None => {
-                self.n += 1;
-                Some(Ok(Answer {
-                    n: self.n,
-                    data: build_answer(&self.machine),
-                    prog: self.prog.clone(),
-                }))
+                // the owned answer (terms, tree, model) is what grows after solving: a
+                // derivation of n literals of growing size is n² term nodes over n heap
+                // cells, so it is built within what the memory bound leaves
+                let left = answer_bytes_left(&self.machine).map(|b| match self.keep_factor {
+                    0 => b,
+                    f => (b / f).saturating_sub(self.kept),
+                });
+                match try_build_answer(&self.machine, left) {
+                    Ok((data, used)) => {
+                        if self.keep_factor > 0 {
+                            self.kept = self.kept.saturating_add(used);
+                        }
+                        self.n += 1;
+                        Some(Ok(Answer {
+                            n: self.n,
+                            data,
+                            prog: self.prog.clone(),
+                        }))
+                    }
+                    Err(r) => {
+                        self.machine.limit_reason = Some(r);
+                        self.status = Some(Status::Limit);
+                        Some(Err(Status::Limit))
+                    }
+                }
             }
             Some(Status::Complete) => {
                 self.status = Some(Status::Complete);

@@ -7,7 +7,7 @@
 use crate::compile::code::{
     BuiltinId, CompiledProgram, GoalTpl, Polarity, PredId, PredKind, TermTpl,
 };
-use crate::solve::machine::{Event, LeafKind, Machine};
+use crate::solve::machine::{Event, LeafKind, LimitReason, Machine};
 use crate::syntax::ast::{SrcPos, Term, VarId};
 use crate::term::{Addr, Cell};
 use std::cmp::Ordering;
@@ -175,15 +175,137 @@ pub fn classical_name(name: &str) -> Option<&str> {
     }
 }
 
+/// Bytes one node of a term copied into an answer is counted as, besides its text
+/// ([`text_bytes`]): the owned [`Term`] and its slot in the argument vector of its parent,
+/// with the allocator's rounding.
+const TERM_NODE_BYTES: u64 = std::mem::size_of::<Term>() as u64 + 16;
+
+/// Bytes one node of the justification tree is counted as (the [`Node`], its slot in its
+/// parent's children and allocator rounding), besides its term.
+const TREE_NODE_BYTES: u64 = std::mem::size_of::<Node>() as u64 + 16;
+
+/// The bytes the printers write for an atom, string or functor name: the name, quotes and
+/// the escapes of a few characters, and the brackets or comma around it.
+fn text_bytes(name: &str) -> u64 {
+    name.len() as u64 + name.len() as u64 / 4 + 4
+}
+
+/// The bytes counted for a number (its digits and its owned copy).
+fn num_bytes(n: &crate::syntax::ast::Number) -> u64 {
+    24 + crate::arith::number_bits(n) / 3
+}
+
+/// What the owned copy of the heap term at `a` costs ([`TERM_NODE_BYTES`] a node plus its
+/// text), or `None` as soon as it passes `cap`. The walk visits at most about
+/// `cap / TERM_NODE_BYTES` nodes, so a term whose copy would be huge (a deep chain, or a
+/// heap graph whose tree is exponential) is refused before anything is copied.
+fn heap_term_cost(m: &Machine, syms: &crate::symbols::Interner, a: Addr, cap: u64) -> Option<u64> {
+    let heap = &m.heap;
+    let mut cost = 0u64;
+    let mut todo = vec![a];
+    while let Some(a) = todo.pop() {
+        let a = heap.deref(a);
+        cost += TERM_NODE_BYTES;
+        cost += match heap.cells[a as usize] {
+            Cell::Ref(_) => 6,
+            Cell::Atom(s) => text_bytes(syms.name(s)),
+            Cell::Int(_) | Cell::Float(_) => 24,
+            Cell::Num(i) => num_bytes(&heap.nums[i as usize]),
+            Cell::Str(i) => text_bytes(&heap.strs[i as usize]),
+            Cell::Fun(f) => {
+                let fu = syms.fun(f);
+                todo.extend((0..fu.arity).map(|i| a + 1 + i));
+                text_bytes(syms.name(fu.sym))
+            }
+            Cell::Ptr(h) => {
+                cost -= TERM_NODE_BYTES;
+                todo.push(h);
+                0
+            }
+        };
+        if cost > cap {
+            return None;
+        }
+    }
+    Some(cost)
+}
+
+/// What another owned copy of `t` costs (as [`heap_term_cost`] counts), or `None` past `cap`.
+fn term_cost(t: &Term, cap: u64) -> Option<u64> {
+    let mut cost = 0u64;
+    let mut todo = vec![t];
+    while let Some(t) = todo.pop() {
+        cost += TERM_NODE_BYTES;
+        cost += match t {
+            Term::Var(_) => 6,
+            Term::Atom(s) | Term::Str(s) => text_bytes(s),
+            Term::Num(n) => num_bytes(n),
+            Term::Compound(f, args) => {
+                todo.extend(args.iter());
+                text_bytes(f)
+            }
+        };
+        if cost > cap {
+            return None;
+        }
+    }
+    Some(cost)
+}
+
+/// The memory an answer may take: what is left of `bytes` (`None`: no bound) once
+/// [`charge`](AnswerBudget::charge) has counted its parts.
+struct AnswerBudget {
+    left: u64,
+    over: bool,
+}
+
+impl AnswerBudget {
+    /// Takes `cost` bytes (`None`: more than is left); false, and the budget is over, when
+    /// they are not there.
+    fn charge(&mut self, cost: Option<u64>) -> bool {
+        match cost {
+            Some(c) if !self.over && c <= self.left => {
+                self.left -= c;
+                true
+            }
+            _ => {
+                self.over = true;
+                false
+            }
+        }
+    }
+}
+
 struct Builder<'a> {
     m: &'a Machine,
     prog: &'a CompiledProgram,
     vars: crate::term::VarIndex,
+    budget: AnswerBudget,
 }
 
 impl Builder<'_> {
+    /// The owned copy of the heap term at `a`, counted against the answer's budget; past
+    /// the budget, the atom `'...'` (the answer is then refused, see [`try_build_answer`]).
     fn term(&mut self, a: Addr) -> Term {
+        let cost = if self.budget.over {
+            None
+        } else {
+            heap_term_cost(self.m, &self.prog.symbols, a, self.budget.left)
+        };
+        if !self.budget.charge(cost) {
+            return Term::atom("...");
+        }
         self.m.heap.to_term(&self.prog.symbols, a, &mut self.vars)
+    }
+
+    /// Counts another copy of `t` against the budget.
+    fn charge_copy(&mut self, t: &Term) -> bool {
+        let cost = if self.budget.over {
+            None
+        } else {
+            term_cost(t, self.budget.left)
+        };
+        self.budget.charge(cost)
     }
 
     fn goal_node(&mut self, kind: NodeKind, pid: PredId, atom: Addr) -> Node {
@@ -232,6 +354,11 @@ impl Builder<'_> {
     fn tree(&mut self) -> Node {
         let mut stack: Vec<Node> = vec![Self::plain(NodeKind::Query, Term::atom("query"))];
         for ev in &self.m.events {
+            // a node and its line of the printed tree, indented 3 spaces a level
+            let line = TREE_NODE_BYTES + 3 * stack.len() as u64;
+            if !matches!(ev, Event::Exit) && !self.budget.charge(Some(line)) {
+                break;
+            }
             match *ev {
                 Event::Enter { pid, atom, clause } => {
                     let mut n = self.goal_node(NodeKind::Goal, pid, atom);
@@ -296,9 +423,7 @@ impl Builder<'_> {
         let vars: Vec<Term> = outer
             .iter()
             .map(|s| {
-                self.m
-                    .heap
-                    .to_term(&self.prog.symbols, env + s, &mut self.vars)
+                self.term(env + s)
             })
             .collect();
         // SAFETY: `body` is the body of a forall context of `self.m`, a template of the
@@ -312,10 +437,7 @@ impl Builder<'_> {
 
     fn tpl_term(&mut self, t: &TermTpl, env: Addr) -> Term {
         crate::stack::grow(|| match t {
-            TermTpl::Var(s) => self
-                .m
-                .heap
-                .to_term(&self.prog.symbols, env + s.0, &mut self.vars),
+            TermTpl::Var(s) => self.term(env + s.0),
             TermTpl::Atom(s) => Term::Atom(self.prog.symbols.name_arc(*s).clone()),
             TermTpl::Num(n) => Term::Num(n.clone()),
             TermTpl::Str(s) => Term::Str(s.clone()),
@@ -368,11 +490,7 @@ impl Builder<'_> {
             GoalTpl::Forall(vs, b) => {
                 let vars: Vec<Term> = vs
                     .iter()
-                    .map(|s| {
-                        self.m
-                            .heap
-                            .to_term(&self.prog.symbols, env + s.0, &mut self.vars)
-                    })
+                    .map(|s| self.term(env + s.0))
                     .collect();
                 let mut t = self.goal_tpl_term(b, env);
                 for v in vars.into_iter().rev() {
@@ -403,13 +521,54 @@ impl Builder<'_> {
 }
 
 /// Builds the owned answer of the machine's current state (call right after
-/// [`Machine::next_answer`] returned `Answer`).
+/// [`Machine::next_answer`] returned `Answer`), with no bound on its size (the drivers use
+/// [`try_build_answer`]).
+#[cfg(any(test, feature = "bench-internals"))]
 pub fn build_answer(m: &Machine) -> OwnedAnswer {
+    match try_build_answer(m, None) {
+        Ok((a, _)) => a,
+        Err(_) => unreachable!("an answer without a bound is always built"),
+    }
+}
+
+/// Bytes a cell of the heap counts as against [`crate::solve::Limits::max_cells`].
+const CELL_BYTES: u64 = 16;
+
+/// What the memory bound of `m` ([`crate::solve::Limits::max_cells`], 16 bytes a cell)
+/// leaves for its answer once its heap is counted, in bytes; `None` without a bound. The
+/// owned answer ([`try_build_answer`]) and the text printed from it are what grows with
+/// the query after solving: a derivation of `n` literals of growing size has a model and
+/// a tree of `n²/2` term nodes over a heap of `n` cells.
+pub fn answer_bytes_left(m: &Machine) -> Option<u64> {
+    let mc = m.opts.limits.max_cells?;
+    let used = (m.heap.cells.len() as u64)
+        .saturating_mul(CELL_BYTES)
+        .saturating_add(m.heap.num_bits() / 8);
+    Some((mc as u64).saturating_mul(CELL_BYTES).saturating_sub(used))
+}
+
+/// Builds the owned answer of the machine's current state (call right after
+/// [`Machine::next_answer`] returned `Answer`) when its terms, tree and model take at most
+/// `max_bytes` (`None`: no bound), counted as they are copied, with the text the printers
+/// write for them ([`TERM_NODE_BYTES`] and [`TREE_NODE_BYTES`] a node, plus its text); with
+/// the bytes it was counted as. Past the bound nothing more is copied and the answer is
+/// refused with [`LimitReason::AnswerMemory`].
+pub fn try_build_answer(
+    m: &Machine,
+    max_bytes: Option<u64>,
+) -> Result<(OwnedAnswer, u64), LimitReason> {
     let prog: &CompiledProgram = &m.prog;
     let mut b = Builder {
         m,
         prog,
         vars: Default::default(),
+        budget: AnswerBudget {
+            left: max_bytes.unwrap_or(u64::MAX),
+            over: false,
+        },
+    };
+    let refused = || LimitReason::AnswerMemory {
+        bytes: max_bytes.unwrap_or(u64::MAX),
     };
     let q = m.query.clone();
     // bindings
@@ -425,7 +584,7 @@ pub fn build_answer(m: &Machine) -> OwnedAnswer {
             qnames.push((d, name.to_string()));
         }
         let t = b.term(a);
-        if !qv.iter().any(|(n, _): &(String, Term)| n == name.as_ref()) {
+        if !qv.iter().any(|(n, _): &(String, Term)| n == name.as_ref()) && b.charge_copy(&t) {
             qv.push((name.to_string(), t.clone()));
         }
         if unbound && !m.heap.has_attr(d) {
@@ -438,9 +597,14 @@ pub fn build_answer(m: &Machine) -> OwnedAnswer {
         qv.sort_by(|x, y| x.0.cmp(&y.0));
     }
     // tree and model
+    if b.budget.over {
+        return Err(refused());
+    }
     let tree = b.tree();
     let mut lits: Vec<(Literal, Term)> = Vec::new();
-    collect_model(prog, &tree, &mut lits);
+    if b.budget.over || !collect_model(prog, &tree, &mut lits, &mut b.budget) {
+        return Err(refused());
+    }
     let vars_addr = b.vars.list.clone();
     let key = |v: VarId| vars_addr.get(v.0 as usize).copied().unwrap_or(u32::MAX);
     // dedup identical
@@ -524,16 +688,30 @@ pub fn build_answer(m: &Machine) -> OwnedAnswer {
         k += 1;
     }
     let _ = vars_addr;
-    OwnedAnswer {
-        bindings,
-        query_vars: qv,
-        model,
-        tree,
-        vars,
+    if b.budget.over {
+        return Err(refused());
     }
+    let used = max_bytes.unwrap_or(u64::MAX) - b.budget.left;
+    Ok((
+        OwnedAnswer {
+            bindings,
+            query_vars: qv,
+            model,
+            tree,
+            vars,
+        },
+        used,
+    ))
 }
 
-fn collect_model(prog: &CompiledProgram, n: &Node, out: &mut Vec<(Literal, Term)>) {
+/// Collects the model literals under `n` (each two copies of its term, counted against
+/// `budget`); false when the budget ran out.
+fn collect_model(
+    prog: &CompiledProgram,
+    n: &Node,
+    out: &mut Vec<(Literal, Term)>,
+    budget: &mut AnswerBudget,
+) -> bool {
     crate::stack::grow(|| {
         if n.kind == NodeKind::Goal
             && let Some(pid) = n.pred
@@ -546,6 +724,10 @@ fn collect_model(prog: &CompiledProgram, n: &Node, out: &mut Vec<(Literal, Term)
                 && !name.ends_with('$')
                 && name != "abducible";
             if keep {
+                let cost = term_cost(&n.term, budget.left / 2).map(|c| 2 * c);
+                if !budget.charge(cost) {
+                    return false;
+                }
                 let (classical, atom) = match classical_name(name) {
                     Some(base) => (true, rename(&n.term, base)),
                     None => (false, n.term.clone()),
@@ -565,9 +747,9 @@ fn collect_model(prog: &CompiledProgram, n: &Node, out: &mut Vec<(Literal, Term)
                 ));
             }
         }
-        for c in &n.children {
-            collect_model(prog, c, out);
-        }
+        n.children
+            .iter()
+            .all(|c| collect_model(prog, c, out, budget))
     })
 }
 

@@ -16,6 +16,20 @@ struct Run {
     code: i32,
     stdout: String,
     stderr: String,
+    /// The child's peak resident memory (`VmHWM`) as last read while it ran, in KiB.
+    peak_kb: u64,
+}
+
+/// `VmHWM` of process `pid` in KiB (0 once it has exited).
+fn peak_rss_kb(pid: u32) -> u64 {
+    std::fs::read_to_string(format!("/proc/{pid}/status"))
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find_map(|l| l.strip_prefix("VmHWM:"))
+                .and_then(|v| v.trim().trim_end_matches("kB").trim().parse().ok())
+        })
+        .unwrap_or(0)
 }
 
 fn program(name: &str, text: &str) -> PathBuf {
@@ -50,7 +64,9 @@ fn run(args: &[&str]) -> Run {
         s
     });
     let start = Instant::now();
+    let mut peak_kb = 0;
     let status = loop {
+        peak_kb = peak_kb.max(peak_rss_kb(child.id()));
         if let Some(st) = child.try_wait().expect("wait") {
             break st;
         }
@@ -68,6 +84,7 @@ fn run(args: &[&str]) -> Run {
         code,
         stdout: t_out.join().unwrap_or_default(),
         stderr: t_err.join().unwrap_or_default(),
+        peak_kb,
     }
 }
 
@@ -256,4 +273,65 @@ fn an_input_file_that_is_not_a_program_file_says_what_it_is() {
             r.stderr
         );
     }
+}
+
+/// A derivation of n literals of growing size (`d(N, f(f(...)))`) has a heap of n cells but
+/// a model and a justification tree of n²/2 term nodes: at n = 6000 the answer alone would
+/// take about 2.6 GiB. The memory bound counts the answer as it is built (and the `--json`
+/// text as it is written), so the query ends with the resource error within the bound,
+/// not with the kernel's OOM kill.
+#[test]
+fn an_answer_larger_than_the_memory_bound_is_a_resource_error() {
+    let chain =
+        |n: u32| format!("d(0, a).\nd(N, f(X)) :- N > 0, M is N - 1, d(M, X).\n?- d({n}, X).\n");
+    let big = program("chain6000.pl", &chain(6_000));
+    for mode in [&[][..], &["--json"], &["--tree"]] {
+        let mut args: Vec<&str> = mode.to_vec();
+        args.extend(["--max-memory=256", big.to_str().unwrap()]);
+        let r = run(&args);
+        assert_eq!(r.code, 1, "{args:?}: {}", r.stderr);
+        assert!(
+            r.stderr
+                .contains("resource limit reached (the answer's terms, tree and model"),
+            "{args:?}: {}",
+            r.stderr
+        );
+        assert!(
+            r.peak_kb < 512 * 1024,
+            "{args:?}: peak resident memory {} KiB under a 256 MiB bound",
+            r.peak_kb
+        );
+        assert!(!r.stdout.contains("Answer 1"), "{args:?}: {}", r.stdout);
+    }
+    // the same chain, small enough for the bound, is answered in full
+    let small = program("chain300.pl", &chain(300));
+    let r = run(&["--max-memory=256", "--tree", small.to_str().unwrap()]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let deepest = format!("{}a{}", "f(".repeat(300), ")".repeat(300));
+    assert!(r.stdout.contains(&format!("X = {deepest}")), "{}", r.stdout);
+}
+
+/// The library's driver (`api::Answers`) builds its answers within the same bound: the chain
+/// ends with [`Status::Limit`], in the test's own process, without the answer being built.
+#[test]
+fn the_library_bounds_the_answers_it_builds() {
+    use vecsra_scasp::api::{Engine, EngineOptions, QueryLimits, Status};
+    let src = "d(0, a).\nd(N, f(X)) :- N > 0, M is N - 1, d(M, X).\n";
+    let session = Engine::new(EngineOptions::default())
+        .load_str("chain", src, &[])
+        .expect("load")
+        .session();
+    let limits = |cells| QueryLimits {
+        max_cells: Some(cells),
+        ..QueryLimits::default()
+    };
+    // 4 MiB of heap cells: the heap of the chain fits, its answer (8 · 10⁶ term nodes) not
+    let mut answers = session.query("d(4000, X)", limits(1 << 18)).expect("query");
+    assert_eq!(answers.next().map(|a| a.err()), Some(Some(Status::Limit)));
+    assert_eq!(answers.status(), Some(Status::Limit));
+    assert!(answers.next().is_none());
+    // a short chain is answered
+    let mut answers = session.query("d(50, X)", limits(1 << 18)).expect("query");
+    let a = answers.next().expect("an answer").expect("not a limit");
+    assert_eq!(a.binding_text("X").matches("f(").count(), 50);
 }

@@ -233,11 +233,3 @@ fn query_term_json(t: &Term, names: &dyn Fn(VarId) -> Option<String>) -> Value {
     })
 }
 
-/// Pretty JSON as the oracle prints it (`--width=0`: one line).
-pub fn to_text(v: &Value, width: usize) -> String {
-    if width == 0 {
-        v.to_string()
-    } else {
-        serde_json::to_string_pretty(v).unwrap_or_default()
-    }
-}

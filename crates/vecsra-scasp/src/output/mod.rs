@@ -10,6 +10,8 @@ pub mod tree;
 pub mod write;
 
 use crate::compile::code::{CompiledProgram, QueryTpl};
+use crate::justify::answer_bytes_left;
+use crate::solve::machine::LimitReason;
 use crate::Status;
 use crate::solve::{ForallAlgo, Limits, Machine, MachineOptions};
 use crate::syntax::ast::VarId;
@@ -68,8 +70,7 @@ impl Default for RunOptions {
 }
 
 /// What a builtin's resource limit was, for the CLI's error line.
-pub fn limit_text(r: &crate::solve::machine::LimitReason) -> String {
-    use crate::solve::machine::LimitReason;
+pub fn limit_text(r: &LimitReason) -> String {
     match r {
         LimitReason::Arith(crate::arith::ArithError::TooLarge(op)) => {
             format!("an integer result of `{op}' would be larger than the bound of --max-int-bits")
@@ -82,7 +83,67 @@ pub fn limit_text(r: &crate::solve::machine::LimitReason) -> String {
             "the big numbers of the query hold more than {} MiB; see --max-memory",
             bits / 8 / (1 << 20)
         ),
+        LimitReason::AnswerMemory { bytes } => format!(
+            "the answer's terms, tree and model would take more than the {} MiB the heap \
+             leaves of the memory bound; see --max-memory",
+            bytes / (1 << 20)
+        ),
     }
+}
+
+/// How many times the bytes an answer is counted as in text mode
+/// ([`crate::justify::try_build_answer`]) its `--json` form takes: a term node becomes a
+/// `serde_json` object of three entries and then its text.
+const JSON_COST: u64 = 8;
+
+/// Bytes of one piece of [`BoundedBuf`].
+const TEXT_CHUNK: usize = 1 << 20;
+
+/// A text buffer that refuses to grow past its bound, in pieces of [`TEXT_CHUNK`] bytes
+/// (no reallocation that would hold the text twice).
+struct BoundedBuf {
+    chunks: Vec<Vec<u8>>,
+    left: u64,
+}
+
+impl Write for BoundedBuf {
+    fn write(&mut self, b: &[u8]) -> std::io::Result<usize> {
+        if b.len() as u64 > self.left {
+            return Err(std::io::Error::other("the text passes the memory bound"));
+        }
+        self.left -= b.len() as u64;
+        let n = b.len();
+        let mut b = b;
+        while !b.is_empty() {
+            if self.chunks.last().is_none_or(|c| c.len() == TEXT_CHUNK) {
+                self.chunks.push(Vec::with_capacity(TEXT_CHUNK));
+            }
+            let c = self.chunks.last_mut().expect("a chunk");
+            let k = (TEXT_CHUNK - c.len()).min(b.len());
+            c.extend_from_slice(&b[..k]);
+            b = &b[k..];
+        }
+        Ok(n)
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        Ok(())
+    }
+}
+
+/// The pieces of the JSON text of `v` (`--width=0`: one line, else pretty, as the oracle prints it), or `None` when the text would pass `limit`
+/// bytes (`None`: no bound).
+fn bounded_json_text(v: &serde_json::Value, width: usize, limit: Option<u64>) -> Option<Vec<Vec<u8>>> {
+    let mut b = BoundedBuf {
+        chunks: Vec::new(),
+        left: limit.unwrap_or(u64::MAX),
+    };
+    let r = if width == 0 {
+        serde_json::to_writer(&mut b, v)
+    } else {
+        serde_json::to_writer_pretty(&mut b, v)
+    };
+    r.ok()?;
+    Some(b.chunks)
 }
 
 fn query_var_name(q: &QueryTpl, v: VarId) -> Option<String> {
@@ -130,6 +191,10 @@ pub fn run_query(
     let mut json_answers = Vec::new();
     // the solver driver of the library API (`api::Answers`): it stops after `-sN` answers
     let mut answers = crate::api::Answers::drive(prog.clone(), m, o.max_answers);
+    if o.json {
+        // the JSON answers are all kept until the document is written
+        answers.keep_answers(JSON_COST);
+    }
     loop {
         let t0 = Instant::now();
         let Some(Ok(answer)) = answers.next() else {
@@ -163,12 +228,32 @@ pub fn run_query(
             writeln!(out)?;
         }
     }
-    let status = answers.status().unwrap_or(Status::Complete);
+    let mut status = answers.status().unwrap_or(Status::Complete);
+    let mut doc_limit = None;
     if o.json {
         let doc = json::document(&query.literals, &qnames, &json_answers);
-        writeln!(out, "{}", json::to_text(&doc, o.width))?;
+        // the pretty text indents every level of every term and tree: it is not bounded
+        // by the nodes the answers were counted as (cubic in a deep chain), so it is
+        // counted as it is written, within what the bound leaves after the answers
+        let limit = answer_bytes_left(answers.machine())
+            .map(|b| b.saturating_sub(answers.kept_bytes()));
+        match bounded_json_text(&doc, o.width, limit) {
+            Some(text) => {
+                for c in &text {
+                    out.write_all(c)?;
+                }
+                writeln!(out)?;
+            }
+            None => {
+                doc_limit = Some(LimitReason::AnswerMemory {
+                    bytes: limit.unwrap_or(u64::MAX),
+                });
+                status = Status::Limit;
+            }
+        }
     }
-    match (status, &answers.machine().limit_reason) {
+    let reason = doc_limit.as_ref().or(answers.machine().limit_reason.as_ref());
+    match (status, reason) {
         (Status::Limit, Some(r)) => writeln!(
             err,
             "ERROR: s(CASP): resource limit reached ({}) after {n} answer(s)",

@@ -21,7 +21,7 @@ use crate::compile::code::{CompiledProgram, QueryTpl};
 use crate::compile::compile_query;
 use crate::dynamic::{DynProgram, FactsError, Snapshot, UnknownPolicy, counts};
 use crate::error::{DiagKind, Diagnostic, Severity};
-use crate::justify::{OwnedAnswer, build_answer};
+use crate::justify::{OwnedAnswer, answer_bytes_left, try_build_answer};
 use crate::output::model::Names;
 use crate::output::tree::TreeMode;
 use crate::output::{human, model, tree, write};
@@ -213,11 +213,6 @@ impl EngineService {
         self.limits = limits;
         self.guard = guard;
         self
-    }
-
-    /// The estimated size of the programs this session holds, bytes.
-    pub fn held_bytes(&self) -> u64 {
-        self.programs.iter().map(|(_, e)| e.bytes).sum()
     }
 
     /// Checks that `text_bytes` more bytes of text (`what`: the request and field) fit the
@@ -526,7 +521,15 @@ impl EngineService {
                         break;
                     }
                 }
-                let a = build_answer(&m);
+                // the answer is built within what the memory bound leaves after the heap
+                // (each alone: the response keeps only its encoding, bounded below)
+                let a = match try_build_answer(&m, answer_bytes_left(&m)) {
+                    Ok((a, _)) => a,
+                    Err(_) => {
+                        status = Status::Limit;
+                        break;
+                    }
+                };
                 let n = answers.len() as u64 + 1;
                 let now = Instant::now();
                 let ms = dur_ms(now - t_prev);

@@ -272,11 +272,6 @@ impl MemoryGuard {
         g
     }
 
-    /// The bounds.
-    pub fn limits(&self) -> MemoryLimits {
-        self.limits
-    }
-
     /// Watches a running query: when the process passes its bound, `cancel` is set and
     /// [`Watching::tripped`] becomes true.
     pub fn watch(self: &Arc<Self>, cancel: Arc<AtomicBool>) -> Watching {

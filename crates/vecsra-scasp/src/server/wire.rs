@@ -15,8 +15,8 @@ use serde::{Serialize, Serializer};
 use serde_json::Value;
 
 pub use vecsra_proto::{
-    AuthResp, CancelResp, DEFAULT_PROGRAM, Diagnostic, ErrorBody, ErrorReply, FactsReq, FactsResp,
-    Forall, Format, Id, LoadOptions, LoadReq, LoadResp, LoadStats, Parsed, PingResp, ProgramStats,
+    AuthResp, CancelResp, Diagnostic, ErrorBody, FactsReq, FactsResp,
+    Forall, Format, Id, LoadReq, LoadResp, LoadStats, Parsed, PingResp, ProgramStats,
     QueryReq, Request, ShutdownResp, StatsResp, Status, TreeFormat, TreeOpt, Unknown, unknown_op,
 };
 

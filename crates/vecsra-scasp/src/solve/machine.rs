@@ -535,6 +535,12 @@ pub enum LimitReason {
         /// The bound, in bits.
         bits: u64,
     },
+    /// The answer (its terms, justification tree, model and their text) would take more
+    /// than what the memory bound leaves after the heap (`justify::try_build_answer`).
+    AnswerMemory {
+        /// What was left for it, in bytes.
+        bytes: u64,
+    },
 }
 
 /// Why solving stopped.
