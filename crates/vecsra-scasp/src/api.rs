@@ -600,13 +600,7 @@ mod tests {
     #[test]
     fn typed_answers_equal_the_server_encoding_on_the_conformance_programs() {
         use crate::server::wire::AnswerOut;
-        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/conformance");
-        let mut files: Vec<_> = std::fs::read_dir(&dir)
-            .unwrap()
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| p.extension().is_some_and(|x| x == "pl"))
-            .collect();
-        files.sort();
+        let files = crate::test_util::conformance_programs("");
         let mut answers = 0;
         for f in files {
             let text = std::fs::read_to_string(&f).unwrap();

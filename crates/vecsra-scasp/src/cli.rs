@@ -476,13 +476,13 @@ pub fn load(opts: &CliOptions) -> Result<Loaded, String> {
             })?;
         let (p, d) = parse_program(f, &text);
         diags.extend(d);
-        merge(&mut prog, p);
+        prog.append(p);
     }
     for p in &opts.prelude {
         if p == "lists" {
             let (pp, d) = parse_program("prelude(lists)", PRELUDE_LISTS);
             diags.extend(d);
-            merge(&mut prog, pp);
+            prog.append(pp);
         }
     }
     let mut copts = CompileOptions {
@@ -533,24 +533,6 @@ pub fn load(opts: &CliOptions) -> Result<Loaded, String> {
         read_ms: (t1 - t0).as_secs_f64() * 1e3,
         compile_ms: (t2 - t1).as_secs_f64() * 1e3,
     })
-}
-
-fn merge(into: &mut Program, p: Program) {
-    if into.file.is_empty() {
-        into.file = p.file.clone();
-    }
-    into.rules.extend(p.rules);
-    if p.query.is_some() {
-        into.query = p.query;
-    }
-    for s in p.show {
-        if !into.show.contains(&s) {
-            into.show.push(s);
-        }
-    }
-    into.preds.extend(p.preds);
-    into.abducibles.extend(p.abducibles);
-    into.dynamic.extend(p.dynamic);
 }
 
 #[cfg(test)]

@@ -224,25 +224,6 @@ pub fn parse_indicator(s: &str) -> Option<(String, u32)> {
     Some((n, arity))
 }
 
-/// Appends program `p` to `into` (several input files, as the CLI reads them).
-fn merge(into: &mut Program, p: Program) {
-    if into.file.is_empty() {
-        into.file = p.file.clone();
-    }
-    into.rules.extend(p.rules);
-    if p.query.is_some() {
-        into.query = p.query;
-    }
-    for s in p.show {
-        if !into.show.contains(&s) {
-            into.show.push(s);
-        }
-    }
-    into.preds.extend(p.preds);
-    into.abducibles.extend(p.abducibles);
-    into.dynamic.extend(p.dynamic);
-}
-
 fn indicator(k: &(String, u32)) -> String {
     crate::compile::pred_indicator(&k.0, k.1 as usize)
 }
@@ -317,7 +298,7 @@ impl DynProgram {
         for (n, t) in sources {
             let (p, read_diags) = parse_program_with(n, t, loader);
             diags.extend(read_diags);
-            merge(&mut prog, p);
+            prog.append(p);
         }
         if diags.iter().any(Diagnostic::is_error) {
             return Err(diags);

@@ -127,19 +127,22 @@ pub struct OwnedAnswer {
 impl Literal {
 }
 
+/// The rank of a term's type in the standard order: variables, numbers, atoms, strings,
+/// compounds.
+pub(crate) fn standard_rank(t: &Term) -> u8 {
+    match t {
+        Term::Var(_) => 0,
+        Term::Num(_) => 1,
+        Term::Atom(_) => 3,
+        Term::Str(_) => 4,
+        Term::Compound(..) => 5,
+    }
+}
+
 /// Standard order of owned terms; variables compare by `var_key`.
 pub fn compare_terms(a: &Term, b: &Term, var_key: &dyn Fn(VarId) -> u32) -> Ordering {
     crate::stack::grow(|| {
-        fn rank(t: &Term) -> u8 {
-            match t {
-                Term::Var(_) => 0,
-                Term::Num(_) => 1,
-                Term::Atom(_) => 3,
-                Term::Str(_) => 4,
-                Term::Compound(..) => 5,
-            }
-        }
-        let (ra, rb) = (rank(a), rank(b));
+        let (ra, rb) = (standard_rank(a), standard_rank(b));
         if ra != rb {
             return ra.cmp(&rb);
         }

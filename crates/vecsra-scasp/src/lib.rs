@@ -93,6 +93,26 @@ pub use vecsra_proto::Status;
 /// The version of s(CASP) whose behaviour this engine reproduces.
 pub const REFERENCE_VERSION: &str = "1.1.4";
 
+/// Helpers of the unit tests.
+#[cfg(test)]
+pub(crate) mod test_util {
+    use std::path::PathBuf;
+
+    /// The `.pl` programs of `tests/conformance/SUB` (`""`: the top folder), sorted.
+    pub(crate) fn conformance_programs(sub: &str) -> Vec<PathBuf> {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/conformance")
+            .join(sub);
+        let mut files: Vec<_> = std::fs::read_dir(&dir)
+            .expect("conformance folder")
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|x| x == "pl"))
+            .collect();
+        files.sort();
+        files
+    }
+}
+
 #[cfg(test)]
 mod tests {
     #[test]

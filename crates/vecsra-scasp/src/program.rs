@@ -85,6 +85,29 @@ pub struct Program {
     pub dynamic: Vec<(String, u32)>,
 }
 
+impl Program {
+    /// Appends program `p` (several input files, as the command line reads them): its
+    /// rules, `#show`s (each once), `#pred`s, abducibles and dynamic declarations after
+    /// these; its query, if any, replaces this one; the file name is the first one's.
+    pub fn append(&mut self, p: Program) {
+        if self.file.is_empty() {
+            self.file = p.file;
+        }
+        self.rules.extend(p.rules);
+        if p.query.is_some() {
+            self.query = p.query;
+        }
+        for s in p.show {
+            if !self.show.contains(&s) {
+                self.show.push(s);
+            }
+        }
+        self.preds.extend(p.preds);
+        self.abducibles.extend(p.abducibles);
+        self.dynamic.extend(p.dynamic);
+    }
+}
+
 /// Largest file one `#include` may read through [`FsLoader`] (64 MiB).
 pub const MAX_INCLUDE_FILE_BYTES: u64 = 64 << 20;
 /// Largest number of bytes all the `#include`s of one program may read together through

@@ -721,36 +721,6 @@ impl Heap {
                         break;
                     }
                 }
-                (Cell::Atom(p), Cell::Atom(q)) => {
-                    if p != q {
-                        ok = false;
-                        break;
-                    }
-                }
-                (Cell::Int(p), Cell::Int(q)) => {
-                    if p != q {
-                        ok = false;
-                        break;
-                    }
-                }
-                (Cell::Float(p), Cell::Float(q)) => {
-                    if p.to_bits() != q.to_bits() {
-                        ok = false;
-                        break;
-                    }
-                }
-                (Cell::Num(p), Cell::Num(q)) => {
-                    if self.nums[p as usize] != self.nums[q as usize] {
-                        ok = false;
-                        break;
-                    }
-                }
-                (Cell::Str(p), Cell::Str(q)) => {
-                    if self.strs[p as usize] != self.strs[q as usize] {
-                        ok = false;
-                        break;
-                    }
-                }
                 (Cell::Fun(f), Cell::Fun(g)) => {
                     if f != g {
                         ok = false;
@@ -762,8 +732,10 @@ impl Heap {
                     }
                 }
                 _ => {
-                    ok = false;
-                    break;
+                    if !self.atomic_eq(x, y) {
+                        ok = false;
+                        break;
+                    }
                 }
             }
         }
@@ -906,6 +878,8 @@ impl Heap {
         if ok { Some(out) } else { None }
     }
 
+    /// Whether the cells at `x` and `y` are the same atomic value (false for anything else).
+    #[inline]
     fn atomic_eq(&self, x: Addr, y: Addr) -> bool {
         match (self.cells[x as usize], self.cells[y as usize]) {
             (Cell::Atom(p), Cell::Atom(q)) => p == q,

@@ -633,6 +633,54 @@ type LoweredParts = (
     FxHashMap<(FunId, Polarity), PredId>,
 );
 
+/// Where a term's names are interned while it is lowered to a template ([`term_tpl`]).
+pub(crate) trait TplNames {
+    /// The symbol of atom `n`.
+    fn atom_sym(&mut self, n: &str) -> Sym;
+    /// The functor `n/arity`.
+    fn functor_id(&mut self, n: &str, arity: u32) -> FunId;
+}
+
+impl TplNames for Interner {
+    fn atom_sym(&mut self, n: &str) -> Sym {
+        self.intern(n)
+    }
+    fn functor_id(&mut self, n: &str, arity: u32) -> FunId {
+        self.functor_named(n, arity)
+    }
+}
+
+impl TplNames for Lower<'_> {
+    fn atom_sym(&mut self, n: &str) -> Sym {
+        self.intern(n)
+    }
+    fn functor_id(&mut self, n: &str, arity: u32) -> FunId {
+        self.functor(n, arity)
+    }
+}
+
+/// The template of `t`: variables numbered by first occurrence in `slots`, names interned
+/// by `names`.
+pub(crate) fn term_tpl<N: TplNames + ?Sized>(
+    names: &mut N,
+    t: &Term,
+    slots: &mut FxHashMap<VarId, VarSlot>,
+) -> TermTpl {
+    crate::stack::grow(|| match t {
+        Term::Var(v) => {
+            let n = slots.len() as u32;
+            TermTpl::Var(*slots.entry(*v).or_insert(VarSlot(n)))
+        }
+        Term::Atom(a) => TermTpl::Atom(names.atom_sym(a)),
+        Term::Num(n) => TermTpl::Num(n.clone()),
+        Term::Str(s) => TermTpl::Str(s.clone()),
+        Term::Compound(n, args) => {
+            let f = names.functor_id(n, args.len() as u32);
+            TermTpl::Compound(f, args.iter().map(|a| term_tpl(names, a, slots)).collect())
+        }
+    })
+}
+
 /// Builds preds and clause templates. With `base` set (runtime queries), predicates and
 /// symbols are looked up in that program instead: nothing is copied unless the query names
 /// a new atom (then the interner is cloned once, see [`compile_query`]).
@@ -790,19 +838,7 @@ impl Lower<'_> {
     }
 
     fn tpl(&mut self, t: &Term, slots: &mut FxHashMap<VarId, VarSlot>) -> TermTpl {
-        crate::stack::grow(|| match t {
-            Term::Var(v) => {
-                let n = slots.len() as u32;
-                TermTpl::Var(*slots.entry(*v).or_insert(VarSlot(n)))
-            }
-            Term::Atom(a) => TermTpl::Atom(self.intern(a)),
-            Term::Num(n) => TermTpl::Num(n.clone()),
-            Term::Str(s) => TermTpl::Str(s.clone()),
-            Term::Compound(n, args) => {
-                let f = self.functor(n, args.len() as u32);
-                TermTpl::Compound(f, args.iter().map(|a| self.tpl(a, slots)).collect())
-            }
-        })
+        term_tpl(self, t, slots)
     }
 
     fn args(&mut self, t: &Term, slots: &mut FxHashMap<VarId, VarSlot>) -> Vec<TermTpl> {

@@ -39,15 +39,7 @@ fn cmp_named(
 ) -> Ordering {
     crate::stack::grow(|| {
         use crate::syntax::ast::Number;
-        fn rank(t: &Term) -> u8 {
-            match t {
-                Term::Var(_) => 0,
-                Term::Num(_) => 1,
-                Term::Atom(_) => 3,
-                Term::Str(_) => 4,
-                Term::Compound(..) => 5,
-            }
-        }
+        let rank = crate::justify::standard_rank;
         let name = |v: &VarId, n: &[std::sync::Arc<str>]| {
             n.get(v.0 as usize)
                 .map(|s| s.to_string())

@@ -537,22 +537,9 @@ impl RegionBuilder<'_> {
     }
 }
 
-/// A template of `t` (as `compile` lowers a term): variables numbered by first occurrence
-/// in `slots`, names interned into `syms`.
+/// A template of `t` (as `compile` lowers a term), names interned into `syms`.
 fn tpl(syms: &mut Interner, t: &Term, slots: &mut Slots) -> TermTpl {
-    crate::stack::grow(|| match t {
-        Term::Var(v) => {
-            let n = slots.len() as u32;
-            TermTpl::Var(*slots.entry(*v).or_insert(VarSlot(n)))
-        }
-        Term::Atom(a) => TermTpl::Atom(syms.intern(a)),
-        Term::Num(n) => TermTpl::Num(n.clone()),
-        Term::Str(s) => TermTpl::Str(s.clone()),
-        Term::Compound(n, args) => {
-            let f: FunId = syms.functor_named(n, args.len() as u32);
-            TermTpl::Compound(f, args.iter().map(|a| tpl(syms, a, slots)).collect())
-        }
-    })
+    super::term_tpl(syms, t, slots)
 }
 
 /// The positive clause of table fact `r` (head arguments `args`) at `at`, of predicate

@@ -53,18 +53,16 @@ pub fn swi_ops() -> &'static OpTable {
 /// Writes `t` with `print/1` style options (quoted, numbervars, s(CASP) operators) at
 /// priority 1200 (top level: `a:-b`), naming variables with `var`.
 pub fn term_to_string(t: &Term, var: &dyn Fn(VarId) -> String) -> String {
-    let o = WriteOpts {
-        ops: scasp_ops(),
-        quoted: true,
-        numbervars: true,
-        space_args: false,
-        var,
-    };
-    write_term(t, 1200, &o)
+    print_style(t, 1200, var)
 }
 
 /// Writes `t` as an argument (priority 999: `(a:-b)`), `print/1` style.
 pub fn arg_to_string(t: &Term, var: &dyn Fn(VarId) -> String) -> String {
+    print_style(t, 999, var)
+}
+
+/// Writes `t` at priority `prec`, `print/1` style.
+fn print_style(t: &Term, prec: u32, var: &dyn Fn(VarId) -> String) -> String {
     let o = WriteOpts {
         ops: scasp_ops(),
         quoted: true,
@@ -72,7 +70,7 @@ pub fn arg_to_string(t: &Term, var: &dyn Fn(VarId) -> String) -> String {
         space_args: false,
         var,
     };
-    write_term(t, 999, &o)
+    write_term(t, prec, &o)
 }
 
 /// Writes `t` at priority `prec` with options `o`.
@@ -147,66 +145,8 @@ pub fn quote(s: &str, q: char) -> String {
     out
 }
 
-/// A float as SWI-Prolog prints it: shortest digits that read back, always with a `.0`
-/// or an exponent; exponent form when the decimal exponent is ≥ 15 or < -4.
-pub fn format_float(f: f64) -> String {
-    if f.is_nan() {
-        return "1.5NaN".into();
-    }
-    if f.is_infinite() {
-        return if f > 0.0 {
-            "1.0Inf".into()
-        } else {
-            "-1.0Inf".into()
-        };
-    }
-    if f == 0.0 {
-        return if f.is_sign_negative() {
-            "-0.0".into()
-        } else {
-            "0.0".into()
-        };
-    }
-    // shortest round-trip digits and exponent from Rust's `{:e}`
-    let e = format!("{:e}", f.abs());
-    let (mant, exp) = e.split_once('e').unwrap_or((&e, "0"));
-    let exp: i32 = exp.parse().unwrap_or(0);
-    let digits: String = mant.chars().filter(|c| c.is_ascii_digit()).collect();
-    let sign = if f < 0.0 { "-" } else { "" };
-    let decpt = exp + 1; // position of the decimal point relative to the digits
-    let nd = digits.len() as i32;
-    let body = if decpt <= -4 || decpt > 15 {
-        let (d0, rest) = digits.split_at(1);
-        let rest = if rest.is_empty() { "0" } else { rest };
-        let es = if exp < 0 {
-            format!("-{}", -exp)
-        } else {
-            format!("+{exp}")
-        };
-        format!("{d0}.{rest}e{es}")
-    } else if decpt <= 0 {
-        format!("0.{}{}", "0".repeat((-decpt) as usize), digits)
-    } else if nd > decpt {
-        format!(
-            "{}.{}",
-            &digits[..decpt as usize],
-            &digits[decpt as usize..]
-        )
-    } else {
-        format!("{}{}.0", digits, "0".repeat((decpt - nd) as usize))
-    };
-    format!("{sign}{body}")
-}
-
-/// A number as SWI prints it (`3/2` for rationals).
-pub fn format_number(n: &Number) -> String {
-    match n {
-        Number::Int(i) => i.to_string(),
-        Number::Big(b) => b.to_string(),
-        Number::Rat(r) => format!("{}/{}", r.numer(), r.denom()),
-        Number::Float(f) => format_float(*f),
-    }
-}
+/// Numbers print as SWI-Prolog `print/1` writes them (one implementation, in `arith`).
+pub use crate::arith::{format_float, format_number};
 
 /// The name of the `n`-th variable in SWI's `numbervars` scheme: `A`..`Z`, `A1`..`Z1`, ...
 pub fn letter_name(n: u64) -> String {

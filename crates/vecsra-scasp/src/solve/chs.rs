@@ -694,7 +694,6 @@ mod tests {
     use crate::api::{Engine, EngineOptions, QueryLimits};
     use crate::output::tree::TreeMode;
     use crate::solve::ForallAlgo;
-    use std::path::Path;
 
     /// Everything an answer prints (bindings, model, default and `--long` trees, JSON) for
     /// up to `n` answers, with the indexed or the unindexed scans of nonground entries.
@@ -787,16 +786,9 @@ mod tests {
     /// entries by their witness variable print exactly what the full scans print.
     #[test]
     fn indexed_scans_answer_like_full_scans_on_the_corpus() {
-        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/conformance");
         let mut n = 0;
-        for dir in [root.clone(), root.join("random"), root.join("terms")] {
-            let mut files: Vec<_> = std::fs::read_dir(&dir)
-                .expect("conformance folder")
-                .filter_map(|e| e.ok().map(|e| e.path()))
-                .filter(|p| p.extension().is_some_and(|x| x == "pl"))
-                .collect();
-            files.sort();
-            for f in files {
+        for sub in ["", "random", "terms"] {
+            for f in crate::test_util::conformance_programs(sub) {
                 let src = std::fs::read_to_string(&f).expect("program");
                 for forall in [ForallAlgo::All, ForallAlgo::Prev] {
                     let on = run(&src, None, forall, 4, false);

@@ -112,23 +112,9 @@ impl Machine {
             First::Free(_) => {}
             _ => return None,
         }
-        let cid = skip.clause;
-        let clause = prog.clause(cid);
-        self.events.push(Event::Enter {
-            pid,
-            atom,
-            clause: cid,
-        });
-        let env = self.heap.cells.len() as Addr;
-        for _ in 0..clause.nvars {
-            self.heap.new_var();
-        }
-        let ad = self.heap.deref(atom);
-        for (i, h) in clause.head.iter().enumerate() {
-            if !self.unify_tpl(h, env, ad + 1 + i as u32) {
-                return Some(false);
-            }
-        }
+        let Some(env) = self.enter_clause(pid, atom, skip.clause) else {
+            return Some(false);
+        };
         Some(self.dual_rows(pid, atom, env, 0, cont))
     }
 

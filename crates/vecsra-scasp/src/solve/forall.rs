@@ -97,28 +97,35 @@ impl Machine {
             }
             ForallAlgo::All => {
                 let barrier = self.choices.len() as u32;
-                let done = self.push_frame(
-                    FK::ForallDone {
-                        ctx,
-                        barrier,
-                        retry: false,
-                    },
-                    exit,
-                );
-                let empty: Store = Arc::from(Vec::new());
-                let todo: Arc<[Store]> = Arc::from(vec![empty.clone()]);
-                self.cur = self.push_frame(
-                    FK::ForallTry {
-                        ctx,
-                        entry: empty,
-                        todo,
-                        idx: 0,
-                    },
-                    done,
-                );
+                self.all_start(ctx, barrier, false, exit);
             }
         }
         true
+    }
+
+    /// Starts (or, `retry`, restarts) the `all` algorithm of forall context `ctx`: a first
+    /// try from the empty store, then the done frame (with choice barrier `barrier`) that
+    /// continues at `exit`.
+    fn all_start(&mut self, ctx: u32, barrier: u32, retry: bool, exit: u32) {
+        let done = self.push_frame(
+            FK::ForallDone {
+                ctx,
+                barrier,
+                retry,
+            },
+            exit,
+        );
+        let empty: Store = Arc::from(Vec::new());
+        let todo: Arc<[Store]> = Arc::from(vec![empty.clone()]);
+        self.cur = self.push_frame(
+            FK::ForallTry {
+                ctx,
+                entry: empty,
+                todo,
+                idx: 0,
+            },
+            done,
+        );
     }
 
     /// A copy of the forall's environment in which the slots `fresh` are new variables and
@@ -392,25 +399,7 @@ impl Machine {
         if !ok {
             return false;
         }
-        let done = self.push_frame(
-            FK::ForallDone {
-                ctx,
-                barrier: cut_at,
-                retry: true,
-            },
-            cont,
-        );
-        let empty: Store = Arc::from(Vec::new());
-        let todo: Arc<[Store]> = Arc::from(vec![empty.clone()]);
-        self.cur = self.push_frame(
-            FK::ForallTry {
-                ctx,
-                entry: empty,
-                todo,
-                idx: 0,
-            },
-            done,
-        );
+        self.all_start(ctx, cut_at, true, cont);
         true
     }
 

@@ -1770,6 +1770,32 @@ impl Machine {
         ClauseList::new(&pred.clauses)
     }
 
+    /// Enters clause `cid` of `pid` for goal `atom`: logs the entry for the justification,
+    /// allocates the clause's variables and unifies its head with the goal's arguments. The
+    /// clause's environment, or `None` when the head does not unify.
+    #[inline]
+    pub(crate) fn enter_clause(&mut self, pid: PredId, atom: Addr, cid: ClauseId) -> Option<Addr> {
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
+        let clause = prog.clause(cid);
+        self.events.push(Event::Enter {
+            pid,
+            atom,
+            clause: cid,
+        });
+        let env = self.heap.cells.len() as Addr;
+        for _ in 0..clause.nvars {
+            self.heap.new_var();
+        }
+        let ad = self.heap.deref(atom);
+        for (i, h) in clause.head.iter().enumerate() {
+            if !self.unify_tpl(h, env, ad + 1 + i as u32) {
+                return None;
+            }
+        }
+        Some(env)
+    }
+
     /// Tries clauses `pos..` of `list` for `atom`; the body continues with `cont` (the
     /// goal's `Exit` frame).
     pub(crate) fn try_clauses(
@@ -1801,21 +1827,9 @@ impl Machine {
         let prog = unsafe { self.program() };
         let cid = cl[pos as usize];
         let clause = prog.clause(cid);
-        self.events.push(Event::Enter {
-            pid,
-            atom,
-            clause: cid,
-        });
-        let env = self.heap.cells.len() as Addr;
-        for _ in 0..clause.nvars {
-            self.heap.new_var();
-        }
-        let ad = self.heap.deref(atom);
-        for (i, h) in clause.head.iter().enumerate() {
-            if !self.unify_tpl(h, env, ad + 1 + i as u32) {
-                return false;
-            }
-        }
+        let Some(env) = self.enter_clause(pid, atom, cid) else {
+            return false;
+        };
         let mut n = cont;
         for g in clause.body.iter().rev() {
             n = self.push_frame(
