@@ -12,11 +12,10 @@
 
 mod common;
 
-use std::io::Read;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::process::Command;
 use std::sync::Arc;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 use vecsra_scasp::api::{Engine, EngineOptions, QueryLimits};
 use vecsra_scasp::cli;
 use vecsra_scasp::output::{RunOptions, run_query};
@@ -25,63 +24,18 @@ use vecsra_scasp::solve::{ForallAlgo, Limits};
 /// Hang guard of one run (not a speed requirement).
 const GUARD: Duration = Duration::from_secs(120);
 
-fn in_ci() -> bool {
-    std::env::var("CI").is_ok_and(|v| v == "true")
-}
-
 fn unavailable(why: &str) {
-    if in_ci() {
-        panic!("dcc reference test cannot run in CI: {why}");
-    }
-    eprintln!("SKIPPED: {why}");
-}
-
-fn vendor_dir() -> PathBuf {
-    match std::env::var_os("VECSRA_SCASP_VENDOR") {
-        Some(d) => PathBuf::from(d),
-        None => Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/vendor/scasp"),
-    }
-}
-
-fn scasp_lib() -> PathBuf {
-    match std::env::var_os("VECSRA_SCASP_LIB") {
-        Some(d) => PathBuf::from(d),
-        None => vendor_dir().join("prolog"),
-    }
+    common::unavailable("dcc reference test", why)
 }
 
 fn hamilton() -> PathBuf {
-    vendor_dir().join("test/all_programs/dcc/hamilton_c.pl")
+    common::vendor_dir().join("test/all_programs/dcc/hamilton_c.pl")
 }
 
 /// Runs `cmd` (no stdin), killing it after [`GUARD`]; `None` when killed.
-fn run_guarded(mut cmd: Command) -> Option<(String, i32)> {
-    let mut child = cmd
-        .stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::null())
-        .spawn()
-        .expect("spawn");
-    let mut out = child.stdout.take().expect("stdout");
-    let reader = std::thread::spawn(move || {
-        let mut s = Vec::new();
-        let _ = out.read_to_end(&mut s);
-        String::from_utf8_lossy(&s).into_owned()
-    });
-    let start = Instant::now();
-    let status = loop {
-        if let Some(st) = child.try_wait().expect("wait") {
-            break Some(st);
-        }
-        if start.elapsed() > GUARD {
-            let _ = child.kill();
-            let _ = child.wait();
-            break None;
-        }
-        std::thread::sleep(Duration::from_millis(10));
-    };
-    let stdout = reader.join().unwrap_or_default();
-    status.map(|s| (stdout, s.code().unwrap_or(-1)))
+fn run_guarded(cmd: Command) -> Option<(String, i32)> {
+    let r = common::run_guarded(cmd, GUARD);
+    r.code.map(|c| (r.stdout, c))
 }
 
 /// The answers of a command-line run: per answer, its `% Model` and `% Bindings` lines.
@@ -111,19 +65,13 @@ fn hamilton_c_agrees_with_the_reference() {
     if !file.is_file() {
         return unavailable(&format!("no vendored suite at {}", file.display()));
     }
-    let swipl = std::env::var("VECSRA_SWIPL").unwrap_or_else(|_| "swipl".into());
-    if Command::new(&swipl)
-        .arg("--version")
-        .stdout(Stdio::null())
-        .status()
-        .map(|s| !s.success())
-        .unwrap_or(true)
-    {
+    let swipl = common::swipl();
+    if !common::swipl_runs(&swipl) {
         return unavailable(&format!("`{swipl}` does not run (set VECSRA_SWIPL)"));
     }
     let dir = file.parent().expect("folder");
     let mut r = Command::new(&swipl);
-    r.arg(scasp_lib().join("scasp/main.pl"))
+    r.arg(common::scasp_lib().join("scasp/main.pl"))
         .args(["-s0", "--dcc", "hamilton_c.pl"])
         .current_dir(dir);
     let (ref_out, ref_code) = run_guarded(r).expect("the reference gave no answer in time");

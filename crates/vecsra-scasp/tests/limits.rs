@@ -2,90 +2,31 @@
 //! "Engine limits"). Each test runs the built binary in a child process with a generous
 //! hang guard; the guard only turns a hang into a failure, no test times anything.
 
-use std::io::Write;
+mod common;
+
 use std::path::PathBuf;
-use std::process::{Command, Stdio};
+use std::process::Command;
 use std::sync::Arc;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 use vecsra_scasp::output::{RunOptions, run_query};
 
 /// Hang guard of one run.
 const GUARD: Duration = Duration::from_secs(20);
 
-struct Run {
-    code: i32,
-    stdout: String,
-    stderr: String,
-    /// The child's peak resident memory (`VmHWM`) as last read while it ran, in KiB.
-    peak_kb: u64,
-}
-
-/// `VmHWM` of process `pid` in KiB (0 once it has exited).
-fn peak_rss_kb(pid: u32) -> u64 {
-    std::fs::read_to_string(format!("/proc/{pid}/status"))
-        .ok()
-        .and_then(|s| {
-            s.lines()
-                .find_map(|l| l.strip_prefix("VmHWM:"))
-                .and_then(|v| v.trim().trim_end_matches("kB").trim().parse().ok())
-        })
-        .unwrap_or(0)
-}
-
 fn program(name: &str, text: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("vecsra-scasp-limits-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    let p = dir.join(name);
-    std::fs::File::create(&p)
-        .and_then(|mut f| f.write_all(text.as_bytes()))
-        .expect("write program");
-    p
+    common::program_file("limits", name, text)
 }
 
 /// Runs the binary with `args`; fails on a signal or when the guard runs out.
-fn run(args: &[&str]) -> Run {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_vecsra-scasp"))
-        .args(args)
-        .stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("start vecsra-scasp");
-    let mut out = child.stdout.take().expect("stdout");
-    let mut err = child.stderr.take().expect("stderr");
-    let t_out = std::thread::spawn(move || {
-        let mut s = String::new();
-        let _ = std::io::Read::read_to_string(&mut out, &mut s);
-        s
-    });
-    let t_err = std::thread::spawn(move || {
-        let mut s = String::new();
-        let _ = std::io::Read::read_to_string(&mut err, &mut s);
-        s
-    });
-    let start = Instant::now();
-    let mut peak_kb = 0;
-    let status = loop {
-        peak_kb = peak_kb.max(peak_rss_kb(child.id()));
-        if let Some(st) = child.try_wait().expect("wait") {
-            break st;
-        }
-        if start.elapsed() > GUARD {
-            let _ = child.kill();
-            let _ = child.wait();
-            panic!("{args:?}: still running after the {GUARD:?} hang guard");
-        }
-        std::thread::sleep(Duration::from_millis(10));
-    };
-    let code = status
-        .code()
-        .unwrap_or_else(|| panic!("{args:?}: ended by a signal ({status:?})"));
-    Run {
-        code,
-        stdout: t_out.join().unwrap_or_default(),
-        stderr: t_err.join().unwrap_or_default(),
-        peak_kb,
-    }
+fn run(args: &[&str]) -> common::Run {
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_vecsra-scasp"));
+    cmd.args(args);
+    let r = common::run_guarded(cmd, GUARD);
+    assert!(
+        r.code.is_some(),
+        "{args:?}: still running after the {GUARD:?} hang guard"
+    );
+    r
 }
 
 /// The case: sixty goals `X is 3^2600000` (4.1 Mbit each, under the integer bound;
@@ -96,7 +37,7 @@ fn long_big_integer_goals_stop_at_the_deadline() {
     let goals: Vec<String> = (0..60).map(|i| format!("X{i} is 3^2600000")).collect();
     let f = program("pow60.pl", &format!("p :- {}.\n?- p.\n", goals.join(", ")));
     let r = run(&["--timeout=0.1", f.to_str().unwrap()]);
-    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
     assert!(
         r.stderr.contains("time limit reached after 0 answer(s)"),
         "{}",
@@ -110,7 +51,7 @@ fn integers_above_the_bound_are_a_resource_error() {
     // 3^6000000 has 9.5 Mbit, above the default 8 Mbit: refused before it is computed
     let f = program("pow_big.pl", "p :- X is 3^6000000.\nq.\n?- p.\n");
     let r = run(&[f.to_str().unwrap()]);
-    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert_eq!(r.code, Some(1), "{}", r.stderr);
     assert!(
         r.stderr.contains("resource limit reached") && r.stderr.contains("--max-int-bits"),
         "{}",
@@ -152,7 +93,7 @@ fn findall_collections_are_bounded() {
     let f = program("findall.pl", &src);
     // 1 MiB: 16384 term nodes for one findall
     let r = run(&["--max-memory=1", f.to_str().unwrap()]);
-    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert_eq!(r.code, Some(1), "{}", r.stderr);
     assert!(
         r.stderr
             .contains("resource limit reached (findall/3 collected more than"),
@@ -161,7 +102,7 @@ fn findall_collections_are_bounded() {
     );
     // under the default bound it collects all
     let r = run(&[f.to_str().unwrap()]);
-    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
     assert!(r.stdout.contains("Answer 1"));
     // the library's bound ([`Machine::set_max_findall_nodes`] through `RunOptions`)
     let opts = vecsra_scasp::cli::parse_args(&[f.display().to_string()]).expect("args");
@@ -194,11 +135,11 @@ fn a_runaway_recursion_ends_under_the_default_limits() {
         "p(X) :- X > 0, Y is X-1, p(Y).\n?- p(1000000000).\n",
     );
     let r = run(&["--max-depth=0", "--timeout=0.5", f.to_str().unwrap()]);
-    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
     assert!(r.stderr.contains("time limit reached"), "{}", r.stderr);
     // with the defaults, the depth limit ends it first
     let r = run(&[f.to_str().unwrap()]);
-    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert_eq!(r.code, Some(1), "{}", r.stderr);
     assert!(r.stderr.contains("resource limit reached"), "{}", r.stderr);
 }
 
@@ -214,7 +155,7 @@ fn huge_and_bad_flag_values() {
         "--timeout=0",
     ] {
         let r = run(&[t, file]);
-        assert_eq!(r.code, 0, "{t}: {}", r.stderr);
+        assert_eq!(r.code, Some(0), "{t}: {}", r.stderr);
         assert!(r.stdout.contains("Answer 1"), "{t}: {}", r.stdout);
     }
     // out of range or malformed: status 2 and a message naming the option
@@ -245,7 +186,7 @@ fn huge_and_bad_flag_values() {
         let mut a = args.clone();
         a.push(file);
         let r = run(&a);
-        assert_eq!(r.code, 2, "{args:?}: {}", r.stderr);
+        assert_eq!(r.code, Some(2), "{args:?}: {}", r.stderr);
         assert!(r.stderr.contains(opt), "{args:?}: {}", r.stderr);
         assert!(r.stdout.is_empty(), "{args:?}: {}", r.stdout);
     }
@@ -266,7 +207,7 @@ fn an_input_file_that_is_not_a_program_file_says_what_it_is() {
         (bad.as_str(), "is not UTF-8 at byte 3".to_string()),
     ] {
         let r = run(&[file]);
-        assert_eq!(r.code, 1, "{file}: {}", r.stderr);
+        assert_eq!(r.code, Some(1), "{file}: {}", r.stderr);
         assert!(
             r.stderr.contains(&format!("Input file {file} {want}")),
             "{file}: {}",
@@ -289,7 +230,7 @@ fn an_answer_larger_than_the_memory_bound_is_a_resource_error() {
         let mut args: Vec<&str> = mode.to_vec();
         args.extend(["--max-memory=256", big.to_str().unwrap()]);
         let r = run(&args);
-        assert_eq!(r.code, 1, "{args:?}: {}", r.stderr);
+        assert_eq!(r.code, Some(1), "{args:?}: {}", r.stderr);
         assert!(
             r.stderr
                 .contains("resource limit reached (the answer's terms, tree and model"),
@@ -306,7 +247,7 @@ fn an_answer_larger_than_the_memory_bound_is_a_resource_error() {
     // the same chain, small enough for the bound, is answered in full
     let small = program("chain300.pl", &chain(300));
     let r = run(&["--max-memory=256", "--tree", small.to_str().unwrap()]);
-    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
     let deepest = format!("{}a{}", "f(".repeat(300), ")".repeat(300));
     assert!(r.stdout.contains(&format!("X = {deepest}")), "{}", r.stdout);
 }

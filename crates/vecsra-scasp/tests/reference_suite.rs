@@ -38,15 +38,27 @@
 //! `VECSRA_SCASP_VENDOR`) and `swipl` (`VECSRA_SWIPL`): without them it is skipped with a
 //! printed reason, except with `CI=true`, where that is a failure.
 
+mod common;
+
+use common::{run_guarded, swipl, vendor_dir};
 use std::collections::{BTreeMap, BTreeSet};
-use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::sync::Mutex;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
-/// Hang guard of one run: the reference's own limit for a suite program.
+/// Hang guard of one reference run: the reference's own limit for a suite program.
 const GUARD: Duration = Duration::from_secs(60);
+
+/// Hang guard of one run of ours: a debug build on a loaded host is several times slower
+/// than a release build (bec_tap_03_two_models: about 14 s of CPU in a debug build), and
+/// the guard only turns a hang into a failure.
+const OUR_GUARD: Duration = Duration::from_secs(300);
+
+/// Skips (prints why) outside CI; fails in CI.
+fn unavailable(why: &str) {
+    common::unavailable("reference_suite", why)
+}
 
 const FOLDERS: [&str; 4] = [
     "all_programs",
@@ -54,71 +66,6 @@ const FOLDERS: [&str; 4] = [
     "min_programs",
     "small_programs",
 ];
-
-fn in_ci() -> bool {
-    std::env::var("CI").is_ok_and(|v| v == "true")
-}
-
-/// Skips (prints why) outside CI; fails in CI.
-fn unavailable(why: &str) {
-    if in_ci() {
-        panic!("reference suite cannot run in CI: {why}");
-    }
-    eprintln!("SKIPPED reference_suite: {why}");
-}
-
-fn vendor_dir() -> PathBuf {
-    match std::env::var_os("VECSRA_SCASP_VENDOR") {
-        Some(d) => PathBuf::from(d),
-        None => Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/vendor/scasp"),
-    }
-}
-
-fn swipl() -> String {
-    std::env::var("VECSRA_SWIPL").unwrap_or_else(|_| "swipl".into())
-}
-
-struct Output {
-    stdout: String,
-    /// `None`: killed by the guard.
-    code: Option<i32>,
-}
-
-/// Runs `cmd` with no stdin; kills it after [`GUARD`].
-fn run_guarded(mut cmd: Command) -> std::io::Result<Output> {
-    let mut child = cmd
-        .stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::null())
-        .spawn()?;
-    let mut out = child.stdout.take().expect("stdout");
-    let reader = std::thread::spawn(move || {
-        let mut s = Vec::new();
-        let _ = out.read_to_end(&mut s);
-        String::from_utf8_lossy(&s).into_owned()
-    });
-    let start = Instant::now();
-    let status = loop {
-        if let Some(st) = child.try_wait()? {
-            break Some(st);
-        }
-        if start.elapsed() > GUARD {
-            let _ = child.kill();
-            let _ = child.wait();
-            break None;
-        }
-        std::thread::sleep(Duration::from_millis(10));
-    };
-    let stdout = reader.join().unwrap_or_default();
-    let code = match status {
-        None => None,
-        Some(st) => match st.code() {
-            Some(c) => Some(c),
-            None => panic!("{cmd:?} ended by a signal ({st:?})"),
-        },
-    };
-    Ok(Output { stdout, code })
-}
 
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 struct Answer {
@@ -380,13 +327,7 @@ fn reference_suite_agreement() {
         return unavailable(&format!("no vendored suite at {}", test_dir.display()));
     }
     let swipl = swipl();
-    if Command::new(&swipl)
-        .arg("--version")
-        .stdout(Stdio::null())
-        .status()
-        .map(|s| !s.success())
-        .unwrap_or(true)
-    {
+    if !common::swipl_runs(&swipl) {
         return unavailable(&format!("`{swipl}` does not run (set VECSRA_SWIPL)"));
     }
     let tmp = std::env::temp_dir().join(format!("vecsra-reference-suite-{}", std::process::id()));
@@ -425,7 +366,7 @@ fn reference_suite_agreement() {
         .arg(format!("library={}", vendor.join("prolog").display()))
         .arg(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/reference_suite/pass_models.pl"))
         .args(with_pass.iter().map(|p| pass_of(p)));
-    let pass_out = run_guarded(cmd).expect("run pass_models.pl");
+    let pass_out = run_guarded(cmd, GUARD);
     let pass_models = parse_pass_output(&pass_out.stdout);
 
     // both engines on every program, on two threads
@@ -455,15 +396,15 @@ fn reference_suite_agreement() {
                     r.arg("-s0").arg(&name).current_dir(&dir);
                     o.arg("-s0").arg(&name).current_dir(&dir);
                     let verdict = (|| {
-                        let ref_out = run_guarded(r).map_err(|e| format!("reference: {e}"))?;
+                        let ref_out = run_guarded(r, GUARD);
                         if ref_out.code.is_none() {
                             return Err("REFERENCE gave no answer within 60 s: list it under \
                                         \"Suite: reference gives no answer within 60 s\""
                                 .to_string());
                         }
-                        let ours = run_guarded(o).map_err(|e| format!("ours: {e}"))?;
+                        let ours = run_guarded(o, OUR_GUARD);
                         if ours.code.is_none() {
-                            return Err("ours: no answer within 60 s".into());
+                            return Err(format!("ours: no answer within {} s", OUR_GUARD.as_secs()));
                         }
                         let ref_answers = parse_answers(&ref_out.stdout);
                         let our_answers = parse_answers(&ours.stdout);

@@ -7,88 +7,30 @@
 //! and the answer or error text. The child has a hang guard (minutes, far above the
 //! seconds these take), which only turns a hang into a failure and times nothing.
 
-use std::io::Write;
+mod common;
+
 use std::path::PathBuf;
-use std::process::{Command, Stdio};
-use std::time::{Duration, Instant};
+use std::process::Command;
+use std::time::Duration;
 
 /// Hang guard for one run of the binary.
 const GUARD: Duration = Duration::from_secs(300);
 
-struct Run {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
-
 fn program_file(name: &str, text: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("vecsra-scasp-stress-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    let p = dir.join(name);
-    std::fs::File::create(&p)
-        .and_then(|mut f| f.write_all(text.as_bytes()))
-        .expect("write program");
-    p
+    common::program_file("stress", name, text)
 }
 
 /// Runs the binary; fails the test if it ended by a signal or ran past [`GUARD`].
-fn run(args: &[&str], file: &PathBuf) -> Run {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_vecsra-scasp"))
-        .args(args)
-        .arg(file)
-        .stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("start vecsra-scasp");
-    let start = Instant::now();
-    // read the pipes on threads so a large output cannot block the child
-    let mut out = child.stdout.take().expect("stdout");
-    let mut err = child.stderr.take().expect("stderr");
-    let t_out = std::thread::spawn(move || {
-        let mut s = String::new();
-        std::io::Read::read_to_string(&mut out, &mut s).map(|_| s)
-    });
-    let t_err = std::thread::spawn(move || {
-        let mut s = String::new();
-        std::io::Read::read_to_string(&mut err, &mut s).map(|_| s)
-    });
-    let status = loop {
-        if let Some(st) = child.try_wait().expect("wait") {
-            break st;
-        }
-        if start.elapsed() > GUARD {
-            let _ = child.kill();
-            let _ = child.wait();
-            panic!("vecsra-scasp {args:?} {} hung (killed)", file.display());
-        }
-        std::thread::sleep(Duration::from_millis(20));
-    };
-    let stdout = t_out.join().expect("join").expect("read stdout");
-    let stderr = t_err.join().expect("join").expect("read stderr");
-    let Some(code) = status.code() else {
-        use std::os::unix::process::ExitStatusExt;
-        panic!(
-            "vecsra-scasp {args:?} {} ended by signal {:?}; stderr tail: {}",
-            file.display(),
-            status.signal(),
-            tail(&stderr)
-        );
-    };
-    Run {
-        code,
-        stdout,
-        stderr,
-    }
-}
-
-fn tail(s: &str) -> &str {
-    let n = s.len().saturating_sub(2000);
-    let mut i = n;
-    while !s.is_char_boundary(i) {
-        i += 1;
-    }
-    &s[i..]
+fn run(args: &[&str], file: &PathBuf) -> common::Run {
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_vecsra-scasp"));
+    cmd.args(args).arg(file);
+    let r = common::run_guarded(cmd, GUARD);
+    assert!(
+        r.code.is_some(),
+        "vecsra-scasp {args:?} {} hung (killed)",
+        file.display()
+    );
+    r
 }
 
 fn list_program(n: usize) -> String {
@@ -112,15 +54,19 @@ fn list_of_100000_elements_is_answered() {
     let n = 100_000;
     let f = program_file("list.pl", &list_program(n));
     let r = run(&["-s1"], &f);
-    assert_eq!(r.code, 0, "stderr: {}", tail(&r.stderr));
-    assert!(r.stdout.contains("Answer 1"), "{}", tail(&r.stdout));
-    assert!(r.stdout.contains("F = 0"), "{}", tail(&r.stdout));
+    assert_eq!(r.code, Some(0), "stderr: {}", common::tail(&r.stderr));
+    assert!(r.stdout.contains("Answer 1"), "{}", common::tail(&r.stdout));
+    assert!(r.stdout.contains("F = 0"), "{}", common::tail(&r.stdout));
     // the whole list is printed, last element included
     let last = format!(",{}]", n - 1);
-    assert!(r.stdout.contains(&last), "{}", tail(&r.stdout));
+    assert!(r.stdout.contains(&last), "{}", common::tail(&r.stdout));
     let r = run(&["-s1", "--tree"], &f);
-    assert_eq!(r.code, 0, "--tree: {}", tail(&r.stderr));
-    assert!(r.stdout.contains(&last), "--tree: {}", tail(&r.stdout));
+    assert_eq!(r.code, Some(0), "--tree: {}", common::tail(&r.stderr));
+    assert!(
+        r.stdout.contains(&last),
+        "--tree: {}",
+        common::tail(&r.stdout)
+    );
 }
 
 #[test]
@@ -129,11 +75,11 @@ fn term_nested_100000_deep_is_answered() {
     let f = program_file("nested.pl", &nested_program(n));
     for args in [&["-s1"][..], &["-s1", "--tree"][..]] {
         let r = run(args, &f);
-        assert_eq!(r.code, 0, "{args:?}: {}", tail(&r.stderr));
+        assert_eq!(r.code, Some(0), "{args:?}: {}", common::tail(&r.stderr));
         assert!(
             r.stdout.contains("Answer 1"),
             "{args:?}: {}",
-            tail(&r.stdout)
+            common::tail(&r.stdout)
         );
         // `S` is the term one level down: n-1 `f(`s around `a`
         let s_line = r
@@ -141,7 +87,7 @@ fn term_nested_100000_deep_is_answered() {
             .lines()
             .find(|l| l.starts_with("S = "))
             .map(|l| l.trim_end_matches(','))
-            .unwrap_or_else(|| panic!("{args:?}: no binding of S: {}", tail(&r.stdout)));
+            .unwrap_or_else(|| panic!("{args:?}: no binding of S: {}", common::tail(&r.stdout)));
         let expected = format!("S = {}a{}", "f(".repeat(n - 1), ")".repeat(n - 1));
         assert!(
             s_line == expected,
@@ -158,7 +104,7 @@ fn nested_term_in_json_is_answered() {
     let n = 500;
     let f = program_file("nested_json.pl", &nested_program(n));
     let r = run(&["-s1", "--json"], &f);
-    assert_eq!(r.code, 0, "{}", tail(&r.stderr));
+    assert_eq!(r.code, Some(0), "{}", common::tail(&r.stderr));
     // parse without serde_json's recursion limit, on a thread with room for the depth
     let text = r.stdout;
     let v = std::thread::Builder::new()
@@ -192,11 +138,11 @@ fn recursion_a_million_levels_deep_stops_at_the_depth_limit() {
         "c(0).\nc(N) :- N > 0, M is N-1, c(M).\n?- c(1000000).\n",
     );
     let r = run(&[], &f);
-    assert_eq!(r.code, 1, "stdout: {}", tail(&r.stdout));
+    assert_eq!(r.code, Some(1), "stdout: {}", common::tail(&r.stdout));
     assert!(
         r.stderr.contains("resource limit reached"),
         "{}",
-        tail(&r.stderr)
+        common::tail(&r.stderr)
     );
     assert!(!r.stdout.contains("Answer 1"));
     // within a raised limit the same recursion (here 20,000 deep) is answered
@@ -205,8 +151,8 @@ fn recursion_a_million_levels_deep_stops_at_the_depth_limit() {
         "c(0).\nc(N) :- N > 0, M is N-1, c(M).\n?- c(20000).\n",
     );
     let r = run(&["-s1"], &f);
-    assert_eq!(r.code, 0, "{}", tail(&r.stderr));
-    assert!(r.stdout.contains("c(20000)"), "{}", tail(&r.stdout));
+    assert_eq!(r.code, Some(0), "{}", common::tail(&r.stderr));
+    assert!(r.stdout.contains("c(20000)"), "{}", common::tail(&r.stdout));
 }
 
 #[test]
@@ -216,11 +162,11 @@ fn not_over_a_deep_chain_stops_at_the_depth_limit() {
         "q(N) :- N > 0, M is N-1, q(M).\n?- not q(1000000).\n",
     );
     let r = run(&[], &f);
-    assert_eq!(r.code, 1, "stdout: {}", tail(&r.stdout));
+    assert_eq!(r.code, Some(1), "stdout: {}", common::tail(&r.stdout));
     assert!(
         r.stderr.contains("resource limit reached"),
         "{}",
-        tail(&r.stderr)
+        common::tail(&r.stderr)
     );
     // a shorter chain is answered: `q(N)` fails for every N (no base case)
     let f = program_file(
@@ -228,8 +174,12 @@ fn not_over_a_deep_chain_stops_at_the_depth_limit() {
         "q(N) :- N > 0, M is N-1, q(M).\n?- not q(5000).\n",
     );
     let r = run(&["-s1"], &f);
-    assert_eq!(r.code, 0, "{}", tail(&r.stderr));
-    assert!(r.stdout.contains("not q(5000)"), "{}", tail(&r.stdout));
+    assert_eq!(r.code, Some(0), "{}", common::tail(&r.stderr));
+    assert!(
+        r.stdout.contains("not q(5000)"),
+        "{}",
+        common::tail(&r.stdout)
+    );
 }
 
 #[test]
@@ -240,11 +190,11 @@ fn user_defined_forall_compiles() {
         "p :- forall(a,b). forall(A,B) :- q. q. ?- p.\n",
     );
     let r = run(&["-s0"], &f);
-    assert_eq!(r.code, 0, "{}", tail(&r.stderr));
+    assert_eq!(r.code, Some(0), "{}", common::tail(&r.stderr));
     assert!(r.stderr.contains("No models"), "{}", r.stderr);
     // with `b` true, `forall(a, b)` holds: `a` quantifies nothing
     let f = program_file("forall2.pl", "p :- forall(a,b). a. b. ?- p.\n");
     let r = run(&["-s0"], &f);
-    assert_eq!(r.code, 0, "{}", tail(&r.stderr));
+    assert_eq!(r.code, Some(0), "{}", common::tail(&r.stderr));
     assert!(r.stdout.contains("Answer 1"), "{}", r.stdout);
 }

@@ -37,3 +37,145 @@ pub fn zero_timings(s: &str) -> String {
     }
     out
 }
+
+// ------------------------------------------------------------------ child processes
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// True under CI (`CI=true`), where a missing reference fails a test instead of skipping it.
+pub fn in_ci() -> bool {
+    std::env::var("CI").is_ok_and(|v| v == "true")
+}
+
+/// Skips test `what` (prints why) outside CI; fails it in CI.
+pub fn unavailable(what: &str, why: &str) {
+    if in_ci() {
+        panic!("{what} cannot run in CI: {why}");
+    }
+    eprintln!("SKIPPED {what}: {why}");
+}
+
+/// The vendored reference s(CASP) (`VECSRA_SCASP_VENDOR`, or `shared/vendor/scasp` beside
+/// the checkout).
+pub fn vendor_dir() -> PathBuf {
+    match std::env::var_os("VECSRA_SCASP_VENDOR") {
+        Some(d) => PathBuf::from(d),
+        None => Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/vendor/scasp"),
+    }
+}
+
+/// The reference's `prolog/` folder (`VECSRA_SCASP_LIB`, or the vendored one).
+pub fn scasp_lib() -> PathBuf {
+    match std::env::var_os("VECSRA_SCASP_LIB") {
+        Some(d) => PathBuf::from(d),
+        None => vendor_dir().join("prolog"),
+    }
+}
+
+/// The SWI-Prolog binary (`VECSRA_SWIPL`, or `swipl`).
+pub fn swipl() -> String {
+    std::env::var("VECSRA_SWIPL").unwrap_or_else(|_| "swipl".into())
+}
+
+/// Writes `text` to `name` in this test process's folder `tag` under the temp dir.
+pub fn program_file(tag: &str, name: &str, text: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("vecsra-scasp-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let p = dir.join(name);
+    std::fs::File::create(&p)
+        .and_then(|mut f| f.write_all(text.as_bytes()))
+        .expect("write program");
+    p
+}
+
+/// A `/proc/PID/status` field in KiB (0 once the process is gone).
+pub fn status_kb(pid: u32, field: &str) -> u64 {
+    let s = std::fs::read_to_string(format!("/proc/{pid}/status")).unwrap_or_default();
+    s.lines()
+        .find_map(|l| l.strip_prefix(field))
+        .and_then(|v| v.trim().trim_end_matches("kB").trim().parse().ok())
+        .unwrap_or(0)
+}
+
+/// What a guarded child process did.
+pub struct Run {
+    /// Exit status; `None`: killed by the guard.
+    pub code: Option<i32>,
+    pub stdout: String,
+    pub stderr: String,
+    /// Peak resident memory (`VmHWM`) as last read while it ran, KiB.
+    pub peak_kb: u64,
+}
+
+/// The last 2,000 bytes of `s` (at a character boundary).
+pub fn tail(s: &str) -> &str {
+    let mut i = s.len().saturating_sub(2000);
+    while !s.is_char_boundary(i) {
+        i += 1;
+    }
+    &s[i..]
+}
+
+/// Runs `cmd` with no stdin, reading its output on threads (a large output cannot block
+/// it), and kills it after `guard` (a hang guard, not a speed requirement). Panics when it
+/// cannot start or ends by a signal.
+pub fn run_guarded(mut cmd: Command, guard: Duration) -> Run {
+    let mut child = cmd
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap_or_else(|e| panic!("{cmd:?}: cannot start: {e}"));
+    let read = |mut r: Box<dyn std::io::Read + Send>| {
+        std::thread::spawn(move || {
+            let mut s = Vec::new();
+            let _ = r.read_to_end(&mut s);
+            String::from_utf8_lossy(&s).into_owned()
+        })
+    };
+    let t_out = read(Box::new(child.stdout.take().expect("stdout")));
+    let t_err = read(Box::new(child.stderr.take().expect("stderr")));
+    let start = Instant::now();
+    let mut peak_kb = 0;
+    let status = loop {
+        peak_kb = peak_kb.max(status_kb(child.id(), "VmHWM:"));
+        if let Some(st) = child.try_wait().expect("wait") {
+            break Some(st);
+        }
+        if start.elapsed() > guard {
+            let _ = child.kill();
+            let _ = child.wait();
+            break None;
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    };
+    let stdout = t_out.join().unwrap_or_default();
+    let stderr = t_err.join().unwrap_or_default();
+    let code = status.map(|st| {
+        st.code().unwrap_or_else(|| {
+            panic!(
+                "{cmd:?} ended by a signal ({st:?}); stderr tail: {}",
+                tail(&stderr)
+            )
+        })
+    });
+    Run {
+        code,
+        stdout,
+        stderr,
+        peak_kb,
+    }
+}
+
+/// Whether `swipl --version` runs.
+pub fn swipl_runs(swipl: &str) -> bool {
+    Command::new(swipl)
+        .arg("--version")
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success())
+}
