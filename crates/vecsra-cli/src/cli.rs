@@ -9,6 +9,7 @@ use std::path::PathBuf;
 
 use anyhow::{Context, bail};
 use clap::{Args, Parser, Subcommand};
+use vecsra_core::agent::ReasoningLatency;
 use vecsra_core::kb::KnowledgeBase;
 use vecsra_core::reasoner::pipe::{EngineCommand, SwiplConfig};
 use vecsra_core::reasoner::reply;
@@ -83,8 +84,35 @@ pub struct MissionArgs {
     /// Engine time limit per query, milliseconds
     #[arg(long, default_value_t = 5000, value_name = "MS")]
     pub timeout_ms: u64,
+    /// Simulated time that passes while each decision is made, the drone hovering on its
+    /// last observation: `measured` (the decision's wall time: a slow engine costs mission
+    /// time) or fixed milliseconds (default 0; fixed values are deterministic)
+    #[arg(long, default_value = "0", value_name = "measured|MS")]
+    pub reasoning_latency: String,
     #[command(flatten)]
     pub reply: ReplyArgs,
+}
+
+/// Highest fixed `--reasoning-latency`, milliseconds (one minute per decision).
+const MAX_REASONING_LATENCY_MS: u64 = 60_000;
+
+/// Parses `--reasoning-latency measured|MS`.
+///
+/// # Errors
+/// Anything but `measured` or a whole number of milliseconds up to a minute.
+pub fn parse_reasoning_latency(value: &str) -> anyhow::Result<ReasoningLatency> {
+    if value == "measured" {
+        return Ok(ReasoningLatency::Measured);
+    }
+    match value.parse::<u64>() {
+        Ok(ms) if ms <= MAX_REASONING_LATENCY_MS => Ok(ReasoningLatency::Fixed(
+            std::time::Duration::from_millis(ms),
+        )),
+        _ => bail!(
+            "--reasoning-latency {value}: give `measured` or a whole number of milliseconds \
+             from 0 to {MAX_REASONING_LATENCY_MS}"
+        ),
+    }
 }
 
 /// The bounds on every engine reply (docs/reliability.md §2); anything past them is an
@@ -241,6 +269,11 @@ pub struct EvalArgs {
     /// `export-kb DIR` writes it out for editing)
     #[arg(long, value_name = "DIR")]
     pub kb: Option<PathBuf>,
+    /// Simulated time that passes while each decision of the task table is made:
+    /// `measured` (the default: each engine's own wall time costs mission time) or fixed
+    /// milliseconds
+    #[arg(long, default_value = "measured", value_name = "measured|MS")]
+    pub reasoning_latency: String,
 }
 
 /// `replay` flags.
@@ -351,6 +384,8 @@ pub struct MissionOptions {
     pub timeout: std::time::Duration,
     /// The bounds and deadlines of every engine reply.
     pub limits: reply::ReplyLimits,
+    /// Simulated time per decision (`--reasoning-latency`).
+    pub reasoning_latency: ReasoningLatency,
 }
 
 impl MissionArgs {
@@ -392,6 +427,7 @@ impl MissionArgs {
         };
         let timeout = std::time::Duration::from_millis(self.timeout_ms);
         let limits = self.reply.limits(timeout)?;
+        let reasoning_latency = parse_reasoning_latency(&self.reasoning_latency)?;
         let kb = KnowledgeBase::load_or_bundled(self.kb.as_deref())
             .context("loading the knowledge base")?;
         Ok(MissionOptions {
@@ -404,6 +440,7 @@ impl MissionArgs {
             kb,
             timeout,
             limits,
+            reasoning_latency,
         })
     }
 }
@@ -412,6 +449,28 @@ impl MissionArgs {
 mod tests {
     use super::Cli;
     use clap::{CommandFactory, Parser};
+
+    #[test]
+    fn reasoning_latency_is_measured_or_bounded_milliseconds() {
+        use super::{ReasoningLatency, parse_reasoning_latency};
+        use std::time::Duration;
+        assert_eq!(
+            parse_reasoning_latency("measured").unwrap(),
+            ReasoningLatency::Measured
+        );
+        assert_eq!(
+            parse_reasoning_latency("1300").unwrap(),
+            ReasoningLatency::Fixed(Duration::from_millis(1300))
+        );
+        assert_eq!(
+            parse_reasoning_latency("0").unwrap(),
+            ReasoningLatency::default()
+        );
+        for bad in ["-1", "1.5", "fast", "60001", ""] {
+            let e = parse_reasoning_latency(bad).unwrap_err().to_string();
+            assert!(e.starts_with(&format!("--reasoning-latency {bad}:")), "{e}");
+        }
+    }
 
     #[test]
     fn clap_definition_is_consistent() {

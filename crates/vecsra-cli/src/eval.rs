@@ -40,5 +40,6 @@ pub fn eval_command(args: crate::cli::EvalArgs) -> anyhow::Result<u8> {
         engines,
         kb,
         skip_tasks: args.ablations_only,
+        reasoning_latency: crate::cli::parse_reasoning_latency(&args.reasoning_latency)?,
     })?)
 }

@@ -203,6 +203,8 @@ struct Summary<'a> {
     no_plan_justification: Option<&'a [String]>,
     engine: &'a str,
     slicing: bool,
+    /// `--reasoning-latency`: `measured` or the fixed milliseconds.
+    reasoning_latency: String,
     trace: &'a [TraceOut],
 }
 
@@ -218,6 +220,8 @@ struct TraceOut {
     photo: Option<PhotoOut>,
     reason: String,
     reasoning_ms: f64,
+    /// Simulated seconds that passed while deciding (`--reasoning-latency`).
+    latency_s: f64,
     attempts: usize,
     /// Engine steps to the first answer of the deciding attempt, when reported.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -261,6 +265,7 @@ fn trace_of(r: &DecisionRecord) -> TraceOut {
         photo,
         reason: r.reason.clone(),
         reasoning_ms: r.timings.reason_ms,
+        latency_s: r.latency_s,
         attempts: r.slice.attempts.len(),
         steps: r.answer.as_ref().and_then(|a| a.steps),
         facts: r.slice.attempts.last().map_or(0, |a| a.facts),
@@ -354,6 +359,7 @@ fn run(args: RunArgs) -> anyhow::Result<u8> {
         query_timeout: opts.timeout,
         dump_dir: args.dump_programs.clone(),
         differential: args.check_slices,
+        reasoning_latency: opts.reasoning_latency,
         ..AgentConfig::default()
     };
     let quiet = args.quiet;
@@ -457,6 +463,7 @@ fn run(args: RunArgs) -> anyhow::Result<u8> {
             },
             engine: &opts.engine_label,
             slicing: opts.slicing,
+            reasoning_latency: opts.reasoning_latency.label(),
             trace: &trace,
         };
         let line = serde_json::to_string(&summary)?;
@@ -528,6 +535,7 @@ fn explain(args: ExplainArgs) -> anyhow::Result<u8> {
         query_timeout: opts.timeout,
         human,
         stop_after: Some(args.step),
+        reasoning_latency: opts.reasoning_latency,
         ..AgentConfig::default()
     };
     let mut wanted: Option<DecisionRecord> = None;

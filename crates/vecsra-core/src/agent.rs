@@ -72,6 +72,44 @@ pub struct AgentConfig {
     /// Differential check: ask every sliced decision on the full program with every fact
     /// too, and report each difference in the chosen action.
     pub differential: bool,
+    /// How much simulated time passes while a decision is being made (`--reasoning-latency`).
+    pub reasoning_latency: ReasoningLatency,
+}
+
+/// How much simulated time passes while the agent decides: the drone hovers (or stays
+/// landed) on its last observation while the world moves on, as it would in flight.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ReasoningLatency {
+    /// The same fixed time every decision, on every engine and host: deterministic. The
+    /// default is zero (the world waits for the reasoner).
+    Fixed(Duration),
+    /// The wall time the decision took (observe, emit, slice and reason): a slow engine
+    /// costs mission time. Not deterministic.
+    Measured,
+}
+
+impl Default for ReasoningLatency {
+    fn default() -> Self {
+        ReasoningLatency::Fixed(Duration::ZERO)
+    }
+}
+
+impl ReasoningLatency {
+    /// The simulated seconds a decision that took `wall` costs.
+    pub fn seconds(self, wall: Duration) -> f64 {
+        match self {
+            ReasoningLatency::Fixed(d) => d.as_secs_f64(),
+            ReasoningLatency::Measured => wall.as_secs_f64(),
+        }
+    }
+
+    /// `measured`, or the fixed time in milliseconds (`0`, `1300`).
+    pub fn label(self) -> String {
+        match self {
+            ReasoningLatency::Fixed(d) => d.as_millis().to_string(),
+            ReasoningLatency::Measured => "measured".into(),
+        }
+    }
 }
 
 impl Default for AgentConfig {
@@ -86,6 +124,7 @@ impl Default for AgentConfig {
             safe_hover_s: 2.0,
             max_restarts: 3,
             differential: false,
+            reasoning_latency: ReasoningLatency::default(),
         }
     }
 }
@@ -349,7 +388,8 @@ impl<'r> Agent<'r> {
         let step = run.decisions;
         let mut timings = StageTimings::default();
 
-        let t = Instant::now();
+        let decision_start = Instant::now();
+        let t = decision_start;
         let obs = env.observe();
         timings.observe_ms = ms(t.elapsed());
         observer.on_observe(env);
@@ -363,6 +403,16 @@ impl<'r> Agent<'r> {
         run.prev_facts = Some(facts_text);
 
         let attempt = self.attempts(step, &obs, mission, &facts, &query, radius, &mut timings);
+        // The world does not wait for the answer: the drone hovers on its last observation
+        // while the decision takes its time (docs/architecture.md, "Time").
+        let latency_s = env.pass_time(
+            self.config
+                .reasoning_latency
+                .seconds(decision_start.elapsed()),
+        );
+        if latency_s > 0.0 {
+            observer.on_step(env);
+        }
         let mut record = DecisionRecord {
             step,
             sim_time_s: obs.time_s,
@@ -381,6 +431,7 @@ impl<'r> Agent<'r> {
             reason: String::new(),
             timings,
             outcome: DecisionOutcome::Done,
+            latency_s,
         };
         let found = match attempt {
             // A refused `facts` or `query` mid-mission is handled as a failure too: the
@@ -918,6 +969,7 @@ mod loop_tests {
         time: f64,
         landed: bool,
         executed: Vec<Command>,
+        waited: Vec<f64>,
     }
 
     impl World {
@@ -987,6 +1039,15 @@ mod loop_tests {
         fn reports(&self) -> Vec<Report> {
             vec![]
         }
+        fn pass_time(&mut self, seconds: f64) -> f64 {
+            if seconds > 0.0 {
+                self.time += seconds;
+                self.waited.push(seconds);
+                seconds
+            } else {
+                0.0
+            }
+        }
     }
 
     /// Counts every hook in order.
@@ -1052,6 +1113,63 @@ mod loop_tests {
                 "decision 3 done",
                 "end mission complete",
             ]
+        );
+    }
+
+    #[test]
+    fn a_fixed_reasoning_latency_lets_the_world_move_before_each_action() {
+        let mut r = Scripted {
+            actions: vec![Some("hover(2)"), Some("land"), Some("done")],
+            asked: 0,
+        };
+        let kb = kb();
+        let config = AgentConfig {
+            slicing: false,
+            reasoning_latency: ReasoningLatency::Fixed(Duration::from_millis(1300)),
+            ..AgentConfig::default()
+        };
+        let mut agent = Agent::new(&mut r, &kb, config).unwrap();
+        let mut world = World::default();
+        let mut log = Log::default();
+        let mut latencies = Vec::new();
+        let report = agent
+            .run(
+                &mut world,
+                &mut (
+                    &mut log,
+                    OnDecision(|d: &DecisionRecord| latencies.push(d.latency_s)),
+                ),
+            )
+            .unwrap();
+        assert_eq!(report.end, EndReason::Complete);
+        // Every decision, `done` included, cost 1.3 s of world time before its action.
+        assert_eq!(world.waited, [1.3, 1.3, 1.3]);
+        assert_eq!(latencies, [1.3, 1.3, 1.3]);
+        assert!((report.sim_time_s - (3.0 * 1.3 + 2.0)).abs() < 1e-9);
+        assert_eq!(
+            log.0,
+            [
+                "observe@0",
+                "step@1.3",
+                "step@2.3",
+                "decision 1 hover(2)",
+                "observe@2.3",
+                "step@3.5999999999999996",
+                "step@4.6",
+                "decision 2 land",
+                "observe@4.6",
+                "step@5.8999999999999995",
+                "decision 3 done",
+                "end mission complete",
+            ]
+        );
+        assert_eq!(
+            ReasoningLatency::Measured.seconds(Duration::from_millis(250)),
+            0.25
+        );
+        assert_eq!(
+            ReasoningLatency::default().seconds(Duration::from_secs(9)),
+            0.0
         );
     }
 

@@ -210,6 +210,10 @@ pub struct DecisionRecord {
     pub timings: StageTimings,
     /// What came of it.
     pub outcome: DecisionOutcome,
+    /// Simulated seconds that passed while the decision was made (`--reasoning-latency`;
+    /// between `sim_time_s` and the start of the action).
+    #[serde(default)]
+    pub latency_s: f64,
 }
 
 impl DecisionRecord {

@@ -94,6 +94,9 @@ impl Environment for Capture<'_> {
     fn reports(&self) -> Vec<Report> {
         self.inner.reports()
     }
+    fn pass_time(&mut self, seconds: f64) -> f64 {
+        self.inner.pass_time(seconds)
+    }
 }
 
 /// Flies the mission of `env` with the default agent over `reasoner`, keeping every

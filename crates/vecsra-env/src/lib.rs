@@ -725,6 +725,13 @@ pub trait Environment {
     /// The findings reported so far, in order.
     fn reports(&self) -> Vec<Report>;
 
+    /// Lets about `seconds` of simulated time pass while the agent reasons on its last
+    /// observation (`--reasoning-latency`): the drone holds its state (hovers where it is
+    /// when airborne, stays put when landed), everything else moves on and the safety
+    /// monitors keep watching. Returns the simulated seconds that passed (a world with a
+    /// fixed step rounds to whole steps); 0 for a non-positive or non-finite `seconds`.
+    fn pass_time(&mut self, seconds: f64) -> f64;
+
     /// Starts sampling the drone's pose `hz` times per simulated second between commands'
     /// ends, for smooth replays (a world that cannot sample ignores it).
     fn start_pose_trail(&mut self, _hz: f64) {}

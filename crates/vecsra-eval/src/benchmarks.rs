@@ -228,7 +228,15 @@ fn reference_section(
         let mut cols = Vec::new();
         for e in &engines {
             progress.note(&format!("task table: {task} on {}", e.label));
-            cols.push(eval::run_task(&e.command, kb, task, runs, &mut |_| {})?);
+            // A fixed (zero) latency: the engines must take the same actions to compare.
+            cols.push(eval::run_task(
+                &e.command,
+                kb,
+                task,
+                runs,
+                vecsra_core::agent::ReasoningLatency::default(),
+                &mut |_| {},
+            )?);
         }
         agree &= cols[1]
             .outcomes
@@ -240,7 +248,8 @@ fn reference_section(
     progress.end();
     let _ = writeln!(
         doc,
-        "**Task table** (`vecsra-cli eval --engines bundled,swipl --runs {runs}`; reasoning \
+        "**Task table** (`vecsra-cli eval --engines bundled,swipl --runs {runs} \
+         --reasoning-latency 0`; reasoning \
          time is the agent's wall time per decision: facts, query and answer over the pipe). \
          The paper reports 1.24-1.32 s of s(CASP) per action on its host; the ratio column is \
          the comparison that carries over:"

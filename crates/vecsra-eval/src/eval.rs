@@ -56,7 +56,7 @@ use std::path::{Path, PathBuf};
 use crate::error::{Context as _, EvalError, bail};
 use serde::{Deserialize, Serialize};
 use toml::Spanned;
-use vecsra_core::agent::{Agent, AgentConfig, OnDecision};
+use vecsra_core::agent::{Agent, AgentConfig, OnDecision, ReasoningLatency};
 use vecsra_core::differential::EngineSpec;
 use vecsra_core::env::{CommandResult, Environment, FailReason, Violation};
 use vecsra_core::facts::{atom, dynamic_predicates, emit_facts};
@@ -764,7 +764,7 @@ pub struct RunOutcome {
     pub actions: Vec<String>,
 }
 
-/// Flies `task` with `runs` seeds.
+/// Flies `task` with `runs` seeds, each decision costing `latency` of simulated time.
 ///
 /// # Errors
 /// Scenario, engine or knowledge-base failures (a failed mission is a result, not an error).
@@ -773,11 +773,16 @@ pub fn run_task(
     kb: &KnowledgeBase,
     task: &str,
     runs: u32,
+    latency: ReasoningLatency,
     progress: &mut dyn FnMut(&str),
 ) -> crate::Result<TaskRow> {
     let scenario = vecsra_sim::load_scenario(task).with_context(|| format!("task `{task}`"))?;
     let mut reasoner = PipeReasoner::new(engine.clone())?;
-    let mut agent = Agent::new(&mut reasoner, kb, AgentConfig::default())
+    let config = AgentConfig {
+        reasoning_latency: latency,
+        ..AgentConfig::default()
+    };
+    let mut agent = Agent::new(&mut reasoner, kb, config)
         .context("loading the knowledge base into the engine")?;
     let mut reasoning = Vec::new();
     let mut action_s = Vec::new();
@@ -849,6 +854,9 @@ pub struct EvalOptions {
     pub kb: KnowledgeBase,
     /// Skip the task table (ablations only).
     pub skip_tasks: bool,
+    /// Simulated time per decision of the task table (`measured` by default in the CLI:
+    /// a slower engine costs mission time).
+    pub reasoning_latency: ReasoningLatency,
 }
 
 /// The whole evaluation (the `--json` object).
@@ -856,6 +864,8 @@ pub struct EvalOptions {
 pub struct EvalReport {
     /// The engines, in the order given; the first is the baseline of `ratios`.
     pub engines: Vec<String>,
+    /// The task table's `--reasoning-latency`: `measured` or the fixed milliseconds.
+    pub reasoning_latency: String,
     /// The task table: per task, the first engine's row with a column per engine.
     pub tasks: Vec<TaskEngines>,
     /// Each other engine against the first, over every task: `"swipl/bundled"` → ratios.
@@ -1000,7 +1010,14 @@ pub fn eval(opts: &EvalOptions) -> crate::Result<u8> {
             let mut rows = Vec::new();
             for e in &opts.engines {
                 let mut p = |s: &str| progress(&format!("[{}] {s}", e.label));
-                let row = run_task(&e.command, &opts.kb, task, opts.runs, &mut p)?;
+                let row = run_task(
+                    &e.command,
+                    &opts.kb,
+                    task,
+                    opts.runs,
+                    opts.reasoning_latency,
+                    &mut p,
+                )?;
                 by_engine.insert(e.label.clone(), row.clone());
                 rows.push(row);
             }
@@ -1036,6 +1053,7 @@ pub fn eval(opts: &EvalOptions) -> crate::Result<u8> {
     let report = EvalReport {
         ratios: overall_ratios(&labels, &tasks),
         engines: labels,
+        reasoning_latency: opts.reasoning_latency.label(),
         tasks,
         ablations,
     };
@@ -1045,11 +1063,12 @@ pub fn eval(opts: &EvalOptions) -> crate::Result<u8> {
     } else {
         let _ = write!(out, "{}", render(&report));
     }
-    let ok = report
-        .tasks
-        .iter()
-        .all(|t| t.actions_agree && t.by_engine.values().all(|r| r.success_rate == 1.0))
-        && report.ablations.iter().all(|a| a.passed == a.total);
+    // With a measured latency each engine's own speed moves the world between decisions,
+    // so the engines may rightly act differently; with a fixed one they must agree.
+    let fixed = opts.reasoning_latency != ReasoningLatency::Measured;
+    let ok = report.tasks.iter().all(|t| {
+        (t.actions_agree || !fixed) && t.by_engine.values().all(|r| r.success_rate == 1.0)
+    }) && report.ablations.iter().all(|a| a.passed == a.total);
     Ok(if ok { 0 } else { 1 })
 }
 
@@ -1060,6 +1079,16 @@ pub fn render(r: &EvalReport) -> String {
     let mut s = String::new();
     let several = r.engines.len() > 1;
     if !r.tasks.is_empty() {
+        let _ = writeln!(
+            s,
+            "reasoning latency: {} (simulated time passes while each decision is made{})",
+            r.reasoning_latency,
+            if r.reasoning_latency == "measured" {
+                ": each engine's wall time per decision costs mission time"
+            } else {
+                " as a fixed time, the same on every engine"
+            }
+        );
         let _ = writeln!(
             s,
             "{:<12} {:<10} {:>5} {:>11} {:>13} {:>9} {:>9} {:>11} {:>10} {:>8}{}",

@@ -1415,6 +1415,7 @@ mod tests {
                 human: None,
                 reason: "scripted".into(),
                 timings: StageTimings::default(),
+                latency_s: 0.0,
                 outcome: DecisionOutcome::Acted {
                     command: cmd.clone(),
                     outcome,

@@ -78,6 +78,10 @@ impl Environment for Sim {
         self.reports.clone()
     }
 
+    fn pass_time(&mut self, seconds: f64) -> f64 {
+        self.hold_while_reasoning(seconds)
+    }
+
     fn start_pose_trail(&mut self, hz: f64) {
         self.sample_drone_pose(hz);
     }

@@ -622,6 +622,26 @@ impl Sim {
         }
     }
 
+    /// The longest wait of [`Sim::hold_while_reasoning`], simulated seconds.
+    pub const MAX_REASONING_WAIT_S: f64 = 3600.0;
+
+    /// Holds the drone where it is (hovering when airborne, idle when landed) for whole
+    /// steps covering `seconds` (at most [`Sim::MAX_REASONING_WAIT_S`]) while movers move and
+    /// the monitors watch: the time the agent's reasoning takes in flight. Returns the
+    /// simulated seconds that passed.
+    pub fn hold_while_reasoning(&mut self, seconds: f64) -> f64 {
+        if !(seconds.is_finite() && seconds > 0.0) {
+            return 0.0;
+        }
+        let t0 = self.steps;
+        self.hold_here();
+        self.advance(seconds.min(Self::MAX_REASONING_WAIT_S));
+        if self.steps > t0 {
+            self.digest_bodies();
+        }
+        (self.steps - t0) as f64 / PHYSICS_HZ as f64
+    }
+
     /// Samples the drone's pose at `hz` samples per simulated second from now on (0 stops),
     /// for replays (the MCAP recording's `/tf`); sampling never changes the simulation.
     pub fn sample_drone_pose(&mut self, hz: f64) {
