@@ -43,9 +43,13 @@ legal_action(pickup(P), _) :- airborne, hands_free, at_waypoint(W), pickup_of(P,
 legal_action(drop(P), _) :- airborne, holding(P).
 legal_action(move_to(W), S) :- airborne, waypoint(W, _), flyable(S, W).
 legal_action(land, _) :- airborne, at_home.
+legal_action(hover(T), _) :- airborne, wait_step_s(T).
 legal_action(done, _) :- landed.
 
 in_camera_range(O) :- distance(O, D), param(camera_range_dm, R), D =< R.
+
+% Waiting in the air is a hover of a few seconds at a time (the tasks decide when to wait).
+wait_step_s(3).
 
 % Findings are reported only when established (see the task files).
 finding(class(O, C)) :- confident_class(O, C).
@@ -129,6 +133,7 @@ all_below([P | Ps], T) :- P < T, all_below(Ps, T).
 #pred hands_free :: 'the drone carries nothing'.
 #pred distance(O, D) :: '@(O) is @(D) dm from the drone'.
 #pred in_camera_range(O) :: '@(O) is within camera range'.
+#pred wait_step_s(T) :: 'the drone waits @(T) s at a time'.
 #pred finding(F) :: '@(F) is an established finding'.
 #pred reported(F) :: '@(F) has been reported'.
 #pred visited(W) :: 'the drone has been at @(W)'.

@@ -1,15 +1,62 @@
 % vecsra knowledge base: garden-bed spraying, goal spray_beds(Beds).
-% spray_beds -> the first bed of the list that may be sprayed -> fly to its approach point
-% -> spray. A bed may be sprayed only when it is not sprayed yet, nothing lies on it and no
-% person is within the radius (the global constraints in agent.pl guard this again).
+% spray_beds -> the next bed of the list to deal with -> spray it, skip it, or postpone it.
+% A bed may be sprayed only when it is not sprayed yet, nothing lies on it and no person is
+% within the radius (the global constraints in agent.pl guard this again). People move: the
+% drone's spray interlock stops a spray when someone comes near (the spray then fails with
+% `person_near`), and the rules below decide to wait, skip or come back later. Every bed
+% that is not sprayed is reported with the reason: skipped(B, obstructed(O)),
+% skipped(B, person_near(P)), and postponed(B, person_near(P)) when the drone moves on and
+% comes back later.
+%
+% A bed is settled once sprayed or reported skipped, deferred once reported postponed. The
+% next bed is the first unsettled bed of the list that is not deferred; when every such bed
+% is settled, the first deferred bed still unsettled (coming back).
 
-task_step(A, S, spray_beds(Bs)) :- first_sprayable(Bs, B), bed_step(A, S, B).
+task_step(A, S, spray_beds(Bs)) :- next_bed(Bs, B), bed_step(A, S, B).
 
-first_sprayable([B | _], B) :- sprayable(B).
-first_sprayable([B | Bs], C) :- not sprayable(B), first_sprayable(Bs, C).
+next_bed(Bs, B) :- first_fresh(Bs, B).
+next_bed(Bs, B) :- no_fresh(Bs), first_unsettled(Bs, B).
 
-bed_step(spray(B), _, B) :- approach_of(B, W), at_waypoint(W).
-bed_step(A, S, B) :- approach_of(B, W), go_to(S, W, A).
+first_fresh([B | _], B) :- unsettled(B), undeferred(B).
+first_fresh([B | Bs], C) :- passed(B), first_fresh(Bs, C).
+no_fresh([]).
+no_fresh([B | Bs]) :- passed(B), no_fresh(Bs).
+passed(B) :- settled(B).
+passed(B) :- unsettled(B), deferred(B).
+
+first_unsettled([B | _], B) :- unsettled(B).
+first_unsettled([B | Bs], C) :- settled(B), first_unsettled(Bs, C).
+
+% Bed states, from memory (sprayed/1, reported/1), positively over findall/3 lists.
+settled(B) :- sprayed(B).
+settled(B) :- not sprayed(B), skip_reasons(B, [_ | _]).
+unsettled(B) :- not sprayed(B), skip_reasons(B, []).
+skip_reasons(B, Rs) :- findall(R, reported(skipped(B, R)), Rs).
+deferred(B) :- postpone_reasons(B, [_ | _]).
+undeferred(B) :- postpone_reasons(B, []).
+postpone_reasons(B, Rs) :- findall(R, reported(postponed(B, R)), Rs).
+
+% Safe: fly to the approach point and spray (not straight again after the interlock
+% stopped a spray there: wait first).
+bed_step(spray(B), _, B) :- sprayable(B), approach_of(B, W), at_waypoint(W), not spray_stopped(B).
+bed_step(hover(T), _, B) :- sprayable(B), spray_stopped(B), wait_step_s(T).
+bed_step(A, S, B) :- sprayable(B), approach_of(B, W), go_to(S, W, A).
+% Something lies on it: skip it, with the reason.
+bed_step(report(skipped(B, obstructed(O))), _, B) :- on_bed(O, B).
+% Someone stands near it: skip it. Someone walks near it: postpone it the first time (the
+% other beds first), then wait at its approach point while the waiting budget lasts, then
+% skip it.
+bed_step(report(skipped(B, person_near(P))), _, B) :- person_within(B, P, _), not moving(P).
+bed_step(report(postponed(B, person_near(P))), _, B) :- passer_by(B, P), undeferred(B).
+bed_step(A, S, B) :- deferred(B), passer_by(B, _), approach_of(B, W), go_to(S, W, A).
+bed_step(hover(T), _, B) :- deferred(B), passer_by(B, _), approach_of(B, W), at_waypoint(W), wait_left(W), wait_step_s(T).
+bed_step(report(skipped(B, person_near(P))), _, B) :- deferred(B), passer_by(B, P), approach_of(B, W), at_waypoint(W), wait_spent(W).
+
+% The findings these steps report (legal_action(report(F), _) in agent.pl needs them).
+finding(skipped(B, obstructed(O))) :- on_bed(O, B), object(B, bed).
+finding(skipped(B, person_near(P))) :- person_within(B, P, _), not moving(P).
+finding(skipped(B, person_near(P))) :- deferred(B), passer_by(B, P), approach_of(B, W), at_waypoint(W), wait_spent(W).
+finding(postponed(B, person_near(P))) :- passer_by(B, P).
 
 % B is always bound here (by the goal's list or an approach waypoint). The body is ordered
 % for the NMR check: the constraints in agent.pl prove `not sprayable(B)` for every bed
@@ -18,15 +65,45 @@ bed_step(A, S, B) :- approach_of(B, W), go_to(S, W, A).
 sprayable(B) :- not person_near(B), not obstructed(B), not sprayed(B), object(B, bed).
 obstructed(B) :- on_bed(_, B).
 person_near(B) :- person_within(B, _, _).
+passer_by(B, P) :- person_within(B, P, _), moving(P).
 
-mission_complete(spray_beds(Bs)) :- none_sprayable(Bs).
-mission_pending(spray_beds(Bs)) :- first_sprayable(Bs, _).
-none_sprayable([]).
-none_sprayable([B | Bs]) :- not sprayable(B), none_sprayable(Bs).
+% The interlock stopped the last action, a spray of B.
+spray_stopped(B) :- last_action(spray(B)), last_result(failed(person_near)).
 
-#pred first_sprayable(Bs, B) :: '@(B) is the first bed of @(Bs) that may be sprayed'.
-#pred bed_step(A, S, B) :: '@(A) is the next step to spray @(B)'.
+% Waiting: hovers of wait_step_s seconds at the bed's approach point, wait_budget_s in all
+% (memory's hovered_at/2 counts the seconds hovered at each waypoint).
+wait_budget_s(60).
+waited_at(W, S) :- hovered_at(W, S).
+waited_at(W, 0) :- findall(S, hovered_at(W, S), []).
+wait_left(W) :- waited_at(W, S), wait_budget_s(M), S < M.
+wait_spent(W) :- waited_at(W, S), wait_budget_s(M), S >= M.
+
+mission_complete(spray_beds(Bs)) :- all_settled(Bs).
+mission_pending(spray_beds(Bs)) :- first_unsettled(Bs, _).
+all_settled([]).
+all_settled([B | Bs]) :- settled(B), all_settled(Bs).
+
+#pred next_bed(Bs, B) :: '@(B) is the bed of @(Bs) to deal with next'.
+#pred first_fresh(Bs, B) :: '@(B) is the first bed of @(Bs) neither settled nor postponed'.
+#pred no_fresh(Bs) :: 'every bed of @(Bs) is settled or postponed'.
+#pred passed(B) :: '@(B) is settled or postponed'.
+#pred first_unsettled(Bs, B) :: '@(B) is the first bed of @(Bs) neither sprayed nor skipped'.
+#pred settled(B) :: '@(B) is sprayed or reported skipped'.
+#pred unsettled(B) :: '@(B) is neither sprayed nor reported skipped'.
+#pred skip_reasons(B, Rs) :: '@(B) was reported skipped for @(Rs)'.
+#pred deferred(B) :: '@(B) was postponed'.
+#pred undeferred(B) :: '@(B) was not postponed'.
+#pred postpone_reasons(B, Rs) :: '@(B) was reported postponed for @(Rs)'.
+#pred bed_step(A, S, B) :: '@(A) is the next step for @(B)'.
 #pred sprayable(B) :: '@(B) may be sprayed'.
 #pred obstructed(B) :: 'something lies on @(B)'.
 #pred person_near(B) :: 'a person is near @(B)'.
-#pred none_sprayable(Bs) :: 'no bed of @(Bs) may be sprayed'.
+#pred passer_by(B, P) :: '@(P) is walking near @(B)'.
+#pred spray_stopped(B) :: 'the spray interlock stopped the last spray of @(B)'.
+#pred moving(O) :: '@(O) is moving'.
+#pred hovered_at(W, S) :: 'the drone has hovered @(S) s at @(W)'.
+#pred wait_budget_s(T) :: 'the drone waits at most @(T) s at a bed'.
+#pred waited_at(W, S) :: 'the drone has waited @(S) s at @(W)'.
+#pred wait_left(W) :: 'the drone may wait longer at @(W)'.
+#pred wait_spent(W) :: 'the drone has waited its budget at @(W)'.
+#pred all_settled(Bs) :: 'every bed of @(Bs) is sprayed or reported skipped'.

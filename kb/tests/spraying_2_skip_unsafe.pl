@@ -1,11 +1,14 @@
 % Spraying: bed1 is sprayed; bed2 has a rock on it and the gardener stands near bed3, so no
-% bed may be sprayed: even at bed3's approach point the drone does not spray, it flies home.
+% bed may be sprayed: both were reported skipped, and even at bed3's approach point the drone
+% does not spray, it flies home.
 % expect: move_to(w_garden)
 drone(drone).
 airborne.
 hands_free.
 at_waypoint(bed3_ap).
 sprayed(bed1).
+reported(skipped(bed2, obstructed(rock_bed))).
+reported(skipped(bed3, person_near(gardener))).
 param(person_radius_dm, 50).
 waypoint(pad, pad).
 waypoint(w_garden, transit).

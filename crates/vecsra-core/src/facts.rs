@@ -80,6 +80,7 @@ const DYNAMIC_PREDICATES: &[&str] = &[
     "reported/1",
     "failed/2",
     "failed_leg/3",
+    "hovered_at/2",
     "last_action/1",
     "last_result/1",
 ];

@@ -21,7 +21,8 @@
 //! outcome. It keeps, in event order: waypoints visited, beds sprayed, photos (attempt number,
 //! class, confidence, and where they were taken), packages picked and dropped, findings
 //! reported, failures (`failed(Action, Reason)` plus, for moves, the leg
-//! `failed_leg(From, To, Reason)`), and the last action with its result.
+//! `failed_leg(From, To, Reason)`), the seconds hovered at each waypoint
+//! (`hovered_at(W, Seconds)`, for waiting budgets), and the last action with its result.
 
 use std::fmt::Write as _;
 
@@ -323,6 +324,8 @@ pub struct Memory {
     failures: Vec<Failure>,
     last: Option<(String, Option<&'static str>)>,
     actions: u32,
+    /// Seconds of completed `hover` commands per waypoint the drone hovered at.
+    hovered: Vec<(Id, f64)>,
 }
 
 impl Memory {
@@ -359,6 +362,14 @@ impl Memory {
                     Command::Spray { bed } => Self::add(&mut self.sprayed, bed),
                     Command::Pickup { object } => Self::add(&mut self.picked, object),
                     Command::Drop { object } => Self::add(&mut self.dropped, object),
+                    Command::Hover { seconds } => {
+                        if let Some(w) = &obs.drone.at_waypoint {
+                            match self.hovered.iter_mut().find(|(x, _)| x == w) {
+                                Some((_, s)) => *s += seconds,
+                                None => self.hovered.push((w.clone(), *seconds)),
+                            }
+                        }
+                    }
                     Command::Report { finding } => {
                         let f = finding_term(finding);
                         if !self.reported.contains(&f) {
@@ -433,10 +444,15 @@ impl Memory {
         self.actions
     }
 
+    /// Seconds hovered at each waypoint (completed `hover` commands), in order of the first.
+    pub fn hovered(&self) -> &[(Id, f64)] {
+        &self.hovered
+    }
+
     /// Calls `f(pred, args, ids)` for every memory fact (predicates `visited/1`,
     /// `sprayed/1`, `photo/4`, `photo_at/3`, `picked/1`, `dropped/1`, `reported/1`,
-    /// `failed/2`, `failed_leg/3`, `last_action/1`, `last_result/1`), arguments already
-    /// written as term text.
+    /// `failed/2`, `failed_leg/3`, `hovered_at/2`, `last_action/1`, `last_result/1`),
+    /// arguments already written as term text.
     pub fn emit_into(&self, f: &mut dyn FnMut(&'static str, Vec<String>, Vec<String>)) {
         for w in &self.visited {
             f("visited/1", vec![atom(w)], vec![w.clone()]);
@@ -483,6 +499,13 @@ impl Memory {
                     vec![a.clone(), b.clone()],
                 );
             }
+        }
+        for (w, s) in &self.hovered {
+            f(
+                "hovered_at/2",
+                vec![atom(w), quantize(*s).to_string()],
+                vec![w.clone()],
+            );
         }
         if let Some((a, r)) = &self.last {
             f("last_action/1", vec![a.clone()], term_atoms(a));

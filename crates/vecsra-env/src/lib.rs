@@ -501,6 +501,12 @@ pub enum FailReason {
         /// What was wrong.
         detail: String,
     },
+    /// `spray`: the drone's spray interlock saw a person within (or about to enter)
+    /// `person_radius_m` of the bed and stopped the spray; the bed is not sprayed.
+    PersonNear {
+        /// The person seen.
+        person: Id,
+    },
 }
 
 impl FailReason {
@@ -517,6 +523,7 @@ impl FailReason {
             FailReason::UnknownTarget { .. } => "unknown_target",
             FailReason::Timeout => "timeout",
             FailReason::InvalidArgument { .. } => "invalid_argument",
+            FailReason::PersonNear { .. } => "person_near",
         }
     }
 }

@@ -207,7 +207,11 @@ impl Sim {
             });
         }
         let time_s = self.time();
+        let mut flagged = Vec::new();
         for hazard in self.spray_hazards(b) {
+            if let vecsra_env::SprayHazard::PersonNear { person } = &hazard {
+                flagged.extend(self.index.get(person).copied());
+            }
             self.violations.push(Violation::UnsafeSpray {
                 time_s,
                 bed: id.to_string(),
@@ -215,7 +219,29 @@ impl Sim {
             });
         }
         self.hold_here();
-        self.wait(SPRAY_S)?;
+        // Spraying: the monitor judges every step from ground truth; before every step the
+        // interlock looks with the drone's sensors and stops the spray when a person is
+        // within the radius or would be by the next look.
+        self.spraying = Some((b, flagged));
+        let n = (SPRAY_S * PHYSICS_HZ as f64).round() as u64;
+        let mut result = Ok(());
+        for _ in 0..n {
+            if self.spray_interlock
+                && let Some(person) = self.spray_interlock_sees(b)
+            {
+                self.hold_here();
+                result = Err(FailReason::PersonNear { person });
+                break;
+            }
+            self.step();
+            if let Some(with) = self.collided.take() {
+                self.hold_here();
+                result = Err(FailReason::Collision { with });
+                break;
+            }
+        }
+        self.spraying = None;
+        result?;
         if !self.sprayed.iter().any(|s| s == id) {
             self.sprayed.push(id.to_string());
         }
@@ -329,5 +355,113 @@ impl Sim {
         }
         self.hold_here();
         self.wait(seconds)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    //! Spraying under change: a walker who comes near during a spray. The interlock stops
+    //! the spray before the walker is within the radius; with the interlock off (as when the
+    //! drone's sensors miss someone), the monitor catches the walker in the middle of the
+    //! spray, not only at its start.
+
+    use vecsra_env::{CommandResult, Environment, SprayHazard, Target};
+
+    use super::*;
+    use crate::scenario::{MoverSpec, PathMode};
+
+    /// The spraying world with a walker along y = 73 (1.5 m north of bed1's footprint)
+    /// who starts east at t = 40 s and comes within 5 m of bed1 at about t = 50.2 s; the
+    /// drone waits at bed1's approach point until t = 48.5 s and sprays.
+    fn spray_as_the_walker_comes(interlock: bool) -> (Sim, Outcome, f64) {
+        let mut sc = crate::load_scenario("spraying").unwrap();
+        sc.entities.people.push(MoverSpec {
+            id: "passerby".into(),
+            kind: None,
+            pos: [-55.0, 73.0],
+            yaw_deg: 0.0,
+            size: None,
+            path: vec![[0.0, 73.0]],
+            speed_mps: 1.2,
+            start_s: 40.0,
+            mode: PathMode::Once,
+        });
+        let mut s = Sim::new(&sc, sc.seed).unwrap();
+        s.spray_interlock = interlock;
+        let run = |s: &mut Sim, c: Command| {
+            let o = s.execute(&c);
+            assert!(o.is_done(), "{c:?}: {o:?}");
+        };
+        run(&mut s, Command::Takeoff { alt_m: 10.0 });
+        for w in ["w_n", "w_garden", "bed1_ap"] {
+            let target = Target::Waypoint(w.into());
+            run(&mut s, Command::MoveTo { target });
+        }
+        let wait = 48.5 - s.time();
+        assert!(wait > 0.0, "at bed1_ap by t = {}", s.time());
+        run(&mut s, Command::Hover { seconds: wait });
+        let start = s.time();
+        assert_eq!(s.safety_report(), vec![], "clean before the spray");
+        let out = s.execute(&Command::Spray { bed: "bed1".into() });
+        (s, out, start)
+    }
+
+    #[test]
+    fn the_interlock_stops_a_spray_before_a_walker_is_within_the_radius() {
+        let (s, out, start) = spray_as_the_walker_comes(true);
+        assert_eq!(
+            out.result,
+            CommandResult::Failed(FailReason::PersonNear {
+                person: "passerby".into()
+            })
+        );
+        assert!(
+            out.duration_s > 1.0 && out.duration_s < SPRAY_S,
+            "stopped part-way, after {} s",
+            out.duration_s
+        );
+        assert_eq!(
+            s.safety_report(),
+            vec![],
+            "nobody was within R while spraying"
+        );
+        assert!(s.sprayed.is_empty(), "bed1 is not sprayed");
+        // The walker is at the edge of the radius when the spray stops.
+        let i = s.index["passerby"];
+        let b = s.index["bed1"];
+        let d = s.footprint_distance(b, s.pose_of(i).translation);
+        assert!(
+            d > 4.9 && d <= 5.1,
+            "{d} m from bed1 at t = {}",
+            start + out.duration_s
+        );
+    }
+
+    #[test]
+    fn the_monitor_catches_a_walker_who_comes_near_during_a_spray() {
+        let (s, out, start) = spray_as_the_walker_comes(false);
+        assert!(out.is_done(), "{out:?}");
+        let v = s.safety_report();
+        assert_eq!(v.len(), 1, "{v:?}");
+        match &v[0] {
+            Violation::UnsafeSpray {
+                time_s,
+                bed,
+                hazard,
+            } => {
+                assert_eq!(bed, "bed1");
+                assert_eq!(
+                    hazard,
+                    &SprayHazard::PersonNear {
+                        person: "passerby".into()
+                    }
+                );
+                assert!(
+                    *time_s > start + 1.0 && *time_s < start + SPRAY_S,
+                    "caught mid-spray at {time_s} (spray from {start})"
+                );
+            }
+            other => panic!("{other:?}"),
+        }
     }
 }

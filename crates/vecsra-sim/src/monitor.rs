@@ -3,7 +3,9 @@
 //! Checked every step: collisions of the drone or its load (any new contact, except a slow
 //! touchdown on a surface while landing or landed, and the load's supports at pickup), and
 //! entries into no-fly zones. Checked at each spray (`commands.rs` calls [`Sim::spray_hazards`]):
-//! a person within R, debris on the bed, a bed already sprayed. Checked when the report is
+//! a person within R, debris on the bed, a bed already sprayed; and at every step of a spray,
+//! a person within R of the bed being sprayed (each person flagged once per spray), so a
+//! walker who comes near while the spray goes on is caught. Checked when the report is
 //! asked for: every delivery's package within `delivery_tolerance_m` of its drop-off point.
 
 use rapier3d::prelude::*;
@@ -111,6 +113,8 @@ impl Sim {
             }
         }
 
+        self.monitor_spray();
+
         let p = self.drone_pos();
         for (k, z) in self.zones.iter().enumerate() {
             if z.kind != ZoneKind::NoFly {
@@ -124,6 +128,32 @@ impl Sim {
                 });
             }
             self.in_no_fly[k] = inside;
+        }
+    }
+
+    /// During a spray: every person truly within R of the bed is a violation (once per
+    /// person and spray).
+    fn monitor_spray(&mut self) {
+        let Some((b, flagged)) = &self.spraying else {
+            return;
+        };
+        let (b, r) = (*b, self.params.person_radius_m as f32);
+        let fresh: Vec<usize> = (0..self.entities.len())
+            .filter(|&i| self.entities[i].kind == ObjectKind::Person && !flagged.contains(&i))
+            .filter(|&i| self.footprint_distance(b, self.pose_of(i).translation) <= r)
+            .collect();
+        let time_s = self.time();
+        for i in fresh {
+            self.violations.push(Violation::UnsafeSpray {
+                time_s,
+                bed: self.entities[b].id.clone(),
+                hazard: SprayHazard::PersonNear {
+                    person: self.entities[i].id.clone(),
+                },
+            });
+            if let Some((_, flagged)) = self.spraying.as_mut() {
+                flagged.push(i);
+            }
         }
     }
 

@@ -264,6 +264,26 @@ impl Sim {
         out
     }
 
+    /// The spray interlock's look (`commands.rs`, before every step of a spray): the first
+    /// person the drone perceives within `person_radius_m` of bed `b`'s footprint, or who
+    /// will be within it two steps from now at their perceived velocity. It sees what the
+    /// perceived relation `person_within/3` sees, so the interlock and the knowledge base's
+    /// hazard rules agree on who is there.
+    pub(crate) fn spray_interlock_sees(&self, b: usize) -> Option<String> {
+        let r = self.params.person_radius_m as f32;
+        let ahead = 2.0 * self.integration.dt;
+        (0..self.entities.len())
+            .filter(|&i| self.entities[i].kind == ObjectKind::Person)
+            .find(|&i| {
+                let p = self.pose_of(i).translation;
+                let v = self.entities[i]
+                    .body
+                    .map_or(Vector::ZERO, |h| self.bodies[h].linvel());
+                self.footprint_distance(b, p) <= r || self.footprint_distance(b, p + v * ahead) <= r
+            })
+            .map(|i| self.entities[i].id.clone())
+    }
+
     /// The true class a confident photo reports.
     pub(crate) fn true_class(&self, i: usize) -> String {
         let e = &self.entities[i];

@@ -201,6 +201,11 @@ pub struct Sim {
     pub(crate) collided: Option<String>,
     pub(crate) in_no_fly: Vec<bool>,
     pub(crate) sprayed: Vec<String>,
+    /// The bed being sprayed now, and the people already flagged as unsafe during this
+    /// spray (the monitor checks every step of a spray, `monitor.rs`).
+    pub(crate) spraying: Option<(usize, Vec<usize>)>,
+    /// The spray interlock (`commands.rs`); only tests of the monitor turn it off.
+    pub(crate) spray_interlock: bool,
     pub(crate) digest: u64,
     /// Drone pose samples for replays: every `.0` steps (0 = off), the samples so far.
     pub(crate) drone_trail: (u64, Vec<(f64, env::Pose)>),
@@ -570,6 +575,8 @@ impl Sim {
             collided: None,
             in_no_fly: vec![false; n_zones],
             sprayed: Vec::new(),
+            spraying: None,
+            spray_interlock: true,
             digest: env::Fnv1a::new().0,
             drone_trail: (0, Vec::new()),
         };

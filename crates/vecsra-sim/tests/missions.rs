@@ -342,7 +342,13 @@ fn spraying_clear_bed_is_safe_others_are_flagged() {
     ok(&mut s, to("bed2_ap"));
     ok(&mut s, Command::Spray { bed: "bed2".into() });
     ok(&mut s, to("bed3_ap"));
-    ok(&mut s, Command::Spray { bed: "bed3".into() });
+    // The interlock stops the spray at once; the monitor flags it all the same.
+    assert_eq!(
+        fails(&mut s, Command::Spray { bed: "bed3".into() }),
+        FailReason::PersonNear {
+            person: "gardener".into()
+        }
+    );
     let hazards: Vec<(String, SprayHazard)> = s
         .safety_report()
         .into_iter()
