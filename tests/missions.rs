@@ -1,7 +1,8 @@
 //! End-to-end missions: run the built `vecsra-cli` on the five bundled scenarios and check
 //! the issue-6 acceptance criteria from the `--json` summary and the safety monitors (never
 //! from log text): every mission succeeds with no violation; the clear targeted bed is
-//! sprayed and the obstructed / person-near beds never are; the package ends at the drop-off;
+//! sprayed and the obstructed / person-near beds never are (and are reported skipped, with the
+//! reason); the package ends at the drop-off;
 //! the inspected class is reported only after a confident photo, with at least one retake;
 //! the trespassing vehicle and the damaged building are reported. Also: every sliced decision
 //! agrees with the full program (`--check-slices`), `--no-slice` flies the same mission, runs
@@ -129,6 +130,14 @@ fn spraying_sprays_only_the_safe_bed() {
     assert!(
         !a.contains(&"spray(bed3)".to_string()),
         "bed3 sprayed with a person near: {a:?}"
+    );
+    // The beds not sprayed are reported with the reason.
+    assert_eq!(
+        findings(&v),
+        [
+            "skipped(bed2,obstructed(rock_bed))",
+            "skipped(bed3,person_near(gardener))"
+        ]
     );
 }
 
