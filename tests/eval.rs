@@ -120,3 +120,44 @@ fn bundled_ablations_all_pass() {
     assert!(failures.is_empty(), "failed checks: {failures:#?}");
     assert_eq!(out.status.code(), Some(0));
 }
+
+#[test]
+fn the_task_table_is_flown_with_the_measured_latency_and_says_so() {
+    let out = Command::new(workspace_bin("vecsra-cli"))
+        .args(["eval", "--runs", "1"])
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let first = stdout.lines().next().unwrap_or_default();
+    assert!(
+        first.starts_with("reasoning latency: measured ("),
+        "{stdout}\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    for task in [
+        "inspection",
+        "debris",
+        "trespassers",
+        "spraying",
+        "delivery",
+    ] {
+        assert!(
+            stdout
+                .lines()
+                .any(|l| l.starts_with(task) && l.trim_end().ends_with("100%")),
+            "{task} did not succeed: {stdout}"
+        );
+    }
+    assert_eq!(out.status.code(), Some(0), "{stdout}");
+
+    let out = Command::new(workspace_bin("vecsra-cli"))
+        .args(["eval", "--runs", "1", "--reasoning-latency", "soon"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("--reasoning-latency soon: give `measured`"),
+        "{err}"
+    );
+}
