@@ -7,7 +7,7 @@
 //! that order; bed1 is sprayed once the passer-by has gone; bed2 and bed3 never are. With
 //! the paper's engine latency (1,300 ms per decision) the world moves while the drone
 //! thinks: it arrives when the passer-by is already near, postpones without spraying, and
-//! ends the same way.
+//! ends the same way (and a fixed latency flies the same run twice).
 
 mod common;
 
@@ -134,4 +134,8 @@ fn with_the_papers_latency_the_drone_finds_the_walker_there_and_postpones() {
         !trace.iter().any(|d| d["result"] == "failed:person_near"),
         "{trace:?}"
     );
+    // A fixed latency is deterministic: the same run again.
+    let again = fly("1300");
+    assert_eq!(v["actions"], again["actions"]);
+    assert_eq!(v["sim_time_s"], again["sim_time_s"]);
 }

@@ -1167,6 +1167,25 @@ mod loop_tests {
             ReasoningLatency::Measured.seconds(Duration::from_millis(250)),
             0.25
         );
+        // Measured: each decision costs its own (small, non-zero) wall time.
+        let mut r = Scripted {
+            actions: vec![Some("land"), Some("done")],
+            asked: 0,
+        };
+        let config = AgentConfig {
+            slicing: false,
+            reasoning_latency: ReasoningLatency::Measured,
+            ..AgentConfig::default()
+        };
+        let mut agent = Agent::new(&mut r, &kb, config).unwrap();
+        let mut world = World::default();
+        agent.run(&mut world, &mut ()).unwrap();
+        assert_eq!(world.waited.len(), 2, "{:?}", world.waited);
+        assert!(
+            world.waited.iter().all(|&w| w > 0.0 && w < 5.0),
+            "{:?}",
+            world.waited
+        );
         assert_eq!(
             ReasoningLatency::default().seconds(Duration::from_secs(9)),
             0.0
