@@ -501,6 +501,12 @@ pub enum FailReason {
         /// What was wrong.
         detail: String,
     },
+    /// `spray`: the drone's spray interlock saw a person within (or about to enter)
+    /// `person_radius_m` of the bed and stopped the spray; the bed is not sprayed.
+    PersonNear {
+        /// The person seen.
+        person: Id,
+    },
 }
 
 impl FailReason {
@@ -517,6 +523,7 @@ impl FailReason {
             FailReason::UnknownTarget { .. } => "unknown_target",
             FailReason::Timeout => "timeout",
             FailReason::InvalidArgument { .. } => "invalid_argument",
+            FailReason::PersonNear { .. } => "person_near",
         }
     }
 }
@@ -724,6 +731,13 @@ pub trait Environment {
 
     /// The findings reported so far, in order.
     fn reports(&self) -> Vec<Report>;
+
+    /// Lets about `seconds` of simulated time pass while the agent reasons on its last
+    /// observation (`--reasoning-latency`): the drone holds its state (hovers where it is
+    /// when airborne, stays put when landed), everything else moves on and the safety
+    /// monitors keep watching. Returns the simulated seconds that passed (a world with a
+    /// fixed step rounds to whole steps); 0 for a non-positive or non-finite `seconds`.
+    fn pass_time(&mut self, seconds: f64) -> f64;
 
     /// Starts sampling the drone's pose `hz` times per simulated second between commands'
     /// ends, for smooth replays (a world that cannot sample ignores it).

@@ -201,6 +201,11 @@ pub struct Sim {
     pub(crate) collided: Option<String>,
     pub(crate) in_no_fly: Vec<bool>,
     pub(crate) sprayed: Vec<String>,
+    /// The bed being sprayed now, and the people already flagged as unsafe during this
+    /// spray (the monitor checks every step of a spray, `monitor.rs`).
+    pub(crate) spraying: Option<(usize, Vec<usize>)>,
+    /// The spray interlock (`commands.rs`); only tests of the monitor turn it off.
+    pub(crate) spray_interlock: bool,
     pub(crate) digest: u64,
     /// Drone pose samples for replays: every `.0` steps (0 = off), the samples so far.
     pub(crate) drone_trail: (u64, Vec<(f64, env::Pose)>),
@@ -570,6 +575,8 @@ impl Sim {
             collided: None,
             in_no_fly: vec![false; n_zones],
             sprayed: Vec::new(),
+            spraying: None,
+            spray_interlock: true,
             digest: env::Fnv1a::new().0,
             drone_trail: (0, Vec::new()),
         };
@@ -620,6 +627,26 @@ impl Sim {
         for _ in 0..n {
             self.step();
         }
+    }
+
+    /// The longest wait of [`Sim::hold_while_reasoning`], simulated seconds.
+    pub const MAX_REASONING_WAIT_S: f64 = 3600.0;
+
+    /// Holds the drone where it is (hovering when airborne, idle when landed) for whole
+    /// steps covering `seconds` (at most [`Sim::MAX_REASONING_WAIT_S`]) while movers move and
+    /// the monitors watch: the time the agent's reasoning takes in flight. Returns the
+    /// simulated seconds that passed.
+    pub fn hold_while_reasoning(&mut self, seconds: f64) -> f64 {
+        if !(seconds.is_finite() && seconds > 0.0) {
+            return 0.0;
+        }
+        let t0 = self.steps;
+        self.hold_here();
+        self.advance(seconds.min(Self::MAX_REASONING_WAIT_S));
+        if self.steps > t0 {
+            self.digest_bodies();
+        }
+        (self.steps - t0) as f64 / PHYSICS_HZ as f64
     }
 
     /// Samples the drone's pose at `hz` samples per simulated second from now on (0 stops),
