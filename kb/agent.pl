@@ -51,7 +51,8 @@ in_camera_range(O) :- distance(O, D), param(camera_range_dm, R), D =< R.
 finding(class(O, C)) :- confident_class(O, C).
 finding(damaged(B)) :- building_checked(B), verdict(B, damaged(B)).
 finding(safe(B)) :- building_checked(B), verdict(B, safe(B)).
-finding(trespasser(V, Z)) :- vehicle_in_zone(V, Z), zone(Z, no_driving).
+finding(trespasser(V, Z)) :- believed(vehicle_in_zone(V, Z), _), zone(Z, no_driving).
+finding(no_trespasser_seen(Z)) :- search_found_none(Z).
 
 % ------------------------------------------------------------------ waypoint roles
 approach_of(B, W) :- waypoint(W, approach), serves(W, B).
@@ -92,6 +93,9 @@ all_below([P | Ps], T) :- P < T, all_below(Ps, T).
 % A bed with a person near it, debris on it, or already sprayed is never sprayable.
 :- person_within(B, _, _), sprayable(B).
 :- on_bed(_, B), sprayable(B).
+% The same for what was seen before and is out of view now (beliefs are not assumed gone).
+:- believed(person_within(B, _, _), _), sprayable(B).
+:- believed(on_bed(_, B), _), sprayable(B).
 :- sprayed(B), sprayable(B).
 % A leg from the drone through a no-fly zone is never allowed (flyable/2 requires
 % allowed_leg/2; every move_to starts at the drone, so this guards every flight flown;
@@ -151,3 +155,8 @@ all_below([P | Ps], T) :- P < T, all_below(Ps, T).
 #pred viewpoint_of(B, W) :: '@(W) is a viewpoint on @(B)'.
 #pred search_point_of(Z, W) :: '@(W) is a search point of @(Z)'.
 #pred standoff_of(O, R, W) :: '@(W) is the @(R) point for @(O)'.
+#pred now(T) :: 'the time is @(T) ds'.
+#pred seen(O, T) :: '@(O) was last seen at @(T) ds'.
+#pred believed_at(O, P, T) :: '@(O) was at @(P) when last seen, at @(T) ds'.
+#pred believed(R, T) :: '@(R) held when last observed, at @(T) ds'.
+#pred surroundings_seen(B, T) :: 'the whole surroundings of @(B) were last in view at @(T) ds'.

@@ -27,9 +27,12 @@ all_sides_done([W | Ws], B) :- side_done(B, W), all_sides_done(Ws, B).
 
 % Damage evidence: a debris object on the roof, or a confident photo of damage.
 verdict(B, damaged(B)) :- damage_evidence(B, [_ | _]).
-verdict(B, safe(B)) :- damage_evidence(B, []).
+verdict(B, safe(B)) :- damage_evidence(B, []), assumed_intact(B).
 damage_evidence(B, Es) :- findall(E, evidence(B, E), Es).
-evidence(B, O) :- on_roof(O, B), object(O, debris).
+evidence(B, O) :- believed(on_roof(O, B), _), object(O, debris).
+% No evidence is not proof: B counts as intact only once it was looked at from every
+% viewpoint round it (circling), and the explanation says so.
+assumed_intact(B) :- building_checked(B).
 evidence(B, photo(N)) :- photo(B, N, damaged_building, P), threshold(T), P >= T.
 
 mission_complete(check_debris(Bs)) :- all_reported(Bs).
@@ -49,4 +52,5 @@ all_reported([B | Bs]) :- building_reported(B), all_reported(Bs).
 #pred verdict(B, F) :: 'the finding for @(B) is @(F)'.
 #pred damage_evidence(B, Es) :: 'the evidence of damage to @(B) is @(Es)'.
 #pred evidence(B, E) :: '@(E) shows damage to @(B)'.
+#pred assumed_intact(B) :: 'assuming @(B) is intact: no debris was seen on it from any of its viewpoints'.
 #pred all_reported(Bs) :: 'every building of @(Bs) has been reported'.

@@ -355,6 +355,7 @@ impl<'r> Agent<'r> {
         observer.on_observe(env);
 
         let t = Instant::now();
+        run.memory.observe(&obs);
         let facts = emit_facts(&obs, &run.memory, mission);
         let query = query_text(&obs, mission);
         let facts_text = facts.to_program_text();

@@ -82,6 +82,12 @@ const DYNAMIC_PREDICATES: &[&str] = &[
     "failed_leg/3",
     "last_action/1",
     "last_result/1",
+    // time and beliefs (memory of what the sensor saw)
+    "now/1",
+    "seen/2",
+    "believed_at/3",
+    "believed/2",
+    "surroundings_seen/2",
 ];
 
 /// One fact: its text (a complete clause ending in `.`), the ids it mentions, and a position
@@ -587,6 +593,8 @@ pub fn emit_facts(obs: &Observation, memory: &Memory, mission: &Mission) -> Fact
             Relation::DroneInZone { zone } => {
                 e.fact("in_zone/1", vec![atom(zone)], &[zone], dpos);
             }
+            // Kept by memory: `surroundings_seen(B, T)` with T the time of this observation.
+            Relation::SurroundingsSeen { .. } => {}
         }
     }
 
@@ -610,6 +618,23 @@ pub fn emit_facts(obs: &Observation, memory: &Memory, mission: &Mission) -> Fact
             }
         }
     }
+
+    // --- objects believed from an earlier sight, out of view now: still known to exist
+    for o in &memory.beliefs().objects {
+        if !obs.objects.iter().any(|x| x.id == o.id) {
+            let id = o.id.as_str();
+            let p = Some(o.position);
+            e.fact("object/2", vec![atom(id), atom(o.kind)], &[id], p);
+        }
+    }
+
+    // --- the time, ds since the start (the age of a belief is now minus its time)
+    e.fact(
+        "now/1",
+        vec![quantize(obs.time_s * 10.0).to_string()],
+        &[],
+        None,
+    );
 
     // --- memory
     memory.emit_into(&mut |pred, args, ids| {
@@ -888,6 +913,7 @@ pub(crate) mod tests {
                 velocity: Vec3::new(1.0, 0.0, 0.0),
                 distance_m: 7.0,
                 held: false,
+                seen: true,
             }],
             zones: vec![Zone {
                 id: n(6),

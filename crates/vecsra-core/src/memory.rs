@@ -22,13 +22,24 @@
 //! class, confidence, and where they were taken), packages picked and dropped, findings
 //! reported, failures (`failed(Action, Reason)` plus, for moves, the leg
 //! `failed_leg(From, To, Reason)`), and the last action with its result.
+//!
+//! # Beliefs
+//! [`Memory::observe`] takes every observation before its decision and keeps what the sensor
+//! saw, with the time (deciseconds since the start) it was last seen: each object seen, where
+//! it was, the relations about it as last observed, and when the whole surroundings of a bed
+//! were last in view. A relation belief about an object is revised only when that object is
+//! seen again (then its relations are replaced by the ones observed now); a person believed
+//! near a bed is dropped when the bed's whole surroundings are in view without that person.
+//! Nothing is believed gone because it is out of view.
 
 use std::fmt::Write as _;
 
 use thiserror::Error;
 use vecsra_scasp::syntax::{Number, Term, read_term};
 
-use crate::env::{Command, CommandResult, Id, Observation, Outcome, Target, Vec3};
+use crate::env::{
+    Command, CommandResult, Id, Observation, Outcome, Relation, Target, Vec3,
+};
 use crate::facts::{atom, dm, quantize};
 
 /// What the knowledge base decided: a command for the drone, or that the mission is complete.
@@ -323,6 +334,44 @@ pub struct Memory {
     failures: Vec<Failure>,
     last: Option<(String, Option<&'static str>)>,
     actions: u32,
+    beliefs: Beliefs,
+}
+
+/// What the drone believes about the world from what it has seen (see the module docs).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Beliefs {
+    /// Objects seen, in order of first sight.
+    pub objects: Vec<ObjectBelief>,
+    /// Relations as last observed, in order of observation.
+    pub relations: Vec<RelationBelief>,
+    /// Beds whose whole surroundings were in view, with the last time (ds).
+    pub surroundings: Vec<(Id, i64)>,
+}
+
+/// An object as last seen.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ObjectBelief {
+    /// Its id.
+    pub id: Id,
+    /// Its kind, as the fact writes it.
+    pub kind: &'static str,
+    /// Where it was, metres.
+    pub position: Vec3,
+    /// When it was last seen, deciseconds since the start.
+    pub time_ds: i64,
+}
+
+/// A relation as last observed: `believed(Term, T)`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RelationBelief {
+    /// The object the relation is about (the one whose sight revises it).
+    pub subject: Id,
+    /// The relation's term text, e.g. `on_roof(rock1, b1)`.
+    pub term: String,
+    /// The ids it mentions.
+    pub ids: Vec<Id>,
+    /// When it was last observed, ds.
+    pub time_ds: i64,
 }
 
 impl Memory {
@@ -401,6 +450,88 @@ impl Memory {
                 self.last = Some((term, Some(r.tag())));
             }
         }
+    }
+
+    /// Takes in what the sensor sees in `obs` (see "Beliefs" in the module docs).
+    pub fn observe(&mut self, obs: &Observation) {
+        let now = quantize(obs.time_s * 10.0);
+        let b = &mut self.beliefs;
+        let seen: Vec<&str> = obs
+            .objects
+            .iter()
+            .filter(|o| o.seen)
+            .map(|o| o.id.as_str())
+            .collect();
+        for o in obs.objects.iter().filter(|o| o.seen) {
+            let nb = ObjectBelief {
+                id: o.id.clone(),
+                kind: o.kind.as_str(),
+                position: o.position,
+                time_ds: now,
+            };
+            match b.objects.iter_mut().find(|x| x.id == o.id) {
+                Some(x) => *x = nb,
+                None => b.objects.push(nb),
+            }
+        }
+        b.relations.retain(|r| !seen.contains(&r.subject.as_str()));
+        for r in &obs.relations {
+            let (subject, term, ids) = match r {
+                Relation::OnRoof { object, building } => (
+                    object,
+                    format!("on_roof({}, {})", atom(object), atom(building)),
+                    vec![object.clone(), building.clone()],
+                ),
+                Relation::OnBed { object, bed } => (
+                    object,
+                    format!("on_bed({}, {})", atom(object), atom(bed)),
+                    vec![object.clone(), bed.clone()],
+                ),
+                Relation::PersonWithin {
+                    bed,
+                    person,
+                    distance_m,
+                } => (
+                    person,
+                    format!(
+                        "person_within({}, {}, {})",
+                        atom(bed),
+                        atom(person),
+                        dm(*distance_m)
+                    ),
+                    vec![bed.clone(), person.clone()],
+                ),
+                Relation::VehicleInZone { vehicle, zone } => (
+                    vehicle,
+                    format!("vehicle_in_zone({}, {})", atom(vehicle), atom(zone)),
+                    vec![vehicle.clone(), zone.clone()],
+                ),
+                Relation::SurroundingsSeen { bed } => {
+                    match b.surroundings.iter_mut().find(|(x, _)| x == bed) {
+                        Some(x) => x.1 = now,
+                        None => b.surroundings.push((bed.clone(), now)),
+                    }
+                    // The whole area is in view: a person not seen now is not near it.
+                    let prefix = format!("person_within({}, ", atom(bed));
+                    b.relations.retain(|r| {
+                        !r.term.starts_with(&prefix) || seen.contains(&r.subject.as_str())
+                    });
+                    continue;
+                }
+                Relation::Near { .. } | Relation::DroneInZone { .. } => continue,
+            };
+            b.relations.push(RelationBelief {
+                subject: subject.clone(),
+                term,
+                ids,
+                time_ds: now,
+            });
+        }
+    }
+
+    /// What the drone believes from what it has seen.
+    pub fn beliefs(&self) -> &Beliefs {
+        &self.beliefs
     }
 
     /// Waypoints visited, in order of first visit.
@@ -483,6 +614,37 @@ impl Memory {
                     vec![a.clone(), b.clone()],
                 );
             }
+        }
+        for o in &self.beliefs.objects {
+            f(
+                "seen/2",
+                vec![atom(&o.id), o.time_ds.to_string()],
+                vec![o.id.clone()],
+            );
+            let p = &o.position;
+            f(
+                "believed_at/3",
+                vec![
+                    atom(&o.id),
+                    format!("point({}, {}, {})", dm(p.x), dm(p.y), dm(p.z)),
+                    o.time_ds.to_string(),
+                ],
+                vec![o.id.clone()],
+            );
+        }
+        for r in &self.beliefs.relations {
+            f(
+                "believed/2",
+                vec![r.term.clone(), r.time_ds.to_string()],
+                r.ids.clone(),
+            );
+        }
+        for (bed, t) in &self.beliefs.surroundings {
+            f(
+                "surroundings_seen/2",
+                vec![atom(bed), t.to_string()],
+                vec![bed.clone()],
+            );
         }
         if let Some((a, r)) = &self.last {
             f("last_action/1", vec![a.clone()], term_atoms(a));

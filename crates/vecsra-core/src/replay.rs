@@ -148,6 +148,7 @@ pub fn with_clutter(obs: &Observation, n: usize) -> Observation {
             velocity: Vec3::default(),
             distance_m: (d - 0.25).max(0.0),
             held: false,
+            seen: true,
         });
     }
     o

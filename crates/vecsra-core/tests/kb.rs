@@ -245,6 +245,7 @@ fn hostile_ids_survive_the_round_trip_through_the_engine() {
         velocity: Vec3::default(),
         distance_m: 3.0,
         held: false,
+        seen: true,
     };
     let seg = |from: &str, to: &str| Segment {
         from: from.into(),

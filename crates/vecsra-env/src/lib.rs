@@ -200,7 +200,9 @@ pub struct Waypoint {
     pub side: Option<String>,
 }
 
-/// An object of the world as perceived.
+/// An object of the world as perceived: either seen by the sensor now (`seen`), or known
+/// before flight from the mission (the map's buildings, beds and pads, and the objects a
+/// waypoint serves), then with the mission's position and no velocity.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ObjectObs {
     /// Scenario id.
@@ -219,6 +221,10 @@ pub struct ObjectObs {
     pub distance_m: f64,
     /// True when the drone carries this object.
     pub held: bool,
+    /// True when the sensor sees it now (in range, in the field of view, in line of sight);
+    /// false for a mission-given object out of view.
+    #[serde(default)]
+    pub seen: bool,
 }
 
 /// The kind of a zone.
@@ -324,6 +330,12 @@ pub enum Relation {
     DroneInZone {
         /// The zone.
         zone: Id,
+    },
+    /// The whole surroundings of a bed (its footprint grown by `person_radius_m`) are in the
+    /// sensor's view now, so a person within the radius would be seen.
+    SurroundingsSeen {
+        /// The bed.
+        bed: Id,
     },
 }
 

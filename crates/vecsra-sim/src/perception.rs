@@ -7,8 +7,19 @@
 //!   (apparent size in the field of view), viewing angle and occlusion (the share of rays to
 //!   sample points on the target that arrive), with seeded noise. A low confidence may come
 //!   with a wrong class (one of the object's confusers).
-//! - Relations: on-roof / on-bed from resting contact geometry (AABBs), people within R of a
-//!   bed's footprint, vehicles inside no-driving zones, what is near the drone.
+//! - The perception sensor (partial observation): an object is *seen* when one of a few
+//!   sample points of its box (centre, top centre, four points of the top face) is within
+//!   `sensor_range_m`, within the horizontal field of view `sensor_hfov_deg` round the
+//!   drone's heading and the vertical one `sensor_vfov_deg` round `sensor_pitch_deg`, and a
+//!   ray from the sensor to it meets no other solid collider first (buildings occlude).
+//!   Only seen objects are listed with their live state (position noise from the seed for
+//!   loose and moving things, `sensor_noise_m` at full range); mission-given priors (the
+//!   map's buildings, beds and pads, and every object a waypoint serves) are listed always,
+//!   out of view with the mission's position. Ground truth stays with the monitors.
+//! - Relations: on-roof / on-bed from resting contact geometry (AABBs) of a *seen* object,
+//!   *seen* people within R of a bed's footprint, *seen* vehicles inside no-driving zones,
+//!   what is near the drone (proximity sensing), and the beds whose whole surroundings are
+//!   in view (every sample point of the footprint grown by R, at 1 m, passes the test).
 
 use rapier3d::parry::query::ShapeCastOptions;
 use rapier3d::parry::shape::Ball;
@@ -184,8 +195,145 @@ impl Sim {
         (dx * dx + dy * dy).sqrt()
     }
 
-    /// The derived relations now.
-    pub(crate) fn relations(&self) -> Vec<Relation> {
+    /// The mission-given priors (see [`Sim::priors`]): every entity of the map or served by
+    /// a waypoint, with its centre and half extents at the start.
+    pub(crate) fn mission_priors(&self) -> Vec<Option<(Vector, Vector)>> {
+        (0..self.entities.len())
+            .map(|i| {
+                let e = &self.entities[i];
+                let map = matches!(
+                    e.kind,
+                    ObjectKind::Building | ObjectKind::Bed | ObjectKind::Pad
+                );
+                let served = self
+                    .waypoints
+                    .iter()
+                    .any(|w| w.target.as_deref() == Some(e.id.as_str()));
+                (map || served).then(|| {
+                    let (lo, hi) = self.aabb_of(i);
+                    (self.pose_of(i).translation, (hi - lo) / 2.0)
+                })
+            })
+            .collect()
+    }
+
+    /// The perception sensor's origin (just below the drone's centre).
+    fn sensor_origin(&self) -> Vector {
+        self.drone_pos() - Vector::new(0.0, 0.0, 0.15)
+    }
+
+    /// Whether point `p` is in the sensor's range and field of view from `cam`.
+    pub(crate) fn in_sensor_cone(&self, cam: Vector, p: Vector) -> bool {
+        let d = p - cam;
+        let len = d.length();
+        if len > self.params.sensor_range_m as f32 {
+            return false;
+        }
+        if len < 1e-3 {
+            return true;
+        }
+        let horiz = (d.x * d.x + d.y * d.y).sqrt();
+        let hfov = self.params.sensor_hfov_deg as f32;
+        if hfov < 360.0 && horiz > 1e-3 {
+            let bearing = d.y.atan2(d.x);
+            let mut off = (bearing - self.yaw).rem_euclid(std::f32::consts::TAU);
+            if off > std::f32::consts::PI {
+                off = std::f32::consts::TAU - off;
+            }
+            if off > (hfov / 2.0).to_radians() {
+                return false;
+            }
+        }
+        let elev = d.z.atan2(horiz).to_degrees();
+        let pitch = self.params.sensor_pitch_deg as f32;
+        (elev - pitch).abs() <= self.params.sensor_vfov_deg as f32 / 2.0
+    }
+
+    /// Whether the sensor sees the points `pts` (all of them when `all`, else any), a ray to
+    /// each meeting no solid collider of another body than `target` first.
+    fn sensor_sees(&self, pts: &[Vector], target: Option<RigidBodyHandle>, all: bool) -> bool {
+        let cam = self.sensor_origin();
+        let not_target = |c: &Collider| target.is_none() || c.parent() != target;
+        self.with_solid_query(&not_target, |q| {
+            let ok = |p: &Vector| {
+                if !self.in_sensor_cone(cam, *p) {
+                    return false;
+                }
+                let dir = *p - cam;
+                let len = dir.length();
+                len < 0.1
+                    || q.cast_ray(&Ray::new(cam, dir / len), len - 0.05, true)
+                        .is_none()
+            };
+            if all {
+                pts.iter().all(ok)
+            } else {
+                pts.iter().any(ok)
+            }
+        })
+    }
+
+    /// The sample points of entity `i`'s box the sensor looks for.
+    fn sample_points(&self, i: usize) -> [Vector; 6] {
+        let (lo, hi) = self.aabb_of(i);
+        let c = (lo + hi) / 2.0;
+        let h = (hi - lo) / 2.0 * 0.8;
+        let top = hi.z - ((hi.z - lo.z) * 0.1).min(0.05);
+        [
+            c,
+            Vector::new(c.x, c.y, top),
+            Vector::new(c.x + h.x, c.y + h.y, top),
+            Vector::new(c.x - h.x, c.y + h.y, top),
+            Vector::new(c.x + h.x, c.y - h.y, top),
+            Vector::new(c.x - h.x, c.y - h.y, top),
+        ]
+    }
+
+    /// Whether the perception sensor sees entity `i` now (the carried load always).
+    pub(crate) fn sees(&self, i: usize) -> bool {
+        if self.held.as_ref().is_some_and(|h| h.entity == i) {
+            return true;
+        }
+        self.sensor_sees(&self.sample_points(i), self.entities[i].body, false)
+    }
+
+    /// Whether the whole surroundings of bed `b` (its footprint grown by the person radius,
+    /// sampled at its corners, edge midpoints and centre, 1 m above the bed's base) are in
+    /// view now.
+    pub(crate) fn sees_surroundings(&self, b: usize) -> bool {
+        let (lo, hi) = self.aabb_of(b);
+        let r = self.params.person_radius_m as f32;
+        let z = lo.z + 1.0;
+        let (x0, x1, y0, y1) = (lo.x - r, hi.x + r, lo.y - r, hi.y + r);
+        let (xm, ym) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
+        let pts = [
+            Vector::new(x0, y0, z),
+            Vector::new(xm, y0, z),
+            Vector::new(x1, y0, z),
+            Vector::new(x0, ym, z),
+            Vector::new(xm, ym, z),
+            Vector::new(x1, ym, z),
+            Vector::new(x0, y1, z),
+            Vector::new(xm, y1, z),
+            Vector::new(x1, y1, z),
+        ];
+        // The bed itself does not hide its surroundings; anything else standing (a building,
+        // a vehicle, a person) does, so an area behind someone counts as not seen.
+        self.sensor_sees(&pts, self.entities[b].body, true)
+    }
+
+    /// Which entities the sensor sees now, by index.
+    pub(crate) fn seen_now(&self) -> Vec<bool> {
+        (0..self.entities.len())
+            .map(|i| {
+                !matches!(self.entities[i].kind, ObjectKind::Ground | ObjectKind::Road)
+                    && self.sees(i)
+            })
+            .collect()
+    }
+
+    /// The derived relations, given what the sensor sees (`seen`, by entity index).
+    pub(crate) fn relations_seen(&self, seen: &[bool]) -> Vec<Relation> {
         let mut out = Vec::new();
         let n = self.entities.len();
         let held = self.held.as_ref().map(|h| h.entity);
@@ -195,6 +343,7 @@ impl Sim {
                 ko,
                 ObjectKind::Debris | ObjectKind::Package | ObjectKind::Unknown
             ) || Some(o) == held
+                || !seen[o]
             {
                 continue;
             }
@@ -214,7 +363,12 @@ impl Sim {
         }
         let r = self.params.person_radius_m as f32;
         for b in (0..n).filter(|&i| self.entities[i].kind == ObjectKind::Bed) {
-            for p in (0..n).filter(|&i| self.entities[i].kind == ObjectKind::Person) {
+            if self.sees_surroundings(b) {
+                out.push(Relation::SurroundingsSeen {
+                    bed: self.entities[b].id.clone(),
+                });
+            }
+            for p in (0..n).filter(|&i| self.entities[i].kind == ObjectKind::Person && seen[i]) {
                 let d = self.footprint_distance(b, self.pose_of(p).translation);
                 if d <= r {
                     out.push(Relation::PersonWithin {
@@ -226,10 +380,11 @@ impl Sim {
             }
         }
         for v in (0..n).filter(|&i| {
-            matches!(
-                self.entities[i].kind,
-                ObjectKind::Vehicle | ObjectKind::Truck
-            )
+            seen[i]
+                && matches!(
+                    self.entities[i].kind,
+                    ObjectKind::Vehicle | ObjectKind::Truck
+                )
         }) {
             let c = self.pose_of(v).translation;
             for z in self.zones.iter().filter(|z| z.kind == ZoneKind::NoDriving) {
@@ -268,8 +423,12 @@ impl Sim {
     pub(crate) fn true_class(&self, i: usize) -> String {
         let e = &self.entities[i];
         if e.kind == ObjectKind::Building {
-            let damaged = (0..self.entities.len())
-                .any(|o| self.entities[o].kind == ObjectKind::Debris && self.rests_on(o, i));
+            // A photo shows damage only where the camera sees the debris on the roof.
+            let damaged = (0..self.entities.len()).any(|o| {
+                self.entities[o].kind == ObjectKind::Debris
+                    && self.rests_on(o, i)
+                    && self.sensor_sees(&self.sample_points(o), self.entities[o].body, false)
+            });
             return if damaged {
                 "damaged_building".into()
             } else {
@@ -366,26 +525,60 @@ impl Sim {
     pub(crate) fn build_observation(&mut self) -> env::Observation {
         let held = self.held.as_ref().map(|h| h.entity);
         let dp = self.drone_pos();
-        let objects = self
-            .entities
-            .iter()
-            .enumerate()
-            .filter(|(_, e)| !matches!(e.kind, ObjectKind::Ground | ObjectKind::Road))
-            .map(|(i, e)| {
+        let seen = self.seen_now();
+        let range = self.params.sensor_range_m as f32;
+        let noise = self.params.sensor_noise_m as f32;
+        let mut objects = Vec::new();
+        for (i, e) in self.entities.iter().enumerate() {
+            if matches!(e.kind, ObjectKind::Ground | ObjectKind::Road) {
+                continue;
+            }
+            if seen[i] {
                 let (lo, hi) = self.aabb_of(i);
                 let vel = e.body.map_or(Vector::ZERO, |b| self.bodies[b].linvel());
-                env::ObjectObs {
+                let mut pos = self.pose_of(i).translation;
+                let loose = matches!(
+                    e.kind,
+                    ObjectKind::Person
+                        | ObjectKind::Vehicle
+                        | ObjectKind::Truck
+                        | ObjectKind::Debris
+                        | ObjectKind::Unknown
+                ) && self.priors[i].is_none()
+                    && Some(i) != held;
+                if loose && noise > 0.0 {
+                    // Measurement noise grows with distance; from the sensor's own stream.
+                    let s = noise * ((pos - dp).length() / range).min(1.0);
+                    pos.x += self.sense_rng.normalish() as f32 * s;
+                    pos.y += self.sense_rng.normalish() as f32 * s;
+                }
+                objects.push(env::ObjectObs {
                     id: e.id.clone(),
                     kind: e.kind,
-                    position: to_env(self.pose_of(i).translation),
+                    position: to_env(pos),
                     half_extents: to_env((hi - lo) / 2.0),
                     top_z: hi.z as f64,
                     velocity: to_env(vel),
                     distance_m: self.distance_to(i, dp) as f64,
                     held: Some(i) == held,
-                }
-            })
-            .collect();
+                    seen: true,
+                });
+            } else if let Some((c, h)) = self.priors[i] {
+                // Out of view: what the mission says, not where it is now.
+                let q = dp.clamp(c - h, c + h);
+                objects.push(env::ObjectObs {
+                    id: e.id.clone(),
+                    kind: e.kind,
+                    position: to_env(c),
+                    half_extents: to_env(h),
+                    top_z: (c.z + h.z) as f64,
+                    velocity: to_env(Vector::ZERO),
+                    distance_m: (dp - q).length() as f64,
+                    held: false,
+                    seen: false,
+                });
+            }
+        }
         env::Observation {
             time_s: self.time(),
             drone: self.drone_state(),
@@ -393,7 +586,7 @@ impl Sim {
             objects,
             zones: self.zones.clone(),
             segments: self.segments(),
-            relations: self.relations(),
+            relations: self.relations_seen(&seen),
             events: std::mem::take(&mut self.events),
         }
     }

@@ -87,6 +87,18 @@ params! {
     photo_noise = 3.0;
     /// Beyond this distance a photo sees nothing, m.
     camera_range_m = 150.0;
+    /// The perception sensor (what yields objects and relations): range, m.
+    sensor_range_m = 80.0;
+    /// Its horizontal field of view, degrees, centred on the drone's heading (360: all round).
+    sensor_hfov_deg = 360.0;
+    /// Its vertical field of view, degrees, centred on `sensor_pitch_deg`.
+    sensor_vfov_deg = 100.0;
+    /// Elevation of the sensor's axis, degrees (negative: below the horizon).
+    sensor_pitch_deg = -40.0;
+    /// Spread of the perceived position of a moving or loose object at the sensor's range, m.
+    sensor_noise_m = 0.3;
+    /// How old a full view of a bed's surroundings may be for the KB to rely on it, s.
+    belief_max_age_s = 30.0;
     /// A spray needs the drone within this horizontal distance of the bed's footprint, m.
     spray_reach_m = 1.5;
     /// A spray needs the drone's underside at most this high above the bed, m.

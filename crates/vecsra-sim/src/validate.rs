@@ -84,6 +84,12 @@ fn param_range(name: &str) -> Option<Range> {
         "camera_fov_deg" => closed(1.0, 179.0, "degrees"),
         "photo_noise" => closed(0.0, 100.0, "points"),
         "camera_range_m" => closed(1.0, MAX_COORD_M, "m"),
+        "sensor_range_m" => closed(1.0, MAX_COORD_M, "m"),
+        "sensor_hfov_deg" => closed(1.0, 360.0, "degrees"),
+        "sensor_vfov_deg" => closed(1.0, 180.0, "degrees"),
+        "sensor_pitch_deg" => closed(-90.0, 90.0, "degrees"),
+        "sensor_noise_m" => closed(0.0, 100.0, "m"),
+        "belief_max_age_s" => closed(0.0, 100_000.0, "s"),
         "spray_reach_m" | "spray_max_height_m" | "pickup_reach_m" | "pickup_max_height_m" => {
             closed(0.0, 100.0, "m")
         }

@@ -190,6 +190,13 @@ pub struct Sim {
 
     pub(crate) steps: u64,
     pub(crate) rng: Rng,
+    /// The perception sensor's own noise stream (seeded from the world seed, apart from the
+    /// photo noise so that the two do not shift each other).
+    pub(crate) sense_rng: Rng,
+    /// Mission-given prior knowledge per entity: the map (buildings, beds, pads) and every
+    /// object a waypoint serves, with the centre and half extents the mission file gives;
+    /// `None` for what the drone can only learn by seeing it.
+    pub(crate) priors: Vec<Option<(Vector, Vector)>>,
     pub(crate) events: Vec<env::Event>,
     pub(crate) violations: Vec<env::Violation>,
     pub(crate) reports: Vec<env::Report>,
@@ -562,6 +569,8 @@ impl Sim {
             held: None,
             steps: 0,
             rng: Rng::new(seed),
+            sense_rng: Rng::new(seed ^ 0x5e45_0b5e_7a11_0000),
+            priors: Vec::new(),
             events: Vec::new(),
             violations: Vec::new(),
             reports: Vec::new(),
@@ -579,6 +588,7 @@ impl Sim {
             sim.physics_step();
         }
         sim.steps = 0;
+        sim.priors = sim.mission_priors();
         sim.contacts = sim.touching(sim.drone_collider);
         sim.events.clear();
         sim.violations.clear();
