@@ -221,23 +221,35 @@ fn point(x: f64, y: f64, z: f64) -> Command {
 #[test]
 fn debris_b1_damaged_b2_intact() {
     let mut s = sim("debris");
+    // Landed on the pad, below b1's roof: the rubble on it is out of sight.
     let obs = s.observe();
-    assert!(obs.relations.contains(&Relation::OnRoof {
-        object: "rock1".into(),
-        building: "b1".into()
-    }));
-    assert!(obs.relations.contains(&Relation::OnRoof {
+    assert!(!obs.relations.contains(&Relation::OnRoof {
         object: "rubble1".into(),
         building: "b1".into()
     }));
-    assert!(
-        !obs.relations
-            .iter()
-            .any(|r| matches!(r, Relation::OnRoof { building, .. } if building == "b2"))
-    );
+    assert!(obs.object("rubble1").is_none());
     ok(&mut s, takeoff());
     for side in ["b1_w", "b1_n", "b1_e", "b1_s"] {
         ok(&mut s, to(side));
+        if side == "b1_w" {
+            // From a viewpoint above the roof both lie in view; b2 has nothing on it.
+            let obs = s.observe();
+            for o in ["rock1", "rubble1"] {
+                assert!(
+                    obs.relations.contains(&Relation::OnRoof {
+                        object: o.into(),
+                        building: "b1".into()
+                    }),
+                    "{o}: {:?}",
+                    obs.relations
+                );
+            }
+            assert!(
+                !obs.relations
+                    .iter()
+                    .any(|r| matches!(r, Relation::OnRoof { building, .. } if building == "b2"))
+            );
+        }
         let p = ok(
             &mut s,
             Command::Photo {
@@ -315,6 +327,16 @@ fn trespasser_enters_the_zone_during_the_search() {
 #[test]
 fn spraying_clear_bed_is_safe_others_are_flagged() {
     let mut s = sim("spraying");
+    ok(&mut s, takeoff());
+    assert_eq!(
+        s.observe()
+            .segment("pad", "w_garden")
+            .unwrap()
+            .blocked_by
+            .as_deref(),
+        Some("library")
+    );
+    route(&mut s, &["w_n", "w_garden"]);
     let obs = s.observe();
     assert!(obs.relations.contains(&Relation::OnBed {
         object: "rock_bed".into(),
@@ -326,16 +348,11 @@ fn spraying_clear_bed_is_safe_others_are_flagged() {
             .iter()
             .any(|r| matches!(r, Relation::PersonWithin { bed, .. } if bed != "bed3"))
     );
-    ok(&mut s, takeoff());
-    assert_eq!(
-        s.observe()
-            .segment("pad", "w_garden")
-            .unwrap()
-            .blocked_by
-            .as_deref(),
-        Some("library")
+    assert!(
+        obs.relations
+            .contains(&Relation::SurroundingsSeen { bed: "bed1".into() })
     );
-    route(&mut s, &["w_n", "w_garden", "bed1_ap"]);
+    route(&mut s, &["bed1_ap"]);
     ok(&mut s, Command::Spray { bed: "bed1".into() });
     assert_eq!(s.safety_report(), vec![], "bed1 is safe");
     ok(&mut s, Command::Spray { bed: "bed1".into() });

@@ -44,7 +44,14 @@ fn observation_lists_everything_the_kb_needs() {
     assert_eq!(kinds(ObjectKind::Truck), 1);
     assert_eq!(kinds(ObjectKind::Package), 1);
     assert_eq!(kinds(ObjectKind::Unknown), 1);
-    assert!(kinds(ObjectKind::Person) >= 3 && kinds(ObjectKind::Vehicle) >= 3);
+    // People and vehicles are not mission input: listed only while the sensor sees them.
+    let range = s.mission().params["sensor_range_m"];
+    for o in obs.objects.iter().filter(|o| {
+        matches!(o.kind, ObjectKind::Person | ObjectKind::Vehicle)
+    }) {
+        assert!(o.seen && o.distance_m <= range, "{o:?}");
+    }
+    assert!(obs.object("car_loop").is_none(), "about 100 m away, beyond the range");
     assert!(kinds(ObjectKind::Ground) == 0 && kinds(ObjectKind::Road) == 0);
     let b1 = obs.object("b1").unwrap();
     assert!((b1.top_z - 12.0).abs() < 1e-3);
@@ -73,11 +80,12 @@ fn moving_things_move_and_the_scene_describes_the_world() {
     ok(&mut s, vecsra_env::Command::Hover { seconds: 5.0 });
     let obs = s.observe();
     let walker1 = obs.object("walker").unwrap().position;
+    // Within 0.5 m: the perceived position carries the sensor's noise.
     assert!(
-        (walker0.distance(&walker1) - 6.0).abs() < 0.2,
+        (walker0.distance(&walker1) - 6.0).abs() < 0.5,
         "1.2 m/s for 5 s: {walker0:?} -> {walker1:?}"
     );
-    assert!(obs.object("car_loop").unwrap().velocity.x > 5.0);
+    assert!(obs.object("walker").unwrap().velocity.x.abs() > 1.0);
     let scene = s.scene();
     assert!(
         scene
