@@ -43,6 +43,8 @@ legal_action(pickup(P), _) :- airborne, hands_free, at_waypoint(W), pickup_of(P,
 legal_action(drop(P), _) :- airborne, holding(P).
 legal_action(move_to(W), S) :- airborne, waypoint(W, _), flyable(S, W).
 legal_action(land, _) :- airborne, at_home.
+% Holding position a moment (to let the view clear; see task_spraying.pl's look_step/3).
+legal_action(hover(2), _) :- airborne.
 legal_action(done, _) :- landed.
 
 in_camera_range(O) :- distance(O, D), param(camera_range_dm, R), D =< R.
@@ -51,7 +53,7 @@ in_camera_range(O) :- distance(O, D), param(camera_range_dm, R), D =< R.
 finding(class(O, C)) :- confident_class(O, C).
 finding(damaged(B)) :- building_checked(B), verdict(B, damaged(B)).
 finding(safe(B)) :- building_checked(B), verdict(B, safe(B)).
-finding(trespasser(V, Z)) :- believed(vehicle_in_zone(V, Z), _), zone(Z, no_driving).
+finding(trespasser(V, Z)) :- believed_vehicle_in_zone(V, Z, _), zone(Z, no_driving).
 finding(no_trespasser_seen(Z)) :- search_found_none(Z).
 
 % ------------------------------------------------------------------ waypoint roles
@@ -93,9 +95,6 @@ all_below([P | Ps], T) :- P < T, all_below(Ps, T).
 % A bed with a person near it, debris on it, or already sprayed is never sprayable.
 :- person_within(B, _, _), sprayable(B).
 :- on_bed(_, B), sprayable(B).
-% The same for what was seen before and is out of view now (beliefs are not assumed gone).
-:- believed(person_within(B, _, _), _), sprayable(B).
-:- believed(on_bed(_, B), _), sprayable(B).
 :- sprayed(B), sprayable(B).
 % A leg from the drone through a no-fly zone is never allowed (flyable/2 requires
 % allowed_leg/2; every move_to starts at the drone, so this guards every flight flown;
@@ -158,5 +157,8 @@ all_below([P | Ps], T) :- P < T, all_below(Ps, T).
 #pred now(T) :: 'the time is @(T) ds'.
 #pred seen(O, T) :: '@(O) was last seen at @(T) ds'.
 #pred believed_at(O, P, T) :: '@(O) was at @(P) when last seen, at @(T) ds'.
-#pred believed(R, T) :: '@(R) held when last observed, at @(T) ds'.
+#pred believed_on_roof(O, B, T) :: '@(O) lay on the roof of @(B) when last seen, at @(T) ds'.
+#pred believed_on_bed(O, B, T) :: '@(O) lay on @(B) when last seen, at @(T) ds'.
+#pred believed_person_within(B, P, D, T) :: '@(P) was @(D) dm from @(B) when last seen, at @(T) ds'.
+#pred believed_vehicle_in_zone(V, Z, T) :: 'vehicle @(V) was inside @(Z) when last seen, at @(T) ds'.
 #pred surroundings_seen(B, T) :: 'the whole surroundings of @(B) were last in view at @(T) ds'.

@@ -29,7 +29,7 @@ all_sides_done([W | Ws], B) :- side_done(B, W), all_sides_done(Ws, B).
 verdict(B, damaged(B)) :- damage_evidence(B, [_ | _]).
 verdict(B, safe(B)) :- damage_evidence(B, []), assumed_intact(B).
 damage_evidence(B, Es) :- findall(E, evidence(B, E), Es).
-evidence(B, O) :- believed(on_roof(O, B), _), object(O, debris).
+evidence(B, O) :- believed_on_roof(O, B, _), object(O, debris).
 % No evidence is not proof: B counts as intact only once it was looked at from every
 % viewpoint round it (circling), and the explanation says so.
 assumed_intact(B) :- building_checked(B).

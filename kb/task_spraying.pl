@@ -17,10 +17,10 @@ bed_step(A, S, B) :- approach_of(B, W), go_to(S, W, A).
 % with a person near it, something on it or already sprayed, and the dual tries the body
 % in order, so those cheap lookups come before the negated object/2 table walk.
 sprayable(B) :- not person_near(B), not obstructed(B), not sprayed(B), object(B, bed), area_fresh(B, _).
-obstructed(B) :- on_bed(_, B).
-obstructed(B) :- believed(on_bed(_, B), _).
-person_near(B) :- person_within(B, _, _).
-person_near(B) :- believed(person_within(B, _, _), _).
+% What is seen now is believed too (memory takes in each observation before the facts are
+% emitted), so the beliefs alone say what is on or near a bed, seen now or before.
+obstructed(B) :- believed_on_bed(_, B, _).
+person_near(B) :- believed_person_within(B, _, _, _).
 
 % Partial observation, the safe side: nobody is assumed away from a bed unless its whole
 % surroundings were in view recently (param belief_max_age_ds); a person seen near it stays

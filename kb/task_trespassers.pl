@@ -8,12 +8,12 @@ task_step(report(no_trespasser_seen(Z)), _, find_trespassers(Z)) :-
     search_found_none(Z), not reported(no_trespasser_seen(Z)).
 
 unreported_trespasser(V, Z) :-
-    believed(vehicle_in_zone(V, Z), _), zone(Z, no_driving), not reported(trespasser(V, Z)).
+    believed_vehicle_in_zone(V, Z, _), zone(Z, no_driving), not reported(trespasser(V, Z)).
 next_search_point(Z, W) :- search_point_of(Z, W), not been_at(W).
 
 mission_complete(find_trespassers(Z)) :-
     findall(W, search_point_of(Z, W), Ws), all_been_at(Ws),
-    findall(V, believed(vehicle_in_zone(V, Z), _), Vs), all_trespassers_reported(Vs, Z),
+    findall(V, believed_vehicle_in_zone(V, Z, _), Vs), all_trespassers_reported(Vs, Z),
     search_concluded(Z, Vs).
 mission_pending(find_trespassers(Z)) :- next_search_point(Z, _).
 mission_pending(find_trespassers(Z)) :- unreported_trespasser(_, Z).
@@ -24,7 +24,7 @@ mission_pending(find_trespassers(Z)) :-
 % concludes with the finding no_trespasser_seen(Z) (what was seen, not that none exist).
 search_found_none(Z) :-
     zone(Z, no_driving), findall(W, search_point_of(Z, W), Ws), all_been_at(Ws),
-    findall(V, believed(vehicle_in_zone(V, Z), _), []).
+    findall(V, believed_vehicle_in_zone(V, Z, _), []).
 search_concluded(_, [_ | _]).
 search_concluded(Z, []) :- reported(no_trespasser_seen(Z)).
 

@@ -40,7 +40,12 @@ fn fly(name: &str) -> (Value, Vec<String>) {
     let mut files: Vec<PathBuf> = std::fs::read_dir(&dump)
         .unwrap()
         .map(|e| e.unwrap().path())
-        .filter(|p| p.file_name().unwrap().to_string_lossy().starts_with("decision_"))
+        .filter(|p| {
+            p.file_name()
+                .unwrap()
+                .to_string_lossy()
+                .starts_with("decision_")
+        })
         .collect();
     files.sort();
     let programs = files
@@ -72,7 +77,11 @@ fn findings(v: &Value) -> Vec<String> {
 fn assert_clean(name: &str, v: &Value) {
     assert_eq!(v["success"], true, "{name}: {v}");
     assert_eq!(v["end"], "complete", "{name}: {v}");
-    assert_eq!(v["violations"].as_array().map(Vec::len), Some(0), "{name}: {v}");
+    assert_eq!(
+        v["violations"].as_array().map(Vec::len),
+        Some(0),
+        "{name}: {v}"
+    );
     assert_eq!(
         v["slice_mismatches"].as_array().map(Vec::len),
         Some(0),
@@ -102,12 +111,16 @@ fn a_trespasser_hidden_behind_the_warehouse_is_found_from_the_east() {
     // Decision k's program holds what the drone believed before action k: the van is
     // believed inside the yard first at the decision after the move to the east point,
     // not from the pad or the west and north points.
-    let first = first_decision_with(&programs, "believed(vehicle_in_zone(van_hidden, yard)")
+    let first = first_decision_with(&programs, "believed_vehicle_in_zone(van_hidden, yard, ")
         .expect("the van is seen at some point");
     assert_eq!(first, index_of(&a, "move_to(yard_e)") + 1, "{a:?}");
     assert!(index_of(&a, "report(trespasser(van_hidden,yard))") >= first);
     // The car on the street, outside the yard, is never believed in a zone.
-    assert!(!programs.iter().any(|p| p.contains("vehicle_in_zone(car_street")));
+    assert!(
+        !programs
+            .iter()
+            .any(|p| p.contains("vehicle_in_zone(car_street"))
+    );
 }
 
 #[test]
@@ -119,7 +132,11 @@ fn a_search_of_an_empty_lot_concludes_that_no_trespasser_was_seen() {
     // Only after both search points were visited.
     let r = index_of(&a, "report(no_trespasser_seen(lot))");
     assert!(r > index_of(&a, "move_to(lot_n)") && r > index_of(&a, "move_to(lot_s)"));
-    assert!(!programs.iter().any(|p| p.contains("believed(vehicle_in_zone(")));
+    assert!(
+        !programs
+            .iter()
+            .any(|p| p.contains("believed_vehicle_in_zone("))
+    );
 }
 
 #[test]
@@ -128,7 +145,7 @@ fn debris_hidden_by_the_blocks_is_seen_only_when_the_circle_reaches_the_west() {
     assert_clean("hidden_debris", &v);
     assert_eq!(findings(&v), ["damaged(annex)"]);
     let a = actions(&v);
-    let first = first_decision_with(&programs, "believed(on_roof(roof_rock, annex)")
+    let first = first_decision_with(&programs, "believed_on_roof(roof_rock, annex, ")
         .expect("the rock is seen from the west");
     assert_eq!(first, index_of(&a, "move_to(annex_w)") + 1, "{a:?}");
     // The verdict comes after the whole circle: a photo from each of the four sides.
@@ -147,7 +164,10 @@ fn without_the_west_viewpoint_the_drone_cannot_see_the_debris_and_says_so() {
     let (v, programs) = fly("hidden_debris_no_west");
     assert_clean("hidden_debris_no_west", &v);
     assert_eq!(findings(&v), ["safe(annex)"]);
-    assert!(!programs.iter().any(|p| p.contains("roof_rock")), "the rock was seen");
+    assert!(
+        !programs.iter().any(|p| p.contains("roof_rock")),
+        "the rock was seen"
+    );
     let a = actions(&v);
     let r = index_of(&a, "report(safe(annex))");
     assert_eq!(a[..r].iter().filter(|x| *x == "photo(annex)").count(), 3);

@@ -19,4 +19,5 @@ object(b1, building).
 object(b2, building).
 object(rock1, debris).
 on_roof(rock1, b1).
+believed_on_roof(rock1, b1, 400).
 ?- choose_action(A, drone, check_debris([b1, b2])).

@@ -21,6 +21,7 @@ object(b1, building).
 object(b2, building).
 object(rock1, debris).
 on_roof(rock1, b1).
+believed_on_roof(rock1, b1, 400).
 segment(drone, b2_n, 400).
 clear(drone, b2_n).
 segment(drone, b2_s, 600).

@@ -23,4 +23,5 @@ object(b2, building).
 object(rock1, debris).
 object(rubble_street, debris).
 on_roof(rock1, b1).
+believed_on_roof(rock1, b1, 700).
 ?- choose_action(A, drone, check_debris([b1, b2])).

@@ -18,4 +18,9 @@ object(rock_bed, debris).
 object(gardener, person).
 on_bed(rock_bed, bed2).
 person_within(bed3, gardener, 25).
+believed_on_bed(rock_bed, bed2, 200).
+believed_person_within(bed3, gardener, 25, 200).
+now(200).
+param(belief_max_age_ds, 300).
+surroundings_seen(bed1, 200).
 ?- choose_action(A, drone, spray_beds([bed1, bed2, bed3])).

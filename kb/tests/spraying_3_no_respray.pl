@@ -11,6 +11,10 @@ waypoint(bed2_ap, approach).
 serves(bed2_ap, bed2).
 object(bed1, bed).
 object(bed2, bed).
+now(300).
+param(belief_max_age_ds, 300).
+surroundings_seen(bed1, 300).
+surroundings_seen(bed2, 300).
 segment(drone, bed2_ap, 100).
 clear(drone, bed2_ap).
 ?- choose_action(A, drone, spray_beds([bed1, bed2])).

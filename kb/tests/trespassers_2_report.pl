@@ -17,6 +17,7 @@ zone(ndz1, no_driving).
 object(car_intruder, vehicle).
 object(car_loop, vehicle).
 vehicle_in_zone(car_intruder, ndz1).
+believed_vehicle_in_zone(car_intruder, ndz1, 350).
 segment(drone, s3, 300).
 clear(drone, s3).
 ?- choose_action(A, drone, find_trespassers(ndz1)).

@@ -17,6 +17,7 @@ serves(s3, ndz1).
 zone(ndz1, no_driving).
 object(car_intruder, vehicle).
 vehicle_in_zone(car_intruder, ndz1).
+believed_vehicle_in_zone(car_intruder, ndz1, 350).
 segment(drone, s3, 300).
 clear(drone, s3).
 segment(drone, s1, 350).

@@ -15,6 +15,7 @@ serves(s2, ndz1).
 zone(ndz1, no_driving).
 object(car_intruder, vehicle).
 vehicle_in_zone(car_intruder, ndz1).
+believed_vehicle_in_zone(car_intruder, ndz1, 350).
 segment(drone, pad, 630).
 clear(drone, pad).
 ?- choose_action(A, drone, find_trespassers(ndz1)).

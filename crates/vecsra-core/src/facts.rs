@@ -86,7 +86,10 @@ const DYNAMIC_PREDICATES: &[&str] = &[
     "now/1",
     "seen/2",
     "believed_at/3",
-    "believed/2",
+    "believed_on_roof/3",
+    "believed_on_bed/3",
+    "believed_person_within/4",
+    "believed_vehicle_in_zone/3",
     "surroundings_seen/2",
 ];
 

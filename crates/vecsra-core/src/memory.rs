@@ -37,9 +37,7 @@ use std::fmt::Write as _;
 use thiserror::Error;
 use vecsra_scasp::syntax::{Number, Term, read_term};
 
-use crate::env::{
-    Command, CommandResult, Id, Observation, Outcome, Relation, Target, Vec3,
-};
+use crate::env::{Command, CommandResult, Id, Observation, Outcome, Relation, Target, Vec3};
 use crate::facts::{atom, dm, quantize};
 
 /// What the knowledge base decided: a command for the drone, or that the mission is complete.
@@ -361,13 +359,18 @@ pub struct ObjectBelief {
     pub time_ds: i64,
 }
 
-/// A relation as last observed: `believed(Term, T)`.
+/// A relation as last observed: `believed_REL(Args..., T)`, e.g.
+/// `believed_on_roof(rock1, b1, 120)`. (Flat facts, not `believed(on_roof(..), T)`: a
+/// negated lookup of a compound with variables inside proves differently under the
+/// engine's two forall algorithms.)
 #[derive(Clone, Debug, PartialEq)]
 pub struct RelationBelief {
     /// The object the relation is about (the one whose sight revises it).
     pub subject: Id,
-    /// The relation's term text, e.g. `on_roof(rock1, b1)`.
-    pub term: String,
+    /// The belief's predicate, `name/arity` (the time is the last argument).
+    pub pred: &'static str,
+    /// The relation's arguments as term text, without the time.
+    pub args: Vec<String>,
     /// The ids it mentions.
     pub ids: Vec<Id>,
     /// When it was last observed, ds.
@@ -476,15 +479,17 @@ impl Memory {
         }
         b.relations.retain(|r| !seen.contains(&r.subject.as_str()));
         for r in &obs.relations {
-            let (subject, term, ids) = match r {
+            let (subject, pred, args, ids) = match r {
                 Relation::OnRoof { object, building } => (
                     object,
-                    format!("on_roof({}, {})", atom(object), atom(building)),
+                    "believed_on_roof/3",
+                    vec![atom(object), atom(building)],
                     vec![object.clone(), building.clone()],
                 ),
                 Relation::OnBed { object, bed } => (
                     object,
-                    format!("on_bed({}, {})", atom(object), atom(bed)),
+                    "believed_on_bed/3",
+                    vec![atom(object), atom(bed)],
                     vec![object.clone(), bed.clone()],
                 ),
                 Relation::PersonWithin {
@@ -493,17 +498,14 @@ impl Memory {
                     distance_m,
                 } => (
                     person,
-                    format!(
-                        "person_within({}, {}, {})",
-                        atom(bed),
-                        atom(person),
-                        dm(*distance_m)
-                    ),
+                    "believed_person_within/4",
+                    vec![atom(bed), atom(person), dm(*distance_m).to_string()],
                     vec![bed.clone(), person.clone()],
                 ),
                 Relation::VehicleInZone { vehicle, zone } => (
                     vehicle,
-                    format!("vehicle_in_zone({}, {})", atom(vehicle), atom(zone)),
+                    "believed_vehicle_in_zone/3",
+                    vec![atom(vehicle), atom(zone)],
                     vec![vehicle.clone(), zone.clone()],
                 ),
                 Relation::SurroundingsSeen { bed } => {
@@ -512,9 +514,11 @@ impl Memory {
                         None => b.surroundings.push((bed.clone(), now)),
                     }
                     // The whole area is in view: a person not seen now is not near it.
-                    let prefix = format!("person_within({}, ", atom(bed));
+                    let bed_atom = atom(bed);
                     b.relations.retain(|r| {
-                        !r.term.starts_with(&prefix) || seen.contains(&r.subject.as_str())
+                        r.pred != "believed_person_within/4"
+                            || r.args[0] != bed_atom
+                            || seen.contains(&r.subject.as_str())
                     });
                     continue;
                 }
@@ -522,7 +526,8 @@ impl Memory {
             };
             b.relations.push(RelationBelief {
                 subject: subject.clone(),
-                term,
+                pred,
+                args,
                 ids,
                 time_ds: now,
             });
@@ -564,7 +569,9 @@ impl Memory {
         self.actions
     }
 
-    /// Calls `f(pred, args, ids)` for every memory fact (predicates `visited/1`,
+    /// Calls `f(pred, args, ids)` for every memory fact (the beliefs `seen/2`,
+    /// `believed_at/3`, `believed_on_roof/3`, `believed_on_bed/3`, `believed_person_within/4`,
+    /// `believed_vehicle_in_zone/3`, `surroundings_seen/2`, and the predicates `visited/1`,
     /// `sprayed/1`, `photo/4`, `photo_at/3`, `picked/1`, `dropped/1`, `reported/1`,
     /// `failed/2`, `failed_leg/3`, `last_action/1`, `last_result/1`), arguments already
     /// written as term text.
@@ -633,11 +640,9 @@ impl Memory {
             );
         }
         for r in &self.beliefs.relations {
-            f(
-                "believed/2",
-                vec![r.term.clone(), r.time_ds.to_string()],
-                r.ids.clone(),
-            );
+            let mut args = r.args.clone();
+            args.push(r.time_ds.to_string());
+            f(r.pred, args, r.ids.clone());
         }
         for (bed, t) in &self.beliefs.surroundings {
             f(
@@ -688,6 +693,143 @@ mod tests {
         let mut o = crate::facts::tests::sample_obs(&["drone", "pkg", "w1"]);
         o.drone.at_waypoint = w.map(str::to_string);
         o
+    }
+
+    /// An observation at `t` seconds with the given seen objects and relations.
+    fn seeing(t: f64, seen: &[(&str, ObjectKind)], relations: Vec<Relation>) -> Observation {
+        let mut o = obs_at(None);
+        o.time_s = t;
+        o.objects = seen
+            .iter()
+            .map(|(id, kind)| ObjectObs {
+                id: id.to_string(),
+                kind: *kind,
+                position: Vec3::new(4.0, 5.0, 0.9),
+                half_extents: Vec3::new(0.3, 0.3, 0.9),
+                top_z: 1.8,
+                velocity: Vec3::default(),
+                distance_m: 20.0,
+                held: false,
+                seen: true,
+            })
+            .collect();
+        o.relations = relations;
+        o
+    }
+
+    fn belief_facts(m: &Memory) -> Vec<String> {
+        let mut out = Vec::new();
+        m.emit_into(&mut |pred, args, _| {
+            if matches!(
+                pred,
+                "seen/2"
+                    | "believed_at/3"
+                    | "believed_on_roof/3"
+                    | "believed_person_within/4"
+                    | "surroundings_seen/2"
+            ) {
+                out.push(format!(
+                    "{}({})",
+                    &pred[..pred.find('/').unwrap()],
+                    args.join(", ")
+                ));
+            }
+        });
+        out
+    }
+
+    #[test]
+    fn beliefs_keep_what_was_seen_until_it_is_seen_otherwise() {
+        let mut m = Memory::new();
+        let rock = ("rock", ObjectKind::Debris);
+        let ann = ("ann", ObjectKind::Person);
+        m.observe(&seeing(
+            1.0,
+            &[rock, ann],
+            vec![
+                Relation::OnRoof {
+                    object: "rock".into(),
+                    building: "b1".into(),
+                },
+                Relation::PersonWithin {
+                    bed: "bed1".into(),
+                    person: "ann".into(),
+                    distance_m: 2.04,
+                },
+            ],
+        ));
+        let first = belief_facts(&m);
+        assert_eq!(
+            first,
+            [
+                "seen(rock, 10)",
+                "believed_at(rock, point(40, 50, 9), 10)",
+                "seen(ann, 10)",
+                "believed_at(ann, point(40, 50, 9), 10)",
+                "believed_on_roof(rock, b1, 10)",
+                "believed_person_within(bed1, ann, 20, 10)",
+            ]
+        );
+        // Out of view: nothing is believed gone, and the times stay those of the last sight.
+        m.observe(&seeing(5.0, &[], vec![]));
+        assert_eq!(belief_facts(&m), first);
+        // Bed1's surroundings in full view without ann: she is no longer believed near it.
+        m.observe(&seeing(
+            8.0,
+            &[],
+            vec![Relation::SurroundingsSeen { bed: "bed1".into() }],
+        ));
+        let f = belief_facts(&m);
+        assert!(!f.iter().any(|x| x.contains("person_within")), "{f:?}");
+        assert!(
+            f.contains(&"surroundings_seen(bed1, 80)".to_string()),
+            "{f:?}"
+        );
+        assert!(f.contains(&"believed_on_roof(rock, b1, 10)".to_string()));
+        // The rock seen again, no longer on the roof: the relation goes, the sight is new.
+        m.observe(&seeing(9.5, &[rock], vec![]));
+        let f = belief_facts(&m);
+        assert!(!f.iter().any(|x| x.contains("on_roof")), "{f:?}");
+        assert!(f.contains(&"seen(rock, 95)".to_string()), "{f:?}");
+        // Seen in full view with a person there: the person stays believed near.
+        m.observe(&seeing(
+            12.0,
+            &[ann],
+            vec![
+                Relation::SurroundingsSeen { bed: "bed1".into() },
+                Relation::PersonWithin {
+                    bed: "bed1".into(),
+                    person: "ann".into(),
+                    distance_m: 1.0,
+                },
+            ],
+        ));
+        let f = belief_facts(&m);
+        assert!(
+            f.contains(&"believed_person_within(bed1, ann, 10, 120)".to_string()),
+            "{f:?}"
+        );
+        assert!(
+            f.contains(&"surroundings_seen(bed1, 120)".to_string()),
+            "{f:?}"
+        );
+    }
+
+    #[test]
+    fn objects_seen_before_stay_known_and_now_is_emitted() {
+        let mut m = Memory::new();
+        m.observe(&seeing(2.0, &[("van", ObjectKind::Vehicle)], vec![]));
+        let later = seeing(7.0, &[], vec![]);
+        m.observe(&later);
+        let facts = emit_facts(&later, &m, &crate::facts::tests::sample_mission());
+        let text = facts.to_program_text();
+        assert!(text.contains("object(van, vehicle)."), "{text}");
+        assert!(
+            !text.contains("position(van,"),
+            "no live position out of view: {text}"
+        );
+        assert!(text.contains("now(70)."), "{text}");
+        assert!(text.contains("seen(van, 20)."), "{text}");
     }
 
     fn done() -> Outcome {

@@ -46,12 +46,17 @@ fn observation_lists_everything_the_kb_needs() {
     assert_eq!(kinds(ObjectKind::Unknown), 1);
     // People and vehicles are not mission input: listed only while the sensor sees them.
     let range = s.mission().params["sensor_range_m"];
-    for o in obs.objects.iter().filter(|o| {
-        matches!(o.kind, ObjectKind::Person | ObjectKind::Vehicle)
-    }) {
+    for o in obs
+        .objects
+        .iter()
+        .filter(|o| matches!(o.kind, ObjectKind::Person | ObjectKind::Vehicle))
+    {
         assert!(o.seen && o.distance_m <= range, "{o:?}");
     }
-    assert!(obs.object("car_loop").is_none(), "about 100 m away, beyond the range");
+    assert!(
+        obs.object("car_loop").is_none(),
+        "about 100 m away, beyond the range"
+    );
     assert!(kinds(ObjectKind::Ground) == 0 && kinds(ObjectKind::Road) == 0);
     let b1 = obs.object("b1").unwrap();
     assert!((b1.top_z - 12.0).abs() < 1e-3);

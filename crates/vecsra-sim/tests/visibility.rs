@@ -180,9 +180,17 @@ fn range_and_occlusion_hide_objects_and_relations() {
     let mut s = world("occlusion", "sensor_range_m = 80.0");
     let obs = s.observe();
     // In the open, within range: seen, with its relation.
-    assert!(person_within(&obs, "bed_open", "p_open"), "{:?}", obs.relations);
+    assert!(
+        person_within(&obs, "bed_open", "p_open"),
+        "{:?}",
+        obs.relations
+    );
     assert!(obs.object("p_open").unwrap().seen);
-    assert!(vehicle_in(&obs, "car_open", "ndz_open"), "{:?}", obs.relations);
+    assert!(
+        vehicle_in(&obs, "car_open", "ndz_open"),
+        "{:?}",
+        obs.relations
+    );
     // Behind the wall.
     unseen(&obs, "p_hidden");
     unseen(&obs, "car_hidden");
