@@ -132,11 +132,12 @@ fn a_search_of_an_empty_lot_concludes_that_no_trespasser_was_seen() {
     // Only after both search points were visited.
     let r = index_of(&a, "report(no_trespasser_seen(lot))");
     assert!(r > index_of(&a, "move_to(lot_n)") && r > index_of(&a, "move_to(lot_s)"));
-    assert!(
-        !programs
-            .iter()
-            .any(|p| p.contains("believed_vehicle_in_zone("))
-    );
+    // No vehicle was ever believed inside the lot (the van in the yard may be seen from
+    // the lot's north point; it is in the yard, not the lot).
+    assert!(!programs.iter().any(|p| {
+        p.lines()
+            .any(|l| l.starts_with("believed_vehicle_in_zone(") && l.contains(", lot, "))
+    }));
 }
 
 #[test]
