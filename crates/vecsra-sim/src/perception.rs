@@ -343,7 +343,7 @@ impl Sim {
                 ko,
                 ObjectKind::Debris | ObjectKind::Package | ObjectKind::Unknown
             ) || Some(o) == held
-                || !seen[o]
+                || !seen.get(o).copied().unwrap_or(false)
             {
                 continue;
             }

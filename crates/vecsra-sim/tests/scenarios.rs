@@ -175,7 +175,7 @@ fn mission_overrides_apply() {
 /// its place, before a world is built.
 #[test]
 fn bad_numbers_are_refused_at_their_place() {
-    let cases: [(&str, &str, &str, &str); 8] = [
+    let cases: [(&str, &str, &str, &str); 11] = [
         (
             "[params]\nmax_speed_v = 0\n",
             "params.max_speed_v",
@@ -217,6 +217,24 @@ fn bad_numbers_are_refused_at_their_place() {
             "params.camera_range_m",
             "must be a finite number, found inf",
             "inf",
+        ),
+        (
+            "[params]\nsensor_hfov_deg = 400.0\n",
+            "params.sensor_hfov_deg",
+            "between 1 and 360 degrees, found 400.0",
+            "400.0",
+        ),
+        (
+            "[params]\nsensor_pitch_deg = -95\n",
+            "params.sensor_pitch_deg",
+            "found -95",
+            "-95",
+        ),
+        (
+            "[params]\nsensor_range_m = 0.5\n",
+            "params.sensor_range_m",
+            "found 0.5",
+            "0.5",
         ),
         (
             "[[set]]\nid = \"package1\"\npos = [nan, 5.0]\n",
