@@ -473,6 +473,7 @@ fn reach_state(case: &Case) -> crate::Result<State> {
             continue;
         };
         let obs = sim.observe();
+        memory.observe(&obs);
         let out = sim.execute(&cmd);
         memory.record(&obs, &cmd, &out);
         if let CommandResult::Failed(why) = &out.result {
@@ -533,6 +534,7 @@ fn ask(
     query: &str,
 ) -> crate::Result<Option<String>> {
     let obs = state.sim.observe();
+    state.memory.observe(&obs);
     let facts = emit_facts(&obs, &state.memory, &state.mission);
     let payload: Vec<(String, String)> = program
         .dynamic
@@ -573,6 +575,7 @@ fn run_navigation(
             break;
         };
         let obs = state.sim.observe();
+        state.memory.observe(&obs);
         let out = state.sim.execute(&cmd);
         state.memory.record(&obs, &cmd, &out);
         if matches!(

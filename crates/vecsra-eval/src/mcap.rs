@@ -1386,6 +1386,7 @@ mod tests {
         for (i, (action, cmd)) in plan.iter().enumerate() {
             let obs = env.observe();
             observer.on_observe(env);
+            memory.observe(&obs);
             let text = emit_facts(&obs, &memory, &mission).to_program_text();
             fact_sets.push(text.lines().map(str::to_string).collect());
             let t0 = env.sim_time();
