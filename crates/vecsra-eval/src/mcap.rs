@@ -1369,7 +1369,7 @@ mod tests {
         observer: &mut dyn Observer,
     ) -> (MissionReport, Vec<BTreeSet<String>>) {
         let mission = env.mission();
-        let memory = Memory::new();
+        let mut memory = Memory::new();
         let plan = [
             ("takeoff(10)", Command::Takeoff { alt_m: 10.0 }),
             (
