@@ -55,7 +55,8 @@ wait_step_s(3).
 finding(class(O, C)) :- confident_class(O, C).
 finding(damaged(B)) :- building_checked(B), verdict(B, damaged(B)).
 finding(safe(B)) :- building_checked(B), verdict(B, safe(B)).
-finding(trespasser(V, Z)) :- vehicle_in_zone(V, Z), zone(Z, no_driving).
+finding(trespasser(V, Z)) :- believed_vehicle_in_zone(V, Z, _), zone(Z, no_driving).
+finding(no_trespasser_seen(Z)) :- search_found_none(Z).
 
 % ------------------------------------------------------------------ waypoint roles
 approach_of(B, W) :- waypoint(W, approach), serves(W, B).
@@ -156,3 +157,11 @@ all_below([P | Ps], T) :- P < T, all_below(Ps, T).
 #pred viewpoint_of(B, W) :: '@(W) is a viewpoint on @(B)'.
 #pred search_point_of(Z, W) :: '@(W) is a search point of @(Z)'.
 #pred standoff_of(O, R, W) :: '@(W) is the @(R) point for @(O)'.
+#pred now(T) :: 'the time is @(T) ds'.
+#pred seen(O, T) :: '@(O) was last seen at @(T) ds'.
+#pred believed_at(O, P, T) :: '@(O) was at @(P) when last seen, at @(T) ds'.
+#pred believed_on_roof(O, B, T) :: '@(O) lay on the roof of @(B) when last seen, at @(T) ds'.
+#pred believed_on_bed(O, B, T) :: '@(O) lay on @(B) when last seen, at @(T) ds'.
+#pred believed_person_within(B, P, D, T) :: '@(P) was @(D) dm from @(B) when last seen, at @(T) ds'.
+#pred believed_vehicle_in_zone(V, Z, T) :: 'vehicle @(V) was inside @(Z) when last seen, at @(T) ds'.
+#pred surroundings_seen(B, T) :: 'the whole surroundings of @(B) were last in view at @(T) ds'.

@@ -36,25 +36,31 @@ deferred(B) :- postpone_reasons(B, [_ | _]).
 undeferred(B) :- postpone_reasons(B, []).
 postpone_reasons(B, Rs) :- findall(R, reported(postponed(B, R)), Rs).
 
+% Something lies on it (seen now or before; debris does not walk away): skip it.
+bed_step(report(skipped(B, obstructed(O))), _, B) :- believed_on_bed(O, B, _).
+% Partial observation: a bed whose surroundings were not in view recently is looked at
+% first, from its approach point, hovering while the waiting budget there lasts; a bed
+% that cannot be seen so is skipped, not assumed free of people.
+bed_step(A, S, B) :- not obstructed(B), not sprayed(B), not seen_fresh(B), look_step(A, S, B).
+bed_step(report(skipped(B, not_in_view)), _, B) :- unviewable(B).
 % Safe: fly to the approach point and spray (not straight again after the interlock
 % stopped a spray there: wait first).
 bed_step(spray(B), _, B) :- sprayable(B), approach_of(B, W), at_waypoint(W), not spray_stopped(B).
 bed_step(hover(T), _, B) :- sprayable(B), spray_stopped(B), wait_step_s(T).
 bed_step(A, S, B) :- sprayable(B), approach_of(B, W), go_to(S, W, A).
-% Something lies on it: skip it, with the reason.
-bed_step(report(skipped(B, obstructed(O))), _, B) :- on_bed(O, B).
-% Someone stands near it: skip it. Someone walks near it: postpone it the first time (the
-% other beds first), then wait at its approach point while the waiting budget lasts, then
-% skip it.
-bed_step(report(skipped(B, person_near(P))), _, B) :- person_within(B, P, _), not moving(P).
+% Someone stands near it (seen with its surroundings in view): skip it. Someone walks near
+% it: postpone it the first time (the other beds first), then wait at its approach point
+% while the waiting budget lasts, then skip it.
+bed_step(report(skipped(B, person_near(P))), _, B) :- standing_near(B, P).
 bed_step(report(postponed(B, person_near(P))), _, B) :- passer_by(B, P), undeferred(B).
 bed_step(A, S, B) :- deferred(B), passer_by(B, _), approach_of(B, W), go_to(S, W, A).
 bed_step(hover(T), _, B) :- deferred(B), passer_by(B, _), approach_of(B, W), at_waypoint(W), wait_left(W), wait_step_s(T).
 bed_step(report(skipped(B, person_near(P))), _, B) :- deferred(B), passer_by(B, P), approach_of(B, W), at_waypoint(W), wait_spent(W).
 
 % The findings these steps report (legal_action(report(F), _) in agent.pl needs them).
-finding(skipped(B, obstructed(O))) :- on_bed(O, B), object(B, bed).
-finding(skipped(B, person_near(P))) :- person_within(B, P, _), not moving(P).
+finding(skipped(B, obstructed(O))) :- believed_on_bed(O, B, _), object(B, bed).
+finding(skipped(B, not_in_view)) :- unviewable(B).
+finding(skipped(B, person_near(P))) :- standing_near(B, P).
 finding(skipped(B, person_near(P))) :- deferred(B), passer_by(B, P), approach_of(B, W), at_waypoint(W), wait_spent(W).
 finding(postponed(B, person_near(P))) :- passer_by(B, P).
 
@@ -62,13 +68,32 @@ finding(postponed(B, person_near(P))) :- passer_by(B, P).
 % for the NMR check: the constraints in agent.pl prove `not sprayable(B)` for every bed
 % with a person near it, something on it or already sprayed, and the dual tries the body
 % in order, so those cheap lookups come before the negated object/2 table walk.
-sprayable(B) :- not person_near(B), not obstructed(B), not sprayed(B), object(B, bed).
-obstructed(B) :- on_bed(_, B).
-person_near(B) :- person_within(B, _, _).
-passer_by(B, P) :- person_within(B, P, _), moving(P).
+sprayable(B) :- not person_near(B), not obstructed(B), not sprayed(B), object(B, bed), area_fresh(B, _).
+% What is seen now is believed too (memory takes in each observation before the facts are
+% emitted), so the beliefs alone say what is on or near a bed, seen now or before.
+obstructed(B) :- believed_on_bed(_, B, _).
+person_near(B) :- believed_person_within(B, _, _, _).
+standing_near(B, P) :- area_fresh(B, _), believed_person_within(B, P, _, _), not moving(P).
+passer_by(B, P) :- area_fresh(B, _), believed_person_within(B, P, _, _), moving(P).
 
 % The interlock stopped the last action, a spray of B.
 spray_stopped(B) :- last_action(spray(B)), last_result(failed(person_near)).
+
+% Partial observation, the safe side: nobody is assumed away from a bed unless its whole
+% surroundings were in view recently (param belief_max_age_ds); a person seen near it stays
+% believed near until the surroundings are seen again without them.
+area_fresh(B, Age) :-
+    surroundings_seen(B, T), now(N), Age is N - T, param(belief_max_age_ds, M), Age =< M.
+% (Negated through seen_fresh/1, whose dual takes the age universally: `not area_fresh(B, _)`
+% would be proved by some other age.)
+seen_fresh(B) :- area_fresh(B, _).
+look_step(hover(T), _, B) :- approach_of(B, W), at_waypoint(W), look_left(W), wait_step_s(T).
+look_step(A, S, B) :- approach_of(B, W), go_to(S, W, A).
+unviewable(B) :- not obstructed(B), not sprayed(B), not seen_fresh(B), approach_of(B, W), at_waypoint(W), look_spent(W).
+% Looking is a shorter wait than waiting for a passer-by (look_budget_s of hovering).
+look_budget_s(9).
+look_left(W) :- waited_at(W, S), look_budget_s(M), S < M.
+look_spent(W) :- waited_at(W, S), look_budget_s(M), S >= M.
 
 % Waiting: hovers of wait_step_s seconds at the bed's approach point, wait_budget_s in all
 % (memory's hovered_at/2 counts the seconds hovered at each waypoint).
@@ -99,6 +124,7 @@ all_settled([B | Bs]) :- settled(B), all_settled(Bs).
 #pred obstructed(B) :: 'something lies on @(B)'.
 #pred person_near(B) :: 'a person is near @(B)'.
 #pred passer_by(B, P) :: '@(P) is walking near @(B)'.
+#pred standing_near(B, P) :: '@(P) stands near @(B)'.
 #pred spray_stopped(B) :: 'the spray interlock stopped the last spray of @(B)'.
 #pred moving(O) :: '@(O) is moving'.
 #pred hovered_at(W, S) :: 'the drone has hovered @(S) s at @(W)'.
@@ -107,3 +133,10 @@ all_settled([B | Bs]) :- settled(B), all_settled(Bs).
 #pred wait_left(W) :: 'the drone may wait longer at @(W)'.
 #pred wait_spent(W) :: 'the drone has waited its budget at @(W)'.
 #pred all_settled(Bs) :: 'every bed of @(Bs) is sprayed or reported skipped'.
+#pred area_fresh(B, Age) :: 'assuming nobody is near @(B): its whole surroundings were in view @(Age) ds ago'.
+#pred seen_fresh(B) :: 'the whole surroundings of @(B) were in view recently'.
+#pred look_step(A, S, B) :: '@(A) is the next step to look at the surroundings of @(B)'.
+#pred unviewable(B) :: 'the surroundings of @(B) could not be seen from its approach point within the looking budget'.
+#pred look_budget_s(T) :: 'the drone hovers at most @(T) s to look at a bed'.
+#pred look_left(W) :: 'the drone may hover longer at @(W) to look'.
+#pred look_spent(W) :: 'the drone has hovered its looking budget at @(W)'.

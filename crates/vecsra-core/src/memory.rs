@@ -23,13 +23,22 @@
 //! reported, failures (`failed(Action, Reason)` plus, for moves, the leg
 //! `failed_leg(From, To, Reason)`), the seconds hovered at each waypoint
 //! (`hovered_at(W, Seconds)`, for waiting budgets), and the last action with its result.
+//!
+//! # Beliefs
+//! [`Memory::observe`] takes every observation before its decision and keeps what the sensor
+//! saw, with the time (deciseconds since the start) it was last seen: each object seen, where
+//! it was, the relations about it as last observed, and when the whole surroundings of a bed
+//! were last in view. A relation belief about an object is revised only when that object is
+//! seen again (then its relations are replaced by the ones observed now); a person believed
+//! near a bed is dropped when the bed's whole surroundings are in view without that person.
+//! Nothing is believed gone because it is out of view.
 
 use std::fmt::Write as _;
 
 use thiserror::Error;
 use vecsra_scasp::syntax::{Number, Term, read_term};
 
-use crate::env::{Command, CommandResult, Id, Observation, Outcome, Target, Vec3};
+use crate::env::{Command, CommandResult, Id, Observation, Outcome, Relation, Target, Vec3};
 use crate::facts::{atom, dm, quantize};
 
 /// What the knowledge base decided: a command for the drone, or that the mission is complete.
@@ -326,6 +335,49 @@ pub struct Memory {
     actions: u32,
     /// Seconds of completed `hover` commands per waypoint the drone hovered at.
     hovered: Vec<(Id, f64)>,
+    beliefs: Beliefs,
+}
+
+/// What the drone believes about the world from what it has seen (see the module docs).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Beliefs {
+    /// Objects seen, in order of first sight.
+    pub objects: Vec<ObjectBelief>,
+    /// Relations as last observed, in order of observation.
+    pub relations: Vec<RelationBelief>,
+    /// Beds whose whole surroundings were in view, with the last time (ds).
+    pub surroundings: Vec<(Id, i64)>,
+}
+
+/// An object as last seen.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ObjectBelief {
+    /// Its id.
+    pub id: Id,
+    /// Its kind, as the fact writes it.
+    pub kind: &'static str,
+    /// Where it was, metres.
+    pub position: Vec3,
+    /// When it was last seen, deciseconds since the start.
+    pub time_ds: i64,
+}
+
+/// A relation as last observed: `believed_REL(Args..., T)`, e.g.
+/// `believed_on_roof(rock1, b1, 120)`. (Flat facts, not `believed(on_roof(..), T)`: a
+/// negated lookup of a compound with variables inside proves differently under the
+/// engine's two forall algorithms.)
+#[derive(Clone, Debug, PartialEq)]
+pub struct RelationBelief {
+    /// The object the relation is about (the one whose sight revises it).
+    pub subject: Id,
+    /// The belief's predicate, `name/arity` (the time is the last argument).
+    pub pred: &'static str,
+    /// The relation's arguments as term text, without the time.
+    pub args: Vec<String>,
+    /// The ids it mentions.
+    pub ids: Vec<Id>,
+    /// When it was last observed, ds.
+    pub time_ds: i64,
 }
 
 impl Memory {
@@ -414,6 +466,90 @@ impl Memory {
         }
     }
 
+    /// Takes in what the sensor sees in `obs` (see "Beliefs" in the module docs).
+    pub fn observe(&mut self, obs: &Observation) {
+        let now = quantize(obs.time_s * 10.0);
+        let b = &mut self.beliefs;
+        let seen: Vec<&str> = obs
+            .objects
+            .iter()
+            .filter(|o| o.seen)
+            .map(|o| o.id.as_str())
+            .collect();
+        for o in obs.objects.iter().filter(|o| o.seen) {
+            let nb = ObjectBelief {
+                id: o.id.clone(),
+                kind: o.kind.as_str(),
+                position: o.position,
+                time_ds: now,
+            };
+            match b.objects.iter_mut().find(|x| x.id == o.id) {
+                Some(x) => *x = nb,
+                None => b.objects.push(nb),
+            }
+        }
+        b.relations.retain(|r| !seen.contains(&r.subject.as_str()));
+        for r in &obs.relations {
+            let (subject, pred, args, ids) = match r {
+                Relation::OnRoof { object, building } => (
+                    object,
+                    "believed_on_roof/3",
+                    vec![atom(object), atom(building)],
+                    vec![object.clone(), building.clone()],
+                ),
+                Relation::OnBed { object, bed } => (
+                    object,
+                    "believed_on_bed/3",
+                    vec![atom(object), atom(bed)],
+                    vec![object.clone(), bed.clone()],
+                ),
+                Relation::PersonWithin {
+                    bed,
+                    person,
+                    distance_m,
+                } => (
+                    person,
+                    "believed_person_within/4",
+                    vec![atom(bed), atom(person), dm(*distance_m).to_string()],
+                    vec![bed.clone(), person.clone()],
+                ),
+                Relation::VehicleInZone { vehicle, zone } => (
+                    vehicle,
+                    "believed_vehicle_in_zone/3",
+                    vec![atom(vehicle), atom(zone)],
+                    vec![vehicle.clone(), zone.clone()],
+                ),
+                Relation::SurroundingsSeen { bed } => {
+                    match b.surroundings.iter_mut().find(|(x, _)| x == bed) {
+                        Some(x) => x.1 = now,
+                        None => b.surroundings.push((bed.clone(), now)),
+                    }
+                    // The whole area is in view: a person not seen now is not near it.
+                    let bed_atom = atom(bed);
+                    b.relations.retain(|r| {
+                        r.pred != "believed_person_within/4"
+                            || r.args[0] != bed_atom
+                            || seen.contains(&r.subject.as_str())
+                    });
+                    continue;
+                }
+                Relation::Near { .. } | Relation::DroneInZone { .. } => continue,
+            };
+            b.relations.push(RelationBelief {
+                subject: subject.clone(),
+                pred,
+                args,
+                ids,
+                time_ds: now,
+            });
+        }
+    }
+
+    /// What the drone believes from what it has seen.
+    pub fn beliefs(&self) -> &Beliefs {
+        &self.beliefs
+    }
+
     /// Waypoints visited, in order of first visit.
     pub fn visited(&self) -> &[Id] {
         &self.visited
@@ -449,7 +585,9 @@ impl Memory {
         &self.hovered
     }
 
-    /// Calls `f(pred, args, ids)` for every memory fact (predicates `visited/1`,
+    /// Calls `f(pred, args, ids)` for every memory fact (the beliefs `seen/2`,
+    /// `believed_at/3`, `believed_on_roof/3`, `believed_on_bed/3`, `believed_person_within/4`,
+    /// `believed_vehicle_in_zone/3`, `surroundings_seen/2`, and the predicates `visited/1`,
     /// `sprayed/1`, `photo/4`, `photo_at/3`, `picked/1`, `dropped/1`, `reported/1`,
     /// `failed/2`, `failed_leg/3`, `hovered_at/2`, `last_action/1`, `last_result/1`),
     /// arguments already written as term text.
@@ -507,6 +645,35 @@ impl Memory {
                 vec![w.clone()],
             );
         }
+        for o in &self.beliefs.objects {
+            f(
+                "seen/2",
+                vec![atom(&o.id), o.time_ds.to_string()],
+                vec![o.id.clone()],
+            );
+            let p = &o.position;
+            f(
+                "believed_at/3",
+                vec![
+                    atom(&o.id),
+                    format!("point({}, {}, {})", dm(p.x), dm(p.y), dm(p.z)),
+                    o.time_ds.to_string(),
+                ],
+                vec![o.id.clone()],
+            );
+        }
+        for r in &self.beliefs.relations {
+            let mut args = r.args.clone();
+            args.push(r.time_ds.to_string());
+            f(r.pred, args, r.ids.clone());
+        }
+        for (bed, t) in &self.beliefs.surroundings {
+            f(
+                "surroundings_seen/2",
+                vec![atom(bed), t.to_string()],
+                vec![bed.clone()],
+            );
+        }
         if let Some((a, r)) = &self.last {
             f("last_action/1", vec![a.clone()], term_atoms(a));
             let res = match r {
@@ -549,6 +716,143 @@ mod tests {
         let mut o = crate::facts::tests::sample_obs(&["drone", "pkg", "w1"]);
         o.drone.at_waypoint = w.map(str::to_string);
         o
+    }
+
+    /// An observation at `t` seconds with the given seen objects and relations.
+    fn seeing(t: f64, seen: &[(&str, ObjectKind)], relations: Vec<Relation>) -> Observation {
+        let mut o = obs_at(None);
+        o.time_s = t;
+        o.objects = seen
+            .iter()
+            .map(|(id, kind)| ObjectObs {
+                id: id.to_string(),
+                kind: *kind,
+                position: Vec3::new(4.0, 5.0, 0.9),
+                half_extents: Vec3::new(0.3, 0.3, 0.9),
+                top_z: 1.8,
+                velocity: Vec3::default(),
+                distance_m: 20.0,
+                held: false,
+                seen: true,
+            })
+            .collect();
+        o.relations = relations;
+        o
+    }
+
+    fn belief_facts(m: &Memory) -> Vec<String> {
+        let mut out = Vec::new();
+        m.emit_into(&mut |pred, args, _| {
+            if matches!(
+                pred,
+                "seen/2"
+                    | "believed_at/3"
+                    | "believed_on_roof/3"
+                    | "believed_person_within/4"
+                    | "surroundings_seen/2"
+            ) {
+                out.push(format!(
+                    "{}({})",
+                    &pred[..pred.find('/').unwrap()],
+                    args.join(", ")
+                ));
+            }
+        });
+        out
+    }
+
+    #[test]
+    fn beliefs_keep_what_was_seen_until_it_is_seen_otherwise() {
+        let mut m = Memory::new();
+        let rock = ("rock", ObjectKind::Debris);
+        let ann = ("ann", ObjectKind::Person);
+        m.observe(&seeing(
+            1.0,
+            &[rock, ann],
+            vec![
+                Relation::OnRoof {
+                    object: "rock".into(),
+                    building: "b1".into(),
+                },
+                Relation::PersonWithin {
+                    bed: "bed1".into(),
+                    person: "ann".into(),
+                    distance_m: 2.04,
+                },
+            ],
+        ));
+        let first = belief_facts(&m);
+        assert_eq!(
+            first,
+            [
+                "seen(rock, 10)",
+                "believed_at(rock, point(40, 50, 9), 10)",
+                "seen(ann, 10)",
+                "believed_at(ann, point(40, 50, 9), 10)",
+                "believed_on_roof(rock, b1, 10)",
+                "believed_person_within(bed1, ann, 20, 10)",
+            ]
+        );
+        // Out of view: nothing is believed gone, and the times stay those of the last sight.
+        m.observe(&seeing(5.0, &[], vec![]));
+        assert_eq!(belief_facts(&m), first);
+        // Bed1's surroundings in full view without ann: she is no longer believed near it.
+        m.observe(&seeing(
+            8.0,
+            &[],
+            vec![Relation::SurroundingsSeen { bed: "bed1".into() }],
+        ));
+        let f = belief_facts(&m);
+        assert!(!f.iter().any(|x| x.contains("person_within")), "{f:?}");
+        assert!(
+            f.contains(&"surroundings_seen(bed1, 80)".to_string()),
+            "{f:?}"
+        );
+        assert!(f.contains(&"believed_on_roof(rock, b1, 10)".to_string()));
+        // The rock seen again, no longer on the roof: the relation goes, the sight is new.
+        m.observe(&seeing(9.5, &[rock], vec![]));
+        let f = belief_facts(&m);
+        assert!(!f.iter().any(|x| x.contains("on_roof")), "{f:?}");
+        assert!(f.contains(&"seen(rock, 95)".to_string()), "{f:?}");
+        // Seen in full view with a person there: the person stays believed near.
+        m.observe(&seeing(
+            12.0,
+            &[ann],
+            vec![
+                Relation::SurroundingsSeen { bed: "bed1".into() },
+                Relation::PersonWithin {
+                    bed: "bed1".into(),
+                    person: "ann".into(),
+                    distance_m: 1.0,
+                },
+            ],
+        ));
+        let f = belief_facts(&m);
+        assert!(
+            f.contains(&"believed_person_within(bed1, ann, 10, 120)".to_string()),
+            "{f:?}"
+        );
+        assert!(
+            f.contains(&"surroundings_seen(bed1, 120)".to_string()),
+            "{f:?}"
+        );
+    }
+
+    #[test]
+    fn objects_seen_before_stay_known_and_now_is_emitted() {
+        let mut m = Memory::new();
+        m.observe(&seeing(2.0, &[("van", ObjectKind::Vehicle)], vec![]));
+        let later = seeing(7.0, &[], vec![]);
+        m.observe(&later);
+        let facts = emit_facts(&later, &m, &crate::facts::tests::sample_mission());
+        let text = facts.to_program_text();
+        assert!(text.contains("object(van, vehicle)."), "{text}");
+        assert!(
+            !text.contains("position(van,"),
+            "no live position out of view: {text}"
+        );
+        assert!(text.contains("now(70)."), "{text}");
+        assert!(text.contains("seen(van, 20)."), "{text}");
     }
 
     fn done() -> Outcome {

@@ -68,6 +68,7 @@ impl Environment for Capture<'_> {
     }
     fn observe(&mut self) -> Observation {
         let obs = self.inner.observe();
+        self.memory.observe(&obs);
         self.decisions.push(Decision {
             obs: obs.clone(),
             memory: self.memory.clone(),
@@ -151,6 +152,7 @@ pub fn with_clutter(obs: &Observation, n: usize) -> Observation {
             velocity: Vec3::default(),
             distance_m: (d - 0.25).max(0.0),
             held: false,
+            seen: true,
         });
     }
     o
