@@ -1,6 +1,6 @@
-% Spraying: bed1 is sprayed; bed2 has a rock on it: the drone reports it skipped, with the
-% reason, before anything else.
-% expect: report(skipped(bed2, obstructed(rock_bed)))
+% Spraying: the interlock stopped the spray of bed1 for a walker about to come near, who
+% is not within the radius (yet): the drone does not spray again at once, it waits.
+% expect: hover(3)
 drone(drone).
 airborne.
 hands_free.
@@ -22,5 +22,15 @@ object(walker, person).
 on_bed(rock_bed, bed2).
 person_within(bed3, gardener, 25).
 at_waypoint(bed1_ap).
-sprayed(bed1).
+moving(walker).
+failed(spray(bed1), person_near).
+last_action(spray(bed1)).
+last_result(failed(person_near)).
+believed_on_bed(rock_bed, bed2, 200).
+believed_person_within(bed3, gardener, 25, 200).
+now(200).
+param(belief_max_age_ds, 300).
+surroundings_seen(bed1, 200).
+surroundings_seen(bed2, 200).
+surroundings_seen(bed3, 200).
 ?- choose_action(A, drone, spray_beds([bed1, bed2, bed3])).

@@ -1,6 +1,6 @@
-% Spraying: bed1 was postponed for the walker, the other beds are reported skipped, the
-% drone is back at bed1's approach point and the walker is still passing: it waits.
-% expect: hover(3)
+% Spraying: bed1 was postponed for a walker who has gone; bed2 and bed3 are reported
+% skipped and the drone is at bed3's approach point: it comes back to bed1.
+% expect: move_to(bed1_ap)
 drone(drone).
 airborne.
 hands_free.
@@ -21,11 +21,19 @@ object(gardener, person).
 object(walker, person).
 on_bed(rock_bed, bed2).
 person_within(bed3, gardener, 25).
-at_waypoint(bed1_ap).
+at_waypoint(bed3_ap).
 reported(postponed(bed1, person_near(walker))).
 reported(skipped(bed2, obstructed(rock_bed))).
 reported(skipped(bed3, person_near(gardener))).
-person_within(bed1, walker, 30).
-moving(walker).
-hovered_at(bed1_ap, 6).
+segment(drone, bed1_ap, 200).
+clear(drone, bed1_ap).
+last_action(report(skipped(bed3, person_near(gardener)))).
+last_result(done).
+believed_on_bed(rock_bed, bed2, 200).
+believed_person_within(bed3, gardener, 25, 200).
+now(200).
+param(belief_max_age_ds, 300).
+surroundings_seen(bed1, 200).
+surroundings_seen(bed2, 200).
+surroundings_seen(bed3, 200).
 ?- choose_action(A, drone, spray_beds([bed1, bed2, bed3])).

@@ -28,4 +28,12 @@ reported(skipped(bed3, person_near(gardener))).
 person_within(bed1, walker, 30).
 moving(walker).
 hovered_at(bed1_ap, 60).
+believed_on_bed(rock_bed, bed2, 200).
+believed_person_within(bed3, gardener, 25, 200).
+believed_person_within(bed1, walker, 30, 200).
+now(200).
+param(belief_max_age_ds, 300).
+surroundings_seen(bed1, 200).
+surroundings_seen(bed2, 200).
+surroundings_seen(bed3, 200).
 ?- choose_action(A, drone, spray_beds([bed1, bed2, bed3])).
