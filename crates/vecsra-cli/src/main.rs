@@ -249,6 +249,7 @@ fn trace_of(r: &DecisionRecord) -> TraceOut {
             }),
         ),
         DecisionOutcome::Done => ("mission_complete".into(), None),
+        DecisionOutcome::Infeasible { .. } => ("infeasible".into(), None),
         DecisionOutcome::NoLegalPlan { .. } => ("no_legal_plan".into(), None),
         DecisionOutcome::EngineFailure { .. } => ("engine_failure".into(), None),
         DecisionOutcome::Aborted { .. } => ("aborted".into(), None),
@@ -283,6 +284,7 @@ struct MismatchOut {
 fn end_tag(e: &EndReason) -> &'static str {
     match e {
         EndReason::Complete => "complete",
+        EndReason::Infeasible { .. } => "infeasible",
         EndReason::NoLegalPlan { .. } => "no_legal_plan",
         EndReason::DecisionLimit => "decision_limit",
         EndReason::TimeLimit => "time_limit",

@@ -353,6 +353,7 @@ impl<'r> Agent<'r> {
         let obs = env.observe();
         timings.observe_ms = ms(t.elapsed());
         observer.on_observe(env);
+        run.memory.observe(&obs);
 
         let t = Instant::now();
         let facts = emit_facts(&obs, &run.memory, mission);
@@ -444,6 +445,12 @@ impl<'r> Agent<'r> {
             Action::Done => {
                 record.outcome = DecisionOutcome::Done;
                 Ok((record, Some(EndReason::Complete)))
+            }
+            Action::Infeasible(reason) => {
+                record.outcome = DecisionOutcome::Infeasible {
+                    reason: reason.clone(),
+                };
+                Ok((record, Some(EndReason::Infeasible { reason })))
             }
             Action::Command(cmd) => {
                 let t = Instant::now();

@@ -82,6 +82,10 @@ const DYNAMIC_PREDICATES: &[&str] = &[
     "failed_leg/3",
     "last_action/1",
     "last_result/1",
+    "photo_lacks/3",
+    "tries/2",
+    "settled/1",
+    "rests_on/2",
 ];
 
 /// One fact: its text (a complete clause ending in `.`), the ids it mentions, and a position
@@ -987,6 +991,7 @@ pub(crate) mod tests {
                     class: HOSTILE[0].into(),
                     confidence: 42,
                     distance_m: 12.0,
+                    lacks: vec![],
                 }),
             },
         );

@@ -15,6 +15,7 @@
 //! | `report(F)` (any ground term) | [`Command::Report`] with `finding` = `F` written canonically |
 //! | `hover(Seconds)` | [`Command::Hover`] |
 //! | `done` | no command: [`Action::Done`], the mission is complete |
+//! | `infeasible(Why)` | no command: [`Action::Infeasible`], the goal cannot be reached |
 //!
 //! # Memory
 //! [`Memory::record`] takes the observation the decision was made on, the command and its
@@ -38,6 +39,9 @@ pub enum Action {
     Command(Command),
     /// `done`: the mission is complete; the agent stops.
     Done,
+    /// `infeasible(Why)`: no correct plan reaches the goal (`Why`, written canonically);
+    /// the drone is landed and the agent stops.
+    Infeasible(String),
 }
 
 impl Action {
@@ -46,6 +50,7 @@ impl Action {
         match self {
             Action::Command(c) => action_term(c),
             Action::Done => "done".into(),
+            Action::Infeasible(why) => format!("infeasible({why})"),
         }
     }
 }
@@ -69,7 +74,7 @@ pub enum ActionError {
     },
     /// No action has this name and arity.
     #[error(
-        "`{text}` is not a known action (expected takeoff/1, land, move_to/1, photo/1, spray/1, pickup/1, drop/1, report/1, hover/1 or done)"
+        "`{text}` is not a known action (expected takeoff/1, land, move_to/1, photo/1, spray/1, pickup/1, drop/1, report/1, hover/1, done or infeasible/1)"
     )]
     Unknown {
         /// The text given.
@@ -239,6 +244,11 @@ pub fn action_of_term(t: &Term, text: &str) -> Result<Action, ActionError> {
     let name = t.name().unwrap_or("");
     let cmd = match (name, t.arity()) {
         ("done", 0) => return Ok(Action::Done),
+        ("infeasible", 1) => {
+            return write_ground(&t.args()[0])
+                .map(Action::Infeasible)
+                .ok_or_else(|| bad("the reason is not ground"));
+        }
         ("land", 0) => Command::Land,
         ("takeoff", 1) => {
             let a = number_of(&t.args()[0]).ok_or_else(|| bad("the altitude must be a number"))?;
@@ -297,6 +307,8 @@ pub struct PhotoRecord {
     pub confidence: u8,
     /// Where it was taken: the waypoint the drone was at, or the drone's id.
     pub at: Id,
+    /// What the view lacked ([`crate::env::PhotoResult::lacks`]).
+    pub lacks: Vec<String>,
 }
 
 /// A failed command.
@@ -323,6 +335,14 @@ pub struct Memory {
     failures: Vec<Failure>,
     last: Option<(String, Option<&'static str>)>,
     actions: u32,
+    /// How many times each action term was executed, in order of first use.
+    tries: Vec<(String, u32)>,
+    /// The last command that reported done, whose effect the next observation checks.
+    unverified: Option<Command>,
+    /// Action terms whose effect the next observation confirmed.
+    settled: Vec<String>,
+    /// Where dropped packages came to rest: (package, what it rests on).
+    rested: Vec<(Id, Id)>,
 }
 
 impl Memory {
@@ -350,8 +370,14 @@ impl Memory {
             Self::add(&mut self.visited, w);
         }
         let term = action_term(cmd);
+        match self.tries.iter_mut().find(|(a, _)| *a == term) {
+            Some((_, n)) => *n += 1,
+            None => self.tries.push((term.clone(), 1)),
+        }
+        self.unverified = None;
         match &outcome.result {
             CommandResult::Done => {
+                self.unverified = Some(cmd.clone());
                 match cmd {
                     Command::MoveTo {
                         target: Target::Waypoint(w),
@@ -376,6 +402,7 @@ impl Memory {
                                 class: p.class.clone(),
                                 confidence: p.confidence.min(100),
                                 at: here.clone(),
+                                lacks: p.lacks.clone(),
                             });
                         }
                     }
@@ -401,6 +428,67 @@ impl Memory {
                 self.last = Some((term, Some(r.tag())));
             }
         }
+    }
+
+    /// Checks the claimed effect of the last command that reported done against what the
+    /// drone perceives now (`obs`, the next observation), and keeps where dropped packages
+    /// came to rest (the `settled/2` events). A confirmed effect becomes `settled(Action)`;
+    /// one the observation contradicts becomes a failure `failed(Action, Why)` with `Why`
+    /// one of `not_held` (a pickup, and the package is not carried), `not_released` (a drop,
+    /// and it still is), `not_arrived` (a move, and the drone is not at the waypoint), and
+    /// the last result becomes `failed(Why)`. Called once per observation, before the facts
+    /// are emitted.
+    pub fn observe(&mut self, obs: &Observation) {
+        for ev in &obs.events {
+            if let crate::env::Event::PackageSettled { package, on, .. } = ev {
+                self.rested.retain(|(p, _)| p != package);
+                self.rested.push((package.clone(), on.clone()));
+            }
+        }
+        let Some(cmd) = self.unverified.take() else {
+            return;
+        };
+        let held = |id: &str| obs.object(id).is_some_and(|o| o.held);
+        let why = match &cmd {
+            Command::Pickup { object } if !held(object) => Some("not_held"),
+            Command::Drop { object } if held(object) => Some("not_released"),
+            Command::MoveTo {
+                target: Target::Waypoint(w),
+            } if obs.drone.at_waypoint.as_deref() != Some(w.as_str()) => Some("not_arrived"),
+            _ => None,
+        };
+        let term = action_term(&cmd);
+        match why {
+            None => {
+                if !self.settled.contains(&term) {
+                    self.settled.push(term);
+                }
+            }
+            Some(why) => {
+                match &cmd {
+                    Command::Pickup { object } => self.picked.retain(|p| p != object),
+                    Command::Drop { object } => self.dropped.retain(|p| p != object),
+                    _ => {}
+                }
+                let f = Failure {
+                    action: term.clone(),
+                    reason: why,
+                    leg: None,
+                };
+                if !self.failures.contains(&f) {
+                    self.failures.push(f);
+                }
+                self.last = Some((term, Some(why)));
+            }
+        }
+    }
+
+    /// How many times the action term `action` was executed.
+    pub fn tries(&self, action: &str) -> u32 {
+        self.tries
+            .iter()
+            .find(|(a, _)| a == action)
+            .map_or(0, |(_, n)| *n)
     }
 
     /// Waypoints visited, in order of first visit.
@@ -435,8 +523,8 @@ impl Memory {
 
     /// Calls `f(pred, args, ids)` for every memory fact (predicates `visited/1`,
     /// `sprayed/1`, `photo/4`, `photo_at/3`, `picked/1`, `dropped/1`, `reported/1`,
-    /// `failed/2`, `failed_leg/3`, `last_action/1`, `last_result/1`), arguments already
-    /// written as term text.
+    /// `failed/2`, `failed_leg/3`, `last_action/1`, `last_result/1`, `photo_lacks/3`,
+    /// `tries/2`, `settled/1`, `rests_on/2`), arguments already written as term text.
     pub fn emit_into(&self, f: &mut dyn FnMut(&'static str, Vec<String>, Vec<String>)) {
         for w in &self.visited {
             f("visited/1", vec![atom(w)], vec![w.clone()]);
@@ -460,6 +548,13 @@ impl Memory {
                 vec![atom(&p.object), p.attempt.to_string(), atom(&p.at)],
                 vec![p.object.clone(), p.at.clone()],
             );
+            for l in &p.lacks {
+                f(
+                    "photo_lacks/3",
+                    vec![atom(&p.object), p.attempt.to_string(), atom(l)],
+                    vec![p.object.clone()],
+                );
+            }
         }
         for o in &self.picked {
             f("picked/1", vec![atom(o)], vec![o.clone()]);
@@ -491,6 +586,19 @@ impl Memory {
                 Some(tag) => format!("failed({tag})"),
             };
             f("last_result/1", vec![res], vec![]);
+        }
+        for (a, n) in &self.tries {
+            f("tries/2", vec![a.clone(), n.to_string()], term_atoms(a));
+        }
+        for a in &self.settled {
+            f("settled/1", vec![a.clone()], term_atoms(a));
+        }
+        for (p, on) in &self.rested {
+            f(
+                "rests_on/2",
+                vec![atom(p), atom(on)],
+                vec![p.clone(), on.clone()],
+            );
         }
     }
 }
@@ -674,6 +782,7 @@ mod tests {
                     class: "car".into(),
                     confidence: 55,
                     distance_m: 30.0,
+                    lacks: vec!["too_far".into()],
                 }),
             },
         );
@@ -690,6 +799,7 @@ mod tests {
                     class: "truck".into(),
                     confidence: 91,
                     distance_m: 10.0,
+                    lacks: vec![],
                 }),
             },
         );

@@ -158,6 +158,11 @@ pub enum DecisionOutcome {
     },
     /// The knowledge base answered `done`: the mission is complete.
     Done,
+    /// The knowledge base answered `infeasible(Why)`: the goal cannot be reached.
+    Infeasible {
+        /// `Why`, written canonically.
+        reason: String,
+    },
     /// No action was legal; the drone held a safe state (`held`, when airborne).
     NoLegalPlan {
         /// The safe-state command executed, if any.
@@ -231,6 +236,12 @@ impl DecisionRecord {
 pub enum EndReason {
     /// The knowledge base answered `done`.
     Complete,
+    /// The knowledge base answered `infeasible(Why)`: it derived that no correct plan
+    /// reaches the goal, reported it and landed.
+    Infeasible {
+        /// `Why`, written canonically.
+        reason: String,
+    },
     /// No action was legal.
     NoLegalPlan {
         /// Why, as justification lines (of `not choose_action(..)`), when available.
@@ -261,6 +272,7 @@ impl EndReason {
     pub fn describe(&self) -> String {
         match self {
             EndReason::Complete => "mission complete".into(),
+            EndReason::Infeasible { reason } => format!("infeasible: {reason}"),
             EndReason::NoLegalPlan { .. } => "no legal plan".into(),
             EndReason::DecisionLimit => "decision limit reached".into(),
             EndReason::TimeLimit => "simulated-time limit reached".into(),

@@ -68,6 +68,7 @@ impl Environment for Capture<'_> {
     }
     fn observe(&mut self) -> Observation {
         let obs = self.inner.observe();
+        self.memory.observe(&obs);
         self.decisions.push(Decision {
             obs: obs.clone(),
             memory: self.memory.clone(),

@@ -542,6 +542,11 @@ pub struct PhotoResult {
     pub confidence: u8,
     /// Distance from the camera to the object, metres.
     pub distance_m: f64,
+    /// What the view lacked, when it lowered the confidence: `too_far` (the object is
+    /// small in the frame), `oblique` (seen from a poor angle), `occluded` (part of it is
+    /// hidden). Empty for a good view.
+    #[serde(default)]
+    pub lacks: Vec<String>,
 }
 
 /// The outcome of one command.

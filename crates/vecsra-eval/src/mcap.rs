@@ -624,6 +624,9 @@ pub fn log_line(rec: &DecisionRecord) -> (String, log::Level) {
             ),
         },
         DecisionOutcome::Done => ("mission complete".to_string(), log::Level::Info),
+        DecisionOutcome::Infeasible { reason } => {
+            (format!("infeasible: {reason}"), log::Level::Warning)
+        }
         DecisionOutcome::NoLegalPlan { .. } => ("no legal plan".to_string(), log::Level::Error),
         DecisionOutcome::EngineFailure {
             error, restarted, ..

@@ -17,6 +17,10 @@ use vecsra_env::{self as env, ObjectKind, Relation, ZoneKind};
 
 use crate::world::{Geom, Sim, to_env};
 
+/// A factor of a photo's confidence below this names what the view lacked
+/// ([`env::PhotoResult::lacks`]).
+const LACK_BELOW: f32 = 0.9;
+
 impl Sim {
     fn query_filter_ok(&self, c: &Collider) -> bool {
         let parent = c.parent();
@@ -279,15 +283,18 @@ impl Sim {
         e.class.clone()
     }
 
-    /// The confidence model without noise: (confidence 0..100 as f64, distance).
-    pub(crate) fn photo_quality(&self, i: usize) -> (f64, f32) {
+    /// The confidence model without noise: (confidence 0..100 as f64, distance, and what
+    /// the view lacked: each factor of the
+    /// confidence (size in the frame, viewing angle, visible fraction) below
+    /// [`LACK_BELOW`] names a lack (`too_far`, `oblique`, `occluded`)).
+    pub(crate) fn photo_factors(&self, i: usize) -> (f64, f32, Vec<String>) {
         let cam = self.drone_pos() - Vector::new(0.0, 0.0, 0.15);
         let (lo, hi) = self.aabb_of(i);
         let aim = (lo + hi) / 2.0;
         let half = (hi - lo) / 2.0;
         let d = (aim - cam).length().max(0.1);
         if d > self.params.camera_range_m as f32 {
-            return (0.0, d);
+            return (0.0, d, vec!["too_far".into()]);
         }
         let size = half.max_element();
         let fov = (self.params.camera_fov_deg as f32).to_radians();
@@ -327,12 +334,17 @@ impl Sim {
                 .count()
         });
         let vis = visible as f32 / samples.len() as f32;
-        ((100.0 * s_size * s_angle * vis) as f64, d)
+        let lacks = [(s_size, "too_far"), (s_angle, "oblique"), (vis, "occluded")]
+            .iter()
+            .filter(|(f, _)| *f < LACK_BELOW)
+            .map(|(_, l)| l.to_string())
+            .collect();
+        ((100.0 * s_size * s_angle * vis) as f64, d, lacks)
     }
 
     /// Takes a photo of entity `i`: class, confidence, distance.
     pub(crate) fn photo_of(&mut self, i: usize) -> env::PhotoResult {
-        let (q, d) = self.photo_quality(i);
+        let (q, d, lacks) = self.photo_factors(i);
         let noise = self.rng.normalish() * self.params.photo_noise;
         let conf = if q <= 0.0 {
             0.0
@@ -359,6 +371,7 @@ impl Sim {
             class,
             confidence: conf,
             distance_m: d as f64,
+            lacks,
         }
     }
 
