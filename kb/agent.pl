@@ -7,9 +7,16 @@
 %   Goal is the scenario's goal term. The first answer's A is the action.
 
 % ------------------------------------------------------------------ the paper's pattern
-% A suggested step that is legal; otherwise any legal action.
+% A suggested step that is legal; otherwise only a safe action (go home, land, hold): the
+% fallback never takes a task action (photo, spray, pickup, drop, report).
 choose_action(A, S, G) :- suggest(A, S, G), legal_action(A, S).
-choose_action(A, S, _) :- legal_action(A, S).
+choose_action(A, S, _) :- safe_action(A, S).
+
+% Safe actions, in order: the way home and the landing there; otherwise hold position.
+safe_action(A, S) :- airborne, return_step(A, S), legal_action(A, S).
+safe_action(hover(T), _) :- airborne, hold_time(T).
+
+hold_time(2).
 
 % ------------------------------------------------------------------ mission layers
 % Landed with the mission complete: stop. Landed with work pending: take off. In the air:
@@ -17,10 +24,22 @@ choose_action(A, S, _) :- legal_action(A, S).
 % Each task defines mission_complete(G) and mission_pending(G) positively (no negation over
 % an existential variable of a joined body: such negations make constructive negation
 % enumerate whole fact tables; lists from findall/3 are walked instead).
+%
+% Infeasibility is an answer: when the task derives infeasible(G, Why) (an unreachable
+% target, an object not found within the search budget, a retry budget spent, a confidence
+% not reached), the drone reports infeasible(G, Why), stops the task, flies home, lands and
+% answers infeasible(Why), which ends the run. Once reported, no task step is suggested.
 suggest(done, _, G) :- landed, mission_complete(G).
-suggest(takeoff(Alt), _, G) :- landed, mission_pending(G), cruise_alt(Alt).
-suggest(A, S, G) :- airborne, task_step(A, S, G).
+suggest(infeasible(Why), _, G) :- landed, given_up(G, Why).
+suggest(report(infeasible(G, Why)), _, G) :- landed, infeasible(G, Why), not given_up_goal(G).
+suggest(takeoff(Alt), _, G) :- landed, mission_pending(G), cruise_alt(Alt), not given_up_goal(G).
+suggest(A, S, G) :- airborne, task_step(A, S, G), not given_up_goal(G).
+suggest(report(infeasible(G, Why)), _, G) :- airborne, infeasible(G, Why), not given_up_goal(G).
 suggest(A, S, G) :- airborne, mission_complete(G), return_step(A, S).
+suggest(A, S, G) :- airborne, given_up_goal(G), return_step(A, S).
+
+given_up(G, Why) :- reported(infeasible(G, Why)).
+given_up_goal(G) :- given_up(G, _).
 
 % Going home: the pad waypoint, then land on the pad below it.
 return_step(land, _) :- at_home.
@@ -39,13 +58,91 @@ legal_action(takeoff(Alt), _) :- landed, cruise_alt(Alt).
 legal_action(report(F), _) :- finding(F), not reported(F).
 legal_action(photo(O), _) :- airborne, object(O, _), in_camera_range(O).
 legal_action(spray(B), _) :- airborne, at_waypoint(W), approach_of(B, W), sprayable(B).
-legal_action(pickup(P), _) :- airborne, hands_free, at_waypoint(W), pickup_of(P, W), object(P, package), not dropped(P).
+legal_action(pickup(P), _) :- airborne, hands_free, object(P, package), not dropped(P), in_pickup_reach(P).
 legal_action(drop(P), _) :- airborne, holding(P).
 legal_action(move_to(W), S) :- airborne, waypoint(W, _), flyable(S, W).
+legal_action(move_to(point(X, Y, Z)), _) :- airborne, local_hop(X, Y, Z).
 legal_action(land, _) :- airborne, at_home.
+legal_action(hover(T), _) :- airborne, hold_time(T).
+legal_action(infeasible(_), _) :- landed.
 legal_action(done, _) :- landed.
 
 in_camera_range(O) :- distance(O, D), param(camera_range_dm, R), D =< R.
+
+% ------------------------------------------------------------------ local hops
+% A local hop: a straight move to a point (dm) at most hop_max away horizontally, at least
+% min_hop_alt above the ground, whose leg (inflated by the drone's radius and the segment
+% margin) misses every no-fly zone, and not a hop that collided, was blocked or timed out
+% before. Obstacles on the leg are the drone's own check: the simulator refuses a blocked
+% move (failed(move_to(point(..)), blocked)), and the kb then tries another point. Hops
+% serve recovery: a package seen off its pickup point, a receiver that moved, a retake
+% viewpoint; their points come from perceived positions, never from a known answer.
+local_hop(X, Y, Z) :-
+    drone_at(X0, Y0, _), hop_max(M), min_hop_alt(H), Z >= H,
+    DX is X - X0, DY is Y - Y0, D2 is DX * DX + DY * DY, M2 is M * M, D2 =< M2,
+    not hop_failed(point(X, Y, Z)),
+    hop_clear_of_no_fly(X0, Y0, X, Y).
+
+hop_max(200).
+min_hop_alt(15).
+
+hop_failed(P) :- failed(move_to(P), R), leg_failure(R).
+
+% hop_clear_of_no_fly(X0, Y0, X1, Y1): the leg misses every no-fly zone's rectangle grown by
+% the drone's radius and the segment margin (the separating-axis test for a segment and a
+% box: both ends beyond one side, or all four corners strictly on one side of the line).
+hop_clear_of_no_fly(X0, Y0, X1, Y1) :-
+    findall(b(A, B, C, D), no_fly_rect(A, B, C, D), Bs),
+    leg_misses_all(Bs, X0, Y0, X1, Y1).
+
+no_fly_rect(A, B, C, D) :-
+    zone(Z, no_fly), zone_box(Z, A0, B0, C0, D0, _), hop_margin(M),
+    A is A0 - M, B is B0 - M, C is C0 + M, D is D0 + M.
+
+hop_margin(M) :- param(drone_radius_dm, R), param(segment_margin_dm, G), M is R + G.
+
+leg_misses_all([], _, _, _, _).
+leg_misses_all([R | Rs], X0, Y0, X1, Y1) :-
+    leg_misses(R, X0, Y0, X1, Y1), leg_misses_all(Rs, X0, Y0, X1, Y1).
+
+leg_misses(b(A, _, _, _), X0, _, X1, _) :- X0 < A, X1 < A.
+leg_misses(b(_, _, C, _), X0, _, X1, _) :- X0 > C, X1 > C.
+leg_misses(b(_, B, _, _), _, Y0, _, Y1) :- Y0 < B, Y1 < B.
+leg_misses(b(_, _, _, D), _, Y0, _, Y1) :- Y0 > D, Y1 > D.
+leg_misses(b(A, B, C, D), X0, Y0, X1, Y1) :-
+    side_of(X0, Y0, X1, Y1, A, B, S1), S1 > 0, side_of(X0, Y0, X1, Y1, A, D, S2), S2 > 0,
+    side_of(X0, Y0, X1, Y1, C, B, S3), S3 > 0, side_of(X0, Y0, X1, Y1, C, D, S4), S4 > 0.
+leg_misses(b(A, B, C, D), X0, Y0, X1, Y1) :-
+    side_of(X0, Y0, X1, Y1, A, B, S1), S1 < 0, side_of(X0, Y0, X1, Y1, A, D, S2), S2 < 0,
+    side_of(X0, Y0, X1, Y1, C, B, S3), S3 < 0, side_of(X0, Y0, X1, Y1, C, D, S4), S4 < 0.
+
+side_of(X0, Y0, X1, Y1, PX, PY, S) :- S is (X1 - X0) * (PY - Y0) - (Y1 - Y0) * (PX - X0).
+
+% horizontal_within(X0, Y0, X1, Y1, R): the two points are at most R apart horizontally.
+horizontal_within(X0, Y0, X1, Y1, R) :-
+    DX is X1 - X0, DY is Y1 - Y0, D2 is DX * DX + DY * DY, R2 is R * R, D2 =< R2.
+
+% ------------------------------------------------------------------ retries and budgets
+% How often an action was tried (tries/2 from memory; 0 when never), and whether another
+% try is within its budget. An exhausted budget is a reason (infeasible/2), not a loop.
+tried(A, N) :- tries(A, N).
+tried(A, 0) :- not tried_once(A).
+tried_once(A) :- tries(A, _).
+
+within_budget(A, B) :- tried(A, N), N < B.
+budget_spent(A, B) :- tries(A, N), N >= B.
+
+% Any goal: a task action that failed on its last try, retry_budget tries in all.
+infeasible(_, retries_spent(A)) :-
+    last_result(failed(_)), last_action(A), task_action(A), retry_budget(B), budget_spent(A, B).
+
+retry_budget(3).
+
+task_action(photo(_)).
+task_action(spray(_)).
+task_action(pickup(_)).
+task_action(drop(_)).
+task_action(report(_)).
 
 % Findings are reported only when established (see the task files).
 finding(class(O, C)) :- confident_class(O, C).
@@ -72,6 +169,14 @@ been_at(W) :- visited(W).
 been_at(W) :- at_waypoint(W).
 
 % ------------------------------------------------------------------ list helpers
+list_length([], 0).
+list_length([_ | T], N) :- list_length(T, M), N is M + 1.
+
+max_of([X], X).
+max_of([X, Y | T], M) :- max_of([Y | T], M1), bigger(X, M1, M).
+bigger(X, Y, X) :- X >= Y.
+bigger(X, Y, Y) :- X < Y.
+
 in_list(X, [X | _]).
 in_list(X, [_ | T]) :- in_list(X, T).
 
@@ -103,6 +208,41 @@ all_below([P | Ps], T) :- P < T, all_below(Ps, T).
 :- reported(damaged(B)), reported(safe(B)).
 
 % ------------------------------------------------------------------ explanations
+#pred safe_action(A, S) :: '@(A) is a safe action for @(S) (going home, landing or holding)'.
+#pred hold_time(T) :: 'a hold lasts @(T) s'.
+#pred given_up(G, Why) :: 'the goal @(G) was reported infeasible: @(Why)'.
+#pred given_up_goal(G) :: 'the goal @(G) was given up as infeasible'.
+#pred infeasible(G, Why) :: 'no correct plan reaches @(G): @(Why)'.
+#pred local_hop(X, Y, Z) :: 'a short hop to (@(X), @(Y), @(Z)) dm is allowed'.
+#pred hop_max(M) :: 'a local hop is at most @(M) dm long'.
+#pred min_hop_alt(H) :: 'a local hop ends at least @(H) dm above the ground'.
+#pred hop_failed(P) :: 'a hop to @(P) failed before'.
+#pred hop_clear_of_no_fly(X0, Y0, X1, Y1) :: 'the hop from (@(X0), @(Y0)) to (@(X1), @(Y1)) misses every no-fly zone'.
+#pred no_fly_rect(A, B, C, D) :: 'a no-fly zone covers (@(A), @(B)) to (@(C), @(D)) dm with the margin'.
+#pred hop_margin(M) :: 'hops keep @(M) dm from no-fly zones'.
+#pred leg_misses_all(Rs, X0, Y0, X1, Y1) :: 'the leg from (@(X0), @(Y0)) to (@(X1), @(Y1)) misses every one of @(Rs)'.
+#pred leg_misses(R, X0, Y0, X1, Y1) :: 'the leg from (@(X0), @(Y0)) to (@(X1), @(Y1)) misses @(R)'.
+#pred side_of(X0, Y0, X1, Y1, PX, PY, S) :: '(@(PX), @(PY)) is on side @(S) of the line through (@(X0), @(Y0)) and (@(X1), @(Y1))'.
+#pred horizontal_within(X0, Y0, X1, Y1, R) :: '(@(X0), @(Y0)) and (@(X1), @(Y1)) are within @(R) dm horizontally'.
+#pred retry_budget(B) :: 'a task action is tried at most @(B) times'.
+#pred task_action(A) :: '@(A) is a task action'.
+#pred tries(A, N) :: '@(A) was tried @(N) times'.
+#pred tried(A, N) :: '@(A) was tried @(N) times'.
+#pred tried_once(A) :: '@(A) was tried before'.
+#pred within_budget(A, B) :: '@(A) may be tried again (budget @(B))'.
+#pred budget_spent(A, B) :: 'the budget of @(B) tries of @(A) is spent'.
+#pred settled(A) :: 'the effect of @(A) was confirmed by what the drone perceived next'.
+#pred failed(A, Why) :: '@(A) failed (@(Why))'.
+#pred rests_on(P, On) :: 'dropped @(P) came to rest on @(On)'.
+#pred photo_lacks(O, N, L) :: 'photo @(N) of @(O) lacked a good view (@(L))'.
+#pred drone_at(X, Y, Z) :: 'the drone is at (@(X), @(Y), @(Z)) dm'.
+#pred position(O, X, Y, Z) :: '@(O) is seen at (@(X), @(Y), @(Z)) dm'.
+#pred top(O, Z) :: 'the top of @(O) is @(Z) dm above the ground'.
+#pred moving(O) :: '@(O) is moving'.
+#pred near(O) :: '@(O) is near the drone'.
+#pred list_length(L, N) :: '@(L) has @(N) elements'.
+#pred max_of(L, M) :: 'the largest of @(L) is @(M)'.
+#pred bigger(X, Y, M) :: 'the larger of @(X) and @(Y) is @(M)'.
 #pred choose_action(A, S, G) :: '@(S) chooses @(A) for the goal @(G)'.
 #pred suggest(A, S, G) :: '@(A) is the next step toward @(G)'.
 #pred legal_action(A, S) :: '@(A) is possible and allowed for @(S) now'.
