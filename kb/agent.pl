@@ -149,6 +149,8 @@ finding(class(O, C)) :- confident_class(O, C).
 finding(damaged(B)) :- building_checked(B), verdict(B, damaged(B)).
 finding(safe(B)) :- building_checked(B), verdict(B, safe(B)).
 finding(trespasser(V, Z)) :- vehicle_in_zone(V, Z), zone(Z, no_driving).
+finding(unidentified(O, B)) :- no_confident_photo(O), out_of_views(O), best_confidence(O, B).
+finding(infeasible(G, Why)) :- infeasible(G, Why).
 
 % ------------------------------------------------------------------ waypoint roles
 approach_of(B, W) :- waypoint(W, approach), serves(W, B).
