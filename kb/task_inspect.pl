@@ -57,9 +57,7 @@ at_retake_view(O) :- last_action(move_to(P)), last_result(done), view_of(O, _, P
 % Viewpoints round O: on each side (east, north, west, south) at 5 m and 1.5 m above its
 % top (side), at 3 m (close), or at 5 m and 4 m above its top (high). Points come from the
 % object's perceived position and top.
-view_of(O, close, P) :- ring(DX, DY), view_point(O, DX, DY, 30, 15, P).
-view_of(O, side, P) :- ring(DX, DY), view_point(O, DX, DY, 50, 15, P).
-view_of(O, high, P) :- ring(DX, DY), view_point(O, DX, DY, 50, 40, P).
+view_of(O, K, P) :- ring(DX, DY), view_point_of(O, K, DX, DY, P).
 view_point(O, DX, DY, D, H, point(X, Y, Z)) :-
     position(O, OX, OY, _), top(O, T), X is OX + DX * D, Y is OY + DY * D, Z is T + H.
 ring(1, 0).
@@ -68,12 +66,32 @@ ring(-1, 0).
 ring(0, -1).
 
 % The next viewpoint: not tried yet, a legal hop, of the kind the last photo asks for
-% (too far: close; oblique: side; occluded: high), else of any kind.
-next_view(O, P) :- last_lack(O, too_far), open_view(O, close, P).
-next_view(O, P) :- last_lack(O, oblique), open_view(O, side, P).
-next_view(O, P) :- last_lack(O, occluded), open_view(O, high, P).
-next_view(O, P) :- open_view(O, _, P).
-open_view(O, K, point(X, Y, Z)) :- view_of(O, K, point(X, Y, Z)), not tried_once(move_to(point(X, Y, Z))), local_hop(X, Y, Z).
+% (taken from where the drone is now): too far, closer on the same side; oblique, another
+% side; occluded, higher on the same side, else another side; lacking nothing (noise),
+% closer on the same side; then any viewpoint left.
+next_view(O, P) :- last_lack(O, too_far), drone_side(O, DX, DY), open_view(O, close, DX, DY, P).
+next_view(O, P) :- last_lack(O, oblique), drone_side(O, SX, SY), ring(DX, DY), other_side(SX, SY, DX, DY), open_view(O, side, DX, DY, P).
+next_view(O, P) :- last_lack(O, occluded), drone_side(O, DX, DY), open_view(O, high, DX, DY, P).
+next_view(O, P) :- last_lack(O, occluded), drone_side(O, SX, SY), ring(DX, DY), other_side(SX, SY, DX, DY), open_view(O, side, DX, DY, P).
+next_view(O, P) :- last_lacked_nothing(O), drone_side(O, DX, DY), open_view(O, close, DX, DY, P).
+next_view(O, P) :- ring(DX, DY), open_view(O, _, DX, DY, P).
+open_view(O, K, P) :- ring(DX, DY), open_view(O, K, DX, DY, P).
+open_view(O, K, DX, DY, point(X, Y, Z)) :-
+    view_point_of(O, K, DX, DY, point(X, Y, Z)), not tried_once(move_to(point(X, Y, Z))), local_hop(X, Y, Z).
+
+view_point_of(O, close, DX, DY, P) :- view_point(O, DX, DY, 30, 15, P).
+view_point_of(O, side, DX, DY, P) :- view_point(O, DX, DY, 50, 15, P).
+view_point_of(O, high, DX, DY, P) :- view_point(O, DX, DY, 50, 40, P).
+
+last_lacked_nothing(O) :- photo_count(O, N), findall(L, photo_lacks(O, N, L), []).
+
+% The side of O the drone is on: the ring direction nearest to the drone's bearing.
+drone_side(O, S, 0) :- drone_at(X, Y, _), position(O, OX, OY, _), DX is X - OX, DY is Y - OY, AX is abs(DX), AY is abs(DY), AX >= AY, sign_of(DX, S).
+drone_side(O, 0, S) :- drone_at(X, Y, _), position(O, OX, OY, _), DX is X - OX, DY is Y - OY, AX is abs(DX), AY is abs(DY), AX < AY, sign_of(DY, S).
+sign_of(V, 1) :- V >= 0.
+sign_of(V, -1) :- V < 0.
+other_side(SX, _, DX, _) :- SX \= DX.
+other_side(SX, SY, SX, DY) :- SY \= DY.
 
 % No retake is left: the photo budget is spent, or every viewpoint was tried.
 out_of_views(O) :- photo_count(O, N), photo_budget(B), N >= B.
@@ -104,5 +122,11 @@ mission_pending(inspect(O)) :- confident_class(O, C), not reported(class(O, C)).
 #pred view_point(O, DX, DY, D, H, P) :: '@(P) is @(D) dm from @(O) toward (@(DX), @(DY)), @(H) dm above its top'.
 #pred ring(DX, DY) :: '(@(DX), @(DY)) is a side to look from'.
 #pred next_view(O, P) :: '@(P) is the next viewpoint to photograph @(O) from'.
+#pred open_view(O, K, DX, DY, P) :: '@(P) is a @(K) viewpoint of @(O) toward (@(DX), @(DY)), not tried yet and a local hop away'.
+#pred view_point_of(O, K, DX, DY, P) :: '@(P) is the @(K) viewpoint of @(O) toward (@(DX), @(DY))'.
+#pred last_lacked_nothing(O) :: 'the last photo of @(O) lacked nothing: its doubt was noise'.
+#pred drone_side(O, DX, DY) :: 'the drone is on the (@(DX), @(DY)) side of @(O)'.
+#pred sign_of(V, S) :: 'the sign of @(V) is @(S)'.
+#pred other_side(SX, SY, DX, DY) :: '(@(DX), @(DY)) is another side than (@(SX), @(SY))'.
 #pred open_view(O, K, P) :: '@(P) is a @(K) viewpoint of @(O) not tried yet and a local hop away'.
 #pred out_of_views(O) :: 'no retake of @(O) is left'.
