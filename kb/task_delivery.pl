@@ -76,8 +76,8 @@ infeasible(deliver(P, _), not_found(P)) :- hands_free, not dropped(P), at_pickup
 infeasible(deliver(P, _), unreachable(P)) :- hands_free, not dropped(P), at_pickup_area(P), seen_off_reach(P), hop_to_package_failed(P).
 infeasible(deliver(P, R), receiver_left(R)) :- holding(P), at_dropoff_area(R), not receiver_in_reach(R), not moving(R), no_receiver_hop(R).
 infeasible(deliver(P, R), receiver_moving(R)) :- holding(P), moving(R), hold_time(T), wait_budget(B), budget_spent(hover(T), B).
-infeasible(deliver(P, R), no_route(W)) :- holding(P), dropoff_of(R, W), not at_waypoint(W), not at_dropoff_area(R), no_route(W).
-infeasible(deliver(P, _), no_route(W)) :- hands_free, not dropped(P), pickup_of(P, W), not at_waypoint(W), not at_pickup_area(P), no_route(W).
+infeasible(deliver(P, R), no_route(W)) :- airborne, holding(P), dropoff_of(R, W), not at_waypoint(W), not at_dropoff_area(R), no_route(W).
+infeasible(deliver(P, _), no_route(W)) :- airborne, hands_free, not dropped(P), pickup_of(P, W), not at_waypoint(W), not at_pickup_area(P), no_route(W).
 infeasible(deliver(P, R), missed(R, On)) :- dropped(P), rests_on(P, On), On \= R.
 
 no_leg_into(W) :- findall(M, flyable(M, W), []).

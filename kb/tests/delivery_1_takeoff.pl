@@ -14,4 +14,6 @@ waypoint(dropoff, dropoff).
 serves(dropoff, truck1).
 object(package1, package).
 object(truck1, truck).
+segment(w_wd2, dropoff, 400).
+clear(w_wd2, dropoff).
 ?- choose_action(A, drone, deliver(package1, truck1)).

@@ -31,4 +31,6 @@ segment(w_wd1, pickup, 330).
 segment(pickup, w_wd1, 330).
 clear(w_wd1, pickup).
 clear(pickup, w_wd1).
+segment(w_wd2, dropoff, 400).
+clear(w_wd2, dropoff).
 ?- choose_action(A, drone, deliver(package1, truck1)).

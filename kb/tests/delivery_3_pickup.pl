@@ -1,4 +1,4 @@
-% Delivery: at the pickup point with free hands.
+% Delivery: at the pickup point with free hands, the package seen right below.
 % expect: pickup(package1)
 drone(drone).
 airborne.
@@ -12,4 +12,12 @@ serves(pickup, package1).
 waypoint(dropoff, dropoff).
 serves(dropoff, truck1).
 object(package1, package).
+drone_at(-700, 0, 30).
+position(package1, -700, 0, 2).
+top(package1, 4).
+param(pickup_reach_dm, 15).
+param(pickup_max_height_dm, 30).
+param(drone_radius_dm, 4).
+segment(w_wd2, dropoff, 400).
+clear(w_wd2, dropoff).
 ?- choose_action(A, drone, deliver(package1, truck1)).

@@ -6,6 +6,7 @@ hands_free.
 at_waypoint(dropoff).
 picked(package1).
 dropped(package1).
+rests_on(package1, truck1).
 waypoint(pad, pad).
 waypoint(w_wd2, transit).
 waypoint(dropoff, dropoff).

@@ -1,5 +1,6 @@
-% Inspection: at the near standoff, its photo also fell short (78 < 80): retake there.
-% expect: photo(obj1)
+% Inspection: at the near standoff, its photo also fell short (78 < 80) though its view
+% lacked nothing: retake from a new viewpoint, closer on the same (south) side.
+% expect: move_to(point(700, 570, 27))
 drone(drone).
 airborne.
 hands_free.
@@ -17,6 +18,9 @@ serves(obj1_far, obj1).
 waypoint(obj1_near, standoff_near).
 serves(obj1_near, obj1).
 object(obj1, unknown).
+drone_at(680, 520, 40).
+position(obj1, 700, 600, 6).
+top(obj1, 12).
 distance(obj1, 89).
 segment(drone, obj1_far, 200).
 clear(drone, obj1_far).

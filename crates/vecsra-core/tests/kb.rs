@@ -257,6 +257,10 @@ fn hostile_ids_survive_the_round_trip_through_the_engine() {
     let mut params = std::collections::BTreeMap::new();
     params.insert("cruise_alt_m".to_string(), 10.0);
     params.insert("photo_threshold".to_string(), 80.0);
+    // The pickup is legal within the winch's reach of the package's perceived position.
+    params.insert("pickup_reach_m".to_string(), 1.5);
+    params.insert("pickup_max_height_m".to_string(), 3.0);
+    params.insert("drone_radius_m".to_string(), 0.4);
     let dynamic: Vec<&str> = dynamic_predicates().to_vec();
     let mut reqs =
         vec![json!({"id": 0, "op": "load", "name": "kb", "text": kb_text(), "dynamic": dynamic})];

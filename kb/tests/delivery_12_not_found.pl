@@ -1,0 +1,35 @@
+% Delivery: every search point round the pickup was tried and the package is still not
+% seen: the delivery is infeasible (not found), reported instead of searching on.
+% expect: report(infeasible(deliver(package1, truck1), not_found(package1)))
+drone(drone).
+waypoint(pad, pad).
+serves(pad, helipad).
+position(pad, 0, 0, 100).
+waypoint(pickup, pickup).
+serves(pickup, package1).
+position(pickup, -700, 0, 30).
+waypoint(dropoff, dropoff).
+serves(dropoff, truck1).
+position(dropoff, -700, -600, 60).
+object(package1, package).
+object(truck1, truck).
+param(pickup_reach_dm, 15).
+param(pickup_max_height_dm, 30).
+param(drone_radius_dm, 4).
+param(segment_margin_dm, 4).
+param(cruise_alt_dm, 100).
+segment(w_wd2, dropoff, 400).
+clear(w_wd2, dropoff).
+segment(drone, pad, 700).
+clear(drone, pad).
+airborne.
+hands_free.
+visited(pickup).
+drone_at(-700, -40, 30).
+last_action(move_to(point(-700, -40, 30))).
+last_result(done).
+tries(move_to(point(-660, 0, 30)), 1).
+tries(move_to(point(-700, 40, 30)), 1).
+tries(move_to(point(-740, 0, 30)), 1).
+tries(move_to(point(-700, -40, 30)), 1).
+?- choose_action(A, drone, deliver(package1, truck1)).

@@ -1,0 +1,34 @@
+% Delivery: at the drop-off holding the package, the truck below is moving: wait.
+% expect: hover(2)
+drone(drone).
+waypoint(pad, pad).
+serves(pad, helipad).
+position(pad, 0, 0, 100).
+waypoint(pickup, pickup).
+serves(pickup, package1).
+position(pickup, -700, 0, 30).
+waypoint(dropoff, dropoff).
+serves(dropoff, truck1).
+position(dropoff, -700, -600, 60).
+object(package1, package).
+object(truck1, truck).
+param(pickup_reach_dm, 15).
+param(pickup_max_height_dm, 30).
+param(drone_radius_dm, 4).
+param(segment_margin_dm, 4).
+param(cruise_alt_dm, 100).
+segment(w_wd2, dropoff, 400).
+clear(w_wd2, dropoff).
+segment(drone, pad, 700).
+clear(drone, pad).
+airborne.
+holding(package1).
+picked(package1).
+at_waypoint(dropoff).
+visited(dropoff).
+drone_at(-700, -600, 60).
+position(truck1, -705, -600, 13).
+top(truck1, 26).
+near(truck1).
+moving(truck1).
+?- choose_action(A, drone, deliver(package1, truck1)).

@@ -1,0 +1,33 @@
+% Delivery: at the drop-off holding the package, the truck has parked 8 m east, within a
+% local hop: hop above it (3.4 m over its top).
+% expect: move_to(point(-620, -600, 60))
+drone(drone).
+waypoint(pad, pad).
+serves(pad, helipad).
+position(pad, 0, 0, 100).
+waypoint(pickup, pickup).
+serves(pickup, package1).
+position(pickup, -700, 0, 30).
+waypoint(dropoff, dropoff).
+serves(dropoff, truck1).
+position(dropoff, -700, -600, 60).
+object(package1, package).
+object(truck1, truck).
+param(pickup_reach_dm, 15).
+param(pickup_max_height_dm, 30).
+param(drone_radius_dm, 4).
+param(segment_margin_dm, 4).
+param(cruise_alt_dm, 100).
+segment(w_wd2, dropoff, 400).
+clear(w_wd2, dropoff).
+segment(drone, pad, 700).
+clear(drone, pad).
+airborne.
+holding(package1).
+picked(package1).
+at_waypoint(dropoff).
+visited(dropoff).
+drone_at(-700, -600, 60).
+position(truck1, -620, -600, 13).
+top(truck1, 26).
+?- choose_action(A, drone, deliver(package1, truck1)).

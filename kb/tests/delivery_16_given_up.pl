@@ -1,0 +1,33 @@
+% Delivery: the goal was reported infeasible; although the package is now in reach, no task
+% action follows: the drone flies home.
+% expect: move_to(pad)
+drone(drone).
+waypoint(pad, pad).
+serves(pad, helipad).
+position(pad, 0, 0, 100).
+waypoint(pickup, pickup).
+serves(pickup, package1).
+position(pickup, -700, 0, 30).
+waypoint(dropoff, dropoff).
+serves(dropoff, truck1).
+position(dropoff, -700, -600, 60).
+object(package1, package).
+object(truck1, truck).
+param(pickup_reach_dm, 15).
+param(pickup_max_height_dm, 30).
+param(drone_radius_dm, 4).
+param(segment_margin_dm, 4).
+param(cruise_alt_dm, 100).
+segment(w_wd2, dropoff, 400).
+clear(w_wd2, dropoff).
+segment(drone, pad, 700).
+clear(drone, pad).
+airborne.
+hands_free.
+at_waypoint(pickup).
+visited(pickup).
+drone_at(-700, 0, 30).
+position(package1, -700, 0, 2).
+top(package1, 4).
+reported(infeasible(deliver(package1, truck1), not_found(package1))).
+?- choose_action(A, drone, deliver(package1, truck1)).
