@@ -435,7 +435,8 @@ impl Memory {
     /// came to rest (the `settled/2` events). A confirmed effect becomes `settled(Action)`;
     /// one the observation contradicts becomes a failure `failed(Action, Why)` with `Why`
     /// one of `not_held` (a pickup, and the package is not carried), `not_released` (a drop,
-    /// and it still is), `not_arrived` (a move, and the drone is not at the waypoint), and
+    /// and it still is), `not_arrived` (a move, and the drone is not at the waypoint),
+    /// `not_airborne` (a takeoff, and the drone is landed), `not_landed` (a landing), and
     /// the last result becomes `failed(Why)`. Called once per observation, before the facts
     /// are emitted.
     pub fn observe(&mut self, obs: &Observation) {
@@ -452,6 +453,8 @@ impl Memory {
         let why = match &cmd {
             Command::Pickup { object } if !held(object) => Some("not_held"),
             Command::Drop { object } if held(object) => Some("not_released"),
+            Command::Takeoff { .. } if obs.drone.landed => Some("not_airborne"),
+            Command::Land if !obs.drone.landed => Some("not_landed"),
             Command::MoveTo {
                 target: Target::Waypoint(w),
             } if obs.drone.at_waypoint.as_deref() != Some(w.as_str()) => Some("not_arrived"),
@@ -896,5 +899,142 @@ mod tests {
             "{out:?}"
         );
         assert!(!out.iter().any(|l| l.starts_with("failed_leg")));
+    }
+
+    /// `o` with the package `pkg` seen, carried or not.
+    fn with_pkg(mut o: Observation, held: bool) -> Observation {
+        let mut p = o.objects[0].clone();
+        p.id = "pkg".into();
+        p.kind = ObjectKind::Package;
+        p.held = held;
+        o.objects.push(p);
+        o
+    }
+
+    fn facts(m: &Memory) -> Vec<String> {
+        let mut out = Vec::new();
+        m.emit_into(&mut |p, a, _| out.push(format!("{p} {}", a.join(","))));
+        out
+    }
+
+    #[test]
+    fn a_pickup_the_next_observation_contradicts_is_a_failure() {
+        let mut m = Memory::new();
+        let o = obs_at(Some("w1"));
+        let pickup = Command::Pickup {
+            object: "pkg".into(),
+        };
+        m.record(&o, &pickup, &done());
+        // The next observation does not show the package carried.
+        m.observe(&with_pkg(obs_at(Some("w1")), false));
+        let out = facts(&m);
+        assert!(
+            out.contains(&"failed/2 pickup(pkg),not_held".to_string()),
+            "{out:?}"
+        );
+        assert!(
+            out.contains(&"last_result/1 failed(not_held)".to_string()),
+            "{out:?}"
+        );
+        assert!(!out.iter().any(|l| l.starts_with("picked/1")), "{out:?}");
+        assert!(!out.iter().any(|l| l.starts_with("settled/1")), "{out:?}");
+        assert!(
+            out.contains(&"tries/2 pickup(pkg),1".to_string()),
+            "{out:?}"
+        );
+        // Tried again, and this time the package is carried: settled.
+        m.record(&o, &pickup, &done());
+        m.observe(&with_pkg(obs_at(Some("w1")), true));
+        let out = facts(&m);
+        assert!(
+            out.contains(&"settled/1 pickup(pkg)".to_string()),
+            "{out:?}"
+        );
+        assert!(out.contains(&"picked/1 pkg".to_string()), "{out:?}");
+        assert!(
+            out.contains(&"tries/2 pickup(pkg),2".to_string()),
+            "{out:?}"
+        );
+        assert_eq!(m.tries("pickup(pkg)"), 2);
+    }
+
+    #[test]
+    fn moves_are_verified_and_drops_remember_where_the_package_rests() {
+        let mut m = Memory::new();
+        let move_w1 = Command::MoveTo {
+            target: Target::Waypoint("w1".into()),
+        };
+        m.record(&obs_at(None), &move_w1, &done());
+        m.observe(&obs_at(None));
+        let out = facts(&m);
+        assert!(
+            out.contains(&"failed/2 move_to(w1),not_arrived".to_string()),
+            "{out:?}"
+        );
+        m.record(&obs_at(None), &move_w1, &done());
+        m.observe(&obs_at(Some("w1")));
+        assert!(facts(&m).contains(&"settled/1 move_to(w1)".to_string()));
+        let drop = Command::Drop {
+            object: "pkg".into(),
+        };
+        m.record(&obs_at(Some("w1")), &drop, &done());
+        let mut next = with_pkg(obs_at(Some("w1")), false);
+        next.events.push(Event::PackageSettled {
+            time_s: 1.0,
+            package: "pkg".into(),
+            on: "ground".into(),
+        });
+        m.observe(&next);
+        let out = facts(&m);
+        assert!(
+            out.contains(&"rests_on/2 pkg,ground".to_string()),
+            "{out:?}"
+        );
+        assert!(out.contains(&"settled/1 drop(pkg)".to_string()), "{out:?}");
+        // The event is drained from later observations; the memory keeps it.
+        let mut later = obs_at(Some("w1"));
+        later.events.clear();
+        m.observe(&later);
+        assert!(facts(&m).contains(&"rests_on/2 pkg,ground".to_string()));
+    }
+
+    #[test]
+    fn photo_lacks_and_infeasible_parse() {
+        let mut m = Memory::new();
+        m.record(
+            &obs_at(None),
+            &Command::Photo {
+                object: "pkg".into(),
+            },
+            &Outcome {
+                duration_s: 1.0,
+                result: CommandResult::Done,
+                photo: Some(PhotoResult {
+                    object: "pkg".into(),
+                    class: "box".into(),
+                    confidence: 40,
+                    distance_m: 30.0,
+                    lacks: vec!["too_far".into(), "oblique".into()],
+                }),
+            },
+        );
+        let out = facts(&m);
+        assert!(
+            out.contains(&"photo_lacks/3 pkg,1,too_far".to_string()),
+            "{out:?}"
+        );
+        assert!(
+            out.contains(&"photo_lacks/3 pkg,1,oblique".to_string()),
+            "{out:?}"
+        );
+        assert_eq!(
+            parse_action("infeasible(unreachable(dropoff))").unwrap(),
+            Action::Infeasible("unreachable(dropoff)".into())
+        );
+        assert_eq!(
+            Action::Infeasible("unreachable(dropoff)".into()).term_text(),
+            "infeasible(unreachable(dropoff))"
+        );
+        assert!(parse_action("infeasible(_)").is_err());
     }
 }
