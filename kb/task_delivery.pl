@@ -25,7 +25,19 @@ at_pickup_area(P) :- pickup_of(P, W), visited(W), last_action(move_to(point(_, _
 at_any_waypoint :- at_waypoint(_).
 
 seen(P) :- position(P, _, _, _).
-seen_off_reach(P) :- seen(P), not in_pickup_reach(P).
+% Seen out of the winch's reach (positively: horizontally beyond it, or the drone's
+% underside outside the height band above the package's top).
+seen_off_reach(P) :-
+    drone_at(X, Y, _), position(P, PX, PY, _), param(pickup_reach_dm, R0), R is R0 - 2,
+    horizontal_beyond(X, Y, PX, PY, R).
+seen_off_reach(P) :-
+    drone_at(_, _, Z), position(P, _, _, _), top(P, T), param(drone_radius_dm, DR),
+    param(pickup_max_height_dm, HM), V is Z - DR - T, outside_band(V, 0, HM).
+
+horizontal_beyond(X0, Y0, X1, Y1, R) :-
+    DX is X1 - X0, DY is Y1 - Y0, D2 is DX * DX + DY * DY, R2 is R * R, D2 > R2.
+outside_band(V, Lo, _) :- V < Lo.
+outside_band(V, _, Hi) :- V > Hi.
 
 % In reach of the winch: horizontally within pickup_reach (less 2 dm for rounding) of the
 % package's perceived centre, and the drone's underside 0 to pickup_max_height above its top.
@@ -52,7 +64,7 @@ hand_over_step(drop(P), _, P, R) :- receiver_in_reach(R), not moving(R), retry_b
 hand_over_step(hover(T), _, _, R) :- receiver_in_reach(R), moving(R), hold_time(T), wait_budget(B), within_budget(hover(T), B).
 hand_over_step(hover(T), _, _, R) :- at_dropoff_area(R), moving(R), hold_time(T), wait_budget(B), within_budget(hover(T), B).
 hand_over_step(move_to(point(X, Y, Z)), _, _, R) :-
-    at_dropoff_area(R), not receiver_in_reach(R), not moving(R), receiver_hop(R, X, Y, Z).
+    at_dropoff_area(R), receiver_off_reach(R), not moving(R), receiver_hop(R, X, Y, Z).
 hand_over_step(A, S, _, R) :- dropoff_of(R, W), go_to(S, W, A).
 
 at_dropoff_area(R) :- dropoff_of(R, W), at_waypoint(W).
@@ -60,6 +72,10 @@ at_dropoff_area(R) :- dropoff_of(R, W), visited(W), last_action(move_to(point(_,
 
 % In reach: the receiver is near the drone (near/1) and the drone is above its top.
 receiver_in_reach(R) :- near(R), drone_at(X, Y, Z), position(R, RX, RY, _), top(R, T), Z > T, horizontal_within(X, Y, RX, RY, 20).
+% Not in reach (positively): not near, or not below the drone.
+receiver_off_reach(R) :- dropoff_of(R, _), not near(R).
+receiver_off_reach(R) :- near(R), drone_at(X, Y, _), position(R, RX, RY, _), horizontal_beyond(X, Y, RX, RY, 20).
+receiver_off_reach(R) :- near(R), drone_at(_, _, Z), top(R, T), Z =< T.
 
 % Above the receiver's perceived centre, 3.4 m over its top (the drop-off's own clearance
 % over a truck), when that is a local hop from here.
@@ -74,7 +90,7 @@ target_reachable(R) :- dropoff_of(R, W), flyable(_, W).
 infeasible(deliver(P, R), unreachable(W)) :- not dropped(P), dropoff_of(R, W), no_leg_into(W).
 infeasible(deliver(P, _), not_found(P)) :- hands_free, not dropped(P), at_pickup_area(P), not seen(P), searched_all(P).
 infeasible(deliver(P, _), unreachable(P)) :- hands_free, not dropped(P), at_pickup_area(P), seen_off_reach(P), hop_to_package_failed(P).
-infeasible(deliver(P, R), receiver_left(R)) :- holding(P), at_dropoff_area(R), not receiver_in_reach(R), not moving(R), no_receiver_hop(R).
+infeasible(deliver(P, R), receiver_left(R)) :- holding(P), at_dropoff_area(R), receiver_off_reach(R), not moving(R), no_receiver_hop(R).
 infeasible(deliver(P, R), receiver_moving(R)) :- holding(P), moving(R), hold_time(T), wait_budget(B), budget_spent(hover(T), B).
 infeasible(deliver(P, R), no_route(W)) :- airborne, holding(P), dropoff_of(R, W), not at_waypoint(W), not at_dropoff_area(R), no_route(W).
 infeasible(deliver(P, _), no_route(W)) :- airborne, hands_free, not dropped(P), pickup_of(P, W), not at_waypoint(W), not at_pickup_area(P), no_route(W).
@@ -95,6 +111,9 @@ mission_pending(deliver(P, _)) :- holding(P).
 #pred at_any_waypoint :: 'the drone is at a waypoint'.
 #pred seen(P) :: '@(P) is seen'.
 #pred seen_off_reach(P) :: '@(P) is seen, but not within reach of the winch'.
+#pred horizontal_beyond(X0, Y0, X1, Y1, R) :: '(@(X0), @(Y0)) and (@(X1), @(Y1)) are more than @(R) dm apart horizontally'.
+#pred outside_band(V, Lo, Hi) :: '@(V) is outside @(Lo) to @(Hi)'.
+#pred receiver_off_reach(R) :: '@(R) is not right below the drone'.
 #pred in_pickup_reach(P) :: '@(P) is within reach of the winch'.
 #pred search_point(P, Q) :: '@(Q) is a point to search for @(P)'.
 #pred search_offset(DX, DY) :: 'search @(DX), @(DY) dm from the pickup point'.

@@ -273,7 +273,8 @@ fn hostile_ids_survive_the_round_trip_through_the_engine() {
                 time_s: 0.0,
                 drone: DroneState {
                     id: drone_id.clone(),
-                    position: Vec3::new(0.0, 0.0, 3.0),
+                    // Away from the pickup, the package (at the origin) is out of reach.
+                    position: Vec3::new(0.0, if at_pickup { 0.0 } else { -10.0 }, 3.0),
                     velocity: Vec3::default(),
                     yaw_deg: 0.0,
                     altitude_m: 3.0,
