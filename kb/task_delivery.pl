@@ -24,7 +24,9 @@ at_pickup_area(P) :- pickup_of(P, W), at_waypoint(W).
 at_pickup_area(P) :- pickup_of(P, W), visited(W), last_action(move_to(point(_, _, _))), not at_any_waypoint.
 at_any_waypoint :- at_waypoint(_).
 
-seen(P) :- position(P, _, _, _).
+% (Joined with the package's object fact, so that the slicer keeps only packages'
+% positions for `not seen(P)`, not every object's.)
+seen(P) :- object(P, package), position(P, _, _, _).
 % Seen out of the winch's reach (positively: horizontally beyond it, or the drone's
 % underside outside the height band above the package's top).
 seen_off_reach(P) :-
@@ -49,7 +51,9 @@ in_pickup_reach(P) :-
 
 % Search points round the pickup point (4 m to each side, at the pickup point's height),
 % tried in order; the package not seen after all of them is not found.
-search_point(P, point(X, Y, Z)) :- pickup_of(P, W), position(W, X0, Y0, Z), search_offset(DX, DY), X is X0 + DX, Y is Y0 + DY.
+search_point(P, point(X, Y, Z)) :-
+    waypoint(W, pickup), serves(W, P), position(W, X0, Y0, Z), search_offset(DX, DY),
+    X is X0 + DX, Y is Y0 + DY.
 search_offset(40, 0).
 search_offset(0, 40).
 search_offset(-40, 0).
@@ -79,7 +83,7 @@ receiver_off_reach(R) :- near(R), drone_at(_, _, Z), top(R, T), Z =< T.
 
 % Above the receiver's perceived centre, 3.4 m over its top (the drop-off's own clearance
 % over a truck), when that is a local hop from here.
-receiver_hop(R, X, Y, Z) :- position(R, X, Y, _), top(R, T), Z is T + 34, local_hop(X, Y, Z).
+receiver_hop(R, X, Y, Z) :- serves(_, R), position(R, X, Y, _), top(R, T), Z is T + 34, local_hop(X, Y, Z).
 
 wait_budget(5).
 

@@ -58,8 +58,10 @@ at_retake_view(O) :- last_action(move_to(P)), last_result(done), view_of(O, _, P
 % top (side), at 3 m (close), or at 5 m and 4 m above its top (high). Points come from the
 % object's perceived position and top.
 view_of(O, K, P) :- ring(DX, DY), view_point_of(O, K, DX, DY, P).
+% (Retakes follow a photo: joining photo/4 keeps the slicer from sending every object's
+% position for the findall in out_of_views/1.)
 view_point(O, DX, DY, D, H, point(X, Y, Z)) :-
-    position(O, OX, OY, _), top(O, T), X is OX + DX * D, Y is OY + DY * D, Z is T + H.
+    photo(O, 1, _, _), position(O, OX, OY, _), top(O, T), X is OX + DX * D, Y is OY + DY * D, Z is T + H.
 ring(1, 0).
 ring(0, 1).
 ring(-1, 0).
