@@ -135,7 +135,7 @@ fn offset_package_is_found_and_delivered() {
     // Seen 3 m east of its pickup point: one hop above it, then a single pickup.
     let hop = acts
         .iter()
-        .position(|a| a == "move_to(point(-670, 0, 30))")
+        .position(|a| a.replace(' ', "") == "move_to(point(-670,0,30))")
         .unwrap_or_else(|| panic!("no hop above the package: {acts:?}"));
     let pick: Vec<usize> = (0..acts.len())
         .filter(|&i| acts[i] == "pickup(package1)")
