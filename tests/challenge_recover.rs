@@ -12,7 +12,8 @@
 //!   from distinct new viewpoints up to its photo budget, reports
 //!   `unidentified(phone1, Best)` with the best confidence it saw, and ends `infeasible`.
 //!
-//! Every run has no safety violation, and no task action follows the infeasible report.
+//! Every run has no safety violation, every sliced decision agrees with the full program
+//! (`--check-slices`), and no task action follows the infeasible report.
 
 mod common;
 
@@ -31,16 +32,30 @@ fn fly(name: &str) -> Run {
         env!("CARGO_MANIFEST_DIR")
     );
     let out = Command::new(common::workspace_bin("vecsra-cli"))
-        .args(["run", "--scenario", &path, "--json", "--quiet"])
+        .args([
+            "run",
+            "--scenario",
+            &path,
+            "--json",
+            "--quiet",
+            "--check-slices",
+        ])
         .output()
         .expect("vecsra-cli runs");
     let stdout = String::from_utf8_lossy(&out.stdout);
-    let json = serde_json::from_str(stdout.trim()).unwrap_or_else(|e| {
+    let json: Value = serde_json::from_str(stdout.trim()).unwrap_or_else(|e| {
         panic!(
             "{name}: --json output is not one JSON object ({e}):\n{stdout}\n{}",
             String::from_utf8_lossy(&out.stderr)
         )
     });
+    // Every sliced decision agreed with the full program.
+    assert_eq!(
+        json["slice_mismatches"].as_array().map(Vec::len),
+        Some(0),
+        "{name}: {}",
+        json["slice_mismatches"]
+    );
     Run {
         code: out.status.code().unwrap_or(-1),
         json,
