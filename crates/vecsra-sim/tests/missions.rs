@@ -115,6 +115,8 @@ fn inspection_far_photo_insufficient_near_photo_sufficient() {
     .unwrap();
     assert!((far.confidence as f64) < threshold, "far photo {far:?}");
     assert!(far.distance_m > 25.0);
+    // The far photo says why it fell short: the object is small in the frame.
+    assert!(far.lacks.contains(&"too_far".to_string()), "{far:?}");
     ok(&mut s, to("obj1_near"));
     let near = ok(
         &mut s,
@@ -126,6 +128,7 @@ fn inspection_far_photo_insufficient_near_photo_sufficient() {
     .unwrap();
     assert!((near.confidence as f64) >= threshold, "near photo {near:?}");
     assert_eq!(near.class, "suitcase");
+    assert!(!near.lacks.contains(&"too_far".to_string()), "{near:?}");
     ok(
         &mut s,
         Command::Report {
@@ -194,6 +197,7 @@ fn occluded_photo_is_insufficient() {
     .photo
     .unwrap();
     assert!(hidden.confidence < 10, "b_ne hides obj1: {hidden:?}");
+    assert!(hidden.lacks.contains(&"occluded".to_string()), "{hidden:?}");
     ok(&mut s, point(105.0, 45.0, 10.0));
     ok(&mut s, to("obj1_far"));
     ok(&mut s, point(35.0, 60.0, 5.0));
@@ -210,6 +214,9 @@ fn occluded_photo_is_insufficient() {
         seen.confidence > 20,
         "unoccluded at the same distance: {seen:?}"
     );
+    assert!(!seen.lacks.contains(&"occluded".to_string()), "{seen:?}");
+    // Seen from the west, obj1 (facing south) is at a poor angle.
+    assert!(seen.lacks.contains(&"oblique".to_string()), "{seen:?}");
 }
 
 fn point(x: f64, y: f64, z: f64) -> Command {
