@@ -19,9 +19,11 @@ no_confident_photo(O) :- threshold(T), findall(P, photo(O, _, _, P), Ps), all_be
 
 % At the spot to photograph from: take the photo; otherwise fly there. Once the standoffs
 % are used: take the photo at a retake viewpoint just reached, or hop to the next one.
-photo_step(photo(O), _, O) :- photo_spot(O, W), at_waypoint(W).
+% A target that moves is waited for (a bounded number of holds) before the photo is taken.
+photo_step(hover(T), _, O) :- moving(O), hold_time(T), wait_budget(B), within_budget(hover(T), B).
+photo_step(photo(O), _, O) :- photo_spot(O, W), at_waypoint(W), not moving(O).
 photo_step(A, S, O) :- photo_spot(O, W), go_to(S, W, A).
-photo_step(photo(O), _, O) :- standoffs_used(O), photos_left(O), at_retake_view(O).
+photo_step(photo(O), _, O) :- standoffs_used(O), photos_left(O), at_retake_view(O), not moving(O).
 photo_step(move_to(P), _, O) :- standoffs_used(O), photos_left(O), next_view(O, P).
 
 % The spot: the far standoff while no photo was taken from it; then the near standoff
@@ -100,6 +102,7 @@ out_of_views(O) :- photo_count(O, N), photo_budget(B), N >= B.
 out_of_views(O) :- standoffs_used(O), findall(P, open_view(O, _, P), []).
 
 infeasible(inspect(O), unidentified(O, B)) :- reported(unidentified(O, B)).
+infeasible(inspect(O), target_moving(O)) :- no_confident_photo(O), moving(O), hold_time(T), wait_budget(B), budget_spent(hover(T), B).
 
 mission_complete(inspect(O)) :- confident_class(O, C), reported(class(O, C)).
 mission_pending(inspect(O)) :- no_confident_photo(O).
