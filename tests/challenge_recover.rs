@@ -6,6 +6,8 @@
 //!   it sees it, picks it up once and delivers it (end `complete`, exit 0).
 //! - `receiver_leaves`: the receiver drives away before the drop; the drone never drops,
 //!   reports `infeasible(deliver(..), receiver_left(truck1))` and lands (end `infeasible`).
+//! - `receiver_moves`: the receiver parks 8 m from its drop-off; the drone hops above it and
+//!   drops the package on it (end `complete`; the monitor checks the package is on truck1).
 //! - `unreachable_target`: the drop-off lies in a no-fly zone; the drone reports
 //!   `unreachable(dropoff)` at once, takes no task action and ends `infeasible`.
 //! - `unreachable_confidence`: a 10 cm object cannot reach the threshold; the drone retakes
@@ -184,6 +186,24 @@ fn receiver_that_leaves_is_not_a_delivery() {
         "receiver_left(truck1)",
         3,
     );
+}
+
+#[test]
+fn receiver_that_moves_a_little_is_followed() {
+    let r = fly("receiver_moves");
+    let v = &r.json;
+    assert_eq!(r.code, 0, "{v}");
+    assert_eq!(v["end"], "complete");
+    no_violations("receiver_moves", v);
+    let acts: Vec<String> = actions(v).iter().map(|a| a.replace(' ', "")).collect();
+    // At the drop-off the truck is seen 8 m east, at rest: one hop above it, then the drop.
+    let drop = acts
+        .iter()
+        .position(|a| a == "drop(package1)")
+        .unwrap_or_else(|| panic!("{acts:?}"));
+    assert_eq!(acts[drop - 1], "move_to(point(-620,-600,60))", "{acts:?}");
+    assert_eq!(acts[drop - 2], "move_to(dropoff)", "{acts:?}");
+    assert!(reports(v).is_empty());
 }
 
 #[test]
