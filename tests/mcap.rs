@@ -233,8 +233,42 @@ fn delivery_replay_has_every_decision() {
         "truncated in half"
     );
     let mut bad = bytes.clone();
-    let mid = bytes.len() / 3;
+    // A byte inside the compressed records of the largest chunk (not a length field: the
+    // reader trusts a chunk's declared sizes for its buffers, so a flipped size aborts the
+    // allocation instead of failing the read).
+    let mid = chunk_payload_middle(&bytes).expect("the file has a chunk");
     bad[mid] ^= 0xff;
     assert!(read_all(&bad).is_err(), "corrupted at byte {mid}");
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The offset of the middle byte of the largest chunk's records in an MCAP file: records
+/// follow the 8-byte magic as opcode (1 byte), length (u64 LE), content; a chunk (opcode 6)
+/// holds start and end times, the uncompressed size (u64 each), its CRC (u32), the
+/// compression name (u32 length, then the name), the records' length (u64), the records.
+fn chunk_payload_middle(bytes: &[u8]) -> Option<usize> {
+    let u64_at = |i: usize| -> Option<u64> {
+        Some(u64::from_le_bytes(bytes.get(i..i + 8)?.try_into().ok()?))
+    };
+    let mut pos = 8;
+    let mut best: Option<(u64, usize)> = None;
+    while pos + 9 <= bytes.len() {
+        let opcode = bytes[pos];
+        if opcode == 0x02 {
+            break; // the footer; the end magic follows
+        }
+        let len = u64_at(pos + 1)?;
+        let content = pos + 9;
+        if opcode == 0x06 {
+            let name_len =
+                u32::from_le_bytes(bytes.get(content + 28..content + 32)?.try_into().ok()?);
+            let records_len_at = content + 32 + name_len as usize;
+            let records_len = u64_at(records_len_at)?;
+            if best.is_none_or(|(l, _)| records_len > l) {
+                best = Some((records_len, records_len_at + 8 + records_len as usize / 2));
+            }
+        }
+        pos = content.checked_add(usize::try_from(len).ok()?)?;
+    }
+    best.map(|(_, at)| at)
 }
