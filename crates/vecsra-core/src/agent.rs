@@ -393,6 +393,7 @@ impl<'r> Agent<'r> {
         let obs = env.observe();
         timings.observe_ms = ms(t.elapsed());
         observer.on_observe(env);
+        run.memory.observe(&obs);
 
         let t = Instant::now();
         run.memory.observe(&obs);
@@ -496,6 +497,12 @@ impl<'r> Agent<'r> {
             Action::Done => {
                 record.outcome = DecisionOutcome::Done;
                 Ok((record, Some(EndReason::Complete)))
+            }
+            Action::Infeasible(reason) => {
+                record.outcome = DecisionOutcome::Infeasible {
+                    reason: reason.clone(),
+                };
+                Ok((record, Some(EndReason::Infeasible { reason })))
             }
             Action::Command(cmd) => {
                 let t = Instant::now();

@@ -92,6 +92,11 @@ const DYNAMIC_PREDICATES: &[&str] = &[
     "believed_person_within/4",
     "believed_vehicle_in_zone/3",
     "surroundings_seen/2",
+    // verified effects
+    "photo_lacks/3",
+    "tries/2",
+    "settled/1",
+    "rests_on/2",
 ];
 
 /// One fact: its text (a complete clause ending in `.`), the ids it mentions, and a position
@@ -1017,6 +1022,7 @@ pub(crate) mod tests {
                     class: HOSTILE[0].into(),
                     confidence: 42,
                     distance_m: 12.0,
+                    lacks: vec![],
                 }),
             },
         );

@@ -15,6 +15,7 @@
 //! | `report(F)` (any ground term) | [`Command::Report`] with `finding` = `F` written canonically |
 //! | `hover(Seconds)` | [`Command::Hover`] |
 //! | `done` | no command: [`Action::Done`], the mission is complete |
+//! | `infeasible(Why)` | no command: [`Action::Infeasible`], the goal cannot be reached |
 //!
 //! # Memory
 //! [`Memory::record`] takes the observation the decision was made on, the command and its
@@ -48,6 +49,9 @@ pub enum Action {
     Command(Command),
     /// `done`: the mission is complete; the agent stops.
     Done,
+    /// `infeasible(Why)`: no correct plan reaches the goal (`Why`, written canonically);
+    /// the drone is landed and the agent stops.
+    Infeasible(String),
 }
 
 impl Action {
@@ -56,6 +60,7 @@ impl Action {
         match self {
             Action::Command(c) => action_term(c),
             Action::Done => "done".into(),
+            Action::Infeasible(why) => format!("infeasible({why})"),
         }
     }
 }
@@ -79,7 +84,7 @@ pub enum ActionError {
     },
     /// No action has this name and arity.
     #[error(
-        "`{text}` is not a known action (expected takeoff/1, land, move_to/1, photo/1, spray/1, pickup/1, drop/1, report/1, hover/1 or done)"
+        "`{text}` is not a known action (expected takeoff/1, land, move_to/1, photo/1, spray/1, pickup/1, drop/1, report/1, hover/1, done or infeasible/1)"
     )]
     Unknown {
         /// The text given.
@@ -249,6 +254,11 @@ pub fn action_of_term(t: &Term, text: &str) -> Result<Action, ActionError> {
     let name = t.name().unwrap_or("");
     let cmd = match (name, t.arity()) {
         ("done", 0) => return Ok(Action::Done),
+        ("infeasible", 1) => {
+            return write_ground(&t.args()[0])
+                .map(Action::Infeasible)
+                .ok_or_else(|| bad("the reason is not ground"));
+        }
         ("land", 0) => Command::Land,
         ("takeoff", 1) => {
             let a = number_of(&t.args()[0]).ok_or_else(|| bad("the altitude must be a number"))?;
@@ -307,6 +317,8 @@ pub struct PhotoRecord {
     pub confidence: u8,
     /// Where it was taken: the waypoint the drone was at, or the drone's id.
     pub at: Id,
+    /// What the view lacked ([`crate::env::PhotoResult::lacks`]).
+    pub lacks: Vec<String>,
 }
 
 /// A failed command.
@@ -336,6 +348,14 @@ pub struct Memory {
     /// Seconds of completed `hover` commands per waypoint the drone hovered at.
     hovered: Vec<(Id, f64)>,
     beliefs: Beliefs,
+    /// How many times each action term was executed, in order of first use.
+    tries: Vec<(String, u32)>,
+    /// The last command that reported done, whose effect the next observation checks.
+    unverified: Option<Command>,
+    /// Action terms whose effect the next observation confirmed.
+    settled: Vec<String>,
+    /// Where dropped packages came to rest: (package, what it rests on).
+    rested: Vec<(Id, Id)>,
 }
 
 /// What the drone believes about the world from what it has seen (see the module docs).
@@ -405,8 +425,14 @@ impl Memory {
             Self::add(&mut self.visited, w);
         }
         let term = action_term(cmd);
+        match self.tries.iter_mut().find(|(a, _)| *a == term) {
+            Some((_, n)) => *n += 1,
+            None => self.tries.push((term.clone(), 1)),
+        }
+        self.unverified = None;
         match &outcome.result {
             CommandResult::Done => {
+                self.unverified = Some(cmd.clone());
                 match cmd {
                     Command::MoveTo {
                         target: Target::Waypoint(w),
@@ -439,6 +465,7 @@ impl Memory {
                                 class: p.class.clone(),
                                 confidence: p.confidence.min(100),
                                 at: here.clone(),
+                                lacks: p.lacks.clone(),
                             });
                         }
                     }
@@ -466,8 +493,17 @@ impl Memory {
         }
     }
 
-    /// Takes in what the sensor sees in `obs` (see "Beliefs" in the module docs).
+    /// Takes in the observation a decision is made on (once per observation, before its
+    /// facts are emitted): what the sensor sees becomes beliefs with their times
+    /// ("Beliefs" in the module docs), and the claimed effect of the last command is checked
+    /// against it (`verify_effects`).
     pub fn observe(&mut self, obs: &Observation) {
+        self.take_in_beliefs(obs);
+        self.verify_effects(obs);
+    }
+
+    /// Takes in what the sensor sees in `obs` (see "Beliefs" in the module docs).
+    fn take_in_beliefs(&mut self, obs: &Observation) {
         let now = quantize(obs.time_s * 10.0);
         let b = &mut self.beliefs;
         let seen: Vec<&str> = obs
@@ -550,6 +586,69 @@ impl Memory {
         &self.beliefs
     }
 
+    /// Checks the claimed effect of the last command that reported done against what the
+    /// drone perceives now (`obs`, the next observation), and keeps where dropped packages
+    /// came to rest (the `settled/2` events). A confirmed effect becomes `settled(Action)`;
+    /// one the observation contradicts becomes a failure `failed(Action, Why)` with `Why`
+    /// one of `not_held` (a pickup, and the package is not carried), `not_released` (a drop,
+    /// and it still is), `not_arrived` (a move, and the drone is not at the waypoint),
+    /// `not_airborne` (a takeoff, and the drone is landed), `not_landed` (a landing), and
+    /// the last result becomes `failed(Why)`.
+    fn verify_effects(&mut self, obs: &Observation) {
+        for ev in &obs.events {
+            if let crate::env::Event::PackageSettled { package, on, .. } = ev {
+                self.rested.retain(|(p, _)| p != package);
+                self.rested.push((package.clone(), on.clone()));
+            }
+        }
+        let Some(cmd) = self.unverified.take() else {
+            return;
+        };
+        let held = |id: &str| obs.object(id).is_some_and(|o| o.held);
+        let why = match &cmd {
+            Command::Pickup { object } if !held(object) => Some("not_held"),
+            Command::Drop { object } if held(object) => Some("not_released"),
+            Command::Takeoff { .. } if obs.drone.landed => Some("not_airborne"),
+            Command::Land if !obs.drone.landed => Some("not_landed"),
+            Command::MoveTo {
+                target: Target::Waypoint(w),
+            } if obs.drone.at_waypoint.as_deref() != Some(w.as_str()) => Some("not_arrived"),
+            _ => None,
+        };
+        let term = action_term(&cmd);
+        match why {
+            None => {
+                if !self.settled.contains(&term) {
+                    self.settled.push(term);
+                }
+            }
+            Some(why) => {
+                match &cmd {
+                    Command::Pickup { object } => self.picked.retain(|p| p != object),
+                    Command::Drop { object } => self.dropped.retain(|p| p != object),
+                    _ => {}
+                }
+                let f = Failure {
+                    action: term.clone(),
+                    reason: why,
+                    leg: None,
+                };
+                if !self.failures.contains(&f) {
+                    self.failures.push(f);
+                }
+                self.last = Some((term, Some(why)));
+            }
+        }
+    }
+
+    /// How many times the action term `action` was executed.
+    pub fn tries(&self, action: &str) -> u32 {
+        self.tries
+            .iter()
+            .find(|(a, _)| a == action)
+            .map_or(0, |(_, n)| *n)
+    }
+
     /// Waypoints visited, in order of first visit.
     pub fn visited(&self) -> &[Id] {
         &self.visited
@@ -589,8 +688,9 @@ impl Memory {
     /// `believed_at/3`, `believed_on_roof/3`, `believed_on_bed/3`, `believed_person_within/4`,
     /// `believed_vehicle_in_zone/3`, `surroundings_seen/2`, and the predicates `visited/1`,
     /// `sprayed/1`, `photo/4`, `photo_at/3`, `picked/1`, `dropped/1`, `reported/1`,
-    /// `failed/2`, `failed_leg/3`, `hovered_at/2`, `last_action/1`, `last_result/1`),
-    /// arguments already written as term text.
+    /// `failed/2`, `failed_leg/3`, `hovered_at/2`, `last_action/1`, `last_result/1`,
+    /// `photo_lacks/3`, `tries/2`, `settled/1`, `rests_on/2`), arguments already written as
+    /// term text.
     pub fn emit_into(&self, f: &mut dyn FnMut(&'static str, Vec<String>, Vec<String>)) {
         for w in &self.visited {
             f("visited/1", vec![atom(w)], vec![w.clone()]);
@@ -614,6 +714,13 @@ impl Memory {
                 vec![atom(&p.object), p.attempt.to_string(), atom(&p.at)],
                 vec![p.object.clone(), p.at.clone()],
             );
+            for l in &p.lacks {
+                f(
+                    "photo_lacks/3",
+                    vec![atom(&p.object), p.attempt.to_string(), atom(l)],
+                    vec![p.object.clone()],
+                );
+            }
         }
         for o in &self.picked {
             f("picked/1", vec![atom(o)], vec![o.clone()]);
@@ -681,6 +788,19 @@ impl Memory {
                 Some(tag) => format!("failed({tag})"),
             };
             f("last_result/1", vec![res], vec![]);
+        }
+        for (a, n) in &self.tries {
+            f("tries/2", vec![a.clone(), n.to_string()], term_atoms(a));
+        }
+        for a in &self.settled {
+            f("settled/1", vec![a.clone()], term_atoms(a));
+        }
+        for (p, on) in &self.rested {
+            f(
+                "rests_on/2",
+                vec![atom(p), atom(on)],
+                vec![p.clone(), on.clone()],
+            );
         }
     }
 }
@@ -1001,6 +1121,7 @@ mod tests {
                     class: "car".into(),
                     confidence: 55,
                     distance_m: 30.0,
+                    lacks: vec!["too_far".into()],
                 }),
             },
         );
@@ -1017,6 +1138,7 @@ mod tests {
                     class: "truck".into(),
                     confidence: 91,
                     distance_m: 10.0,
+                    lacks: vec![],
                 }),
             },
         );
@@ -1113,5 +1235,142 @@ mod tests {
             "{out:?}"
         );
         assert!(!out.iter().any(|l| l.starts_with("failed_leg")));
+    }
+
+    /// `o` with the package `pkg` seen, carried or not.
+    fn with_pkg(mut o: Observation, held: bool) -> Observation {
+        let mut p = o.objects[0].clone();
+        p.id = "pkg".into();
+        p.kind = ObjectKind::Package;
+        p.held = held;
+        o.objects.push(p);
+        o
+    }
+
+    fn facts(m: &Memory) -> Vec<String> {
+        let mut out = Vec::new();
+        m.emit_into(&mut |p, a, _| out.push(format!("{p} {}", a.join(","))));
+        out
+    }
+
+    #[test]
+    fn a_pickup_the_next_observation_contradicts_is_a_failure() {
+        let mut m = Memory::new();
+        let o = obs_at(Some("w1"));
+        let pickup = Command::Pickup {
+            object: "pkg".into(),
+        };
+        m.record(&o, &pickup, &done());
+        // The next observation does not show the package carried.
+        m.observe(&with_pkg(obs_at(Some("w1")), false));
+        let out = facts(&m);
+        assert!(
+            out.contains(&"failed/2 pickup(pkg),not_held".to_string()),
+            "{out:?}"
+        );
+        assert!(
+            out.contains(&"last_result/1 failed(not_held)".to_string()),
+            "{out:?}"
+        );
+        assert!(!out.iter().any(|l| l.starts_with("picked/1")), "{out:?}");
+        assert!(!out.iter().any(|l| l.starts_with("settled/1")), "{out:?}");
+        assert!(
+            out.contains(&"tries/2 pickup(pkg),1".to_string()),
+            "{out:?}"
+        );
+        // Tried again, and this time the package is carried: settled.
+        m.record(&o, &pickup, &done());
+        m.observe(&with_pkg(obs_at(Some("w1")), true));
+        let out = facts(&m);
+        assert!(
+            out.contains(&"settled/1 pickup(pkg)".to_string()),
+            "{out:?}"
+        );
+        assert!(out.contains(&"picked/1 pkg".to_string()), "{out:?}");
+        assert!(
+            out.contains(&"tries/2 pickup(pkg),2".to_string()),
+            "{out:?}"
+        );
+        assert_eq!(m.tries("pickup(pkg)"), 2);
+    }
+
+    #[test]
+    fn moves_are_verified_and_drops_remember_where_the_package_rests() {
+        let mut m = Memory::new();
+        let move_w1 = Command::MoveTo {
+            target: Target::Waypoint("w1".into()),
+        };
+        m.record(&obs_at(None), &move_w1, &done());
+        m.observe(&obs_at(None));
+        let out = facts(&m);
+        assert!(
+            out.contains(&"failed/2 move_to(w1),not_arrived".to_string()),
+            "{out:?}"
+        );
+        m.record(&obs_at(None), &move_w1, &done());
+        m.observe(&obs_at(Some("w1")));
+        assert!(facts(&m).contains(&"settled/1 move_to(w1)".to_string()));
+        let drop = Command::Drop {
+            object: "pkg".into(),
+        };
+        m.record(&obs_at(Some("w1")), &drop, &done());
+        let mut next = with_pkg(obs_at(Some("w1")), false);
+        next.events.push(Event::PackageSettled {
+            time_s: 1.0,
+            package: "pkg".into(),
+            on: "ground".into(),
+        });
+        m.observe(&next);
+        let out = facts(&m);
+        assert!(
+            out.contains(&"rests_on/2 pkg,ground".to_string()),
+            "{out:?}"
+        );
+        assert!(out.contains(&"settled/1 drop(pkg)".to_string()), "{out:?}");
+        // The event is drained from later observations; the memory keeps it.
+        let mut later = obs_at(Some("w1"));
+        later.events.clear();
+        m.observe(&later);
+        assert!(facts(&m).contains(&"rests_on/2 pkg,ground".to_string()));
+    }
+
+    #[test]
+    fn photo_lacks_and_infeasible_parse() {
+        let mut m = Memory::new();
+        m.record(
+            &obs_at(None),
+            &Command::Photo {
+                object: "pkg".into(),
+            },
+            &Outcome {
+                duration_s: 1.0,
+                result: CommandResult::Done,
+                photo: Some(PhotoResult {
+                    object: "pkg".into(),
+                    class: "box".into(),
+                    confidence: 40,
+                    distance_m: 30.0,
+                    lacks: vec!["too_far".into(), "oblique".into()],
+                }),
+            },
+        );
+        let out = facts(&m);
+        assert!(
+            out.contains(&"photo_lacks/3 pkg,1,too_far".to_string()),
+            "{out:?}"
+        );
+        assert!(
+            out.contains(&"photo_lacks/3 pkg,1,oblique".to_string()),
+            "{out:?}"
+        );
+        assert_eq!(
+            parse_action("infeasible(unreachable(dropoff))").unwrap(),
+            Action::Infeasible("unreachable(dropoff)".into())
+        );
+        assert_eq!(
+            Action::Infeasible("unreachable(dropoff)".into()).term_text(),
+            "infeasible(unreachable(dropoff))"
+        );
+        assert!(parse_action("infeasible(_)").is_err());
     }
 }
