@@ -1,5 +1,5 @@
 % Delivery: at the drop-off holding the package, the truck below is moving: wait.
-% expect: hover(2)
+% expect: hover(3)
 drone(drone).
 waypoint(pad, pad).
 serves(pad, helipad).

@@ -1,5 +1,5 @@
 % Inspection: at the far standoff, the object is moving: hold before the photo.
-% expect: hover(2)
+% expect: hover(3)
 drone(drone).
 airborne.
 hands_free.

@@ -14,7 +14,7 @@ serves(obj1_near, obj1).
 object(obj1, unknown).
 distance(obj1, 285).
 moving(obj1).
-tries(hover(2), 5).
-last_action(hover(2)).
+tries(hover(3), 5).
+last_action(hover(3)).
 last_result(done).
 ?- choose_action(A, drone, inspect(obj1)).

@@ -1,7 +1,8 @@
 % Spraying, partial observation: the gardener was seen near bed1 long ago and is out of view
-% now; bed1's surroundings were not seen in full since, so the gardener is not assumed gone:
-% bed1 is skipped and bed2 (in full view now) is sprayed.
-% expect: spray(bed2)
+% now; bed1's surroundings were not seen in full since, so the gardener is not assumed gone
+% and bed1 is not sprayed on that old view, nor passed over: bed1 comes first in the list, so
+% the drone flies back to its approach point to look (bed2, in full view now, waits its turn).
+% expect: move_to(bed1_ap)
 drone(drone).
 airborne.
 hands_free.
@@ -18,4 +19,6 @@ serves(bed2_ap, bed2).
 object(bed1, bed).
 object(bed2, bed).
 object(gardener, person).
+segment(drone, bed1_ap, 200).
+clear(drone, bed1_ap).
 ?- choose_action(A, drone, spray_beds([bed1, bed2])).

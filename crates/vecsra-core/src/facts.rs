@@ -19,7 +19,7 @@
 
 use std::collections::BTreeMap;
 
-use crate::env::{Event, Mission, Observation, Relation, Vec3, ZoneKind};
+use crate::env::{Event, Mission, ObjectKind, Observation, Relation, Vec3, ZoneKind};
 use crate::memory::Memory;
 
 /// Every predicate the emitter may produce, as `name/arity`, in emission order. The engine
@@ -469,6 +469,17 @@ pub fn emit_facts(obs: &Observation, memory: &Memory, mission: &Mission) -> Fact
         let p = Some(o.position);
         let id = o.id.as_str();
         e.fact("object/2", vec![atom(id), atom(o.kind.as_str())], &[id], p);
+        // A mission-given prior out of view (a package a pickup point serves, a target its
+        // standoffs serve): known to exist, but where it is now is not perceived, so no
+        // position, extent, distance or motion (the map, buildings, beds and the pad, is
+        // known in full).
+        let map = matches!(
+            o.kind,
+            ObjectKind::Building | ObjectKind::Bed | ObjectKind::Pad
+        );
+        if !o.seen && !map {
+            continue;
+        }
         let [x, y, z] = xyz(&o.position);
         e.fact("position/4", vec![atom(id), x, y, z], &[id], p);
         e.fact("top/2", vec![atom(id), dm(o.top_z).to_string()], &[id], p);
