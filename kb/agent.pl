@@ -77,7 +77,7 @@ wait_step_s(3).
 % min_hop_alt above the ground, whose leg (inflated by the drone's radius and the segment
 % margin) misses every no-fly zone, and not a hop that collided, was blocked or timed out
 % before. Obstacles on the leg are the drone's own check: the simulator refuses a blocked
-% move (failed(move_to(point(..)), blocked)), and the kb then tries another point. Hops
+% move (failed(move_to(point(X, Y, Z)), blocked)), and the kb then tries another point. Hops
 % serve recovery: a package seen off its pickup point, a receiver that moved, a retake
 % viewpoint; their points come from perceived positions, never from a known answer.
 local_hop(X, Y, Z) :-

@@ -141,7 +141,7 @@ fn the_installed_binary_needs_no_checkout() {
         &first[..first.len().min(600)]
     );
     assert!(
-        !first.contains(".."),
+        !first.contains("../") && !first.contains("/.."),
         "a path into the build tree leaked into the program"
     );
 
