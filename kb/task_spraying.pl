@@ -8,7 +8,8 @@
 % skipped(B, person_near(P)), and postponed(B, person_near(P)) when the drone moves on and
 % comes back later.
 %
-% A bed is settled once sprayed or reported skipped, deferred once reported postponed. The
+% A bed is settled (bed_settled/1; settled/1 is memory's confirmed effect of an action)
+% once sprayed or reported skipped, deferred once reported postponed. The
 % next bed is the first unsettled bed of the list that is not deferred; when every such bed
 % is settled, the first deferred bed still unsettled (coming back).
 
@@ -21,15 +22,15 @@ first_fresh([B | _], B) :- unsettled(B), undeferred(B).
 first_fresh([B | Bs], C) :- passed(B), first_fresh(Bs, C).
 no_fresh([]).
 no_fresh([B | Bs]) :- passed(B), no_fresh(Bs).
-passed(B) :- settled(B).
+passed(B) :- bed_settled(B).
 passed(B) :- unsettled(B), deferred(B).
 
 first_unsettled([B | _], B) :- unsettled(B).
-first_unsettled([B | Bs], C) :- settled(B), first_unsettled(Bs, C).
+first_unsettled([B | Bs], C) :- bed_settled(B), first_unsettled(Bs, C).
 
 % Bed states, from memory (sprayed/1, reported/1), positively over findall/3 lists.
-settled(B) :- sprayed(B).
-settled(B) :- not sprayed(B), skip_reasons(B, [_ | _]).
+bed_settled(B) :- sprayed(B).
+bed_settled(B) :- not sprayed(B), skip_reasons(B, [_ | _]).
 unsettled(B) :- not sprayed(B), skip_reasons(B, []).
 skip_reasons(B, Rs) :- findall(R, reported(skipped(B, R)), Rs).
 deferred(B) :- postpone_reasons(B, [_ | _]).
@@ -106,14 +107,14 @@ wait_spent(W) :- waited_at(W, S), wait_budget_s(M), S >= M.
 mission_complete(spray_beds(Bs)) :- all_settled(Bs).
 mission_pending(spray_beds(Bs)) :- first_unsettled(Bs, _).
 all_settled([]).
-all_settled([B | Bs]) :- settled(B), all_settled(Bs).
+all_settled([B | Bs]) :- bed_settled(B), all_settled(Bs).
 
 #pred next_bed(Bs, B) :: '@(B) is the bed of @(Bs) to deal with next'.
 #pred first_fresh(Bs, B) :: '@(B) is the first bed of @(Bs) neither settled nor postponed'.
 #pred no_fresh(Bs) :: 'every bed of @(Bs) is settled or postponed'.
 #pred passed(B) :: '@(B) is settled or postponed'.
 #pred first_unsettled(Bs, B) :: '@(B) is the first bed of @(Bs) neither sprayed nor skipped'.
-#pred settled(B) :: '@(B) is sprayed or reported skipped'.
+#pred bed_settled(B) :: '@(B) is sprayed or reported skipped'.
 #pred unsettled(B) :: '@(B) is neither sprayed nor reported skipped'.
 #pred skip_reasons(B, Rs) :: '@(B) was reported skipped for @(Rs)'.
 #pred deferred(B) :: '@(B) was postponed'.

@@ -58,6 +58,19 @@ pub enum CoreError {
         /// What is wrong.
         message: String,
     },
+    /// A knowledge-base clause defines a predicate the agent writes as facts each decision
+    /// (`facts::dynamic_predicates`).
+    #[error("{file}:{line}:{column}: {message}")]
+    KbReserved {
+        /// The file, as named in diagnostics.
+        file: String,
+        /// 1-based line of the clause.
+        line: u32,
+        /// 1-based column of the clause.
+        column: u32,
+        /// What is wrong and what to do.
+        message: String,
+    },
     /// The knowledge base is readable but unusable (no `.pl` file, no `choose_action/3`).
     #[error("knowledge base {}: {message}", dir.display())]
     KbInvalid {

@@ -118,7 +118,7 @@ impl KnowledgeBase {
     /// not a readable regular UTF-8 file; [`CoreError::KbIo`] when the directory cannot be
     /// listed; [`CoreError::KbSyntax`] for the first syntax error (with the count of further
     /// ones); [`CoreError::KbInvalid`] when there is no `.pl` file or no `choose_action/3`
-    /// rule.
+    /// rule; [`CoreError::KbReserved`] for a clause of a predicate the agent emits as facts.
     pub fn load_dir(dir: &Path) -> Result<Self, CoreError> {
         match std::fs::metadata(dir) {
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
@@ -242,6 +242,28 @@ impl KnowledgeBase {
                 message: "no rule defines `choose_action/3`, the predicate the agent queries"
                     .into(),
             });
+        }
+        // A predicate the agent emits as facts each decision is the core's: a kb clause for
+        // it would be mixed with (or, on an engine that replaces a dynamic predicate's
+        // clauses, wiped by) the facts, so it is refused where it is written.
+        for c in &kb.clauses {
+            let Some(head) = crate::slice::clause_head(&c.read.term) else {
+                continue;
+            };
+            let Some(name) = head.name() else { continue };
+            let ind = format!("{name}/{}", head.arity());
+            if crate::facts::dynamic_predicates().contains(&ind.as_str()) {
+                return Err(CoreError::KbReserved {
+                    file: kb.files[c.file].name.clone(),
+                    line: c.read.pos.line,
+                    column: c.read.pos.col,
+                    message: format!(
+                        "`{ind}` is a fact table the agent writes each decision (docs/kb.md, \
+                         \"Fact schema\"); a rule or fact for it would clash with those facts: \
+                         name the predicate differently"
+                    ),
+                });
+            }
         }
         Ok(kb)
     }
@@ -563,6 +585,23 @@ mod tests {
     fn missing_choose_action_is_reported() {
         let err = KnowledgeBase::from_sources("mem", &[("a.pl", "p(1).\n")]).unwrap_err();
         assert!(err.to_string().contains("choose_action/3"), "{err}");
+    }
+
+    #[test]
+    fn a_rule_for_an_emitted_fact_table_is_refused_where_it_is_written() {
+        // settled/1 is memory's confirmed effect of an action: a task rule of that name
+        // once made the reference engine (which replaces a dynamic predicate's clauses)
+        // lose the rule and fly differently from the bundled engine.
+        let src = "choose_action(hover(3), _, _).\n\nsettled(B) :- sprayed(B).\n";
+        let err = KnowledgeBase::from_sources("mem", &[("task.pl", src)]).unwrap_err();
+        let msg = err.to_string();
+        assert!(
+            msg.starts_with("task.pl:3:1: `settled/1` is a fact table"),
+            "{msg}"
+        );
+        // another arity is another predicate
+        let ok = "choose_action(hover(3), _, _).\nsettled(B, x, y) :- sprayed(B).\n";
+        assert!(KnowledgeBase::from_sources("mem", &[("task.pl", ok)]).is_ok());
     }
 
     #[test]
