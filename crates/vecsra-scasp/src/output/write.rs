@@ -146,7 +146,7 @@ pub fn quote(s: &str, q: char) -> String {
 }
 
 /// Numbers print as SWI-Prolog `print/1` writes them (one implementation, in `arith`).
-pub use crate::arith::{format_float, format_number};
+pub use crate::arith::format_number;
 
 /// The name of the `n`-th variable in SWI's `numbervars` scheme: `A`..`Z`, `A1`..`Z1`, ...
 pub fn letter_name(n: u64) -> String {
@@ -498,6 +498,7 @@ pub fn format_query(literals: &[Term], var: &dyn Fn(VarId) -> String) -> String 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::arith::format_float;
     use crate::syntax::parser::read_clauses;
 
     fn show(src: &str) -> (String, String) {
