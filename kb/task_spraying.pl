@@ -42,7 +42,7 @@ bed_step(report(skipped(B, obstructed(O))), _, B) :- believed_on_bed(O, B, _).
 % Partial observation: a bed whose surroundings were not in view recently is looked at
 % first, from its approach point, hovering while the waiting budget there lasts; a bed
 % that cannot be seen so is skipped, not assumed free of people.
-bed_step(A, S, B) :- not obstructed(B), not sprayed(B), not seen_fresh(B), look_step(A, S, B).
+bed_step(A, S, B) :- not obstructed(B), not sprayed(B), maybe_occupied(B), look_step(A, S, B).
 bed_step(report(skipped(B, not_in_view)), _, B) :- unviewable(B).
 % Safe: fly to the approach point and spray (not straight again after the interlock
 % stopped a spray there: wait first).
@@ -88,6 +88,12 @@ area_fresh(B, Age) :-
 % (Negated through seen_fresh/1, whose dual takes the age universally: `not area_fresh(B, _)`
 % would be proved by some other age.)
 seen_fresh(B) :- area_fresh(B, _).
+% Without a fresh view both worlds are possible, someone near the bed or nobody: an even
+% loop. No rule sprays on the world without people (spraying needs seen_fresh/1), so the
+% unknown falls on the safe side: the drone looks, and the justification says it weighed
+% someone being near.
+maybe_occupied(B) :- object(B, bed), not seen_fresh(B), not maybe_clear(B).
+maybe_clear(B) :- object(B, bed), not seen_fresh(B), not maybe_occupied(B).
 look_step(hover(T), _, B) :- approach_of(B, W), at_waypoint(W), look_left(W), wait_step_s(T).
 look_step(A, S, B) :- approach_of(B, W), go_to(S, W, A).
 unviewable(B) :- not obstructed(B), not sprayed(B), not seen_fresh(B), approach_of(B, W), at_waypoint(W), look_spent(W).
@@ -136,6 +142,8 @@ all_settled([B | Bs]) :- bed_settled(B), all_settled(Bs).
 #pred all_settled(Bs) :: 'every bed of @(Bs) is sprayed or reported skipped'.
 #pred area_fresh(B, Age) :: 'assuming nobody is near @(B): its whole surroundings were in view @(Age) ds ago'.
 #pred seen_fresh(B) :: 'the whole surroundings of @(B) were in view recently'.
+#pred maybe_occupied(B) :: 'someone may be near @(B): its surroundings were not in view recently'.
+#pred maybe_clear(B) :: 'nobody may be near @(B), which is not relied on'.
 #pred look_step(A, S, B) :: '@(A) is the next step to look at the surroundings of @(B)'.
 #pred unviewable(B) :: 'the surroundings of @(B) could not be seen from its approach point within the looking budget'.
 #pred look_budget_s(T) :: 'the drone hovers at most @(T) s to look at a bed'.
