@@ -82,6 +82,31 @@ impl Sim {
         self.with_solid_query(&|_| true, |q| self.first_hit(q, a, d))
     }
 
+    /// [`Sim::cast_segment`] against what the drone knows is there: the map (buildings,
+    /// beds, the pad, the ground and roads) and the entities `seen` now; an obstacle it has not seen
+    /// does not block the leg it plans (flying it then fails, and the kb re-plans).
+    fn cast_segment_known(&self, a: Vector, b: Vector, seen: &[bool]) -> Option<usize> {
+        let d = b - a;
+        if d.length() < 1e-4 {
+            return None;
+        }
+        let known = |c: &Collider| match self.entity_of_collider(c) {
+            Some(i) => {
+                seen.get(i).copied().unwrap_or(false)
+                    || matches!(
+                        self.entities[i].kind,
+                        ObjectKind::Building
+                            | ObjectKind::Bed
+                            | ObjectKind::Pad
+                            | ObjectKind::Ground
+                            | ObjectKind::Road
+                    )
+            }
+            None => true,
+        };
+        self.with_solid_query(&known, |q| self.first_hit(q, a, d))
+    }
+
     /// The first entity the drone's ball (and its load) hits moving by `d` from `a`.
     fn first_hit(&self, q: &QueryPipeline<'_>, a: Vector, d: Vector) -> Option<usize> {
         let margin = self.params.segment_margin_m as f32;
@@ -129,9 +154,10 @@ impl Sim {
             .collect()
     }
 
-    /// One segment of the observation.
-    fn segment(&self, from: &str, a: Vector, to: &str, b: Vector) -> env::Segment {
-        let hit = self.cast_segment(a, b);
+    /// One segment of the observation (its clearance against what the drone knows of,
+    /// [`Sim::cast_segment_known`]).
+    fn segment(&self, from: &str, a: Vector, to: &str, b: Vector, seen: &[bool]) -> env::Segment {
+        let hit = self.cast_segment_known(a, b, seen);
         env::Segment {
             from: from.to_string(),
             to: to.to_string(),
@@ -144,7 +170,7 @@ impl Sim {
 
     /// The segments of an observation: drone to every waypoint, and every waypoint pair no
     /// longer than `segment_max_m`.
-    pub(crate) fn segments(&self) -> Vec<env::Segment> {
+    pub(crate) fn segments(&self, seen: &[bool]) -> Vec<env::Segment> {
         let p = self.drone_pos();
         let wps: Vec<(String, Vector)> = self
             .waypoints
@@ -153,13 +179,13 @@ impl Sim {
             .collect();
         let mut out = Vec::with_capacity(wps.len() * wps.len() / 2 + wps.len());
         for (id, b) in &wps {
-            out.push(self.segment(&self.drone_id, p, id, *b));
+            out.push(self.segment(&self.drone_id, p, id, *b, seen));
         }
         let max = self.params.segment_max_m as f32;
         for (i, (ia, a)) in wps.iter().enumerate() {
             for (ib, b) in &wps[i + 1..] {
                 if (*b - *a).length() <= max {
-                    out.push(self.segment(ia, *a, ib, *b));
+                    out.push(self.segment(ia, *a, ib, *b, seen));
                 }
             }
         }
@@ -619,7 +645,7 @@ impl Sim {
             waypoints: self.waypoints.clone(),
             objects,
             zones: self.zones.clone(),
-            segments: self.segments(),
+            segments: self.segments(&seen),
             relations: self.relations_seen(&seen),
             events: std::mem::take(&mut self.events),
         }

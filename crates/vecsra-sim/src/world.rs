@@ -741,8 +741,13 @@ impl Sim {
 
     /// The entity a collider belongs to, if any (not the drone).
     pub(crate) fn entity_of(&self, c: ColliderHandle) -> Option<usize> {
-        let u = self.colliders.get(c)?.user_data;
-        (u != DRONE_TAG).then_some(u as usize)
+        self.entity_of_collider(self.colliders.get(c)?)
+    }
+
+    /// The entity collider `c` belongs to (`None`: the drone, or none).
+    pub(crate) fn entity_of_collider(&self, c: &Collider) -> Option<usize> {
+        let u = c.user_data;
+        (u != DRONE_TAG && (u as usize) < self.entities.len()).then_some(u as usize)
     }
 
     /// Current pose of an entity.

@@ -119,6 +119,15 @@ pos = [30.0, 30.0, 10.0]
 [[waypoints]]
 id = "w_east"
 pos = [60.0, 20.0, 10.0]
+
+# A low leg across car_hidden (behind the wall from the pad).
+[[waypoints]]
+id = "low_s"
+pos = [50.0, -4.0, 1.6]
+
+[[waypoints]]
+id = "low_n"
+pos = [50.0, 14.0, 1.6]
 "#;
 
 fn world(name: &str, params: &str) -> Sim {
@@ -252,4 +261,29 @@ fn a_bed_whose_surroundings_are_hidden_is_not_reported_as_in_view() {
     ok(&mut s, takeoff());
     let obs = s.observe();
     assert!(in_view(&obs, "bed_west"), "{:?}", obs.relations);
+}
+
+/// The legs the drone plans are checked against what it knows is there (the map and what
+/// it sees): an obstacle it has not seen does not block a leg in its observation; once seen,
+/// it does.
+#[test]
+fn an_unseen_obstacle_does_not_block_a_planned_leg() {
+    let mut s = world("legs", "sensor_range_m = 80.0");
+    let leg = |obs: &Observation| {
+        obs.segments
+            .iter()
+            .find(|g| g.from == "low_s" && g.to == "low_n" || g.from == "low_n" && g.to == "low_s")
+            .cloned()
+            .expect("the low leg is a segment")
+    };
+    let obs = s.observe();
+    unseen(&obs, "car_hidden");
+    let g = leg(&obs);
+    assert_ne!(g.blocked_by.as_deref(), Some("car_hidden"), "{g:?}");
+    ok(&mut s, takeoff());
+    route(&mut s, &["w_ne", "w_east"]);
+    let obs = s.observe();
+    assert!(obs.object("car_hidden").is_some_and(|o| o.seen));
+    let g = leg(&obs);
+    assert_eq!(g.blocked_by.as_deref(), Some("car_hidden"), "{g:?}");
 }
