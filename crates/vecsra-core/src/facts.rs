@@ -19,7 +19,7 @@
 
 use std::collections::BTreeMap;
 
-use crate::env::{Event, Mission, ObjectKind, Observation, Relation, Vec3, ZoneKind};
+use crate::env::{Event, Mission, Observation, Relation, Vec3, ZoneKind};
 use crate::memory::Memory;
 
 /// Every predicate the emitter may produce, as `name/arity`, in emission order. The engine
@@ -473,11 +473,7 @@ pub fn emit_facts(obs: &Observation, memory: &Memory, mission: &Mission) -> Fact
         // standoffs serve): known to exist, but where it is now is not perceived, so no
         // position, extent, distance or motion (the map, buildings, beds and the pad, is
         // known in full).
-        let map = matches!(
-            o.kind,
-            ObjectKind::Building | ObjectKind::Bed | ObjectKind::Pad
-        );
-        if !o.seen && !map {
+        if !o.seen && !o.kind.is_map() {
             continue;
         }
         let [x, y, z] = xyz(&o.position);

@@ -100,6 +100,15 @@ pub enum ObjectKind {
 }
 
 impl ObjectKind {
+    /// Whether it is part of the mission-given map (buildings, garden beds, the pad): known
+    /// before flight, where it is and what it occupies.
+    pub fn is_map(self) -> bool {
+        matches!(
+            self,
+            ObjectKind::Building | ObjectKind::Bed | ObjectKind::Pad
+        )
+    }
+
     /// The kind as a lower-case name, as used in scenario files and facts.
     pub fn as_str(self) -> &'static str {
         match self {

@@ -10,6 +10,9 @@
 //! a server that breaks a deadline or fails to cancel is caught because it would otherwise
 //! run for minutes (or forever), never by a speed threshold.
 
+mod common;
+
+use common::status_kb;
 use serde_json::{Value, json};
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::{SocketAddr, TcpStream};
@@ -25,22 +28,6 @@ const TOKEN: &str = "s3cret-token-0123456789";
 const PROGRAM: &str = "goal(10).\ncurr_x(3).\naction(right) :- curr_x(X), goal(G), X < G.\n\
                        safe(A) :- action(A), not blocked(A).\nblocked(right) :- obstacle(right).\n";
 const NAT: &str = "nat(0).\nnat(s(X)) :- nat(X).\n";
-
-/// A `/proc/PID/status` field in KiB.
-fn status_kb(pid: u32, field: &str) -> u64 {
-    let s = std::fs::read_to_string(format!("/proc/{pid}/status")).unwrap_or_default();
-    s.lines()
-        .find(|l| l.starts_with(field))
-        .and_then(|l| {
-            l[field.len()..]
-                .trim()
-                .trim_end_matches("kB")
-                .trim()
-                .parse()
-                .ok()
-        })
-        .unwrap_or(0)
-}
 
 /// Peak resident size of a process, MiB.
 fn peak_mib(pid: u32) -> u64 {

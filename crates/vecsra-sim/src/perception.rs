@@ -75,36 +75,37 @@ impl Sim {
     /// Whether the drone's (inflated) ball, and the package it carries, can fly straight from
     /// `a` to `b`; the first obstacle's entity when not.
     pub(crate) fn cast_segment(&self, a: Vector, b: Vector) -> Option<usize> {
+        self.cast_segment_with(a, b, &|_| true)
+    }
+
+    /// [`Sim::cast_segment`] against the solid colliders that pass `keep`.
+    fn cast_segment_with(
+        &self,
+        a: Vector,
+        b: Vector,
+        keep: &dyn Fn(&Collider) -> bool,
+    ) -> Option<usize> {
         let d = b - a;
         if d.length() < 1e-4 {
             return None;
         }
-        self.with_solid_query(&|_| true, |q| self.first_hit(q, a, d))
+        self.with_solid_query(keep, |q| self.first_hit(q, a, d))
     }
 
     /// [`Sim::cast_segment`] against what the drone knows is there: the map (buildings,
     /// beds, the pad, the ground and roads) and the entities `seen` now; an obstacle it has not seen
     /// does not block the leg it plans (flying it then fails, and the kb re-plans).
     fn cast_segment_known(&self, a: Vector, b: Vector, seen: &[bool]) -> Option<usize> {
-        let d = b - a;
-        if d.length() < 1e-4 {
-            return None;
-        }
         let known = |c: &Collider| match self.entity_of_collider(c) {
             Some(i) => {
+                let k = self.entities[i].kind;
                 seen.get(i).copied().unwrap_or(false)
-                    || matches!(
-                        self.entities[i].kind,
-                        ObjectKind::Building
-                            | ObjectKind::Bed
-                            | ObjectKind::Pad
-                            | ObjectKind::Ground
-                            | ObjectKind::Road
-                    )
+                    || k.is_map()
+                    || matches!(k, ObjectKind::Ground | ObjectKind::Road)
             }
             None => true,
         };
-        self.with_solid_query(&known, |q| self.first_hit(q, a, d))
+        self.cast_segment_with(a, b, &known)
     }
 
     /// The first entity the drone's ball (and its load) hits moving by `d` from `a`.
@@ -231,10 +232,7 @@ impl Sim {
         (0..self.entities.len())
             .map(|i| {
                 let e = &self.entities[i];
-                let map = matches!(
-                    e.kind,
-                    ObjectKind::Building | ObjectKind::Bed | ObjectKind::Pad
-                );
+                let map = e.kind.is_map();
                 let served = self
                     .waypoints
                     .iter()
