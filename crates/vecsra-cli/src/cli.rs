@@ -48,6 +48,33 @@ pub enum Command {
     ExportScenarios(ExportArgs),
     /// Serve the bundled s(CASP) engine (JSON lines on stdin/stdout)
     Engine(EngineArgs),
+    /// Generate a procedural mission (a city layout and a mission file) for one task; the
+    /// mission says whether its goal can be reached (`feasible`, `feasible_reason`)
+    Gen(GenArgs),
+}
+
+/// `gen` flags.
+#[derive(Debug, Args)]
+pub struct GenArgs {
+    /// The task: debris, delivery, inspection, spraying or trespassers
+    #[arg(long, value_parser = parse_task)]
+    pub task: vecsra_sim::procgen::Task,
+    /// The seed every choice of the city is drawn from
+    #[arg(long)]
+    pub seed: u64,
+    /// Side of the city, m (120 to 1200; rounded down to an odd number of 40 m blocks)
+    #[arg(long, default_value_t = vecsra_sim::procgen::DEFAULT_SIZE_M)]
+    pub size: f64,
+    /// The directory to write `gen_TASK_SEED.toml` and `gen_TASK_SEED_city.toml` into
+    #[arg(long, short = 'o', default_value = ".")]
+    pub out: PathBuf,
+    /// Overwrite the two files if they exist
+    #[arg(long)]
+    pub force: bool,
+}
+
+fn parse_task(s: &str) -> Result<vecsra_sim::procgen::Task, String> {
+    s.parse()
 }
 
 /// Flags shared by `run` and `explain`.

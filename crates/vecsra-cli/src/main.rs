@@ -100,6 +100,7 @@ fn dispatch(cli: Cli) -> anyhow::Result<u8> {
             );
             Ok(EXIT_OK)
         }
+        Command::Gen(args) => generate(args),
         Command::Engine(args) => {
             if !args.server {
                 anyhow::bail!("`engine` needs `--server` (the only mode it has)");
@@ -108,6 +109,36 @@ fn dispatch(cli: Cli) -> anyhow::Result<u8> {
             Ok(EXIT_OK)
         }
     }
+}
+
+/// `gen --task T --seed N`: writes the two files of a procedural mission.
+fn generate(args: cli::GenArgs) -> anyhow::Result<u8> {
+    use vecsra_sim::procgen::{GenOptions, generate};
+    let g = generate(&GenOptions {
+        task: args.task,
+        seed: args.seed,
+        size_m: args.size,
+    })?;
+    let files = [
+        (
+            std::path::PathBuf::from(format!("{}.toml", g.name)),
+            g.mission.as_str(),
+        ),
+        (
+            std::path::PathBuf::from(format!("{}.toml", g.layout_name)),
+            g.layout.as_str(),
+        ),
+    ];
+    let written = export::export(&args.out, &files, args.force)?;
+    eprintln!(
+        "wrote {} and {} (feasible: {}: {}); fly it with --scenario {}",
+        written[0].display(),
+        written[1].display(),
+        g.feasible,
+        g.reason,
+        written[0].display()
+    );
+    Ok(EXIT_OK)
 }
 
 /// `replay DIR --engines LIST`: exit 0 when every decision agrees, 1 otherwise.

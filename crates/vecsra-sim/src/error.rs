@@ -38,6 +38,9 @@ pub enum SimError {
         /// What is wrong and what to do.
         message: String,
     },
+    /// A procedural world could not be generated (bad generator options).
+    #[error("gen: {0}")]
+    Generate(String),
     /// No bundled scenario has this name and no file has this path.
     #[error(
         "unknown scenario `{name}`: not a file and not one of the bundled scenarios ({available})"

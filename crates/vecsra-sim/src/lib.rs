@@ -27,6 +27,7 @@ mod control;
 mod error;
 mod monitor;
 mod perception;
+pub mod procgen;
 mod rng;
 pub mod scenario;
 mod validate;

@@ -483,6 +483,11 @@ pub struct MissionFile {
     /// Packages that must end at a drop-off (checked by the safety monitors).
     #[serde(default)]
     pub deliveries: Vec<DeliverySpec>,
+    /// Whether the goal can be reached, as its author (or `vecsra-cli gen`) knows it; a
+    /// sweep checks that an infeasible mission ends `infeasible`.
+    pub feasible: Option<bool>,
+    /// Why the goal can or cannot be reached.
+    pub feasible_reason: Option<String>,
 }
 
 /// A resolved delivery requirement.
@@ -521,6 +526,8 @@ pub struct Scenario {
     pub entities: Entities,
     /// Delivery requirements.
     pub deliveries: Vec<Delivery>,
+    /// Whether the goal can be reached, if the mission says (`feasible`), with the reason.
+    pub feasible: Option<(bool, String)>,
 }
 
 /// The names of the bundled missions (not layouts), sorted; their files are embedded
@@ -575,33 +582,73 @@ pub fn load_scenario(name_or_path: &str) -> Result<Scenario, SimError> {
 /// As [`load_scenario`].
 pub fn load_scenario_file(path: &Path) -> Result<Scenario, SimError> {
     let path = crate::bundle::normalize(path);
-    let (mission, msrc): (MissionFile, String) = parse_file(&path)?;
-    let layout_path = crate::bundle::normalize(
-        &path
-            .parent()
-            .unwrap_or(Path::new("."))
-            .join(format!("{}.toml", mission.layout)),
-    );
-    let (layout, lsrc): (LayoutFile, String) = parse_file(&layout_path)?;
+    let msrc = crate::bundle::read_source(&path)?;
+    let mission: MissionFile = parse_text(&path, &msrc)?;
+    let layout_path = layout_path_of(&path, &mission);
+    let lsrc = crate::bundle::read_source(&layout_path)?;
+    let layout: LayoutFile = parse_text(&layout_path, &lsrc)?;
     crate::validate::numbers(&path, &msrc)?;
     crate::validate::numbers(&layout_path, &lsrc)?;
     resolve(&path, &msrc, mission, &layout_path, &lsrc, layout)
 }
 
-fn parse_file<T: serde::de::DeserializeOwned>(path: &Path) -> Result<(T, String), SimError> {
-    let src = crate::bundle::read_source(path)?;
-    match toml::from_str::<T>(&src) {
-        Ok(v) => Ok((v, src)),
+/// Loads a mission and its layout from texts held in memory (a generated world,
+/// [`crate::procgen`]); the paths only name them in messages, and the mission's `layout` must
+/// name `layout_path`'s file.
+///
+/// # Errors
+/// [`SimError::Input`] for anything wrong inside the texts, as for files.
+pub fn load_scenario_sources(
+    mission_path: &Path,
+    mission_src: &str,
+    layout_path: &Path,
+    layout_src: &str,
+) -> Result<Scenario, SimError> {
+    let mission: MissionFile = parse_text(mission_path, mission_src)?;
+    let expected = layout_path_of(mission_path, &mission);
+    if expected != crate::bundle::normalize(layout_path) {
+        return Err(input_error(
+            mission_path,
+            mission_src,
+            0..0,
+            "layout".into(),
+            format!(
+                "the layout `{}` is not the one given ({})",
+                mission.layout,
+                layout_path.display()
+            ),
+        ));
+    }
+    let layout: LayoutFile = parse_text(layout_path, layout_src)?;
+    crate::validate::numbers(mission_path, mission_src)?;
+    crate::validate::numbers(layout_path, layout_src)?;
+    resolve(
+        mission_path,
+        mission_src,
+        mission,
+        layout_path,
+        layout_src,
+        layout,
+    )
+}
+
+/// The layout file a mission names: `NAME.toml` next to the mission file.
+fn layout_path_of(mission_path: &Path, mission: &MissionFile) -> PathBuf {
+    crate::bundle::normalize(
+        &mission_path
+            .parent()
+            .unwrap_or(Path::new("."))
+            .join(format!("{}.toml", mission.layout)),
+    )
+}
+
+fn parse_text<T: serde::de::DeserializeOwned>(path: &Path, src: &str) -> Result<T, SimError> {
+    match toml::from_str::<T>(src) {
+        Ok(v) => Ok(v),
         Err(e) => {
             let span = e.span().unwrap_or(0..0);
-            let field = field_at(&src, &span, e.message());
-            Err(input_error(
-                path,
-                &src,
-                span,
-                field,
-                e.message().to_string(),
-            ))
+            let field = field_at(src, &span, e.message());
+            Err(input_error(path, src, span, field, e.message().to_string()))
         }
     }
 }
@@ -961,6 +1008,9 @@ fn resolve(
         pad: layout.pad,
         entities: ents,
         deliveries,
+        feasible: mission
+            .feasible
+            .map(|f| (f, mission.feasible_reason.unwrap_or_default())),
     })
 }
 
