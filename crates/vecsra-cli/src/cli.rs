@@ -257,6 +257,13 @@ pub struct ExplainArgs {
     /// Print the plain justification tree instead of sentences
     #[arg(long)]
     pub tree: bool,
+    /// Say why ACTION (a term, e.g. 'spray(bed2)') was not chosen at this decision: which
+    /// rule of suggest/3 and legal_action/2 fails, every condition that defeats it, and why
+    #[arg(long, value_name = "ACTION")]
+    pub why_not: Option<String>,
+    /// With --why-not: print the answer as one JSON object on stdout
+    #[arg(long, requires = "why_not")]
+    pub json: bool,
 }
 
 /// `eval` flags.

@@ -563,12 +563,21 @@ fn explain(args: ExplainArgs) -> anyhow::Result<u8> {
     }
     let opts = args.mission.validate()?;
     let human = !args.tree;
+    // --why-not analyses the decision's own program: the loop writes it out.
+    let dump = args.why_not.as_ref().map(|_| {
+        std::env::temp_dir().join(format!(
+            "vecsra-why-not-{}-{}",
+            std::process::id(),
+            args.step
+        ))
+    });
     let config = AgentConfig {
         slicing: opts.slicing,
         query_timeout: opts.timeout,
         human,
         stop_after: Some(args.step),
         reasoning_latency: opts.reasoning_latency,
+        dump_dir: dump.clone(),
         ..AgentConfig::default()
     };
     let mut wanted: Option<DecisionRecord> = None;
@@ -590,6 +599,51 @@ fn explain(args: ExplainArgs) -> anyhow::Result<u8> {
             report.end.describe()
         );
     };
+    if let (Some(action), Some(dir)) = (&args.why_not, &dump) {
+        let file = dir.join(format!("decision_{:04}.pl", r.step));
+        let text = std::fs::read_to_string(&file);
+        let _ = std::fs::remove_dir_all(dir);
+        let text =
+            text.with_context(|| format!("reading the decision's program {}", file.display()))?;
+        // The program without its query line.
+        let program: String = text
+            .lines()
+            .filter(|l| !l.starts_with("?-"))
+            .map(|l| format!("{l}\n"))
+            .collect();
+        let chosen = r.answer.as_ref().map(|a| a.action.clone());
+        let w = vecsra_core::whynot::why_not(
+            &program,
+            &r.query,
+            action,
+            chosen.as_deref(),
+            opts.timeout,
+        )
+        .map_err(|e| anyhow::anyhow!("--why-not {action}: {e}"))?;
+        let mut out = std::io::stdout().lock();
+        if args.json {
+            let doc = serde_json::json!({
+                "scenario": report.scenario,
+                "seed": report.seed,
+                "step": r.step,
+                "sim_time_s": r.sim_time_s,
+                "why_not": w,
+            });
+            let _ = writeln!(out, "{doc}");
+        } else {
+            let _ = writeln!(
+                out,
+                "Decision {} of {} (seed {}) at sim time {:.1} s chose {}.\n",
+                r.step,
+                report.scenario,
+                report.seed,
+                r.sim_time_s,
+                r.action_text()
+            );
+            let _ = write!(out, "{}", w.render());
+        }
+        return Ok(EXIT_OK);
+    }
     let mut out = std::io::stdout().lock();
     let _ = writeln!(
         out,

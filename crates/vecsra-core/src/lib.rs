@@ -25,6 +25,7 @@ pub mod reasoner;
 pub mod record;
 pub mod replay;
 pub mod slice;
+pub mod whynot;
 
 pub use error::CoreError;
 /// The environment contract (the `vecsra-env` crate, which the simulator implements without
