@@ -51,6 +51,20 @@ pub enum Command {
     /// Generate a procedural mission (a city layout and a mission file) for one task; the
     /// mission says whether its goal can be reached (`feasible`, `feasible_reason`)
     Gen(GenArgs),
+    /// Write a self-contained HTML report of a recorded mission (`run --mcap FILE`): a map of
+    /// the flight, the verdicts, plots and every decision with its justification
+    Report(ReportArgs),
+}
+
+/// `report` flags.
+#[derive(Debug, Args)]
+pub struct ReportArgs {
+    /// The recording (`vecsra-cli run --scenario S --mcap FILE`)
+    #[arg(value_name = "FILE.mcap")]
+    pub input: PathBuf,
+    /// The HTML file to write
+    #[arg(long, short = 'o', value_name = "FILE.html")]
+    pub out: PathBuf,
 }
 
 /// `gen` flags.

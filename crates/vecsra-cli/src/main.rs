@@ -101,6 +101,11 @@ fn dispatch(cli: Cli) -> anyhow::Result<u8> {
             Ok(EXIT_OK)
         }
         Command::Gen(args) => generate(args),
+        Command::Report(args) => {
+            vecsra_eval::report::write_report(&args.input, &args.out)?;
+            eprintln!("wrote {}", args.out.display());
+            Ok(EXIT_OK)
+        }
         Command::Engine(args) => {
             if !args.server {
                 anyhow::bail!("`engine` needs `--server` (the only mode it has)");

@@ -13,5 +13,6 @@ pub mod benchmarks;
 pub mod error;
 pub mod eval;
 pub mod mcap;
+pub mod report;
 
 pub use error::{EvalError, Result};

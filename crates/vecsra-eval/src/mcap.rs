@@ -1120,6 +1120,12 @@ pub struct Replay {
     pub dynamic_entities: u64,
     /// Drone transforms decoded.
     pub transforms: u64,
+    /// The last `/scene/static` update: the whole static world (the map).
+    pub static_scene: Option<SceneUpdate>,
+    /// Every `/scene/dynamic` update with its simulated time, s.
+    pub dynamic_scenes: Vec<(f64, SceneUpdate)>,
+    /// The drone's position from every `/tf` message: simulated time, s, and x, y, z.
+    pub drone_path: Vec<(f64, [f64; 3])>,
 }
 
 impl Replay {
@@ -1282,6 +1288,9 @@ pub fn read_mcap(bytes: &[u8]) -> Result<Replay, McapReadError> {
         scene_updates: 0,
         dynamic_entities: 0,
         transforms: 0,
+        static_scene: None,
+        dynamic_scenes: vec![],
+        drone_path: vec![],
     };
     for (id, (topic, sid, enc)) in &channels {
         let (schema, schema_encoding) = schemas.get(sid).cloned().unwrap_or_default();
@@ -1296,7 +1305,8 @@ pub fn read_mcap(bytes: &[u8]) -> Result<Replay, McapReadError> {
             },
         );
     }
-    for (cid, sequence, _, data) in &messages {
+    for (cid, sequence, log_time, data) in &messages {
+        let t_s = *log_time as f64 / 1e9;
         let topic = channels[cid].0.as_str();
         let fail = |detail: String| McapReadError::Decode {
             topic: topic.to_string(),
@@ -1309,11 +1319,17 @@ pub fn read_mcap(bytes: &[u8]) -> Result<Replay, McapReadError> {
                 replay.scene_updates += 1;
                 if topic == TOPIC_SCENE_DYNAMIC {
                     replay.dynamic_entities += u.entities.len() as u64;
+                    replay.dynamic_scenes.push((t_s, u));
+                } else {
+                    replay.static_scene = Some(u);
                 }
             }
             TOPIC_TF => {
-                FrameTransform::decode(data.as_slice()).map_err(|e| fail(e.to_string()))?;
+                let tf =
+                    FrameTransform::decode(data.as_slice()).map_err(|e| fail(e.to_string()))?;
                 replay.transforms += 1;
+                let p = tf.translation.unwrap_or_default();
+                replay.drone_path.push((t_s, [p.x, p.y, p.z]));
             }
             TOPIC_LOG => {
                 let l = Log::decode(data.as_slice()).map_err(|e| fail(e.to_string()))?;
