@@ -130,6 +130,7 @@ fn delivery_replay_has_every_decision() {
         ("/decision", "vecsra.DecisionRecord", "jsonschema/json"),
         ("/decision/facts", "vecsra.DecisionFacts", "jsonschema/json"),
         ("/mission", "vecsra.MissionReport", "jsonschema/json"),
+        ("/events", "vecsra.Event", "jsonschema/json"),
     ];
     for (topic, schema, enc) in want {
         assert_eq!(kinds.get(topic), Some(&(schema, enc)), "channel {topic}");
@@ -213,6 +214,22 @@ fn delivery_replay_has_every_decision() {
     }
     assert_eq!(acted, actions);
     assert!(records[0]["facts"]["text"].is_string(), "full facts first");
+    // The events: the pickup and the drop, each at its decision, with the decision's action.
+    let events: Vec<serde_json::Value> = msgs
+        .iter()
+        .filter(|m| m.0 == "/events")
+        .map(|m| serde_json::from_slice(&m.4).unwrap())
+        .collect();
+    let kinds: Vec<&str> = events.iter().map(|e| e["kind"].as_str().unwrap()).collect();
+    assert!(
+        kinds.contains(&"pickup") && kinds.contains(&"drop"),
+        "{kinds:?}"
+    );
+    for e in &events {
+        let step = e["step"].as_u64().unwrap() as usize;
+        assert_eq!(records[step - 1]["answer"]["action"], e["action"], "{e}");
+        assert!(e["end_s"].as_f64().unwrap() >= e["time_s"].as_f64().unwrap());
+    }
     let mission: serde_json::Value =
         serde_json::from_slice(&msgs.iter().find(|m| m.0 == "/mission").unwrap().4).unwrap();
     assert_eq!(mission["decisions"].as_u64(), Some(decisions));
@@ -271,4 +288,129 @@ fn chunk_payload_middle(bytes: &[u8]) -> Option<usize> {
         pos = content.checked_add(usize::try_from(len).ok()?)?;
     }
     best.map(|(_, at)| at)
+}
+
+#[test]
+fn a_photo_draws_the_camera_cone_and_an_event() {
+    let dir = std::env::temp_dir().join(format!("vecsra-mcap-cam-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("inspection.mcap");
+    let out = Command::new(workspace_bin("vecsra-cli"))
+        .args(["run", "--scenario", "inspection", "--quiet", "--mcap"])
+        .arg(&file)
+        .output()
+        .expect("vecsra-cli runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let msgs = read_all(&std::fs::read(&file).unwrap()).expect("a valid MCAP file");
+    let photos: Vec<serde_json::Value> = msgs
+        .iter()
+        .filter(|m| m.0 == "/events")
+        .map(|m| serde_json::from_slice::<serde_json::Value>(&m.4).unwrap())
+        .filter(|e| e["kind"] == "photo")
+        .collect();
+    assert!(!photos.is_empty(), "the inspection takes photos");
+    let cones: Vec<(u64, foxglove::messages::SceneUpdate)> = msgs
+        .iter()
+        .filter(|m| m.0 == "/camera")
+        .map(|m| {
+            (
+                m.3,
+                foxglove::messages::SceneUpdate::decode(m.4.as_slice()).unwrap(),
+            )
+        })
+        .collect();
+    assert_eq!(cones.len(), photos.len(), "one cone per photo");
+    for ((t, u), p) in cones.iter().zip(&photos) {
+        assert_eq!(*t, (p["time_s"].as_f64().unwrap() * 1e9).round() as u64);
+        let e = &u.entities[0];
+        assert!(
+            e.lifetime.is_some(),
+            "the cone is shown for the photo's duration"
+        );
+        // Four edges from the drone and the four sides of the far rectangle.
+        assert_eq!(e.lines[0].points.len(), 16);
+        assert!(
+            e.metadata
+                .iter()
+                .any(|kv| kv.key == "target" && kv.value == "obj1")
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The Foxglove layout that ships with the project (docs/foxglove/vecsra-layout.json) names
+/// only panels that it lays out and topics the recordings have, so it cannot rot silently.
+#[test]
+fn the_foxglove_layout_names_only_recorded_topics() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(root.join("docs/foxglove/vecsra-layout.json")).unwrap();
+    let layout: serde_json::Value = serde_json::from_str(&text).expect("valid JSON");
+    let panels = layout["configById"].as_object().expect("configById");
+    // Every panel is placed in the layout tree and every leaf is configured.
+    let mut leaves = Vec::new();
+    let mut stack = vec![&layout["layout"]];
+    while let Some(n) = stack.pop() {
+        match n {
+            serde_json::Value::String(id) => leaves.push(id.clone()),
+            serde_json::Value::Object(o) => {
+                stack.push(&o["first"]);
+                stack.push(&o["second"]);
+            }
+            other => panic!("bad layout node {other}"),
+        }
+    }
+    let mut configured: Vec<String> = panels.keys().cloned().collect();
+    leaves.sort();
+    configured.sort();
+    assert_eq!(leaves, configured);
+    // Every topic named exists in a recording.
+    let dir = std::env::temp_dir().join(format!("vecsra-layout-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("spraying.mcap");
+    let out = Command::new(workspace_bin("vecsra-cli"))
+        .args(["run", "--scenario", "spraying", "--quiet", "--mcap"])
+        .arg(&file)
+        .output()
+        .expect("vecsra-cli runs");
+    assert!(out.status.success());
+    let bytes = std::fs::read(&file).unwrap();
+    let summary = mcap::Summary::read(&bytes).unwrap().expect("a summary");
+    let topics: Vec<String> = summary.channels.values().map(|c| c.topic.clone()).collect();
+    let mut named = Vec::new();
+    for (id, cfg) in panels {
+        if let Some(t) = cfg["topics"].as_object() {
+            named.extend(t.keys().cloned());
+        }
+        for key in ["topicToRender", "topicPath"] {
+            if let Some(p) = cfg[key].as_str() {
+                named.push(p.split('.').next().unwrap().to_string());
+            }
+        }
+        if let Some(paths) = cfg["paths"].as_array() {
+            for p in paths {
+                named.push(
+                    p["value"]
+                        .as_str()
+                        .unwrap()
+                        .split('.')
+                        .next()
+                        .unwrap()
+                        .to_string(),
+                );
+            }
+        }
+        assert!(id.contains('!'), "panel id {id}");
+    }
+    assert!(named.len() >= 6, "{named:?}");
+    for t in named {
+        assert!(
+            topics.contains(&t),
+            "the layout names {t}, which no recording has ({topics:?})"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
 }

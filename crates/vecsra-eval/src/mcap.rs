@@ -15,6 +15,8 @@
 //! | `/decision` | `vecsra.DecisionRecord` (jsonschema) | json | one per decision |
 //! | `/decision/facts` | `vecsra.DecisionFacts` (jsonschema) | json | one per decision |
 //! | `/mission` | `vecsra.MissionReport` (jsonschema) | json | once, at the end |
+//! | `/events` | `vecsra.Event` (jsonschema) | json | one per photo, spray, pickup, drop, report or failed command, at its decision |
+//! | `/camera` | `foxglove.SceneUpdate` (protobuf) | protobuf | one per photo: the camera's view cone from the drone to the object, for as long as the photo takes |
 //!
 //! A *snapshot* is a [`Scene`]: the recorder, an [`Observer`] of the agent's loop, takes one
 //! each time the agent observes the world and each time a command finishes. Between snapshots the simulator samples the drone's pose
@@ -90,6 +92,10 @@ pub const TOPIC_DECISION: &str = "/decision";
 pub const TOPIC_FACTS: &str = "/decision/facts";
 /// Topic of the mission report (JSON).
 pub const TOPIC_MISSION: &str = "/mission";
+/// Topic of the mission's events (JSON): photos, sprays, pickups, drops, reports, failures.
+pub const TOPIC_EVENTS: &str = "/events";
+/// Topic of the camera's view cone, drawn while a photo is taken.
+pub const TOPIC_CAMERA: &str = "/camera";
 
 /// The fixed frame.
 pub const FRAME_WORLD: &str = "world";
@@ -113,9 +119,11 @@ pub const SCHEMA_DECISION: &str = "vecsra.DecisionRecord";
 pub const SCHEMA_FACTS: &str = "vecsra.DecisionFacts";
 /// Schema name of [`TOPIC_MISSION`].
 pub const SCHEMA_MISSION: &str = "vecsra.MissionReport";
+/// Schema name of [`TOPIC_EVENTS`].
+pub const SCHEMA_EVENT: &str = "vecsra.Event";
 
 /// Every topic the writer creates, with its schema name and message encoding.
-pub const CHANNELS: [(&str, &str, &str); 7] = [
+pub const CHANNELS: [(&str, &str, &str); 9] = [
     (TOPIC_SCENE_STATIC, "foxglove.SceneUpdate", "protobuf"),
     (TOPIC_SCENE_DYNAMIC, "foxglove.SceneUpdate", "protobuf"),
     (TOPIC_TF, "foxglove.FrameTransform", "protobuf"),
@@ -123,7 +131,54 @@ pub const CHANNELS: [(&str, &str, &str); 7] = [
     (TOPIC_DECISION, SCHEMA_DECISION, "json"),
     (TOPIC_FACTS, SCHEMA_FACTS, "json"),
     (TOPIC_MISSION, SCHEMA_MISSION, "json"),
+    (TOPIC_EVENTS, SCHEMA_EVENT, "json"),
+    (TOPIC_CAMERA, "foxglove.SceneUpdate", "protobuf"),
 ];
+
+const EVENT_SCHEMA_JSON: &str = r#"{
+  "$schema": "https://json-schema.org/draft/2020-12/schema",
+  "title": "vecsra.Event",
+  "description": "Something a decision did that a replay marks: a photo, spray, pickup, drop or report, or a command that failed",
+  "type": "object",
+  "required": ["step", "time_s", "end_s", "kind", "action", "outcome"],
+  "properties": {
+    "step": {"type": "integer", "description": "the decision's number"},
+    "time_s": {"type": "number", "description": "simulated time of the decision, s"},
+    "end_s": {"type": "number", "description": "simulated time when its command ended, s"},
+    "kind": {"type": "string", "enum": ["photo", "spray", "pickup", "drop", "report", "failure"]},
+    "action": {"type": "string", "description": "the action as the knowledge base chose it"},
+    "outcome": {"type": "string", "description": "done, or the failure"}
+  }
+}"#;
+
+/// The event a decision makes for [`TOPIC_EVENTS`], if any: `(kind, outcome)`.
+pub fn event_of(rec: &DecisionRecord) -> Option<(&'static str, String)> {
+    let action = rec.answer.as_ref().map(|a| a.action.as_str()).unwrap_or("");
+    let (done, outcome) = match &rec.outcome {
+        DecisionOutcome::Acted { outcome, .. } => (
+            outcome.is_done(),
+            if outcome.is_done() {
+                "done".to_string()
+            } else {
+                format!("{:?}", outcome.result)
+            },
+        ),
+        _ => return None,
+    };
+    if !done {
+        return Some(("failure", outcome));
+    }
+    [
+        ("photo(", "photo"),
+        ("spray(", "spray"),
+        ("pickup(", "pickup"),
+        ("drop(", "drop"),
+        ("report(", "report"),
+    ]
+    .iter()
+    .find(|(p, _)| action.starts_with(p))
+    .map(|(_, k)| (*k, outcome))
+}
 
 const DECISION_SCHEMA_JSON: &str = r#"{
   "$schema": "https://json-schema.org/draft/2020-12/schema",
@@ -311,6 +366,14 @@ fn encode<T: Encode>(msg: &T) -> Result<Vec<u8>, McapWriteError> {
 
 fn vec3(x: f64, y: f64, z: f64) -> Vector3 {
     Vector3 { x, y, z }
+}
+
+fn to_point(v: &Vector3) -> Point3 {
+    Point3 {
+        x: v.x,
+        y: v.y,
+        z: v.z,
+    }
 }
 
 fn colour(c: [f32; 4]) -> Color {
@@ -679,6 +742,8 @@ struct Channels {
     decision: u16,
     facts: u16,
     mission: u16,
+    events: u16,
+    camera: u16,
 }
 
 /// Writes a mission as MCAP; see the module docs for the channels.
@@ -698,7 +763,14 @@ pub struct McapRecorder<W: Write + Seek> {
     last_ns: u64,
     error: Option<McapWriteError>,
     path: String,
+    /// The camera's field of view, degrees (the mission's `camera_fov_deg`).
+    camera_fov_deg: f64,
+    /// The latest snapshot, to place the camera's view cone.
+    last_seen_scene: Option<Box<Scene>>,
 }
+
+/// The camera's field of view when the mission does not say, degrees.
+const DEFAULT_CAMERA_FOV_DEG: f64 = 60.0;
 
 impl McapRecorder<BufWriter<File>> {
     /// Creates `path` and starts the recording.
@@ -764,6 +836,8 @@ impl<W: Write + Seek> McapRecorder<W> {
             MISSION_SCHEMA_JSON,
             TOPIC_MISSION,
         )?;
+        let events = json(&mut writer, SCHEMA_EVENT, EVENT_SCHEMA_JSON, TOPIC_EVENTS)?;
+        let camera = proto(&mut writer, SceneUpdate::get_schema(), TOPIC_CAMERA)?;
         writer.write_metadata(&mcap::records::Metadata {
             name: "vecsra".into(),
             metadata: BTreeMap::from([
@@ -786,7 +860,11 @@ impl<W: Write + Seek> McapRecorder<W> {
                 decision,
                 facts,
                 mission,
+                events,
+                camera,
             },
+            camera_fov_deg: DEFAULT_CAMERA_FOV_DEG,
+            last_seen_scene: None,
             sequence: 0,
             pending: vec![],
             last_scene_ns: None,
@@ -826,6 +904,7 @@ impl<W: Write + Seek> McapRecorder<W> {
     /// Queues a snapshot of the world (written with the next decision, or at the end).
     /// A snapshot at the same simulated time as the previous one is dropped (no time passed).
     pub fn scene(&mut self, scene: &Scene) {
+        self.last_seen_scene = Some(Box::new(scene.clone()));
         match nanos("scene", scene.time_s) {
             Ok(ns) => {
                 // A pose sample at the snapshot's time gives way to the snapshot.
@@ -929,7 +1008,104 @@ impl<W: Write + Seek> McapRecorder<W> {
             facts: self.fact_lines.clone(),
         };
         let data = serde_json::to_vec(&facts)?;
-        self.put(self.channels.facts, ns, &data)
+        self.put(self.channels.facts, ns, &data)?;
+        if let Some((kind, outcome)) = event_of(rec) {
+            let action = rec.answer.as_ref().map_or("", |a| a.action.as_str());
+            let ev = serde_json::json!({
+                "step": rec.step,
+                "time_s": rec.sim_time_s,
+                "end_s": rec.sim_time_after_s,
+                "kind": kind,
+                "action": action,
+                "outcome": outcome,
+            });
+            self.put(self.channels.events, ns, &serde_json::to_vec(&ev)?)?;
+            if kind == "photo"
+                && let Some(cone) = self.view_cone(ns, rec, action)
+            {
+                let data = encode(&cone)?;
+                self.put(self.channels.camera, ns, &data)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// The camera's view cone for a photo of the object the action names: four edges from
+    /// the drone toward it, as wide as the camera's field of view, shown while the photo is
+    /// taken.
+    fn view_cone(&self, ns: u64, rec: &DecisionRecord, action: &str) -> Option<SceneUpdate> {
+        let target = action.strip_prefix("photo(")?.strip_suffix(')')?;
+        let scene = self.last_seen_scene.as_ref()?;
+        let drone = scene.drone.position;
+        let obj = scene
+            .entities
+            .iter()
+            .find(|e| e.id == target)?
+            .pose
+            .position;
+        let d = [obj.x - drone.x, obj.y - drone.y, obj.z - drone.z];
+        let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+        if len < 1e-6 {
+            return None;
+        }
+        let f = [d[0] / len, d[1] / len, d[2] / len];
+        // Two axes across the view: right (horizontal) and up.
+        let mut r = [f[1], -f[0], 0.0];
+        let rl = (r[0] * r[0] + r[1] * r[1]).sqrt();
+        if rl < 1e-6 {
+            r = [1.0, 0.0, 0.0];
+        } else {
+            r = [r[0] / rl, r[1] / rl, 0.0];
+        }
+        let u = [
+            r[1] * f[2] - r[2] * f[1],
+            r[2] * f[0] - r[0] * f[2],
+            r[0] * f[1] - r[1] * f[0],
+        ];
+        let half = len * (self.camera_fov_deg.to_radians() / 2.0).tan();
+        let apex = vec3(drone.x, drone.y, drone.z);
+        let mut points = Vec::new();
+        let mut corners = Vec::new();
+        for (a, b) in [(1.0, 1.0), (-1.0, 1.0), (-1.0, -1.0), (1.0, -1.0)] {
+            let c = vec3(
+                obj.x + half * (a * r[0] + b * u[0]),
+                obj.y + half * (a * r[1] + b * u[1]),
+                obj.z + half * (a * r[2] + b * u[2]),
+            );
+            points.push(to_point(&apex));
+            points.push(to_point(&c));
+            corners.push(c);
+        }
+        for k in 0..4 {
+            points.push(to_point(&corners[k]));
+            points.push(to_point(&corners[(k + 1) % 4]));
+        }
+        let mut e = empty_entity(ns, FRAME_WORLD, format!("camera/{}", rec.step));
+        let secs = (rec.sim_time_after_s - rec.sim_time_s).max(0.5);
+        e.lifetime = Some(foxglove::messages::Duration::new(
+            secs.trunc() as i32,
+            (secs.fract() * 1e9) as u32,
+        ));
+        e.metadata = vec![kv("target", target), kv("step", rec.step.to_string())];
+        e.lines.push(LinePrimitive {
+            r#type: line_primitive::Type::LineList as i32,
+            pose: Some(identity_pose()),
+            thickness: 2.0,
+            scale_invariant: true,
+            points,
+            color: Some(Color {
+                r: 1.0,
+                g: 0.85,
+                b: 0.1,
+                a: 0.9,
+            }),
+            colors: vec![],
+            indices: vec![],
+        });
+        Some(SceneUpdate {
+            deletions: vec![],
+            entities: vec![e],
+        })
     }
 
     /// Writes a decision: its log line, its record and its fact set, after the snapshots taken
@@ -968,6 +1144,12 @@ impl<W: Write + Seek> McapRecorder<W> {
 impl<W: Write + Seek> McapRecorder<W> {
     /// Starts the drone pose samples of `env` at [`DRONE_POSE_HZ`]; call before the mission.
     pub fn start(&mut self, env: &mut dyn Environment) {
+        if let Some(fov) = env.mission().params.get("camera_fov_deg")
+            && fov.is_finite()
+            && *fov > 0.0
+        {
+            self.camera_fov_deg = *fov;
+        }
         env.start_pose_trail(DRONE_POSE_HZ);
     }
 
@@ -1126,6 +1308,28 @@ pub struct Replay {
     pub dynamic_scenes: Vec<(f64, SceneUpdate)>,
     /// The drone's position from every `/tf` message: simulated time, s, and x, y, z.
     pub drone_path: Vec<(f64, [f64; 3])>,
+    /// Every `/events` message.
+    pub events: Vec<EventRecord>,
+    /// `/camera` updates decoded.
+    pub camera_cones: u64,
+}
+
+/// One `/events` message.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EventRecord {
+    /// The decision's number.
+    pub step: u32,
+    /// Simulated time of the decision, s.
+    pub time_s: f64,
+    /// Simulated time its command ended, s.
+    pub end_s: f64,
+    /// `photo`, `spray`, `pickup`, `drop`, `report` or `failure`.
+    pub kind: String,
+    /// The action.
+    pub action: String,
+    /// `done`, or the failure.
+    pub outcome: String,
 }
 
 impl Replay {
@@ -1174,6 +1378,29 @@ impl Replay {
         }
         if self.scene_updates == 0 || self.transforms == 0 {
             return bad("no scene updates or transforms".into());
+        }
+        // One event per decision that makes one, in order, and a view cone per photo.
+        let expected: Vec<(u32, &str)> = self
+            .decisions
+            .iter()
+            .filter_map(|d| event_of(d).map(|(k, _)| (d.step, k)))
+            .collect();
+        let got: Vec<(u32, &str)> = self
+            .events
+            .iter()
+            .map(|e| (e.step, e.kind.as_str()))
+            .collect();
+        if expected != got {
+            return bad(format!(
+                "the events {got:?} are not the decisions' events {expected:?}"
+            ));
+        }
+        let photos = got.iter().filter(|(_, k)| *k == "photo").count() as u64;
+        if self.camera_cones > photos {
+            return bad(format!(
+                "{} camera cones for {photos} photos",
+                self.camera_cones
+            ));
         }
         match &self.mission {
             None => bad("the mission report is missing".into()),
@@ -1291,6 +1518,8 @@ pub fn read_mcap(bytes: &[u8]) -> Result<Replay, McapReadError> {
         static_scene: None,
         dynamic_scenes: vec![],
         drone_path: vec![],
+        events: vec![],
+        camera_cones: 0,
     };
     for (id, (topic, sid, enc)) in &channels {
         let (schema, schema_encoding) = schemas.get(sid).cloned().unwrap_or_default();
@@ -1344,6 +1573,13 @@ pub fn read_mcap(bytes: &[u8]) -> Result<Replay, McapReadError> {
             TOPIC_MISSION => {
                 replay.mission =
                     Some(serde_json::from_slice(data).map_err(|e| fail(e.to_string()))?)
+            }
+            TOPIC_EVENTS => replay
+                .events
+                .push(serde_json::from_slice(data).map_err(|e| fail(e.to_string()))?),
+            TOPIC_CAMERA => {
+                SceneUpdate::decode(data.as_slice()).map_err(|e| fail(e.to_string()))?;
+                replay.camera_cones += 1;
             }
             _ => {}
         }
