@@ -140,6 +140,8 @@ pub struct Agent<'r> {
     /// Warnings the engine reported at load.
     pub load_warnings: Vec<String>,
     mismatches: Vec<SliceMismatch>,
+    /// The knowledge base, for the goal-directed slice made when the goal is known.
+    kb: KnowledgeBase,
 }
 
 /// The report of a mission that never flew because its engine failed before the first
@@ -282,7 +284,35 @@ impl<'r> Agent<'r> {
             config,
             load_warnings,
             mismatches: Vec::new(),
+            kb: kb.clone(),
         })
+    }
+
+    /// Replaces the rule slice by the goal-directed one of `goal`
+    /// ([`RuleSlice::cached_goal`]) when it keeps fewer clauses: it is loaded as the slice
+    /// program. A load that fails leaves the predicate-level slice in use (an engine
+    /// failure is then met, and handled, by the first decision).
+    fn slice_for_goal(&mut self, goal: &str) {
+        if !self.config.slicing {
+            return;
+        }
+        let q = format!("{}(A, S, {goal})", crate::DECISION_PREDICATE);
+        let slice = RuleSlice::cached_goal(&self.kb, &query_pred(), &q);
+        if slice.keep.len() >= self.slice.keep.len() {
+            return;
+        }
+        let dynamic: Vec<String> = dynamic_predicates().iter().map(|s| s.to_string()).collect();
+        let slice_dynamic = slice.dynamic_in_slice(&dynamic);
+        let spec = ProgramSpec {
+            name: SLICE_PROGRAM.into(),
+            text: slice.text.clone(),
+            dynamic: slice_dynamic.clone(),
+            forall: AGENT_FORALL,
+        };
+        if self.reasoner.load(&spec).is_ok() {
+            self.slice = slice;
+            self.slice_dynamic = slice_dynamic;
+        }
     }
 
     /// The rule slice in use.
@@ -317,6 +347,7 @@ impl<'r> Agent<'r> {
         observer: &mut dyn Observer,
     ) -> Result<MissionReport, CoreError> {
         let mission = env.mission();
+        self.slice_for_goal(&mission.goal);
         let mut run = RunState::default();
         let radius = mission
             .params

@@ -49,6 +49,8 @@ use crate::env::{Observation, Relation};
 use crate::facts::FactSet;
 use crate::kb::KnowledgeBase;
 
+pub mod goal;
+
 /// A predicate: name (with a leading `-` for classical negation) and arity.
 #[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct PredKey {
@@ -231,58 +233,94 @@ impl FactUses {
 impl RuleSlice {
     /// Computes the slice of `kb` for `query` (e.g. `choose_action/3`).
     pub fn compute(kb: &KnowledgeBase, query: &PredKey) -> RuleSlice {
-        // Graph: head -> [(body pred, negated)], with clause lists per head.
-        let mut arcs: FxHashMap<PredKey, Vec<(PredKey, bool)>> = FxHashMap::default();
-        let mut clauses_of: FxHashMap<PredKey, Vec<usize>> = FxHashMap::default();
-        let mut always = Vec::new();
-        let mut roots: Vec<PredKey> = vec![query.clone()];
-        let mut neg_roots: Vec<PredKey> = Vec::new();
-        for (i, c) in kb.clauses.iter().enumerate() {
-            let t = &c.read.term;
-            if t.is_functor(":-", 1) {
-                // A global constraint: always kept; everything it reaches is protected.
-                always.push(i);
-                body_literals(&t.args()[0], false, &mut |k, _| {
-                    roots.push(k.clone());
-                    neg_roots.push(k);
-                });
-                continue;
+        Self::compute_for(kb, query, None)
+    }
+
+    /// The goal-directed slice of `kb` for the instantiated query `goal_query` (e.g.
+    /// `choose_action(A, drone, deliver(package1, truck1))`): only the clauses its calls
+    /// and the NMR check's can use ([`goal`]); the predicate-level slice when the analysis
+    /// cannot read some body, or for a query that does not parse.
+    pub fn compute_goal(kb: &KnowledgeBase, query: &PredKey, goal_query: &str) -> RuleSlice {
+        match vecsra_scasp::syntax::read_term("query", goal_query) {
+            Ok(t) if literal_key(&t.term).as_ref() == Some(query) => {
+                Self::compute_for(kb, query, Some(&t.term))
             }
-            let Some(head) = clause_head(t) else {
-                always.push(i); // directives and queries
-                continue;
-            };
-            let Some(hk) = literal_key(head) else {
-                always.push(i);
-                continue;
-            };
-            clauses_of.entry(hk.clone()).or_default().push(i);
-            let entry = arcs.entry(hk.clone()).or_default();
-            if t.is_functor(":-", 2) {
-                body_literals(&t.args()[1], false, &mut |k, n| {
-                    if !entry.contains(&(k.clone(), n)) {
-                        entry.push((k, n));
-                    }
-                });
-            }
+            _ => Self::compute(kb, query),
         }
+    }
+
+    fn compute_for(kb: &KnowledgeBase, query: &PredKey, goal_query: Option<&Term>) -> RuleSlice {
+        let graph = |allowed: Option<&FxHashSet<usize>>| {
+            // Graph: head -> [(body pred, negated)], with clause lists per head.
+            let mut arcs: FxHashMap<PredKey, Vec<(PredKey, bool)>> = FxHashMap::default();
+            let mut clauses_of: FxHashMap<PredKey, Vec<usize>> = FxHashMap::default();
+            let mut always = Vec::new();
+            let mut roots: Vec<PredKey> = vec![query.clone()];
+            let mut neg_roots: Vec<PredKey> = Vec::new();
+            for (i, c) in kb.clauses.iter().enumerate() {
+                let t = &c.read.term;
+                if t.is_functor(":-", 1) {
+                    // A global constraint: always kept; everything it reaches is protected.
+                    always.push(i);
+                    body_literals(&t.args()[0], false, &mut |k, _| {
+                        roots.push(k.clone());
+                        neg_roots.push(k);
+                    });
+                    continue;
+                }
+                let Some(head) = clause_head(t) else {
+                    always.push(i); // directives and queries
+                    continue;
+                };
+                let Some(hk) = literal_key(head) else {
+                    always.push(i);
+                    continue;
+                };
+                if allowed.is_some_and(|a| !a.contains(&i)) {
+                    continue;
+                }
+                clauses_of.entry(hk.clone()).or_default().push(i);
+                let entry = arcs.entry(hk.clone()).or_default();
+                if t.is_functor(":-", 2) {
+                    body_literals(&t.args()[1], false, &mut |k, n| {
+                        if !entry.contains(&(k.clone(), n)) {
+                            entry.push((k, n));
+                        }
+                    });
+                }
+            }
+            (arcs, clauses_of, always, roots, neg_roots)
+        };
+        let (arcs, full_clauses_of, always, mut roots, mut neg_roots) = graph(None);
 
         // Possible OLON rules: head and a body predicate in one SCC that holds an odd cycle.
         let scc = sccs(&arcs);
         let odd = odd_components(&arcs, &scc);
-        let mut olon_heads: Vec<&PredKey> = arcs
+        let mut olon_heads: Vec<PredKey> = arcs
             .iter()
             .filter(|(h, outs)| {
                 scc.get(*h).is_some_and(|c| {
                     odd.contains(c) && outs.iter().any(|(q, _)| scc.get(q) == Some(c))
                 })
             })
-            .map(|(h, _)| h)
+            .map(|(h, _)| h.clone())
             .collect();
         olon_heads.sort();
+        // The goal-directed analysis drops the clauses no call can use.
+        let (arcs, clauses_of) = match goal_query
+            .and_then(|q| goal::goal_clauses(kb, &full_clauses_of, q, &olon_heads))
+        {
+            Some(allowed) => {
+                let (a, c, _, r, n) = graph(Some(&allowed));
+                roots = r;
+                neg_roots = n;
+                (a, c)
+            }
+            None => (arcs, full_clauses_of.clone()),
+        };
         for h in olon_heads {
             roots.push(h.clone());
-            neg_roots.push(h.clone());
+            neg_roots.push(h);
         }
 
         // Reachability with p/-p pairs.
@@ -306,7 +344,16 @@ impl RuleSlice {
         }
         let protected = closure(&arcs, &clauses_of, neg_roots);
 
-        let mut keep: Vec<usize> = always;
+        // A `#pred` template of a predicate the slice never reaches prints nothing: the
+        // goal-directed slice leaves it out (the predicate-level slice keeps every directive).
+        let mut keep: Vec<usize> = always
+            .into_iter()
+            .filter(|&i| {
+                goal_query.is_none()
+                    || pred_template_of(&kb.clauses[i].read.term)
+                        .is_none_or(|k| reached.contains(&k) || protected.contains(&k))
+            })
+            .collect();
         for k in &reached {
             if let Some(cs) = clauses_of.get(k) {
                 keep.extend(cs);
@@ -316,7 +363,8 @@ impl RuleSlice {
         keep.dedup();
         let text = kb.text_of(&keep);
         let mut uses = UseAnalysis {
-            ruled: &clauses_of,
+            // every predicate with rules in the knowledge base, kept or not
+            ruled: &full_clauses_of,
             sites: FxHashMap::default(),
             analysed: true,
         };
@@ -435,6 +483,30 @@ impl RuleSlice {
         }
         let s = Arc::new(RuleSlice::compute(kb, query));
         if let Ok(mut m) = cache.lock() {
+            m.insert(key, s.clone());
+        }
+        s
+    }
+
+    /// [`RuleSlice::compute_goal`], cached per (knowledge base, query predicate, query).
+    pub fn cached_goal(kb: &KnowledgeBase, query: &PredKey, goal_query: &str) -> Arc<RuleSlice> {
+        type GoalCache = HashMap<(u64, PredKey, String), Arc<RuleSlice>>;
+        static CACHE: OnceLock<Mutex<GoalCache>> = OnceLock::new();
+        let key = (
+            crate::record::fnv1a(kb.full_text().as_bytes()),
+            query.clone(),
+            goal_query.to_string(),
+        );
+        let cache = CACHE.get_or_init(Default::default);
+        if let Some(s) = cache.lock().ok().and_then(|m| m.get(&key).cloned()) {
+            return s;
+        }
+        let s = Arc::new(RuleSlice::compute_goal(kb, query, goal_query));
+        if let Ok(mut m) = cache.lock() {
+            // bounded: a sweep of generated worlds has a goal per world
+            if m.len() >= 256 {
+                m.clear();
+            }
             m.insert(key, s.clone());
         }
         s
@@ -591,6 +663,24 @@ impl UseAnalysis<'_> {
             });
         }
     }
+}
+
+/// The predicate a `#pred Head :: Template` directive describes.
+fn pred_template_of(t: &Term) -> Option<PredKey> {
+    if !t.is_functor("#", 1) {
+        return None;
+    }
+    let d = &t.args()[0];
+    if !d.is_functor("pred", 1) {
+        return None;
+    }
+    let spec = &d.args()[0];
+    let head = if spec.is_functor("::", 2) {
+        &spec.args()[0]
+    } else {
+        spec
+    };
+    literal_key(head)
 }
 
 fn is_conj(t: &Term) -> bool {
