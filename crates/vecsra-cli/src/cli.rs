@@ -33,6 +33,9 @@ pub enum Command {
     Explain(ExplainArgs),
     /// Evaluate: the five tasks over N seeds and the three labelled ablations
     Eval(EvalArgs),
+    /// Fly one mission over many seeds in parallel: one JSON line per run and a summary
+    /// (`sweep merge FILES...` joins the outputs of `--shard K/N` runs)
+    Sweep(SweepArgs),
     /// Answer every decision of a `--dump-programs` folder on two or more engines and
     /// compare them (exit 1 on any disagreement)
     Replay(ReplayArgs),
@@ -274,6 +277,84 @@ pub struct EvalArgs {
     /// milliseconds
     #[arg(long, default_value = "measured", value_name = "measured|MS")]
     pub reasoning_latency: String,
+}
+
+/// `sweep` flags, or `sweep merge FILES...`.
+#[derive(Debug, Args)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+pub struct SweepArgs {
+    /// `merge`: join the outputs of the shards of one sweep
+    #[command(subcommand)]
+    pub action: Option<SweepAction>,
+    #[command(flatten)]
+    pub run: SweepRunArgs,
+}
+
+/// `sweep` subcommands.
+#[derive(Debug, Subcommand)]
+pub enum SweepAction {
+    /// Join the JSON-lines outputs of shards 0/N .. N-1/N of one sweep into the lines and
+    /// summary of the unsharded sweep (exit 1 when a run failed, 2 for bad or missing files)
+    Merge(SweepMergeArgs),
+}
+
+/// `sweep merge` flags.
+#[derive(Debug, Args)]
+pub struct SweepMergeArgs {
+    /// The shards' `--out` files (any order)
+    #[arg(value_name = "FILES", required = true, num_args = 1..)]
+    pub files: Vec<PathBuf>,
+    /// Write the merged JSON lines to FILE (default: stdout, unless `--json`)
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+    /// Print the merged summary as one JSON object on stdout (the lines then go only to `--out`)
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `sweep` flags (flying).
+#[derive(Debug, Args)]
+pub struct SweepRunArgs {
+    /// A bundled scenario name (e.g. `delivery`) or a path to a scenario TOML file
+    #[arg(long, required = true, value_name = "NAME|FILE")]
+    pub scenario: Option<String>,
+    /// The seeds: `A..B`, both included (`1..1000` is 1000 runs)
+    #[arg(long, required = true, value_name = "A..B")]
+    pub seeds: Option<String>,
+    /// Fly only shard K of N: the seeds whose index in the range is K modulo N (K from 0);
+    /// join the shards' outputs with `sweep merge`
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<String>,
+    /// Runs in parallel, each with its own engine (default: one per core)
+    #[arg(long, value_name = "N")]
+    pub jobs: Option<usize>,
+    /// Write the JSON lines to FILE (default: stdout, unless `--json`)
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+    /// Print the summary as one JSON object on stdout (the lines then go only to `--out`)
+    #[arg(long)]
+    pub json: bool,
+    /// `bundled` (this binary's engine), `swipl` (the reference s(CASP), see `--swipl` and
+    /// `--scasp-lib`) or the path of a `vecsra-scasp` binary; started afresh for every run
+    #[arg(long, default_value = "bundled", value_name = "bundled|swipl|PATH")]
+    pub engine: String,
+    #[command(flatten)]
+    pub swipl: SwiplArgs,
+    /// Knowledge-base directory (default: the bundled knowledge base)
+    #[arg(long, value_name = "DIR")]
+    pub kb: Option<PathBuf>,
+    /// Engine time limit per query, milliseconds
+    #[arg(long, default_value_t = 5000, value_name = "MS")]
+    pub timeout_ms: u64,
+    /// Simulated time that passes while each decision is made: fixed milliseconds (default
+    /// 0; deterministic) or `measured` (the wall time: the runs then depend on the machine)
+    #[arg(long, default_value = "0", value_name = "measured|MS")]
+    pub reasoning_latency: String,
+    /// Send the whole knowledge base and every fact each decision
+    #[arg(long)]
+    pub no_slice: bool,
+    #[command(flatten)]
+    pub reply: ReplyArgs,
 }
 
 /// `replay` flags.

@@ -20,6 +20,7 @@ mod engine;
 mod eval;
 mod export;
 mod progress;
+mod sweep;
 
 use std::io::Write as _;
 use std::process::ExitCode;
@@ -68,6 +69,7 @@ fn dispatch(cli: Cli) -> anyhow::Result<u8> {
         Command::Explain(args) => explain(args),
         Command::Eval(args) => eval::eval_command(args),
         Command::Replay(args) => replay(args),
+        Command::Sweep(args) => sweep::sweep_command(args),
         Command::Benchmarks(args) => benchmarks::benchmarks_command(args),
         Command::Scenarios => {
             let list = vecsra_sim::bundled_scenarios().context("listing the bundled scenarios")?;

@@ -268,7 +268,10 @@ impl Shard {
             bail!("--shard {text}: N must be at least 1");
         }
         if index >= count {
-            bail!("--shard {text}: K must be below N (shards are numbered 0 to {})", count - 1);
+            bail!(
+                "--shard {text}: K must be below N (shards are numbered 0 to {})",
+                count - 1
+            );
         }
         Ok(Shard { index, count })
     }
@@ -605,8 +608,10 @@ pub fn run_line(seed: u64, digest: u64, report: &MissionReport, trail: &[[f64; 3
     let length: f64 = trail
         .windows(2)
         .map(|w| {
-            ((w[0][0] - w[1][0]).powi(2) + (w[0][1] - w[1][1]).powi(2) + (w[0][2] - w[1][2]).powi(2))
-                .sqrt()
+            ((w[0][0] - w[1][0]).powi(2)
+                + (w[0][1] - w[1][1]).powi(2)
+                + (w[0][2] - w[1][2]).powi(2))
+            .sqrt()
         })
         .sum();
     let violation_kinds = report
@@ -688,9 +693,11 @@ struct Trail(Vec<[f64; 3]>);
 
 impl Trail {
     fn take(&mut self, env: &mut dyn Environment) {
-        self.0.extend(env.take_pose_trail().iter().map(|(_, p): &(f64, Pose)| {
-            [p.position.x, p.position.y, p.position.z]
-        }));
+        self.0.extend(
+            env.take_pose_trail()
+                .iter()
+                .map(|(_, p): &(f64, Pose)| [p.position.x, p.position.y, p.position.z]),
+        );
     }
 }
 
@@ -1064,7 +1071,8 @@ fn read_shard(path: &Path) -> crate::Result<ShardFile> {
             first_bad + 1,
             want.get(first_bad)
                 .map_or("none".to_string(), u64::to_string),
-            got.get(first_bad).map_or("none".to_string(), u64::to_string)
+            got.get(first_bad)
+                .map_or("none".to_string(), u64::to_string)
         );
     }
     if s.runs != runs.len() as u64 {
@@ -1226,7 +1234,11 @@ mod tests {
         assert_eq!(p[PATH_POINTS - 1], [1000, 1000, 100]);
         assert_eq!(p[8], [500, 0, 100]);
         // Never moved: every point at the start.
-        assert!(resample(&[[1.0, 2.0, 3.0]]).iter().all(|q| *q == [100, 200, 300]));
+        assert!(
+            resample(&[[1.0, 2.0, 3.0]])
+                .iter()
+                .all(|q| *q == [100, 200, 300])
+        );
         assert!(resample(&[]).is_empty());
     }
 
@@ -1237,9 +1249,15 @@ mod tests {
         assert!(c.insert(0, &line(0.0)));
         assert!(!c.insert(0, &line(4.9)), "4.9 m apart: the same path");
         assert!(!c.insert(0, &line(-5.0)), "exactly 5 m: the same path");
-        assert!(c.insert(0, &line(5.1)), "5.1 m from the only representative");
+        assert!(
+            c.insert(0, &line(5.1)),
+            "5.1 m from the only representative"
+        );
         assert!(!c.insert(0, &line(8.0)), "within 5 m of the second");
-        assert!(c.insert(7, &line(0.0)), "another group has its own representatives");
+        assert!(
+            c.insert(7, &line(0.0)),
+            "another group has its own representatives"
+        );
         assert_eq!(c.len(), 3);
         assert!((path_distance_m(&line(0.0), &line(3.0)) - 3.0).abs() < 1e-9);
         // A detour in the middle only: far apart although the ends agree.
@@ -1253,7 +1271,9 @@ mod tests {
         // Brute force against the bucketed count on many random-ish paths near cell edges.
         let mut x = 12345u64;
         let mut next = || {
-            x = x.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            x = x
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             ((x >> 33) % 2000) as f64 / 100.0 - 10.0
         };
         let paths: Vec<PathCm> = (0..300)
@@ -1320,7 +1340,10 @@ mod tests {
             line(4, true, "complete", "a", 20.0), // same actions, other path
         ];
         let s = summarize(&header(Shard::ALL), &runs, 1.0);
-        assert_eq!((s.runs, s.successes, s.infeasible, s.violations), (4, 3, 1, 1));
+        assert_eq!(
+            (s.runs, s.successes, s.infeasible, s.violations),
+            (4, 3, 1, 1)
+        );
         assert_eq!(s.distinct_action_sequences, 2);
         assert_eq!(s.distinct_paths, 2);
         assert_eq!(s.distinct_trajectories, 3);
@@ -1380,7 +1403,7 @@ mod tests {
         let text = String::from_utf8(out).unwrap();
         assert_eq!(text.lines().count(), 5);
         let err = |files: &[PathBuf]| merge(files, &mut Vec::new(), true).unwrap_err().to_string();
-        assert!(err(&[s0.clone()]).contains("shard 1/2 is missing"));
+        assert!(err(std::slice::from_ref(&s0)).contains("shard 1/2 is missing"));
         let e = err(&[s0.clone(), s0.clone(), s1.clone()]);
         assert!(e.contains("overlapping"), "{e}");
         let s3 = write_shard(&dir, "s3.jsonl", Shard { index: 0, count: 3 }, &runs);
@@ -1395,13 +1418,13 @@ mod tests {
             "{e}"
         );
         std::fs::write(&bad, text.replacen("{", "{\"colour\":1,", 1)).unwrap();
-        assert!(err(&[bad.clone()]).contains(":1: field `colour`: unknown"));
+        assert!(err(std::slice::from_ref(&bad)).contains(":1: field `colour`: unknown"));
         std::fs::write(&bad, format!("{text}not json\n")).unwrap();
-        assert!(err(&[bad.clone()]).contains(":4: a line after the summary (line 3)"));
+        assert!(err(std::slice::from_ref(&bad)).contains(":4: a line after the summary (line 3)"));
         let mut lines: Vec<&str> = text.lines().collect();
         lines.remove(0);
         std::fs::write(&bad, lines.join("\n")).unwrap();
-        assert!(err(&[bad.clone()]).contains("field `runs`"));
+        assert!(err(std::slice::from_ref(&bad)).contains("field `runs`"));
         std::fs::write(&bad, "").unwrap();
         assert!(err(&[bad]).contains("no summary line"));
         let _ = std::fs::remove_dir_all(&dir);
