@@ -20,6 +20,12 @@ pub struct BenchmarksArgs {
     /// Passes over the recorded decisions per row of the latency table
     #[arg(long, default_value_t = 3, value_name = "N")]
     pub passes: usize,
+    /// Seeds per task of the sweep section (`1..N`; 0 leaves the section out)
+    #[arg(long, default_value_t = 100, value_name = "N")]
+    pub sweep_seeds: u64,
+    /// Parallel runs of the sweep section (default: one per core)
+    #[arg(long, value_name = "N")]
+    pub sweep_jobs: Option<usize>,
     /// Leave out the figures that need the reference s(CASP)
     #[arg(long)]
     pub skip_reference: bool,
@@ -81,6 +87,8 @@ pub fn benchmarks_command(args: BenchmarksArgs) -> anyhow::Result<u8> {
         reference,
         runs: args.runs,
         passes: args.passes,
+        sweep_seeds: args.sweep_seeds,
+        sweep_jobs: args.sweep_jobs,
         profile: if cfg!(debug_assertions) {
             "debug"
         } else {

@@ -35,6 +35,10 @@ pub struct FigureOptions {
     pub runs: u32,
     /// Passes over the recorded decisions per row of the latency table.
     pub passes: usize,
+    /// Seeds per task of the sweep section (0 leaves it out).
+    pub sweep_seeds: u64,
+    /// Parallel runs of the sweeps (`None`: one per core).
+    pub sweep_jobs: Option<usize>,
     /// `release` or `debug`, for the header.
     pub profile: &'static str,
 }
@@ -125,7 +129,91 @@ pub fn figures(opts: &FigureOptions, progress: &mut dyn Progress) -> Result<(Str
              objects: {ratio:.2}x."
         );
     }
+    let _ = writeln!(doc);
+
+    let _ = writeln!(doc, "## 3. Sweeps");
+    let _ = writeln!(doc);
+    if opts.sweep_seeds == 0 {
+        let _ = writeln!(
+            doc,
+            "Not measured in this run (`--sweep-seeds 0`). With `--sweep-seeds N` this section \
+             flies each task over seeds `1..N` with `vecsra-cli sweep` (docs/sweeps.md)."
+        );
+    } else {
+        ok &= sweep_section(&mut doc, &kb, opts, progress)?;
+    }
     Ok((doc, ok))
+}
+
+/// Section 3; `false` when a run failed.
+fn sweep_section(
+    doc: &mut String,
+    kb: &KnowledgeBase,
+    opts: &FigureOptions,
+    progress: &mut dyn Progress,
+) -> Result<bool> {
+    use crate::sweep::{SeedRange, Shard, SweepOptions, WorldSource, sweep};
+    let seeds = SeedRange {
+        first: 1,
+        last: opts.sweep_seeds,
+    };
+    let jobs = opts.sweep_jobs.map_or_else(
+        || {
+            std::thread::available_parallelism()
+                .map(|n| n.to_string())
+                .unwrap_or_else(|_| "?".into())
+        },
+        |j| j.to_string(),
+    );
+    let _ = writeln!(
+        doc,
+        "Each task flown over seeds `{seeds}` (`vecsra-cli sweep --scenario TASK --seeds {seeds} \
+         --jobs {jobs}`, the bundled engine, `--reasoning-latency 0`; docs/sweeps.md defines the \
+         distinct paths: arc-length resampled, apart by more than 5 m somewhere). Until the \
+         randomized missions land, a seed changes only the world's random draws, so few runs \
+         differ:"
+    );
+    let _ = writeln!(doc);
+    let _ = writeln!(
+        doc,
+        "| task | runs | successes | violations | infeasible | action sequences | paths | trajectories | wall s |"
+    );
+    let _ = writeln!(doc, "|---|---:|---:|---:|---:|---:|---:|---:|---:|");
+    let mut ok = true;
+    for task in TASKS {
+        let sweep_opts = SweepOptions {
+            source: WorldSource::scenario(task)?,
+            seeds,
+            shard: Shard::ALL,
+            jobs: opts.sweep_jobs,
+            engine: opts.bundled.command.clone(),
+            engine_label: opts.bundled.label.clone(),
+            kb: kb.clone(),
+            slicing: true,
+            timeout: AgentConfig::default().query_timeout,
+            limits: vecsra_core::reasoner::reply::ReplyLimits::default(),
+            reasoning_latency: vecsra_core::agent::ReasoningLatency::default(),
+        };
+        progress.begin(seeds.len(), &format!("sweep {task}"));
+        let s = sweep(&sweep_opts, &mut std::io::sink(), false, &mut |n| {
+            progress.at(n)
+        })?;
+        progress.end();
+        ok &= s.successes == s.runs;
+        let _ = writeln!(
+            doc,
+            "| {task} | {} | {} | {} | {} | {} | {} | {} | {:.1} |",
+            s.runs,
+            s.successes,
+            s.violations,
+            s.infeasible,
+            s.distinct_action_sequences,
+            s.distinct_paths,
+            s.distinct_trajectories,
+            s.timing.wall_s
+        );
+    }
+    Ok(ok)
 }
 
 /// Section 1; `false` when the engines disagree somewhere or a mission failed.

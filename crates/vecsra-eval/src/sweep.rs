@@ -785,7 +785,8 @@ fn fly_one(opts: &SweepOptions, seed: u64) -> crate::Result<RunLine> {
 
 /// Flies the sweep: writes each run's line to `out` in seed order as soon as it and every
 /// earlier seed are done, then the summary line (when `lines` is true; else nothing is
-/// written to `out`). `progress` is told the runs finished so far. Returns the summary.
+/// written to `out`). `progress` is told the runs finished so far (on the calling thread).
+/// Returns the summary.
 ///
 /// # Errors
 /// A thread pool that cannot start, an engine that rejects the knowledge base, a failed write.
@@ -793,7 +794,7 @@ pub fn sweep(
     opts: &SweepOptions,
     out: &mut dyn Write,
     lines: bool,
-    progress: &(dyn Fn(u64) + Sync),
+    progress: &mut dyn FnMut(u64),
 ) -> crate::Result<Summary> {
     let started = Instant::now();
     let seeds: Vec<u64> = opts.seeds.seeds(opts.shard).collect();
