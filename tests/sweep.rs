@@ -67,6 +67,10 @@ fn sweep_lines_are_one_per_run_in_seed_order_then_the_summary() {
         sweep(&["--scenario", "spraying", "--seeds", "3..5", "--jobs", "2"]);
     assert_eq!(code, 0, "{stderr}");
     assert!(stderr.contains("3 runs, 3 succeeded"), "{stderr}");
+    assert!(
+        !stderr.contains("eta") && !stderr.contains('\r'),
+        "no progress bar when stderr is not a terminal: {stderr:?}"
+    );
     let lines: Vec<Value> = stdout
         .lines()
         .map(|l| serde_json::from_str(l).expect("JSON line"))

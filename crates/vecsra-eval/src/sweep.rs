@@ -60,7 +60,7 @@
 //! twice, a missing shard, or a line that does not parse are errors naming the file, the line
 //! and the field.
 
-use std::collections::{BTreeMap, BTreeSet, HashMap};
+use std::collections::{BTreeMap, HashMap};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -523,35 +523,65 @@ pub struct SweepHeader {
 
 /// The summary of `runs` (in seed order).
 pub fn summarize(header: &SweepHeader, runs: &[RunLine], wall_s: f64) -> Summary {
-    let mut s = Summary {
-        kind: "summary".into(),
-        scenario: header.scenario.clone(),
-        seeds: header.seeds.to_string(),
-        shard: header.shard.label(),
-        engine: header.engine.clone(),
-        reasoning_latency: header.reasoning_latency.clone(),
-        path_points: PATH_POINTS,
-        path_tolerance_m: PATH_TOLERANCE_M,
-        runs: runs.len() as u64,
-        successes: 0,
-        violations: 0,
-        violation_kinds: BTreeMap::new(),
-        infeasible: 0,
-        end_reasons: BTreeMap::new(),
-        distinct_action_sequences: 0,
-        distinct_paths: 0,
-        distinct_trajectories: 0,
-        failing_seeds: Vec::new(),
-        timing: Timing {
-            wall_s,
-            reasoning_ms_p50: 0.0,
-        },
-    };
-    let mut sequences = BTreeSet::new();
-    let mut paths = PathClusters::default();
-    let mut trajectories = PathClusters::default();
-    let mut p50s = Vec::with_capacity(runs.len());
+    let mut t = Tally::new(header);
     for r in runs {
+        t.add(r);
+    }
+    t.finish(wall_s)
+}
+
+/// The summary built one run at a time, in seed order: a sweep keeps this, not its lines
+/// (one representative path per distinct path, one entry per action sequence, and the
+/// counts).
+pub struct Tally {
+    summary: Summary,
+    /// Each action sequence's group number, for the trajectories.
+    sequences: HashMap<String, u64>,
+    paths: PathClusters,
+    trajectories: PathClusters,
+    p50s: Vec<f64>,
+}
+
+impl Tally {
+    /// No run yet.
+    pub fn new(header: &SweepHeader) -> Tally {
+        Tally {
+            summary: Summary {
+                kind: "summary".into(),
+                scenario: header.scenario.clone(),
+                seeds: header.seeds.to_string(),
+                shard: header.shard.label(),
+                engine: header.engine.clone(),
+                reasoning_latency: header.reasoning_latency.clone(),
+                path_points: PATH_POINTS,
+                path_tolerance_m: PATH_TOLERANCE_M,
+                runs: 0,
+                successes: 0,
+                violations: 0,
+                violation_kinds: BTreeMap::new(),
+                infeasible: 0,
+                end_reasons: BTreeMap::new(),
+                distinct_action_sequences: 0,
+                distinct_paths: 0,
+                distinct_trajectories: 0,
+                failing_seeds: Vec::new(),
+                timing: Timing {
+                    wall_s: 0.0,
+                    reasoning_ms_p50: 0.0,
+                },
+            },
+            sequences: HashMap::new(),
+            paths: PathClusters::default(),
+            trajectories: PathClusters::default(),
+            p50s: Vec::new(),
+        }
+    }
+
+    /// Counts the next run (runs must come in seed order for the distinct counts to be
+    /// those of the sweep).
+    pub fn add(&mut self, r: &RunLine) {
+        let s = &mut self.summary;
+        s.runs += 1;
         if r.success {
             s.successes += 1;
         } else {
@@ -569,17 +599,29 @@ pub fn summarize(header: &SweepHeader, runs: &[RunLine], wall_s: f64) -> Summary
             s.infeasible += 1;
         }
         *s.end_reasons.entry(r.end.clone()).or_default() += 1;
-        sequences.insert(r.actions_digest.clone());
-        paths.insert(0, &r.path_cm);
-        trajectories.insert(Fnv1a::of(r.actions_digest.as_bytes()), &r.path_cm);
-        p50s.push(r.reasoning_ms_p50);
+        let next = self.sequences.len() as u64;
+        let group = *self
+            .sequences
+            .entry(r.actions_digest.clone())
+            .or_insert(next);
+        self.paths.insert(0, &r.path_cm);
+        self.trajectories.insert(group, &r.path_cm);
+        self.p50s.push(r.reasoning_ms_p50);
     }
-    s.distinct_action_sequences = sequences.len() as u64;
-    s.distinct_paths = paths.len() as u64;
-    s.distinct_trajectories = trajectories.len() as u64;
-    p50s.sort_by(f64::total_cmp);
-    s.timing.reasoning_ms_p50 = p50s.get(p50s.len() / 2).copied().unwrap_or(0.0);
-    s
+
+    /// The summary, with the sweep's wall time.
+    pub fn finish(mut self, wall_s: f64) -> Summary {
+        let s = &mut self.summary;
+        s.distinct_action_sequences = self.sequences.len() as u64;
+        s.distinct_paths = self.paths.len() as u64;
+        s.distinct_trajectories = self.trajectories.len() as u64;
+        self.p50s.sort_by(f64::total_cmp);
+        s.timing = Timing {
+            wall_s,
+            reasoning_ms_p50: self.p50s.get(self.p50s.len() / 2).copied().unwrap_or(0.0),
+        };
+        self.summary
+    }
 }
 
 fn hex(x: u64) -> String {
@@ -808,17 +850,22 @@ pub fn sweep(
     let pool = pool.build().context("starting the sweep's threads")?;
     let stop = AtomicBool::new(false);
     let (tx, rx) = mpsc::channel::<(usize, crate::Result<RunLine>)>();
-    let mut runs: Vec<RunLine> = Vec::with_capacity(seeds.len());
+    let mut tally = Tally::new(&opts.header());
+    let mut written_runs = 0usize;
     let written = std::thread::scope(|scope| {
         let seeds = &seeds;
         let stop = &stop;
         let pool = &pool;
         scope.spawn(move || {
             pool.install(|| {
+                // Bridged, the workers take the seeds in order, so the lines stream out with
+                // few waiting (an indexed split would hold back the second half).
                 seeds
-                    .par_iter()
+                    .iter()
+                    .copied()
                     .enumerate()
-                    .for_each_with(tx, |tx, (i, &seed)| {
+                    .par_bridge()
+                    .for_each_with(tx, |tx, (i, seed)| {
                         if stop.load(Ordering::Relaxed) {
                             return;
                         }
@@ -835,11 +882,12 @@ pub fn sweep(
                 done += 1;
                 progress(done);
                 pending.insert(i, line);
-                while let Some(line) = pending.remove(&runs.len()) {
+                while let Some(line) = pending.remove(&written_runs) {
                     if lines {
                         writeln!(out, "{}", serde_json::to_string(&line)?)?;
                     }
-                    runs.push(line);
+                    tally.add(&line);
+                    written_runs += 1;
                 }
             }
             Ok(())
@@ -850,14 +898,13 @@ pub fn sweep(
         result
     });
     written?;
-    if runs.len() != seeds.len() {
+    if written_runs != seeds.len() {
         bail!(
-            "the sweep stopped after {} of {} runs",
-            runs.len(),
+            "the sweep stopped after {written_runs} of {} runs",
             seeds.len()
         );
     }
-    let summary = summarize(&opts.header(), &runs, started.elapsed().as_secs_f64());
+    let summary = tally.finish(started.elapsed().as_secs_f64());
     if lines {
         writeln!(out, "{}", serde_json::to_string(&summary)?)?;
     }
