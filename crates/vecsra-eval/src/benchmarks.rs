@@ -170,8 +170,8 @@ fn sweep_section(
         "Each task flown over seeds `{seeds}` (`vecsra-cli sweep --scenario TASK --seeds {seeds} \
          --jobs {jobs}`, the bundled engine, `--reasoning-latency 0`; docs/sweeps.md defines the \
          distinct paths: arc-length resampled, apart by more than 5 m somewhere). Until the \
-         randomized missions land, a seed changes only the world's random draws, so few runs \
-         differ:"
+         randomized missions land, a seed changes only the world's random draws (the photo \
+         and sensor noise), not its layout:"
     );
     let _ = writeln!(doc);
     let _ = writeln!(
