@@ -190,6 +190,17 @@ fn the_lines_do_not_depend_on_jobs_and_merged_shards_are_the_unsharded_sweep() {
     let (code, _, stderr) = sweep(&["merge", &out("s0.jsonl"), &out("j1.jsonl")]);
     assert_eq!(code, 2);
     assert!(stderr.contains("field `shard`"), "{stderr}");
+    // --out naming an input is refused before anything is written.
+    let (code, _, stderr) = sweep(&[
+        "merge",
+        &out("s0.jsonl"),
+        &out("s1.jsonl"),
+        "--out",
+        &out("s0.jsonl"),
+    ]);
+    assert_eq!(code, 2);
+    assert!(stderr.contains("is also one of the files"), "{stderr}");
+    assert_eq!(read("s0.jsonl"), s0);
     // A bad line: the file, the line and the field.
     let bad = dir.join("bad.jsonl");
     std::fs::write(&bad, s0.replacen(r#""seed":3"#, r#""seed":-3"#, 1)).expect("write");

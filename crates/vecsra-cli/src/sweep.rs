@@ -84,8 +84,25 @@ fn run_command(args: SweepRunArgs) -> anyhow::Result<u8> {
 }
 
 fn merge_command(args: SweepMergeArgs) -> anyhow::Result<u8> {
-    let (mut out, lines) = lines_to(args.out.as_deref(), args.json)?;
-    let summary = merge(&args.files, &mut out, lines)?;
+    if let Some(out) = &args.out {
+        let same = |a: &Path, b: &Path| match (a.canonicalize(), b.canonicalize()) {
+            (Ok(a), Ok(b)) => a == b,
+            _ => a == b,
+        };
+        if args.files.iter().any(|f| same(f, out)) {
+            bail!(
+                "--out {}: is also one of the files to merge; write elsewhere",
+                out.display()
+            );
+        }
+    }
+    // Everything is read and checked before a byte is written.
+    let mut merged = Vec::new();
+    let summary = merge(&args.files, &mut merged, args.out.is_some() || !args.json)?;
+    let (mut out, _) = lines_to(args.out.as_deref(), args.json)?;
+    out.write_all(&merged)
+        .and_then(|()| out.flush())
+        .context("writing the merged lines")?;
     finish(&summary, args.json)
 }
 
