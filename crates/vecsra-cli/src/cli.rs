@@ -559,6 +559,70 @@ mod tests {
     }
 
     #[test]
+    fn sweep_flags_parse_and_merge_is_apart() {
+        let cli = Cli::try_parse_from([
+            "vecsra-cli",
+            "sweep",
+            "--scenario",
+            "delivery",
+            "--seeds",
+            "1..10",
+            "--shard",
+            "1/4",
+            "--jobs",
+            "2",
+            "--json",
+        ])
+        .unwrap();
+        match cli.command {
+            super::Command::Sweep(s) => {
+                assert!(s.action.is_none());
+                assert_eq!(s.run.seeds.as_deref(), Some("1..10"));
+                assert_eq!(s.run.shard.as_deref(), Some("1/4"));
+                assert_eq!((s.run.jobs, s.run.json), (Some(2), true));
+                assert_eq!(s.run.reasoning_latency, "0");
+            }
+            c => panic!("{c:?}"),
+        }
+        let cli =
+            Cli::try_parse_from(["vecsra-cli", "sweep", "merge", "a.jsonl", "b.jsonl"]).unwrap();
+        match cli.command {
+            super::Command::Sweep(s) => match s.action {
+                Some(super::SweepAction::Merge(m)) => assert_eq!(m.files.len(), 2),
+                a => panic!("{a:?}"),
+            },
+            c => panic!("{c:?}"),
+        }
+        for bad in [
+            &["vecsra-cli", "sweep", "--seeds", "1..2"][..],
+            &["vecsra-cli", "sweep", "--scenario", "delivery"],
+            &["vecsra-cli", "sweep", "merge"],
+            &[
+                "vecsra-cli",
+                "sweep",
+                "--scenario",
+                "d",
+                "--seeds",
+                "1..2",
+                "merge",
+                "a",
+            ],
+            &[
+                "vecsra-cli",
+                "sweep",
+                "--scenario",
+                "d",
+                "--seeds",
+                "1..2",
+                "--jobs",
+                "x",
+            ],
+        ] {
+            assert!(Cli::try_parse_from(bad).is_err(), "{bad:?}");
+        }
+    }
+
+    #[test]
     fn run_flags_parse() {
         let cli = Cli::try_parse_from([
             "vecsra-cli",
