@@ -14,7 +14,7 @@
 //! seeds spread over them, and shards `0/N` .. `N-1/N` together fly every seed exactly once.
 //!
 //! # Output: JSON lines
-//! One line per run in seed order (whatever `--jobs`), then one summary line:
+//! One line per run in seed order (whatever `--jobs`), then one summary line, for example:
 //!
 //! ```json
 //! {"kind":"run","seed":1,"world_digest":"5f1c…","success":true,"end":"complete",
@@ -46,7 +46,13 @@
 //! - `distinct_action_sequences`: distinct `actions_digest` (FNV-1a of the action terms).
 //! - `distinct_paths`: the representatives over all runs.
 //! - `distinct_trajectories`: the representatives kept per action sequence: a run is a new
-//!   trajectory when no earlier run with the same action sequence flew within 5 m of it.
+//!   trajectory when its action sequence is new, or when it is farther than 5 m from every
+//!   representative of its action sequence.
+//!
+//! This is leader clustering: a run is compared with the representatives, not with every
+//! earlier run, so a path 4 m from a non-representative run (and more than 5 m from every
+//! representative) is new. Representatives are at least 5 m apart and every run is within
+//! 5 m of one.
 //!
 //! The comparison scales: representatives are bucketed by the 5 m grid cell of their middle
 //! point, and a path is compared only with the representatives of the 27 cells round its own
