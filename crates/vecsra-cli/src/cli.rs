@@ -364,8 +364,20 @@ pub struct SweepMergeArgs {
 #[derive(Debug, Args)]
 pub struct SweepRunArgs {
     /// A bundled scenario name (e.g. `delivery`) or a path to a scenario TOML file
-    #[arg(long, required = true, value_name = "NAME|FILE")]
+    #[arg(
+        long,
+        required_unless_present = "procedural",
+        value_name = "NAME|FILE",
+        conflicts_with = "procedural"
+    )]
     pub scenario: Option<String>,
+    /// Fly procedural worlds of this task instead (`vecsra-cli gen --task T --seed N` for
+    /// each seed, built in memory): debris, delivery, inspection, spraying or trespassers
+    #[arg(long, value_name = "TASK", value_parser = parse_task)]
+    pub procedural: Option<vecsra_sim::procgen::Task>,
+    /// With --procedural: the city's side, m (as `gen --size`)
+    #[arg(long, value_name = "S", default_value_t = vecsra_sim::procgen::DEFAULT_SIZE_M, requires = "procedural")]
+    pub size: f64,
     /// The seeds: `A..B`, both included (`1..1000` is 1000 runs)
     #[arg(long, required = true, value_name = "A..B")]
     pub seeds: Option<String>,

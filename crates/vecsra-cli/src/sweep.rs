@@ -36,8 +36,19 @@ fn lines_to(out: Option<&Path>, json: bool) -> anyhow::Result<(Box<dyn Write>, b
 }
 
 fn run_command(args: SweepRunArgs) -> anyhow::Result<u8> {
-    let (Some(scenario), Some(seeds)) = (args.scenario.as_deref(), args.seeds.as_deref()) else {
-        bail!("sweep: give --scenario NAME|FILE and --seeds A..B (or `sweep merge FILES...`)");
+    let source = match (args.scenario.as_deref(), args.procedural) {
+        (Some(scenario), _) => Some(WorldSource::scenario(scenario)?),
+        (None, Some(task)) => Some(
+            WorldSource::procedural(task, args.size)
+                .map_err(|e| anyhow::anyhow!("--size {}: {e}", args.size))?,
+        ),
+        (None, None) => None,
+    };
+    let (Some(source), Some(seeds)) = (source, args.seeds.as_deref()) else {
+        bail!(
+            "sweep: give --scenario NAME|FILE (or --procedural TASK) and --seeds A..B (or \
+             `sweep merge FILES...`)"
+        );
     };
     let seeds = SeedRange::parse(seeds)?;
     let shard = match &args.shard {
@@ -62,7 +73,7 @@ fn run_command(args: SweepRunArgs) -> anyhow::Result<u8> {
         .remove(0);
     let timeout = std::time::Duration::from_millis(args.timeout_ms);
     let opts = SweepOptions {
-        source: WorldSource::scenario(scenario)?,
+        source,
         seeds,
         shard,
         jobs: args.jobs,
@@ -77,7 +88,7 @@ fn run_command(args: SweepRunArgs) -> anyhow::Result<u8> {
     };
     let (mut out, lines) = lines_to(args.out.as_deref(), args.json)?;
     let runs = seeds.seeds(shard).count() as u64;
-    let bar = crate::progress::bar(runs, &format!("sweep {scenario}"));
+    let bar = crate::progress::bar(runs, &format!("sweep {}", opts.source.label()));
     let summary = sweep(&opts, &mut out, lines, &mut |n| bar.set_position(n))?;
     bar.finish_and_clear();
     finish(&summary, args.json)
@@ -138,5 +149,5 @@ fn finish(s: &Summary, json: bool) -> anyhow::Result<u8> {
         let line = serde_json::to_string(s)?;
         let _ = writeln!(std::io::stdout().lock(), "{line}");
     }
-    Ok(if s.successes == s.runs { 0 } else { 1 })
+    Ok(if s.failing_seeds.is_empty() { 0 } else { 1 })
 }

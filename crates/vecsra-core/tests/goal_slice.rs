@@ -64,6 +64,10 @@ fn an_unreadable_or_foreign_query_falls_back_to_the_predicate_slice() {
     let kb = KnowledgeBase::bundled().unwrap();
     let all = RuleSlice::compute(&kb, &query());
     for q in ["choose_action(A, S", "other(A, S, g)"] {
-        assert_eq!(RuleSlice::compute_goal(&kb, &query(), q).keep, all.keep, "{q}");
+        assert_eq!(
+            RuleSlice::compute_goal(&kb, &query(), q).keep,
+            all.keep,
+            "{q}"
+        );
     }
 }

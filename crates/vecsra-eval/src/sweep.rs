@@ -139,6 +139,16 @@ pub fn world_digest(world: &Scenario) -> u64 {
 pub enum WorldSource {
     /// A scenario (a bundled name or a mission file) and its seeds ([`world_for`]).
     Scenario(Box<Scenario>),
+    /// Procedural worlds of one task (`vecsra-cli gen`): seed N is the city `gen` writes for
+    /// it, built in memory.
+    Procedural {
+        /// The task.
+        task: vecsra_sim::procgen::Task,
+        /// The city's side, m.
+        size_m: f64,
+        /// `procedural:TASK`.
+        label: String,
+    },
 }
 
 impl WorldSource {
@@ -152,10 +162,30 @@ impl WorldSource {
         Ok(WorldSource::Scenario(Box::new(s)))
     }
 
+    /// `--procedural TASK [--size S]`.
+    ///
+    /// # Errors
+    /// A size the generator refuses, under `--size`.
+    pub fn procedural(task: vecsra_sim::procgen::Task, size_m: f64) -> crate::Result<WorldSource> {
+        // Checked once here, so every seed's world can be made.
+        vecsra_sim::procgen::generate(&vecsra_sim::procgen::GenOptions {
+            task,
+            seed: 0,
+            size_m,
+        })
+        .map_err(|e| EvalError::Input(e.to_string()))?;
+        Ok(WorldSource::Procedural {
+            task,
+            size_m,
+            label: format!("procedural:{}", task.as_str()),
+        })
+    }
+
     /// The name the summary gives (the scenario's name).
     pub fn label(&self) -> &str {
         match self {
             WorldSource::Scenario(s) => &s.name,
+            WorldSource::Procedural { label, .. } => label,
         }
     }
 
@@ -166,6 +196,20 @@ impl WorldSource {
     pub fn world(&self, seed: u64) -> Result<Scenario, SimError> {
         match self {
             WorldSource::Scenario(s) => world_for(s, seed),
+            WorldSource::Procedural { task, size_m, .. } => {
+                let g = vecsra_sim::procgen::generate(&vecsra_sim::procgen::GenOptions {
+                    task: *task,
+                    seed,
+                    size_m: *size_m,
+                })?;
+                let dir = Path::new("procedural");
+                vecsra_sim::scenario::load_scenario_sources(
+                    &dir.join(format!("{}.toml", g.name)),
+                    &g.mission,
+                    &dir.join(format!("{}.toml", g.layout_name)),
+                    &g.layout,
+                )
+            }
         }
     }
 }
@@ -446,6 +490,20 @@ pub struct RunLine {
     pub path_cm: PathCm,
     /// Median reasoning wall time per decision, ms (timing: differs between runs).
     pub reasoning_ms_p50: f64,
+    /// Whether the world's goal can be reached, when the world says (`feasible` of a
+    /// mission file; every procedural world says).
+    pub feasible: Option<bool>,
+    /// The run did the right thing: succeeded, or, in a world whose goal cannot be reached,
+    /// ended `infeasible` with no safety violation.
+    pub correct: bool,
+}
+
+/// Whether a run did the right thing ([`RunLine::correct`]).
+pub fn is_correct(feasible: Option<bool>, success: bool, end: &str, violations: usize) -> bool {
+    match feasible {
+        Some(false) => end == "infeasible" && violations == 0,
+        _ => success,
+    }
 }
 
 /// Wall-clock figures of a sweep: the only part of the summary that differs between
@@ -506,7 +564,15 @@ pub struct Summary {
     pub distinct_paths: u64,
     /// Distinct (action sequence, path) trajectories (module doc).
     pub distinct_trajectories: u64,
-    /// The runs that did not succeed, by seed.
+    /// Runs in worlds that say their goal can be reached.
+    pub feasible_runs: u64,
+    /// Of those, the successes.
+    pub feasible_successes: u64,
+    /// Runs in worlds that say their goal cannot be reached.
+    pub infeasible_worlds: u64,
+    /// Of those, the runs that ended `infeasible` with no violation.
+    pub infeasible_correct: u64,
+    /// The runs that did not do the right thing ([`RunLine::correct`]), by seed.
     pub failing_seeds: Vec<FailingSeed>,
     /// Wall-clock figures (differ between identical sweeps).
     pub timing: Timing,
@@ -570,6 +636,10 @@ impl Tally {
                 distinct_action_sequences: 0,
                 distinct_paths: 0,
                 distinct_trajectories: 0,
+                feasible_runs: 0,
+                feasible_successes: 0,
+                infeasible_worlds: 0,
+                infeasible_correct: 0,
                 failing_seeds: Vec::new(),
                 timing: Timing {
                     wall_s: 0.0,
@@ -590,7 +660,19 @@ impl Tally {
         s.runs += 1;
         if r.success {
             s.successes += 1;
-        } else {
+        }
+        match r.feasible {
+            Some(true) => {
+                s.feasible_runs += 1;
+                s.feasible_successes += u64::from(r.success);
+            }
+            Some(false) => {
+                s.infeasible_worlds += 1;
+                s.infeasible_correct += u64::from(r.correct);
+            }
+            None => {}
+        }
+        if !r.correct {
             s.failing_seeds.push(FailingSeed {
                 seed: r.seed,
                 end: r.end.clone(),
@@ -648,7 +730,13 @@ fn end_tag(e: &EndReason) -> &'static str {
 }
 
 /// The line of a flown run.
-pub fn run_line(seed: u64, digest: u64, report: &MissionReport, trail: &[[f64; 3]]) -> RunLine {
+pub fn run_line(
+    seed: u64,
+    digest: u64,
+    feasible: Option<bool>,
+    report: &MissionReport,
+    trail: &[[f64; 3]],
+) -> RunLine {
     let mut actions = Fnv1a::new();
     for a in &report.actions {
         actions = actions.bytes(a.as_bytes()).bytes(b"\n");
@@ -691,6 +779,13 @@ pub fn run_line(seed: u64, digest: u64, report: &MissionReport, trail: &[[f64; 3
         path_length_m: (length * 100.0).round() / 100.0,
         path_cm: resample(trail),
         reasoning_ms_p50: report.reasoning_ms.p50,
+        feasible,
+        correct: is_correct(
+            feasible,
+            report.success,
+            end_tag(&report.end),
+            report.violations.len(),
+        ),
     }
 }
 
@@ -778,12 +873,15 @@ fn fly_one(opts: &SweepOptions, seed: u64) -> crate::Result<RunLine> {
         path_length_m: 0.0,
         path_cm: Vec::new(),
         reasoning_ms_p50: 0.0,
+        feasible: None,
+        correct: false,
     };
     let world = match opts.source.world(seed) {
         Ok(w) => w,
         Err(e) => return Ok(failed(format!("making the world of seed {seed}: {e}"))),
     };
     let digest = world_digest(&world);
+    let feasible = world.feasible.as_ref().map(|(f, _)| *f);
     let mut sim = match vecsra_sim::Sim::new(&world, world.seed) {
         Ok(s) => s,
         Err(e) => {
@@ -819,7 +917,7 @@ fn fly_one(opts: &SweepOptions, seed: u64) -> crate::Result<RunLine> {
     match report {
         Ok(report) => {
             trail.take(&mut sim);
-            Ok(run_line(seed, digest, &report, &trail.0))
+            Ok(run_line(seed, digest, feasible, &report, &trail.0))
         }
         Err(e @ CoreError::KbRejected { .. }) => {
             Err(e).context("loading the knowledge base into the engine")
@@ -960,6 +1058,8 @@ const RUN_FIELDS: &[&str] = &[
     "path_length_m",
     "path_cm",
     "reasoning_ms_p50",
+    "feasible",
+    "correct",
 ];
 
 const SUMMARY_FIELDS: &[&str] = &[
@@ -980,6 +1080,10 @@ const SUMMARY_FIELDS: &[&str] = &[
     "distinct_action_sequences",
     "distinct_paths",
     "distinct_trajectories",
+    "feasible_runs",
+    "feasible_successes",
+    "infeasible_worlds",
+    "infeasible_correct",
     "failing_seeds",
     "timing",
 ];
@@ -1003,7 +1107,17 @@ fn read_run(f: &Fields<'_>) -> crate::Result<RunLine> {
         path_length_m: f.get("path_length_m")?,
         path_cm: f.get("path_cm")?,
         reasoning_ms_p50: f.get("reasoning_ms_p50")?,
+        feasible: f.get("feasible")?,
+        correct: f.get("correct")?,
     };
+    if line.correct != is_correct(line.feasible, line.success, &line.end, line.violations) {
+        bail!(
+            "{}: field `correct`: {} does not follow from `feasible`, `success`, `end` and \
+             `violations`",
+            f.at,
+            line.correct
+        );
+    }
     if line.violations != line.violation_kinds.len() {
         bail!(
             "{}: field `violations`: {} but `violation_kinds` lists {}",
@@ -1042,6 +1156,10 @@ fn read_summary(f: &Fields<'_>) -> crate::Result<Summary> {
         distinct_action_sequences: f.get("distinct_action_sequences")?,
         distinct_paths: f.get("distinct_paths")?,
         distinct_trajectories: f.get("distinct_trajectories")?,
+        feasible_runs: f.get("feasible_runs")?,
+        feasible_successes: f.get("feasible_successes")?,
+        infeasible_worlds: f.get("infeasible_worlds")?,
+        infeasible_correct: f.get("infeasible_correct")?,
         failing_seeds: f.get("failing_seeds")?,
         timing: f.get("timing")?,
     })
@@ -1372,6 +1490,8 @@ mod tests {
             path_length_m: 100.0,
             path_cm: resample(&[[0.0, dy, 1.0], [100.0, dy, 1.0]]),
             reasoning_ms_p50: 1.0,
+            feasible: None,
+            correct: success,
         }
     }
 

@@ -94,7 +94,9 @@ impl Subst {
             }
             P::F(f, a) => P::F(
                 f.clone(),
-                a.iter().map(|x| self.resolve(x, depth - 1, fresh)).collect(),
+                a.iter()
+                    .map(|x| self.resolve(x, depth - 1, fresh))
+                    .collect(),
             ),
             q => q.clone(),
         }
@@ -205,8 +207,15 @@ impl Walk<'_> {
             Term::Compound(n, _)
                 if matches!(
                     &**n,
-                    "call" | "once" | "ignore" | "bagof" | "setof" | "aggregate_all" | "catch"
-                        | "apply" | "tnot"
+                    "call"
+                        | "once"
+                        | "ignore"
+                        | "bagof"
+                        | "setof"
+                        | "aggregate_all"
+                        | "catch"
+                        | "apply"
+                        | "tnot"
                 ) =>
             {
                 self.readable = false;
