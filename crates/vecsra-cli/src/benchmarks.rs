@@ -39,7 +39,7 @@ struct Bar(Option<indicatif::ProgressBar>);
 
 impl Progress for Bar {
     fn begin(&mut self, len: u64, what: &str) {
-        self.0 = Some(crate::progress::bar(len, what));
+        self.0 = Some(vecsra_eval::progress::bar(len, what));
     }
     fn at(&mut self, pos: u64) {
         if let Some(b) = &self.0 {

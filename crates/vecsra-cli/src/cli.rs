@@ -248,6 +248,10 @@ pub struct RunArgs {
     /// No per-decision lines on stderr
     #[arg(long)]
     pub quiet: bool,
+    /// A progress bar over the mission's decision limit, with an ETA (on a terminal only;
+    /// the per-decision lines are then left out)
+    #[arg(long)]
+    pub progress: bool,
     /// Write each decision's exact program and query as a standalone `.pl` file in DIR,
     /// replayable with the reference s(CASP)
     #[arg(long, value_name = "DIR")]

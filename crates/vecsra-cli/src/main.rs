@@ -19,7 +19,6 @@ mod cli;
 mod engine;
 mod eval;
 mod export;
-mod progress;
 mod sweep;
 
 use std::io::Write as _;
@@ -163,7 +162,7 @@ fn replay(args: cli::ReplayArgs) -> anyhow::Result<u8> {
         models: args.models,
         timeout: std::time::Duration::from_millis(args.timeout_ms),
     };
-    let bar = progress::bar(programs.len() as u64, "replaying");
+    let bar = vecsra_eval::progress::bar(programs.len() as u64, "replaying");
     let report = replay(&programs, &engines, opts, &mut |n| {
         bar.set_position(n as u64)
     })?;
@@ -402,10 +401,20 @@ fn run(args: RunArgs) -> anyhow::Result<u8> {
         reasoning_latency: opts.reasoning_latency,
         ..AgentConfig::default()
     };
-    let quiet = args.quiet;
+    let quiet = args.quiet || args.progress;
+    let bar = args.progress.then(|| {
+        vecsra_eval::progress::bar(
+            u64::from(opts.scenario.limits.max_decisions),
+            &opts.scenario.name,
+        )
+    });
     let mut trace = Vec::new();
     let mut on_decision = |r: &DecisionRecord| {
         trace.push(trace_of(r));
+        if let Some(b) = &bar {
+            b.set_position(u64::from(r.step));
+            b.set_message(format!("{} {}", opts.scenario.name, r.action_text()));
+        }
         if !quiet {
             eprintln!(
                 "[{:7.1} s] #{:<3} {:<32} {}",
@@ -446,6 +455,9 @@ fn run(args: RunArgs) -> anyhow::Result<u8> {
             return Ok(EXIT_FAILED);
         }
     };
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
     print_summary(&report);
     if let Some(path) = &args.mcap {
         // Read the file back: --mcap promises a whole, valid replay.

@@ -88,7 +88,7 @@ fn run_command(args: SweepRunArgs) -> anyhow::Result<u8> {
     };
     let (mut out, lines) = lines_to(args.out.as_deref(), args.json)?;
     let runs = seeds.seeds(shard).count() as u64;
-    let bar = crate::progress::bar(runs, &format!("sweep {}", opts.source.label()));
+    let bar = vecsra_eval::progress::bar(runs, &format!("sweep {}", opts.source.label()));
     let summary = sweep(&opts, &mut out, lines, &mut |n| bar.set_position(n))?;
     bar.finish_and_clear();
     finish(&summary, args.json)

@@ -49,7 +49,7 @@
 //! and every run succeeds, 1 otherwise, 2 for bad input.
 
 use std::collections::BTreeMap;
-use std::io::{IsTerminal, Write as _};
+use std::io::Write as _;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 
@@ -998,12 +998,17 @@ pub fn load_ablations(dir: &Path) -> crate::Result<Vec<AblationFile>> {
 /// Bad ablation files (before anything runs), engine and scenario failures.
 pub fn eval(opts: &EvalOptions) -> crate::Result<u8> {
     let files = load_ablations(&opts.ablations)?;
-    let tty = std::io::stderr().is_terminal();
+    let flights = if opts.skip_tasks {
+        0
+    } else {
+        TASKS.len() * opts.engines.len() * opts.runs as usize
+    };
+    let cases: usize = files.iter().map(|f| f.cases.len()).sum();
+    let bar = crate::progress::bar((flights + cases) as u64, "eval");
+    // Called as each flight or case starts: the bar counts the ones begun.
     let mut progress = |s: &str| {
-        if tty {
-            eprint!("\r\x1b[2Keval: {s}");
-            let _ = std::io::stderr().flush();
-        }
+        bar.set_message(format!("eval: {s}"));
+        bar.inc(1);
     };
     let labels: Vec<String> = opts.engines.iter().map(|e| e.label.clone()).collect();
     let mut tasks = Vec::new();
@@ -1050,9 +1055,7 @@ pub fn eval(opts: &EvalOptions) -> crate::Result<u8> {
     for f in &files {
         ablations.push(run_ablation(&mut reasoner, &opts.kb, f, &mut progress)?);
     }
-    if tty {
-        eprint!("\r\x1b[2K");
-    }
+    bar.finish_and_clear();
     let report = EvalReport {
         ratios: overall_ratios(&labels, &tasks),
         engines: labels,
@@ -1222,17 +1225,13 @@ pub fn bench_table(
     json: bool,
 ) -> crate::Result<u8> {
     // progress on a terminal only, on one line (as `eval`)
-    let tty = std::io::stderr().is_terminal();
+    let bar = crate::progress::spinner("bench-table");
     let mut progress = |s: &str| {
-        if tty {
-            eprint!("\r\x1b[2Kbench-table: {s}");
-            let _ = std::io::stderr().flush();
-        }
+        bar.set_message(format!("bench-table: {s}"));
+        bar.tick();
     };
     let rows = latency_rows(engine, kb, passes, &mut progress)?;
-    if tty {
-        eprint!("\r\x1b[2K");
-    }
+    bar.finish_and_clear();
     use vecsra_core::replay;
     let machine = machine();
     let date = utc_now();

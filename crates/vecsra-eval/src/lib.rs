@@ -15,6 +15,7 @@ pub mod benchmarks;
 pub mod error;
 pub mod eval;
 pub mod mcap;
+pub mod progress;
 pub mod report;
 pub mod sweep;
 
