@@ -161,11 +161,6 @@ pub fn counts(p: &CompiledProgram) -> ProgramCounts {
 /// compiled rules are shared).
 #[derive(Clone, Debug)]
 pub struct DynProgram {
-    #[cfg_attr(
-        not(feature = "bench-internals"),
-        allow(dead_code, reason = "read by tests and benches only")
-    )]
-    name: String,
     /// The rules compiled once, with empty tables (prepared for fact regions); no query
     /// (queries are compiled on their own).
     base: Arc<CompiledProgram>,
@@ -274,7 +269,6 @@ impl DynProgram {
         plain_dual: bool,
     ) -> Result<(DynProgram, Vec<Diagnostic>), Vec<Diagnostic>> {
         let t0 = Instant::now();
-        let name = sources.first().map(|s| s.0.as_str()).unwrap_or("kb");
         let mut dyn_keys: Vec<(String, u32)> = Vec::new();
         let mut diags = Vec::new();
         for d in dynamic {
@@ -337,7 +331,6 @@ impl DynProgram {
         prepare_base(&mut base);
         let names = VersionNames::new(&base);
         let mut p = DynProgram {
-            name: name.to_string(),
             names,
             base: Arc::new(base),
             dual_opts: DualOpts { plain: plain_dual },
@@ -489,12 +482,6 @@ impl DynProgram {
     #[cfg(any(test, feature = "bench-internals"))]
     pub fn base(&self) -> &Arc<CompiledProgram> {
         &self.base
-    }
-
-    /// The program's name.
-    #[cfg(any(test, feature = "bench-internals"))]
-    pub fn name(&self) -> &str {
-        &self.name
     }
 
     /// The current fact version (0 after load, +1 per accepted change).

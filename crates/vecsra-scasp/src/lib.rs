@@ -20,9 +20,11 @@
 //!   [`server::serve_stdio`], [`server::tcp`]).
 //! - [`run_command_line`]: the `vecsra-scasp` command line.
 //!
-//! Every other module is internal (`pub(crate)`). The feature `bench-internals` makes them
-//! `pub` (hidden) for the crate's own integration tests, benches and examples, which enable
-//! it through a dev-dependency on the crate itself; no other crate enables it.
+//! Every other module is internal (`pub(crate)`); the crate's own integration tests use the
+//! facade too, and the tests that need internals are unit tests (`internal_tests`). The
+//! feature `bench-internals` makes the internal modules `pub` (hidden) for the benches
+//! `facts` and `server` only (their `required-features`, docs/architecture.md); nothing else
+//! enables it.
 //!
 //! ```
 //! use vecsra_scasp::Status;
@@ -41,8 +43,8 @@
 //! Must not: know anything about drones, the simulator or the agent.
 
 /// Declares modules that are internal to the crate: `pub(crate)`, or `pub` but hidden from
-/// the docs with the `bench-internals` feature, which only this crate's own tests, benches
-/// and examples enable (through their self dev-dependency), never another crate.
+/// the docs with the `bench-internals` feature, which only the benches `facts` and `server`
+/// enable (their `required-features`).
 macro_rules! internal_mods {
     (#[$a:meta] $($m:ident),* $(,)?) => {$(
         #[$a]
@@ -92,6 +94,9 @@ pub use vecsra_proto::Status;
 
 /// The version of s(CASP) whose behaviour this engine reproduces.
 pub const REFERENCE_VERSION: &str = "1.1.4";
+
+#[cfg(test)]
+mod internal_tests;
 
 /// Helpers of the unit tests.
 #[cfg(test)]

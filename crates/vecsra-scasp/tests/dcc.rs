@@ -4,22 +4,18 @@
 //!   `--dcc` on both engines: same answers (count, models, bindings). Needs the vendored
 //!   suite and `swipl` (`VECSRA_SCASP_VENDOR`, `VECSRA_SCASP_LIB`, `VECSRA_SWIPL`); skipped
 //!   with a printed reason without them, a failure under `CI=true`.
-//! - `dcc_changes_no_output_on_the_conformance_corpus`: every conformance program with a
-//!   denial, run with `--dcc` and with `--forall=prev` (what `--dcc` selects): the printed
-//!   answers are identical; the test also counts the programs where dcc pruned and checks
-//!   that it did somewhere.
 //! - small programs where the checks prune: same answers as without, fewer steps.
+//!
+//! The corpus differential (every conformance program with a denial, with and without
+//! `--dcc`) and the command line's option checks are unit tests of the crate
+//! (`src/internal_tests/dcc.rs`).
 
 mod common;
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::Command;
-use std::sync::Arc;
 use std::time::Duration;
-use vecsra_scasp::api::{Engine, EngineOptions, QueryLimits};
-use vecsra_scasp::cli;
-use vecsra_scasp::output::{RunOptions, run_query};
-use vecsra_scasp::solve::{ForallAlgo, Limits};
+use vecsra_scasp::api::{Engine, EngineOptions, ForallAlgo, QueryLimits};
 
 /// Hang guard of one run (not a speed requirement).
 const GUARD: Duration = Duration::from_secs(120);
@@ -91,107 +87,6 @@ fn hamilton_c_agrees_with_the_reference() {
         common::zero_timings(&prev_out),
         common::zero_timings(&our_out)
     );
-}
-
-/// Output of the command line on `file` with `args` (in-process; stdout and stderr).
-fn cli_run(file: &Path, dcc: bool) -> Result<(String, String), String> {
-    let args = vec!["-s0".to_string(), file.display().to_string()];
-    let opts = cli::parse_args(&args).map_err(|e| e.0)?;
-    let loaded = cli::load(&opts)?;
-    if loaded.failed {
-        return Err("does not load".into());
-    }
-    let Some(q) = loaded.output.program.query.clone() else {
-        return Err("no query".into());
-    };
-    let ro = RunOptions {
-        max_answers: 0,
-        forall: ForallAlgo::Prev,
-        dcc,
-        limits: Limits {
-            max_steps: Some(20_000_000),
-            ..Limits::default()
-        },
-        ..RunOptions::default()
-    };
-    let (mut out, mut err) = (Vec::new(), Vec::new());
-    run_query(
-        Arc::new(loaded.output.program),
-        Arc::new(q),
-        &ro,
-        &mut out,
-        &mut err,
-    )
-    .map_err(|e| e.to_string())?;
-    Ok((
-        common::zero_timings(&String::from_utf8_lossy(&out)),
-        common::zero_timings(&String::from_utf8_lossy(&err)),
-    ))
-}
-
-fn corpus() -> Vec<PathBuf> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/conformance");
-    let mut res = Vec::new();
-    for d in [root.clone(), root.join("clpq"), root.join("random")] {
-        let mut ps: Vec<PathBuf> = std::fs::read_dir(&d)
-            .expect("conformance folder")
-            .flatten()
-            .map(|e| e.path())
-            .filter(|p| p.extension().is_some_and(|e| e == "pl"))
-            .collect();
-        ps.sort();
-        res.extend(ps);
-    }
-    res
-}
-
-#[test]
-fn dcc_changes_no_output_on_the_conformance_corpus() {
-    let mut with_rules = 0;
-    let mut pruned_in = 0;
-    let mut checked = 0;
-    for p in corpus() {
-        let text = std::fs::read_to_string(&p).expect("read");
-        let opts = cli::parse_args(&[p.display().to_string()]).expect("args");
-        let Ok(loaded) = cli::load(&opts) else {
-            continue;
-        };
-        if loaded.failed || loaded.output.program.dcc.is_empty() {
-            continue;
-        }
-        with_rules += 1;
-        let (Ok(plain), Ok(dcc)) = (cli_run(&p, false), cli_run(&p, true)) else {
-            continue;
-        };
-        checked += 1;
-        assert_eq!(
-            plain,
-            dcc,
-            "{}: --dcc changes the output\n{text}",
-            p.display()
-        );
-        // did a check fire? (the same query through the library)
-        let prog = Engine::new(EngineOptions {
-            forall: ForallAlgo::Prev,
-            ..Default::default()
-        })
-        .load_str("p", &text, &[])
-        .expect("load");
-        if let Some(mut a) = prog.session().program_query(QueryLimits {
-            dcc: true,
-            max_steps: Some(20_000_000),
-            ..Default::default()
-        }) {
-            for _ in a.by_ref() {}
-            pruned_in += usize::from(a.dcc_pruned() > 0);
-        }
-    }
-    println!(
-        "dcc differential: {checked} of {with_rules} programs with denials compared, \
-         identical output; the checks pruned in {pruned_in}"
-    );
-    assert!(checked >= 40, "only {checked} programs compared");
-    assert!(pruned_in > 0, "no program was pruned");
 }
 
 /// (answers as text, steps, pruned) of `query` on `src` with and without dcc.
@@ -313,21 +208,4 @@ fn findall_bodies_are_not_checked() {
         plain.0
     );
     assert_eq!(plain.0, dcc.0);
-}
-
-#[test]
-fn the_cli_selects_prev_and_rejects_all() {
-    let o = cli::parse_args(&["--dcc".to_string(), "f.pl".to_string()]).expect("ok");
-    assert!(o.dcc);
-    assert_eq!(o.forall, cli::ForallAlgo::Prev);
-    let e = cli::parse_args(&[
-        "--dcc".to_string(),
-        "--forall=all".to_string(),
-        "f.pl".to_string(),
-    ])
-    .unwrap_err();
-    assert_eq!(
-        e.0,
-        "ERROR: s(CASP): Option --dcc can only be used with --forall=prev"
-    );
 }

@@ -6,9 +6,8 @@ mod common;
 
 use std::path::PathBuf;
 use std::process::Command;
-use std::sync::Arc;
 use std::time::Duration;
-use vecsra_scasp::output::{RunOptions, run_query};
+use vecsra_scasp::api::{Engine, EngineOptions, QueryLimits, Status};
 
 /// Hang guard of one run.
 const GUARD: Duration = Duration::from_secs(20);
@@ -104,27 +103,21 @@ fn findall_collections_are_bounded() {
     let r = run(&[f.to_str().unwrap()]);
     assert_eq!(r.code, Some(0), "{}", r.stderr);
     assert!(r.stdout.contains("Answer 1"));
-    // the library's bound ([`Machine::set_max_findall_nodes`] through `RunOptions`)
-    let opts = vecsra_scasp::cli::parse_args(&[f.display().to_string()]).expect("args");
-    let loaded = vecsra_scasp::cli::load(&opts).expect("load");
-    let q = loaded.output.program.query.clone().expect("query");
-    let ro = RunOptions {
-        max_findall_nodes: 1000,
-        ..RunOptions::default()
+    // the library's bound (`QueryLimits::max_findall_nodes`): the search stops with the
+    // limit status; a bound above the 20,000 elements collects them all
+    let session = Engine::new(EngineOptions::default())
+        .load_str("findall", &src, &[])
+        .expect("load")
+        .session();
+    let bounded = |nodes| QueryLimits {
+        max_findall_nodes: Some(nodes),
+        ..QueryLimits::default()
     };
-    let (mut out, mut err) = (Vec::new(), Vec::new());
-    let code = run_query(
-        Arc::new(loaded.output.program),
-        Arc::new(q),
-        &ro,
-        &mut out,
-        &mut err,
-    )
-    .expect("run");
-    assert_eq!(code, 1);
-    assert!(
-        String::from_utf8_lossy(&err).contains("findall/3 collected more than 1000 term nodes")
-    );
+    let mut answers = session.program_query(bounded(1000)).expect("a query");
+    assert_eq!(answers.next().map(|a| a.err()), Some(Some(Status::Limit)));
+    let mut answers = session.program_query(bounded(100_000)).expect("a query");
+    let a = answers.next().expect("an answer").expect("not a limit");
+    assert_eq!(a.binding_text("L").matches(',').count(), 19_999);
 }
 
 #[test]
@@ -256,7 +249,6 @@ fn an_answer_larger_than_the_memory_bound_is_a_resource_error() {
 /// ends with [`Status::Limit`], in the test's own process, without the answer being built.
 #[test]
 fn the_library_bounds_the_answers_it_builds() {
-    use vecsra_scasp::api::{Engine, EngineOptions, QueryLimits, Status};
     let src = "d(0, a).\nd(N, f(X)) :- N > 0, M is N - 1, d(M, X).\n";
     let session = Engine::new(EngineOptions::default())
         .load_str("chain", src, &[])

@@ -1,5 +1,5 @@
 //! The `uav_cycle.pl` decision over a larger world, generated when a bench or test needs it
-//! (`benches/programs.rs`, `tests/fact_tables.rs`, `examples/scale_world.rs`), so that no
+//! (`benches/programs.rs`, `src/internal_tests/fact_tables.rs`, `examples/scale_world.rs`), so that no
 //! generated program is committed.
 //! Included with `#[path]` (a file in a subfolder is no bench target of its own).
 //!

@@ -611,12 +611,6 @@ impl ClpStore {
         self.post(&LinExpr::var(x), CmpOp::Eq, &LinExpr::number(value)?)
     }
 
-    /// Tells the store that the solver unified two variables.
-    #[cfg(any(test, feature = "bench-internals"))]
-    pub fn unify(&mut self, x: ClpVar, y: ClpVar) -> Result<Option<Posted>, ClpError> {
-        self.post(&LinExpr::var(x), CmpOp::Eq, &LinExpr::var(y))
-    }
-
     /// The two branches of `lhs #<> rhs`, in the oracle's order: `lhs #< rhs`, then
     /// `lhs #> rhs`.
     #[cfg(any(test, feature = "bench-internals"))]

@@ -137,9 +137,10 @@
 
 internal_mods!(encode, handler, limits);
 internal_mods!(
-    // `wire::{OrderedMap, term_json}` serve `encode`'s tests, `transport::Ctx::id` the benches
+    // `wire::{OrderedMap, term_json}` serve `encode`'s tests, `transport::Ctx::id` the
+    // `server` bench
     #[cfg_attr(
-        not(any(test, feature = "bench-internals")),
+        not(feature = "bench-internals"),
         allow(dead_code, reason = "items used by tests and benches only")
     )]
     transport,

@@ -1,19 +1,6 @@
-//! Helpers shared by the integration tests that compare what the engine prints.
+//! Helpers shared by the integration tests (and, through `#[path]`, the crate's own
+//! `internal_tests`): timings zeroed, the reference system's paths, guarded child processes.
 #![allow(dead_code)]
-
-use vecsra_scasp::output::tree::TreeMode;
-
-/// The output modes compared: (name, tree, human, json).
-pub fn modes() -> Vec<(&'static str, Option<TreeMode>, bool, bool)> {
-    vec![
-        ("plain", None, false, false),
-        ("tree", Some(TreeMode::Mid), false, false),
-        ("pos", Some(TreeMode::Pos), false, false),
-        ("long", Some(TreeMode::Long), false, false),
-        ("human", Some(TreeMode::Mid), true, false),
-        ("json", Some(TreeMode::Mid), false, true),
-    ]
-}
 
 /// `s` with every timing (`(0.001 sec)`, `(0.001 seconds)`, `"time":0.001`) printed as 0.
 pub fn zero_timings(s: &str) -> String {

@@ -15,43 +15,31 @@
 //!    every output mode must be identical (only the steps may differ), and on
 //!    `benches/programs/uav_cycle.pl` the probes must prune.
 
-mod common;
 #[allow(dead_code)] // `program_for` is the benches' entry point
-#[path = "../benches/common/scale.rs"]
+#[path = "../../benches/common/scale.rs"]
 mod scale;
 
-use common::{modes, zero_timings};
+use super::common::zero_timings;
+use super::modes;
+use crate::api::{Engine, EngineOptions, QueryLimits, Status};
+use crate::compile::{CompileOptions, compile, compile_query};
+use crate::dynamic::{DynProgram, UnknownPolicy};
+use crate::output::tree::TreeMode;
+use crate::output::write::{WriteOpts, swi_ops, write_term};
+use crate::output::{RunOptions, run_query};
+use crate::program::{NoFiles, Program, parse_program_with};
+use crate::solve::{ForallAlgo, Limits};
+use crate::syntax::ast::VarId;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use vecsra_scasp::api::{Engine, EngineOptions, QueryLimits, Status};
-use vecsra_scasp::compile::{CompileOptions, compile, compile_query};
-use vecsra_scasp::dynamic::{DynProgram, UnknownPolicy};
-use vecsra_scasp::output::tree::TreeMode;
-use vecsra_scasp::output::write::{WriteOpts, swi_ops, write_term};
-use vecsra_scasp::output::{RunOptions, run_query};
-use vecsra_scasp::program::{NoFiles, Program, parse_program_with};
-use vecsra_scasp::solve::{ForallAlgo, Limits};
-use vecsra_scasp::syntax::ast::VarId;
 
 const MAX_STEPS: u64 = 2_000_000;
 
 fn programs() -> Vec<PathBuf> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/conformance");
-    let mut out = Vec::new();
-    for dir in [
-        root.clone(),
-        root.join("random"),
-        root.join("clpq"),
-        root.join("terms"),
-    ] {
-        let mut v: Vec<PathBuf> = std::fs::read_dir(&dir)
-            .expect("conformance folder")
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| p.extension().is_some_and(|x| x == "pl"))
-            .collect();
-        v.sort();
-        out.extend(v);
-    }
+    let out: Vec<PathBuf> = ["", "random", "clpq", "terms"]
+        .into_iter()
+        .flat_map(crate::test_util::conformance_programs)
+        .collect();
     assert!(out.len() > 300, "only {} programs found", out.len());
     out
 }
@@ -162,8 +150,8 @@ fn read_with_query(path: &Path) -> Option<(String, String, Program)> {
 }
 
 fn run(
-    prog: Arc<vecsra_scasp::compile::code::CompiledProgram>,
-    q: Arc<vecsra_scasp::compile::code::QueryTpl>,
+    prog: Arc<crate::compile::code::CompiledProgram>,
+    q: Arc<crate::compile::code::QueryTpl>,
     o: &RunOptions,
 ) -> String {
     let mut out = Vec::new();
@@ -229,7 +217,7 @@ fn dynamic_fact_tables_print_what_static_facts_print() {
             .unwrap_or_else(|e| panic!("{name}: {e:?}"));
         let dprog = match ext {
             None => snap.program.clone(),
-            Some(symbols) => Arc::new(vecsra_scasp::compile::code::CompiledProgram {
+            Some(symbols) => Arc::new(crate::compile::code::CompiledProgram {
                 symbols,
                 ..(*snap.program).clone()
             }),
@@ -417,7 +405,7 @@ fn failure_probes_change_no_output() {
     let mut paths = corpus;
     paths.push(bench.join("uav_cycle.pl"));
     // the 40-bed, 120-object world of `benches/programs.rs`, generated as the bench does
-    let scaled = Path::new(env!("CARGO_TARGET_TMPDIR")).join("uav_cycle_40_120.pl");
+    let scaled = super::scratch_dir().join("uav_cycle_40_120.pl");
     std::fs::write(&scaled, scale::uav_cycle(40, 120)).expect("write the generated program");
     paths.push(scaled);
     let mut failures = Vec::new();
@@ -478,10 +466,10 @@ fn failure_probes_change_no_output() {
 /// Asserts that the probes take `q` under `prev` to its first answer in fewer than half the
 /// steps it takes without them.
 fn assert_probes_halve_the_steps(
-    prog: &Arc<vecsra_scasp::compile::code::CompiledProgram>,
-    q: &Arc<vecsra_scasp::compile::code::QueryTpl>,
+    prog: &Arc<crate::compile::code::CompiledProgram>,
+    q: &Arc<crate::compile::code::QueryTpl>,
 ) {
-    use vecsra_scasp::solve::{Machine, MachineOptions, Stop};
+    use crate::solve::{Machine, MachineOptions, Stop};
     let steps = |no_probes| {
         let mut m = Machine::new(
             prog.clone(),

@@ -18,16 +18,15 @@
 //! dropped while some difference remains) and the shrunk program and both outputs are
 //! reported.
 
-mod common;
-
-use common::{modes, zero_timings};
+use super::common::zero_timings;
+use super::modes;
+use crate::compile::code::{CompiledProgram, QueryTpl};
+use crate::compile::{CompileOptions, compile};
+use crate::output::tree::TreeMode;
+use crate::output::{RunOptions, run_query};
+use crate::program::{NoFiles, parse_program_with};
+use crate::solve::{ForallAlgo, Limits, Machine, MachineOptions, Stop};
 use std::sync::Arc;
-use vecsra_scasp::compile::code::{CompiledProgram, QueryTpl};
-use vecsra_scasp::compile::{CompileOptions, compile};
-use vecsra_scasp::output::tree::TreeMode;
-use vecsra_scasp::output::{RunOptions, run_query};
-use vecsra_scasp::program::{NoFiles, parse_program_with};
-use vecsra_scasp::solve::{ForallAlgo, Limits, Machine, MachineOptions, Stop};
 
 /// Programs generated.
 const PROGRAMS: u64 = 1_000;
