@@ -10,17 +10,8 @@ use crate::compile::{CompileOptions, CompileOutput, OlonSearch, compile_with};
 use crate::error::{DiagKind, Diagnostic};
 use crate::program::{IncludeError, MAX_INCLUDE_FILE_BYTES, Program, parse_program, parse_query};
 
-/// Which justification tree filter.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum TreeMode {
-    /// Default filter (`--mid`, `--short`).
-    #[default]
-    Mid,
-    /// `--pos`.
-    Pos,
-    /// `--long`.
-    Long,
-}
+/// Which justification tree filter (`--mid`/`--short`, `--pos`, `--long`).
+pub use crate::output::tree::TreeMode;
 
 /// `--unknown`: what to do with calls of undefined predicates.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]

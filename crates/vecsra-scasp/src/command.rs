@@ -6,7 +6,7 @@
 
 use crate::cli::{self, CliOptions};
 use crate::compile::dump_rules;
-use crate::output::{self, RunOptions, TreeMode};
+use crate::output::{self, RunOptions};
 use crate::solve::{ForallAlgo, Limits};
 use anyhow::Context;
 use std::io::Write;
@@ -208,11 +208,7 @@ fn run_options(o: &CliOptions) -> RunOptions {
     RunOptions {
         // without -sN the oracle shows one answer and asks for more on stdin
         max_answers: o.answers.unwrap_or(1) as usize,
-        tree: o.tree.then_some(match o.tree_mode {
-            cli::TreeMode::Mid => TreeMode::Mid,
-            cli::TreeMode::Pos => TreeMode::Pos,
-            cli::TreeMode::Long => TreeMode::Long,
-        }),
+        tree: o.tree.then_some(o.tree_mode),
         json: o.json.is_some(),
         human: o.human,
         width: o.width,

@@ -66,6 +66,24 @@ pub struct Node {
     pub children: Vec<Node>,
 }
 
+impl Node {
+    /// A leaf of `kind` for `term` that is no goal of a predicate (the root, a builtin, a
+    /// forall, a findall): positive, of no predicate or clause, not auxiliary.
+    pub(crate) fn plain(kind: NodeKind, term: Term) -> Node {
+        Node {
+            kind,
+            neg: false,
+            term,
+            pred: None,
+            origin: None,
+            aux: false,
+            global: false,
+            nmr: false,
+            children: Vec::new(),
+        }
+    }
+}
+
 /// Drops deep trees without recursion (a proof a hundred thousand goals deep is a chain
 /// of that many nodes): the children move onto a work list first.
 impl Drop for Node {
@@ -141,30 +159,44 @@ pub(crate) fn standard_rank(t: &Term) -> u8 {
 
 /// Standard order of owned terms; variables compare by `var_key`.
 pub fn compare_terms(a: &Term, b: &Term, var_key: &dyn Fn(VarId) -> u32) -> Ordering {
+    order_terms(a, b, &standard_rank, &|a, b| match (a, b) {
+        (Term::Var(x), Term::Var(y)) => var_key(*x).cmp(&var_key(*y)),
+        (Term::Str(x), Term::Str(y)) => x.cmp(y),
+        _ => Ordering::Equal,
+    })
+}
+
+/// An order of owned terms in the shape of the standard order: by `rank` of the type first,
+/// numbers by value, atoms by name, compounds by arity, name, then arguments left to
+/// right; two other terms of the same rank (variables, strings) by `other`.
+pub(crate) fn order_terms(
+    a: &Term,
+    b: &Term,
+    rank: &dyn Fn(&Term) -> u8,
+    other: &dyn Fn(&Term, &Term) -> Ordering,
+) -> Ordering {
     crate::stack::grow(|| {
-        let (ra, rb) = (standard_rank(a), standard_rank(b));
+        let (ra, rb) = (rank(a), rank(b));
         if ra != rb {
             return ra.cmp(&rb);
         }
         match (a, b) {
-            (Term::Var(x), Term::Var(y)) => var_key(*x).cmp(&var_key(*y)),
             (Term::Num(x), Term::Num(y)) => crate::arith::standard_order(x, y),
             (Term::Atom(x), Term::Atom(y)) => x.cmp(y),
-            (Term::Str(x), Term::Str(y)) => x.cmp(y),
             (Term::Compound(f, xs), Term::Compound(g, ys)) => xs
                 .len()
                 .cmp(&ys.len())
                 .then_with(|| f.cmp(g))
                 .then_with(|| {
                     for (x, y) in xs.iter().zip(ys) {
-                        let o = compare_terms(x, y, var_key);
+                        let o = order_terms(x, y, rank, other);
                         if o != Ordering::Equal {
                             return o;
                         }
                     }
                     Ordering::Equal
                 }),
-            _ => Ordering::Equal,
+            _ => other(a, b),
         }
     })
 }
@@ -330,20 +362,6 @@ impl Builder<'_> {
         }
     }
 
-    fn plain(kind: NodeKind, term: Term) -> Node {
-        Node {
-            kind,
-            neg: false,
-            term,
-            pred: None,
-            origin: None,
-            aux: false,
-            global: false,
-            nmr: false,
-            children: Vec::new(),
-        }
-    }
-
     fn builtin_term(&mut self, b: BuiltinId, args: &[Addr]) -> Term {
         let args: Vec<Term> = args.iter().map(|&a| self.term(a)).collect();
         let t = Term::compound(b.name(), args);
@@ -355,7 +373,7 @@ impl Builder<'_> {
     }
 
     fn tree(&mut self) -> Node {
-        let mut stack: Vec<Node> = vec![Self::plain(NodeKind::Query, Term::atom("query"))];
+        let mut stack: Vec<Node> = vec![Node::plain(NodeKind::Query, Term::atom("query"))];
         for ev in &self.m.events {
             // a node and its line of the printed tree, indented 3 spaces a level
             let line = TREE_NODE_BYTES + 3 * stack.len() as u64;
@@ -399,14 +417,14 @@ impl Builder<'_> {
                         .last_mut()
                         .expect("parent")
                         .children
-                        .push(Self::plain(NodeKind::Builtin(b), t));
+                        .push(Node::plain(NodeKind::Builtin(b), t));
                 }
                 Event::ForallEnter { ctx } => {
                     let t = self.forall_term(ctx);
-                    stack.push(Self::plain(NodeKind::Forall, t));
+                    stack.push(Node::plain(NodeKind::Forall, t));
                 }
                 Event::FindallEnter { .. } => {
-                    stack.push(Self::plain(NodeKind::Findall, Term::atom("findall")));
+                    stack.push(Node::plain(NodeKind::Findall, Term::atom("findall")));
                 }
             }
         }
@@ -773,17 +791,7 @@ mod drop_tests {
     /// recursively.
     #[test]
     fn deep_trees_and_terms_drop_without_recursion() {
-        let leaf = || Node {
-            kind: NodeKind::Goal,
-            neg: false,
-            term: Term::atom("p"),
-            pred: None,
-            origin: None,
-            aux: false,
-            global: false,
-            nmr: false,
-            children: Vec::new(),
-        };
+        let leaf = || Node::plain(NodeKind::Goal, Term::atom("p"));
         let mut root = leaf();
         for _ in 0..300_000 {
             let mut parent = leaf();

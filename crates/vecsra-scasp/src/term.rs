@@ -721,18 +721,8 @@ impl Heap {
                         break;
                     }
                 }
-                (Cell::Fun(f), Cell::Fun(g)) => {
-                    if f != g {
-                        ok = false;
-                        break;
-                    }
-                    let n = syms.fun_arity(f);
-                    for i in (0..n).rev() {
-                        stack.push((x + 1 + i, y + 1 + i));
-                    }
-                }
                 _ => {
-                    if !self.atomic_eq(x, y) {
+                    if !self.unify_tops(syms, x, y, |p| stack.push(p)) {
                         ok = false;
                         break;
                     }
@@ -856,18 +846,8 @@ impl Heap {
                     out.push((y, x));
                     self.bind_quiet(y, x);
                 }
-                (Cell::Fun(f), Cell::Fun(g)) => {
-                    if f != g {
-                        ok = false;
-                        break;
-                    }
-                    let n = syms.fun_arity(f);
-                    for i in (0..n).rev() {
-                        stack.push((x + 1 + i, y + 1 + i));
-                    }
-                }
                 _ => {
-                    if !self.atomic_eq(x, y) {
+                    if !self.unify_tops(syms, x, y, |p| stack.push(p)) {
                         ok = false;
                         break;
                     }
@@ -876,6 +856,31 @@ impl Heap {
         }
         self.undo_trail(mark);
         if ok { Some(out) } else { None }
+    }
+
+    /// One step of unifying two non-variable cells: two compounds of the same functor hand
+    /// their argument pairs to `push` (last first, so a stack pops them left to right),
+    /// the same atomic value unifies; anything else clashes (false).
+    #[inline]
+    fn unify_tops(
+        &self,
+        syms: &Interner,
+        x: Addr,
+        y: Addr,
+        mut push: impl FnMut((Addr, Addr)),
+    ) -> bool {
+        match (self.cells[x as usize], self.cells[y as usize]) {
+            (Cell::Fun(f), Cell::Fun(g)) => {
+                if f != g {
+                    return false;
+                }
+                for i in (0..syms.fun_arity(f)).rev() {
+                    push((x + 1 + i, y + 1 + i));
+                }
+                true
+            }
+            _ => self.atomic_eq(x, y),
+        }
     }
 
     /// Whether the cells at `x` and `y` are the same atomic value (false for anything else).

@@ -54,6 +54,38 @@ pub struct GenClause {
 }
 
 impl GenClause {
+    /// The clause of `pred` lowered from this one: its `head` and `body` templates, whose
+    /// variables got `slots`, each slot printed with the source name of its variable
+    /// (none for `_`).
+    pub(crate) fn lowered(
+        &self,
+        syms: &mut Interner,
+        pred: PredId,
+        head: Vec<TermTpl>,
+        body: Vec<GoalTpl>,
+        slots: &FxHashMap<VarId, VarSlot>,
+    ) -> Clause {
+        let mut var_names = vec![None; slots.len()];
+        for (v, s) in slots {
+            if let Some(n) = self.var_names.get(v.0 as usize)
+                && &**n != "_"
+            {
+                var_names[s.0 as usize] = Some(syms.intern(n));
+            }
+        }
+        Clause {
+            pred,
+            head,
+            body,
+            nvars: slots.len() as u32,
+            var_names,
+            origin: Origin {
+                pos: self.pos.clone(),
+                generated: self.generated,
+            },
+        }
+    }
+
     /// A generated clause.
     pub fn new(
         name: &str,
@@ -813,26 +845,9 @@ impl Lower<'_> {
         let mut slots: FxHashMap<VarId, VarSlot> = FxHashMap::default();
         let head: Vec<TermTpl> = gc.head.iter().map(|t| self.tpl(t, &mut slots)).collect();
         let body: Vec<GoalTpl> = gc.body.iter().map(|g| self.goal(g, &mut slots)).collect();
-        let mut var_names = vec![None; slots.len()];
-        for (v, s) in &slots {
-            if let Some(n) = gc.var_names.get(v.0 as usize)
-                && &**n != "_"
-            {
-                var_names[s.0 as usize] = Some(self.syms.intern(n));
-            }
-        }
         let id = ClauseId(self.clauses.len() as u32);
-        self.clauses.push(Clause {
-            pred: pid,
-            head,
-            body,
-            nvars: slots.len() as u32,
-            var_names,
-            origin: Origin {
-                pos: gc.pos.clone(),
-                generated: gc.generated,
-            },
-        });
+        let c = gc.lowered(&mut self.syms, pid, head, body, &slots);
+        self.clauses.push(c);
         self.preds[pid.0 as usize].clauses.push(id);
         id
     }

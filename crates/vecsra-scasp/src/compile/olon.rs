@@ -188,34 +188,8 @@ fn head_order(a: Option<&Term>, b: Option<&Term>) -> std::cmp::Ordering {
             Term::Compound(..) => 6,
         }
     }
-    fn cmp(a: &Term, b: &Term) -> Ordering {
-        crate::stack::grow(|| {
-            let (ra, rb) = (rank(a), rank(b));
-            if ra != rb {
-                return ra.cmp(&rb);
-            }
-            match (a, b) {
-                (Term::Num(x), Term::Num(y)) => crate::arith::standard_order(x, y),
-                (Term::Atom(x), Term::Atom(y)) => x.cmp(y),
-                (Term::Compound(f, xs), Term::Compound(g, ys)) => xs
-                    .len()
-                    .cmp(&ys.len())
-                    .then_with(|| f.cmp(g))
-                    .then_with(|| {
-                        for (x, y) in xs.iter().zip(ys) {
-                            let o = cmp(x, y);
-                            if o != Ordering::Equal {
-                                return o;
-                            }
-                        }
-                        Ordering::Equal
-                    }),
-                _ => Ordering::Equal,
-            }
-        })
-    }
     match (a, b) {
-        (Some(a), Some(b)) => cmp(a, b),
+        (Some(a), Some(b)) => crate::justify::order_terms(a, b, &rank, &|_, _| Ordering::Equal),
         _ => Ordering::Equal,
     }
 }
@@ -277,7 +251,8 @@ pub fn rule_deps(
 mod tests {
     use super::*;
 
-    fn r(h: &str, gs: &[(&str, bool)]) -> RuleDeps {
+    /// The dependencies of a rule with head `h` and goals `(name, negated)`.
+    pub(super) fn r(h: &str, gs: &[(&str, bool)]) -> RuleDeps {
         RuleDeps {
             head: Some(h.into()),
             goals: gs.iter().map(|(g, n)| (g.to_string(), *n)).collect(),
@@ -507,13 +482,7 @@ pub fn olon_rules_complete(rules: &[RuleDeps]) -> Vec<usize> {
 mod complete_tests {
     use super::*;
 
-    fn r(h: &str, gs: &[(&str, bool)]) -> RuleDeps {
-        RuleDeps {
-            head: Some(h.into()),
-            goals: gs.iter().map(|(g, n)| (g.to_string(), *n)).collect(),
-            head_term: None,
-        }
-    }
+    use super::tests::r;
 
     #[test]
     fn finds_odd_cycles_in_components() {

@@ -413,26 +413,9 @@ impl RegionBuilder<'_> {
         let mut slots = Slots::default();
         let head: Vec<TermTpl> = gc.head.iter().map(|t| self.tpl(t, &mut slots)).collect();
         let body: Vec<GoalTpl> = gc.body.iter().map(|g| self.goal(g, &mut slots)).collect();
-        let mut var_names = vec![None; slots.len()];
-        for (v, s) in &slots {
-            if let Some(n) = gc.var_names.get(v.0 as usize)
-                && &**n != "_"
-            {
-                var_names[s.0 as usize] = Some(self.syms.intern(n));
-            }
-        }
         let id = ClauseId(self.region.base_clauses + self.region.clauses.len() as u32);
-        self.region.clauses.push(Clause {
-            pred: pid,
-            head,
-            body,
-            nvars: slots.len() as u32,
-            var_names,
-            origin: Origin {
-                pos: gc.pos.clone(),
-                generated: gc.generated,
-            },
-        });
+        let c = gc.lowered(&mut self.syms, pid, head, body, &slots);
+        self.region.clauses.push(c);
         id
     }
 
@@ -581,6 +564,25 @@ fn lazy_key(head: &[TermTpl], dopts: DualOpts) -> Option<IndexKey> {
     }
 }
 
+/// What a version edited in place (by [`patch_version`] or [`rebuild_version`]) needs
+/// from the one it replaces: `names` extend `prog`'s (`names_extend`; no name id of `prog`
+/// lies beyond them) and both versions have a table per dynamic predicate of `base`.
+fn editable(
+    prog: &CompiledProgram,
+    base: &CompiledProgram,
+    names: &VersionNames,
+    names_extend: bool,
+    prev: &[&[TableFact]],
+    tables: &[Vec<TableFact>],
+) -> bool {
+    let n_dyn = base.dynamic.len();
+    names_extend
+        && prev.len() == n_dyn
+        && tables.len() == n_dyn
+        && prog.symbols.len() <= names.symbols.len()
+        && prog.symbols.functor_count() <= names.symbols.functor_count()
+}
+
 /// Turns `prog`, the version built (by [`build_version_named`] or this function) from
 /// the tables `prev` over `base` with `names` and `dopts`, into the version of `tables`
 /// in place, when that is a small edit: every table has as many facts as before and every
@@ -607,12 +609,8 @@ pub fn patch_version(
     dopts: DualOpts,
 ) -> bool {
     let n_dyn = base.dynamic.len();
-    if !names_extend
-        || prev.len() != n_dyn
-        || tables.len() != n_dyn
+    if !editable(prog, base, names, names_extend, prev, tables)
         || prev.iter().zip(tables).any(|(p, t)| p.len() != t.len())
-        || prog.symbols.len() > names.symbols.len()
-        || prog.symbols.functor_count() > names.symbols.functor_count()
     {
         return false;
     }
@@ -800,13 +798,7 @@ pub fn rebuild_version(
     dopts: DualOpts,
 ) -> bool {
     let n_dyn = base.dynamic.len();
-    if !names_extend
-        || !names.rows_unique
-        || prev.len() != n_dyn
-        || tables.len() != n_dyn
-        || prog.symbols.len() > names.symbols.len()
-        || prog.symbols.functor_count() > names.symbols.functor_count()
-    {
+    if !editable(prog, base, names, names_extend, prev, tables) || !names.rows_unique {
         return false;
     }
     let old_facts: usize = prev.iter().map(|t| t.len()).sum();

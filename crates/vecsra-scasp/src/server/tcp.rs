@@ -442,19 +442,13 @@ fn accept_loop(listener: &TcpListener, sh: &Arc<Shared>) {
                 "the server already serves {} connections (--max-connections); try again later",
                 sh.opts.max_connections
             );
-            // A small thread, so that a slow client cannot hold up the accept loop.
-            let spare = stream.try_clone();
-            let refuser = std::thread::Builder::new()
-                .stack_size(64 << 10)
-                .spawn(move || refuse(&stream, None, "busy", &msg));
-            if let (Err(e), Ok(s)) = (refuser, spare) {
-                sh.log(format_args!("cannot start a thread to refuse {peer}: {e}"));
-                refuse_now(
-                    &s,
-                    "busy",
-                    "the server already serves its --max-connections",
-                );
-            }
+            refuse_busy_later(
+                sh,
+                stream,
+                &peer,
+                msg,
+                "the server already serves its --max-connections",
+            );
             continue;
         }
         let id = sh.next_conn.fetch_add(1, Ordering::SeqCst);
@@ -490,17 +484,13 @@ fn accept_loop(listener: &TcpListener, sh: &Arc<Shared>) {
                      try again later",
                     sh.opts.max_connections
                 );
-                let spare = stream.try_clone();
-                let refuser = std::thread::Builder::new()
-                    .stack_size(64 << 10)
-                    .spawn(move || refuse(&stream, None, "busy", &msg));
-                if let (Err(_), Ok(s)) = (refuser, spare) {
-                    refuse_now(
-                        &s,
-                        "busy",
-                        "too many connections are waiting (--max-connections)",
-                    );
-                }
+                refuse_busy_later(
+                    sh,
+                    stream,
+                    &peer,
+                    msg,
+                    "too many connections are waiting (--max-connections)",
+                );
                 continue;
             }
             p.push_back((id, c1, evicted.clone(), Instant::now()));
@@ -537,6 +527,20 @@ fn accept_loop(listener: &TcpListener, sh: &Arc<Shared>) {
 
 /// Writes one error line from the accept loop without waiting for a slow peer, drains what
 /// the peer already sent (so that the close is not a reset that loses the line), and closes.
+/// Refuses `stream` (a `busy` error with `msg`) on a small thread of its own, so that a
+/// slow client cannot hold up the accept loop; when no thread starts, at once with the
+/// shorter `fallback`.
+fn refuse_busy_later(sh: &Shared, stream: TcpStream, peer: &str, msg: String, fallback: &str) {
+    let spare = stream.try_clone();
+    let refuser = std::thread::Builder::new()
+        .stack_size(64 << 10)
+        .spawn(move || refuse(&stream, None, "busy", &msg));
+    if let (Err(e), Ok(s)) = (refuser, spare) {
+        sh.log(format_args!("cannot start a thread to refuse {peer}: {e}"));
+        refuse_now(&s, "busy", fallback);
+    }
+}
+
 fn refuse_now(stream: &TcpStream, kind: &str, message: &str) {
     let mut line = Response::err(None, ErrorBody::new(kind, message)).to_line();
     line.push('\n');

@@ -398,17 +398,7 @@ fn skipped_row_node(
         aux: rp.auxiliary,
         global: false,
         nmr: false,
-        children: vec![Node {
-            kind: NodeKind::Builtin(BuiltinId::NotUnify),
-            neg: false,
-            term: diseq,
-            pred: None,
-            origin: None,
-            aux: false,
-            global: false,
-            nmr: false,
-            children: Vec::new(),
-        }],
+        children: vec![Node::plain(NodeKind::Builtin(BuiltinId::NotUnify), diseq)],
     })
 }
 

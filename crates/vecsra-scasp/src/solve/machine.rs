@@ -1557,25 +1557,21 @@ impl Machine {
             );
         }
         match verdict {
-            crate::solve::chs::Verdict::Proved => {
-                self.events.push(Event::Leaf {
-                    kind: LeafKind::Proved,
-                    pid,
-                    atom,
-                });
-                self.add_proved(PK::Proved, atom, neg, pred.fun);
-                true
-            }
-            crate::solve::chs::Verdict::CoSuccess => {
-                self.events.push(Event::Leaf {
-                    kind: LeafKind::Chs,
-                    pid,
-                    atom,
-                });
-                self.add_proved(PK::Chs, atom, neg, pred.fun);
-                !(self.dcc
-                    && self.proved.last().is_some_and(|e| e.ground)
-                    && self.dcc_violated(pred.fun, neg, atom))
+            v @ (crate::solve::chs::Verdict::Proved | crate::solve::chs::Verdict::CoSuccess) => {
+                // a leaf: proved before, or succeeding coinductively (a dcc check may
+                // still reject the new literal)
+                let proved = matches!(v, crate::solve::chs::Verdict::Proved);
+                let (kind, pk) = if proved {
+                    (LeafKind::Proved, PK::Proved)
+                } else {
+                    (LeafKind::Chs, PK::Chs)
+                };
+                self.events.push(Event::Leaf { kind, pid, atom });
+                self.add_proved(pk, atom, neg, pred.fun);
+                proved
+                    || !(self.dcc
+                        && self.proved.last().is_some_and(|e| e.ground)
+                        && self.dcc_violated(pred.fun, neg, atom))
             }
             crate::solve::chs::Verdict::Fail => false,
             crate::solve::chs::Verdict::Continue => {
