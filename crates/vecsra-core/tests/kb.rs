@@ -7,26 +7,14 @@
 //! file's facts (so a file can only use predicates of the schema) and the query's first
 //! answer's `A` is compared, as an action, with the expectation.
 
-use std::io::Cursor;
-use std::path::{Path, PathBuf};
+mod common;
+
+use common::{exchange, kb_dir, pl_files};
+use std::path::Path;
 
 use serde_json::{Value, json};
 use vecsra_core::facts::dynamic_predicates;
 use vecsra_core::memory::parse_action;
-
-fn kb_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../kb")
-}
-
-fn pl_files(dir: &Path) -> Vec<PathBuf> {
-    let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
-        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.is_file() && p.extension().is_some_and(|x| x == "pl"))
-        .collect();
-    v.sort();
-    v
-}
 
 fn kb_text() -> String {
     let mut s = String::new();
@@ -71,25 +59,6 @@ fn read_case(path: &Path) -> Case {
         query,
         expect,
     }
-}
-
-/// Runs the requests through the engine's JSON-lines service, returning one response each.
-fn exchange(requests: &[Value]) -> Vec<Value> {
-    let mut input = String::new();
-    for r in requests {
-        input.push_str(&r.to_string());
-        input.push('\n');
-    }
-    let mut out = Vec::new();
-    vecsra_scasp::server::serve(Cursor::new(input.into_bytes()), &mut out).unwrap();
-    let mut resp: Vec<Value> = String::from_utf8(out)
-        .unwrap()
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect();
-    // match responses to requests by id (out-of-band answers may come first)
-    resp.sort_by_key(|v| v["id"].as_u64().unwrap_or(u64::MAX));
-    resp
 }
 
 #[test]

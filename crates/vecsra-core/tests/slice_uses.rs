@@ -4,8 +4,9 @@
 //! added, and a small knowledge base where an object far from the drone matters only through
 //! a rule several calls away from the query, under negation.
 
-use std::io::Cursor;
-use std::path::{Path, PathBuf};
+mod common;
+
+use common::{exchange, kb_dir, pl_files};
 
 use serde_json::{Value, json};
 use vecsra_core::facts::{FactSet, dynamic_predicates};
@@ -53,20 +54,10 @@ impl Batch {
 
     /// The first answer's `A` of each queued decision, or `(none)`.
     fn run(mut self) -> Vec<String> {
-        let mut input = String::new();
         for (i, r) in self.reqs.iter_mut().enumerate() {
             r["id"] = json!(i);
-            input.push_str(&r.to_string());
-            input.push('\n');
         }
-        let mut out = Vec::new();
-        vecsra_scasp::server::serve(Cursor::new(input.into_bytes()), &mut out).unwrap();
-        let mut resp: Vec<Value> = String::from_utf8(out)
-            .unwrap()
-            .lines()
-            .map(|l| serde_json::from_str(l).unwrap())
-            .collect();
-        resp.sort_by_key(|v| v["id"].as_u64().unwrap_or(u64::MAX));
+        let resp = exchange(&self.reqs);
         assert_eq!(resp.len(), self.reqs.len());
         for r in &resp {
             assert_eq!(r["ok"], json!(true), "{r}");
@@ -97,10 +88,6 @@ fn sliced(
     })
 }
 
-fn kb_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../kb")
-}
-
 /// `n` objects of kind debris far east of everything, with their distances.
 fn clutter(n: usize) -> String {
     let mut s = String::new();
@@ -119,12 +106,7 @@ fn kb_states_choose_the_same_action_sliced_and_with_clutter() {
     let slice = RuleSlice::compute(&kb, &query_pred());
     let full = RuleSlice::full(&kb, &query_pred());
     let mut batch = Batch::new(&slice, &full);
-    let mut dir: Vec<PathBuf> = std::fs::read_dir(kb_dir().join("tests"))
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|x| x == "pl"))
-        .collect();
-    dir.sort();
+    let dir = pl_files(&kb_dir().join("tests"));
     assert!(dir.len() >= 20, "kb/tests has the decision states");
     let mut dropped = 0;
     let mut groups: Vec<(String, Vec<usize>)> = Vec::new();

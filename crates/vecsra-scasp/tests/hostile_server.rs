@@ -12,7 +12,7 @@
 
 mod common;
 
-use common::status_kb;
+use common::{Client, status_kb};
 use serde_json::{Value, json};
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::{SocketAddr, TcpStream};
@@ -76,14 +76,7 @@ struct Stdio_ {
 
 impl Stdio_ {
     fn start(args: &[&str]) -> Stdio_ {
-        let mut child = Command::new(BIN)
-            .arg("--server")
-            .args(args)
-            .stdin(Stdio::piped())
-            .stdout(Stdio::piped())
-            .stderr(Stdio::null())
-            .spawn()
-            .expect("spawn vecsra-scasp --server");
+        let mut child = common::spawn_server(BIN, args);
         let stdin = child.stdin.take();
         let stdout = BufReader::new(child.stdout.take().unwrap());
         Stdio_ {
@@ -383,36 +376,6 @@ impl Drop for Listener {
     }
 }
 
-struct Client {
-    w: TcpStream,
-    r: BufReader<TcpStream>,
-}
-
-impl Client {
-    fn connect(addr: SocketAddr) -> Client {
-        let s = TcpStream::connect(addr).expect("connect");
-        s.set_read_timeout(Some(GUARD)).unwrap();
-        Client {
-            w: s.try_clone().unwrap(),
-            r: BufReader::new(s),
-        }
-    }
-    fn send_raw(&mut self, b: &[u8]) {
-        self.w.write_all(b).expect("write");
-    }
-    fn recv(&mut self) -> Option<Value> {
-        let mut l = String::new();
-        match self.r.read_line(&mut l) {
-            Ok(0) | Err(_) => None,
-            Ok(_) => Some(serde_json::from_str(&l).unwrap_or_else(|e| panic!("{e}: {l}"))),
-        }
-    }
-    fn call(&mut self, v: Value) -> Value {
-        self.send_raw(format!("{v}\n").as_bytes());
-        self.recv().expect("a response")
-    }
-}
-
 /// A peer that sends one byte of a first line every `every`, never a newline; returns the
 /// error line the server closed it with (`None`: closed without one, or not within the
 /// guard).
@@ -464,7 +427,7 @@ fn slowloris_peers_do_not_lock_out_a_client_with_the_token() {
         .collect();
     std::thread::sleep(Duration::from_secs(2));
     // the client with the token is served at once
-    let mut c = Client::connect(addr);
+    let mut c = Client::connect(addr, GUARD);
     let a = c.call(json!({"id":"a","op":"auth","token":TOKEN}));
     assert_eq!(a, json!({"id":"a","ok":true,"auth":true}));
     assert_eq!(
@@ -494,7 +457,7 @@ fn slowloris_peers_do_not_lock_out_a_client_with_the_token() {
 #[test]
 fn the_idle_deadline_counts_from_the_last_complete_request() {
     let srv = Listener::start(&["--idle-timeout-ms", "1500"], None);
-    let mut c = Client::connect(srv.addr);
+    let mut c = Client::connect(srv.addr, GUARD);
     assert_eq!(c.call(json!({"id":1,"op":"ping"}))["pong"], true);
     // bytes that never complete a line do not keep the connection
     let w = c.w.try_clone().unwrap();
@@ -510,10 +473,10 @@ fn the_idle_deadline_counts_from_the_last_complete_request() {
             std::thread::sleep(Duration::from_millis(200));
         }
     });
-    let r = c.recv().expect("an idle_timeout line");
+    let r = c.recv_or_none().expect("an idle_timeout line");
     assert_eq!(kind(&r), "idle_timeout", "{r}");
     assert!(message(&r).contains("--idle-timeout-ms"), "{r}");
-    assert!(c.recv().is_none());
+    assert!(c.recv_or_none().is_none());
     stop.store(true, Ordering::SeqCst);
     t.join().unwrap();
     // a silent peer before its first line too
@@ -526,7 +489,7 @@ fn the_idle_deadline_counts_from_the_last_complete_request() {
 fn a_vanished_tcp_client_cancels_its_query() {
     let srv = Listener::start(&[], None);
     let pid = srv.child.id();
-    let mut c = Client::connect(srv.addr);
+    let mut c = Client::connect(srv.addr, GUARD);
     assert_eq!(c.call(json!({"id":1,"op":"load","text":NAT}))["ok"], true);
     let q =
         json!({"id":2,"op":"query","query":"nat(N), N = a","max_answers":0,"timeout_ms":600000});
@@ -545,7 +508,7 @@ fn a_vanished_tcp_client_cancels_its_query() {
         used < 50,
         "{used} ticks of CPU in 2 s after the client left"
     );
-    let mut d = Client::connect(srv.addr);
+    let mut d = Client::connect(srv.addr, GUARD);
     assert_eq!(d.call(json!({"id":1,"op":"ping"}))["busy"], Value::Null);
 }
 
@@ -616,7 +579,7 @@ fn two_hundred_clients_each_get_an_answer_or_an_error_line() {
     let peak = peak_mib(srv.child.id());
     assert!(peak < 1024, "peak {peak} MiB");
     // and the server serves on
-    let mut c = Client::connect(addr);
+    let mut c = Client::connect(addr, GUARD);
     assert_eq!(c.call(json!({"id":1,"op":"ping"}))["pong"], true);
 }
 
@@ -641,10 +604,10 @@ fn absurd_line_bounds_are_sane_and_bad_bytes_are_answered() {
     );
     // ... and its largest value is read as the request bound, not taken as 4 GiB of buffer.
     let srv = Listener::start(&["--max-line-bytes", "4294967296"], None);
-    let mut c = Client::connect(srv.addr);
+    let mut c = Client::connect(srv.addr, GUARD);
     assert_eq!(c.call(json!({"id":1,"op":"ping"}))["pong"], true);
     c.send_raw(b"{\"id\":2,\"op\":\"ping\",\"x\":\"\xff\"}\n");
-    let r = c.recv().unwrap();
+    let r = c.recv_or_none().unwrap();
     assert_eq!(kind(&r), "bad_request", "{r}");
     assert!(message(&r).contains("byte 25 (0xff)"), "{r}");
     assert_eq!(c.call(json!({"id":3,"op":"ping"}))["pong"], true);
@@ -655,7 +618,7 @@ fn deep_terms_fit_the_small_connection_stacks() {
     // 100,000 levels of nesting through reading, compiling, solving and encoding, on a
     // connection thread (whose stack is 8 MiB: the walks grow theirs on the heap)
     let srv = Listener::start(&[], None);
-    let mut c = Client::connect(srv.addr);
+    let mut c = Client::connect(srv.addr, GUARD);
     let depth = 100_000;
     let text = format!("p({}a{}).\n", "f(".repeat(depth), ")".repeat(depth));
     let r = c.call(json!({"id":1,"op":"load","text":text}));

@@ -57,7 +57,8 @@ fn check_binary(tag: &str, inputs: &[String]) {
             vec!["-s1", name.as_str()],
         ] {
             let shown: String = src.chars().take(60).collect();
-            match run_bin(&dir, &args, Duration::from_secs(10)) {
+            // a hang guard, not a speed requirement (the machine may be busy)
+            match run_bin(&dir, &args, Duration::from_secs(30)) {
                 Err(e) => problems.push(format!("{args:?} on {shown:?}: {e}")),
                 Ok((101, err)) => {
                     problems.push(format!("{args:?} on {shown:?}: panicked: {}", err.trim()))

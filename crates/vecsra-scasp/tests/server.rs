@@ -6,6 +6,8 @@
 //! Every test talks to a real child process over pipes. Timing is never asserted beyond
 //! generous "it came back at all" bounds; speed is measured by `benches/server.rs`.
 
+mod common;
+
 use serde_json::{Value, json};
 use std::io::{BufRead, BufReader, Write};
 use std::path::{Path, PathBuf};
@@ -25,13 +27,7 @@ struct Server {
 
 impl Server {
     fn start() -> Server {
-        let mut child = Command::new(BIN)
-            .arg("--server")
-            .stdin(Stdio::piped())
-            .stdout(Stdio::piped())
-            .stderr(Stdio::null())
-            .spawn()
-            .expect("spawn vecsra-scasp --server");
+        let mut child = common::spawn_server(BIN, &[]);
         let stdin = child.stdin.take();
         let stdout = child.stdout.take().expect("stdout");
         let (tx, rx) = channel();

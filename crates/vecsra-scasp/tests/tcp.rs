@@ -8,9 +8,12 @@
 //! [`TcpServer`] on a background thread (same code, no process start per test). Times are
 //! only generous "it came back" bounds.
 
+mod common;
+
+use common::Client;
 use serde_json::{Value, json};
-use std::io::{BufRead, BufReader, Read, Write};
-use std::net::{SocketAddr, TcpStream};
+use std::io::{BufRead, BufReader, Write};
+use std::net::SocketAddr;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 use vecsra_scasp::server::tcp::{TcpOptions, TcpServer, TcpServerHandle, Token};
@@ -29,50 +32,9 @@ fn start(f: impl FnOnce(&mut TcpOptions)) -> TcpServerHandle {
     TcpServer::bind(o).expect("bind").spawn().expect("spawn")
 }
 
-struct Client {
-    w: TcpStream,
-    r: BufReader<TcpStream>,
-}
-
-impl Client {
-    fn connect(addr: SocketAddr) -> Client {
-        let s = TcpStream::connect(addr).expect("connect");
-        s.set_read_timeout(Some(WAIT)).unwrap();
-        Client {
-            w: s.try_clone().unwrap(),
-            r: BufReader::new(s),
-        }
-    }
-    fn send_raw(&mut self, b: &[u8]) {
-        self.w.write_all(b).expect("write");
-    }
-    fn send(&mut self, v: &Value) {
-        let mut s = v.to_string();
-        s.push('\n');
-        self.send_raw(s.as_bytes());
-    }
-    /// The next line, or `None` at end of stream.
-    fn recv(&mut self) -> Option<Value> {
-        let mut l = String::new();
-        match self.r.read_line(&mut l) {
-            Ok(0) => None,
-            Ok(_) => Some(serde_json::from_str(&l).unwrap_or_else(|e| panic!("{e}: {l}"))),
-            Err(e) if e.kind() == std::io::ErrorKind::ConnectionReset => None,
-            Err(e) => panic!("read: {e}"),
-        }
-    }
-    fn call(&mut self, v: Value) -> Value {
-        self.send(&v);
-        self.recv().expect("a response")
-    }
-    fn auth(&mut self, token: &str) -> Value {
-        self.call(json!({"id":"a","op":"auth","token":token}))
-    }
-    fn assert_closed(&mut self) {
-        let mut rest = Vec::new();
-        let _ = self.r.read_to_end(&mut rest);
-        assert!(rest.is_empty(), "{}", String::from_utf8_lossy(&rest));
-    }
+/// `auth` with `token` on `c`.
+fn auth(c: &mut Client, token: &str) -> Value {
+    c.call(json!({"id":"a","op":"auth","token":token}))
 }
 
 fn kind(v: &Value) -> &str {
@@ -154,8 +116,8 @@ fn binary_serves_with_a_token() {
     std::thread::spawn(move || for _ in err.lines() {});
 
     // Right token: served.
-    let mut c = Client::connect(addr);
-    let a = c.auth(TOKEN);
+    let mut c = Client::connect(addr, WAIT);
+    let a = auth(&mut c, TOKEN);
     assert_eq!(a, json!({"id":"a","ok":true,"auth":true}));
     let r = c.call(json!({"id":1,"op":"load","text":PROGRAM,"dynamic":["curr_x/1","obstacle/1"]}));
     assert_eq!(r["ok"], true, "{r}");
@@ -163,8 +125,8 @@ fn binary_serves_with_a_token() {
     assert_eq!(r["answers"][0]["text"]["A"], "right", "{r}");
 
     // Wrong token: one error line, then closed.
-    let mut w = Client::connect(addr);
-    let r = w.auth("s3cret-token-0123456780");
+    let mut w = Client::connect(addr, WAIT);
+    let r = auth(&mut w, "s3cret-token-0123456780");
     assert_eq!(kind(&r), "auth_failed", "{r}");
     assert_eq!(r["id"], "a");
     assert!(
@@ -176,7 +138,7 @@ fn binary_serves_with_a_token() {
     w.assert_closed();
 
     // No token: the first request is refused.
-    let mut m = Client::connect(addr);
+    let mut m = Client::connect(addr, WAIT);
     let r = m.call(json!({"id":1,"op":"load","text":"p."}));
     assert_eq!(kind(&r), "auth_failed", "{r}");
     assert!(
@@ -188,7 +150,7 @@ fn binary_serves_with_a_token() {
     m.assert_closed();
 
     // An auth line without a token field.
-    let mut n = Client::connect(addr);
+    let mut n = Client::connect(addr, WAIT);
     let r = n.call(json!({"op":"auth"}));
     assert_eq!(kind(&r), "auth_failed", "{r}");
     n.assert_closed();
@@ -199,8 +161,8 @@ fn binary_serves_with_a_token() {
     let r = c.call(json!({"id":4,"op":"shutdown"}));
     assert_eq!(r["bye"], true);
     c.assert_closed();
-    let mut d = Client::connect(addr);
-    assert_eq!(d.auth(TOKEN)["ok"], true);
+    let mut d = Client::connect(addr, WAIT);
+    assert_eq!(auth(&mut d, TOKEN)["ok"], true);
     assert_eq!(d.call(json!({"id":1,"op":"ping"}))["pong"], true);
     assert!(
         child.try_wait().unwrap().is_none(),
@@ -213,10 +175,10 @@ fn binary_serves_with_a_token() {
 #[test]
 fn each_connection_has_its_own_programs() {
     let srv = start(|_| {});
-    let mut a = Client::connect(srv.local_addr());
-    let mut b = Client::connect(srv.local_addr());
+    let mut a = Client::connect(srv.local_addr(), WAIT);
+    let mut b = Client::connect(srv.local_addr(), WAIT);
     // Without a configured token an auth line is accepted (clients may always send one).
-    assert_eq!(a.auth("anything")["ok"], true);
+    assert_eq!(auth(&mut a, "anything")["ok"], true);
     assert_eq!(
         a.call(json!({"id":1,"op":"load","text":"who(a).\n"}))["ok"],
         true
@@ -229,7 +191,7 @@ fn each_connection_has_its_own_programs() {
     let qb = b.call(json!({"id":2,"op":"query","query":"who(X)","model":false}));
     assert_eq!(qa["answers"][0]["text"]["X"], "a");
     assert_eq!(qb["answers"][0]["text"]["X"], "b");
-    let mut c = Client::connect(srv.local_addr());
+    let mut c = Client::connect(srv.local_addr(), WAIT);
     let r = c.call(json!({"id":1,"op":"query","query":"who(X)"}));
     assert_eq!(kind(&r), "no_program", "{r}");
 
@@ -238,7 +200,7 @@ fn each_connection_has_its_own_programs() {
     let threads: Vec<_> = (0..6)
         .map(|k| {
             std::thread::spawn(move || {
-                let mut c = Client::connect(addr);
+                let mut c = Client::connect(addr, WAIT);
                 let r = c.call(json!({"id":0,"op":"load","text":"n(0).\n","dynamic":["n/1"]}));
                 assert_eq!(r["ok"], true, "{r}");
                 for i in 0..40u64 {
@@ -261,7 +223,7 @@ fn each_connection_has_its_own_programs() {
 #[test]
 fn a_server_without_file_access() {
     let srv = start(|_| {});
-    let mut c = Client::connect(srv.local_addr());
+    let mut c = Client::connect(srv.local_addr(), WAIT);
     let r = c.call(json!({"id":1,"op":"load","files":["/etc/hostname"]}));
     assert_eq!(kind(&r), "bad_request", "{r}");
     let r = c.call(json!({"id":2,"op":"load","text":"#include('/etc/hostname').\np.\n"}));
@@ -281,7 +243,7 @@ fn oversized_lines_and_programs_are_rejected_and_serving_goes_on() {
         o.max_line_bytes = 4096;
         o.max_program_bytes = 1000;
     });
-    let mut c = Client::connect(srv.local_addr());
+    let mut c = Client::connect(srv.local_addr(), WAIT);
     assert_eq!(
         c.call(json!({"id":1,"op":"load","text":PROGRAM}))["ok"],
         true
@@ -316,7 +278,7 @@ fn oversized_lines_and_programs_are_rejected_and_serving_goes_on() {
         .call(json!({"id":6,"op":"facts","replace":["curr_x/1"],"text":"curr_x(1). ".repeat(100)}));
     assert_eq!(kind(&r), "too_large", "{r}");
     // An over-long first line of a fresh connection.
-    let mut d = Client::connect(srv.local_addr());
+    let mut d = Client::connect(srv.local_addr(), WAIT);
     d.send_raw(format!("{}\n", "x".repeat(10_000)).as_bytes());
     let r = d.recv().unwrap();
     assert_eq!(kind(&r), "bad_request", "{r}");
@@ -328,7 +290,7 @@ fn oversized_lines_and_programs_are_rejected_and_serving_goes_on() {
         o.max_line_bytes = 4096;
         o.token = Some(token());
     });
-    let mut e = Client::connect(srv.local_addr());
+    let mut e = Client::connect(srv.local_addr(), WAIT);
     e.send_raw(format!("{}\n", "x".repeat(10_000)).as_bytes());
     assert_eq!(kind(&e.recv().unwrap()), "auth_failed");
 }
@@ -336,7 +298,7 @@ fn oversized_lines_and_programs_are_rejected_and_serving_goes_on() {
 #[test]
 fn idle_connections_time_out_but_running_queries_do_not() {
     let srv = start(|o| o.idle_timeout = Duration::from_millis(400));
-    let mut c = Client::connect(srv.local_addr());
+    let mut c = Client::connect(srv.local_addr(), WAIT);
     let t = Instant::now();
     let r = c.recv().expect("an idle_timeout line");
     assert_eq!(kind(&r), "idle_timeout", "{r}");
@@ -349,7 +311,7 @@ fn idle_connections_time_out_but_running_queries_do_not() {
 
     // A query that runs for longer than the idle timeout is answered, and the clock
     // restarts at its answer.
-    let mut d = Client::connect(srv.local_addr());
+    let mut d = Client::connect(srv.local_addr(), WAIT);
     let r = d.call(json!({"id":1,"op":"load","text":"nat(0).\nnat(s(X)) :- nat(X).\n"}));
     assert_eq!(r["ok"], true);
     let r = d.call(
@@ -364,7 +326,7 @@ fn idle_connections_time_out_but_running_queries_do_not() {
         o.idle_timeout = Duration::from_millis(300);
         o.token = Some(token());
     });
-    let mut e = Client::connect(srv.local_addr());
+    let mut e = Client::connect(srv.local_addr(), WAIT);
     let r = e.recv().unwrap();
     assert_eq!(kind(&r), "auth_failed", "{r}");
 }
@@ -380,13 +342,13 @@ fn wait_for(what: &str, mut f: impl FnMut() -> bool) {
 #[test]
 fn a_client_vanishing_mid_query_leaves_the_server_healthy() {
     let srv = start(|_| {});
-    let mut keep = Client::connect(srv.local_addr());
+    let mut keep = Client::connect(srv.local_addr(), WAIT);
     assert_eq!(
         keep.call(json!({"id":1,"op":"load","text":PROGRAM}))["ok"],
         true
     );
     for _ in 0..3 {
-        let mut c = Client::connect(srv.local_addr());
+        let mut c = Client::connect(srv.local_addr(), WAIT);
         c.call(json!({"id":1,"op":"load","text":"nat(0).\nnat(s(X)) :- nat(X).\n"}));
         // An endless query (no time limit), then the client goes away.
         c.send(&json!({"id":2,"op":"query","query":"nat(N), N = a","max_answers":0}));
@@ -399,16 +361,16 @@ fn a_client_vanishing_mid_query_leaves_the_server_healthy() {
     });
     let r = keep.call(json!({"id":2,"op":"query","query":"safe(A)","model":false}));
     assert_eq!(r["answers"][0]["text"]["A"], "right", "{r}");
-    let mut fresh = Client::connect(srv.local_addr());
+    let mut fresh = Client::connect(srv.local_addr(), WAIT);
     assert_eq!(fresh.call(json!({"id":1,"op":"ping"}))["busy"], Value::Null);
 }
 
 #[test]
 fn connections_beyond_the_cap_are_refused() {
     let srv = start(|o| o.max_connections = 1);
-    let mut a = Client::connect(srv.local_addr());
+    let mut a = Client::connect(srv.local_addr(), WAIT);
     assert_eq!(a.call(json!({"id":1,"op":"ping"}))["pong"], true);
-    let mut b = Client::connect(srv.local_addr());
+    let mut b = Client::connect(srv.local_addr(), WAIT);
     let r = b.recv().unwrap();
     assert_eq!(kind(&r), "busy", "{r}");
     b.assert_closed();
@@ -416,7 +378,7 @@ fn connections_beyond_the_cap_are_refused() {
     wait_for("the first connection to end", || {
         srv.active_connections() == 0
     });
-    let mut c = Client::connect(srv.local_addr());
+    let mut c = Client::connect(srv.local_addr(), WAIT);
     assert_eq!(c.call(json!({"id":1,"op":"ping"}))["pong"], true);
 }
 
@@ -460,13 +422,7 @@ fn answers_over_tcp_equal_answers_over_pipes() {
         );
     }
     // Over pipes.
-    let mut child = Command::new(BIN)
-        .arg("--server")
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
+    let mut child = common::spawn_server(BIN, &[]);
     let mut stdin = child.stdin.take().unwrap();
     let mut stdout = BufReader::new(child.stdout.take().unwrap());
     let mut pipes = Vec::new();
@@ -480,7 +436,7 @@ fn answers_over_tcp_equal_answers_over_pipes() {
     child.wait().unwrap();
     // Over TCP.
     let srv = start(|_| {});
-    let mut c = Client::connect(srv.local_addr());
+    let mut c = Client::connect(srv.local_addr(), WAIT);
     let tcp: Vec<Value> = reqs.iter().map(|r| c.call(r.clone())).collect();
     assert!(pipes.iter().all(|v| v["ok"] == true), "{pipes:?}");
     assert!(

@@ -160,35 +160,28 @@ mod tests {
     #[test]
     fn facts_then_query() {
         let mut r = InProcReasoner::new();
-        r.load(&ProgramSpec {
-            name: "k".into(),
-            text: "choose_action(A, S, G) :- at(S, A), not blocked(A).\nblocked(x).\n".into(),
-            dynamic: vec!["at/2".into()],
-            forall: Default::default(),
-        })
+        r.load(&ProgramSpec::new(
+            "k",
+            "choose_action(A, S, G) :- at(S, A), not blocked(A).\nblocked(x).\n",
+            &["at/2"],
+        ))
         .unwrap();
         let facts = vec![("at/2".to_string(), "at(d, x).\nat(d, w1).\n".to_string())];
-        let d = r
-            .decide(
+        let mut decide = || {
+            r.decide(
                 "k",
                 &facts,
                 "choose_action(A, d, g)",
                 &QueryOptions::default(),
             )
-            .unwrap();
+            .unwrap()
+        };
+        let d = decide();
         assert_eq!(d.timings.preds_sent, 1);
         let a = d.result.answer.unwrap();
         assert_eq!(a.bindings["A"], "w1");
         assert!(a.tree.is_some());
         // Unchanged facts are not sent again.
-        let d = r
-            .decide(
-                "k",
-                &facts,
-                "choose_action(A, d, g)",
-                &QueryOptions::default(),
-            )
-            .unwrap();
-        assert_eq!(d.timings.preds_sent, 0);
+        assert_eq!(decide().timings.preds_sent, 0);
     }
 }

@@ -136,6 +136,18 @@ pub struct ProgramSpec {
     pub forall: Forall,
 }
 
+impl ProgramSpec {
+    /// Program `name` of `text` with the `dynamic` predicates, under the default forall.
+    pub fn new(name: &str, text: &str, dynamic: &[&str]) -> ProgramSpec {
+        ProgramSpec {
+            name: name.into(),
+            text: text.into(),
+            dynamic: dynamic.iter().map(|d| d.to_string()).collect(),
+            forall: Forall::default(),
+        }
+    }
+}
+
 /// What a load reported.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
 pub struct LoadInfo {
@@ -209,6 +221,28 @@ pub struct Decided {
     pub timings: ReasonTimings,
 }
 
+impl Decided {
+    /// `result` of a decision that began at `t0`, whose facts (`preds_sent` predicates)
+    /// were in at `t1` and whose answer came now.
+    pub(crate) fn timed(
+        result: QueryResult,
+        t0: Instant,
+        t1: Instant,
+        preds_sent: usize,
+    ) -> Decided {
+        let t2 = Instant::now();
+        Decided {
+            timings: ReasonTimings {
+                facts_ms: ms(t1 - t0),
+                query_ms: ms(t2 - t1),
+                engine_ms: result.engine_ms,
+                preds_sent,
+            },
+            result,
+        }
+    }
+}
+
 /// An s(CASP) engine as the agent uses it.
 pub trait Reasoner {
     /// A short name of the backend, e.g. `pipe:/path/to/vecsra-cli` or `inproc`.
@@ -258,16 +292,7 @@ pub trait Reasoner {
         let preds_sent = self.replace_facts(program, facts)?;
         let t1 = Instant::now();
         let result = self.query(program, query, opts)?;
-        let t2 = Instant::now();
-        Ok(Decided {
-            timings: ReasonTimings {
-                facts_ms: ms(t1 - t0),
-                query_ms: ms(t2 - t1),
-                engine_ms: result.engine_ms,
-                preds_sent,
-            },
-            result,
-        })
+        Ok(Decided::timed(result, t0, t1, preds_sent))
     }
 
     /// Restarts the engine and reloads every program (facts are resent on the next cycle).

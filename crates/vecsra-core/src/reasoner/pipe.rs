@@ -40,9 +40,7 @@ use tokio::process::{Child, ChildStdin, ChildStdout};
 
 use super::proto::{self, QueryReq, QueryResp, Reply, ReplyHead, Request, TreeOpt, millis};
 use super::reply::{LineReader, ReplyLimits, Take, excerpt, parse_reply};
-use super::{
-    Decided, LoadInfo, ProgramSpec, QueryOptions, QueryResult, QueryStatus, ReasonTimings, Reasoner,
-};
+use super::{Decided, LoadInfo, ProgramSpec, QueryOptions, QueryResult, QueryStatus, Reasoner};
 use crate::error::CoreError;
 
 /// How many stderr lines of the child are kept for error reports.
@@ -778,16 +776,7 @@ impl Reasoner for PipeReasoner {
             self.sent.record(change);
         }
         let result: QueryResult = qv.ok_body::<QueryResp>(&self.limits, "query")?.into();
-        let t2 = Instant::now();
-        Ok(Decided {
-            timings: ReasonTimings {
-                facts_ms: super::ms(t1 - t0),
-                query_ms: super::ms(t2 - t1),
-                engine_ms: result.engine_ms,
-                preds_sent,
-            },
-            result,
-        })
+        Ok(Decided::timed(result, t0, t1, preds_sent))
     }
 
     fn restart(&mut self) -> Result<(), CoreError> {
@@ -916,14 +905,7 @@ mod tests {
     fn a_missing_engine_is_a_spawn_error() {
         let mut r =
             PipeReasoner::new(EngineCommand::scasp_binary("/nonexistent/vecsra-scasp")).unwrap();
-        let err = r
-            .load(&ProgramSpec {
-                name: "k".into(),
-                text: "p.".into(),
-                dynamic: vec![],
-                forall: Default::default(),
-            })
-            .unwrap_err();
+        let err = r.load(&ProgramSpec::new("k", "p.", &[])).unwrap_err();
         assert!(matches!(err, CoreError::EngineSpawn { .. }), "{err}");
     }
 
@@ -963,13 +945,7 @@ done"#,
         let log = std::env::temp_dir().join(format!("vecsra-pipe-decide-{}", std::process::id()));
         let _ = std::fs::remove_file(&log);
         let mut r = PipeReasoner::new(scripted_engine(&log)).unwrap();
-        r.load(&ProgramSpec {
-            name: "k".into(),
-            text: "p.".into(),
-            dynamic: vec!["at/2".into()],
-            forall: Default::default(),
-        })
-        .unwrap();
+        r.load(&ProgramSpec::new("k", "p.", &["at/2"])).unwrap();
         let opts = QueryOptions::default();
         let facts = vec![("at/2".to_string(), "at(a, 1).\n".to_string())];
         let d = r.decide("k", &facts, "q(A)", &opts).unwrap();
@@ -1023,14 +999,7 @@ done"#,
             ],
         })
         .unwrap();
-        let err = r
-            .load(&ProgramSpec {
-                name: "k".into(),
-                text: "p.".into(),
-                dynamic: vec![],
-                forall: Default::default(),
-            })
-            .unwrap_err();
+        let err = r.load(&ProgramSpec::new("k", "p.", &[])).unwrap_err();
         match err {
             CoreError::EngineDied {
                 status,

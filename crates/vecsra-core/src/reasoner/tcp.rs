@@ -504,12 +504,7 @@ mod tests {
     }
 
     fn spec() -> ProgramSpec {
-        ProgramSpec {
-            name: "kb".into(),
-            text: KB.into(),
-            dynamic: vec!["pos/1".into()],
-            forall: Default::default(),
-        }
+        ProgramSpec::new("kb", KB, &["pos/1"])
     }
 
     fn act(r: &mut TcpReasoner) -> Result<String, CoreError> {
@@ -609,14 +604,7 @@ mod tests {
     fn an_unreachable_server_is_an_engine_failure() {
         // Port 1 on loopback: nothing listens there in a test environment.
         let mut r = TcpReasoner::new(TcpEndpoint::parse("tcp://127.0.0.1:1", None).unwrap());
-        let err = r
-            .load(&ProgramSpec {
-                name: "k".into(),
-                text: "p.".into(),
-                dynamic: vec![],
-                forall: Default::default(),
-            })
-            .unwrap_err();
+        let err = r.load(&ProgramSpec::new("k", "p.", &[])).unwrap_err();
         assert!(err.is_engine_failure(), "{err}");
         assert!(err.to_string().contains("tcp://127.0.0.1:1"), "{err}");
     }

@@ -166,3 +166,82 @@ pub fn swipl_runs(swipl: &str) -> bool {
         .status()
         .is_ok_and(|s| s.success())
 }
+
+// ------------------------------------------------------------------ a TCP client
+
+use std::io::{BufRead, BufReader, Read};
+use std::net::{SocketAddr, TcpStream};
+
+/// A JSON-lines client of the TCP server.
+pub struct Client {
+    pub w: TcpStream,
+    pub r: BufReader<TcpStream>,
+}
+
+impl Client {
+    /// Connects to `addr`; a read waits at most `read_timeout`.
+    pub fn connect(addr: SocketAddr, read_timeout: Duration) -> Client {
+        let s = TcpStream::connect(addr).expect("connect");
+        s.set_read_timeout(Some(read_timeout)).unwrap();
+        Client {
+            w: s.try_clone().unwrap(),
+            r: BufReader::new(s),
+        }
+    }
+
+    pub fn send_raw(&mut self, b: &[u8]) {
+        self.w.write_all(b).expect("write");
+    }
+
+    /// Sends `v` as one line.
+    pub fn send(&mut self, v: &serde_json::Value) {
+        self.send_raw(format!("{v}\n").as_bytes());
+    }
+
+    /// The next line, or `None` at the end of the stream (or a reset); another read error
+    /// (a timeout) fails the test.
+    pub fn recv(&mut self) -> Option<serde_json::Value> {
+        let mut l = String::new();
+        match self.r.read_line(&mut l) {
+            Ok(0) => None,
+            Ok(_) => Some(serde_json::from_str(&l).unwrap_or_else(|e| panic!("{e}: {l}"))),
+            Err(e) if e.kind() == std::io::ErrorKind::ConnectionReset => None,
+            Err(e) => panic!("read: {e}"),
+        }
+    }
+
+    /// The next line, or `None` when none comes (the end, any read error, a timeout).
+    pub fn recv_or_none(&mut self) -> Option<serde_json::Value> {
+        let mut l = String::new();
+        match self.r.read_line(&mut l) {
+            Ok(0) | Err(_) => None,
+            Ok(_) => Some(serde_json::from_str(&l).unwrap_or_else(|e| panic!("{e}: {l}"))),
+        }
+    }
+
+    /// Sends `v` and reads its response.
+    pub fn call(&mut self, v: serde_json::Value) -> serde_json::Value {
+        self.send(&v);
+        self.recv().expect("a response")
+    }
+
+    /// Fails unless the server has closed the stream with nothing more sent.
+    pub fn assert_closed(&mut self) {
+        let mut rest = Vec::new();
+        let _ = self.r.read_to_end(&mut rest);
+        assert!(rest.is_empty(), "{}", String::from_utf8_lossy(&rest));
+    }
+}
+
+/// `BIN --server ARGS` (`BIN`: the built `vecsra-scasp`) with piped stdin and stdout,
+/// stderr dropped.
+pub fn spawn_server(bin: &str, args: &[&str]) -> std::process::Child {
+    Command::new(bin)
+        .arg("--server")
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("spawn vecsra-scasp --server")
+}
