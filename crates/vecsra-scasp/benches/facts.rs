@@ -22,7 +22,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
-use vecsra_scasp::api::{Engine, EngineOptions, QueryLimits};
+use vecsra_scasp::api::{Engine, EngineOptions, Program, QueryLimits};
 use vecsra_scasp::compile::{CompileOptions, compile};
 use vecsra_scasp::dynamic::{DynProgram, UnknownPolicy};
 use vecsra_scasp::program::{NoFiles, parse_program_with};
@@ -74,10 +74,15 @@ fn dynamic_preds() -> Vec<String> {
         .collect()
 }
 
-fn steps(long_tree: bool) -> (String, u64) {
-    let prog = Engine::new(EngineOptions::default())
+/// `uav_cycle.pl` loaded with the default options (no dynamic predicate).
+fn uav_cycle() -> std::sync::Arc<Program> {
+    Engine::new(EngineOptions::default())
         .load_str("uav_cycle.pl", PROGRAM, &[])
-        .expect("load");
+        .expect("load")
+}
+
+fn steps(long_tree: bool) -> (String, u64) {
+    let prog = uav_cycle();
     let mut it = prog
         .session()
         .query(
@@ -164,9 +169,7 @@ fn bench(c: &mut Criterion) {
     g.bench_function("full_compile", |b| {
         b.iter(|| black_box(compile(&p, &CompileOptions::default())))
     });
-    let prog = Engine::new(EngineOptions::default())
-        .load_str("uav_cycle.pl", PROGRAM, &[])
-        .expect("load");
+    let prog = uav_cycle();
     for (name, long_tree) in [("fast", false), ("generic", true)] {
         g.bench_function(format!("solve_uav_cycle/{name}"), |b| {
             b.iter(|| {

@@ -40,11 +40,14 @@
 //! the reference system takes 0.67 s of CPU per `uav_cycle.pl` decision (`-s1`, 0.04 s of it
 //! process start).
 
+#[path = "common/spawn.rs"]
+mod spawn;
+
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use serde_json::{Value, json};
 use std::hint::black_box;
 use std::io::{BufRead, BufReader, Write};
-use std::process::{Child, ChildStdin, ChildStdout, Command, Stdio};
+use std::process::{Child, ChildStdin, ChildStdout};
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 use std::time::{Duration, Instant};
@@ -131,13 +134,7 @@ struct Pipe {
 
 impl Pipe {
     fn start() -> Pipe {
-        let mut child = Command::new(env!("CARGO_BIN_EXE_vecsra-scasp"))
-            .arg("--server")
-            .stdin(Stdio::piped())
-            .stdout(Stdio::piped())
-            .stderr(Stdio::inherit())
-            .spawn()
-            .expect("spawn vecsra-scasp --server");
+        let mut child = spawn::server(env!("CARGO_BIN_EXE_vecsra-scasp"));
         let stdin = child.stdin.take().expect("stdin");
         let stdout = BufReader::new(child.stdout.take().expect("stdout"));
         Pipe {

@@ -19,6 +19,9 @@
 //!
 //! Run: `cargo bench -p vecsra-scasp --bench tcp`.
 
+#[path = "common/spawn.rs"]
+mod spawn;
+
 use criterion::{Criterion, criterion_group, criterion_main};
 use serde_json::{Value, json};
 use std::hint::black_box;
@@ -44,13 +47,7 @@ struct Link {
 
 impl Link {
     fn pipe() -> Link {
-        let mut child = Command::new(BIN)
-            .arg("--server")
-            .stdin(Stdio::piped())
-            .stdout(Stdio::piped())
-            .stderr(Stdio::inherit())
-            .spawn()
-            .expect("spawn vecsra-scasp --server");
+        let mut child = spawn::server(BIN);
         let w = Box::new(child.stdin.take().expect("stdin"));
         let r = Box::new(BufReader::new(child.stdout.take().expect("stdout")));
         Link {

@@ -23,26 +23,19 @@ use std::path::PathBuf;
 use std::process::{Command, ExitCode, Stdio};
 use std::time::Instant;
 
+// the tests' helpers: this example reads /proc through `common::status_kb`
+#[path = "../tests/common/mod.rs"]
+mod common;
 #[path = "../benches/common/uav_decision.rs"]
 mod uav_decision;
 use uav_decision::{DYNAMIC, FORALL, PROGRAM, QUERY, state};
 
+/// `(VmRSS, VmHWM)` of process `pid` in KiB.
 fn status_kb(pid: u32) -> (u64, u64) {
-    let s = std::fs::read_to_string(format!("/proc/{pid}/status")).unwrap_or_default();
-    let field = |name: &str| {
-        s.lines()
-            .find(|l| l.starts_with(name))
-            .and_then(|l| {
-                l[name.len()..]
-                    .trim()
-                    .trim_end_matches("kB")
-                    .trim()
-                    .parse()
-                    .ok()
-            })
-            .unwrap_or(0)
-    };
-    (field("VmRSS:"), field("VmHWM:"))
+    (
+        common::status_kb(pid, "VmRSS:"),
+        common::status_kb(pid, "VmHWM:"),
+    )
 }
 
 fn main() -> ExitCode {

@@ -355,16 +355,7 @@ impl Listener {
             }
         }
         let mut child = cmd.spawn().expect("spawn --listen");
-        let mut err = BufReader::new(child.stderr.take().unwrap());
-        let mut line = String::new();
-        err.read_line(&mut line).unwrap();
-        let addr: SocketAddr = line
-            .trim()
-            .strip_prefix("vecsra-scasp: listening on ")
-            .unwrap_or_else(|| panic!("{line}"))
-            .parse()
-            .unwrap();
-        std::thread::spawn(move || for _ in err.lines() {});
+        let addr = common::listening_addr(&mut child);
         Listener { child, addr }
     }
 }

@@ -131,6 +131,16 @@ fn nested_term_in_json_is_answered() {
     assert_eq!(v, (Some(1), n - 1));
 }
 
+/// `r` ended with exit code 1 and the resource-limit message.
+fn assert_resource_limit(r: &common::Run) {
+    assert_eq!(r.code, Some(1), "stdout: {}", common::tail(&r.stdout));
+    assert!(
+        r.stderr.contains("resource limit reached"),
+        "{}",
+        common::tail(&r.stderr)
+    );
+}
+
 #[test]
 fn recursion_a_million_levels_deep_stops_at_the_depth_limit() {
     let f = program_file(
@@ -138,12 +148,7 @@ fn recursion_a_million_levels_deep_stops_at_the_depth_limit() {
         "c(0).\nc(N) :- N > 0, M is N-1, c(M).\n?- c(1000000).\n",
     );
     let r = run(&[], &f);
-    assert_eq!(r.code, Some(1), "stdout: {}", common::tail(&r.stdout));
-    assert!(
-        r.stderr.contains("resource limit reached"),
-        "{}",
-        common::tail(&r.stderr)
-    );
+    assert_resource_limit(&r);
     assert!(!r.stdout.contains("Answer 1"));
     // within a raised limit the same recursion (here 20,000 deep) is answered
     let f = program_file(
@@ -162,12 +167,7 @@ fn not_over_a_deep_chain_stops_at_the_depth_limit() {
         "q(N) :- N > 0, M is N-1, q(M).\n?- not q(1000000).\n",
     );
     let r = run(&[], &f);
-    assert_eq!(r.code, Some(1), "stdout: {}", common::tail(&r.stdout));
-    assert!(
-        r.stderr.contains("resource limit reached"),
-        "{}",
-        common::tail(&r.stderr)
-    );
+    assert_resource_limit(&r);
     // a shorter chain is answered: `q(N)` fails for every N (no base case)
     let f = program_file(
         "notchain5k.pl",

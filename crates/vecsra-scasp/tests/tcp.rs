@@ -13,7 +13,6 @@ mod common;
 use common::Client;
 use serde_json::{Value, json};
 use std::io::{BufRead, BufReader, Write};
-use std::net::SocketAddr;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 use vecsra_scasp::server::tcp::{TcpOptions, TcpServer, TcpServerHandle, Token};
@@ -104,16 +103,7 @@ fn binary_serves_with_a_token() {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    let mut err = BufReader::new(child.stderr.take().unwrap());
-    let mut line = String::new();
-    err.read_line(&mut line).unwrap();
-    let addr: SocketAddr = line
-        .trim()
-        .strip_prefix("vecsra-scasp: listening on ")
-        .unwrap_or_else(|| panic!("{line}"))
-        .parse()
-        .unwrap();
-    std::thread::spawn(move || for _ in err.lines() {});
+    let addr = common::listening_addr(&mut child);
 
     // Right token: served.
     let mut c = Client::connect(addr, WAIT);

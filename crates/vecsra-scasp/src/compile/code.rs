@@ -309,6 +309,33 @@ pub struct Pred {
     pub lazy_row: u32,
 }
 
+impl Pred {
+    /// A predicate of functor `fun` and `polarity` with no clauses yet: not a user
+    /// predicate, not dynamic, without complement, slot or lazy row.
+    pub(crate) fn new(
+        fun: FunId,
+        polarity: Polarity,
+        kind: PredKind,
+        printed_name: Sym,
+        auxiliary: bool,
+    ) -> Pred {
+        Pred {
+            fun,
+            polarity,
+            kind,
+            clauses: Vec::new(),
+            index: FirstArgIndex::default(),
+            is_user: false,
+            printed_name,
+            dynamic: false,
+            complement: None,
+            auxiliary,
+            slot: NO_SLOT,
+            lazy_row: NO_SLOT,
+        }
+    }
+}
+
 /// [`Pred::slot`] of a predicate that no fact version replaces.
 pub const NO_SLOT: u32 = u32::MAX;
 

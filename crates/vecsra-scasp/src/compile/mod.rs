@@ -22,7 +22,7 @@ pub mod probe;
 pub mod region;
 
 use crate::error::{DiagKind, Diagnostic};
-use crate::output::write::{WriteOpts, letter_name, swi_ops, write_term};
+use crate::output::write::{letter_name, listing_style};
 use crate::program::{Program, Query};
 use crate::symbols::{FunId, Interner, Sym};
 use crate::syntax::ast::{SrcPos, Term, VarId};
@@ -814,18 +814,8 @@ impl Lower<'_> {
         let kind = pred_kind(&name);
         let key = (name.clone(), self.syms.fun_arity(f) as usize);
         self.preds.push(Pred {
-            fun: f,
-            polarity: pol,
-            kind,
-            clauses: Vec::new(),
-            index: FirstArgIndex::default(),
-            is_user: false,
-            printed_name: sym,
             dynamic: self.dynamic.contains(&key),
-            complement: None,
-            auxiliary: name.starts_with("o_"),
-            slot: NO_SLOT,
-            lazy_row: NO_SLOT,
+            ..Pred::new(f, pol, kind, sym, name.starts_with("o_"))
         });
         self.by_fun.insert((f, pol), id);
         let other = match pol {
@@ -1191,14 +1181,7 @@ fn write_numbered(t: &Term) -> String {
         .map(|(i, v)| (*v, letter_name(i as u64)))
         .collect();
     let var = move |v: VarId| names.get(&v).cloned().unwrap_or_else(|| "_".into());
-    let o = WriteOpts {
-        ops: swi_ops(),
-        quoted: true,
-        numbervars: true,
-        space_args: false,
-        var: &var,
-    };
-    write_term(t, 1200, &o)
+    listing_style(t, 1200, &var)
 }
 
 #[cfg(test)]

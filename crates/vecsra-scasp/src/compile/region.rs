@@ -94,20 +94,13 @@ struct RowName {
 impl RowName {
     /// A new (clause-less) row predicate of this name: a dual of polarity `Neg`.
     fn new_pred(&self) -> Pred {
-        Pred {
-            fun: self.fun,
-            polarity: Polarity::Neg,
-            kind: self.kind,
-            clauses: Vec::new(),
-            index: FirstArgIndex::default(),
-            is_user: false,
-            printed_name: self.sym,
-            dynamic: false,
-            complement: None,
-            auxiliary: self.auxiliary,
-            slot: NO_SLOT,
-            lazy_row: NO_SLOT,
-        }
+        Pred::new(
+            self.fun,
+            Polarity::Neg,
+            self.kind,
+            self.sym,
+            self.auxiliary,
+        )
     }
 }
 
@@ -389,20 +382,9 @@ impl RegionBuilder<'_> {
         let name = self.syms.name(sym);
         let (kind, auxiliary) = (super::pred_kind(name), name.starts_with("o_"));
         self.others = true;
-        self.region.preds.push(Pred {
-            fun: f,
-            polarity: pol,
-            kind,
-            clauses: Vec::new(),
-            index: FirstArgIndex::default(),
-            is_user: false,
-            printed_name: sym,
-            dynamic: false,
-            complement: None,
-            auxiliary,
-            slot: NO_SLOT,
-            lazy_row: NO_SLOT,
-        });
+        self.region
+            .preds
+            .push(Pred::new(f, pol, kind, sym, auxiliary));
         self.region.pred_by_fun.insert((f, pol), id);
         id
     }
@@ -740,20 +722,13 @@ fn add_changed_tables(
 
 /// A predicate that holds nothing (what a moved-out slot keeps).
 fn empty_pred() -> Pred {
-    Pred {
-        fun: FunId(0),
-        polarity: Polarity::Pos,
-        kind: PredKind::User,
-        clauses: Vec::new(),
-        index: FirstArgIndex::default(),
-        is_user: false,
-        printed_name: crate::symbols::Sym(0),
-        dynamic: false,
-        complement: None,
-        auxiliary: false,
-        slot: NO_SLOT,
-        lazy_row: NO_SLOT,
-    }
+    Pred::new(
+        FunId(0),
+        Polarity::Pos,
+        PredKind::User,
+        crate::symbols::Sym(0),
+        false,
+    )
 }
 
 /// A clause that holds nothing (what a moved-out slot keeps).

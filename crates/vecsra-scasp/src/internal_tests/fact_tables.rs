@@ -25,7 +25,7 @@ use crate::api::{Engine, EngineOptions, QueryLimits, Status};
 use crate::compile::{CompileOptions, compile, compile_query};
 use crate::dynamic::{DynProgram, UnknownPolicy};
 use crate::output::tree::TreeMode;
-use crate::output::write::{WriteOpts, swi_ops, write_term};
+use crate::output::write::listing_style;
 use crate::output::{RunOptions, run_query};
 use crate::program::{NoFiles, Program, parse_program_with};
 use crate::solve::{ForallAlgo, Limits};
@@ -89,14 +89,7 @@ fn fact_predicates(p: &Program) -> Vec<((String, usize), String)> {
                     Some(n) if &**n != "_" => n.to_string(),
                     _ => format!("_G{}", v.0),
                 };
-                let o = WriteOpts {
-                    ops: swi_ops(),
-                    quoted: true,
-                    numbervars: true,
-                    space_args: false,
-                    var: &var,
-                };
-                text.push_str(&write_term(h, 999, &o));
+                text.push_str(&listing_style(h, 999, &var));
                 text.push_str(".\n");
             }
             (k, text)
@@ -239,12 +232,7 @@ fn dynamic_fact_tables_print_what_static_facts_print() {
         }
         with_facts += (!facts.is_empty()) as usize;
     }
-    assert!(
-        failures.is_empty(),
-        "{} differences:\n{}",
-        failures.len(),
-        failures.join("\n")
-    );
+    super::assert_no_differences(&failures);
     assert!(
         compared > 1500 && with_facts > 150,
         "{compared} runs, {with_facts} with facts"
@@ -324,12 +312,7 @@ fn fast_fact_duals_answer_like_the_generic_duals() {
             failures.push(format!("{name}: {sf:?} {fast:#?}\n{sg:?} {generic:#?}"));
         }
     }
-    assert!(
-        failures.is_empty(),
-        "{} differences:\n{}",
-        failures.len(),
-        failures.join("\n")
-    );
+    super::assert_no_differences(&failures);
     assert!(compared > 300, "{compared} programs");
 }
 
@@ -450,12 +433,7 @@ fn failure_probes_change_no_output() {
             }
         }
     }
-    assert!(
-        failures.is_empty(),
-        "{} differences:\n{}",
-        failures.len(),
-        failures.join("\n")
-    );
+    super::assert_no_differences(&failures);
     assert!(compared > 3000, "{compared} runs");
     assert!(
         with_sites >= 10,

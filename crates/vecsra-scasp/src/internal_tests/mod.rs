@@ -31,3 +31,13 @@ pub(crate) fn scratch_dir() -> std::path::PathBuf {
     std::fs::create_dir_all(&dir).expect("scratch dir");
     dir
 }
+
+/// Fails with every difference found (one text each) when there is any.
+pub(crate) fn assert_no_differences(failures: &[String]) {
+    assert!(
+        failures.is_empty(),
+        "{} differences:\n{}",
+        failures.len(),
+        failures.join("\n\n")
+    );
+}

@@ -198,26 +198,35 @@ fn ground_call(r: &mut Rng, s: &mut Scope, p: &PredInfo) -> String {
     atom(p, &args)
 }
 
-/// An arithmetic builtin of the lift-safe kind over the scope's integer variables.
-fn arith(r: &mut Rng, s: &mut Scope) -> String {
+/// One of the scope's integer variables, or a fresh one (when there is none, and
+/// `fresh_pct` percent of the time).
+fn int_var(r: &mut Rng, s: &mut Scope, fresh_pct: u64) -> String {
     let ints = s.of(Ty::Int);
-    let x = if ints.is_empty() || r.pct(10) {
+    if ints.is_empty() || r.pct(fresh_pct) {
         s.fresh(Ty::Int)
     } else {
         r.pick(&ints).clone()
-    };
+    }
+}
+
+/// A fresh integer variable `fresh_pct` percent of the time, else one of the scope's (there
+/// is one).
+fn fresh_or_int(r: &mut Rng, s: &mut Scope, fresh_pct: u64) -> String {
+    if r.pct(fresh_pct) {
+        s.fresh(Ty::Int)
+    } else {
+        r.pick(&s.of(Ty::Int)).clone()
+    }
+}
+
+/// An arithmetic builtin of the lift-safe kind over the scope's integer variables.
+fn arith(r: &mut Rng, s: &mut Scope) -> String {
+    let x = int_var(r, s, 10);
     let k = r.below(5);
     match r.below(8) {
-        0 => format!("{x} > {k}"),
-        1 => format!("{x} >= {k}"),
-        2 => format!("{x} < {k}"),
-        3 => format!("{x} =< {k}"),
+        i @ 0..=3 => format!("{x} {} {k}", [">", ">=", "<", "=<"][i]),
         4 | 5 => {
-            let y = if r.pct(70) {
-                s.fresh(Ty::Int)
-            } else {
-                r.pick(&s.of(Ty::Int)).clone()
-            };
+            let y = fresh_or_int(r, s, 70);
             let op = *r.pick(&["+", "-", "*"]);
             format!("{y} is {x} {op} {k}")
         }
@@ -247,24 +256,12 @@ fn unify(r: &mut Rng, s: &mut Scope) -> String {
 
 /// A CLP(Q) constraint over the scope's integer variables.
 fn clpq(r: &mut Rng, s: &mut Scope) -> String {
-    let ints = s.of(Ty::Int);
-    let x = if ints.is_empty() || r.pct(25) {
-        s.fresh(Ty::Int)
-    } else {
-        r.pick(&ints).clone()
-    };
+    let x = int_var(r, s, 25);
     let k = r.below(5);
     match r.below(6) {
-        0 => format!("{x} #> {k}"),
-        1 => format!("{x} #< {k}"),
-        2 => format!("{x} #>= {k}"),
-        3 => format!("{x} #<> {k}"),
+        i @ 0..=3 => format!("{x} {} {k}", ["#>", "#<", "#>=", "#<>"][i]),
         4 => {
-            let y = if r.pct(50) {
-                s.fresh(Ty::Int)
-            } else {
-                r.pick(&s.of(Ty::Int)).clone()
-            };
+            let y = fresh_or_int(r, s, 50);
             format!("{y} #= {x} + {k}")
         }
         _ => format!("{x} #=< {k}"),
@@ -917,12 +914,7 @@ fn probes_change_no_output_on_random_programs() {
         }
     }
     eprintln!("{stats:#?}\n{:.1} s", t0.elapsed().as_secs_f64());
-    assert!(
-        failures.is_empty(),
-        "{} differences:\n{}",
-        failures.len(),
-        failures.join("\n\n")
-    );
+    super::assert_no_differences(&failures);
     assert!(stats.parse_errors == 0, "{stats:#?}");
     assert!(stats.skipped_time * 50 < n, "{stats:#?}");
     assert!(stats.compared_programs * 2 > n, "{stats:#?}");

@@ -63,8 +63,19 @@ pub fn arg_to_string(t: &Term, var: &dyn Fn(VarId) -> String) -> String {
 
 /// Writes `t` at priority `prec`, `print/1` style.
 fn print_style(t: &Term, prec: u32, var: &dyn Fn(VarId) -> String) -> String {
+    quoted_with(scasp_ops(), t, prec, var)
+}
+
+/// Writes `t` at priority `prec` as the `.rules` listing does: `print/1` style with SWI's
+/// default operators.
+pub fn listing_style(t: &Term, prec: u32, var: &dyn Fn(VarId) -> String) -> String {
+    quoted_with(swi_ops(), t, prec, var)
+}
+
+/// Writes `t` at priority `prec` quoted, with numbervars, under `ops`.
+fn quoted_with(ops: &OpTable, t: &Term, prec: u32, var: &dyn Fn(VarId) -> String) -> String {
     let o = WriteOpts {
-        ops: scasp_ops(),
+        ops,
         quoted: true,
         numbervars: true,
         space_args: false,

@@ -245,3 +245,19 @@ pub fn spawn_server(bin: &str, args: &[&str]) -> std::process::Child {
         .spawn()
         .expect("spawn vecsra-scasp --server")
 }
+
+/// The address a `vecsra-scasp --listen` child (stderr piped) says it listens on, from its
+/// first stderr line; the rest of its stderr is read away on a thread.
+pub fn listening_addr(child: &mut std::process::Child) -> SocketAddr {
+    let mut err = BufReader::new(child.stderr.take().expect("stderr piped"));
+    let mut line = String::new();
+    err.read_line(&mut line).unwrap();
+    let addr: SocketAddr = line
+        .trim()
+        .strip_prefix("vecsra-scasp: listening on ")
+        .unwrap_or_else(|| panic!("{line}"))
+        .parse()
+        .unwrap();
+    std::thread::spawn(move || for _ in err.lines() {});
+    addr
+}
