@@ -142,6 +142,22 @@ fn read_with_query(path: &Path) -> Option<(String, String, Program)> {
     Some((name, text, p))
 }
 
+/// The printed output of `o` without the probes, then with them.
+fn without_and_with_probes(
+    prog: &Arc<crate::compile::code::CompiledProgram>,
+    q: &Arc<crate::compile::code::QueryTpl>,
+    o: RunOptions,
+) -> (String, String) {
+    let o = |no_probes| RunOptions {
+        no_probes,
+        ..o.clone()
+    };
+    (
+        run(prog.clone(), q.clone(), &o(true)),
+        run(prog.clone(), q.clone(), &o(false)),
+    )
+}
+
 fn run(
     prog: Arc<crate::compile::code::CompiledProgram>,
     q: Arc<crate::compile::code::QueryTpl>,
@@ -414,12 +430,11 @@ fn failure_probes_change_no_output() {
         };
         for forall in foralls {
             for (mode, tree, human, json) in modes() {
-                let o = |no_probes| RunOptions {
-                    no_probes,
-                    ..run_options(max_answers, tree, human, json, forall)
-                };
-                let a = run(prog.clone(), q.clone(), &o(true));
-                let b = run(prog.clone(), q.clone(), &o(false));
+                let (a, b) = without_and_with_probes(
+                    &prog,
+                    &q,
+                    run_options(max_answers, tree, human, json, forall),
+                );
                 if a.contains("limit reached") || b.contains("limit reached") {
                     // the step limit falls elsewhere when the steps differ
                     continue;
@@ -539,16 +554,15 @@ fn negation_and_continuation_probes_prune_and_change_no_output() {
     assert_probes_halve_the_steps(&prog, &q);
     let mut failures = Vec::new();
     let mut compared = 0;
-    // (negation probes run under `prev` only; `all` is covered by tests/probe_differential.rs)
+    // (negation probes run under `prev` only; `all` is covered by probe_differential.rs)
     for forall in [ForallAlgo::Prev] {
         for max_answers in [1, 0] {
             for (mode, tree, human, json) in modes() {
-                let o = |no_probes| RunOptions {
-                    no_probes,
-                    ..run_options(max_answers, tree, human, json, forall)
-                };
-                let a = run(prog.clone(), q.clone(), &o(true));
-                let b = run(prog.clone(), q.clone(), &o(false));
+                let (a, b) = without_and_with_probes(
+                    &prog,
+                    &q,
+                    run_options(max_answers, tree, human, json, forall),
+                );
                 assert!(!a.contains("limit reached"), "{a}");
                 if a != b {
                     failures.push(format!(

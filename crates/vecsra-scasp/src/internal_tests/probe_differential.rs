@@ -598,11 +598,7 @@ fn steps(
         MachineOptions {
             forall,
             no_probes,
-            limits: Limits {
-                max_steps: Some(max_steps),
-                deadline: Some(std::time::Instant::now() + DEADLINE),
-                ..Default::default()
-            },
+            limits: limits(max_steps),
             ..Default::default()
         },
     );
@@ -613,6 +609,15 @@ fn steps(
             Stop::Exhausted => return Ok((m.steps, n)),
             s => return Err(s),
         }
+    }
+}
+
+/// At most `max_steps` steps, and the wall-clock safety net [`DEADLINE`] from now.
+fn limits(max_steps: u64) -> Limits {
+    Limits {
+        max_steps: Some(max_steps),
+        deadline: Some(std::time::Instant::now() + DEADLINE),
+        ..Default::default()
     }
 }
 
@@ -632,11 +637,7 @@ fn render(
         human,
         forall,
         no_probes,
-        limits: Limits {
-            max_steps: Some(max_steps),
-            deadline: Some(std::time::Instant::now() + DEADLINE),
-            ..Default::default()
-        },
+        limits: limits(max_steps),
         ..Default::default()
     };
     let mut out = Vec::new();
