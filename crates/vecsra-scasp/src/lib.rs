@@ -103,11 +103,14 @@ mod internal_tests;
 pub(crate) mod test_util {
     use std::path::PathBuf;
 
+    /// `rel` in this crate's folder (the test data beside the sources).
+    pub(crate) fn crate_path(rel: &str) -> PathBuf {
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)
+    }
+
     /// The `.pl` programs of `tests/conformance/SUB` (`""`: the top folder), sorted.
     pub(crate) fn conformance_programs(sub: &str) -> Vec<PathBuf> {
-        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("tests/conformance")
-            .join(sub);
+        let dir = crate_path("tests/conformance").join(sub);
         let mut files: Vec<_> = std::fs::read_dir(&dir)
             .expect("conformance folder")
             .filter_map(|e| e.ok().map(|e| e.path()))

@@ -30,6 +30,7 @@ use crate::output::{RunOptions, run_query};
 use crate::program::{NoFiles, Program, parse_program_with};
 use crate::solve::{ForallAlgo, Limits};
 use crate::syntax::ast::VarId;
+use crate::test_util::crate_path;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -398,7 +399,7 @@ fn free_first_argument_rows_answer_like_the_generic_duals() {
 /// both forall algorithms.
 #[test]
 fn failure_probes_change_no_output() {
-    let bench = Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/programs");
+    let bench = crate_path("benches/programs");
     let corpus = programs();
     let n_corpus = corpus.len();
     let mut paths = corpus;
@@ -488,7 +489,7 @@ fn assert_probes_halve_the_steps(
 /// seed, and the same rules.
 #[test]
 fn the_scale_generator_reproduces_uav_cycle() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/programs/uav_cycle.pl");
+    let path = crate_path("benches/programs/uav_cycle.pl");
     let text = std::fs::read_to_string(&path).expect("uav_cycle.pl");
     // the file is two comment lines, then what the generator writes (without its last newline)
     let body = text.splitn(3, '\n').nth(2).expect("two comment lines");
@@ -508,7 +509,7 @@ fn the_scale_generator_reproduces_uav_cycle() {
 /// bed: the same first answer in far fewer steps.
 #[test]
 fn failure_probes_prune_the_uav_cycle_decision() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/programs/uav_cycle.pl");
+    let path = crate_path("benches/programs/uav_cycle.pl");
     let text = std::fs::read_to_string(&path).expect("uav_cycle.pl");
     let (p, _) = parse_program_with("uav_cycle.pl", &text, &NoFiles);
     let out = compile(&p, &CompileOptions::default());
