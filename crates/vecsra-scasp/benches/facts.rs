@@ -22,7 +22,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
-use vecsra_scasp::api::{Engine, EngineOptions, Program, QueryLimits};
+use vecsra_scasp::api::{Answers, Engine, EngineOptions, Program, QueryLimits};
 use vecsra_scasp::compile::{CompileOptions, compile};
 use vecsra_scasp::dynamic::{DynProgram, UnknownPolicy};
 use vecsra_scasp::program::{NoFiles, parse_program_with};
@@ -81,18 +81,23 @@ fn uav_cycle() -> std::sync::Arc<Program> {
         .expect("load")
 }
 
-fn steps(long_tree: bool) -> (String, u64) {
-    let prog = uav_cycle();
-    let mut it = prog
-        .session()
+/// [`QUERY`] on `prog` for its first answer, with the fast fact duals or (`long_tree`) the
+/// generic ones.
+fn first_answer(prog: &std::sync::Arc<Program>, long_tree: bool) -> Answers {
+    prog.session()
         .query(
             QUERY,
             QueryLimits {
                 long_tree,
+                max_answers: Some(1),
                 ..Default::default()
             },
         )
-        .expect("query");
+        .expect("query")
+}
+
+fn steps(long_tree: bool) -> (String, u64) {
+    let mut it = first_answer(&uav_cycle(), long_tree);
     let a = it.next().expect("an answer").expect("no limit");
     (a.binding_text("A"), it.steps())
 }
@@ -172,20 +177,7 @@ fn bench(c: &mut Criterion) {
     let prog = uav_cycle();
     for (name, long_tree) in [("fast", false), ("generic", true)] {
         g.bench_function(format!("solve_uav_cycle/{name}"), |b| {
-            b.iter(|| {
-                let mut it = prog
-                    .session()
-                    .query(
-                        QUERY,
-                        QueryLimits {
-                            long_tree,
-                            max_answers: Some(1),
-                            ..Default::default()
-                        },
-                    )
-                    .expect("query");
-                black_box(it.next());
-            })
+            b.iter(|| black_box(first_answer(&prog, long_tree).next()))
         });
     }
     g.finish();

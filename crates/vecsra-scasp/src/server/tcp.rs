@@ -437,18 +437,7 @@ fn accept_loop(listener: &TcpListener, sh: &Arc<Shared>) {
             .map(|a| a.to_string())
             .unwrap_or_else(|_| "?".into());
         if sh.active.load(Ordering::SeqCst) >= sh.opts.max_connections {
-            sh.log(format_args!("{peer}: refused (busy)"));
-            let msg = format!(
-                "the server already serves {} connections (--max-connections); try again later",
-                sh.opts.max_connections
-            );
-            refuse_busy_later(
-                sh,
-                stream,
-                &peer,
-                msg,
-                "the server already serves its --max-connections",
-            );
+            refuse_busy_later(sh, stream, &peer, Busy::Serving);
             continue;
         }
         let id = sh.next_conn.fetch_add(1, Ordering::SeqCst);
@@ -478,19 +467,7 @@ fn accept_loop(listener: &TcpListener, sh: &Arc<Shared>) {
             }
             if full {
                 drop(p);
-                sh.log(format_args!("{peer}: refused (too many waiting)"));
-                let msg = format!(
-                    "{} connections are waiting to send their first line (--max-connections); \
-                     try again later",
-                    sh.opts.max_connections
-                );
-                refuse_busy_later(
-                    sh,
-                    stream,
-                    &peer,
-                    msg,
-                    "too many connections are waiting (--max-connections)",
-                );
+                refuse_busy_later(sh, stream, &peer, Busy::Waiting);
                 continue;
             }
             p.push_back((id, c1, evicted.clone(), Instant::now()));
@@ -527,10 +504,38 @@ fn accept_loop(listener: &TcpListener, sh: &Arc<Shared>) {
 
 /// Writes one error line from the accept loop without waiting for a slow peer, drains what
 /// the peer already sent (so that the close is not a reset that loses the line), and closes.
-/// Refuses `stream` (a `busy` error with `msg`) on a small thread of its own, so that a
-/// slow client cannot hold up the accept loop; when no thread starts, at once with the
-/// shorter `fallback`.
-fn refuse_busy_later(sh: &Shared, stream: TcpStream, peer: &str, msg: String, fallback: &str) {
+/// Why a connection is refused as `busy`.
+#[derive(Clone, Copy)]
+enum Busy {
+    /// `--max-connections` connections are served.
+    Serving,
+    /// `--max-connections` connections wait for their first line.
+    Waiting,
+}
+
+/// Refuses `stream` from `peer` with a `busy` error (logged), on a small thread of its
+/// own, so that a slow client cannot hold up the accept loop; when no thread starts, at
+/// once with a shorter message.
+fn refuse_busy_later(sh: &Shared, stream: TcpStream, peer: &str, why: Busy) {
+    let max = sh.opts.max_connections;
+    let (log, msg, fallback) = match why {
+        Busy::Serving => (
+            "busy",
+            format!(
+                "the server already serves {max} connections (--max-connections); try again later"
+            ),
+            "the server already serves its --max-connections",
+        ),
+        Busy::Waiting => (
+            "too many waiting",
+            format!(
+                "{max} connections are waiting to send their first line (--max-connections); \
+                 try again later"
+            ),
+            "too many connections are waiting (--max-connections)",
+        ),
+    };
+    sh.log(format_args!("{peer}: refused ({log})"));
     let spare = stream.try_clone();
     let refuser = std::thread::Builder::new()
         .stack_size(64 << 10)
