@@ -22,7 +22,7 @@ pub mod probe;
 pub mod region;
 
 use crate::error::{DiagKind, Diagnostic};
-use crate::output::write::{WriteOpts, letter_name, swi_ops, write_term};
+use crate::output::write::{letter_name, listing_style};
 use crate::program::{Program, Query};
 use crate::symbols::{FunId, Interner, Sym};
 use crate::syntax::ast::{SrcPos, Term, VarId};
@@ -54,6 +54,38 @@ pub struct GenClause {
 }
 
 impl GenClause {
+    /// The clause of `pred` lowered from this one: its `head` and `body` templates, whose
+    /// variables got `slots`, each slot printed with the source name of its variable
+    /// (none for `_`).
+    pub(crate) fn lowered(
+        &self,
+        syms: &mut Interner,
+        pred: PredId,
+        head: Vec<TermTpl>,
+        body: Vec<GoalTpl>,
+        slots: &FxHashMap<VarId, VarSlot>,
+    ) -> Clause {
+        let mut var_names = vec![None; slots.len()];
+        for (v, s) in slots {
+            if let Some(n) = self.var_names.get(v.0 as usize)
+                && &**n != "_"
+            {
+                var_names[s.0 as usize] = Some(syms.intern(n));
+            }
+        }
+        Clause {
+            pred,
+            head,
+            body,
+            nvars: slots.len() as u32,
+            var_names,
+            origin: Origin {
+                pos: self.pos.clone(),
+                generated: self.generated,
+            },
+        }
+    }
+
     /// A generated clause.
     pub fn new(
         name: &str,
@@ -782,18 +814,8 @@ impl Lower<'_> {
         let kind = pred_kind(&name);
         let key = (name.clone(), self.syms.fun_arity(f) as usize);
         self.preds.push(Pred {
-            fun: f,
-            polarity: pol,
-            kind,
-            clauses: Vec::new(),
-            index: FirstArgIndex::default(),
-            is_user: false,
-            printed_name: sym,
             dynamic: self.dynamic.contains(&key),
-            complement: None,
-            auxiliary: name.starts_with("o_"),
-            slot: NO_SLOT,
-            lazy_row: NO_SLOT,
+            ..Pred::new(f, pol, kind, sym, name.starts_with("o_"))
         });
         self.by_fun.insert((f, pol), id);
         let other = match pol {
@@ -813,26 +835,9 @@ impl Lower<'_> {
         let mut slots: FxHashMap<VarId, VarSlot> = FxHashMap::default();
         let head: Vec<TermTpl> = gc.head.iter().map(|t| self.tpl(t, &mut slots)).collect();
         let body: Vec<GoalTpl> = gc.body.iter().map(|g| self.goal(g, &mut slots)).collect();
-        let mut var_names = vec![None; slots.len()];
-        for (v, s) in &slots {
-            if let Some(n) = gc.var_names.get(v.0 as usize)
-                && &**n != "_"
-            {
-                var_names[s.0 as usize] = Some(self.syms.intern(n));
-            }
-        }
         let id = ClauseId(self.clauses.len() as u32);
-        self.clauses.push(Clause {
-            pred: pid,
-            head,
-            body,
-            nvars: slots.len() as u32,
-            var_names,
-            origin: Origin {
-                pos: gc.pos.clone(),
-                generated: gc.generated,
-            },
-        });
+        let c = gc.lowered(&mut self.syms, pid, head, body, &slots);
+        self.clauses.push(c);
         self.preds[pid.0 as usize].clauses.push(id);
         id
     }
@@ -1176,14 +1181,7 @@ fn write_numbered(t: &Term) -> String {
         .map(|(i, v)| (*v, letter_name(i as u64)))
         .collect();
     let var = move |v: VarId| names.get(&v).cloned().unwrap_or_else(|| "_".into());
-    let o = WriteOpts {
-        ops: swi_ops(),
-        quoted: true,
-        numbervars: true,
-        space_args: false,
-        var: &var,
-    };
-    write_term(t, 1200, &o)
+    listing_style(t, 1200, &var)
 }
 
 #[cfg(test)]

@@ -1,19 +1,6 @@
-//! Helpers shared by the integration tests that compare what the engine prints.
+//! Helpers shared by the integration tests (and, through `#[path]`, the crate's own
+//! `internal_tests`): timings zeroed, the reference system's paths, guarded child processes.
 #![allow(dead_code)]
-
-use vecsra_scasp::output::tree::TreeMode;
-
-/// The output modes compared: (name, tree, human, json).
-pub fn modes() -> Vec<(&'static str, Option<TreeMode>, bool, bool)> {
-    vec![
-        ("plain", None, false, false),
-        ("tree", Some(TreeMode::Mid), false, false),
-        ("pos", Some(TreeMode::Pos), false, false),
-        ("long", Some(TreeMode::Long), false, false),
-        ("human", Some(TreeMode::Mid), true, false),
-        ("json", Some(TreeMode::Mid), false, true),
-    ]
-}
 
 /// `s` with every timing (`(0.001 sec)`, `(0.001 seconds)`, `"time":0.001`) printed as 0.
 pub fn zero_timings(s: &str) -> String {
@@ -178,4 +165,99 @@ pub fn swipl_runs(swipl: &str) -> bool {
         .stderr(Stdio::null())
         .status()
         .is_ok_and(|s| s.success())
+}
+
+// ------------------------------------------------------------------ a TCP client
+
+use std::io::{BufRead, BufReader, Read};
+use std::net::{SocketAddr, TcpStream};
+
+/// A JSON-lines client of the TCP server.
+pub struct Client {
+    pub w: TcpStream,
+    pub r: BufReader<TcpStream>,
+}
+
+impl Client {
+    /// Connects to `addr`; a read waits at most `read_timeout`.
+    pub fn connect(addr: SocketAddr, read_timeout: Duration) -> Client {
+        let s = TcpStream::connect(addr).expect("connect");
+        s.set_read_timeout(Some(read_timeout)).unwrap();
+        Client {
+            w: s.try_clone().unwrap(),
+            r: BufReader::new(s),
+        }
+    }
+
+    pub fn send_raw(&mut self, b: &[u8]) {
+        self.w.write_all(b).expect("write");
+    }
+
+    /// Sends `v` as one line.
+    pub fn send(&mut self, v: &serde_json::Value) {
+        self.send_raw(format!("{v}\n").as_bytes());
+    }
+
+    /// The next line, or `None` at the end of the stream (or a reset); another read error
+    /// (a timeout) fails the test.
+    pub fn recv(&mut self) -> Option<serde_json::Value> {
+        let mut l = String::new();
+        match self.r.read_line(&mut l) {
+            Ok(0) => None,
+            Ok(_) => Some(serde_json::from_str(&l).unwrap_or_else(|e| panic!("{e}: {l}"))),
+            Err(e) if e.kind() == std::io::ErrorKind::ConnectionReset => None,
+            Err(e) => panic!("read: {e}"),
+        }
+    }
+
+    /// The next line, or `None` when none comes (the end, any read error, a timeout).
+    pub fn recv_or_none(&mut self) -> Option<serde_json::Value> {
+        let mut l = String::new();
+        match self.r.read_line(&mut l) {
+            Ok(0) | Err(_) => None,
+            Ok(_) => Some(serde_json::from_str(&l).unwrap_or_else(|e| panic!("{e}: {l}"))),
+        }
+    }
+
+    /// Sends `v` and reads its response.
+    pub fn call(&mut self, v: serde_json::Value) -> serde_json::Value {
+        self.send(&v);
+        self.recv().expect("a response")
+    }
+
+    /// Fails unless the server has closed the stream with nothing more sent.
+    pub fn assert_closed(&mut self) {
+        let mut rest = Vec::new();
+        let _ = self.r.read_to_end(&mut rest);
+        assert!(rest.is_empty(), "{}", String::from_utf8_lossy(&rest));
+    }
+}
+
+/// `BIN --server ARGS` (`BIN`: the built `vecsra-scasp`) with piped stdin and stdout,
+/// stderr dropped.
+pub fn spawn_server(bin: &str, args: &[&str]) -> std::process::Child {
+    Command::new(bin)
+        .arg("--server")
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("spawn vecsra-scasp --server")
+}
+
+/// The address a `vecsra-scasp --listen` child (stderr piped) says it listens on, from its
+/// first stderr line; the rest of its stderr is read away on a thread.
+pub fn listening_addr(child: &mut std::process::Child) -> SocketAddr {
+    let mut err = BufReader::new(child.stderr.take().expect("stderr piped"));
+    let mut line = String::new();
+    err.read_line(&mut line).unwrap();
+    let addr: SocketAddr = line
+        .trim()
+        .strip_prefix("vecsra-scasp: listening on ")
+        .unwrap_or_else(|| panic!("{line}"))
+        .parse()
+        .unwrap();
+    std::thread::spawn(move || for _ in err.lines() {});
+    addr
 }

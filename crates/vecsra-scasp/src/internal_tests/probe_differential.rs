@@ -18,16 +18,15 @@
 //! dropped while some difference remains) and the shrunk program and both outputs are
 //! reported.
 
-mod common;
-
-use common::{modes, zero_timings};
+use super::common::zero_timings;
+use super::modes;
+use crate::compile::code::{CompiledProgram, QueryTpl};
+use crate::compile::{CompileOptions, compile};
+use crate::output::tree::TreeMode;
+use crate::output::{RunOptions, run_query};
+use crate::program::{NoFiles, parse_program_with};
+use crate::solve::{ForallAlgo, Limits, Machine, MachineOptions, Stop};
 use std::sync::Arc;
-use vecsra_scasp::compile::code::{CompiledProgram, QueryTpl};
-use vecsra_scasp::compile::{CompileOptions, compile};
-use vecsra_scasp::output::tree::TreeMode;
-use vecsra_scasp::output::{RunOptions, run_query};
-use vecsra_scasp::program::{NoFiles, parse_program_with};
-use vecsra_scasp::solve::{ForallAlgo, Limits, Machine, MachineOptions, Stop};
 
 /// Programs generated.
 const PROGRAMS: u64 = 1_000;
@@ -199,26 +198,35 @@ fn ground_call(r: &mut Rng, s: &mut Scope, p: &PredInfo) -> String {
     atom(p, &args)
 }
 
-/// An arithmetic builtin of the lift-safe kind over the scope's integer variables.
-fn arith(r: &mut Rng, s: &mut Scope) -> String {
+/// One of the scope's integer variables, or a fresh one (when there is none, and
+/// `fresh_pct` percent of the time).
+fn int_var(r: &mut Rng, s: &mut Scope, fresh_pct: u64) -> String {
     let ints = s.of(Ty::Int);
-    let x = if ints.is_empty() || r.pct(10) {
+    if ints.is_empty() || r.pct(fresh_pct) {
         s.fresh(Ty::Int)
     } else {
         r.pick(&ints).clone()
-    };
+    }
+}
+
+/// A fresh integer variable `fresh_pct` percent of the time, else one of the scope's (there
+/// is one).
+fn fresh_or_int(r: &mut Rng, s: &mut Scope, fresh_pct: u64) -> String {
+    if r.pct(fresh_pct) {
+        s.fresh(Ty::Int)
+    } else {
+        r.pick(&s.of(Ty::Int)).clone()
+    }
+}
+
+/// An arithmetic builtin of the lift-safe kind over the scope's integer variables.
+fn arith(r: &mut Rng, s: &mut Scope) -> String {
+    let x = int_var(r, s, 10);
     let k = r.below(5);
     match r.below(8) {
-        0 => format!("{x} > {k}"),
-        1 => format!("{x} >= {k}"),
-        2 => format!("{x} < {k}"),
-        3 => format!("{x} =< {k}"),
+        i @ 0..=3 => format!("{x} {} {k}", [">", ">=", "<", "=<"][i]),
         4 | 5 => {
-            let y = if r.pct(70) {
-                s.fresh(Ty::Int)
-            } else {
-                r.pick(&s.of(Ty::Int)).clone()
-            };
+            let y = fresh_or_int(r, s, 70);
             let op = *r.pick(&["+", "-", "*"]);
             format!("{y} is {x} {op} {k}")
         }
@@ -248,24 +256,12 @@ fn unify(r: &mut Rng, s: &mut Scope) -> String {
 
 /// A CLP(Q) constraint over the scope's integer variables.
 fn clpq(r: &mut Rng, s: &mut Scope) -> String {
-    let ints = s.of(Ty::Int);
-    let x = if ints.is_empty() || r.pct(25) {
-        s.fresh(Ty::Int)
-    } else {
-        r.pick(&ints).clone()
-    };
+    let x = int_var(r, s, 25);
     let k = r.below(5);
     match r.below(6) {
-        0 => format!("{x} #> {k}"),
-        1 => format!("{x} #< {k}"),
-        2 => format!("{x} #>= {k}"),
-        3 => format!("{x} #<> {k}"),
+        i @ 0..=3 => format!("{x} {} {k}", ["#>", "#<", "#>=", "#<>"][i]),
         4 => {
-            let y = if r.pct(50) {
-                s.fresh(Ty::Int)
-            } else {
-                r.pick(&s.of(Ty::Int)).clone()
-            };
+            let y = fresh_or_int(r, s, 50);
             format!("{y} #= {x} + {k}")
         }
         _ => format!("{x} #=< {k}"),
@@ -602,11 +598,7 @@ fn steps(
         MachineOptions {
             forall,
             no_probes,
-            limits: Limits {
-                max_steps: Some(max_steps),
-                deadline: Some(std::time::Instant::now() + DEADLINE),
-                ..Default::default()
-            },
+            limits: limits(max_steps),
             ..Default::default()
         },
     );
@@ -617,6 +609,15 @@ fn steps(
             Stop::Exhausted => return Ok((m.steps, n)),
             s => return Err(s),
         }
+    }
+}
+
+/// At most `max_steps` steps, and the wall-clock safety net [`DEADLINE`] from now.
+fn limits(max_steps: u64) -> Limits {
+    Limits {
+        max_steps: Some(max_steps),
+        deadline: Some(std::time::Instant::now() + DEADLINE),
+        ..Default::default()
     }
 }
 
@@ -636,11 +637,7 @@ fn render(
         human,
         forall,
         no_probes,
-        limits: Limits {
-            max_steps: Some(max_steps),
-            deadline: Some(std::time::Instant::now() + DEADLINE),
-            ..Default::default()
-        },
+        limits: limits(max_steps),
         ..Default::default()
     };
     let mut out = Vec::new();
@@ -918,12 +915,7 @@ fn probes_change_no_output_on_random_programs() {
         }
     }
     eprintln!("{stats:#?}\n{:.1} s", t0.elapsed().as_secs_f64());
-    assert!(
-        failures.is_empty(),
-        "{} differences:\n{}",
-        failures.len(),
-        failures.join("\n\n")
-    );
+    super::assert_no_differences(&failures);
     assert!(stats.parse_errors == 0, "{stats:#?}");
     assert!(stats.skipped_time * 50 < n, "{stats:#?}");
     assert!(stats.compared_programs * 2 > n, "{stats:#?}");

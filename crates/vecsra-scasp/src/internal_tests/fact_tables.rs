@@ -15,43 +15,32 @@
 //!    every output mode must be identical (only the steps may differ), and on
 //!    `benches/programs/uav_cycle.pl` the probes must prune.
 
-mod common;
 #[allow(dead_code)] // `program_for` is the benches' entry point
-#[path = "../benches/common/scale.rs"]
+#[path = "../../benches/common/scale.rs"]
 mod scale;
 
-use common::{modes, zero_timings};
+use super::common::zero_timings;
+use super::modes;
+use crate::api::{Engine, EngineOptions, QueryLimits, Status};
+use crate::compile::{CompileOptions, compile, compile_query};
+use crate::dynamic::{DynProgram, UnknownPolicy};
+use crate::output::tree::TreeMode;
+use crate::output::write::listing_style;
+use crate::output::{RunOptions, run_query};
+use crate::program::{NoFiles, Program, parse_program_with};
+use crate::solve::{ForallAlgo, Limits};
+use crate::syntax::ast::VarId;
+use crate::test_util::crate_path;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use vecsra_scasp::api::{Engine, EngineOptions, QueryLimits, Status};
-use vecsra_scasp::compile::{CompileOptions, compile, compile_query};
-use vecsra_scasp::dynamic::{DynProgram, UnknownPolicy};
-use vecsra_scasp::output::tree::TreeMode;
-use vecsra_scasp::output::write::{WriteOpts, swi_ops, write_term};
-use vecsra_scasp::output::{RunOptions, run_query};
-use vecsra_scasp::program::{NoFiles, Program, parse_program_with};
-use vecsra_scasp::solve::{ForallAlgo, Limits};
-use vecsra_scasp::syntax::ast::VarId;
 
 const MAX_STEPS: u64 = 2_000_000;
 
 fn programs() -> Vec<PathBuf> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/conformance");
-    let mut out = Vec::new();
-    for dir in [
-        root.clone(),
-        root.join("random"),
-        root.join("clpq"),
-        root.join("terms"),
-    ] {
-        let mut v: Vec<PathBuf> = std::fs::read_dir(&dir)
-            .expect("conformance folder")
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| p.extension().is_some_and(|x| x == "pl"))
-            .collect();
-        v.sort();
-        out.extend(v);
-    }
+    let out: Vec<PathBuf> = ["", "random", "clpq", "terms"]
+        .into_iter()
+        .flat_map(crate::test_util::conformance_programs)
+        .collect();
     assert!(out.len() > 300, "only {} programs found", out.len());
     out
 }
@@ -101,14 +90,7 @@ fn fact_predicates(p: &Program) -> Vec<((String, usize), String)> {
                     Some(n) if &**n != "_" => n.to_string(),
                     _ => format!("_G{}", v.0),
                 };
-                let o = WriteOpts {
-                    ops: swi_ops(),
-                    quoted: true,
-                    numbervars: true,
-                    space_args: false,
-                    var: &var,
-                };
-                text.push_str(&write_term(h, 999, &o));
+                text.push_str(&listing_style(h, 999, &var));
                 text.push_str(".\n");
             }
             (k, text)
@@ -161,9 +143,25 @@ fn read_with_query(path: &Path) -> Option<(String, String, Program)> {
     Some((name, text, p))
 }
 
+/// The printed output of `o` without the probes, then with them.
+fn without_and_with_probes(
+    prog: &Arc<crate::compile::code::CompiledProgram>,
+    q: &Arc<crate::compile::code::QueryTpl>,
+    o: RunOptions,
+) -> (String, String) {
+    let o = |no_probes| RunOptions {
+        no_probes,
+        ..o.clone()
+    };
+    (
+        run(prog.clone(), q.clone(), &o(true)),
+        run(prog.clone(), q.clone(), &o(false)),
+    )
+}
+
 fn run(
-    prog: Arc<vecsra_scasp::compile::code::CompiledProgram>,
-    q: Arc<vecsra_scasp::compile::code::QueryTpl>,
+    prog: Arc<crate::compile::code::CompiledProgram>,
+    q: Arc<crate::compile::code::QueryTpl>,
     o: &RunOptions,
 ) -> String {
     let mut out = Vec::new();
@@ -229,7 +227,7 @@ fn dynamic_fact_tables_print_what_static_facts_print() {
             .unwrap_or_else(|e| panic!("{name}: {e:?}"));
         let dprog = match ext {
             None => snap.program.clone(),
-            Some(symbols) => Arc::new(vecsra_scasp::compile::code::CompiledProgram {
+            Some(symbols) => Arc::new(crate::compile::code::CompiledProgram {
                 symbols,
                 ..(*snap.program).clone()
             }),
@@ -251,12 +249,7 @@ fn dynamic_fact_tables_print_what_static_facts_print() {
         }
         with_facts += (!facts.is_empty()) as usize;
     }
-    assert!(
-        failures.is_empty(),
-        "{} differences:\n{}",
-        failures.len(),
-        failures.join("\n")
-    );
+    super::assert_no_differences(&failures);
     assert!(
         compared > 1500 && with_facts > 150,
         "{compared} runs, {with_facts} with facts"
@@ -336,12 +329,7 @@ fn fast_fact_duals_answer_like_the_generic_duals() {
             failures.push(format!("{name}: {sf:?} {fast:#?}\n{sg:?} {generic:#?}"));
         }
     }
-    assert!(
-        failures.is_empty(),
-        "{} differences:\n{}",
-        failures.len(),
-        failures.join("\n")
-    );
+    super::assert_no_differences(&failures);
     assert!(compared > 300, "{compared} programs");
 }
 
@@ -411,13 +399,13 @@ fn free_first_argument_rows_answer_like_the_generic_duals() {
 /// both forall algorithms.
 #[test]
 fn failure_probes_change_no_output() {
-    let bench = Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/programs");
+    let bench = crate_path("benches/programs");
     let corpus = programs();
     let n_corpus = corpus.len();
     let mut paths = corpus;
     paths.push(bench.join("uav_cycle.pl"));
     // the 40-bed, 120-object world of `benches/programs.rs`, generated as the bench does
-    let scaled = Path::new(env!("CARGO_TARGET_TMPDIR")).join("uav_cycle_40_120.pl");
+    let scaled = super::scratch_dir().join("uav_cycle_40_120.pl");
     std::fs::write(&scaled, scale::uav_cycle(40, 120)).expect("write the generated program");
     paths.push(scaled);
     let mut failures = Vec::new();
@@ -443,12 +431,11 @@ fn failure_probes_change_no_output() {
         };
         for forall in foralls {
             for (mode, tree, human, json) in modes() {
-                let o = |no_probes| RunOptions {
-                    no_probes,
-                    ..run_options(max_answers, tree, human, json, forall)
-                };
-                let a = run(prog.clone(), q.clone(), &o(true));
-                let b = run(prog.clone(), q.clone(), &o(false));
+                let (a, b) = without_and_with_probes(
+                    &prog,
+                    &q,
+                    run_options(max_answers, tree, human, json, forall),
+                );
                 if a.contains("limit reached") || b.contains("limit reached") {
                     // the step limit falls elsewhere when the steps differ
                     continue;
@@ -462,12 +449,7 @@ fn failure_probes_change_no_output() {
             }
         }
     }
-    assert!(
-        failures.is_empty(),
-        "{} differences:\n{}",
-        failures.len(),
-        failures.join("\n")
-    );
+    super::assert_no_differences(&failures);
     assert!(compared > 3000, "{compared} runs");
     assert!(
         with_sites >= 10,
@@ -478,10 +460,10 @@ fn failure_probes_change_no_output() {
 /// Asserts that the probes take `q` under `prev` to its first answer in fewer than half the
 /// steps it takes without them.
 fn assert_probes_halve_the_steps(
-    prog: &Arc<vecsra_scasp::compile::code::CompiledProgram>,
-    q: &Arc<vecsra_scasp::compile::code::QueryTpl>,
+    prog: &Arc<crate::compile::code::CompiledProgram>,
+    q: &Arc<crate::compile::code::QueryTpl>,
 ) {
-    use vecsra_scasp::solve::{Machine, MachineOptions, Stop};
+    use crate::solve::{Machine, MachineOptions, Stop};
     let steps = |no_probes| {
         let mut m = Machine::new(
             prog.clone(),
@@ -507,7 +489,7 @@ fn assert_probes_halve_the_steps(
 /// seed, and the same rules.
 #[test]
 fn the_scale_generator_reproduces_uav_cycle() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/programs/uav_cycle.pl");
+    let path = crate_path("benches/programs/uav_cycle.pl");
     let text = std::fs::read_to_string(&path).expect("uav_cycle.pl");
     // the file is two comment lines, then what the generator writes (without its last newline)
     let body = text.splitn(3, '\n').nth(2).expect("two comment lines");
@@ -527,7 +509,7 @@ fn the_scale_generator_reproduces_uav_cycle() {
 /// bed: the same first answer in far fewer steps.
 #[test]
 fn failure_probes_prune_the_uav_cycle_decision() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/programs/uav_cycle.pl");
+    let path = crate_path("benches/programs/uav_cycle.pl");
     let text = std::fs::read_to_string(&path).expect("uav_cycle.pl");
     let (p, _) = parse_program_with("uav_cycle.pl", &text, &NoFiles);
     let out = compile(&p, &CompileOptions::default());
@@ -573,16 +555,15 @@ fn negation_and_continuation_probes_prune_and_change_no_output() {
     assert_probes_halve_the_steps(&prog, &q);
     let mut failures = Vec::new();
     let mut compared = 0;
-    // (negation probes run under `prev` only; `all` is covered by tests/probe_differential.rs)
+    // (negation probes run under `prev` only; `all` is covered by probe_differential.rs)
     for forall in [ForallAlgo::Prev] {
         for max_answers in [1, 0] {
             for (mode, tree, human, json) in modes() {
-                let o = |no_probes| RunOptions {
-                    no_probes,
-                    ..run_options(max_answers, tree, human, json, forall)
-                };
-                let a = run(prog.clone(), q.clone(), &o(true));
-                let b = run(prog.clone(), q.clone(), &o(false));
+                let (a, b) = without_and_with_probes(
+                    &prog,
+                    &q,
+                    run_options(max_answers, tree, human, json, forall),
+                );
                 assert!(!a.contains("limit reached"), "{a}");
                 if a != b {
                     failures.push(format!(
