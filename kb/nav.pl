@@ -1,9 +1,13 @@
-% vecsra knowledge base: navigation. Clearance of straight segments comes from the world
-% (clear/2, blocked/3, crosses_no_fly/3); the KB only chooses among them. Routes are bounded:
-% at most three legs, chosen as the first hop of the first route found, so each decision is
-% cheap and there is no recursion through negation. After each hop the next decision plans
-% again from where the drone is, so a segment that becomes blocked, or a move that failed,
-% changes the route at once.
+% vecsra knowledge base: navigation. The legs from the drone and their clearance come from
+% the world (clear/2, blocked/3, crosses_no_fly/3); routes come from the agent's planner:
+% A* over the roadmap built from the mission's map (its nodes are the mission's waypoints and
+% generated points round the inflated footprints and no-fly zones, its edges the legs clear
+% of them and of what the drone sees), which avoids the legs that failed before, for each
+% task-relevant target T either route_hop(T, H, Cost), the first hop H of the cheapest
+% route (length plus height change, dm), or no_route(T). The KB keeps the last word: it
+% flies the hop only when the leg to it is flyable now. After each hop the next decision
+% plans again from where the drone is, so a segment that becomes blocked, or a move that
+% failed, changes the route at once.
 
 % flyable(A, B): the straight flight from A to B is clear of obstacles, outside every no-fly
 % zone, and not a leg that failed before. The permission is its own predicate so that the
@@ -32,26 +36,13 @@ leg_failure(collision).
 leg_failure(blocked).
 leg_failure(timeout).
 
-% next_hop(S, T, H): the first waypoint H to fly to from S on the way to waypoint T.
-% Preference, by clause order: the direct leg; two legs at most half again as long as the
-% straight line; any two legs; any three legs. Intermediate points are never the waypoint
-% the drone is already at. Cheap filters come first: the clear/2 lookups (indexed) and the
-% ground tests choose the candidate legs, and only then flyable/2 proves them allowed
-% (negations over the no-fly and failure tables); the candidates come in the same order
-% (clear/2 from S enumerates them), so the first answer is unchanged.
-next_hop(S, T, T) :- flyable(S, T).
-next_hop(S, T, M) :-
-    segment(S, T, L), clear(S, M), M \= T, clear(M, T), not at_waypoint(M),
-    segment(S, M, L1), segment(M, T, L2), short_detour(L, L1, L2),
-    flyable(S, M), flyable(M, T).
-next_hop(S, T, M) :-
-    clear(S, M), M \= T, clear(M, T), not at_waypoint(M), flyable(S, M), flyable(M, T).
-next_hop(S, T, M) :-
-    clear(S, M), M \= T, not at_waypoint(M),
-    clear(M, N), N \= T, N \= S, clear(N, T), not at_waypoint(N),
-    flyable(S, M), flyable(M, N), flyable(N, T).
+% next_hop(S, T, H): the first waypoint H to fly to from the drone S on the way to waypoint
+% T: the first hop of the shortest route to T, when the flight to it is allowed now.
+next_hop(S, T, H) :- drone(S), route_hop(T, H, _), flyable(S, H).
 
-short_detour(L, L1, L2) :- X is 2 * (L1 + L2), Y is 3 * L, X =< Y.
+% route_known(W): the drone is at W, or some route leads from it to W.
+route_known(W) :- at_waypoint(W).
+route_known(W) :- route_hop(W, _, _).
 
 % go_to(S, T, A): the action that brings the drone from S closer to waypoint T
 % (T itself must not be the waypoint the drone is at).
@@ -67,7 +58,9 @@ go_to(S, T, move_to(H)) :- not at_waypoint(T), next_hop(S, T, H).
 #pred failed_leg(A, B, R) :: 'a flight from @(A) to @(B) failed (@(R))'.
 #pred leg_failure(R) :: 'a @(R) makes a leg avoided'.
 #pred next_hop(S, T, H) :: 'from @(S) the way to @(T) goes first to @(H)'.
-#pred short_detour(L, L1, L2) :: 'legs of @(L1) and @(L2) dm are a short detour from @(L) dm'.
+#pred route_hop(T, H, C) :: 'the shortest route to @(T) goes first to @(H) (cost @(C) dm)'.
+#pred no_route(T) :: 'no route leads from the drone to @(T)'.
+#pred route_known(W) :: 'a route leads to @(W)'.
 #pred go_to(S, T, A) :: '@(A) brings the drone from @(S) toward @(T)'.
 #pred segment(A, B, L) :: 'the segment from @(A) to @(B) is @(L) dm long'.
 #pred last_action(A) :: 'the last action was @(A)'.

@@ -87,8 +87,8 @@ receiver_hop(R, X, Y, Z) :- serves(_, R), position(R, X, Y, _), top(R, T), Z is 
 
 wait_budget(5).
 
-% The receiver's drop-off point can be flown into from some waypoint or from the drone.
-target_reachable(R) :- dropoff_of(R, W), flyable(_, W).
+% Some route leads to the receiver's drop-off point (or the drone is there).
+target_reachable(R) :- dropoff_of(R, W), route_known(W).
 
 % Why a delivery cannot be done.
 infeasible(deliver(P, R), unreachable(W)) :- not dropped(P), dropoff_of(R, W), no_leg_into(W).
@@ -100,8 +100,7 @@ infeasible(deliver(P, R), no_route(W)) :- airborne, holding(P), dropoff_of(R, W)
 infeasible(deliver(P, _), no_route(W)) :- airborne, hands_free, not dropped(P), pickup_of(P, W), not at_waypoint(W), not at_pickup_area(P), no_route(W).
 infeasible(deliver(P, R), missed(R, On)) :- dropped(P), rests_on(P, On), On \= R.
 
-no_leg_into(W) :- findall(M, flyable(M, W), []).
-no_route(W) :- drone(D), findall(H, next_hop(D, W, H), []).
+no_leg_into(W) :- no_route(W).
 no_receiver_hop(R) :- findall(X, receiver_hop(R, X, _, _), []).
 hop_to_package_failed(P) :- position(P, X, Y, _), drone_at(_, _, Z), hop_failed(point(X, Y, Z)).
 
@@ -127,8 +126,7 @@ mission_pending(deliver(P, _)) :- holding(P).
 #pred receiver_in_reach(R) :: '@(R) is seen right below the drone'.
 #pred receiver_hop(R, X, Y, Z) :: '(@(X), @(Y), @(Z)) dm above @(R) is a local hop away'.
 #pred wait_budget(B) :: 'the drone waits at most @(B) times for a moving receiver'.
-#pred target_reachable(R) :: 'the drop-off point of @(R) can be flown into'.
+#pred target_reachable(R) :: 'a route leads to the drop-off point of @(R)'.
 #pred no_leg_into(W) :: 'no allowed flight leads into @(W)'.
-#pred no_route(W) :: 'no route of at most three legs leads from the drone to @(W)'.
 #pred no_receiver_hop(R) :: 'no local hop leads above @(R)'.
 #pred hop_to_package_failed(P) :: 'the hop above @(P) failed'.

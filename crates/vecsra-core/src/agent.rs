@@ -1015,6 +1015,7 @@ mod loop_tests {
                 objects: vec![],
                 zones: vec![],
                 segments: vec![],
+                roadmap: vec![],
                 relations: vec![],
                 events: vec![],
             }

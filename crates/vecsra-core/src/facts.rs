@@ -19,8 +19,9 @@
 
 use std::collections::BTreeMap;
 
-use crate::env::{Event, Mission, Observation, Relation, Vec3, ZoneKind};
+use crate::env::{Event, Mission, Observation, Relation, Vec3, WaypointRole, ZoneKind};
 use crate::memory::Memory;
+use crate::route::plan_routes;
 
 /// Every predicate the emitter may produce, as `name/arity`, in emission order. The engine
 /// must declare all of them `dynamic` at `load` (an empty dynamic predicate is a user
@@ -59,6 +60,9 @@ const DYNAMIC_PREDICATES: &[&str] = &[
     "clear/2",
     "blocked/3",
     "crosses_no_fly/3",
+    // routes (the planner's A* over the roadmap, crate::route)
+    "route_hop/3",
+    "no_route/1",
     // derived relations
     "on_roof/2",
     "on_bed/2",
@@ -445,8 +449,25 @@ pub fn emit_facts(obs: &Observation, memory: &Memory, mission: &Mission) -> Fact
         e.fact("param/2", vec![atom(&n), v.to_string()], &[], None);
     }
 
+    // --- routes: the planner's A* over the roadmap, for every task-relevant target. A
+    // transit waypoint (a generated roadmap node or a hand-placed hint) is only mentioned
+    // when it is a first hop or where the drone is: the rest of the roadmap stays with the
+    // planner, so the facts per decision grow with the targets, not with the graph.
+    let routes = plan_routes(obs, memory);
+    let mut mentioned: Vec<&str> = routes
+        .iter()
+        .filter_map(|r| r.hop().map(String::as_str))
+        .collect();
+    if let Some(w) = &d.at_waypoint {
+        mentioned.push(w);
+    }
+    let transit_kept = |id: &str| {
+        obs.waypoint(id)
+            .is_none_or(|w| w.role != WaypointRole::Transit || mentioned.contains(&id))
+    };
+
     // --- waypoints
-    for w in &obs.waypoints {
+    for w in obs.waypoints.iter().filter(|w| transit_kept(&w.id)) {
         let p = Some(w.position);
         e.fact(
             "waypoint/2",
@@ -519,8 +540,13 @@ pub fn emit_facts(obs: &Observation, memory: &Memory, mission: &Mission) -> Fact
         );
     }
 
-    // --- segments: waypoint pairs in both directions, drone segments from the drone only
-    for s in &obs.segments {
+    // --- segments: the legs from the drone (waypoint pairs, if a world lists any, in both
+    // directions); the roadmap's edges are the planner's, not facts
+    for s in obs
+        .segments
+        .iter()
+        .filter(|s| transit_kept(&s.from) && transit_kept(&s.to))
+    {
         let mut dirs: Vec<(&str, &str)> = vec![(s.from.as_str(), s.to.as_str())];
         if s.from != did && s.to != did {
             dirs.push((s.to.as_str(), s.from.as_str()));
@@ -561,6 +587,20 @@ pub fn emit_facts(obs: &Observation, memory: &Memory, mission: &Mission) -> Fact
                     mid,
                 );
             }
+        }
+    }
+
+    for r in &routes {
+        let t = r.target.as_str();
+        let tp = e.pos_of(t);
+        match r.hop() {
+            Some(h) => e.fact(
+                "route_hop/3",
+                vec![atom(t), atom(h), r.cost.to_string()],
+                &[t, h],
+                tp,
+            ),
+            None => e.fact("no_route/1", vec![atom(t)], &[t], tp),
         }
     }
 
@@ -956,6 +996,7 @@ pub(crate) mod tests {
                     no_fly: vec![],
                 },
             ],
+            roadmap: vec![],
             relations: vec![
                 Relation::OnRoof {
                     object: n(7),

@@ -24,6 +24,7 @@ pub mod memory;
 pub mod reasoner;
 pub mod record;
 pub mod replay;
+pub mod route;
 pub mod slice;
 
 pub use error::CoreError;

@@ -669,6 +669,18 @@ impl Memory {
         &self.reported
     }
 
+    /// The failure of the last action, when it failed (its [`Failure`], with the leg for a
+    /// move): what `last_action/1` and `last_result(failed(R))` say.
+    pub fn last_failure(&self) -> Option<&Failure> {
+        let (term, Some(tag)) = self.last.as_ref()? else {
+            return None;
+        };
+        self.failures
+            .iter()
+            .rev()
+            .find(|f| f.action == *term && f.reason == *tag)
+    }
+
     /// Distinct failures, in order of first occurrence.
     pub fn failures(&self) -> &[Failure] {
         &self.failures

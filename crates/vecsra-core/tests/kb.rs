@@ -314,6 +314,7 @@ fn hostile_ids_survive_the_round_trip_through_the_engine() {
                     seg(&drone_id, &pickup_wp),
                     seg(&drone_id, "drop"),
                 ],
+                roadmap: vec![],
                 relations: vec![],
                 events: vec![],
             };

@@ -293,6 +293,33 @@ pub struct Segment {
     pub no_fly: Vec<Id>,
 }
 
+/// How much more a metre of height change costs than a metre flown, in a route's cost
+/// ([`leg_cost`]): climbing and descending take power and time.
+pub const CLIMB_WEIGHT: f64 = 1.0;
+
+/// The cost of a straight leg from `a` to `b` for route planning, in decimetres: its
+/// length plus [`CLIMB_WEIGHT`] times its height change, rounded up. Both the simulator's
+/// roadmap queries and the agent's planner cost routes with it, so they agree.
+pub fn leg_cost(a: &Vec3, b: &Vec3) -> u64 {
+    let c = (a.distance(b) + CLIMB_WEIGHT * (a.z - b.z).abs()) * 10.0;
+    if c.is_finite() && c > 0.0 {
+        c.ceil() as u64
+    } else {
+        0
+    }
+}
+
+/// A lower bound of the cost of any route from `a` to `b` ([`leg_cost`] rounded down): the
+/// A* heuristic (admissible and consistent with [`leg_cost`]).
+pub fn cost_bound(a: &Vec3, b: &Vec3) -> u64 {
+    let c = (a.distance(b) + CLIMB_WEIGHT * (a.z - b.z).abs()) * 10.0;
+    if c.is_finite() && c > 0.0 {
+        c.floor() as u64
+    } else {
+        0
+    }
+}
+
 /// A derived spatial relation, computed by geometry in the world.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "rel", rename_all = "snake_case")]
@@ -391,9 +418,15 @@ pub struct Observation {
     pub objects: Vec<ObjectObs>,
     /// All zones.
     pub zones: Vec<Zone>,
-    /// Clearance of the segments from the drone to every waypoint and between every pair of
-    /// waypoints no longer than the scenario's `segment_max_m`.
+    /// Clearance of the segments from the drone to every waypoint (the roadmap's generated
+    /// nodes included): the legs the drone can fly now.
     pub segments: Vec<Segment>,
+    /// The roadmap's edges between waypoints (every pair of nodes of the roadmap built from
+    /// the mission's map, whose straight leg keeps clear of the inflated footprints and
+    /// no-fly zones), each with its clearance now against what the drone sees: the graph
+    /// the agent plans its routes over. Each unordered pair appears once.
+    #[serde(default)]
+    pub roadmap: Vec<Segment>,
     /// Derived spatial relations.
     pub relations: Vec<Relation>,
     /// Events since the previous observation.
@@ -876,6 +909,7 @@ mod tests {
                 blocked_by: Some("tower".into()),
                 no_fly: vec![],
             }],
+            roadmap: vec![],
             relations: vec![],
             events: vec![],
         };

@@ -28,12 +28,14 @@ mod error;
 mod monitor;
 mod perception;
 mod rng;
+pub mod roadmap;
 pub mod scenario;
 mod validate;
 mod world;
 
 pub use bundle::read_source;
 pub use error::SimError;
+pub use roadmap::{Roadmap, RoadmapConfig, Route};
 pub use scenario::{Scenario, bundled_scenarios, load_scenario, load_scenario_file};
 pub use world::Sim;
 

@@ -169,28 +169,61 @@ impl Sim {
         }
     }
 
-    /// The segments of an observation: drone to every waypoint, and every waypoint pair no
-    /// longer than `segment_max_m`.
+    /// The segments of an observation: the drone to every waypoint (the roadmap's generated
+    /// nodes included).
     pub(crate) fn segments(&self, seen: &[bool]) -> Vec<env::Segment> {
         let p = self.drone_pos();
-        let wps: Vec<(String, Vector)> = self
-            .waypoints
+        self.waypoints
             .iter()
-            .map(|w| (w.id.clone(), crate::world::from_env(&w.position)))
-            .collect();
-        let mut out = Vec::with_capacity(wps.len() * wps.len() / 2 + wps.len());
-        for (id, b) in &wps {
-            out.push(self.segment(&self.drone_id, p, id, *b, seen));
-        }
-        let max = self.params.segment_max_m as f32;
-        for (i, (ia, a)) in wps.iter().enumerate() {
-            for (ib, b) in &wps[i + 1..] {
-                if (*b - *a).length() <= max {
-                    out.push(self.segment(ia, *a, ib, *b, seen));
+            .map(|w| {
+                let b = crate::world::from_env(&w.position);
+                self.segment(&self.drone_id, p, &w.id, b, seen)
+            })
+            .collect()
+    }
+
+    /// The roadmap's edges with their clearance now. The roadmap keeps them clear of the
+    /// map (inflated); what can block one now is something the drone sees that is not on the
+    /// map (a vehicle, a person, debris), so each is cast against those alone.
+    pub(crate) fn roadmap_segments(&self, seen: &[bool]) -> Vec<env::Segment> {
+        let seen_off_map = |c: &Collider| {
+            self.entity_of_collider(c).is_some_and(|i| {
+                let k = self.entities[i].kind;
+                seen.get(i).copied().unwrap_or(false)
+                    && !k.is_map()
+                    && !matches!(k, ObjectKind::Ground | ObjectKind::Road)
+            })
+        };
+        let any_seen = (0..self.entities.len()).any(|i| {
+            let k = self.entities[i].kind;
+            seen.get(i).copied().unwrap_or(false)
+                && !k.is_map()
+                && !matches!(k, ObjectKind::Ground | ObjectKind::Road)
+        });
+        self.roadmap
+            .edges
+            .iter()
+            .map(|e| {
+                let (wa, wb) = (&self.waypoints[e.a], &self.waypoints[e.b]);
+                let hit = if any_seen {
+                    self.cast_segment_with(
+                        crate::world::from_env(&wa.position),
+                        crate::world::from_env(&wb.position),
+                        &seen_off_map,
+                    )
+                } else {
+                    None
+                };
+                env::Segment {
+                    from: wa.id.clone(),
+                    to: wb.id.clone(),
+                    length_m: e.length_m,
+                    clear: hit.is_none(),
+                    blocked_by: hit.map(|i| self.entities[i].id.clone()),
+                    no_fly: Vec::new(),
                 }
-            }
-        }
-        out
+            })
+            .collect()
     }
 
     /// Distance from `p` to entity `i`'s shape (0 inside).
@@ -644,6 +677,7 @@ impl Sim {
             objects,
             zones: self.zones.clone(),
             segments: self.segments(&seen),
+            roadmap: self.roadmap_segments(&seen),
             relations: self.relations_seen(&seen),
             events: std::mem::take(&mut self.events),
         }

@@ -19,6 +19,7 @@ use crate::PHYSICS_HZ;
 use crate::control::Mode;
 use crate::error::SimError;
 use crate::rng::Rng;
+use crate::roadmap::Roadmap;
 use crate::scenario::{Delivery, MoverSpec, Params, PathMode, Scenario, ThingSpec};
 
 /// `user_data` of the drone's collider.
@@ -178,6 +179,8 @@ pub struct Sim {
     pub(crate) entities: Vec<Entity>,
     pub(crate) index: HashMap<String, usize>,
     pub(crate) waypoints: Vec<env::Waypoint>,
+    /// The roadmap of the mission's map (its nodes are the waypoints, in order).
+    pub(crate) roadmap: Roadmap,
     pub(crate) zones: Vec<env::Zone>,
 
     pub(crate) drone_id: String,
@@ -519,7 +522,7 @@ impl Sim {
             .enumerate()
             .map(|(i, e)| (e.id.clone(), i))
             .collect();
-        let waypoints = ents
+        let mut waypoints: Vec<env::Waypoint> = ents
             .waypoints
             .iter()
             .map(|w| env::Waypoint {
@@ -530,6 +533,10 @@ impl Sim {
                 side: w.side.clone(),
             })
             .collect();
+        // The roadmap's generated nodes are transit waypoints after the mission's own (its
+        // node i is waypoint i).
+        let roadmap = Roadmap::build(scenario);
+        waypoints.extend(roadmap.generated_waypoints());
         let zones: Vec<env::Zone> = ents
             .zones
             .iter()
@@ -564,6 +571,7 @@ impl Sim {
             entities,
             index,
             waypoints,
+            roadmap,
             zones,
             drone_id: scenario.drone_id.clone(),
             drone_body,
