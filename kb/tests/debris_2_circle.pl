@@ -22,4 +22,6 @@ segment(drone, b1_e, 198).
 clear(drone, b1_e).
 segment(drone, b1_s, 280).
 blocked(drone, b1_s, b1).
+% routes: the planner's A* over the legs (route_hop/3, no_route/1)
+route_hop(b1_e, b1_e, 198).
 ?- choose_action(A, drone, check_debris([b1, b2])).

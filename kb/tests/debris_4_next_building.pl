@@ -26,4 +26,7 @@ segment(drone, b2_n, 400).
 clear(drone, b2_n).
 segment(drone, b2_s, 600).
 clear(drone, b2_s).
+% routes: the planner's A* over the legs (route_hop/3, no_route/1)
+route_hop(b2_n, b2_n, 400).
+route_hop(b2_s, b2_s, 600).
 ?- choose_action(A, drone, check_debris([b1, b2])).

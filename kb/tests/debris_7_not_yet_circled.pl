@@ -19,4 +19,6 @@ serves(b2_w, b2).
 object(b2, building).
 segment(drone, b2_w, 200).
 clear(drone, b2_w).
+% routes: the planner's A* over the legs (route_hop/3, no_route/1)
+route_hop(b2_w, b2_w, 200).
 ?- choose_action(A, drone, check_debris([b2])).

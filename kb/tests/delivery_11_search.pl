@@ -17,8 +17,8 @@ param(pickup_max_height_dm, 30).
 param(drone_radius_dm, 4).
 param(segment_margin_dm, 4).
 param(cruise_alt_dm, 100).
-segment(w_wd2, dropoff, 400).
-clear(w_wd2, dropoff).
+% a route leads on to the drop-off (by w_wd2)
+route_hop(dropoff, w_wd2, 1100).
 segment(drone, pad, 700).
 clear(drone, pad).
 airborne.
@@ -26,4 +26,6 @@ hands_free.
 at_waypoint(pickup).
 visited(pickup).
 drone_at(-700, 0, 30).
+% routes: the planner's A* over the legs (route_hop/3, no_route/1)
+route_hop(pad, pad, 700).
 ?- choose_action(A, drone, deliver(package1, truck1)).

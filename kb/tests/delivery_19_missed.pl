@@ -18,8 +18,8 @@ param(pickup_max_height_dm, 30).
 param(drone_radius_dm, 4).
 param(segment_margin_dm, 4).
 param(cruise_alt_dm, 100).
-segment(w_wd2, dropoff, 400).
-clear(w_wd2, dropoff).
+% a route leads on to the drop-off (by w_wd2)
+route_hop(dropoff, w_wd2, 1100).
 segment(drone, pad, 700).
 clear(drone, pad).
 airborne.
@@ -29,4 +29,6 @@ dropped(package1).
 rests_on(package1, ground).
 at_waypoint(dropoff).
 drone_at(-700, -600, 60).
+% routes: the planner's A* over the legs (route_hop/3, no_route/1)
+route_hop(pad, pad, 700).
 ?- choose_action(A, drone, deliver(package1, truck1)).

@@ -14,6 +14,6 @@ waypoint(dropoff, dropoff).
 serves(dropoff, truck1).
 object(package1, package).
 object(truck1, truck).
-segment(w_wd2, dropoff, 400).
-clear(w_wd2, dropoff).
+% a route leads on to the drop-off (by w_wd2)
+route_hop(dropoff, w_wd2, 1100).
 ?- choose_action(A, drone, deliver(package1, truck1)).

@@ -31,6 +31,8 @@ segment(w_wd1, pickup, 330).
 segment(pickup, w_wd1, 330).
 clear(w_wd1, pickup).
 clear(pickup, w_wd1).
-segment(w_wd2, dropoff, 400).
-clear(w_wd2, dropoff).
+% a route leads on to the drop-off (by w_wd2)
+route_hop(dropoff, w_wd2, 1100).
+% routes: the planner's A* over the legs (route_hop/3, no_route/1)
+route_hop(pickup, w_wd1, 760).
 ?- choose_action(A, drone, deliver(package1, truck1)).

@@ -18,6 +18,6 @@ top(package1, 4).
 param(pickup_reach_dm, 15).
 param(pickup_max_height_dm, 30).
 param(drone_radius_dm, 4).
-segment(w_wd2, dropoff, 400).
-clear(w_wd2, dropoff).
+% a route leads on to the drop-off (by w_wd2)
+route_hop(dropoff, w_wd2, 1100).
 ?- choose_action(A, drone, deliver(package1, truck1)).

@@ -35,4 +35,6 @@ segment(dropoff, w_wd2, 300).
 clear(w_wd2, dropoff).
 clear(dropoff, w_wd2).
 zone(nfz1, no_fly).
+% routes: the planner's A* over the legs (route_hop/3, no_route/1)
+route_hop(dropoff, w_wd1, 1030).
 ?- choose_action(A, drone, deliver(package1, truck1)).

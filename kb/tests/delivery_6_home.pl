@@ -19,4 +19,6 @@ segment(w_wd2, pad, 690).
 segment(pad, w_wd2, 690).
 clear(w_wd2, pad).
 clear(pad, w_wd2).
+% routes: the planner's A* over the legs (route_hop/3, no_route/1)
+route_hop(pad, w_wd2, 990).
 ?- choose_action(A, drone, deliver(package1, truck1)).

@@ -38,4 +38,6 @@ segment(w_wd2, dropoff, 300).
 segment(dropoff, w_wd2, 300).
 clear(w_wd2, dropoff).
 clear(dropoff, w_wd2).
+% routes: the planner's A* over the legs (route_hop/3, no_route/1)
+route_hop(dropoff, w_alt, 600).
 ?- choose_action(A, drone, deliver(package1, truck1)).

@@ -15,4 +15,6 @@ param(photo_threshold, 80).
 param(camera_range_dm, 1500).
 segment(drone, pad, 300).
 clear(drone, pad).
+% routes: the planner's A* over the legs (route_hop/3, no_route/1)
+route_hop(pad, pad, 300).
 ?- choose_action(A, drone, inspect(obj9)).

@@ -22,4 +22,6 @@ segment(w_e, obj1_far, 364).
 segment(obj1_far, w_e, 364).
 clear(w_e, obj1_far).
 clear(obj1_far, w_e).
+% routes: the planner's A* over the legs (route_hop/3, no_route/1)
+route_hop(obj1_far, w_e, 864).
 ?- choose_action(A, drone, inspect(obj1)).

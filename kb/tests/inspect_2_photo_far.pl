@@ -14,4 +14,6 @@ object(obj1, unknown).
 distance(obj1, 280).
 segment(drone, obj1_near, 200).
 clear(drone, obj1_near).
+% routes: the planner's A* over the legs (route_hop/3, no_route/1)
+route_hop(obj1_near, obj1_near, 200).
 ?- choose_action(A, drone, inspect(obj1)).

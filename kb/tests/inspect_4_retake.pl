@@ -24,4 +24,6 @@ top(obj1, 12).
 distance(obj1, 89).
 segment(drone, obj1_far, 200).
 clear(drone, obj1_far).
+% routes: the planner's A* over the legs (route_hop/3, no_route/1)
+route_hop(obj1_far, obj1_far, 200).
 ?- choose_action(A, drone, inspect(obj1)).

@@ -13,4 +13,6 @@ waypoint(obj1_near, standoff_near).
 serves(obj1_near, obj1).
 segment(drone, pad, 860).
 clear(drone, pad).
+% routes: the planner's A* over the legs (route_hop/3, no_route/1)
+route_hop(pad, pad, 860).
 ?- choose_action(A, drone, inspect(obj1)).

@@ -36,4 +36,6 @@ param(belief_max_age_ds, 300).
 surroundings_seen(bed1, 200).
 surroundings_seen(bed2, 200).
 surroundings_seen(bed3, 200).
+% routes: the planner's A* over the legs (route_hop/3, no_route/1)
+route_hop(bed1_ap, bed1_ap, 200).
 ?- choose_action(A, drone, spray_beds([bed1, bed2, bed3])).

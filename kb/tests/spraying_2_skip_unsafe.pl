@@ -47,4 +47,6 @@ segment(w_n, pad, 500).
 segment(pad, w_n, 500).
 clear(w_n, pad).
 clear(pad, w_n).
+% routes: the planner's A* over the legs (route_hop/3, no_route/1)
+route_hop(pad, w_garden, 980).
 ?- choose_action(A, drone, spray_beds([bed1, bed2, bed3])).

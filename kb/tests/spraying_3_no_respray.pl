@@ -17,4 +17,6 @@ surroundings_seen(bed1, 300).
 surroundings_seen(bed2, 300).
 segment(drone, bed2_ap, 100).
 clear(drone, bed2_ap).
+% routes: the planner's A* over the legs (route_hop/3, no_route/1)
+route_hop(bed2_ap, bed2_ap, 100).
 ?- choose_action(A, drone, spray_beds([bed1, bed2])).

@@ -21,4 +21,6 @@ object(bed2, bed).
 object(gardener, person).
 segment(drone, bed1_ap, 200).
 clear(drone, bed1_ap).
+% routes: the planner's A* over the legs (route_hop/3, no_route/1)
+route_hop(bed1_ap, bed1_ap, 200).
 ?- choose_action(A, drone, spray_beds([bed1, bed2])).

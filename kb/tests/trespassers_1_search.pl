@@ -22,4 +22,7 @@ segment(w_sw, s1, 450).
 segment(s1, w_sw, 450).
 clear(w_sw, s1).
 clear(s1, w_sw).
+% routes: the planner's A* over the legs (route_hop/3, no_route/1)
+route_hop(s1, w_sw, 770).
+route_hop(s2, s2, 630).
 ?- choose_action(A, drone, find_trespassers(ndz1)).

@@ -20,4 +20,6 @@ vehicle_in_zone(car_intruder, ndz1).
 believed_vehicle_in_zone(car_intruder, ndz1, 350).
 segment(drone, s3, 300).
 clear(drone, s3).
+% routes: the planner's A* over the legs (route_hop/3, no_route/1)
+route_hop(s3, s3, 300).
 ?- choose_action(A, drone, find_trespassers(ndz1)).

@@ -22,4 +22,7 @@ segment(drone, s3, 300).
 clear(drone, s3).
 segment(drone, s1, 350).
 clear(drone, s1).
+% routes: the planner's A* over the legs (route_hop/3, no_route/1)
+route_hop(s1, s1, 350).
+route_hop(s3, s3, 300).
 ?- choose_action(A, drone, find_trespassers(ndz1)).

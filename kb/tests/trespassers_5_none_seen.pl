@@ -17,4 +17,6 @@ object(car_parked, vehicle).
 seen(car_parked, 300).
 segment(drone, pad, 630).
 clear(drone, pad).
+% routes: the planner's A* over the legs (route_hop/3, no_route/1)
+route_hop(pad, pad, 630).
 ?- choose_action(A, drone, find_trespassers(ndz1)).

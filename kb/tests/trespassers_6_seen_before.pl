@@ -16,4 +16,6 @@ object(car_intruder, vehicle).
 believed_vehicle_in_zone(car_intruder, ndz1, 120).
 segment(drone, pad, 630).
 clear(drone, pad).
+% routes: the planner's A* over the legs (route_hop/3, no_route/1)
+route_hop(pad, pad, 630).
 ?- choose_action(A, drone, find_trespassers(ndz1)).

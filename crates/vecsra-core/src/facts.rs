@@ -955,7 +955,7 @@ pub(crate) mod tests {
                 Waypoint {
                     id: n(5),
                     position: Vec3::new(-30.05, 2.0, 10.0),
-                    role: WaypointRole::Transit,
+                    role: WaypointRole::Search,
                     target: None,
                     side: None,
                 },
@@ -1141,6 +1141,7 @@ pub(crate) mod tests {
             "segment(w2, w1, 310).",
             "clear(w1, w2).",
             "clear(w2, w1).",
+            "no_route(w2).",
             "on_roof(deb, b1).",
             "on_bed(deb, bed1).",
             "person_within(bed1, p1, 20).",
