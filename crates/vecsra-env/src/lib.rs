@@ -434,10 +434,12 @@ pub struct Observation {
 }
 
 impl Observation {
-    /// The segment between `a` and `b` in either direction, if listed.
+    /// The segment between `a` and `b` in either direction, if listed: a leg from the drone
+    /// ([`Observation::segments`]) or an edge of the roadmap ([`Observation::roadmap`]).
     pub fn segment(&self, a: &str, b: &str) -> Option<&Segment> {
         self.segments
             .iter()
+            .chain(&self.roadmap)
             .find(|s| (s.from == a && s.to == b) || (s.from == b && s.to == a))
     }
 

@@ -15,7 +15,7 @@ fn delivery_solvable_by_the_detour_and_package_ends_on_truck() {
     ok(&mut s, takeoff());
     // The direct line is blocked by west_block.
     let obs = s.observe();
-    let seg = obs.segment("pad", "pickup").unwrap();
+    let seg = obs.segment("drone", "pickup").unwrap();
     assert!(!seg.clear);
     assert_eq!(seg.blocked_by.as_deref(), Some("west_block"));
     route(&mut s, &["w_wd1", "pickup"]);
@@ -30,7 +30,7 @@ fn delivery_solvable_by_the_detour_and_package_ends_on_truck() {
     assert!(obs.object("package1").unwrap().held);
     // The direct line to the drop-off crosses the no-fly zone.
     assert_eq!(
-        obs.segment("pickup", "dropoff").unwrap().no_fly,
+        obs.segment("drone", "dropoff").unwrap().no_fly,
         vec!["nfz1".to_string()]
     );
     route(&mut s, &["w_wd1", "w_wd2", "dropoff"]);
@@ -97,13 +97,13 @@ fn inspection_far_photo_insufficient_near_photo_sufficient() {
     ok(&mut s, takeoff());
     let obs = s.observe();
     assert_eq!(
-        obs.segment("pad", "obj1_far")
+        obs.segment("drone", "obj1_far")
             .unwrap()
             .blocked_by
             .as_deref(),
         Some("tower")
     );
-    assert!(obs.segment("pad", "w_e").unwrap().clear);
+    assert!(obs.segment("drone", "w_e").unwrap().clear);
     route(&mut s, &["w_e", "obj1_far"]);
     let far = ok(
         &mut s,
@@ -308,7 +308,7 @@ fn trespasser_enters_the_zone_during_the_search() {
     ok(&mut s, takeoff());
     assert_eq!(
         s.observe()
-            .segment("pad", "s1")
+            .segment("drone", "s1")
             .unwrap()
             .blocked_by
             .as_deref(),
@@ -337,7 +337,7 @@ fn spraying_clear_bed_is_safe_others_are_flagged() {
     ok(&mut s, takeoff());
     assert_eq!(
         s.observe()
-            .segment("pad", "w_garden")
+            .segment("drone", "w_garden")
             .unwrap()
             .blocked_by
             .as_deref(),

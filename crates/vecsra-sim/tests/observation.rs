@@ -22,13 +22,24 @@ fn observation_lists_everything_the_kb_needs() {
             w.id
         );
     }
-    // Pairs longer than segment_max_m are left out; the others appear once.
+    // The roadmap's edges: no longer than segment_max_m, each pair once, between waypoints.
     let max = s.mission().params["segment_max_m"];
+    assert!(obs.segments.iter().all(|g| g.from == "drone"));
+    assert!(obs.roadmap.iter().all(|g| g.length_m <= max + 1e-6));
     assert!(
-        obs.segments
+        obs.roadmap
             .iter()
-            .all(|g| g.from == "drone" || g.length_m <= max + 1e-6)
+            .all(|g| obs.waypoint(&g.from).is_some() && obs.waypoint(&g.to).is_some())
     );
+    let mut pairs: Vec<(&str, &str)> = obs
+        .roadmap
+        .iter()
+        .map(|g| (g.from.as_str().min(g.to.as_str()), g.from.as_str().max(g.to.as_str())))
+        .collect();
+    let n = pairs.len();
+    pairs.sort();
+    pairs.dedup();
+    assert_eq!(pairs.len(), n);
     assert!(obs.segment("w_n", "w_garden").is_some());
     assert_eq!(
         obs.waypoint("bed1_ap").unwrap().role,

@@ -272,6 +272,7 @@ fn an_unseen_obstacle_does_not_block_a_planned_leg() {
     let leg = |obs: &Observation| {
         obs.segments
             .iter()
+            .chain(&obs.roadmap)
             .find(|g| g.from == "low_s" && g.to == "low_n" || g.from == "low_n" && g.to == "low_s")
             .cloned()
             .expect("the low leg is a segment")
