@@ -479,21 +479,21 @@ mod tests {
     use super::*;
 
     #[test]
-    fn city_stats() {
-        let s = crate::load_scenario("delivery").unwrap();
-        let rm = Roadmap::build(&s);
-        eprintln!(
-            "nodes {} (generated {}), edges {}",
-            rm.nodes.len(),
-            rm.generated().count(),
-            rm.edges.len()
-        );
-        for n in rm.generated() {
-            eprintln!("{} {:?}", n.id, n.position);
-        }
-        let r = rm.shortest_route("pickup", "dropoff").unwrap();
-        eprintln!("{:?}", r);
-        let r = rm.shortest_route("pad", "s1").unwrap();
-        eprintln!("{:?}", r);
+    fn an_inflated_box_blocks_a_leg_that_grazes_it() {
+        let o = Obstacle {
+            id: "b".into(),
+            kind: ObstacleKind::Solid,
+            min: Vec3::new(0.0, 0.0, 0.0),
+            max: Vec3::new(10.0, 10.0, 20.0),
+        };
+        // 1.5 m north of the north face: clear of the box, not of the box grown by 2 m.
+        let (a, b) = (Vec3::new(-5.0, 11.5, 10.0), Vec3::new(15.0, 11.5, 10.0));
+        assert!(!o.blocks(&a, &b, 1.0));
+        assert!(o.blocks(&a, &b, 2.0));
+        // Over the roof.
+        let (a, b) = (Vec3::new(-5.0, 5.0, 23.0), Vec3::new(15.0, 5.0, 23.0));
+        assert!(!o.blocks(&a, &b, 2.0));
+        assert!(o.blocks(&a, &b, 3.5));
+        assert_eq!(o.distance_to(&Vec3::new(5.0, 13.0, 10.0)), 3.0);
     }
 }
