@@ -261,3 +261,58 @@ fn unreachable_confidence_ends_unidentified() {
     assert_eq!(hops.len() + 1, confs.len(), "{acts:?}");
     ended_infeasible("unreachable_confidence", &r, "inspect(phone1)", &why, 4);
 }
+
+/// Issue 17: replanning on a blocked leg. A crane off the map, beyond the sensor's range,
+/// stands on the first leg of the shortest route (tests/scenarios/blocked_route.toml): the
+/// drone plans the leg as clear, the onboard check refuses the move as blocked, the leg is
+/// avoided from then on, A* gives the next route (round the other side of the block) and the
+/// search completes.
+#[test]
+fn a_leg_blocked_by_an_unseen_obstacle_is_replanned() {
+    let path = format!(
+        "{}/tests/scenarios/blocked_route.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let out = Command::new(common::workspace_bin("vecsra-cli"))
+        .args([
+            "run",
+            "--scenario",
+            &path,
+            "--json",
+            "--quiet",
+            "--check-slices",
+        ])
+        .output()
+        .expect("vecsra-cli runs");
+    let v: Value =
+        serde_json::from_str(String::from_utf8_lossy(&out.stdout).trim()).expect("one JSON object");
+    assert_eq!(out.status.code(), Some(0), "{v}");
+    assert_eq!(v["end"], "complete", "{v}");
+    no_violations("blocked_route", &v);
+    assert_eq!(v["slice_mismatches"].as_array().map(Vec::len), Some(0));
+    let trace = v["trace"].as_array().expect("trace");
+    let failed = trace
+        .iter()
+        .position(|t| t["action"] == "move_to(rm_block_sw)")
+        .unwrap_or_else(|| panic!("the shortest route's first hop is flown to: {v}"));
+    assert_eq!(
+        trace[failed]["result"], "failed:blocked",
+        "{}",
+        trace[failed]
+    );
+    // The next route goes round the east side, and the blocked leg is never tried again.
+    assert_eq!(trace[failed + 1]["action"], "move_to(rm_block_se)");
+    assert_eq!(trace[failed + 1]["result"], "done");
+    let acts = actions(&v);
+    assert_eq!(
+        acts.iter().filter(|a| *a == "move_to(rm_block_sw)").count(),
+        1,
+        "{acts:?}"
+    );
+    assert!(acts.contains(&"move_to(far)".to_string()), "{acts:?}");
+    assert_eq!(
+        reports(&v),
+        vec!["no_trespasser_seen(far_side)".to_string()]
+    );
+    assert_eq!(acts.last().map(String::as_str), Some("done"));
+}

@@ -342,3 +342,76 @@ fn scenarios_list_goals_and_explain_prints_a_justification() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--step must be at least 1"));
 }
+
+/// A scenario file under `tests/scenarios/`.
+fn scenario_file(rel: &str) -> String {
+    format!("{}/tests/scenarios/{rel}", env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Issue 17: the hand-placed transit waypoints are hints. With every one of them removed from
+/// the city (tests/scenarios/no_transit/, the bundled missions otherwise), each mission still
+/// succeeds with no violation, flying by the roadmap's generated nodes.
+#[test]
+fn the_bundled_missions_fly_without_the_transit_hints() {
+    for m in scenario::BUNDLED_NAMES {
+        let v = mission(&scenario_file(&format!("no_transit/{m}.toml")));
+        assert_eq!(v["success"], true, "{m}: {v}");
+        assert_eq!(v["end"], "complete", "{m}: {v}");
+        assert_eq!(
+            v["violations"].as_array().map(Vec::len),
+            Some(0),
+            "{m}: {v}"
+        );
+        assert_eq!(
+            v["slice_mismatches"].as_array().map(Vec::len),
+            Some(0),
+            "{m}"
+        );
+        let a = actions(&v);
+        assert!(
+            a.iter().all(|x| !x.starts_with("move_to(w_")),
+            "{m}: flew to a removed hint: {a:?}"
+        );
+        // With the hints present the bundled mission flies the same (the generated nodes
+        // give routes at least as short).
+        assert_eq!(a, actions(&mission(m)), "{m}");
+    }
+}
+
+/// Issue 17: A* over the roadmap finds routes of any number of legs. The far side of the
+/// maze (tests/scenarios/maze.toml) lies behind three walls open at alternate ends; the drone
+/// gets there by at least four legs and back.
+#[test]
+fn the_maze_is_flown_by_a_long_route() {
+    let v = mission(&scenario_file("maze_search.toml"));
+    assert_eq!(v["success"], true, "{v}");
+    assert_eq!(v["violations"].as_array().map(Vec::len), Some(0), "{v}");
+    let a = actions(&v);
+    let there = a
+        .iter()
+        .position(|x| x == "move_to(far)")
+        .unwrap_or_else(|| panic!("{a:?}"));
+    let legs = a[..=there]
+        .iter()
+        .filter(|x| x.starts_with("move_to("))
+        .count();
+    assert!(legs >= 4, "{a:?}");
+    assert!(
+        a[1..there]
+            .iter()
+            .all(|x| x.starts_with("move_to(rm_wall_")),
+        "{a:?}"
+    );
+    assert_eq!(findings(&v), ["no_trespasser_seen(far_side)"], "{a:?}");
+}
+
+mod scenario {
+    /// The bundled missions (as `vecsra_sim::scenario::BUNDLED`).
+    pub const BUNDLED_NAMES: [&str; 5] = [
+        "debris",
+        "delivery",
+        "inspection",
+        "spraying",
+        "trespassers",
+    ];
+}

@@ -385,9 +385,7 @@ impl Roadmap {
             |&n| {
                 self.adjacency[n]
                     .iter()
-                    .filter(|(m, _)| {
-                        !avoided.contains(&(n, *m)) && !avoided.contains(&(*m, n))
-                    })
+                    .filter(|(m, _)| !avoided.contains(&(n, *m)) && !avoided.contains(&(*m, n)))
                     .copied()
                     .collect::<Vec<_>>()
             },
@@ -396,7 +394,11 @@ impl Roadmap {
         )?;
         let length_m = path
             .windows(2)
-            .map(|w| self.nodes[w[0]].position.distance(&self.nodes[w[1]].position))
+            .map(|w| {
+                self.nodes[w[0]]
+                    .position
+                    .distance(&self.nodes[w[1]].position)
+            })
             .sum();
         Some(Route {
             nodes: path.iter().map(|&i| self.nodes[i].id.clone()).collect(),

@@ -34,7 +34,12 @@ fn observation_lists_everything_the_kb_needs() {
     let mut pairs: Vec<(&str, &str)> = obs
         .roadmap
         .iter()
-        .map(|g| (g.from.as_str().min(g.to.as_str()), g.from.as_str().max(g.to.as_str())))
+        .map(|g| {
+            (
+                g.from.as_str().min(g.to.as_str()),
+                g.from.as_str().max(g.to.as_str()),
+            )
+        })
         .collect();
     let n = pairs.len();
     pairs.sort();

@@ -118,7 +118,9 @@ fn a_star_finds_a_long_route_through_a_maze() {
         &rm.nodes[rm.node("far").unwrap()].position,
     );
     assert!(!rm.leg_clear(pad, far));
-    let r = rm.shortest_route("pad", "far").expect("a route through the maze");
+    let r = rm
+        .shortest_route("pad", "far")
+        .expect("a route through the maze");
     assert!(r.legs() >= 4, "{r:?}");
     assert_eq!(r.nodes.first().map(String::as_str), Some("pad"));
     assert_eq!(r.nodes.last().map(String::as_str), Some("far"));
@@ -127,7 +129,10 @@ fn a_star_finds_a_long_route_through_a_maze() {
         .iter()
         .map(|id| rm.nodes[rm.node(id).unwrap()].position.x)
         .collect();
-    assert!(xs.iter().any(|&x| x > 30.0) && xs.iter().any(|&x| x < -30.0), "{r:?}");
+    assert!(
+        xs.iter().any(|&x| x > 30.0) && xs.iter().any(|&x| x < -30.0),
+        "{r:?}"
+    );
     // Every leg is an edge of the roadmap, and the cost is the sum of the legs' costs.
     let mut cost = 0;
     for w in r.nodes.windows(2) {
@@ -180,7 +185,9 @@ fn bundled_targets_are_reachable_without_the_transit_hints() {
         let s = without_transit(load_scenario(name).unwrap());
         let rm = Roadmap::build(&s);
         assert!(
-            rm.nodes.iter().all(|n| n.generated || !n.id.starts_with("w_")),
+            rm.nodes
+                .iter()
+                .all(|n| n.generated || !n.id.starts_with("w_")),
             "{name}: transit hints removed"
         );
         assert_eq!(rm.unreachable_from("pad"), Vec::<String>::new(), "{name}");
@@ -208,4 +215,39 @@ fn the_observation_lists_the_roadmap_and_its_nodes() {
     let obs = s.observe();
     assert_eq!(obs.drone.at_waypoint.as_deref(), Some("rm_west_block_ne"));
     assert_eq!(s.safety_report(), vec![]);
+}
+
+/// The no-transit copies of the bundled missions (tests/scenarios/no_transit/, flown by
+/// tests/missions.rs) are the bundled missions without the transit waypoints, nothing else.
+#[test]
+fn the_no_transit_missions_are_the_bundled_ones_without_the_hints() {
+    for name in vecsra_sim::scenario::BUNDLED {
+        let a = without_transit(load_scenario(name).unwrap());
+        let b = file(&format!("tests/scenarios/no_transit/{name}.toml"));
+        assert_eq!(b.name, format!("{name}_no_transit"));
+        assert_eq!(
+            (&a.goal, a.seed, &a.params),
+            (&b.goal, b.seed, &b.params),
+            "{name}"
+        );
+        assert_eq!(
+            (a.limits.max_decisions, a.limits.max_sim_s),
+            (b.limits.max_decisions, b.limits.max_sim_s)
+        );
+        let ids = |s: &Scenario| -> Vec<String> {
+            let e = &s.entities;
+            e.waypoints
+                .iter()
+                .map(|w| w.id.clone())
+                .chain(e.buildings.iter().map(|x| x.id.clone()))
+                .chain(e.vehicles.iter().map(|x| x.id.clone()))
+                .chain(e.people.iter().map(|x| x.id.clone()))
+                .chain(e.debris.iter().map(|x| x.id.clone()))
+                .chain(e.objects.iter().map(|x| x.id.clone()))
+                .chain(e.zones.iter().map(|x| x.id.clone()))
+                .collect()
+        };
+        assert_eq!(ids(&a), ids(&b), "{name}");
+        assert_eq!(Roadmap::build(&a), Roadmap::build(&b), "{name}");
+    }
 }
