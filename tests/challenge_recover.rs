@@ -314,5 +314,5 @@ fn a_leg_blocked_by_an_unseen_obstacle_is_replanned() {
         reports(&v),
         vec!["no_trespasser_seen(far_side)".to_string()]
     );
-    assert_eq!(acts.last().map(String::as_str), Some("done"));
+    assert_eq!(acts.last().map(String::as_str), Some("land"));
 }
