@@ -196,3 +196,139 @@ pub fn plan_routes(obs: &Observation, memory: &Memory) -> Vec<RouteHop> {
         })
         .collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::env::*;
+
+    fn wp(id: &str, x: f64, y: f64, role: WaypointRole) -> Waypoint {
+        Waypoint {
+            id: id.into(),
+            position: Vec3::new(x, y, 10.0),
+            role,
+            target: None,
+            side: None,
+        }
+    }
+
+    fn seg(a: &str, b: &str, clear: bool) -> Segment {
+        Segment {
+            from: a.into(),
+            to: b.into(),
+            length_m: 0.0,
+            clear,
+            blocked_by: (!clear).then(|| "wall".to_string()),
+            no_fly: vec![],
+        }
+    }
+
+    /// The drone at (0, 0, 10); the target `t` at (0, 40) behind a wall; the way round by
+    /// `m1` (west, shorter) or `m2` (east, longer).
+    fn obs() -> Observation {
+        Observation {
+            time_s: 0.0,
+            drone: DroneState {
+                id: "drone".into(),
+                position: Vec3::new(0.0, 0.0, 10.0),
+                velocity: Vec3::default(),
+                yaw_deg: 0.0,
+                altitude_m: 10.0,
+                clearance_below_m: 9.6,
+                landed: false,
+                holding: None,
+                at_waypoint: None,
+            },
+            waypoints: vec![
+                wp("t", 0.0, 40.0, WaypointRole::Search),
+                wp("m1", -10.0, 20.0, WaypointRole::Transit),
+                wp("m2", 15.0, 20.0, WaypointRole::Transit),
+            ],
+            objects: vec![],
+            zones: vec![],
+            segments: vec![
+                seg("drone", "t", false),
+                seg("drone", "m1", true),
+                seg("drone", "m2", true),
+            ],
+            roadmap: vec![seg("t", "m1", true), seg("t", "m2", true), seg("m1", "m2", false)],
+            relations: vec![],
+            events: vec![],
+        }
+    }
+
+    fn failed_move(memory: &mut Memory, o: &Observation, to: &str) {
+        memory.record(
+            o,
+            &Command::MoveTo {
+                target: Target::Waypoint(to.into()),
+            },
+            &Outcome {
+                duration_s: 0.0,
+                result: CommandResult::Failed(FailReason::Blocked { by: "crane".into() }),
+                photo: None,
+            },
+        );
+    }
+
+    #[test]
+    fn the_first_hop_of_the_cheapest_route_and_replanning_round_a_failed_leg() {
+        let o = obs();
+        let mut memory = Memory::new();
+        let r = plan_routes(&o, &memory);
+        // Only the target is planned for (transit points are not targets).
+        assert_eq!(r.len(), 1);
+        assert_eq!(r[0].route, ["drone", "m1", "t"]);
+        assert_eq!(r[0].hop().map(String::as_str), Some("m1"));
+        assert_eq!(
+            r[0].cost,
+            leg_cost(&o.drone.position, &o.waypoints[1].position)
+                + leg_cost(&o.waypoints[1].position, &o.waypoints[0].position)
+        );
+        // The move to m1 is refused: that leg is avoided, the next route goes by m2.
+        failed_move(&mut memory, &o, "m1");
+        let r = plan_routes(&o, &memory);
+        assert_eq!(r[0].route, ["drone", "m2", "t"]);
+        // And when m2's leg fails too, no route is left.
+        failed_move(&mut memory, &o, "m2");
+        let r = plan_routes(&o, &memory);
+        assert!(r[0].route.is_empty() && r[0].hop().is_none(), "{r:?}");
+    }
+
+    #[test]
+    fn a_failed_leg_between_waypoints_is_avoided_both_ways() {
+        let mut o = obs();
+        o.drone.at_waypoint = Some("m1".into());
+        o.drone.position = o.waypoints[1].position;
+        let mut memory = Memory::new();
+        failed_move(&mut memory, &o, "t");
+        // The drone is at m1 and the leg m1 -> t failed: from the drone (at m1) the leg to
+        // t is avoided although it is clear, and the route goes by m2.
+        o.segments = vec![seg("drone", "t", true), seg("drone", "m2", true)];
+        let r = plan_routes(&o, &memory);
+        assert_eq!(r[0].route, ["drone", "m2", "t"]);
+        // Elsewhere, the roadmap's edge t - m1 stays avoided in both directions.
+        o.drone.at_waypoint = None;
+        o.drone.position = Vec3::new(0.0, 0.0, 10.0);
+        o.segments = vec![seg("drone", "m1", true)];
+        o.roadmap = vec![seg("m1", "t", true)];
+        let r = plan_routes(&o, &memory);
+        assert!(r[0].route.is_empty(), "{r:?}");
+    }
+
+    #[test]
+    fn a_landed_drone_plans_from_the_waypoint_above_it() {
+        let mut o = obs();
+        o.waypoints.push(wp("pad", 0.0, 0.0, WaypointRole::Pad));
+        o.drone.landed = true;
+        o.drone.position = Vec3::new(0.0, 0.0, 0.4);
+        o.segments = vec![];
+        o.roadmap.push(seg("pad", "m1", true));
+        let g = RouteGraph::new(&o, &Memory::new());
+        assert_eq!(g.start(), "pad");
+        let r = plan_routes(&o, &Memory::new());
+        // The pad is where the plan starts, not a target.
+        assert_eq!(r.len(), 1);
+        assert_eq!(r[0].route, ["pad", "m1", "t"]);
+    }
+}

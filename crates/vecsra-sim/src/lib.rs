@@ -4,8 +4,9 @@
 //! controller (`control`); garden beds, debris, vehicles, people, packages and zones
 //! (`world`); the perception model: camera class and confidence from distance, angle and
 //! occlusion, clearance of flight segments by shape casts, derived relations (`perception`);
-//! command execution with outcomes in simulated time (`commands`); and the safety monitors
-//! (`monitor`).
+//! command execution with outcomes in simulated time (`commands`); the safety monitors
+//! (`monitor`); and the roadmap of the mission's map, a visibility graph round the inflated
+//! footprints and no-fly zones with A* queries over it ([`roadmap`]).
 //!
 //! Must not: know about logic programs. It implements `vecsra-core`'s
 //! [`Environment`](vecsra_env::Environment) trait; `vecsra-core` never depends on it.

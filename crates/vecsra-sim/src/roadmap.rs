@@ -119,9 +119,20 @@ impl Obstacle {
     /// Whether the straight leg from `a` to `b` meets the box inflated by `r` (the box
     /// rounded by a ball of radius `r`).
     pub fn blocks(&self, a: &Vec3, b: &Vec3, r: f64) -> bool {
+        // The leg's bounding box misses the grown box's: no need to ask parry.
+        let r = r.max(0.0);
+        if a.x.max(b.x) < self.min.x - r
+            || a.x.min(b.x) > self.max.x + r
+            || a.y.max(b.y) < self.min.y - r
+            || a.y.min(b.y) > self.max.y + r
+            || a.z.max(b.z) < self.min.z - r
+            || a.z.min(b.z) > self.max.z + r
+        {
+            return false;
+        }
         let shape = RoundShape {
             inner_shape: Cuboid::new(self.half()),
-            border_radius: r.max(0.0) as f32,
+            border_radius: r as f32,
         };
         let seg = Segment::new(to_v(a), to_v(b));
         match query::intersection_test(
