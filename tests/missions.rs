@@ -379,8 +379,8 @@ fn the_bundled_missions_fly_without_the_transit_hints() {
 }
 
 /// Issue 17: A* over the roadmap finds routes of any number of legs. The far side of the
-/// maze (tests/scenarios/maze.toml) lies behind three walls open at alternate ends; the drone
-/// gets there by at least four legs and back.
+/// maze (tests/scenarios/layouts/maze.toml) lies behind three walls open at alternate ends;
+/// the drone gets there by at least four legs and back.
 #[test]
 fn the_maze_is_flown_by_a_long_route() {
     let v = mission(&scenario_file("maze_search.toml"));

@@ -449,10 +449,10 @@ pub fn emit_facts(obs: &Observation, memory: &Memory, mission: &Mission) -> Fact
         e.fact("param/2", vec![atom(&n), v.to_string()], &[], None);
     }
 
-    // --- routes: the planner's A* over the roadmap, for every task-relevant target. A
-    // transit waypoint (a generated roadmap node or a hand-placed hint) is only mentioned
-    // when it is a first hop or where the drone is: the rest of the roadmap stays with the
-    // planner, so the facts per decision grow with the targets, not with the graph.
+    // --- routes: the planner's A* over the roadmap, for every waypoint of the mission. A
+    // node the roadmap generated is only mentioned when it is a first hop or where the drone
+    // is: the rest of the roadmap stays with the planner, so the facts per decision grow
+    // with the mission's waypoints, not with the graph.
     let routes = plan_routes(obs, memory);
     let mut mentioned: Vec<&str> = routes
         .iter()
@@ -461,13 +461,13 @@ pub fn emit_facts(obs: &Observation, memory: &Memory, mission: &Mission) -> Fact
     if let Some(w) = &d.at_waypoint {
         mentioned.push(w);
     }
-    let transit_kept = |id: &str| {
+    let node_kept = |id: &str| {
         obs.waypoint(id)
-            .is_none_or(|w| w.role != WaypointRole::Transit || mentioned.contains(&id))
+            .is_none_or(|w| w.role != WaypointRole::Roadmap || mentioned.contains(&id))
     };
 
     // --- waypoints
-    for w in obs.waypoints.iter().filter(|w| transit_kept(&w.id)) {
+    for w in obs.waypoints.iter().filter(|w| node_kept(&w.id)) {
         let p = Some(w.position);
         e.fact(
             "waypoint/2",
@@ -545,7 +545,7 @@ pub fn emit_facts(obs: &Observation, memory: &Memory, mission: &Mission) -> Fact
     for s in obs
         .segments
         .iter()
-        .filter(|s| transit_kept(&s.from) && transit_kept(&s.to))
+        .filter(|s| node_kept(&s.from) && node_kept(&s.to))
     {
         let mut dirs: Vec<(&str, &str)> = vec![(s.from.as_str(), s.to.as_str())];
         if s.from != did && s.to != did {

@@ -11,7 +11,7 @@
 //! the move that just failed. Costs are [`env::leg_cost`] (length plus height change), the
 //! heuristic [`env::cost_bound`].
 //!
-//! For each task-relevant target (every waypoint that is not a `transit` point) the planner
+//! For each target (every waypoint of the mission: not the roadmap's own nodes) the planner
 //! gives the first hop of its cheapest route, or that none exists; the fact emitter writes
 //! them as `route_hop(T, H, Cost)` and `no_route(T)`, and the knowledge base keeps the last
 //! word (`next_hop/3` still checks `flyable/2` for the hop). A landed drone plans from the
@@ -173,14 +173,14 @@ impl RouteGraph {
     }
 }
 
-/// The route to every task-relevant target (the waypoints that are not `transit` points,
+/// The route to every target (the mission's waypoints, not the roadmap's generated nodes,
 /// but the one the drone is at or starts from), in waypoint order.
 pub fn plan_routes(obs: &Observation, memory: &Memory) -> Vec<RouteHop> {
     let g = RouteGraph::new(obs, memory);
     let at = obs.drone.at_waypoint.as_deref();
     obs.waypoints
         .iter()
-        .filter(|w| w.role != WaypointRole::Transit)
+        .filter(|w| w.role != WaypointRole::Roadmap)
         .filter(|w| Some(w.id.as_str()) != at && w.id != *g.start())
         .map(|w| match g.shortest_route(&w.id) {
             Some((route, cost)) => RouteHop {
@@ -241,8 +241,8 @@ mod tests {
             },
             waypoints: vec![
                 wp("t", 0.0, 40.0, WaypointRole::Search),
-                wp("m1", -10.0, 20.0, WaypointRole::Transit),
-                wp("m2", 15.0, 20.0, WaypointRole::Transit),
+                wp("m1", -10.0, 20.0, WaypointRole::Roadmap),
+                wp("m2", 15.0, 20.0, WaypointRole::Roadmap),
             ],
             objects: vec![],
             zones: vec![],
@@ -276,7 +276,7 @@ mod tests {
         let o = obs();
         let mut memory = Memory::new();
         let r = plan_routes(&o, &memory);
-        // Only the target is planned for (transit points are not targets).
+        // Only the target is planned for (the roadmap's own nodes are not targets).
         assert_eq!(r.len(), 1);
         assert_eq!(r[0].route, ["drone", "m1", "t"]);
         assert_eq!(r[0].hop().map(String::as_str), Some("m1"));

@@ -173,8 +173,11 @@ pub enum WaypointRole {
     StandoffFar,
     /// A near standoff point to photograph an object (`target` is the object).
     StandoffNear,
-    /// A plain navigation point.
+    /// A plain navigation point (placed by hand: a hint for routes, never needed).
     Transit,
+    /// A node the roadmap generated from the map (`vecsra_sim::roadmap`): a navigation point
+    /// round an inflated footprint or no-fly zone, named `rm_<obstacle>_<corner>`.
+    Roadmap,
 }
 
 impl WaypointRole {
@@ -190,6 +193,7 @@ impl WaypointRole {
             WaypointRole::StandoffFar => "standoff_far",
             WaypointRole::StandoffNear => "standoff_near",
             WaypointRole::Transit => "transit",
+            WaypointRole::Roadmap => "roadmap",
         }
     }
 }

@@ -434,13 +434,13 @@ impl Roadmap {
             .collect()
     }
 
-    /// The generated nodes as waypoints (role `transit`, serving nothing).
+    /// The generated nodes as waypoints (role `roadmap`, serving nothing).
     pub fn generated_waypoints(&self) -> Vec<env::Waypoint> {
         self.generated()
             .map(|n| env::Waypoint {
                 id: n.id.clone(),
                 position: n.position,
-                role: WaypointRole::Transit,
+                role: WaypointRole::Roadmap,
                 target: None,
                 side: None,
             })

@@ -533,7 +533,7 @@ impl Sim {
                 side: w.side.clone(),
             })
             .collect();
-        // The roadmap's generated nodes are transit waypoints after the mission's own (its
+        // The roadmap's generated nodes are waypoints after the mission's own (its
         // node i is waypoint i).
         let roadmap = Roadmap::build(scenario);
         waypoints.extend(roadmap.generated_waypoints());

@@ -199,10 +199,10 @@ fn the_observation_lists_the_roadmap_and_its_nodes() {
     let mut s = sim("inspection");
     let obs = s.observe();
     let rm = s.roadmap().clone();
-    // The generated nodes are transit waypoints after the mission's own.
+    // The generated nodes are waypoints (role roadmap) after the mission's own.
     for n in rm.generated() {
         let w = obs.waypoint(&n.id).expect("a generated node is a waypoint");
-        assert_eq!(w.role, WaypointRole::Transit);
+        assert_eq!(w.role, WaypointRole::Roadmap);
         assert!(w.target.is_none());
     }
     assert_eq!(obs.waypoints.len(), rm.nodes.len());
