@@ -433,6 +433,10 @@ fn eval_puts_both_engines_side_by_side_with_their_ratio() {
     let Some(r) = reference("eval_puts_both_engines_side_by_side_with_their_ratio") else {
         return;
     };
+    // No simulated time passes while an engine thinks (`--reasoning-latency 0`): with the
+    // default, each engine's own wall time moves the world, and whether the trespasser is
+    // seen inside the zone from s3 or from s4 depends on how fast the engine is, not on
+    // what the rules say.
     let out = run_cli(
         &r,
         &[
@@ -441,6 +445,8 @@ fn eval_puts_both_engines_side_by_side_with_their_ratio() {
             "1",
             "--engines",
             "bundled,swipl",
+            "--reasoning-latency",
+            "0",
             "--json",
         ],
     );
