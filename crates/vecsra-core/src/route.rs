@@ -251,7 +251,11 @@ mod tests {
                 seg("drone", "m1", true),
                 seg("drone", "m2", true),
             ],
-            roadmap: vec![seg("t", "m1", true), seg("t", "m2", true), seg("m1", "m2", false)],
+            roadmap: vec![
+                seg("t", "m1", true),
+                seg("t", "m2", true),
+                seg("m1", "m2", false),
+            ],
             relations: vec![],
             events: vec![],
         }
