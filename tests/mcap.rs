@@ -26,7 +26,10 @@ fn read_all(bytes: &[u8]) -> Result<Vec<Msg>, String> {
             .with_validate_data_section_crc(true)
             .with_validate_summary_section_crc(true)
             .with_validate_chunk_crcs(true)
-            .with_check_finishes_after_end_magic(true),
+            .with_check_finishes_after_end_magic(true)
+            // Bounded, as the eval's own reader is: a corrupted chunk can decompress to a
+            // garbage record length, which must be an error, not an allocation that aborts.
+            .with_record_length_limit(1 << 26),
     );
     let mut pos = 0;
     while let Some(event) = reader.next_event() {

@@ -115,8 +115,11 @@ fn the_interlock_stops_the_spray_and_the_drone_comes_back_for_bed1() {
         1,
         "one spray stopped by the interlock: {trace:?}"
     );
+    // The spray begins before the passer-by is within the radius of bed1 (about 21.5 s),
+    // so it is the interlock that stops it (18.9 s since the roadmap's route to bed1_ap,
+    // one leg shorter than the old one by the w_n and w_garden hints).
     let t = stopped[0]["sim_time_s"].as_f64().unwrap();
-    assert!((19.0..22.0).contains(&t), "the spray began at {t} s");
+    assert!((16.0..21.5).contains(&t), "the spray began at {t} s");
 }
 
 #[test]
