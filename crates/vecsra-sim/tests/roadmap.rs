@@ -251,3 +251,33 @@ fn the_no_transit_missions_are_the_bundled_ones_without_the_hints() {
         assert_eq!(Roadmap::build(&a), Roadmap::build(&b), "{name}");
     }
 }
+
+/// More than one flight level: each level has its own corners (suffixed with the altitude),
+/// a building low enough to be flown over at a level gets none there, and routes may change
+/// level (each metre of height change costs as a metre flown, on top of the length).
+#[test]
+fn a_second_level_has_its_own_nodes() {
+    let s = load_scenario("delivery").unwrap();
+    let mut cfg = vecsra_sim::RoadmapConfig::from_params(&s.params);
+    cfg.levels_m = vec![10.0, 30.0];
+    let rm = Roadmap::build_with(&s, &cfg);
+    let ids: Vec<&str> = rm.generated().map(|n| n.id.as_str()).collect();
+    assert!(
+        ids.contains(&"rm_tower_ne") && ids.contains(&"rm_tower_ne_30m"),
+        "{ids:?}"
+    );
+    // The library (20 m) is below 30 m with its inflation: no corners up there.
+    assert!(ids.contains(&"rm_library_ne") && !ids.contains(&"rm_library_ne_30m"));
+    for n in rm.generated().filter(|n| n.id.ends_with("_30m")) {
+        assert_eq!(n.position.z, 30.0);
+    }
+    assert_eq!(rm.unreachable_from("pad"), Vec::<String>::new());
+    let r = rm.shortest_route("pad", "pickup").unwrap();
+    let mut cost = 0;
+    for w in r.nodes.windows(2) {
+        let a = &rm.nodes[rm.node(&w[0]).unwrap()].position;
+        let b = &rm.nodes[rm.node(&w[1]).unwrap()].position;
+        cost += vecsra_env::leg_cost(a, b);
+    }
+    assert_eq!(cost, r.cost);
+}
