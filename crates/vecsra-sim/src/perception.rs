@@ -194,23 +194,43 @@ impl Sim {
                     && !matches!(k, ObjectKind::Ground | ObjectKind::Road)
             })
         };
-        let any_seen = (0..self.entities.len()).any(|i| {
-            let k = self.entities[i].kind;
-            seen.get(i).copied().unwrap_or(false)
-                && !k.is_map()
-                && !matches!(k, ObjectKind::Ground | ObjectKind::Road)
-        });
+        // The boxes of what can block an edge now, grown by what the cast sweeps (the
+        // drone's ball and, when it carries one, its load's): an edge whose segment misses
+        // every box is clear without a cast.
+        let mut sweep = (self.params.drone_radius_m + self.params.segment_margin_m) as f32;
+        if let Some(h) = &self.held {
+            let (lo, hi) = self.aabb_of(h.entity);
+            let offset = (lo + hi) / 2.0 - self.drone_pos();
+            sweep += offset.length() + ((hi - lo) / 2.0).length();
+        }
+        let grow = Vector::splat(sweep + 0.1);
+        let boxes: Vec<(Vector, Vector)> = (0..self.entities.len())
+            .filter(|&i| {
+                let k = self.entities[i].kind;
+                seen.get(i).copied().unwrap_or(false)
+                    && !k.is_map()
+                    && !matches!(k, ObjectKind::Ground | ObjectKind::Road)
+                    && self.held.as_ref().is_none_or(|h| h.entity != i)
+            })
+            .map(|i| {
+                let (lo, hi) = self.aabb_of(i);
+                (lo - grow, hi + grow)
+            })
+            .collect();
         self.roadmap
             .edges
             .iter()
             .map(|e| {
                 let (wa, wb) = (&self.waypoints[e.a], &self.waypoints[e.b]);
-                let hit = if any_seen {
-                    self.cast_segment_with(
-                        crate::world::from_env(&wa.position),
-                        crate::world::from_env(&wb.position),
-                        &seen_off_map,
-                    )
+                let (a, b) = (
+                    crate::world::from_env(&wa.position),
+                    crate::world::from_env(&wb.position),
+                );
+                let hit = if boxes
+                    .iter()
+                    .any(|(lo, hi)| segment_hits_box(a, b, *lo, *hi))
+                {
+                    self.cast_segment_with(a, b, &seen_off_map)
                 } else {
                     None
                 };
