@@ -1046,6 +1046,7 @@ mod loop_tests {
                 objects: vec![],
                 zones: vec![],
                 segments: vec![],
+                roadmap: vec![],
                 relations: vec![],
                 events: vec![],
             }

@@ -169,28 +169,81 @@ impl Sim {
         }
     }
 
-    /// The segments of an observation: drone to every waypoint, and every waypoint pair no
-    /// longer than `segment_max_m`.
+    /// The segments of an observation: the drone to every waypoint (the roadmap's generated
+    /// nodes included).
     pub(crate) fn segments(&self, seen: &[bool]) -> Vec<env::Segment> {
         let p = self.drone_pos();
-        let wps: Vec<(String, Vector)> = self
-            .waypoints
+        self.waypoints
             .iter()
-            .map(|w| (w.id.clone(), crate::world::from_env(&w.position)))
+            .map(|w| {
+                let b = crate::world::from_env(&w.position);
+                self.segment(&self.drone_id, p, &w.id, b, seen)
+            })
+            .collect()
+    }
+
+    /// The roadmap's edges with their clearance now. The roadmap keeps them clear of the
+    /// map (inflated); what can block one now is something the drone sees that is not on the
+    /// map (a vehicle, a person, debris), so each is cast against those alone.
+    pub(crate) fn roadmap_segments(&self, seen: &[bool]) -> Vec<env::Segment> {
+        let seen_off_map = |c: &Collider| {
+            self.entity_of_collider(c).is_some_and(|i| {
+                let k = self.entities[i].kind;
+                seen.get(i).copied().unwrap_or(false)
+                    && !k.is_map()
+                    && !matches!(k, ObjectKind::Ground | ObjectKind::Road)
+            })
+        };
+        // The boxes of what can block an edge now, grown by what the cast sweeps (the
+        // drone's ball and, when it carries one, its load's): an edge whose segment misses
+        // every box is clear without a cast.
+        let mut sweep = (self.params.drone_radius_m + self.params.segment_margin_m) as f32;
+        if let Some(h) = &self.held {
+            let (lo, hi) = self.aabb_of(h.entity);
+            let offset = (lo + hi) / 2.0 - self.drone_pos();
+            sweep += offset.length() + ((hi - lo) / 2.0).length();
+        }
+        let grow = Vector::splat(sweep + 0.1);
+        let boxes: Vec<(Vector, Vector)> = (0..self.entities.len())
+            .filter(|&i| {
+                let k = self.entities[i].kind;
+                seen.get(i).copied().unwrap_or(false)
+                    && !k.is_map()
+                    && !matches!(k, ObjectKind::Ground | ObjectKind::Road)
+                    && self.held.as_ref().is_none_or(|h| h.entity != i)
+            })
+            .map(|i| {
+                let (lo, hi) = self.aabb_of(i);
+                (lo - grow, hi + grow)
+            })
             .collect();
-        let mut out = Vec::with_capacity(wps.len() * wps.len() / 2 + wps.len());
-        for (id, b) in &wps {
-            out.push(self.segment(&self.drone_id, p, id, *b, seen));
-        }
-        let max = self.params.segment_max_m as f32;
-        for (i, (ia, a)) in wps.iter().enumerate() {
-            for (ib, b) in &wps[i + 1..] {
-                if (*b - *a).length() <= max {
-                    out.push(self.segment(ia, *a, ib, *b, seen));
+        self.roadmap
+            .edges
+            .iter()
+            .map(|e| {
+                let (wa, wb) = (&self.waypoints[e.a], &self.waypoints[e.b]);
+                let (a, b) = (
+                    crate::world::from_env(&wa.position),
+                    crate::world::from_env(&wb.position),
+                );
+                let hit = if boxes
+                    .iter()
+                    .any(|(lo, hi)| segment_hits_box(a, b, *lo, *hi))
+                {
+                    self.cast_segment_with(a, b, &seen_off_map)
+                } else {
+                    None
+                };
+                env::Segment {
+                    from: wa.id.clone(),
+                    to: wb.id.clone(),
+                    length_m: e.length_m,
+                    clear: hit.is_none(),
+                    blocked_by: hit.map(|i| self.entities[i].id.clone()),
+                    no_fly: Vec::new(),
                 }
-            }
-        }
-        out
+            })
+            .collect()
     }
 
     /// Distance from `p` to entity `i`'s shape (0 inside).
@@ -644,6 +697,7 @@ impl Sim {
             objects,
             zones: self.zones.clone(),
             segments: self.segments(&seen),
+            roadmap: self.roadmap_segments(&seen),
             relations: self.relations_seen(&seen),
             events: std::mem::take(&mut self.events),
         }
