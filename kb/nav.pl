@@ -44,6 +44,12 @@ next_hop(S, T, H) :- drone(S), route_hop(T, H, _), flyable(S, H).
 route_known(W) :- at_waypoint(W).
 route_known(W) :- route_hop(W, _, _).
 
+% all_no_route(Ws): no route leads from the drone to any waypoint of the list (each task
+% uses it for the points it cannot do without: when a no-fly zone or the map closes them all,
+% the task is infeasible, an answer instead of a search that cannot end).
+all_no_route([]).
+all_no_route([W | Ws]) :- no_route(W), all_no_route(Ws).
+
 % go_to(S, T, A): the action that brings the drone from S closer to waypoint T
 % (T itself must not be the waypoint the drone is at).
 go_to(S, T, move_to(H)) :- not at_waypoint(T), next_hop(S, T, H).
@@ -61,6 +67,7 @@ go_to(S, T, move_to(H)) :- not at_waypoint(T), next_hop(S, T, H).
 #pred route_hop(T, H, C) :: 'the shortest route to @(T) goes first to @(H) (cost @(C) dm)'.
 #pred no_route(T) :: 'no route leads from the drone to @(T)'.
 #pred route_known(W) :: 'a route leads to @(W)'.
+#pred all_no_route(Ws) :: 'no route leads from the drone to any of @(Ws)'.
 #pred go_to(S, T, A) :: '@(A) brings the drone from @(S) toward @(T)'.
 #pred segment(A, B, L) :: 'the segment from @(A) to @(B) is @(L) dm long'.
 #pred last_action(A) :: 'the last action was @(A)'.

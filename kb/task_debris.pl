@@ -43,6 +43,14 @@ all_reported([B | Bs]) :- building_reported(B), all_reported(Bs).
 #pred first_unreported(Bs, B) :: '@(B) is the first building of @(Bs) not yet reported'.
 #pred building_reported(B) :: 'the state of @(B) has been reported'.
 #pred building_step(A, S, B) :: '@(A) is the next step to check @(B)'.
+% A building none of whose viewpoints can be reached (a no-fly zone covers them all) cannot
+% be checked: the goal is infeasible, and the answer names the building.
+infeasible(check_debris(Bs), unreachable(B)) :- unreachable_building(Bs, B).
+unreachable_building([B | _], B) :-
+    not building_checked(B), sides_of(B, [W | Ws]), all_no_route([W | Ws]).
+unreachable_building([_ | Bs], B) :- unreachable_building(Bs, B).
+
+#pred unreachable_building(Bs, B) :: 'no viewpoint of @(B), one of @(Bs), can be reached'.
 #pred sides_of(B, Ws) :: 'the viewpoints around @(B) are @(Ws)'.
 #pred next_side(B, W) :: '@(B) is still to be photographed from @(W)'.
 #pred first_pending_side(Ws, B, W) :: '@(W) is the first of @(Ws) from which @(B) is not photographed'.

@@ -102,6 +102,10 @@ out_of_views(O) :- photo_count(O, N), photo_budget(B), N >= B.
 out_of_views(O) :- standoffs_used(O), findall(P, open_view(O, _, P), []).
 
 infeasible(inspect(O), unidentified(O, B)) :- reported(unidentified(O, B)).
+% No standoff of the object can be reached (a no-fly zone covers them all): no photo can be
+% taken.
+infeasible(inspect(O), unreachable(O)) :-
+    no_confident_photo(O), findall(W, standoff_of(O, _, W), [W1 | Ws]), all_no_route([W1 | Ws]).
 infeasible(inspect(O), target_moving(O)) :- no_confident_photo(O), moving(O), hold_time(T), wait_budget(B), budget_spent(hover(T), B).
 
 mission_complete(inspect(O)) :- confident_class(O, C), reported(class(O, C)).

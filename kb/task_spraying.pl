@@ -149,3 +149,12 @@ all_settled([B | Bs]) :- bed_settled(B), all_settled(Bs).
 #pred look_budget_s(T) :: 'the drone hovers at most @(T) s to look at a bed'.
 #pred look_left(W) :: 'the drone may hover longer at @(W) to look'.
 #pred look_spent(W) :: 'the drone has hovered its looking budget at @(W)'.
+
+% No targeted bed's approach point can be reached (a no-fly zone covers the garden): nothing
+% can be sprayed.
+infeasible(spray_beds([B | Bs]), unreachable([B | Bs])) :- no_bed_reachable([B | Bs]).
+no_bed_reachable([]).
+no_bed_reachable([B | Bs]) :-
+    not sprayed(B), findall(W, approach_of(B, W), [W1 | Ws]), all_no_route([W1 | Ws]),
+    no_bed_reachable(Bs).
+#pred no_bed_reachable(Bs) :: 'no approach point of the beds @(Bs) can be reached'.

@@ -36,3 +36,11 @@ all_trespassers_reported([V | Vs], Z) :- reported(trespasser(V, Z)), all_trespas
 #pred search_found_none(Z) :: 'every search point of @(Z) was visited and no vehicle was seen inside it'.
 #pred search_concluded(Z, Vs) :: 'the search of @(Z) has concluded, with the vehicles @(Vs) seen inside'.
 #pred all_trespassers_reported(Vs, Z) :: 'every vehicle of @(Vs) inside @(Z) has been reported'.
+
+% No search point of the zone can be reached (a no-fly zone covers them all): the zone
+% cannot be searched.
+infeasible(find_trespassers(Z), unreachable(Z)) :-
+    findall(W, search_point_of(Z, W), [W1 | Ws]), all_no_been_at([W1 | Ws]), all_no_route([W1 | Ws]).
+all_no_been_at([]).
+all_no_been_at([W | Ws]) :- not been_at(W), all_no_been_at(Ws).
+#pred all_no_been_at(Ws) :: 'the drone has been at none of @(Ws)'.

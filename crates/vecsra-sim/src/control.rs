@@ -32,38 +32,47 @@ const KV: f32 = 3.0;
 /// Position-loop gain near the target, 1/s.
 const KP: f32 = 1.2;
 
-/// The desired velocity towards `target` from `p`.
+/// The desired velocity towards `target` from `p`: along the straight line to it (so the
+/// drone flies the segment whose clearance was checked, not a climb or descent ahead of its
+/// horizontal travel), at the highest speed whose horizontal and vertical parts keep within
+/// `max_speed_h` and `max_speed_v` and from which it can brake in time.
 pub fn desired_velocity(p: Vector, target: Vector, params: &Params) -> Vector {
     let e = target - p;
-    let eh = Vector::new(e.x, e.y, 0.0);
-    let dh = eh.length();
-    let vh_max = params.max_speed_h as f32;
-    let ah = params.max_accel_h as f32;
-    let vh = if dh > 1e-6 {
-        let s = vh_max.min((2.0 * ah * 0.7 * dh).sqrt()).min(KP * dh);
-        eh * (s / dh)
-    } else {
-        Vector::ZERO
+    let d = e.length();
+    if d <= 1e-6 {
+        return Vector::ZERO;
+    }
+    let dir = e / d;
+    let h = (dir.x * dir.x + dir.y * dir.y).sqrt();
+    let z = dir.z.abs();
+    // The limits along the line: each axis's limit over that axis's share of the direction.
+    let along = |limit_h: f32, limit_v: f32| {
+        let a = if h > 1e-6 { limit_h / h } else { f32::INFINITY };
+        let b = if z > 1e-6 { limit_v / z } else { f32::INFINITY };
+        a.min(b)
     };
-    let dz = e.z.abs();
-    let vz_max = params.max_speed_v as f32;
-    let av = params.max_accel_v as f32;
-    let vz = vz_max.min((2.0 * av * 0.7 * dz).sqrt()).min(KP * dz) * e.z.signum();
-    Vector::new(vh.x, vh.y, vz)
+    let v_max = along(params.max_speed_h as f32, params.max_speed_v as f32);
+    let a_max = along(params.max_accel_h as f32, params.max_accel_v as f32);
+    let s = v_max.min((2.0 * a_max * 0.7 * d).sqrt()).min(KP * d);
+    dir * s
 }
 
 /// The force that tracks `v_des` from velocity `v`, for a total mass `mass` and a thrust cap.
+/// The acceleration is scaled as a whole to its horizontal and vertical limits, so it keeps
+/// its direction (and a flight along a line stays on it).
 pub fn tracking_force(v: Vector, v_des: Vector, mass: f32, params: &Params) -> Vector {
     let mut a = (v_des - v) * KV;
-    let ah = Vector::new(a.x, a.y, 0.0);
+    let ah = (a.x * a.x + a.y * a.y).sqrt();
     let ah_max = params.max_accel_h as f32;
-    let len = ah.length();
-    if len > ah_max {
-        a.x *= ah_max / len;
-        a.y *= ah_max / len;
-    }
     let av = params.max_accel_v as f32;
-    a.z = a.z.clamp(-av, av);
+    let mut k = 1.0f32;
+    if ah > ah_max {
+        k = k.min(ah_max / ah);
+    }
+    if a.z.abs() > av {
+        k = k.min(av / a.z.abs());
+    }
+    a *= k;
     let mut f = (a + Vector::new(0.0, 0.0, G)) * mass;
     let cap = params.max_thrust_ratio as f32 * params.drone_mass_kg as f32 * G;
     let n = f.length();
@@ -114,9 +123,17 @@ mod tests {
     #[test]
     fn desired_velocity_respects_limits() {
         let p = Params::default();
+        // Along the line to the target: the vertical part meets its limit first.
         let v = desired_velocity(Vector::ZERO, Vector::new(100.0, 0.0, 50.0), &p);
-        assert!((v.x - 8.0).abs() < 1e-4, "{v:?}");
         assert!((v.z - 3.0).abs() < 1e-4, "{v:?}");
+        assert!(
+            (v.x - 6.0).abs() < 1e-4 && v.y == 0.0,
+            "parallel to the line: {v:?}"
+        );
+        // A shallow line: the horizontal part meets its limit.
+        let v = desired_velocity(Vector::ZERO, Vector::new(100.0, 0.0, 5.0), &p);
+        assert!((v.x - 8.0).abs() < 1e-4, "{v:?}");
+        assert!((v.z - 0.4).abs() < 1e-4, "{v:?}");
         let near = desired_velocity(Vector::ZERO, Vector::new(0.1, 0.0, 0.0), &p);
         assert!(near.x < 0.2 && near.x > 0.0);
     }
