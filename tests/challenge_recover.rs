@@ -149,10 +149,18 @@ fn offset_package_is_found_and_delivered() {
     assert_eq!(v["end"], "complete");
     no_violations("offset_package", v);
     let acts = actions(v);
-    // Seen 3 m east of its pickup point: one hop above it, then a single pickup.
+    // Seen 3 m east of its pickup point: one hop above it (at the perceived package's
+    // height plus the pickup clearance: 3 m, give or take the sensor's noise), then a single
+    // pickup.
     let hop = acts
         .iter()
-        .position(|a| a.replace(' ', "") == "move_to(point(-670,0,30))")
+        .position(|a| {
+            a.replace(' ', "")
+                .strip_prefix("move_to(point(-670,0,")
+                .and_then(|z| z.strip_suffix("))"))
+                .and_then(|z| z.parse::<i64>().ok())
+                .is_some_and(|z| (25..=35).contains(&z))
+        })
         .unwrap_or_else(|| panic!("no hop above the package: {acts:?}"));
     let pick: Vec<usize> = (0..acts.len())
         .filter(|&i| acts[i] == "pickup(package1)")
