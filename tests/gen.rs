@@ -88,3 +88,45 @@ fn gen_refuses_bad_flags_with_exit_2() {
     }
     assert!(!d.exists(), "nothing is written on bad input");
 }
+
+/// A small procedural sweep per task: every world flown correctly (the feasible ones
+/// succeed, the infeasible ones end `infeasible`), and the infeasible kind occurs.
+#[test]
+fn procedural_worlds_are_flown_correctly() {
+    // Seed ranges that hold an infeasible world where the generator draws one early.
+    for (task, seeds, infeasible_at_least) in [
+        ("delivery", "1..4", 1),
+        ("inspection", "5..8", 2),
+        ("spraying", "11..13", 1),
+        ("trespassers", "13..15", 1),
+        ("debris", "1..3", 0),
+    ] {
+        let out = cli(&[
+            "sweep",
+            "--procedural",
+            task,
+            "--seeds",
+            seeds,
+            "--jobs",
+            "2",
+            "--json",
+        ]);
+        let s: serde_json::Value = serde_json::from_slice(&out.stdout)
+            .unwrap_or_else(|e| panic!("{task}: {e}: {}", String::from_utf8_lossy(&out.stderr)));
+        assert_eq!(out.status.code(), Some(0), "{task}: {s}");
+        assert_eq!(
+            s["failing_seeds"].as_array().unwrap().len(),
+            0,
+            "{task}: {s}"
+        );
+        assert_eq!(s["violations"], 0, "{task}: {s}");
+        assert_eq!(s["scenario"], format!("procedural:{task}"));
+        let inf = s["infeasible_worlds"].as_u64().unwrap();
+        assert!(inf >= infeasible_at_least, "{task}: {s}");
+        assert_eq!(s["infeasible_correct"].as_u64(), Some(inf), "{task}: {s}");
+        assert_eq!(
+            s["feasible_successes"], s["feasible_runs"],
+            "{task}: every feasible world succeeds: {s}"
+        );
+    }
+}
