@@ -368,7 +368,7 @@ mod tests {
     use vecsra_env::{CommandResult, Environment, SprayHazard, Target};
 
     use super::*;
-    use crate::scenario::{MoverSpec, PathMode};
+    use crate::scenario::{MoverSpec, PathMode, Ranged};
 
     /// The spraying world with a walker along y = 73 (1.5 m north of bed1's footprint)
     /// who starts east at t = 40 s and comes within 5 m of bed1 at about t = 50.2 s; the
@@ -377,13 +377,14 @@ mod tests {
         let mut sc = crate::load_scenario("spraying").unwrap();
         sc.entities.people.push(MoverSpec {
             id: "passerby".into(),
+            count: None,
             kind: None,
-            pos: [-55.0, 73.0],
+            pos: Ranged::plain([-55.0, 73.0]),
             yaw_deg: 0.0,
             size: None,
-            path: vec![[0.0, 73.0]],
-            speed_mps: 1.2,
-            start_s: 40.0,
+            path: vec![Ranged::plain([0.0, 73.0])],
+            speed_mps: Ranged::plain(1.2),
+            start_s: Ranged::plain(40.0),
             mode: PathMode::Once,
         });
         let mut s = Sim::new(&sc, sc.seed).unwrap();

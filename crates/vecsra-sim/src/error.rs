@@ -38,6 +38,16 @@ pub enum SimError {
         /// What is wrong and what to do.
         message: String,
     },
+    /// No valid world could be drawn from a seed (`Scenario::draw`).
+    #[error("scenario `{scenario}`, seed {seed}: cannot draw the world: {message}")]
+    Draw {
+        /// The scenario.
+        scenario: String,
+        /// The seed.
+        seed: u64,
+        /// Why.
+        message: String,
+    },
     /// No bundled scenario has this name and no file has this path.
     #[error(
         "unknown scenario `{name}`: not a file and not one of the bundled scenarios ({available})"

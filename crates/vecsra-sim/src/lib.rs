@@ -27,6 +27,7 @@ mod control;
 mod error;
 mod monitor;
 mod perception;
+mod ranged;
 mod rng;
 pub mod scenario;
 mod validate;
@@ -34,7 +35,7 @@ mod world;
 
 pub use bundle::read_source;
 pub use error::SimError;
-pub use scenario::{Scenario, bundled_scenarios, load_scenario, load_scenario_file};
+pub use scenario::{Scenario, World, bundled_scenarios, load_scenario, load_scenario_file};
 pub use world::Sim;
 
 use vecsra_env::{self as env, Environment};

@@ -5,22 +5,27 @@
 //! the column and the field. After parsing, the mission's overrides are applied to the layout,
 //! every cross reference is checked (`on = "b1"`, waypoint targets, deliveries) and every
 //! object id the goal term mentions must exist, all before a world is built.
+//!
+//! Fields may be ranged ([`Ranged`], issue 17): a loaded [`Scenario`] is the world the files
+//! state; [`Scenario::draw`] gives the stated world or one drawn from a seed.
 
-use std::collections::{BTreeMap, HashSet};
+use std::collections::{BTreeMap, HashMap, HashSet};
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use toml::Spanned;
 use vecsra_env::{WaypointRole, ZoneKind};
 
 use crate::error::SimError;
+pub use crate::ranged::{Choice, Ranged};
+use crate::rng::Rng;
 
 macro_rules! params {
     ($($(#[$doc:meta])* $name:ident = $default:expr;)*) => {
         /// Numeric parameters of the world and its perception, with defaults; a layout and a
         /// mission may each override any of them in a `[params]` table.
-        #[derive(Clone, Debug, PartialEq)]
+        #[derive(Clone, Debug, PartialEq, Serialize)]
         pub struct Params {
             $($(#[$doc])* pub $name: f64,)*
         }
@@ -31,17 +36,35 @@ macro_rules! params {
             }
         }
 
-        /// A `[params]` table: any subset of [`Params`].
+        /// A `[params]` table: any subset of [`Params`], each value plain or ranged.
         #[derive(Clone, Debug, Default, Deserialize)]
         #[serde(deny_unknown_fields)]
         pub struct ParamsPatch {
-            $($(#[$doc])* pub $name: Option<f64>,)*
+            $($(#[$doc])* pub $name: Option<Ranged<f64>>,)*
+        }
+
+        impl ParamsPatch {
+            /// The parameters this patch sets, by name.
+            pub fn entries(&self) -> Vec<(&'static str, &Ranged<f64>)> {
+                let mut out = Vec::new();
+                $(if let Some(v) = &self.$name { out.push((stringify!($name), v)); })*
+                out
+            }
         }
 
         impl Params {
-            /// Applies the values a patch sets.
+            /// Applies the values a patch sets (the stated ones).
             pub fn apply(&mut self, patch: &ParamsPatch) {
-                $(if let Some(v) = patch.$name { self.$name = v; })*
+                $(if let Some(v) = &patch.$name { self.$name = v.stated; })*
+            }
+
+            /// Sets a parameter by name; false for an unknown name.
+            pub fn set(&mut self, name: &str, value: f64) -> bool {
+                match name {
+                    $(stringify!($name) => self.$name = value,)*
+                    _ => return false,
+                }
+                true
             }
 
             /// All parameters by name, sorted.
@@ -116,10 +139,13 @@ params! {
 }
 
 /// A position: `[x, y]` (resting on the ground, or on `on`) or `[x, y, z]` (the centre).
-type PosSpec = Spanned<Vec<f64>>;
+type PosSpec = Ranged<Vec<f64>>;
+
+/// How many copies of an entity (see `scenarios/README.md`): absent means one.
+type CountSpec = Option<Ranged<u32>>;
 
 /// A ground rectangle or a road.
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct GroundSpec {
     /// Size of the ground plane (x, y), m.
@@ -127,7 +153,7 @@ pub struct GroundSpec {
 }
 
 /// The drone's identity and start.
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct DroneSpec {
     /// Its id (default `drone`).
@@ -142,7 +168,7 @@ fn default_drone_id() -> String {
 }
 
 /// The landing pad.
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct PadSpec {
     /// Its id.
@@ -159,7 +185,7 @@ fn default_pad_size() -> f64 {
 }
 
 /// A road (drawn only; no collider).
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct RoadSpec {
     /// Its id.
@@ -178,7 +204,7 @@ fn default_road_width() -> f64 {
 }
 
 /// A static building: a box on the ground.
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct BuildingSpec {
     /// Its id.
@@ -190,17 +216,18 @@ pub struct BuildingSpec {
     /// Height, m.
     pub height: f64,
     /// Colour `#rrggbb`.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub colour: Option<String>,
 }
 
 /// A garden bed: a low static box.
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct BedSpec {
     /// Its id.
     pub id: String,
-    /// Footprint centre (x, y).
-    pub center: [f64; 2],
+    /// Footprint centre (x, y); may be ranged.
+    pub center: Ranged<[f64; 2]>,
     /// Footprint size (x, y), m.
     pub size: [f64; 2],
     /// Height, m.
@@ -213,29 +240,36 @@ fn default_bed_height() -> f64 {
 }
 
 /// A dynamic object: debris, a package or an unknown object.
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct ThingSpec {
-    /// Its id.
+    /// Its id (copies 2.. of a counted entity get `_2`, `_3`, ...).
     pub id: String,
-    /// Position (see [`PosSpec`]).
+    /// How many copies (may be ranged; default one).
+    #[serde(default, skip_serializing)]
+    pub count: CountSpec,
+    /// Position (see [`PosSpec`]); may be ranged.
     pub pos: PosSpec,
     /// Rest on top of this building, bed, vehicle or truck (then `pos` is `[x, y]`).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub on: Option<Spanned<String>>,
     /// Box size (x, y, z), m; ignored when `radius` is set.
     #[serde(default = "default_thing_size")]
     pub size: [f64; 3],
     /// Make it a sphere of this radius instead of a box (rocks).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub radius: Option<f64>,
     /// Mass, kg.
     #[serde(default = "default_thing_mass")]
     pub mass_kg: f64,
     /// True class (unknown objects; default: the kind).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub class: Option<String>,
     /// Classes a low-confidence photo may report instead.
     #[serde(default)]
     pub confusers: Vec<String>,
     /// The direction (degrees from east) the object is best seen from.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub facing_deg: Option<f64>,
 }
 
@@ -248,7 +282,7 @@ fn default_thing_mass() -> f64 {
 }
 
 /// How a mover follows its path.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum PathMode {
     /// Drive to the end and stop.
@@ -261,37 +295,45 @@ pub enum PathMode {
 }
 
 /// A kinematic mover: a vehicle, truck or person.
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct MoverSpec {
-    /// Its id.
+    /// Its id (copies 2.. of a counted entity get `_2`, `_3`, ...).
     pub id: String,
+    /// How many copies (may be ranged; default one).
+    #[serde(default, skip_serializing)]
+    pub count: CountSpec,
     /// `car` or `truck` for vehicles; ignored for people.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub kind: Option<String>,
-    /// Start position on the ground (x, y).
-    pub pos: [f64; 2],
+    /// Start position on the ground (x, y); may be ranged.
+    pub pos: Ranged<[f64; 2]>,
     /// Heading when parked, degrees from east.
     #[serde(default)]
     pub yaw_deg: f64,
     /// Size (length, width, height), m; people use (diameter, diameter, height).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub size: Option<[f64; 3]>,
-    /// Further path points after `pos` (x, y).
+    /// Further path points after `pos` (x, y); each may be ranged.
     #[serde(default)]
-    pub path: Vec<[f64; 2]>,
-    /// Speed along the path, m/s.
-    #[serde(default)]
-    pub speed_mps: f64,
-    /// When it starts moving, simulated s.
-    #[serde(default)]
-    pub start_s: f64,
+    pub path: Vec<Ranged<[f64; 2]>>,
+    /// Speed along the path, m/s; may be ranged.
+    #[serde(default = "zero")]
+    pub speed_mps: Ranged<f64>,
+    /// When it starts moving, simulated s; may be ranged.
+    #[serde(default = "zero")]
+    pub start_s: Ranged<f64>,
     /// How it follows the path.
     #[serde(default)]
     pub mode: PathMode,
 }
 
+fn zero() -> Ranged<f64> {
+    Ranged::plain(0.0)
+}
+
 /// A zone.
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct ZoneSpec {
     /// Its id.
@@ -312,19 +354,22 @@ fn default_ceiling() -> f64 {
 }
 
 /// A named point in the air.
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct WaypointSpec {
     /// Its id.
     pub id: String,
-    /// Position (x, y, z).
+    /// Position (x, y, z). A waypoint with a `target` moves with it: when the target is
+    /// drawn elsewhere, the waypoint is shifted by the same horizontal displacement.
     pub pos: [f64; 3],
     /// What it is for.
     #[serde(default = "default_role")]
     pub role: WaypointRole,
     /// The object or zone it serves.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub target: Option<Spanned<String>>,
     /// Building side for viewpoints.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub side: Option<String>,
 }
 
@@ -332,91 +377,255 @@ fn default_role() -> WaypointRole {
     WaypointRole::Transit
 }
 
-/// The entity lists a layout holds and a mission may add to.
-#[derive(Clone, Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Entities {
-    /// Roads.
-    #[serde(default)]
-    pub roads: Vec<RoadSpec>,
-    /// Buildings.
-    #[serde(default)]
-    pub buildings: Vec<BuildingSpec>,
-    /// Garden beds.
-    #[serde(default)]
-    pub beds: Vec<BedSpec>,
-    /// Rocks and rubble.
-    #[serde(default)]
-    pub debris: Vec<ThingSpec>,
-    /// Cars and trucks.
-    #[serde(default)]
-    pub vehicles: Vec<MoverSpec>,
-    /// People.
-    #[serde(default)]
-    pub people: Vec<MoverSpec>,
-    /// Packages.
-    #[serde(default)]
-    pub packages: Vec<ThingSpec>,
-    /// Unknown objects to inspect.
-    #[serde(default)]
-    pub objects: Vec<ThingSpec>,
-    /// Zones.
-    #[serde(default)]
-    pub zones: Vec<ZoneSpec>,
-    /// Waypoints.
-    #[serde(default)]
-    pub waypoints: Vec<WaypointSpec>,
+/// One entity of a list: what drawing needs to know of it.
+pub trait Spec: Clone {
+    /// Its id.
+    fn id(&self) -> &str;
+    /// Renames it (a counted copy).
+    fn rename(&mut self, id: String);
+    /// How many copies it stands for.
+    fn count(&self) -> Option<&Ranged<u32>> {
+        None
+    }
+    /// Draws its ranged fields (`None`: the stated values).
+    fn draw(&mut self, _rng: Option<&mut Rng>) {}
+    /// Whether it has a ranged field (other than `count`).
+    fn is_ranged(&self) -> bool {
+        false
+    }
+    /// Its horizontal displacement from the stated position.
+    fn displacement(&self) -> [f64; 2] {
+        [0.0, 0.0]
+    }
 }
 
-/// A city layout file.
-#[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct LayoutFile {
-    /// Layout name.
-    pub name: String,
-    /// Ground plane.
-    pub ground: Option<GroundSpec>,
-    /// Parameter overrides.
-    #[serde(default)]
-    pub params: ParamsPatch,
-    /// The drone.
-    pub drone: DroneSpec,
-    /// The landing pad.
-    pub pad: PadSpec,
+fn offset(now: &[f64], stated: &[f64]) -> [f64; 2] {
+    [now[0] - stated[0], now[1] - stated[1]]
+}
+
+macro_rules! fixed_spec {
+    ($($t:ty),*) => {$(
+        impl Spec for $t {
+            fn id(&self) -> &str {
+                &self.id
+            }
+            fn rename(&mut self, id: String) {
+                self.id = id;
+            }
+        }
+    )*};
+}
+fixed_spec!(RoadSpec, BuildingSpec, ZoneSpec, WaypointSpec);
+
+impl Spec for BedSpec {
+    fn id(&self) -> &str {
+        &self.id
+    }
+    fn rename(&mut self, id: String) {
+        self.id = id;
+    }
+    fn draw(&mut self, rng: Option<&mut Rng>) {
+        self.center.draw(rng);
+    }
+    fn is_ranged(&self) -> bool {
+        self.center.is_ranged()
+    }
+    fn displacement(&self) -> [f64; 2] {
+        offset(&self.center.value, &self.center.stated)
+    }
+}
+
+impl Spec for ThingSpec {
+    fn id(&self) -> &str {
+        &self.id
+    }
+    fn rename(&mut self, id: String) {
+        self.id = id;
+    }
+    fn count(&self) -> Option<&Ranged<u32>> {
+        self.count.as_ref()
+    }
+    fn draw(&mut self, rng: Option<&mut Rng>) {
+        self.pos.draw(rng);
+    }
+    fn is_ranged(&self) -> bool {
+        self.pos.is_ranged()
+    }
+    fn displacement(&self) -> [f64; 2] {
+        offset(&self.pos.value, &self.pos.stated)
+    }
+}
+
+impl Spec for MoverSpec {
+    fn id(&self) -> &str {
+        &self.id
+    }
+    fn rename(&mut self, id: String) {
+        self.id = id;
+    }
+    fn count(&self) -> Option<&Ranged<u32>> {
+        self.count.as_ref()
+    }
+    fn draw(&mut self, mut rng: Option<&mut Rng>) {
+        self.pos.draw(rng.as_deref_mut());
+        for p in &mut self.path {
+            p.draw(rng.as_deref_mut());
+        }
+        self.speed_mps.draw(rng.as_deref_mut());
+        self.start_s.draw(rng);
+    }
+    fn is_ranged(&self) -> bool {
+        self.pos.is_ranged()
+            || self.path.iter().any(Ranged::is_ranged)
+            || self.speed_mps.is_ranged()
+            || self.start_s.is_ranged()
+    }
+    fn displacement(&self) -> [f64; 2] {
+        offset(&self.pos.value, &self.pos.stated)
+    }
+}
+
+/// The copies a list of entities stands for: each entity `count` times (drawn, or stated
+/// when `rng` is `None`), copy k >= 2 named `{id}_{k}`, each copy's fields drawn on its own.
+fn expand<T: Spec>(list: &[T], mut rng: Option<&mut Rng>, drawn: &mut HashSet<String>) -> Vec<T> {
+    let mut out = Vec::new();
+    for e in list {
+        let n = match e.count() {
+            Some(c) => {
+                let mut c = c.clone();
+                c.draw(rng.as_deref_mut());
+                c.value
+            }
+            None => 1,
+        };
+        for k in 1..=n {
+            let mut copy = e.clone();
+            if k > 1 {
+                copy.rename(format!("{}_{k}", e.id()));
+            }
+            copy.draw(rng.as_deref_mut());
+            if k > 1 || (rng.is_some() && copy.is_ranged()) {
+                drawn.insert(copy.id().to_string());
+            }
+            out.push(copy);
+        }
+    }
+    out
+}
+
+macro_rules! entity_lists {
+    ($($(#[$doc:meta])* $list:ident: $ty:ty,)*) => {
+        /// The entity lists a layout holds and a mission may add to.
+        #[derive(Clone, Debug, Default, Deserialize, Serialize)]
+        #[serde(deny_unknown_fields)]
+        pub struct Entities {
+            $($(#[$doc])* #[serde(default)] pub $list: Vec<$ty>,)*
+        }
+
+        /// A city layout file: a name, the ground, `[params]`, the drone and its pad, and the
+        /// entity lists of [`Entities`].
+        #[derive(Clone, Debug, Deserialize)]
+        #[serde(deny_unknown_fields)]
+        pub struct LayoutFile {
+            /// Layout name.
+            pub name: String,
+            /// Ground plane.
+            pub ground: Option<GroundSpec>,
+            /// Parameter overrides.
+            #[serde(default)]
+            pub params: ParamsPatch,
+            /// The drone.
+            pub drone: DroneSpec,
+            /// The landing pad.
+            pub pad: PadSpec,
+            $($(#[$doc])* #[serde(default)] pub $list: Vec<$ty>,)*
+        }
+
+        impl LayoutFile {
+            /// Takes the entity lists out of the layout.
+            pub fn take_entities(&mut self) -> Entities {
+                Entities { $($list: std::mem::take(&mut self.$list),)* }
+            }
+        }
+
+        impl Entities {
+            /// Every entity's id with the field it is given in (`buildings.id`), list by list.
+            pub fn ids(&self) -> Vec<(&str, &'static str)> {
+                let mut out = Vec::new();
+                $(out.extend(self.$list.iter().map(|e| (e.id(), concat!(stringify!($list), ".id"))));)*
+                out
+            }
+
+            /// Appends the entities of `other`, list by list.
+            pub fn extend(&mut self, other: Entities) {
+                $(self.$list.extend(other.$list);)*
+            }
+
+            /// Removes the entity `id`; false when there is none.
+            pub fn remove(&mut self, id: &str) -> bool {
+                let mut found = false;
+                $(
+                    let before = self.$list.len();
+                    self.$list.retain(|x| x.id() != id);
+                    found |= self.$list.len() != before;
+                )*
+                found
+            }
+
+            /// The copies these entities stand for (see [`expand`]), and the ids of those drawn.
+            fn expand(&self, mut rng: Option<&mut Rng>) -> (Entities, HashSet<String>) {
+                let mut drawn = HashSet::new();
+                let out = Entities {
+                    $($list: expand(&self.$list, rng.as_deref_mut(), &mut drawn),)*
+                };
+                (out, drawn)
+            }
+
+            /// The horizontal displacement of every entity from its stated position.
+            fn displacements(&self) -> HashMap<String, [f64; 2]> {
+                let mut out = HashMap::new();
+                $(for e in &self.$list {
+                    let d = e.displacement();
+                    if d != [0.0, 0.0] {
+                        out.insert(e.id().to_string(), d);
+                    }
+                })*
+                out
+            }
+
+            /// Whether any field of any entity is ranged.
+            pub fn is_ranged(&self) -> bool {
+                false $(|| self.$list.iter().any(|e| e.is_ranged() || e.count().is_some_and(Ranged::is_ranged)))*
+            }
+        }
+    };
+}
+
+entity_lists! {
     /// Roads.
-    #[serde(default)]
-    pub roads: Vec<RoadSpec>,
+    roads: RoadSpec,
     /// Buildings.
-    #[serde(default)]
-    pub buildings: Vec<BuildingSpec>,
+    buildings: BuildingSpec,
     /// Garden beds.
-    #[serde(default)]
-    pub beds: Vec<BedSpec>,
+    beds: BedSpec,
     /// Rocks and rubble.
-    #[serde(default)]
-    pub debris: Vec<ThingSpec>,
+    debris: ThingSpec,
     /// Cars and trucks.
-    #[serde(default)]
-    pub vehicles: Vec<MoverSpec>,
+    vehicles: MoverSpec,
     /// People.
-    #[serde(default)]
-    pub people: Vec<MoverSpec>,
+    people: MoverSpec,
     /// Packages.
-    #[serde(default)]
-    pub packages: Vec<ThingSpec>,
+    packages: ThingSpec,
     /// Unknown objects to inspect.
-    #[serde(default)]
-    pub objects: Vec<ThingSpec>,
+    objects: ThingSpec,
     /// Zones.
-    #[serde(default)]
-    pub zones: Vec<ZoneSpec>,
+    zones: ZoneSpec,
     /// Waypoints.
-    #[serde(default)]
-    pub waypoints: Vec<WaypointSpec>,
+    waypoints: WaypointSpec,
 }
 
 /// Mission limits.
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct Limits {
     /// At most this many decisions.
@@ -431,16 +640,17 @@ pub struct Limits {
 pub struct SetSpec {
     /// The entity changed.
     pub id: Spanned<String>,
-    /// New position (same form as the entity's own `pos`/`center`).
-    pub pos: Option<Vec<f64>>,
-    /// New start time (movers).
-    pub start_s: Option<f64>,
-    /// New speed (movers).
-    pub speed_mps: Option<f64>,
+    /// New position (same form as the entity's own `pos`/`center`); may be ranged.
+    pub pos: Option<Ranged<Vec<f64>>>,
+    /// New start time (movers); may be ranged.
+    pub start_s: Option<Ranged<f64>>,
+    /// New speed (movers); may be ranged.
+    pub speed_mps: Option<Ranged<f64>>,
     /// New path (movers).
-    pub path: Option<Vec<[f64; 2]>>,
+    pub path: Option<Vec<Ranged<[f64; 2]>>>,
+    /// New count (debris, packages, objects, vehicles, people); may be ranged.
+    pub count: Option<Ranged<u32>>,
 }
-
 /// Where a package must end up.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -486,7 +696,7 @@ pub struct MissionFile {
 }
 
 /// A resolved delivery requirement.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Delivery {
     /// The package.
     pub package: String,
@@ -521,6 +731,12 @@ pub struct Scenario {
     pub entities: Entities,
     /// Delivery requirements.
     pub deliveries: Vec<Delivery>,
+    /// The entities as the files give them, before counts are expanded and ranges drawn.
+    pub template: Entities,
+    /// The ranged parameters (the layout's, then the mission's), by name.
+    pub ranged_params: BTreeMap<String, Ranged<f64>>,
+    /// The seed the world was drawn from (`None`: the stated world).
+    pub drawn_from: Option<u64>,
 }
 
 /// The names of the bundled missions (not layouts), sorted; their files are embedded
@@ -583,6 +799,7 @@ pub fn load_scenario_file(path: &Path) -> Result<Scenario, SimError> {
             .join(format!("{}.toml", mission.layout)),
     );
     let (layout, lsrc): (LayoutFile, String) = parse_file(&layout_path)?;
+    // Ranged fields are checked as they are parsed; their bounds are checked here as numbers.
     crate::validate::numbers(&path, &msrc)?;
     crate::validate::numbers(&layout_path, &lsrc)?;
     resolve(&path, &msrc, mission, &layout_path, &lsrc, layout)
@@ -704,50 +921,65 @@ impl<'a> Files<'a> {
     }
 }
 
+/// Ids must be non-empty, not `ground`, and unique across all kinds: the first failure as
+/// `(id, field, message)`.
+fn check_ids<'e>(
+    all: &[(&'e str, &'static str)],
+) -> Result<HashSet<&'e str>, (String, &'static str, String)> {
+    let mut ids = HashSet::new();
+    for &(id, field) in all {
+        let fail = |m: String| Err((id.to_string(), field, m));
+        if id.is_empty() {
+            return fail("ids must not be empty".into());
+        }
+        if id == "ground" {
+            return fail("`ground` is reserved for the ground plane".into());
+        }
+        if !ids.insert(id) {
+            return fail(format!(
+                "the id `{id}` is used twice; ids must be unique across all kinds"
+            ));
+        }
+    }
+    Ok(ids)
+}
+
 fn resolve(
     mpath: &Path,
     msrc: &str,
     mission: MissionFile,
     lpath: &Path,
     lsrc: &str,
-    layout: LayoutFile,
+    mut layout: LayoutFile,
 ) -> Result<Scenario, SimError> {
     let add = mission.add;
-    let mut added = HashSet::new();
-    added.extend(add.roads.iter().map(|e| e.id.clone()));
-    added.extend(add.buildings.iter().map(|e| e.id.clone()));
-    added.extend(add.beds.iter().map(|e| e.id.clone()));
-    added.extend(add.debris.iter().map(|e| e.id.clone()));
-    added.extend(add.vehicles.iter().map(|e| e.id.clone()));
-    added.extend(add.people.iter().map(|e| e.id.clone()));
-    added.extend(add.packages.iter().map(|e| e.id.clone()));
-    added.extend(add.objects.iter().map(|e| e.id.clone()));
-    added.extend(add.zones.iter().map(|e| e.id.clone()));
-    added.extend(add.waypoints.iter().map(|e| e.id.clone()));
     let files = Files {
         mission: (mpath, msrc),
         layout: (lpath, lsrc),
-        added,
+        added: add
+            .ids()
+            .into_iter()
+            .map(|(id, _)| id.to_string())
+            .collect(),
     };
     let mut params = Params::default();
     params.apply(&layout.params);
     params.apply(&mission.params);
-    let mut ents = Entities {
-        roads: layout.roads,
-        buildings: layout.buildings,
-        beds: layout.beds,
-        debris: layout.debris,
-        vehicles: layout.vehicles,
-        people: layout.people,
-        packages: layout.packages,
-        objects: layout.objects,
-        zones: layout.zones,
-        waypoints: layout.waypoints,
-    };
+    let mut ranged_params = BTreeMap::new();
+    for patch in [&layout.params, &mission.params] {
+        for (name, v) in patch.entries() {
+            if v.is_ranged() {
+                ranged_params.insert(name.to_string(), v.clone());
+            } else {
+                ranged_params.remove(name);
+            }
+        }
+    }
+    let mut ents = layout.take_entities();
     // Removals.
     for r in &mission.remove {
         let id = r.get_ref();
-        if !remove_entity(&mut ents, id) {
+        if !ents.remove(id) {
             return Err(input_error(
                 mpath,
                 msrc,
@@ -757,18 +989,8 @@ fn resolve(
             ));
         }
     }
-    // Additions.
-    ents.roads.extend(add.roads);
-    ents.buildings.extend(add.buildings);
-    ents.beds.extend(add.beds);
-    ents.debris.extend(add.debris);
-    ents.vehicles.extend(add.vehicles);
-    ents.people.extend(add.people);
-    ents.packages.extend(add.packages);
-    ents.objects.extend(add.objects);
-    ents.zones.extend(add.zones);
-    ents.waypoints.extend(add.waypoints);
-    // Changes.
+    // Additions, then changes.
+    ents.extend(add);
     for s in &mission.set {
         apply_set(&mut ents, s)
             .map_err(|m| input_error(mpath, msrc, s.id.span(), "set".into(), m))?;
@@ -776,48 +998,16 @@ fn resolve(
 
     // Unique ids.
     let drone_id = layout.drone.id.clone();
-    let mut ids: HashSet<String> = HashSet::new();
     let mut all = vec![
-        (drone_id.clone(), "drone.id"),
-        (layout.pad.id.clone(), "pad.id"),
+        (drone_id.as_str(), "drone.id"),
+        (layout.pad.id.as_str(), "pad.id"),
     ];
-    all.extend(ents.roads.iter().map(|e| (e.id.clone(), "roads.id")));
-    all.extend(
-        ents.buildings
-            .iter()
-            .map(|e| (e.id.clone(), "buildings.id")),
-    );
-    all.extend(ents.beds.iter().map(|e| (e.id.clone(), "beds.id")));
-    all.extend(ents.debris.iter().map(|e| (e.id.clone(), "debris.id")));
-    all.extend(ents.vehicles.iter().map(|e| (e.id.clone(), "vehicles.id")));
-    all.extend(ents.people.iter().map(|e| (e.id.clone(), "people.id")));
-    all.extend(ents.packages.iter().map(|e| (e.id.clone(), "packages.id")));
-    all.extend(ents.objects.iter().map(|e| (e.id.clone(), "objects.id")));
-    all.extend(ents.zones.iter().map(|e| (e.id.clone(), "zones.id")));
-    all.extend(
-        ents.waypoints
-            .iter()
-            .map(|e| (e.id.clone(), "waypoints.id")),
-    );
-    for (id, field) in &all {
-        if id.is_empty() {
-            return Err(files.locate_id(id, field, "ids must not be empty".into()));
-        }
-        if id == "ground" {
-            return Err(files.locate_id(
-                id,
-                field,
-                "`ground` is reserved for the ground plane".into(),
-            ));
-        }
-        if !ids.insert(id.clone()) {
-            return Err(files.locate_id(
-                id,
-                field,
-                format!("the id `{id}` is used twice; ids must be unique across all kinds"),
-            ));
-        }
-    }
+    all.extend(ents.ids());
+    let ids: HashSet<String> = check_ids(&all)
+        .map_err(|(id, field, m)| files.locate_id(&id, field, m))?
+        .into_iter()
+        .map(str::to_string)
+        .collect();
 
     // References.
     let supports: HashSet<&str> = ents
@@ -840,13 +1030,14 @@ fn resolve(
             ),
         ));
     }
+    let mut referenced: HashSet<String> = HashSet::new();
     for (list, name) in [
         (&ents.debris, "debris"),
         (&ents.packages, "packages"),
         (&ents.objects, "objects"),
     ] {
         for t in list {
-            let n = t.pos.get_ref().len();
+            let n = t.pos.stated.len();
             let (path, src) = files.of(&t.id);
             if n != 2 && n != 3 {
                 return Err(input_error(
@@ -858,7 +1049,7 @@ fn resolve(
                 ));
             }
             if let Some(on) = &t.on {
-                let (path, src) = files.of(&t.id);
+                referenced.insert(on.get_ref().clone());
                 if !supports.contains(on.get_ref().as_str()) {
                     return Err(input_error(
                         path,
@@ -881,17 +1072,18 @@ fn resolve(
         }
     }
     for w in &ents.waypoints {
-        if let Some(t) = &w.target
-            && !ids.contains(t.get_ref())
-        {
-            let (path, src) = files.of(&w.id);
-            return Err(input_error(
-                path,
-                src,
-                t.span(),
-                "waypoints.target".into(),
-                format!("unknown target id `{}`", t.get_ref()),
-            ));
+        if let Some(t) = &w.target {
+            referenced.insert(t.get_ref().clone());
+            if !ids.contains(t.get_ref()) {
+                let (path, src) = files.of(&w.id);
+                return Err(input_error(
+                    path,
+                    src,
+                    t.span(),
+                    "waypoints.target".into(),
+                    format!("unknown target id `{}`", t.get_ref()),
+                ));
+            }
         }
     }
     for z in &ents.zones {
@@ -926,6 +1118,8 @@ fn resolve(
                 format!("unknown drop-off id `{}`", d.to.get_ref()),
             ));
         }
+        referenced.insert(d.package.get_ref().clone());
+        referenced.insert(d.to.get_ref().clone());
         deliveries.push(Delivery {
             package: d.package.get_ref().clone(),
             to: d.to.get_ref().clone(),
@@ -946,9 +1140,26 @@ fn resolve(
                 format!("the goal mentions `{a}`, which is not an id of this scenario's world"),
             ));
         }
+        referenced.insert(a);
     }
 
-    Ok(Scenario {
+    // A counted entity that something refers to must always be there.
+    for (list, name) in [
+        (&ents.debris, "debris"),
+        (&ents.packages, "packages"),
+        (&ents.objects, "objects"),
+    ] {
+        for t in list {
+            check_count(&files, &t.id, t.count.as_ref(), &referenced, name)?;
+        }
+    }
+    for (list, name) in [(&ents.vehicles, "vehicles"), (&ents.people, "people")] {
+        for m in list {
+            check_count(&files, &m.id, m.count.as_ref(), &referenced, name)?;
+        }
+    }
+
+    let mut sc = Scenario {
         name: mission.name,
         description: mission.description,
         path: mpath.to_path_buf(),
@@ -959,35 +1170,67 @@ fn resolve(
         ground_size: layout.ground.map_or([400.0, 400.0], |g| g.size),
         drone_id,
         pad: layout.pad,
-        entities: ents,
+        entities: Entities::default(),
         deliveries,
-    })
+        template: ents,
+        ranged_params,
+        drawn_from: None,
+    };
+    sc.entities = sc
+        .realize(None)
+        .map_err(|m| files.locate_id(&m.0, m.1, m.2))?;
+    Ok(sc)
 }
 
-fn remove_entity(e: &mut Entities, id: &str) -> bool {
-    macro_rules! rm {
-        ($($list:ident),*) => {{
-            let mut found = false;
-            $(
-                let before = e.$list.len();
-                e.$list.retain(|x| x.id != id);
-                found |= e.$list.len() != before;
-            )*
-            found
-        }};
+fn check_count(
+    files: &Files<'_>,
+    id: &str,
+    count: Option<&Ranged<u32>>,
+    referenced: &HashSet<String>,
+    list: &str,
+) -> Result<(), SimError> {
+    let Some(c) = count else { return Ok(()) };
+    let (path, src) = files.of(id);
+    let lowest = match &c.choice {
+        Some(Choice::Between(lo, _)) => *lo,
+        Some(Choice::OneOf(l)) => l.iter().copied().min().unwrap_or(0),
+        None => c.stated,
+    };
+    if lowest == 0 && referenced.contains(id) {
+        return Err(input_error(
+            path,
+            src,
+            c.span(),
+            format!("{list}.count"),
+            format!(
+                "`{id}` is referred to (by the goal, a waypoint, a delivery or `on`), so its count must be at least 1"
+            ),
+        ));
     }
-    rm!(
-        roads, buildings, beds, debris, vehicles, people, packages, objects, zones, waypoints
-    )
+    Ok(())
 }
 
 fn apply_set(e: &mut Entities, s: &SetSpec) -> Result<(), String> {
     let id = s.id.get_ref();
-    let xy = |p: &Vec<f64>| -> Result<[f64; 2], String> {
-        match p.as_slice() {
-            [x, y] => Ok([*x, *y]),
-            _ => Err(format!("`pos` for `{id}` must be [x, y]")),
-        }
+    let xy = |p: &Ranged<Vec<f64>>| -> Result<Ranged<[f64; 2]>, String> {
+        let arr = |v: &[f64]| -> Result<[f64; 2], String> {
+            match v {
+                [x, y] => Ok([*x, *y]),
+                _ => Err(format!("`pos` for `{id}` must be [x, y]")),
+            }
+        };
+        Ok(Ranged {
+            value: arr(&p.value)?,
+            stated: arr(&p.stated)?,
+            choice: match &p.choice {
+                None => None,
+                Some(Choice::Between(lo, hi)) => Some(Choice::Between(arr(lo)?, arr(hi)?)),
+                Some(Choice::OneOf(l)) => Some(Choice::OneOf(
+                    l.iter().map(|v| arr(v)).collect::<Result<_, _>>()?,
+                )),
+            },
+            span: p.span(),
+        })
     };
     if let Some(m) = e
         .vehicles
@@ -998,14 +1241,17 @@ fn apply_set(e: &mut Entities, s: &SetSpec) -> Result<(), String> {
         if let Some(p) = &s.pos {
             m.pos = xy(p)?;
         }
-        if let Some(v) = s.start_s {
-            m.start_s = v;
+        if let Some(v) = &s.start_s {
+            m.start_s = v.clone();
         }
-        if let Some(v) = s.speed_mps {
-            m.speed_mps = v;
+        if let Some(v) = &s.speed_mps {
+            m.speed_mps = v.clone();
         }
         if let Some(v) = &s.path {
             m.path = v.clone();
+        }
+        if let Some(v) = &s.count {
+            m.count = Some(v.clone());
         }
         return Ok(());
     }
@@ -1018,13 +1264,32 @@ fn apply_set(e: &mut Entities, s: &SetSpec) -> Result<(), String> {
         .find(|t| &t.id == id)
     {
         if movers_only {
-            return Err(format!("`{id}` does not move: only `pos` can be set"));
+            return Err(format!(
+                "`{id}` does not move: only `pos` and `count` can be set"
+            ));
         }
         if let Some(p) = &s.pos {
-            if p.len() != 2 && p.len() != 3 {
+            if p.stated.len() != 2 && p.stated.len() != 3 {
                 return Err(format!("`pos` for `{id}` must be [x, y] or [x, y, z]"));
             }
-            t.pos = Spanned::new(0..0, p.clone());
+            t.pos = p.clone();
+        }
+        if let Some(v) = &s.count {
+            t.count = Some(v.clone());
+        }
+        return Ok(());
+    }
+    if s.count.is_some() {
+        return Err(format!(
+            "`{id}`: only debris, packages, objects, vehicles and people have a `count`"
+        ));
+    }
+    if let Some(b) = e.beds.iter_mut().find(|b| &b.id == id) {
+        if movers_only {
+            return Err(format!("`{id}` is a bed: only `pos` can be set"));
+        }
+        if let Some(p) = &s.pos {
+            b.center = xy(p).map_err(|_| format!("`pos` for bed `{id}` must be [x, y]"))?;
         }
         return Ok(());
     }
@@ -1033,7 +1298,12 @@ fn apply_set(e: &mut Entities, s: &SetSpec) -> Result<(), String> {
             return Err(format!("`{id}` is a waypoint: only `pos` can be set"));
         }
         if let Some(p) = &s.pos {
-            w.pos = match p.as_slice() {
+            if p.is_ranged() {
+                return Err(format!(
+                    "`{id}` is a waypoint: its position is not ranged (it follows its target)"
+                ));
+            }
+            w.pos = match p.stated.as_slice() {
                 [x, y, z] => [*x, *y, *z],
                 _ => return Err(format!("`pos` for waypoint `{id}` must be [x, y, z]")),
             };
@@ -1041,6 +1311,222 @@ fn apply_set(e: &mut Entities, s: &SetSpec) -> Result<(), String> {
         return Ok(());
     }
     Err(format!("no movable entity or waypoint has the id `{id}`"))
+}
+
+/// Attempts at drawing a valid world before [`Scenario::draw`] gives up.
+pub const DRAW_ATTEMPTS: u32 = 200;
+
+/// The drawn world as printed by `vecsra-cli run --print-world` and stored in a run's
+/// summary: every value concrete, counts expanded.
+#[derive(Clone, Debug, Serialize)]
+pub struct World<'a> {
+    /// The scenario's name.
+    pub name: &'a str,
+    /// The world seed (photo noise; and the draw, when `drawn_from` is set).
+    pub seed: u64,
+    /// The seed the world was drawn from (`None`: the stated world).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub drawn_from: Option<u64>,
+    /// [`Scenario::world_digest`] as 16 hex digits.
+    pub digest: String,
+    /// The ground size, m.
+    pub ground_size: [f64; 2],
+    /// The drone's id.
+    pub drone: &'a str,
+    /// The pad.
+    pub pad: &'a PadSpec,
+    /// Every parameter.
+    pub params: &'a Params,
+    /// The entities.
+    pub entities: &'a Entities,
+}
+
+/// What the digest covers: the world without its name and seeds.
+#[derive(Serialize)]
+struct DigestBody<'a> {
+    ground_size: [f64; 2],
+    drone: &'a str,
+    pad: &'a PadSpec,
+    params: &'a Params,
+    entities: &'a Entities,
+}
+
+impl Scenario {
+    /// The world to fly: `None` gives the stated values (the loaded scenario as it is);
+    /// `Some(n)` draws every ranged field (counts, positions, timings, speeds, parameters)
+    /// deterministically from `n` and sets the world seed to `n`. Waypoints with a target
+    /// follow it and things resting `on` a drawn support move with it. A drawn world must be
+    /// valid (`validate::drawn_world`: nothing drawn inside a building, a no-fly zone or
+    /// another entity, things on a support inside its top); an invalid draw is drawn again
+    /// from the same generator, at most [`DRAW_ATTEMPTS`] times.
+    ///
+    /// # Errors
+    /// [`SimError::Draw`] when no valid world was drawn, or a counted copy's id clashes.
+    pub fn draw(&self, seed: Option<u64>) -> Result<Scenario, SimError> {
+        let Some(n) = seed else {
+            return Ok(self.clone());
+        };
+        let mut rng = Rng::new(vecsra_env::Fnv1a::new().bytes(b"vecsra world").u64(n).0);
+        let mut last = String::new();
+        for _ in 0..DRAW_ATTEMPTS {
+            let mut params = self.params.clone();
+            for (name, r) in &self.ranged_params {
+                let mut r = r.clone();
+                r.draw(Some(&mut rng));
+                params.set(name, r.value);
+            }
+            let entities = match self.realize(Some(&mut rng)) {
+                Ok(e) => e,
+                Err((id, _, m)) => {
+                    return Err(SimError::Draw {
+                        scenario: self.name.clone(),
+                        seed: n,
+                        message: format!("`{id}`: {m}"),
+                    });
+                }
+            };
+            let drawn = self.drawn_ids(&entities);
+            match crate::validate::drawn_world(self, &entities, &drawn) {
+                Ok(()) => {
+                    let mut out = self.clone();
+                    out.entities = entities;
+                    out.params = params;
+                    out.seed = n;
+                    out.drawn_from = Some(n);
+                    return Ok(out);
+                }
+                Err(m) => last = m,
+            }
+        }
+        Err(SimError::Draw {
+            scenario: self.name.clone(),
+            seed: n,
+            message: format!(
+                "no valid world in {DRAW_ATTEMPTS} draws; the last one failed: {last}"
+            ),
+        })
+    }
+
+    /// Ids of the entities whose place differs from the stated world's, or that are extra
+    /// copies: what [`validate::drawn_world`](crate::validate) checks.
+    fn drawn_ids(&self, entities: &Entities) -> HashSet<String> {
+        let stated: HashMap<&str, Option<Vec<f64>>> = self
+            .entities
+            .ids()
+            .into_iter()
+            .map(|(id, _)| (id, None))
+            .collect();
+        let mut out = HashSet::new();
+        for (id, _) in entities.ids() {
+            if !stated.contains_key(id) {
+                out.insert(id.to_string());
+            }
+        }
+        let place = |e: &Entities| -> HashMap<String, Vec<f64>> {
+            let mut m = HashMap::new();
+            for b in &e.beds {
+                m.insert(b.id.clone(), b.center.value.to_vec());
+            }
+            for t in e.debris.iter().chain(&e.packages).chain(&e.objects) {
+                m.insert(t.id.clone(), t.pos.value.clone());
+            }
+            for v in e.vehicles.iter().chain(&e.people) {
+                let mut p = v.pos.value.to_vec();
+                p.extend(v.path.iter().flat_map(|q| q.value));
+                m.insert(v.id.clone(), p);
+            }
+            for w in &e.waypoints {
+                m.insert(w.id.clone(), w.pos.to_vec());
+            }
+            m
+        };
+        let before = place(&self.entities);
+        for (id, p) in place(entities) {
+            if before.get(&id) != Some(&p) {
+                out.insert(id);
+            }
+        }
+        out
+    }
+
+    /// The concrete entities of the template: counts expanded, ranged fields stated or drawn,
+    /// things on a drawn support and waypoints with a drawn target moved with it. Ids are
+    /// checked again (a copy `rock_2` may clash with another id) as `(id, field, message)`.
+    fn realize(&self, rng: Option<&mut Rng>) -> Result<Entities, (String, &'static str, String)> {
+        let (mut ents, _) = self.template.expand(rng);
+        let moved = ents.displacements();
+        for t in ents
+            .debris
+            .iter_mut()
+            .chain(ents.packages.iter_mut())
+            .chain(ents.objects.iter_mut())
+        {
+            if let Some(d) = t.on.as_ref().and_then(|on| moved.get(on.get_ref())) {
+                t.pos.value[0] += d[0];
+                t.pos.value[1] += d[1];
+            }
+        }
+        let moved = ents.displacements();
+        for w in &mut ents.waypoints {
+            if let Some(d) = w.target.as_ref().and_then(|t| moved.get(t.get_ref())) {
+                w.pos[0] += d[0];
+                w.pos[1] += d[1];
+            }
+        }
+        let mut all = vec![
+            (self.drone_id.as_str(), "drone.id"),
+            (self.pad.id.as_str(), "pad.id"),
+        ];
+        all.extend(ents.ids());
+        check_ids(&all)?;
+        Ok(ents)
+    }
+
+    /// Whether any field of the files is ranged (a parameter, or an entity's field or count).
+    pub fn is_ranged(&self) -> bool {
+        !self.ranged_params.is_empty() || self.template.is_ranged()
+    }
+
+    /// The world as it will be flown (see [`World`]).
+    pub fn world(&self) -> World<'_> {
+        World {
+            name: &self.name,
+            seed: self.seed,
+            drawn_from: self.drawn_from,
+            digest: format!("{:016x}", self.world_digest()),
+            ground_size: self.ground_size,
+            drone: &self.drone_id,
+            pad: &self.pad,
+            params: &self.params,
+            entities: &self.entities,
+        }
+    }
+
+    /// A stable digest of the world (FNV-1a over its TOML form: ground, pad, parameters and
+    /// every entity with its concrete values; not the name or the seeds).
+    pub fn world_digest(&self) -> u64 {
+        let body = DigestBody {
+            ground_size: self.ground_size,
+            drone: &self.drone_id,
+            pad: &self.pad,
+            params: &self.params,
+            entities: &self.entities,
+        };
+        let text = toml::to_string(&body).unwrap_or_else(|e| format!("{e}"));
+        vecsra_env::Fnv1a::of(text.as_bytes())
+    }
+
+    /// The world as TOML (see [`World`]).
+    ///
+    /// # Errors
+    /// [`SimError::Draw`] if the world cannot be written as TOML (not expected).
+    pub fn world_toml(&self) -> Result<String, SimError> {
+        toml::to_string(&self.world()).map_err(|e| SimError::Draw {
+            scenario: self.name.clone(),
+            seed: self.seed,
+            message: format!("cannot write the world as TOML: {e}"),
+        })
+    }
 }
 
 /// The atoms a goal term uses as arguments (not functor names), by a simple scan of the

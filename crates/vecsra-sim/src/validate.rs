@@ -15,7 +15,11 @@ use std::path::Path;
 use toml::de::{DeTable, DeValue};
 
 use crate::error::SimError;
-use crate::scenario::input_error;
+use std::collections::HashSet;
+
+use vecsra_env::ZoneKind;
+
+use crate::scenario::{Entities, Scenario, ThingSpec, ZoneSpec, input_error};
 
 /// The largest coordinate, in metres from the origin (the bundled city is 400 m across).
 pub const MAX_COORD_M: f64 = 10_000.0;
@@ -115,6 +119,7 @@ fn field_range(key: &str) -> Option<Range> {
         "yaw_deg" | "facing_deg" => closed(-360.0, 360.0, "degrees"),
         "max_sim_s" => positive(86_400.0, "s"),
         "max_decisions" => closed(1.0, 100_000.0, ""),
+        "count" => closed(0.0, 1_000.0, ""),
         _ => return None,
     })
 }
@@ -146,6 +151,21 @@ pub fn numbers(path: &Path, src: &str) -> Result<(), SimError> {
                 format!("must be a finite number, found {text}"),
             ));
         }
+        // A ranged field `{ value = ..., range = [..], x = [..], one_of = [..] }`: its
+        // numbers have the range of the field itself.
+        let keys: Vec<String> = match keys.split_last() {
+            Some((last, rest))
+                if !rest.is_empty()
+                    && matches!(
+                        last.as_str(),
+                        "value" | "range" | "x" | "y" | "z" | "one_of"
+                    ) =>
+            {
+                rest.to_vec()
+            }
+            _ => keys.to_vec(),
+        };
+        let keys = keys.as_slice();
         let last = keys.last().map_or("", String::as_str);
         let range = if keys.len() == 2 && keys[0] == "params" {
             param_range(last)
@@ -210,6 +230,245 @@ fn walk_value(
         DeValue::Table(t) => walk_table(t, keys, check),
         _ => Ok(()),
     }
+}
+
+/// A footprint on the ground: centre, half size, and the height range it occupies.
+#[derive(Clone, Copy, Debug)]
+struct Block {
+    c: [f64; 2],
+    half: [f64; 2],
+    top: f64,
+}
+
+impl Block {
+    /// Whether a disc of radius `r` at `p` overlaps it (horizontally).
+    fn overlaps(&self, p: [f64; 2], r: f64) -> bool {
+        (p[0] - self.c[0]).abs() < self.half[0] + r && (p[1] - self.c[1]).abs() < self.half[1] + r
+    }
+
+    /// Whether a disc of radius `r` at `p` lies within it.
+    fn holds(&self, p: [f64; 2], r: f64) -> bool {
+        (p[0] - self.c[0]).abs() <= self.half[0] - r && (p[1] - self.c[1]).abs() <= self.half[1] - r
+    }
+}
+
+/// Checks a drawn world (`Scenario::draw`) in the places the draw changed (`drawn`: ids of
+/// entities drawn elsewhere than stated, extra copies, waypoints that followed a target):
+/// nothing on the ground inside a building, a bed or a no-fly zone, or overlapping another
+/// entity on the ground (people, vehicles, loose things and beds keep 0.5 m apart); a thing
+/// `on` a support within the support's top; a mover's path points off buildings; a waypoint
+/// outside every building (with the drone's radius and segment margin) and every no-fly zone,
+/// and within the ground.
+///
+/// # Errors
+/// What is wrong, naming the entity.
+pub(crate) fn drawn_world(
+    sc: &Scenario,
+    e: &Entities,
+    drawn: &HashSet<String>,
+) -> Result<(), String> {
+    const GAP: f64 = 0.5;
+    let half_ground = [sc.ground_size[0] / 2.0, sc.ground_size[1] / 2.0];
+    let buildings: Vec<(&str, Block)> = e
+        .buildings
+        .iter()
+        .map(|b| {
+            (
+                b.id.as_str(),
+                Block {
+                    c: b.center,
+                    half: [b.size[0] / 2.0, b.size[1] / 2.0],
+                    top: b.height,
+                },
+            )
+        })
+        .collect();
+    let beds: Vec<(&str, Block)> = e
+        .beds
+        .iter()
+        .map(|b| {
+            (
+                b.id.as_str(),
+                Block {
+                    c: b.center.value,
+                    half: [b.size[0] / 2.0, b.size[1] / 2.0],
+                    top: b.height,
+                },
+            )
+        })
+        .collect();
+    let no_fly: Vec<&ZoneSpec> = e
+        .zones
+        .iter()
+        .filter(|z| z.kind == ZoneKind::NoFly)
+        .collect();
+    let in_no_fly = |p: [f64; 2], z: f64| {
+        no_fly.iter().find(|n| {
+            p[0] >= n.min[0]
+                && p[0] <= n.max[0]
+                && p[1] >= n.min[1]
+                && p[1] <= n.max[1]
+                && z <= n.ceiling_m
+        })
+    };
+    let in_ground =
+        |p: [f64; 2], r: f64| p[0].abs() + r <= half_ground[0] && p[1].abs() + r <= half_ground[1];
+    // Discs on the ground: (id, centre, radius).
+    let mut discs: Vec<(&str, [f64; 2], f64)> = Vec::new();
+    let mut supports: Vec<(&str, Block)> = buildings.clone();
+    supports.extend(beds.iter().copied());
+    for v in &e.vehicles {
+        let size = v.size.unwrap_or(if v.kind.as_deref() == Some("truck") {
+            [6.0, 2.4, 2.6]
+        } else {
+            [4.2, 1.8, 1.5]
+        });
+        let r = 0.5 * (size[0] * size[0] + size[1] * size[1]).sqrt();
+        discs.push((&v.id, v.pos.value, r));
+        supports.push((
+            &v.id,
+            Block {
+                c: v.pos.value,
+                half: [size[0] / 2.0, size[1] / 2.0],
+                top: size[2],
+            },
+        ));
+    }
+    for p in &e.people {
+        let r = p.size.map_or(0.3, |s| s[0] / 2.0);
+        discs.push((&p.id, p.pos.value, r));
+    }
+    let thing_r = |t: &ThingSpec| t.radius.unwrap_or(0.5 * (t.size[0].hypot(t.size[1])));
+    for t in e.debris.iter().chain(&e.packages).chain(&e.objects) {
+        if t.on.is_none() && t.pos.value.len() == 2 {
+            discs.push((&t.id, [t.pos.value[0], t.pos.value[1]], thing_r(t)));
+        }
+    }
+    for (id, c, r) in &discs {
+        if !drawn.contains(*id) {
+            continue;
+        }
+        if !in_ground(*c, *r) {
+            return Err(format!("`{id}` at {c:?} is off the ground"));
+        }
+        for (b, blk) in buildings.iter().chain(&beds) {
+            if blk.overlaps(*c, r + GAP) {
+                return Err(format!("`{id}` at {c:?} overlaps `{b}`"));
+            }
+        }
+        if let Some(z) = in_no_fly(*c, 0.0) {
+            return Err(format!(
+                "`{id}` at {c:?} is inside the no-fly zone `{}`",
+                z.id
+            ));
+        }
+        for (o, oc, or) in &discs {
+            if o != id && (c[0] - oc[0]).hypot(c[1] - oc[1]) < r + or + GAP {
+                return Err(format!("`{id}` at {c:?} overlaps `{o}`"));
+            }
+        }
+    }
+    for b in &e.beds {
+        if !drawn.contains(&b.id) {
+            continue;
+        }
+        let c = b.center.value;
+        let blk = Block {
+            c,
+            half: [b.size[0] / 2.0, b.size[1] / 2.0],
+            top: b.height,
+        };
+        let r = blk.half[0].hypot(blk.half[1]);
+        if !in_ground(c, r) {
+            return Err(format!("bed `{}` at {c:?} is off the ground", b.id));
+        }
+        for (o, other) in buildings.iter().chain(&beds) {
+            if *o != b.id && other.overlaps(c, blk.half[0].max(blk.half[1]) + GAP) {
+                return Err(format!("bed `{}` at {c:?} overlaps `{o}`", b.id));
+            }
+        }
+        if let Some(z) = in_no_fly(c, 0.0) {
+            return Err(format!(
+                "bed `{}` at {c:?} is inside the no-fly zone `{}`",
+                b.id, z.id
+            ));
+        }
+    }
+    for t in e.debris.iter().chain(&e.packages).chain(&e.objects) {
+        if !drawn.contains(&t.id) {
+            continue;
+        }
+        let p = [t.pos.value[0], t.pos.value[1]];
+        let r = thing_r(t);
+        if let Some(on) = &t.on {
+            if let Some((_, blk)) = supports.iter().find(|(s, _)| *s == on.get_ref().as_str())
+                && !blk.holds(p, r)
+            {
+                return Err(format!(
+                    "`{}` at {p:?} is not on top of `{on}`",
+                    t.id,
+                    on = on.get_ref()
+                ));
+            }
+            for o in e.debris.iter().chain(&e.packages).chain(&e.objects) {
+                if o.id != t.id && o.on.as_ref().map(|s| s.get_ref()) == Some(on.get_ref()) {
+                    let q = [o.pos.value[0], o.pos.value[1]];
+                    if (p[0] - q[0]).hypot(p[1] - q[1]) < r + thing_r(o) + 0.1 {
+                        return Err(format!("`{}` at {p:?} overlaps `{}`", t.id, o.id));
+                    }
+                }
+            }
+        } else if t.pos.value.len() == 3 {
+            for (b, blk) in &buildings {
+                if blk.overlaps(p, r) && t.pos.value[2] - r < blk.top {
+                    return Err(format!("`{}` at {:?} is inside `{b}`", t.id, t.pos.value));
+                }
+            }
+        }
+    }
+    for m in e.vehicles.iter().chain(&e.people) {
+        if !drawn.contains(&m.id) {
+            continue;
+        }
+        for q in &m.path {
+            for (b, blk) in &buildings {
+                if blk.overlaps(q.value, 0.5) {
+                    return Err(format!(
+                        "`{}`: the path point {:?} is inside `{b}`",
+                        m.id, q.value
+                    ));
+                }
+            }
+        }
+    }
+    let clear = sc.params.drone_radius_m + sc.params.segment_margin_m;
+    for w in &e.waypoints {
+        if !drawn.contains(&w.id) {
+            continue;
+        }
+        let p = [w.pos[0], w.pos[1]];
+        if !in_ground(p, 0.0) {
+            return Err(format!(
+                "waypoint `{}` at {:?} is off the ground",
+                w.id, w.pos
+            ));
+        }
+        for (b, blk) in &supports {
+            if blk.overlaps(p, clear) && w.pos[2] - clear < blk.top {
+                return Err(format!(
+                    "waypoint `{}` at {:?} is inside `{b}`",
+                    w.id, w.pos
+                ));
+            }
+        }
+        if let Some(z) = in_no_fly(p, w.pos[2]) {
+            return Err(format!(
+                "waypoint `{}` at {:?} is inside the no-fly zone `{}`",
+                w.id, w.pos, z.id
+            ));
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]

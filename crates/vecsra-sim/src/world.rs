@@ -49,7 +49,7 @@ pub(crate) struct Motion {
 
 impl Motion {
     fn new(spec: &MoverSpec, z: f32) -> Option<Self> {
-        if spec.path.is_empty() || spec.speed_mps <= 0.0 {
+        if spec.path.is_empty() || *spec.speed_mps <= 0.0 {
             return None;
         }
         let mut points = vec![[spec.pos[0] as f32, spec.pos[1] as f32]];
@@ -65,8 +65,8 @@ impl Motion {
         Some(Self {
             points,
             cumulative,
-            speed: spec.speed_mps as f32,
-            start_s: spec.start_s as f32,
+            speed: *spec.speed_mps as f32,
+            start_s: *spec.start_s as f32,
             mode: spec.mode,
             yaw0: (spec.yaw_deg as f32).to_radians(),
             z,

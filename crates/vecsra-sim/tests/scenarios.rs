@@ -159,7 +159,8 @@ fn mission_overrides_apply() {
             .iter()
             .find(|v| v.id == "car_intruder")
             .unwrap()
-            .start_s,
+            .start_s
+            .value,
         0.0
     );
     // Errors in added entities point into the mission file.
