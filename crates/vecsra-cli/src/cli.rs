@@ -56,8 +56,10 @@ pub struct MissionArgs {
     /// A bundled scenario name (e.g. `delivery`) or a path to a scenario TOML file
     #[arg(long)]
     pub scenario: String,
-    /// World seed (default: the scenario's own)
-    #[arg(long)]
+    /// World seed: draws every ranged field of the scenario from N (positions, counts,
+    /// timings, speeds, noise; scenarios/README.md) and seeds the photo noise with N.
+    /// Absent: the stated world and the scenario's own seed
+    #[arg(long, value_name = "N")]
     pub seed: Option<u64>,
     /// Send the whole knowledge base and every fact each decision
     #[arg(long)]
@@ -211,6 +213,10 @@ pub struct RunArgs {
     /// Also ask every sliced decision on the full program and fail on any difference
     #[arg(long)]
     pub check_slices: bool,
+    /// Print the world to be flown (every ranged field drawn, as TOML, with its digest) on
+    /// stdout and exit without flying
+    #[arg(long)]
+    pub print_world: bool,
     /// Write the mission as an MCAP file (Foxglove 3D replay, simulated time; see `vecsra_eval::mcap`)
     #[arg(long, value_name = "FILE")]
     pub mcap: Option<PathBuf>,
@@ -395,7 +401,9 @@ impl MissionArgs {
     /// Unknown scenario, malformed files, a missing engine binary, a bad timeout.
     pub fn validate(&self) -> anyhow::Result<MissionOptions> {
         let scenario = vecsra_sim::load_scenario(&self.scenario)
-            .with_context(|| format!("--scenario {}", self.scenario))?;
+            .with_context(|| format!("--scenario {}", self.scenario))?
+            .draw(self.seed)
+            .with_context(|| format!("--scenario {} --seed", self.scenario))?;
         if self.timeout_ms == 0 {
             bail!("--timeout-ms must be at least 1");
         }

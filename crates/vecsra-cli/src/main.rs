@@ -11,7 +11,8 @@
 //!  "end":"complete","actions":["takeoff(100)","move_to(w_pickup)","..."],"decisions":9,
 //!  "sim_time_s":84.2,"reasoning_ms":{"p50":0.41,"p99":1.9,"mean":0.52,"max":1.9},
 //!  "violations":[],"reports":[],"engine_restarts":0,"widened":0,"slice_mismatches":[],
-//!  "no_plan_justification":null,"engine":"bundled","slicing":true}
+//!  "no_plan_justification":null,"engine":"bundled","slicing":true,
+//!  "reasoning_latency":"0","trace":[...],"world":{"name":"delivery","seed":7,"digest":"...","params":{...},"entities":{...}}}
 //! ```
 
 mod benchmarks;
@@ -206,6 +207,8 @@ struct Summary<'a> {
     /// `--reasoning-latency`: `measured` or the fixed milliseconds.
     reasoning_latency: String,
     trace: &'a [TraceOut],
+    /// The world flown: every value concrete (`vecsra_sim::World`), with its digest.
+    world: vecsra_sim::World<'a>,
 }
 
 /// One decision in the `--json` summary.
@@ -353,6 +356,10 @@ fn fly(
 
 fn run(args: RunArgs) -> anyhow::Result<u8> {
     let opts = args.mission.validate()?;
+    if args.print_world {
+        print!("{}", opts.scenario.world_toml()?);
+        return Ok(EXIT_OK);
+    }
     if let Some(dir) = &args.dump_programs {
         check_dump_dir(dir)?;
     }
@@ -386,6 +393,13 @@ fn run(args: RunArgs) -> anyhow::Result<u8> {
                     scenario: opts.scenario.name.clone(),
                     seed: opts.seed,
                     goal: opts.scenario.goal.clone(),
+                    world: Some(std::collections::BTreeMap::from([
+                        (
+                            "digest".to_string(),
+                            format!("{:016x}", opts.scenario.world_digest()),
+                        ),
+                        ("toml".to_string(), opts.scenario.world_toml()?),
+                    ])),
                 },
             )
             .with_context(|| format!("--mcap {}", path.display()))?,
@@ -467,6 +481,7 @@ fn run(args: RunArgs) -> anyhow::Result<u8> {
             slicing: opts.slicing,
             reasoning_latency: opts.reasoning_latency.label(),
             trace: &trace,
+            world: opts.scenario.world(),
         };
         let line = serde_json::to_string(&summary)?;
         let _ = writeln!(std::io::stdout().lock(), "{line}");

@@ -288,6 +288,9 @@ pub struct RunInfo {
     pub seed: u64,
     /// The goal term.
     pub goal: String,
+    /// The world flown (issue 17), written as the metadata record `world` (e.g. `digest`,
+    /// `toml`); `None` writes no such record.
+    pub world: Option<BTreeMap<String, String>>,
 }
 
 /// Simulated seconds to MCAP nanoseconds.
@@ -776,6 +779,12 @@ impl<W: Write + Seek> McapRecorder<W> {
                 ),
             ]),
         })?;
+        if let Some(world) = &info.world {
+            writer.write_metadata(&mcap::records::Metadata {
+                name: "world".into(),
+                metadata: world.clone(),
+            })?;
+        }
         Ok(McapRecorder {
             writer,
             channels: Channels {
@@ -1455,6 +1464,7 @@ mod tests {
             scenario: "delivery".into(),
             seed: scenario.seed,
             goal: sim.mission().goal,
+            world: None,
         };
         let rec = McapRecorder::new(Cursor::new(Vec::new()), &info).expect("recorder");
         let mut sets = vec![];
@@ -1577,6 +1587,7 @@ mod tests {
             scenario: "x".into(),
             seed: 1,
             goal: "g".into(),
+            world: None,
         };
         let mut rec = McapRecorder::new(Cursor::new(Vec::new()), &info).unwrap();
         let scenario = vecsra_sim::load_scenario("delivery").unwrap();
