@@ -232,6 +232,18 @@ fn walk_value(
     }
 }
 
+/// The distance from `p` to the segment `a`-`b`.
+fn segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    let d = [b[0] - a[0], b[1] - a[1]];
+    let len2 = d[0] * d[0] + d[1] * d[1];
+    let t = if len2 > 0.0 {
+        (((p[0] - a[0]) * d[0] + (p[1] - a[1]) * d[1]) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (p[0] - a[0] - t * d[0]).hypot(p[1] - a[1] - t * d[1])
+}
+
 /// A footprint on the ground: centre, half size, and the height range it occupies.
 #[derive(Clone, Copy, Debug)]
 struct Block {
@@ -423,6 +435,29 @@ pub(crate) fn drawn_world(
                 if blk.overlaps(p, r) && t.pos.value[2] - r < blk.top {
                     return Err(format!("`{}` at {:?} is inside `{b}`", t.id, t.pos.value));
                 }
+            }
+        }
+    }
+    // Movers' paths keep clear of loose things (a kinematic body would push them away).
+    for m in e.vehicles.iter().chain(&e.people) {
+        if m.path.is_empty() || *m.speed_mps <= 0.0 {
+            continue;
+        }
+        let mut pts = vec![m.pos.value];
+        pts.extend(m.path.iter().map(|q| q.value));
+        if m.mode == crate::scenario::PathMode::Loop {
+            pts.push(m.pos.value);
+        }
+        let half_width = m.size.map_or(1.5, |s| 0.5 * s[0].max(s[1]));
+        for (id, c, r) in &discs {
+            if *id == m.id || !(drawn.contains(*id) || drawn.contains(&m.id)) {
+                continue;
+            }
+            let near = pts.windows(2).any(|w| segment_distance(*c, w[0], w[1]) < r + half_width + GAP);
+            let is_thing = e.debris.iter().chain(&e.packages).chain(&e.objects).any(|t| t.id == *id);
+            let is_parked = e.vehicles.iter().chain(&e.people).any(|v| v.id == *id && v.path.is_empty());
+            if near && (is_thing || is_parked) {
+                return Err(format!("`{id}` at {c:?} is on the path of `{}`", m.id));
             }
         }
     }
