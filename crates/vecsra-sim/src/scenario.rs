@@ -876,7 +876,15 @@ fn field_at(src: &str, span: &Range<usize>, message: &str) -> String {
         .split_once('=')
         .map(|(k, _)| k.trim().trim_start_matches('{').trim().to_string())
         .filter(|k| !k.is_empty() && !k.starts_with('['));
-    let key = from_msg.or(from_line).unwrap_or_default();
+    // A field named in the message inside an inline table (`pos = { value = ..., x = ... }`)
+    // is a field of the line's key.
+    let in_inline = line
+        .split_once('=')
+        .is_some_and(|(_, v)| v.trim_start().starts_with('{'));
+    let key = match (from_msg, from_line) {
+        (Some(m), Some(l)) if in_inline && m != l => format!("{l}.{m}"),
+        (m, l) => m.or(l).unwrap_or_default(),
+    };
     match (header.is_empty(), key.is_empty()) {
         (true, true) => "(top level)".into(),
         (true, false) => key,
@@ -1367,7 +1375,9 @@ impl Scenario {
             return Ok(self.clone());
         };
         let mut rng = Rng::new(vecsra_env::Fnv1a::new().bytes(b"vecsra world").u64(n).0);
-        let mut last = String::new();
+        // Failures by the entity at fault (the first `id` of the message), to name the
+        // usual culprit when no draw is valid.
+        let mut failures: BTreeMap<String, (u32, String)> = BTreeMap::new();
         for _ in 0..DRAW_ATTEMPTS {
             let mut params = self.params.clone();
             for (name, r) in &self.ranged_params {
@@ -1395,15 +1405,23 @@ impl Scenario {
                     out.drawn_from = Some(n);
                     return Ok(out);
                 }
-                Err(m) => last = m,
+                Err(m) => {
+                    let key = m.split('`').nth(1).unwrap_or_default().to_string();
+                    let e = failures.entry(key).or_insert((0, String::new()));
+                    e.0 += 1;
+                    e.1 = m;
+                }
             }
         }
         Err(SimError::Draw {
             scenario: self.name.clone(),
             seed: n,
-            message: format!(
-                "no valid world in {DRAW_ATTEMPTS} draws; the last one failed: {last}"
-            ),
+            message: match failures.values().max_by_key(|(k, _)| *k) {
+                Some((k, m)) => format!(
+                    "no valid world in {DRAW_ATTEMPTS} draws; the most frequent failure ({k} draws), last seen: {m}"
+                ),
+                None => format!("no valid world in {DRAW_ATTEMPTS} draws"),
+            },
         })
     }
 

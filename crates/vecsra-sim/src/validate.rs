@@ -453,9 +453,20 @@ pub(crate) fn drawn_world(
             if *id == m.id || !(drawn.contains(*id) || drawn.contains(&m.id)) {
                 continue;
             }
-            let near = pts.windows(2).any(|w| segment_distance(*c, w[0], w[1]) < r + half_width + GAP);
-            let is_thing = e.debris.iter().chain(&e.packages).chain(&e.objects).any(|t| t.id == *id);
-            let is_parked = e.vehicles.iter().chain(&e.people).any(|v| v.id == *id && v.path.is_empty());
+            let near = pts
+                .windows(2)
+                .any(|w| segment_distance(*c, w[0], w[1]) < r + half_width + GAP);
+            let is_thing = e
+                .debris
+                .iter()
+                .chain(&e.packages)
+                .chain(&e.objects)
+                .any(|t| t.id == *id);
+            let is_parked = e
+                .vehicles
+                .iter()
+                .chain(&e.people)
+                .any(|v| v.id == *id && v.path.is_empty());
             if near && (is_thing || is_parked) {
                 return Err(format!("`{id}` at {c:?} is on the path of `{}`", m.id));
             }
