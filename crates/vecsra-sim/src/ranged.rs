@@ -130,6 +130,20 @@ fn check_pair(name: &str, [lo, hi]: Pair) -> Result<Pair, String> {
     Ok([lo, hi])
 }
 
+/// The `range` of a number or count (`what`), checked.
+fn scalar_range<T>(t: &Table<T>, what: &str) -> Result<Pair, String> {
+    if t.x.is_some() || t.y.is_some() || t.z.is_some() {
+        return Err(format!(
+            "`x`, `y` and `z` are for points; give {what}'s bounds as `range = [lo, hi]`"
+        ));
+    }
+    check_pair(
+        "range",
+        t.range
+            .ok_or("give `range = [lo, hi]` or `one_of = [...]`")?,
+    )
+}
+
 fn uniform(lo: f64, hi: f64, rng: &mut Rng) -> f64 {
     if lo == hi {
         lo
@@ -144,17 +158,7 @@ impl Drawable for f64 {
     }
 
     fn bounds(_: &Self, t: &Table<Self>) -> Result<(Self, Self), String> {
-        if t.x.is_some() || t.y.is_some() || t.z.is_some() {
-            return Err(
-                "`x`, `y` and `z` are for points; give a number's bounds as `range = [lo, hi]`"
-                    .into(),
-            );
-        }
-        let [lo, hi] = check_pair(
-            "range",
-            t.range
-                .ok_or("give `range = [lo, hi]` or `one_of = [...]`")?,
-        )?;
+        let [lo, hi] = scalar_range(t, "a number")?;
         Ok((lo, hi))
     }
 
@@ -170,17 +174,7 @@ impl Drawable for u32 {
     }
 
     fn bounds(_: &Self, t: &Table<Self>) -> Result<(Self, Self), String> {
-        if t.x.is_some() || t.y.is_some() || t.z.is_some() {
-            return Err(
-                "`x`, `y` and `z` are for points; give a count's bounds as `range = [lo, hi]`"
-                    .into(),
-            );
-        }
-        let [lo, hi] = check_pair(
-            "range",
-            t.range
-                .ok_or("give `range = [lo, hi]` or `one_of = [...]`")?,
-        )?;
+        let [lo, hi] = scalar_range(t, "a count")?;
         let whole = |v: f64| v >= 0.0 && v.fract() == 0.0 && v <= f64::from(u32::MAX);
         if !(whole(lo) && whole(hi)) {
             return Err(format!(

@@ -377,12 +377,38 @@ fn default_role() -> WaypointRole {
     WaypointRole::Transit
 }
 
-/// One entity of a list: what drawing needs to know of it.
-pub trait Spec: Clone {
+/// An entity with an id.
+pub trait Named {
     /// Its id.
     fn id(&self) -> &str;
     /// Renames it (a counted copy).
     fn rename(&mut self, id: String);
+}
+
+macro_rules! named {
+    ($($t:ty),*) => {$(
+        impl Named for $t {
+            fn id(&self) -> &str {
+                &self.id
+            }
+            fn rename(&mut self, id: String) {
+                self.id = id;
+            }
+        }
+    )*};
+}
+named!(
+    RoadSpec,
+    BuildingSpec,
+    ZoneSpec,
+    WaypointSpec,
+    BedSpec,
+    ThingSpec,
+    MoverSpec
+);
+
+/// One entity of a list: what drawing needs to know of it (fixed entities draw nothing).
+pub trait Spec: Named + Clone {
     /// How many copies it stands for.
     fn count(&self) -> Option<&Ranged<u32>> {
         None
@@ -403,27 +429,12 @@ fn offset(now: &[f64], stated: &[f64]) -> [f64; 2] {
     [now[0] - stated[0], now[1] - stated[1]]
 }
 
-macro_rules! fixed_spec {
-    ($($t:ty),*) => {$(
-        impl Spec for $t {
-            fn id(&self) -> &str {
-                &self.id
-            }
-            fn rename(&mut self, id: String) {
-                self.id = id;
-            }
-        }
-    )*};
-}
-fixed_spec!(RoadSpec, BuildingSpec, ZoneSpec, WaypointSpec);
+impl Spec for RoadSpec {}
+impl Spec for BuildingSpec {}
+impl Spec for ZoneSpec {}
+impl Spec for WaypointSpec {}
 
 impl Spec for BedSpec {
-    fn id(&self) -> &str {
-        &self.id
-    }
-    fn rename(&mut self, id: String) {
-        self.id = id;
-    }
     fn draw(&mut self, rng: Option<&mut Rng>) {
         self.center.draw(rng);
     }
@@ -436,12 +447,6 @@ impl Spec for BedSpec {
 }
 
 impl Spec for ThingSpec {
-    fn id(&self) -> &str {
-        &self.id
-    }
-    fn rename(&mut self, id: String) {
-        self.id = id;
-    }
     fn count(&self) -> Option<&Ranged<u32>> {
         self.count.as_ref()
     }
@@ -457,12 +462,6 @@ impl Spec for ThingSpec {
 }
 
 impl Spec for MoverSpec {
-    fn id(&self) -> &str {
-        &self.id
-    }
-    fn rename(&mut self, id: String) {
-        self.id = id;
-    }
     fn count(&self) -> Option<&Ranged<u32>> {
         self.count.as_ref()
     }

@@ -253,6 +253,15 @@ struct Block {
 }
 
 impl Block {
+    /// A box of footprint `size` centred at `c`, `top` high.
+    fn of(c: [f64; 2], size: [f64; 2], top: f64) -> Self {
+        Self {
+            c,
+            half: [size[0] / 2.0, size[1] / 2.0],
+            top,
+        }
+    }
+
     /// Whether a disc of radius `r` at `p` overlaps it (horizontally).
     fn overlaps(&self, p: [f64; 2], r: f64) -> bool {
         (p[0] - self.c[0]).abs() < self.half[0] + r && (p[1] - self.c[1]).abs() < self.half[1] + r
@@ -284,30 +293,12 @@ pub(crate) fn drawn_world(
     let buildings: Vec<(&str, Block)> = e
         .buildings
         .iter()
-        .map(|b| {
-            (
-                b.id.as_str(),
-                Block {
-                    c: b.center,
-                    half: [b.size[0] / 2.0, b.size[1] / 2.0],
-                    top: b.height,
-                },
-            )
-        })
+        .map(|b| (b.id.as_str(), Block::of(b.center, b.size, b.height)))
         .collect();
     let beds: Vec<(&str, Block)> = e
         .beds
         .iter()
-        .map(|b| {
-            (
-                b.id.as_str(),
-                Block {
-                    c: b.center.value,
-                    half: [b.size[0] / 2.0, b.size[1] / 2.0],
-                    top: b.height,
-                },
-            )
-        })
+        .map(|b| (b.id.as_str(), Block::of(b.center.value, b.size, b.height)))
         .collect();
     let no_fly: Vec<&ZoneSpec> = e
         .zones
@@ -337,14 +328,7 @@ pub(crate) fn drawn_world(
         });
         let r = 0.5 * (size[0] * size[0] + size[1] * size[1]).sqrt();
         discs.push((&v.id, v.pos.value, r));
-        supports.push((
-            &v.id,
-            Block {
-                c: v.pos.value,
-                half: [size[0] / 2.0, size[1] / 2.0],
-                top: size[2],
-            },
-        ));
+        supports.push((&v.id, Block::of(v.pos.value, [size[0], size[1]], size[2])));
     }
     for p in &e.people {
         let r = p.size.map_or(0.3, |s| s[0] / 2.0);
@@ -385,11 +369,7 @@ pub(crate) fn drawn_world(
             continue;
         }
         let c = b.center.value;
-        let blk = Block {
-            c,
-            half: [b.size[0] / 2.0, b.size[1] / 2.0],
-            top: b.height,
-        };
+        let blk = Block::of(c, b.size, b.height);
         let r = blk.half[0].hypot(blk.half[1]);
         if !in_ground(c, r) {
             return Err(format!("bed `{}` at {c:?} is off the ground", b.id));
