@@ -75,6 +75,30 @@ fn read_all(bytes: &[u8]) -> Result<Vec<Msg>, String> {
     Ok(out)
 }
 
+/// The metadata record `name` of a file, if any.
+fn metadata(bytes: &[u8], name: &str) -> Option<BTreeMap<String, String>> {
+    let mut reader = LinearReader::new();
+    let mut pos = 0;
+    while let Some(event) = reader.next_event() {
+        match event.ok()? {
+            LinearReadEvent::ReadRequest(n) => {
+                let n = n.min(bytes.len() - pos);
+                reader.insert(n).copy_from_slice(&bytes[pos..pos + n]);
+                pos += n;
+                reader.notify_read(n);
+            }
+            LinearReadEvent::Record { opcode, data } => {
+                if let Ok(mcap::records::Record::Metadata(m)) = mcap::parse_record(opcode, data)
+                    && m.name == name
+                {
+                    return Some(m.metadata);
+                }
+            }
+        }
+    }
+    None
+}
+
 #[test]
 fn delivery_replay_has_every_decision() {
     let dir = std::env::temp_dir().join(format!("vecsra-mcap-{}", std::process::id()));
@@ -110,6 +134,13 @@ fn delivery_replay_has_every_decision() {
 
     let bytes = std::fs::read(&file).expect("the MCAP file exists");
     let msgs = read_all(&bytes).expect("a valid MCAP file");
+    // The world flown (issue 17): its digest and TOML, as in the summary.
+    let world = metadata(&bytes, "world").expect("a `world` metadata record");
+    assert_eq!(
+        Some(world["digest"].as_str()),
+        summary["world"]["digest"].as_str()
+    );
+    assert!(world["toml"].contains("id = \"package1\""), "{world:?}");
 
     // Schemas and encodings, per topic.
     let mut kinds: BTreeMap<&str, (&str, &str)> = BTreeMap::new();

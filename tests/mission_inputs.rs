@@ -190,6 +190,47 @@ fn every_bad_number_class_exits_2_at_its_place() {
 }
 
 #[test]
+fn a_bad_range_exits_2_at_its_place() {
+    let d = mission_dir("ranges");
+    for (i, (extra, field, msg)) in [
+        (
+            "[[set]]\nid = \"car_intruder\"\nspeed_mps = { value = 9.0, range = [4.0, 6.0] }\n",
+            "set.speed_mps",
+            "the stated value 9.0 is outside the range 4.0 to 6.0",
+        ),
+        (
+            "[[set]]\nid = \"package1\"\npos = { value = [-70.0, 0.0], x = [-60.0, -80.0] }\n",
+            "set.pos",
+            "`x` = [-60, -80]: the lower bound is above the upper one",
+        ),
+        (
+            "[params]\nphoto_noise = { value = 3.0, rnage = [2.0, 4.0] }\n",
+            "params.photo_noise.rnage",
+            "unknown field `rnage`",
+        ),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let src = format!("{MISSION}\n{extra}");
+        let p = d.join(format!("range{i}.toml"));
+        std::fs::write(&p, &src).unwrap();
+        let out = cli(&["run", "--scenario", p.to_str().unwrap(), "--seed", "3"]);
+        let err = text(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{extra}: {err}");
+        let line = src.lines().count();
+        let want = format!("{}:{line}:", p.display());
+        assert!(err.contains(&want), "{extra}: want {want} in {err}");
+        assert!(
+            err.contains(&format!("field `{field}`: ")),
+            "{extra}: {err}"
+        );
+        assert!(err.contains(msg), "{extra}: {err}");
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
 fn unreadable_scenario_and_kb_paths_say_what_they_are() {
     let d = scratch("paths");
     std::fs::create_dir_all(d.join("dir.toml")).unwrap();
