@@ -418,6 +418,31 @@ pub(crate) fn drawn_world(
             }
         }
     }
+    // Where each mover comes to rest (the end of a `once` path, else where it stands if it
+    // does not move): two movers do not end inside each other (two cars parked in one place).
+    let rest: Vec<(&str, [f64; 2], f64)> = discs
+        .iter()
+        .filter_map(|(id, c, r)| {
+            let m = e.vehicles.iter().chain(&e.people).find(|m| m.id == *id)?;
+            let moving = !m.path.is_empty() && *m.speed_mps > 0.0;
+            match (moving, m.mode) {
+                (false, _) => Some((*id, *c, *r)),
+                (true, crate::scenario::PathMode::Once) => {
+                    Some((*id, m.path.last().map_or(*c, |q| q.value), *r))
+                }
+                (true, _) => None,
+            }
+        })
+        .collect();
+    for (i, (id, c, r)) in rest.iter().enumerate() {
+        for (o, oc, or) in &rest[i + 1..] {
+            if (drawn.contains(*id) || drawn.contains(*o))
+                && (c[0] - oc[0]).hypot(c[1] - oc[1]) < r + or + GAP
+            {
+                return Err(format!("`{id}` comes to rest at {c:?}, overlapping `{o}`"));
+            }
+        }
+    }
     // Movers' paths keep clear of loose things (a kinematic body would push them away).
     for m in e.vehicles.iter().chain(&e.people) {
         if m.path.is_empty() || *m.speed_mps <= 0.0 {
