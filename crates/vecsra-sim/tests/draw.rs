@@ -103,6 +103,17 @@ fn draw_some_is_deterministic_spread_inside_its_ranges_and_followed() {
         noise.push(w.params.photo_noise);
         rocks.insert(count(&w, "rock1"));
         intruders.insert(count(&w, "car_intruder"));
+        // Two intruders do not stop inside each other.
+        let ends: Vec<[f64; 2]> = w
+            .entities
+            .vehicles
+            .iter()
+            .filter(|v| v.id.starts_with("car_intruder"))
+            .map(|v| v.path.last().unwrap().value)
+            .collect();
+        if let [a, b] = ends.as_slice() {
+            assert!((a[0] - b[0]).hypot(a[1] - b[1]) > 5.0, "seed {n}: {ends:?}");
+        }
         // Things on b1's roof stay on it.
         for t in w
             .entities
