@@ -3,7 +3,7 @@
 //! b2 makes b2 damaged, every drawn intruder is reported). The `--json` summary carries the
 //! world flown; `--print-world` prints it without flying.
 //!
-//! Seed 10 is picked for what it draws: two intruders, two gardeners, two rocks on b1 and a
+//! Seed 10 is picked for what it draws: two intruders, two rocks on b1 and a
 //! rock on b2 (see `--print-world`); `vecsra-sim`'s tests/draw.rs covers many more seeds
 //! without flying, and scenarios/README.md gives the sweep over 100 seeds per mission.
 
