@@ -486,7 +486,7 @@ impl Spec for MoverSpec {
 
 /// The copies a list of entities stands for: each entity `count` times (drawn, or stated
 /// when `rng` is `None`), copy k >= 2 named `{id}_{k}`, each copy's fields drawn on its own.
-fn expand<T: Spec>(list: &[T], mut rng: Option<&mut Rng>, drawn: &mut HashSet<String>) -> Vec<T> {
+fn expand<T: Spec>(list: &[T], mut rng: Option<&mut Rng>) -> Vec<T> {
     let mut out = Vec::new();
     for e in list {
         let n = match e.count() {
@@ -503,9 +503,6 @@ fn expand<T: Spec>(list: &[T], mut rng: Option<&mut Rng>, drawn: &mut HashSet<St
                 copy.rename(format!("{}_{k}", e.id()));
             }
             copy.draw(rng.as_deref_mut());
-            if k > 1 || (rng.is_some() && copy.is_ranged()) {
-                drawn.insert(copy.id().to_string());
-            }
             out.push(copy);
         }
     }
@@ -571,13 +568,11 @@ macro_rules! entity_lists {
                 found
             }
 
-            /// The copies these entities stand for (see [`expand`]), and the ids of those drawn.
-            fn expand(&self, mut rng: Option<&mut Rng>) -> (Entities, HashSet<String>) {
-                let mut drawn = HashSet::new();
-                let out = Entities {
-                    $($list: expand(&self.$list, rng.as_deref_mut(), &mut drawn),)*
-                };
-                (out, drawn)
+            /// The copies these entities stand for (see [`expand`]).
+            fn expand(&self, mut rng: Option<&mut Rng>) -> Entities {
+                Entities {
+                    $($list: expand(&self.$list, rng.as_deref_mut()),)*
+                }
             }
 
             /// The horizontal displacement of every entity from its stated position.
@@ -1427,18 +1422,13 @@ impl Scenario {
     /// Ids of the entities whose place differs from the stated world's, or that are extra
     /// copies: what [`validate::drawn_world`](crate::validate) checks.
     fn drawn_ids(&self, entities: &Entities) -> HashSet<String> {
-        let stated: HashMap<&str, Option<Vec<f64>>> = self
-            .entities
+        let stated: HashSet<&str> = self.entities.ids().into_iter().map(|(id, _)| id).collect();
+        let mut out: HashSet<String> = entities
             .ids()
             .into_iter()
-            .map(|(id, _)| (id, None))
+            .filter(|(id, _)| !stated.contains(id))
+            .map(|(id, _)| id.to_string())
             .collect();
-        let mut out = HashSet::new();
-        for (id, _) in entities.ids() {
-            if !stated.contains_key(id) {
-                out.insert(id.to_string());
-            }
-        }
         let place = |e: &Entities| -> HashMap<String, Vec<f64>> {
             let mut m = HashMap::new();
             for b in &e.beds {
@@ -1470,7 +1460,7 @@ impl Scenario {
     /// things on a drawn support and waypoints with a drawn target moved with it. Ids are
     /// checked again (a copy `rock_2` may clash with another id) as `(id, field, message)`.
     fn realize(&self, rng: Option<&mut Rng>) -> Result<Entities, (String, &'static str, String)> {
-        let (mut ents, _) = self.template.expand(rng);
+        let mut ents = self.template.expand(rng);
         let moved = ents.displacements();
         for t in ents
             .debris
