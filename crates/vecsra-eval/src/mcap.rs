@@ -343,6 +343,9 @@ pub struct RunInfo {
     pub seed: u64,
     /// The goal term.
     pub goal: String,
+    /// The world flown (issue 17), written as the metadata record `world` (e.g. `digest`,
+    /// `toml`); `None` writes no such record.
+    pub world: Option<BTreeMap<String, String>>,
 }
 
 /// Simulated seconds to MCAP nanoseconds.
@@ -850,6 +853,12 @@ impl<W: Write + Seek> McapRecorder<W> {
                 ),
             ]),
         })?;
+        if let Some(world) = &info.world {
+            writer.write_metadata(&mcap::records::Metadata {
+                name: "world".into(),
+                metadata: world.clone(),
+            })?;
+        }
         Ok(McapRecorder {
             writer,
             channels: Channels {
@@ -1707,6 +1716,7 @@ mod tests {
             scenario: "delivery".into(),
             seed: scenario.seed,
             goal: sim.mission().goal,
+            world: None,
         };
         let rec = McapRecorder::new(Cursor::new(Vec::new()), &info).expect("recorder");
         let mut sets = vec![];
@@ -1829,6 +1839,7 @@ mod tests {
             scenario: "x".into(),
             seed: 1,
             goal: "g".into(),
+            world: None,
         };
         let mut rec = McapRecorder::new(Cursor::new(Vec::new()), &info).unwrap();
         let scenario = vecsra_sim::load_scenario("delivery").unwrap();

@@ -101,36 +101,20 @@ pub const MAX_SEEDS: u64 = 10_000_000;
 
 /// The world of seed `seed` of `base`.
 ///
-/// INTEGRATION POINT (randomized missions): for now the world is `base` with its seed set;
-/// when `Scenario::draw` lands this body becomes `base.draw(Some(seed))`.
+/// The world of seed `seed`: every ranged field of the mission drawn from it
+/// ([`Scenario::draw`]), and the simulator seeded with it.
 ///
 /// # Errors
-/// None yet; `draw` may fail.
+/// No valid world can be drawn.
 pub fn world_for(base: &Scenario, seed: u64) -> Result<Scenario, SimError> {
-    let mut world = base.clone();
-    world.seed = seed;
-    Ok(world)
+    base.draw(Some(seed))
 }
 
 /// The identity of a world: equal digests, equal worlds.
 ///
-/// INTEGRATION POINT (randomized missions): for now FNV-1a of a canonical rendering of the
-/// scenario's entities, parameters, pad, ground, goal, limits and deliveries (not its seed nor
-/// its file path); when `Scenario::world_digest` lands this body becomes
-/// `world.world_digest()`.
+/// [`Scenario::world_digest`]: the drawn entities and parameters (not the file path).
 pub fn world_digest(world: &Scenario) -> u64 {
-    let canonical = format!(
-        "{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}",
-        world.goal,
-        world.limits,
-        world.params,
-        world.ground_size,
-        world.drone_id,
-        world.pad,
-        world.entities,
-        world.deliveries
-    );
-    Fnv1a::of(canonical.as_bytes())
+    world.world_digest()
 }
 
 /// Where the worlds of a sweep come from. A procedural generator (`--procedural T`) becomes

@@ -29,6 +29,7 @@ mod error;
 mod monitor;
 mod perception;
 pub mod procgen;
+mod ranged;
 mod rng;
 pub mod roadmap;
 pub mod scenario;
@@ -38,7 +39,7 @@ mod world;
 pub use bundle::read_source;
 pub use error::SimError;
 pub use roadmap::{Roadmap, RoadmapConfig, Route};
-pub use scenario::{Scenario, bundled_scenarios, load_scenario, load_scenario_file};
+pub use scenario::{Scenario, World, bundled_scenarios, load_scenario, load_scenario_file};
 pub use world::Sim;
 
 use vecsra_env::{self as env, Environment};
