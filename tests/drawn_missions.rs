@@ -5,7 +5,7 @@
 //!
 //! Seed 10 is picked for what it draws: two intruders, two rocks on b1 and a
 //! rock on b2 (see `--print-world`); `vecsra-sim`'s tests/draw.rs covers many more seeds
-//! without flying, and scenarios/README.md gives a sweep over hundreds of seeds per mission.
+//! without flying, and scenarios/README.md gives the sweep over 1000 seeds per mission.
 
 mod common;
 
