@@ -47,7 +47,7 @@ all_reported([B | Bs]) :- building_reported(B), all_reported(Bs).
 % be checked: the goal is infeasible, and the answer names the building.
 infeasible(check_debris(Bs), unreachable(B)) :- unreachable_building(Bs, B).
 unreachable_building([B | _], B) :-
-    sides_of(B, [W | Ws]), all_no_route([W | Ws]), not building_checked(B).
+    sides_of(B, [W | Ws]), all_no_route([W | Ws]), not building_reported(B).
 unreachable_building([_ | Bs], B) :- unreachable_building(Bs, B).
 
 #pred unreachable_building(Bs, B) :: 'no viewpoint of @(B), one of @(Bs), can be reached'.

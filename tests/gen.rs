@@ -99,7 +99,7 @@ fn procedural_worlds_are_flown_correctly() {
         ("inspection", "5..8", 2),
         ("spraying", "11..13", 1),
         ("trespassers", "13..15", 1),
-        ("debris", "1..3", 0),
+        ("debris", "23..26", 2),
     ] {
         let out = cli(&[
             "sweep",

@@ -1589,15 +1589,25 @@ mod tests {
     }
 
     #[test]
-    fn the_world_of_a_seed_is_the_scenario_with_that_seed() {
+    fn the_world_of_a_seed_is_the_scenario_drawn_from_that_seed() {
         let base = vecsra_sim::load_scenario("inspection").unwrap();
         let w = world_for(&base, 42).unwrap();
         assert_eq!(w.seed, 42);
-        assert_eq!(world_digest(&w), world_digest(&base));
+        // The bundled missions have ranges: seed 42 draws another world, the same each time.
+        assert_ne!(world_digest(&w), world_digest(&base));
+        assert_eq!(
+            world_digest(&w),
+            world_digest(&world_for(&base, 42).unwrap())
+        );
+        assert_ne!(
+            world_digest(&w),
+            world_digest(&world_for(&base, 43).unwrap())
+        );
         let mut other = base.clone();
         other.params.max_speed_h += 1.0;
         assert_ne!(world_digest(&other), world_digest(&base));
+        // The digest is the world's, not the goal's: two missions over one city share it.
         let debris = vecsra_sim::load_scenario("debris").unwrap();
-        assert_ne!(world_digest(&debris), world_digest(&base));
+        assert_eq!(world_digest(&debris), world_digest(&base));
     }
 }
