@@ -169,9 +169,9 @@ fn sweep_section(
         doc,
         "Each task flown over seeds `{seeds}` (`vecsra-cli sweep --scenario TASK --seeds {seeds} \
          --jobs {jobs}`, the bundled engine, `--reasoning-latency 0`; docs/sweeps.md defines the \
-         distinct paths: arc-length resampled, apart by more than 5 m somewhere). Until the \
-         randomized missions land, a seed changes only the world's random draws (the photo \
-         and sensor noise), not its layout:"
+         distinct paths: arc-length resampled, apart by more than 5 m somewhere). Seed N draws \
+         the mission's ranged fields (positions, counts, speeds, timings, sensor and photo \
+         noise; scenarios/README.md) and seeds the world's random draws:"
     );
     let _ = writeln!(doc);
     let _ = writeln!(
@@ -180,9 +180,12 @@ fn sweep_section(
     );
     let _ = writeln!(doc, "|---|---:|---:|---:|---:|---:|---:|---:|---:|");
     let mut ok = true;
-    for task in TASKS {
+    let run = |source: WorldSource,
+               label: &str,
+               progress: &mut dyn Progress|
+     -> Result<crate::sweep::Summary> {
         let sweep_opts = SweepOptions {
-            source: WorldSource::scenario(task)?,
+            source,
             seeds,
             shard: Shard::ALL,
             jobs: opts.sweep_jobs,
@@ -194,12 +197,22 @@ fn sweep_section(
             limits: vecsra_core::reasoner::reply::ReplyLimits::default(),
             reasoning_latency: vecsra_core::agent::ReasoningLatency::default(),
         };
-        progress.begin(seeds.len(), &format!("sweep {task}"));
+        progress.begin(seeds.len(), &format!("sweep {label}"));
         let s = sweep(&sweep_opts, &mut std::io::sink(), false, &mut |n| {
             progress.at(n)
         })?;
         progress.end();
-        ok &= s.successes == s.runs;
+        Ok(s)
+    };
+    let mut failing = Vec::new();
+    for task in TASKS {
+        let s = run(WorldSource::scenario(task)?, task, progress)?;
+        ok &= s.failing_seeds.is_empty();
+        failing.extend(
+            s.failing_seeds
+                .iter()
+                .map(|f| format!("{task} seed {}: {}", f.seed, f.end_detail)),
+        );
         let _ = writeln!(
             doc,
             "| {task} | {} | {} | {} | {} | {} | {} | {} | {:.1} |",
@@ -212,6 +225,61 @@ fn sweep_section(
             s.distinct_trajectories,
             s.timing.wall_s
         );
+    }
+    let _ = writeln!(doc);
+    let _ = writeln!(
+        doc,
+        "Procedural worlds (`vecsra-cli sweep --procedural TASK --seeds {seeds} --jobs {jobs}`: \
+         seed N is the city `vecsra-cli gen --task TASK --seed N` writes; about one in five says \
+         its goal cannot be reached, and is flown correctly when the run ends `infeasible`):"
+    );
+    let _ = writeln!(doc);
+    let _ = writeln!(
+        doc,
+        "| task | runs | feasible | succeeded | infeasible worlds | ended infeasible | violations | action sequences | paths | trajectories | wall s |"
+    );
+    let _ = writeln!(
+        doc,
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+    );
+    for task in TASKS {
+        let t: vecsra_sim::procgen::Task = task
+            .parse()
+            .map_err(|e: String| crate::error::EvalError::Input(e))?;
+        let s = run(
+            WorldSource::procedural(t, vecsra_sim::procgen::DEFAULT_SIZE_M)?,
+            &format!("procedural {task}"),
+            progress,
+        )?;
+        ok &= s.failing_seeds.is_empty();
+        failing.extend(
+            s.failing_seeds
+                .iter()
+                .map(|f| format!("procedural {task} seed {}: {}", f.seed, f.end_detail)),
+        );
+        let _ = writeln!(
+            doc,
+            "| {task} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.1} |",
+            s.runs,
+            s.feasible_runs,
+            s.feasible_successes,
+            s.infeasible_worlds,
+            s.infeasible_correct,
+            s.violations,
+            s.distinct_action_sequences,
+            s.distinct_paths,
+            s.distinct_trajectories,
+            s.timing.wall_s
+        );
+    }
+    let _ = writeln!(doc);
+    if failing.is_empty() {
+        let _ = writeln!(doc, "Every run was correct.");
+    } else {
+        let _ = writeln!(doc, "Runs that were not correct:");
+        for f in failing {
+            let _ = writeln!(doc, "- {f}");
+        }
     }
     Ok(ok)
 }
