@@ -194,3 +194,71 @@ fn a_bad_recording_is_refused_with_its_name() {
     assert!(!dir.join("x.html").exists());
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_sweep_report_gives_the_rates_and_links_every_failing_seed() {
+    let dir = std::env::temp_dir().join(format!("vecsra-report-sweep-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let lines = dir.join("sweep.jsonl");
+    // The drop-off under a no-fly zone: both seeds fail (infeasible, and the file does not
+    // say it is), so both are listed.
+    let out = cli(&[
+        "sweep",
+        "--scenario",
+        "tests/challenges/unreachable_target.toml",
+        "--seeds",
+        "7..8",
+        "--out",
+        lines.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(1),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let html = dir.join("sweep.html");
+    let out = cli(&[
+        "report",
+        lines.to_str().unwrap(),
+        "-o",
+        html.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&html).unwrap();
+    let dom = match chromium() {
+        Some(b) => dump_dom(&b, &format!("file://{}", html.display())),
+        None => text.clone(),
+    };
+    for seed in [7, 8] {
+        assert!(
+            dom.contains(&format!("href=\"#seed-{seed}\"")),
+            "seed {seed} not linked"
+        );
+        assert!(
+            dom.contains(&format!("id=\"seed-{seed}\"")),
+            "seed {seed} has no row"
+        );
+        assert!(
+            dom.contains(&format!("--seed {seed}")),
+            "seed {seed}: no command to fly it again"
+        );
+    }
+    assert!(dom.contains("0.0%"), "the success rate of two failed runs");
+    // A bad lines file is refused with its name.
+    let bad = dir.join("bad.jsonl");
+    std::fs::write(&bad, "{\"kind\":\"run\"}\n").unwrap();
+    let out = cli(&[
+        "report",
+        bad.to_str().unwrap(),
+        "-o",
+        dir.join("b.html").to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("bad.jsonl"));
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -62,8 +62,9 @@ pub enum Command {
 /// `report` flags.
 #[derive(Debug, Args)]
 pub struct ReportArgs {
-    /// The recording (`vecsra-cli run --scenario S --mcap FILE`)
-    #[arg(value_name = "FILE.mcap")]
+    /// The recording (`vecsra-cli run --scenario S --mcap FILE`), or a sweep's JSON lines
+    /// (`vecsra-cli sweep ... --out FILE.jsonl`: success rates and the failing seeds)
+    #[arg(value_name = "FILE.mcap|FILE.jsonl")]
     pub input: PathBuf,
     /// The HTML file to write
     #[arg(long, short = 'o', value_name = "FILE.html")]

@@ -104,7 +104,11 @@ fn dispatch(cli: Cli) -> anyhow::Result<u8> {
         }
         Command::Gen(args) => generate(args),
         Command::Report(args) => {
-            vecsra_eval::report::write_report(&args.input, &args.out)?;
+            if args.input.extension().is_some_and(|e| e == "jsonl") {
+                vecsra_eval::report::write_sweep_report(&args.input, &args.out)?;
+            } else {
+                vecsra_eval::report::write_report(&args.input, &args.out)?;
+            }
             eprintln!("wrote {}", args.out.display());
             Ok(EXIT_OK)
         }

@@ -45,6 +45,115 @@ pub fn write_report(mcap: &Path, out: &Path) -> crate::Result<()> {
     })
 }
 
+/// Writes the report of a sweep's JSON lines (`vecsra-cli sweep ... --out FILE.jsonl`) to
+/// `out`: the success rates, the end reasons and violation kinds, the distinct counts, and
+/// every run not correct, each linked to its row and with the command that flies it again.
+///
+/// # Errors
+/// The lines cannot be read or are bad ([`crate::sweep::read_sweep`]), or `out` cannot be
+/// written.
+pub fn write_sweep_report(jsonl: &Path, out: &Path) -> crate::Result<()> {
+    let (summary, runs) = crate::sweep::read_sweep(jsonl)?;
+    let html = render_sweep(&summary, &runs, &jsonl.display().to_string());
+    std::fs::write(out, html).map_err(|e| {
+        crate::error::EvalError::Input(format!("cannot write `{}`: {e}", out.display()))
+    })
+}
+
+/// The command that flies seed `seed` of the sweep of `scenario` again.
+fn rerun_command(scenario: &str, seed: u64) -> String {
+    match scenario.strip_prefix("procedural:") {
+        Some(task) => format!(
+            "vecsra-cli gen --task {task} --seed {seed} -o worlds && vecsra-cli run --scenario \
+             worlds/gen_{task}_{seed}.toml"
+        ),
+        None => format!("vecsra-cli run --scenario {scenario} --seed {seed}"),
+    }
+}
+
+fn pct(n: u64, d: u64) -> String {
+    if d == 0 {
+        "–".into()
+    } else {
+        format!("{:.1}%", 100.0 * n as f64 / d as f64)
+    }
+}
+
+/// The sweep report as HTML text.
+pub fn render_sweep(
+    s: &crate::sweep::Summary,
+    runs: &[crate::sweep::RunLine],
+    source: &str,
+) -> String {
+    let failing: std::collections::BTreeSet<u64> = s.failing_seeds.iter().map(|f| f.seed).collect();
+    let page = html! {
+        (DOCTYPE)
+        html lang="en" {
+            head {
+                meta charset="utf-8";
+                title { "vecsra sweep report: " (s.scenario) " seeds " (s.seeds) }
+                style { (PreEscaped(CSS)) }
+            }
+            body {
+                h1 { "vecsra sweep report: " (s.scenario) ", seeds " (s.seeds) }
+                p.meta {
+                    "Lines " code { (source) } " · engine " (s.engine)
+                    " · reasoning latency " (s.reasoning_latency)
+                    @if let Some(k) = &s.shard { " · shard " (k) }
+                }
+                table #rates {
+                    tr { th { "runs" } td { (s.runs) } }
+                    tr { th { "correct" } td.correct { (s.runs - s.failing_seeds.len() as u64) " (" (pct(s.runs - s.failing_seeds.len() as u64, s.runs)) ")" } }
+                    tr { th { "successes" } td { (s.successes) " (" (pct(s.successes, s.runs)) ")" } }
+                    @if s.feasible_runs + s.infeasible_worlds > 0 {
+                        tr { th { "feasible worlds: succeeded" } td { (s.feasible_successes) " of " (s.feasible_runs) " (" (pct(s.feasible_successes, s.feasible_runs)) ")" } }
+                        tr { th { "infeasible worlds: ended infeasible" } td { (s.infeasible_correct) " of " (s.infeasible_worlds) " (" (pct(s.infeasible_correct, s.infeasible_worlds)) ")" } }
+                    }
+                    tr { th { "safety violations" } td class=(if s.violations == 0 { "good" } else { "bad" }) { (s.violations) } }
+                    tr { th { "distinct action sequences" } td { (s.distinct_action_sequences) } }
+                    tr { th { "distinct paths (5 m)" } td { (s.distinct_paths) } }
+                    tr { th { "distinct trajectories" } td { (s.distinct_trajectories) } }
+                }
+                h2 { "End reasons" }
+                ul #ends { @for (k, n) in &s.end_reasons { li { code { (k) } ": " (n) } } }
+                @if !s.violation_kinds.is_empty() {
+                    h2 { "Violations by kind" }
+                    ul { @for (k, n) in &s.violation_kinds { li { code { (k) } ": " (n) } } }
+                }
+                h2 { "Runs that were not correct" }
+                @if s.failing_seeds.is_empty() {
+                    p.good #failing { "None." }
+                } @else {
+                    ul.bad #failing {
+                        @for f in &s.failing_seeds {
+                            li {
+                                a href=(format!("#seed-{}", f.seed)) { "seed " (f.seed) }
+                                ": " code { (f.end) } " (" (f.end_detail) ") · again: "
+                                code.rerun { (rerun_command(&s.scenario, f.seed)) }
+                            }
+                        }
+                    }
+                }
+                h2 { "Every run" }
+                table #runs {
+                    tr { th { "seed" } th { "end" } th { "decisions" } th { "sim s" } th { "violations" } th { "reports" } }
+                    @for r in runs {
+                        tr id=(format!("seed-{}", r.seed)) class=(if failing.contains(&r.seed) { "bad" } else { "" }) {
+                            td { (r.seed) }
+                            td { (r.end) }
+                            td { (r.decisions) }
+                            td { (format!("{:.1}", r.sim_time_s)) }
+                            td { (r.violations) }
+                            td { code { (r.reports.join("; ")) } }
+                        }
+                    }
+                }
+            }
+        }
+    };
+    page.into_string()
+}
+
 /// The report as HTML text.
 pub fn render(r: &Replay, source: &str) -> String {
     let title = format!(
@@ -583,6 +692,8 @@ li.decision .action{font-weight:600;margin-right:.6em}
 li.decision .reason{color:#333;margin-right:.6em}
 li.decision .outcome{color:#777;font-style:italic}
 ul.just{font-size:12.5px;border-left:2px solid #ddd;margin:.3em 0 .8em 1em}
+table{border-collapse:collapse}td,th{padding:2px 8px;text-align:left;border-bottom:1px solid #eee}
+tr.bad td{background:#fdecea}
 ";
 
 const SCRIPT: &str = "

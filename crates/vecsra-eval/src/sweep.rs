@@ -1157,6 +1157,17 @@ struct ShardFile {
     wall_s: f64,
 }
 
+/// Reads a sweep's JSON lines (one unsharded or merged sweep, or one shard), with every check
+/// `sweep merge` makes; returns its summary (recounted from the lines) and its runs.
+///
+/// # Errors
+/// The file cannot be read, or a line or the summary is bad (`FILE:LINE: field ...`).
+pub fn read_sweep(path: &Path) -> crate::Result<(Summary, Vec<RunLine>)> {
+    let f = read_shard(path)?;
+    let summary = summarize(&f.header, &f.runs, f.wall_s);
+    Ok((summary, f.runs))
+}
+
 fn read_shard(path: &Path) -> crate::Result<ShardFile> {
     let shown = path.display().to_string();
     let text = std::fs::read_to_string(path)
