@@ -330,19 +330,6 @@ struct MismatchOut {
     full: String,
 }
 
-fn end_tag(e: &EndReason) -> &'static str {
-    match e {
-        EndReason::Complete => "complete",
-        EndReason::Infeasible { .. } => "infeasible",
-        EndReason::NoLegalPlan { .. } => "no_legal_plan",
-        EndReason::DecisionLimit => "decision_limit",
-        EndReason::TimeLimit => "time_limit",
-        EndReason::EngineFailed { .. } => "engine_failed",
-        EndReason::Stopped => "stopped",
-        EndReason::Aborted { .. } => "aborted",
-    }
-}
-
 /// Flies one mission; `on_decision` sees every record.
 fn fly(
     opts: &MissionOptions,
@@ -501,7 +488,7 @@ fn run(args: RunArgs) -> anyhow::Result<u8> {
             seed: report.seed,
             goal: &report.goal,
             success: report.success,
-            end: end_tag(&report.end),
+            end: report.end.tag(),
             end_detail: report.end.describe(),
             actions: &report.actions,
             decisions: report.decisions,

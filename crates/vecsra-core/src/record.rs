@@ -272,6 +272,22 @@ pub enum EndReason {
 }
 
 impl EndReason {
+    /// The end as one word, as `run --json` gives it in `end`: `complete`, `infeasible`,
+    /// `no_legal_plan`, `decision_limit`, `time_limit`, `engine_failed`, `stopped`,
+    /// `aborted`.
+    pub fn tag(&self) -> &'static str {
+        match self {
+            EndReason::Complete => "complete",
+            EndReason::Infeasible { .. } => "infeasible",
+            EndReason::NoLegalPlan { .. } => "no_legal_plan",
+            EndReason::DecisionLimit => "decision_limit",
+            EndReason::TimeLimit => "time_limit",
+            EndReason::EngineFailed { .. } => "engine_failed",
+            EndReason::Stopped => "stopped",
+            EndReason::Aborted { .. } => "aborted",
+        }
+    }
+
     /// A short description.
     pub fn describe(&self) -> String {
         match self {

@@ -235,24 +235,10 @@ fn verdicts(m: Option<&MissionReport>) -> Markup {
     }
 }
 
-/// What a decision did, as an event kind for the map (`None`: nothing to mark).
+/// What a decision did, as an event kind for the map (`None`: nothing to mark): the kinds
+/// of the recording's `/events` channel.
 fn event_kind(d: &DecisionRecord) -> Option<&'static str> {
-    let action = d.answer.as_ref().map(|a| a.action.as_str()).unwrap_or("");
-    if let DecisionOutcome::Acted { outcome, .. } = &d.outcome
-        && !outcome.is_done()
-    {
-        return Some("failure");
-    }
-    [
-        ("photo(", "photo"),
-        ("spray(", "spray"),
-        ("pickup(", "pickup"),
-        ("drop(", "drop"),
-        ("report(", "report"),
-    ]
-    .iter()
-    .find(|(p, _)| action.starts_with(p))
-    .map(|(_, k)| *k)
+    crate::mcap::event_of(d).map(|(k, _)| k)
 }
 
 fn outcome_text(d: &DecisionRecord) -> String {

@@ -83,7 +83,7 @@ use vecsra_core::error::CoreError;
 use vecsra_core::kb::KnowledgeBase;
 use vecsra_core::reasoner::pipe::{EngineCommand, PipeReasoner};
 use vecsra_core::reasoner::reply::ReplyLimits;
-use vecsra_core::record::{EndReason, MissionReport};
+use vecsra_core::record::MissionReport;
 use vecsra_sim::{Scenario, SimError};
 
 use crate::error::{Context as _, EvalError, bail};
@@ -700,19 +700,6 @@ fn hex(x: u64) -> String {
     format!("{x:016x}")
 }
 
-fn end_tag(e: &EndReason) -> &'static str {
-    match e {
-        EndReason::Complete => "complete",
-        EndReason::Infeasible { .. } => "infeasible",
-        EndReason::NoLegalPlan { .. } => "no_legal_plan",
-        EndReason::DecisionLimit => "decision_limit",
-        EndReason::TimeLimit => "time_limit",
-        EndReason::EngineFailed { .. } => "engine_failed",
-        EndReason::Stopped => "stopped",
-        EndReason::Aborted { .. } => "aborted",
-    }
-}
-
 /// The line of a flown run.
 pub fn run_line(
     seed: u64,
@@ -751,7 +738,7 @@ pub fn run_line(
         seed,
         world_digest: hex(digest),
         success: report.success,
-        end: end_tag(&report.end).into(),
+        end: report.end.tag().into(),
         end_detail: report.end.describe(),
         decisions: report.decisions,
         actions: report.actions.len(),
@@ -767,7 +754,7 @@ pub fn run_line(
         correct: is_correct(
             feasible,
             report.success,
-            end_tag(&report.end),
+            report.end.tag(),
             report.violations.len(),
         ),
     }
