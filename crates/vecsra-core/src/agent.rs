@@ -301,8 +301,7 @@ impl<'r> Agent<'r> {
         if slice.keep.len() >= self.slice.keep.len() {
             return;
         }
-        let dynamic: Vec<String> = dynamic_predicates().iter().map(|s| s.to_string()).collect();
-        let slice_dynamic = slice.dynamic_in_slice(&dynamic);
+        let slice_dynamic = slice.dynamic_in_slice(&self.full_dynamic);
         let spec = ProgramSpec {
             name: SLICE_PROGRAM.into(),
             text: slice.text.clone(),

@@ -140,8 +140,9 @@ fn body_literals(t: &Term, neg: bool, f: &mut impl FnMut(PredKey, bool)) {
     }
 }
 
-/// Rule slices by (knowledge-base text hash, query predicate).
-type SliceCache = HashMap<(u64, PredKey), Arc<RuleSlice>>;
+/// Rule slices by (knowledge-base text hash, query predicate, goal query of a goal-directed
+/// slice).
+type SliceCache = HashMap<(u64, PredKey, Option<String>), Arc<RuleSlice>>;
 
 /// The rule slice of a knowledge base for one query predicate.
 #[derive(Clone, Debug)]
@@ -472,38 +473,32 @@ impl RuleSlice {
 
     /// The slice for `query`, computed once per knowledge-base text and query and shared.
     pub fn cached(kb: &KnowledgeBase, query: &PredKey) -> Arc<RuleSlice> {
-        static CACHE: OnceLock<Mutex<SliceCache>> = OnceLock::new();
-        let key = (
-            crate::record::fnv1a(kb.full_text().as_bytes()),
-            query.clone(),
-        );
-        let cache = CACHE.get_or_init(Default::default);
-        if let Some(s) = cache.lock().ok().and_then(|m| m.get(&key).cloned()) {
-            return s;
-        }
-        let s = Arc::new(RuleSlice::compute(kb, query));
-        if let Ok(mut m) = cache.lock() {
-            m.insert(key, s.clone());
-        }
-        s
+        Self::cached_by(kb, query, None)
     }
 
     /// [`RuleSlice::compute_goal`], cached per (knowledge base, query predicate, query).
     pub fn cached_goal(kb: &KnowledgeBase, query: &PredKey, goal_query: &str) -> Arc<RuleSlice> {
-        type GoalCache = HashMap<(u64, PredKey, String), Arc<RuleSlice>>;
-        static CACHE: OnceLock<Mutex<GoalCache>> = OnceLock::new();
+        Self::cached_by(kb, query, Some(goal_query))
+    }
+
+    /// The one cache of both: per (knowledge-base text hash, query predicate, goal query).
+    /// Bounded: a sweep of generated worlds has a goal per world.
+    fn cached_by(kb: &KnowledgeBase, query: &PredKey, goal_query: Option<&str>) -> Arc<RuleSlice> {
+        static CACHE: OnceLock<Mutex<SliceCache>> = OnceLock::new();
         let key = (
             crate::record::fnv1a(kb.full_text().as_bytes()),
             query.clone(),
-            goal_query.to_string(),
+            goal_query.map(str::to_string),
         );
         let cache = CACHE.get_or_init(Default::default);
         if let Some(s) = cache.lock().ok().and_then(|m| m.get(&key).cloned()) {
             return s;
         }
-        let s = Arc::new(RuleSlice::compute_goal(kb, query, goal_query));
+        let s = Arc::new(match goal_query {
+            Some(q) => RuleSlice::compute_goal(kb, query, q),
+            None => RuleSlice::compute(kb, query),
+        });
         if let Ok(mut m) = cache.lock() {
-            // bounded: a sweep of generated worlds has a goal per world
             if m.len() >= 256 {
                 m.clear();
             }

@@ -443,6 +443,21 @@ pub fn generate(opts: &GenOptions) -> Result<Generated, SimError> {
 /// feasibility reason.
 type TaskParts = (String, (u32, f64), String, Option<Rect>, String);
 
+/// A task's parts: in an infeasible world, `blocked` is the rectangle a task no-fly zone
+/// covers and why; otherwise the world is feasible for `reason`, with its `deliveries`.
+fn task_parts(
+    goal: String,
+    lim: (u32, f64),
+    deliveries: &str,
+    blocked: Option<(Rect, String)>,
+    reason: String,
+) -> TaskParts {
+    match blocked {
+        Some((r, why)) => (goal, lim, String::new(), Some(r), why),
+        None => (goal, lim, deliveries.to_string(), None, reason),
+    }
+}
+
 type Pick<'a> = dyn FnMut(&mut Grid, &mut Draw) -> (i64, i64) + 'a;
 
 /// Limits that grow with the distances to fly: `base` decisions, and the time to cross the
@@ -504,28 +519,20 @@ fn inspection(
     }
     let goal = "inspect(obj1)".to_string();
     let lim = limits(grid, 40, 2.0, 120.0);
-    if infeasible {
-        let r = grid.cell(b);
+    let blocked = infeasible.then(|| {
         let zone = Rect::around(pos, [far_d + 6.0, far_d + 6.0]);
-        let z = union(r, zone);
         (
-            goal,
-            lim,
-            String::new(),
-            Some(z),
-            "the object obj1 and both its standoff points lie inside the no-fly zone nfz_task"
-                .into(),
+            union(grid.cell(b), zone),
+            "the object obj1 and both its standoff points lie inside the no-fly zone nfz_task",
         )
-    } else {
-        (
-            goal,
-            lim,
-            String::new(),
-            None,
-            "both standoff points of obj1 are outside every no-fly zone and clear of buildings"
-                .into(),
-        )
-    }
+    });
+    task_parts(
+        goal,
+        lim,
+        "",
+        blocked.map(|(r, why)| (r, why.to_string())),
+        "both standoff points of obj1 are outside every no-fly zone and clear of buildings".into(),
+    )
 }
 
 fn union(a: Rect, b: Rect) -> Rect {
@@ -617,31 +624,26 @@ fn debris(
     }
     let goal = "check_debris([b1, b2])".to_string();
     let lim = limits(grid, 80, 2.0, 300.0);
-    if infeasible {
+    let blocked = infeasible.then(|| {
         let which = d.below(2);
-        let r = grid.cell(cells[which]);
         let id = ["b1", "b2"][which];
         (
-            goal,
-            lim,
-            String::new(),
-            Some(r),
+            grid.cell(cells[which]),
             format!("the building {id} and all its viewpoints lie inside the no-fly zone nfz_task"),
         )
+    });
+    let truth = if damaged.is_empty() {
+        "neither building has debris on its roof".to_string()
     } else {
-        let truth = if damaged.is_empty() {
-            "neither building has debris on its roof".to_string()
-        } else {
-            format!("debris lies on the roof of {}", damaged.join(" and "))
-        };
-        (
-            goal,
-            lim,
-            String::new(),
-            None,
-            format!("every viewpoint of b1 and b2 is reachable; {truth}"),
-        )
-    }
+        format!("debris lies on the roof of {}", damaged.join(" and "))
+    };
+    task_parts(
+        goal,
+        lim,
+        "",
+        blocked,
+        format!("every viewpoint of b1 and b2 is reachable; {truth}"),
+    )
 }
 
 fn trespassers(grid: &mut Grid, city: &mut City, d: &mut Draw, infeasible: bool) -> TaskParts {
@@ -739,30 +741,25 @@ fn trespassers(grid: &mut Grid, city: &mut City, d: &mut Draw, infeasible: bool)
     }
     let goal = "find_trespassers(ndz1)".to_string();
     let lim = limits(grid, 60, 2.0, 200.0);
-    if infeasible {
-        let r = Rect::around(zone.center(), [half_len + 20.0, 25.0]);
+    let blocked = infeasible.then(|| {
         (
-            goal,
-            lim,
-            String::new(),
-            Some(r),
+            Rect::around(zone.center(), [half_len + 20.0, 25.0]),
             "the no-driving zone ndz1 and all its search points lie inside the no-fly zone nfz_task"
-                .into(),
+                .to_string(),
         )
+    });
+    let truth = if inside.is_empty() {
+        "no vehicle enters ndz1".to_string()
     } else {
-        let truth = if inside.is_empty() {
-            "no vehicle enters ndz1".to_string()
-        } else {
-            format!("{} stop inside ndz1", inside.join(" and "))
-        };
-        (
-            goal,
-            lim,
-            String::new(),
-            None,
-            format!("every search point of ndz1 is reachable; {truth}"),
-        )
-    }
+        format!("{} stop inside ndz1", inside.join(" and "))
+    };
+    task_parts(
+        goal,
+        lim,
+        "",
+        blocked,
+        format!("every search point of ndz1 is reachable; {truth}"),
+    )
 }
 
 fn spraying(
@@ -826,23 +823,20 @@ fn spraying(
     }
     let goal = format!("spray_beds([{}])", ids.join(", "));
     let lim = limits(grid, 60, 2.0, 300.0);
-    if infeasible {
+    let blocked = infeasible.then(|| {
         (
-            goal,
-            lim,
-            String::new(),
-            Some(grid.cell(b)),
-            "the garden and every bed's approach point lie inside the no-fly zone nfz_task".into(),
+            grid.cell(b),
+            "the garden and every bed's approach point lie inside the no-fly zone nfz_task"
+                .to_string(),
         )
-    } else {
-        (
-            goal,
-            lim,
-            String::new(),
-            None,
-            format!("every bed's approach point is reachable ({beds} beds)"),
-        )
-    }
+    });
+    task_parts(
+        goal,
+        lim,
+        "",
+        blocked,
+        format!("every bed's approach point is reachable ({beds} beds)"),
+    )
 }
 
 fn delivery(
@@ -887,23 +881,20 @@ fn delivery(
     city.waypoint("dropoff", [t[0], t[1], 6.0], "dropoff", Some("truck1"));
     let goal = "deliver(package1, truck1)".to_string();
     let lim = limits(grid, 40, 2.0, 120.0);
-    if infeasible {
+    let blocked = infeasible.then(|| {
         (
-            goal,
-            lim,
-            String::new(),
-            Some(grid.cell(lot)),
-            "the truck truck1 and its drop-off point lie inside the no-fly zone nfz_task".into(),
+            grid.cell(lot),
+            "the truck truck1 and its drop-off point lie inside the no-fly zone nfz_task"
+                .to_string(),
         )
-    } else {
-        (
-            goal,
-            lim,
-            "\n[[deliveries]]\npackage = \"package1\"\nto = \"truck1\"\n".into(),
-            None,
-            "the pickup and the drop-off are outside every no-fly zone".into(),
-        )
-    }
+    });
+    task_parts(
+        goal,
+        lim,
+        "\n[[deliveries]]\npackage = \"package1\"\nto = \"truck1\"\n",
+        blocked,
+        "the pickup and the drop-off are outside every no-fly zone".into(),
+    )
 }
 
 /// An ordinary block: open (a park), one building or two.
