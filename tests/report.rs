@@ -38,7 +38,11 @@ fn chromium() -> Option<PathBuf> {
 
 /// The DOM after the page's script ran.
 fn dump_dom(browser: &Path, url: &str) -> String {
-    let profile = std::env::temp_dir().join(format!("vecsra-chromium-{}", std::process::id()));
+    // A profile of its own per call: the tests of this file run in parallel, and Chromium
+    // refuses a profile another instance holds (its SingletonLock).
+    static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let n = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let profile = std::env::temp_dir().join(format!("vecsra-chromium-{}-{n}", std::process::id()));
     let out = Command::new(browser)
         .args([
             "--headless",
