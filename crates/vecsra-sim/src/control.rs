@@ -32,6 +32,42 @@ const KV: f32 = 3.0;
 /// Position-loop gain near the target, 1/s.
 const KP: f32 = 1.2;
 
+/// Air density, kg/m³.
+const AIR_DENSITY: f32 = 1.2;
+/// The drone's drag area (drag coefficient times frontal area), m².
+const DRONE_CDA: f32 = 0.05;
+
+/// The wind velocity at time `t` (horizontal, m/s): the mean wind `wind_mps` towards
+/// `wind_dir_deg`, plus gusts of amplitude `gust_mps` on each axis, each a sum of three sines
+/// with periods of 3-17 s and phases from the world's seed (smooth and deterministic).
+pub fn wind_at(params: &Params, seed: u64, t: f32) -> Vector {
+    let dir = (params.wind_dir_deg as f32).to_radians();
+    let mean = params.wind_mps as f32 * Vector::new(dir.cos(), dir.sin(), 0.0);
+    let g = params.gust_mps as f32;
+    if g <= 0.0 {
+        return mean;
+    }
+    let mut h = vecsra_env::Fnv1a::new().bytes(b"vecsra gusts").u64(seed).0;
+    let mut next = || {
+        h ^= h << 13;
+        h ^= h >> 7;
+        h ^= h << 17;
+        (h >> 11) as f32 / (1u64 << 53) as f32
+    };
+    let mut axis = || {
+        let mut v = 0.0;
+        for (k, weight) in [0.5f32, 0.3, 0.2].into_iter().enumerate() {
+            let period = 3.0 + 5.0 * k as f32 + 2.0 * next();
+            let phase = std::f32::consts::TAU * next();
+            v += weight * (std::f32::consts::TAU * t / period + phase).sin();
+        }
+        v
+    };
+    let gx = axis();
+    let gy = axis();
+    mean + g * Vector::new(gx, gy, 0.0)
+}
+
 /// The desired velocity towards `target` from `p`: along the straight line to it (so the
 /// drone flies the segment whose clearance was checked, not a climb or descent ahead of its
 /// horizontal travel), at the highest speed whose horizontal and vertical parts keep within
@@ -82,30 +118,121 @@ pub fn tracking_force(v: Vector, v_des: Vector, mass: f32, params: &Params) -> V
     f
 }
 
+/// The disturbance observer of the flight controller: it compares the drone's measured
+/// horizontal acceleration (its velocity change over a step, as an IMU would give it) with
+/// what its own thrust and its known drag should have given, and low-pass filters the
+/// difference into an estimate of the external push (the wind). The controller subtracts the
+/// estimate from its command, so it holds a point in a steady wind instead of settling
+/// downwind of it. Estimates below [`OBSERVER_DEADBAND`] are not acted on (the residue of the
+/// step's numerics), so in still air the flight is exactly the one without the observer.
+#[derive(Clone, Debug, Default)]
+pub struct Observer {
+    /// The estimated external horizontal acceleration, m/s².
+    estimate: Vector,
+    /// The last step's velocity, commanded force and mass, while airborne.
+    last: Option<(Vector, Vector, f32)>,
+}
+
+/// The observer's filter weight per physics step (a time constant of about half a second).
+const OBSERVER_ALPHA: f32 = 0.03;
+/// Estimates smaller than this (each horizontal axis, m/s²) are not compensated.
+const OBSERVER_DEADBAND: f32 = 0.05;
+/// The drone body's linear damping (world.rs), which the observer's model includes.
+pub(crate) const DRONE_DAMPING: f32 = 0.02;
+/// The linear damping of loose things (world.rs): a carried package's share of the drag.
+pub(crate) const THING_DAMPING: f32 = 0.05;
+
+impl Observer {
+    /// Updates the estimate with the step just taken (velocity now `v`), then remembers the
+    /// coming step's command.
+    fn update(
+        &mut self,
+        v: Vector,
+        force: Vector,
+        load: (f32, f32),
+        airborne: bool,
+        max_accel: f32,
+    ) {
+        let (drone_mass, load_mass) = load;
+        let mass = drone_mass + load_mass;
+        if !airborne {
+            *self = Self::default();
+            return;
+        }
+        if let Some((v0, f0, m0)) = self.last {
+            let dt = 1.0 / crate::PHYSICS_HZ as f32;
+            let measured = (v - v0) / dt;
+            let damping = (DRONE_DAMPING * drone_mass + THING_DAMPING * load_mass) / m0;
+            let model = f0 / m0 - damping * v0;
+            let r = Vector::new(measured.x - model.x, measured.y - model.y, 0.0);
+            self.estimate += (r - self.estimate) * OBSERVER_ALPHA;
+            let n = self.estimate.length();
+            if n > max_accel {
+                self.estimate *= max_accel / n;
+            }
+        }
+        self.last = Some((v, force, mass));
+    }
+
+    /// The acceleration the controller adds to cancel the estimated push.
+    fn correction(&self) -> Vector {
+        let dead = |x: f32| if x.abs() < OBSERVER_DEADBAND { 0.0 } else { -x };
+        Vector::new(dead(self.estimate.x), dead(self.estimate.y), 0.0)
+    }
+}
+
 impl Sim {
     /// Sets the drone's force for the coming step from the controller mode.
     pub(crate) fn apply_control(&mut self) {
         let p = self.drone_pos();
         let v = self.drone_vel();
         let mass = self.params.drone_mass_kg as f32 + self.held.as_ref().map_or(0.0, |h| h.mass);
+        let fix = self.observer.correction();
+        let with_fix = |vd: Vector, params: &Params| {
+            if fix == Vector::ZERO {
+                tracking_force(v, vd, mass, params)
+            } else {
+                tracking_force(v + -fix / KV, vd, mass, params)
+            }
+        };
         let force = match self.mode {
             Mode::Idle => Vector::ZERO,
             Mode::Goto(target) => {
                 let vd = desired_velocity(p, target, &self.params);
-                tracking_force(v, vd, mass, &self.params)
+                with_fix(vd, &self.params)
             }
             Mode::Descend(xy) => {
                 let mut vd = desired_velocity(p, Vector::new(xy.x, xy.y, p.z), &self.params);
                 let below = self.clearance_below(p).unwrap_or(f32::INFINITY);
                 vd.z = if below > 2.0 { -1.5 } else { -0.5 };
-                tracking_force(v, vd, mass, &self.params)
+                with_fix(vd, &self.params)
             }
+        };
+        let airborne = !self.landed && self.mode != Mode::Idle;
+        let max_accel = self.params.max_accel_h as f32;
+        let load = (
+            self.params.drone_mass_kg as f32,
+            self.held.as_ref().map_or(0.0, |h| h.mass),
+        );
+        self.observer.update(v, force, load, airborne, max_accel);
+        let force = if self.landed {
+            force
+        } else {
+            force + self.wind_force()
         };
         let body = &mut self.bodies[self.drone_body];
         body.reset_forces(false);
         if force != Vector::ZERO {
             body.add_force(force, true);
         }
+    }
+
+    /// The wind's push on the airborne drone now: the drag of the mean wind plus its gusts on
+    /// the drone's area, `0.5·rho·CdA·|w|·w` (the controller does not know it: it only sees
+    /// the drone drift and corrects like any other error).
+    pub(crate) fn wind_force(&self) -> Vector {
+        let w = wind_at(&self.params, self.seed, self.time() as f32);
+        0.5 * AIR_DENSITY * DRONE_CDA * w.length() * w
     }
 
     /// Holds the current position.

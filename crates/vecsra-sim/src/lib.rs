@@ -55,7 +55,7 @@ impl Environment for Sim {
             seed: self.seed,
             max_decisions: self.max_decisions,
             max_sim_s: self.max_sim_s,
-            params: self.params.to_map(),
+            params: self.params.mission_map(),
         }
     }
 

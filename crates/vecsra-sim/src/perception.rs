@@ -28,6 +28,9 @@ use vecsra_env::{self as env, ObjectKind, Relation, ZoneKind};
 
 use crate::world::{Geom, Sim, to_env};
 
+/// A visibility at or above this (the default) is clear air: no haze on photos.
+const CLEAR_AIR_M: f64 = 10_000.0;
+
 /// A factor of a photo's confidence below this names what the view lacked
 /// ([`env::PhotoResult::lacks`]).
 const LACK_BELOW: f32 = 0.9;
@@ -298,6 +301,16 @@ impl Sim {
             .collect()
     }
 
+    /// How far the perception sensor reaches: its range, or less in fog.
+    pub(crate) fn sensor_range(&self) -> f32 {
+        self.params.sensor_range_m.min(self.params.visibility_m) as f32
+    }
+
+    /// How far the camera sees anything: its range, or less in fog.
+    pub(crate) fn camera_range(&self) -> f32 {
+        self.params.camera_range_m.min(self.params.visibility_m) as f32
+    }
+
     /// The perception sensor's origin (just below the drone's centre).
     fn sensor_origin(&self) -> Vector {
         self.drone_pos() - Vector::new(0.0, 0.0, 0.15)
@@ -307,7 +320,7 @@ impl Sim {
     pub(crate) fn in_sensor_cone(&self, cam: Vector, p: Vector) -> bool {
         let d = p - cam;
         let len = d.length();
-        if len > self.params.sensor_range_m as f32 {
+        if len > self.sensor_range() {
             return false;
         }
         if len < 1e-3 {
@@ -550,13 +563,26 @@ impl Sim {
         let aim = (lo + hi) / 2.0;
         let half = (hi - lo) / 2.0;
         let d = (aim - cam).length().max(0.1);
-        if d > self.params.camera_range_m as f32 {
+        if d > self.camera_range() {
             return (0.0, d, vec!["too_far".into()]);
         }
         let size = half.max_element();
         let fov = (self.params.camera_fov_deg as f32).to_radians();
         let f = size / (d * (fov / 2.0).tan());
-        let s_size = 1.0 - (-f / 0.04).exp();
+        // Dim light needs a larger image for the same confidence; haze takes its share with
+        // the square of the distance over the visibility. Both read as a view too far.
+        let light = self.params.light as f32;
+        let scale = if light < 1.0 {
+            0.04 / light.sqrt()
+        } else {
+            0.04
+        };
+        let haze = if self.params.visibility_m < CLEAR_AIR_M {
+            (1.0 - (d / self.params.visibility_m as f32).powi(2)).max(0.0)
+        } else {
+            1.0
+        };
+        let s_size = (1.0 - (-f / scale).exp()) * haze;
         let w = (cam - aim) / d;
         let s_angle = match self.entities[i].facing {
             Some(yaw) => {
@@ -602,7 +628,7 @@ impl Sim {
     /// Takes a photo of entity `i`: class, confidence, distance.
     pub(crate) fn photo_of(&mut self, i: usize) -> env::PhotoResult {
         let (q, d, lacks) = self.photo_factors(i);
-        let noise = self.rng.normalish() * self.params.photo_noise;
+        let noise = self.rng.normalish() * self.params.photo_noise / self.params.light.sqrt();
         let conf = if q <= 0.0 {
             0.0
         } else {
@@ -637,7 +663,7 @@ impl Sim {
         let held = self.held.as_ref().map(|h| h.entity);
         let dp = self.drone_pos();
         let seen = self.seen_now();
-        let range = self.params.sensor_range_m as f32;
+        let range = self.sensor_range();
         let noise = self.params.sensor_noise_m as f32;
         let mut objects = Vec::new();
         for (i, e) in self.entities.iter().enumerate() {

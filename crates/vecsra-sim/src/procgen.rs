@@ -1088,9 +1088,9 @@ mod tests {
                 .unwrap_or_else(|e| panic!("{t:?} seed {seed}: {e}\n{}", g.layout));
                 for w in &sc.entities.waypoints {
                     for b in &sc.entities.buildings {
-                        let r = Rect::around(b.center, [b.size[0] / 2.0, b.size[1] / 2.0]);
+                        let r = Rect::around(b.center.value, [b.size[0] / 2.0, b.size[1] / 2.0]);
                         assert!(
-                            w.pos[2] > b.height + 1.0 || !r.contains([w.pos[0], w.pos[1]], 1.5),
+                            w.pos[2] > *b.height + 1.0 || !r.contains([w.pos[0], w.pos[1]], 1.5),
                             "{t:?} seed {seed}: waypoint {} inside building {}",
                             w.id,
                             b.id

@@ -230,7 +230,7 @@ impl Roadmap {
                 max: Vec3::new(
                     b.center[0] + b.size[0] / 2.0,
                     b.center[1] + b.size[1] / 2.0,
-                    b.height,
+                    *b.height,
                 ),
             });
         }

@@ -136,6 +136,43 @@ params! {
     delivery_tolerance_m = 1.0;
     /// Contact with a surface faster than this counts as a collision even when landing, m/s.
     touchdown_max_speed = 2.5;
+    /// Weather: ambient light relative to full daylight (1). Dimmer light needs the object
+    /// larger in the frame for the same photo confidence (the size scale grows as
+    /// `1/sqrt(light)`) and makes the photo noisier by the same factor.
+    light = 1.0;
+    /// Weather: meteorological visibility, m (10000: clear air). Below 10000 the sensor and
+    /// the camera see no farther, and a photo at distance d loses `(d/visibility)^2` of its
+    /// confidence to haze.
+    visibility_m = 10000.0;
+    /// Weather: mean wind speed, m/s (a steady push on the drone, drag over its area).
+    wind_mps = 0.0;
+    /// Weather: the direction the wind blows towards, degrees counter-clockwise from east.
+    wind_dir_deg = 0.0;
+    /// Weather: gust amplitude, m/s, varying smoothly with time from the world's seed.
+    gust_mps = 0.0;
+}
+
+/// The parameters that describe the weather, not the mission or the drone: the world holds
+/// them, the monitors see their effect, and the agent is not told them
+/// ([`Params::mission_map`]). A drone meets them only through its photos, its sensor and its
+/// flight.
+pub const WEATHER_PARAMS: [&str; 5] = [
+    "light",
+    "visibility_m",
+    "wind_mps",
+    "wind_dir_deg",
+    "gust_mps",
+];
+
+impl Params {
+    /// The parameters the mission gives the agent: all but the weather ([`WEATHER_PARAMS`]).
+    pub fn mission_map(&self) -> BTreeMap<String, f64> {
+        let mut m = self.to_map();
+        for w in WEATHER_PARAMS {
+            m.remove(w);
+        }
+        m
+    }
 }
 
 /// A position: `[x, y]` (resting on the ground, or on `on`) or `[x, y, z]` (the centre).
@@ -209,12 +246,12 @@ fn default_road_width() -> f64 {
 pub struct BuildingSpec {
     /// Its id.
     pub id: String,
-    /// Footprint centre (x, y).
-    pub center: [f64; 2],
+    /// Footprint centre (x, y); may be ranged.
+    pub center: Ranged<[f64; 2]>,
     /// Footprint size (x, y), m.
     pub size: [f64; 2],
-    /// Height, m.
-    pub height: f64,
+    /// Height, m; may be ranged.
+    pub height: Ranged<f64>,
     /// Colour `#rrggbb`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub colour: Option<String>,
@@ -430,7 +467,18 @@ fn offset(now: &[f64], stated: &[f64]) -> [f64; 2] {
 }
 
 impl Spec for RoadSpec {}
-impl Spec for BuildingSpec {}
+impl Spec for BuildingSpec {
+    fn draw(&mut self, mut rng: Option<&mut Rng>) {
+        self.center.draw(rng.as_deref_mut());
+        self.height.draw(rng);
+    }
+    fn is_ranged(&self) -> bool {
+        self.center.is_ranged() || self.height.is_ranged()
+    }
+    fn displacement(&self) -> [f64; 2] {
+        offset(&self.center.value, &self.center.stated)
+    }
+}
 impl Spec for ZoneSpec {}
 impl Spec for WaypointSpec {}
 
@@ -1481,6 +1529,9 @@ impl Scenario {
             .collect();
         let place = |e: &Entities| -> HashMap<String, Vec<f64>> {
             let mut m = HashMap::new();
+            for b in &e.buildings {
+                m.insert(b.id.clone(), vec![b.center[0], b.center[1], *b.height]);
+            }
             for b in &e.beds {
                 m.insert(b.id.clone(), b.center.value.to_vec());
             }

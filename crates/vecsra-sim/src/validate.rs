@@ -100,6 +100,11 @@ fn param_range(name: &str) -> Option<Range> {
         "cruise_alt_m" => closed(1.0, 1_000.0, "m"),
         "delivery_tolerance_m" => closed(0.01, 1_000.0, "m"),
         "touchdown_max_speed" => closed(0.1, 100.0, "m/s"),
+        "light" => closed(0.05, 1.0, ""),
+        "visibility_m" => closed(10.0, 10_000.0, "m"),
+        "wind_mps" => closed(0.0, 20.0, "m/s"),
+        "wind_dir_deg" => closed(-360.0, 360.0, "degrees"),
+        "gust_mps" => closed(0.0, 10.0, "m/s"),
         _ => return None,
     })
 }
@@ -293,7 +298,12 @@ pub(crate) fn drawn_world(
     let buildings: Vec<(&str, Block)> = e
         .buildings
         .iter()
-        .map(|b| (b.id.as_str(), Block::of(b.center, b.size, b.height)))
+        .map(|b| {
+            (
+                b.id.as_str(),
+                Block::of(b.center.value, b.size, b.height.value),
+            )
+        })
         .collect();
     let beds: Vec<(&str, Block)> = e
         .beds
@@ -517,6 +527,101 @@ pub(crate) fn drawn_world(
                 "waypoint `{}` at {:?} is inside the no-fly zone `{}`",
                 w.id, w.pos, z.id
             ));
+        }
+    }
+    drawn_buildings(sc, e, drawn, &buildings, &beds, &discs)?;
+    Ok(())
+}
+
+/// A drawn building (moved or grown) is checked against everything, moved or not: it stays
+/// on the ground, 0.5 m clear of other buildings, beds, the pad, no-fly zones and every thing,
+/// person and vehicle on the ground; no mover's path crosses it; no waypoint (with the
+/// drone's clearance) is inside it, unless the waypoint serves it.
+fn drawn_buildings(
+    sc: &Scenario,
+    e: &Entities,
+    drawn: &HashSet<String>,
+    buildings: &[(&str, Block)],
+    beds: &[(&str, Block)],
+    discs: &[(&str, [f64; 2], f64)],
+) -> Result<(), String> {
+    const GAP: f64 = 0.5;
+    let clear = sc.params.drone_radius_m + sc.params.segment_margin_m;
+    let half_ground = [sc.ground_size[0] / 2.0, sc.ground_size[1] / 2.0];
+    for (id, blk) in buildings {
+        if !drawn.contains(*id) {
+            continue;
+        }
+        let c = blk.c;
+        if c[0].abs() + blk.half[0] > half_ground[0] || c[1].abs() + blk.half[1] > half_ground[1] {
+            return Err(format!("building `{id}` at {c:?} is off the ground"));
+        }
+        let grown = |o: &Block, gap: f64| {
+            (o.c[0] - c[0]).abs() < o.half[0] + blk.half[0] + gap
+                && (o.c[1] - c[1]).abs() < o.half[1] + blk.half[1] + gap
+        };
+        for (o, other) in buildings.iter().chain(beds) {
+            if o != id && grown(other, GAP) {
+                return Err(format!("building `{id}` at {c:?} overlaps `{o}`"));
+            }
+        }
+        let pad = Block::of(sc.pad.pos, [sc.pad.size, sc.pad.size], 0.0);
+        if grown(&pad, 2.0 * clear) {
+            return Err(format!("building `{id}` at {c:?} overlaps the pad"));
+        }
+        for z in &e.zones {
+            if z.kind == ZoneKind::NoFly {
+                let zb = Block::of(
+                    [(z.min[0] + z.max[0]) / 2.0, (z.min[1] + z.max[1]) / 2.0],
+                    [z.max[0] - z.min[0], z.max[1] - z.min[1]],
+                    z.ceiling_m,
+                );
+                if grown(&zb, GAP) {
+                    return Err(format!(
+                        "building `{id}` at {c:?} overlaps the no-fly zone `{}`",
+                        z.id
+                    ));
+                }
+            }
+        }
+        for (o, oc, r) in discs {
+            if blk.overlaps(*oc, r + GAP) {
+                return Err(format!("building `{id}` at {c:?} overlaps `{o}`"));
+            }
+        }
+        for m in e.vehicles.iter().chain(&e.people) {
+            let mut pts = vec![m.pos.value];
+            pts.extend(m.path.iter().map(|q| q.value));
+            if m.mode == crate::scenario::PathMode::Loop {
+                pts.push(m.pos.value);
+            }
+            let half_width = m.size.map_or(1.5, |s| 0.5 * s[0].max(s[1]));
+            let crosses = pts.windows(2).any(|w| {
+                let len = (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]);
+                let n = (len / 0.5).ceil().max(1.0) as usize;
+                (0..=n).any(|k| {
+                    let t = k as f64 / n as f64;
+                    let p = [
+                        w[0][0] + t * (w[1][0] - w[0][0]),
+                        w[0][1] + t * (w[1][1] - w[0][1]),
+                    ];
+                    blk.overlaps(p, half_width + GAP)
+                })
+            });
+            if crosses {
+                return Err(format!(
+                    "building `{id}` at {c:?} is on the path of `{}`",
+                    m.id
+                ));
+            }
+        }
+        for w in &e.waypoints {
+            if blk.overlaps([w.pos[0], w.pos[1]], clear) && w.pos[2] - clear < blk.top {
+                return Err(format!(
+                    "building `{id}` at {c:?} holds the waypoint `{}`",
+                    w.id
+                ));
+            }
         }
     }
     Ok(())

@@ -188,6 +188,9 @@ pub struct Sim {
     pub(crate) drone_collider: ColliderHandle,
     pub(crate) mode: Mode,
     pub(crate) landed: bool,
+    /// The flight controller's disturbance observer (control.rs): its estimate and what it
+    /// compares the next step with.
+    pub(crate) observer: crate::control::Observer,
     pub(crate) yaw: f32,
     pub(crate) held: Option<Held>,
 
@@ -350,7 +353,7 @@ impl Sim {
                 .as_deref()
                 .and_then(parse_colour)
                 .unwrap_or(colour_of(ObjectKind::Building));
-            let h = b.height as f32;
+            let h = *b.height as f32;
             add_fixed(
                 &mut entities,
                 &mut bodies,
@@ -464,7 +467,7 @@ impl Sim {
                 let body = bodies.insert(
                     RigidBodyBuilder::dynamic()
                         .pose(pose)
-                        .linear_damping(0.05)
+                        .linear_damping(crate::control::THING_DAMPING)
                         .angular_damping(0.5),
                 );
                 let builder = match geom {
@@ -504,7 +507,7 @@ impl Sim {
             RigidBodyBuilder::dynamic()
                 .translation(start)
                 .lock_rotations()
-                .linear_damping(0.02)
+                .linear_damping(crate::control::DRONE_DAMPING)
                 .can_sleep(false),
         );
         let drone_collider = colliders.insert_with_parent(
@@ -578,6 +581,7 @@ impl Sim {
             drone_collider,
             mode: Mode::Idle,
             landed: true,
+            observer: crate::control::Observer::default(),
             yaw: 0.0,
             held: None,
             steps: 0,

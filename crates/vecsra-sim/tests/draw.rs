@@ -9,8 +9,9 @@ use vecsra_sim::scenario::{BUNDLED, Scenario};
 use vecsra_sim::{SimError, load_scenario, load_scenario_file};
 
 /// The stated world of the bundled city as it was before ranges (shared by all five
-/// missions; the inspection mission states `photo_threshold = 80`, the default).
-const STATED_DIGEST: u64 = 0xae24_2085_8d38_efe3;
+/// missions; the inspection mission states `photo_threshold = 80`, the default), with the
+/// weather parameters at their calm defaults (light 1, visibility 10000 m, no wind or gusts).
+const STATED_DIGEST: u64 = 0x30f7_1915_11aa_ee70;
 
 fn obj<'a>(sc: &'a Scenario, id: &str) -> &'a [f64] {
     let e = &sc.entities;
@@ -114,15 +115,25 @@ fn draw_some_is_deterministic_spread_inside_its_ranges_and_followed() {
         if let [a, b] = ends.as_slice() {
             assert!((a[0] - b[0]).hypot(a[1] - b[1]) > 5.0, "seed {n}: {ends:?}");
         }
-        // Things on b1's roof stay on it.
+        // Things on b1's roof stay on it, wherever b1 is drawn.
+        let b1 = w.entities.buildings.iter().find(|b| b.id == "b1").unwrap();
+        let c = b1.center.value;
+        assert!((c[0] - 80.0).abs() <= 10.0 && c[1].abs() <= 10.0, "{c:?}");
         for t in w
             .entities
             .debris
             .iter()
             .filter(|t| t.id.starts_with("rock1"))
         {
-            assert!((t.pos.value[0] - 80.0).abs() <= 5.5 && t.pos.value[1].abs() <= 5.5);
+            assert!(
+                (t.pos.value[0] - c[0]).abs() <= 5.5 && (t.pos.value[1] - c[1]).abs() <= 5.5,
+                "seed {n}: {:?} on b1 at {c:?}",
+                t.pos.value
+            );
         }
+        // b1's viewpoints follow it.
+        let n_side = waypoint(&w, "b1_n");
+        assert!((n_side[0] - c[0]).abs() < 1e-9 && (n_side[1] - c[1] - 14.0).abs() < 1e-9);
         // The rock on bed2 moves with the bed.
         let bed2 = w.entities.beds.iter().find(|b| b.id == "bed2").unwrap();
         let rb = obj(&w, "rock_bed");
@@ -152,7 +163,7 @@ fn drawn_worlds_are_valid_and_build() {
                 for b in &w.entities.buildings {
                     let inside = (wp.pos[0] - b.center[0]).abs() < b.size[0] / 2.0
                         && (wp.pos[1] - b.center[1]).abs() < b.size[1] / 2.0
-                        && wp.pos[2] < b.height;
+                        && wp.pos[2] < *b.height;
                     assert!(!inside, "{name} seed {n}: {} inside {}", wp.id, b.id);
                 }
             }
@@ -167,6 +178,9 @@ fn scratch(name: &str, mission: &str, from: &str, to: &str) -> PathBuf {
     std::fs::create_dir_all(&dir).unwrap();
     let city = vecsra_sim::read_source(&vecsra_sim::bundle::path("scenarios/city.toml")).unwrap();
     assert!(city.contains(from), "{from}");
+    // The tower stays where it is stated (these tests draw obj1 against it).
+    assert!(city.contains(TOWER), "{TOWER}");
+    let city = city.replacen(TOWER, "center = [25.0, 25.0]", 1);
     std::fs::write(dir.join("city.toml"), city.replacen(from, to, 1)).unwrap();
     let path = dir.join(format!("{name}.toml"));
     std::fs::write(&path, mission).unwrap();
@@ -174,6 +188,7 @@ fn scratch(name: &str, mission: &str, from: &str, to: &str) -> PathBuf {
 }
 
 const MISSION: &str = "name = \"t\"\nlayout = \"city\"\ngoal = \"inspect(obj1)\"\nseed = 1\n\n[limits]\nmax_decisions = 5\nmax_sim_s = 10.0\n";
+const TOWER: &str = "center = { value = [25.0, 25.0], x = [15.0, 35.0], y = [15.0, 35.0] }";
 const OBJ1: &str = "pos = { value = [70.0, 60.0], x = [60.0, 80.0], y = [50.0, 70.0] }";
 
 #[test]

@@ -32,6 +32,9 @@ fn bundled_scenarios_load_with_goals() {
     ));
 }
 
+/// The tower's (ranged) height in the bundled city.
+const TOWER_HEIGHT: &str = "height = { value = 40.0, range = [32.0, 48.0] }";
+
 /// A scratch directory with a copy of the city layout and one mission file.
 fn scratch(name: &str, mission: &str, layout_patch: Option<(&str, &str)>) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("vecsra-sim-test-{}-{name}", std::process::id()));
@@ -83,11 +86,7 @@ fn unknown_field_is_located() {
 
 #[test]
 fn bad_type_is_located_in_the_layout() {
-    let p = scratch(
-        "badtype",
-        GOOD,
-        Some(("height = 40.0", "height = \"tall\"")),
-    );
+    let p = scratch("badtype", GOOD, Some((TOWER_HEIGHT, "height = \"tall\"")));
     let (file, line, column, field, message) = input_err(&p);
     assert!(file.ends_with("city.toml"), "{file:?}");
     let city = std::fs::read_to_string(&file).unwrap();
@@ -260,7 +259,7 @@ fn bad_numbers_are_refused_at_their_place() {
         );
     }
     // The layout's numbers are checked too, located in the layout.
-    let p = scratch("numlayout", GOOD, Some(("height = 40.0", "height = 1e30")));
+    let p = scratch("numlayout", GOOD, Some((TOWER_HEIGHT, "height = 1e30")));
     let (file, _, _, field, message) = input_err(&p);
     assert!(file.ends_with("city.toml"), "{file:?}");
     assert_eq!(field, "buildings.height");
