@@ -64,6 +64,7 @@ impl Sim {
 
     fn fly_to(&mut self, target: Vector, tol: f32, speed: f32) -> Step {
         self.mode = Mode::Goto(target);
+        self.leg = Some((self.drone_pos(), target));
         let dist = (target - self.drone_pos()).length() as f64;
         let max_s = dist / (self.params.max_speed_v.min(self.params.max_speed_h) * 0.8) + 15.0;
         self.run_until(max_s, |s| s.arrived(target, tol, speed))

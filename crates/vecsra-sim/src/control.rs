@@ -68,6 +68,32 @@ pub fn wind_at(params: &Params, seed: u64, t: f32) -> Vector {
     mean + g * Vector::new(gx, gy, 0.0)
 }
 
+/// Cross-track errors smaller than this are not corrected, m (in calm air the drone stays
+/// on its line within it, so the correction only acts when something pushed it off).
+const CROSS_TRACK_DEADBAND_M: f32 = 0.05;
+/// The cross-track gain, 1/s, and the largest correction, m/s.
+const CROSS_TRACK_GAIN: f32 = 1.5;
+const CROSS_TRACK_MAX: f32 = 2.0;
+
+/// The velocity that brings a drone at `p` back onto the straight leg from `start` to `end`
+/// (towards the nearest point of the leg, at right angles to it): a wind gust pushes the
+/// drone off the segment whose clearance was checked, and aiming at the end from where it
+/// was pushed to would fly a new, unchecked line.
+pub fn cross_track(p: Vector, start: Vector, end: Vector) -> Vector {
+    let d = end - start;
+    let len2 = d.length_squared();
+    if len2 < 1e-6 {
+        return Vector::ZERO;
+    }
+    let t = ((p - start).dot(d) / len2).clamp(0.0, 1.0);
+    let e = start + d * t - p;
+    let n = e.length();
+    if n < CROSS_TRACK_DEADBAND_M {
+        return Vector::ZERO;
+    }
+    e * (CROSS_TRACK_GAIN * n).min(CROSS_TRACK_MAX) / n
+}
+
 /// The desired velocity towards `target` from `p`: along the straight line to it (so the
 /// drone flies the segment whose clearance was checked, not a climb or descent ahead of its
 /// horizontal travel), at the highest speed whose horizontal and vertical parts keep within
@@ -198,7 +224,12 @@ impl Sim {
         let force = match self.mode {
             Mode::Idle => Vector::ZERO,
             Mode::Goto(target) => {
-                let vd = desired_velocity(p, target, &self.params);
+                let mut vd = desired_velocity(p, target, &self.params);
+                if let Some((start, end)) = self.leg
+                    && end == target
+                {
+                    vd += cross_track(p, start, end);
+                }
                 with_fix(vd, &self.params)
             }
             Mode::Descend(xy) => {

@@ -307,7 +307,7 @@ pub struct ThingSpec {
     pub confusers: Vec<String>,
     /// The direction (degrees from east) the object is best seen from.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub facing_deg: Option<f64>,
+    pub facing_deg: Option<Ranged<f64>>,
 }
 
 fn default_thing_size() -> [f64; 3] {
@@ -384,6 +384,10 @@ pub struct ZoneSpec {
     /// Upper bound, m.
     #[serde(default = "default_ceiling")]
     pub ceiling_m: f64,
+    /// A displacement of the whole zone (x, y), usually ranged round `[0, 0]`: a drawn world
+    /// moves `min` and `max` by it (and the waypoints that serve the zone follow).
+    #[serde(default, skip_serializing)]
+    pub shift: Option<Ranged<[f64; 2]>>,
 }
 
 fn default_ceiling() -> f64 {
@@ -479,7 +483,28 @@ impl Spec for BuildingSpec {
         offset(&self.center.value, &self.center.stated)
     }
 }
-impl Spec for ZoneSpec {}
+impl Spec for ZoneSpec {
+    fn draw(&mut self, rng: Option<&mut Rng>) {
+        if let Some(shift) = &mut self.shift {
+            shift.draw(rng);
+            let d = offset(&shift.value, &shift.stated);
+            for (m, dd) in self.min.iter_mut().zip(d) {
+                *m += dd;
+            }
+            for (m, dd) in self.max.iter_mut().zip(d) {
+                *m += dd;
+            }
+        }
+    }
+    fn is_ranged(&self) -> bool {
+        self.shift.as_ref().is_some_and(Ranged::is_ranged)
+    }
+    fn displacement(&self) -> [f64; 2] {
+        self.shift
+            .as_ref()
+            .map_or([0.0, 0.0], |s| offset(&s.value, &s.stated))
+    }
+}
 impl Spec for WaypointSpec {}
 
 impl Spec for BedSpec {
@@ -498,11 +523,14 @@ impl Spec for ThingSpec {
     fn count(&self) -> Option<&Ranged<u32>> {
         self.count.as_ref()
     }
-    fn draw(&mut self, rng: Option<&mut Rng>) {
-        self.pos.draw(rng);
+    fn draw(&mut self, mut rng: Option<&mut Rng>) {
+        self.pos.draw(rng.as_deref_mut());
+        if let Some(f) = &mut self.facing_deg {
+            f.draw(rng);
+        }
     }
     fn is_ranged(&self) -> bool {
-        self.pos.is_ranged()
+        self.pos.is_ranged() || self.facing_deg.as_ref().is_some_and(Ranged::is_ranged)
     }
     fn displacement(&self) -> [f64; 2] {
         offset(&self.pos.value, &self.pos.stated)
@@ -1534,6 +1562,9 @@ impl Scenario {
             }
             for b in &e.beds {
                 m.insert(b.id.clone(), b.center.value.to_vec());
+            }
+            for z in &e.zones {
+                m.insert(z.id.clone(), [z.min, z.max].concat());
             }
             for t in e.debris.iter().chain(&e.packages).chain(&e.objects) {
                 m.insert(t.id.clone(), t.pos.value.clone());

@@ -115,6 +115,7 @@ fn field_range(key: &str) -> Option<Range> {
         "pos" | "center" | "from" | "to" | "min" | "max" | "path" => {
             closed(-MAX_COORD_M, MAX_COORD_M, "m")
         }
+        "shift" => closed(-1_000.0, 1_000.0, "m"),
         "size" => positive(2.0 * MAX_COORD_M, "m"),
         "height" | "width" | "radius" => positive(2_000.0, "m"),
         "ceiling_m" => positive(MAX_COORD_M, "m"),
@@ -530,6 +531,30 @@ pub(crate) fn drawn_world(
         }
     }
     drawn_buildings(sc, e, drawn, &buildings, &beds, &discs)?;
+    for z in &e.zones {
+        if z.kind != ZoneKind::NoFly || !drawn.contains(&z.id) {
+            continue;
+        }
+        let inside = |p: [f64; 2]| {
+            p[0] >= z.min[0] - clear
+                && p[0] <= z.max[0] + clear
+                && p[1] >= z.min[1] - clear
+                && p[1] <= z.max[1] + clear
+        };
+        if inside(sc.pad.pos) {
+            return Err(format!("no-fly zone `{}` covers the pad", z.id));
+        }
+        if let Some(w) = e
+            .waypoints
+            .iter()
+            .find(|w| inside([w.pos[0], w.pos[1]]) && w.pos[2] <= z.ceiling_m)
+        {
+            return Err(format!(
+                "no-fly zone `{}` covers the waypoint `{}`",
+                z.id, w.id
+            ));
+        }
+    }
     Ok(())
 }
 

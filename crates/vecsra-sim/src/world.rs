@@ -191,6 +191,8 @@ pub struct Sim {
     /// The flight controller's disturbance observer (control.rs): its estimate and what it
     /// compares the next step with.
     pub(crate) observer: crate::control::Observer,
+    /// The straight leg being flown (its start and its end), for cross-track correction.
+    pub(crate) leg: Option<(Vector, Vector)>,
     pub(crate) yaw: f32,
     pub(crate) held: Option<Held>,
 
@@ -495,7 +497,7 @@ impl Sim {
                     motion: None,
                     class: t.class.clone().unwrap_or_else(|| kind.as_str().to_string()),
                     confusers: t.confusers.clone(),
-                    facing: t.facing_deg.map(|d| (d as f32).to_radians()),
+                    facing: t.facing_deg.as_ref().map(|d| (**d as f32).to_radians()),
                 });
             }
         }
@@ -582,6 +584,7 @@ impl Sim {
             mode: Mode::Idle,
             landed: true,
             observer: crate::control::Observer::default(),
+            leg: None,
             yaw: 0.0,
             held: None,
             steps: 0,

@@ -10,7 +10,7 @@ use vecsra_env::{Command, Environment};
 use vecsra_sim::{Sim, load_scenario};
 
 /// Digest of [`script`] on `delivery` with its own seed (7).
-const GOLDEN: u64 = 0xe1d8_751c_2747_3891;
+const GOLDEN: u64 = 0x02d7_c338_c239_d8a1;
 
 fn script(s: &mut Sim) -> (u64, String) {
     let mut log = String::new();
