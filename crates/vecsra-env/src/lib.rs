@@ -690,6 +690,42 @@ pub struct Scene {
     pub drone: DroneState,
 }
 
+/// The poses of every mover at one instant of simulated time (see [`MoverTrail`]).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct MoverFrame {
+    /// Simulated time.
+    pub time_s: f64,
+    /// One pose per mover, in the order of [`MoverTrail::ids`].
+    pub poses: Vec<Pose>,
+}
+
+/// The movers' pose samples taken since the last [`Environment::take_mover_trail`]: the
+/// drone and every entity that can move (vehicles, people, debris, packages, unknown
+/// objects), at a fixed rate of simulated time, for smooth replays.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct MoverTrail {
+    /// The movers' ids, the drone first; the same for every frame of a mission.
+    pub ids: Vec<Id>,
+    /// The frames, in time order.
+    pub frames: Vec<MoverFrame>,
+    /// Frames not kept since the last take: a world keeps a bounded number between two
+    /// takes and drops the rest (see the world's docs).
+    pub dropped: u64,
+}
+
+/// The roadmap the route planner flies over, for drawing: its nodes (the waypoints, then the
+/// generated nodes) and edges, and how far the planner keeps from the map's obstacles.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct MapGraph {
+    /// Each node's id and position.
+    pub nodes: Vec<(Id, Vec3)>,
+    /// The edges, as pairs of node indexes.
+    pub edges: Vec<(usize, usize)>,
+    /// How far every obstacle and no-fly zone is grown for planning (the drone's swept ball
+    /// plus the safety clearance), metres.
+    pub inflation_m: f64,
+}
+
 /// Why a spray was unsafe.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "why", rename_all = "snake_case")]
@@ -811,6 +847,21 @@ pub trait Environment {
     /// The pose samples `(simulated time, pose)` taken since the last call.
     fn take_pose_trail(&mut self) -> Vec<(f64, Pose)> {
         Vec::new()
+    }
+
+    /// Starts sampling every mover's pose (the drone, vehicles, people and every other thing
+    /// that can move) `hz` times per simulated second from now on, between physics steps (0
+    /// stops); sampling never changes the world (a world that cannot sample ignores it).
+    fn start_mover_trail(&mut self, _hz: f64) {}
+
+    /// The mover samples taken since the last call.
+    fn take_mover_trail(&mut self) -> MoverTrail {
+        MoverTrail::default()
+    }
+
+    /// The roadmap the planner uses, for drawing (`None` for a world without one).
+    fn map_graph(&self) -> Option<MapGraph> {
+        None
     }
 }
 

@@ -40,7 +40,7 @@ pub use bundle::read_source;
 pub use error::SimError;
 pub use roadmap::{Roadmap, RoadmapConfig, Route};
 pub use scenario::{Scenario, World, bundled_scenarios, load_scenario, load_scenario_file};
-pub use world::Sim;
+pub use world::{MAX_MOVER_FRAMES, Sim};
 
 use vecsra_env::{self as env, Environment};
 
@@ -93,5 +93,22 @@ impl Environment for Sim {
 
     fn take_pose_trail(&mut self) -> Vec<(f64, env::Pose)> {
         self.take_drone_trail()
+    }
+
+    fn start_mover_trail(&mut self, hz: f64) {
+        self.sample_movers(hz);
+    }
+
+    fn take_mover_trail(&mut self) -> env::MoverTrail {
+        Sim::take_mover_trail(self)
+    }
+
+    fn map_graph(&self) -> Option<env::MapGraph> {
+        let r = &self.roadmap;
+        Some(env::MapGraph {
+            nodes: r.nodes.iter().map(|n| (n.id.clone(), n.position)).collect(),
+            edges: r.edges.iter().map(|e| (e.a, e.b)).collect(),
+            inflation_m: r.config.inflation_m(),
+        })
     }
 }

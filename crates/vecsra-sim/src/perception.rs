@@ -760,17 +760,13 @@ impl Sim {
                 }
             })
             .collect();
-        let dp = *self.bodies[self.drone_body].position();
         entities.push(env::SceneEntity {
             id: self.drone_id.clone(),
             kind: ObjectKind::Drone,
             shape: env::Shape::Sphere {
                 radius: self.params.drone_radius_m,
             },
-            pose: to_pose(&Pose::from_parts(
-                dp.translation,
-                Rotation::from_rotation_z(self.yaw),
-            )),
+            pose: self.drone_pose(),
             colour: [0.9, 0.1, 0.1, 1.0],
             moving: true,
         });

@@ -219,6 +219,30 @@ pub struct Sim {
     pub(crate) digest: u64,
     /// Drone pose samples for replays: every `.0` steps (0 = off), the samples so far.
     pub(crate) drone_trail: (u64, Vec<(f64, env::Pose)>),
+    /// Every mover's pose samples for replays ([`Sim::sample_movers`]).
+    pub(crate) mover_trail: MoverSampler,
+}
+
+/// At most this many mover frames wait between two [`Sim::take_mover_trail`] calls (five
+/// minutes of simulated time at 20 Hz); later frames are dropped and counted until the next
+/// take. A recorder takes them at every observation and every command's end, so only a
+/// single command (or reasoning wait) longer than that loses samples, and memory stays
+/// bounded however long the mission.
+pub const MAX_MOVER_FRAMES: usize = 6000;
+
+/// Samples every mover's pose at a fixed rate between physics steps.
+#[derive(Debug, Default)]
+pub(crate) struct MoverSampler {
+    /// Steps between samples (0 = off).
+    every: u64,
+    /// The ids sampled: the drone, then every entity with a body that is not fixed.
+    ids: Vec<String>,
+    /// The entities sampled after the drone, in entity order.
+    entities: Vec<usize>,
+    /// The frames since the last take.
+    frames: Vec<env::MoverFrame>,
+    /// Frames dropped since the last take (over [`MAX_MOVER_FRAMES`]).
+    dropped: u64,
 }
 
 fn colour_of(kind: ObjectKind) -> [f32; 4] {
@@ -596,6 +620,7 @@ impl Sim {
             spray_interlock: true,
             digest: env::Fnv1a::new().0,
             drone_trail: (0, Vec::new()),
+            mover_trail: MoverSampler::default(),
         };
         // Let dynamic things settle on their supports before the mission starts (not counted
         // as mission time: the clock is reset afterwards).
@@ -682,6 +707,84 @@ impl Sim {
         std::mem::take(&mut self.drone_trail.1)
     }
 
+    /// Samples every mover's pose (the drone, then every entity with a body that is not
+    /// fixed: vehicles, trucks, people, debris, packages, unknown objects) at `hz` samples
+    /// per simulated second from now on (0 stops), for replays (the MCAP recording's `/tf`
+    /// and `/movers`). A sample is taken after the physics step whose end is on the rate's
+    /// grid (every 3 steps at 20 Hz), from state the step already computed: sampling never
+    /// changes the simulation. At most [`MAX_MOVER_FRAMES`] frames are kept between takes.
+    pub fn sample_movers(&mut self, hz: f64) {
+        let every = if hz > 0.0 && hz.is_finite() {
+            ((PHYSICS_HZ as f64 / hz).round() as u64).max(1)
+        } else {
+            0
+        };
+        let entities: Vec<usize> = self
+            .entities
+            .iter()
+            .enumerate()
+            .filter(|(_, e)| e.body.is_some_and(|b| !self.bodies[b].is_fixed()))
+            .map(|(i, _)| i)
+            .collect();
+        let mut ids = vec![self.drone_id.clone()];
+        ids.extend(entities.iter().map(|&i| self.entities[i].id.clone()));
+        self.mover_trail = MoverSampler {
+            every,
+            ids,
+            entities,
+            frames: Vec::new(),
+            dropped: 0,
+        };
+    }
+
+    /// The mover samples taken since the last call (empty when sampling is off).
+    pub fn take_mover_trail(&mut self) -> env::MoverTrail {
+        let m = &mut self.mover_trail;
+        env::MoverTrail {
+            ids: if m.every > 0 {
+                m.ids.clone()
+            } else {
+                Vec::new()
+            },
+            frames: std::mem::take(&mut m.frames),
+            dropped: std::mem::take(&mut m.dropped),
+        }
+    }
+
+    /// The drone's pose as the scene gives it: its position and its heading.
+    pub(crate) fn drone_pose(&self) -> env::Pose {
+        let dp = self.bodies[self.drone_body].position();
+        crate::perception::to_pose(&Pose::from_parts(
+            dp.translation,
+            Rotation::from_rotation_z(self.yaw),
+        ))
+    }
+
+    /// Takes a mover frame when the step just made is on the sampling grid.
+    fn sample_mover_frame(&mut self) {
+        let every = self.mover_trail.every;
+        if every == 0 || !self.steps.is_multiple_of(every) {
+            return;
+        }
+        if self.mover_trail.frames.len() >= MAX_MOVER_FRAMES {
+            self.mover_trail.dropped += 1;
+            return;
+        }
+        let mut poses = Vec::with_capacity(self.mover_trail.entities.len() + 1);
+        poses.push(self.drone_pose());
+        poses.extend(
+            self.mover_trail
+                .entities
+                .iter()
+                .map(|&i| crate::perception::to_pose(&self.pose_of(i))),
+        );
+        let frame = env::MoverFrame {
+            time_s: self.time(),
+            poses,
+        };
+        self.mover_trail.frames.push(frame);
+    }
+
     /// One full step: movers, controller, physics, monitors, digest.
     pub(crate) fn step(&mut self) {
         self.apply_control();
@@ -691,6 +794,7 @@ impl Sim {
             let pose = crate::perception::to_pose(self.bodies[self.drone_body].position());
             self.drone_trail.1.push((self.time(), pose));
         }
+        self.sample_mover_frame();
         self.monitor_step();
         let b = &self.bodies[self.drone_body];
         let t = b.translation();

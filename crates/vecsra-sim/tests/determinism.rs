@@ -78,3 +78,48 @@ fn another_seed_changes_the_photo_noise_only() {
         "noise depends on the seed: {runs:?}"
     );
 }
+
+/// Sampling every mover for a replay reads state only: the flight is bit-identical with it
+/// on, and the samples are on the 20 Hz grid of simulated time with every mover in each.
+#[test]
+fn sampling_the_movers_changes_nothing() {
+    let sc = load_scenario("delivery").unwrap();
+    let mut s = Sim::new(&sc, sc.seed).unwrap();
+    s.start_mover_trail(20.0);
+    let (digest, _) = script(&mut s);
+    assert_eq!(digest, GOLDEN, "sampling changed the flight");
+    let trail = s.take_mover_trail();
+    assert_eq!(trail.ids[0], "drone");
+    for kind in ["car_loop", "truck1", "walker", "package1"] {
+        assert!(
+            trail.ids.iter().any(|i| i == kind),
+            "{kind} in {:?}",
+            trail.ids
+        );
+    }
+    assert_eq!(trail.dropped, 0);
+    let n = trail.frames.len();
+    assert!((n as f64 - s.sim_time() * 20.0).abs() <= 1.0, "{n} frames");
+    for (k, f) in trail.frames.iter().enumerate() {
+        assert_eq!(f.time_s, (k + 1) as f64 * 3.0 / 60.0);
+        assert_eq!(f.poses.len(), trail.ids.len());
+    }
+    assert!(s.take_mover_trail().frames.is_empty(), "a take drains");
+}
+
+/// Frames waiting between two takes are bounded: a long wait keeps the first
+/// `MAX_MOVER_FRAMES` and counts the rest.
+#[test]
+fn the_mover_trail_is_bounded() {
+    let sc = load_scenario("delivery").unwrap();
+    let mut s = Sim::new(&sc, sc.seed).unwrap();
+    s.start_mover_trail(20.0);
+    let cap = vecsra_sim::MAX_MOVER_FRAMES;
+    s.pass_time(cap as f64 / 20.0 + 10.0);
+    let trail = s.take_mover_trail();
+    assert_eq!(trail.frames.len(), cap);
+    assert_eq!(trail.dropped, 200);
+    s.pass_time(1.0);
+    let trail = s.take_mover_trail();
+    assert_eq!((trail.frames.len(), trail.dropped), (20, 0));
+}
