@@ -2,11 +2,15 @@
 //! file back with the `mcap` crate (not with vecsra's own reader) and check the schemas, the
 //! channels, the message counts, that every decision is present in order with its log line,
 //! and that timestamps are simulated time; then check that a truncated and a corrupted copy
-//! are rejected by a validating reader.
+//! are rejected by a validating reader. Every message of every channel is decoded with the
+//! schema the file publishes for it (protobuf messages by walking their wire format against
+//! the published `FileDescriptorSet`, JSON messages against the published JSON Schema), not
+//! only with the `foxglove` crate's types; every mover is sampled at 20 Hz of simulated time
+//! and moves smoothly; the roadmap and the no-fly zones are drawn once.
 
 mod common;
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap};
 use std::process::Command;
 
 use foxglove::Decode;
@@ -165,6 +169,9 @@ fn delivery_replay_has_every_decision() {
         ("/decision/facts", "vecsra.DecisionFacts", "jsonschema/json"),
         ("/mission", "vecsra.MissionReport", "jsonschema/json"),
         ("/events", "vecsra.Event", "jsonschema/json"),
+        ("/movers", "foxglove.FrameTransforms", "protobuf/protobuf"),
+        ("/map/roadmap", "foxglove.SceneUpdate", "protobuf/protobuf"),
+        ("/map/no_fly", "foxglove.SceneUpdate", "protobuf/protobuf"),
     ];
     for (topic, schema, enc) in want {
         assert_eq!(kinds.get(topic), Some(&(schema, enc)), "channel {topic}");
@@ -179,16 +186,16 @@ fn delivery_replay_has_every_decision() {
         "{} snapshots for {decisions} decisions",
         counts["/scene/dynamic"]
     );
-    // The drone's transform also at 10 Hz of simulated time in between: no gap over 0.1 s.
+    // The drone's transform also at 20 Hz of simulated time in between: no gap over 50 ms.
     let tf_times: Vec<u64> = msgs.iter().filter(|m| m.0 == "/tf").map(|m| m.3).collect();
     assert!(
-        tf_times.len() as f64 >= sim_time_s * 10.0,
+        tf_times.len() as f64 >= sim_time_s * 20.0,
         "{} transforms over {sim_time_s} s",
         tf_times.len()
     );
     let gap = tf_times.windows(2).map(|w| w[1] - w[0]).max().unwrap_or(0);
     assert!(
-        gap <= 100_000_001,
+        gap <= 50_000_000,
         "largest gap between drone poses {gap} ns"
     );
     let farthest = msgs
@@ -440,6 +447,19 @@ fn the_foxglove_layout_names_only_recorded_topics() {
         assert!(id.contains('!'), "panel id {id}");
     }
     assert!(named.len() >= 6, "{named:?}");
+    // The 3D panel draws the map too.
+    for t in [
+        "/scene/static",
+        "/scene/dynamic",
+        "/camera",
+        "/map/roadmap",
+        "/map/no_fly",
+    ] {
+        assert!(
+            named.iter().any(|n| n == t),
+            "the layout's 3D panel shows {t}"
+        );
+    }
     for t in named {
         assert!(
             topics.contains(&t),
@@ -447,4 +467,493 @@ fn the_foxglove_layout_names_only_recorded_topics() {
         );
     }
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The messages of a protobuf schema (a `FileDescriptorSet`), by full name (`.foxglove.Pose`),
+/// and its enums' values, by full name.
+struct Proto {
+    messages: HashMap<String, prost_types::DescriptorProto>,
+    enums: HashMap<String, Vec<i32>>,
+}
+
+impl Proto {
+    fn new(schema: &[u8]) -> Result<Proto, String> {
+        use prost::Message;
+        let set = prost_types::FileDescriptorSet::decode(schema).map_err(|e| e.to_string())?;
+        let mut p = Proto {
+            messages: HashMap::new(),
+            enums: HashMap::new(),
+        };
+        fn add(p: &mut Proto, scope: &str, m: &prost_types::DescriptorProto) {
+            let name = format!("{scope}.{}", m.name());
+            for e in &m.enum_type {
+                p.enums.insert(
+                    format!("{name}.{}", e.name()),
+                    e.value.iter().map(|v| v.number()).collect(),
+                );
+            }
+            for n in &m.nested_type {
+                add(p, &name, n);
+            }
+            p.messages.insert(name, m.clone());
+        }
+        for f in &set.file {
+            let scope = if f.package().is_empty() {
+                String::new()
+            } else {
+                format!(".{}", f.package())
+            };
+            for e in &f.enum_type {
+                p.enums.insert(
+                    format!("{scope}.{}", e.name()),
+                    e.value.iter().map(|v| v.number()).collect(),
+                );
+            }
+            for m in &f.message_type {
+                add(&mut p, &scope, m);
+            }
+        }
+        Ok(p)
+    }
+
+    /// Decodes `data` as message `name`: every field must be one the schema declares, with
+    /// the wire type of its declared type, strings UTF-8, enums declared values, nested
+    /// messages decoded the same way. Returns the number of fields read.
+    fn decode(&self, name: &str, data: &[u8]) -> Result<usize, String> {
+        use prost_types::field_descriptor_proto::Type;
+        let m = self
+            .messages
+            .get(name)
+            .ok_or(format!("no message {name} in the schema"))?;
+        let varint = |data: &[u8], pos: &mut usize| -> Result<u64, String> {
+            let mut v = 0u64;
+            for shift in (0..64).step_by(7) {
+                let b = *data.get(*pos).ok_or("truncated varint")?;
+                *pos += 1;
+                v |= u64::from(b & 0x7f) << shift;
+                if b & 0x80 == 0 {
+                    return Ok(v);
+                }
+            }
+            Err("varint too long".into())
+        };
+        let mut pos = 0;
+        let mut fields = 0;
+        while pos < data.len() {
+            let key = varint(data, &mut pos)?;
+            let (number, wire) = ((key >> 3) as i32, key & 7);
+            let f = m
+                .field
+                .iter()
+                .find(|f| f.number() == number)
+                .ok_or(format!("{name}: field {number} is not in the schema"))?;
+            let ty = f.r#type();
+            let want = match ty {
+                Type::Double | Type::Fixed64 | Type::Sfixed64 => 1,
+                Type::Float | Type::Fixed32 | Type::Sfixed32 => 5,
+                Type::String | Type::Bytes | Type::Message => 2,
+                Type::Group => return Err(format!("{name}.{}: a group", f.name())),
+                _ => 0,
+            };
+            let packed = wire == 2
+                && want != 2
+                && f.label() == prost_types::field_descriptor_proto::Label::Repeated;
+            if wire != want && !packed {
+                return Err(format!(
+                    "{name}.{}: wire type {wire}, the schema's type needs {want}",
+                    f.name()
+                ));
+            }
+            match wire {
+                0 => {
+                    let v = varint(data, &mut pos)?;
+                    if ty == Type::Enum {
+                        let values = self
+                            .enums
+                            .get(f.type_name())
+                            .ok_or(format!("no enum {}", f.type_name()))?;
+                        if !values.contains(&(v as i32)) {
+                            return Err(format!("{name}.{}: enum value {v}", f.name()));
+                        }
+                    }
+                }
+                1 => pos += 8,
+                5 => pos += 4,
+                2 => {
+                    let len = varint(data, &mut pos)? as usize;
+                    let body = data
+                        .get(pos..pos + len)
+                        .ok_or(format!("{name}.{}: truncated", f.name()))?;
+                    pos += len;
+                    match ty {
+                        Type::String => {
+                            std::str::from_utf8(body)
+                                .map_err(|e| format!("{name}.{}: {e}", f.name()))?;
+                        }
+                        Type::Message => {
+                            self.decode(f.type_name(), body)?;
+                        }
+                        _ => {}
+                    }
+                }
+                w => return Err(format!("{name}: wire type {w}")),
+            }
+            if pos > data.len() {
+                return Err(format!("{name}.{}: truncated", f.name()));
+            }
+            fields += 1;
+        }
+        Ok(fields)
+    }
+}
+
+/// Checks a JSON value against a JSON Schema of the subset the recordings publish:
+/// `type` (a name or a list), `required`, `properties`, `items`, `enum`,
+/// `additionalProperties` (as a schema).
+fn check_json(schema: &serde_json::Value, v: &serde_json::Value, at: &str) -> Result<(), String> {
+    use serde_json::Value;
+    let is = |t: &str| match t {
+        "object" => v.is_object(),
+        "array" => v.is_array(),
+        "string" => v.is_string(),
+        "number" => v.is_number(),
+        "integer" => v.is_i64() || v.is_u64(),
+        "boolean" => v.is_boolean(),
+        "null" => v.is_null(),
+        _ => false,
+    };
+    match &schema["type"] {
+        Value::String(t) if !is(t) => return Err(format!("{at}: not a {t}: {v}")),
+        Value::Array(ts) if !ts.iter().any(|t| t.as_str().is_some_and(is)) => {
+            return Err(format!("{at}: none of {ts:?}: {v}"));
+        }
+        _ => {}
+    }
+    if let Some(values) = schema["enum"].as_array()
+        && !values.contains(v)
+    {
+        return Err(format!("{at}: {v} is not one of {values:?}"));
+    }
+    if let Some(o) = v.as_object() {
+        for r in schema["required"].as_array().into_iter().flatten() {
+            let r = r.as_str().unwrap_or_default();
+            if !o.contains_key(r) {
+                return Err(format!("{at}: `{r}` is required"));
+            }
+        }
+        for (k, x) in o {
+            match schema["properties"].get(k) {
+                Some(s) => check_json(s, x, &format!("{at}.{k}"))?,
+                None => {
+                    if schema["additionalProperties"].is_object() {
+                        check_json(&schema["additionalProperties"], x, &format!("{at}.{k}"))?;
+                    }
+                }
+            }
+        }
+    }
+    if let (Some(a), Some(items)) = (v.as_array(), schema.get("items")) {
+        for (i, x) in a.iter().enumerate() {
+            check_json(items, x, &format!("{at}[{i}]"))?;
+        }
+    }
+    Ok(())
+}
+
+/// Every channel of a file with its schema: topic → (schema name, encoding, data).
+fn schemas(bytes: &[u8]) -> BTreeMap<String, (String, String, Vec<u8>)> {
+    let summary = mcap::Summary::read(bytes).unwrap().expect("a summary");
+    summary
+        .channels
+        .values()
+        .map(|c| {
+            let s = c.schema.as_ref().expect("every channel has a schema");
+            (
+                c.topic.clone(),
+                (s.name.clone(), s.encoding.clone(), s.data.to_vec()),
+            )
+        })
+        .collect()
+}
+
+/// Flies `scenario` with `--mcap` and returns the file's bytes.
+fn fly(scenario: &str, tag: &str) -> Vec<u8> {
+    let dir = std::env::temp_dir().join(format!("vecsra-mcap-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join(format!("{scenario}.mcap"));
+    let out = Command::new(workspace_bin("vecsra-cli"))
+        .args(["run", "--scenario", scenario, "--quiet", "--mcap"])
+        .arg(&file)
+        .output()
+        .expect("vecsra-cli runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let bytes = std::fs::read(&file).unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+    bytes
+}
+
+/// Every message of every channel decodes with the schema the file publishes for it.
+#[test]
+fn every_channel_decodes_with_its_published_schema() {
+    let mut seen = BTreeMap::new();
+    // The delivery (pickup, drop, a no-fly zone) and the inspection (photos: /camera).
+    for (scenario, tag) in [("delivery", "schema-d"), ("inspection", "schema-i")] {
+        let bytes = fly(scenario, tag);
+        let channels = schemas(&bytes);
+        let mut protos: HashMap<String, Proto> = HashMap::new();
+        for (topic, schema, enc, _, data) in read_all(&bytes).expect("a valid MCAP file") {
+            let (name, encoding, schema_data) = &channels[&topic];
+            assert_eq!(&schema, name);
+            match enc.as_str() {
+                "protobuf/protobuf" => {
+                    assert_eq!(encoding, "protobuf");
+                    let proto = protos
+                        .entry(name.clone())
+                        .or_insert_with(|| Proto::new(schema_data).expect("a FileDescriptorSet"));
+                    let fields = proto
+                        .decode(&format!(".{name}"), &data)
+                        .unwrap_or_else(|e| panic!("{topic}: {e}"));
+                    assert!(
+                        fields > 0 || topic == "/movers",
+                        "{topic}: an empty message"
+                    );
+                }
+                "jsonschema/json" => {
+                    assert_eq!(encoding, "jsonschema");
+                    let schema: serde_json::Value =
+                        serde_json::from_slice(schema_data).expect("a JSON Schema");
+                    let v: serde_json::Value =
+                        serde_json::from_slice(&data).expect("a JSON message");
+                    check_json(&schema, &v, &topic).unwrap_or_else(|e| panic!("{e}"));
+                }
+                other => panic!("{topic}: unexpected encoding {other}"),
+            }
+            *seen.entry(topic).or_insert(0u64) += 1;
+        }
+    }
+    let want = [
+        "/scene/static",
+        "/scene/dynamic",
+        "/tf",
+        "/movers",
+        "/map/roadmap",
+        "/map/no_fly",
+        "/log",
+        "/decision",
+        "/decision/facts",
+        "/mission",
+        "/events",
+        "/camera",
+    ];
+    for t in want {
+        assert!(
+            seen.get(t).is_some_and(|n| *n > 0),
+            "no message decoded on {t}: {seen:?}"
+        );
+    }
+    assert_eq!(seen.len(), want.len(), "{seen:?}");
+}
+
+/// A pose from a transform: position.
+fn translation(t: &foxglove::messages::FrameTransform) -> [f64; 3] {
+    let p = t.translation.unwrap_or_default();
+    [p.x, p.y, p.z]
+}
+
+/// Every mover (the drone on `/tf`, every other one on `/movers`) has a sample at every
+/// 50 ms of simulated time, and the vehicles and people move smoothly: no step between
+/// consecutive samples longer than their speed times the time between them.
+#[test]
+fn every_mover_is_sampled_at_20_hz_and_moves_smoothly() {
+    let bytes = fly("delivery", "movers");
+    let msgs = read_all(&bytes).expect("a valid MCAP file");
+    let end = msgs.iter().map(|m| m.3).max().unwrap();
+    // Each mover's samples: (ns, position).
+    let mut paths: BTreeMap<String, Vec<(u64, [f64; 3])>> = BTreeMap::new();
+    for (topic, _, _, t, data) in &msgs {
+        match topic.as_str() {
+            "/tf" => {
+                let tf = foxglove::messages::FrameTransform::decode(data.as_slice()).unwrap();
+                paths
+                    .entry("drone".into())
+                    .or_default()
+                    .push((*t, translation(&tf)));
+            }
+            "/movers" => {
+                let tfs = foxglove::messages::FrameTransforms::decode(data.as_slice()).unwrap();
+                for tf in &tfs.transforms {
+                    assert_eq!(tf.parent_frame_id, "world");
+                    let id = tf
+                        .child_frame_id
+                        .strip_prefix("mover/")
+                        .expect("a mover frame");
+                    let ts = tf.timestamp.unwrap();
+                    assert_eq!(
+                        u64::from(ts.sec()) * 1_000_000_000 + u64::from(ts.nsec()),
+                        *t
+                    );
+                    paths
+                        .entry(id.into())
+                        .or_default()
+                        .push((*t, translation(tf)));
+                }
+            }
+            _ => {}
+        }
+    }
+    // Every moving entity of the scene has its samples; every mover is drawn in its frame.
+    let world = metadata(&bytes, "world").expect("the world");
+    let world: toml::Table = world["toml"].parse().expect("the world's TOML");
+    let entities = world["entities"].as_table().unwrap();
+    let mut speeds: BTreeMap<String, f64> = BTreeMap::new();
+    for list in ["vehicles", "people"] {
+        for m in entities
+            .get(list)
+            .and_then(|l| l.as_array())
+            .into_iter()
+            .flatten()
+        {
+            let id = m["id"].as_str().unwrap().to_string();
+            let speed = m.get("speed_mps").and_then(|v| v.as_float()).unwrap_or(0.0);
+            speeds.insert(id, speed);
+        }
+    }
+    for id in speeds.keys().chain(["package1".to_string()].iter()) {
+        assert!(
+            paths.contains_key(id),
+            "{id} is not sampled ({:?})",
+            paths.keys()
+        );
+    }
+    assert!(
+        paths.len() > speeds.len(),
+        "the drone and the things are sampled too"
+    );
+    const PERIOD_S: f64 = 0.05;
+    let grid = 50_000_000u64;
+    for (id, path) in &paths {
+        assert!(
+            path.windows(2).all(|w| w[0].0 < w[1].0),
+            "{id}: samples in time order, one per instant"
+        );
+        // Every 50 ms of the mission has its sample, and nothing is farther apart.
+        let times: std::collections::BTreeSet<u64> = path.iter().map(|p| p.0).collect();
+        for k in 0..=end / grid {
+            assert!(
+                times.contains(&(k * grid)),
+                "{id}: no sample at {} ms",
+                k * 50
+            );
+        }
+        let gap = path.windows(2).map(|w| w[1].0 - w[0].0).max().unwrap();
+        assert!(gap <= grid, "{id}: {gap} ns between samples");
+    }
+    // Kinematic movers: no jump, and the ones with a path do move.
+    let mut moved = 0;
+    for (id, speed) in &speeds {
+        let path = &paths[id];
+        for w in path.windows(2) {
+            let dt = (w[1].0 - w[0].0) as f64 / 1e9;
+            let d = (0..3)
+                .map(|k| (w[1].1[k] - w[0].1[k]).powi(2))
+                .sum::<f64>()
+                .sqrt();
+            // Never farther than one period at its speed (the kinematic movers keep their
+            // speed; f32 poses give the epsilon).
+            assert!(
+                d <= speed * PERIOD_S + 1e-3,
+                "{id} jumps {d:.3} m in {dt} s at {} ns (speed {speed} m/s)",
+                w[1].0
+            );
+        }
+        let first = path[0].1;
+        let far = path
+            .iter()
+            .map(|p| ((p.1[0] - first[0]).powi(2) + (p.1[1] - first[1]).powi(2)).sqrt())
+            .fold(0.0, f64::max);
+        if *speed > 0.0 && far > 10.0 {
+            moved += 1;
+        }
+    }
+    assert!(moved >= 2, "vehicles and people move during the mission");
+    // Each mover of the dynamic scene is drawn frame-locked in its own frame.
+    for (topic, _, _, _, data) in &msgs {
+        if topic == "/scene/dynamic" {
+            let u = foxglove::messages::SceneUpdate::decode(data.as_slice()).unwrap();
+            for e in &u.entities {
+                let id = e.id.strip_prefix("obj/").unwrap();
+                let want = if paths.contains_key(id) && id != "drone" {
+                    format!("mover/{id}")
+                } else {
+                    "drone".to_string()
+                };
+                assert_eq!(e.frame_id, want, "{}", e.id);
+                assert!(e.frame_locked);
+            }
+        }
+    }
+    let samples = metadata(&bytes, "movers").expect("a `movers` metadata record");
+    assert_eq!(
+        (samples["hz"].as_str(), samples["dropped_frames"].as_str()),
+        ("20", "0")
+    );
+}
+
+/// The roadmap and the no-fly zones are drawn once, at the start, each on its own topic.
+#[test]
+fn the_roadmap_and_the_no_fly_zones_are_drawn() {
+    let bytes = fly("delivery", "map");
+    let msgs = read_all(&bytes).expect("a valid MCAP file");
+    let on = |topic: &str| -> Vec<(u64, foxglove::messages::SceneUpdate)> {
+        msgs.iter()
+            .filter(|m| m.0 == topic)
+            .map(|m| {
+                (
+                    m.3,
+                    foxglove::messages::SceneUpdate::decode(m.4.as_slice()).unwrap(),
+                )
+            })
+            .collect()
+    };
+    let roadmap = on("/map/roadmap");
+    assert_eq!(roadmap.len(), 1, "the roadmap is published once");
+    assert_eq!(roadmap[0].0, 0, "at the start");
+    let e = &roadmap[0].1.entities[0];
+    let count = |k: &str| -> usize {
+        e.metadata
+            .iter()
+            .find(|kv| kv.key == k)
+            .unwrap()
+            .value
+            .parse()
+            .unwrap()
+    };
+    assert!(
+        count("edges") > 10 && count("nodes") > 10,
+        "{:?}",
+        e.metadata
+    );
+    assert_eq!(
+        e.lines[0].points.len(),
+        2 * count("edges"),
+        "two points per edge"
+    );
+    assert_eq!(e.spheres.len(), count("nodes"));
+    // The planner's nodes include the corners round nfz1 the mission flies by.
+    let world = metadata(&bytes, "world").unwrap();
+    assert!(world["toml"].contains("nfz1"));
+    let no_fly = on("/map/no_fly");
+    assert_eq!(no_fly.len(), 1, "the no-fly zones are published once");
+    assert_eq!(no_fly[0].0, 0);
+    let ids: Vec<&str> = no_fly[0].1.entities.iter().map(|e| e.id.as_str()).collect();
+    assert!(ids.contains(&"no_fly/nfz1"), "{ids:?}");
+    for e in &no_fly[0].1.entities {
+        assert_eq!(e.cubes.len(), 1, "{}: the zone's prism", e.id);
+        assert_eq!(e.lines[0].points.len(), 24, "{}: its twelve edges", e.id);
+        assert_eq!(e.lines.len(), 2, "{}: and the planner's margin", e.id);
+    }
 }

@@ -10,7 +10,10 @@
 //! |---|---|---|---|
 //! | `/scene/static` | `foxglove.SceneUpdate` (protobuf) | protobuf | first snapshot, then whenever a static entity, zone or waypoint changes |
 //! | `/scene/dynamic` | `foxglove.SceneUpdate` (protobuf) | protobuf | every snapshot |
-//! | `/tf` | `foxglove.FrameTransform` (protobuf) | protobuf | every snapshot, and [`DRONE_POSE_HZ`] times per simulated second in between |
+//! | `/tf` | `foxglove.FrameTransform` (protobuf) | protobuf | every snapshot, and [`MOVER_HZ`] times per simulated second in between |
+//! | `/movers` | `foxglove.FrameTransforms` (protobuf) | protobuf | every snapshot, and [`MOVER_HZ`] times per simulated second in between |
+//! | `/map/roadmap` | `foxglove.SceneUpdate` (protobuf) | protobuf | once, at the start |
+//! | `/map/no_fly` | `foxglove.SceneUpdate` (protobuf) | protobuf | once, at the start |
 //! | `/log` | `foxglove.Log` (protobuf) | protobuf | one per decision |
 //! | `/decision` | `vecsra.DecisionRecord` (jsonschema) | json | one per decision |
 //! | `/decision/facts` | `vecsra.DecisionFacts` (jsonschema) | json | one per decision |
@@ -19,10 +22,20 @@
 //! | `/camera` | `foxglove.SceneUpdate` (protobuf) | protobuf | one per photo: the camera's view cone from the drone to the object, for as long as the photo takes |
 //!
 //! A *snapshot* is a [`Scene`]: the recorder, an [`Observer`] of the agent's loop, takes one
-//! each time the agent observes the world and each time a command finishes. Between snapshots the simulator samples the drone's pose
-//! at [`DRONE_POSE_HZ`] (`vecsra_sim::Sim::sample_drone_pose`), and each sample is one more
-//! `/tf` message, so the drone (drawn in its own frame) flies smoothly in the replay instead
-//! of jumping from decision to decision.
+//! each time the agent observes the world and each time a command finishes. Between
+//! snapshots the simulator samples every mover (the drone, vehicles, trucks, people, debris,
+//! packages, unknown objects) at [`MOVER_HZ`] of simulated time, between physics steps
+//! (`vecsra_sim::Sim::sample_movers`; sampling only reads the world, so the flight is the
+//! same with it or without). Each sample is one `/tf` message (the drone) and one `/movers`
+//! message (every other mover), so everything, each drawn in its own frame, moves smoothly in
+//! the replay instead of jumping from decision to decision.
+//!
+//! Memory is bounded however long the mission: the simulator keeps at most
+//! `vecsra_sim::MAX_MOVER_FRAMES` frames (five minutes at 20 Hz) between two snapshots, the
+//! recorder writes its queue out at every decision, and the `mcap` writer streams chunks to
+//! the file. Only a single command (or reasoning wait) longer than that cap loses samples
+//! (those after the cap, until the command ends); their count is the `movers` metadata
+//! record's `dropped_frames` (with `hz`).
 //!
 //! - `/scene/static` holds the entities that cannot move (ground, roads, buildings, beds, the
 //!   pad), the zones (translucent prisms: red no-fly, orange no-driving, blue search) and the
@@ -31,10 +44,20 @@
 //!   topic after a seek).
 //! - `/scene/dynamic` holds every moving entity (debris, vehicles, trucks, people, packages,
 //!   unknown objects, the drone), again whole in each update. The drone is drawn in frame
-//!   `drone` (frame-locked), every other entity in frame `world`. A carried package is drawn
-//!   where the world has it and is tied to the drone by a yellow tether line; its entity
-//!   carries the metadata `held = true`.
+//!   `drone`, every other mover in its frame `mover/<id>` (frame-locked, so the transforms
+//!   move them). A carried package is drawn where the world has it and is tied to the drone
+//!   by a yellow tether line; its entity carries the metadata `held = true`.
 //! - `/tf` is the transform `world` → `drone` (the drone's pose).
+//! - `/movers` holds the transforms `world` → `mover/<id>` of every other mover, all of one
+//!   instant in one message; `/scene/dynamic` draws each such entity frame-locked in its
+//!   frame.
+//! - `/map/roadmap` is the roadmap the planner flies over (`vecsra_sim::roadmap`): one entity
+//!   `roadmap` with every edge as a line, every node as a small sphere (waypoints larger
+//!   and whiter than the generated `rm_…` nodes) and the counts as metadata (`nodes`,
+//!   `edges`).
+//! - `/map/no_fly` is one entity `no_fly/<id>` per no-fly zone: the zone's prism (a red cube
+//!   and its edges) and, thinner, the prism grown by the margin the planner keeps
+//!   (metadata `planner_margin_m`).
 //! - `/log` is one line per decision: `#K t=12.3s move_to(w1) — reason [outcome]`, level info,
 //!   warning when the command failed, error for "no legal plan" and engine failures.
 //! - `/decision` is the [`DecisionRecord`] exactly as `vecsra-core` made it (serde JSON): the
@@ -47,7 +70,8 @@
 //!   followed by additions; `hash` is the record's hash of the emitted text).
 //! - `/mission` is the [`MissionReport`].
 //!
-//! A metadata record `vecsra` holds `scenario`, `seed`, `goal` and `writer`.
+//! A metadata record `vecsra` holds `scenario`, `seed`, `goal` and `writer`; one named `movers`
+//! holds the sample rate `hz` and the `dropped_frames` count (see above).
 //!
 //! # Reading back
 //! [`read_mcap`] reads a file with every check the `mcap` crate offers (magic at both ends,
@@ -62,11 +86,13 @@ use std::fmt;
 use std::fs::File;
 use std::io::{BufWriter, Seek, Write};
 use std::path::Path;
+use std::sync::Arc;
 
 use foxglove::messages::{
-    Color, CubePrimitive, CylinderPrimitive, FrameTransform, KeyValuePair, LinePrimitive, Log,
-    Point3, Pose as FgPose, Quaternion, SceneEntity as FgEntity, SceneEntityDeletion, SceneUpdate,
-    SpherePrimitive, TextPrimitive, Timestamp, Vector3, line_primitive, log, scene_entity_deletion,
+    Color, CubePrimitive, CylinderPrimitive, FrameTransform, FrameTransforms, KeyValuePair,
+    LinePrimitive, Log, Point3, Pose as FgPose, Quaternion, SceneEntity as FgEntity,
+    SceneEntityDeletion, SceneUpdate, SpherePrimitive, TextPrimitive, Timestamp, Vector3,
+    line_primitive, log, scene_entity_deletion,
 };
 use foxglove::{Decode, Encode};
 use mcap::records::MessageHeader;
@@ -96,21 +122,33 @@ pub const TOPIC_MISSION: &str = "/mission";
 pub const TOPIC_EVENTS: &str = "/events";
 /// Topic of the camera's view cone, drawn while a photo is taken.
 pub const TOPIC_CAMERA: &str = "/camera";
+/// Topic of the transforms of every mover but the drone (`world` → `mover/<id>`).
+pub const TOPIC_MOVERS: &str = "/movers";
+/// Topic of the roadmap the planner flies over (published once, at the start).
+pub const TOPIC_MAP_ROADMAP: &str = "/map/roadmap";
+/// Topic of the no-fly zones and the margin the planner keeps from them (published once).
+pub const TOPIC_MAP_NO_FLY: &str = "/map/no_fly";
 
 /// The fixed frame.
 pub const FRAME_WORLD: &str = "world";
 /// The drone's frame.
 pub const FRAME_DRONE: &str = "drone";
 
-/// Drone pose samples per simulated second on `/tf` between snapshots.
-pub const DRONE_POSE_HZ: f64 = 10.0;
+/// The frame of mover `id` (every moving entity but the drone, which has [`FRAME_DRONE`]).
+pub fn mover_frame(id: &str) -> String {
+    format!("mover/{id}")
+}
+
+/// Mover pose samples per simulated second (the drone on `/tf`, every other mover on
+/// `/movers`) between snapshots.
+pub const MOVER_HZ: f64 = 20.0;
 
 /// What waits in the recorder's time-ordered queue.
 enum Pending {
     /// A whole snapshot.
     Scene(Box<Scene>),
-    /// A drone pose sample (a `/tf` message only).
-    Pose(env::Pose),
+    /// A mover frame: the movers' ids (the drone first) and their poses.
+    Frame(Arc<[String]>, Vec<env::Pose>),
 }
 
 /// Schema name of [`TOPIC_DECISION`].
@@ -123,7 +161,7 @@ pub const SCHEMA_MISSION: &str = "vecsra.MissionReport";
 pub const SCHEMA_EVENT: &str = "vecsra.Event";
 
 /// Every topic the writer creates, with its schema name and message encoding.
-pub const CHANNELS: [(&str, &str, &str); 9] = [
+pub const CHANNELS: [(&str, &str, &str); 12] = [
     (TOPIC_SCENE_STATIC, "foxglove.SceneUpdate", "protobuf"),
     (TOPIC_SCENE_DYNAMIC, "foxglove.SceneUpdate", "protobuf"),
     (TOPIC_TF, "foxglove.FrameTransform", "protobuf"),
@@ -133,6 +171,9 @@ pub const CHANNELS: [(&str, &str, &str); 9] = [
     (TOPIC_MISSION, SCHEMA_MISSION, "json"),
     (TOPIC_EVENTS, SCHEMA_EVENT, "json"),
     (TOPIC_CAMERA, "foxglove.SceneUpdate", "protobuf"),
+    (TOPIC_MOVERS, "foxglove.FrameTransforms", "protobuf"),
+    (TOPIC_MAP_ROADMAP, "foxglove.SceneUpdate", "protobuf"),
+    (TOPIC_MAP_NO_FLY, "foxglove.SceneUpdate", "protobuf"),
 ];
 
 const EVENT_SCHEMA_JSON: &str = r#"{
@@ -587,8 +628,39 @@ fn drone_pose(scene: &Scene) -> env::Pose {
         })
 }
 
-/// The static and dynamic scene updates and the drone transform of one snapshot.
-fn scene_messages(ns: u64, scene: &Scene) -> (SceneUpdate, SceneUpdate, FrameTransform) {
+/// `p` (world frame) in the frame of `pose`: the inverse rotation of `p - pose.position`.
+fn to_local(pose: &env::Pose, p: &env::Vec3) -> Point3 {
+    let [qx, qy, qz, qw] = pose.rotation;
+    let d = [
+        p.x - pose.position.x,
+        p.y - pose.position.y,
+        p.z - pose.position.z,
+    ];
+    // Rotate by the conjugate (-qx, -qy, -qz, qw): v' = v + 2w(u x v) + 2u x (u x v), u = -q.xyz.
+    let u = [-qx, -qy, -qz];
+    let cross = |a: [f64; 3], b: [f64; 3]| {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    };
+    let t = cross(u, d);
+    let t = [2.0 * t[0], 2.0 * t[1], 2.0 * t[2]];
+    let c = cross(u, t);
+    Point3 {
+        x: d[0] + qw * t[0] + c[0],
+        y: d[1] + qw * t[1] + c[1],
+        z: d[2] + qw * t[2] + c[2],
+    }
+}
+
+/// The messages of one snapshot: the static and dynamic scene updates, the drone's transform
+/// and the other movers' transforms.
+fn scene_messages(
+    ns: u64,
+    scene: &Scene,
+) -> (SceneUpdate, SceneUpdate, FrameTransform, FrameTransforms) {
     let mut statics = SceneUpdate {
         deletions: vec![delete_all(ns)],
         entities: vec![],
@@ -597,6 +669,7 @@ fn scene_messages(ns: u64, scene: &Scene) -> (SceneUpdate, SceneUpdate, FrameTra
         deletions: vec![delete_all(ns)],
         entities: vec![],
     };
+    let mut movers = FrameTransforms { transforms: vec![] };
     let drone = drone_pose(scene);
     let holding = scene.drone.holding.as_deref();
     for e in &scene.entities {
@@ -606,11 +679,17 @@ fn scene_messages(ns: u64, scene: &Scene) -> (SceneUpdate, SceneUpdate, FrameTra
                 .push(entity(ns, e, FRAME_DRONE, identity_pose(), false));
             continue;
         }
+        if !e.moving {
+            statics
+                .entities
+                .push(entity(ns, e, FRAME_WORLD, fg_pose(&e.pose), false));
+            continue;
+        }
+        // A mover is drawn in its own frame, which `/movers` moves at MOVER_HZ.
+        let frame = mover_frame(&e.id);
         let held = holding == Some(e.id.as_str());
-        let mut fe = entity(ns, e, FRAME_WORLD, fg_pose(&e.pose), held);
+        let mut fe = entity(ns, e, &frame, identity_pose(), held);
         if held {
-            let d = drone.position;
-            let p = e.pose.position;
             fe.lines.push(LinePrimitive {
                 r#type: line_primitive::Type::LineStrip as i32,
                 pose: Some(identity_pose()),
@@ -618,15 +697,11 @@ fn scene_messages(ns: u64, scene: &Scene) -> (SceneUpdate, SceneUpdate, FrameTra
                 scale_invariant: false,
                 points: vec![
                     Point3 {
-                        x: d.x,
-                        y: d.y,
-                        z: d.z,
+                        x: 0.0,
+                        y: 0.0,
+                        z: 0.0,
                     },
-                    Point3 {
-                        x: p.x,
-                        y: p.y,
-                        z: p.z,
-                    },
+                    to_local(&e.pose, &drone.position),
                 ],
                 color: Some(Color {
                     r: 1.0,
@@ -638,11 +713,8 @@ fn scene_messages(ns: u64, scene: &Scene) -> (SceneUpdate, SceneUpdate, FrameTra
                 indices: vec![],
             });
         }
-        if e.moving {
-            dynamics.entities.push(fe);
-        } else {
-            statics.entities.push(fe);
-        }
+        dynamics.entities.push(fe);
+        movers.transforms.push(frame_transform(ns, &frame, &e.pose));
     }
     statics
         .entities
@@ -650,23 +722,171 @@ fn scene_messages(ns: u64, scene: &Scene) -> (SceneUpdate, SceneUpdate, FrameTra
     statics
         .entities
         .extend(scene.waypoints.iter().map(|w| waypoint_entity(ns, w)));
-    let tf = drone_transform(ns, &drone);
-    (statics, dynamics, tf)
+    let tf = frame_transform(ns, FRAME_DRONE, &drone);
+    (statics, dynamics, tf, movers)
 }
 
-/// The transform `world` → `drone` for a drone pose.
-fn drone_transform(ns: u64, drone: &env::Pose) -> FrameTransform {
+/// The transform `world` → `child` for a pose.
+fn frame_transform(ns: u64, child: &str, pose: &env::Pose) -> FrameTransform {
     FrameTransform {
         timestamp: Some(stamp(ns)),
         parent_frame_id: FRAME_WORLD.into(),
-        child_frame_id: FRAME_DRONE.into(),
-        translation: Some(vec3(drone.position.x, drone.position.y, drone.position.z)),
+        child_frame_id: child.into(),
+        translation: Some(vec3(pose.position.x, pose.position.y, pose.position.z)),
         rotation: Some(Quaternion {
-            x: drone.rotation[0],
-            y: drone.rotation[1],
-            z: drone.rotation[2],
-            w: drone.rotation[3],
+            x: pose.rotation[0],
+            y: pose.rotation[1],
+            z: pose.rotation[2],
+            w: pose.rotation[3],
         }),
+    }
+}
+
+fn line_list(points: Vec<Point3>, thickness: f64, color: Color) -> LinePrimitive {
+    LinePrimitive {
+        r#type: line_primitive::Type::LineList as i32,
+        pose: Some(identity_pose()),
+        thickness,
+        scale_invariant: true,
+        points,
+        color: Some(color),
+        colors: vec![],
+        indices: vec![],
+    }
+}
+
+fn point(v: &env::Vec3) -> Point3 {
+    Point3 {
+        x: v.x,
+        y: v.y,
+        z: v.z,
+    }
+}
+
+/// The roadmap ([`TOPIC_MAP_ROADMAP`]): one entity `roadmap` with every edge as a line and
+/// every node as a small sphere (the generated `rm_…` nodes smaller and bluer than the
+/// waypoints), its node and edge counts as metadata.
+pub fn roadmap_update(ns: u64, graph: &env::MapGraph) -> SceneUpdate {
+    let mut e = empty_entity(ns, FRAME_WORLD, "roadmap".into());
+    e.metadata = vec![
+        kv("nodes", graph.nodes.len().to_string()),
+        kv("edges", graph.edges.len().to_string()),
+    ];
+    let points: Vec<Point3> = graph
+        .edges
+        .iter()
+        .filter_map(|&(a, b)| Some([graph.nodes.get(a)?, graph.nodes.get(b)?]))
+        .flat_map(|[a, b]| [point(&a.1), point(&b.1)])
+        .collect();
+    e.lines.push(line_list(
+        points,
+        1.0,
+        Color {
+            r: 0.3,
+            g: 0.85,
+            b: 0.95,
+            a: 0.45,
+        },
+    ));
+    for (id, p) in &graph.nodes {
+        let generated = id.starts_with("rm_");
+        let d = if generated { 0.4 } else { 0.7 };
+        e.spheres.push(SpherePrimitive {
+            pose: Some(FgPose {
+                position: Some(vec3(p.x, p.y, p.z)),
+                orientation: identity_pose().orientation,
+            }),
+            size: Some(vec3(d, d, d)),
+            color: Some(Color {
+                r: if generated { 0.3 } else { 0.9 },
+                g: 0.85,
+                b: 0.95,
+                a: 0.8,
+            }),
+        });
+    }
+    SceneUpdate {
+        deletions: vec![delete_all(ns)],
+        entities: vec![e],
+    }
+}
+
+/// The twelve edges of the box from `lo` to `hi`, as a line list.
+fn box_edges(lo: [f64; 3], hi: [f64; 3]) -> Vec<Point3> {
+    let c = |i: usize| Point3 {
+        x: if i & 1 == 0 { lo[0] } else { hi[0] },
+        y: if i & 2 == 0 { lo[1] } else { hi[1] },
+        z: if i & 4 == 0 { lo[2] } else { hi[2] },
+    };
+    let mut v = Vec::with_capacity(24);
+    for i in 0..8usize {
+        for bit in [1usize, 2, 4] {
+            if i & bit == 0 {
+                v.push(c(i));
+                v.push(c(i | bit));
+            }
+        }
+    }
+    v
+}
+
+/// The no-fly zones ([`TOPIC_MAP_NO_FLY`]): one entity `no_fly/<id>` per zone, with the
+/// zone's prism (a translucent red cube and its edges) and, thinner, the prism grown by
+/// `inflation_m`, the margin the planner keeps from it.
+pub fn no_fly_update(ns: u64, zones: &[env::Zone], inflation_m: f64) -> SceneUpdate {
+    let red = |a: f64| Color {
+        r: 1.0,
+        g: 0.15,
+        b: 0.1,
+        a,
+    };
+    let entities = zones
+        .iter()
+        .filter(|z| z.kind == ZoneKind::NoFly)
+        .map(|z| {
+            let mut e = empty_entity(ns, FRAME_WORLD, format!("no_fly/{}", z.id));
+            e.metadata = vec![
+                kv("id", z.id.clone()),
+                kv("kind", z.kind.as_str()),
+                kv("ceiling_m", z.ceiling_m.to_string()),
+                kv("planner_margin_m", inflation_m.to_string()),
+            ];
+            let lo = [z.min[0].min(z.max[0]), z.min[1].min(z.max[1]), 0.0];
+            let hi = [z.min[0].max(z.max[0]), z.min[1].max(z.max[1]), z.ceiling_m];
+            e.cubes.push(CubePrimitive {
+                pose: Some(FgPose {
+                    position: Some(vec3(
+                        0.5 * (lo[0] + hi[0]),
+                        0.5 * (lo[1] + hi[1]),
+                        0.5 * (lo[2] + hi[2]),
+                    )),
+                    orientation: identity_pose().orientation,
+                }),
+                size: Some(vec3(hi[0] - lo[0], hi[1] - lo[1], (hi[2] - lo[2]).abs())),
+                color: Some(red(0.12)),
+            });
+            e.lines.push(line_list(box_edges(lo, hi), 3.0, red(0.95)));
+            if inflation_m > 0.0 {
+                let m = inflation_m;
+                e.lines.push(line_list(
+                    box_edges(
+                        [lo[0] - m, lo[1] - m, 0.0],
+                        [hi[0] + m, hi[1] + m, hi[2] + m],
+                    ),
+                    1.0,
+                    red(0.5),
+                ));
+            }
+            e.texts.push(label(
+                &format!("{} (no-fly, {:.0} m)", z.id, z.ceiling_m),
+                (0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), hi[2] + 1.5),
+            ));
+            e
+        })
+        .collect();
+    SceneUpdate {
+        deletions: vec![delete_all(ns)],
+        entities,
     }
 }
 
@@ -747,6 +967,9 @@ struct Channels {
     mission: u16,
     events: u16,
     camera: u16,
+    movers: u16,
+    roadmap: u16,
+    no_fly: u16,
 }
 
 /// Writes a mission as MCAP; see the module docs for the channels.
@@ -770,6 +993,10 @@ pub struct McapRecorder<W: Write + Seek> {
     camera_fov_deg: f64,
     /// The latest snapshot, to place the camera's view cone.
     last_seen_scene: Option<Box<Scene>>,
+    /// True once the map topics are written.
+    map_written: bool,
+    /// Mover frames the world dropped (over its bound between two takes).
+    dropped_frames: u64,
 }
 
 /// The camera's field of view when the mission does not say, degrees.
@@ -841,6 +1068,9 @@ impl<W: Write + Seek> McapRecorder<W> {
         )?;
         let events = json(&mut writer, SCHEMA_EVENT, EVENT_SCHEMA_JSON, TOPIC_EVENTS)?;
         let camera = proto(&mut writer, SceneUpdate::get_schema(), TOPIC_CAMERA)?;
+        let movers = proto(&mut writer, FrameTransforms::get_schema(), TOPIC_MOVERS)?;
+        let roadmap = proto(&mut writer, SceneUpdate::get_schema(), TOPIC_MAP_ROADMAP)?;
+        let no_fly = proto(&mut writer, SceneUpdate::get_schema(), TOPIC_MAP_NO_FLY)?;
         writer.write_metadata(&mcap::records::Metadata {
             name: "vecsra".into(),
             metadata: BTreeMap::from([
@@ -871,7 +1101,12 @@ impl<W: Write + Seek> McapRecorder<W> {
                 mission,
                 events,
                 camera,
+                movers,
+                roadmap,
+                no_fly,
             },
+            map_written: false,
+            dropped_frames: 0,
             camera_fov_deg: DEFAULT_CAMERA_FOV_DEG,
             last_seen_scene: None,
             sequence: 0,
@@ -916,8 +1151,8 @@ impl<W: Write + Seek> McapRecorder<W> {
         self.last_seen_scene = Some(Box::new(scene.clone()));
         match nanos("scene", scene.time_s) {
             Ok(ns) => {
-                // A pose sample at the snapshot's time gives way to the snapshot.
-                while let Some((t, Pending::Pose(_))) = self.pending.last()
+                // A mover frame at the snapshot's time gives way to the snapshot.
+                while let Some((t, Pending::Frame(..))) = self.pending.last()
                     && *t >= ns
                 {
                     self.pending.pop();
@@ -932,15 +1167,30 @@ impl<W: Write + Seek> McapRecorder<W> {
         }
     }
 
-    /// Queues drone pose samples `(simulated time, pose)` taken since the last snapshot
-    /// (see [`DRONE_POSE_HZ`]); samples not after the last queued message are skipped.
-    pub fn drone_poses(&mut self, samples: &[(f64, env::Pose)]) {
-        for (t, pose) in samples {
-            match nanos("pose", *t) {
+    /// Queues the mover frames of `trail` (see [`MOVER_HZ`]); frames not after the last
+    /// queued message are skipped.
+    pub fn mover_frames(&mut self, trail: env::MoverTrail) {
+        self.dropped_frames += trail.dropped;
+        if trail.ids.is_empty() {
+            return;
+        }
+        let ids: Arc<[String]> = trail.ids.into();
+        for frame in trail.frames {
+            if frame.poses.len() != ids.len() {
+                self.remember::<()>(Err(McapWriteError::Encode(format!(
+                    "a mover frame at {} s has {} poses for {} movers",
+                    frame.time_s,
+                    frame.poses.len(),
+                    ids.len()
+                ))));
+                return;
+            }
+            match nanos("mover frame", frame.time_s) {
                 Ok(ns) => {
                     let last = self.pending.last().map(|(t, _)| *t).or(self.last_scene_ns);
                     if last.is_none_or(|l| l < ns) {
-                        self.pending.push((ns, Pending::Pose(*pose)));
+                        self.pending
+                            .push((ns, Pending::Frame(Arc::clone(&ids), frame.poses)));
                     }
                 }
                 Err(e) => self.remember::<()>(Err(e)),
@@ -948,25 +1198,68 @@ impl<W: Write + Seek> McapRecorder<W> {
         }
     }
 
-    fn write_pose(&mut self, ns: u64, pose: &env::Pose) -> Result<(), McapWriteError> {
+    fn write_frame(
+        &mut self,
+        ns: u64,
+        ids: &[String],
+        poses: &[env::Pose],
+    ) -> Result<(), McapWriteError> {
         self.last_scene_ns = Some(ns);
-        let data = encode(&drone_transform(ns, pose))?;
-        self.put(self.channels.tf, ns, &data)
+        let mut it = ids.iter().zip(poses);
+        if let Some((_, drone)) = it.next() {
+            let data = encode(&frame_transform(ns, FRAME_DRONE, drone))?;
+            self.put(self.channels.tf, ns, &data)?;
+        }
+        let movers = FrameTransforms {
+            transforms: it
+                .map(|(id, pose)| frame_transform(ns, &mover_frame(id), pose))
+                .collect(),
+        };
+        if !movers.transforms.is_empty() {
+            let data = encode(&movers)?;
+            self.put(self.channels.movers, ns, &data)?;
+        }
+        Ok(())
+    }
+
+    /// Writes the map topics ([`TOPIC_MAP_ROADMAP`], [`TOPIC_MAP_NO_FLY`]) once, at simulated
+    /// time `time_s`: the roadmap of `graph` (none drawn without one) and the no-fly zones
+    /// of `zones`. Later calls do nothing.
+    pub fn map(&mut self, time_s: f64, graph: Option<&env::MapGraph>, zones: &[env::Zone]) {
+        if self.map_written || self.error.is_some() {
+            return;
+        }
+        self.map_written = true;
+        let r = (|| {
+            let ns = nanos("map", time_s)?;
+            let empty = env::MapGraph::default();
+            let graph = graph.unwrap_or(&empty);
+            let data = encode(&roadmap_update(ns, graph))?;
+            self.put(self.channels.roadmap, ns, &data)?;
+            let data = encode(&no_fly_update(ns, zones, graph.inflation_m))?;
+            self.put(self.channels.no_fly, ns, &data)
+        })();
+        self.remember(r);
     }
 
     fn write_scene(&mut self, ns: u64, scene: &Scene) -> Result<(), McapWriteError> {
         self.last_scene_ns = Some(ns);
-        let (statics, dynamics, tf) = scene_messages(ns, scene);
+        let (statics, dynamics, tf, movers) = scene_messages(ns, scene);
         let key = static_key(scene);
         if self.last_static.as_deref() != Some(key.as_str()) {
             let data = encode(&statics)?;
             self.put(self.channels.scene_static, ns, &data)?;
             self.last_static = Some(key);
         }
-        let data = encode(&dynamics)?;
-        self.put(self.channels.scene_dynamic, ns, &data)?;
+        // The frames first, then the entities drawn in them.
         let data = encode(&tf)?;
-        self.put(self.channels.tf, ns, &data)
+        self.put(self.channels.tf, ns, &data)?;
+        if !movers.transforms.is_empty() {
+            let data = encode(&movers)?;
+            self.put(self.channels.movers, ns, &data)?;
+        }
+        let data = encode(&dynamics)?;
+        self.put(self.channels.scene_dynamic, ns, &data)
     }
 
     fn flush_scenes(&mut self, until_ns: Option<u64>) -> Result<(), McapWriteError> {
@@ -978,7 +1271,7 @@ impl<W: Write + Seek> McapRecorder<W> {
         for (ns, item) in &ready {
             match item {
                 Pending::Scene(scene) => self.write_scene(*ns, scene)?,
-                Pending::Pose(pose) => self.write_pose(*ns, pose)?,
+                Pending::Frame(ids, poses) => self.write_frame(*ns, ids, poses)?,
             }
         }
         Ok(())
@@ -1140,6 +1433,16 @@ impl<W: Write + Seek> McapRecorder<W> {
         let ns = nanos("mission report", report.sim_time_s)?;
         let data = serde_json::to_vec(report)?;
         self.put(self.channels.mission, ns, &data)?;
+        self.writer.write_metadata(&mcap::records::Metadata {
+            name: "movers".into(),
+            metadata: BTreeMap::from([
+                ("hz".to_string(), MOVER_HZ.to_string()),
+                (
+                    "dropped_frames".to_string(),
+                    self.dropped_frames.to_string(),
+                ),
+            ]),
+        })?;
         self.writer.finish()?;
         let mut w = self.writer.into_inner();
         w.flush().map_err(|source| McapWriteError::Io {
@@ -1151,7 +1454,8 @@ impl<W: Write + Seek> McapRecorder<W> {
 }
 
 impl<W: Write + Seek> McapRecorder<W> {
-    /// Starts the drone pose samples of `env` at [`DRONE_POSE_HZ`]; call before the mission.
+    /// Starts the mover samples of `env` at [`MOVER_HZ`] and writes the map topics; call
+    /// before the mission.
     pub fn start(&mut self, env: &mut dyn Environment) {
         if let Some(fov) = env.mission().params.get("camera_fov_deg")
             && fov.is_finite()
@@ -1159,14 +1463,16 @@ impl<W: Write + Seek> McapRecorder<W> {
         {
             self.camera_fov_deg = *fov;
         }
-        env.start_pose_trail(DRONE_POSE_HZ);
+        env.start_mover_trail(MOVER_HZ);
+        let scene = env.scene();
+        self.map(scene.time_s, env.map_graph().as_ref(), &scene.zones);
     }
 
-    /// Queues the drone poses `env` sampled since the last call, then takes a snapshot.
+    /// Queues the mover frames `env` sampled since the last call, then takes a snapshot.
     pub fn snapshot(&mut self, env: &mut dyn Environment) {
-        let trail = env.take_pose_trail();
+        let trail = env.take_mover_trail();
         let scene = env.scene();
-        self.drone_poses(&trail);
+        self.mover_frames(trail);
         self.scene(&scene);
     }
 }
@@ -1321,6 +1627,13 @@ pub struct Replay {
     pub events: Vec<EventRecord>,
     /// `/camera` updates decoded.
     pub camera_cones: u64,
+    /// Every other mover's poses from `/movers`, by id (the frame `mover/<id>`): simulated
+    /// time, s, and the pose.
+    pub mover_paths: BTreeMap<String, Vec<(f64, env::Pose)>>,
+    /// The `/map/roadmap` update.
+    pub roadmap: Option<SceneUpdate>,
+    /// The `/map/no_fly` update.
+    pub no_fly: Option<SceneUpdate>,
 }
 
 /// One `/events` message.
@@ -1387,6 +1700,27 @@ impl Replay {
         }
         if self.scene_updates == 0 || self.transforms == 0 {
             return bad("no scene updates or transforms".into());
+        }
+        for topic in [TOPIC_MAP_ROADMAP, TOPIC_MAP_NO_FLY] {
+            if self.count(topic) != 1 {
+                return bad(format!(
+                    "{} messages on {topic}, expected one",
+                    self.count(topic)
+                ));
+            }
+        }
+        // Every mover drawn in its own frame has that frame's transforms.
+        for (_, u) in &self.dynamic_scenes {
+            for e in &u.entities {
+                if let Some(id) = e.frame_id.strip_prefix("mover/")
+                    && !self.mover_paths.contains_key(id)
+                {
+                    return bad(format!(
+                        "{} is drawn in {}, which has no transform",
+                        e.id, e.frame_id
+                    ));
+                }
+            }
         }
         // One event per decision that makes one, in order, and a view cone per photo.
         let expected: Vec<(u32, &str)> = self
@@ -1529,6 +1863,9 @@ pub fn read_mcap(bytes: &[u8]) -> Result<Replay, McapReadError> {
         drone_path: vec![],
         events: vec![],
         camera_cones: 0,
+        mover_paths: BTreeMap::new(),
+        roadmap: None,
+        no_fly: None,
     };
     for (id, (topic, sid, enc)) in &channels {
         let (schema, schema_encoding) = schemas.get(sid).cloned().unwrap_or_default();
@@ -1589,6 +1926,32 @@ pub fn read_mcap(bytes: &[u8]) -> Result<Replay, McapReadError> {
             TOPIC_CAMERA => {
                 SceneUpdate::decode(data.as_slice()).map_err(|e| fail(e.to_string()))?;
                 replay.camera_cones += 1;
+            }
+            TOPIC_MOVERS => {
+                let tfs =
+                    FrameTransforms::decode(data.as_slice()).map_err(|e| fail(e.to_string()))?;
+                for tf in tfs.transforms {
+                    let Some(id) = tf.child_frame_id.strip_prefix("mover/") else {
+                        return Err(fail(format!("a transform to `{}`", tf.child_frame_id)));
+                    };
+                    let p = tf.translation.unwrap_or_default();
+                    let q = tf.rotation.unwrap_or_default();
+                    replay.mover_paths.entry(id.to_string()).or_default().push((
+                        t_s,
+                        env::Pose {
+                            position: env::Vec3::new(p.x, p.y, p.z),
+                            rotation: [q.x, q.y, q.z, q.w],
+                        },
+                    ));
+                }
+            }
+            TOPIC_MAP_ROADMAP | TOPIC_MAP_NO_FLY => {
+                let u = SceneUpdate::decode(data.as_slice()).map_err(|e| fail(e.to_string()))?;
+                if topic == TOPIC_MAP_ROADMAP {
+                    replay.roadmap = Some(u);
+                } else {
+                    replay.no_fly = Some(u);
+                }
             }
             _ => {}
         }
@@ -1752,7 +2115,7 @@ mod tests {
         // Snapshots: one per observation and one per command, minus repeats at equal times.
         let snaps = replay.count(TOPIC_SCENE_DYNAMIC);
         assert!((4..=6).contains(&snaps), "{snaps} snapshots");
-        // Plus the drone's pose at DRONE_POSE_HZ between them.
+        // Plus the drone's pose at MOVER_HZ between them.
         assert!(
             replay.count(TOPIC_TF) > snaps + 10,
             "{} poses",

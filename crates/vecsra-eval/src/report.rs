@@ -392,6 +392,12 @@ fn meta<'a>(e: &'a FgEntity, key: &str) -> Option<&'a str> {
         .map(|k| k.value.as_str())
 }
 
+/// A mover's pose at simulated time `t` (the last sample at or before it).
+fn pose_at(path: &[(f64, vecsra_core::env::Pose)], t: f64) -> Option<vecsra_core::env::Pose> {
+    let i = path.partition_point(|(s, _)| *s <= t + 1e-9);
+    path.get(i.saturating_sub(1)).map(|(_, p)| *p)
+}
+
 /// The drone's position at simulated time `t` (the last sample at or before it).
 fn drone_at(path: &[(f64, [f64; 3])], t: f64) -> Option<[f64; 3]> {
     let i = path.partition_point(|(s, _)| *s <= t + 1e-9);
@@ -409,14 +415,27 @@ fn map(r: &Replay) -> Markup {
         .collect();
     // Tracks of every dynamic entity drawn in the world frame (the drone has its own path).
     let mut tracks: Vec<(String, Vec<[f64; 2]>, Option<Footprint>)> = Vec::new();
-    for (_, u) in &r.dynamic_scenes {
+    // A mover drawn in its own frame (`mover/<id>`) is where `/movers` puts that frame.
+    for (t, u) in &r.dynamic_scenes {
         for e in &u.entities {
-            if e.frame_id != "world" {
+            let mover = e.frame_id.strip_prefix("mover/");
+            if e.frame_id != "world" && mover.is_none() {
                 continue;
             }
-            let Some(f) = footprints(e).into_iter().next() else {
+            let Some(mut f) = footprints(e).into_iter().next() else {
                 continue;
             };
+            if let Some(m) = mover {
+                let Some(pose) = r.mover_paths.get(m).and_then(|p| pose_at(p, *t)) else {
+                    continue;
+                };
+                f.c = [
+                    pose.position.x + f.c[0] * f.yaw.cos() - f.c[1] * f.yaw.sin(),
+                    pose.position.y + f.c[0] * f.yaw.sin() + f.c[1] * f.yaw.cos(),
+                ];
+                let [x, y, z, w] = pose.rotation;
+                f.yaw += (2.0 * (w * z + x * y)).atan2(1.0 - 2.0 * (y * y + z * z));
+            }
             let id = meta(e, "id").unwrap_or(&e.id).to_string();
             match tracks.iter_mut().find(|(i, _, _)| *i == id) {
                 Some((_, pts, last)) => {
@@ -426,6 +445,27 @@ fn map(r: &Replay) -> Markup {
                     *last = Some(f);
                 }
                 None => tracks.push((id, vec![f.c], Some(f))),
+            }
+        }
+    }
+    // A mover's track is its sampled path, a point every half metre or more.
+    for (id, pts, _) in &mut tracks {
+        if let Some(path) = r.mover_paths.get(id.as_str()) {
+            pts.clear();
+            for (_, p) in path {
+                let c = [p.position.x, p.position.y];
+                if pts
+                    .last()
+                    .is_none_or(|l| (l[0] - c[0]).hypot(l[1] - c[1]) >= 0.5)
+                {
+                    pts.push(c);
+                }
+            }
+            if let Some((_, p)) = path.last() {
+                let c = [p.position.x, p.position.y];
+                if pts.last() != Some(&c) {
+                    pts.push(c);
+                }
             }
         }
     }
