@@ -17,7 +17,7 @@ use foxglove::Decode;
 use mcap::read::Options;
 use mcap::sans_io::{LinearReadEvent, LinearReader, LinearReaderOptions};
 
-use common::workspace_bin;
+use common::{in_ci, workspace_bin};
 
 /// A message: topic, schema name, `schema encoding/message encoding`, log time, data.
 type Msg = (String, String, String, u64, Vec<u8>);
@@ -956,4 +956,69 @@ fn the_roadmap_and_the_no_fly_zones_are_drawn() {
         assert_eq!(e.lines[0].points.len(), 24, "{}: its twelve edges", e.id);
         assert_eq!(e.lines.len(), 2, "{}: and the planner's margin", e.id);
     }
+}
+
+/// Foxglove's own TypeScript reader (`@mcap/core`, with protobufjs decoding each message
+/// from the schema the file publishes, as Foxglove does) reads the whole delivery recording:
+/// `tests/foxglove/check.mjs`. Needs Node and `npm ci --prefix tests/foxglove`; under CI=true
+/// a missing one fails the test, elsewhere it is skipped with a message.
+#[test]
+fn foxglove_s_reader_decodes_every_channel() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/foxglove");
+    let node_ok = Command::new("node")
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !node_ok || !root.join("node_modules/@mcap/core").is_dir() {
+        let why = "no node, or no `npm ci --prefix tests/foxglove` was run";
+        assert!(!in_ci(), "CI=true but {why}");
+        eprintln!("skipped: {why}");
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("vecsra-mcap-node-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("delivery.mcap");
+    std::fs::write(&file, fly("delivery", "for-node")).unwrap();
+    let check = |f: &std::path::Path| {
+        Command::new("node")
+            .arg(root.join("check.mjs"))
+            .arg(f)
+            .output()
+            .expect("node runs")
+    };
+    let out = check(&file);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let got: serde_json::Value = serde_json::from_slice(&out.stdout).expect("a JSON line");
+    // The same channels, schemas and counts as the Rust reader sees.
+    let bytes = std::fs::read(&file).unwrap();
+    let msgs = read_all(&bytes).expect("a valid MCAP file");
+    assert_eq!(got["messages"].as_u64(), Some(msgs.len() as u64));
+    let mut counts: BTreeMap<&str, u64> = BTreeMap::new();
+    for m in &msgs {
+        *counts.entry(m.0.as_str()).or_default() += 1;
+    }
+    let topics = got["topics"].as_object().unwrap();
+    assert_eq!(topics.len(), counts.len(), "{topics:?}");
+    for (topic, n) in &counts {
+        assert_eq!(topics[*topic]["messages"].as_u64(), Some(*n), "{topic}");
+    }
+    // The frames every mover is drawn in.
+    let frames: Vec<&str> = got["frames"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f.as_str().unwrap())
+        .collect();
+    for f in ["drone", "mover/car_loop", "mover/walker", "mover/package1"] {
+        assert!(frames.contains(&f), "{f} in {frames:?}");
+    }
+    // And it refuses damage.
+    let cut = dir.join("cut.mcap");
+    std::fs::write(&cut, &bytes[..bytes.len() - 7]).unwrap();
+    assert!(!check(&cut).status.success(), "a truncated file is refused");
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -18,7 +18,7 @@ fn root() -> PathBuf {
 }
 
 /// The files under `dir` whose name ends with one of `exts`, skipping build output, hidden
-/// folders and fuzzing data.
+/// folders, fuzzing data and installed Node packages.
 fn files_with(dir: &Path, exts: &[&str], out: &mut Vec<PathBuf>) {
     let Ok(entries) = fs::read_dir(dir) else {
         return;
@@ -31,7 +31,8 @@ fn files_with(dir: &Path, exts: &[&str], out: &mut Vec<PathBuf>) {
             if name.starts_with("target") || name.starts_with('.') {
                 continue;
             }
-            if matches!(name.as_ref(), "corpus" | "artifacts") {
+            // Fuzzing data, and the Node check's installed packages (tests/foxglove).
+            if matches!(name.as_ref(), "corpus" | "artifacts" | "node_modules") {
                 continue;
             }
             files_with(&path, exts, out);
