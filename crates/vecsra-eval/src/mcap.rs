@@ -329,6 +329,15 @@ pub enum McapWriteError {
     Encode(String),
     /// A JSON message could not be serialized.
     Json(serde_json::Error),
+    /// A mover frame has another number of poses than the trail has movers.
+    MoverFrame {
+        /// The frame's simulated time.
+        time_s: f64,
+        /// Its poses.
+        poses: usize,
+        /// The trail's movers.
+        movers: usize,
+    },
     /// A sim time was negative or not finite.
     BadTime {
         /// What was being written.
@@ -345,6 +354,14 @@ impl fmt::Display for McapWriteError {
             McapWriteError::Mcap(e) => write!(f, "MCAP writer: {e}"),
             McapWriteError::Encode(e) => write!(f, "protobuf encoding: {e}"),
             McapWriteError::Json(e) => write!(f, "JSON encoding: {e}"),
+            McapWriteError::MoverFrame {
+                time_s,
+                poses,
+                movers,
+            } => write!(
+                f,
+                "a mover frame at {time_s} s has {poses} poses for {movers} movers"
+            ),
             McapWriteError::BadTime { what, time_s } => {
                 write!(f, "{what} has an invalid simulated time {time_s}")
             }
@@ -1177,12 +1194,11 @@ impl<W: Write + Seek> McapRecorder<W> {
         let ids: Arc<[String]> = trail.ids.into();
         for frame in trail.frames {
             if frame.poses.len() != ids.len() {
-                self.remember::<()>(Err(McapWriteError::Encode(format!(
-                    "a mover frame at {} s has {} poses for {} movers",
-                    frame.time_s,
-                    frame.poses.len(),
-                    ids.len()
-                ))));
+                self.remember::<()>(Err(McapWriteError::MoverFrame {
+                    time_s: frame.time_s,
+                    poses: frame.poses.len(),
+                    movers: ids.len(),
+                }));
                 return;
             }
             match nanos("mover frame", frame.time_s) {
@@ -2143,6 +2159,94 @@ mod tests {
             (m.sim_time_s * 1e9).round() as u64,
             "timestamps are simulated time"
         );
+    }
+
+    #[test]
+    fn a_point_in_a_movers_frame() {
+        // A mover at (10, 0, 0) turned 90° left: the world point (10, 5, 0) is 5 m ahead.
+        let h = std::f64::consts::FRAC_PI_4;
+        let pose = env::Pose {
+            position: env::Vec3::new(10.0, 0.0, 0.0),
+            rotation: [0.0, 0.0, h.sin(), h.cos()],
+        };
+        let p = to_local(&pose, &env::Vec3::new(10.0, 5.0, 1.0));
+        assert!((p.x - 5.0).abs() < 1e-9 && p.y.abs() < 1e-9 && (p.z - 1.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_box_has_twelve_edges_each_along_one_axis() {
+        let pts = box_edges([0.0, 0.0, 0.0], [1.0, 2.0, 3.0]);
+        assert_eq!(pts.len(), 24);
+        let mut lengths: Vec<f64> = pts
+            .chunks(2)
+            .map(|e| {
+                let d = [e[1].x - e[0].x, e[1].y - e[0].y, e[1].z - e[0].z];
+                assert_eq!(d.iter().filter(|v| **v != 0.0).count(), 1, "{e:?}");
+                d.iter().sum()
+            })
+            .collect();
+        lengths.sort_by(f64::total_cmp);
+        assert_eq!(
+            lengths,
+            [1.0, 1.0, 1.0, 1.0, 2.0, 2.0, 2.0, 2.0, 3.0, 3.0, 3.0, 3.0]
+        );
+    }
+
+    #[test]
+    fn a_mover_frame_that_does_not_match_its_ids_is_an_error() {
+        let info = RunInfo {
+            scenario: "x".into(),
+            seed: 1,
+            goal: "g".into(),
+            world: None,
+        };
+        let mut rec = McapRecorder::new(Cursor::new(Vec::new()), &info).unwrap();
+        rec.mover_frames(env::MoverTrail {
+            ids: vec!["drone".into(), "car".into()],
+            frames: vec![env::MoverFrame {
+                time_s: 0.05,
+                poses: vec![env::Pose {
+                    position: env::Vec3::default(),
+                    rotation: [0.0, 0.0, 0.0, 1.0],
+                }],
+            }],
+            dropped: 0,
+        });
+        let report = MissionReport {
+            scenario: "x".into(),
+            seed: 1,
+            goal: "g".into(),
+            success: false,
+            end: EndReason::Stopped,
+            actions: vec![],
+            decisions: 0,
+            sim_time_s: 0.0,
+            reasoning_ms: Percentiles::default(),
+            violations: vec![],
+            reports: vec![],
+            engine_restarts: 0,
+            widened: 0,
+            slice_mismatches: vec![],
+        };
+        let err = rec.finish(&report).expect_err("an error").to_string();
+        assert!(err.contains("1 poses for 2 movers"), "{err}");
+    }
+
+    #[test]
+    fn the_scripted_flight_samples_every_mover_and_draws_the_map() {
+        let (bytes, _) = recording();
+        let replay = read_mcap(&bytes).unwrap();
+        for id in ["car_loop", "walker", "truck1", "package1"] {
+            let path = &replay.mover_paths[id];
+            assert!(
+                path.windows(2).all(|w| w[1].0 - w[0].0 <= 0.05 + 1e-9),
+                "{id} every 50 ms"
+            );
+        }
+        let roadmap = replay.roadmap.as_ref().expect("the roadmap");
+        assert!(!roadmap.entities[0].lines[0].points.is_empty());
+        let no_fly = replay.no_fly.as_ref().expect("the no-fly zones");
+        assert!(no_fly.entities.iter().any(|e| e.id == "no_fly/nfz1"));
     }
 
     #[test]
