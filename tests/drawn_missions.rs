@@ -95,14 +95,14 @@ fn drawn_worlds_fly_to_success_and_the_reports_match_them() {
     }
     // The same city is drawn for every mission of a seed, and it is not the stated one.
     assert_eq!(digests.len(), SEEDS.len(), "{digests:?}");
-    assert!(!digests.contains("ae2420858d38efe3"), "{digests:?}");
+    assert!(!digests.contains("30f7191511aaee70"), "{digests:?}");
 }
 
 #[test]
 fn print_world_prints_the_drawn_world_and_does_not_fly() {
     let (code, stated) = run(&["run", "--scenario", "inspection", "--print-world"]);
     assert_eq!(code, 0);
-    assert!(stated.contains("digest = \"ae2420858d38efe3\""), "{stated}");
+    assert!(stated.contains("digest = \"30f7191511aaee70\""), "{stated}");
     assert!(
         stated.contains("pos = [70.0, 60.0]"),
         "obj1 at its stated place"
@@ -112,11 +112,11 @@ fn print_world_prints_the_drawn_world_and_does_not_fly() {
         "--scenario",
         "inspection",
         "--seed",
-        "10",
+        "3",
         "--print-world",
     ]);
     assert_eq!(code, 0);
-    assert!(drawn.contains("seed = 10\ndrawn_from = 10\n"), "{drawn}");
+    assert!(drawn.contains("seed = 3\ndrawn_from = 3\n"), "{drawn}");
     assert!(drawn.contains("id = \"car_intruder_2\""), "{drawn}");
     assert_ne!(stated, drawn);
     let again = run(&[
@@ -124,7 +124,7 @@ fn print_world_prints_the_drawn_world_and_does_not_fly() {
         "--scenario",
         "inspection",
         "--seed",
-        "10",
+        "3",
         "--print-world",
     ])
     .1;

@@ -173,9 +173,11 @@ fn every_bad_number_class_exits_2_at_its_place() {
     }
     // The layout's numbers too, located in the layout.
     let city = d.join("city.toml");
-    let src = std::fs::read_to_string(&city)
-        .unwrap()
-        .replacen("height = 40.0", "height = 1e30", 1);
+    let src = std::fs::read_to_string(&city).unwrap().replacen(
+        "height = { value = 40.0, range = [32.0, 48.0] }",
+        "height = 1e30",
+        1,
+    );
     std::fs::write(&city, src).unwrap();
     std::fs::write(d.join("ok.toml"), MISSION).unwrap();
     let out = cli(&["run", "--scenario", d.join("ok.toml").to_str().unwrap()]);

@@ -85,7 +85,7 @@ fn draw_some_is_deterministic_spread_inside_its_ranges_and_followed() {
         digests.insert(w.world_digest());
         let o = obj(&w, "obj1");
         assert!(
-            (60.0..=80.0).contains(&o[0]) && (50.0..=70.0).contains(&o[1]),
+            (55.0..=85.0).contains(&o[0]) && (45.0..=75.0).contains(&o[1]),
             "{o:?}"
         );
         xs.push(o[0]);
@@ -118,7 +118,7 @@ fn draw_some_is_deterministic_spread_inside_its_ranges_and_followed() {
         // Things on b1's roof stay on it, wherever b1 is drawn.
         let b1 = w.entities.buildings.iter().find(|b| b.id == "b1").unwrap();
         let c = b1.center.value;
-        assert!((c[0] - 80.0).abs() <= 10.0 && c[1].abs() <= 10.0, "{c:?}");
+        assert!((c[0] - 80.0).abs() <= 15.0 && c[1].abs() <= 15.0, "{c:?}");
         for t in w
             .entities
             .debris
@@ -189,7 +189,7 @@ fn scratch(name: &str, mission: &str, from: &str, to: &str) -> PathBuf {
 
 const MISSION: &str = "name = \"t\"\nlayout = \"city\"\ngoal = \"inspect(obj1)\"\nseed = 1\n\n[limits]\nmax_decisions = 5\nmax_sim_s = 10.0\n";
 const TOWER: &str = "center = { value = [25.0, 25.0], x = [15.0, 35.0], y = [15.0, 35.0] }";
-const OBJ1: &str = "pos = { value = [70.0, 60.0], x = [60.0, 80.0], y = [50.0, 70.0] }";
+const OBJ1: &str = "pos = { value = [70.0, 60.0], x = [55.0, 85.0], y = [45.0, 75.0] }";
 
 #[test]
 fn bad_ranges_are_refused_at_their_place() {
@@ -330,4 +330,58 @@ fn a_world_that_cannot_be_valid_is_refused() {
         }
         other => panic!("expected a draw error, got {other:?}"),
     }
+}
+
+#[test]
+fn buildings_zones_and_facings_are_drawn_and_followed() {
+    let sc = load_scenario("trespassers").unwrap();
+    let stated_s1 = waypoint(&sc, "s1");
+    let mut shifts = std::collections::BTreeSet::new();
+    let mut facings = std::collections::BTreeSet::new();
+    for n in 1..=30u64 {
+        let w = sc.draw(Some(n)).unwrap();
+        let z = w.entities.zones.iter().find(|z| z.id == "ndz1").unwrap();
+        let d = [z.min[0] - 10.0, z.min[1] + 80.0];
+        assert!(d[0].abs() <= 8.0 && d[1].abs() <= 4.0, "seed {n}: {d:?}");
+        assert!(
+            (z.max[0] - z.min[0] - 40.0).abs() < 1e-9 && (z.max[1] - z.min[1] - 20.0).abs() < 1e-9,
+            "the zone moves as a whole"
+        );
+        // Its search points follow it, and every intruder stops inside it.
+        let s1 = waypoint(&w, "s1");
+        assert!((s1[0] - stated_s1[0] - d[0]).abs() < 1e-9);
+        assert!((s1[1] - stated_s1[1] - d[1]).abs() < 1e-9);
+        for v in w
+            .entities
+            .vehicles
+            .iter()
+            .filter(|v| v.id.starts_with("car_intruder"))
+        {
+            let end = v.path.last().unwrap().value;
+            assert!(
+                end[0] > z.min[0] + 1.9 && end[0] < z.max[0] - 1.9,
+                "seed {n}: {end:?}"
+            );
+        }
+        shifts.insert((d[0] * 10.0) as i64);
+        let o = w.entities.objects.iter().find(|o| o.id == "obj1").unwrap();
+        facings.insert(**o.facing_deg.as_ref().unwrap() as i64);
+        // No two buildings overlap, and no waypoint is inside a building.
+        let bs = &w.entities.buildings;
+        for (i, a) in bs.iter().enumerate() {
+            for b in &bs[i + 1..] {
+                let apart = (a.center[0] - b.center[0]).abs() >= (a.size[0] + b.size[0]) / 2.0
+                    || (a.center[1] - b.center[1]).abs() >= (a.size[1] + b.size[1]) / 2.0;
+                assert!(apart, "seed {n}: {} and {} overlap", a.id, b.id);
+            }
+            for wp in &w.entities.waypoints {
+                let inside = (wp.pos[0] - a.center[0]).abs() < a.size[0] / 2.0
+                    && (wp.pos[1] - a.center[1]).abs() < a.size[1] / 2.0
+                    && wp.pos[2] < *a.height;
+                assert!(!inside, "seed {n}: {} inside {}", wp.id, a.id);
+            }
+        }
+    }
+    assert!(shifts.len() > 20, "{shifts:?}");
+    assert!(facings.len() > 20, "{facings:?}");
 }
