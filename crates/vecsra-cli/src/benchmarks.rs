@@ -23,6 +23,9 @@ pub struct BenchmarksArgs {
     /// Seeds per task of the sweep section (`1..N`; 0 leaves the section out)
     #[arg(long, default_value_t = 100, value_name = "N")]
     pub sweep_seeds: u64,
+    /// Procedural worlds per task of the sweep section (default: as many as `--sweep-seeds`)
+    #[arg(long, value_name = "N")]
+    pub procedural_seeds: Option<u64>,
     /// Parallel runs of the sweep section (default: one per core)
     #[arg(long, value_name = "N")]
     pub sweep_jobs: Option<usize>,
@@ -88,6 +91,7 @@ pub fn benchmarks_command(args: BenchmarksArgs) -> anyhow::Result<u8> {
         runs: args.runs,
         passes: args.passes,
         sweep_seeds: args.sweep_seeds,
+        procedural_seeds: args.procedural_seeds,
         sweep_jobs: args.sweep_jobs,
         profile: if cfg!(debug_assertions) {
             "debug"

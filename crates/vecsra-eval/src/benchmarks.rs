@@ -37,6 +37,8 @@ pub struct FigureOptions {
     pub passes: usize,
     /// Seeds per task of the sweep section (0 leaves it out).
     pub sweep_seeds: u64,
+    /// Procedural worlds per task of the sweep section (`None`: as many as `sweep_seeds`).
+    pub procedural_seeds: Option<u64>,
     /// Parallel runs of the sweeps (`None`: one per core).
     pub sweep_jobs: Option<usize>,
     /// `release` or `debug`, for the header.
@@ -170,8 +172,9 @@ fn sweep_section(
         "Each task flown over seeds `{seeds}` (`vecsra-cli sweep --scenario TASK --seeds {seeds} \
          --jobs {jobs}`, the bundled engine, `--reasoning-latency 0`; docs/sweeps.md defines the \
          distinct paths: arc-length resampled, apart by more than 5 m somewhere). Seed N draws \
-         the mission's ranged fields (positions, counts, speeds, timings, sensor and photo \
-         noise; scenarios/README.md) and seeds the world's random draws:"
+         the mission's ranged fields (positions of things, buildings and zones, facings, counts, \
+         speeds, timings, sensor and photo noise, and the weather: light, fog, wind and gusts; \
+         scenarios/README.md) and seeds the world's random draws:"
     );
     let _ = writeln!(doc);
     let _ = writeln!(
@@ -181,6 +184,7 @@ fn sweep_section(
     let _ = writeln!(doc, "|---|---:|---:|---:|---:|---:|---:|---:|---:|");
     let mut ok = true;
     let run = |source: WorldSource,
+               seeds: SeedRange,
                label: &str,
                progress: &mut dyn Progress|
      -> Result<crate::sweep::Summary> {
@@ -206,7 +210,7 @@ fn sweep_section(
     };
     let mut failing = Vec::new();
     for task in TASKS {
-        let s = run(WorldSource::scenario(task)?, task, progress)?;
+        let s = run(WorldSource::scenario(task)?, seeds, task, progress)?;
         ok &= s.failing_seeds.is_empty();
         failing.extend(
             s.failing_seeds
@@ -227,6 +231,10 @@ fn sweep_section(
         );
     }
     let _ = writeln!(doc);
+    let seeds = SeedRange {
+        first: 1,
+        last: opts.procedural_seeds.unwrap_or(opts.sweep_seeds),
+    };
     let _ = writeln!(
         doc,
         "Procedural worlds (`vecsra-cli sweep --procedural TASK --seeds {seeds} --jobs {jobs}`: \
@@ -248,6 +256,7 @@ fn sweep_section(
             .map_err(|e: String| crate::error::EvalError::Input(e))?;
         let s = run(
             WorldSource::procedural(t, vecsra_sim::procgen::DEFAULT_SIZE_M)?,
+            seeds,
             &format!("procedural {task}"),
             progress,
         )?;
