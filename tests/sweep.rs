@@ -445,3 +445,43 @@ fn the_kubernetes_example_runs_as_written() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The short sweep CI flies (issue 17): seeds 1..20 of every bundled mission and procedural
+/// worlds 1..10 of every task, each run correct (the bundled ones succeed; a procedural world
+/// succeeds when feasible and ends `infeasible` otherwise), no violation, and the drawn worlds
+/// fly more than one way. `docs/benchmarks.md` has the long sweeps.
+#[test]
+fn a_short_sweep_of_every_task_is_correct() {
+    for task in [
+        "inspection",
+        "debris",
+        "trespassers",
+        "spraying",
+        "delivery",
+    ] {
+        for (flag, seeds) in [("--scenario", "1..20"), ("--procedural", "1..10")] {
+            let (code, out, err) = sweep(&[flag, task, "--seeds", seeds, "--jobs", "2", "--json"]);
+            let s: Value = serde_json::from_str(&out).unwrap_or_else(|e| panic!("{e}: {err}"));
+            assert_eq!(code, 0, "{flag} {task}: {s}");
+            assert_eq!(
+                s["failing_seeds"],
+                serde_json::json!([]),
+                "{flag} {task}: {s}"
+            );
+            assert_eq!(s["violations"], 0, "{flag} {task}: {s}");
+            if flag == "--scenario" {
+                assert_eq!(s["successes"], 20, "{task}: {s}");
+            } else {
+                assert_eq!(s["feasible_successes"], s["feasible_runs"], "{task}: {s}");
+                assert_eq!(
+                    s["infeasible_correct"], s["infeasible_worlds"],
+                    "{task}: {s}"
+                );
+            }
+            assert!(
+                s["distinct_trajectories"].as_u64().unwrap() > 1,
+                "{flag} {task}: every world flown alike: {s}"
+            );
+        }
+    }
+}
