@@ -99,6 +99,13 @@ pub fn cross_track(p: Vector, start: Vector, end: Vector) -> Vector {
 /// horizontal travel), at the highest speed whose horizontal and vertical parts keep within
 /// `max_speed_h` and `max_speed_v` and from which it can brake in time.
 pub fn desired_velocity(p: Vector, target: Vector, params: &Params) -> Vector {
+    braking_velocity(p, target, params, 0.0)
+}
+
+/// [`desired_velocity`] when `reserve_h` m/s² of the horizontal acceleration is already spent
+/// holding against a push (the observer's correction): the drone brakes with what is left,
+/// so a tailwind does not carry it past its point.
+pub fn braking_velocity(p: Vector, target: Vector, params: &Params, reserve_h: f32) -> Vector {
     let e = target - p;
     let d = e.length();
     if d <= 1e-6 {
@@ -114,7 +121,12 @@ pub fn desired_velocity(p: Vector, target: Vector, params: &Params) -> Vector {
         a.min(b)
     };
     let v_max = along(params.max_speed_h as f32, params.max_speed_v as f32);
-    let a_max = along(params.max_accel_h as f32, params.max_accel_v as f32);
+    let a_h = if reserve_h > 0.0 {
+        (params.max_accel_h as f32 - reserve_h).max(0.25 * params.max_accel_h as f32)
+    } else {
+        params.max_accel_h as f32
+    };
+    let a_max = along(a_h, params.max_accel_v as f32);
     let s = v_max.min((2.0 * a_max * 0.7 * d).sqrt()).min(KP * d);
     dir * s
 }
@@ -224,7 +236,8 @@ impl Sim {
         let force = match self.mode {
             Mode::Idle => Vector::ZERO,
             Mode::Goto(target) => {
-                let mut vd = desired_velocity(p, target, &self.params);
+                let reserve = (fix.x * fix.x + fix.y * fix.y).sqrt();
+                let mut vd = braking_velocity(p, target, &self.params, reserve);
                 if let Some((start, end)) = self.leg
                     && end == target
                 {
@@ -277,6 +290,29 @@ impl Sim {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_push_being_held_leaves_less_to_brake_with() {
+        let p = Params::default();
+        let target = Vector::new(3.0, 0.0, 0.0);
+        let calm = braking_velocity(Vector::ZERO, target, &p, 0.0);
+        assert_eq!(calm, desired_velocity(Vector::ZERO, target, &p));
+        let windy = braking_velocity(Vector::ZERO, target, &p, 1.5);
+        assert!(windy.x < calm.x - 0.3, "{windy:?} against {calm:?}");
+        // Never below a quarter of the authority.
+        let gale = braking_velocity(Vector::ZERO, target, &p, 100.0);
+        assert!(gale.x > 0.5, "{gale:?}");
+    }
+
+    #[test]
+    fn cross_track_pulls_back_onto_the_leg_only_when_off_it() {
+        let (a, b) = (Vector::ZERO, Vector::new(10.0, 0.0, 0.0));
+        assert_eq!(cross_track(Vector::new(5.0, 0.01, 0.0), a, b), Vector::ZERO);
+        let v = cross_track(Vector::new(5.0, 1.0, 0.0), a, b);
+        assert!(v.y < -1.0 && v.x.abs() < 1e-6, "{v:?}");
+        let far = cross_track(Vector::new(5.0, 50.0, 0.0), a, b);
+        assert!((far.length() - CROSS_TRACK_MAX).abs() < 1e-4, "{far:?}");
+    }
 
     #[test]
     fn desired_velocity_respects_limits() {
