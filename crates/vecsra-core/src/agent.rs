@@ -994,6 +994,7 @@ mod loop_tests {
                     steps: Some(1),
                 }),
                 engine_ms: 0.0,
+                solve_ms: None,
             })
         }
         fn restart(&mut self) -> Result<(), CoreError> {

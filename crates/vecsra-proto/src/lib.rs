@@ -340,9 +340,17 @@ pub struct FactsReq<'a> {
     /// Facts appended.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub add: Option<Cow<'a, str>>,
-    /// Facts deleted (every identical copy).
+    /// Facts deleted (every identical copy), before `add`'s are appended.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub remove: Option<Cow<'a, str>>,
+    /// The fact version the change is made against: when the program is at another
+    /// version the change is refused (`version_mismatch`) and nothing changes.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub base: Option<u64>,
+    /// The [`Checksum`] the program's fact tables must have after the change: when they
+    /// would not, the change is refused (`checksum_mismatch`) and nothing changes.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub checksum: Option<Checksum>,
 }
 
 impl Default for FactsReq<'_> {
@@ -353,8 +361,86 @@ impl Default for FactsReq<'_> {
             text: None,
             add: None,
             remove: None,
+            base: None,
+            checksum: None,
         }
     }
+}
+
+/// The checksum of a program's fact tables (docs/protocol.md §2.1): the wrapping sum of
+/// [`fact_hash`] over every fact the dynamic predicates hold, so it depends on which facts
+/// there are (with their copies), not on their order, and a client that keeps the texts it
+/// sent computes it too, one fact at a time. On the wire, 16 lower-case hex digits.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Checksum(pub u64);
+
+impl Checksum {
+    /// The checksum of no facts.
+    pub const EMPTY: Checksum = Checksum(0);
+
+    /// This checksum with the fact of clause text `clause` added.
+    #[must_use]
+    pub fn with(self, clause: &str) -> Checksum {
+        Checksum(self.0.wrapping_add(fact_hash(clause)))
+    }
+
+    /// This checksum with the fact of clause text `clause` taken away.
+    #[must_use]
+    pub fn without(self, clause: &str) -> Checksum {
+        Checksum(self.0.wrapping_sub(fact_hash(clause)))
+    }
+
+    /// The checksum of the clauses of `facts`, one per line (blank lines skipped).
+    pub fn of_lines(facts: &str) -> Checksum {
+        facts
+            .lines()
+            .filter(|l| !l.trim().is_empty())
+            .fold(Checksum::EMPTY, Checksum::with)
+    }
+}
+
+impl std::fmt::Display for Checksum {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{:016x}", self.0)
+    }
+}
+
+impl Serialize for Checksum {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_str(self)
+    }
+}
+
+impl<'de> Deserialize<'de> for Checksum {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Checksum, D::Error> {
+        let s = Cow::<'de, str>::deserialize(d)?;
+        if s.len() != 16 || !s.bytes().all(|b| b.is_ascii_hexdigit()) {
+            return Err(de::Error::invalid_value(
+                de::Unexpected::Str(&s),
+                &"a checksum of 16 hex digits",
+            ));
+        }
+        u64::from_str_radix(&s, 16)
+            .map(Checksum)
+            .map_err(|_| de::Error::invalid_value(de::Unexpected::Str(&s), &"16 hex digits"))
+    }
+}
+
+/// The hash of one fact for [`Checksum`]: FNV-1a over the bytes of its clause text from
+/// its first to its last character that is not layout (space, tab, CR, LF), ended by its
+/// `.`, then mixed (the finalizer of SplitMix64) so that sums of hashes spread.
+pub fn fact_hash(clause: &str) -> u64 {
+    let t = clause.trim_matches(|c| matches!(c, ' ' | '\t' | '\r' | '\n'));
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in t.bytes() {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    h ^= h >> 30;
+    h = h.wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    h ^= h >> 27;
+    h = h.wrapping_mul(0x94d0_49bb_1331_11eb);
+    h ^ (h >> 31)
 }
 
 /// The `tree` option of a query.
@@ -830,6 +916,10 @@ pub struct LoadResp {
     /// The fact version (0 after a load).
     #[serde(default)]
     pub version: u64,
+    /// The [`Checksum`] of the fact tables (the load text's own facts of the dynamic
+    /// predicates); absent from a server that does not take `base` and `checksum`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub checksum: Option<Checksum>,
 }
 
 /// The body of a `facts` response.
@@ -841,6 +931,10 @@ pub struct FactsResp {
     /// The new fact version.
     #[serde(default)]
     pub version: u64,
+    /// The [`Checksum`] of the fact tables after the change; absent from a server that
+    /// does not take `base` and `checksum`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub checksum: Option<Checksum>,
 }
 
 /// The body of a `query` response; `A` is the type of an answer ([`Response`]).
@@ -861,6 +955,11 @@ pub struct QueryResp<A = AnswerWire> {
     /// Wall time of the query, milliseconds.
     #[serde(default)]
     pub ms: f64,
+    /// The solver's own time to the first answer (or to the end of a search without one),
+    /// milliseconds: without building the fact version, the answer's tree and its
+    /// encoding; absent from a server that does not measure it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub solve_ms: Option<f64>,
     /// With `"format":"text"`: the command line's output for these answers.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub text: Option<String>,
@@ -1459,6 +1558,22 @@ mod tests {
             (r#"{"id":5,"op":"load","options":{"speed":1}}"#, "`speed`"),
             (r#"{"id":5,"op":"load","files":"a.pl"}"#, "invalid type"),
             (r#"{"id":5,"op":"facts","replace":"p/1"}"#, "invalid type"),
+            (
+                r#"{"id":5,"op":"facts","add":"p.","checksum":"xyz"}"#,
+                "16 hex digits",
+            ),
+            (
+                r#"{"id":5,"op":"facts","add":"p.","checksum":"0123456789abcdeg"}"#,
+                "16 hex digits",
+            ),
+            (
+                r#"{"id":5,"op":"facts","add":"p.","base":-1}"#,
+                "invalid value",
+            ),
+            (
+                r#"{"id":5,"op":"facts","add":"p.","checksum":7}"#,
+                "invalid type",
+            ),
             (r#"{"id":5,"op":"cancel"}"#, "`target`"),
             (r#"{"id":5,"op":"cancel","target":[1]}"#, "did not match"),
             (r#"{"id":5,"op":"ping","x":1}"#, "`x`"),
@@ -1537,11 +1652,18 @@ mod tests {
             stats,
             dynamic: vec!["at/2".into()],
             version: 0,
+            checksum: Some(Checksum::EMPTY),
         };
         round_trip(&load);
         round_trip(&FactsResp {
             facts: 4,
             version: 9,
+            checksum: Some(Checksum(u64::MAX)),
+        });
+        round_trip(&FactsResp {
+            facts: 4,
+            version: 9,
+            checksum: None,
         });
         let term = |s: &str| -> Term { serde_json::from_str(s).unwrap() };
         for status in [
@@ -1587,6 +1709,7 @@ mod tests {
                 version: 3,
                 steps: 40,
                 ms: 0.25,
+                solve_ms: Some(0.125),
                 text: (status == Status::Limit).then(|| "% Query\n?- p.\n".into()),
             });
         }
@@ -1638,6 +1761,7 @@ mod tests {
                     Body::Facts(FactsResp {
                         facts: 1,
                         version: 2,
+                        checksum: None,
                     }),
                 ),
                 "{\"id\":2,\"ok\":true,\"facts\":1,\"version\":2}",
@@ -1651,6 +1775,7 @@ mod tests {
                         version: 1,
                         steps: 5,
                         ms: 1.0,
+                        solve_ms: None,
                         text: None,
                     }),
                 ),

@@ -187,6 +187,46 @@ impl Program {
         }))
     }
 
+    /// The checksum of the fact tables (docs/protocol.md §2.1, `vecsra_proto::Checksum`).
+    pub fn checksum(&self) -> u64 {
+        self.dynp.checksum()
+    }
+
+    /// A new version of the program by one atomic change, as the protocol's `facts`
+    /// request makes it: the predicates of `replace` (`name/arity`) get the facts of
+    /// `text`; then the facts of `remove` are deleted (every identical copy) and those of
+    /// `add` appended. With `checksum`, the change is refused unless the tables have that
+    /// checksum afterwards ([`ApiError::BadFacts`]).
+    pub fn edit_facts(
+        &self,
+        replace: &[String],
+        text: Option<&str>,
+        remove: Option<&str>,
+        add: Option<&str>,
+        checksum: Option<u64>,
+    ) -> Result<Arc<Program>, ApiError> {
+        let mut dynp = self.dynp.clone();
+        dynp.apply(&crate::dynamic::FactEdit {
+            replace,
+            text,
+            add,
+            remove,
+            base: None,
+            checksum,
+        })
+        .map_err(|e| match e {
+            FactsError::Text(d) => ApiError::Diagnostics(d),
+            e => ApiError::BadFacts(e.to_string()),
+        })?;
+        let compiled = dynp.snapshot().program.clone();
+        Ok(Arc::new(Program {
+            compiled,
+            dynp,
+            opts: self.opts.clone(),
+            warnings: self.warnings.clone(),
+        }))
+    }
+
     /// A session for queries.
     pub fn session(self: &Arc<Self>) -> Session {
         Session { prog: self.clone() }

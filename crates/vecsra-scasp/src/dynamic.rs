@@ -45,6 +45,7 @@ use crate::syntax::fastfact::{At, reader_ops, try_fact};
 use rustc_hash::FxHashMap;
 use std::sync::Arc;
 use std::time::Instant;
+use vecsra_proto::fact_hash;
 
 /// How undefined predicates are reported at load (the CLI's `--unknown`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -73,6 +74,20 @@ pub enum FactsError {
     },
     /// The fact text has errors (syntax errors, rules, directives, queries).
     Text(Vec<Diagnostic>),
+    /// The change was made against another version than the program's.
+    VersionMismatch {
+        /// The version the change was made against.
+        base: u64,
+        /// The program's version.
+        current: u64,
+    },
+    /// The change would leave the fact tables with another checksum than the one given.
+    ChecksumMismatch {
+        /// The checksum the change asked for.
+        expected: u64,
+        /// The checksum the tables would have.
+        actual: u64,
+    },
 }
 
 impl std::fmt::Display for FactsError {
@@ -97,6 +112,16 @@ impl std::fmt::Display for FactsError {
                         .join("\n")
                 )
             }
+            FactsError::VersionMismatch { base, current } => write!(
+                f,
+                "field `base`: the change is against fact version {base}, the program is at \
+                 version {current}; nothing changed (send the facts in full)"
+            ),
+            FactsError::ChecksumMismatch { expected, actual } => write!(
+                f,
+                "field `checksum`: the change would leave the facts with checksum {actual:016x}, \
+                 not {expected:016x}; nothing changed (send the facts in full)"
+            ),
         }
     }
 }
@@ -174,6 +199,10 @@ pub struct DynProgram {
     dynamic: Vec<(String, u32)>,
     /// Table facts per dynamic predicate (same order as `dynamic`).
     tables: Vec<Vec<TableFact>>,
+    /// The [`fact_hash`] of each table fact (same shape as `tables`).
+    hashes: Vec<Vec<u64>>,
+    /// The tables' checksum: the wrapping sum of `hashes` (`vecsra_proto::Checksum`).
+    checksum: u64,
     version: u64,
     current: Option<Arc<Snapshot>>,
     /// Plain facts read before, by their clause text (first byte to the end `.`).
@@ -193,6 +222,43 @@ pub struct DynProgram {
 struct CachedFact {
     slot: usize,
     rule: Arc<Rule>,
+    hash: u64,
+}
+
+/// One `facts` change ([`DynProgram::apply`]).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct FactEdit<'a> {
+    /// Predicates (`name/arity`) whose facts all become those of `text`.
+    pub replace: &'a [String],
+    /// The new facts of the `replace` predicates.
+    pub text: Option<&'a str>,
+    /// Facts appended (after `remove`'s are deleted).
+    pub add: Option<&'a str>,
+    /// Facts deleted, every identical copy (variables compared by position).
+    pub remove: Option<&'a str>,
+    /// The version the change is against (refused at any other).
+    pub base: Option<u64>,
+    /// The checksum the tables must have after the change (refused otherwise).
+    pub checksum: Option<u64>,
+}
+
+/// A fact read from a fact text: its dynamic predicate, the fact and its [`fact_hash`].
+type ReadFact = (usize, TableFact, u64);
+
+/// The clause starting at byte `offset` of `text`: through the first `.` that the end of
+/// the text or a layout character follows (the whole rest when there is none).
+fn clause_at(text: &str, offset: usize) -> &str {
+    let rest = text.get(offset..).unwrap_or("");
+    let b = rest.as_bytes();
+    let mut i = 0;
+    while let Some(k) = b[i..].iter().position(|&c| c == b'.') {
+        let end = i + k + 1;
+        if end == b.len() || is_layout(b[end]) || b[end] == b'\r' {
+            return &rest[..end];
+        }
+        i = end;
+    }
+    rest
 }
 
 /// Facts the cache holds at most beyond twice the tables' facts before the ones no table
@@ -304,6 +370,8 @@ impl DynProgram {
         }
         let n_dyn = dyn_keys.len();
         let mut tables: Vec<Vec<TableFact>> = vec![Vec::new(); n_dyn];
+        let mut hashes: Vec<Vec<u64>> = vec![Vec::new(); n_dyn];
+        let source_of = |file: &str| sources.iter().find(|(n, _)| n == file).map(|(_, t)| t);
         let mut rules = Vec::with_capacity(prog.rules.len());
         for r in std::mem::take(&mut prog.rules) {
             let slot = match &r.head {
@@ -313,7 +381,21 @@ impl DynProgram {
                 _ => None,
             };
             match slot {
-                Some(i) => tables[i].push(TableFact::new(r)),
+                Some(i) => {
+                    // the load text's own facts: hashed by their clause text where it is
+                    // one of the sources (an included file's by its term)
+                    let h = match source_of(&r.pos.file) {
+                        Some(t) => fact_hash(clause_at(t, r.pos.offset as usize)),
+                        None => {
+                            use std::hash::{Hash, Hasher};
+                            let mut st = rustc_hash::FxHasher::default();
+                            r.head.hash(&mut st);
+                            st.finish()
+                        }
+                    };
+                    hashes[i].push(h);
+                    tables[i].push(TableFact::new(r))
+                }
                 None => rules.push(r),
             }
         }
@@ -337,6 +419,11 @@ impl DynProgram {
             query,
             dynamic: dyn_keys,
             tables,
+            checksum: hashes
+                .iter()
+                .flatten()
+                .fold(0u64, |a, h| a.wrapping_add(*h)),
+            hashes,
             version: 0,
             current: None,
             fact_cache: FxHashMap::default(),
@@ -499,6 +586,12 @@ impl DynProgram {
         self.query.as_ref()
     }
 
+    /// The checksum of the fact tables (`vecsra_proto::Checksum`): the wrapping sum of the
+    /// [`fact_hash`] of every table fact.
+    pub fn checksum(&self) -> u64 {
+        self.checksum
+    }
+
     /// Number of table facts, over all dynamic predicates.
     pub fn fact_count(&self) -> usize {
         self.tables.iter().map(Vec::len).sum()
@@ -541,18 +634,17 @@ impl DynProgram {
     /// Reads a fact text: every clause must be a fact of a dynamic predicate. Texts of
     /// plain facts only are read through the fact cache ([`DynProgram::read_plain_facts`]),
     /// others by the general reader, with the same result.
-    fn read_facts(
-        &mut self,
-        what: &str,
-        text: &str,
-    ) -> Result<Vec<(usize, TableFact)>, FactsError> {
+    fn read_facts(&mut self, what: &str, text: &str) -> Result<Vec<ReadFact>, FactsError> {
         if let Some(v) = self.read_plain_facts(what, text) {
             return Ok(v);
         }
         Ok(self
             .read_facts_general(what, text)?
             .into_iter()
-            .map(|(i, r)| (i, TableFact::new(r)))
+            .map(|(i, r)| {
+                let h = fact_hash(clause_at(text, r.pos.offset as usize));
+                (i, TableFact::new(r), h)
+            })
             .collect())
     }
 
@@ -564,7 +656,7 @@ impl DynProgram {
     /// A clause is looked up from its first byte through the first `.`, when a layout
     /// character or the end of the text follows: the fast path reads exactly those bytes
     /// to the same fact, whatever precedes and follows them.
-    fn read_plain_facts(&mut self, what: &str, text: &str) -> Option<Vec<(usize, TableFact)>> {
+    fn read_plain_facts(&mut self, what: &str, text: &str) -> Option<Vec<ReadFact>> {
         let file: Arc<str> = Arc::from(what);
         let b = text.as_bytes();
         let ops = reader_ops();
@@ -606,6 +698,7 @@ impl DynProgram {
                         rule: c.rule.clone(),
                         pos,
                     },
+                    c.hash,
                 ));
                 at.col += key.len() as u32;
                 at.pos = end;
@@ -621,16 +714,18 @@ impl DynProgram {
             let slot = self.dynamic.iter().position(|d| *d == k)?;
             let rule = Arc::new(rule);
             // a fast fact has no `.` before its end: `key` is the whole clause
+            let hash = fact_hash(&text[at.pos..next.pos.max(at.pos)]);
             if next.pos == end && !key.contains('\n') {
                 self.fact_cache.insert(
                     key.into(),
                     CachedFact {
                         slot,
                         rule: rule.clone(),
+                        hash,
                     },
                 );
             }
-            out.push((slot, TableFact { rule, pos }));
+            out.push((slot, TableFact { rule, pos }, hash));
             at = next;
         }
     }
@@ -687,8 +782,8 @@ impl DynProgram {
     }
 
     /// Applies one change, atomically: the predicates of `replace` lose all their facts and
-    /// get those of `text`; then `add`'s facts are appended and `remove`'s facts (each
-    /// every identical fact, variables compared by position) are deleted. Facts in `text`
+    /// get those of `text`; then `remove`'s facts (each every identical fact, variables
+    /// compared by position) are deleted and `add`'s facts are appended. Facts in `text`
     /// must belong to `replace` predicates. Bumps the version. Returns the number of facts
     /// the changed predicates hold afterwards.
     pub fn change_facts(
@@ -698,19 +793,43 @@ impl DynProgram {
         add: Option<&str>,
         remove: Option<&str>,
     ) -> Result<usize, FactsError> {
+        self.apply(&FactEdit {
+            replace,
+            text,
+            add,
+            remove,
+            base: None,
+            checksum: None,
+        })
+    }
+
+    /// Applies `edit` ([`DynProgram::change_facts`]), refused when it is against another
+    /// version than the current one (`base`) or would leave the tables with another
+    /// checksum than `checksum`. Either way, when it fails nothing changes. Its cost is in
+    /// the facts of the predicates it changes (their tables are copied and edited, each
+    /// `remove` a hash lookup), not in the facts of the others.
+    pub fn apply(&mut self, edit: &FactEdit<'_>) -> Result<usize, FactsError> {
+        if let Some(base) = edit.base
+            && base != self.version
+        {
+            return Err(FactsError::VersionMismatch {
+                base,
+                current: self.version,
+            });
+        }
         let mut repl = Vec::new();
-        for r in replace {
+        for r in edit.replace {
             let k = parse_indicator(r).ok_or_else(|| FactsError::BadIndicator(r.clone()))?;
             let i = self.slot(&k, None)?;
             if !repl.contains(&i) {
                 repl.push(i);
             }
         }
-        let new = match text {
+        let new = match edit.text {
             Some(t) => self.read_facts("facts", t)?,
             None => Vec::new(),
         };
-        for (i, r) in &new {
+        for (i, r, _) in &new {
             if !repl.contains(i) {
                 return Err(FactsError::NotDynamic {
                     pred: format!("{} (not listed in `replace`)", indicator(&self.dynamic[*i])),
@@ -718,38 +837,94 @@ impl DynProgram {
                 });
             }
         }
-        let adds = match add {
+        let adds = match edit.add {
             Some(t) => self.read_facts("add", t)?,
             None => Vec::new(),
         };
-        let rems = match remove {
+        let rems = match edit.remove {
             Some(t) => self.read_facts("remove", t)?,
             None => Vec::new(),
         };
-        // All checked: apply.
+        // All read: the new tables of the touched predicates, beside the current ones.
         let mut touched = repl.clone();
-        for &i in &repl {
+        for (i, _, _) in new.iter().chain(&rems).chain(&adds) {
+            if !touched.contains(i) {
+                touched.push(*i);
+            }
+        }
+        let mut work: Vec<(usize, Vec<TableFact>, Vec<u64>)> = touched
+            .iter()
+            .map(|&i| {
+                if repl.contains(&i) {
+                    (i, Vec::new(), Vec::new())
+                } else {
+                    (i, self.tables[i].clone(), self.hashes[i].clone())
+                }
+            })
+            .collect();
+        let slot_of = |work: &[(usize, Vec<TableFact>, Vec<u64>)], i: usize| {
+            work.iter().position(|w| w.0 == i).unwrap_or(0)
+        };
+        for (i, r, h) in new {
+            let w = slot_of(&work, i);
+            work[w].1.push(r);
+            work[w].2.push(h);
+        }
+        if !rems.is_empty() {
+            let mut gone: FxHashMap<usize, rustc_hash::FxHashSet<&Term>> = FxHashMap::default();
+            for (i, r, _) in &rems {
+                if let Some(h) = r.rule.head.as_ref() {
+                    gone.entry(*i).or_default().insert(h);
+                }
+            }
+            for (i, heads) in gone {
+                let w = slot_of(&work, i);
+                let (_, facts, hs) = &mut work[w];
+                let mut keep = facts.iter().map(|f| {
+                    f.rule
+                        .head
+                        .as_ref()
+                        .is_none_or(|h| !heads.contains(h))
+                });
+                let keep: Vec<bool> = keep.by_ref().collect();
+                let mut k = keep.iter();
+                facts.retain(|_| *k.next().unwrap_or(&true));
+                let mut k = keep.iter();
+                hs.retain(|_| *k.next().unwrap_or(&true));
+            }
+        }
+        for (i, r, h) in adds {
+            let w = slot_of(&work, i);
+            work[w].1.push(r);
+            work[w].2.push(h);
+        }
+        let sum = |v: &[u64]| v.iter().fold(0u64, |a, h| a.wrapping_add(*h));
+        let mut checksum = self.checksum;
+        for (i, _, hs) in &work {
+            checksum = checksum
+                .wrapping_sub(sum(&self.hashes[*i]))
+                .wrapping_add(sum(hs));
+        }
+        if let Some(expected) = edit.checksum
+            && expected != checksum
+        {
+            return Err(FactsError::ChecksumMismatch {
+                expected,
+                actual: checksum,
+            });
+        }
+        // All checked: commit.
+        let mut count = 0;
+        for (i, facts, hs) in work {
             self.keep_built(i, true);
-            self.tables[i].clear();
+            count += facts.len();
+            self.tables[i] = facts;
+            self.hashes[i] = hs;
         }
-        for (i, r) in new.into_iter().chain(adds) {
-            self.keep_built(i, false);
-            self.tables[i].push(r);
-            if !touched.contains(&i) {
-                touched.push(i);
-            }
-        }
-        for (i, r) in rems {
-            self.keep_built(i, false);
-            let h = r.rule.head.as_ref();
-            self.tables[i].retain(|f| f.rule.head.as_ref() != h);
-            if !touched.contains(&i) {
-                touched.push(i);
-            }
-        }
+        self.checksum = checksum;
         self.version += 1;
         self.trim_fact_cache();
-        Ok(touched.iter().map(|&i| self.tables[i].len()).sum())
+        Ok(count)
     }
 
     /// Replaces all facts of `pred` (`name/arity`) by those of `text` (docs/scasp-engine.md §6.7
@@ -918,6 +1093,62 @@ mod tests {
 
     /// The rows of every table: head, body, variable names, generated flag, position.
     type Row = (Option<Term>, Vec<Term>, Vec<Arc<str>>, bool, SrcPos);
+
+    #[test]
+    fn deltas_against_a_version_and_a_checksum() {
+        use vecsra_proto::Checksum;
+        let mut p = DynProgram::load_str("t", "ok(X) :- cur(X).\n", &["cur/1"]).unwrap();
+        assert_eq!(p.checksum(), 0);
+        let sum = |lines: &[&str]| lines.iter().fold(Checksum::EMPTY, |c, l| c.with(l)).0;
+        let edit = |text, base, checksum| FactEdit {
+            replace: &[],
+            text: None,
+            add: Some(text),
+            remove: None,
+            base,
+            checksum,
+        };
+        p.apply(&edit("cur(a).\ncur(b).\n", Some(0), Some(sum(&["cur(a).", "cur(b)."]))))
+            .unwrap();
+        assert_eq!(p.version(), 1);
+        assert_eq!(p.checksum(), sum(&["cur(b).", "cur(a)."]));
+        // another base, or a checksum the change would not give: refused, nothing changed
+        let e = p.apply(&edit("cur(c).", Some(0), None)).unwrap_err();
+        assert_eq!(
+            e,
+            FactsError::VersionMismatch {
+                base: 0,
+                current: 1
+            }
+        );
+        let e = p.apply(&edit("cur(c).", Some(1), Some(7))).unwrap_err();
+        assert!(matches!(e, FactsError::ChecksumMismatch { expected: 7, .. }), "{e}");
+        assert_eq!((p.version(), p.fact_count()), (1, 2));
+        // deleted before appended: `a` goes to the end, as a full send of `b, a` puts it
+        p.apply(&FactEdit {
+            remove: Some("cur(a).\n"),
+            ..edit("cur(a).\n", Some(1), Some(sum(&["cur(a).", "cur(b)."])))
+        })
+        .unwrap();
+        // (a fact's source position is in the text it came in: not compared)
+        let unplaced = |s: String| {
+            s.split(',')
+                .filter(|f| !f.contains("\"source_file\"") && !f.contains("\"source_line\""))
+                .collect::<Vec<_>>()
+                .join(",")
+        };
+        assert_eq!(unplaced(answers_json(&mut p, "ok(X)")), {
+            let mut q = DynProgram::load_str("t", "ok(X) :- cur(X).\n", &["cur/1"]).unwrap();
+            q.replace_facts("cur/1", "cur(b).\ncur(a).\n").unwrap();
+            unplaced(answers_json(&mut q, "ok(X)"))
+        });
+        // a fact text's facts hash as the client hashes its lines
+        let mut q = DynProgram::load_str("t", "ok(X) :- cur(X).\n", &["cur/1"]).unwrap();
+        q.replace_facts("cur/1", "cur(b).  cur('a b').\n").unwrap();
+        assert_eq!(q.checksum(), sum(&["cur(b).", "cur('a b')."]));
+        q.replace_facts("cur/1", "cur(\"s\"). cur(1.5).\n").unwrap();
+        assert_eq!(q.checksum(), sum(&["cur(\"s\").", "cur(1.5)."]));
+    }
 
     fn rows(p: &DynProgram) -> Vec<Vec<Row>> {
         p.tables

@@ -99,7 +99,7 @@ fn normalize(v: &mut Value) {
             for (k, x) in m.iter_mut() {
                 if matches!(
                     k.as_str(),
-                    "ms" | "compile_ms" | "uptime_ms" | "rss_kb" | "peak_rss_kb"
+                    "ms" | "solve_ms" | "compile_ms" | "uptime_ms" | "rss_kb" | "peak_rss_kb"
                 ) {
                     *x = json!(0);
                 } else {

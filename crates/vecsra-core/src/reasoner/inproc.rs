@@ -75,8 +75,15 @@ impl Reasoner for InProcReasoner {
             warnings: prog.warnings.iter().map(|d| d.to_string()).collect(),
             compile_ms: super::ms(t.elapsed()),
         };
+        self.sent.loaded(
+            &program.name,
+            &super::proto::LoadResp {
+                version: prog.version(),
+                checksum: Some(super::proto::Checksum(prog.checksum())),
+                ..Default::default()
+            },
+        );
         self.programs.insert(program.name.clone(), prog);
-        self.sent.forget(&program.name);
         Ok(info)
     }
 
@@ -89,15 +96,28 @@ impl Reasoner for InProcReasoner {
         let change = self.sent.change(program, facts);
         let n = change.changed.len();
         if n > 0 {
-            // one new program version for the whole change
-            let items: Vec<(&str, &str)> = change
-                .changed
-                .iter()
-                .map(|(p, t)| (p.as_str(), t.as_str()))
-                .collect();
-            let prog = prog.replace_facts_of(&items).map_err(api_err)?;
+            // one new program version for the whole change: the changed facts only, as
+            // over a pipe
+            let replace: Vec<String> = change.replace.iter().map(|p| p.to_string()).collect();
+            fn opt(s: &str) -> Option<&str> {
+                (!s.is_empty()).then_some(s)
+            }
+            let prog = prog
+                .edit_facts(
+                    &replace,
+                    (!replace.is_empty()).then_some(change.text.as_str()),
+                    opt(&change.remove),
+                    opt(&change.add),
+                    change.is_delta().then_some(change.checksum.0),
+                )
+                .map_err(api_err)?;
+            let resp = super::proto::FactsResp {
+                facts: 0,
+                version: prog.version(),
+                checksum: Some(super::proto::Checksum(prog.checksum())),
+            };
             self.programs.insert(program.to_string(), prog);
-            self.sent.record(change);
+            self.sent.record(change, &resp);
         }
         Ok(n)
     }
@@ -121,7 +141,9 @@ impl Reasoner for InProcReasoner {
                 },
             )
             .map_err(api_err)?;
+        let t_solve = std::time::Instant::now();
         let first = answers.next();
+        let solve_ms = super::ms(t_solve.elapsed());
         // the engine's status is the protocol's (`QueryStatus` is `vecsra_scasp::Status`);
         // a search that stops after its first answer is complete
         let status = match &first {
@@ -144,6 +166,7 @@ impl Reasoner for InProcReasoner {
             status,
             answer,
             engine_ms: super::ms(t.elapsed()),
+            solve_ms: Some(solve_ms),
         })
     }
 

@@ -22,59 +22,207 @@ pub mod tcp;
 pub use proto::{Forall, Mark, Status as QueryStatus, Tree};
 pub use reply::{ReplyFault, ReplyLimits};
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::{BTreeMap, HashMap, HashSet};
 use std::time::{Duration, Instant};
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::CoreError;
+use proto::{Checksum, FactsResp, LoadResp};
 
-/// Which fact texts a backend has already given the engine: the last text sent per program
-/// and predicate, so that a cycle resends only the predicates that changed. The texts are
-/// kept whole and compared byte for byte (a few tens of kilobytes per program; comparing is
+/// Which facts a backend has already given the engine, per program: the last text sent per
+/// predicate, and the engine's fact version when its tables are known to hold exactly
+/// those facts (docs/protocol.md §2.1). A cycle then sends only the facts that changed, as
+/// `remove` and `add` lists against that version with the checksum the tables must have
+/// afterwards ([`FactChange`]); an engine that does not report checksums (the reference
+/// s(CASP)'s driver) gets the changed predicates whole, as before. The texts are kept whole
+/// and compared byte for byte first (a few tens of kilobytes per program; comparing is
 /// faster than hashing them, and no collision can hide a change).
 #[derive(Debug, Default)]
-pub(crate) struct SentFacts(HashMap<String, HashMap<String, String>>);
+pub(crate) struct SentFacts(HashMap<String, ProgramFacts>);
 
-/// The predicates of one change that differ from what was last sent, to record once the
-/// engine has taken them ([`SentFacts::record`]).
+/// What one program's engine tables hold, as far as the client knows.
+#[derive(Debug, Default)]
+struct ProgramFacts {
+    /// The last text sent per predicate.
+    texts: HashMap<String, String>,
+    /// The checksum of `texts` (of every fact line).
+    checksum: Checksum,
+    /// The engine's version whose tables are exactly `texts` (their checksum agreed).
+    synced: Option<u64>,
+    /// The next change replaces every predicate given, changed or not (after a refused
+    /// delta: the engine's tables drifted from `texts`).
+    resync: bool,
+}
+
+/// One change to send: the predicates that differ from what was last sent, and how they
+/// are sent (whole, or as fact deltas against a version), to record once the engine has
+/// taken them ([`SentFacts::record`]).
 pub(crate) struct FactChange<'a> {
     program: String,
-    /// `(predicate, text)` pairs to send, in the caller's order.
+    /// `(predicate, text)` pairs that changed, in the caller's order.
     pub changed: Vec<&'a (String, String)>,
+    /// Predicates sent whole (`replace`) and their texts, concatenated.
+    pub replace: Vec<&'a String>,
+    pub text: String,
+    /// Fact deltas of the other changed predicates: lines deleted, then lines appended.
+    pub remove: String,
+    pub add: String,
+    /// The version the deltas are against (none: the change replaces whole predicates).
+    pub base: Option<u64>,
+    /// The checksum of everything sent once this change is in.
+    pub checksum: Checksum,
+}
+
+/// The fact lines of a predicate text (one clause per line, blank lines skipped).
+fn fact_lines(text: &str) -> impl Iterator<Item = &str> {
+    text.lines().filter(|l| !l.trim().is_empty())
+}
+
+/// How predicate text `old` becomes `new` by deleting facts and appending facts, the table
+/// order kept exact (the engine deletes every copy of a fact, then appends): the longest
+/// prefix of the facts that stay, in order, stays; every other old fact is deleted and
+/// every new fact after that prefix appended. `None` when either text repeats a fact (a
+/// delete would take every copy) or the delta is no smaller than `new` itself.
+fn line_delta<'t>(old: &'t str, new: &'t str) -> Option<(Vec<&'t str>, Vec<&'t str>)> {
+    let o: Vec<&str> = fact_lines(old).collect();
+    let n: Vec<&str> = fact_lines(new).collect();
+    let nset: HashSet<&str> = n.iter().copied().collect();
+    let oset: HashSet<&str> = o.iter().copied().collect();
+    if nset.len() != n.len() || oset.len() != o.len() {
+        return None;
+    }
+    let mut kept = 0;
+    // a fact that stays but is out of place: every later one is deleted and appended again
+    let mut broken = false;
+    let mut removes = Vec::new();
+    for l in &o {
+        if !broken && kept < n.len() && *l == n[kept] {
+            kept += 1;
+        } else {
+            broken |= nset.contains(l);
+            removes.push(*l);
+        }
+    }
+    let adds: Vec<&str> = n[kept..].to_vec();
+    (removes.len() + adds.len() < n.len().max(1)).then_some((removes, adds))
 }
 
 impl SentFacts {
-    /// The entries of `facts` for `program` whose text differs from the last one sent.
+    /// The change that brings `program`'s engine tables from what was last sent to `facts`.
     pub(crate) fn change<'a>(
         &self,
         program: &str,
         facts: &'a [(String, String)],
     ) -> FactChange<'a> {
         let sent = self.0.get(program);
-        let changed = facts
+        let resync = sent.is_some_and(|p| p.resync);
+        let old_text = |pred: &str| -> &str {
+            sent.and_then(|m| m.texts.get(pred))
+                .map_or("", String::as_str)
+        };
+        let changed: Vec<&(String, String)> = facts
             .iter()
             .filter(|(pred, text)| {
-                sent.and_then(|m| m.get(pred.as_str()))
-                    .is_none_or(|old| old != text)
+                resync
+                    || sent
+                        .and_then(|m| m.texts.get(pred.as_str()))
+                        .is_none_or(|old| old != text)
             })
             .collect();
-        FactChange {
+        let base = sent.and_then(|p| p.synced).filter(|_| !resync);
+        let mut checksum = sent.map_or(Checksum::EMPTY, |p| p.checksum);
+        let mut c = FactChange {
             program: program.to_string(),
-            changed,
-        }
-    }
-
-    /// Notes that the engine took `change`.
-    pub(crate) fn record(&mut self, change: FactChange<'_>) {
-        let sent = self.0.entry(change.program).or_default();
-        for (pred, text) in change.changed {
-            match sent.get_mut(pred.as_str()) {
-                Some(old) => old.clone_from(text),
+            changed: Vec::new(),
+            replace: Vec::new(),
+            text: String::new(),
+            remove: String::new(),
+            add: String::new(),
+            base,
+            checksum,
+        };
+        for pair in &changed {
+            let (pred, new) = *pair;
+            let old = old_text(pred);
+            for l in fact_lines(old) {
+                checksum = checksum.without(l);
+            }
+            for l in fact_lines(new) {
+                checksum = checksum.with(l);
+            }
+            match base.and_then(|_| line_delta(old, new)) {
+                Some((removes, adds)) => {
+                    for l in removes {
+                        c.remove.push_str(l);
+                        c.remove.push('\n');
+                    }
+                    for l in adds {
+                        c.add.push_str(l);
+                        c.add.push('\n');
+                    }
+                }
                 None => {
-                    sent.insert(pred.clone(), text.clone());
+                    c.replace.push(pred);
+                    c.text.push_str(new);
+                    if !new.is_empty() && !new.ends_with('\n') {
+                        c.text.push('\n');
+                    }
                 }
             }
+        }
+        c.changed = changed;
+        c.checksum = checksum;
+        c
+    }
+
+    /// Notes that the engine took `change`, answering `resp` (its version and, from an
+    /// engine that reports one, the checksum of its tables).
+    pub(crate) fn record(&mut self, change: FactChange<'_>, resp: &FactsResp) {
+        let sent = self.0.entry(change.program).or_default();
+        for (pred, text) in change.changed {
+            match sent.texts.get_mut(pred.as_str()) {
+                Some(old) => old.clone_from(text),
+                None => {
+                    sent.texts.insert(pred.clone(), text.clone());
+                }
+            }
+        }
+        sent.checksum = change.checksum;
+        sent.resync = false;
+        sent.synced = (resp.checksum == Some(change.checksum)).then_some(resp.version);
+    }
+
+    /// True when the next change of `program` is sent as fact deltas.
+    pub(crate) fn sends_deltas(&self, program: &str) -> bool {
+        self.0
+            .get(program)
+            .is_some_and(|p| p.synced.is_some() && !p.resync)
+    }
+
+    /// Notes a (re)load of `program`: its tables hold the load's own facts (`resp`), and
+    /// nothing that was sent.
+    pub(crate) fn loaded(&mut self, program: &str, resp: &LoadResp) {
+        let p = ProgramFacts {
+            synced: (resp.checksum == Some(Checksum::EMPTY)).then_some(resp.version),
+            ..ProgramFacts::default()
+        };
+        self.0.insert(program.to_string(), p);
+    }
+
+    /// The engine refused a change against what this client believed it held: the next
+    /// change sends every predicate whole.
+    pub(crate) fn drifted(&mut self, program: &str) {
+        let p = self.0.entry(program.to_string()).or_default();
+        p.synced = None;
+        p.resync = true;
+    }
+
+    /// Forgets the engine's versions (a new connection restored the facts whole): the next
+    /// change sends the changed predicates whole, which syncs again.
+    pub(crate) fn unsync_all(&mut self) {
+        for p in self.0.values_mut() {
+            p.synced = None;
         }
     }
 
@@ -94,8 +242,8 @@ impl SentFacts {
         let mut progs: Vec<_> = self
             .0
             .iter()
-            .map(|(prog, preds)| {
-                let mut v: Vec<(&String, &String)> = preds.iter().collect();
+            .map(|(prog, p)| {
+                let mut v: Vec<(&String, &String)> = p.texts.iter().collect();
                 v.sort();
                 (prog, v)
             })
@@ -105,7 +253,43 @@ impl SentFacts {
     }
 }
 
-/// The `replace` list and the `text` of a `facts` request (docs/scasp-engine.md §5.6) that sets
+impl FactChange<'_> {
+    /// The `facts` request of this change (`None` when nothing changed).
+    pub(crate) fn request(&self) -> Option<proto::Request<'_>> {
+        if self.changed.is_empty() {
+            return None;
+        }
+        let opt = |s: &str| (!s.is_empty()).then(|| std::borrow::Cow::Owned(s.to_string()));
+        Some(proto::Request::Facts(proto::FactsReq {
+            name: std::borrow::Cow::Borrowed(&self.program),
+            replace: self
+                .replace
+                .iter()
+                .map(|p| std::borrow::Cow::Borrowed(p.as_str()))
+                .collect(),
+            text: (!self.replace.is_empty()).then(|| std::borrow::Cow::Borrowed(&*self.text)),
+            add: opt(&self.add),
+            remove: opt(&self.remove),
+            base: self.base,
+            checksum: self.base.map(|_| self.checksum),
+        }))
+    }
+
+    /// True when it sends fact deltas against a version.
+    pub(crate) fn is_delta(&self) -> bool {
+        self.base.is_some()
+    }
+}
+
+/// True when `e` is the engine refusing a fact delta because its tables are not what the
+/// client believed (`version_mismatch`, `checksum_mismatch`): the client sends the facts
+/// whole and goes on.
+pub(crate) fn is_drift(e: &CoreError) -> bool {
+    matches!(e, CoreError::EngineRequest { kind, .. }
+        if kind == "version_mismatch" || kind == "checksum_mismatch")
+}
+
+/// The `replace` list and the `text` of a `facts` request (docs/protocol.md §2) that sets
 /// the given predicates to the given fact texts: the texts concatenated, each ended by a
 /// newline.
 pub(crate) fn facts_request_parts<'a>(
@@ -197,6 +381,10 @@ pub struct QueryResult {
     pub answer: Option<Answer>,
     /// Time the engine reports for the query, milliseconds.
     pub engine_ms: f64,
+    /// The solver's own time to the first answer, when the engine reports it
+    /// (docs/protocol.md §2: without the fact version's build and the answer's encoding).
+    #[serde(default)]
+    pub solve_ms: Option<f64>,
 }
 
 /// Wall-clock timings of one reasoning cycle, milliseconds.
@@ -315,6 +503,15 @@ pub fn tree_lines(tree: &Tree) -> Vec<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
+
+    fn resp(version: u64, checksum: Option<Checksum>) -> FactsResp {
+        FactsResp {
+            facts: 0,
+            version,
+            checksum,
+        }
+    }
 
     #[test]
     fn sent_facts_resends_only_changed_predicates_per_program() {
@@ -326,7 +523,7 @@ mod tests {
         let v1 = vec![f("at/2", "at(a,1).\n"), f("p/0", "")];
         let c = sent.change("slice", &v1);
         assert_eq!(names(&c), ["at/2", "p/0"]);
-        sent.record(c);
+        sent.record(c, &resp(1, None));
         assert!(sent.change("slice", &v1).changed.is_empty());
         // another program has its own record
         assert_eq!(names(&sent.change("full", &v1)), ["at/2", "p/0"]);
@@ -334,11 +531,141 @@ mod tests {
         let v2 = vec![f("at/2", "at(a,2).\n"), f("p/0", "")];
         let c = sent.change("slice", &v2);
         assert_eq!(names(&c), ["at/2"]);
+        // an engine without checksums: whole predicates
+        assert!(!c.is_delta());
         // not recorded (the engine refused it): still to send
         assert_eq!(names(&sent.change("slice", &v2)), ["at/2"]);
-        sent.record(sent.change("slice", &v2));
+        sent.record(sent.change("slice", &v2), &resp(2, None));
         assert!(sent.change("slice", &v2).changed.is_empty());
         sent.forget("slice");
         assert_eq!(names(&sent.change("slice", &v2)), ["at/2", "p/0"]);
+    }
+
+    /// What the engine does with a change (docs/protocol.md §2.1): `replace`, then every
+    /// copy of each `remove` line deleted, then `add` appended.
+    fn engine_apply(
+        tables: &mut BTreeMap<String, Vec<String>>,
+        facts: &[(String, String)],
+        c: &FactChange<'_>,
+    ) {
+        for p in &c.replace {
+            let text = &facts.iter().find(|(q, _)| q == *p).unwrap().1;
+            tables.insert(
+                p.to_string(),
+                fact_lines(text).map(str::to_string).collect(),
+            );
+        }
+        let pred_of = |l: &str| -> String {
+            let name = l.split('(').next().unwrap();
+            facts
+                .iter()
+                .map(|(p, _)| p.clone())
+                .find(|p| p.split('/').next() == Some(name))
+                .unwrap()
+        };
+        for l in fact_lines(&c.remove) {
+            tables.entry(pred_of(l)).or_default().retain(|x| x != l);
+        }
+        for l in fact_lines(&c.add) {
+            tables.entry(pred_of(l)).or_default().push(l.to_string());
+        }
+    }
+
+    fn checksum_of(tables: &BTreeMap<String, Vec<String>>) -> Checksum {
+        tables
+            .values()
+            .flatten()
+            .fold(Checksum::EMPTY, |c, l| c.with(l))
+    }
+
+    fn text_of(name: &str, v: &[u8]) -> String {
+        let mut seen = HashSet::new();
+        v.iter()
+            .map(|x| format!("{name}({x})."))
+            .filter(|l| seen.insert(l.clone()))
+            .map(|l| l + "\n")
+            .collect()
+    }
+
+    proptest! {
+        /// Every change of a synced program, sent as deltas, leaves the engine's tables
+        /// exactly the new texts, in order, with the checksum the client computed.
+        #[test]
+        fn deltas_leave_the_tables_exactly_as_sent(
+            steps in proptest::collection::vec(
+                (proptest::collection::vec(0u8..12, 0..10), proptest::collection::vec(0u8..6, 0..5)),
+                1..8,
+            ),
+        ) {
+            let mut sent = SentFacts::default();
+            let load = LoadResp { version: 0, checksum: Some(Checksum::EMPTY), ..Default::default() };
+            sent.loaded("k", &load);
+            let mut tables: BTreeMap<String, Vec<String>> = BTreeMap::new();
+            let mut version = 0;
+            for (a, b) in steps {
+                let facts = vec![
+                    ("at/1".to_string(), text_of("at", &a)),
+                    ("on/1".to_string(), text_of("on", &b)),
+                ];
+                let c = sent.change("k", &facts);
+                prop_assert!(c.changed.is_empty() || c.is_delta());
+                engine_apply(&mut tables, &facts, &c);
+                for (p, t) in &facts {
+                    let want: Vec<String> = fact_lines(t).map(str::to_string).collect();
+                    let have = tables.get(p).cloned().unwrap_or_default();
+                    prop_assert_eq!(have, want);
+                }
+                prop_assert_eq!(checksum_of(&tables), c.checksum);
+                if !c.changed.is_empty() {
+                    version += 1;
+                    let r = resp(version, Some(checksum_of(&tables)));
+                    sent.record(c, &r);
+                }
+                prop_assert!(sent.sends_deltas("k"));
+            }
+        }
+    }
+
+    #[test]
+    fn a_small_change_is_a_delta_and_drift_resends_everything() {
+        let f = |p: &str, t: &str| (p.to_string(), t.to_string());
+        let mut sent = SentFacts::default();
+        sent.loaded(
+            "k",
+            &LoadResp {
+                version: 0,
+                checksum: Some(Checksum::EMPTY),
+                ..Default::default()
+            },
+        );
+        let many: String = (0..20).map(|i| format!("at(o{i}).\n")).collect();
+        let v1 = vec![f("at/1", &many), f("now/1", "now(1).\n")];
+        let c = sent.change("k", &v1);
+        // everything is new: whole predicates, against version 0
+        assert_eq!(c.replace.len(), 2);
+        assert_eq!(c.base, Some(0));
+        let sum = c.checksum;
+        assert_eq!(sum, Checksum::of_lines(&format!("{many}now(1).\n")));
+        sent.record(c, &resp(1, Some(sum)));
+        // the last fact of `at/1` changes: one line out, one in
+        let many2 = many.replace("at(o19).", "at(o99).");
+        let v2 = vec![f("at/1", &many2), f("now/1", "now(1).\n")];
+        let c = sent.change("k", &v2);
+        assert!(c.replace.is_empty());
+        assert_eq!(
+            (c.remove.as_str(), c.add.as_str()),
+            ("at(o19).\n", "at(o99).\n")
+        );
+        assert_eq!(c.base, Some(1));
+        // a checksum the engine did not confirm: no deltas until a full send
+        let sum2 = c.checksum;
+        sent.record(c, &resp(2, Some(Checksum(sum2.0 ^ 1))));
+        assert!(!sent.sends_deltas("k"));
+        sent.drifted("k");
+        let c = sent.change("k", &v2);
+        assert_eq!(c.replace.len(), 2, "every predicate, changed or not");
+        assert_eq!(c.base, None);
+        sent.record(c, &resp(3, Some(sum2)));
+        assert!(sent.sends_deltas("k"));
     }
 }

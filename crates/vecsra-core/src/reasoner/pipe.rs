@@ -349,6 +349,8 @@ pub struct PipeReasoner {
     limits: ReplyLimits,
     /// How many children have been spawned.
     spawns: u32,
+    /// Fact deltas the engine refused (its tables drifted), each followed by a full send.
+    resyncs: u32,
 }
 
 impl PipeReasoner {
@@ -373,6 +375,7 @@ impl PipeReasoner {
             next_id: 1,
             limits: ReplyLimits::default(),
             spawns: 0,
+            resyncs: 0,
         })
     }
 
@@ -395,6 +398,11 @@ impl PipeReasoner {
     /// How many engine processes have been started so far.
     pub fn spawns(&self) -> u32 {
         self.spawns
+    }
+
+    /// How many fact deltas the engine refused (each was followed by a full send).
+    pub fn resyncs(&self) -> u32 {
+        self.resyncs
     }
 
     fn spawn(&mut self) -> Result<(), CoreError> {
@@ -576,15 +584,8 @@ impl PipeReasoner {
     }
 
     /// The `facts` request of `change` (`None` when nothing changed): its id and line.
-    fn facts_line(
-        &mut self,
-        program: &str,
-        change: &super::FactChange<'_>,
-    ) -> Option<(u64, String)> {
-        if change.changed.is_empty() {
-            return None;
-        }
-        let req = proto::facts_req(program, change.changed.iter().map(|(p, t)| (p, t)));
+    fn facts_line(&mut self, change: &super::FactChange<'_>) -> Option<(u64, String)> {
+        let req = change.request()?;
         let (id, line, _) = self.line(req);
         Some((id, line))
     }
@@ -593,7 +594,47 @@ impl PipeReasoner {
         let deadline = self.limits.load_deadline();
         let r = self.request(proto::load_req(program), deadline)?;
         let body: proto::LoadResp = r.ok_body(&self.limits, "load")?;
+        self.sent.loaded(&program.name, &body);
         Ok(body.into())
+    }
+
+    /// [`Reasoner::decide`] once; a refused fact delta is its error.
+    fn decide_once(
+        &mut self,
+        program: &str,
+        facts: &[(String, String)],
+        query: &str,
+        opts: &QueryOptions,
+    ) -> Result<Decided, CoreError> {
+        let t0 = Instant::now();
+        let change = self.sent.change(program, facts);
+        let preds_sent = change.changed.len();
+        let facts_req = self.facts_line(&change);
+        let (qid, qline, _) = self.line(proto::agent_query(program, query, opts));
+        let qdeadline = self.limits.query_deadline(opts.timeout);
+        let fdeadline = self.limits.facts_deadline();
+        let (fv, t1, qv) = match facts_req {
+            Some((fid, mut lines)) => {
+                lines.push_str(&qline);
+                let mut r = self.exchange(
+                    &lines,
+                    &[(fid, "facts", fdeadline), (qid, "query", qdeadline)],
+                )?;
+                let (qv, _) = r.pop().expect("two responses");
+                let (fv, t1) = r.pop().expect("two responses");
+                (Some(fv), t1, qv)
+            }
+            None => {
+                let mut r = self.exchange(&qline, &[(qid, "query", qdeadline)])?;
+                (None, t0, r.pop().expect("one response").0)
+            }
+        };
+        if let Some(fv) = fv {
+            let resp: proto::FactsResp = fv.ok_body(&self.limits, "facts")?;
+            self.sent.record(change, &resp);
+        }
+        let result: QueryResult = qv.ok_body::<QueryResp>(&self.limits, "query")?.into();
+        Ok(Decided::timed(result, t0, t1, preds_sent))
     }
 }
 
@@ -700,10 +741,10 @@ impl Reasoner for PipeReasoner {
     }
 
     fn load(&mut self, program: &ProgramSpec) -> Result<LoadInfo, CoreError> {
+        self.sent.forget(&program.name);
         let info = self.load_one(program)?;
         self.programs.retain(|p| p.name != program.name);
         self.programs.push(program.clone());
-        self.sent.forget(&program.name);
         Ok(info)
     }
 
@@ -712,16 +753,28 @@ impl Reasoner for PipeReasoner {
         program: &str,
         facts: &[(String, String)],
     ) -> Result<usize, CoreError> {
-        let change = self.sent.change(program, facts);
-        let Some((id, line)) = self.facts_line(program, &change) else {
-            return Ok(0);
-        };
-        let n = change.changed.len();
-        let deadline = self.limits.facts_deadline();
-        let mut r = self.exchange(&line, &[(id, "facts", deadline)])?;
-        r.pop().expect("one response").0.check("facts")?;
-        self.sent.record(change);
-        Ok(n)
+        for attempt in 0..2 {
+            let change = self.sent.change(program, facts);
+            let Some((id, line)) = self.facts_line(&change) else {
+                return Ok(0);
+            };
+            let n = change.changed.len();
+            let deadline = self.limits.facts_deadline();
+            let mut r = self.exchange(&line, &[(id, "facts", deadline)])?;
+            let reply = r.pop().expect("one response").0;
+            match reply.ok_body::<proto::FactsResp>(&self.limits, "facts") {
+                Ok(resp) => {
+                    self.sent.record(change, &resp);
+                    return Ok(n);
+                }
+                Err(e) if attempt == 0 && change.is_delta() && super::is_drift(&e) => {
+                    self.sent.drifted(program);
+                    self.resyncs += 1;
+                }
+                Err(e) => return Err(e),
+            }
+        }
+        unreachable!("the second attempt sends the facts whole and returns")
     }
 
     fn query(
@@ -741,6 +794,10 @@ impl Reasoner for PipeReasoner {
     /// the change's response and send the query. The same requests, in the same order,
     /// as [`Reasoner::replace_facts`] then [`Reasoner::query`]; when the change fails, its
     /// error is returned (the query's response, read all the same, is dropped).
+    ///
+    /// When the engine refuses a fact delta (its version or checksum is not what this
+    /// client believed: `version_mismatch`, `checksum_mismatch`), the query's response is
+    /// dropped and the decision is made again with every predicate sent whole.
     fn decide(
         &mut self,
         program: &str,
@@ -748,35 +805,15 @@ impl Reasoner for PipeReasoner {
         query: &str,
         opts: &QueryOptions,
     ) -> Result<Decided, CoreError> {
-        let t0 = Instant::now();
-        let change = self.sent.change(program, facts);
-        let preds_sent = change.changed.len();
-        let facts_req = self.facts_line(program, &change);
-        let (qid, qline, _) = self.line(proto::agent_query(program, query, opts));
-        let qdeadline = self.limits.query_deadline(opts.timeout);
-        let fdeadline = self.limits.facts_deadline();
-        let (fv, t1, qv) = match facts_req {
-            Some((fid, mut lines)) => {
-                lines.push_str(&qline);
-                let mut r = self.exchange(
-                    &lines,
-                    &[(fid, "facts", fdeadline), (qid, "query", qdeadline)],
-                )?;
-                let (qv, _) = r.pop().expect("two responses");
-                let (fv, t1) = r.pop().expect("two responses");
-                (Some(fv), t1, qv)
+        let delta = self.sent.sends_deltas(program);
+        match self.decide_once(program, facts, query, opts) {
+            Err(e) if delta && super::is_drift(&e) => {
+                self.sent.drifted(program);
+                self.resyncs += 1;
+                self.decide_once(program, facts, query, opts)
             }
-            None => {
-                let mut r = self.exchange(&qline, &[(qid, "query", qdeadline)])?;
-                (None, t0, r.pop().expect("one response").0)
-            }
-        };
-        if let Some(fv) = fv {
-            fv.check("facts")?;
-            self.sent.record(change);
+            r => r,
         }
-        let result: QueryResult = qv.ok_body::<QueryResp>(&self.limits, "query")?.into();
-        Ok(Decided::timed(result, t0, t1, preds_sent))
     }
 
     fn restart(&mut self) -> Result<(), CoreError> {

@@ -142,6 +142,7 @@ pub(crate) fn load_req(p: &ProgramSpec) -> Request<'_> {
 }
 
 /// The `facts` request setting each of `preds` to its text.
+#[cfg(test)]
 pub(crate) fn facts_req<'a>(
     program: &'a str,
     preds: impl IntoIterator<Item = (&'a String, &'a String)>,
@@ -215,6 +216,7 @@ impl From<QueryResp> for QueryResult {
             status: r.status,
             answer,
             engine_ms: r.ms,
+            solve_ms: r.solve_ms,
         }
     }
 }

@@ -122,6 +122,8 @@ pub struct TcpReasoner {
     connect_timeout: Duration,
     connects: u32,
     reconnects: u32,
+    /// Fact deltas the engine refused (its tables drifted), each followed by a full send.
+    resyncs: u32,
 }
 
 impl TcpReasoner {
@@ -137,6 +139,7 @@ impl TcpReasoner {
             connect_timeout: Duration::from_secs(3),
             connects: 0,
             reconnects: 0,
+            resyncs: 0,
         }
     }
 
@@ -154,6 +157,11 @@ impl TcpReasoner {
     /// Dropped connections replaced transparently by a request.
     pub fn reconnects(&self) -> u32 {
         self.reconnects
+    }
+
+    /// How many fact deltas the engine refused (each was followed by a full send).
+    pub fn resyncs(&self) -> u32 {
+        self.resyncs
     }
 
     fn url(&self) -> String {
@@ -238,6 +246,8 @@ impl TcpReasoner {
             let r = self.exchange_or_lost(&mut conn, &req, deadline)?;
             r.check("facts")?;
         }
+        // the new connection's versions are its own: the next change syncs them again
+        self.sent.unsync_all();
         self.conn = Some(conn);
         Ok(())
     }
@@ -403,25 +413,40 @@ impl Reasoner for TcpReasoner {
         self.sent.forget(&program.name);
         let r = self.request(&proto::load_req(program), self.limits.load_deadline())?;
         let body: proto::LoadResp = r.ok_body(&self.limits, "load")?;
+        self.sent.loaded(&program.name, &body);
         self.programs.push(program.clone());
         Ok(body.into())
     }
 
+    /// Sends the facts that changed as deltas when the engine's tables are known; when it
+    /// refuses them (`version_mismatch`, `checksum_mismatch`: after a reconnect, say) they
+    /// are sent again whole.
     fn replace_facts(
         &mut self,
         program: &str,
         facts: &[(String, String)],
     ) -> Result<usize, CoreError> {
-        let change = self.sent.change(program, facts);
-        if change.changed.is_empty() {
-            return Ok(0);
+        for attempt in 0..2 {
+            let change = self.sent.change(program, facts);
+            let Some(req) = change.request() else {
+                return Ok(0);
+            };
+            let n = change.changed.len();
+            let r = self.request(&req, self.limits.facts_deadline())?;
+            match r.ok_body::<proto::FactsResp>(&self.limits, "facts") {
+                Ok(resp) => {
+                    drop(req);
+                    self.sent.record(change, &resp);
+                    return Ok(n);
+                }
+                Err(e) if attempt == 0 && change.is_delta() && super::is_drift(&e) => {
+                    self.sent.drifted(program);
+                    self.resyncs += 1;
+                }
+                Err(e) => return Err(e),
+            }
         }
-        let n = change.changed.len();
-        let req = proto::facts_req(program, change.changed.iter().map(|(p, t)| (p, t)));
-        let r = self.request(&req, self.limits.facts_deadline())?;
-        r.check("facts")?;
-        self.sent.record(change);
-        Ok(n)
+        unreachable!("the second attempt sends the facts whole and returns")
     }
 
     fn query(
@@ -482,6 +507,7 @@ impl Drop for TcpReasoner {
 mod tests {
     use super::*;
 
+    use crate::reasoner::proto::Checksum;
     use vecsra_scasp::server::tcp::{TcpOptions, TcpServer, TcpServerHandle};
 
     const TOKEN: &str = "0123456789abcdef-token";
@@ -533,6 +559,52 @@ mod tests {
         assert_eq!(r.replace_facts("kb", &pos(10)).unwrap(), 0);
         assert_eq!(r.connects(), 1);
         assert!(r.backend().starts_with("tcp://127.0.0.1:"));
+    }
+
+    /// Many facts, so that a change of one is sent as a delta.
+    fn many(v: u32) -> Vec<(String, String)> {
+        let mut t: String = (20..40).map(|i| format!("pos({i}).\n")).collect();
+        t.push_str(&format!("pos({v}).\n"));
+        vec![("pos/1".into(), t)]
+    }
+
+    #[test]
+    fn drift_is_refused_and_the_facts_are_sent_whole_again() {
+        let h = server("127.0.0.1:0", false);
+        let mut r = TcpReasoner::new(endpoint(&h, None));
+        r.load(&spec()).unwrap();
+        let opts = QueryOptions::default();
+        let decide = |r: &mut TcpReasoner, v: u32| {
+            let d = r.decide("kb", &many(v), "act(A)", &opts).unwrap();
+            d.result.answer.unwrap().bindings["A"].clone()
+        };
+        // the load's own fact `pos(0)`: the first change replaces, and syncs
+        assert!(!r.sent.sends_deltas("kb"));
+        assert_eq!(decide(&mut r, 3), "right");
+        assert!(r.sent.sends_deltas("kb"));
+        let next = many(10);
+        let delta = r.sent.change("kb", &next);
+        assert!(delta.is_delta() && delta.replace.is_empty());
+        assert_eq!(decide(&mut r, 10), "stop");
+        assert_eq!(r.resyncs(), 0);
+        // a client that lost count of the versions: refused, then sent whole
+        if let Some(p) = r.sent.0.get_mut("kb") {
+            p.synced = p.synced.map(|v| v + 7);
+        }
+        assert_eq!(decide(&mut r, 4), "right");
+        assert_eq!(r.resyncs(), 1);
+        assert!(r.sent.sends_deltas("kb"));
+        // a delta the engine never got (the client believes it took `pos(10)` instead of
+        // `pos(4)`): the next delta's checksum is refused, then everything is sent whole
+        if let Some(p) = r.sent.0.get_mut("kb") {
+            let t = many(10).remove(0).1;
+            p.checksum = Checksum::of_lines(&t);
+            p.texts.insert("pos/1".into(), t);
+        }
+        assert_eq!(decide(&mut r, 5), "right");
+        assert_eq!(r.resyncs(), 2);
+        assert_eq!(decide(&mut r, 10), "stop");
+        assert_eq!(r.resyncs(), 2);
     }
 
     #[test]

@@ -19,7 +19,8 @@ use super::wire::{
 };
 use crate::compile::code::{CompiledProgram, QueryTpl};
 use crate::compile::compile_query;
-use crate::dynamic::{DynProgram, FactsError, Snapshot, UnknownPolicy, counts};
+use crate::dynamic::{DynProgram, FactEdit, FactsError, Snapshot, UnknownPolicy, counts};
+use vecsra_proto::Checksum;
 use crate::error::{DiagKind, Diagnostic, Severity};
 use crate::justify::{OwnedAnswer, answer_bytes_left, try_build_answer};
 use crate::output::model::Names;
@@ -377,6 +378,7 @@ impl EngineService {
             stats,
             dynamic: prog.dynamic(),
             version: prog.version(),
+            checksum: Some(Checksum(prog.checksum())),
         };
         let entry = Entry {
             bytes: est,
@@ -419,13 +421,21 @@ impl EngineService {
         let replace: Vec<String> = r.replace.iter().map(|p| p.to_string()).collect();
         let n = e
             .prog
-            .change_facts(
-                &replace,
-                r.text.as_deref(),
-                r.add.as_deref(),
-                r.remove.as_deref(),
-            )
+            .apply(&FactEdit {
+                replace: &replace,
+                text: r.text.as_deref(),
+                add: r.add.as_deref(),
+                remove: r.remove.as_deref(),
+                base: r.base,
+                checksum: r.checksum.map(|c| c.0),
+            })
             .map_err(|err| match err {
+                FactsError::VersionMismatch { .. } => {
+                    ErrorBody::new("version_mismatch", err.to_string())
+                }
+                FactsError::ChecksumMismatch { .. } => {
+                    ErrorBody::new("checksum_mismatch", err.to_string())
+                }
                 FactsError::BadIndicator(s) => ErrorBody::new(
                     "bad_request",
                     format!("field `replace`: `{s}' is not a predicate indicator name/arity"),
@@ -439,10 +449,12 @@ impl EngineService {
                 FactsError::Text(d) => diags_error(&d, "facts_error"),
             })?;
         let version = e.prog.version();
+        let checksum = Checksum(e.prog.checksum());
         self.stale = Some(r.name.into_owned());
         Ok(Body::Facts(FactsResp {
             facts: n as u64,
             version,
+            checksum: Some(checksum),
         }))
     }
 
@@ -492,6 +504,7 @@ impl EngineService {
         });
         let status;
         let mut steps_total = 0;
+        let mut solve_ms = None;
         if ctx.cancel.load(std::sync::atomic::Ordering::SeqCst) {
             status = Status::Cancelled;
         } else {
@@ -502,12 +515,16 @@ impl EngineService {
                 generic_duals,
                 no_probes: false,
             };
+            let t_solve = Instant::now();
             let mut m = Machine::new(prog.clone(), qt.clone(), opts);
             let mut last_steps = 0;
             let mut answer_bytes = 0usize;
             let mut t_prev = Instant::now();
             loop {
                 let stop = m.next_answer();
+                if solve_ms.is_none() {
+                    solve_ms = Some(dur_ms(t_solve.elapsed()));
+                }
                 steps_total = m.steps;
                 match stop.status() {
                     None => {}
@@ -562,6 +579,7 @@ impl EngineService {
             version: snap.version,
             steps: steps_total,
             ms: dur_ms(start.elapsed()),
+            solve_ms,
             text,
         }))
     }

@@ -91,29 +91,29 @@
 //!
 //! ```text
 //! → {"id":1,"op":"load","name":"kb","text":"goal(10).\ncurr_x(3).\naction(right) :- curr_x(X), goal(G), X < G.\naction(stop) :- curr_x(X), goal(X).\nsafe(A) :- action(A), not blocked(A).\nblocked(right) :- obstacle(right).\n","dynamic":["curr_x/1","obstacle/1"]}
-//! ← {"id":1,"ok":true,"name":"kb","warnings":[],"stats":{"rules":7,"duals":22,"checks":0,"preds":23,"compile_ms":0.515},"dynamic":["curr_x/1","obstacle/1"],"version":0}
+//! ← {"id":1,"ok":true,"name":"kb","warnings":[],"stats":{"rules":7,"duals":22,"checks":0,"preds":23,"compile_ms":0.975},"dynamic":["curr_x/1","obstacle/1"],"version":0,"checksum":"286478db1862cebc"}
 //! → {"id":2,"op":"query","query":"safe(A)","tree":"mid","tree_format":"compact"}
-//! ← {"id":2,"ok":true,"status":"complete","answers":[{"n":1,"bindings":{"A":{"type":"atom","value":"right"}},"text":{"A":"right"},"constraints":{},"model":[{"truth":true,"value":{"args":[{"type":"atom","value":"right"}],"functor":"action","type":"compound"}},{"truth":"unlikely","value":{"args":[{"type":"atom","value":"right"}],"functor":"blocked","type":"compound"}},{"truth":true,"value":{"args":[{"type":"int","value":3}],"functor":"curr_x","type":"compound"}},{"truth":true,"value":{"args":[{"type":"int","value":10}],"functor":"goal","type":"compound"}},{"truth":"unlikely","value":{"args":[{"type":"atom","value":"right"}],"functor":"obstacle","type":"compound"}},{"truth":true,"value":{"args":[{"type":"atom","value":"right"}],"functor":"safe","type":"compound"}}],"tree":["query","",[["safe(right)","",[["action(right)","",[["curr_x(3)","",[]],["goal(10)","",[]],["3<10","",[]]]],["not blocked(right)","",[["not obstacle(right)","",[]]]]]]]],"steps":19,"ms":0.054}],"version":0,"steps":19,"ms":0.454}
+//! ← {"id":2,"ok":true,"status":"complete","answers":[{"n":1,"bindings":{"A":{"type":"atom","value":"right"}},"text":{"A":"right"},"constraints":{},"model":[{"truth":true,"value":{"args":[{"type":"atom","value":"right"}],"functor":"action","type":"compound"}},{"truth":"unlikely","value":{"args":[{"type":"atom","value":"right"}],"functor":"blocked","type":"compound"}},{"truth":true,"value":{"args":[{"type":"int","value":3}],"functor":"curr_x","type":"compound"}},{"truth":true,"value":{"args":[{"type":"int","value":10}],"functor":"goal","type":"compound"}},{"truth":"unlikely","value":{"args":[{"type":"atom","value":"right"}],"functor":"obstacle","type":"compound"}},{"truth":true,"value":{"args":[{"type":"atom","value":"right"}],"functor":"safe","type":"compound"}}],"tree":["query","",[["safe(right)","",[["action(right)","",[["curr_x(3)","",[]],["goal(10)","",[]],["3<10","",[]]]],["not blocked(right)","",[["not obstacle(right)","",[]]]]]]]],"steps":19,"ms":0.14}],"version":0,"steps":19,"ms":0.434,"solve_ms":0.127}
 //! → {"id":3,"op":"facts","replace":["curr_x/1"],"text":"curr_x(10)."}
-//! ← {"id":3,"ok":true,"facts":1,"version":1}
+//! ← {"id":3,"ok":true,"facts":1,"version":1,"checksum":"ae171ab789384896"}
 //! → {"id":4,"op":"query","query":"safe(A)"}
-//! ← {"id":4,"ok":true,"status":"complete","answers":[{"n":1,"bindings":{"A":{"type":"atom","value":"stop"}},"text":{"A":"stop"},"constraints":{},"model":[{"truth":true,"value":{"args":[{"type":"atom","value":"stop"}],"functor":"action","type":"compound"}},{"truth":"unlikely","value":{"args":[{"type":"atom","value":"stop"}],"functor":"blocked","type":"compound"}},{"truth":true,"value":{"args":[{"type":"int","value":10}],"functor":"curr_x","type":"compound"}},{"truth":true,"value":{"args":[{"type":"int","value":10}],"functor":"goal","type":"compound"}},{"truth":true,"value":{"args":[{"type":"atom","value":"stop"}],"functor":"safe","type":"compound"}}],"steps":17,"ms":0.086}],"version":1,"steps":17,"ms":0.507}
+//! ← {"id":4,"ok":true,"status":"complete","answers":[{"n":1,"bindings":{"A":{"type":"atom","value":"stop"}},"text":{"A":"stop"},"constraints":{},"model":[{"truth":true,"value":{"args":[{"type":"atom","value":"stop"}],"functor":"action","type":"compound"}},{"truth":"unlikely","value":{"args":[{"type":"atom","value":"stop"}],"functor":"blocked","type":"compound"}},{"truth":true,"value":{"args":[{"type":"int","value":10}],"functor":"curr_x","type":"compound"}},{"truth":true,"value":{"args":[{"type":"int","value":10}],"functor":"goal","type":"compound"}},{"truth":true,"value":{"args":[{"type":"atom","value":"stop"}],"functor":"safe","type":"compound"}}],"steps":17,"ms":0.098}],"version":1,"steps":17,"ms":0.33,"solve_ms":0.066}
 //! → {"id":5,"op":"facts","replace":["curr_x/1"],"text":"curr_x(4).","add":"obstacle(right)."}
-//! ← {"id":5,"ok":true,"facts":2,"version":2}
+//! ← {"id":5,"ok":true,"facts":2,"version":2,"checksum":"dc4a956d983e5f70"}
 //! → {"id":6,"op":"query","query":"safe(A)","model":false}
-//! ← {"id":6,"ok":true,"status":"complete","answers":[],"version":2,"steps":16,"ms":0.321}
+//! ← {"id":6,"ok":true,"status":"complete","answers":[],"version":2,"steps":16,"ms":0.134,"solve_ms":0.063}
 //! → {"id":7,"op":"query","query":"blocked(B)","max_answers":0,"model":false}
-//! ← {"id":7,"ok":true,"status":"complete","answers":[{"n":1,"bindings":{"B":{"type":"atom","value":"right"}},"text":{"B":"right"},"constraints":{},"steps":6,"ms":0.012}],"version":2,"steps":6,"ms":0.098}
+//! ← {"id":7,"ok":true,"status":"complete","answers":[{"n":1,"bindings":{"B":{"type":"atom","value":"right"}},"text":{"B":"right"},"constraints":{},"steps":6,"ms":0.048}],"version":2,"steps":6,"ms":0.164,"solve_ms":0.028}
 //! → {"id":8,"op":"query","query":"action(A), not safe(A)","model":false,"nmr":false}
-//! ← {"id":8,"ok":true,"status":"complete","answers":[{"n":1,"bindings":{"A":{"type":"atom","value":"right"}},"text":{"A":"right"},"constraints":{},"steps":19,"ms":0.028}],"version":2,"steps":19,"ms":0.133}
+//! ← {"id":8,"ok":true,"status":"complete","answers":[{"n":1,"bindings":{"A":{"type":"atom","value":"right"}},"text":{"A":"right"},"constraints":{},"steps":19,"ms":0.089}],"version":2,"steps":19,"ms":0.219,"solve_ms":0.058}
 //! → {"id":9,"op":"query","name":"kb","query":"foo(X)"}
 //! ← {"id":9,"ok":false,"error":{"kind":"existence_error","pred":"foo/1","message":"scasp_predicate `foo/1' does not exist","diagnostics":[{"kind":"existence_error","severity":"error","pred":"foo/1","file":"query","line":1,"column":1,"message":"scasp_predicate `foo/1' does not exist"}]}}
 //! → {"id":10,"op":"load","name":"nat","text":"nat(0).\nnat(s(X)) :- nat(X).\n"}
-//! ← {"id":10,"ok":true,"name":"nat","warnings":[],"stats":{"rules":3,"duals":6,"checks":0,"preds":8,"compile_ms":0.159},"dynamic":[],"version":0}
+//! ← {"id":10,"ok":true,"name":"nat","warnings":[],"stats":{"rules":3,"duals":6,"checks":0,"preds":8,"compile_ms":0.285},"dynamic":[],"version":0,"checksum":"0000000000000000"}
 //! → {"id":11,"op":"query","name":"nat","query":"nat(N)","max_answers":3,"model":false}
-//! ← {"id":11,"ok":true,"status":"complete","answers":[{"n":1,"bindings":{"N":{"type":"int","value":0}},"text":{"N":"0"},"constraints":{},"steps":4,"ms":0.012},{"n":2,"bindings":{"N":{"args":[{"type":"int","value":0}],"functor":"s","type":"compound"}},"text":{"N":"s(0)"},"constraints":{},"steps":8,"ms":0.047},{"n":3,"bindings":{"N":{"args":[{"args":[{"type":"int","value":0}],"functor":"s","type":"compound"}],"functor":"s","type":"compound"}},"text":{"N":"s(s(0))"},"constraints":{},"steps":12,"ms":0.047}],"version":0,"steps":24,"ms":0.21}
+//! ← {"id":11,"ok":true,"status":"complete","answers":[{"n":1,"bindings":{"N":{"type":"int","value":0}},"text":{"N":"0"},"constraints":{},"steps":4,"ms":0.039},{"n":2,"bindings":{"N":{"args":[{"type":"int","value":0}],"functor":"s","type":"compound"}},"text":{"N":"s(0)"},"constraints":{},"steps":8,"ms":0.07},{"n":3,"bindings":{"N":{"args":[{"args":[{"type":"int","value":0}],"functor":"s","type":"compound"}],"functor":"s","type":"compound"}},"text":{"N":"s(s(0))"},"constraints":{},"steps":12,"ms":0.064}],"version":0,"steps":24,"ms":0.285,"solve_ms":0.024}
 //! → {"id":12,"op":"query","name":"nat","query":"nat(N), N = a","max_answers":0,"max_steps":5000}
-//! ← {"id":12,"ok":true,"status":"limit","answers":[],"version":0,"steps":5001,"ms":22.591}
+//! ← {"id":12,"ok":true,"status":"limit","answers":[],"version":0,"steps":5001,"ms":6.343,"solve_ms":6.245}
 //! → {"id":13,"op":"load","name":"bad","text":"p(X) :- q(X.\n"}
 //! ← {"id":13,"ok":false,"error":{"kind":"syntax_error","message":"bad:1:11: Syntax error: Operator expected","diagnostics":[{"kind":"syntax_error","severity":"error","file":"bad","line":1,"column":11,"message":"Operator expected"}]}}
 //! → {"id":14,"op":"facts","replace":["goal/1"],"text":"goal(3)."}
@@ -123,7 +123,7 @@
 //! → {"id":16,"op":"ping"}
 //! ← {"id":16,"ok":true,"pong":true,"busy":null}
 //! → {"id":19,"op":"stats"}
-//! ← {"id":19,"ok":true,"programs":[{"name":"kb","version":2,"facts":2,"stats":{"rules":7,"duals":22,"checks":0,"preds":23,"compile_ms":0.515},"queries":5},{"name":"nat","version":0,"facts":0,"stats":{"rules":3,"duals":6,"checks":0,"preds":8,"compile_ms":0.159},"queries":2}],"requests":17,"queries":7,"uptime_ms":34.683,"rss_kb":5172,"peak_rss_kb":5172}
+//! ← {"id":19,"ok":true,"programs":[{"name":"kb","version":2,"facts":2,"stats":{"rules":7,"duals":22,"checks":0,"preds":23,"compile_ms":0.975},"queries":5},{"name":"nat","version":0,"facts":0,"stats":{"rules":3,"duals":6,"checks":0,"preds":8,"compile_ms":0.285},"queries":2}],"requests":17,"queries":7,"uptime_ms":22.857,"rss_kb":10584,"peak_rss_kb":10584}
 //! → {"id":17,"op":"launch"}
 //! ← {"id":17,"ok":false,"error":{"kind":"unknown_op","message":"unknown op `launch` (expected load, facts, query, cancel, ping, stats or shutdown)"}}
 //! → this is not JSON

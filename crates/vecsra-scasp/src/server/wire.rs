@@ -393,9 +393,13 @@ mod tests {
             Body::Facts(FactsResp {
                 facts: 2,
                 version: 7,
+                checksum: Some(vecsra_proto::Checksum(0xab)),
             }),
         );
-        assert_eq!(r.to_line(), r#"{"id":2,"ok":true,"facts":2,"version":7}"#);
+        assert_eq!(
+            r.to_line(),
+            r#"{"id":2,"ok":true,"facts":2,"version":7,"checksum":"00000000000000ab"}"#
+        );
         let r = Response::err(None, ErrorBody::new("bad_request", "x"));
         assert_eq!(
             r.to_line(),
