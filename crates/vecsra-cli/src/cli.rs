@@ -317,7 +317,7 @@ pub struct EvalArgs {
     #[arg(long, conflicts_with = "ablations_only")]
     pub bench_table: bool,
     /// Passes over the recorded decisions per row of `--bench-table`
-    #[arg(long, default_value_t = 3, value_name = "N", requires = "bench_table")]
+    #[arg(long, default_value_t = 5, value_name = "N", requires = "bench_table")]
     pub passes: usize,
     /// The engines to evaluate, comma-separated: `bundled` (this binary's engine), `swipl`
     /// (the reference s(CASP), see `--swipl` and `--scasp-lib`) or the path of a

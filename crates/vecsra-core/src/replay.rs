@@ -207,6 +207,13 @@ pub struct Programs {
     full_dynamic: Vec<String>,
 }
 
+impl Programs {
+    /// The fraction of the knowledge base's clauses the rule slice keeps.
+    pub fn kept_rule_fraction(&self) -> f64 {
+        self.slice.keep.len() as f64 / self.slice.total_clauses.max(1) as f64
+    }
+}
+
 /// Loads `slice` (the rule slice) and `full` (the whole knowledge base) into `reasoner`.
 ///
 /// # Errors
@@ -296,9 +303,23 @@ pub fn decide(
     item: &Item,
     opts: &QueryOptions,
 ) -> Result<u64, CoreError> {
+    decide_timed(reasoner, item, opts).map(|(steps, _)| steps)
+}
+
+/// [`decide`], with the solver's own time to the first answer when the engine reports it
+/// (`solve_ms`, docs/protocol.md §2).
+///
+/// # Errors
+/// As [`decide`].
+pub fn decide_timed(
+    reasoner: &mut dyn Reasoner,
+    item: &Item,
+    opts: &QueryOptions,
+) -> Result<(u64, Option<f64>), CoreError> {
     let d = reasoner.decide(item.program, &item.facts, &item.query, opts)?;
+    let solve = d.result.solve_ms;
     match d.result.answer {
-        Some(a) => Ok(a.steps.unwrap_or(0)),
+        Some(a) => Ok((a.steps.unwrap_or(0), solve)),
         None => Err(CoreError::InProcess {
             message: format!(
                 "replayed decision `{}` on `{}` found no action ({:?})",
@@ -325,6 +346,9 @@ pub struct Row {
     pub steps_p50: u64,
     /// Wall time per decision, ms.
     pub ms: Percentiles,
+    /// The engine's own solve time per decision (query start to first answer, without the
+    /// fact update and the answer's encoding), ms; zero when the engine does not report it.
+    pub solve_ms: Percentiles,
 }
 
 /// Replays `items` `passes` times through `reasoner` and summarizes.
@@ -342,11 +366,14 @@ pub fn sample(
     let opts = options();
     let mut ms = Vec::new();
     let mut steps = Vec::new();
+    let mut solve = Vec::new();
     for _ in 0..passes.max(1) {
         for it in items {
             let t = Instant::now();
-            steps.push(decide(reasoner, it, &opts)?);
+            let (n, s) = decide_timed(reasoner, it, &opts)?;
             ms.push(t.elapsed().as_secs_f64() * 1000.0);
+            steps.push(n);
+            solve.extend(s);
         }
     }
     steps.sort_unstable();
@@ -361,6 +388,7 @@ pub fn sample(
             .copied()
             .unwrap_or(0),
         ms: Percentiles::of(&ms),
+        solve_ms: Percentiles::of(&solve),
     })
 }
 
@@ -381,9 +409,9 @@ pub struct TableSpec {
 impl Default for TableSpec {
     fn default() -> Self {
         TableSpec {
-            passes: 3,
+            passes: 5,
             growth: GROWTH.to_vec(),
-            full_growth_max: 1_000,
+            full_growth_max: 10_000,
         }
     }
 }
@@ -466,6 +494,73 @@ pub fn markdown(rows: &[Row]) -> String {
     s
 }
 
+/// The figures of issue 18 as ratios of one run (`eval --bench-table --json`, `ratios`).
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct Ratios {
+    /// A sliced decision through pipes over the engine's own solve time: the median over
+    /// the tasks of their p50 decision over their p50 solve time (target <= 2).
+    pub pipe_over_solve: Option<f64>,
+    /// The same in process (target <= 1.3).
+    pub inproc_over_solve: Option<f64>,
+    /// The sliced p50 decision over pipes at 10,000 clutter objects over the one at 100
+    /// (target <= 1.2).
+    pub clutter_10k_over_100: Option<f64>,
+    /// The same on the whole program with every fact (unsliced; target <= 1.2).
+    pub clutter_10k_over_100_full: Option<f64>,
+    /// The fraction of the knowledge base's clauses the rule slice keeps.
+    pub kept_rule_fraction: f64,
+}
+
+/// The [`Ratios`] of `rows` (tasks are the rows whose case is not a clutter case), with
+/// the slice's kept rule fraction.
+pub fn ratios(rows: &[Row], kept_rule_fraction: f64) -> Ratios {
+    let over_solve = |backend: &str| {
+        let mut r: Vec<f64> = rows
+            .iter()
+            .filter(|r| {
+                r.backend == backend
+                    && r.variant == Variant::Sliced
+                    && !r.case.contains(" objects")
+                    && r.solve_ms.p50 > 0.0
+            })
+            .map(|r| r.ms.p50 / r.solve_ms.p50)
+            .collect();
+        r.sort_by(f64::total_cmp);
+        (!r.is_empty()).then(|| r[(r.len() - 1) / 2])
+    };
+    let growth = |variant: Variant| {
+        let find = |n: usize| {
+            rows.iter().find(|r| {
+                r.backend == "pipe"
+                    && r.variant == variant
+                    && r.case == format!("delivery +{n} objects")
+            })
+        };
+        Some(find(10_000)?.ms.p50 / find(100)?.ms.p50.max(1e-9))
+    };
+    Ratios {
+        pipe_over_solve: over_solve("pipe"),
+        inproc_over_solve: over_solve("inproc"),
+        clutter_10k_over_100: growth(Variant::Sliced),
+        clutter_10k_over_100_full: growth(Variant::Full),
+        kept_rule_fraction,
+    }
+}
+
+/// The [`Ratios`] as one line of text (`n/a` for a figure the run did not measure).
+pub fn ratios_text(r: &Ratios) -> String {
+    let f = |x: Option<f64>| x.map_or("n/a".to_string(), |x| format!("{x:.2}"));
+    format!(
+        "Ratios: pipe/solve {} (target <= 2), inproc/solve {} (target <= 1.3), clutter \
+         10,000/100 sliced {} and unsliced {} (target <= 1.2), kept rule fraction {:.3}.",
+        f(r.pipe_over_solve),
+        f(r.inproc_over_solve),
+        f(r.clutter_10k_over_100),
+        f(r.clutter_10k_over_100_full),
+        r.kept_rule_fraction
+    )
+}
+
 /// The two growth targets of issue 7 checked on `rows`: the sliced p50 over pipes at
 /// 100 objects (target: at most 1 ms), and the sliced p50 at 10,000 objects over the one at
 /// 100 (target: at most 2), on the pipe backend.
@@ -510,17 +605,25 @@ mod tests {
             facts_max: 100,
             steps_p50: 5000,
             ms: Percentiles::of(&[1.0, 2.0]),
+            solve_ms: Percentiles::of(&[0.5, 1.0]),
         };
         let mut far = row.clone();
         far.case = "delivery +10000 objects".into();
         far.ms = Percentiles::of(&[3.0]);
         let mut near = row.clone();
         near.case = "delivery +100 objects".into();
-        let md = markdown(&[row, near.clone(), far.clone()]);
+        let md = markdown(&[row.clone(), near.clone(), far.clone()]);
         assert_eq!(md.lines().count(), 5);
         assert!(md.contains("| delivery | pipe | sliced | 10 | 100 | 5000 |"));
+        let r = ratios(&[row.clone(), near.clone(), far.clone()], 0.25);
+        // the task row only: p50 2.0 over solve p50 1.0
+        assert_eq!(r.pipe_over_solve, Some(2.0));
+        assert_eq!(r.inproc_over_solve, None);
+        assert_eq!(r.clutter_10k_over_100, Some(1.5));
+        assert_eq!(r.clutter_10k_over_100_full, None);
+        assert_eq!(r.kept_rule_fraction, 0.25);
         let (p50, ratio) = targets(&[near, far]).unwrap();
-        assert_eq!(p50, 1.0);
-        assert_eq!(ratio, 3.0);
+        assert_eq!(p50, 2.0);
+        assert_eq!(ratio, 1.5);
     }
 }

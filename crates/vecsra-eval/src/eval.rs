@@ -1172,6 +1172,20 @@ pub fn latency_rows(
     passes: usize,
     progress: &mut dyn FnMut(&str),
 ) -> crate::Result<Vec<vecsra_core::replay::Row>> {
+    latency_table(engine, kb, passes, progress).map(|(rows, _)| rows)
+}
+
+/// [`latency_rows`] with the figures of issue 18 as ratios of the same run
+/// ([`vecsra_core::replay::ratios`]).
+///
+/// # Errors
+/// As [`latency_rows`].
+pub fn latency_table(
+    engine: &EngineCommand,
+    kb: &KnowledgeBase,
+    passes: usize,
+    progress: &mut dyn FnMut(&str),
+) -> crate::Result<(Vec<vecsra_core::replay::Row>, vecsra_core::replay::Ratios)> {
     use vecsra_core::reasoner::Reasoner;
     use vecsra_core::reasoner::inproc::InProcReasoner;
     use vecsra_core::replay::{self, TableSpec};
@@ -1203,12 +1217,10 @@ pub fn latency_rows(
         passes,
         ..TableSpec::default()
     };
-    Ok(replay::table(
-        &recordings,
-        &mut backends,
-        &spec,
-        &mut |s| progress(s),
-    )?)
+    let kept = pipe_progs.kept_rule_fraction();
+    let rows = replay::table(&recordings, &mut backends, &spec, &mut |s| progress(s))?;
+    let ratios = replay::ratios(&rows, kept);
+    Ok((rows, ratios))
 }
 
 /// `vecsra-cli eval --bench-table`: flies each task once (recording its decisions), then
@@ -1230,7 +1242,7 @@ pub fn bench_table(
         bar.set_message(format!("bench-table: {s}"));
         bar.tick();
     };
-    let rows = latency_rows(engine, kb, passes, &mut progress)?;
+    let (rows, ratios) = latency_table(engine, kb, passes, &mut progress)?;
     bar.finish_and_clear();
     use vecsra_core::replay;
     let machine = machine();
@@ -1249,6 +1261,7 @@ pub fn bench_table(
             "targets": targets.map(|(p50, ratio)| serde_json::json!({
                 "pipe_sliced_p50_ms_at_100": p50, "ratio_10000_over_100": ratio
             })),
+            "ratios": ratios,
         });
         writeln!(out, "{v}")?;
     } else {
@@ -1265,6 +1278,7 @@ pub fn bench_table(
                  10,000 objects / 100 objects {ratio:.2}x (target <= 2x)."
             )?;
         }
+        writeln!(out, "\n{}", replay::ratios_text(&ratios))?;
     }
     Ok(0)
 }

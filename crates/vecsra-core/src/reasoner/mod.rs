@@ -39,7 +39,12 @@ use proto::{Checksum, FactsResp, LoadResp};
 /// and compared byte for byte first (a few tens of kilobytes per program; comparing is
 /// faster than hashing them, and no collision can hide a change).
 #[derive(Debug, Default)]
-pub(crate) struct SentFacts(HashMap<String, ProgramFacts>);
+pub(crate) struct SentFacts(HashMap<String, ProgramFacts>, Whole);
+
+/// Every predicate sent whole at every change, changed or not (the reference the fact
+/// deltas are tested against).
+#[derive(Debug, Default, Clone, Copy)]
+pub(crate) struct Whole(pub bool);
 
 /// What one program's engine tables hold, as far as the client knows.
 #[derive(Debug, Default)]
@@ -116,7 +121,7 @@ impl SentFacts {
         facts: &'a [(String, String)],
     ) -> FactChange<'a> {
         let sent = self.0.get(program);
-        let resync = sent.is_some_and(|p| p.resync);
+        let resync = self.1.0 || sent.is_some_and(|p| p.resync);
         let old_text = |pred: &str| -> &str {
             sent.and_then(|m| m.texts.get(pred))
                 .map_or("", String::as_str)
@@ -193,11 +198,19 @@ impl SentFacts {
         sent.synced = (resp.checksum == Some(change.checksum)).then_some(resp.version);
     }
 
+    /// Sends every predicate whole at every change (`whole`), or only the facts that
+    /// changed (the default).
+    pub(crate) fn set_whole(&mut self, whole: bool) {
+        self.1 = Whole(whole);
+    }
+
     /// True when the next change of `program` is sent as fact deltas.
     pub(crate) fn sends_deltas(&self, program: &str) -> bool {
-        self.0
-            .get(program)
-            .is_some_and(|p| p.synced.is_some() && !p.resync)
+        !self.1.0
+            && self
+                .0
+                .get(program)
+                .is_some_and(|p| p.synced.is_some() && !p.resync)
     }
 
     /// Notes a (re)load of `program`: its tables hold the load's own facts (`resp`), and

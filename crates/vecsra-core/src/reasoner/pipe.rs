@@ -351,6 +351,8 @@ pub struct PipeReasoner {
     spawns: u32,
     /// Fact deltas the engine refused (its tables drifted), each followed by a full send.
     resyncs: u32,
+    /// Fact changes sent as deltas.
+    deltas: u32,
 }
 
 impl PipeReasoner {
@@ -376,6 +378,7 @@ impl PipeReasoner {
             limits: ReplyLimits::default(),
             spawns: 0,
             resyncs: 0,
+            deltas: 0,
         })
     }
 
@@ -403,6 +406,19 @@ impl PipeReasoner {
     /// How many fact deltas the engine refused (each was followed by a full send).
     pub fn resyncs(&self) -> u32 {
         self.resyncs
+    }
+
+    /// How many fact changes were sent as deltas against a version.
+    pub fn deltas(&self) -> u32 {
+        self.deltas
+    }
+
+    /// With `whole`, every decision sends every predicate whole, changed or not (no fact
+    /// deltas: the reference they are tested against); without, only the facts that
+    /// changed (the default).
+    pub fn with_whole_facts(mut self, whole: bool) -> PipeReasoner {
+        self.sent.set_whole(whole);
+        self
     }
 
     fn spawn(&mut self) -> Result<(), CoreError> {
@@ -631,6 +647,7 @@ impl PipeReasoner {
         };
         if let Some(fv) = fv {
             let resp: proto::FactsResp = fv.ok_body(&self.limits, "facts")?;
+            self.deltas += u32::from(change.is_delta());
             self.sent.record(change, &resp);
         }
         let result: QueryResult = qv.ok_body::<QueryResp>(&self.limits, "query")?.into();
@@ -764,6 +781,7 @@ impl Reasoner for PipeReasoner {
             let reply = r.pop().expect("one response").0;
             match reply.ok_body::<proto::FactsResp>(&self.limits, "facts") {
                 Ok(resp) => {
+                    self.deltas += u32::from(change.is_delta());
                     self.sent.record(change, &resp);
                     return Ok(n);
                 }

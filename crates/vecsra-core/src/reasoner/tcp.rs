@@ -124,6 +124,8 @@ pub struct TcpReasoner {
     reconnects: u32,
     /// Fact deltas the engine refused (its tables drifted), each followed by a full send.
     resyncs: u32,
+    /// Fact changes sent as deltas.
+    deltas: u32,
 }
 
 impl TcpReasoner {
@@ -140,6 +142,7 @@ impl TcpReasoner {
             connects: 0,
             reconnects: 0,
             resyncs: 0,
+            deltas: 0,
         }
     }
 
@@ -162,6 +165,19 @@ impl TcpReasoner {
     /// How many fact deltas the engine refused (each was followed by a full send).
     pub fn resyncs(&self) -> u32 {
         self.resyncs
+    }
+
+    /// How many fact changes were sent as deltas against a version.
+    pub fn deltas(&self) -> u32 {
+        self.deltas
+    }
+
+    /// With `whole`, every decision sends every predicate whole, changed or not (no fact
+    /// deltas: the reference they are tested against); without, only the facts that
+    /// changed (the default).
+    pub fn with_whole_facts(mut self, whole: bool) -> TcpReasoner {
+        self.sent.set_whole(whole);
+        self
     }
 
     fn url(&self) -> String {
@@ -436,6 +452,7 @@ impl Reasoner for TcpReasoner {
             match r.ok_body::<proto::FactsResp>(&self.limits, "facts") {
                 Ok(resp) => {
                     drop(req);
+                    self.deltas += u32::from(change.is_delta());
                     self.sent.record(change, &resp);
                     return Ok(n);
                 }
