@@ -211,6 +211,7 @@ fn bench_clients(c: &mut Criterion) {
     let opts = QueryOptions {
         timeout: Duration::from_secs(2),
         human: false,
+        ..QueryOptions::default()
     };
     for case in cases() {
         let mut g = c.benchmark_group(format!("client/{}", case.name));

@@ -33,7 +33,7 @@ use crate::facts::{FactSet, dynamic_predicates, emit_facts, query_text};
 use crate::kb::KnowledgeBase;
 use crate::memory::{Action, Memory, action_term, parse_action};
 use crate::reasoner::{
-    Forall, ProgramSpec, QueryOptions, QueryStatus, Reasoner, Tree, ms, tree_lines,
+    Forall, ProgramSpec, QueryOptions, QueryStatus, Reasoner, Tree, TreeNeed, ms, tree_lines,
 };
 use crate::record::{
     AnswerRecord, AttemptRecord, DecisionOutcome, DecisionRecord, EndReason, FactsRecord,
@@ -74,6 +74,11 @@ pub struct AgentConfig {
     pub differential: bool,
     /// How much simulated time passes while a decision is being made (`--reasoning-latency`).
     pub reasoning_latency: ReasoningLatency,
+    /// Whether each decision's record keeps its whole justification tree
+    /// ([`TreeNeed::Full`], the default: `explain`, MCAP and the report read it) or only
+    /// its one-line reason ([`TreeNeed::Reason`]: the engine sends the top of the tree
+    /// alone, and the record's `justification` is empty).
+    pub trees: TreeNeed,
 }
 
 /// How much simulated time passes while the agent decides: the drone hovers (or stays
@@ -125,6 +130,7 @@ impl Default for AgentConfig {
             max_restarts: 3,
             differential: false,
             reasoning_latency: ReasoningLatency::default(),
+            trees: TreeNeed::Full,
         }
     }
 }
@@ -507,6 +513,10 @@ impl<'r> Agent<'r> {
         let action_text = answer.bindings.get("A").cloned().unwrap_or_default();
         record.reason = one_line_reason(answer.tree.as_ref());
         record.justification = answer.tree.take();
+        if self.config.trees == TreeNeed::Reason {
+            // the top of the tree only: not a justification to keep
+            record.justification = None;
+        }
         record.human = answer.human.take();
         record.answer = Some(AnswerRecord {
             action: action_text.clone(),
@@ -609,6 +619,7 @@ impl<'r> Agent<'r> {
         let opts = QueryOptions {
             timeout: self.config.query_timeout,
             human: self.config.human,
+            tree: TreeNeed::Full,
         };
         match self
             .reasoner
@@ -649,6 +660,7 @@ impl<'r> Agent<'r> {
         let opts = QueryOptions {
             timeout: self.config.query_timeout,
             human: self.config.human,
+            tree: self.config.trees,
         };
         let t = Instant::now();
         let slicer = self.config.slicing.then(|| {

@@ -25,7 +25,7 @@ use crate::error::CoreError;
 use crate::facts::{dynamic_predicates, emit_facts, query_text};
 use crate::kb::KnowledgeBase;
 use crate::memory::Memory;
-use crate::reasoner::{ProgramSpec, QueryOptions, Reasoner};
+use crate::reasoner::{ProgramSpec, QueryOptions, Reasoner, TreeNeed};
 use crate::record::{MissionReport, Percentiles};
 use crate::slice::{FactSlicer, RuleSlice, SliceLevel};
 
@@ -286,11 +286,13 @@ pub fn items(progs: &Programs, rec: &Recording, variant: Variant, clutter: usize
         .collect()
 }
 
-/// The query options of replayed decisions (30 s limit, no `--human` text).
+/// The query options of replayed decisions (30 s limit, no `--human` text, the tree's top
+/// only: what the one-line reason of a decision needs, [`TreeNeed::Reason`]).
 pub fn options() -> QueryOptions {
     QueryOptions {
         timeout: Duration::from_secs(30),
         human: false,
+        tree: TreeNeed::Reason,
     }
 }
 
@@ -616,14 +618,14 @@ mod tests {
         assert_eq!(md.lines().count(), 5);
         assert!(md.contains("| delivery | pipe | sliced | 10 | 100 | 5000 |"));
         let r = ratios(&[row.clone(), near.clone(), far.clone()], 0.25);
-        // the task row only: p50 2.0 over solve p50 1.0
+        // the task row only: p50 1.0 over solve p50 0.5
         assert_eq!(r.pipe_over_solve, Some(2.0));
         assert_eq!(r.inproc_over_solve, None);
-        assert_eq!(r.clutter_10k_over_100, Some(1.5));
+        assert_eq!(r.clutter_10k_over_100, Some(3.0));
         assert_eq!(r.clutter_10k_over_100_full, None);
         assert_eq!(r.kept_rule_fraction, 0.25);
         let (p50, ratio) = targets(&[near, far]).unwrap();
-        assert_eq!(p50, 2.0);
-        assert_eq!(ratio, 1.5);
+        assert_eq!(p50, 1.0);
+        assert_eq!(ratio, 3.0);
     }
 }

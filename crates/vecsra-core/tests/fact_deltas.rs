@@ -4,11 +4,14 @@
 //! first is a change too) through two clients of the engine's server over TCP, one sending
 //! only the facts that changed and one every predicate whole at every decision; their
 //! answers, statuses and justification trees must be identical, and the first must really
-//! have sent deltas, none of them refused.
+//! have sent deltas, none of them refused. The replay asks for the top of each tree only
+//! (issue 18 item 3, `tree_depth`): it must be the top of the whole tree and give the same
+//! one-line reason.
 
+use vecsra_core::agent::one_line_reason;
 use vecsra_core::kb::KnowledgeBase;
-use vecsra_core::reasoner::Reasoner;
 use vecsra_core::reasoner::tcp::{TcpEndpoint, TcpReasoner};
+use vecsra_core::reasoner::{QueryOptions, REASON_DEPTH, Reasoner, TreeNeed, cut_tree};
 use vecsra_core::replay::{self, Variant};
 use vecsra_scasp::server::tcp::{TcpOptions, TcpServer, TcpServerHandle};
 
@@ -43,6 +46,11 @@ fn delta_fed_decisions_equal_whole_resends_on_every_decision_of_the_five_mission
     let dp = replay::load_programs(&mut deltas, &kb).unwrap();
     let wp = replay::load_programs(&mut whole, &kb).unwrap();
     let opts = replay::options();
+    assert_eq!(opts.tree, TreeNeed::Reason);
+    let full_opts = QueryOptions {
+        tree: TreeNeed::Full,
+        ..opts.clone()
+    };
     let mut compared = 0;
     for task in TASKS {
         let scenario = vecsra_sim::load_scenario(task).unwrap();
@@ -66,6 +74,19 @@ fn delta_fed_decisions_equal_whole_resends_on_every_decision_of_the_five_mission
                     assert_eq!(
                         serde_json::to_string(&xa.tree).unwrap(),
                         serde_json::to_string(&ya.tree).unwrap(),
+                        "{at}"
+                    );
+                    // the top of the tree the engine sent (`tree_depth`) is the top of the
+                    // whole tree, and gives the same one-line reason
+                    let full = deltas.query(a.program, &a.query, &full_opts).unwrap();
+                    let mut whole_tree = full.answer.unwrap().tree.unwrap();
+                    let reason = one_line_reason(Some(&whole_tree));
+                    assert_eq!(one_line_reason(xa.tree.as_ref()), reason, "{at}");
+                    assert!(!reason.starts_with('('), "{at}: {reason}");
+                    cut_tree(&mut whole_tree, REASON_DEPTH);
+                    assert_eq!(
+                        serde_json::to_string(&xa.tree).unwrap(),
+                        serde_json::to_string(&Some(whole_tree)).unwrap(),
                         "{at}"
                     );
                     compared += 1;

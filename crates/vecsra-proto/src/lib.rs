@@ -560,6 +560,10 @@ pub struct QueryReq<'a> {
         deserialize_with = "de_tree_format"
     )]
     pub tree_format: Option<TreeFormat>,
+    /// With a compact tree: keep only the nodes at most this many levels below its root
+    /// (the deeper ones are left out; docs/protocol.md §3). All of them when absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tree_depth: Option<u32>,
     /// Include the `--human` text (not sent when `None`: the reference driver refuses it
     /// in some requests).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -596,6 +600,7 @@ impl Default for QueryReq<'_> {
             model: true,
             tree: TreeOpt::Off,
             tree_format: None,
+            tree_depth: None,
             human: None,
             nmr: true,
             forall: None,

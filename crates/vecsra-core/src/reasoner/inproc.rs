@@ -156,7 +156,12 @@ impl Reasoner for InProcReasoner {
                 // the pipe backend's options: `text` bindings named with the tree, and the
                 // compact default (`mid`) tree
                 bindings: a.bindings_text(true),
-                tree: a.tree(TreeMode::Mid),
+                tree: a.tree(TreeMode::Mid).map(|mut t| {
+                    if opts.tree == super::TreeNeed::Reason {
+                        super::cut_tree(&mut t, super::REASON_DEPTH);
+                    }
+                    t
+                }),
                 human: opts.human.then(|| a.human_text(Some(TreeMode::Mid))),
                 steps: Some(steps),
             }),

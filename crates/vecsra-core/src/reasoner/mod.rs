@@ -39,7 +39,12 @@ use proto::{Checksum, FactsResp, LoadResp};
 /// and compared byte for byte first (a few tens of kilobytes per program; comparing is
 /// faster than hashing them, and no collision can hide a change).
 #[derive(Debug, Default)]
-pub(crate) struct SentFacts(HashMap<String, ProgramFacts>, Whole);
+pub(crate) struct SentFacts(HashMap<String, ProgramFacts>, Whole, Capable);
+
+/// The engine's last `load` reported a checksum: it takes fact deltas and `tree_depth`
+/// (docs/protocol.md §2.1, §3).
+#[derive(Debug, Default, Clone, Copy)]
+pub(crate) struct Capable(pub bool);
 
 /// Every predicate sent whole at every change, changed or not (the reference the fact
 /// deltas are tested against).
@@ -204,6 +209,12 @@ impl SentFacts {
         self.1 = Whole(whole);
     }
 
+    /// True when the engine takes the protocol's newer fields (`base`, `checksum`,
+    /// `tree_depth`): its last `load` reported a checksum.
+    pub(crate) fn capable(&self) -> bool {
+        self.2.0
+    }
+
     /// True when the next change of `program` is sent as fact deltas.
     pub(crate) fn sends_deltas(&self, program: &str) -> bool {
         !self.1.0
@@ -216,6 +227,7 @@ impl SentFacts {
     /// Notes a (re)load of `program`: its tables hold the load's own facts (`resp`), and
     /// nothing that was sent.
     pub(crate) fn loaded(&mut self, program: &str, resp: &LoadResp) {
+        self.2 = Capable(resp.checksum.is_some());
         let p = ProgramFacts {
             synced: (resp.checksum == Some(Checksum::EMPTY)).then_some(resp.version),
             ..ProgramFacts::default()
@@ -354,6 +366,23 @@ pub struct LoadInfo {
     pub compile_ms: f64,
 }
 
+/// How much of the justification tree a query brings back.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum TreeNeed {
+    /// The whole tree (the decision record's justification: `explain`, MCAP, report).
+    #[default]
+    Full,
+    /// Only its top [`REASON_DEPTH`] levels, what [`crate::agent::one_line_reason`] reads:
+    /// the engine leaves the rest out of its answer (`tree_depth`, docs/protocol.md §3) when
+    /// it can; the tree is cut here otherwise.
+    Reason,
+}
+
+/// The levels below the root of the tree that [`crate::agent::one_line_reason`] reads
+/// (the `choose_action` node, its `suggest` child, two levels of the decomposition and
+/// whether the second has children).
+pub const REASON_DEPTH: u32 = 5;
+
 /// Options of one query.
 #[derive(Clone, Debug)]
 pub struct QueryOptions {
@@ -361,6 +390,8 @@ pub struct QueryOptions {
     pub timeout: Duration,
     /// Ask for the `--human` rendering of the justification too.
     pub human: bool,
+    /// How much of the tree to bring back.
+    pub tree: TreeNeed,
 }
 
 impl Default for QueryOptions {
@@ -368,6 +399,19 @@ impl Default for QueryOptions {
         QueryOptions {
             timeout: Duration::from_millis(2000),
             human: false,
+            tree: TreeNeed::Full,
+        }
+    }
+}
+
+/// `tree` without its nodes more than `depth` levels below its root.
+pub fn cut_tree(tree: &mut Tree, depth: u32) {
+    let mut stack = vec![(tree, depth)];
+    while let Some((t, d)) = stack.pop() {
+        if d == 0 {
+            t.children.clear();
+        } else {
+            stack.extend(t.children.iter_mut().map(|c| (c, d - 1)));
         }
     }
 }

@@ -626,7 +626,8 @@ impl PipeReasoner {
         let change = self.sent.change(program, facts);
         let preds_sent = change.changed.len();
         let facts_req = self.facts_line(&change);
-        let (qid, qline, _) = self.line(proto::agent_query(program, query, opts));
+        let capable = self.sent.capable();
+        let (qid, qline, _) = self.line(proto::agent_query(program, query, opts, capable));
         let qdeadline = self.limits.query_deadline(opts.timeout);
         let fdeadline = self.limits.facts_deadline();
         let (fv, t1, qv) = match facts_req {
@@ -650,7 +651,7 @@ impl PipeReasoner {
             self.deltas += u32::from(change.is_delta());
             self.sent.record(change, &resp);
         }
-        let result: QueryResult = qv.ok_body::<QueryResp>(&self.limits, "query")?.into();
+        let result = proto::agent_result(qv.ok_body::<QueryResp>(&self.limits, "query")?, opts);
         Ok(Decided::timed(result, t0, t1, preds_sent))
     }
 }
@@ -801,10 +802,10 @@ impl Reasoner for PipeReasoner {
         query: &str,
         opts: &QueryOptions,
     ) -> Result<QueryResult, CoreError> {
-        let req = proto::agent_query(program, query, opts);
+        let req = proto::agent_query(program, query, opts, self.sent.capable());
         let r = self.request(req, self.limits.query_deadline(opts.timeout))?;
         let body: QueryResp = r.ok_body(&self.limits, "query")?;
-        Ok(body.into())
+        Ok(proto::agent_result(body, opts))
     }
 
     /// The `facts` and `query` requests are written together (pipelined): the engine

@@ -175,7 +175,15 @@ pub(crate) fn facts_req_owned<'a>(
 
 /// The agent's `query`: the first answer, no model, the default tree in compact form (the
 /// agent records every decision's justification), `--human` when asked.
-pub(crate) fn agent_query<'a>(name: &'a str, query: &'a str, opts: &QueryOptions) -> Request<'a> {
+///
+/// With [`super::TreeNeed::Reason`], an engine that takes it (`capable`) is asked for the
+/// top [`super::REASON_DEPTH`] levels of the tree only (`tree_depth`).
+pub(crate) fn agent_query<'a>(
+    name: &'a str,
+    query: &'a str,
+    opts: &QueryOptions,
+    capable: bool,
+) -> Request<'a> {
     Request::Query(QueryReq {
         name: Cow::Borrowed(name),
         query: Some(Cow::Borrowed(query)),
@@ -184,9 +192,23 @@ pub(crate) fn agent_query<'a>(name: &'a str, query: &'a str, opts: &QueryOptions
         model: false,
         tree: TreeOpt::Mid,
         tree_format: Some(TreeFormat::Compact),
+        tree_depth: (capable && opts.tree == super::TreeNeed::Reason)
+            .then_some(super::REASON_DEPTH),
         human: Some(opts.human),
         ..QueryReq::default()
     })
+}
+
+/// The query's result with its tree cut to what `opts` asked for (an engine that cannot
+/// cut it sends it whole).
+pub(crate) fn agent_result(r: QueryResp, opts: &QueryOptions) -> QueryResult {
+    let mut res: QueryResult = r.into();
+    if opts.tree == super::TreeNeed::Reason
+        && let Some(t) = res.answer.as_mut().and_then(|a| a.tree.as_mut())
+    {
+        super::cut_tree(t, super::REASON_DEPTH);
+    }
+    res
 }
 
 /// A duration in whole milliseconds (saturating).
@@ -243,11 +265,16 @@ mod tests {
         let opts = QueryOptions {
             timeout: std::time::Duration::from_secs(5),
             human: false,
+            tree: super::super::TreeNeed::Full,
+        };
+        let top = QueryOptions {
+            tree: super::super::TreeNeed::Reason,
+            ..opts.clone()
         };
         let reqs: Vec<Request> = vec![
             load_req(&spec),
             facts_req("kb", [(&q1, &facts)]),
-            agent_query("kb", "p(A)", &opts),
+            agent_query("kb", "p(A)", &opts, true),
             Request::Query(QueryReq {
                 name: "kb".into(),
                 query: Some("p(A)".into()),
@@ -259,12 +286,13 @@ mod tests {
                 human: None,
                 ..QueryReq::default()
             }),
-            agent_query("nope", "p(A)", &opts),
+            agent_query("nope", "p(A)", &opts, true),
             Request::Cancel {
                 target: Id::Num(99),
             },
             Request::Ping {},
             Request::Stats {},
+            agent_query("kb", "p(A)", &top, true),
             Request::Shutdown {},
         ];
         let input: String = reqs
@@ -298,7 +326,7 @@ mod tests {
                 .check(reqs[i].op())
                 .unwrap_or_else(|e| panic!("{e}"));
         };
-        for i in [0, 1, 2, 3, 5, 6, 7, 8] {
+        for i in [0, 1, 2, 3, 5, 6, 7, 8, 9] {
             ok(i);
         }
         let load: LoadResp = replies[0].body(&limits, "load").unwrap();
@@ -332,6 +360,14 @@ mod tests {
             CoreError::EngineRequest { kind, .. } => assert_eq!(kind, "no_program"),
             e => panic!("{e}"),
         }
+        // the top of the tree only (`tree_depth`): what the whole tree's top is
+        let top: QueryResult = replies[8]
+            .body::<QueryResp>(&limits, "query")
+            .unwrap()
+            .into();
+        let mut cut = tree.clone();
+        super::super::cut_tree(&mut cut, super::super::REASON_DEPTH);
+        assert_eq!(top.answer.unwrap().tree, Some(cut));
     }
 
     #[test]

@@ -472,10 +472,10 @@ impl Reasoner for TcpReasoner {
         query: &str,
         opts: &QueryOptions,
     ) -> Result<QueryResult, CoreError> {
-        let req = proto::agent_query(program, query, opts);
+        let req = proto::agent_query(program, query, opts, self.sent.capable());
         let r = self.request(&req, self.limits.query_deadline(opts.timeout))?;
         let body: QueryResp = r.ok_body(&self.limits, "query")?;
-        Ok(body.into())
+        Ok(proto::agent_result(body, opts))
     }
 
     /// Reconnects (up to five attempts, 100 ms to 1.6 s apart) and reloads every program.

@@ -55,6 +55,7 @@ impl AnswerOut {
             answer,
             model,
             tree,
+            tree_depth: None,
             human: None,
             steps,
             ms,
@@ -417,6 +418,8 @@ struct CompactNode<'a> {
     f: &'a FilteredRef<'a>,
     names: &'a Names,
     mode: TreeMode,
+    /// Levels of children still written (`u32::MAX`: all).
+    depth: u32,
 }
 
 impl Serialize for CompactNode<'_> {
@@ -431,10 +434,16 @@ impl Serialize for CompactNode<'_> {
         let mut q = s.serialize_seq(Some(3))?;
         q.serialize_element(&text)?;
         q.serialize_element(marks)?;
+        let kids: &[FilteredRef<'_>] = if self.depth == 0 {
+            &[]
+        } else {
+            &self.f.children
+        };
         q.serialize_element(&CompactChildren {
-            kids: &self.f.children,
+            kids,
             names: self.names,
             mode: self.mode,
+            depth: self.depth.saturating_sub(1),
         })?;
         q.end()
     }
@@ -444,6 +453,7 @@ struct CompactChildren<'a> {
     kids: &'a [FilteredRef<'a>],
     names: &'a Names,
     mode: TreeMode,
+    depth: u32,
 }
 
 impl Serialize for CompactChildren<'_> {
@@ -454,6 +464,7 @@ impl Serialize for CompactChildren<'_> {
                 f: k,
                 names: self.names,
                 mode: self.mode,
+                depth: self.depth,
             })?;
         }
         q.end()
@@ -487,6 +498,7 @@ impl Serialize for AnswerOut {
                             f: r,
                             names: self.text_names(),
                             mode,
+                            depth: self.tree_depth.unwrap_or(u32::MAX),
                         },
                     )?;
                 } else {

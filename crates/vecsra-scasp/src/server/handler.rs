@@ -464,6 +464,12 @@ impl EngineService {
         let forall_req = forall_of(q.forall);
         let text_format = q.format == Some(Format::Text);
         let compact = q.tree_format == Some(TreeFormat::Compact);
+        if q.tree_depth.is_some() && !compact {
+            return Err(ErrorBody::new(
+                "bad_request",
+                "field `tree_depth`: only with `\"tree_format\":\"compact\"`",
+            ));
+        }
         let human_text = q.human.unwrap_or(false);
         if let Some(g) = &self.guard
             && let Err(rss) = g.admit(0)
@@ -697,6 +703,7 @@ fn encode_answer(
     ms: f64,
 ) -> AnswerOut {
     let mut out = AnswerOut::new(n, a, q.model, mode.map(|m| (m, compact)), steps, ms);
+    out.tree_depth = q.tree_depth;
     if q.human == Some(true) {
         out.human = Some(human::answer_text(
             prog,

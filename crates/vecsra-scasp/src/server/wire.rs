@@ -66,6 +66,8 @@ pub struct AnswerOut {
     /// Include the justification tree: filter, and compact (`[text, marks, children]`)
     /// rather than `--json` nodes.
     pub tree: Option<(crate::output::tree::TreeMode, bool)>,
+    /// A compact tree's nodes at most this many levels below its root (all when `None`).
+    pub tree_depth: Option<u32>,
     /// The `--human` text of the answer (when asked).
     pub human: Option<String>,
     /// Goal expansions spent up to this answer since the previous one.
