@@ -18,7 +18,7 @@ pub struct BenchmarksArgs {
     #[arg(long, default_value_t = 1, value_name = "N")]
     pub runs: u32,
     /// Passes over the recorded decisions per row of the latency table
-    #[arg(long, default_value_t = 3, value_name = "N")]
+    #[arg(long, default_value_t = 5, value_name = "N")]
     pub passes: usize,
     /// Seeds per task of the sweep section (`1..N`; 0 leaves the section out)
     #[arg(long, default_value_t = 100, value_name = "N")]

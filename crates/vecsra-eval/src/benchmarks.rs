@@ -108,7 +108,7 @@ pub fn figures(opts: &FigureOptions, progress: &mut dyn Progress) -> Result<(Str
     let _ = writeln!(doc, "## 2. Reasoning latency per decision");
     let _ = writeln!(doc);
     progress.begin(0, "latency table");
-    let rows = eval::latency_rows(&opts.bundled.command, &kb, opts.passes, &mut |s| {
+    let (rows, ratios) = eval::latency_table(&opts.bundled.command, &kb, opts.passes, &mut |s| {
         progress.note(&format!("latency table: {s}"));
     })?;
     progress.end();
@@ -129,6 +129,8 @@ pub fn figures(opts: &FigureOptions, progress: &mut dyn Progress) -> Result<(Str
              objects: {ratio:.2}x."
         );
     }
+    let _ = writeln!(doc);
+    let _ = writeln!(doc, "{}", vecsra_core::replay::ratios_text(&ratios));
     let _ = writeln!(doc);
 
     let _ = writeln!(doc, "## 3. Sweeps");

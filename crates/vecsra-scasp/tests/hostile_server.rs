@@ -632,3 +632,69 @@ fn deep_terms_fit_the_small_connection_stacks() {
     assert_eq!(l.matches("\"functor\":\"f\"").count(), depth);
     assert_eq!(c.call(json!({"id":3,"op":"ping"}))["pong"], true);
 }
+
+/// Fact deltas against wrong versions, wrong or malformed checksums and huge removals are
+/// refused with their kinds, change nothing, and serving goes on; a delta the client keeps
+/// count of is taken (docs/protocol.md §2.1).
+#[test]
+fn hostile_fact_deltas_are_refused_and_change_nothing() {
+    let mut s = Stdio_::start(&[]);
+    let r =
+        s.call(json!({"id":1,"op":"load","text":"ok(X) :- fact(X, _).\n","dynamic":["fact/2"]}));
+    assert_eq!(r["checksum"], "0000000000000000", "{r}");
+    let r = s.call(json!({"id":2,"op":"facts","replace":["fact/2"],"text":facts_text(1000)}));
+    assert_eq!(r["version"], 1, "{r}");
+    let sum = r["checksum"].as_str().unwrap().to_string();
+    for (id, req, want) in [
+        (3, json!({"add":"fact(1, z).","base":0}), "version_mismatch"),
+        (
+            4,
+            json!({"add":"fact(1, z).","base":u64::MAX}),
+            "version_mismatch",
+        ),
+        (
+            5,
+            json!({"add":"fact(1, z).","base":1,"checksum":sum}),
+            "checksum_mismatch",
+        ),
+        (
+            6,
+            json!({"remove":facts_text(200_000),"base":1,"checksum":"0000000000000001"}),
+            "checksum_mismatch",
+        ),
+        (
+            7,
+            json!({"add":"fact(1, z).","checksum":"not hex at all!!"}),
+            "bad_request",
+        ),
+        (8, json!({"add":"fact(1, z).","base":"1"}), "bad_request"),
+        (9, json!({"add":"fact(1, z).","base":-1}), "bad_request"),
+        (10, json!({"add":"q(1).","base":1}), "not_dynamic"),
+        (
+            11,
+            json!({"add":"fact(1, z) :- true.","base":1}),
+            "facts_error",
+        ),
+    ] {
+        let mut req = req;
+        req["id"] = json!(id);
+        req["op"] = json!("facts");
+        let r = s.call(req);
+        assert_eq!(kind(&r), want, "{r}");
+        assert!(!message(&r).is_empty(), "{r}");
+    }
+    // nothing changed: still version 1, same checksum
+    let r = s.call(json!({"id":12,"op":"stats"}));
+    assert_eq!(r["programs"][0]["version"], 1, "{r}");
+    assert_eq!(r["programs"][0]["facts"], 1000, "{r}");
+    // a delta that keeps count: taken
+    let r = s.call(
+        json!({"id":13,"op":"facts","remove":"fact(0, a0).\n","add":"fact(0, b).\n","base":1}),
+    );
+    assert_eq!(r["version"], 2, "{r}");
+    assert_ne!(r["checksum"].as_str().unwrap(), sum, "{r}");
+    let r = s.call(json!({"id":14,"op":"query","query":"ok(0)","model":false}));
+    assert_eq!(r["answers"].as_array().map(Vec::len), Some(1), "{r}");
+    s.call(json!({"id":15,"op":"shutdown"}));
+    s.finish();
+}

@@ -2,8 +2,8 @@
 //! docs/scasp-engine.md §6.7), for benches and for comparing against the pipe backend: the same
 //! programs, facts and queries without a child process or JSON.
 //!
-//! Facts are replaced with `Program::replace_facts_of`: one new program version per change,
-//! holding every changed predicate (unchanged predicates are not sent again). The answer's
+//! Facts change with `Program::edit_facts`: one new program version per change, with only
+//! the facts that changed (deltas with the checksum they leave, as over a pipe). The answer's
 //! text bindings and its typed compact justification tree come straight from the engine's
 //! [`vecsra_scasp::api::Answer`] (`bindings_text`, `tree`), with the pipe backend's
 //! options: what a pipe would carry, without encoding it.

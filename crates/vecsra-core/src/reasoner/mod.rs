@@ -11,7 +11,10 @@
 //! - [`inproc::InProcReasoner`]: the engine library in the same process (benches).
 //! - [`tcp::TcpReasoner`]: a remote `vecsra-scasp --listen` server over TCP (issue 9).
 //!
-//! Both only send the facts of predicates whose text changed since the previous cycle.
+//! All three send only the facts that changed since the previous cycle, as deltas against
+//! the engine's fact version with the checksum they leave (docs/protocol.md §2.1; whole
+//! predicates to an engine that reports no checksums), and send every predicate whole again
+//! when the engine refuses a delta.
 
 pub mod inproc;
 pub mod pipe;
