@@ -509,8 +509,27 @@ pub struct Ratios {
     pub clutter_10k_over_100: Option<f64>,
     /// The same on the whole program with every fact (unsliced; target <= 1.2).
     pub clutter_10k_over_100_full: Option<f64>,
-    /// The fraction of the knowledge base's clauses the rule slice keeps.
+    /// The fraction of the knowledge base's clauses the rule slice of the replayed
+    /// decisions keeps (the predicate-level slice of `choose_action/3`).
     pub kept_rule_fraction: f64,
+    /// The same for the goal-directed slices the agent loads (`RuleSlice::cached_goal`),
+    /// the median over the recorded missions' goals.
+    pub kept_rule_fraction_goal: Option<f64>,
+}
+
+/// The median over `recordings` of the fraction of the knowledge base's clauses that the
+/// goal-directed rule slice of each mission's goal keeps.
+pub fn goal_kept_fraction(kb: &KnowledgeBase, recordings: &[Recording]) -> Option<f64> {
+    let mut f: Vec<f64> = recordings
+        .iter()
+        .map(|r| {
+            let q = format!("{}(A, S, {})", crate::DECISION_PREDICATE, r.mission.goal);
+            let s = RuleSlice::cached_goal(kb, &query_pred(), &q);
+            s.keep.len() as f64 / s.total_clauses.max(1) as f64
+        })
+        .collect();
+    f.sort_by(f64::total_cmp);
+    (!f.is_empty()).then(|| f[(f.len() - 1) / 2])
 }
 
 /// The [`Ratios`] of `rows` (tasks are the rows whose case is not a clutter case), with
@@ -546,6 +565,7 @@ pub fn ratios(rows: &[Row], kept_rule_fraction: f64) -> Ratios {
         clutter_10k_over_100: growth(Variant::Sliced),
         clutter_10k_over_100_full: growth(Variant::Full),
         kept_rule_fraction,
+        kept_rule_fraction_goal: None,
     }
 }
 
@@ -554,12 +574,15 @@ pub fn ratios_text(r: &Ratios) -> String {
     let f = |x: Option<f64>| x.map_or("n/a".to_string(), |x| format!("{x:.2}"));
     format!(
         "Ratios: pipe/solve {} (target <= 2), inproc/solve {} (target <= 1.3), clutter \
-         10,000/100 sliced {} and unsliced {} (target <= 1.2), kept rule fraction {:.3}.",
+         10,000/100 sliced {} and unsliced {} (target <= 1.2), kept rule fraction {:.3} \
+         (goal-directed slices {}).",
         f(r.pipe_over_solve),
         f(r.inproc_over_solve),
         f(r.clutter_10k_over_100),
         f(r.clutter_10k_over_100_full),
-        r.kept_rule_fraction
+        r.kept_rule_fraction,
+        r.kept_rule_fraction_goal
+            .map_or("n/a".to_string(), |x| format!("{x:.3}"))
     )
 }
 

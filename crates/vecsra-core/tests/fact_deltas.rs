@@ -27,6 +27,9 @@ const TASKS: [&str; 5] = [
     "delivery",
 ];
 
+/// The seeds of the generated worlds, per task.
+const SEEDS: [u64; 1] = [1];
+
 fn server() -> TcpServerHandle {
     let mut o = TcpOptions::new("127.0.0.1:0");
     o.log = false;

@@ -1219,7 +1219,8 @@ pub fn latency_table(
     };
     let kept = pipe_progs.kept_rule_fraction();
     let rows = replay::table(&recordings, &mut backends, &spec, &mut |s| progress(s))?;
-    let ratios = replay::ratios(&rows, kept);
+    let mut ratios = replay::ratios(&rows, kept);
+    ratios.kept_rule_fraction_goal = replay::goal_kept_fraction(kb, &recordings);
     Ok((rows, ratios))
 }
 
