@@ -673,7 +673,7 @@ fn hostile_fact_deltas_are_refused_and_change_nothing() {
         (
             11,
             json!({"add":"fact(1, z) :- true.","base":1}),
-            "facts_error",
+            "unsupported",
         ),
     ] {
         let mut req = req;

@@ -376,7 +376,7 @@ fn connections_beyond_the_cap_are_refused() {
 fn untimed(v: &mut Value) {
     match v {
         Value::Object(m) => {
-            for k in ["ms", "compile_ms"] {
+            for k in ["ms", "solve_ms", "compile_ms"] {
                 m.remove(k);
             }
             m.values_mut().for_each(untimed);

@@ -265,11 +265,12 @@ impl SentFacts {
     }
 
     /// Everything last sent, per program, programs and predicates in name order (to restore
-    /// a new engine connection).
+    /// a new engine connection); programs that were sent nothing are left out.
     pub(crate) fn sorted(&self) -> Vec<(&String, Vec<(&String, &String)>)> {
         let mut progs: Vec<_> = self
             .0
             .iter()
+            .filter(|(_, p)| !p.texts.is_empty())
             .map(|(prog, p)| {
                 let mut v: Vec<(&String, &String)> = p.texts.iter().collect();
                 v.sort();

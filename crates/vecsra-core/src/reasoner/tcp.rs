@@ -638,6 +638,25 @@ mod tests {
     }
 
     #[test]
+    fn a_reconnect_restores_programs_that_were_sent_no_facts() {
+        let h = server("127.0.0.1:0", false);
+        let mut r = TcpReasoner::new(endpoint(&h, None));
+        r.load(&spec()).unwrap();
+        r.load(&ProgramSpec::new("other", "q(1).\n", &["p/1"]))
+            .unwrap();
+        r.replace_facts("kb", &many(10)).unwrap();
+        assert!(r.drop_connection());
+        // `other` was never sent facts: nothing to restore for it, and no empty request
+        assert_eq!(act(&mut r).unwrap(), "stop");
+        assert_eq!(r.reconnects(), 1);
+        // after the reconnect the next change is sent whole, then as deltas again
+        assert_eq!(r.replace_facts("kb", &many(4)).unwrap(), 1);
+        assert!(r.sent.sends_deltas("kb"));
+        assert_eq!(act(&mut r).unwrap(), "right");
+        assert_eq!(r.resyncs(), 0);
+    }
+
+    #[test]
     fn a_restarted_server_is_found_again() {
         let mut h = server("127.0.0.1:0", false);
         let addr = h.local_addr().to_string();
