@@ -351,6 +351,49 @@ pub struct Row {
     /// The engine's own solve time per decision (query start to first answer, without the
     /// fact update and the answer's encoding), ms; zero when the engine does not report it.
     pub solve_ms: Percentiles,
+    /// Fact lines one decision sends as deltas (docs/protocol.md §2.1), over the passes
+    /// ([`fact_lines`]).
+    pub fact_lines: Percentiles,
+    /// Fact lines one decision sends when every changed predicate goes whole (an engine
+    /// without checksums).
+    pub fact_lines_whole: Percentiles,
+}
+
+/// The fact lines each decision of `passes` passes over `items` sends, as deltas and with
+/// every changed predicate whole, as the clients compute them (an engine that takes every
+/// change is assumed).
+pub fn fact_lines(items: &[Item], passes: usize) -> (Vec<f64>, Vec<f64>) {
+    use crate::reasoner::SentFacts;
+    use crate::reasoner::proto::{Checksum, FactsResp, LoadResp};
+    let mut deltas = SentFacts::default();
+    let mut whole = SentFacts::default();
+    let (mut d, mut w) = (Vec::new(), Vec::new());
+    let mut version = 0;
+    for it in items {
+        let load = LoadResp {
+            checksum: Some(Checksum::EMPTY),
+            ..LoadResp::default()
+        };
+        deltas.loaded(it.program, &load);
+        whole.loaded(it.program, &LoadResp::default());
+    }
+    for _ in 0..passes.max(1) {
+        for it in items {
+            version += 1;
+            let c = deltas.change(it.program, &it.facts);
+            d.push(c.lines() as f64);
+            let resp = FactsResp {
+                facts: 0,
+                version,
+                checksum: Some(c.checksum),
+            };
+            deltas.record(c, &resp);
+            let c = whole.change(it.program, &it.facts);
+            w.push(c.lines() as f64);
+            whole.record(c, &FactsResp::default());
+        }
+    }
+    (d, w)
 }
 
 /// Replays `items` `passes` times through `reasoner` and summarizes.
@@ -366,6 +409,7 @@ pub fn sample(
     passes: usize,
 ) -> Result<Row, CoreError> {
     let opts = options();
+    let lines = fact_lines(items, passes);
     let mut ms = Vec::new();
     let mut steps = Vec::new();
     let mut solve = Vec::new();
@@ -391,6 +435,8 @@ pub fn sample(
             .unwrap_or(0),
         ms: Percentiles::of(&ms),
         solve_ms: Percentiles::of(&solve),
+        fact_lines: Percentiles::of(&lines.0),
+        fact_lines_whole: Percentiles::of(&lines.1),
     })
 }
 
@@ -515,6 +561,9 @@ pub struct Ratios {
     /// The same for the goal-directed slices the agent loads (`RuleSlice::cached_goal`),
     /// the median over the recorded missions' goals.
     pub kept_rule_fraction_goal: Option<f64>,
+    /// Fact lines sent as deltas over those sent with every changed predicate whole, over
+    /// every decision of the tasks (sliced, pipe).
+    pub fact_lines_delta_over_whole: Option<f64>,
 }
 
 /// The median over `recordings` of the fraction of the knowledge base's clauses that the
@@ -566,6 +615,18 @@ pub fn ratios(rows: &[Row], kept_rule_fraction: f64) -> Ratios {
         clutter_10k_over_100_full: growth(Variant::Full),
         kept_rule_fraction,
         kept_rule_fraction_goal: None,
+        fact_lines_delta_over_whole: {
+            let tasks = || {
+                rows.iter().filter(|r| {
+                    r.backend == "pipe"
+                        && r.variant == Variant::Sliced
+                        && !r.case.contains(" objects")
+                })
+            };
+            let d: f64 = tasks().map(|r| r.fact_lines.mean).sum();
+            let w: f64 = tasks().map(|r| r.fact_lines_whole.mean).sum();
+            (w > 0.0).then(|| d / w)
+        },
     }
 }
 
@@ -575,13 +636,15 @@ pub fn ratios_text(r: &Ratios) -> String {
     format!(
         "Ratios: pipe/solve {} (target <= 2), inproc/solve {} (target <= 1.3), clutter \
          10,000/100 sliced {} and unsliced {} (target <= 1.2), kept rule fraction {:.3} \
-         (goal-directed slices {}).",
+         (goal-directed slices {}), fact lines sent as deltas / whole {}.",
         f(r.pipe_over_solve),
         f(r.inproc_over_solve),
         f(r.clutter_10k_over_100),
         f(r.clutter_10k_over_100_full),
         r.kept_rule_fraction,
         r.kept_rule_fraction_goal
+            .map_or("n/a".to_string(), |x| format!("{x:.3}")),
+        r.fact_lines_delta_over_whole
             .map_or("n/a".to_string(), |x| format!("{x:.3}"))
     )
 }
@@ -631,6 +694,8 @@ mod tests {
             steps_p50: 5000,
             ms: Percentiles::of(&[1.0, 2.0]),
             solve_ms: Percentiles::of(&[0.5, 1.0]),
+            fact_lines: Percentiles::of(&[1.0]),
+            fact_lines_whole: Percentiles::of(&[4.0]),
         };
         let mut far = row.clone();
         far.case = "delivery +10000 objects".into();
@@ -647,6 +712,7 @@ mod tests {
         assert_eq!(r.clutter_10k_over_100, Some(3.0));
         assert_eq!(r.clutter_10k_over_100_full, None);
         assert_eq!(r.kept_rule_fraction, 0.25);
+        assert_eq!(r.fact_lines_delta_over_whole, Some(0.25));
         let (p50, ratio) = targets(&[near, far]).unwrap();
         assert_eq!(p50, 1.0);
         assert_eq!(ratio, 3.0);

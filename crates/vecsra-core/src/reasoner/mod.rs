@@ -308,6 +308,14 @@ impl FactChange<'_> {
     pub(crate) fn is_delta(&self) -> bool {
         self.base.is_some()
     }
+
+    /// The fact lines it sends: those of the replaced predicates, removed and added.
+    pub(crate) fn lines(&self) -> usize {
+        [&self.text, &self.remove, &self.add]
+            .iter()
+            .map(|t| fact_lines(t).count())
+            .sum()
+    }
 }
 
 /// True when `e` is the engine refusing a fact delta because its tables are not what the
