@@ -7,12 +7,14 @@
 //! statuses and justification trees must be identical, and the first must really have sent
 //! deltas, none of them refused. The replay asks for the top of each tree only (issue 18
 //! item 3, `tree_depth`): it must be the top of the whole tree and give the same one-line
-//! reason.
+//! reason. The in-process engine, fed the same deltas (its versions made in place,
+//! `Program::edit_facts_in_place`), must answer the same too.
 
 use std::path::Path;
 
 use vecsra_core::agent::one_line_reason;
 use vecsra_core::kb::KnowledgeBase;
+use vecsra_core::reasoner::inproc::InProcReasoner;
 use vecsra_core::reasoner::tcp::{TcpEndpoint, TcpReasoner};
 use vecsra_core::reasoner::{QueryOptions, REASON_DEPTH, Reasoner, TreeNeed, cut_tree};
 use vecsra_core::replay::{self, Programs, Recording, Variant};
@@ -48,8 +50,11 @@ fn client(h: &TcpServerHandle, whole: bool) -> TcpReasoner {
 struct Pair {
     deltas: TcpReasoner,
     whole: TcpReasoner,
+    /// The in-process engine, fed deltas too (its versions made in place).
+    inproc: InProcReasoner,
     dp: Programs,
     wp: Programs,
+    ip: Programs,
     compared: usize,
 }
 
@@ -59,11 +64,15 @@ impl Pair {
         let mut whole = client(h, true);
         let dp = replay::load_programs(&mut deltas, kb).unwrap();
         let wp = replay::load_programs(&mut whole, kb).unwrap();
+        let mut inproc = InProcReasoner::new();
+        let ip = replay::load_programs(&mut inproc, kb).unwrap();
         Pair {
             deltas,
             whole,
+            inproc,
             dp,
             wp,
+            ip,
             compared: 0,
         }
     }
@@ -79,13 +88,28 @@ impl Pair {
         for variant in [Variant::Sliced, Variant::Full] {
             let di = replay::items(&self.dp, rec, variant, 0);
             let wi = replay::items(&self.wp, rec, variant, 0);
+            let ii = replay::items(&self.ip, rec, variant, 0);
             for pass in 0..2 {
-                for (n, (a, b)) in di.iter().zip(&wi).enumerate() {
+                for (n, ((a, b), c)) in di.iter().zip(&wi).zip(&ii).enumerate() {
                     let x = self.deltas.decide(a.program, &a.facts, &a.query, &opts);
                     let y = self.whole.decide(b.program, &b.facts, &b.query, &opts);
-                    let (x, y) = (x.unwrap(), y.unwrap());
+                    let z = self.inproc.decide(c.program, &c.facts, &c.query, &opts);
+                    let (x, y, z) = (x.unwrap(), y.unwrap(), z.unwrap());
                     let at = format!("{} {variant:?} pass {pass} decision {n}", rec.task);
                     assert_eq!(x.result.status, y.result.status, "{at}");
+                    assert_eq!(z.result.status, y.result.status, "{at} in process");
+                    let za = z.result.answer.as_ref();
+                    let ya_ = y.result.answer.as_ref();
+                    assert_eq!(
+                        za.map(|a| (&a.bindings, a.steps)),
+                        ya_.map(|a| (&a.bindings, a.steps)),
+                        "{at} in process"
+                    );
+                    assert_eq!(
+                        serde_json::to_string(&za.map(|a| &a.tree)).unwrap(),
+                        serde_json::to_string(&ya_.map(|a| &a.tree)).unwrap(),
+                        "{at} in process"
+                    );
                     let (xa, ya) = match (x.result.answer, y.result.answer) {
                         (Some(xa), Some(ya)) => (xa, ya),
                         (None, None) => continue,

@@ -227,6 +227,40 @@ impl Program {
         }))
     }
 
+    /// [`Program::edit_facts`] made on `prog` itself: when `prog` is the only handle on its
+    /// program (no other `Arc`, session or answer holds it), its tables are edited and the
+    /// next version is made from the current one in place (docs/scasp-engine.md §6.6), the
+    /// same program a copy would give; otherwise `prog` becomes the copy's new version. When
+    /// the change fails, `prog` is as it was.
+    pub fn edit_facts_in_place(
+        prog: &mut Arc<Program>,
+        replace: &[String],
+        text: Option<&str>,
+        remove: Option<&str>,
+        add: Option<&str>,
+        checksum: Option<u64>,
+    ) -> Result<(), ApiError> {
+        let Some(p) = Arc::get_mut(prog) else {
+            *prog = prog.edit_facts(replace, text, remove, add, checksum)?;
+            return Ok(());
+        };
+        // let go of the current version while the next one is made from it
+        p.compiled = p.dynp.shared_base();
+        let r = p.dynp.apply(&crate::dynamic::FactEdit {
+            replace,
+            text,
+            add,
+            remove,
+            base: None,
+            checksum,
+        });
+        p.compiled = p.dynp.snapshot().program.clone();
+        r.map(|_| ()).map_err(|e| match e {
+            FactsError::Text(d) => ApiError::Diagnostics(d),
+            e => ApiError::BadFacts(e.to_string()),
+        })
+    }
+
     /// A session for queries.
     pub fn session(self: &Arc<Self>) -> Session {
         Session { prog: self.clone() }
@@ -695,5 +729,52 @@ mod tests {
             .map(|a| a.unwrap().binding_text("X"))
             .collect();
         assert_eq!(xs, vec!["5"]);
+    }
+
+    #[test]
+    fn facts_edited_in_place_equal_a_copy() {
+        let ok = |p: &Arc<Program>| -> Vec<String> {
+            p.session()
+                .query("ok(X)", QueryLimits::default())
+                .unwrap()
+                .map(|a| a.unwrap().binding_text("X"))
+                .collect()
+        };
+        let mut prog = Engine::default()
+            .load_str("t", "ok(X) :- at(X), X > 3.", &["at/1"])
+            .unwrap();
+        let replace = ["at/1".to_string()];
+        Program::edit_facts_in_place(
+            &mut prog,
+            &replace,
+            Some("at(5). at(2). at(7)."),
+            None,
+            None,
+            None,
+        )
+        .unwrap();
+        let copy = prog
+            .edit_facts(&[], None, Some("at(5)."), Some("at(9)."), None)
+            .unwrap();
+        // the only handle: edited in place, the next version patched from the current one
+        Program::edit_facts_in_place(&mut prog, &[], None, Some("at(5)."), Some("at(9)."), None)
+            .unwrap();
+        assert!(prog.dynp.patched_versions() >= 1);
+        assert_eq!(ok(&prog), ok(&copy));
+        assert_eq!(ok(&prog), vec!["7", "9"]);
+        assert_eq!(
+            (prog.version(), prog.checksum()),
+            (copy.version(), copy.checksum())
+        );
+        // a refused change leaves it as it was; another handle: a copy is made
+        let before = (prog.version(), prog.checksum());
+        let e = Program::edit_facts_in_place(&mut prog, &[], None, None, Some("at(1)."), Some(7));
+        assert!(matches!(e, Err(ApiError::BadFacts(_))), "{e:?}");
+        assert_eq!((prog.version(), prog.checksum()), before);
+        assert_eq!(ok(&prog), vec!["7", "9"]);
+        let held = prog.clone();
+        Program::edit_facts_in_place(&mut prog, &[], None, None, Some("at(4)."), None).unwrap();
+        assert_eq!(ok(&prog), vec!["7", "9", "4"]);
+        assert_eq!(ok(&held), vec!["7", "9"]);
     }
 }

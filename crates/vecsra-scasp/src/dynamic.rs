@@ -571,6 +571,12 @@ impl DynProgram {
         &self.base
     }
 
+    /// The compiled rules, shared by every version (what a holder of the current version
+    /// can hold instead while the next one is made, so that it can be patched in place).
+    pub(crate) fn shared_base(&self) -> Arc<CompiledProgram> {
+        self.base.clone()
+    }
+
     /// The current fact version (0 after load, +1 per accepted change).
     pub fn version(&self) -> u64 {
         self.version

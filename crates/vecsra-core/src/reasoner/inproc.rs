@@ -92,31 +92,35 @@ impl Reasoner for InProcReasoner {
         program: &str,
         facts: &[(String, String)],
     ) -> Result<usize, CoreError> {
-        let prog = self.program(program)?.clone();
+        self.program(program)?;
         let change = self.sent.change(program, facts);
         let n = change.changed.len();
         if n > 0 {
             // one new program version for the whole change: the changed facts only, as
-            // over a pipe
+            // over a pipe, made in place from the current version (nothing else holds it)
             let replace: Vec<String> = change.replace.iter().map(|p| p.to_string()).collect();
             fn opt(s: &str) -> Option<&str> {
                 (!s.is_empty()).then_some(s)
             }
-            let prog = prog
-                .edit_facts(
-                    &replace,
-                    (!replace.is_empty()).then_some(change.text.as_str()),
-                    opt(&change.remove),
-                    opt(&change.add),
-                    change.is_delta().then_some(change.checksum.0),
-                )
-                .map_err(api_err)?;
+            let Some(prog) = self.programs.get_mut(program) else {
+                return Err(CoreError::InProcess {
+                    message: format!("no program named `{program}` is loaded"),
+                });
+            };
+            Program::edit_facts_in_place(
+                prog,
+                &replace,
+                (!replace.is_empty()).then_some(change.text.as_str()),
+                opt(&change.remove),
+                opt(&change.add),
+                change.is_delta().then_some(change.checksum.0),
+            )
+            .map_err(api_err)?;
             let resp = super::proto::FactsResp {
                 facts: 0,
                 version: prog.version(),
                 checksum: Some(super::proto::Checksum(prog.checksum())),
             };
-            self.programs.insert(program.to_string(), prog);
             self.sent.record(change, &resp);
         }
         Ok(n)
