@@ -2,8 +2,10 @@
 //! docs/scasp-engine.md §6.7), for benches and for comparing against the pipe backend: the same
 //! programs, facts and queries without a child process or JSON.
 //!
-//! Facts change with `Program::edit_facts`: one new program version per change, with only
-//! the facts that changed (deltas with the checksum they leave, as over a pipe). The answer's
+//! Facts change with `Program::edit_facts_in_place`: one new program version per change,
+//! with only the facts that changed (deltas with the checksum they leave, as over a pipe),
+//! made from the current version in place (the reasoner holds the only handle between
+//! queries). The answer's
 //! text bindings and its typed compact justification tree come straight from the engine's
 //! [`vecsra_scasp::api::Answer`] (`bindings_text`, `tree`), with the pipe backend's
 //! options: what a pipe would carry, without encoding it.
