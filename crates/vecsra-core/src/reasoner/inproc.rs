@@ -2,8 +2,10 @@
 //! docs/scasp-engine.md §6.7), for benches and for comparing against the pipe backend: the same
 //! programs, facts and queries without a child process or JSON.
 //!
-//! Facts are replaced with `Program::replace_facts_of`: one new program version per change,
-//! holding every changed predicate (unchanged predicates are not sent again). The answer's
+//! Facts change with `Program::edit_facts_in_place`: one new program version per change,
+//! with only the facts that changed (deltas with the checksum they leave, as over a pipe),
+//! made from the current version in place (the reasoner holds the only handle between
+//! queries). The answer's
 //! text bindings and its typed compact justification tree come straight from the engine's
 //! [`vecsra_scasp::api::Answer`] (`bindings_text`, `tree`), with the pipe backend's
 //! options: what a pipe would carry, without encoding it.
@@ -75,8 +77,15 @@ impl Reasoner for InProcReasoner {
             warnings: prog.warnings.iter().map(|d| d.to_string()).collect(),
             compile_ms: super::ms(t.elapsed()),
         };
+        self.sent.loaded(
+            &program.name,
+            &super::proto::LoadResp {
+                version: prog.version(),
+                checksum: Some(super::proto::Checksum(prog.checksum())),
+                ..Default::default()
+            },
+        );
         self.programs.insert(program.name.clone(), prog);
-        self.sent.forget(&program.name);
         Ok(info)
     }
 
@@ -85,19 +94,36 @@ impl Reasoner for InProcReasoner {
         program: &str,
         facts: &[(String, String)],
     ) -> Result<usize, CoreError> {
-        let prog = self.program(program)?.clone();
+        self.program(program)?;
         let change = self.sent.change(program, facts);
         let n = change.changed.len();
         if n > 0 {
-            // one new program version for the whole change
-            let items: Vec<(&str, &str)> = change
-                .changed
-                .iter()
-                .map(|(p, t)| (p.as_str(), t.as_str()))
-                .collect();
-            let prog = prog.replace_facts_of(&items).map_err(api_err)?;
-            self.programs.insert(program.to_string(), prog);
-            self.sent.record(change);
+            // one new program version for the whole change: the changed facts only, as
+            // over a pipe, made in place from the current version (nothing else holds it)
+            let replace: Vec<String> = change.replace.iter().map(|p| p.to_string()).collect();
+            fn opt(s: &str) -> Option<&str> {
+                (!s.is_empty()).then_some(s)
+            }
+            let Some(prog) = self.programs.get_mut(program) else {
+                return Err(CoreError::InProcess {
+                    message: format!("no program named `{program}` is loaded"),
+                });
+            };
+            Program::edit_facts_in_place(
+                prog,
+                &replace,
+                (!replace.is_empty()).then_some(change.text.as_str()),
+                opt(&change.remove),
+                opt(&change.add),
+                change.is_delta().then_some(change.checksum.0),
+            )
+            .map_err(api_err)?;
+            let resp = super::proto::FactsResp {
+                facts: 0,
+                version: prog.version(),
+                checksum: Some(super::proto::Checksum(prog.checksum())),
+            };
+            self.sent.record(change, &resp);
         }
         Ok(n)
     }
@@ -121,7 +147,9 @@ impl Reasoner for InProcReasoner {
                 },
             )
             .map_err(api_err)?;
+        let t_solve = std::time::Instant::now();
         let first = answers.next();
+        let solve_ms = super::ms(t_solve.elapsed());
         // the engine's status is the protocol's (`QueryStatus` is `vecsra_scasp::Status`);
         // a search that stops after its first answer is complete
         let status = match &first {
@@ -134,7 +162,12 @@ impl Reasoner for InProcReasoner {
                 // the pipe backend's options: `text` bindings named with the tree, and the
                 // compact default (`mid`) tree
                 bindings: a.bindings_text(true),
-                tree: a.tree(TreeMode::Mid),
+                tree: a.tree(TreeMode::Mid).map(|mut t| {
+                    if opts.tree == super::TreeNeed::Reason {
+                        super::cut_tree(&mut t, super::REASON_DEPTH);
+                    }
+                    t
+                }),
                 human: opts.human.then(|| a.human_text(Some(TreeMode::Mid))),
                 steps: Some(steps),
             }),
@@ -144,6 +177,7 @@ impl Reasoner for InProcReasoner {
             status,
             answer,
             engine_ms: super::ms(t.elapsed()),
+            solve_ms: Some(solve_ms),
         })
     }
 

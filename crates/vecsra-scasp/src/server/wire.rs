@@ -66,6 +66,8 @@ pub struct AnswerOut {
     /// Include the justification tree: filter, and compact (`[text, marks, children]`)
     /// rather than `--json` nodes.
     pub tree: Option<(crate::output::tree::TreeMode, bool)>,
+    /// A compact tree's nodes at most this many levels below its root (all when `None`).
+    pub tree_depth: Option<u32>,
     /// The `--human` text of the answer (when asked).
     pub human: Option<String>,
     /// Goal expansions spent up to this answer since the previous one.
@@ -393,9 +395,13 @@ mod tests {
             Body::Facts(FactsResp {
                 facts: 2,
                 version: 7,
+                checksum: Some(vecsra_proto::Checksum(0xab)),
             }),
         );
-        assert_eq!(r.to_line(), r#"{"id":2,"ok":true,"facts":2,"version":7}"#);
+        assert_eq!(
+            r.to_line(),
+            r#"{"id":2,"ok":true,"facts":2,"version":7,"checksum":"00000000000000ab"}"#
+        );
         let r = Response::err(None, ErrorBody::new("bad_request", "x"));
         assert_eq!(
             r.to_line(),
