@@ -14,8 +14,10 @@
 //!   unification with the variables free) — part of the unsoundness of docs/scasp-engine.md §3.6.4;
 //! - a variable bound to a non-ground term contributes nothing to a dump.
 
-use super::machine::{Alt, Cons, Event, FK, ForallAlgo, ForallCtx, GRef, Machine, Snap, Store};
-use crate::compile::code::{GoalTpl, TermTpl, VarSlot};
+use super::machine::{
+    Alt, Cons, Event, FK, ForallAlgo, ForallCtx, GRef, Machine, NONE, Snap, Store,
+};
+use crate::compile::code::{BuiltinId, GoalTpl, PredId, TermTpl, VarSlot};
 use crate::term::{Addr, Cell};
 use std::sync::Arc;
 
@@ -59,6 +61,151 @@ impl Machine {
         })
     }
 
+    /// Backjumping in `all` (docs/scasp-engine.md §6.5 item 8). The cover of a forall
+    /// (§3.6.2) is a conjunction of proofs, one per store, run in depth-first order: after
+    /// the proof of a store, the stores split from what it needed, then the next store of
+    /// the same list. When a store cannot be covered, chronological backtracking goes back
+    /// into the proofs of the stores before it in the list (and their splits) before it
+    /// reaches the proof that made the list. With a body of the kind accepted here, those
+    /// other proofs cannot change the outcome of that store: the store is applied to fresh
+    /// copies of the forall variables, the free variables are ground, and a body that calls
+    /// one predicate whose clause bodies are builtins only logs nothing but entries of that
+    /// predicate, which the checks of other proofs of it read only to reuse an identical
+    /// ground goal (§3.3 rule 1; rules 2–5 read ancestors, fixed during the forall, and the
+    /// other polarity, which no proof of the forall logs). A reused ground goal succeeds as
+    /// its expansion would (its clauses are builtins on ground values and fresh variables)
+    /// and leaves the same dump: its forall variables are all bound. So every way through
+    /// those proofs meets the same store again and fails on it again; dropping their choice
+    /// points (`Alt::Backjump`) cuts only failing branches, like the probes, and the answers,
+    /// their order, models and trees stay those of the reference. Off with `--no-probes`,
+    /// under `--dcc` (its checks read other literals) and when a free variable is unbound.
+    fn independent_body(&mut self, body: &GoalTpl) -> bool {
+        match body {
+            GoalTpl::Call(pid, _) | GoalTpl::Not(pid, _) => self.builtin_only(*pid),
+            _ => false,
+        }
+    }
+
+    /// The backjump marker of piece `piece` is reached: its store and everything after it
+    /// failed. A store whose cover never succeeded is recorded as uncoverable; the choice
+    /// points above `to` are dropped.
+    pub(crate) fn piece_failed(&mut self, to: u32, piece: u32) -> bool {
+        if let Some(p) = self.pieces.get_mut(piece as usize)
+            && !p.done
+            && let Some(k) = p.key.take()
+        {
+            self.uncoverable.insert(k);
+        }
+        self.pieces.truncate(piece as usize);
+        self.choices.truncate(to as usize);
+        false
+    }
+
+    /// An exact key of the body goal of a backjumping forall in `env`, its forall
+    /// variables numbered by first occurrence; `None` for a goal holding a big number or a
+    /// string (no key is made for those).
+    fn body_key(&mut self, body: &GoalTpl, env: Addr) -> Option<Arc<[u64]>> {
+        let (pid, args) = match body {
+            GoalTpl::Call(pid, args) | GoalTpl::Not(pid, args) => (*pid, args),
+            _ => return None,
+        };
+        let atom = self.build_atom(pid, args, env);
+        let mut out = vec![u64::from(pid.0)];
+        let mut vars = Vec::new();
+        self.term_key(atom, &mut out, &mut vars)
+            .then(|| Arc::from(out))
+    }
+
+    /// The key of a store of forall `ctx` with entry store `entry`: the body's key, then
+    /// both stores. `None` when something has no key.
+    fn piece_key(&self, ctx: u32, entry: &[Cons], st: &[Cons]) -> Option<Vec<u64>> {
+        let body = self.fctx[ctx as usize].body_key.clone()?;
+        let mut out = body.to_vec();
+        for part in [entry, st] {
+            out.push(u64::MAX);
+            out.extend(self.cons_key(part)?);
+        }
+        Some(out)
+    }
+
+    /// An exact key of a list of constraints with ground values (`None` with a CLP(Q)
+    /// constraint, a big number or a string).
+    fn cons_key(&self, cs: &[Cons]) -> Option<Vec<u64>> {
+        let mut out = Vec::with_capacity(cs.len() * 4);
+        let mut vars = Vec::new();
+        for c in cs {
+            if c.clp.is_some() {
+                return None;
+            }
+            out.push((u64::from(c.var) << 1) | u64::from(c.eq));
+            if !self.term_key(c.val, &mut out, &mut vars) || !vars.is_empty() {
+                return None;
+            }
+        }
+        Some(out)
+    }
+
+    /// Appends an exact key of the term at `a` to `out` (unbound variables by their index
+    /// in `vars`, in order of first occurrence); false for a big number or a string.
+    fn term_key(&self, a: Addr, out: &mut Vec<u64>, vars: &mut Vec<Addr>) -> bool {
+        let syms = self.syms();
+        let mut stack = vec![a];
+        while let Some(x) = stack.pop() {
+            let x = self.heap.deref(x);
+            match self.heap.cell(x) {
+                Cell::Ref(_) => {
+                    let i = match vars.iter().position(|&v| v == x) {
+                        Some(i) => i,
+                        None => {
+                            vars.push(x);
+                            vars.len() - 1
+                        }
+                    };
+                    out.extend([1, i as u64]);
+                }
+                Cell::Atom(s) => out.extend([2, u64::from(s.0)]),
+                Cell::Int(i) => out.extend([3, i as u64]),
+                Cell::Float(f) => out.extend([4, f.to_bits()]),
+                Cell::Fun(f) => {
+                    out.extend([5, u64::from(f.0)]);
+                    let n = syms.fun_arity(f);
+                    for i in (0..n).rev() {
+                        stack.push(x + 1 + i);
+                    }
+                }
+                Cell::Num(_) | Cell::Str(_) | Cell::Ptr(_) => return false,
+            }
+        }
+        true
+    }
+
+    /// Every clause body of `pid` is builtins only (no user goal, `call/1`, `forall` or
+    /// `findall`), and its clauses are fixed (not a dynamic table nor a lazily built row).
+    fn builtin_only(&mut self, pid: PredId) -> bool {
+        let i = pid.0 as usize;
+        if let Some(&k) = self.builtin_only.get(i)
+            && k != 0
+        {
+            return k == 1;
+        }
+        // SAFETY: used only inside this method, while `self` (which owns the program) lives.
+        let prog = unsafe { self.program() };
+        let pred = prog.pred(pid);
+        let yes = !pred.dynamic
+            && pred.lazy_row == crate::compile::code::NO_SLOT
+            && pred.clauses.iter().all(|&c| {
+                prog.clause(c).body.iter().all(|g| {
+                    matches!(g, GoalTpl::Builtin(b, _)
+                        if !matches!(b, BuiltinId::Call | BuiltinId::NotCall))
+                })
+            });
+        if self.builtin_only.len() <= i {
+            self.builtin_only.resize(i + 1, 0);
+        }
+        self.builtin_only[i] = if yes { 1 } else { 2 };
+        yes
+    }
+
     /// Starts a forall goal.
     pub(crate) fn forall_start(
         &mut self,
@@ -75,6 +222,12 @@ impl Machine {
         // program or query; used only here, while `self` lives.
         self.collect_goal_vars(unsafe { body.get() }, env, &vars_outer, &mut free);
         let free_ground = free.is_empty();
+        // SAFETY: as above.
+        let backjump = self.opts.forall == ForallAlgo::All
+            && free_ground
+            && !self.dcc
+            && !self.opts.no_probes
+            && self.independent_body(unsafe { body.get() });
         let ctx = self.fctx.len() as u32;
         self.events.push(Event::ForallEnter { ctx });
         let exit = self.push_frame(FK::ForallExit, next);
@@ -88,7 +241,15 @@ impl Machine {
             free_ground,
             snap: self.snap(),
             cont: exit,
+            backjump,
+            body_key: None,
+            pieces_at: self.pieces.len() as u32,
         });
+        if backjump {
+            // SAFETY: as above.
+            let key = self.body_key(unsafe { body.get() }, env);
+            self.fctx[ctx as usize].body_key = key;
+        }
         let s = self.snap();
         self.fctx[ctx as usize].snap = s;
         match self.opts.forall {
@@ -107,6 +268,11 @@ impl Machine {
     /// try from the empty store, then the done frame (with choice barrier `barrier`) that
     /// continues at `exit`.
     fn all_start(&mut self, ctx: u32, barrier: u32, retry: bool, exit: u32) {
+        let jump = if self.fctx[ctx as usize].backjump {
+            barrier
+        } else {
+            NONE
+        };
         let done = self.push_frame(
             FK::ForallDone {
                 ctx,
@@ -123,6 +289,7 @@ impl Machine {
                 entry: empty,
                 todo,
                 idx: 0,
+                jump,
             },
             done,
         );
@@ -163,6 +330,7 @@ impl Machine {
         entry: Store,
         todo: Arc<[Store]>,
         idx: u32,
+        jump: u32,
         next: u32,
     ) -> bool {
         if idx as usize >= todo.len() {
@@ -189,29 +357,57 @@ impl Machine {
                     entry,
                     todo,
                     idx: idx + 1,
+                    jump,
                 },
                 next,
             );
             return true;
         }
-        let sib = self.push_frame(
+        let mut piece = NONE;
+        if jump != NONE {
+            let key = self.piece_key(ctx, &entry, &st);
+            if let Some(k) = &key
+                && self.uncoverable.contains(k)
+            {
+                // covered by nothing before, so by nothing now
+                self.choices.truncate(jump as usize);
+                return false;
+            }
+            piece = self.pieces.len() as u32;
+            self.pieces.push(super::machine::Piece {
+                key,
+                dumps: Vec::new(),
+                done: false,
+            });
+        }
+        let mut sib = self.push_frame(
             FK::ForallTry {
                 ctx,
                 entry: entry.clone(),
                 todo,
                 idx: idx + 1,
+                jump,
             },
             next,
         );
+        if piece != NONE {
+            sib = self.push_frame(FK::ForallPieceDone { piece }, sib);
+        }
         let after = self.push_frame(
             FK::ForallAfter {
                 ctx,
                 env: env1,
                 entry,
                 st,
+                piece,
             },
             sib,
         );
+        if piece != NONE {
+            // if this store and what follows it fail, no other proof of the stores before
+            // it can change that (see `independent_body`)
+            self.push_choice(Alt::Backjump { to: jump, piece }, after);
+        }
         self.cur = self.push_frame(
             FK::Goal {
                 g: body,
@@ -315,6 +511,7 @@ impl Machine {
         env1: Addr,
         entry: Store,
         st: Store,
+        piece: u32,
         next: u32,
     ) -> bool {
         let vaddrs: Vec<Addr> = self.fctx[ctx as usize]
@@ -323,16 +520,33 @@ impl Machine {
             .map(|s| env1 + s)
             .collect();
         let t = self.dump(&vaddrs, false);
+        if piece != NONE
+            && let Some(k) = self.cons_key(&t)
+        {
+            // another proof of this store that needed the same: what follows it is what
+            // followed the earlier one, which failed (see `independent_body`)
+            let seen = &mut self.pieces[piece as usize].dumps;
+            if seen.contains(&k) {
+                return false;
+            }
+            seen.push(k);
+        }
         let duals: Arc<[Store]> = Arc::from(Self::make_duals(&t));
         let new_entry = self.append_set(&entry, &st);
-        let empty: Store = Arc::from(Vec::new());
-        let _ = empty;
+        // the stores split from this proof depend on it and on the proofs before it in the
+        // cover tree, whose choice points are all below this mark
+        let jump = if self.fctx[ctx as usize].backjump {
+            self.choices.len() as u32
+        } else {
+            NONE
+        };
         self.cur = self.push_frame(
             FK::ForallTry {
                 ctx,
                 entry: new_entry,
                 todo: duals,
                 idx: 0,
+                jump,
             },
             next,
         );
@@ -341,6 +555,10 @@ impl Machine {
 
     pub(crate) fn forall_done(&mut self, ctx: u32, barrier: u32, retry: bool, next: u32) -> bool {
         self.cut_to(barrier);
+        if self.fctx[ctx as usize].backjump {
+            let at = self.fctx[ctx as usize].pieces_at as usize;
+            self.pieces.truncate(at);
+        }
         if !retry && !self.fctx[ctx as usize].free_ground {
             let free = std::mem::take(&mut self.fctx[ctx as usize].free);
             let a = self.dump(&free, true);

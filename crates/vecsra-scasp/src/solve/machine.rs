@@ -129,6 +129,10 @@ pub enum FK {
         entry: Store,
         todo: Arc<[Store]>,
         idx: u32,
+        /// The choice points this store list's failure may go back to (`solve::forall`,
+        /// backjumping): the number of choice points when the proof whose dump made `todo`
+        /// ended; [`NONE`] when the forall does not backjump.
+        jump: u32,
     },
     /// forall `all`: after one proof, split what it needed.
     ForallAfter {
@@ -136,7 +140,11 @@ pub enum FK {
         env: Addr,
         entry: Store,
         st: Store,
+        /// The piece record of this store (`Machine::pieces`), or [`NONE`].
+        piece: u32,
     },
+    /// forall `all` backjumping: the store of piece `piece` was covered once.
+    ForallPieceDone { piece: u32 },
     /// forall `all`: the cover succeeded.
     ForallDone { ctx: u32, barrier: u32, retry: bool },
     /// Close a forall node in the event log.
@@ -261,6 +269,10 @@ pub enum Alt {
     },
     /// findall: all solutions collected.
     FindallEnd { fid: u32 },
+    /// forall `all` backjumping (`solve::forall`): pushed before the proof of one store;
+    /// reached on backtracking when that store's proofs and everything after them failed.
+    /// The choice points above `to` cannot change that, so they are dropped.
+    Backjump { to: u32, piece: u32 },
     /// CLP(Q) `#<>` second branch, or `\=` on a CLP variable.
     ClpSecond { a: Addr, b: Addr, op: u8 },
     /// The second clause of row `row` of the outer fact dual `not p` (`pid`, goal `atom`,
@@ -470,6 +482,25 @@ pub struct ForallCtx {
     pub snap: Snap,
     /// Continuation of the forall goal.
     pub cont: u32,
+    /// The proofs of its stores are independent of each other (`solve::forall`,
+    /// backjumping): a store that cannot be covered is not retried after other proofs.
+    pub backjump: bool,
+    /// With `backjump`: the key of the body goal with the forall variables free
+    /// (`solve::forall`), `None` when it has no key (big numbers, strings).
+    pub body_key: Option<Arc<[u64]>>,
+    /// With `backjump`: `Machine::pieces` at the start.
+    pub pieces_at: u32,
+}
+
+/// One store being covered by a backjumping forall (`solve::forall`).
+#[derive(Clone, Debug, Default)]
+pub struct Piece {
+    /// The key of the store (the body, the entry store and the store), if it has one.
+    pub key: Option<Vec<u64>>,
+    /// The keys of the dumps its proofs left so far.
+    pub dumps: Vec<Vec<u64>>,
+    /// Its cover succeeded once.
+    pub done: bool,
 }
 
 /// One findall in progress.
@@ -699,6 +730,13 @@ pub struct Machine {
     pub(crate) findall_depth: u32,
     /// Derivations the dynamic consistency checks cut off so far.
     pub dcc_pruned: u64,
+    /// Per predicate: 0 not known yet, 1 every clause body is builtins only (no user goal,
+    /// `call/1`, `forall` or `findall`), 2 not (`solve::forall`, backjumping).
+    pub(crate) builtin_only: Vec<u8>,
+    /// The stores being covered by backjumping foralls, oldest first (`solve::forall`).
+    pub(crate) pieces: Vec<Piece>,
+    /// Keys of stores whose cover failed (`solve::forall`): no proof of them can succeed.
+    pub(crate) uncoverable: rustc_hash::FxHashSet<Vec<u64>>,
 }
 
 impl Machine {
@@ -746,6 +784,9 @@ impl Machine {
             dcc: false,
             findall_depth: 0,
             dcc_pruned: 0,
+            builtin_only: Vec::new(),
+            pieces: Vec::new(),
+            uncoverable: Default::default(),
         };
         if !m.opts.no_probes {
             m.probe_useless = vec![0; m.prog.probes.len()];
@@ -1236,6 +1277,7 @@ impl Machine {
             Alt::Diseq { alts, pos } => self.diseq_from(alts, pos),
             Alt::ForallRetry { ctx, duals, pos } => self.forall_retry(ctx, duals, pos, snap),
             Alt::FindallEnd { fid } => self.findall_end(fid),
+            Alt::Backjump { to, piece } => self.piece_failed(to, piece),
             Alt::ClpSecond { a, b, op } => self.clp_second(a, b, op),
             Alt::DualRow {
                 pid,
@@ -1277,13 +1319,21 @@ impl Machine {
                 entry,
                 todo,
                 idx,
-            } => self.forall_try(ctx, entry, todo, idx, next),
+                jump,
+            } => self.forall_try(ctx, entry, todo, idx, jump, next),
             FK::ForallAfter {
                 ctx,
                 env,
                 entry,
                 st,
-            } => self.forall_after(ctx, env, entry, st, next),
+                piece,
+            } => self.forall_after(ctx, env, entry, st, piece, next),
+            FK::ForallPieceDone { piece } => {
+                if let Some(p) = self.pieces.get_mut(piece as usize) {
+                    p.done = true;
+                }
+                true
+            }
             FK::ForallDone {
                 ctx,
                 barrier,
