@@ -95,7 +95,14 @@ pub fn benchmarks_command(args: BenchmarksArgs) -> anyhow::Result<u8> {
             "release"
         },
     };
-    let (doc, ok) = figures(&opts, &mut Bar::default())?;
+    let (mut doc, ok) = figures(&opts, &mut Bar::default())?;
+    // the engine's own section (`cargo run --release -p vecsra-scasp --example
+    // bench_engine`) is written by that command; keep it
+    if let Ok(old) = std::fs::read_to_string(&args.out)
+        && let Some(section) = engine_section(&old)
+    {
+        doc = format!("{}\n\n{section}\n", doc.trim_end_matches('\n'));
+    }
     if args.out.as_os_str() == "-" {
         print!("{doc}");
     } else {
@@ -107,4 +114,34 @@ pub fn benchmarks_command(args: BenchmarksArgs) -> anyhow::Result<u8> {
         eprintln!("wrote {}", args.out.display());
     }
     Ok(if ok { 0 } else { 1 })
+}
+
+/// The section between `<!-- engine-bench:begin -->` and `<!-- engine-bench:end -->`
+/// (markers included), when `doc` has one.
+fn engine_section(doc: &str) -> Option<&str> {
+    const BEGIN: &str = "<!-- engine-bench:begin -->";
+    const END: &str = "<!-- engine-bench:end -->";
+    let b = doc.find(BEGIN)?;
+    let e = doc[b..].find(END)? + b + END.len();
+    Some(&doc[b..e])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::engine_section;
+
+    #[test]
+    fn the_engine_section_is_found_with_its_markers() {
+        let doc =
+            "# B\n\n## 3\nx\n<!-- engine-bench:begin -->\n## 4\n| a |\n<!-- engine-bench:end -->\n";
+        assert_eq!(
+            engine_section(doc),
+            Some("<!-- engine-bench:begin -->\n## 4\n| a |\n<!-- engine-bench:end -->")
+        );
+        assert_eq!(engine_section("# B\n"), None);
+        assert_eq!(
+            engine_section("<!-- engine-bench:end --><!-- engine-bench:begin -->"),
+            None
+        );
+    }
 }

@@ -6,6 +6,7 @@
 #[path = "../../tests/common/mod.rs"]
 pub(crate) mod common;
 
+mod backjump;
 mod dcc;
 mod fact_tables;
 mod probe_differential;
