@@ -12,8 +12,9 @@
 //!     [--skip-clingo] [--skip-scale]
 //! ```
 //!
-//! Every run is bounded by `--timeout` (default 60 s; `--scale-timeout`, default 60 s, for
-//! the scaled worlds; a run past it is killed and shown as `> T s`); the figure of a row is the minimum over `--runs` runs (default 1). A missing
+//! Every run is bounded by `--timeout` CPU seconds (default 60 s; `--scale-timeout`, default
+//! 60 s, for the scaled worlds; a run past it, or past three times it on the wall clock, is
+//! killed and shown as `> T s`); the figure of a row is the minimum over `--runs` runs (default 1). A missing
 //! tool (swipl, clingo, python3, the bench folder) gives a row that says so, never a panic.
 //! clingo is run as `clingo FILE 0` (ground and solve, all answers); when `--clingo` is not
 //! given, a `clingo` on `PATH` is used, else `python3 -m clingo` (the `clingo` package of
@@ -127,12 +128,20 @@ fn run_once(cmd: &[String], timeout: Duration, out_file: &Path) -> Cost {
             if libc::WIFEXITED(status) && libc::WEXITSTATUS(status) == 0 {
                 return Cost::Done { cpu, own: None };
             }
-            return Cost::Failed(format!("exit status {status:#x}"));
+            return Cost::Failed(if libc::WIFEXITED(status) {
+                format!("exit {}", libc::WEXITSTATUS(status))
+            } else {
+                format!("signal {}", libc::WTERMSIG(status))
+            });
         }
         if r < 0 {
             return Cost::Failed(format!("wait4: {}", std::io::Error::last_os_error()));
         }
-        if start.elapsed() > timeout {
+        // the bound is on the child's CPU time (the machine may be shared), with a
+        // wall-clock safety net of three times the bound
+        if proc_cpu(pid).unwrap_or_else(|| start.elapsed().as_secs_f64()) > timeout.as_secs_f64()
+            || start.elapsed() > timeout * 3
+        {
             // SAFETY: signalling our own unreaped child.
             unsafe { libc::kill(pid, libc::SIGKILL) };
             // SAFETY: as above; blocks until the killed child is reaped.
@@ -141,6 +150,18 @@ fn run_once(cmd: &[String], timeout: Duration, out_file: &Path) -> Cost {
         }
         std::thread::sleep(Duration::from_millis(2));
     }
+}
+
+/// User + system CPU seconds of running process `pid` so far (`/proc/PID/stat`), if known.
+fn proc_cpu(pid: libc::pid_t) -> Option<f64> {
+    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).ok()?;
+    // fields after the command name (which is in parentheses and may hold spaces)
+    let rest = stat.rsplit_once(')')?.1;
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let (u, s): (f64, f64) = (f.get(11)?.parse().ok()?, f.get(12)?.parse().ok()?);
+    // SAFETY: sysconf has no preconditions.
+    let hz = unsafe { libc::sysconf(libc::_SC_CLK_TCK) };
+    (hz > 0).then(|| (u + s) / hz as f64)
 }
 
 fn tv(t: libc::timeval) -> f64 {
@@ -308,7 +329,7 @@ fn main() -> anyhow::Result<()> {
     let _ = writeln!(
         doc,
         "Whole-process CPU time (user + sys of the child, from `wait4`), minimum of {} run(s), \
-         each bounded by {:.0} s ({:.0} s for the scaled worlds); {host}. Written by `cargo run --release -p vecsra-scasp \
+         each bounded by {:.0} CPU seconds ({:.0} s for the scaled worlds); {host}. Written by `cargo run --release -p vecsra-scasp \
          --example bench_engine`. The reference is `swipl {}` (its figures include about 1 s of \
          compiling the s(CASP) library at every start: see the empty program); \"ratio\" is \
          reference / engine.\n",
@@ -319,10 +340,10 @@ fn main() -> anyhow::Result<()> {
     );
     // empty program: start-up
     let empty = tmp.join("empty.pl");
-    std::fs::write(&empty, "?- true.\n").context("writing the empty program")?;
+    std::fs::write(&empty, "p.\n?- p.\n").context("writing the empty program")?;
     let mut rows: Vec<(String, String, Vec<String>)> = vec![(
         "empty program".into(),
-        "`?- true.`".into(),
+        "`p. ?- p.`".into(),
         vec![empty.display().to_string()],
     )];
     for (file, args) in [

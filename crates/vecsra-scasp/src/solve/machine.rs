@@ -1015,10 +1015,14 @@ impl Machine {
     }
 
     fn set_anc_key_top(&mut self, f: FunId, key: Option<u64>, v: u32) {
-        if v == NONE {
-            self.anc_key_top.remove(&(f, key));
-        } else {
-            self.anc_key_top.insert((f, key), v);
+        // `NONE` is stored rather than the entry removed: the same keys come back at every
+        // push and pop, and an update in place costs less than a removal and an insertion
+        match self.anc_key_top.get_mut(&(f, key)) {
+            Some(x) => *x = v,
+            None if v == NONE => {}
+            None => {
+                self.anc_key_top.insert((f, key), v);
+            }
         }
     }
 
@@ -1399,12 +1403,14 @@ impl Machine {
 
     /// Builds the cell for template `t` in environment `env`.
     pub(crate) fn put_tpl(&mut self, t: &TermTpl, env: Addr) -> Cell {
-        crate::stack::grow(|| match t {
+        match t {
             TermTpl::Var(s) => self.heap.ref_cell(env + s.0),
             TermTpl::Atom(s) => Cell::Atom(*s),
             TermTpl::Num(n) => self.heap.num_cell(n),
             TermTpl::Str(s) => self.heap.str_cell(s),
-            TermTpl::Compound(f, args) => {
+            // only a compound recurses: the stack check is paid once per compound, not per
+            // leaf (most arguments are leaves)
+            TermTpl::Compound(f, args) => crate::stack::grow(|| {
                 let h = self.heap.push(Cell::Fun(*f));
                 for _ in 0..args.len() {
                     self.heap.cells.push(Cell::Int(0));
@@ -1414,8 +1420,8 @@ impl Machine {
                     self.heap.cells[h as usize + 1 + i] = c;
                 }
                 Cell::Ptr(h)
-            }
-        })
+            }),
+        }
     }
 
     /// Builds template `t` and returns an address for it.
@@ -1453,7 +1459,17 @@ impl Machine {
     /// Unifies template `t` (environment `env`, whose unbound slots are fresh) with the
     /// term at `a`.
     pub(crate) fn unify_tpl(&mut self, t: &TermTpl, env: Addr, a: Addr) -> bool {
-        crate::stack::grow(|| {
+        // only the compound case recurses into `unify_tpl` (see `put_tpl`)
+        if matches!(t, TermTpl::Compound(..)) {
+            crate::stack::grow(|| self.unify_tpl_at(t, env, a))
+        } else {
+            self.unify_tpl_at(t, env, a)
+        }
+    }
+
+    #[inline]
+    fn unify_tpl_at(&mut self, t: &TermTpl, env: Addr, a: Addr) -> bool {
+        {
             match t {
                 TermTpl::Var(s) => {
                     let v = env + s.0;
@@ -1520,7 +1536,7 @@ impl Machine {
                     }
                 }
             }
-        })
+        }
     }
 
     /// Constructive unification with the CLP(Q) hook.
