@@ -21,6 +21,10 @@ use crate::compile::code::{BuiltinId, GoalTpl, PredId, TermTpl, VarSlot};
 use crate::term::{Addr, Cell};
 use std::sync::Arc;
 
+/// Bound on the stores one query remembers as uncoverable (`Machine::piece_failed`): past it,
+/// no more are remembered (the memory of a query stays bounded; only steps change).
+const MAX_UNCOVERABLE: usize = 1 << 20;
+
 impl Machine {
     fn collect_tpl_vars(&self, t: &TermTpl, env: Addr, skip: &[u32], out: &mut Vec<Addr>) {
         crate::stack::grow(|| match t {
@@ -93,6 +97,7 @@ impl Machine {
         if let Some(p) = self.pieces.get_mut(piece as usize)
             && !p.done
             && let Some(k) = p.key.take()
+            && self.uncoverable.len() < MAX_UNCOVERABLE
         {
             self.uncoverable.insert(k);
         }
