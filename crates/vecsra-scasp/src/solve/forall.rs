@@ -66,8 +66,8 @@ impl Machine {
     }
 
     /// Backjumping in `all` (docs/scasp-engine.md §6.5 item 8). The cover of a forall
-    /// (§3.6.2) is a conjunction of proofs, one per store, run in depth-first order: after
-    /// the proof of a store, the stores split from what it needed, then the next store of
+    /// (docs/scasp-engine.md §3.6.2) is a conjunction of proofs, one per store, run in
+    /// depth-first order: after the proof of a store, the stores split from what it needed, then the next store of
     /// the same list. When a store cannot be covered, chronological backtracking goes back
     /// into the proofs of the stores before it in the list (and their splits) before it
     /// reaches the proof that made the list. With a body of the kind accepted here, those
@@ -75,7 +75,7 @@ impl Machine {
     /// copies of the forall variables, the free variables are ground, and a body that calls
     /// one predicate whose clause bodies are builtins only logs nothing but entries of that
     /// predicate, which the checks of other proofs of it read only to reuse an identical
-    /// ground goal (§3.3 rule 1; rules 2–5 read ancestors, fixed during the forall, and the
+    /// ground goal (docs/scasp-engine.md §3.3 rule 1; rules 2–5 read ancestors, fixed during the forall, and the
     /// other polarity, which no proof of the forall logs). A reused ground goal succeeds as
     /// its expansion would (its clauses are builtins on ground values and fresh variables)
     /// and leaves the same dump: its forall variables are all bound. So every way through
