@@ -169,13 +169,19 @@ fn tv(t: libc::timeval) -> f64 {
 }
 
 /// The minimum over `runs` runs (a failure or timeout ends the series).
-fn measure(cmd: &[String], o: &Opts, timeout: Duration, tmp: &Path) -> Cost {
+/// With `expect`, a run whose output does not contain it counts as failed ("no answer").
+fn measure(cmd: &[String], o: &Opts, timeout: Duration, tmp: &Path, expect: Option<&str>) -> Cost {
     let out = tmp.join("stdout.txt");
     let mut best: Option<Cost> = None;
     for _ in 0..o.runs.max(1) {
         let mut c = run_once(cmd, timeout, &out);
         if let Cost::Done { own, .. } = &mut c {
             *own = clingo_cpu(&out);
+            if let Some(e) = expect
+                && !std::fs::read_to_string(&out).is_ok_and(|t| t.contains(e))
+            {
+                c = Cost::Failed("no answer".into());
+            }
         }
         match (&best, &c) {
             (_, Cost::Timeout(_) | Cost::Failed(_)) => return c,
@@ -343,8 +349,8 @@ fn main() -> anyhow::Result<()> {
     std::fs::write(&empty, "p.\n?- p.\n").context("writing the empty program")?;
     let mut rows: Vec<(String, String, Vec<String>)> = vec![(
         "empty program".into(),
-        "`p. ?- p.`".into(),
-        vec![empty.display().to_string()],
+        "`p. ?- p.`, `-s1`".into(),
+        vec!["-s1".into(), empty.display().to_string()],
     )];
     for (file, args) in [
         ("uav_cycle.pl", "-s0"),
@@ -371,15 +377,16 @@ fn main() -> anyhow::Result<()> {
             continue;
         }
         eprintln!("{name} {run}: engine");
-        let mut cmd = vec![engine.clone()];
+        // no time limit of its own (the bound here is on CPU time)
+        let mut cmd = vec![engine.clone(), "--timeout=0".into()];
         cmd.extend(args.iter().cloned());
-        let ours = measure(&cmd, &o, o.timeout, &tmp);
+        let ours = measure(&cmd, &o, o.timeout, &tmp, Some("Answer 1"));
         let theirs = match &reference {
             Ok(r) => {
                 eprintln!("{name} {run}: reference");
                 let mut cmd = r.clone();
                 cmd.extend(args.iter().cloned());
-                measure(&cmd, &o, o.timeout, &tmp)
+                measure(&cmd, &o, o.timeout, &tmp, None)
             }
             Err(why) => Cost::Failed(why.clone()),
         };
@@ -451,8 +458,9 @@ fn scale_section(
     for &(beds, objs) in &o.sizes {
         let label = format!("{beds} / {objs}");
         let mut files = Vec::new();
-        for kind in ["scasp", "clingo"] {
-            let path = tmp.join(format!("uav_{beds}_{objs}.{kind}"));
+        // the reference reads `.pl` files only
+        for (kind, ext) in [("scasp", "pl"), ("clingo", "lp")] {
+            let path = tmp.join(format!("uav_{beds}_{objs}.{ext}"));
             let made = Command::new("python3")
                 .arg(&gen_script)
                 .args([beds.to_string(), objs.to_string(), kind.to_string()])
@@ -480,6 +488,7 @@ fn scale_section(
         let prev = measure(
             &[
                 engine.into(),
+                "--timeout=0".into(),
                 "--forall=prev".into(),
                 "-s1".into(),
                 scasp.clone(),
@@ -487,19 +496,26 @@ fn scale_section(
             o,
             o.scale_timeout,
             tmp,
+            Some("Answer 1"),
         );
         let all = measure(
-            &[engine.into(), "-s1".into(), scasp.clone()],
+            &[
+                engine.into(),
+                "--timeout=0".into(),
+                "-s1".into(),
+                scasp.clone(),
+            ],
             o,
             o.scale_timeout,
             tmp,
+            Some("Answer 1"),
         );
         let cl = match clingo {
             Ok(c) => {
                 eprintln!("{label}: clingo");
                 let mut cmd = c.clone();
                 cmd.extend([lp.clone(), "0".into()]);
-                measure(&cmd, o, o.scale_timeout, tmp)
+                measure(&cmd, o, o.scale_timeout, tmp, None)
             }
             Err(why) => Cost::Failed(why.clone()),
         };
@@ -508,7 +524,7 @@ fn scale_section(
                 eprintln!("{label}: reference");
                 let mut cmd = r.clone();
                 cmd.extend(["-s1".into(), scasp.clone()]);
-                measure(&cmd, o, o.scale_timeout, tmp)
+                measure(&cmd, o, o.scale_timeout, tmp, None)
             }
             Err(why) => Cost::Failed(why.clone()),
         };
