@@ -98,8 +98,8 @@ pub struct CliOptions {
     pub max_int_bits: u64,
     /// `--plaindual`.
     pub plain_dual: bool,
-    /// `--no-probes`: no failure, negation or continuation probes (`compile::probe`; same
-    /// output, more steps).
+    /// `--no-probes`: no failure, negation or continuation probes (`compile::probe`) and no
+    /// forall backjumping (`solve::forall`); same output, more steps.
     pub no_probes: bool,
     /// `--no-nmr`.
     pub no_nmr: bool,
@@ -198,7 +198,8 @@ Usage: vecsra-scasp [options] file ...
   --max-int-bits=N    largest integer arithmetic builds, in bits (default 8388608, 0 = none)
   --plaindual         duals without the positive prefix
   --no-nmr            do not run the NMR check
-  --no-probes         no probes of any kind (same answers and trees, more steps)
+  --no-probes         no probes of any kind and no forall backjumping (same answers
+                      and trees, more steps)
   --complete-olon     find every odd loop (SCCs) instead of the reference system's search
   --server            speak the JSON-lines protocol on stdin/stdout
   --stats             print reading/compiling times and program sizes on stderr
