@@ -75,8 +75,8 @@ impl Machine {
     /// copies of the forall variables, the free variables are ground, and a body that calls
     /// one predicate whose clause bodies are builtins only logs nothing but entries of that
     /// predicate, which the checks of other proofs of it read only to reuse an identical
-    /// ground goal (docs/scasp-engine.md §3.3 rule 1; rules 2–5 read ancestors, fixed during the forall, and the
-    /// other polarity, which no proof of the forall logs). A reused ground goal succeeds as
+    /// ground goal (docs/scasp-engine.md §3.3 rule 1; rules 2–5 read ancestors, fixed
+    /// during the forall, and the other polarity, which no proof of the forall logs). A reused ground goal succeeds as
     /// its expansion would (its clauses are builtins on ground values and fresh variables)
     /// and leaves the same dump: its forall variables are all bound. So every way through
     /// those proofs meets the same store again and fails on it again; dropping their choice
