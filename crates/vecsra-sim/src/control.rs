@@ -121,11 +121,7 @@ pub fn braking_velocity(p: Vector, target: Vector, params: &Params, reserve_h: f
         a.min(b)
     };
     let v_max = along(params.max_speed_h as f32, params.max_speed_v as f32);
-    let a_h = if reserve_h > 0.0 {
-        (params.max_accel_h as f32 - reserve_h).max(0.25 * params.max_accel_h as f32)
-    } else {
-        params.max_accel_h as f32
-    };
+    let a_h = (params.max_accel_h as f32 - reserve_h).max(0.25 * params.max_accel_h as f32);
     let a_max = along(a_h, params.max_accel_v as f32);
     let s = v_max.min((2.0 * a_max * 0.7 * d).sqrt()).min(KP * d);
     dir * s
@@ -226,18 +222,13 @@ impl Sim {
         let v = self.drone_vel();
         let mass = self.params.drone_mass_kg as f32 + self.held.as_ref().map_or(0.0, |h| h.mass);
         let fix = self.observer.correction();
-        let with_fix = |vd: Vector, params: &Params| {
-            if fix == Vector::ZERO {
-                tracking_force(v, vd, mass, params)
-            } else {
-                tracking_force(v + -fix / KV, vd, mass, params)
-            }
-        };
+        // The correction enters as an offset of the measured velocity: the velocity loop
+        // then adds exactly `fix` to its acceleration (zero in calm air, so v is unchanged).
+        let with_fix = |vd: Vector, params: &Params| tracking_force(v - fix / KV, vd, mass, params);
         let force = match self.mode {
             Mode::Idle => Vector::ZERO,
             Mode::Goto(target) => {
-                let reserve = (fix.x * fix.x + fix.y * fix.y).sqrt();
-                let mut vd = braking_velocity(p, target, &self.params, reserve);
+                let mut vd = braking_velocity(p, target, &self.params, fix.length());
                 if let Some((start, end)) = self.leg
                     && end == target
                 {

@@ -218,37 +218,18 @@ impl Roadmap {
     pub fn build_with(scenario: &Scenario, config: &RoadmapConfig) -> Roadmap {
         let e = &scenario.entities;
         let mut obstacles = Vec::new();
+        // Buildings and beds: solid boxes from the ground to their height.
+        let solid = |id: &str, c: [f64; 2], size: [f64; 2], height: f64| Obstacle {
+            id: id.to_string(),
+            kind: ObstacleKind::Solid,
+            min: Vec3::new(c[0] - size[0] / 2.0, c[1] - size[1] / 2.0, 0.0),
+            max: Vec3::new(c[0] + size[0] / 2.0, c[1] + size[1] / 2.0, height),
+        };
         for b in &e.buildings {
-            obstacles.push(Obstacle {
-                id: b.id.clone(),
-                kind: ObstacleKind::Solid,
-                min: Vec3::new(
-                    b.center[0] - b.size[0] / 2.0,
-                    b.center[1] - b.size[1] / 2.0,
-                    0.0,
-                ),
-                max: Vec3::new(
-                    b.center[0] + b.size[0] / 2.0,
-                    b.center[1] + b.size[1] / 2.0,
-                    *b.height,
-                ),
-            });
+            obstacles.push(solid(&b.id, b.center.value, b.size, b.height.value));
         }
         for b in &e.beds {
-            obstacles.push(Obstacle {
-                id: b.id.clone(),
-                kind: ObstacleKind::Solid,
-                min: Vec3::new(
-                    b.center[0] - b.size[0] / 2.0,
-                    b.center[1] - b.size[1] / 2.0,
-                    0.0,
-                ),
-                max: Vec3::new(
-                    b.center[0] + b.size[0] / 2.0,
-                    b.center[1] + b.size[1] / 2.0,
-                    b.height,
-                ),
-            });
+            obstacles.push(solid(&b.id, b.center.value, b.size, b.height));
         }
         for z in e.zones.iter().filter(|z| z.kind == ZoneKind::NoFly) {
             obstacles.push(Obstacle {

@@ -459,12 +459,7 @@ pub(crate) fn drawn_world(
         if m.path.is_empty() || *m.speed_mps <= 0.0 {
             continue;
         }
-        let mut pts = vec![m.pos.value];
-        pts.extend(m.path.iter().map(|q| q.value));
-        if m.mode == crate::scenario::PathMode::Loop {
-            pts.push(m.pos.value);
-        }
-        let half_width = m.size.map_or(1.5, |s| 0.5 * s[0].max(s[1]));
+        let (pts, half_width) = swept_path(m);
         for (id, c, r) in &discs {
             if *id == m.id || !(drawn.contains(*id) || drawn.contains(&m.id)) {
                 continue;
@@ -558,6 +553,17 @@ pub(crate) fn drawn_world(
     Ok(())
 }
 
+/// The points a mover drives through (its start, its path, and back to its start on a loop)
+/// and the half width it sweeps, m.
+fn swept_path(m: &crate::scenario::MoverSpec) -> (Vec<[f64; 2]>, f64) {
+    let mut pts = vec![m.pos.value];
+    pts.extend(m.path.iter().map(|q| q.value));
+    if m.mode == crate::scenario::PathMode::Loop {
+        pts.push(m.pos.value);
+    }
+    (pts, m.size.map_or(1.5, |s| 0.5 * s[0].max(s[1])))
+}
+
 /// A drawn building (moved or grown) is checked against everything, moved or not: it stays
 /// on the ground, 0.5 m clear of other buildings, beds, the pad, no-fly zones and every thing,
 /// person and vehicle on the ground; no mover's path crosses it; no waypoint (with the
@@ -615,12 +621,7 @@ fn drawn_buildings(
             }
         }
         for m in e.vehicles.iter().chain(&e.people) {
-            let mut pts = vec![m.pos.value];
-            pts.extend(m.path.iter().map(|q| q.value));
-            if m.mode == crate::scenario::PathMode::Loop {
-                pts.push(m.pos.value);
-            }
-            let half_width = m.size.map_or(1.5, |s| 0.5 * s[0].max(s[1]));
+            let (pts, half_width) = swept_path(m);
             let crosses = pts.windows(2).any(|w| {
                 let len = (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]);
                 let n = (len / 0.5).ceil().max(1.0) as usize;
